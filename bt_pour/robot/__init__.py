@@ -1,0 +1,1 @@
+"""Robot layer: the UF850 description, its pinocchio + coal model and inverse kinematics."""
