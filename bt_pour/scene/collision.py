@@ -1,0 +1,142 @@
+"""Collision checking of the robot against the planning scene with pinocchio + coal.
+
+One `CollisionWorld` is built per scene revision: the robot's proxies, the table, every standing
+object and the held object (attached to joint6), with the pairs that matter. Queries run
+pinocchio's forward kinematics and coal's broad-phase manager, which skips far-apart pairs
+before any narrow-phase test.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import coal
+import numpy as np
+import pinocchio as pin
+
+from bt_pour.robot.model import RobotModel
+from bt_pour.robot.urdf import FINGER_LINKS
+from bt_pour.scene.planning_scene import PlanningScene
+
+# Proxies float this far above their support so an object resting on the table is not "in collision".
+SUPPORT_GAP = 0.001
+TABLE = "table"
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Two bodies in collision (robot link, object id, `table` or `held:<id>`)."""
+
+    body_a: str
+    body_b: str
+
+    def as_dict(self) -> dict[str, str]:
+        """Plain-data form."""
+        return {"body_a": self.body_a, "body_b": self.body_b}
+
+
+def object_geometry(obj) -> tuple[coal.CollisionGeometry, pin.SE3]:
+    """Coal shape of an object's proxy and its placement relative to the object frame (base centre)."""
+    spec = obj.spec if hasattr(obj, "spec") else obj
+    h = spec.proxy_height
+    if spec.is_cylinder:
+        shape = coal.Cylinder(float(spec.radius), float(h))
+    else:
+        shape = coal.Box(*map(float, spec.size))
+    return shape, pin.SE3(np.eye(3), np.array([0.0, 0.0, h / 2 + SUPPORT_GAP]))
+
+
+class CollisionWorld:
+    """Robot + scene collision model for one scene revision; not thread-safe (owns its data)."""
+
+    def __init__(self, robot: RobotModel, scene: PlanningScene, padding: float = 0.0) -> None:
+        self.robot = robot
+        self.revision = scene.revision
+        self.padding = padding
+        model = robot.model
+        gm = robot.collision_model.copy()
+        self.n_robot = len(gm.geometryObjects)
+        self.body: list[str] = [robot.link_of_geometry(i) for i in range(self.n_robot)]
+        finger_ids = {i for i in range(self.n_robot) if self.body[i] in FINGER_LINKS}
+
+        # Fingers sit at the current finger gap.
+        for side, gid in robot.finger_geoms.items():
+            gm.geometryObjects[gid].placement = robot.finger_placement(side, scene.gripper_opening)
+
+        world_ids: list[int] = []
+        t = scene.description.table
+        table = coal.Box(t.size[0], t.size[1], t.thickness)
+        table_pose = pin.SE3(np.eye(3), np.array([t.center[0], t.center[1], t.height - t.thickness / 2]))
+        world_ids.append(gm.addGeometryObject(pin.GeometryObject(TABLE, 0, 0, table_pose, table)))
+        self.body.append(TABLE)
+        for st in scene.world_objects():
+            shape, local = object_geometry(st)
+            world_ids.append(gm.addGeometryObject(pin.GeometryObject(st.spec.id, 0, 0, st.pose * local, shape)))
+            self.body.append(st.spec.id)
+
+        held_id = None
+        if scene.held is not None:
+            st = scene.objects[scene.held.object_id]
+            shape, local = object_geometry(st)
+            tcp_in_j6 = model.frames[robot.tcp_frame].placement
+            j6 = model.frames[robot.tcp_frame].parentJoint
+            placement = tcp_in_j6 * scene.held.tcp_to_object * local
+            held_id = gm.addGeometryObject(
+                pin.GeometryObject(f"held:{st.spec.id}", j6, robot.tcp_frame, placement, shape)
+            )
+            self.body.append(f"held:{st.spec.id}")
+        self.held_geometry = held_id
+
+        base_ids = {i for i in range(self.n_robot) if self.body[i] == robot.spec.base_link}
+        for r in range(self.n_robot):
+            for w in world_ids:
+                if r in base_ids and self.body[w] == TABLE:
+                    continue  # the base stands on the table
+                gm.addCollisionPair(pin.CollisionPair(r, w))
+        if held_id is not None:
+            for w in world_ids:
+                gm.addCollisionPair(pin.CollisionPair(w, held_id))
+            for r in range(self.n_robot):
+                if r not in finger_ids:
+                    gm.addCollisionPair(pin.CollisionPair(r, held_id))
+
+        self.geom_model = gm
+        self.geom_data = pin.GeometryData(gm)
+        for req in self.geom_data.collisionRequests:
+            req.security_margin = padding
+        self.data = model.createData()
+        self.manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(model, gm, self.geom_data)
+        self.checks = 0
+
+    # -- queries ----------------------------------------------------------------------------------
+    def in_collision(self, q: np.ndarray) -> bool:
+        """Whether any checked pair collides at q (broad phase, stops at the first hit)."""
+        self.checks += 1
+        return bool(pin.computeCollisions(self.robot.model, self.data, self.manager, q, True))
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        """Collision-free at q."""
+        return not self.in_collision(q)
+
+    def contacts(self, q: np.ndarray) -> list[Contact]:
+        """Every colliding pair at q, named by body."""
+        self.checks += 1
+        pin.computeCollisions(self.robot.model, self.data, self.geom_model, self.geom_data, q, False)
+        out = []
+        for k, cp in enumerate(self.geom_model.collisionPairs):
+            if self.geom_data.collisionResults[k].isCollision():
+                a, b = self.body[cp.first], self.body[cp.second]
+                c = Contact(a, b)
+                if c not in out:
+                    out.append(c)
+        return out
+
+    def clearance(self, q: np.ndarray) -> tuple[float, Contact | None]:
+        """Smallest distance between any checked pair at q, and that pair."""
+        pin.computeDistances(self.robot.model, self.data, self.geom_model, self.geom_data, q)
+        best, pair = np.inf, None
+        for k, cp in enumerate(self.geom_model.collisionPairs):
+            d = self.geom_data.distanceResults[k].min_distance
+            if d < best:
+                best, pair = d, Contact(self.body[cp.first], self.body[cp.second])
+        return float(best), pair

@@ -1,0 +1,179 @@
+"""Scene files (scenes/*.yaml) as pydantic models, with errors that name the file and the field."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Annotated, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints, ValidationError, model_validator
+
+ObjectId = Annotated[str, StringConstraints(pattern=r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$")]
+
+ObjectClass = Literal["cup", "mug", "glass", "bowl", "bottle", "pitcher", "jug", "fruit", "box", "obstacle"]
+CONTAINER_CLASSES: frozenset[str] = frozenset({"cup", "mug", "glass", "bowl", "bottle", "pitcher", "jug"})
+POUR_SOURCE_CLASSES: frozenset[str] = frozenset({"cup", "mug", "glass", "bottle", "pitcher", "jug"})
+MOVABLE_CLASSES: frozenset[str] = frozenset({"cup", "mug", "glass", "bottle", "pitcher", "jug", "fruit", "box"})
+GRASP_MAX_WIDTH = 0.075  # widest object (m) the 85 mm gripper closes on with room to approach
+
+Material = Literal[
+    "water", "juice", "milk", "coffee", "tea", "coffee_beans", "rice", "sugar", "lentils", "eggs", "candy", "none"
+]
+MATERIAL_KINDS: dict[str, str] = {
+    "water": "liquid", "juice": "liquid", "milk": "liquid", "coffee": "liquid", "tea": "liquid",
+    "coffee_beans": "granular", "rice": "granular", "sugar": "granular", "lentils": "granular",
+    "eggs": "discrete", "candy": "discrete", "none": "none",
+}  # fmt: skip
+
+
+class SceneError(ValueError):
+    """A scene file that cannot be used: names the file, the field and what was expected."""
+
+    def __init__(self, file: str, field: str, expected: str) -> None:
+        self.file, self.field, self.expected = file, field, expected
+        super().__init__(f"{file}: {field}: {expected}")
+
+
+class Table(BaseModel):
+    """The support surface; its top is at z = height in the robot base frame."""
+
+    model_config = ConfigDict(extra="forbid")
+    height: float = 0.0
+    size: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] = (1.3, 1.6)
+    center: tuple[float, float] = (0.35, 0.0)
+    thickness: Annotated[float, Field(gt=0)] = 0.04
+
+
+class SceneObject(BaseModel):
+    """One object on the table with its collision proxy (a vertical cylinder or a box)."""
+
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+    id: ObjectId
+    object_class: ObjectClass = Field(alias="class")
+    position: tuple[float, float] | tuple[float, float, float]
+    yaw: float = 0.0
+    radius: Annotated[float, Field(gt=0, le=0.5)] | None = None
+    height: Annotated[float, Field(gt=0, le=1.0)] | None = None
+    size: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] | None = None
+    material: Material | None = None
+    fill: Annotated[float, Field(ge=0, le=1)] = 0.0
+    color: str | None = None
+    description: str | None = None
+
+    @model_validator(mode="after")
+    def _one_proxy(self) -> SceneObject:
+        cyl = self.radius is not None or self.height is not None
+        if cyl and self.size is not None:
+            raise ValueError("give either radius+height (cylinder) or size (box), not both")
+        if cyl and (self.radius is None or self.height is None):
+            raise ValueError("a cylinder needs both radius and height")
+        if not cyl and self.size is None:
+            raise ValueError("give radius+height (cylinder) or size [x, y, z] (box)")
+        if self.material not in (None, "none") and self.object_class not in CONTAINER_CLASSES | {"box"}:
+            raise ValueError(f"material {self.material!r} needs a container, not a {self.object_class}")
+        return self
+
+    @property
+    def is_cylinder(self) -> bool:
+        """Whether the proxy is a vertical cylinder."""
+        return self.radius is not None
+
+    @property
+    def proxy_height(self) -> float:
+        """Height of the proxy (m)."""
+        return float(self.height if self.is_cylinder else self.size[2])  # type: ignore[index]
+
+    @property
+    def footprint_radius(self) -> float:
+        """Radius of a circle enclosing the footprint (m)."""
+        if self.is_cylinder:
+            return float(self.radius)  # type: ignore[arg-type]
+        return math.hypot(self.size[0], self.size[1]) / 2  # type: ignore[index]
+
+    @property
+    def grasp_width(self) -> float:
+        """Width the fingers close to on a side grasp (m)."""
+        if self.is_cylinder:
+            return 2 * float(self.radius)  # type: ignore[arg-type]
+        return float(min(self.size[0], self.size[1]))  # type: ignore[index]
+
+    @property
+    def is_container(self) -> bool:
+        """Whether it has an opening something can be poured or placed into."""
+        return self.object_class in CONTAINER_CLASSES
+
+    @property
+    def is_graspable(self) -> bool:
+        """Whether the gripper can pick it: a movable class narrow enough for the fingers."""
+        return self.object_class in MOVABLE_CLASSES and self.grasp_width <= GRASP_MAX_WIDTH
+
+    @property
+    def is_empty(self) -> bool:
+        """Whether it holds nothing."""
+        return self.fill <= 0.0 or self.material in (None, "none")
+
+
+class SceneDescription(BaseModel):
+    """A whole scene file."""
+
+    model_config = ConfigDict(extra="forbid")
+    name: str
+    description: str = ""
+    table: Table = Table()
+    objects: list[SceneObject] = Field(default_factory=list)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> SceneDescription:
+        seen: set[str] = set()
+        for i, o in enumerate(self.objects):
+            if o.id in seen:
+                raise ValueError(f"objects[{i}].id: duplicate id {o.id!r}")
+            seen.add(o.id)
+            tx, ty = self.table.center
+            sx, sy = self.table.size
+            x, y = o.position[0], o.position[1]
+            if len(o.position) == 2 and not (abs(x - tx) <= sx / 2 and abs(y - ty) <= sy / 2):
+                raise ValueError(f"objects[{i}].position: {o.id!r} at ({x}, {y}) is off the table")
+        return self
+
+
+def _loc(loc: tuple) -> str:
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        elif part in ("function-after", "tuple[float, float]", "tuple[float, float, float]") or "[" in str(part):
+            continue
+        else:
+            out += ("." if out else "") + str(part)
+    return out or "<root>"
+
+
+def parse_scene(data: object, file: str = "<scene>") -> SceneDescription:
+    """Validate scene data; raise SceneError naming the file, field and expectation."""
+    try:
+        return SceneDescription.model_validate(data)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        msg = err["msg"].removeprefix("Value error, ")
+        field = _loc(tuple(err["loc"]))
+        if field == "<root>" and ": " in msg and msg.split(": ", 1)[0].startswith("objects"):
+            field, msg = msg.split(": ", 1)
+        raise SceneError(file, field, msg) from None
+
+
+def load_scene_file(path: str | Path) -> SceneDescription:
+    """Read and validate a scene YAML file."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise SceneError(str(path), "<file>", "file not found") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}" if mark else "<file>"
+        raise SceneError(str(path), where, f"valid YAML ({getattr(exc, 'problem', exc)})") from None
+    if not isinstance(data, dict):
+        raise SceneError(str(path), "<root>", "a mapping with name, table and objects")
+    return parse_scene(data, str(path))

@@ -1,0 +1,164 @@
+"""The live planning scene: object poses, what the gripper holds, and a revision that changes on every edit."""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from bt_pour import data_path
+from bt_pour.scene.description import SceneDescription, SceneObject, load_scene_file
+
+_revisions = itertools.count(1)
+
+
+@dataclass(frozen=True)
+class SceneRevision:
+    """Identity of one state of one scene: trajectories planned on it are valid only on it."""
+
+    scene_uid: str
+    number: int
+
+    def __str__(self) -> str:
+        return f"{self.scene_uid}:{self.number}"
+
+
+@dataclass
+class ObjectState:
+    """An object and its pose (frame at the centre of its base, z up)."""
+
+    spec: SceneObject
+    pose: pin.SE3
+    inside: str | None = None  # id of the container it was placed into
+
+    @property
+    def top_z(self) -> float:
+        """Height of the object's top (its opening, for a container)."""
+        return float(self.pose.translation[2] + self.spec.proxy_height)
+
+
+@dataclass
+class Attachment:
+    """An object held by the gripper: its pose relative to the TCP and the finger gap holding it."""
+
+    object_id: str
+    tcp_to_object: pin.SE3
+    opening: float
+
+
+def object_pose(x: float, y: float, z: float, yaw: float) -> pin.SE3:
+    """Pose of an upright object with its base centre at (x, y, z)."""
+    return pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), np.array([x, y, z], dtype=float))
+
+
+@dataclass
+class PlanningScene:
+    """Mutable scene the planner, the verifier and the backends share; every edit bumps the revision."""
+
+    description: SceneDescription
+    objects: dict[str, ObjectState]
+    source: str | None = None
+    held: Attachment | None = None
+    gripper_opening: float = 0.085
+    uid: str = field(default_factory=lambda: uuid.uuid4().hex[:12])
+    revision_number: int = field(default_factory=lambda: next(_revisions))
+
+    @classmethod
+    def from_description(cls, desc: SceneDescription, source: str | None = None) -> PlanningScene:
+        """Build the live scene from a validated description."""
+        objs = {}
+        for o in desc.objects:
+            z = o.position[2] if len(o.position) == 3 else desc.table.height
+            objs[o.id] = ObjectState(o, object_pose(o.position[0], o.position[1], z, o.yaw))
+        return cls(description=desc, objects=objs, source=source)
+
+    @classmethod
+    def load(cls, path: str | Path) -> PlanningScene:
+        """Load a scene file."""
+        return cls.from_description(load_scene_file(path), str(path))
+
+    @property
+    def revision(self) -> SceneRevision:
+        """The current revision."""
+        return SceneRevision(self.uid, self.revision_number)
+
+    @property
+    def table_height(self) -> float:
+        """z of the table top."""
+        return self.description.table.height
+
+    def _bump(self) -> None:
+        self.revision_number = next(_revisions)
+
+    def copy(self) -> PlanningScene:
+        """An independent copy with the same identity and revision (for planning ahead)."""
+        return copy.deepcopy(self)
+
+    def get(self, object_id: str) -> ObjectState:
+        """The object with this id (KeyError if absent)."""
+        return self.objects[object_id]
+
+    def world_objects(self) -> list[ObjectState]:
+        """Objects standing in the world (everything but the held one)."""
+        held = self.held.object_id if self.held else None
+        return [o for oid, o in self.objects.items() if oid != held]
+
+    def move_object(self, object_id: str, pose: pin.SE3, inside: str | None = None) -> None:
+        """Set an object's pose."""
+        st = self.objects[object_id]
+        st.pose = pose.copy()
+        st.inside = inside
+        self._bump()
+
+    def attach(self, object_id: str, tcp_to_object: pin.SE3, opening: float) -> None:
+        """Attach an object to the gripper (it now moves with the TCP)."""
+        if self.held is not None:
+            raise ValueError(f"already holding {self.held.object_id}")
+        self.held = Attachment(object_id, tcp_to_object.copy(), opening)
+        self.gripper_opening = opening
+        self._bump()
+
+    def detach(self, world_pose: pin.SE3, inside: str | None = None, opening: float | None = None) -> str:
+        """Release the held object at a world pose; returns its id."""
+        if self.held is None:
+            raise ValueError("not holding anything")
+        oid = self.held.object_id
+        self.held = None
+        st = self.objects[oid]
+        st.pose, st.inside = world_pose.copy(), inside
+        if opening is not None:
+            self.gripper_opening = opening
+        self._bump()
+        return oid
+
+    def set_gripper(self, opening: float) -> None:
+        """Set the finger gap with nothing held."""
+        self.gripper_opening = opening
+        self._bump()
+
+    def transfer(self, source: str, target: str, fraction: float = 1.0) -> None:
+        """Book material moved from one container to another by a pour."""
+        src, dst = self.objects[source].spec, self.objects[target].spec
+        moved = src.fill * fraction
+        new_src = src.model_copy(update={"fill": src.fill - moved})
+        new_dst = dst.model_copy(update={"fill": min(1.0, dst.fill + moved), "material": dst.material or src.material})
+        if new_dst.material in (None, "none"):
+            new_dst = new_dst.model_copy(update={"material": src.material})
+        self.objects[source].spec = new_src
+        self.objects[target].spec = new_dst
+        self._bump()
+
+    def held_object_pose(self, tcp: pin.SE3) -> pin.SE3 | None:
+        """World pose of the held object for a TCP pose."""
+        return tcp * self.held.tcp_to_object if self.held else None
+
+
+def builtin_scene_path(name: str = "default") -> Path:
+    """Path of a scene shipped in the repository's scenes/ folder (or the package's copy)."""
+    repo = Path(__file__).resolve().parents[2] / "scenes" / f"{name}.yaml"
+    return repo if repo.exists() else data_path("scenes", f"{name}.yaml")
