@@ -104,20 +104,22 @@ class IKSolver:
         for q1, u in ((base_yaw, radial), (base_yaw + math.pi, -radial)):
             p = np.array([u - self.shoulder[0], w[2] - self.shoulder[2]])
             for q2, q3 in self._planar(p):
-                qa = np.array([q1, q2, q3, 0.0, 0.0, 0.0])
-                pin.forwardKinematics(self.robot.model, self.data, qa)
-                r03 = self.data.oMi[3].rotation
-                n = (r03 @ self.A).T @ target.rotation
                 for sign in (1.0, -1.0):
-                    s5 = sign * math.hypot(n[0, 2], n[1, 2])
-                    q5 = math.atan2(s5, n[2, 2])
-                    if abs(s5) < 1e-9:
-                        q4, q6 = 0.0, math.atan2(n[1, 0], n[0, 0])
-                    else:
-                        q4 = math.atan2(n[1, 2] / s5, n[0, 2] / s5)
-                        q6 = math.atan2(n[2, 1] / s5, -n[2, 0] / s5)
-                    out.append(np.array([q1, q2, q3, q4, q5, q6]))
+                    wrist = self.wrist(np.array([q1, q2, q3]), target.rotation, sign)
+                    out.append(np.array([q1, q2, q3, *wrist]))
         return out
+
+    def wrist(self, q123: np.ndarray, rotation: np.ndarray, branch: float) -> tuple[float, float, float]:
+        """(q4, q5, q6) giving the TCP this rotation after the first three joints; branch picks sign(q5)."""
+        qa = np.zeros(self.robot.nq)
+        qa[:3] = q123
+        pin.forwardKinematics(self.robot.model, self.data, qa)
+        n = (self.data.oMi[3].rotation @ self.A).T @ rotation
+        s5 = branch * math.hypot(n[0, 2], n[1, 2])
+        q5 = math.atan2(s5, n[2, 2])
+        if abs(s5) < 1e-9:
+            return 0.0, q5, math.atan2(n[1, 0], n[0, 0])
+        return math.atan2(n[1, 2] / s5, n[0, 2] / s5), q5, math.atan2(n[2, 1] / s5, -n[2, 0] / s5)
 
     def _planar(self, p: np.ndarray) -> Iterable[tuple[float, float]]:
         """(q2, q3) pairs placing the wrist centre at p in the arm plane."""
@@ -187,11 +189,14 @@ class IKSolver:
                 return
             found.append(qw)
 
+        converged = 0
         for seed in seeds:
             tried += 1
-            consider(self.refine(target, seed, max_iterations=20))
-        if not seeds or not found:
-            # General fallback: DLS from the reference and from random restarts.
+            q = self.refine(target, seed, max_iterations=20)
+            converged += q is not None
+            consider(q)
+        if seeds and not converged:
+            # Numerical trouble near a singularity: DLS from the reference and from random restarts.
             rng = rng or np.random.default_rng(0)
             starts = [reference] + [
                 rng.uniform(self.robot.model.lowerPositionLimit, self.robot.model.upperPositionLimit)

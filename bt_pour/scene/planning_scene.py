@@ -49,6 +49,7 @@ class Attachment:
     object_id: str
     tcp_to_object: pin.SE3
     opening: float
+    picked_from: pin.SE3 | None = None  # where it stood when grasped (the "original spot")
 
 
 def object_pose(x: float, y: float, z: float, yaw: float) -> pin.SE3:
@@ -119,7 +120,7 @@ class PlanningScene:
         """Attach an object to the gripper (it now moves with the TCP)."""
         if self.held is not None:
             raise ValueError(f"already holding {self.held.object_id}")
-        self.held = Attachment(object_id, tcp_to_object.copy(), opening)
+        self.held = Attachment(object_id, tcp_to_object.copy(), opening, self.objects[object_id].pose.copy())
         self.gripper_opening = opening
         self._bump()
 

@@ -49,22 +49,22 @@
       <geometry><sphere radius="0.065"/></geometry>
     </collision>
     <collision name="link3_3">
-      <origin xyz="0.15 0.213 0" rpy="0 1.57079633 1.57079633"/>
-      <geometry><cylinder radius="0.055" length="0.426"/></geometry>
+      <origin xyz="0.15 0.168 0" rpy="0 1.57079633 1.57079633"/>
+      <geometry><cylinder radius="0.055" length="0.336"/></geometry>
     </collision>
     <collision name="link3_4">
       <origin xyz="0.15 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.055"/></geometry>
     </collision>
     <collision name="link3_5">
-      <origin xyz="0.15 0.426 0" rpy="0 0 0"/>
+      <origin xyz="0.15 0.336 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.055"/></geometry>
     </collision>
   </link>
   <link name="link4">
     <collision name="link4_0">
-      <origin xyz="0 0 -0.02" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.055" length="0.12"/></geometry>
+      <origin xyz="0 0 -0.05" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.055" length="0.1"/></geometry>
     </collision>
   </link>
   <link name="link5">

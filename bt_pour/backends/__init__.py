@@ -1,0 +1,1 @@
+"""Backends: execute VerifiedTrajectories (kinematic simulation, physics, the UF850 through its SDK)."""

@@ -1,0 +1,61 @@
+"""The one failure vocabulary of DESIGN.md, returned as data by every layer."""
+
+from __future__ import annotations
+
+from enum import Enum
+from typing import Any
+
+from pydantic import BaseModel, Field
+
+
+class FailureCode(str, Enum):
+    """Why a call did not succeed."""
+
+    SchemaInvalid = "SchemaInvalid"
+    OutOfRange = "OutOfRange"
+    UnknownObject = "UnknownObject"
+    PreconditionFailed = "PreconditionFailed"
+    Ambiguous = "Ambiguous"
+    TargetUnreachable = "TargetUnreachable"
+    PlanningFailed = "PlanningFailed"
+    VerificationFailed = "VerificationFailed"
+    ExecutionFailed = "ExecutionFailed"
+    Cancelled = "Cancelled"
+    Busy = "Busy"
+
+
+TRANSIENT: frozenset[FailureCode] = frozenset(
+    {FailureCode.PlanningFailed, FailureCode.TargetUnreachable, FailureCode.VerificationFailed}
+)
+
+
+class Failure(BaseModel):
+    """A structured failure: code, the stage or field that failed, a readable message and evidence."""
+
+    code: FailureCode
+    stage: str | None = None
+    field: str | None = None
+    message: str
+    evidence: dict[str, Any] = Field(default_factory=dict)
+
+    @property
+    def transient(self) -> bool:
+        """Whether a retry (new seed, next candidate) may succeed."""
+        return self.code in TRANSIENT
+
+    def __str__(self) -> str:
+        where = self.stage or self.field
+        return f"{self.code.value}" + (f" at {where}" if where else "") + f": {self.message}"
+
+
+class FailureError(Exception):
+    """Carries a Failure through Python call stacks; converted back to data at every boundary."""
+
+    def __init__(self, failure: Failure) -> None:
+        super().__init__(str(failure))
+        self.failure = failure
+
+
+def fail(code: FailureCode, message: str, stage: str | None = None, field: str | None = None, **evidence: Any) -> FailureError:
+    """Build a FailureError to raise."""
+    return FailureError(Failure(code=code, stage=stage, field=field, message=message, evidence=evidence))

@@ -1,0 +1,1 @@
+"""Motion layer: MTC-style stages (generators, propagators, connectors), containers, templates and timing."""

@@ -1,0 +1,177 @@
+"""Connectors: collision-free joint-space paths with OMPL's RRTConnect, a pinocchio + coal validity
+checker and OMPL's path simplifier. `JointSpacePlanner` is the planner on its own, for any
+validity function (see `bt_pour.motion.standalone` for any URDF plus primitive obstacles)."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from bt_pour.failures import FailureCode, fail
+from bt_pour.motion.constraints import UprightChart, holds_container
+from bt_pour.motion.context import PlanContext
+from bt_pour.motion.path import PathPiece, PlanState, Solution
+from bt_pour.motion.stages import Connector
+
+ou.setLogLevel(ou.LOG_NONE)
+
+
+@dataclass
+class PlannerResult:
+    """Outcome of one query: waypoints (None on failure), status text, validity checks and time."""
+
+    path: np.ndarray | None
+    status: str
+    checks: int
+    time_s: float
+    straight_line: bool = False
+
+
+def interpolate(path: np.ndarray, resolution: float) -> np.ndarray:
+    """Insert points so consecutive waypoints are at most `resolution` apart (max-norm)."""
+    out = [path[0]]
+    for a, b in zip(path[:-1], path[1:], strict=True):
+        n = max(1, int(math.ceil(float(np.max(np.abs(b - a))) / resolution)))
+        for k in range(1, n + 1):
+            out.append(a + (b - a) * (k / n))
+    return np.array(out)
+
+
+class JointSpacePlanner:
+    """RRTConnect between two configurations of a box-bounded space with a validity callback."""
+
+    def __init__(self, is_valid: Callable[[np.ndarray], bool], lower: np.ndarray, upper: np.ndarray,
+                 resolution: float = math.radians(1.0), simplify_time: float = 0.05) -> None:
+        self.is_valid_q = is_valid
+        self.lower = np.asarray(lower, dtype=float)
+        self.upper = np.asarray(upper, dtype=float)
+        self.dim = len(self.lower)
+        self.resolution = resolution
+        self.simplify_time = simplify_time
+        self.checks = 0
+
+    def _valid(self, x: np.ndarray) -> bool:
+        self.checks += 1
+        return bool(self.is_valid_q(x))
+
+    def motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the straight segment a -> b is valid at the planner's resolution."""
+        n = max(1, int(math.ceil(float(np.max(np.abs(b - a))) / self.resolution)))
+        return all(self._valid(a + (b - a) * (k / n)) for k in range(1, n + 1))
+
+    def plan(self, start: np.ndarray, goal: np.ndarray, timeout: float = 1.0, try_straight: bool = True) -> PlannerResult:
+        """A simplified collision-free polyline from start to goal (inclusive), or the reason there is none."""
+        t0 = time.perf_counter()
+        self.checks = 0
+        start, goal = np.asarray(start, float), np.asarray(goal, float)
+        if not self._valid(start):
+            return PlannerResult(None, "invalid start", self.checks, time.perf_counter() - t0)
+        if not self._valid(goal):
+            return PlannerResult(None, "invalid goal", self.checks, time.perf_counter() - t0)
+        if try_straight and self.motion_valid(start, goal):
+            return PlannerResult(np.array([start, goal]), "straight line", self.checks, time.perf_counter() - t0, True)
+
+        space = ob.RealVectorStateSpace(self.dim)
+        bounds = ob.RealVectorBounds(self.dim)
+        for i in range(self.dim):
+            bounds.setLow(i, float(self.lower[i]))
+            bounds.setHigh(i, float(self.upper[i]))
+        space.setBounds(bounds)
+        si = ob.SpaceInformation(space)
+        dim = self.dim
+        si.setStateValidityChecker(lambda s: self._valid(np.fromiter((s[i] for i in range(dim)), float, dim)))
+        si.setStateValidityCheckingResolution(self.resolution / space.getMaximumExtent())
+        si.setup()
+        s, g = space.allocState(), space.allocState()
+        space.copyFromReals(s, start.tolist())
+        space.copyFromReals(g, goal.tolist())
+        pdef = ob.ProblemDefinition(si)
+        pdef.setStartAndGoalStates(s, g)
+        planner = og.RRTConnect(si)
+        planner.setProblemDefinition(pdef)
+        planner.setup()
+        status = planner.solve(ob.timedPlannerTerminationCondition(timeout))
+        if not pdef.hasExactSolution():
+            return PlannerResult(None, f"RRTConnect: {status.asString()}", self.checks, time.perf_counter() - t0)
+        path = pdef.getSolutionPath()
+        og.PathSimplifier(si).simplify(path, self.simplify_time)
+        wps = np.array([[path.getState(i)[j] for j in range(dim)] for i in range(path.getStateCount())])
+        wps[0], wps[-1] = start, goal
+        return PlannerResult(wps, "RRTConnect", self.checks, time.perf_counter() - t0)
+
+
+class JointConnector(Connector):
+    """Connect two states; with a container in the hand, plan in the upright chart so it never tilts."""
+
+    def connect(self, a: PlanState, b: PlanState, ctx: PlanContext) -> Solution:
+        """A verified-ready path piece from a to b."""
+        if a.scene.revision != b.scene.revision:
+            raise fail(FailureCode.PlanningFailed, "states to connect belong to different scene states", stage=self.name)
+        world = ctx.world(a.scene)
+        s = ctx.settings
+        robot = ctx.robot
+        if holds_container(a.scene):
+            piece = self._connect_upright(a, b, ctx)
+        else:
+            planner = JointSpacePlanner(world.is_valid, robot.lower, robot.upper, s.connect_resolution)
+            result = None
+            for _ in range(s.connect_attempts):
+                result = planner.plan(a.q, b.q, s.connect_timeout)
+                if result.path is not None:
+                    break
+            if result.path is None:
+                raise fail(FailureCode.PlanningFailed, f"no collision-free joint path ({result.status})",
+                           stage=self.name, checks=result.checks)
+            piece = PathPiece(self.name, "connect", result.path, dense=False, scene=a.scene)
+        return Solution([piece], PlanState(piece.end, a.scene), cost=piece.length)
+
+    def _connect_upright(self, a: PlanState, b: PlanState, ctx: PlanContext) -> PathPiece:
+        s = ctx.settings
+        branch_a, branch_b = math.copysign(1.0, a.q[4]), math.copysign(1.0, b.q[4])
+        if branch_a != branch_b:
+            raise fail(FailureCode.PlanningFailed, "upright transfer would flip the wrist (through a singularity)",
+                       stage=self.name, q5_start=round(float(a.q[4]), 3), q5_goal=round(float(b.q[4]), 3))
+        chart = UprightChart(ctx.ik, a.scene.held.tcp_to_object, branch_a)
+        xa, xb = chart.encode(a.q), chart.encode(b.q)
+        xb[3] = xa[3] + (xb[3] - xa[3] + math.pi) % (2 * math.pi) - math.pi
+        world = ctx.world(a.scene)
+
+        def valid(x: np.ndarray) -> bool:
+            q = chart.decode(x)
+            return q is not None and world.is_valid(q)
+
+        robot = ctx.robot
+        lo = np.concatenate([robot.lower[:3], [min(xa[3], xb[3]) - math.pi / 2]])
+        hi = np.concatenate([robot.upper[:3], [max(xa[3], xb[3]) + math.pi / 2]])
+        planner = JointSpacePlanner(valid, lo, hi, resolution=s.connect_resolution / 2)
+        result = None
+        for _ in range(s.connect_attempts):
+            result = planner.plan(xa, xb, s.connect_timeout)
+            if result.path is not None:
+                break
+        if result.path is None:
+            raise fail(FailureCode.PlanningFailed, f"no upright collision-free path ({result.status})",
+                       stage=self.name, checks=result.checks)
+        dense = interpolate(result.path, s.connect_resolution)
+        qs = [a.q.copy()]
+        for x in dense[1:-1]:
+            q = chart.decode(x, qs[-1])
+            if q is None:
+                raise fail(FailureCode.PlanningFailed, "upright path leaves the wrist's range", stage=self.name)
+            qs.append(q)
+        end = chart.decode(dense[-1], qs[-1])
+        if end is None or float(np.max(np.abs(end - b.q))) > 1e-3:
+            raise fail(FailureCode.PlanningFailed, "upright path would need a full wrist turn to reach the goal",
+                       stage=self.name)
+        qs.append(b.q.copy())
+        wps = np.array(qs)
+        if not ctx.robot.within_limits(wps.max(axis=0)) or not ctx.robot.within_limits(wps.min(axis=0)):
+            raise fail(FailureCode.PlanningFailed, "upright path crosses a wrist joint limit", stage=self.name)
+        return PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)

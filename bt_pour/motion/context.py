@@ -1,0 +1,159 @@
+"""What every stage shares while planning: robot, IK, collision worlds per revision, seed, report, hooks."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from bt_pour.failures import Failure, FailureCode, fail
+from bt_pour.robot.ik import IKSolver
+from bt_pour.robot.model import RobotModel
+from bt_pour.scene.collision import CollisionWorld
+from bt_pour.scene.planning_scene import PlanningScene
+
+
+@dataclass
+class PlannerSettings:
+    """Tunable planning parameters (documented in the README)."""
+
+    cartesian_step: float = 0.005  # m between Cartesian waypoints
+    rotation_step: float = np.radians(2.0)  # rad between tilt waypoints
+    max_joint_step: float = np.radians(6.0)  # largest joint change between Cartesian waypoints (IK continuity)
+    connect_resolution: float = np.radians(1.0)  # collision-check spacing along connections
+    connect_timeout: float = 1.0  # s per RRTConnect query
+    connect_attempts: int = 2
+    tilt_bound: float = np.radians(12.0)  # held container tilt allowed outside pour stages
+    approach_distance: float = 0.08
+    lift_height: float = 0.10
+    retreat_distance: float = 0.08
+    max_candidates: int = 24  # generator candidates tried before a stage gives up
+
+
+@dataclass
+class StageRecord:
+    """Report line of one stage: how many candidates it tried, what it found, why it failed, how long."""
+
+    name: str
+    kind: str
+    depth: int
+    tried: int = 0
+    succeeded: int = 0
+    failed: int = 0
+    time_s: float = 0.0
+    failures: dict[str, int] = field(default_factory=dict)
+    last_failure: Failure | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain-data form for JSON reports."""
+        return {
+            "stage": self.name,
+            "kind": self.kind,
+            "tried": self.tried,
+            "succeeded": self.succeeded,
+            "failed": self.failed,
+            "time_s": round(self.time_s, 6),
+            "result": "ok" if self.succeeded else ("failed" if self.failed else "not reached"),
+            "failures": dict(self.failures),
+        }
+
+
+class FaultInjector:
+    """Test hook: make named stages fail transiently a given number of times."""
+
+    def __init__(self, plan: dict[str, int] | None = None) -> None:
+        self.remaining = dict(plan or {})
+        self.injected: list[str] = []
+
+    def check(self, stage: str) -> None:
+        """Raise an injected PlanningFailed if this stage still has faults queued."""
+        for pattern, n in self.remaining.items():
+            if n > 0 and pattern in stage:
+                self.remaining[pattern] = n - 1
+                self.injected.append(stage)
+                raise fail(FailureCode.PlanningFailed, "injected transient fault", stage=stage, injected=True)
+
+
+class PlanContext:
+    """Shared planning context for one query; owns the IK solver, collision worlds and the stage report."""
+
+    def __init__(
+        self,
+        robot: RobotModel,
+        settings: PlannerSettings | None = None,
+        seed: int = 0,
+        faults: FaultInjector | None = None,
+        cancel: threading.Event | None = None,
+        progress: Callable[[str], None] | None = None,
+    ) -> None:
+        self.robot = robot
+        self.settings = settings or PlannerSettings()
+        self.seed = seed
+        self.rng = np.random.default_rng(seed)
+        self.ik = IKSolver(robot)
+        self.faults = faults or FaultInjector()
+        self.cancel = cancel
+        self.progress = progress
+        self.records: dict[str, StageRecord] = {}
+        self._worlds: dict[tuple[str, int], CollisionWorld] = {}
+        self.deadline: float | None = None
+
+    def world(self, scene: PlanningScene) -> CollisionWorld:
+        """The collision world of a scene revision (built once, then cached)."""
+        key = (scene.uid, scene.revision_number)
+        w = self._worlds.get(key)
+        if w is None:
+            w = self._worlds[key] = CollisionWorld(self.robot, scene)
+        return w
+
+    @property
+    def collision_checks(self) -> int:
+        """Collision queries made so far."""
+        return sum(w.checks for w in self._worlds.values())
+
+    def check_cancel(self) -> None:
+        """Raise Cancelled if the caller asked to stop."""
+        if self.cancel is not None and self.cancel.is_set():
+            raise fail(FailureCode.Cancelled, "planning cancelled by the caller")
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            raise fail(FailureCode.PlanningFailed, "planning time budget exhausted", stage="planner")
+
+    def record(self, name: str, kind: str) -> StageRecord:
+        """The report line of a stage (created on first use, in pipeline order)."""
+        rec = self.records.get(name)
+        if rec is None:
+            rec = self.records[name] = StageRecord(name, kind, depth=len(self.records))
+        return rec
+
+    @contextmanager
+    def timed(self, rec: StageRecord):
+        """Accumulate time spent inside a stage."""
+        t0 = time.perf_counter()
+        try:
+            yield
+        finally:
+            rec.time_s += time.perf_counter() - t0
+
+    def note_failure(self, rec: StageRecord, failure: Failure) -> None:
+        """Count a failed candidate with its reason."""
+        rec.failed += 1
+        rec.failures[failure.message] = rec.failures.get(failure.message, 0) + 1
+        rec.last_failure = failure
+
+    def deepest_failure(self) -> Failure | None:
+        """The failure of the deepest stage that failed, the most informative one (as MTC reports it)."""
+        failed = [r for r in self.records.values() if r.last_failure is not None and not r.succeeded]
+        if not failed:
+            failed = [r for r in self.records.values() if r.last_failure is not None]
+        if not failed:
+            return None
+        return max(failed, key=lambda r: (r.depth, r.failed)).last_failure
+
+    def report(self) -> list[dict[str, Any]]:
+        """Every stage's report line in pipeline order."""
+        return [r.as_dict() for r in sorted(self.records.values(), key=lambda r: r.depth)]

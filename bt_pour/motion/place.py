@@ -1,0 +1,75 @@
+"""Place generator: the held object upright back where it was picked, or into/onto a named target."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+import numpy as np
+import pinocchio as pin
+
+from bt_pour.failures import FailureCode, fail
+from bt_pour.motion.context import PlanContext
+from bt_pour.motion.path import PlanState
+from bt_pour.motion.stages import Candidate, Generator
+
+DROP_HEIGHT = 0.015  # an object put into a container is released this far above its rim
+
+
+class PlaceGenerator(Generator):
+    """Upright release poses; yaw about the object's axis is free, so several are offered."""
+
+    def __init__(self, name: str, target_id: str | None = None, position: tuple[float, float] | None = None,
+                 yaw_offsets_deg=(0, 30, -30, 60, -60, 90, -90, 135, -135, 180), offsets_m=(0.0,)) -> None:
+        super().__init__(name)
+        self.target_id = target_id
+        self.position = position
+        self.yaws = [math.radians(a) for a in yaw_offsets_deg]
+        self.offsets = offsets_m
+
+    def spots(self, start: PlanState) -> list[pin.SE3]:
+        """Object poses (base centre, upright, yaw as held) where it could be released."""
+        scene = start.scene
+        held = scene.held
+        oid = held.object_id
+        obj = scene.objects[oid]
+        if self.target_id is None and self.position is None:
+            home = getattr(held, "picked_from", None) or obj.pose
+            return [pin.SE3(np.eye(3), home.translation.copy())]
+        if self.position is not None:
+            return [pin.SE3(np.eye(3), np.array([*self.position, scene.table_height]))]
+        tgt = scene.objects[self.target_id]
+        if not tgt.spec.is_container:
+            # On top of a box-like support.
+            return [pin.SE3(np.eye(3), np.array([*tgt.pose.translation[:2], tgt.top_z]))]
+        return [pin.SE3(np.eye(3), np.array([*tgt.pose.translation[:2], tgt.top_z + DROP_HEIGHT]))]
+
+    def candidates(self, start: PlanState, ctx: PlanContext) -> Iterator[Candidate]:
+        """IK-pruned release states nearest the current configuration first."""
+        scene = start.scene
+        if scene.held is None:
+            raise fail(FailureCode.PreconditionFailed, "not holding anything to place", stage=self.name)
+        if self.target_id is not None and self.target_id not in scene.objects:
+            raise fail(FailureCode.UnknownObject, f"no object {self.target_id!r} in the scene", stage=self.name)
+        t_obj = scene.held.tcp_to_object
+        world = ctx.world(scene)
+        tcp_now = ctx.robot.tcp_pose(start.q, ctx.ik.data)
+        yaw_now = float(pin.rpy.matrixToRpy((tcp_now * t_obj).rotation)[2])
+        tried = 0
+        found = []
+        for spot in self.spots(start):
+            for dyaw in self.yaws:
+                tried += 1
+                obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw), spot.translation)
+                res = ctx.ik.solve(obj_pose * t_obj.inverse(), start.q, world.is_valid, ctx.rng, max_solutions=2)
+                for q in res.solutions:
+                    if math.copysign(1.0, q[4]) != math.copysign(1.0, start.q[4]):
+                        continue
+                    found.append(Candidate(PlanState(q, scene), abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
+                                           f"yaw {math.degrees(dyaw):+.0f} deg"))
+        if not found:
+            raise fail(FailureCode.TargetUnreachable, "no reachable, collision-free release pose", stage=self.name,
+                       candidates_tried=tried,
+                       target_xyz=[round(float(v), 4) for v in self.spots(start)[0].translation])
+        found.sort(key=lambda c: c.cost)
+        yield from found

@@ -1,0 +1,113 @@
+"""Plan, time and verify: the facade the protocol layer calls for every actuating skill."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from bt_pour.failures import Failure, FailureCode, FailureError
+from bt_pour.motion.context import FaultInjector, PlanContext, PlannerSettings
+from bt_pour.motion.path import PlanState
+from bt_pour.motion.stages import Serial, Stage
+from bt_pour.motion.templates import build
+from bt_pour.motion.timing import TimingLimits, parametrize
+from bt_pour.robot.model import RobotModel
+from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.verify.verifier import VerifiedTrajectory, Verifier, VerifierSettings
+
+
+@dataclass
+class PlanOutcome:
+    """Result of planning one skill (or a sequence): the verified motion or the failure, and the report."""
+
+    ok: bool
+    verified: VerifiedTrajectory | None
+    failure: Failure | None
+    stages: list[dict[str, Any]]
+    planning_time_s: float
+    choices: list[str] = field(default_factory=list)
+    collision_checks: int = 0
+    verification_attempts: int = 0
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain-data form for JSON output and audit records."""
+        out: dict[str, Any] = {
+            "ok": self.ok,
+            "planning_time_s": round(self.planning_time_s, 4),
+            "stages": self.stages,
+            "choices": self.choices,
+            "collision_checks": self.collision_checks,
+        }
+        if self.failure is not None:
+            out["failure"] = self.failure.model_dump(mode="json")
+        if self.verified is not None:
+            out["trajectory"] = self.verified.trajectory.summary()
+            out["verification"] = self.verified.report.as_dict()
+            out["trajectory_sha256"] = self.verified.digest
+            out["scene_revision"] = str(self.verified.revision)
+        return out
+
+
+class MotionPlanner:
+    """Builds the stage tree of a template, searches it, times the best solution and verifies it."""
+
+    def __init__(self, robot: RobotModel, settings: PlannerSettings | None = None,
+                 limits: TimingLimits | None = None, verifier_settings: VerifierSettings | None = None,
+                 max_verification_attempts: int = 3) -> None:
+        self.robot = robot
+        self.settings = settings or PlannerSettings()
+        self.limits = limits or TimingLimits.for_robot(robot.velocity_limit)
+        vs = verifier_settings or VerifierSettings(tilt_bound=self.settings.tilt_bound)
+        self.verifier = Verifier(robot, self.limits, vs)
+        self.max_verification_attempts = max_verification_attempts
+
+    def plan(self, template: str, args: dict[str, Any], scene: PlanningScene, q_start: np.ndarray, seed: int = 0,
+             **kw: Any) -> PlanOutcome:
+        """Plan one skill from the current state."""
+        stage = build(template, scene, self.settings, **args)
+        return self.plan_stage(stage, scene, q_start, seed, **kw)
+
+    def plan_sequence(self, steps: list[tuple[str, dict[str, Any]]], scene: PlanningScene, q_start: np.ndarray,
+                      seed: int = 0, **kw: Any) -> PlanOutcome:
+        """Plan several skills as one serial container (backtracking across them) and verify the whole."""
+        stage = Serial("task", [build(t, scene, self.settings, **a) for t, a in steps])
+        return self.plan_stage(stage, scene, q_start, seed, **kw)
+
+    def plan_stage(self, stage: Stage, scene: PlanningScene, q_start: np.ndarray, seed: int = 0,
+                   faults: FaultInjector | None = None, cancel: threading.Event | None = None,
+                   progress: Callable[[str], None] | None = None, deadline_s: float = 20.0) -> PlanOutcome:
+        """Search, time and verify; failures come back as data naming the stage."""
+        t0 = time.perf_counter()
+        ctx = PlanContext(self.robot, self.settings, seed=seed, faults=faults, cancel=cancel, progress=progress)
+        ctx.deadline = t0 + deadline_s
+        start = PlanState(np.asarray(q_start, float).copy(), scene.copy())
+        failure: Failure | None = None
+        attempts = 0
+        try:
+            stage.register(ctx)
+            for sol in stage.solve(start, ctx):
+                attempts += 1
+                if progress:
+                    progress(f"verifying candidate {attempts}")
+                traj = parametrize(sol.pieces, self.robot.joint_names, self.limits)
+                try:
+                    vt = self.verifier.verify(traj, scene)
+                except FailureError as exc:
+                    failure = exc.failure
+                    if attempts >= self.max_verification_attempts:
+                        break
+                    continue
+                return PlanOutcome(True, vt, None, ctx.report(), time.perf_counter() - t0, sol.labels,
+                                   ctx.collision_checks, attempts)
+        except FailureError as exc:
+            failure = exc.failure
+        if failure is None:
+            failure = ctx.deepest_failure() or Failure(code=FailureCode.PlanningFailed, stage=stage.name,
+                                                       message="no solution")
+        return PlanOutcome(False, None, failure, ctx.report(), time.perf_counter() - t0, [],
+                           ctx.collision_checks, attempts)

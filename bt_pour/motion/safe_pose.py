@@ -1,0 +1,56 @@
+"""Safe pose: a predefined configuration above the table (or its TCP position, upright, when holding)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+import numpy as np
+import pinocchio as pin
+
+from bt_pour.failures import FailureCode, fail
+from bt_pour.motion.context import PlanContext
+from bt_pour.motion.path import PlanState
+from bt_pour.motion.stages import Candidate, Generator
+
+# Arm raised over the table with the gripper pointing straight down at (0.30, 0, 0.45): clear of everything on it.
+SAFE_Q = np.array([0.0, 0.40, -0.81, 0.0, -1.21, math.pi])
+
+
+class SafePoseGenerator(Generator):
+    """The safe configuration; with an object in the hand, the safe TCP position with the object upright."""
+
+    def __init__(self, name: str, q_safe: np.ndarray | None = None,
+                 yaw_offsets_deg=(0, 30, -30, 60, -60, 90, -90, 135, -135, 180)) -> None:
+        super().__init__(name)
+        self.q_safe = SAFE_Q if q_safe is None else np.asarray(q_safe, float)
+        self.yaws = [math.radians(a) for a in yaw_offsets_deg]
+
+    def candidates(self, start: PlanState, ctx: PlanContext) -> Iterator[Candidate]:
+        """Ranked safe states."""
+        scene = start.scene
+        world = ctx.world(scene)
+        if scene.held is None:
+            if not world.is_valid(self.q_safe):
+                raise fail(FailureCode.PlanningFailed, "the safe pose is in collision in this scene", stage=self.name,
+                           contacts=[c.as_dict() for c in world.contacts(self.q_safe)])
+            yield Candidate(PlanState(self.q_safe.copy(), scene), 0.0, "safe configuration")
+            return
+        t_obj = scene.held.tcp_to_object
+        safe_xyz = ctx.robot.tcp_pose(self.q_safe, ctx.ik.data).translation
+        yaw_now = float(pin.rpy.matrixToRpy((ctx.robot.tcp_pose(start.q, ctx.ik.data) * t_obj).rotation)[2])
+        found = []
+        for dyaw in self.yaws:
+            r_obj = pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw)
+            r_tcp = r_obj @ t_obj.rotation.T
+            tcp = pin.SE3(r_tcp, safe_xyz)
+            res = ctx.ik.solve(tcp, start.q, world.is_valid, ctx.rng, max_solutions=2)
+            for q in res.solutions:
+                if math.copysign(1.0, q[4]) == math.copysign(1.0, start.q[4]):
+                    found.append(Candidate(PlanState(q, scene), abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
+                                           f"safe position, yaw {math.degrees(dyaw):+.0f} deg"))
+        if not found:
+            raise fail(FailureCode.TargetUnreachable, "safe position not reachable with the object upright",
+                       stage=self.name, target_xyz=[round(float(v), 4) for v in safe_xyz])
+        found.sort(key=lambda c: c.cost)
+        yield from found
