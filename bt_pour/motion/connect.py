@@ -114,13 +114,15 @@ class JointConnector(Connector):
         """A verified-ready path piece from a to b."""
         if a.scene.revision != b.scene.revision:
             raise fail(FailureCode.PlanningFailed, "states to connect belong to different scene states", stage=self.name)
-        world = ctx.world(a.scene)
         s = ctx.settings
         robot = ctx.robot
+        if np.sign(a.q[4]) != np.sign(b.q[4]):
+            raise fail(FailureCode.PlanningFailed, "the goal is in the other wrist branch (through a singularity)",
+                       stage=self.name, q5_start=round(float(a.q[4]), 3), q5_goal=round(float(b.q[4]), 3))
         if holds_container(a.scene):
             piece = self._connect_upright(a, b, ctx)
         else:
-            planner = JointSpacePlanner(world.is_valid, robot.lower, robot.upper, s.connect_resolution)
+            planner = JointSpacePlanner(ctx.validity(a.scene), robot.lower, robot.upper, s.connect_resolution)
             result = None
             for _ in range(s.connect_attempts):
                 result = planner.plan(a.q, b.q, s.connect_timeout)
@@ -134,18 +136,14 @@ class JointConnector(Connector):
 
     def _connect_upright(self, a: PlanState, b: PlanState, ctx: PlanContext) -> PathPiece:
         s = ctx.settings
-        branch_a, branch_b = math.copysign(1.0, a.q[4]), math.copysign(1.0, b.q[4])
-        if branch_a != branch_b:
-            raise fail(FailureCode.PlanningFailed, "upright transfer would flip the wrist (through a singularity)",
-                       stage=self.name, q5_start=round(float(a.q[4]), 3), q5_goal=round(float(b.q[4]), 3))
-        chart = UprightChart(ctx.ik, a.scene.held.tcp_to_object, branch_a)
+        chart = UprightChart(ctx.ik, a.scene.held.tcp_to_object, math.copysign(1.0, a.q[4]))
         xa, xb = chart.encode(a.q), chart.encode(b.q)
         xb[3] = xa[3] + (xb[3] - xa[3] + math.pi) % (2 * math.pi) - math.pi
-        world = ctx.world(a.scene)
+        q_valid = ctx.validity(a.scene)
 
         def valid(x: np.ndarray) -> bool:
             q = chart.decode(x)
-            return q is not None and world.is_valid(q)
+            return q is not None and q_valid(q)
 
         robot = ctx.robot
         lo = np.concatenate([robot.lower[:3], [min(xa[3], xb[3]) - math.pi / 2]])

@@ -33,6 +33,7 @@ class PlannerSettings:
     lift_height: float = 0.10
     retreat_distance: float = 0.08
     max_candidates: int = 24  # generator candidates tried before a stage gives up
+    min_manipulability: float = 1.5e-3  # planning margin above the verifier's 1e-3
 
 
 @dataclass
@@ -110,6 +111,26 @@ class PlanContext:
         if w is None:
             w = self._worlds[key] = CollisionWorld(self.robot, scene)
         return w
+
+    def validity(self, scene: PlanningScene) -> Callable[[np.ndarray], bool]:
+        """q -> whether q is collision-free and away from singularities in this scene."""
+        world = self.world(scene)
+        robot, data, mu = self.robot, self.ik.data, self.settings.min_manipulability
+
+        def valid(q: np.ndarray) -> bool:
+            return world.is_valid(q) and robot.manipulability(q, data) >= mu
+
+        return valid
+
+    def solve_ik(self, pose, state, max_solutions: int = 2) -> list[np.ndarray]:
+        """Valid IK solutions for a TCP pose in the start state's wrist branch, nearest first.
+
+        Every plan stays in the wrist branch (sign of q5) it starts in: crossing q5 = 0 would pass
+        through the wrist singularity.
+        """
+        res = self.ik.solve(pose, state.q, self.validity(state.scene), self.rng, max_solutions=8)
+        branch = np.sign(state.q[4]) or 1.0
+        return [q for q in res.solutions if np.sign(q[4]) == branch][:max_solutions]
 
     @property
     def collision_checks(self) -> int:

@@ -14,16 +14,23 @@ from bt_pour.motion.path import PlanState
 from bt_pour.motion.stages import Candidate, Generator
 
 UP = np.array([0.0, 0.0, 1.0])
-FINGER_HALF_HEIGHT = 0.0125  # finger pads reach this far above and below the TCP
-BODY_HALF_HEIGHT = 0.0325  # the gripper body reaches this far below the TCP in a side grasp
+FINGER_HALF_HEIGHT = 0.0125  # finger pads reach this far above and below the TCP across the pad
+
+
+def grasp_frame(approach: np.ndarray, x_up: bool) -> np.ndarray:
+    """TCP rotation for an approach direction: z along it, fingers closing horizontally across it."""
+    z = approach / np.linalg.norm(approach)
+    side = np.cross(z, UP) if x_up else np.cross(UP, z)
+    if np.linalg.norm(side) < 1e-9:  # straight down: fingers close along world y
+        side = np.array([0.0, 1.0, 0.0])
+    y = side / np.linalg.norm(side)
+    x = np.cross(y, z)
+    return np.column_stack([x, y, z])
 
 
 def side_grasp_frame(approach: np.ndarray, x_up: bool) -> np.ndarray:
-    """TCP rotation for a horizontal approach direction: z along it, fingers closing horizontally."""
-    z = approach / np.linalg.norm(approach)
-    y = np.cross(z, UP) if x_up else np.cross(UP, z)
-    x = np.cross(y, z)
-    return np.column_stack([x, y, z])
+    """TCP rotation for a horizontal approach (kept for callers that want exactly horizontal)."""
+    return grasp_frame(approach, x_up)
 
 
 def rotate_z(v: np.ndarray, angle: float) -> np.ndarray:
@@ -33,14 +40,20 @@ def rotate_z(v: np.ndarray, angle: float) -> np.ndarray:
 
 
 class GraspGenerator(Generator):
-    """Ranked side grasps of one object, each IK-solved and collision-checked (open fingers)."""
+    """Ranked grasps of one object, each IK-solved and collision-checked with open fingers.
 
-    def __init__(self, name: str, object_id: str, heights=(0.5, 0.4, 0.62),
+    Side grasps approach horizontally or pitched down (so the wrist clears the table for low
+    objects) from several angles around the object; objects that are not containers also get
+    top-down grasps. Fingers always close horizontally across the object's axis.
+    """
+
+    def __init__(self, name: str, object_id: str, heights=(0.5, 0.65, 0.35), pitches_deg=(0, 25, 45),
                  approach_offsets_deg=(0, 25, -25, 50, -50, 75, -75, 100, -100, 130, -130, 180),
                  solutions_per_pose: int = 2) -> None:
         super().__init__(name)
         self.object_id = object_id
         self.heights = heights
+        self.pitches = [math.radians(p) for p in pitches_deg]
         self.offsets = [math.radians(a) for a in approach_offsets_deg]
         self.solutions_per_pose = solutions_per_pose
 
@@ -49,24 +62,34 @@ class GraspGenerator(Generator):
         obj = state.scene.get(self.object_id)
         h = obj.spec.proxy_height
         base = obj.pose.translation
-        lo = max(table_z - base[2] + BODY_HALF_HEIGHT + 0.008, FINGER_HALF_HEIGHT)
-        hi = h - FINGER_HALF_HEIGHT - 0.005
+        lo, hi = FINGER_HALF_HEIGHT + 0.005, h - FINGER_HALF_HEIGHT - 0.005
         if hi < lo:
-            raise fail(FailureCode.TargetUnreachable, f"{self.object_id} is too short for a side grasp",
+            raise fail(FailureCode.TargetUnreachable, f"{self.object_id} is too short to grasp",
                        stage=self.name, height_m=h)
         radial = np.array([base[0], base[1], 0.0])
         radial = radial / (np.linalg.norm(radial) or 1.0)
         out = []
         for frac in self.heights:
             zg = min(max(frac * h, lo), hi)
-            for off in self.offsets:
-                d = rotate_z(radial, off)
-                for x_up in (False, True):
-                    rot = side_grasp_frame(d, x_up)
-                    pose = pin.SE3(rot, base + np.array([0.0, 0.0, zg]))
-                    cost = abs(off) + 3.0 * abs(frac - 0.5) + (0.05 if x_up else 0.0)
-                    label = f"height {zg:.3f} m, approach {math.degrees(off):+.0f} deg, {'x up' if x_up else 'x down'}"
-                    out.append((cost, pose, label))
+            centre = base + np.array([0.0, 0.0, zg])
+            for pitch in self.pitches:
+                for off in self.offsets:
+                    d = rotate_z(radial, off)
+                    d = math.cos(pitch) * d - math.sin(pitch) * UP
+                    for x_up in (False, True):
+                        # Pitched grasps swing the hand through a wide arc when pouring: last resort for containers.
+                        pitch_cost = (4.0 if obj.spec.is_container else 0.8) * pitch
+                        cost = abs(off) + 3.0 * abs(frac - 0.5) + pitch_cost + (0.05 if x_up else 0.0)
+                        label = (f"side grasp at {zg:.3f} m, approach {math.degrees(off):+.0f} deg, "
+                                 f"pitch {math.degrees(pitch):.0f} deg, {'x up' if x_up else 'x down'}")
+                        out.append((cost, pin.SE3(grasp_frame(d, x_up), centre), label))
+            if not obj.spec.is_container:
+                for yaw in (0, 45, 90, 135):
+                    d = rotate_z(radial, math.radians(yaw))
+                    rot = grasp_frame(-UP, False)
+                    rz = pin.rpy.rpyToMatrix(0.0, 0.0, math.atan2(d[1], d[0]))
+                    cost = 0.5 + 3.0 * abs(frac - 0.5) + 0.01 * yaw
+                    out.append((cost, pin.SE3(rz @ rot, centre), f"top grasp at {zg:.3f} m, yaw {yaw} deg"))
         out.sort(key=lambda t: t[0])
         return out
 
@@ -74,16 +97,15 @@ class GraspGenerator(Generator):
         """IK-pruned grasp states, cheapest pose first, nearest IK solution first within a pose."""
         if self.object_id not in start.scene.objects:
             raise fail(FailureCode.UnknownObject, f"no object {self.object_id!r} in the scene", stage=self.name)
-        world = ctx.world(start.scene)
         tried = 0
         any_ik = False
         for cost, pose, label in self.poses(start, start.scene.table_height):
             tried += 1
-            res = ctx.ik.solve(pose, start.q, world.is_valid, ctx.rng)
-            if not res.ok:
+            solutions = ctx.solve_ik(pose, start, self.solutions_per_pose)
+            if not solutions:
                 continue
             any_ik = True
-            for k, q in enumerate(res.solutions[: self.solutions_per_pose]):
+            for k, q in enumerate(solutions):
                 yield Candidate(PlanState(q, start.scene), cost + 0.1 * float(np.linalg.norm(q - start.q)),
                                 f"{label}, IK solution {k + 1}")
         if not any_ik:

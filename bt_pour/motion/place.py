@@ -52,7 +52,6 @@ class PlaceGenerator(Generator):
         if self.target_id is not None and self.target_id not in scene.objects:
             raise fail(FailureCode.UnknownObject, f"no object {self.target_id!r} in the scene", stage=self.name)
         t_obj = scene.held.tcp_to_object
-        world = ctx.world(scene)
         tcp_now = ctx.robot.tcp_pose(start.q, ctx.ik.data)
         yaw_now = float(pin.rpy.matrixToRpy((tcp_now * t_obj).rotation)[2])
         tried = 0
@@ -61,10 +60,7 @@ class PlaceGenerator(Generator):
             for dyaw in self.yaws:
                 tried += 1
                 obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw), spot.translation)
-                res = ctx.ik.solve(obj_pose * t_obj.inverse(), start.q, world.is_valid, ctx.rng, max_solutions=2)
-                for q in res.solutions:
-                    if math.copysign(1.0, q[4]) != math.copysign(1.0, start.q[4]):
-                        continue
+                for q in ctx.solve_ik(obj_pose * t_obj.inverse(), start):
                     found.append(Candidate(PlanState(q, scene), abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
                                            f"yaw {math.degrees(dyaw):+.0f} deg"))
         if not found:

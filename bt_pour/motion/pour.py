@@ -68,9 +68,10 @@ class PourPoseGenerator(Generator):
         phi0 = math.atan2(here[1] - t_xy[1], here[0] - t_xy[0])
         t_obj = scene.held.tcp_to_object
         d_obj = t_obj.rotation[2, :]  # tool z in object coordinates
-        world = ctx.world(scene)
         tried = 0
         any_ik = False
+        yielded = 0
+        lookahead_failures: dict[str, int] = {}
         for off in self.azimuths:
             phi = phi0 + off
             outward = np.array([math.cos(phi), math.sin(phi), 0.0])
@@ -85,8 +86,7 @@ class PourPoseGenerator(Generator):
                 yaw = math.atan2(want[1], want[0]) - math.atan2(d_obj[1], d_obj[0])
                 obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), centre)
                 tcp_pose = obj_pose * t_obj.inverse()
-                res = ctx.ik.solve(tcp_pose, start.q, world.is_valid, ctx.rng, max_solutions=3)
-                same_branch = [q for q in res.solutions if math.copysign(1.0, q[4]) == math.copysign(1.0, start.q[4])]
+                same_branch = ctx.solve_ik(tcp_pose, start)
                 if not same_branch:
                     continue
                 any_ik = True
@@ -96,10 +96,18 @@ class PourPoseGenerator(Generator):
                         try:
                             tilt_path(ctx, state, pour_frame(ctx, state, self.target_id), self.lookahead_tilt,
                                       self.name)
-                        except FailureError:
+                        except FailureError as exc:
+                            key = exc.failure.message
+                            lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
                             continue
                     label = f"azimuth {math.degrees(off):+.0f} deg, tool z {'+' if sigma > 0 else '-'}a"
+                    yielded += 1
                     yield Candidate(state, abs(off) + 0.1 * float(np.linalg.norm(q - start.q)), label)
+        if any_ik and not yielded:
+            reason = max(lookahead_failures, key=lookahead_failures.get)
+            raise fail(FailureCode.TargetUnreachable,
+                       f"no pour pose over {self.target_id} can tilt to {math.degrees(self.lookahead_tilt):.0f} deg "
+                       f"({reason})", stage=self.name, candidates_tried=tried, lookahead_failures=lookahead_failures)
         if not any_ik:
             raise fail(FailureCode.TargetUnreachable, f"no reachable pour pose over {self.target_id}",
                        stage=self.name, candidates_tried=tried,

@@ -44,11 +44,9 @@ class SafePoseGenerator(Generator):
             r_obj = pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw)
             r_tcp = r_obj @ t_obj.rotation.T
             tcp = pin.SE3(r_tcp, safe_xyz)
-            res = ctx.ik.solve(tcp, start.q, world.is_valid, ctx.rng, max_solutions=2)
-            for q in res.solutions:
-                if math.copysign(1.0, q[4]) == math.copysign(1.0, start.q[4]):
-                    found.append(Candidate(PlanState(q, scene), abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
-                                           f"safe position, yaw {math.degrees(dyaw):+.0f} deg"))
+            for q in ctx.solve_ik(tcp, start):
+                found.append(Candidate(PlanState(q, scene), abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
+                                       f"safe position, yaw {math.degrees(dyaw):+.0f} deg"))
         if not found:
             raise fail(FailureCode.TargetUnreachable, "safe position not reachable with the object upright",
                        stage=self.name, target_xyz=[round(float(v), 4) for v in safe_xyz])
