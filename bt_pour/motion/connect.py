@@ -146,30 +146,39 @@ class JointConnector(Connector):
             return q is not None and q_valid(q)
 
         robot = ctx.robot
-        lo = np.concatenate([robot.lower[:3], [min(xa[3], xb[3]) - math.pi / 2]])
-        hi = np.concatenate([robot.upper[:3], [max(xa[3], xb[3]) + math.pi / 2]])
-        planner = JointSpacePlanner(valid, lo, hi, resolution=s.connect_resolution / 2)
-        result = None
-        for _ in range(s.connect_attempts):
-            result = planner.plan(xa, xb, s.connect_timeout)
-            if result.path is not None:
-                break
-        if result.path is None:
-            raise fail(FailureCode.PlanningFailed, f"no upright collision-free path ({result.status})",
-                       stage=self.name, checks=result.checks)
-        dense = interpolate(result.path, s.connect_resolution)
-        qs = [a.q.copy()]
-        for x in dense[1:-1]:
-            q = chart.decode(x, qs[-1])
-            if q is None:
-                raise fail(FailureCode.PlanningFailed, "upright path leaves the wrist's range", stage=self.name)
-            qs.append(q)
-        end = chart.decode(dense[-1], qs[-1])
-        if end is None or float(np.max(np.abs(end - b.q))) > 1e-3:
-            raise fail(FailureCode.PlanningFailed, "upright path would need a full wrist turn to reach the goal",
-                       stage=self.name)
-        qs.append(b.q.copy())
-        wps = np.array(qs)
-        if not ctx.robot.within_limits(wps.max(axis=0)) or not ctx.robot.within_limits(wps.min(axis=0)):
-            raise fail(FailureCode.PlanningFailed, "upright path crosses a wrist joint limit", stage=self.name)
-        return PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
+        last = "no upright collision-free path"
+        # The yaw is an angle: the goal's yaw and yaw +- 2 pi reach the same pose with the wrist
+        # wound differently; try the nearest first.
+        for turn in (0.0, 2 * math.pi, -2 * math.pi):
+            goal = xb.copy()
+            goal[3] += turn
+            lo = np.concatenate([robot.lower[:3], [min(xa[3], goal[3]) - math.pi / 2]])
+            hi = np.concatenate([robot.upper[:3], [max(xa[3], goal[3]) + math.pi / 2]])
+            planner = JointSpacePlanner(valid, lo, hi, resolution=s.connect_resolution / 2)
+            result = planner.plan(xa, goal, s.connect_timeout)
+            if result.path is None:
+                last = f"no upright collision-free path ({result.status})"
+                continue
+            dense = interpolate(result.path, s.connect_resolution)
+            qs = [a.q.copy()]
+            for x in dense[1:]:
+                q = chart.decode(x, qs[-1])
+                if q is None:
+                    break
+                qs.append(q)
+            else:
+                # The goal may be reached with a multi-turn joint one revolution away from b.q:
+                # the same pose; the serial container shifts the rest of the plan to match.
+                turns = np.round((qs[-1] - b.q) / (2 * math.pi))
+                if float(np.max(np.abs(qs[-1] - b.q - 2 * math.pi * turns))) > 1e-3:
+                    last = "upright path does not reach the goal"
+                    continue
+                qs[-1] = b.q + 2 * math.pi * turns
+                wps = np.array(qs)
+                if robot.within_limits(wps.max(axis=0)) and robot.within_limits(wps.min(axis=0)):
+                    return PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
+                last = "upright path crosses a wrist joint limit"
+                continue
+            last = "upright path leaves the wrist's range"
+        raise fail(FailureCode.PlanningFailed, last, stage=self.name)
+

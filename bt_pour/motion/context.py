@@ -26,7 +26,7 @@ class PlannerSettings:
     rotation_step: float = np.radians(2.0)  # rad between tilt waypoints
     max_joint_step: float = np.radians(6.0)  # largest joint change between Cartesian waypoints (IK continuity)
     connect_resolution: float = np.radians(1.0)  # collision-check spacing along connections
-    connect_timeout: float = 1.0  # s per RRTConnect query
+    connect_timeout: float = 0.5  # s per RRTConnect query
     connect_attempts: int = 2
     tilt_bound: float = np.radians(12.0)  # held container tilt allowed outside pour stages
     approach_distance: float = 0.08
@@ -34,6 +34,7 @@ class PlannerSettings:
     retreat_distance: float = 0.08
     max_candidates: int = 24  # generator candidates tried before a stage gives up
     min_manipulability: float = 1.5e-3  # planning margin above the verifier's 1e-3
+    collision_padding: float = 0.004  # m; planning keeps this clearance, the verifier requires none
 
 
 @dataclass
@@ -109,7 +110,7 @@ class PlanContext:
         key = (scene.uid, scene.revision_number)
         w = self._worlds.get(key)
         if w is None:
-            w = self._worlds[key] = CollisionWorld(self.robot, scene)
+            w = self._worlds[key] = CollisionWorld(self.robot, scene, self.settings.collision_padding)
         return w
 
     def validity(self, scene: PlanningScene) -> Callable[[np.ndarray], bool]:

@@ -47,7 +47,7 @@ class GraspGenerator(Generator):
     top-down grasps. Fingers always close horizontally across the object's axis.
     """
 
-    def __init__(self, name: str, object_id: str, heights=(0.5, 0.65, 0.35), pitches_deg=(0, 25, 45),
+    def __init__(self, name: str, object_id: str, heights=(0.65, 0.8, 0.5, 0.35), pitches_deg=(0, 25, 45),
                  approach_offsets_deg=(0, 25, -25, 50, -50, 75, -75, 100, -100, 130, -130, 180),
                  solutions_per_pose: int = 2) -> None:
         super().__init__(name)
@@ -79,7 +79,7 @@ class GraspGenerator(Generator):
                     for x_up in (False, True):
                         # Pitched grasps swing the hand through a wide arc when pouring: last resort for containers.
                         pitch_cost = (4.0 if obj.spec.is_container else 0.8) * pitch
-                        cost = abs(off) + 3.0 * abs(frac - 0.5) + pitch_cost + (0.05 if x_up else 0.0)
+                        cost = abs(off) + 2.0 * abs(frac - 0.65) + pitch_cost + (0.05 if x_up else 0.0)
                         label = (f"side grasp at {zg:.3f} m, approach {math.degrees(off):+.0f} deg, "
                                  f"pitch {math.degrees(pitch):.0f} deg, {'x up' if x_up else 'x down'}")
                         out.append((cost, pin.SE3(grasp_frame(d, x_up), centre), label))
@@ -88,7 +88,7 @@ class GraspGenerator(Generator):
                     d = rotate_z(radial, math.radians(yaw))
                     rot = grasp_frame(-UP, False)
                     rz = pin.rpy.rpyToMatrix(0.0, 0.0, math.atan2(d[1], d[0]))
-                    cost = 0.5 + 3.0 * abs(frac - 0.5) + 0.01 * yaw
+                    cost = 0.5 + 2.0 * abs(frac - 0.5) + 0.01 * yaw
                     out.append((cost, pin.SE3(rz @ rot, centre), f"top grasp at {zg:.3f} m, yaw {yaw} deg"))
         out.sort(key=lambda t: t[0])
         return out

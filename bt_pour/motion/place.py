@@ -52,8 +52,12 @@ class PlaceGenerator(Generator):
         if self.target_id is not None and self.target_id not in scene.objects:
             raise fail(FailureCode.UnknownObject, f"no object {self.target_id!r} in the scene", stage=self.name)
         t_obj = scene.held.tcp_to_object
-        tcp_now = ctx.robot.tcp_pose(start.q, ctx.ik.data)
-        yaw_now = float(pin.rpy.matrixToRpy((tcp_now * t_obj).rotation)[2])
+        home = scene.held.picked_from
+        if self.target_id is None and self.position is None and home is not None:
+            yaw_now = float(pin.rpy.matrixToRpy(home.rotation)[2])  # the grasp that worked there first
+        else:
+            tcp_now = ctx.robot.tcp_pose(start.q, ctx.ik.data)
+            yaw_now = float(pin.rpy.matrixToRpy((tcp_now * t_obj).rotation)[2])
         tried = 0
         found = []
         for spot in self.spots(start):

@@ -13,8 +13,11 @@ Every stage keeps a report line (candidates tried, successes, failures with reas
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterator
 from dataclasses import dataclass
+
+import numpy as np
 
 from bt_pour.failures import Failure, FailureCode, FailureError
 from bt_pour.motion.context import PlanContext
@@ -140,6 +143,20 @@ def _counted(stage: Generator, it: Iterator[Candidate], ctx: PlanContext) -> Ite
         yield cand
 
 
+def _shifted(sol: Solution, delta: np.ndarray, ctx: PlanContext) -> Solution | None:
+    """The same motion with joints shifted by whole revolutions (None if that leaves the limits)."""
+    pieces = []
+    for p in sol.pieces:
+        wps = p.waypoints + delta
+        if not (ctx.robot.within_limits(wps.max(axis=0)) and ctx.robot.within_limits(wps.min(axis=0))):
+            return None
+        pieces.append(dataclasses.replace(p, waypoints=wps))
+    end = PlanState(sol.end.q + delta, sol.end.scene)
+    if not ctx.robot.within_limits(end.q):
+        return None
+    return Solution(pieces, end, sol.cost, sol.labels)
+
+
 class Serial(Stage):
     """Children in sequence around at most one generator, with backtracking over its candidates."""
 
@@ -212,6 +229,14 @@ class Serial(Stage):
                 sol = _attempt(connector, ctx, lambda s=state: connector.connect(start, s, ctx))
                 if sol is None:
                     continue
+                delta = sol.end.q - state.q
+                if np.any(np.abs(delta) > 1e-9):
+                    head = _shifted(head, delta, ctx)
+                    if head is None:
+                        ctx.note_failure(ctx.record(connector.name, connector.kind), Failure(
+                            code=FailureCode.PlanningFailed, stage=connector.name,
+                            message="goal reached a revolution away and the rest leaves the joint limits"))
+                        continue
                 head = Solution(sol.pieces + head.pieces, head.end, head.cost + sol.cost, sol.labels + head.labels)
             yield from self._forward(self.children[self.pivot + 1 :], head, ctx)
 

@@ -94,17 +94,23 @@ class RobotModel:
         return bool(np.all(q >= self.model.lowerPositionLimit - tol) and np.all(q <= self.model.upperPositionLimit + tol))
 
     def wrap_to_limits(self, q: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray | None:
-        """Shift each joint by multiples of 2*pi to lie within limits and nearest the reference; None if impossible."""
+        """Shift joints by multiples of 2*pi into their limits; None if impossible.
+
+        Joints that turn more than a full revolution get the representative in [-pi, pi] when it
+        is within limits (the middle of their range leaves the most room to turn either way),
+        otherwise the one nearest the reference.
+        """
         ref = np.zeros(self.nq) if reference is None else reference
         out = np.array(q, dtype=float)
         lo, hi = self.model.lowerPositionLimit, self.model.upperPositionLimit
         for i in range(self.nq):
-            base = out[i] + 2 * np.pi * np.round((ref[i] - out[i]) / (2 * np.pi))
+            base = (out[i] + np.pi) % (2 * np.pi) - np.pi
             options = [base + k * 2 * np.pi for k in (-2, -1, 0, 1, 2)]
             options = [v for v in options if lo[i] - 1e-9 <= v <= hi[i] + 1e-9]
             if not options:
                 return None
-            out[i] = min(options, key=lambda v: abs(v - ref[i]))
+            central = [v for v in options if abs(v) <= np.pi + 1e-9]
+            out[i] = min(central or options, key=lambda v: abs(v - ref[i]))
         return out
 
 

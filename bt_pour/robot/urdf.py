@@ -153,6 +153,11 @@ def adjacent_pairs(spec: RobotSpec) -> set[tuple[str, str]]:
     return {tuple(sorted(p)) for p in pairs}
 
 
+# Pairs one joint apart in the wrist: joint 5's limits keep the real links apart, while the
+# enclosing proxies overlap near those limits.
+WRIST_PAIRS = {("link4", "link6"): "Wrist"}
+
+
 def always_colliding_pairs(urdf_path: Path, samples: int = 2000, seed: int = 0) -> set[tuple[str, str]]:
     """Link pairs in contact in (nearly) every random configuration, as MoveIt's setup assistant finds them."""
     import pinocchio as pin
@@ -205,6 +210,8 @@ def write_description(out_dir: Path | None = None) -> tuple[Path, Path]:
     disabled = {p: "Adjacent" for p in adjacent_pairs(spec)}
     for p in always_colliding_pairs(urdf):
         disabled.setdefault(p, "Always")
+    for p, why in WRIST_PAIRS.items():
+        disabled.setdefault(p, why)
     srdf.write_text(build_srdf(spec, disabled))
     return urdf, srdf
 

@@ -102,8 +102,13 @@ class CollisionWorld:
 
         self.geom_model = gm
         self.geom_data = pin.GeometryData(gm)
-        for req in self.geom_data.collisionRequests:
-            req.security_margin = padding
+        table_id = world_ids[0]
+        for k, cp in enumerate(gm.collisionPairs):
+            # Padding keeps planned motion clear of the world. Self pairs are enclosed by
+            # conservative proxies already, and the held object starts and ends resting on the table.
+            self_pair = cp.first < self.n_robot and cp.second < self.n_robot
+            exempt = self_pair or (held_id is not None and {cp.first, cp.second} == {held_id, table_id})
+            self.geom_data.collisionRequests[k].security_margin = 0.0 if exempt else padding
         self.data = model.createData()
         self.manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(model, gm, self.geom_data)
         self.checks = 0
