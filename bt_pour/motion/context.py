@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from bt_pour.failures import Failure, FailureCode, fail
+from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.robot.ik import IKSolver
 from bt_pour.robot.model import RobotModel
 from bt_pour.scene.collision import CollisionWorld
@@ -113,6 +113,10 @@ class PlanContext:
             w = self._worlds[key] = CollisionWorld(self.robot, scene, self.settings.collision_padding)
         return w
 
+    def jitter(self, scale: float = 0.3) -> float:
+        """Random cost perturbation for seed > 0 (a retry explores other candidates first); 0 for seed 0."""
+        return float(self.rng.uniform(0.0, scale)) if self.seed else 0.0
+
     def validity(self, scene: PlanningScene) -> Callable[[np.ndarray], bool]:
         """q -> whether q is collision-free and away from singularities in this scene."""
         world = self.world(scene)
@@ -123,15 +127,32 @@ class PlanContext:
 
         return valid
 
-    def solve_ik(self, pose, state, max_solutions: int = 2) -> list[np.ndarray]:
+    def solve_ik(self, pose, state, max_solutions: int = 2, stats: dict[str, int] | None = None) -> list[np.ndarray]:
         """Valid IK solutions for a TCP pose in the start state's wrist branch, nearest first.
 
         Every plan stays in the wrist branch (sign of q5) it starts in: crossing q5 = 0 would pass
-        through the wrist singularity.
+        through the wrist singularity. `stats` accumulates how many poses were kinematically
+        reachable and how many solutions collisions rejected, so generators can tell "out of
+        reach" (TargetUnreachable) from "reachable but blocked" (PlanningFailed).
         """
         res = self.ik.solve(pose, state.q, self.validity(state.scene), self.rng, max_solutions=8)
         branch = np.sign(state.q[4]) or 1.0
+        if stats is not None:
+            stats["poses"] = stats.get("poses", 0) + 1
+            reachable = bool(res.solutions) or res.rejected_by_collision > 0
+            stats["reachable"] = stats.get("reachable", 0) + int(reachable)
+            stats["blocked"] = stats.get("blocked", 0) + res.rejected_by_collision
         return [q for q in res.solutions if np.sign(q[4]) == branch][:max_solutions]
+
+    def unreachable(self, stage: str, what: str, stats: dict[str, int], target_xyz) -> FailureError:
+        """The right failure when a generator found no valid IK: blocked by obstacles, or out of reach."""
+        xyz = [round(float(v), 4) for v in target_xyz]
+        if stats.get("reachable", 0):
+            return fail(FailureCode.PlanningFailed, f"every reachable {what} is in collision", stage=stage,
+                        candidates_tried=stats.get("poses", 0), colliding_solutions=stats.get("blocked", 0),
+                        target_xyz=xyz)
+        return fail(FailureCode.TargetUnreachable, f"no {what} is within the arm's reach", stage=stage,
+                    candidates_tried=stats.get("poses", 0), target_xyz=xyz)
 
     @property
     def collision_checks(self) -> int:

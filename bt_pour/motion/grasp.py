@@ -97,11 +97,12 @@ class GraspGenerator(Generator):
         """IK-pruned grasp states, cheapest pose first, nearest IK solution first within a pose."""
         if self.object_id not in start.scene.objects:
             raise fail(FailureCode.UnknownObject, f"no object {self.object_id!r} in the scene", stage=self.name)
-        tried = 0
+        stats: dict[str, int] = {}
         any_ik = False
-        for cost, pose, label in self.poses(start, start.scene.table_height):
-            tried += 1
-            solutions = ctx.solve_ik(pose, start, self.solutions_per_pose)
+        poses = [(c + ctx.jitter(), p, lbl) for c, p, lbl in self.poses(start, start.scene.table_height)]
+        poses.sort(key=lambda t: t[0])
+        for cost, pose, label in poses:
+            solutions = ctx.solve_ik(pose, start, self.solutions_per_pose, stats)
             if not solutions:
                 continue
             any_ik = True
@@ -110,6 +111,4 @@ class GraspGenerator(Generator):
                                 f"{label}, IK solution {k + 1}")
         if not any_ik:
             obj = start.scene.get(self.object_id)
-            raise fail(FailureCode.TargetUnreachable, f"no collision-free IK solution for any grasp of {self.object_id}",
-                       stage=self.name, candidates_tried=tried,
-                       target_xyz=[round(float(v), 4) for v in obj.pose.translation])
+            raise ctx.unreachable(self.name, f"grasp of {self.object_id}", stats, obj.pose.translation)

@@ -59,17 +59,17 @@ class PlaceGenerator(Generator):
             tcp_now = ctx.robot.tcp_pose(start.q, ctx.ik.data)
             yaw_now = float(pin.rpy.matrixToRpy((tcp_now * t_obj).rotation)[2])
         tried = 0
+        stats: dict[str, int] = {}
         found = []
         for spot in self.spots(start):
             for dyaw in self.yaws:
                 tried += 1
                 obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw), spot.translation)
-                for q in ctx.solve_ik(obj_pose * t_obj.inverse(), start):
-                    found.append(Candidate(PlanState(q, scene), abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
+                for q in ctx.solve_ik(obj_pose * t_obj.inverse(), start, stats=stats):
+                    found.append(Candidate(PlanState(q, scene),
+                                           abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)) + ctx.jitter(),
                                            f"yaw {math.degrees(dyaw):+.0f} deg"))
         if not found:
-            raise fail(FailureCode.TargetUnreachable, "no reachable, collision-free release pose", stage=self.name,
-                       candidates_tried=tried,
-                       target_xyz=[round(float(v), 4) for v in self.spots(start)[0].translation])
+            raise ctx.unreachable(self.name, "release pose", stats, self.spots(start)[0].translation)
         found.sort(key=lambda c: c.cost)
         yield from found

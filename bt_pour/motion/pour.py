@@ -60,7 +60,7 @@ class PourPoseGenerator(Generator):
             raise fail(FailureCode.PreconditionFailed, "not holding a container", stage=self.name)
         src = scene.objects[scene.held.object_id]
         tgt = scene.objects[self.target_id]
-        rs, hs = src.spec.footprint_radius, src.spec.proxy_height
+        rs = src.spec.footprint_radius
         rt = tgt.spec.footprint_radius
         t_xy = tgt.pose.translation[:2]
         tcp = ctx.robot.tcp_pose(start.q, ctx.ik.data)
@@ -69,10 +69,11 @@ class PourPoseGenerator(Generator):
         t_obj = scene.held.tcp_to_object
         d_obj = t_obj.rotation[2, :]  # tool z in object coordinates
         tried = 0
+        stats: dict[str, int] = {}
         any_ik = False
         yielded = 0
         lookahead_failures: dict[str, int] = {}
-        for off in self.azimuths:
+        for off in sorted(self.azimuths, key=lambda a: abs(a) + ctx.jitter()):
             phi = phi0 + off
             outward = np.array([math.cos(phi), math.sin(phi), 0.0])
             b = -outward
@@ -86,7 +87,7 @@ class PourPoseGenerator(Generator):
                 yaw = math.atan2(want[1], want[0]) - math.atan2(d_obj[1], d_obj[0])
                 obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), centre)
                 tcp_pose = obj_pose * t_obj.inverse()
-                same_branch = ctx.solve_ik(tcp_pose, start)
+                same_branch = ctx.solve_ik(tcp_pose, start, stats=stats)
                 if not same_branch:
                     continue
                 any_ik = True
@@ -109,9 +110,7 @@ class PourPoseGenerator(Generator):
                        f"no pour pose over {self.target_id} can tilt to {math.degrees(self.lookahead_tilt):.0f} deg "
                        f"({reason})", stage=self.name, candidates_tried=tried, lookahead_failures=lookahead_failures)
         if not any_ik:
-            raise fail(FailureCode.TargetUnreachable, f"no reachable pour pose over {self.target_id}",
-                       stage=self.name, candidates_tried=tried,
-                       target_xyz=[round(float(v), 4) for v in tgt.pose.translation])
+            raise ctx.unreachable(self.name, f"pour pose over {self.target_id}", stats, tgt.pose.translation)
 
 
 def pour_frame(ctx: PlanContext, state: PlanState, target_id: str) -> tuple[pin.SE3, np.ndarray, np.ndarray]:

@@ -40,15 +40,15 @@ class SafePoseGenerator(Generator):
         safe_xyz = ctx.robot.tcp_pose(self.q_safe, ctx.ik.data).translation
         yaw_now = float(pin.rpy.matrixToRpy((ctx.robot.tcp_pose(start.q, ctx.ik.data) * t_obj).rotation)[2])
         found = []
+        stats: dict[str, int] = {}
         for dyaw in self.yaws:
             r_obj = pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw)
             r_tcp = r_obj @ t_obj.rotation.T
             tcp = pin.SE3(r_tcp, safe_xyz)
-            for q in ctx.solve_ik(tcp, start):
+            for q in ctx.solve_ik(tcp, start, stats=stats):
                 found.append(Candidate(PlanState(q, scene), abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
                                        f"safe position, yaw {math.degrees(dyaw):+.0f} deg"))
         if not found:
-            raise fail(FailureCode.TargetUnreachable, "safe position not reachable with the object upright",
-                       stage=self.name, target_xyz=[round(float(v), 4) for v in safe_xyz])
+            raise ctx.unreachable(self.name, "upright safe pose", stats, safe_xyz)
         found.sort(key=lambda c: c.cost)
         yield from found

@@ -1,0 +1,1 @@
+"""Command-line interface: `bt-pour plan | run | serve | resolve | trees | audit | report`."""
