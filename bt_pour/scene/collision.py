@@ -108,7 +108,11 @@ class CollisionWorld:
             # conservative proxies already, and the held object starts and ends resting on the table.
             self_pair = cp.first < self.n_robot and cp.second < self.n_robot
             exempt = self_pair or (held_id is not None and {cp.first, cp.second} == {held_id, table_id})
-            self.geom_data.collisionRequests[k].security_margin = 0.0 if exempt else padding
+            req = self.geom_data.collisionRequests[k]
+            req.security_margin = 0.0 if exempt else padding
+            # coal 3.0 misses deep overlaps of near-coaxial cylinders (a cup held right above
+            # another) when contacts are off: GJK stops early. With contacts on, EPA settles it.
+            req.enable_contact = True
         self.data = model.createData()
         self.manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(model, gm, self.geom_data)
         self.checks = 0

@@ -1,0 +1,33 @@
+"""Shared fixtures: the robot model, scene loading and a planner."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from bt_pour.motion.planner import MotionPlanner
+from bt_pour.robot.model import default_robot
+from bt_pour.scene.planning_scene import PlanningScene
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENES = ROOT / "scenes"
+TEST_SCENES = ROOT / "tests" / "scenes"
+
+
+@pytest.fixture(scope="session")
+def robot():
+    return default_robot()
+
+
+@pytest.fixture(scope="session")
+def planner(robot):
+    return MotionPlanner(robot)
+
+
+def load(name: str) -> PlanningScene:
+    """A shipped scene, or one of the test scenes."""
+    path = SCENES / f"{name}.yaml"
+    if not path.exists():
+        path = TEST_SCENES / f"{name}.yaml"
+    return PlanningScene.load(path)
