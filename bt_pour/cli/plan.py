@@ -7,12 +7,13 @@ import argparse
 from ompl import util as ou
 
 from bt_pour.cli.output import print_json, stage_table, write_trajectory
-from bt_pour.failures import FailureError
+from bt_pour.failures import Failure, FailureCode, FailureError
 from bt_pour.motion.planner import MotionPlanner
 from bt_pour.motion.safe_pose import SAFE_Q
 from bt_pour.motion.tasks import canonical_steps
 from bt_pour.motion.timing import TimingLimits
 from bt_pour.robot.model import default_robot
+from bt_pour.scene.description import SceneError
 from bt_pour.scene.planning_scene import PlanningScene
 
 
@@ -42,6 +43,9 @@ def run(args: argparse.Namespace) -> int:
                                 duration_s=args.duration)
     except FailureError as exc:
         return _failed(args, exc.failure.model_dump(mode="json"), [])
+    except SceneError as exc:
+        failure = Failure(code=FailureCode.SchemaInvalid, field=f"{exc.file}: {exc.field}", message=exc.expected)
+        return _failed(args, failure.model_dump(mode="json"), [])
     limits = TimingLimits.for_robot(robot.velocity_limit, velocity_scaling=args.velocity_scaling)
     planner = MotionPlanner(robot, limits=limits)
     outcome = planner.plan_sequence(steps, scene, SAFE_Q, seed=args.seed)

@@ -266,6 +266,7 @@ class Alternatives(Stage):
 
     def solve(self, start: PlanState, ctx: PlanContext) -> Iterator[Solution]:
         """Collect, rank, yield."""
+        self.register(ctx)
         pool: list[Solution] = []
         for child in self.children:
             for i, sol in enumerate(child.solve(start, ctx)):
@@ -298,6 +299,7 @@ class Fallbacks(Stage):
 
     def solve(self, start: PlanState, ctx: PlanContext) -> Iterator[Solution]:
         """Yield the first child's solutions that has any."""
+        self.register(ctx)
         rec = ctx.record(self.name, self.kind)
         rec.tried += 1
         for child in self.children:

@@ -1,0 +1,152 @@
+"""Whole plans on the shipped scenes, and the structured failures of impossible ones."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from bt_pour.failures import FailureCode, FailureError
+from bt_pour.motion.constraints import tilt_of
+from bt_pour.motion.safe_pose import SAFE_Q
+from bt_pour.motion.tasks import canonical_steps
+from tests.conftest import load
+
+TASKS = {
+    "t1": (["cup_A"], "cup_B", True),
+    "t2": (["cup_A", "cup_C", "cup_D"], "bowl_T", True),
+    "t3": (["cup_beans"], "bowl_big", True),
+    "t4": (["cup_A"], "cup_B", True),
+    "fruit": (["apple"], "bowl", False),
+    "default": (["cup_water"], "cup_red", True),
+}
+
+
+def plan(planner, name: str, seed: int = 0):
+    sources, target, pour = TASKS[name]
+    scene = load(name)
+    steps = canonical_steps(scene, sources, target, pour=pour)
+    return scene, planner.plan_sequence(steps, scene, SAFE_Q, seed=seed)
+
+
+@pytest.mark.parametrize("name", list(TASKS))
+def test_canonical_task_plans_and_verifies(planner, name):
+    scene, out = plan(planner, name)
+    assert out.ok, out.failure
+    traj = out.verified.trajectory
+    assert out.verified.revision == scene.revision
+    assert traj.q[0] == pytest.approx(SAFE_Q)
+    stages = [s.stage for s in traj.segments]
+    assert any("grasp" in c for c in out.choices)
+    if TASKS[name][2]:
+        assert any("tilt" in s for s in stages) and any("return upright" in s for s in stages)
+
+
+def test_t3_materials_pour_into_their_targets(planner):
+    scene = load("t3")
+    for src, tgt in (("cup_water", "cup_target"), ("mug_eggs", "bowl_big")):
+        out = planner.plan_sequence(canonical_steps(scene, [src], tgt), scene, SAFE_Q)
+        assert out.ok, (src, out.failure)
+
+
+def test_pour_keeps_the_lip_over_the_target_and_tilts_within_bounds(planner, robot):
+    scene, out = plan(planner, "t1")
+    traj = out.verified.trajectory
+    live = scene.copy()
+    target = scene.get("cup_B")
+    r_t = target.spec.radius
+    max_tilt = 0.0
+    for seg in traj.segments:
+        if seg.kind == "pour":
+            src = live.objects[live.held.object_id]
+            for k in range(seg.i0, seg.i1 + 1):
+                pose = robot.tcp_pose(traj.q[k]) * live.held.tcp_to_object
+                tilt = tilt_of(pose.rotation)
+                max_tilt = max(max_tilt, tilt)
+                axis = pose.rotation[:, 2]
+                # Lowest point of the source's rim: the lip.
+                down = np.array([0, 0, -1.0]) - axis * np.dot([0, 0, -1.0], axis)
+                lip = pose.translation + axis * src.spec.height + (down / (np.linalg.norm(down) or 1)) * src.spec.radius
+                if tilt > math.radians(5):
+                    assert np.linalg.norm(lip[:2] - target.pose.translation[:2]) < r_t
+                    assert lip[2] > target.top_z
+        if seg.event is not None:
+            seg.event.apply(live)
+    assert math.degrees(max_tilt) == pytest.approx(100.0, abs=1.0)
+    assert out.verified.report.max_tilt_outside_pour_deg < 12.0
+
+
+def test_material_moves_from_source_to_target(planner):
+    from bt_pour.backends.kinematic import KinematicBackend
+
+    scene, out = plan(planner, "t1")
+    before = scene.get("cup_A").spec.fill
+    backend = KinematicBackend()
+    res = backend.run(out.verified, scene)
+    assert res.ok
+    assert scene.get("cup_A").spec.fill == 0.0
+    assert scene.get("cup_B").spec.fill == pytest.approx(before)
+    assert scene.get("cup_B").spec.material == "water"
+    # Put back where it stood, upright.
+    assert scene.get("cup_A").pose.translation == pytest.approx(np.array([0.42, 0.20, 0.0]), abs=1e-3)
+    assert scene.held is None
+
+
+def test_fruit_goes_into_the_bowl(planner):
+    from bt_pour.backends.kinematic import KinematicBackend
+
+    scene, out = plan(planner, "fruit")
+    KinematicBackend().run(out.verified, scene)
+    apple, bowl = scene.get("apple"), scene.get("bowl")
+    assert apple.inside == "bowl"
+    assert np.linalg.norm(apple.pose.translation[:2] - bowl.pose.translation[:2]) < bowl.spec.radius
+
+
+def test_unknown_id_is_unknown_object():
+    with pytest.raises(FailureError) as err:
+        canonical_steps(load("t1"), ["cup_Z"], "cup_B")
+    assert err.value.failure.code == FailureCode.UnknownObject
+    assert err.value.failure.field == "source"
+
+
+def test_a_target_15_m_away_is_target_unreachable_naming_the_stage(planner):
+    scene = load("far")
+    out = planner.plan_sequence(canonical_steps(scene, ["cup_far"], "cup_B"), scene, SAFE_Q)
+    assert not out.ok
+    assert out.failure.code == FailureCode.TargetUnreachable
+    assert out.failure.stage == "pick cup_far / grasp poses"
+    assert out.failure.evidence["candidates_tried"] > 0 and len(out.failure.evidence["target_xyz"]) == 3
+
+
+def test_a_boxed_in_source_is_planning_failed_naming_the_stage(planner):
+    scene = load("boxed")
+    out = planner.plan_sequence(canonical_steps(scene, ["cup_A"], "cup_B"), scene, SAFE_Q)
+    assert not out.ok
+    assert out.failure.code == FailureCode.PlanningFailed
+    assert out.failure.stage.startswith("pick cup_A")
+
+
+def test_seeds_change_the_candidates_tried_first(planner):
+    choices = {tuple(plan(planner, "t1", seed)[1].choices) for seed in range(1, 6)}
+    assert len(choices) > 1
+
+
+def test_every_plan_has_a_stage_report(planner):
+    _, out = plan(planner, "t1")
+    names = [s["stage"] for s in out.stages]
+    for expected in ("pick cup_A / grasp poses", "pick cup_A / approach", "pick cup_A / move to pre-grasp",
+                     "move_to_pour cup_B / pour poses", "pour into cup_B / tilt and hold",
+                     "place original spot / place poses"):
+        assert expected in names
+    assert all({"stage", "tried", "result", "time_s"} <= set(s) for s in out.stages)
+
+
+@pytest.mark.parametrize("name", ["t1", "t2", "t3", "t4", "fruit"])
+def test_twenty_seeds_all_succeed(planner, name):
+    failures = []
+    for seed in range(20):
+        _, out = plan(planner, name, seed)
+        if not out.ok:
+            failures.append((seed, str(out.failure)))
+    assert not failures
