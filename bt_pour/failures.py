@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from enum import Enum
+from enum import StrEnum
 from typing import Any
 
 from pydantic import BaseModel, Field
 
 
-class FailureCode(str, Enum):
+class FailureCode(StrEnum):
     """Why a call did not succeed."""
 
     SchemaInvalid = "SchemaInvalid"
@@ -56,6 +56,8 @@ class FailureError(Exception):
         self.failure = failure
 
 
-def fail(code: FailureCode, message: str, stage: str | None = None, field: str | None = None, **evidence: Any) -> FailureError:
+def fail(
+    code: FailureCode, message: str, stage: str | None = None, field: str | None = None, **evidence: Any
+) -> FailureError:
     """Build a FailureError to raise."""
     return FailureError(Failure(code=code, stage=stage, field=field, message=message, evidence=evidence))

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from bt_pour.motion.planner import MotionPlanner
+from bt_pour.planner import MotionPlanner
 from bt_pour.robot.model import default_robot
 from bt_pour.scene.planning_scene import PlanningScene
 

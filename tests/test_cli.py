@@ -13,14 +13,27 @@ from tests.conftest import ROOT
 
 
 def bt_pour(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "bt_pour.cli.main", *args], capture_output=True, text=True,
-                          cwd=ROOT, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "bt_pour.cli.main", *args], capture_output=True, text=True, cwd=ROOT, timeout=300
+    )
 
 
 def test_plan_t1_json_and_trajectory_file(tmp_path: Path):
     out = tmp_path / "traj.json"
-    r = bt_pour("plan", "--scene", "scenes/t1.yaml", "--source", "cup_A", "--target", "cup_B", "--seed", "3",
-                "--json", "--trajectory-out", str(out))
+    r = bt_pour(
+        "plan",
+        "--scene",
+        "scenes/t1.yaml",
+        "--source",
+        "cup_A",
+        "--target",
+        "cup_B",
+        "--seed",
+        "3",
+        "--json",
+        "--trajectory-out",
+        str(out),
+    )
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
     assert doc["ok"] is True and doc["planning_time_s"] > 0
@@ -46,10 +59,16 @@ def test_plan_fruit_no_pour():
     ("args", "code", "where"),
     [
         (["--scene", "scenes/t1.yaml", "--source", "cup_Q", "--target", "cup_B"], "UnknownObject", "source"),
-        (["--scene", "tests/scenes/far.yaml", "--source", "cup_far", "--target", "cup_B"], "TargetUnreachable",
-         "pick cup_far / grasp poses"),
-        (["--scene", "tests/scenes/boxed.yaml", "--source", "cup_A", "--target", "cup_B"], "PlanningFailed",
-         "pick cup_A"),
+        (
+            ["--scene", "tests/scenes/far.yaml", "--source", "cup_far", "--target", "cup_B"],
+            "TargetUnreachable",
+            "pick cup_far / grasp poses",
+        ),
+        (
+            ["--scene", "tests/scenes/boxed.yaml", "--source", "cup_A", "--target", "cup_B"],
+            "PlanningFailed",
+            "pick cup_A",
+        ),
     ],
 )
 def test_plan_failures_exit_non_zero_with_the_structured_failure(args, code, where):

@@ -135,9 +135,14 @@ def test_seeds_change_the_candidates_tried_first(planner):
 def test_every_plan_has_a_stage_report(planner):
     _, out = plan(planner, "t1")
     names = [s["stage"] for s in out.stages]
-    for expected in ("pick cup_A / grasp poses", "pick cup_A / approach", "pick cup_A / move to pre-grasp",
-                     "move_to_pour cup_B / pour poses", "pour into cup_B / tilt and hold",
-                     "place original spot / place poses"):
+    for expected in (
+        "pick cup_A / grasp poses",
+        "pick cup_A / approach",
+        "pick cup_A / move to pre-grasp",
+        "move_to_pour cup_B / pour poses",
+        "pour into cup_B / tilt and hold",
+        "place original spot / place poses",
+    ):
         assert expected in names
     assert all({"stage", "tried", "result", "time_s"} <= set(s) for s in out.stages)
 

@@ -71,8 +71,10 @@ def test_adjacent_pairs_are_disabled_and_others_checked(robot):
     srdf = default_srdf_path().read_text()
     for a, b in adjacent_pairs(load_spec()):
         assert f'link1="{a}" link2="{b}"' in srdf or f'link1="{b}" link2="{a}"' in srdf
-    checked = {tuple(sorted((robot.link_of_geometry(cp.first), robot.link_of_geometry(cp.second))))
-               for cp in robot.collision_model.collisionPairs}
+    checked = {
+        tuple(sorted((robot.link_of_geometry(cp.first), robot.link_of_geometry(cp.second))))
+        for cp in robot.collision_model.collisionPairs
+    }
     assert ("link1", "link2") not in checked
     assert ("link2", "xarm_gripper_base_link") in checked
     assert ("link3", "link_base") in checked
@@ -97,7 +99,7 @@ def test_ik_solutions_reach_the_target_and_are_distinct(robot, seed):
         assert np.linalg.norm(err) < 1e-4
         assert robot.within_limits(s)
     for i, a in enumerate(res.solutions):
-        for b in res.solutions[i + 1:]:
+        for b in res.solutions[i + 1 :]:
             assert np.max(np.abs(a - b)) > 1e-2
 
 

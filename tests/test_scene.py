@@ -44,20 +44,43 @@ def test_t4_has_a_tall_obstacle_between_source_and_target():
 @pytest.mark.parametrize(
     ("text", "field", "expected"),
     [
-        ("name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: -1, height: 0.1}\n",
-         "objects[0].radius", "greater than 0"),
-        ("name: x\nobjects:\n  - {id: c, class: spoon, position: [0.4, 0.1], radius: 0.03, height: 0.1}\n",
-         "objects[0].class", "'cup'"),
-        ("name: x\nobjects:\n  - {id: c, class: cup, position: [0.4], radius: 0.03, height: 0.1}\n",
-         "objects[0].position", ""),
-        ("name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: 0.03}\n",
-         "objects[0]", "both radius and height"),
-        ("name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: 0.03, height: 0.1, colour: red}\n",
-         "objects[0].colour", "Extra inputs"),
-        ("name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: 0.03, height: 0.1}\n"
-         "  - {id: c, class: cup, position: [0.5, 0.1], radius: 0.03, height: 0.1}\n", "objects[1].id", "duplicate"),
-        ("name: x\nobjects:\n  - {id: c, class: cup, position: [5.0, 0.1], radius: 0.03, height: 0.1}\n",
-         "objects[0].position", "off the table"),
+        (
+            "name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: -1, height: 0.1}\n",
+            "objects[0].radius",
+            "greater than 0",
+        ),
+        (
+            "name: x\nobjects:\n  - {id: c, class: spoon, position: [0.4, 0.1], radius: 0.03, height: 0.1}\n",
+            "objects[0].class",
+            "'cup'",
+        ),
+        (
+            "name: x\nobjects:\n  - {id: c, class: cup, position: [0.4], radius: 0.03, height: 0.1}\n",
+            "objects[0].position",
+            "",
+        ),
+        (
+            "name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: 0.03}\n",
+            "objects[0]",
+            "both radius and height",
+        ),
+        (
+            "name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: 0.03, height: 0.1, "
+            "colour: red}\n",
+            "objects[0].colour",
+            "Extra inputs",
+        ),
+        (
+            "name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: 0.03, height: 0.1}\n"
+            "  - {id: c, class: cup, position: [0.5, 0.1], radius: 0.03, height: 0.1}\n",
+            "objects[1].id",
+            "duplicate",
+        ),
+        (
+            "name: x\nobjects:\n  - {id: c, class: cup, position: [5.0, 0.1], radius: 0.03, height: 0.1}\n",
+            "objects[0].position",
+            "off the table",
+        ),
         ("name: x\nobjects: [\n", "line", "valid YAML"),
     ],
 )
@@ -126,7 +149,6 @@ def test_near_coaxial_cylinders_overlapping_deeply_collide(robot):
 
 def test_fingers_do_not_collide_with_the_object_they_hold(robot):
     scene = load("t1")
-    q = SAFE_Q.copy()
     # The held cup's proxy overlaps the finger pads (it is between them, touching).
     scene.attach("cup_A", pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.0])), 0.07)
     world = CollisionWorld(robot, scene)

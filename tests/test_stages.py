@@ -92,8 +92,10 @@ def test_serial_connects_start_to_backward_chain_and_runs_forward(ctx, start):
 
 
 def test_serial_backtracks_to_the_next_candidate_when_a_later_stage_fails(ctx, start):
-    s = Serial("task", [Link("connect", bad={1.5}), Step("approach", 0.5, bad={3.0}), Numbers("gen", [2, 3, 4]),
-                        Step("lift", 1.0)])
+    s = Serial(
+        "task",
+        [Link("connect", bad={1.5}), Step("approach", 0.5, bad={3.0}), Numbers("gen", [2, 3, 4]), Step("lift", 1.0)],
+    )
     sol = next(s.solve(start, ctx))
     assert sol.labels == ["gen: value 4"]
     assert sol.end.q[0] == pytest.approx(5.0)
@@ -125,15 +127,22 @@ def test_nested_serials_backtrack_across_children(ctx, start):
 
 
 def test_alternatives_rank_all_children_by_cost(ctx, start):
-    alt = Alternatives("alt", [Serial("a", [Link("ca"), Numbers("ga", [5])]), Serial("b", [Link("cb"), Numbers("gb", [2])])])
+    alt = Alternatives(
+        "alt", [Serial("a", [Link("ca"), Numbers("ga", [5])]), Serial("b", [Link("cb"), Numbers("gb", [2])])]
+    )
     costs = [s.cost for s in alt.solve(start, ctx)]
     assert costs == sorted(costs) and len(costs) == 2
 
 
 def test_fallbacks_stop_at_the_first_child_that_works(ctx, start):
-    fb = Fallbacks("fb", [Serial("a", [Link("ca", bad={5}), Numbers("ga", [5])]),
-                          Serial("b", [Link("cb"), Numbers("gb", [7])]),
-                          Serial("c", [Link("cc"), Numbers("gc", [9])])])
+    fb = Fallbacks(
+        "fb",
+        [
+            Serial("a", [Link("ca", bad={5}), Numbers("ga", [5])]),
+            Serial("b", [Link("cb"), Numbers("gb", [7])]),
+            Serial("c", [Link("cc"), Numbers("gc", [9])]),
+        ],
+    )
     sols = list(fb.solve(start, ctx))
     assert [s.end.q[0] for s in sols] == [7.0]
     assert {r["stage"]: r for r in ctx.report()}["gc"]["result"] == "not reached"

@@ -33,10 +33,16 @@ def _dist_to_segment(p, a, b):
 
 def test_velocity_scaling_scales_the_speed(robot):
     wps = np.array([[0.0] * 6, [1.5, 0, 0, 0, 0, 0]])
-    slow = parametrize([PathPiece("c", "connect", wps, dense=False)], robot.joint_names,
-                       TimingLimits.for_robot(robot.velocity_limit, 0.2))
-    fast = parametrize([PathPiece("c", "connect", wps, dense=False)], robot.joint_names,
-                       TimingLimits.for_robot(robot.velocity_limit, 0.8))
+    slow = parametrize(
+        [PathPiece("c", "connect", wps, dense=False)],
+        robot.joint_names,
+        TimingLimits.for_robot(robot.velocity_limit, 0.2),
+    )
+    fast = parametrize(
+        [PathPiece("c", "connect", wps, dense=False)],
+        robot.joint_names,
+        TimingLimits.for_robot(robot.velocity_limit, 0.8),
+    )
     assert np.max(np.abs(slow.qd)) <= 0.2 * 3.14 * 1.0001
     assert slow.duration > fast.duration
 

@@ -30,8 +30,15 @@ def good(planner):
 
 
 def _copy(traj: Trajectory, q: np.ndarray | None = None) -> Trajectory:
-    return Trajectory(traj.joint_names, traj.dt, traj.t.copy(), traj.q.copy() if q is None else q, traj.qd.copy(),
-                      traj.qdd.copy(), list(traj.segments))
+    return Trajectory(
+        traj.joint_names,
+        traj.dt,
+        traj.t.copy(),
+        traj.q.copy() if q is None else q,
+        traj.qd.copy(),
+        traj.qdd.copy(),
+        list(traj.segments),
+    )
 
 
 def _reasons(planner, traj, scene) -> list[str]:
@@ -86,8 +93,15 @@ def test_too_fast_is_rejected(planner, good, scale):
     scene, vt = good
     traj = vt.trajectory
     # The same samples played faster: velocities and accelerations grow.
-    fast = Trajectory(traj.joint_names, traj.dt / scale, traj.t / scale, traj.q.copy(), traj.qd * scale,
-                      traj.qdd * scale**2, list(traj.segments))
+    fast = Trajectory(
+        traj.joint_names,
+        traj.dt / scale,
+        traj.t / scale,
+        traj.q.copy(),
+        traj.qd * scale,
+        traj.qdd * scale**2,
+        list(traj.segments),
+    )
     reasons = _reasons(planner, fast, scene)
     assert any("velocity" in r or "acceleration" in r for r in reasons)
 
@@ -118,8 +132,8 @@ def test_tilting_the_held_cup_outside_a_pour_is_rejected(planner, robot, good):
     q = traj.q.copy()
     # Roll joint 6 slowly through the transfer: the cup tips over.
     n = seg.i1 - seg.i0
-    q[seg.i0:seg.i1 + 1, 5] += np.linspace(0.0, 0.6, n + 1)
-    q[seg.i1 + 1:, 5] += 0.6
+    q[seg.i0 : seg.i1 + 1, 5] += np.linspace(0.0, 0.6, n + 1)
+    q[seg.i1 + 1 :, 5] += 0.6
     reasons = _reasons(planner, _copy(traj, q), scene)
     assert "held container tilted outside a pour stage" in reasons
 
@@ -130,8 +144,8 @@ def test_near_singular_configurations_are_rejected(planner, good):
     # Stretch the wrist straight (q5 = 0) during the first connection.
     seg = traj.segments[0]
     q = traj.q.copy()
-    q[seg.i0:seg.i1 + 1, 4] = np.linspace(q[seg.i0, 4], 0.0, seg.i1 - seg.i0 + 1)
-    q[seg.i1 + 1:, 4] = 0.0
+    q[seg.i0 : seg.i1 + 1, 4] = np.linspace(q[seg.i0, 4], 0.0, seg.i1 - seg.i0 + 1)
+    q[seg.i1 + 1 :, 4] = 0.0
     assert "near-singular configuration" in _reasons(planner, _copy(traj, q), scene)
 
 

@@ -37,25 +37,40 @@ class Backend(ABC):
     def admit(self, vt: object, scene: PlanningScene) -> VerifiedTrajectory:
         """Refuse anything but an authentic VerifiedTrajectory of the current scene revision from here."""
         if not isinstance(vt, VerifiedTrajectory):
-            raise fail(FailureCode.ExecutionFailed, "refused: only verified trajectories are executed",
-                       stage=f"{self.name} backend")
+            raise fail(
+                FailureCode.ExecutionFailed,
+                "refused: only verified trajectories are executed",
+                stage=f"{self.name} backend",
+            )
         if not vt.is_authentic():
-            raise fail(FailureCode.ExecutionFailed, "refused: trajectory was changed after verification",
-                       stage=f"{self.name} backend")
+            raise fail(
+                FailureCode.ExecutionFailed,
+                "refused: trajectory was changed after verification",
+                stage=f"{self.name} backend",
+            )
         if vt.revision != scene.revision:
-            raise fail(FailureCode.ExecutionFailed, "refused: the scene changed since this trajectory was verified",
-                       stage=f"{self.name} backend", planned_revision=str(vt.revision),
-                       current_revision=str(scene.revision))
+            raise fail(
+                FailureCode.ExecutionFailed,
+                "refused: the scene changed since this trajectory was verified",
+                stage=f"{self.name} backend",
+                planned_revision=str(vt.revision),
+                current_revision=str(scene.revision),
+            )
         q0 = vt.trajectory.q[0]
         q = self.joint_state()
         err = float(np.max(np.abs(q - q0)))
         if err > START_TOLERANCE:
-            raise fail(FailureCode.ExecutionFailed, "refused: the arm is not where the trajectory starts",
-                       stage=f"{self.name} backend", start_error_rad=round(err, 5))
+            raise fail(
+                FailureCode.ExecutionFailed,
+                "refused: the arm is not where the trajectory starts",
+                stage=f"{self.name} backend",
+                start_error_rad=round(err, 5),
+            )
         return vt
 
-    def run(self, vt: object, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
-            ) -> ExecutionResult:
+    def run(
+        self, vt: object, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
+    ) -> ExecutionResult:
         """Admit then execute; every refusal or fault comes back as data."""
         try:
             verified = self.admit(vt, scene)
@@ -65,8 +80,9 @@ class Backend(ABC):
         return self.execute(verified, scene, progress)
 
     @abstractmethod
-    def execute(self, vt: VerifiedTrajectory, scene: PlanningScene,
-                progress: Callable[[float, float], None] | None = None) -> ExecutionResult:
+    def execute(
+        self, vt: VerifiedTrajectory, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
+    ) -> ExecutionResult:
         """Move along an admitted trajectory, applying its gripper and pour events to the scene."""
 
     @abstractmethod

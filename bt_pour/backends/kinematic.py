@@ -34,17 +34,26 @@ class KinematicBackend(Backend):
         """Set the simulated finger gap."""
         self.gripper_width = width
 
-    def execute(self, vt: VerifiedTrajectory, scene: PlanningScene,
-                progress: Callable[[float, float], None] | None = None) -> ExecutionResult:
+    def execute(
+        self, vt: VerifiedTrajectory, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
+    ) -> ExecutionResult:
         """Step through the samples; apply each segment's event when the segment ends."""
         traj = vt.trajectory
         t0 = time.perf_counter()
         ends = {seg.i1: seg for seg in traj.segments if seg.event is not None}
         for k in range(len(traj.t)):
             if self.stop_event.is_set():
-                return ExecutionResult(False, float(traj.t[k]), self.q.copy(),
-                                       Failure(code=FailureCode.Cancelled, stage="kinematic backend",
-                                               message="stopped on request", evidence={"t": float(traj.t[k])}))
+                return ExecutionResult(
+                    False,
+                    float(traj.t[k]),
+                    self.q.copy(),
+                    Failure(
+                        code=FailureCode.Cancelled,
+                        stage="kinematic backend",
+                        message="stopped on request",
+                        evidence={"t": float(traj.t[k])},
+                    ),
+                )
             self.q = traj.q[k].copy()
             seg = ends.get(k)
             if seg is not None:

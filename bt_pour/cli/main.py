@@ -27,7 +27,10 @@ def main(argv: list[str] | None = None) -> int:
         print("interrupted", file=sys.stderr)
         return 130
     except Exception as exc:  # noqa: BLE001 - the last line of defence for the command line
-        err = {"ok": False, "failure": {"code": "ExecutionFailed", "stage": "bt-pour", "message": f"internal error: {exc}"}}
+        err = {
+            "ok": False,
+            "failure": {"code": "ExecutionFailed", "stage": "bt-pour", "message": f"internal error: {exc}"},
+        }
         print(json.dumps(err), file=sys.stderr)
         return 2
 

@@ -22,8 +22,17 @@ def stage_table(stages: list[dict[str, Any]]) -> str:
     """A fixed-width table of stage report lines."""
     rows = [("stage", "kind", "tried", "ok", "failed", "time ms", "result")]
     for s in stages:
-        rows.append((s["stage"], s["kind"], str(s["tried"]), str(s["succeeded"]), str(s["failed"]),
-                     f"{1000 * s['time_s']:.1f}", s["result"]))
+        rows.append(
+            (
+                s["stage"],
+                s["kind"],
+                str(s["tried"]),
+                str(s["succeeded"]),
+                str(s["failed"]),
+                f"{1000 * s['time_s']:.1f}",
+                s["result"],
+            )
+        )
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
     lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))
@@ -45,8 +54,9 @@ def trajectory_document(traj: Trajectory, urdf: str, scene: str | None) -> dict[
         if ev.action == "close" and ev.object_id:
             open_since[ev.object_id] = t
         elif ev.action == "open" and ev.object_id and ev.object_id in open_since:
-            attached.append({"object": ev.object_id, "t_start": round(open_since.pop(ev.object_id), 4),
-                             "t_end": round(t, 4)})
+            attached.append(
+                {"object": ev.object_id, "t_start": round(open_since.pop(ev.object_id), 4), "t_end": round(t, 4)}
+            )
     for oid, t0 in open_since.items():
         attached.append({"object": oid, "t_start": round(t0, 4), "t_end": None})
     return {

@@ -8,10 +8,10 @@ from ompl import util as ou
 
 from bt_pour.cli.output import print_json, stage_table, write_trajectory
 from bt_pour.failures import Failure, FailureCode, FailureError
-from bt_pour.motion.planner import MotionPlanner
 from bt_pour.motion.safe_pose import SAFE_Q
 from bt_pour.motion.tasks import canonical_steps
 from bt_pour.motion.timing import TimingLimits
+from bt_pour.planner import MotionPlanner
 from bt_pour.robot.model import default_robot
 from bt_pour.scene.description import SceneError
 from bt_pour.scene.planning_scene import PlanningScene
@@ -39,8 +39,9 @@ def run(args: argparse.Namespace) -> int:
     robot = default_robot()
     try:
         scene = PlanningScene.load(args.scene)
-        steps = canonical_steps(scene, args.source, args.target, pour=not args.no_pour, tilt_deg=args.tilt,
-                                duration_s=args.duration)
+        steps = canonical_steps(
+            scene, args.source, args.target, pour=not args.no_pour, tilt_deg=args.tilt, duration_s=args.duration
+        )
     except FailureError as exc:
         return _failed(args, exc.failure.model_dump(mode="json"), [])
     except SceneError as exc:
@@ -59,8 +60,10 @@ def run(args: argparse.Namespace) -> int:
         print(stage_table(outcome.stages))
         if outcome.ok:
             tr = outcome.verified.trajectory
-            print(f"\nok: planned and verified in {outcome.planning_time_s:.3f} s; motion {tr.duration:.2f} s, "
-                  f"{outcome.verified.report.collision_checks} dense collision checks")
+            print(
+                f"\nok: planned and verified in {outcome.planning_time_s:.3f} s; motion {tr.duration:.2f} s, "
+                f"{outcome.verified.report.collision_checks} dense collision checks"
+            )
             for c in outcome.choices:
                 print(f"  chose {c}")
         else:

@@ -39,25 +39,49 @@ def follow_poses(
         ctx.check_cancel()
         qn = ctx.ik.refine(target, q, max_iterations=25)
         if qn is None:
-            raise fail(FailureCode.PlanningFailed, "Cartesian path leaves the reachable workspace", stage=stage,
-                       waypoint=k, target_xyz=[round(float(v), 4) for v in target.translation])
+            raise fail(
+                FailureCode.PlanningFailed,
+                "Cartesian path leaves the reachable workspace",
+                stage=stage,
+                waypoint=k,
+                target_xyz=[round(float(v), 4) for v in target.translation],
+            )
         step = float(np.max(np.abs(qn - q)))
         if step > s.max_joint_step:
-            raise fail(FailureCode.PlanningFailed, "Cartesian path needs a joint jump (near a singularity)",
-                       stage=stage, waypoint=k, joint_step_rad=round(step, 4))
+            raise fail(
+                FailureCode.PlanningFailed,
+                "Cartesian path needs a joint jump (near a singularity)",
+                stage=stage,
+                waypoint=k,
+                joint_step_rad=round(step, 4),
+            )
         if not robot.within_limits(qn):
             j = int(np.argmax(np.maximum(robot.lower - qn, qn - robot.upper)))
-            raise fail(FailureCode.PlanningFailed, "Cartesian path crosses a joint limit", stage=stage,
-                       joint=robot.joint_names[j], value=round(float(qn[j]), 4))
+            raise fail(
+                FailureCode.PlanningFailed,
+                "Cartesian path crosses a joint limit",
+                stage=stage,
+                joint=robot.joint_names[j],
+                value=round(float(qn[j]), 4),
+            )
         if world.in_collision(qn):
             contacts = world.contacts(qn)
-            raise fail(FailureCode.PlanningFailed, "Cartesian path collides", stage=stage, waypoint=k,
-                       contacts=[c.as_dict() for c in contacts])
+            raise fail(
+                FailureCode.PlanningFailed,
+                "Cartesian path collides",
+                stage=stage,
+                waypoint=k,
+                contacts=[c.as_dict() for c in contacts],
+            )
         if check_tilt:
             tilt = tilt_of(held_rotation(ctx.ik, qn, scene))
             if tilt > s.tilt_bound:
-                raise fail(FailureCode.PlanningFailed, "Cartesian path tilts the held container", stage=stage,
-                           tilt_deg=round(float(np.degrees(tilt)), 2))
+                raise fail(
+                    FailureCode.PlanningFailed,
+                    "Cartesian path tilts the held container",
+                    stage=stage,
+                    tilt_deg=round(float(np.degrees(tilt)), 2),
+                )
         out.append(qn)
         q = qn
     return np.array(out)
@@ -72,8 +96,14 @@ def linear_poses(start: pin.SE3, offset: np.ndarray, step: float) -> list[pin.SE
 class CartesianMove(Propagator):
     """Move the TCP in a straight line: along the tool axis (`frame="tool"`) or by a world offset."""
 
-    def __init__(self, name: str, direction: Sequence[float], distance: float,
-                 frame: Literal["tool", "world"] = "world", max_speed: float = 0.1) -> None:
+    def __init__(
+        self,
+        name: str,
+        direction: Sequence[float],
+        distance: float,
+        frame: Literal["tool", "world"] = "world",
+        max_speed: float = 0.1,
+    ) -> None:
         super().__init__(name)
         d = np.asarray(direction, dtype=float)
         self.direction = d / np.linalg.norm(d)
@@ -90,8 +120,14 @@ class CartesianMove(Propagator):
         poses = linear_poses(tcp, sign * self._offset(tcp), ctx.settings.cartesian_step)
         wps = follow_poses(ctx, state.scene, state.q, poses, self.name)
         travel = np.concatenate([[0.0], np.cumsum([self.distance / (len(wps) - 1)] * (len(wps) - 1))])
-        return PathPiece(self.name, "cartesian", wps, dense=True, scene=state.scene,
-                         rate_limits=[(travel, self.max_speed, "tcp_speed_m_s")])
+        return PathPiece(
+            self.name,
+            "cartesian",
+            wps,
+            dense=True,
+            scene=state.scene,
+            rate_limits=[(travel, self.max_speed, "tcp_speed_m_s")],
+        )
 
     def forward(self, state: PlanState, ctx: PlanContext) -> Solution:
         """The move from the state."""

@@ -47,8 +47,14 @@ def interpolate(path: np.ndarray, resolution: float) -> np.ndarray:
 class JointSpacePlanner:
     """RRTConnect between two configurations of a box-bounded space with a validity callback."""
 
-    def __init__(self, is_valid: Callable[[np.ndarray], bool], lower: np.ndarray, upper: np.ndarray,
-                 resolution: float = math.radians(1.0), simplify_time: float = 0.05) -> None:
+    def __init__(
+        self,
+        is_valid: Callable[[np.ndarray], bool],
+        lower: np.ndarray,
+        upper: np.ndarray,
+        resolution: float = math.radians(1.0),
+        simplify_time: float = 0.05,
+    ) -> None:
         self.is_valid_q = is_valid
         self.lower = np.asarray(lower, dtype=float)
         self.upper = np.asarray(upper, dtype=float)
@@ -66,7 +72,9 @@ class JointSpacePlanner:
         n = max(1, int(math.ceil(float(np.max(np.abs(b - a))) / self.resolution)))
         return all(self._valid(a + (b - a) * (k / n)) for k in range(1, n + 1))
 
-    def plan(self, start: np.ndarray, goal: np.ndarray, timeout: float = 1.0, try_straight: bool = True) -> PlannerResult:
+    def plan(
+        self, start: np.ndarray, goal: np.ndarray, timeout: float = 1.0, try_straight: bool = True
+    ) -> PlannerResult:
         """A simplified collision-free polyline from start to goal (inclusive), or the reason there is none."""
         t0 = time.perf_counter()
         self.checks = 0
@@ -113,12 +121,19 @@ class JointConnector(Connector):
     def connect(self, a: PlanState, b: PlanState, ctx: PlanContext) -> Solution:
         """A verified-ready path piece from a to b."""
         if a.scene.revision != b.scene.revision:
-            raise fail(FailureCode.PlanningFailed, "states to connect belong to different scene states", stage=self.name)
+            raise fail(
+                FailureCode.PlanningFailed, "states to connect belong to different scene states", stage=self.name
+            )
         s = ctx.settings
         robot = ctx.robot
         if np.sign(a.q[4]) != np.sign(b.q[4]):
-            raise fail(FailureCode.PlanningFailed, "the goal is in the other wrist branch (through a singularity)",
-                       stage=self.name, q5_start=round(float(a.q[4]), 3), q5_goal=round(float(b.q[4]), 3))
+            raise fail(
+                FailureCode.PlanningFailed,
+                "the goal is in the other wrist branch (through a singularity)",
+                stage=self.name,
+                q5_start=round(float(a.q[4]), 3),
+                q5_goal=round(float(b.q[4]), 3),
+            )
         if holds_container(a.scene):
             piece = self._connect_upright(a, b, ctx)
         else:
@@ -129,8 +144,12 @@ class JointConnector(Connector):
                 if result.path is not None:
                     break
             if result.path is None:
-                raise fail(FailureCode.PlanningFailed, f"no collision-free joint path ({result.status})",
-                           stage=self.name, checks=result.checks)
+                raise fail(
+                    FailureCode.PlanningFailed,
+                    f"no collision-free joint path ({result.status})",
+                    stage=self.name,
+                    checks=result.checks,
+                )
             piece = PathPiece(self.name, "connect", result.path, dense=False, scene=a.scene)
         return Solution([piece], PlanState(piece.end, a.scene), cost=piece.length)
 
@@ -181,4 +200,3 @@ class JointConnector(Connector):
                 continue
             last = "upright path leaves the wrist's range"
         raise fail(FailureCode.PlanningFailed, last, stage=self.name)
-

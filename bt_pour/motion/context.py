@@ -4,14 +4,16 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+import pinocchio as pin
 
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
+from bt_pour.motion.path import PlanState
 from bt_pour.robot.ik import IKSolver
 from bt_pour.robot.model import RobotModel
 from bt_pour.scene.collision import CollisionWorld
@@ -127,7 +129,9 @@ class PlanContext:
 
         return valid
 
-    def solve_ik(self, pose, state, max_solutions: int = 2, stats: dict[str, int] | None = None) -> list[np.ndarray]:
+    def solve_ik(
+        self, pose: pin.SE3, state: PlanState, max_solutions: int = 2, stats: dict[str, int] | None = None
+    ) -> list[np.ndarray]:
         """Valid IK solutions for a TCP pose in the start state's wrist branch, nearest first.
 
         Every plan stays in the wrist branch (sign of q5) it starts in: crossing q5 = 0 would pass
@@ -144,15 +148,25 @@ class PlanContext:
             stats["blocked"] = stats.get("blocked", 0) + res.rejected_by_collision
         return [q for q in res.solutions if np.sign(q[4]) == branch][:max_solutions]
 
-    def unreachable(self, stage: str, what: str, stats: dict[str, int], target_xyz) -> FailureError:
+    def unreachable(self, stage: str, what: str, stats: dict[str, int], target_xyz: Sequence[float]) -> FailureError:
         """The right failure when a generator found no valid IK: blocked by obstacles, or out of reach."""
         xyz = [round(float(v), 4) for v in target_xyz]
         if stats.get("reachable", 0):
-            return fail(FailureCode.PlanningFailed, f"every reachable {what} is in collision", stage=stage,
-                        candidates_tried=stats.get("poses", 0), colliding_solutions=stats.get("blocked", 0),
-                        target_xyz=xyz)
-        return fail(FailureCode.TargetUnreachable, f"no {what} is within the arm's reach", stage=stage,
-                    candidates_tried=stats.get("poses", 0), target_xyz=xyz)
+            return fail(
+                FailureCode.PlanningFailed,
+                f"every reachable {what} is in collision",
+                stage=stage,
+                candidates_tried=stats.get("poses", 0),
+                colliding_solutions=stats.get("blocked", 0),
+                target_xyz=xyz,
+            )
+        return fail(
+            FailureCode.TargetUnreachable,
+            f"no {what} is within the arm's reach",
+            stage=stage,
+            candidates_tried=stats.get("poses", 0),
+            target_xyz=xyz,
+        )
 
     @property
     def collision_checks(self) -> int:
@@ -174,7 +188,7 @@ class PlanContext:
         return rec
 
     @contextmanager
-    def timed(self, rec: StageRecord):
+    def timed(self, rec: StageRecord) -> Iterator[None]:
         """Accumulate time spent inside a stage."""
         t0 = time.perf_counter()
         try:

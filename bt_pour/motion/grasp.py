@@ -47,9 +47,15 @@ class GraspGenerator(Generator):
     top-down grasps. Fingers always close horizontally across the object's axis.
     """
 
-    def __init__(self, name: str, object_id: str, heights=(0.65, 0.8, 0.5, 0.35), pitches_deg=(0, 25, 45),
-                 approach_offsets_deg=(0, 25, -25, 50, -50, 75, -75, 100, -100, 130, -130, 180),
-                 solutions_per_pose: int = 2) -> None:
+    def __init__(
+        self,
+        name: str,
+        object_id: str,
+        heights: tuple[float, ...] = (0.65, 0.8, 0.5, 0.35),
+        pitches_deg: tuple[float, ...] = (0, 25, 45),
+        approach_offsets_deg: tuple[float, ...] = (0, 25, -25, 50, -50, 75, -75, 100, -100, 130, -130, 180),
+        solutions_per_pose: int = 2,
+    ) -> None:
         super().__init__(name)
         self.object_id = object_id
         self.heights = heights
@@ -64,8 +70,9 @@ class GraspGenerator(Generator):
         base = obj.pose.translation
         lo, hi = FINGER_HALF_HEIGHT + 0.005, h - FINGER_HALF_HEIGHT - 0.005
         if hi < lo:
-            raise fail(FailureCode.TargetUnreachable, f"{self.object_id} is too short to grasp",
-                       stage=self.name, height_m=h)
+            raise fail(
+                FailureCode.TargetUnreachable, f"{self.object_id} is too short to grasp", stage=self.name, height_m=h
+            )
         radial = np.array([base[0], base[1], 0.0])
         radial = radial / (np.linalg.norm(radial) or 1.0)
         out = []
@@ -80,8 +87,10 @@ class GraspGenerator(Generator):
                         # Pitched grasps swing the hand through a wide arc when pouring: last resort for containers.
                         pitch_cost = (4.0 if obj.spec.is_container else 0.8) * pitch
                         cost = abs(off) + 2.0 * abs(frac - 0.65) + pitch_cost + (0.05 if x_up else 0.0)
-                        label = (f"side grasp at {zg:.3f} m, approach {math.degrees(off):+.0f} deg, "
-                                 f"pitch {math.degrees(pitch):.0f} deg, {'x up' if x_up else 'x down'}")
+                        label = (
+                            f"side grasp at {zg:.3f} m, approach {math.degrees(off):+.0f} deg, "
+                            f"pitch {math.degrees(pitch):.0f} deg, {'x up' if x_up else 'x down'}"
+                        )
                         out.append((cost, pin.SE3(grasp_frame(d, x_up), centre), label))
             if not obj.spec.is_container:
                 for yaw in (0, 45, 90, 135):
@@ -107,8 +116,11 @@ class GraspGenerator(Generator):
                 continue
             any_ik = True
             for k, q in enumerate(solutions):
-                yield Candidate(PlanState(q, start.scene), cost + 0.1 * float(np.linalg.norm(q - start.q)),
-                                f"{label}, IK solution {k + 1}")
+                yield Candidate(
+                    PlanState(q, start.scene),
+                    cost + 0.1 * float(np.linalg.norm(q - start.q)),
+                    f"{label}, IK solution {k + 1}",
+                )
         if not any_ik:
             obj = start.scene.get(self.object_id)
             raise ctx.unreachable(self.name, f"grasp of {self.object_id}", stats, obj.pose.translation)

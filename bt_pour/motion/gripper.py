@@ -32,11 +32,14 @@ class OpenGripper(Propagator):
             if self.inside is not None:
                 container = scene.objects[self.inside]
                 # Dropped into the container: it comes to rest upright inside, on its base.
-                pose = pin.SE3(pose.rotation, np.array([pose.translation[0], pose.translation[1],
-                                                        container.pose.translation[2] + 0.01]))
+                pose = pin.SE3(
+                    pose.rotation,
+                    np.array([pose.translation[0], pose.translation[1], container.pose.translation[2] + 0.01]),
+                )
         event = GripperEvent("open", width, object_id=oid, object_pose=pose, inside=self.inside)
-        piece = PathPiece(self.name, "gripper", np.array([state.q, state.q]), hold_s=GRIPPER_TIME_S,
-                          event=event, scene=state.scene)
+        piece = PathPiece(
+            self.name, "gripper", np.array([state.q, state.q]), hold_s=GRIPPER_TIME_S, event=event, scene=state.scene
+        )
         event.apply(scene)
         return Solution([piece], PlanState(state.q.copy(), scene))
 
@@ -54,10 +57,12 @@ class CloseGripper(Propagator):
             raise fail(FailureCode.PreconditionFailed, f"already holding {state.scene.held.object_id}", stage=self.name)
         obj = state.scene.get(self.object_id)
         tcp = ctx.robot.tcp_pose(state.q, ctx.ik.data)
-        event = GripperEvent("close", obj.spec.grasp_width, object_id=self.object_id,
-                             tcp_to_object=tcp.actInv(obj.pose))
-        piece = PathPiece(self.name, "gripper", np.array([state.q, state.q]), hold_s=GRIPPER_TIME_S,
-                          event=event, scene=state.scene)
+        event = GripperEvent(
+            "close", obj.spec.grasp_width, object_id=self.object_id, tcp_to_object=tcp.actInv(obj.pose)
+        )
+        piece = PathPiece(
+            self.name, "gripper", np.array([state.q, state.q]), hold_s=GRIPPER_TIME_S, event=event, scene=state.scene
+        )
         scene = state.scene.copy()
         event.apply(scene)
         return Solution([piece], PlanState(state.q.copy(), scene))

@@ -19,8 +19,14 @@ DROP_HEIGHT = 0.015  # an object put into a container is released this far above
 class PlaceGenerator(Generator):
     """Upright release poses; yaw about the object's axis is free, so several are offered."""
 
-    def __init__(self, name: str, target_id: str | None = None, position: tuple[float, float] | None = None,
-                 yaw_offsets_deg=(0, 30, -30, 60, -60, 90, -90, 135, -135, 180), offsets_m=(0.0,)) -> None:
+    def __init__(
+        self,
+        name: str,
+        target_id: str | None = None,
+        position: tuple[float, float] | None = None,
+        yaw_offsets_deg: tuple[float, ...] = (0, 30, -30, 60, -60, 90, -90, 135, -135, 180),
+        offsets_m: tuple[float, ...] = (0.0,),
+    ) -> None:
         super().__init__(name)
         self.target_id = target_id
         self.position = position
@@ -66,9 +72,13 @@ class PlaceGenerator(Generator):
                 tried += 1
                 obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw), spot.translation)
                 for q in ctx.solve_ik(obj_pose * t_obj.inverse(), start, stats=stats):
-                    found.append(Candidate(PlanState(q, scene),
-                                           abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)) + ctx.jitter(),
-                                           f"yaw {math.degrees(dyaw):+.0f} deg"))
+                    found.append(
+                        Candidate(
+                            PlanState(q, scene),
+                            abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)) + ctx.jitter(),
+                            f"yaw {math.degrees(dyaw):+.0f} deg",
+                        )
+                    )
         if not found:
             raise ctx.unreachable(self.name, "release pose", stats, self.spots(start)[0].translation)
         found.sort(key=lambda c: c.cost)

@@ -22,7 +22,9 @@ def axis_rotation(axis: np.ndarray, angle: float) -> np.ndarray:
     return pin.exp3(np.asarray(axis, float) * angle)
 
 
-def pour_geometry(source_pose: pin.SE3, source_radius: float, source_height: float, target_xy: np.ndarray):
+def pour_geometry(
+    source_pose: pin.SE3, source_radius: float, source_height: float, target_xy: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Pour direction b (horizontal, source -> target), tilt axis a = up x b and the lip point."""
     c = source_pose.translation
     b = np.array([target_xy[0] - c[0], target_xy[1] - c[1], 0.0])
@@ -44,8 +46,15 @@ def tilted(source_pose: pin.SE3, axis: np.ndarray, lip: np.ndarray, angle: float
 class PourPoseGenerator(Generator):
     """Upright poses of the held source with its lip above the target's opening, ready to tilt toward it."""
 
-    def __init__(self, name: str, target_id: str, lookahead_tilt: float | None = None, clearance: float = 0.03,
-                 lip_inset: float = 0.4, azimuths_deg=(0, 30, -30, 60, -60, 90, -90, 120, -120, 150, -150, 180)) -> None:
+    def __init__(
+        self,
+        name: str,
+        target_id: str,
+        lookahead_tilt: float | None = None,
+        clearance: float = 0.03,
+        lip_inset: float = 0.4,
+        azimuths_deg: tuple[float, ...] = (0, 30, -30, 60, -60, 90, -90, 120, -120, 150, -150, 180),
+    ) -> None:
         super().__init__(name)
         self.target_id = target_id
         self.lookahead_tilt = lookahead_tilt
@@ -95,8 +104,9 @@ class PourPoseGenerator(Generator):
                     state = PlanState(q, scene)
                     if self.lookahead_tilt:
                         try:
-                            tilt_path(ctx, state, pour_frame(ctx, state, self.target_id), self.lookahead_tilt,
-                                      self.name)
+                            tilt_path(
+                                ctx, state, pour_frame(ctx, state, self.target_id), self.lookahead_tilt, self.name
+                            )
                         except FailureError as exc:
                             key = exc.failure.message
                             lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
@@ -106,9 +116,14 @@ class PourPoseGenerator(Generator):
                     yield Candidate(state, abs(off) + 0.1 * float(np.linalg.norm(q - start.q)), label)
         if any_ik and not yielded:
             reason = max(lookahead_failures, key=lookahead_failures.get)
-            raise fail(FailureCode.TargetUnreachable,
-                       f"no pour pose over {self.target_id} can tilt to {math.degrees(self.lookahead_tilt):.0f} deg "
-                       f"({reason})", stage=self.name, candidates_tried=tried, lookahead_failures=lookahead_failures)
+            raise fail(
+                FailureCode.TargetUnreachable,
+                f"no pour pose over {self.target_id} can tilt to {math.degrees(self.lookahead_tilt):.0f} deg "
+                f"({reason})",
+                stage=self.name,
+                candidates_tried=tried,
+                lookahead_failures=lookahead_failures,
+            )
         if not any_ik:
             raise ctx.unreachable(self.name, f"pour pose over {self.target_id}", stats, tgt.pose.translation)
 
@@ -122,8 +137,14 @@ def pour_frame(ctx: PlanContext, state: PlanState, target_id: str) -> tuple[pin.
     return pose, a, lip
 
 
-def tilt_path(ctx: PlanContext, state: PlanState, frame: tuple[pin.SE3, np.ndarray, np.ndarray], angle: float,
-              stage: str, from_angle: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def tilt_path(
+    ctx: PlanContext,
+    state: PlanState,
+    frame: tuple[pin.SE3, np.ndarray, np.ndarray],
+    angle: float,
+    stage: str,
+    from_angle: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray]:
     """Waypoints turning the held source about its lip from `from_angle` to `angle`, and the tilt profile."""
     upright, a, lip = frame
     t_inv = state.scene.held.tcp_to_object.inverse()
@@ -137,8 +158,16 @@ def tilt_path(ctx: PlanContext, state: PlanState, frame: tuple[pin.SE3, np.ndarr
 class StagedPour(Propagator):
     """Tilt toward the target in steps of at most `step`, dwell after each, hold at the final tilt, return upright."""
 
-    def __init__(self, name: str, target_id: str, tilt: float, hold_s: float, max_rate: float,
-                 step: float = math.radians(30.0), dwell_s: float = 0.5) -> None:
+    def __init__(
+        self,
+        name: str,
+        target_id: str,
+        tilt: float,
+        hold_s: float,
+        max_rate: float,
+        step: float = math.radians(30.0),
+        dwell_s: float = 0.5,
+    ) -> None:
         super().__init__(name)
         self.target_id = target_id
         self.tilt = tilt
@@ -160,20 +189,46 @@ class StagedPour(Propagator):
         for k in range(1, n + 1):
             goal = self.tilt * k / n
             wps, prof = tilt_path(ctx, PlanState(q, scene), frame, goal, f"{self.name} / tilt {k}", prev)
-            pieces.append(PathPiece(f"{self.name} / tilt {k}", "pour", wps, tilt_allowed=True, scene=scene,
-                                    rate_limits=[(prof, self.max_rate, "tilt_rate_rad_s")]))
+            pieces.append(
+                PathPiece(
+                    f"{self.name} / tilt {k}",
+                    "pour",
+                    wps,
+                    tilt_allowed=True,
+                    scene=scene,
+                    rate_limits=[(prof, self.max_rate, "tilt_rate_rad_s")],
+                )
+            )
             q, prev = wps[-1], goal
             hold = self.hold_s if k == n else self.dwell_s
             event = PourEvent(scene.held.object_id, self.target_id) if k == n else None
-            pieces.append(PathPiece(f"{self.name} / hold {k}", "hold", np.array([q, q]), tilt_allowed=True,
-                                    hold_s=hold, event=event, scene=scene))
+            pieces.append(
+                PathPiece(
+                    f"{self.name} / hold {k}",
+                    "hold",
+                    np.array([q, q]),
+                    tilt_allowed=True,
+                    hold_s=hold,
+                    event=event,
+                    scene=scene,
+                )
+            )
         wps, prof = tilt_path(ctx, PlanState(q, scene), frame, 0.0, f"{self.name} / return upright", self.tilt)
         if float(np.max(np.abs(wps[-1] - state.q))) > 1e-3:
-            raise fail(FailureCode.PlanningFailed, "returning upright did not come back to the pour pose",
-                       stage=self.name)
+            raise fail(
+                FailureCode.PlanningFailed, "returning upright did not come back to the pour pose", stage=self.name
+            )
         wps[-1] = state.q
-        pieces.append(PathPiece(f"{self.name} / return upright", "pour", wps, tilt_allowed=True, scene=scene,
-                                rate_limits=[(prof, self.max_rate, "tilt_rate_rad_s")]))
+        pieces.append(
+            PathPiece(
+                f"{self.name} / return upright",
+                "pour",
+                wps,
+                tilt_allowed=True,
+                scene=scene,
+                rate_limits=[(prof, self.max_rate, "tilt_rate_rad_s")],
+            )
+        )
         end_scene = scene.copy()
         pieces[-2].event.apply(end_scene)
         for p in pieces[-1:]:

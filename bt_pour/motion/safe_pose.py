@@ -20,8 +20,12 @@ SAFE_Q = np.array([0.0, 0.40, -0.81, 0.0, -1.21, math.pi])
 class SafePoseGenerator(Generator):
     """The safe configuration; with an object in the hand, the safe TCP position with the object upright."""
 
-    def __init__(self, name: str, q_safe: np.ndarray | None = None,
-                 yaw_offsets_deg=(0, 30, -30, 60, -60, 90, -90, 135, -135, 180)) -> None:
+    def __init__(
+        self,
+        name: str,
+        q_safe: np.ndarray | None = None,
+        yaw_offsets_deg: tuple[float, ...] = (0, 30, -30, 60, -60, 90, -90, 135, -135, 180),
+    ) -> None:
         super().__init__(name)
         self.q_safe = SAFE_Q if q_safe is None else np.asarray(q_safe, float)
         self.yaws = [math.radians(a) for a in yaw_offsets_deg]
@@ -32,8 +36,12 @@ class SafePoseGenerator(Generator):
         world = ctx.world(scene)
         if scene.held is None:
             if not world.is_valid(self.q_safe):
-                raise fail(FailureCode.PlanningFailed, "the safe pose is in collision in this scene", stage=self.name,
-                           contacts=[c.as_dict() for c in world.contacts(self.q_safe)])
+                raise fail(
+                    FailureCode.PlanningFailed,
+                    "the safe pose is in collision in this scene",
+                    stage=self.name,
+                    contacts=[c.as_dict() for c in world.contacts(self.q_safe)],
+                )
             yield Candidate(PlanState(self.q_safe.copy(), scene), 0.0, "safe configuration")
             return
         t_obj = scene.held.tcp_to_object
@@ -46,8 +54,13 @@ class SafePoseGenerator(Generator):
             r_tcp = r_obj @ t_obj.rotation.T
             tcp = pin.SE3(r_tcp, safe_xyz)
             for q in ctx.solve_ik(tcp, start, stats=stats):
-                found.append(Candidate(PlanState(q, scene), abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
-                                       f"safe position, yaw {math.degrees(dyaw):+.0f} deg"))
+                found.append(
+                    Candidate(
+                        PlanState(q, scene),
+                        abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
+                        f"safe position, yaw {math.degrees(dyaw):+.0f} deg",
+                    )
+                )
         if not found:
             raise ctx.unreachable(self.name, "upright safe pose", stats, safe_xyz)
         found.sort(key=lambda c: c.cost)

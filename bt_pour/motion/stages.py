@@ -14,7 +14,7 @@ Every stage keeps a report line (candidates tried, successes, failures with reas
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -96,7 +96,7 @@ class Connector(Stage):
         raise NotImplementedError
 
 
-def _attempt(stage: Stage, ctx: PlanContext, fn) -> Solution | None:
+def _attempt(stage: Stage, ctx: PlanContext, fn: Callable[[], Solution]) -> Solution | None:
     """Run one stage computation with bookkeeping; failures are recorded and turn into None."""
     rec = ctx.record(stage.name, stage.kind)
     rec.tried += 1
@@ -233,9 +233,14 @@ class Serial(Stage):
                 if np.any(np.abs(delta) > 1e-9):
                     head = _shifted(head, delta, ctx)
                     if head is None:
-                        ctx.note_failure(ctx.record(connector.name, connector.kind), Failure(
-                            code=FailureCode.PlanningFailed, stage=connector.name,
-                            message="goal reached a revolution away and the rest leaves the joint limits"))
+                        ctx.note_failure(
+                            ctx.record(connector.name, connector.kind),
+                            Failure(
+                                code=FailureCode.PlanningFailed,
+                                stage=connector.name,
+                                message="goal reached a revolution away and the rest leaves the joint limits",
+                            ),
+                        )
                         continue
                 head = Solution(sol.pieces + head.pieces, head.end, head.cost + sol.cost, sol.labels + head.labels)
             yield from self._forward(self.children[self.pivot + 1 :], head, ctx)

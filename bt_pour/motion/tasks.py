@@ -10,8 +10,9 @@ from bt_pour.scene.planning_scene import PlanningScene
 Step = tuple[str, dict[str, Any]]
 
 
-def check_object(scene: PlanningScene, object_id: str, field: str, graspable: bool = False,
-                 container: bool = False) -> None:
+def check_object(
+    scene: PlanningScene, object_id: str, field: str, graspable: bool = False, container: bool = False
+) -> None:
     """Raise UnknownObject or PreconditionFailed if an id is absent or of the wrong kind."""
     if object_id not in scene.objects:
         known = ", ".join(sorted(scene.objects))
@@ -20,18 +21,22 @@ def check_object(scene: PlanningScene, object_id: str, field: str, graspable: bo
     if graspable and not spec.is_graspable:
         raise fail(FailureCode.PreconditionFailed, f"{object_id} ({spec.object_class}) cannot be grasped", field=field)
     if container and not spec.is_container:
-        raise fail(FailureCode.PreconditionFailed, f"{object_id} ({spec.object_class}) is not a container",
-                   field=field)
+        raise fail(FailureCode.PreconditionFailed, f"{object_id} ({spec.object_class}) is not a container", field=field)
 
 
-def canonical_steps(scene: PlanningScene, sources: list[str], target: str, pour: bool = True,
-                    tilt_deg: float = 100.0, duration_s: float = 2.0) -> list[Step]:
+def canonical_steps(
+    scene: PlanningScene,
+    sources: list[str],
+    target: str,
+    pour: bool = True,
+    tilt_deg: float = 100.0,
+    duration_s: float = 2.0,
+) -> list[Step]:
     """Pick -> move_to_pour -> pour -> place back, for each source in turn; or pick -> place into target."""
     check_object(scene, target, "target", container=pour)
     steps: list[Step] = []
     for i, src in enumerate(sources):
-        check_object(scene, src, f"sources[{i}]" if len(sources) > 1 else "source", graspable=True,
-                     container=pour)
+        check_object(scene, src, f"sources[{i}]" if len(sources) > 1 else "source", graspable=True, container=pour)
         if src == target:
             raise fail(FailureCode.PreconditionFailed, "source and target are the same object", field="target")
         steps.append(("pick", {"object": src}))

@@ -28,35 +28,49 @@ DEFAULT_OMEGA_MAX = math.radians(60.0)
 def pick(scene: PlanningScene, settings: PlannerSettings, object: str) -> Stage:
     """Open if needed, move to pre-grasp, approach, close and attach, lift."""
     s = settings
-    core = Serial(f"pick {object}", [
-        JointConnector(f"pick {object} / move to pre-grasp"),
-        CartesianMove(f"pick {object} / approach", (0, 0, 1), s.approach_distance, frame="tool"),
-        GraspGenerator(f"pick {object} / grasp poses", object),
-        CloseGripper(f"pick {object} / close gripper", object),
-        CartesianMove(f"pick {object} / lift", (0, 0, 1), s.lift_height, frame="world"),
-    ])
+    core = Serial(
+        f"pick {object}",
+        [
+            JointConnector(f"pick {object} / move to pre-grasp"),
+            CartesianMove(f"pick {object} / approach", (0, 0, 1), s.approach_distance, frame="tool"),
+            GraspGenerator(f"pick {object} / grasp poses", object),
+            CloseGripper(f"pick {object} / close gripper", object),
+            CartesianMove(f"pick {object} / lift", (0, 0, 1), s.lift_height, frame="world"),
+        ],
+    )
     if scene.gripper_opening + 1e-9 < scene.objects[object].spec.grasp_width + 0.01:
         return Serial(f"pick {object} (open first)", [OpenGripper(f"pick {object} / open gripper"), core])
     return core
 
 
-def move_to_pour(scene: PlanningScene, settings: PlannerSettings, target: str,
-                 tilt_deg: float | None = None) -> Stage:
+def move_to_pour(scene: PlanningScene, settings: PlannerSettings, target: str, tilt_deg: float | None = None) -> Stage:
     """Carry the held container upright to a pose whose lip is over the target, tilt-checked ahead."""
     look = math.radians(tilt_deg) if tilt_deg is not None else DEFAULT_TILT_MAX
-    return Serial(f"move_to_pour {target}", [
-        JointConnector(f"move_to_pour {target} / transfer"),
-        PourPoseGenerator(f"move_to_pour {target} / pour poses", target, lookahead_tilt=look),
-    ])
+    return Serial(
+        f"move_to_pour {target}",
+        [
+            JointConnector(f"move_to_pour {target} / transfer"),
+            PourPoseGenerator(f"move_to_pour {target} / pour poses", target, lookahead_tilt=look),
+        ],
+    )
 
 
-def pour(scene: PlanningScene, settings: PlannerSettings, target: str, tilt_deg: float = 100.0,
-         duration_s: float = 2.0, max_rate_deg_s: float | None = None) -> Stage:
+def pour(
+    scene: PlanningScene,
+    settings: PlannerSettings,
+    target: str,
+    tilt_deg: float = 100.0,
+    duration_s: float = 2.0,
+    max_rate_deg_s: float | None = None,
+) -> Stage:
     """Staged tilt about the lip, dwell per step, hold, return upright."""
     rate = math.radians(max_rate_deg_s) if max_rate_deg_s else DEFAULT_OMEGA_MAX
-    return Serial(f"pour into {target}", [
-        StagedPour(f"pour into {target} / tilt and hold", target, math.radians(tilt_deg), duration_s, rate),
-    ])
+    return Serial(
+        f"pour into {target}",
+        [
+            StagedPour(f"pour into {target} / tilt and hold", target, math.radians(tilt_deg), duration_s, rate),
+        ],
+    )
 
 
 def place(scene: PlanningScene, settings: PlannerSettings, target: str | None = None) -> Stage:
@@ -64,21 +78,27 @@ def place(scene: PlanningScene, settings: PlannerSettings, target: str | None = 
     s = settings
     where = target or "original spot"
     into = target if target and scene.objects[target].spec.is_container else None
-    return Serial(f"place {where}", [
-        JointConnector(f"place {where} / move to pre-place"),
-        CartesianMove(f"place {where} / descend", (0, 0, -1), s.lift_height, frame="world"),
-        PlaceGenerator(f"place {where} / place poses", target_id=target),
-        OpenGripper(f"place {where} / release", inside=into),
-        CartesianMove(f"place {where} / retreat", (0, 0, -1), s.retreat_distance, frame="tool"),
-    ])
+    return Serial(
+        f"place {where}",
+        [
+            JointConnector(f"place {where} / move to pre-place"),
+            CartesianMove(f"place {where} / descend", (0, 0, -1), s.lift_height, frame="world"),
+            PlaceGenerator(f"place {where} / place poses", target_id=target),
+            OpenGripper(f"place {where} / release", inside=into),
+            CartesianMove(f"place {where} / retreat", (0, 0, -1), s.retreat_distance, frame="tool"),
+        ],
+    )
 
 
 def go_to_safe_pose(scene: PlanningScene, settings: PlannerSettings) -> Stage:
     """Connect to the safe pose."""
-    return Serial("go_to_safe_pose", [
-        JointConnector("go_to_safe_pose / move"),
-        SafePoseGenerator("go_to_safe_pose / safe pose"),
-    ])
+    return Serial(
+        "go_to_safe_pose",
+        [
+            JointConnector("go_to_safe_pose / move"),
+            SafePoseGenerator("go_to_safe_pose / safe pose"),
+        ],
+    )
 
 
 TEMPLATES: dict[str, Callable[..., Stage]] = {

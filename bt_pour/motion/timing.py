@@ -9,6 +9,7 @@ joint's velocity and acceleration and every task-space rate (TCP speed, tilt rat
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,8 +30,14 @@ class TimingLimits:
     dt: float = 0.01
 
     @classmethod
-    def for_robot(cls, urdf_velocity: np.ndarray, velocity_scaling: float = 0.5, acceleration: float = 3.0,
-                  jerk: float = 30.0, dt: float = 0.01) -> TimingLimits:
+    def for_robot(
+        cls,
+        urdf_velocity: np.ndarray,
+        velocity_scaling: float = 0.5,
+        acceleration: float = 3.0,
+        jerk: float = 30.0,
+        dt: float = 0.01,
+    ) -> TimingLimits:
         """Limits from the URDF velocities and a velocity-scaling factor in (0, 1]."""
         if not 0.0 < velocity_scaling <= 1.0:
             raise ValueError("velocity_scaling must be in (0, 1]")
@@ -38,7 +45,9 @@ class TimingLimits:
         return cls(np.asarray(urdf_velocity, float) * velocity_scaling, np.full(n, acceleration), np.full(n, jerk), dt)
 
 
-def _ruckig(start: np.ndarray, goal: np.ndarray, vmax, amax, jmax) -> RuckigTrajectory:
+def _ruckig(
+    start: np.ndarray, goal: np.ndarray, vmax: Sequence[float], amax: Sequence[float], jmax: Sequence[float]
+) -> RuckigTrajectory:
     n = len(start)
     inp = InputParameter(n)
     inp.current_position = start.tolist()
@@ -101,8 +110,11 @@ class HermitePath:
         seg = np.linalg.norm(np.diff(self.p, axis=0), axis=1)
         self.s = np.concatenate([[0.0], np.cumsum(seg)])
         self.length = float(self.s[-1])
-        self.m = np.gradient(self.p, self.s, axis=0, edge_order=1) if len(self.p) > 2 else np.tile(
-            (self.p[-1] - self.p[0]) / max(self.length, 1e-12), (len(self.p), 1))
+        self.m = (
+            np.gradient(self.p, self.s, axis=0, edge_order=1)
+            if len(self.p) > 2
+            else np.tile((self.p[-1] - self.p[0]) / max(self.length, 1e-12), (len(self.p), 1))
+        )
 
     def evaluate(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q(s), dq/ds, d2q/ds2 at arc lengths s."""
@@ -176,8 +188,9 @@ def parametrize(pieces: list[PathPiece], joint_names: list[str], lim: TimingLimi
             p, v, acc = time_dense(piece, lim)
         else:
             p, v, acc = time_polyline(piece.waypoints, lim)
-        segments.append(TimedSegment(piece.stage, piece.kind, count - 1, count - 1 + len(p), piece.tilt_allowed,
-                                     piece.event))
+        segments.append(
+            TimedSegment(piece.stage, piece.kind, count - 1, count - 1 + len(p), piece.tilt_allowed, piece.event)
+        )
         qs.append(p)
         qds.append(v)
         qdds.append(acc)

@@ -60,8 +60,12 @@ class Trajectory:
             "duration_s": round(self.duration, 3),
             "samples": int(len(self.t)),
             "segments": [
-                {"stage": s.stage, "kind": s.kind, "t_start": round(float(self.t[s.i0]), 3),
-                 "t_end": round(float(self.t[s.i1]), 3)}
+                {
+                    "stage": s.stage,
+                    "kind": s.kind,
+                    "t_start": round(float(self.t[s.i0]), 3),
+                    "t_end": round(float(self.t[s.i1]), 3),
+                }
                 for s in self.segments
             ],
         }

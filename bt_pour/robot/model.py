@@ -91,7 +91,9 @@ class RobotModel:
 
     def within_limits(self, q: np.ndarray, tol: float = 1e-9) -> bool:
         """Whether q lies within the position limits."""
-        return bool(np.all(q >= self.model.lowerPositionLimit - tol) and np.all(q <= self.model.upperPositionLimit + tol))
+        return bool(
+            np.all(q >= self.model.lowerPositionLimit - tol) and np.all(q <= self.model.upperPositionLimit + tol)
+        )
 
     def wrap_to_limits(self, q: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray | None:
         """Shift joints by multiples of 2*pi into their limits; None if impossible.
@@ -123,7 +125,9 @@ def _finger_geometry_ids(model: pin.Model, geom: pin.GeometryModel) -> dict[str,
     return out
 
 
-def load_robot(urdf_path: Path | None = None, srdf_path: Path | None = None, spec: RobotSpec | None = None) -> RobotModel:
+def load_robot(
+    urdf_path: Path | None = None, srdf_path: Path | None = None, spec: RobotSpec | None = None
+) -> RobotModel:
     """Load the UF850 URDF into pinocchio with its collision proxies and the SRDF's disabled pairs."""
     urdf_path = Path(urdf_path or default_urdf_path())
     srdf_path = Path(srdf_path or default_srdf_path())

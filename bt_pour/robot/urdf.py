@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -55,7 +56,12 @@ def segment(a: tuple[float, float, float], b: tuple[float, float, float], radius
     ]
 
 
-def axis_housing(radius: float, length: float, xyz=(0.0, 0.0, 0.0), rpy=(0.0, 0.0, 0.0)) -> Proxy:
+def axis_housing(
+    radius: float,
+    length: float,
+    xyz: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    rpy: tuple[float, float, float] = (0.0, 0.0, 0.0),
+) -> Proxy:
     """A joint housing: a cylinder about the link's local z (its joint axis)."""
     return Proxy("cylinder", (radius, length), xyz, rpy)
 
@@ -71,8 +77,10 @@ def link_proxies(spec: RobotSpec) -> dict[str, list[Proxy]]:
         "link_base": [Proxy("cylinder", (0.09, 0.26), (0.0, 0.0, 0.13))],
         "link1": [axis_housing(0.08, 0.20, (0.0, 0.0, -0.03))],
         "link2": [axis_housing(0.08, 0.19), *segment((0, 0, 0), upper_arm, 0.06), axis_housing(0.075, 0.17, upper_arm)],
-        "link3": [*segment((0, 0, 0), (wrist[0], 0, 0), 0.065),
-                  *segment((wrist[0], 0, 0), (wrist[0], wrist[1] - 0.09, 0), 0.055)],
+        "link3": [
+            *segment((0, 0, 0), (wrist[0], 0, 0), 0.065),
+            *segment((wrist[0], 0, 0), (wrist[0], wrist[1] - 0.09, 0), 0.055),
+        ],
         "link4": [axis_housing(0.055, 0.10, (0.0, 0.0, -0.05))],
         "link5": [axis_housing(0.05, 0.12), *segment((0, 0, 0), (0, flange[1] * 0.8, 0), 0.045)],
         "link6": [axis_housing(0.042, 0.03, (0.0, 0.0, -0.015), (0.0, 0.0, half_pi * 0))],
@@ -88,7 +96,7 @@ def finger_proxy(side: str, opening: float) -> Proxy:
     return Proxy("box", (FINGER_DEPTH, FINGER_THICKNESS, z1 - z0), (0.0, y, (z0 + z1) / 2))
 
 
-def _fmt(values) -> str:
+def _fmt(values: Iterable[float]) -> str:
     return " ".join(f"{v:.9g}" for v in values)
 
 
@@ -125,9 +133,11 @@ def build_urdf(spec: RobotSpec) -> str:
         out.append(_link_xml(name, proxies.get(name, [])))
     for jname, jt in spec.joints.items():
         out.append(
-            f'  <joint name="{jname}" type="revolute">\n    <parent link="{jt.parent}"/>\n    <child link="{jt.child}"/>\n'
+            f'  <joint name="{jname}" type="revolute">\n'
+            f'    <parent link="{jt.parent}"/>\n    <child link="{jt.child}"/>\n'
             f'    <origin xyz="{_fmt(jt.xyz)}" rpy="{_fmt(jt.rpy)}"/>\n    <axis xyz="0 0 1"/>\n'
-            f'    <limit lower="{jt.lower:.9g}" upper="{jt.upper:.9g}" velocity="{jt.velocity:.9g}" effort="{jt.effort:.9g}"/>\n'
+            f'    <limit lower="{jt.lower:.9g}" upper="{jt.upper:.9g}" '
+            f'velocity="{jt.velocity:.9g}" effort="{jt.effort:.9g}"/>\n'
             "  </joint>\n"
         )
     fixed = [

@@ -16,7 +16,8 @@ import pinocchio as pin
 
 from bt_pour.robot.model import RobotModel
 from bt_pour.robot.urdf import FINGER_LINKS
-from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.scene.description import SceneObject
+from bt_pour.scene.planning_scene import ObjectState, PlanningScene
 
 # Proxies float this far above their support so an object resting on the table is not "in collision".
 SUPPORT_GAP = 0.001
@@ -35,7 +36,7 @@ class Contact:
         return {"body_a": self.body_a, "body_b": self.body_b}
 
 
-def object_geometry(obj) -> tuple[coal.CollisionGeometry, pin.SE3]:
+def object_geometry(obj: ObjectState | SceneObject) -> tuple[coal.CollisionGeometry, pin.SE3]:
     """Coal shape of an object's proxy and its placement relative to the object frame (base centre)."""
     spec = obj.spec if hasattr(obj, "spec") else obj
     h = spec.proxy_height

@@ -55,7 +55,9 @@ class SceneObject(BaseModel):
     yaw: float = 0.0
     radius: Annotated[float, Field(gt=0, le=0.5)] | None = None
     height: Annotated[float, Field(gt=0, le=1.0)] | None = None
-    size: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] | None = None
+    size: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] | None = (
+        None
+    )
     material: Material | None = None
     fill: Annotated[float, Field(ge=0, le=1)] = 0.0
     color: str | None = None

@@ -12,6 +12,7 @@ import hashlib
 import hmac
 import math
 import secrets
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -72,8 +73,14 @@ class VerificationReport:
 class VerifiedTrajectory:
     """A trajectory the verifier accepted, bound to one scene revision. Only `Verifier` can make one."""
 
-    def __init__(self, token: object, trajectory: Trajectory, revision: SceneRevision, report: VerificationReport,
-                 scene: PlanningScene) -> None:
+    def __init__(
+        self,
+        token: object,
+        trajectory: Trajectory,
+        revision: SceneRevision,
+        report: VerificationReport,
+        scene: PlanningScene,
+    ) -> None:
         if token is not _TOKEN:
             raise TypeError("only the Verifier can construct a VerifiedTrajectory")
         self.trajectory = trajectory
@@ -105,7 +112,9 @@ class Verifier:
         report = self.check(traj, scene)
         if not report.ok:
             first = min(report.failures, key=lambda f: f.evidence.get("t", 0.0))
-            raise FailureError(first.model_copy(update={"evidence": {**first.evidence, "all_failures": len(report.failures)}}))
+            raise FailureError(
+                first.model_copy(update={"evidence": {**first.evidence, "all_failures": len(report.failures)}})
+            )
         return VerifiedTrajectory(_TOKEN, traj, scene.revision, report, scene.copy())
 
     # -- checks -----------------------------------------------------------------------------------
@@ -135,8 +144,15 @@ class Verifier:
         if len(bad):
             k, j = bad[0]
             bound = lo[j] if q[k, j] < lo[j] else hi[j]
-            self._add(rep, "joint limit exceeded", stage_at(k), joint=names[j], value=round(float(q[k, j]), 5),
-                      bound=round(float(bound), 5), t=round(float(t[k]), 3))
+            self._add(
+                rep,
+                "joint limit exceeded",
+                stage_at(k),
+                joint=names[j],
+                value=round(float(q[k, j]), 5),
+                bound=round(float(bound), 5),
+                t=round(float(t[k]), 3),
+            )
 
         # Velocity, discontinuities and acceleration from the samples themselves.
         if len(q) > 1:
@@ -148,22 +164,39 @@ class Verifier:
             if len(bad):
                 k, j = bad[0]
                 if ratio[k, j] > 3.0:
-                    self._add(rep, "discontinuity: the position jumps between samples", stage_at(k + 1),
-                              joint=names[j], jump_rad=round(float(q[k + 1, j] - q[k, j]), 5),
-                              t=round(float(t[k + 1]), 3))
+                    self._add(
+                        rep,
+                        "discontinuity: the position jumps between samples",
+                        stage_at(k + 1),
+                        joint=names[j],
+                        jump_rad=round(float(q[k + 1, j] - q[k, j]), 5),
+                        t=round(float(t[k + 1]), 3),
+                    )
                 else:
-                    self._add(rep, "joint velocity limit exceeded", stage_at(k), joint=names[j],
-                              value=round(float(vel[k, j]), 4), bound=round(float(self.limits.velocity[j]), 4),
-                              t=round(float(t[k]), 3))
+                    self._add(
+                        rep,
+                        "joint velocity limit exceeded",
+                        stage_at(k),
+                        joint=names[j],
+                        value=round(float(vel[k, j]), 4),
+                        bound=round(float(self.limits.velocity[j]), 4),
+                        t=round(float(t[k]), 3),
+                    )
             if len(q) > 2:
                 acc = np.diff(vel, axis=0) / dt[1:]
                 amax = self.limits.acceleration * s.acceleration_tolerance
                 bad = np.argwhere(np.abs(acc) > amax)
                 if len(bad) and not any("discontinuity" in f.message for f in rep.failures):
                     k, j = bad[0]
-                    self._add(rep, "joint acceleration limit exceeded", stage_at(k + 1), joint=names[j],
-                              value=round(float(acc[k, j]), 3), bound=round(float(self.limits.acceleration[j]), 3),
-                              t=round(float(t[k + 1]), 3))
+                    self._add(
+                        rep,
+                        "joint acceleration limit exceeded",
+                        stage_at(k + 1),
+                        joint=names[j],
+                        value=round(float(acc[k, j]), 3),
+                        bound=round(float(self.limits.acceleration[j]), 3),
+                        t=round(float(t[k + 1]), 3),
+                    )
         for a, b in zip(traj.segments[:-1], traj.segments[1:], strict=True):
             if b.i0 != a.i1:
                 self._add(rep, "discontinuity: segments do not join", b.stage, t=round(float(t[b.i0]), 3))
@@ -172,7 +205,9 @@ class Verifier:
         rep.ok = not rep.failures
         return rep
 
-    def _replay(self, traj: Trajectory, scene: PlanningScene, rep: VerificationReport, stage_at) -> None:
+    def _replay(
+        self, traj: Trajectory, scene: PlanningScene, rep: VerificationReport, stage_at: Callable[[int], str]
+    ) -> None:
         """Collisions, singularity and tilt at densely spaced configurations, segment by segment."""
         s = self.settings
         m, d, fid = self.robot.model, self.data, self.robot.tcp_frame
@@ -193,9 +228,14 @@ class Verifier:
                     rep.max_tilt_outside_pour_deg = max(rep.max_tilt_outside_pour_deg, tilt)
                     if tilt > math.degrees(s.tilt_bound) and not tilted:
                         tilted = True
-                        self._add(rep, "held container tilted outside a pour stage", seg.stage,
-                                  tilt_deg=round(tilt, 2), bound_deg=round(math.degrees(s.tilt_bound), 2),
-                                  t=round(float(traj.t[k]), 3))
+                        self._add(
+                            rep,
+                            "held container tilted outside a pour stage",
+                            seg.stage,
+                            tilt_deg=round(tilt, 2),
+                            bound_deg=round(math.degrees(s.tilt_bound), 2),
+                            t=round(float(traj.t[k]), 3),
+                        )
                 if prev_q is not None:
                     jstep = float(np.max(np.abs(q - prev_q)))
                     pstep = float(np.linalg.norm(tcp.translation - prev_p))
@@ -210,14 +250,21 @@ class Verifier:
                     if world.in_collision(qp) and not collided:
                         collided = True
                         c = world.contacts(qp)
-                        self._add(rep, "collision", seg.stage, contacts=[x.as_dict() for x in c],
-                                  t=round(float(traj.t[k]), 3))
+                        self._add(
+                            rep, "collision", seg.stage, contacts=[x.as_dict() for x in c], t=round(float(traj.t[k]), 3)
+                        )
                     mu = self.robot.manipulability(qp, d)
                     rep.min_manipulability = min(rep.min_manipulability, mu)
                     if mu < s.min_manipulability and not singular:
                         singular = True
-                        self._add(rep, "near-singular configuration", seg.stage, manipulability=round(mu, 5),
-                                  bound=s.min_manipulability, t=round(float(traj.t[k]), 3))
+                        self._add(
+                            rep,
+                            "near-singular configuration",
+                            seg.stage,
+                            manipulability=round(mu, 5),
+                            bound=s.min_manipulability,
+                            t=round(float(traj.t[k]), 3),
+                        )
                     if s.clearance:
                         dist, _ = world.clearance(qp)
                         rep.clearance_t.append(float(traj.t[k]))
@@ -230,8 +277,9 @@ class Verifier:
 
     @staticmethod
     def _add(rep: VerificationReport, message: str, stage: str, **evidence: Any) -> None:
-        rep.failures.append(Failure(code=FailureCode.VerificationFailed, stage=f"verify: {stage}", message=message,
-                                    evidence=evidence))
+        rep.failures.append(
+            Failure(code=FailureCode.VerificationFailed, stage=f"verify: {stage}", message=message, evidence=evidence)
+        )
 
     def _fail(self, rep: VerificationReport, message: str, stage: str) -> VerificationReport:
         self._add(rep, message, stage)

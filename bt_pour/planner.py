@@ -56,9 +56,14 @@ class PlanOutcome:
 class MotionPlanner:
     """Builds the stage tree of a template, searches it, times the best solution and verifies it."""
 
-    def __init__(self, robot: RobotModel, settings: PlannerSettings | None = None,
-                 limits: TimingLimits | None = None, verifier_settings: VerifierSettings | None = None,
-                 max_verification_attempts: int = 3) -> None:
+    def __init__(
+        self,
+        robot: RobotModel,
+        settings: PlannerSettings | None = None,
+        limits: TimingLimits | None = None,
+        verifier_settings: VerifierSettings | None = None,
+        max_verification_attempts: int = 3,
+    ) -> None:
         self.robot = robot
         self.settings = settings or PlannerSettings()
         self.limits = limits or TimingLimits.for_robot(robot.velocity_limit)
@@ -66,21 +71,36 @@ class MotionPlanner:
         self.verifier = Verifier(robot, self.limits, vs)
         self.max_verification_attempts = max_verification_attempts
 
-    def plan(self, template: str, args: dict[str, Any], scene: PlanningScene, q_start: np.ndarray, seed: int = 0,
-             **kw: Any) -> PlanOutcome:
+    def plan(
+        self, template: str, args: dict[str, Any], scene: PlanningScene, q_start: np.ndarray, seed: int = 0, **kw: Any
+    ) -> PlanOutcome:
         """Plan one skill from the current state."""
         stage = build(template, scene, self.settings, **args)
         return self.plan_stage(stage, scene, q_start, seed, **kw)
 
-    def plan_sequence(self, steps: list[tuple[str, dict[str, Any]]], scene: PlanningScene, q_start: np.ndarray,
-                      seed: int = 0, **kw: Any) -> PlanOutcome:
+    def plan_sequence(
+        self,
+        steps: list[tuple[str, dict[str, Any]]],
+        scene: PlanningScene,
+        q_start: np.ndarray,
+        seed: int = 0,
+        **kw: Any,
+    ) -> PlanOutcome:
         """Plan several skills as one serial container (backtracking across them) and verify the whole."""
         stage = Serial("task", [build(t, scene, self.settings, **a) for t, a in steps])
         return self.plan_stage(stage, scene, q_start, seed, **kw)
 
-    def plan_stage(self, stage: Stage, scene: PlanningScene, q_start: np.ndarray, seed: int = 0,
-                   faults: FaultInjector | None = None, cancel: threading.Event | None = None,
-                   progress: Callable[[str], None] | None = None, deadline_s: float = 20.0) -> PlanOutcome:
+    def plan_stage(
+        self,
+        stage: Stage,
+        scene: PlanningScene,
+        q_start: np.ndarray,
+        seed: int = 0,
+        faults: FaultInjector | None = None,
+        cancel: threading.Event | None = None,
+        progress: Callable[[str], None] | None = None,
+        deadline_s: float = 20.0,
+    ) -> PlanOutcome:
         """Search, time and verify; failures come back as data naming the stage."""
         t0 = time.perf_counter()
         ctx = PlanContext(self.robot, self.settings, seed=seed, faults=faults, cancel=cancel, progress=progress)
@@ -102,12 +122,15 @@ class MotionPlanner:
                     if attempts >= self.max_verification_attempts:
                         break
                     continue
-                return PlanOutcome(True, vt, None, ctx.report(), time.perf_counter() - t0, sol.labels,
-                                   ctx.collision_checks, attempts)
+                return PlanOutcome(
+                    True, vt, None, ctx.report(), time.perf_counter() - t0, sol.labels, ctx.collision_checks, attempts
+                )
         except FailureError as exc:
             failure = exc.failure
         if failure is None:
-            failure = ctx.deepest_failure() or Failure(code=FailureCode.PlanningFailed, stage=stage.name,
-                                                       message="no solution")
-        return PlanOutcome(False, None, failure, ctx.report(), time.perf_counter() - t0, [],
-                           ctx.collision_checks, attempts)
+            failure = ctx.deepest_failure() or Failure(
+                code=FailureCode.PlanningFailed, stage=stage.name, message="no solution"
+            )
+        return PlanOutcome(
+            False, None, failure, ctx.report(), time.perf_counter() - t0, [], ctx.collision_checks, attempts
+        )
