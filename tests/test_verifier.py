@@ -138,15 +138,27 @@ def test_tilting_the_held_cup_outside_a_pour_is_rejected(planner, robot, good):
     assert "held container tilted outside a pour stage" in reasons
 
 
-def test_near_singular_configurations_are_rejected(planner, good):
+def test_near_singular_configurations_are_rejected_in_task_space_moves(planner, good):
     scene, vt = good
     traj = vt.trajectory
-    # Stretch the wrist straight (q5 = 0) during the first connection.
-    seg = traj.segments[0]
+    # Stretch the wrist straight (q5 -> 0) during the approach, a Cartesian move.
+    seg = next(s for s in traj.segments if s.kind == "cartesian")
     q = traj.q.copy()
     q[seg.i0 : seg.i1 + 1, 4] = np.linspace(q[seg.i0, 4], 0.0, seg.i1 - seg.i0 + 1)
     q[seg.i1 + 1 :, 4] = 0.0
     assert "near-singular configuration" in _reasons(planner, _copy(traj, q), scene)
+
+
+def test_a_joint_space_move_may_pass_through_a_singularity(planner, robot):
+    scene = load("t1")
+    a = np.array([0.3, 0.4, -1.2, 0.0, -0.6, 0.0])
+    b = np.array([0.3, 0.4, -1.2, 0.0, 0.6, 0.0])  # q5 crosses 0 on the way
+    from bt_pour.motion.path import PathPiece
+    from bt_pour.motion.timing import parametrize
+
+    traj = parametrize([PathPiece("move", "connect", np.array([a, b]), dense=False)], robot.joint_names, planner.limits)
+    rep = planner.verifier.check(traj, scene)
+    assert rep.ok, rep.failures
 
 
 def test_backend_refuses_unverified_tampered_and_stale(planner, good):

@@ -54,6 +54,8 @@ class JointSpacePlanner:
         upper: np.ndarray,
         resolution: float = math.radians(1.0),
         simplify_time: float = 0.05,
+        range: float | None = 1.0,  # noqa: A002 - OMPL's name for the extension step
+        window: float | None = math.pi,
     ) -> None:
         self.is_valid_q = is_valid
         self.lower = np.asarray(lower, dtype=float)
@@ -61,7 +63,23 @@ class JointSpacePlanner:
         self.dim = len(self.lower)
         self.resolution = resolution
         self.simplify_time = simplify_time
+        self.range = range
+        self.window = window
         self.checks = 0
+
+    def bounds(self, start: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Sampling bounds: the limits, narrowed for joints that turn more than a revolution.
+
+        A joint with a 4 pi range is sampled only within `window` of the span between start
+        and goal: the other revolutions add volume but no way around obstacles.
+        """
+        lo, hi = self.lower.copy(), self.upper.copy()
+        if self.window is None:
+            return lo, hi
+        wide = (hi - lo) > 2 * math.pi + 1e-6
+        lo[wide] = np.maximum(lo[wide], np.minimum(start, goal)[wide] - self.window)
+        hi[wide] = np.minimum(hi[wide], np.maximum(start, goal)[wide] + self.window)
+        return lo, hi
 
     def _valid(self, x: np.ndarray) -> bool:
         self.checks += 1
@@ -88,9 +106,10 @@ class JointSpacePlanner:
 
         space = ob.RealVectorStateSpace(self.dim)
         bounds = ob.RealVectorBounds(self.dim)
+        lo, hi = self.bounds(start, goal)
         for i in range(self.dim):
-            bounds.setLow(i, float(self.lower[i]))
-            bounds.setHigh(i, float(self.upper[i]))
+            bounds.setLow(i, float(lo[i]))
+            bounds.setHigh(i, float(hi[i]))
         space.setBounds(bounds)
         si = ob.SpaceInformation(space)
         dim = self.dim
@@ -103,6 +122,8 @@ class JointSpacePlanner:
         pdef = ob.ProblemDefinition(si)
         pdef.setStartAndGoalStates(s, g)
         planner = og.RRTConnect(si)
+        if self.range is not None:
+            planner.setRange(self.range)
         planner.setProblemDefinition(pdef)
         planner.setup()
         status = planner.solve(ob.timedPlannerTerminationCondition(timeout))
@@ -126,14 +147,6 @@ class JointConnector(Connector):
             )
         s = ctx.settings
         robot = ctx.robot
-        if np.sign(a.q[4]) != np.sign(b.q[4]):
-            raise fail(
-                FailureCode.PlanningFailed,
-                "the goal is in the other wrist branch (through a singularity)",
-                stage=self.name,
-                q5_start=round(float(a.q[4]), 3),
-                q5_goal=round(float(b.q[4]), 3),
-            )
         if holds_container(a.scene):
             piece = self._connect_upright(a, b, ctx)
         else:
@@ -155,6 +168,12 @@ class JointConnector(Connector):
 
     def _connect_upright(self, a: PlanState, b: PlanState, ctx: PlanContext) -> PathPiece:
         s = ctx.settings
+        if ctx.ik.branches(a.q)[1] != ctx.ik.branches(b.q)[1]:
+            raise fail(
+                FailureCode.PlanningFailed,
+                "keeping the container upright, the goal's wrist branch is unreachable (q5 = 0 lies between)",
+                stage=self.name,
+            )
         chart = UprightChart(ctx.ik, a.scene.held.tcp_to_object, math.copysign(1.0, a.q[4]))
         xa, xb = chart.encode(a.q), chart.encode(b.q)
         xb[3] = xa[3] + (xb[3] - xa[3] + math.pi) % (2 * math.pi) - math.pi

@@ -120,33 +120,38 @@ class PlanContext:
         return float(self.rng.uniform(0.0, scale)) if self.seed else 0.0
 
     def validity(self, scene: PlanningScene) -> Callable[[np.ndarray], bool]:
-        """q -> whether q is collision-free and away from singularities in this scene."""
-        world = self.world(scene)
+        """q -> whether q is collision-free in this scene (with the planning padding)."""
+        return self.world(scene).is_valid
+
+    def solve_ik(
+        self, pose: pin.SE3, state: PlanState, max_solutions: int = 2, stats: dict[str, int] | None = None
+    ) -> list[np.ndarray]:
+        """Valid IK solutions for a TCP pose, nearest first, with the start's elbow and wrist branch first.
+
+        Solutions away from singularities are required (the pose is a stage boundary where a
+        Cartesian move starts or ends). With a container in the hand only the start's wrist branch
+        is allowed: the upright chart cannot cross q5 = 0. `stats` accumulates how many poses were
+        kinematically reachable and how many solutions collisions rejected, so generators can tell
+        "out of reach" (TargetUnreachable) from "reachable but blocked" (PlanningFailed).
+        """
+        world = self.world(state.scene)
         robot, data, mu = self.robot, self.ik.data, self.settings.min_manipulability
 
         def valid(q: np.ndarray) -> bool:
             return world.is_valid(q) and robot.manipulability(q, data) >= mu
 
-        return valid
-
-    def solve_ik(
-        self, pose: pin.SE3, state: PlanState, max_solutions: int = 2, stats: dict[str, int] | None = None
-    ) -> list[np.ndarray]:
-        """Valid IK solutions for a TCP pose in the start state's wrist branch, nearest first.
-
-        Every plan stays in the wrist branch (sign of q5) it starts in: crossing q5 = 0 would pass
-        through the wrist singularity. `stats` accumulates how many poses were kinematically
-        reachable and how many solutions collisions rejected, so generators can tell "out of
-        reach" (TargetUnreachable) from "reachable but blocked" (PlanningFailed).
-        """
-        res = self.ik.solve(pose, state.q, self.validity(state.scene), self.rng, max_solutions=8)
-        branch = np.sign(state.q[4]) or 1.0
+        res = self.ik.solve(pose, state.q, valid, self.rng, max_solutions=8)
         if stats is not None:
             stats["poses"] = stats.get("poses", 0) + 1
             reachable = bool(res.solutions) or res.rejected_by_collision > 0
             stats["reachable"] = stats.get("reachable", 0) + int(reachable)
             stats["blocked"] = stats.get("blocked", 0) + res.rejected_by_collision
-        return [q for q in res.solutions if np.sign(q[4]) == branch][:max_solutions]
+        elbow, wrist = self.ik.branches(state.q)
+        sols = res.solutions
+        if state.scene.held is not None and state.scene.objects[state.scene.held.object_id].spec.is_container:
+            sols = [q for q in sols if self.ik.branches(q)[1] == wrist]
+        sols = sorted(sols, key=lambda q: (self.ik.branches(q) != (elbow, wrist), float(np.linalg.norm(q - state.q))))
+        return sols[:max_solutions]
 
     def unreachable(self, stage: str, what: str, stats: dict[str, int], target_xyz: Sequence[float]) -> FailureError:
         """The right failure when a generator found no valid IK: blocked by obstacles, or out of reach."""

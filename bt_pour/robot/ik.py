@@ -93,6 +93,15 @@ class IKSolver:
         r1 = np.array([w[0] - pivot[0], w[2] - pivot[2]])
         return 1.0 if (r0[0] * r1[1] - r0[1] * r1[0]) > 0 else -1.0
 
+    def branches(self, q: np.ndarray) -> tuple[float, float]:
+        """(elbow, wrist) branch signs of a configuration; each changes only through a singularity.
+
+        The elbow branch flips where the arm is stretched straight, the wrist branch where q5 = 0.
+        """
+        phi0 = math.atan2(self.b[1], self.b[0]) - math.atan2(self.a[1], self.a[0])
+        elbow = math.sin(self.s3 * q[2] + phi0)
+        return (1.0 if elbow >= 0 else -1.0), (1.0 if q[4] >= 0 else -1.0)
+
     # -- closed form ---------------------------------------------------------------------------
     def closed_form(self, target: pin.SE3) -> list[np.ndarray]:
         """Up to eight unpolished candidates for a TCP pose (no limits, no collision)."""

@@ -253,7 +253,10 @@ class Verifier:
                         self._add(
                             rep, "collision", seg.stage, contacts=[x.as_dict() for x in c], t=round(float(traj.t[k]), 3)
                         )
-                    mu = self.robot.manipulability(qp, d)
+                    # Singularities matter where the motion is defined in task space (Cartesian
+                    # moves, tilts) and at stage boundaries; a joint-space move may pass through one.
+                    task_space = seg.kind in ("cartesian", "pour") or k in (seg.i0, seg.i1)
+                    mu = self.robot.manipulability(qp, d) if task_space else math.inf
                     rep.min_manipulability = min(rep.min_manipulability, mu)
                     if mu < s.min_manipulability and not singular:
                         singular = True
