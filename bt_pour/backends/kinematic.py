@@ -64,7 +64,7 @@ class KinematicBackend(Backend):
                 delay = traj.t[k] / self.speed - (time.perf_counter() - t0)
                 if delay > 0:
                     time.sleep(delay)
-            if progress is not None and k % 25 == 0:
+            if progress is not None and k % 100 == 0:
                 progress(float(traj.t[k]), traj.duration)
         self.executed.append(vt.digest)
         return ExecutionResult(True, traj.duration, self.q.copy())

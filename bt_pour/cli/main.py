@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from bt_pour.cli import plan
+from bt_pour.cli import plan, serve
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -14,6 +14,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="bt-pour", description="Safe, language-guided pouring with a UF850.")
     sub = parser.add_subparsers(dest="command", required=True)
     plan.add_parser(sub)
+    serve.add_parser(sub)
     return parser
 
 

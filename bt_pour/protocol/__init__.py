@@ -1,0 +1,1 @@
+"""Protocol layer: skill manifests, generated contracts, three-stage validation, tool runtime, MCP server, audit."""

@@ -1,0 +1,138 @@
+"""Contracts generated from a manifest: JSON Schema (draft 2020-12) in and out, and a pydantic model."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, create_model
+
+from bt_pour.protocol.manifest import ParameterSpec, SkillManifest
+
+DRAFT = "https://json-schema.org/draft/2020-12/schema"
+_JSON_TYPES = {
+    "object_id": "string",
+    "number": "number",
+    "integer": "integer",
+    "boolean": "boolean",
+    "string": "string",
+}
+_PY_TYPES: dict[str, Any] = {"object_id": str, "number": float, "integer": int, "boolean": bool, "string": str}
+
+
+def parameter_schema(p: ParameterSpec, bounds: bool = True) -> dict[str, Any]:
+    """JSON Schema of one parameter; `bounds=False` leaves the numeric bounds to the range stage."""
+    s: dict[str, Any] = {"type": _JSON_TYPES[p.type]}
+    if p.description:
+        s["description"] = p.description + (f" ({p.unit})" if p.unit else "")
+    if p.type == "object_id":
+        s["minLength"] = 1
+        s["pattern"] = r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$"
+    if p.enum is not None:
+        s["enum"] = p.enum
+    if bounds:
+        for key, js in (
+            ("minimum", "minimum"),
+            ("maximum", "maximum"),
+            ("exclusive_minimum", "exclusiveMinimum"),
+            ("exclusive_maximum", "exclusiveMaximum"),
+        ):
+            v = getattr(p, key)
+            if v is not None:
+                s[js] = v
+    if p.default is not None:
+        s["default"] = p.default
+    return s
+
+
+def input_schema(m: SkillManifest, bounds: bool = True) -> dict[str, Any]:
+    """The tool's input schema (MCP `inputSchema`): no extra fields, required ones listed."""
+    props = {name: parameter_schema(p, bounds) for name, p in m.parameters.items()}
+    if m.actuating and m.template is not None:
+        props["dry_run"] = {
+            "type": "boolean",
+            "default": False,
+            "description": "plan and verify only; return a plan_id for execute_plan",
+        }
+    return {
+        "$schema": DRAFT,
+        "type": "object",
+        "properties": props,
+        "required": [n for n, p in m.parameters.items() if p.required],
+        "additionalProperties": False,
+    }
+
+
+FAILURE_SCHEMA: dict[str, Any] = {
+    "type": "object",
+    "properties": {
+        "code": {
+            "type": "string",
+            "enum": [
+                "SchemaInvalid",
+                "OutOfRange",
+                "UnknownObject",
+                "PreconditionFailed",
+                "Ambiguous",
+                "TargetUnreachable",
+                "PlanningFailed",
+                "VerificationFailed",
+                "ExecutionFailed",
+                "Cancelled",
+                "Busy",
+            ],
+        },
+        "stage": {"type": ["string", "null"]},
+        "field": {"type": ["string", "null"]},
+        "message": {"type": "string"},
+        "evidence": {"type": "object"},
+    },
+    "required": ["code", "message"],
+}
+
+
+def output_schema(m: SkillManifest) -> dict[str, Any]:
+    """The structured result every call of this tool returns (MCP `outputSchema`)."""
+    props: dict[str, Any] = {
+        "ok": {"type": "boolean"},
+        "tool": {"type": "string", "const": m.name},
+        "failure": FAILURE_SCHEMA,
+        "scene_revision": {"type": "string"},
+    }
+    if m.actuating:
+        props |= {
+            "executed": {"type": "boolean"},
+            "plan_id": {"type": "string"},
+            "summary": {"type": "object", "description": "stages, duration_s, min_clearance_m, verification"},
+            "stages": {"type": "array", "items": {"type": "object"}},
+            "planning_time_s": {"type": "number"},
+            "execution_time_s": {"type": "number"},
+            "trajectory_sha256": {"type": "string"},
+        }
+    else:
+        props["data"] = {"type": "object"}
+    return {"$schema": DRAFT, "type": "object", "properties": props, "required": ["ok", "tool"]}
+
+
+def arguments_model(m: SkillManifest) -> type[BaseModel]:
+    """A pydantic model of the tool's arguments for in-process calls (same bounds, no extra fields)."""
+    fields: dict[str, Any] = {}
+    for name, p in m.parameters.items():
+        kw: dict[str, Any] = {"description": p.description or None}
+        for key, pyd in (
+            ("minimum", "ge"),
+            ("maximum", "le"),
+            ("exclusive_minimum", "gt"),
+            ("exclusive_maximum", "lt"),
+        ):
+            if getattr(p, key) is not None:
+                kw[pyd] = getattr(p, key)
+        typ = _PY_TYPES[p.type]
+        if p.required:
+            fields[name] = (typ, Field(..., **kw))
+        else:
+            fields[name] = (typ | None, Field(p.default, **kw))
+    if m.actuating and m.template is not None:
+        fields["dry_run"] = (bool, Field(False))
+    model = create_model(f"{m.name.title().replace('_', '')}Arguments", __config__=ConfigDict(extra="forbid"), **fields)
+    model.__doc__ = m.description
+    return model

@@ -1,0 +1,112 @@
+"""Skill manifests (skills/*.yaml): one per tool, the single source of truth for its contract."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+ParamType = Literal["object_id", "number", "integer", "boolean", "string"]
+ToolKind = Literal["read_only", "actuating", "configuring", "stop"]
+PRECONDITIONS = {"gripper_empty", "holding", "holding_container", "above_target"}
+
+
+class ReferenceSpec(BaseModel):
+    """What a scene-reference parameter may point at."""
+
+    model_config = ConfigDict(extra="forbid")
+    classes: list[str] | None = None
+    container: bool = False
+    graspable: bool = False
+    not_held: bool = False
+
+
+class ParameterSpec(BaseModel):
+    """One typed, bounded parameter."""
+
+    model_config = ConfigDict(extra="forbid")
+    type: ParamType
+    description: str = ""
+    unit: str | None = None
+    minimum: float | None = None
+    maximum: float | None = None
+    exclusive_minimum: float | None = None
+    exclusive_maximum: float | None = None
+    default: Any = None
+    enum: list[Any] | None = None
+    optional: bool = False
+    reference: ReferenceSpec | None = None
+
+    @model_validator(mode="after")
+    def _consistent(self) -> ParameterSpec:
+        if self.reference is not None and self.type != "object_id":
+            raise ValueError("only object_id parameters may carry a reference spec")
+        bounds = (self.minimum, self.maximum, self.exclusive_minimum, self.exclusive_maximum)
+        if any(b is not None for b in bounds) and self.type not in ("number", "integer"):
+            raise ValueError("bounds apply to number and integer parameters only")
+        return self
+
+    @property
+    def required(self) -> bool:
+        """Whether a call must give it."""
+        return not self.optional and self.default is None
+
+
+class SkillManifest(BaseModel):
+    """A tool: description, parameters, preconditions, whether it moves the robot, what it binds to."""
+
+    model_config = ConfigDict(extra="forbid")
+    name: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
+    description: str
+    kind: ToolKind
+    template: str | None = None
+    handler: str | None = None
+    parameters: dict[str, ParameterSpec] = Field(default_factory=dict)
+    preconditions: list[str] = Field(default_factory=list)
+    source: str | None = None
+
+    @model_validator(mode="after")
+    def _binding(self) -> SkillManifest:
+        if (self.template is None) == (self.handler is None):
+            raise ValueError("give exactly one of template (a stage template) or handler (a built-in)")
+        unknown = set(self.preconditions) - PRECONDITIONS
+        if unknown:
+            raise ValueError(f"unknown preconditions {sorted(unknown)}; known: {sorted(PRECONDITIONS)}")
+        return self
+
+    @property
+    def read_only(self) -> bool:
+        """Whether the tool only reads."""
+        return self.kind == "read_only"
+
+    @property
+    def actuating(self) -> bool:
+        """Whether the tool moves the robot."""
+        return self.kind == "actuating"
+
+
+class ManifestError(ValueError):
+    """A manifest that cannot be used: names the file and the problem."""
+
+
+def default_skill_dirs() -> list[Path]:
+    """The repository's skills/ folder."""
+    return [Path(__file__).resolve().parents[2] / "skills"]
+
+
+def load_manifests(dirs: list[Path] | None = None) -> dict[str, SkillManifest]:
+    """Every manifest in the folders (later folders may add skills, not redefine them)."""
+    out: dict[str, SkillManifest] = {}
+    for d in dirs or default_skill_dirs():
+        for path in sorted(Path(d).glob("*.yaml")):
+            try:
+                data = yaml.safe_load(path.read_text())
+                m = SkillManifest.model_validate({**data, "source": str(path)})
+            except (yaml.YAMLError, ValidationError, TypeError) as exc:
+                raise ManifestError(f"{path}: {exc}") from None
+            if m.name in out:
+                raise ManifestError(f"{path}: skill {m.name!r} is already defined in {out[m.name].source}")
+            out[m.name] = m
+    return out

@@ -1,0 +1,327 @@
+"""The tool runtime: the one door to the planner. Validates, plans, verifies, executes, audits.
+
+Every call returns a structured result (`ok`, `tool`, `failure` or data) and leaves one audit
+record; nothing raises to the caller. Actuating calls run one at a time (`Busy` otherwise);
+`stop` is always accepted. `dry_run` calls return a plan ticket that `execute_plan` runs later
+if the scene revision still matches and the ticket has not expired.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+import uuid
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from bt_pour.backends.base import Backend
+from bt_pour.backends.kinematic import KinematicBackend
+from bt_pour.failures import Failure, FailureCode, FailureError
+from bt_pour.motion.context import FaultInjector
+from bt_pour.motion.safe_pose import SAFE_Q
+from bt_pour.planner import MotionPlanner
+from bt_pour.protocol.audit import AuditLog
+from bt_pour.protocol.manifest import SkillManifest, load_manifests
+from bt_pour.protocol.validation import Validator
+from bt_pour.robot.model import RobotModel, default_robot
+from bt_pour.scene.planning_scene import PlanningScene, builtin_scene_path
+from bt_pour.scene.summary import find, scene_facts
+from bt_pour.verify.verifier import VerifiedTrajectory
+
+Progress = Callable[[float, float | None, str], None]
+Confirm = Callable[[str, dict[str, Any]], bool]
+
+
+@dataclass
+class PlanTicket:
+    """A verified plan waiting for execute_plan."""
+
+    plan_id: str
+    tool: str
+    verified: VerifiedTrajectory
+    summary: dict[str, Any]
+    expires: float
+
+
+class ToolRuntime:
+    """Runs tool calls against one live scene and one bound backend."""
+
+    def __init__(
+        self,
+        scene: PlanningScene,
+        backend: Backend | None = None,
+        robot: RobotModel | None = None,
+        registry: dict[str, SkillManifest] | None = None,
+        skill_dirs: list[Path] | None = None,
+        planner: MotionPlanner | None = None,
+        audit: AuditLog | None = None,
+        preflight: bool = False,
+        confirm: Confirm | None = None,
+        ticket_ttl_s: float = 300.0,
+        faults: FaultInjector | None = None,
+    ) -> None:
+        self.robot = robot or default_robot()
+        self.scene = scene
+        self.backend = backend or KinematicBackend()
+        self.registry = registry or load_manifests(skill_dirs)
+        self.validator = Validator(self.registry, self.robot)
+        self.planner = planner or MotionPlanner(self.robot)
+        self.audit = audit
+        self.preflight = preflight
+        self.confirm = confirm
+        self.ticket_ttl_s = ticket_ttl_s
+        self.faults = faults
+        self.tickets: dict[str, PlanTicket] = {}
+        self._busy = threading.Lock()
+        self._cancel = threading.Event()
+        self._attempts: dict[str, int] = {}
+        self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
+
+    # -- listing ----------------------------------------------------------------------------------
+    def tools(self, read_only: bool = False) -> list[SkillManifest]:
+        """Manifests this session may list."""
+        return [m for m in self.registry.values() if m.read_only or not read_only]
+
+    # -- calling ----------------------------------------------------------------------------------
+    def call(
+        self,
+        name: Any,
+        arguments: Any = None,
+        session: str = "local",
+        read_only: bool = False,
+        progress: Progress | None = None,
+    ) -> dict[str, Any]:
+        """Run one call; always returns a structured result and writes one audit record."""
+        t0 = time.perf_counter()
+        record: dict[str, Any] = {"session": session, "tool": name, "arguments": arguments}
+        try:
+            result = self._call(name, arguments, read_only, progress, record)
+        except FailureError as exc:
+            result = self._failed(name, exc.failure)
+        except Exception as exc:  # noqa: BLE001 - last line: a bug becomes a structured failure, not a traceback
+            result = self._failed(
+                name,
+                Failure(
+                    code=FailureCode.ExecutionFailed, stage="runtime", message=f"internal error ({type(exc).__name__})"
+                ),
+            )
+        result["scene_revision"] = str(self.scene.revision)
+        record.setdefault(
+            "validation",
+            "ok"
+            if result["ok"]
+            or "failure" not in result
+            or result["failure"]["stage"] not in ("schema", "range", "reference", "precondition")
+            else result["failure"],
+        )
+        record["result"] = "ok" if result["ok"] else result["failure"]["code"]
+        if not result["ok"]:
+            record["failure"] = result["failure"]
+        record["duration_s"] = round(time.perf_counter() - t0, 4)
+        if self.audit is not None:
+            self.audit.append(record)
+        return result
+
+    def _failed(self, name: Any, failure: Failure) -> dict[str, Any]:
+        return {
+            "ok": False,
+            "tool": name if isinstance(name, str) else str(name),
+            "failure": failure.model_dump(mode="json"),
+        }
+
+    def _call(
+        self, name: Any, arguments: Any, read_only: bool, progress: Progress | None, record: dict[str, Any]
+    ) -> dict[str, Any]:
+        m = self.registry.get(name) if isinstance(name, str) else None
+        if m is not None and m.kind == "stop":
+            return self._stop()
+        if read_only and m is not None and not m.read_only:
+            raise FailureError(
+                Failure(
+                    code=FailureCode.PreconditionFailed,
+                    stage="session",
+                    field="/name",
+                    message=f"this session is read-only; {name} is not available",
+                )
+            )
+        if m is not None and m.read_only:
+            call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
+            return self._read_only(call.manifest, call.arguments)
+        if not self._busy.acquire(blocking=False):
+            raise FailureError(
+                Failure(
+                    code=FailureCode.Busy,
+                    stage="runtime",
+                    message="another actuating call is running; try again when it ends",
+                )
+            )
+        try:
+            self._cancel.clear()
+            call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
+            m = call.manifest
+            if m.handler == "setup_scene":
+                return self._setup_scene(call.arguments["scene"])
+            if m.handler == "execute_plan":
+                return self._execute_ticket(call.arguments["plan_id"], progress, record)
+            return self._actuate(m, call.arguments, call.dry_run, progress, record)
+        finally:
+            self._busy.release()
+
+    # -- handlers ---------------------------------------------------------------------------------
+    def _read_only(self, m: SkillManifest, args: dict[str, Any]) -> dict[str, Any]:
+        if m.handler == "get_scene":
+            data = scene_facts(self.scene)
+            data["joint_state"] = [round(float(v), 5) for v in self.backend.joint_state()]
+        elif m.handler == "find_objects":
+            data = {"matches": find(self.scene, **args)}
+        else:
+            raise FailureError(
+                Failure(code=FailureCode.ExecutionFailed, stage="runtime", message=f"no built-in handler {m.handler!r}")
+            )
+        return {"ok": True, "tool": m.name, "data": data}
+
+    def _stop(self) -> dict[str, Any]:
+        self._cancel.set()
+        self.backend.stop()
+        return {
+            "ok": True,
+            "tool": "stop",
+            "data": {"stopped": True, "joint_state": self.backend.joint_state().round(5).tolist()},
+        }
+
+    def _setup_scene(self, name: str) -> dict[str, Any]:
+        self.scene = PlanningScene.load(builtin_scene_path(name))
+        if isinstance(self.backend, KinematicBackend):
+            self.backend.q = SAFE_Q.copy()
+        self.tickets.clear()
+        return {"ok": True, "tool": "setup_scene", "data": scene_facts(self.scene)}
+
+    def _actuate(
+        self, m: SkillManifest, args: dict[str, Any], dry_run: bool, progress: Progress | None, record: dict[str, Any]
+    ) -> dict[str, Any]:
+        seed = self._attempts.get(m.name, 0)
+        self._attempts[m.name] = seed + 1
+        if progress:
+            progress(0.0, None, f"planning {m.name}")
+        self.planner_entries += 1
+        outcome = self.planner.plan(
+            m.template,
+            args,
+            self.scene,
+            self.backend.joint_state(),
+            seed=seed,
+            faults=self.faults,
+            cancel=self._cancel,
+            progress=(lambda msg: progress(0.0, None, msg)) if progress else None,
+        )
+        record["stages"] = outcome.stages
+        record["planning_time_s"] = round(outcome.planning_time_s, 4)
+        if not outcome.ok:
+            return {
+                "ok": False,
+                "tool": m.name,
+                "failure": outcome.failure.model_dump(mode="json"),
+                "stages": outcome.stages,
+                "planning_time_s": outcome.planning_time_s,
+            }
+        vt = outcome.verified
+        record["trajectory_sha256"] = vt.digest
+        summary = self._summary(outcome)
+        base = {
+            "tool": m.name,
+            "stages": outcome.stages,
+            "planning_time_s": round(outcome.planning_time_s, 4),
+            "summary": summary,
+            "trajectory_sha256": vt.digest,
+        }
+        if dry_run:
+            ticket = PlanTicket(uuid.uuid4().hex[:16], m.name, vt, summary, time.time() + self.ticket_ttl_s)
+            self.tickets[ticket.plan_id] = ticket
+            return {"ok": True, **base, "executed": False, "plan_id": ticket.plan_id}
+        return {**base, **self._execute(m.name, vt, summary, progress)}
+
+    def _execute_ticket(self, plan_id: str, progress: Progress | None, record: dict[str, Any]) -> dict[str, Any]:
+        ticket = self.tickets.get(plan_id)
+        if ticket is None:
+            raise FailureError(
+                Failure(
+                    code=FailureCode.PreconditionFailed,
+                    stage="plan ticket",
+                    field="/plan_id",
+                    message=f"no plan {plan_id!r} (unknown, already executed, or the scene was reset)",
+                )
+            )
+        if time.time() > ticket.expires:
+            del self.tickets[plan_id]
+            raise FailureError(
+                Failure(
+                    code=FailureCode.PreconditionFailed,
+                    stage="plan ticket",
+                    field="/plan_id",
+                    message=f"plan {plan_id} expired; plan again",
+                )
+            )
+        if ticket.verified.revision != self.scene.revision:
+            raise FailureError(
+                Failure(
+                    code=FailureCode.PreconditionFailed,
+                    stage="plan ticket",
+                    field="/plan_id",
+                    message=f"the scene changed since plan {plan_id} was made; plan again",
+                    evidence={
+                        "planned_revision": str(ticket.verified.revision),
+                        "current_revision": str(self.scene.revision),
+                    },
+                )
+            )
+        del self.tickets[plan_id]
+        record["trajectory_sha256"] = ticket.verified.digest
+        return {
+            "tool": "execute_plan",
+            "plan_id": plan_id,
+            "summary": ticket.summary,
+            **self._execute(ticket.tool, ticket.verified, ticket.summary, progress),
+        }
+
+    def _execute(
+        self, tool: str, vt: VerifiedTrajectory, summary: dict[str, Any], progress: Progress | None
+    ) -> dict[str, Any]:
+        if self.confirm is not None and not self.confirm(tool, summary):
+            return {
+                "ok": False,
+                "executed": False,
+                "failure": Failure(
+                    code=FailureCode.Cancelled, stage="confirmation", message="the user declined; nothing moved"
+                ).model_dump(mode="json"),
+            }
+        if self.preflight:
+            sim = KinematicBackend(q0=self.backend.joint_state())
+            res = sim.run(vt, self.scene.copy())
+            if not res.ok:
+                return {"ok": False, "executed": False, "failure": res.failure.model_dump(mode="json")}
+        t0 = time.perf_counter()
+        cb = (lambda t, total: progress(t, total, f"executing {tool}")) if progress else None
+        res = self.backend.run(vt, self.scene, cb)
+        out: dict[str, Any] = {"ok": res.ok, "executed": res.ok, "execution_time_s": round(time.perf_counter() - t0, 4)}
+        if not res.ok:
+            out["failure"] = res.failure.model_dump(mode="json")
+        return out
+
+    @staticmethod
+    def _summary(outcome: Any) -> dict[str, Any]:
+        vt = outcome.verified
+        return {
+            "stages": [s["stage"] for s in outcome.stages if s["kind"] not in ("serial",) and s["succeeded"]],
+            "choices": outcome.choices,
+            "duration_s": round(vt.trajectory.duration, 3),
+            "verification": vt.report.as_dict(),
+            "scene_revision": str(vt.revision),
+        }
+
+    def current_q(self) -> np.ndarray:
+        """The backend's joint state."""
+        return self.backend.joint_state()

@@ -1,0 +1,205 @@
+"""Three-stage validation of a tool call; the first failure wins and nothing reaches the planner.
+
+1. schema: the tool exists, arguments are an object of the right types, required fields, no extras;
+2. range: every numeric bound of the manifest;
+3. reference and preconditions: ids exist in the current scene with a fitting class, the target is
+   not the held object, the gripper state fits.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import jsonschema
+import numpy as np
+
+from bt_pour.failures import FailureCode, fail
+from bt_pour.protocol.contracts import input_schema
+from bt_pour.protocol.manifest import ParameterSpec, SkillManifest
+from bt_pour.robot.model import RobotModel
+from bt_pour.scene.planning_scene import PlanningScene
+
+
+@dataclass
+class ValidatedCall:
+    """A call that passed all three stages, with defaults filled in."""
+
+    manifest: SkillManifest
+    arguments: dict[str, Any]
+    dry_run: bool = False
+
+
+class Validator:
+    """Validates calls against a manifest registry and the live scene."""
+
+    def __init__(self, registry: dict[str, SkillManifest], robot: RobotModel | None = None) -> None:
+        self.registry = registry
+        self.robot = robot
+        self._validators = {
+            name: jsonschema.Draft202012Validator(input_schema(m, bounds=False)) for name, m in registry.items()
+        }
+
+    def validate(
+        self, name: object, arguments: object, scene: PlanningScene, q: np.ndarray | None = None
+    ) -> ValidatedCall:
+        """Return the validated call or raise FailureError (SchemaInvalid, OutOfRange, UnknownObject, ...)."""
+        if not isinstance(name, str) or name not in self.registry:
+            raise fail(
+                FailureCode.SchemaInvalid,
+                f"unknown tool {name!r}; known: {', '.join(sorted(self.registry))}",
+                stage="schema",
+                field="/name",
+            )
+        m = self.registry[name]
+        args = {} if arguments is None else arguments
+        if not isinstance(args, dict):
+            raise fail(FailureCode.SchemaInvalid, "arguments must be an object", stage="schema", field="/arguments")
+        self._schema(name, args)
+        self._range(m, args)
+        filled = {k: (args[k] if k in args else p.default) for k, p in m.parameters.items()}
+        filled = {k: v for k, v in filled.items() if v is not None}
+        self._references(m, filled, scene, q)
+        return ValidatedCall(m, filled, bool(args.get("dry_run", False)))
+
+    def _schema(self, name: str, args: dict) -> None:
+        errors = sorted(self._validators[name].iter_errors(args), key=lambda e: (list(e.absolute_path), e.message))
+        if errors:
+            e = errors[0]
+            path = "/" + "/".join(str(p) for p in e.absolute_path)
+            if e.validator == "additionalProperties":
+                extra = sorted(set(args) - set(self._validators[name].schema["properties"]))
+                path, msg = f"/{extra[0]}", f"unexpected field {extra[0]!r} (allowed: "
+                msg += ", ".join(self._validators[name].schema["properties"]) + ")"
+            elif e.validator == "required":
+                missing = e.message.split("'")[1] if "'" in e.message else "?"
+                path, msg = f"/{missing}", f"required field {missing!r} is missing"
+            else:
+                msg = e.message
+            raise fail(FailureCode.SchemaInvalid, msg, stage="schema", field=path)
+        for key, value in args.items():
+            if isinstance(value, float) and not math.isfinite(value):
+                raise fail(FailureCode.SchemaInvalid, f"{key} must be a finite number", stage="schema", field=f"/{key}")
+
+    @staticmethod
+    def _range(m: SkillManifest, args: dict) -> None:
+        for key, p in m.parameters.items():
+            if key not in args or p.type not in ("number", "integer"):
+                continue
+            v = float(args[key])
+            for bound, ok, word in _bounds(p):
+                if not ok(v, bound):
+                    raise fail(
+                        FailureCode.OutOfRange,
+                        f"{key} = {v:g}{' ' + p.unit if p.unit else ''} must be {word} {bound:g}",
+                        stage="range",
+                        field=f"/{key}",
+                        value=v,
+                        bound=bound,
+                    )
+
+    def _references(self, m: SkillManifest, args: dict, scene: PlanningScene, q: np.ndarray | None) -> None:
+        held = scene.held.object_id if scene.held else None
+        for key, p in m.parameters.items():
+            if p.reference is None or key not in args:
+                continue
+            oid = args[key]
+            if oid not in scene.objects:
+                raise fail(
+                    FailureCode.UnknownObject,
+                    f"no object {oid!r} in the scene (known: {', '.join(sorted(scene.objects))})",
+                    stage="reference",
+                    field=f"/{key}",
+                )
+            spec = scene.objects[oid].spec
+            r = p.reference
+            if r.classes and spec.object_class not in r.classes:
+                raise fail(
+                    FailureCode.PreconditionFailed,
+                    f"{oid} is a {spec.object_class}; {m.name} {key} must be one of {', '.join(r.classes)}",
+                    stage="reference",
+                    field=f"/{key}",
+                )
+            if r.container and not spec.is_container:
+                raise fail(
+                    FailureCode.PreconditionFailed,
+                    f"{oid} ({spec.object_class}) is not a container",
+                    stage="reference",
+                    field=f"/{key}",
+                )
+            if r.graspable and not spec.is_graspable:
+                raise fail(
+                    FailureCode.PreconditionFailed,
+                    f"{oid} ({spec.object_class}) cannot be grasped",
+                    stage="reference",
+                    field=f"/{key}",
+                )
+            if r.not_held and oid == held:
+                raise fail(
+                    FailureCode.PreconditionFailed,
+                    f"{oid} is the object being held",
+                    stage="reference",
+                    field=f"/{key}",
+                )
+            if r.graspable and oid == held:
+                raise fail(
+                    FailureCode.PreconditionFailed,
+                    f"{oid} is already in the gripper",
+                    stage="reference",
+                    field=f"/{key}",
+                )
+        for pre in m.preconditions:
+            self._precondition(pre, m, args, scene, q)
+
+    def _precondition(self, pre: str, m: SkillManifest, args: dict, scene: PlanningScene, q: np.ndarray | None) -> None:
+        held = scene.held.object_id if scene.held else None
+        if pre == "gripper_empty" and held is not None:
+            raise fail(
+                FailureCode.PreconditionFailed,
+                f"{m.name} needs an empty gripper; holding {held}",
+                stage="precondition",
+                field="gripper",
+            )
+        if pre == "holding" and held is None:
+            raise fail(
+                FailureCode.PreconditionFailed,
+                f"{m.name} needs an object in the gripper",
+                stage="precondition",
+                field="gripper",
+            )
+        if pre == "holding_container":
+            if held is None or not scene.objects[held].spec.is_container:
+                what = f"holding {held}, not a container" if held else "holding nothing"
+                raise fail(
+                    FailureCode.PreconditionFailed,
+                    f"{m.name} needs a container in the gripper ({what})",
+                    stage="precondition",
+                    field="gripper",
+                )
+        if pre == "above_target" and self.robot is not None and q is not None and held is not None:
+            target = scene.objects[args["target"]]
+            src = scene.objects[held].spec
+            pose = self.robot.tcp_pose(q) * scene.held.tcp_to_object
+            lip_xy = pose.translation[:2]
+            d = float(np.linalg.norm(lip_xy - target.pose.translation[:2]))
+            reach = target.spec.footprint_radius + 2 * src.footprint_radius + 0.02
+            if d > reach or pose.translation[2] < target.top_z:
+                raise fail(
+                    FailureCode.PreconditionFailed,
+                    f"{m.name} needs the source held over {target.spec.id}; call move_to_pour first",
+                    stage="precondition",
+                    field="/target",
+                    distance_m=round(d, 3),
+                )
+
+
+def _bounds(p: ParameterSpec):  # noqa: ANN202 - a small private helper yielding (bound, check, word)
+    if p.minimum is not None:
+        yield p.minimum, lambda v, b: v >= b, "at least"
+    if p.maximum is not None:
+        yield p.maximum, lambda v, b: v <= b, "at most"
+    if p.exclusive_minimum is not None:
+        yield p.exclusive_minimum, lambda v, b: v > b, "greater than"
+    if p.exclusive_maximum is not None:
+        yield p.exclusive_maximum, lambda v, b: v < b, "less than"

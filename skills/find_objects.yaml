@@ -1,0 +1,21 @@
+name: find_objects
+description: Objects matching every given filter (class, colour, material, empty/full), with their side of the table as seen by the robot.
+kind: read_only
+handler: find_objects
+parameters:
+  object_class:
+    type: string
+    description: object class, e.g. cup, bowl, fruit
+    optional: true
+  color:
+    type: string
+    description: colour name, e.g. red
+    optional: true
+  material:
+    type: string
+    description: material held, e.g. water, coffee_beans
+    optional: true
+  empty:
+    type: boolean
+    description: only empty (true) or only non-empty (false) containers
+    optional: true

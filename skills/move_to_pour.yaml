@@ -1,0 +1,17 @@
+name: move_to_pour
+description: Carry the held container upright to a pose whose lip is above the target's opening, ready to tilt.
+kind: actuating
+template: move_to_pour
+parameters:
+  target:
+    type: object_id
+    description: the container to pour into
+    reference: {container: true, not_held: true}
+  tilt_deg:
+    type: number
+    unit: deg
+    description: tilt the coming pour will use (checked ahead)
+    minimum: 0
+    maximum: 135
+    default: 100
+preconditions: [holding_container]
