@@ -25,6 +25,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--port", type=int, default=8765)
     p.add_argument("--scene", default=str(builtin_scene_path("default")))
     p.add_argument("--backend", choices=["kinematic"], default="kinematic")
+    p.add_argument(
+        "--realtime",
+        type=float,
+        default=0.0,
+        metavar="SPEED",
+        help="pace the kinematic backend at SPEED x real time (0: as fast as possible)",
+    )
     p.add_argument("--token", help="bearer token required on every HTTP request (mandatory off loopback)")
     p.add_argument("--read-only", action="store_true", help="list and accept only read-only tools")
     p.add_argument("--preflight", action="store_true", help="run every motion on the kinematic backend first")
@@ -54,7 +61,11 @@ def run(args: argparse.Namespace) -> int:
 
         dirs = default_skill_dirs() + [Path(d) for d in args.skills]
     runtime = ToolRuntime(
-        scene, KinematicBackend(), audit=AuditLog(log_path), preflight=args.preflight, skill_dirs=dirs
+        scene,
+        KinematicBackend(speed=args.realtime),
+        audit=AuditLog(log_path),
+        preflight=args.preflight,
+        skill_dirs=dirs,
     )
     server = build_server(
         runtime,

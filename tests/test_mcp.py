@@ -1,0 +1,219 @@
+"""The MCP server driven by the real MCP client over stdio and streamable HTTP."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import anyio
+import httpx2
+from mcp.client.session import ClientSession
+from mcp.client.stdio import StdioServerParameters, stdio_client
+from mcp.client.streamable_http import streamable_http_client
+
+from bt_pour.protocol.audit import read_log
+from tests.conftest import ROOT
+
+T1 = [
+    ("pick", {"object": "cup_A"}),
+    ("move_to_pour", {"target": "cup_B"}),
+    ("pour", {"target": "cup_B", "tilt_deg": 100, "duration_s": 1.0}),
+    ("place", {}),
+]
+
+
+def serve_args(*extra: str) -> list[str]:
+    return ["-m", "bt_pour.cli.main", "serve", "--scene", "scenes/t1.yaml", *extra]
+
+
+async def _stdio_session(fn, *extra: str):
+    params = StdioServerParameters(
+        command=sys.executable, args=serve_args(*extra), cwd=str(ROOT), env={"PATH": os.environ.get("PATH", "")}
+    )
+    async with stdio_client(params) as (r, w), ClientSession(r, w) as s:
+        await s.initialize()
+        return await fn(s)
+
+
+def run_stdio(fn, *extra: str):
+    return anyio.run(_stdio_session, fn, *extra)
+
+
+def test_stdio_lists_tools_with_schemas_and_annotations():
+    async def go(s):
+        return (await s.list_tools()).tools
+
+    tools = {t.name: t for t in run_stdio(go)}
+    assert set(tools) >= {"pick", "pour", "get_scene", "stop", "execute_plan"}
+    pour = tools["pour"]
+    assert pour.input_schema["additionalProperties"] is False
+    assert pour.input_schema["properties"]["tilt_deg"]["maximum"] == 135
+    assert pour.output_schema["properties"]["ok"]["type"] == "boolean"
+    assert tools["get_scene"].annotations.read_only_hint is True
+    assert tools["pick"].annotations.read_only_hint is False and tools["pick"].annotations.destructive_hint is True
+
+
+def test_stdio_t1_end_to_end_with_progress_and_structured_failures(tmp_path):
+    log = tmp_path / "audit.jsonl"
+    seen = []
+
+    async def go(s):
+        out = []
+
+        async def progress(p, total, message):
+            seen.append(message)
+
+        for name, args in T1:
+            out.append(await s.call_tool(name, args, progress_callback=progress))
+        out.append(await s.call_tool("pour", {"target": "cup_B", "tilt_deg": 300}))
+        out.append(await s.call_tool("pick", {"object": "ghost"}))
+        out.append(await s.call_tool("pick", {"object": "cup_A", "joint1": 3.0}))
+        return out
+
+    results = run_stdio(go, "--audit-log", str(log))
+    for r in results[:4]:
+        assert not r.is_error, r.structured_content
+        assert r.structured_content["ok"] and r.structured_content["executed"]
+        assert json.loads(r.content[0].text)["ok"]
+    codes = [r.structured_content["failure"]["code"] for r in results[4:]]
+    assert codes == ["OutOfRange", "UnknownObject", "SchemaInvalid"]
+    assert all(r.is_error for r in results[4:])
+    assert any(m and m.startswith("planning") for m in seen) and any(m and m.startswith("executing") for m in seen)
+    records = read_log(log)
+    assert [r["tool"] for r in records] == [c[0] for c in T1] + ["pour", "pick", "pick"]
+
+
+def test_read_only_server_lists_and_accepts_only_read_only_tools():
+    async def go(s):
+        tools = [t.name for t in (await s.list_tools()).tools]
+        res = await s.call_tool("pick", {"object": "cup_A"})
+        scene = await s.call_tool("get_scene", {})
+        return tools, res, scene
+
+    tools, res, scene = run_stdio(go, "--read-only")
+    assert sorted(tools) == ["find_objects", "get_scene"]
+    assert res.is_error and "read-only" in res.structured_content["failure"]["message"]
+    assert scene.structured_content["ok"]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class HttpServer:
+    """A `bt-pour serve --transport http` subprocess on a free loopback port."""
+
+    def __init__(self, *extra: str) -> None:
+        self.port = _free_port()
+        self.url = f"http://127.0.0.1:{self.port}/mcp"
+        self.proc = subprocess.Popen(
+            [sys.executable, *serve_args("--transport", "http", "--port", str(self.port), *extra)],
+            cwd=ROOT,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            try:
+                with socket.create_connection(("127.0.0.1", self.port), timeout=0.2):
+                    return
+            except OSError:
+                if self.proc.poll() is not None:
+                    raise RuntimeError(self.proc.stderr.read()) from None
+                time.sleep(0.1)
+        raise RuntimeError("server did not start")
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+
+
+async def _http_session(url: str, fn, token: str | None = None):
+    headers = {"Authorization": f"Bearer {token}"} if token else {}
+    async with httpx2.AsyncClient(headers=headers, timeout=60) as client:
+        async with streamable_http_client(url, http_client=client) as (r, w), ClientSession(r, w) as s:
+            await s.initialize()
+            return await fn(s)
+
+
+def test_http_t1_end_to_end(tmp_path):
+    srv = HttpServer("--audit-log", str(tmp_path / "audit.jsonl"))
+    try:
+
+        async def go(s):
+            tools = [t.name for t in (await s.list_tools()).tools]
+            results = [await s.call_tool(n, a) for n, a in T1]
+            bad = await s.call_tool("pour", {"target": "cup_B", "tilt_deg": -5})
+            return tools, results, bad
+
+        tools, results, bad = anyio.run(_http_session, srv.url, go)
+        assert "pour" in tools
+        assert all(r.structured_content["ok"] for r in results)
+        assert bad.structured_content["failure"]["code"] == "OutOfRange"
+    finally:
+        srv.stop()
+
+
+def test_http_bearer_token_is_checked_on_every_request(tmp_path):
+    srv = HttpServer("--token", "s3cret", "--audit-log", str(tmp_path / "a.jsonl"))
+    try:
+        r = httpx2.post(srv.url, json={"jsonrpc": "2.0", "id": 1, "method": "ping"})
+        assert r.status_code == 401
+
+        async def go(s):
+            return (await s.call_tool("get_scene", {})).structured_content
+
+        assert anyio.run(_http_session, srv.url, go, "s3cret")["ok"]
+    finally:
+        srv.stop()
+
+
+def test_non_loopback_without_token_refuses_to_start():
+    r = subprocess.run(
+        [sys.executable, *serve_args("--transport", "http", "--host", "0.0.0.0")],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert r.returncode == 2 and "--token" in r.stderr
+
+
+def test_sigkill_mid_call_keeps_every_completed_record(tmp_path):
+    log = tmp_path / "audit.jsonl"
+    srv = HttpServer("--audit-log", str(log), "--realtime", "1.0")
+    try:
+
+        async def go(s):
+            await s.call_tool("get_scene", {})
+            await s.call_tool("find_objects", {"object_class": "cup"})
+            async with anyio.create_task_group() as tg:
+                tg.start_soon(s.call_tool, "pick", {"object": "cup_A"})  # several seconds at real time
+                await anyio.sleep(2.0)
+                os.kill(srv.proc.pid, signal.SIGKILL)
+                await anyio.sleep(0.5)
+                tg.cancel_scope.cancel()
+
+        try:
+            anyio.run(_http_session, srv.url, go)
+        except BaseException:  # noqa: BLE001, S110 - the connection dies with the server; that is the point
+            pass
+    finally:
+        srv.proc.wait(10)
+    assert srv.proc.returncode == -signal.SIGKILL
+    records = read_log(log)
+    assert [r["tool"] for r in records] == ["get_scene", "find_objects"]
+    assert all(line.endswith("}") for line in Path(log).read_text().splitlines())
