@@ -32,17 +32,17 @@ def serve_args(*extra: str) -> list[str]:
     return ["-m", "bt_pour.cli.main", "serve", "--scene", "scenes/t1.yaml", *extra]
 
 
-async def _stdio_session(fn, *extra: str):
+async def _stdio_session(fn, *extra: str, elicit=None):
     params = StdioServerParameters(
         command=sys.executable, args=serve_args(*extra), cwd=str(ROOT), env={"PATH": os.environ.get("PATH", "")}
     )
-    async with stdio_client(params) as (r, w), ClientSession(r, w) as s:
+    async with stdio_client(params) as (r, w), ClientSession(r, w, elicitation_callback=elicit) as s:
         await s.initialize()
         return await fn(s)
 
 
-def run_stdio(fn, *extra: str):
-    return anyio.run(_stdio_session, fn, *extra)
+def run_stdio(fn, *extra: str, elicit=None):
+    return anyio.run(lambda: _stdio_session(fn, *extra, elicit=elicit))
 
 
 def test_stdio_lists_tools_with_schemas_and_annotations():
@@ -217,3 +217,45 @@ def test_sigkill_mid_call_keeps_every_completed_record(tmp_path):
     records = read_log(log)
     assert [r["tool"] for r in records] == ["get_scene", "find_objects"]
     assert all(line.endswith("}") for line in Path(log).read_text().splitlines())
+
+
+def test_confirm_asks_the_user_and_moves_nothing_on_decline(tmp_path):
+    import mcp_types as types
+
+    asked = []
+
+    async def decline(ctx, params):
+        asked.append(params.message)
+        return types.ElicitResult(action="decline")
+
+    async def accept(ctx, params):
+        asked.append(params.message)
+        return types.ElicitResult(action="accept", content={"approve": True})
+
+    async def go(s):
+        first = await s.call_tool("pick", {"object": "cup_A"})
+        scene = await s.call_tool("get_scene", {})
+        return first, scene
+
+    first, scene = run_stdio(go, "--confirm", "--audit-log", str(tmp_path / "a.jsonl"), elicit=decline)
+    assert asked and "pick" in asked[0]
+    assert first.structured_content["failure"]["code"] == "Cancelled"
+    assert scene.structured_content["data"]["held"] is None
+    asked.clear()
+    first, scene = run_stdio(go, "--confirm", "--audit-log", str(tmp_path / "b.jsonl"), elicit=accept)
+    assert asked and first.structured_content["ok"] and scene.structured_content["data"]["held"] == "cup_A"
+
+
+def test_cancelling_a_call_stops_the_arm(tmp_path):
+    log = tmp_path / "audit.jsonl"
+
+    async def go(s):
+        with anyio.move_on_after(2.0):
+            await s.call_tool("pick", {"object": "cup_A"})
+        await anyio.sleep(0.5)
+        return await s.call_tool("get_scene", {})
+
+    scene = run_stdio(go, "--realtime", "1.0", "--audit-log", str(log))
+    assert scene.structured_content["data"]["held"] is None
+    results = {r["tool"]: r["result"] for r in read_log(log)}
+    assert results["pick"] == "Cancelled"

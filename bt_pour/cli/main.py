@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from bt_pour.cli import plan, serve
+from bt_pour.cli import audit, plan, serve
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -15,6 +15,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     plan.add_parser(sub)
     serve.add_parser(sub)
+    audit.add_parser(sub)
     return parser
 
 

@@ -82,9 +82,11 @@ def build_server(
         try:
             result = await anyio.to_thread.run_sync(
                 lambda: runtime.call(name, arguments, session=session, read_only=read_only, progress=progress),
-                abandon_on_cancel=False,
+                abandon_on_cancel=True,
             )
         except anyio.get_cancelled_exc_class():
+            # The client cancelled: stop planning and the arm now; the worker then returns Cancelled
+            # and writes its audit record.
             runtime.call("stop", {}, session=session)
             raise
         text = json.dumps(result, default=str)
