@@ -9,6 +9,11 @@ fi
 .venv/bin/python -m pip install --quiet --upgrade pip >/dev/null
 if [ "${1:-}" = "--test" ]; then
   .venv/bin/python -m pip install --quiet -e ".[test]"
+  # The official MCP Inspector CLI, a third-party client the tests drive the server with.
+  if [ ! -x .cache/inspector/node_modules/.bin/mcp-inspector ]; then
+    mkdir -p .cache/inspector
+    npm install --silent --no-audit --no-fund --prefix .cache/inspector @modelcontextprotocol/inspector@2.12.0
+  fi
 else
   .venv/bin/python -m pip install --quiet -e .
 fi

@@ -259,3 +259,32 @@ def test_cancelling_a_call_stops_the_arm(tmp_path):
     assert scene.structured_content["data"]["held"] is None
     results = {r["tool"]: r["result"] for r in read_log(log)}
     assert results["pick"] == "Cancelled"
+
+
+INSPECTOR = ROOT / ".cache" / "inspector" / "node_modules" / ".bin" / "mcp-inspector"
+
+
+def _inspector(*args: str) -> dict:
+    r = subprocess.run([str(INSPECTOR), "--cli", *args], cwd=ROOT, capture_output=True, text=True, timeout=180)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return json.loads(r.stdout[r.stdout.index("{"):])
+
+
+def test_mcp_inspector_cli_over_stdio(tmp_path):
+    serve = [str(ROOT / ".venv" / "bin" / "bt-pour"), "serve", "--scene", str(ROOT / "scenes" / "t1.yaml"),
+             "--audit-log", str(tmp_path / "a.jsonl")]
+    listed = _inspector(*serve, "--method", "tools/list")
+    assert {t["name"] for t in listed["tools"]} >= {"pick", "pour", "get_scene"}
+    res = _inspector(*serve, "--method", "tools/call", "--tool-name", "pick", "--tool-arg", "object=cup_A")
+    assert res["structuredContent"]["ok"] is True
+
+
+def test_mcp_inspector_cli_over_http(tmp_path):
+    srv = HttpServer("--audit-log", str(tmp_path / "a.jsonl"))
+    try:
+        listed = _inspector(srv.url, "--transport", "http", "--method", "tools/list")
+        assert len(listed["tools"]) == 10
+        res = _inspector(srv.url, "--transport", "http", "--method", "tools/call", "--tool-name", "get_scene")
+        assert res["structuredContent"]["data"]["scene"] == "t1"
+    finally:
+        srv.stop()
