@@ -267,12 +267,18 @@ INSPECTOR = ROOT / ".cache" / "inspector" / "node_modules" / ".bin" / "mcp-inspe
 def _inspector(*args: str) -> dict:
     r = subprocess.run([str(INSPECTOR), "--cli", *args], cwd=ROOT, capture_output=True, text=True, timeout=180)
     assert r.returncode == 0, r.stdout + r.stderr
-    return json.loads(r.stdout[r.stdout.index("{"):])
+    return json.loads(r.stdout[r.stdout.index("{") :])
 
 
 def test_mcp_inspector_cli_over_stdio(tmp_path):
-    serve = [str(ROOT / ".venv" / "bin" / "bt-pour"), "serve", "--scene", str(ROOT / "scenes" / "t1.yaml"),
-             "--audit-log", str(tmp_path / "a.jsonl")]
+    serve = [
+        str(ROOT / ".venv" / "bin" / "bt-pour"),
+        "serve",
+        "--scene",
+        str(ROOT / "scenes" / "t1.yaml"),
+        "--audit-log",
+        str(tmp_path / "a.jsonl"),
+    ]
     listed = _inspector(*serve, "--method", "tools/list")
     assert {t["name"] for t in listed["tools"]} >= {"pick", "pour", "get_scene"}
     res = _inspector(*serve, "--method", "tools/call", "--tool-name", "pick", "--tool-arg", "object=cup_A")

@@ -29,8 +29,7 @@ class SkillCall(PortsMixin, py_trees.behaviour.Behaviour):
     OUTPUT_PORTS: dict[str, PortInformation] = {}
     skill: str = ""
 
-    def __init__(self, name: str, executor: ToolExecutor, literals: dict[str, Any],
-                 slots: dict[str, str]) -> None:
+    def __init__(self, name: str, executor: ToolExecutor, literals: dict[str, Any], slots: dict[str, str]) -> None:
         super().__init__(name=name)
         self.executor = executor
         self.literals = dict(literals)
@@ -96,10 +95,15 @@ def skill_class(m: SkillManifest) -> type[SkillCall]:
     """A SkillCall subclass whose typed input ports are the manifest's parameters."""
     if m.name in _CLASSES:
         return _CLASSES[m.name]
-    ports = {k: PortInformation(data_type=_PORT_TYPES[p.type], required=False, description=p.description)
-             for k, p in m.parameters.items()}
-    cls = type(f"Skill_{m.name}", (SkillCall,), {"INPUT_PORTS": ports, "OUTPUT_PORTS": {}, "skill": m.name,
-                                                 "__doc__": m.description})
+    ports = {
+        k: PortInformation(data_type=_PORT_TYPES[p.type], required=False, description=p.description)
+        for k, p in m.parameters.items()
+    }
+    cls = type(
+        f"Skill_{m.name}",
+        (SkillCall,),
+        {"INPUT_PORTS": ports, "OUTPUT_PORTS": {}, "skill": m.name, "__doc__": m.description},
+    )
     _CLASSES[m.name] = cls
     return cls
 
@@ -150,8 +154,7 @@ class ForEach(py_trees.composites.Composite):
             self.current_child = self.children[0]
             self._start_item()
         child = self.children[0]
-        for node in child.tick():
-            yield node
+        yield from child.tick()
         if child.status == Status.SUCCESS:
             self.index += 1
             items = py_trees.blackboard.Blackboard.storage.get(self.items_key) or []

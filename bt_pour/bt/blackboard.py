@@ -26,8 +26,14 @@ class TaskState(BaseModel):
     duration_s: Annotated[float, Field(gt=0, le=10)] | None = None
 
 
-SLOT_TYPES: dict[str, str] = {"source": "object_id", "target": "object_id", "pour": "boolean",
-                              "sources": "list", "tilt_deg": "number", "duration_s": "number"}
+SLOT_TYPES: dict[str, str] = {
+    "source": "object_id",
+    "target": "object_id",
+    "pour": "boolean",
+    "sources": "list",
+    "tilt_deg": "number",
+    "duration_s": "number",
+}
 ID_SLOTS = {"source", "target"}
 
 
@@ -50,8 +56,7 @@ class TaskBlackboard:
         """Set one slot; raise FailureError (SchemaInvalid / UnknownObject) and change nothing if it is bad."""
         name = slot.removeprefix("task.")
         if name not in SLOT_TYPES:
-            raise fail(FailureCode.SchemaInvalid, f"no task slot {slot!r} (slots: {', '.join(SLOT_TYPES)})",
-                       field=slot)
+            raise fail(FailureCode.SchemaInvalid, f"no task slot {slot!r} (slots: {', '.join(SLOT_TYPES)})", field=slot)
         try:
             checked = TaskState.model_validate({name: value})
         except ValidationError as exc:

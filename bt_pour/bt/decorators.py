@@ -23,8 +23,9 @@ class Retry(py_trees.decorators.Decorator):
     With a `safe_pose` leaf the arm first goes through the verified safe pose.
     """
 
-    def __init__(self, name: str, child: py_trees.behaviour.Behaviour, attempts: int = 3,
-                 safe_pose: SkillCall | None = None) -> None:
+    def __init__(
+        self, name: str, child: py_trees.behaviour.Behaviour, attempts: int = 3, safe_pose: SkillCall | None = None
+    ) -> None:
         super().__init__(name=name, child=child)
         self.attempts = attempts
         self.safe_pose = safe_pose
@@ -42,8 +43,7 @@ class Retry(py_trees.decorators.Decorator):
         if self._recovering and self.safe_pose is not None:
             if self.status != Status.RUNNING:
                 self.initialise()
-            for node in self.safe_pose.tick():
-                yield node
+            yield from self.safe_pose.tick()
             if self.safe_pose.status == Status.RUNNING:
                 self.status = Status.RUNNING
                 yield self
@@ -81,8 +81,15 @@ class Retry(py_trees.decorators.Decorator):
 class SafePose(py_trees.decorators.Decorator):
     """Move through the verified safe pose before the child, after it, and/or when it fails."""
 
-    def __init__(self, name: str, child: py_trees.behaviour.Behaviour, safe_pose: SkillCall,
-                 before: bool = True, after: bool = False, on_failure: bool = False) -> None:
+    def __init__(
+        self,
+        name: str,
+        child: py_trees.behaviour.Behaviour,
+        safe_pose: SkillCall,
+        before: bool = True,
+        after: bool = False,
+        on_failure: bool = False,
+    ) -> None:
         super().__init__(name=name, child=child)
         self.safe_pose = safe_pose
         self.before, self.after, self.on_failure = before, after, on_failure
@@ -99,8 +106,7 @@ class SafePose(py_trees.decorators.Decorator):
         if self.status != Status.RUNNING:
             self.initialise()
         if self.phase in ("before", "after", "on_failure"):
-            for node in self.safe_pose.tick():
-                yield node
+            yield from self.safe_pose.tick()
             st = self.safe_pose.status
             if st == Status.RUNNING:
                 self.status = Status.RUNNING
@@ -117,8 +123,7 @@ class SafePose(py_trees.decorators.Decorator):
                     self.status = self.child_status
             yield self
             return
-        for node in self.decorated.tick():
-            yield node
+        yield from self.decorated.tick()
         st = self.decorated.status
         if st == Status.RUNNING:
             self.status = Status.RUNNING

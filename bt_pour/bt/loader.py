@@ -31,11 +31,27 @@ from bt_pour.failures import FailureError
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.protocol.validation import Validator
 
-KINDS = ("sequence", "selector", "parallel", "retry", "safe_pose", "timeout", "inverter", "skill", "condition",
-         "for_each", "include")
+KINDS = (
+    "sequence",
+    "selector",
+    "parallel",
+    "retry",
+    "safe_pose",
+    "timeout",
+    "inverter",
+    "skill",
+    "condition",
+    "for_each",
+    "include",
+)
 _LINE = "__line__"
-_COMPATIBLE = {"object_id": {"object_id"}, "number": {"number"}, "integer": {"number"}, "boolean": {"boolean"},
-               "string": {"object_id"}}
+_COMPATIBLE = {
+    "object_id": {"object_id"},
+    "number": {"number"},
+    "integer": {"number"},
+    "boolean": {"boolean"},
+    "string": {"object_id"},
+}
 
 
 class TreeError(ValueError):
@@ -83,8 +99,13 @@ class LoadedTree:
 class TreeLoader:
     """Validates tree files against the skill manifests and builds them."""
 
-    def __init__(self, registry: dict[str, SkillManifest], executor: ToolExecutor | None = None,
-                 options: BuildOptions | None = None, root_dir: Path | None = None) -> None:
+    def __init__(
+        self,
+        registry: dict[str, SkillManifest],
+        executor: ToolExecutor | None = None,
+        options: BuildOptions | None = None,
+        root_dir: Path | None = None,
+    ) -> None:
         self.registry = registry
         self.executor = executor
         self.options = options or BuildOptions()
@@ -154,8 +175,11 @@ class TreeLoader:
                 return py_trees.composites.Sequence(name=name, memory=True, children=children)
             if kind == "selector":
                 return py_trees.composites.Selector(name=name, memory=True, children=children)
-            policy = (py_trees.common.ParallelPolicy.SuccessOnOne() if node.get("policy") == "one"
-                      else py_trees.common.ParallelPolicy.SuccessOnAll())
+            policy = (
+                py_trees.common.ParallelPolicy.SuccessOnOne()
+                if node.get("policy") == "one"
+                else py_trees.common.ParallelPolicy.SuccessOnAll()
+            )
             return py_trees.composites.Parallel(name=name, policy=policy, children=children)
         if kind == "retry":
             child = self._node(node["retry"], file, stack, tree)
@@ -164,8 +188,9 @@ class TreeLoader:
                 raise err("retry attempts must be at least 1")
             if not self.options.retry:
                 return child
-            safe = self._safe_leaf(tree) if node.get("safe_pose_before_retry", True) and self.options.safe_pose \
-                else None
+            safe = (
+                self._safe_leaf(tree) if node.get("safe_pose_before_retry", True) and self.options.safe_pose else None
+            )
             r = Retry(self._name(node, f"retry x{attempts}"), child, self.options.attempts_override or attempts, safe)
             tree.retries.append(r)
             return r
@@ -173,16 +198,23 @@ class TreeLoader:
             child = self._node(node["safe_pose"], file, stack, tree)
             if not self.options.safe_pose:
                 return child
-            return SafePose(self._name(node, "safe pose"), child, self._safe_leaf(tree),
-                            before=bool(node.get("before", True)), after=bool(node.get("after", False)),
-                            on_failure=bool(node.get("on_failure", False)))
+            return SafePose(
+                self._name(node, "safe pose"),
+                child,
+                self._safe_leaf(tree),
+                before=bool(node.get("before", True)),
+                after=bool(node.get("after", False)),
+                on_failure=bool(node.get("on_failure", False)),
+            )
         if kind == "timeout":
             child = self._node(node["timeout"], file, stack, tree)
-            return py_trees.decorators.Timeout(name=self._name(node, "timeout"), child=child,
-                                               duration=float(node.get("seconds", 60)))
+            return py_trees.decorators.Timeout(
+                name=self._name(node, "timeout"), child=child, duration=float(node.get("seconds", 60))
+            )
         if kind == "inverter":
-            return py_trees.decorators.Inverter(name=self._name(node, "inverter"),
-                                                child=self._node(node["inverter"], file, stack, tree))
+            return py_trees.decorators.Inverter(
+                name=self._name(node, "inverter"), child=self._node(node["inverter"], file, stack, tree)
+            )
         if kind == "include":
             sub = self._resolve(node["include"])
             data = self.read(sub, stack)
@@ -222,8 +254,11 @@ class TreeLoader:
             if key == _LINE:
                 continue
             if key not in m.parameters:
-                raise TreeError(str(file), line, f"skill {name} has no parameter {key!r} "
-                                f"(parameters: {', '.join(m.parameters) or 'none'})")
+                raise TreeError(
+                    str(file),
+                    line,
+                    f"skill {name} has no parameter {key!r} (parameters: {', '.join(m.parameters) or 'none'})",
+                )
             p = m.parameters[key]
             if isinstance(value, dict) and "slot" in value:
                 self._check_slot(value["slot"], p.type, file, line, tree)

@@ -32,10 +32,15 @@ class RunSummary:
     def as_dict(self) -> dict[str, Any]:
         """Plain data."""
         return {
-            "ok": self.ok, "status": self.status, "failure": self.failure,
-            "tool_calls": self.tool_calls, "retries_used": self.retries_used,
-            "planning_time_s": round(self.planning_time_s, 4), "execution_time_s": round(self.execution_time_s, 4),
-            "wall_time_s": round(self.wall_time_s, 3), "ticks": self.ticks,
+            "ok": self.ok,
+            "status": self.status,
+            "failure": self.failure,
+            "tool_calls": self.tool_calls,
+            "retries_used": self.retries_used,
+            "planning_time_s": round(self.planning_time_s, 4),
+            "execution_time_s": round(self.execution_time_s, 4),
+            "wall_time_s": round(self.wall_time_s, 3),
+            "ticks": self.ticks,
         }
 
 
@@ -49,8 +54,13 @@ def compact_state(root: py_trees.behaviour.Behaviour) -> str:
     return " > ".join(reversed(parts[-4:])) if parts else f"{marks[root.status]}{root.name}"
 
 
-def run_tree(tree: LoadedTree, executor: ToolExecutor, period_s: float = 0.01, timeout_s: float = 600.0,
-             on_tick: Callable[[int, str], None] | None = None) -> RunSummary:
+def run_tree(
+    tree: LoadedTree,
+    executor: ToolExecutor,
+    period_s: float = 0.01,
+    timeout_s: float = 600.0,
+    on_tick: Callable[[int, str], None] | None = None,
+) -> RunSummary:
     """Tick until the root leaves RUNNING; Ctrl-C stops the arm and ends the run as Cancelled."""
     bt = py_trees.trees.BehaviourTree(tree.root)
     t0 = time.perf_counter()
@@ -85,10 +95,24 @@ def run_tree(tree: LoadedTree, executor: ToolExecutor, period_s: float = 0.01, t
     plan_t = exec_t = 0.0
     if isinstance(executor, InProcessExecutor):
         for name, args, res in executor.calls:
-            calls.append({"tool": name, "arguments": args, "ok": res.get("ok"),
-                          **({"failure": res["failure"]["code"]} if not res.get("ok") else {})})
+            calls.append(
+                {
+                    "tool": name,
+                    "arguments": args,
+                    "ok": res.get("ok"),
+                    **({"failure": res["failure"]["code"]} if not res.get("ok") else {}),
+                }
+            )
             plan_t += res.get("planning_time_s", 0.0) or 0.0
             exec_t += res.get("execution_time_s", 0.0) or 0.0
-    return RunSummary(ok=status == Status.SUCCESS, status=status.value, failure=failure, tool_calls=calls,
-                      retries_used=sum(r.retries_used for r in tree.retries), planning_time_s=plan_t,
-                      execution_time_s=exec_t, wall_time_s=time.perf_counter() - t0, ticks=ticks)
+    return RunSummary(
+        ok=status == Status.SUCCESS,
+        status=status.value,
+        failure=failure,
+        tool_calls=calls,
+        retries_used=sum(r.retries_used for r in tree.retries),
+        planning_time_s=plan_t,
+        execution_time_s=exec_t,
+        wall_time_s=time.perf_counter() - t0,
+        ticks=ticks,
+    )

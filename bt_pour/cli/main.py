@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from bt_pour.cli import audit, plan, serve
+from bt_pour.cli import audit, plan, run, serve
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -16,6 +16,8 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_parser(sub)
     serve.add_parser(sub)
     audit.add_parser(sub)
+    run.add_parser(sub)
+    run.add_trees_parser(sub)
     return parser
 
 

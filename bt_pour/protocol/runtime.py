@@ -63,6 +63,7 @@ class ToolRuntime:
         confirm: Confirm | None = None,
         ticket_ttl_s: float = 300.0,
         faults: FaultInjector | None = None,
+        seed: int = 0,
     ) -> None:
         self.robot = robot or default_robot()
         self.scene = scene
@@ -75,6 +76,7 @@ class ToolRuntime:
         self.confirm = confirm
         self.ticket_ttl_s = ticket_ttl_s
         self.faults = faults
+        self.seed = seed  # base seed; each further call of a tool plans with the next one
         self.tickets: dict[str, PlanTicket] = {}
         self._busy = threading.Lock()
         self._cancel = threading.Event()
@@ -203,8 +205,9 @@ class ToolRuntime:
     def _actuate(
         self, m: SkillManifest, args: dict[str, Any], dry_run: bool, progress: Progress | None, record: dict[str, Any]
     ) -> dict[str, Any]:
-        seed = self._attempts.get(m.name, 0)
-        self._attempts[m.name] = seed + 1
+        attempt = self._attempts.get(m.name, 0)
+        self._attempts[m.name] = attempt + 1
+        seed = self.seed + attempt
         if progress:
             progress(0.0, None, f"planning {m.name}")
         self.planner_entries += 1

@@ -1,0 +1,193 @@
+"""`bt-pour run`: resolve the task, tick its behaviour tree on the bound backend, summarise."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import py_trees
+
+from bt_pour.bt.blackboard import TaskBlackboard, TaskState
+from bt_pour.bt.executor import InProcessExecutor
+from bt_pour.bt.loader import BuildOptions, TreeError, TreeLoader
+from bt_pour.bt.runner import run_tree
+from bt_pour.cli.output import print_json
+from bt_pour.failures import FailureError
+from bt_pour.motion.context import FaultInjector
+from bt_pour.protocol.audit import AuditLog
+from bt_pour.protocol.runtime import ToolRuntime
+from bt_pour.scene.description import SceneError
+from bt_pour.scene.planning_scene import PlanningScene
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser("run", help="resolve an instruction and run its behaviour tree")
+    p.add_argument("instruction", nargs="?", help='e.g. "pour the water into the cup on the right"')
+    p.add_argument("--scene", default=str(ROOT / "scenes" / "default.yaml"))
+    p.add_argument("--source", action="append", help="bind task.source directly (repeat for several)")
+    p.add_argument("--target", help="bind task.target directly")
+    p.add_argument("--no-pour", action="store_true", help="pick and place instead of pouring")
+    p.add_argument("--tilt", type=float, help="pour tilt (deg)")
+    p.add_argument("--duration", type=float, help="hold at full tilt (s)")
+    p.add_argument("--tree", help="a tree file instead of the canonical one")
+    p.add_argument("--baseline", action="store_true", help="the scripted FSM baseline of the scene")
+    p.add_argument("--no-retry", action="store_true")
+    p.add_argument("--no-safe-pose", action="store_true")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--inject-fault",
+        action="append",
+        default=[],
+        metavar="STAGE=N",
+        help="make stages whose name contains STAGE fail transiently N times (testing)",
+    )
+    p.add_argument("--audit-log", help="audit log (default runs/run-<time>.jsonl)")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--quiet", action="store_true", help="no per-tick lines")
+    p.set_defaults(func=run)
+
+
+def _faults(specs: list[str]) -> FaultInjector | None:
+    plan = {}
+    for spec in specs:
+        stage, _, n = spec.partition("=")
+        plan[stage] = int(n or 1)
+    return FaultInjector(plan) if plan else None
+
+
+def choose_tree(task: TaskState, scene_name: str, args: argparse.Namespace) -> Path:
+    """The canonical tree for a task (or the one asked for)."""
+    if args.tree:
+        return Path(args.tree)
+    if args.baseline:
+        return ROOT / "trees" / "baselines" / f"{scene_name}.yaml"
+    if not task.pour:
+        return ROOT / "trees" / "pick_place.yaml"
+    return ROOT / "trees" / ("multi_pour.yaml" if len(task.sources) > 1 else "pour.yaml")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run; exit 0 on success, 1 with the structured failure."""
+    try:
+        scene = PlanningScene.load(args.scene)
+    except SceneError as exc:
+        return _report(
+            args, {"ok": False, "failure": {"code": "SchemaInvalid", "field": exc.field, "message": str(exc)}}
+        )
+    log_path = Path(args.audit_log or f"runs/run-{time.strftime('%Y%m%d-%H%M%S')}.jsonl")
+    runtime = ToolRuntime(scene, audit=AuditLog(log_path), faults=_faults(args.inject_fault), seed=args.seed)
+    executor = InProcessExecutor(runtime, session="bt-run")
+    sources = args.source or []
+    if not sources or not args.target:
+        if not args.baseline:
+            return _report(
+                args,
+                {
+                    "ok": False,
+                    "failure": {
+                        "code": "Ambiguous",
+                        "stage": "resolver",
+                        "message": "give an instruction, or --source and --target",
+                    },
+                },
+            )
+    task = TaskState(
+        source=sources[0] if sources else None,
+        target=args.target,
+        pour=not args.no_pour,
+        sources=sources,
+        tilt_deg=args.tilt,
+        duration_s=args.duration,
+    )
+    board = TaskBlackboard(executor.known_ids)
+    board.clear()
+    try:
+        board.write_state(task)
+    except FailureError as exc:
+        return _report(args, {"ok": False, "failure": exc.failure.model_dump(mode="json")})
+    options = BuildOptions(retry=not args.no_retry, safe_pose=not args.no_safe_pose)
+    try:
+        tree = TreeLoader(runtime.registry, executor, options).load(choose_tree(task, scene.description.name, args))
+    except TreeError as exc:
+        return _report(
+            args, {"ok": False, "failure": {"code": "SchemaInvalid", "stage": "tree loader", "message": str(exc)}}
+        )
+    printer = None if (args.json or args.quiet) else (lambda k, line: print(f"[{k:4d}] {line}"))
+    summary = run_tree(tree, executor, on_tick=printer)
+    doc = {**summary.as_dict(), "task": task.model_dump(), "tree": tree.name, "audit_log": str(log_path)}
+    return _report(args, doc)
+
+
+def _report(args: argparse.Namespace, doc: dict[str, Any]) -> int:
+    if args.json:
+        print_json(doc)
+    else:
+        if doc.get("ok"):
+            print(
+                f"\nsuccess: {doc['tree']} in {doc['wall_time_s']:.2f} s ({len(doc['tool_calls'])} tool calls, "
+                f"{doc['retries_used']} retries, planning {doc['planning_time_s']:.2f} s, "
+                f"execution {doc['execution_time_s']:.2f} s)"
+            )
+        else:
+            f = doc.get("failure") or {}
+            where = f.get("stage") or f.get("field")
+            print(f"\nfailed: {f.get('code')}" + (f" at {where}" if where else "") + f": {f.get('message')}")
+        if doc.get("tool_calls"):
+            for c in doc["tool_calls"]:
+                print(f"  {c['tool']} {c['arguments']} -> {'ok' if c['ok'] else c.get('failure')}")
+        if doc.get("audit_log"):
+            print(f"audit log: {doc['audit_log']}")
+    sys.stdout.flush()
+    return 0 if doc.get("ok") else 1
+
+
+def add_trees_parser(sub: argparse._SubParsersAction) -> None:
+    """`bt-pour trees validate FILE...` and `bt-pour trees show FILE [--dot]`."""
+    p = sub.add_parser("trees", help="validate or show behaviour-tree files")
+    tsub = p.add_subparsers(dest="trees_command", required=True)
+    v = tsub.add_parser("validate")
+    v.add_argument("files", nargs="+")
+    v.set_defaults(func=run_validate)
+    s = tsub.add_parser("show")
+    s.add_argument("file")
+    s.add_argument("--dot", action="store_true", help="Graphviz dot instead of unicode")
+    s.set_defaults(func=run_show)
+
+
+def _loader() -> TreeLoader:
+    from bt_pour.protocol.manifest import load_manifests
+
+    return TreeLoader(load_manifests(), executor=None)
+
+
+def run_validate(args: argparse.Namespace) -> int:
+    """Validate each file; print one line each; exit 1 if any is bad."""
+    bad = 0
+    for f in args.files:
+        try:
+            t = _loader().validate(f)
+            print(f"{f}: ok ({t.name}; slots {', '.join(sorted(t.slots)) or 'none'}; {len(t.leaves)} skill leaves)")
+        except TreeError as exc:
+            bad += 1
+            print(str(exc))
+    return 1 if bad else 0
+
+
+def run_show(args: argparse.Namespace) -> int:
+    """Render a tree."""
+    try:
+        t = _loader().load(args.file)
+    except TreeError as exc:
+        print(str(exc))
+        return 1
+    if args.dot:
+        print(py_trees.display.dot_tree(t.root).to_string())
+    else:
+        print(py_trees.display.unicode_tree(t.root))
+    return 0
