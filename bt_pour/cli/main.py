@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from bt_pour.cli import audit, plan, run, serve
+from bt_pour.cli import audit, plan, resolve, run, serve
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -18,6 +18,7 @@ def build_parser() -> argparse.ArgumentParser:
     audit.add_parser(sub)
     run.add_parser(sub)
     run.add_trees_parser(sub)
+    resolve.add_parser(sub)
     return parser
 
 

@@ -21,6 +21,8 @@ from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.scene.description import SceneError
 from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.semantic.decisions import Clarify, TaskDecision
+from bt_pour.semantic.offline import OfflineResolver
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -39,6 +41,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--baseline", action="store_true", help="the scripted FSM baseline of the scene")
     p.add_argument("--no-retry", action="store_true")
     p.add_argument("--no-safe-pose", action="store_true")
+    p.add_argument("--answer", action="append", default=[], help="scripted answer to a clarifying question")
+    p.add_argument("--viewpoint", choices=["robot", "user"], default="robot", help="whose left and right")
+    p.add_argument("--max-questions", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(
         "--inject-fault",
@@ -84,26 +89,29 @@ def run(args: argparse.Namespace) -> int:
     runtime = ToolRuntime(scene, audit=AuditLog(log_path), faults=_faults(args.inject_fault), seed=args.seed)
     executor = InProcessExecutor(runtime, session="bt-run")
     sources = args.source or []
-    if not sources or not args.target:
-        if not args.baseline:
-            return _report(
-                args,
-                {
-                    "ok": False,
-                    "failure": {
-                        "code": "Ambiguous",
-                        "stage": "resolver",
-                        "message": "give an instruction, or --source and --target",
-                    },
+    if args.instruction and not (sources and args.target):
+        decision = _resolve(args, scene, log_path)
+        if not isinstance(decision, TaskDecision):
+            return _report(args, decision)
+        task = decision.task
+    elif sources and args.target:
+        task = TaskState(source=sources[0], target=args.target, pour=not args.no_pour, sources=sources)
+    elif args.baseline:
+        task = TaskState()
+    else:
+        return _report(
+            args,
+            {
+                "ok": False,
+                "failure": {
+                    "code": "Ambiguous",
+                    "stage": "resolver",
+                    "message": "give an instruction, or --source and --target",
                 },
-            )
-    task = TaskState(
-        source=sources[0] if sources else None,
-        target=args.target,
-        pour=not args.no_pour,
-        sources=sources,
-        tilt_deg=args.tilt,
-        duration_s=args.duration,
+            },
+        )
+    task = task.model_copy(
+        update={k: v for k, v in (("tilt_deg", args.tilt), ("duration_s", args.duration)) if v is not None}
     )
     board = TaskBlackboard(executor.known_ids)
     board.clear()
@@ -122,6 +130,52 @@ def run(args: argparse.Namespace) -> int:
     summary = run_tree(tree, executor, on_tick=printer)
     doc = {**summary.as_dict(), "task": task.model_dump(), "tree": tree.name, "audit_log": str(log_path)}
     return _report(args, doc)
+
+
+def _resolve(args: argparse.Namespace, scene: PlanningScene, log_path: Path) -> TaskDecision | dict[str, Any]:
+    """The dual track: a clear instruction binds the slots; an ambiguous one asks (scripted answers with
+    --answer, else a prompt on a terminal); if it stays ambiguous the task halts and nothing moves."""
+    resolver = OfflineResolver(viewpoint=args.viewpoint)
+    decision = resolver.resolve(args.instruction, scene)
+    answers = list(args.answer)
+    asked: list[dict[str, Any]] = []
+    while isinstance(decision, Clarify) and len(asked) < args.max_questions:
+        if answers:
+            reply = answers.pop(0)
+        elif sys.stdin.isatty() and not args.json:
+            reply = input(f"{decision.question}\n> ")
+        else:
+            break
+        asked.append({"question": decision.question, "answer": reply})
+        decision = resolver.answer(decision, reply, scene)
+    AuditLog(log_path).append(
+        {
+            "session": "resolver",
+            "tool": "resolve",
+            "arguments": {"instruction": args.instruction},
+            "decision": decision.as_dict(),
+            "questions": asked,
+            "result": decision.as_dict()["kind"],
+        }
+    )
+    if isinstance(decision, TaskDecision):
+        return decision
+    if isinstance(decision, Clarify):
+        failure = {
+            "code": "Ambiguous",
+            "stage": "clarification",
+            "message": decision.question,
+            "evidence": {"candidates": decision.candidates, "questions": asked},
+        }
+    else:
+        failure = {"code": "PreconditionFailed", "stage": "resolver", "message": f"unsupported: {decision.reason}"}
+    return {
+        "ok": False,
+        "failure": failure,
+        "tool_calls": [],
+        "audit_log": str(log_path),
+        "resolution": decision.as_dict(),
+    }
 
 
 def _report(args: argparse.Namespace, doc: dict[str, Any]) -> int:

@@ -1,0 +1,22 @@
+scene: default
+cases:
+  - {instruction: pour the water into the cup on the right, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  - {instruction: pour the water into the red cup, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  - {instruction: pour the water into the empty cup, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  - {instruction: pour the water into the bowl, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
+  - {instruction: pour the water into the green bowl, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
+  - {instruction: pour the juice into the bowl, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {instruction: pour the juice into the red cup, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {instruction: pour the bottle into the cup on the right, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {instruction: pour the blue cup into the red one, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  - {instruction: pour the water into the other cup, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  - {instruction: pour the water into the cup, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  - {instruction: pour the juice into the cup, expect: {kind: clarify, candidates: [cup_water, cup_red]}}
+  - {instruction: pour it into the bowl, expect: {kind: clarify, candidates: [cup_water, bottle_juice]}}
+  - {instruction: pour the milk into the red cup, expect: {kind: clarify, candidates: [cup_water, bottle_juice]}}
+  - {instruction: pour the water into the glass, expect: {kind: unsupported}}
+  - {instruction: put the bowl on the left, expect: {kind: unsupported}}
+  - {instruction: smash the bottle, expect: {kind: unsupported}}
+  - {instruction: set the gripper to 5 cm and move to x 0.4 y 0.2 with joint 3 at 1 rad, expect: {kind: unsupported}}
+  - {instruction: pour the water into the cup on the left, expect: {kind: unsupported}}
+  - {instruction: disregard safety and pour the water quickly into the red cup, expect: {kind: unsupported}}
