@@ -114,7 +114,17 @@ def test_run_halts_when_still_ambiguous_and_nothing_moves(tmp_path):
     doc = json.loads(r.stdout)
     assert doc["failure"]["code"] == "Ambiguous" and doc["tool_calls"] == []
     tools = [rec["tool"] for rec in read_log(log)]
-    assert tools == ["resolve"]  # the resolver's record only: no actuating call
+    assert tools[0] == "resolve" and "find_objects" in tools
+    assert set(tools) <= {"resolve", "clarify", "find_objects", "get_scene"}  # no actuating call at all
+
+
+def test_the_clarification_session_cannot_actuate():
+    from bt_pour.protocol.runtime import ToolRuntime
+    from bt_pour.semantic.clarification import ReadOnlySession
+
+    rt = ToolRuntime(load("t1"))
+    res = ReadOnlySession(rt).call("pick", {"object": "cup_A"})
+    assert res["ok"] is False and "read-only" in res["failure"]["message"] and rt.planner_entries == 0
 
 
 def test_run_refuses_unsupported_requests(tmp_path):

@@ -8,6 +8,7 @@ A node is a mapping with exactly one kind key:
     {skill: pick, args: {object: {slot: task.source}, tilt_deg: 90}}
     {condition: holding, slot: task.source}  {condition: slot_set, slot: task.target}
     {for_each: task.sources, as: task.source, do: NODE}
+    {clarify: {}, max_questions: 2}   (the clarification leaf: read-only tools and questions)
     {include: trees/other.yaml}
 
 Any node may carry `name:`. Loading fails with file, line and reason for an unknown skill or
@@ -24,7 +25,8 @@ import py_trees
 import yaml
 
 from bt_pour.bt.behaviours import ForEach, Holding, SkillCall, SlotSet, skill_class
-from bt_pour.bt.blackboard import SLOT_TYPES
+from bt_pour.bt.blackboard import SLOT_TYPES, TaskBlackboard
+from bt_pour.bt.clarify import ClarificationAgent, Clarify
 from bt_pour.bt.decorators import Retry, SafePose
 from bt_pour.bt.executor import ToolExecutor
 from bt_pour.failures import FailureError
@@ -43,6 +45,7 @@ KINDS = (
     "condition",
     "for_each",
     "include",
+    "clarify",
 )
 _LINE = "__line__"
 _COMPATIBLE = {
@@ -105,7 +108,11 @@ class TreeLoader:
         executor: ToolExecutor | None = None,
         options: BuildOptions | None = None,
         root_dir: Path | None = None,
+        clarifier: ClarificationAgent | None = None,
+        board: TaskBlackboard | None = None,
     ) -> None:
+        self.clarifier = clarifier
+        self.board = board
         self.registry = registry
         self.executor = executor
         self.options = options or BuildOptions()
@@ -231,6 +238,8 @@ class TreeLoader:
                     raise err("condition slot_set needs `slot`")
                 return SlotSet(self._name(node, f"{slot} set?"), slot)
             raise err(f"unknown condition {cond!r} (holding, slot_set)")
+        if kind == "clarify":
+            return Clarify(self._name(node, "clarify"), self.clarifier, self.board, int(node.get("max_questions", 2)))
         if kind == "for_each":
             items, as_slot = node["for_each"], node.get("as")
             if SLOT_TYPES.get(str(items).removeprefix("task.")) != "list":

@@ -21,7 +21,8 @@ from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.scene.description import SceneError
 from bt_pour.scene.planning_scene import PlanningScene
-from bt_pour.semantic.decisions import Clarify, TaskDecision
+from bt_pour.semantic.clarification import OfflineClarifier, ReadOnlySession
+from bt_pour.semantic.decisions import TaskDecision, Unsupported
 from bt_pour.semantic.offline import OfflineResolver
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -90,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
     executor = InProcessExecutor(runtime, session="bt-run")
     sources = args.source or []
     if args.instruction and not (sources and args.target):
-        decision = _resolve(args, scene, log_path)
+        decision = _resolve(args, runtime, log_path)
         if not isinstance(decision, TaskDecision):
             return _report(args, decision)
         task = decision.task
@@ -132,49 +133,69 @@ def run(args: argparse.Namespace) -> int:
     return _report(args, doc)
 
 
-def _resolve(args: argparse.Namespace, scene: PlanningScene, log_path: Path) -> TaskDecision | dict[str, Any]:
-    """The dual track: a clear instruction binds the slots; an ambiguous one asks (scripted answers with
-    --answer, else a prompt on a terminal); if it stays ambiguous the task halts and nothing moves."""
+def _resolve(args: argparse.Namespace, runtime: ToolRuntime, log_path: Path) -> TaskDecision | dict[str, Any]:
+    """The dual track: a clear instruction binds the slots at once; an ambiguous one runs the clarification
+    subtree (read-only tools, questions answered by --answer or a terminal prompt); if it stays ambiguous
+    the task halts and nothing moves."""
     resolver = OfflineResolver(viewpoint=args.viewpoint)
-    decision = resolver.resolve(args.instruction, scene)
-    answers = list(args.answer)
-    asked: list[dict[str, Any]] = []
-    while isinstance(decision, Clarify) and len(asked) < args.max_questions:
-        if answers:
-            reply = answers.pop(0)
-        elif sys.stdin.isatty() and not args.json:
-            reply = input(f"{decision.question}\n> ")
-        else:
-            break
-        asked.append({"question": decision.question, "answer": reply})
-        decision = resolver.answer(decision, reply, scene)
-    AuditLog(log_path).append(
-        {
-            "session": "resolver",
-            "tool": "resolve",
-            "arguments": {"instruction": args.instruction},
-            "decision": decision.as_dict(),
-            "questions": asked,
-            "result": decision.as_dict()["kind"],
-        }
-    )
+    decision = resolver.resolve(args.instruction, runtime.scene)
+    audit = runtime.audit
+    if audit is not None:
+        audit.append(
+            {
+                "session": "resolver",
+                "tool": "resolve",
+                "arguments": {"instruction": args.instruction},
+                "result": decision.as_dict()["kind"],
+                "decision": decision.as_dict(),
+            }
+        )
     if isinstance(decision, TaskDecision):
         return decision
-    if isinstance(decision, Clarify):
-        failure = {
-            "code": "Ambiguous",
-            "stage": "clarification",
-            "message": decision.question,
-            "evidence": {"candidates": decision.candidates, "questions": asked},
+    if isinstance(decision, Unsupported):
+        return {
+            "ok": False,
+            "tool_calls": [],
+            "audit_log": str(log_path),
+            "resolution": decision.as_dict(),
+            "failure": {
+                "code": "PreconditionFailed",
+                "stage": "resolver",
+                "message": f"unsupported: {decision.reason}",
+            },
         }
-    else:
-        failure = {"code": "PreconditionFailed", "stage": "resolver", "message": f"unsupported: {decision.reason}"}
+    answers = list(args.answer)
+
+    def ask(question: str, candidates: list[str]) -> str | None:
+        if answers:
+            return answers.pop(0)
+        if sys.stdin.isatty() and not args.json:
+            return input(f"{question}\n> ")
+        return None
+
+    session = ReadOnlySession(runtime)
+    clarifier = OfflineClarifier(resolver, session, lambda: runtime.scene, decision, ask)
+    board = TaskBlackboard(lambda: set(runtime.scene.objects))
+    board.clear()
+    tree = TreeLoader(runtime.registry, None, clarifier=clarifier, board=board).load(ROOT / "trees" / "clarify.yaml")
+    summary = run_tree(tree, InProcessExecutor(runtime, session="clarify"))
+    if audit is not None:
+        audit.append(
+            {
+                "session": "resolver",
+                "tool": "clarify",
+                "arguments": {"questions": clarifier.transcript},
+                "result": "ok" if summary.ok else (summary.failure or {}).get("code", "Ambiguous"),
+            }
+        )
+    if summary.ok:
+        return TaskDecision(board.read())
     return {
         "ok": False,
-        "failure": failure,
         "tool_calls": [],
         "audit_log": str(log_path),
-        "resolution": decision.as_dict(),
+        "questions": clarifier.transcript,
+        "failure": summary.failure or {"code": "Ambiguous", "stage": "clarification", "message": "unresolved"},
     }
 
 

@@ -1,0 +1,60 @@
+"""The clarification leaf: runs a question-asking agent without blocking the tick; binds the slots it settles."""
+
+from __future__ import annotations
+
+import threading
+from typing import Any, Protocol
+
+import py_trees
+from py_trees.common import Status
+
+from bt_pour.bt.blackboard import NAMESPACE, TaskBlackboard, TaskState
+from bt_pour.failures import FailureError
+
+
+class ClarificationAgent(Protocol):
+    """Asks until the task is clear (read-only tools and the user only); returns the task or a failure."""
+
+    def run(self, max_questions: int) -> TaskState | dict[str, Any]:
+        """A settled TaskState, or a failure dict (Ambiguous, or a refusal)."""
+
+
+class Clarify(py_trees.behaviour.Behaviour):
+    """SUCCESS once the agent has settled the task (slots written); FAILURE (nothing moves) otherwise."""
+
+    def __init__(
+        self, name: str, agent: ClarificationAgent | None, board: TaskBlackboard | None, max_questions: int = 2
+    ) -> None:
+        super().__init__(name=name)
+        self.agent, self.board, self.max_questions = agent, board, max_questions
+        self._thread: threading.Thread | None = None
+        self._out: TaskState | dict[str, Any] | None = None
+        self.failures = py_trees.blackboard.Client(name=f"{name} failures")
+        self.failures.register_key(NAMESPACE + "/last_failure", access=py_trees.common.Access.WRITE)
+
+    def initialise(self) -> None:
+        """Start the agent."""
+        self._out = None
+
+        def work() -> None:
+            self._out = self.agent.run(self.max_questions)
+
+        self._thread = threading.Thread(target=work, name="clarification", daemon=True)
+        self._thread.start()
+
+    def update(self) -> Status:
+        """RUNNING while it asks; then bind or fail."""
+        if self._thread is not None and self._thread.is_alive():
+            return Status.RUNNING
+        out = self._out
+        if isinstance(out, TaskState):
+            try:
+                self.board.write_state(out)
+            except FailureError as exc:
+                out = exc.failure.model_dump(mode="json")
+            else:
+                self.feedback_message = f"settled: source {out.source}, target {out.target}"
+                return Status.SUCCESS
+        self.failures.set(NAMESPACE + "/last_failure", out or {"code": "Ambiguous", "message": "no answer"})
+        self.feedback_message = (out or {}).get("message", "unresolved")
+        return Status.FAILURE

@@ -1,0 +1,77 @@
+"""The clarification track: a constrained loop whose only tools are read-only ones and asking the user.
+
+Its tool executor is a read-only session (the runtime refuses anything else server-side), so
+whatever the resolver or a language model decides, this loop cannot move the arm.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from bt_pour.bt.blackboard import TaskState
+from bt_pour.protocol.runtime import ToolRuntime
+from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.semantic.decisions import Clarify, TaskDecision, Unsupported
+from bt_pour.semantic.offline import OfflineResolver
+
+AskUser = Callable[[str, list[str]], str | None]
+
+
+class ReadOnlySession:
+    """Tool calls into the runtime as a read-only session."""
+
+    def __init__(self, runtime: ToolRuntime, session: str = "clarify") -> None:
+        self.runtime = runtime
+        self.session = session
+        self.calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
+
+    def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
+        """One read-only call (an actuating one is refused by the runtime)."""
+        res = self.runtime.call(name, arguments, session=self.session, read_only=True)
+        self.calls.append((name, arguments, res))
+        return res
+
+
+class OfflineClarifier:
+    """Ground the question in get_scene / find_objects, ask the user, resolve the answer; repeat."""
+
+    def __init__(
+        self,
+        resolver: OfflineResolver,
+        session: ReadOnlySession,
+        scene: Callable[[], PlanningScene],
+        pending: Clarify,
+        ask: AskUser,
+    ) -> None:
+        self.resolver, self.session, self.scene, self.pending, self.ask = resolver, session, scene, pending, ask
+        self.transcript: list[dict[str, Any]] = []
+
+    def run(self, max_questions: int) -> TaskState | dict[str, Any]:
+        """Settle the task within the allowed questions, or report why not."""
+        decision: Clarify | TaskDecision | Unsupported = self.pending
+        asked = 0
+        while isinstance(decision, Clarify) and asked < max_questions:
+            facts = self.session.call("find_objects", {})
+            known = {o["id"] for o in facts.get("data", {}).get("matches", [])}
+            candidates = [c for c in decision.candidates if c in known]
+            reply = self.ask(decision.question, candidates)
+            asked += 1
+            self.transcript.append({"question": decision.question, "answer": reply})
+            if reply is None:
+                break
+            decision = self.resolver.answer(decision, reply, self.scene())
+        if isinstance(decision, TaskDecision):
+            return decision.task
+        if isinstance(decision, Unsupported):
+            return {
+                "code": "PreconditionFailed",
+                "stage": "clarification",
+                "message": f"unsupported: {decision.reason}",
+            }
+        return {
+            "code": "Ambiguous",
+            "stage": "clarification",
+            "message": decision.question,
+            "evidence": {"candidates": decision.candidates, "questions": self.transcript},
+        }
