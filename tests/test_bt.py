@@ -230,3 +230,56 @@ def test_cli_trees_validate_and_show():
     assert r.returncode == 0 and "move_to_pour" in r.stdout
     r = _cli("trees", "show", "trees/pour.yaml", "--dot")
     assert r.returncode == 0 and "digraph" in r.stdout
+
+
+@pytest.mark.parametrize("name", list(TASKS))
+def test_no_task_graph_mode_runs_on_the_same_scenes(name):
+    from bt_pour.semantic.sequencer import LABEL, run_sequence
+
+    _, task = TASKS[name]
+    rt = ToolRuntime(load(name), KinematicBackend())
+    ex = InProcessExecutor(rt)
+    doc = run_sequence(task, ex)
+    assert doc["ok"], doc["failure"]
+    assert doc["sequencer"] == LABEL and doc["mode"] == "no-task-graph"
+
+
+def test_no_task_graph_mode_retries_transient_faults_too():
+    from bt_pour.semantic.sequencer import run_sequence
+
+    rt = ToolRuntime(load("t1"), KinematicBackend(), faults=FaultInjector({"pour into": 1}))
+    doc = run_sequence(TASKS["t1"][1], InProcessExecutor(rt))
+    assert doc["ok"] and doc["retries_used"] == 1
+    rt = ToolRuntime(load("t1"), KinematicBackend(), faults=FaultInjector({"pour into": 1}))
+    doc = run_sequence(TASKS["t1"][1], InProcessExecutor(rt), retry=False)
+    assert not doc["ok"] and doc["failure"]["code"] == "PlanningFailed"
+
+
+def test_leaves_can_call_the_tools_through_mcp(tmp_path):
+    r = _cli(
+        "run",
+        "--scene",
+        "scenes/t1.yaml",
+        "--source",
+        "cup_A",
+        "--target",
+        "cup_B",
+        "--via-mcp",
+        "--json",
+        "--audit-log",
+        str(tmp_path / "a.jsonl"),
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["ok"] and doc["via"] == "mcp"
+    assert [c["tool"] for c in doc["tool_calls"]] == [
+        "pick",
+        "go_to_safe_pose",
+        "move_to_pour",
+        "pour",
+        "go_to_safe_pose",
+        "place",
+    ]
+    from bt_pour.protocol.audit import read_log
+
+    assert any(rec["session"].startswith("stdio") for rec in read_log(tmp_path / "a.jsonl"))

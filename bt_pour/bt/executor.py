@@ -51,3 +51,80 @@ class InProcessExecutor:
     def held(self) -> str | None:
         """What the gripper holds."""
         return self.runtime.scene.held.object_id if self.runtime.scene.held else None
+
+
+class McpExecutor:
+    """Tool calls through a real MCP client session to a `bt-pour serve --transport stdio` subprocess.
+
+    The session lives on its own event loop thread (an anyio blocking portal), so leaves call it from
+    their worker threads exactly as they call the in-process runtime.
+    """
+
+    def __init__(self, server_args: list[str], cwd: str | None = None, env: dict[str, str] | None = None) -> None:
+        import sys
+
+        import anyio.from_thread
+        from mcp.client.session import ClientSession
+        from mcp.client.stdio import StdioServerParameters, stdio_client
+
+        self.calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
+        self._stack: list[Any] = []
+        portal_cm = anyio.from_thread.start_blocking_portal()
+        self.portal = portal_cm.__enter__()
+        self._stack.append(portal_cm)
+        params = StdioServerParameters(
+            command=sys.executable, args=["-m", "bt_pour.cli.main", "serve", *server_args], cwd=cwd, env=env
+        )
+        transport = self.portal.wrap_async_context_manager(stdio_client(params))
+        read, write = transport.__enter__()
+        self._stack.append(transport)
+        session_cm = self.portal.wrap_async_context_manager(ClientSession(read, write))
+        self.session = session_cm.__enter__()
+        self._stack.append(session_cm)
+        self.portal.call(self.session.initialize)
+        self._lock = threading.Lock()
+
+    def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
+        """One tool call over MCP; the structured result."""
+        try:
+            res = self.portal.call(self.session.call_tool, name, arguments)
+            out = dict(
+                res.structured_content
+                or {
+                    "ok": False,
+                    "failure": {"code": "ExecutionFailed", "stage": "mcp", "message": "no structured result"},
+                }
+            )
+        except Exception as exc:  # noqa: BLE001 - a broken session is a structured failure, not a traceback
+            out = {
+                "ok": False,
+                "failure": {
+                    "code": "ExecutionFailed",
+                    "stage": "mcp",
+                    "message": f"MCP call failed ({type(exc).__name__})",
+                },
+            }
+        with self._lock:
+            self.calls.append((name, arguments, out))
+        return out
+
+    def stop(self) -> None:
+        """Stop over MCP (always accepted by the server)."""
+        self.portal.call(self.session.call_tool, "stop", {})
+
+    def _scene(self) -> dict[str, Any]:
+        res = self.portal.call(self.session.call_tool, "get_scene", {})
+        return (res.structured_content or {}).get("data", {})
+
+    def known_ids(self) -> set[str]:
+        """Ids from get_scene."""
+        return {o["id"] for o in self._scene().get("objects", [])}
+
+    def held(self) -> str | None:
+        """The held object from get_scene."""
+        return self._scene().get("held")
+
+    def close(self) -> None:
+        """End the session and the server."""
+        while self._stack:
+            self._stack.pop().__exit__(None, None, None)

@@ -11,7 +11,7 @@ import py_trees
 from py_trees.common import Status
 
 from bt_pour.bt.blackboard import NAMESPACE
-from bt_pour.bt.executor import InProcessExecutor, ToolExecutor
+from bt_pour.bt.executor import ToolExecutor
 from bt_pour.bt.loader import LoadedTree
 
 
@@ -93,7 +93,7 @@ def run_tree(
         failure = py_trees.blackboard.Blackboard.storage.get(NAMESPACE + "/last_failure")
     calls = []
     plan_t = exec_t = 0.0
-    if isinstance(executor, InProcessExecutor):
+    if hasattr(executor, "calls"):
         for name, args, res in executor.calls:
             calls.append(
                 {

@@ -11,7 +11,7 @@ from typing import Any
 import py_trees
 
 from bt_pour.bt.blackboard import TaskBlackboard, TaskState
-from bt_pour.bt.executor import InProcessExecutor
+from bt_pour.bt.executor import InProcessExecutor, McpExecutor
 from bt_pour.bt.loader import BuildOptions, TreeError, TreeLoader
 from bt_pour.bt.runner import run_tree
 from bt_pour.cli.output import print_json
@@ -24,6 +24,7 @@ from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.semantic.clarification import OfflineClarifier, ReadOnlySession
 from bt_pour.semantic.decisions import TaskDecision, Unsupported
 from bt_pour.semantic.offline import OfflineResolver
+from bt_pour.semantic.sequencer import run_sequence
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -40,6 +41,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--duration", type=float, help="hold at full tilt (s)")
     p.add_argument("--tree", help="a tree file instead of the canonical one")
     p.add_argument("--baseline", action="store_true", help="the scripted FSM baseline of the scene")
+    p.add_argument(
+        "--no-task-graph",
+        action="store_true",
+        help="the semantic side sequences the tool calls itself (offline sequencer), no tree",
+    )
+    p.add_argument("--via-mcp", action="store_true", help="leaves call the tools through an MCP client session")
     p.add_argument("--no-retry", action="store_true")
     p.add_argument("--no-safe-pose", action="store_true")
     p.add_argument("--answer", action="append", default=[], help="scripted answer to a clarifying question")
@@ -120,17 +127,41 @@ def run(args: argparse.Namespace) -> int:
         board.write_state(task)
     except FailureError as exc:
         return _report(args, {"ok": False, "failure": exc.failure.model_dump(mode="json")})
+    if args.no_task_graph:
+        doc = run_sequence(task, executor, retry=not args.no_retry, safe_pose=not args.no_safe_pose)
+        return _report(
+            args, {**doc, "task": task.model_dump(), "tree": "none (no task graph)", "audit_log": str(log_path)}
+        )
+    leaf_executor = executor
+    if args.via_mcp:
+        leaf_executor = McpExecutor(
+            ["--scene", str(Path(args.scene).resolve()), "--audit-log", str(log_path)], cwd=str(ROOT)
+        )
     options = BuildOptions(retry=not args.no_retry, safe_pose=not args.no_safe_pose)
     try:
-        tree = TreeLoader(runtime.registry, executor, options).load(choose_tree(task, scene.description.name, args))
-    except TreeError as exc:
-        return _report(
-            args, {"ok": False, "failure": {"code": "SchemaInvalid", "stage": "tree loader", "message": str(exc)}}
-        )
-    printer = None if (args.json or args.quiet) else (lambda k, line: print(f"[{k:4d}] {line}"))
-    summary = run_tree(tree, executor, on_tick=printer)
-    doc = {**summary.as_dict(), "task": task.model_dump(), "tree": tree.name, "audit_log": str(log_path)}
-    return _report(args, doc)
+        try:
+            tree = TreeLoader(runtime.registry, leaf_executor, options).load(
+                choose_tree(task, scene.description.name, args)
+            )
+        except TreeError as exc:
+            return _report(
+                args, {"ok": False, "failure": {"code": "SchemaInvalid", "stage": "tree loader", "message": str(exc)}}
+            )
+        printer = None if (args.json or args.quiet) else (lambda k, line: print(f"[{k:4d}] {line}"))
+        summary = run_tree(tree, leaf_executor, on_tick=printer)
+        doc = {
+            **summary.as_dict(),
+            "task": task.model_dump(),
+            "tree": tree.name,
+            "audit_log": str(log_path),
+            "via": "mcp" if args.via_mcp else "in-process",
+        }
+        if args.via_mcp:
+            doc["tool_calls"] = [{"tool": n, "arguments": a, "ok": r.get("ok")} for n, a, r in leaf_executor.calls]
+        return _report(args, doc)
+    finally:
+        if args.via_mcp:
+            leaf_executor.close()
 
 
 def _resolve(args: argparse.Namespace, runtime: ToolRuntime, log_path: Path) -> TaskDecision | dict[str, Any]:

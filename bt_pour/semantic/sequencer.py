@@ -1,0 +1,80 @@
+"""No-task-graph mode: the semantic side sequences the tool calls itself, without the canonical tree.
+
+This offline sequencer stands in for a language model that plans its own calls (clearly labelled
+as such in every result). It uses the same tools, validation, verification, retry policy and safe
+pose as the engine; only the task graph is missing, so it cannot resume, branch or recover
+except by the fixed rules written here.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from bt_pour.bt.blackboard import TaskState
+from bt_pour.failures import TRANSIENT, FailureCode
+
+LABEL = "offline sequencer (stands in for a language model sequencing its own tool calls)"
+
+
+def plan_calls(task: TaskState) -> list[tuple[str, dict[str, Any]]]:
+    """The calls a model would make for the task, in order."""
+    calls: list[tuple[str, dict[str, Any]]] = []
+    extra = {k: v for k, v in (("tilt_deg", task.tilt_deg), ("duration_s", task.duration_s)) if v is not None}
+    for src in task.sources or [task.source]:
+        calls.append(("pick", {"object": src}))
+        if task.pour:
+            calls.append(("go_to_safe_pose", {}))
+            calls.append(
+                (
+                    "move_to_pour",
+                    {"target": task.target, **({"tilt_deg": task.tilt_deg} if task.tilt_deg is not None else {})},
+                )
+            )
+            calls.append(("pour", {"target": task.target, **extra}))
+            calls.append(("go_to_safe_pose", {}))
+            calls.append(("place", {}))
+        else:
+            calls.append(("go_to_safe_pose", {}))
+            calls.append(("place", {"target": task.target}))
+    return calls
+
+
+def run_sequence(
+    task: TaskState, executor: Any, retry: bool = True, safe_pose: bool = True, attempts: int = 3
+) -> dict[str, Any]:
+    """Execute the planned calls; on a transient failure retry the same call (after the safe pose)."""
+    t0 = time.perf_counter()
+    retries = 0
+    for name, args in plan_calls(task):
+        if name == "go_to_safe_pose" and not safe_pose:
+            continue
+        for attempt in range(attempts if retry else 1):
+            res = executor.call(name, args)
+            if res.get("ok"):
+                break
+            code = FailureCode(res["failure"]["code"])
+            if code not in TRANSIENT or not retry or attempt + 1 >= attempts:
+                return _summary(False, executor, retries, t0, res["failure"])
+            retries += 1
+            if safe_pose and name not in ("pour", "go_to_safe_pose"):
+                executor.call("go_to_safe_pose", {})
+    return _summary(True, executor, retries, t0, None)
+
+
+def _summary(ok: bool, executor: Any, retries: int, t0: float, failure: dict | None) -> dict[str, Any]:
+    calls = [
+        {"tool": n, "arguments": a, "ok": r.get("ok"), **({"failure": r["failure"]["code"]} if not r.get("ok") else {})}
+        for n, a, r in executor.calls
+    ]
+    return {
+        "ok": ok,
+        "mode": "no-task-graph",
+        "sequencer": LABEL,
+        "failure": failure,
+        "tool_calls": calls,
+        "retries_used": retries,
+        "planning_time_s": round(sum(r.get("planning_time_s", 0) or 0 for _, _, r in executor.calls), 4),
+        "execution_time_s": round(sum(r.get("execution_time_s", 0) or 0 for _, _, r in executor.calls), 4),
+        "wall_time_s": round(time.perf_counter() - t0, 3),
+    }
