@@ -15,13 +15,15 @@ from bt_pour.bt.executor import InProcessExecutor, McpExecutor
 from bt_pour.bt.loader import BuildOptions, TreeError, TreeLoader
 from bt_pour.bt.runner import run_tree
 from bt_pour.cli.output import print_json
+from bt_pour.cli.resolve import make_resolver
 from bt_pour.failures import FailureError
 from bt_pour.motion.context import FaultInjector
 from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.scene.description import SceneError
 from bt_pour.scene.planning_scene import PlanningScene
-from bt_pour.semantic.clarification import OfflineClarifier, ReadOnlySession
+from bt_pour.semantic.clarification import ModelClarifier, OfflineClarifier, ReadOnlySession
+from bt_pour.semantic.claude import ResolverFailure
 from bt_pour.semantic.decisions import TaskDecision, Unsupported
 from bt_pour.semantic.offline import OfflineResolver
 from bt_pour.semantic.sequencer import run_sequence
@@ -50,6 +52,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-retry", action="store_true")
     p.add_argument("--no-safe-pose", action="store_true")
     p.add_argument("--answer", action="append", default=[], help="scripted answer to a clarifying question")
+    p.add_argument("--resolver", choices=["offline", "claude"], default="offline")
+    p.add_argument("--model", default=None, help="Claude model id (default: Claude Sonnet 4)")
     p.add_argument("--viewpoint", choices=["robot", "user"], default="robot", help="whose left and right")
     p.add_argument("--max-questions", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
@@ -168,9 +172,17 @@ def _resolve(args: argparse.Namespace, runtime: ToolRuntime, log_path: Path) -> 
     """The dual track: a clear instruction binds the slots at once; an ambiguous one runs the clarification
     subtree (read-only tools, questions answered by --answer or a terminal prompt); if it stays ambiguous
     the task halts and nothing moves."""
-    resolver = OfflineResolver(viewpoint=args.viewpoint)
-    decision = resolver.resolve(args.instruction, runtime.scene)
     audit = runtime.audit
+    record = (lambda rec: audit.append({"session": "resolver", **rec})) if audit is not None else None
+    resolver = make_resolver(args, record)
+    decision = resolver.resolve(args.instruction, runtime.scene)
+    if isinstance(decision, ResolverFailure):
+        return {
+            "ok": False,
+            "tool_calls": [],
+            "audit_log": str(log_path),
+            "failure": {"code": decision.code, "stage": f"resolver ({args.resolver})", "message": decision.message},
+        }
     if audit is not None:
         audit.append(
             {
@@ -205,7 +217,10 @@ def _resolve(args: argparse.Namespace, runtime: ToolRuntime, log_path: Path) -> 
         return None
 
     session = ReadOnlySession(runtime)
-    clarifier = OfflineClarifier(resolver, session, lambda: runtime.scene, decision, ask)
+    if isinstance(resolver, OfflineResolver):
+        clarifier = OfflineClarifier(resolver, session, lambda: runtime.scene, decision, ask)
+    else:
+        clarifier = ModelClarifier(resolver, session, lambda: runtime.scene, decision, ask, args.instruction)
     board = TaskBlackboard(lambda: set(runtime.scene.objects))
     board.clear()
     tree = TreeLoader(runtime.registry, None, clarifier=clarifier, board=board).load(ROOT / "trees" / "clarify.yaml")

@@ -75,3 +75,57 @@ class OfflineClarifier:
             "message": decision.question,
             "evidence": {"candidates": decision.candidates, "questions": self.transcript},
         }
+
+
+class ModelClarifier(OfflineClarifier):
+    """Clarification with a language model: the person's answers go back to the model with the instruction."""
+
+    def __init__(
+        self,
+        resolver: Any,
+        session: ReadOnlySession,
+        scene: Callable[[], PlanningScene],
+        pending: Clarify,
+        ask: AskUser,
+        instruction: str,
+    ) -> None:
+        super().__init__(resolver, session, scene, pending, ask)
+        self.instruction = instruction
+
+    def run(self, max_questions: int) -> TaskState | dict[str, Any]:
+        """Ask, hand the answers back to the model, bind what it settles."""
+        decision: Any = self.pending
+        asked = 0
+        answers: list[str] = []
+        while isinstance(decision, Clarify) and asked < max_questions:
+            self.session.call("find_objects", {})
+            reply = self.ask(decision.question, decision.candidates)
+            asked += 1
+            self.transcript.append({"question": decision.question, "answer": reply})
+            if reply is None:
+                break
+            answers.append(reply)
+            text = self.instruction + "".join(
+                f" (asked: {q['question']} answered: {q['answer']})" for q in self.transcript
+            )
+            decision = self.resolver.resolve(text, self.scene())
+        if isinstance(decision, TaskDecision):
+            return decision.task
+        if isinstance(decision, Unsupported):
+            return {
+                "code": "PreconditionFailed",
+                "stage": "clarification",
+                "message": f"unsupported: {decision.reason}",
+            }
+        if isinstance(decision, Clarify):
+            return {
+                "code": "Ambiguous",
+                "stage": "clarification",
+                "message": decision.question,
+                "evidence": {"candidates": decision.candidates, "questions": self.transcript},
+            }
+        return {
+            "code": getattr(decision, "code", "ExecutionFailed"),
+            "stage": "clarification",
+            "message": getattr(decision, "message", "the resolver failed"),
+        }
