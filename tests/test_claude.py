@@ -166,3 +166,18 @@ def test_cli_run_with_claude_failure_moves_nothing(tmp_path):
     assert json.loads(r.stdout)["failure"]["stage"] == "resolver (claude)"
     tools = {rec["tool"] for rec in read_log(tmp_path / "a.jsonl")}
     assert tools <= {"claude", "resolve"}
+
+
+def test_the_models_read_only_tools_go_through_a_read_only_session():
+    from bt_pour.protocol.runtime import ToolRuntime
+    from bt_pour.semantic.clarification import ReadOnlySession
+
+    rt = ToolRuntime(load("t1"))
+    session = ReadOnlySession(rt)
+    script = [tool_use("get_scene", {}), tool_use("bind_task", {"source": "cup_A", "target": "cup_B"}, uid="t2")]
+    with FakeMessagesAPI(script) as api:
+        client = anthropic.Anthropic(api_key="k", base_url=api.url, max_retries=0)
+        d = ClaudeResolver(client, read_only_tools=session.call).resolve("pour the water into the cup", load("t1"))
+    assert isinstance(d, TaskDecision)
+    assert [c[0] for c in session.calls] == ["get_scene"] and rt.planner_entries == 0
+    assert session.call("pick", {"object": "cup_A"})["ok"] is False

@@ -175,6 +175,8 @@ def _resolve(args: argparse.Namespace, runtime: ToolRuntime, log_path: Path) -> 
     audit = runtime.audit
     record = (lambda rec: audit.append({"session": "resolver", **rec})) if audit is not None else None
     resolver = make_resolver(args, record)
+    if hasattr(resolver, "read_only_tools"):
+        resolver.read_only_tools = ReadOnlySession(runtime, session="claude").call
     decision = resolver.resolve(args.instruction, runtime.scene)
     if isinstance(decision, ResolverFailure):
         return {

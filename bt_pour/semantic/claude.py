@@ -104,7 +104,9 @@ class ClaudeResolver:
         max_turns: int = 4,
         max_binding_retries: int = 2,
         record: Callable[[dict[str, Any]], None] | None = None,
+        read_only_tools: Callable[[str, dict[str, Any]], dict[str, Any]] | None = None,
     ) -> None:
+        self.read_only_tools = read_only_tools  # a read-only runtime session: the server refuses anything else
         self.client = client or anthropic.Anthropic()
         self.model = model
         self.max_turns = max_turns
@@ -146,8 +148,12 @@ class ClaudeResolver:
             for call in calls:
                 name, args = call.name, call.input if isinstance(call.input, dict) else {}
                 if name in ("get_scene", "find_objects"):
-                    data = facts if name == "get_scene" else {"matches": _find(scene, args)}
-                    results.append(_result(call.id, json.dumps(data)))
+                    if self.read_only_tools is not None:
+                        res = self.read_only_tools(name, args)
+                        results.append(_result(call.id, json.dumps(res.get("data", res)), error=not res.get("ok")))
+                    else:
+                        data = facts if name == "get_scene" else {"matches": _find(scene, args)}
+                        results.append(_result(call.id, json.dumps(data)))
                     continue
                 if name == "refuse":
                     return Unsupported(str(args.get("reason") or "refused by the model"))
