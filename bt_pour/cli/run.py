@@ -56,6 +56,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--model", default=None, help="Claude model id (default: Claude Sonnet 4)")
     p.add_argument("--viewpoint", choices=["robot", "user"], default="robot", help="whose left and right")
     p.add_argument("--max-questions", type=int, default=2)
+    p.add_argument("--backend", choices=["kinematic", "xarm"], default="kinematic")
+    p.add_argument("--robot-ip", help="the UF850's address (with --backend xarm)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(
         "--inject-fault",
@@ -98,7 +100,28 @@ def run(args: argparse.Namespace) -> int:
             args, {"ok": False, "failure": {"code": "SchemaInvalid", "field": exc.field, "message": str(exc)}}
         )
     log_path = Path(args.audit_log or f"runs/run-{time.strftime('%Y%m%d-%H%M%S')}.jsonl")
-    runtime = ToolRuntime(scene, audit=AuditLog(log_path), faults=_faults(args.inject_fault), seed=args.seed)
+    backend = None
+    if args.backend == "xarm":
+        from bt_pour.backends.xarm import XArmBackend
+
+        if not args.robot_ip:
+            return _report(
+                args,
+                {
+                    "ok": False,
+                    "failure": {
+                        "code": "SchemaInvalid",
+                        "field": "--robot-ip",
+                        "message": "--backend xarm needs --robot-ip",
+                    },
+                },
+            )
+        backend = XArmBackend(args.robot_ip)
+        try:
+            backend.connect()
+        except FailureError as exc:
+            return _report(args, {"ok": False, "failure": exc.failure.model_dump(mode="json"), "tool_calls": []})
+    runtime = ToolRuntime(scene, backend, audit=AuditLog(log_path), faults=_faults(args.inject_fault), seed=args.seed)
     executor = InProcessExecutor(runtime, session="bt-run")
     sources = args.source or []
     if args.instruction and not (sources and args.target):
