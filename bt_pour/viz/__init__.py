@@ -1,0 +1,1 @@
+"""Seeing plans: reports with plots (and the meshcat viewer)."""

@@ -1,0 +1,68 @@
+"""`bt-pour report`: HTML and Markdown reports with plots."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from tests.conftest import ROOT
+
+
+@pytest.mark.parametrize("suffix", [".html", ".md"])
+def test_report_has_the_stage_table_plots_and_verdict(tmp_path, suffix):
+    out = tmp_path / f"t1{suffix}"
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bt_pour.cli.main",
+            "report",
+            "--scene",
+            "scenes/t1.yaml",
+            "--source",
+            "cup_A",
+            "--target",
+            "cup_B",
+            "--out",
+            str(out),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr
+    text = out.read_text()
+    assert "pick cup_A / grasp poses" in text and "Verifier verdict" in text
+    for name in ("t1_clearance.png", "t1_joints.png"):
+        png = tmp_path / name
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+        assert name in text
+
+
+def test_report_of_a_failed_plan_says_why(tmp_path):
+    out = tmp_path / "far.md"
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bt_pour.cli.main",
+            "report",
+            "--scene",
+            "tests/scenes/far.yaml",
+            "--source",
+            "cup_far",
+            "--target",
+            "cup_B",
+            "--out",
+            str(out),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 1
+    assert "TargetUnreachable" in out.read_text()
