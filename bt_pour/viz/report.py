@@ -94,7 +94,9 @@ table{{border-collapse:collapse}}.ok{{color:green}}.bad{{color:#b00}}</style></h
 <h1>{html.escape(title)}</h1>{status}
 <p>Planning time {outcome.get("planning_time_s", 0):.3f} s; motion {duration} s;
 {verdict.get("collision_checks", 0)} dense collision checks;
-min manipulability {verdict.get("min_manipulability")}; max tilt outside pour {verdict.get("max_tilt_outside_pour_deg")} deg; min clearance {verdict.get("min_clearance_m")} m.</p>
+min manipulability {verdict.get("min_manipulability")};
+max tilt outside pour {verdict.get("max_tilt_outside_pour_deg")} deg;
+min clearance {verdict.get("min_clearance_m")} m.</p>
 <h2>Stages</h2><table><tr><th>stage</th><th>kind</th><th>tried</th><th>ok</th><th>failed</th><th>ms</th>
 <th>result</th><th>failures</th></tr>{table}</table>
 <h2>Choices</h2><ul>{"".join(f"<li>{html.escape(c)}</li>" for c in outcome.get("choices", []))}</ul>
