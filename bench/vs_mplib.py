@@ -30,8 +30,12 @@ ARM = [f"panda_joint{i}" for i in range(1, 8)]
 
 def panda_files() -> tuple[Path, Path]:
     base = Path(sys.prefix) / "lib"
-    urdf = next(base.glob("python3*/site-packages/cmeel.prefix/share/example-robot-data/robots/panda_description/"
-                          "urdf/panda_collision.urdf"))
+    urdf = next(
+        base.glob(
+            "python3*/site-packages/cmeel.prefix/share/example-robot-data/robots/panda_description/"
+            "urdf/panda_collision.urdf"
+        )
+    )
     return urdf, urdf.parents[1] / "srdf" / "panda.srdf"
 
 
@@ -94,25 +98,36 @@ def main() -> None:
                 return False
         return True
 
-    lines = [f"{len(probs)} seeded Panda problems (7 arm joints, {len(OBSTACLES)} primitive obstacles, straight "
-             f"line blocked), timeout {args.timeout} s each, paths re-checked at 0.5 deg with pinocchio + coal.", "",
-             "| planner | success | valid, dense re-check (pinocchio + coal) | valid, dense re-check (mplib's FCL) "
-             "| median time | p90 time |", "|---|---|---|---|---|---|"]
+    lines = [
+        f"{len(probs)} seeded Panda problems (7 arm joints, {len(OBSTACLES)} primitive obstacles, straight "
+        f"line blocked), timeout {args.timeout} s each, paths re-checked at 0.5 deg with pinocchio + coal.",
+        "",
+        "| planner | success | valid, dense re-check (pinocchio + coal) | valid, dense re-check (mplib's FCL) "
+        "| median time | p90 time |",
+        "|---|---|---|---|---|---|",
+    ]
     med = {}
     for name, results in rows.items():
         times = [t for t, _ in results]
         ok = [p for _, p in results if p is not None]
-        valid = sum(ours.check_path(p) and np.allclose(p[0], a) and np.allclose(p[-1], b)
-                    for (_, p), (a, b) in zip(results, probs, strict=True) if p is not None)
+        valid = sum(
+            ours.check_path(p) and np.allclose(p[0], a) and np.allclose(p[-1], b)
+            for (_, p), (a, b) in zip(results, probs, strict=True)
+            if p is not None
+        )
         valid_fcl = sum(mplib_valid(p) for p in ok)
         med[name] = statistics.median(times)
-        lines.append(f"| {name} | {len(ok)}/{len(probs)} | {valid}/{len(ok)} | {valid_fcl}/{len(ok)} | "
-                     f"{1000 * med[name]:.1f} ms | "
-                     f"{1000 * float(np.percentile(times, 90)):.1f} ms |")
+        lines.append(
+            f"| {name} | {len(ok)}/{len(probs)} | {valid}/{len(ok)} | {valid_fcl}/{len(ok)} | "
+            f"{1000 * med[name]:.1f} ms | "
+            f"{1000 * float(np.percentile(times, 90)):.1f} ms |"
+        )
     lines.append("")
     for name in list(rows)[2:]:
-        lines.append(f"Median time ratio bt_pour / {name}: {med['bt_pour'] / med[name]:.2f}; at the same coarse "
-                     f"resolution: {med[coarse_name] / med[name]:.2f}")
+        lines.append(
+            f"Median time ratio bt_pour / {name}: {med['bt_pour'] / med[name]:.2f}; at the same coarse "
+            f"resolution: {med[coarse_name] / med[name]:.2f}"
+        )
     text = "\n".join(lines) + "\n"
     Path(args.out).write_text(text)
     print(text)
