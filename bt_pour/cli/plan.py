@@ -6,6 +6,7 @@ import argparse
 
 from ompl import util as ou
 
+from bt_pour.cli import viz
 from bt_pour.cli.output import print_json, stage_table, write_trajectory
 from bt_pour.failures import Failure, FailureCode, FailureError
 from bt_pour.motion.safe_pose import SAFE_Q
@@ -30,6 +31,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true", help="machine-readable result")
     p.add_argument("--trajectory-out", help="write the whole motion as JSON")
+    viz.add_arguments(p)
     p.set_defaults(func=run)
 
 
@@ -54,6 +56,14 @@ def run(args: argparse.Namespace) -> int:
     doc["steps"] = [{"tool": t, "arguments": a} for t, a in steps]
     if outcome.ok and args.trajectory_out:
         write_trajectory(args.trajectory_out, outcome.verified.trajectory, str(robot.urdf_path), args.scene)
+    viz.show(
+        args,
+        robot,
+        scene,
+        outcome.verified.trajectory if outcome.ok else None,
+        None if outcome.ok else outcome.failure.model_dump(mode="json"),
+        SAFE_Q,
+    )
     if args.json:
         print_json(doc)
     else:

@@ -14,6 +14,7 @@ from bt_pour.bt.blackboard import TaskBlackboard, TaskState
 from bt_pour.bt.executor import InProcessExecutor, McpExecutor
 from bt_pour.bt.loader import BuildOptions, TreeError, TreeLoader
 from bt_pour.bt.runner import run_tree
+from bt_pour.cli import viz
 from bt_pour.cli.output import print_json
 from bt_pour.cli.resolve import make_resolver
 from bt_pour.failures import FailureError
@@ -69,6 +70,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--audit-log", help="audit log (default runs/run-<time>.jsonl)")
     p.add_argument("--json", action="store_true")
     p.add_argument("--quiet", action="store_true", help="no per-tick lines")
+    viz.add_arguments(p)
     p.set_defaults(func=run)
 
 
@@ -122,6 +124,7 @@ def run(args: argparse.Namespace) -> int:
         except FailureError as exc:
             return _report(args, {"ok": False, "failure": exc.failure.model_dump(mode="json"), "tool_calls": []})
     runtime = ToolRuntime(scene, backend, audit=AuditLog(log_path), faults=_faults(args.inject_fault), seed=args.seed)
+    scene_at_start = scene.copy()
     executor = InProcessExecutor(runtime, session="bt-run")
     sources = args.source or []
     if args.instruction and not (sources and args.target):
@@ -183,6 +186,8 @@ def run(args: argparse.Namespace) -> int:
             "audit_log": str(log_path),
             "via": "mcp" if args.via_mcp else "in-process",
         }
+        if args.viz or args.viz_html:
+            viz.show(args, runtime.robot, scene_at_start, runtime.executed_trajectory(), summary.failure)
         if args.via_mcp:
             doc["tool_calls"] = [{"tool": n, "arguments": a, "ok": r.get("ok")} for n, a, r in leaf_executor.calls]
         return _report(args, doc)

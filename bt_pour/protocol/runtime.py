@@ -82,6 +82,7 @@ class ToolRuntime:
         self._cancel = threading.Event()
         self._attempts: dict[str, int] = {}
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
+        self.executed: list[VerifiedTrajectory] = []  # what the bound backend ran, in order
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -309,6 +310,8 @@ class ToolRuntime:
         t0 = time.perf_counter()
         cb = (lambda t, total: progress(t, total, f"executing {tool}")) if progress else None
         res = self.backend.run(vt, self.scene, cb)
+        if res.ok:
+            self.executed.append(vt)
         out: dict[str, Any] = {"ok": res.ok, "executed": res.ok, "execution_time_s": round(time.perf_counter() - t0, 4)}
         if not res.ok:
             out["failure"] = res.failure.model_dump(mode="json")
@@ -324,6 +327,26 @@ class ToolRuntime:
             "verification": vt.report.as_dict(),
             "scene_revision": str(vt.revision),
         }
+
+    def executed_trajectory(self) -> Any:
+        """Everything executed so far as one trajectory (for the viewer), or None."""
+        if not self.executed:
+            return None
+        from bt_pour.motion.trajectory import TimedSegment, Trajectory
+
+        parts = [vt.trajectory for vt in self.executed]
+        qs, segs, offset = [], [], 0
+        for tr in parts:
+            qs.append(tr.q)
+            segs += [
+                TimedSegment(s.stage, s.kind, s.i0 + offset, s.i1 + offset, s.tilt_allowed, s.event)
+                for s in tr.segments
+            ]
+            offset += len(tr.q)
+        q = np.vstack(qs)
+        dt = parts[0].dt
+        zeros = np.zeros_like(q)
+        return Trajectory(parts[0].joint_names, dt, np.arange(len(q)) * dt, q, zeros, zeros, segs)
 
     def current_q(self) -> np.ndarray:
         """The backend's joint state."""
