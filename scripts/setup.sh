@@ -9,6 +9,14 @@ fi
 .venv/bin/python -m pip install --quiet --upgrade pip >/dev/null
 if [ "${1:-}" = "--test" ]; then
   .venv/bin/python -m pip install --quiet -e ".[test]"
+  # Debian's Chromium for the viewer's headless screenshot test.
+  if ! command -v chromium >/dev/null 2>&1; then
+    if [ "$(id -u)" = "0" ]; then
+      apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+    else
+      echo "setup: install Debian's chromium (apt-get install chromium) for the viewer screenshot test" >&2
+    fi
+  fi
   # The official MCP Inspector CLI, a third-party client the tests drive the server with.
   if [ ! -x .cache/inspector/node_modules/.bin/mcp-inspector ]; then
     mkdir -p .cache/inspector

@@ -153,3 +153,62 @@ def test_cli_viz_html_for_plan_and_run(tmp_path):
         stdin=subprocess.DEVNULL,
     )
     assert r.returncode == 0 and (tmp_path / "r.html").stat().st_size > 100_000
+
+
+CHROMIUM_FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    # WebGL without a GPU: SwiftShader through ANGLE (Chromium refuses it unless told it may).
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+]
+
+
+def _screenshot(url: str, out, tmp_path) -> None:
+    import shutil
+
+    chromium = shutil.which("chromium")
+    assert chromium, "Debian's chromium is needed (scripts/setup.sh --test installs it)"
+    r = subprocess.run(
+        [
+            chromium,
+            *CHROMIUM_FLAGS,
+            f"--user-data-dir={tmp_path / 'profile'}",
+            "--window-size=1000,700",
+            "--virtual-time-budget=10000",
+            f"--screenshot={out}",
+            url,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert out.exists(), r.stderr[-2000:]
+
+
+def _colour_counts(png) -> dict[str, int]:
+    import numpy as np
+    from PIL import Image
+
+    a = np.asarray(Image.open(png).convert("RGB")).astype(int)
+    r, g, b = a[..., 0], a[..., 1], a[..., 2]
+    return {
+        "robot orange": int(((r > 170) & (g > 90) & (g < 190) & (b < 90)).sum()),
+        "table brown": int(((r > 90) & (r < 170) & (g > 70) & (g < 130) & (b > 30) & (b < 90) & (r - b > 40)).sum()),
+        "distinct colours": len(np.unique(a.reshape(-1, 3), axis=0)),
+    }
+
+
+def test_screenshot_of_the_live_viewer_shows_robot_and_scene(viewer_and_plan, tmp_path):
+    v, out = viewer_and_plan
+    v.show(out.verified.trajectory.q[0])
+    png = tmp_path / "viewer.png"
+    _screenshot(v.url, png, tmp_path)
+    counts = _colour_counts(png)
+    assert counts["robot orange"] > 300 and counts["table brown"] > 3000, counts
+    assert counts["distinct colours"] > 100, counts
