@@ -66,3 +66,30 @@ def test_report_of_a_failed_plan_says_why(tmp_path):
     )
     assert r.returncode == 1
     assert "TargetUnreachable" in out.read_text()
+
+
+def test_run_report_of_what_was_executed(tmp_path):
+    out = tmp_path / "run.md"
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "bt_pour.cli.main",
+            "run",
+            "pour the water into the cup on the right",
+            "--report",
+            str(out),
+            "--quiet",
+            "--audit-log",
+            str(tmp_path / "a.jsonl"),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        stdin=subprocess.DEVNULL,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+    text = out.read_text()
+    assert "pick cup_water / grasp poses" in text and "place original spot / release" in text
+    assert (tmp_path / "run_joints.png").exists() and (tmp_path / "run_clearance.png").exists()

@@ -71,6 +71,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true")
     p.add_argument("--quiet", action="store_true", help="no per-tick lines")
     viz.add_arguments(p)
+    p.add_argument("--report", help="write a run report (.html or .md) of what was executed")
     p.set_defaults(func=run)
 
 
@@ -188,12 +189,41 @@ def run(args: argparse.Namespace) -> int:
         }
         if args.viz or args.viz_html:
             viz.show(args, runtime.robot, scene_at_start, runtime.executed_trajectory(), summary.failure)
+        if args.report:
+            doc["report"] = str(_run_report(args.report, runtime, scene_at_start, doc))
         if args.via_mcp:
             doc["tool_calls"] = [{"tool": n, "arguments": a, "ok": r.get("ok")} for n, a, r in leaf_executor.calls]
         return _report(args, doc)
     finally:
         if args.via_mcp:
             leaf_executor.close()
+
+
+def _run_report(path: str, runtime: ToolRuntime, scene: PlanningScene, doc: dict[str, Any]) -> Path:
+    """A report of the executed motion: every call's stages, the joint plots and the verdict of each part."""
+    from bt_pour.verify.verifier import Verifier, VerifierSettings
+    from bt_pour.viz.report import write_report
+
+    traj = runtime.executed_trajectory()
+    stages = [s for _n, _a, res in getattr(runtime, "_report_calls", []) for s in res.get("stages", [])]
+    clearance = None
+    if traj is not None:
+        rep = Verifier(runtime.robot, runtime.planner.limits, VerifierSettings(clearance=True)).check(traj, scene)
+        clearance = (rep.clearance_t, rep.clearance_m)
+        verdict = rep.as_dict()
+    else:
+        verdict = {}
+    outcome = {
+        "ok": doc.get("ok"),
+        "failure": doc.get("failure"),
+        "stages": stages,
+        "planning_time_s": doc.get("planning_time_s", 0.0),
+        "choices": [],
+        "trajectory": traj.summary() if traj is not None else {},
+        "verification": verdict,
+    }
+    title = f"run: {doc.get('tree')} on {scene.description.name}"
+    return write_report(Path(path), title, outcome, traj, clearance, runtime.planner.limits.velocity)
 
 
 def _resolve(args: argparse.Namespace, runtime: ToolRuntime, log_path: Path) -> TaskDecision | dict[str, Any]:

@@ -83,6 +83,7 @@ class ToolRuntime:
         self._attempts: dict[str, int] = {}
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
         self.executed: list[VerifiedTrajectory] = []  # what the bound backend ran, in order
+        self._report_calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -223,6 +224,7 @@ class ToolRuntime:
             progress=(lambda msg: progress(0.0, None, msg)) if progress else None,
         )
         record["stages"] = outcome.stages
+        self._report_calls.append((m.name, args, {"stages": outcome.stages}))
         record["planning_time_s"] = round(outcome.planning_time_s, 4)
         if not outcome.ok:
             return {
