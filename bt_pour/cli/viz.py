@@ -29,7 +29,8 @@ def show(
         if traj is not None:
             viewer.animate(traj)
         if failure is not None:
-            viewer.draw_failure(failure, q)
+            at = (failure.get("evidence") or {}).get("q")  # the configuration where it collided, if known
+            viewer.draw_failure(failure, at if at is not None else q)
         if args.viz_html:
             print(f"viewer HTML: {viewer.write_static_html(args.viz_html)}", file=sys.stderr)
         if args.viz:

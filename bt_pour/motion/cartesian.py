@@ -72,6 +72,7 @@ def follow_poses(
                 stage=stage,
                 waypoint=k,
                 contacts=[c.as_dict() for c in contacts],
+                q=[round(float(v), 5) for v in qn],
             )
         if check_tilt:
             tilt = tilt_of(held_rotation(ctx.ik, qn, scene))

@@ -251,7 +251,12 @@ class Verifier:
                         collided = True
                         c = world.contacts(qp)
                         self._add(
-                            rep, "collision", seg.stage, contacts=[x.as_dict() for x in c], t=round(float(traj.t[k]), 3)
+                            rep,
+                            "collision",
+                            seg.stage,
+                            contacts=[x.as_dict() for x in c],
+                            t=round(float(traj.t[k]), 3),
+                            q=[round(float(v), 5) for v in qp],
                         )
                     # Singularities matter where the motion is defined in task space (Cartesian
                     # moves, tilts) and at stage boundaries; a joint-space move may pass through one.
