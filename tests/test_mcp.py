@@ -97,7 +97,7 @@ def test_read_only_server_lists_and_accepts_only_read_only_tools():
         return tools, res, scene
 
     tools, res, scene = run_stdio(go, "--read-only")
-    assert sorted(tools) == ["find_objects", "get_scene"]
+    assert sorted(tools) == ["find_objects", "get_scene", "resolve_instruction"]
     assert res.is_error and "read-only" in res.structured_content["failure"]["message"]
     assert scene.structured_content["ok"]
 
@@ -289,8 +289,28 @@ def test_mcp_inspector_cli_over_http(tmp_path):
     srv = HttpServer("--audit-log", str(tmp_path / "a.jsonl"))
     try:
         listed = _inspector(srv.url, "--transport", "http", "--method", "tools/list")
-        assert len(listed["tools"]) == 10
+        assert len(listed["tools"]) == 11
         res = _inspector(srv.url, "--transport", "http", "--method", "tools/call", "--tool-name", "get_scene")
         assert res["structuredContent"]["data"]["scene"] == "t1"
     finally:
         srv.stop()
+
+
+def test_resolve_instruction_asks_the_user_through_elicitation(tmp_path):
+    import mcp_types as types
+
+    asked = []
+
+    async def answer(ctx, params):
+        asked.append(params.message)
+        return types.ElicitResult(action="accept", content={"answer": "the one on the left"})
+
+    async def go(s):
+        return await s.call_tool("resolve_instruction", {"instruction": "pour the coffee into the cup"})
+
+    res = run_stdio(go, "--read-only", "--audit-log", str(tmp_path / "a.jsonl"), elicit=answer)
+    data = res.structured_content["data"]
+    assert asked and "Which cup" in asked[0]
+    assert data["decision"] == {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": True}
+    tools = [r["tool"] for r in read_log(tmp_path / "a.jsonl")]
+    assert set(tools) <= {"resolve_instruction", "find_objects", "get_scene"}  # nothing actuating

@@ -32,6 +32,7 @@ NAMES = {
     "go_to_safe_pose",
     "execute_plan",
     "stop",
+    "resolve_instruction",
 }
 
 
@@ -197,7 +198,7 @@ def test_scene_change_makes_execute_refuse():
 def test_read_only_session_refuses_actuating_calls():
     rt = runtime()
     names = {m.name for m in rt.tools(read_only=True)}
-    assert names == {"get_scene", "find_objects"}
+    assert names == {"get_scene", "find_objects", "resolve_instruction"}
     res = rt.call("pick", {"object": "cup_A"}, read_only=True)
     assert res["failure"]["code"] == "PreconditionFailed" and "read-only" in res["failure"]["message"]
     assert rt.planner_entries == 0

@@ -15,6 +15,7 @@ from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.server import build_server, http_app, is_loopback, serve_stdio
 from bt_pour.scene.description import SceneError
 from bt_pour.scene.planning_scene import PlanningScene, builtin_scene_path
+from bt_pour.semantic.tool import install as install_resolver
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -67,6 +68,7 @@ def run(args: argparse.Namespace) -> int:
         preflight=args.preflight,
         skill_dirs=dirs,
     )
+    install_resolver(runtime)  # the semantic layer's resolve_instruction tool
     server = build_server(
         runtime,
         read_only=args.read_only,

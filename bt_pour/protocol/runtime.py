@@ -84,6 +84,10 @@ class ToolRuntime:
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
         self.executed: list[VerifiedTrajectory] = []  # what the bound backend ran, in order
         self._report_calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
+        # Built-in handlers a higher layer provides (e.g. the semantic layer's resolve_instruction),
+        # called with (runtime, arguments, ask_user); the protocol layer does not import them.
+        self.handlers: dict[str, Callable[..., dict[str, Any]]] = {}
+        self.ask_user: Callable[[str, list[str]], str | None] | None = None
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -182,6 +186,8 @@ class ToolRuntime:
             data["joint_state"] = [round(float(v), 5) for v in self.backend.joint_state()]
         elif m.handler == "find_objects":
             data = {"matches": find(self.scene, **args)}
+        elif m.handler in self.handlers:
+            data = self.handlers[m.handler](self, args, self.ask_user)
         else:
             raise FailureError(
                 Failure(code=FailureCode.ExecutionFailed, stage="runtime", message=f"no built-in handler {m.handler!r}")

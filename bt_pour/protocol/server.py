@@ -77,6 +77,21 @@ def build_server(
                 return False
             return res.action == "accept" and bool((res.content or {}).get("approve"))
 
+        def ask_user(question: str, candidates: list[str]) -> str | None:
+            schema = {
+                "type": "object",
+                "properties": {"answer": {"type": "string", "title": question}},
+                "required": ["answer"],
+            }
+            try:
+                res = anyio.from_thread.run(ctx.session.elicit_form, question, schema)
+            except Exception:  # noqa: BLE001 - no back-channel: the question stays open
+                return None
+            if res.action != "accept":
+                return None
+            return str((res.content or {}).get("answer") or "") or None
+
+        runtime.ask_user = ask_user
         if confirm:
             runtime.confirm = ask
         try:
