@@ -31,3 +31,19 @@ def load(name: str) -> PlanningScene:
     if not path.exists():
         path = TEST_SCENES / f"{name}.yaml"
     return PlanningScene.load(path)
+
+
+def run_cli(*args: str, env: dict | None = None, timeout: float = 300):
+    """Run `bt-pour ARGS` as a user would (new process, repo root, no stdin)."""
+    import subprocess
+    import sys
+
+    return subprocess.run(
+        [sys.executable, "-m", "bt_pour.cli.main", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        stdin=subprocess.DEVNULL,
+        env=env,
+    )

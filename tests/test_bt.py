@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 
 import py_trees
@@ -19,7 +18,7 @@ from bt_pour.bt.runner import run_tree
 from bt_pour.failures import FailureError
 from bt_pour.motion.context import FaultInjector
 from bt_pour.protocol.runtime import ToolRuntime
-from tests.conftest import ROOT, load
+from tests.conftest import ROOT, load, run_cli
 
 TASKS = {
     "t1": ("pour.yaml", TaskState(source="cup_A", target="cup_B")),
@@ -181,9 +180,7 @@ def test_include_cycles_are_reported(tmp_path):
 
 
 def _cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "bt_pour.cli.main", *args], cwd=ROOT, capture_output=True, text=True, timeout=300
-    )
+    return run_cli(*args)
 
 
 def test_cli_run_json_summary(tmp_path: Path):

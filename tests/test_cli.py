@@ -4,18 +4,15 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import run_cli
 
 
 def bt_pour(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "bt_pour.cli.main", *args], capture_output=True, text=True, cwd=ROOT, timeout=300
-    )
+    return run_cli(*args)
 
 
 def test_plan_t1_json_and_trajectory_file(tmp_path: Path):

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 
 import pytest
 import yaml
@@ -12,7 +11,7 @@ import yaml
 from bt_pour.protocol.audit import read_log
 from bt_pour.semantic.decisions import Clarify, TaskDecision
 from bt_pour.semantic.offline import OfflineResolver
-from tests.conftest import ROOT, load
+from tests.conftest import ROOT, load, run_cli
 
 CASES = [
     (f.stem, c)
@@ -60,14 +59,7 @@ def test_user_viewpoint_mirrors_left_and_right():
 
 
 def _cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "bt_pour.cli.main", *args],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        stdin=subprocess.DEVNULL,
-    )
+    return run_cli(*args)
 
 
 def test_resolve_cli_prints_only_the_decision():

@@ -20,7 +20,7 @@ import numpy as np
 
 from bt_pour.backends.base import Backend
 from bt_pour.backends.kinematic import KinematicBackend
-from bt_pour.failures import Failure, FailureCode, FailureError
+from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.context import FaultInjector
 from bt_pour.motion.safe_pose import SAFE_Q
 from bt_pour.planner import MotionPlanner
@@ -148,25 +148,17 @@ class ToolRuntime:
         if m is not None and m.kind == "stop":
             return self._stop()
         if read_only and m is not None and not m.read_only:
-            raise FailureError(
-                Failure(
-                    code=FailureCode.PreconditionFailed,
-                    stage="session",
-                    field="/name",
-                    message=f"this session is read-only; {name} is not available",
-                )
+            raise fail(
+                FailureCode.PreconditionFailed,
+                f"this session is read-only; {name} is not available",
+                stage="session",
+                field="/name",
             )
         if m is not None and m.read_only:
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
             return self._read_only(call.manifest, call.arguments)
         if not self._busy.acquire(blocking=False):
-            raise FailureError(
-                Failure(
-                    code=FailureCode.Busy,
-                    stage="runtime",
-                    message="another actuating call is running; try again when it ends",
-                )
-            )
+            raise fail(FailureCode.Busy, "another actuating call is running; try again when it ends", stage="runtime")
         try:
             self._cancel.clear()
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
@@ -189,9 +181,7 @@ class ToolRuntime:
         elif m.handler in self.handlers:
             data = self.handlers[m.handler](self, args, self.ask_user)
         else:
-            raise FailureError(
-                Failure(code=FailureCode.ExecutionFailed, stage="runtime", message=f"no built-in handler {m.handler!r}")
-            )
+            raise fail(FailureCode.ExecutionFailed, f"no built-in handler {m.handler!r}", stage="runtime")
         return {"ok": True, "tool": m.name, "data": data}
 
     def _stop(self) -> dict[str, Any]:
@@ -259,36 +249,28 @@ class ToolRuntime:
     def _execute_ticket(self, plan_id: str, progress: Progress | None, record: dict[str, Any]) -> dict[str, Any]:
         ticket = self.tickets.get(plan_id)
         if ticket is None:
-            raise FailureError(
-                Failure(
-                    code=FailureCode.PreconditionFailed,
-                    stage="plan ticket",
-                    field="/plan_id",
-                    message=f"no plan {plan_id!r} (unknown, already executed, or the scene was reset)",
-                )
+            raise fail(
+                FailureCode.PreconditionFailed,
+                f"no plan {plan_id!r} (unknown, already executed, or the scene was reset)",
+                stage="plan ticket",
+                field="/plan_id",
             )
         if time.time() > ticket.expires:
             del self.tickets[plan_id]
-            raise FailureError(
-                Failure(
-                    code=FailureCode.PreconditionFailed,
-                    stage="plan ticket",
-                    field="/plan_id",
-                    message=f"plan {plan_id} expired; plan again",
-                )
+            raise fail(
+                FailureCode.PreconditionFailed,
+                f"plan {plan_id} expired; plan again",
+                stage="plan ticket",
+                field="/plan_id",
             )
         if ticket.verified.revision != self.scene.revision:
-            raise FailureError(
-                Failure(
-                    code=FailureCode.PreconditionFailed,
-                    stage="plan ticket",
-                    field="/plan_id",
-                    message=f"the scene changed since plan {plan_id} was made; plan again",
-                    evidence={
-                        "planned_revision": str(ticket.verified.revision),
-                        "current_revision": str(self.scene.revision),
-                    },
-                )
+            raise fail(
+                FailureCode.PreconditionFailed,
+                f"the scene changed since plan {plan_id} was made; plan again",
+                stage="plan ticket",
+                field="/plan_id",
+                planned_revision=str(ticket.verified.revision),
+                current_revision=str(self.scene.revision),
             )
         del self.tickets[plan_id]
         record["trajectory_sha256"] = ticket.verified.digest
