@@ -7,7 +7,7 @@ import pytest
 
 from bt_pour.semantic.claude import ClaudeResolver, ResolverFailure
 from bt_pour.semantic.decisions import Clarify, TaskDecision, Unsupported
-from tests.conftest import load
+from tests.conftest import load, run_cli
 from tests.fake_anthropic import FakeMessagesAPI, text_reply, tool_use
 
 
@@ -99,30 +99,19 @@ def test_a_timeout_becomes_a_structured_failure():
 def test_cli_resolve_with_claude_against_the_fake_api():
     import json
     import os
-    import subprocess
-    import sys
 
-    from tests.conftest import ROOT
 
     with FakeMessagesAPI([tool_use("bind_task", {"source": "cup_A", "target": "cup_B", "pour": True})]) as api:
         env = {**os.environ, "ANTHROPIC_API_KEY": "test-key", "ANTHROPIC_BASE_URL": api.url}
-        r = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "bt_pour.cli.main",
-                "resolve",
-                "pour the water into the cup",
-                "--scene",
-                "scenes/t1.yaml",
-                "--resolver",
-                "claude",
-                "--json",
-            ],
-            cwd=ROOT,
+        r = run_cli(
+            "resolve",
+            "pour the water into the cup",
+            "--scene",
+            "scenes/t1.yaml",
+            "--resolver",
+            "claude",
+            "--json",
             env=env,
-            capture_output=True,
-            text=True,
             timeout=120,
         )
     assert r.returncode == 0, r.stdout + r.stderr
@@ -132,35 +121,23 @@ def test_cli_resolve_with_claude_against_the_fake_api():
 def test_cli_run_with_claude_failure_moves_nothing(tmp_path):
     import json
     import os
-    import subprocess
-    import sys
 
     from bt_pour.protocol.audit import read_log
-    from tests.conftest import ROOT
 
     with FakeMessagesAPI([("status", 500)]) as api:
         env = {**os.environ, "ANTHROPIC_API_KEY": "test-key", "ANTHROPIC_BASE_URL": api.url}
-        r = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "bt_pour.cli.main",
-                "run",
-                "pour the water into the cup",
-                "--scene",
-                "scenes/t1.yaml",
-                "--resolver",
-                "claude",
-                "--json",
-                "--audit-log",
-                str(tmp_path / "a.jsonl"),
-            ],
-            cwd=ROOT,
+        r = run_cli(
+            "run",
+            "pour the water into the cup",
+            "--scene",
+            "scenes/t1.yaml",
+            "--resolver",
+            "claude",
+            "--json",
+            "--audit-log",
+            str(tmp_path / "a.jsonl"),
             env=env,
-            capture_output=True,
-            text=True,
             timeout=120,
-            stdin=subprocess.DEVNULL,
         )
     assert r.returncode == 1
     assert json.loads(r.stdout)["failure"]["stage"] == "resolver (claude)"

@@ -19,7 +19,7 @@ from bt_pour.protocol.contracts import DRAFT, arguments_model, input_schema, out
 from bt_pour.protocol.manifest import default_skill_dirs, load_manifests
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.validation import Validator
-from tests.conftest import load
+from tests.conftest import load, run_cli
 
 NAMES = {
     "setup_scene",
@@ -347,49 +347,18 @@ def test_fuzz_valid_calls_are_accepted(tilt, duration, dry, obj):
 
 
 def test_audit_show_and_replay(tmp_path):
-    import subprocess
-    import sys
 
-    from tests.conftest import ROOT
 
     log = tmp_path / "audit.jsonl"
     rt = runtime(audit=AuditLog(log))
     rt.call("pick", {"object": "cup_A"})
     rt.call("pour", {"target": "cup_B", "tilt_deg": 500})
     rt.call("move_to_pour", {"target": "cup_B"})
-    r = subprocess.run(
-        [sys.executable, "-m", "bt_pour.cli.main", "audit", "show", str(log)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    r = run_cli("audit", "show", str(log), timeout=120)
     assert r.returncode == 0 and "OutOfRange" in r.stdout and "move_to_pour" in r.stdout
-    r = subprocess.run(
-        [sys.executable, "-m", "bt_pour.cli.main", "audit", "replay", str(log), "--scene", "scenes/t1.yaml", "--json"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    r = run_cli("audit", "replay", str(log), "--scene", "scenes/t1.yaml", "--json", timeout=300)
     rows = json.loads(r.stdout)
     assert r.returncode == 0 and [x["replayed"] for x in rows] == ["ok", "OutOfRange", "ok"]
     # On another scene the same calls come out differently, and replay says so.
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bt_pour.cli.main",
-            "audit",
-            "replay",
-            str(log),
-            "--scene",
-            "scenes/fruit.yaml",
-            "--json",
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    r = run_cli("audit", "replay", str(log), "--scene", "scenes/fruit.yaml", "--json", timeout=300)
     assert r.returncode == 1 and json.loads(r.stdout)[0]["replayed"] == "UnknownObject"

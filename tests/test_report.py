@@ -2,36 +2,16 @@
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import run_cli
 
 
 @pytest.mark.parametrize("suffix", [".html", ".md"])
 def test_report_has_the_stage_table_plots_and_verdict(tmp_path, suffix):
     out = tmp_path / f"t1{suffix}"
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bt_pour.cli.main",
-            "report",
-            "--scene",
-            "scenes/t1.yaml",
-            "--source",
-            "cup_A",
-            "--target",
-            "cup_B",
-            "--out",
-            str(out),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=300,
+    r = run_cli(
+        "report", "--scene", "scenes/t1.yaml", "--source", "cup_A", "--target", "cup_B", "--out", str(out), timeout=300
     )
     assert r.returncode == 0, r.stderr
     text = out.read_text()
@@ -44,24 +24,16 @@ def test_report_has_the_stage_table_plots_and_verdict(tmp_path, suffix):
 
 def test_report_of_a_failed_plan_says_why(tmp_path):
     out = tmp_path / "far.md"
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bt_pour.cli.main",
-            "report",
-            "--scene",
-            "tests/scenes/far.yaml",
-            "--source",
-            "cup_far",
-            "--target",
-            "cup_B",
-            "--out",
-            str(out),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
+    r = run_cli(
+        "report",
+        "--scene",
+        "tests/scenes/far.yaml",
+        "--source",
+        "cup_far",
+        "--target",
+        "cup_B",
+        "--out",
+        str(out),
         timeout=300,
     )
     assert r.returncode == 1
@@ -70,24 +42,15 @@ def test_report_of_a_failed_plan_says_why(tmp_path):
 
 def test_run_report_of_what_was_executed(tmp_path):
     out = tmp_path / "run.md"
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bt_pour.cli.main",
-            "run",
-            "pour the water into the cup on the right",
-            "--report",
-            str(out),
-            "--quiet",
-            "--audit-log",
-            str(tmp_path / "a.jsonl"),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
+    r = run_cli(
+        "run",
+        "pour the water into the cup on the right",
+        "--report",
+        str(out),
+        "--quiet",
+        "--audit-log",
+        str(tmp_path / "a.jsonl"),
         timeout=300,
-        stdin=subprocess.DEVNULL,
     )
     assert r.returncode == 0, r.stdout + r.stderr
     text = out.read_text()

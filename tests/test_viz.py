@@ -12,7 +12,7 @@ import pytest
 
 from bt_pour.motion.safe_pose import SAFE_Q
 from bt_pour.motion.tasks import canonical_steps
-from tests.conftest import ROOT, load
+from tests.conftest import ROOT, load, run_cli
 
 
 def _commands(html: str) -> list[dict]:
@@ -111,46 +111,29 @@ def test_the_server_dies_with_its_parent_on_sigterm():
 
 
 def test_cli_viz_html_for_plan_and_run(tmp_path):
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bt_pour.cli.main",
-            "plan",
-            "--scene",
-            "scenes/t1.yaml",
-            "--source",
-            "cup_A",
-            "--target",
-            "cup_B",
-            "--viz-html",
-            str(tmp_path / "p.html"),
-            "--json",
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
+    r = run_cli(
+        "plan",
+        "--scene",
+        "scenes/t1.yaml",
+        "--source",
+        "cup_A",
+        "--target",
+        "cup_B",
+        "--viz-html",
+        str(tmp_path / "p.html"),
+        "--json",
         timeout=300,
     )
     assert r.returncode == 0 and (tmp_path / "p.html").stat().st_size > 100_000
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bt_pour.cli.main",
-            "run",
-            "pour the water into the cup on the right",
-            "--viz-html",
-            str(tmp_path / "r.html"),
-            "--json",
-            "--audit-log",
-            str(tmp_path / "a.jsonl"),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
+    r = run_cli(
+        "run",
+        "pour the water into the cup on the right",
+        "--viz-html",
+        str(tmp_path / "r.html"),
+        "--json",
+        "--audit-log",
+        str(tmp_path / "a.jsonl"),
         timeout=300,
-        stdin=subprocess.DEVNULL,
     )
     assert r.returncode == 0 and (tmp_path / "r.html").stat().st_size > 100_000
 

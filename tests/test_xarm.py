@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 import time
 
 import numpy as np
@@ -12,7 +10,7 @@ import pytest
 
 from bt_pour.backends.xarm import XArmBackend
 from bt_pour.motion.safe_pose import SAFE_Q
-from tests.conftest import ROOT, load
+from tests.conftest import load, run_cli
 
 
 class FakeXArmAPI:
@@ -157,28 +155,19 @@ def test_no_arm_is_a_fast_structured_failure():
 
 def test_cli_run_with_no_arm_fails_within_seconds_without_a_traceback(tmp_path):
     t0 = time.perf_counter()
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "bt_pour.cli.main",
-            "run",
-            "pour the water into the cup",
-            "--scene",
-            "scenes/t1.yaml",
-            "--backend",
-            "xarm",
-            "--robot-ip",
-            "127.0.0.1",
-            "--json",
-            "--audit-log",
-            str(tmp_path / "a.jsonl"),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
+    r = run_cli(
+        "run",
+        "pour the water into the cup",
+        "--scene",
+        "scenes/t1.yaml",
+        "--backend",
+        "xarm",
+        "--robot-ip",
+        "127.0.0.1",
+        "--json",
+        "--audit-log",
+        str(tmp_path / "a.jsonl"),
         timeout=120,
-        stdin=subprocess.DEVNULL,
     )
     assert r.returncode == 1
     doc = json.loads(r.stdout)

@@ -21,6 +21,7 @@ from bt_pour.motion.path import PathPiece, PlanState, Solution
 from bt_pour.motion.stages import Connector
 
 ou.setLogLevel(ou.LOG_NONE)
+CHECKS_PER_SECOND = 25_000  # validity checks RRTConnect may spend per second of its nominal timeout
 
 
 @dataclass
@@ -126,7 +127,14 @@ class JointSpacePlanner:
             planner.setRange(self.range)
         planner.setProblemDefinition(pdef)
         planner.setup()
-        status = planner.solve(ob.timedPlannerTerminationCondition(timeout))
+        # Stop on a budget of validity checks, not on the clock alone: the same query gets the same
+        # effort on a loaded machine (CHECKS_PER_SECOND is what this machine does unloaded); the
+        # clock only caps a pathological case.
+        budget = self.checks + int(timeout * CHECKS_PER_SECOND)
+        t_cap = time.perf_counter() + 4 * timeout
+        status = planner.solve(
+            ob.PlannerTerminationCondition(lambda: self.checks >= budget or time.perf_counter() >= t_cap)
+        )
         if not pdef.hasExactSolution():
             return PlannerResult(None, f"RRTConnect: {status.asString()}", self.checks, time.perf_counter() - t0)
         path = pdef.getSolutionPath()

@@ -157,14 +157,27 @@ def _shifted(sol: Solution, delta: np.ndarray, ctx: PlanContext) -> Solution | N
     return Solution(pieces, end, sol.cost, sol.labels)
 
 
-class Serial(Stage):
+class Container(Stage):
+    """A stage made of child stages, registered after it in evaluation order."""
+
+    def __init__(self, name: str, children: list[Stage]) -> None:
+        super().__init__(name)
+        self.children = children
+
+    def register(self, ctx: PlanContext) -> None:
+        """Register self and children."""
+        super().register(ctx)
+        for c in self.children:
+            c.register(ctx)
+
+
+class Serial(Container):
     """Children in sequence around at most one generator, with backtracking over its candidates."""
 
     kind = "serial"
 
     def __init__(self, name: str, children: list[Stage]) -> None:
-        super().__init__(name)
-        self.children = children
+        super().__init__(name, children)
         gens = [i for i, c in enumerate(children) if isinstance(c, Generator)]
         if len(gens) > 1:
             raise ValueError(f"{name}: a serial container holds at most one generator")
@@ -180,7 +193,7 @@ class Serial(Stage):
 
     def register(self, ctx: PlanContext) -> None:
         """Register children in evaluation order: generator, backward propagators, connector, the rest."""
-        super().register(ctx)
+        Stage.register(self, ctx)  # not Container's declared order
         if self.pivot is None:
             for c in self.children:
                 c.register(ctx)
@@ -253,21 +266,14 @@ class Serial(Stage):
             yield from self._forward(rest[1:], acc.then(sol), ctx)
 
 
-class Alternatives(Stage):
+class Alternatives(Container):
     """Every child's solutions, ranked together by cost (each child contributes up to `per_child`)."""
 
     kind = "alternatives"
 
     def __init__(self, name: str, children: list[Stage], per_child: int = 2) -> None:
-        super().__init__(name)
-        self.children = children
+        super().__init__(name, children)
         self.per_child = per_child
-
-    def register(self, ctx: PlanContext) -> None:
-        """Register self and children."""
-        super().register(ctx)
-        for c in self.children:
-            c.register(ctx)
 
     def solve(self, start: PlanState, ctx: PlanContext) -> Iterator[Solution]:
         """Collect, rank, yield."""
@@ -287,20 +293,10 @@ class Alternatives(Stage):
         yield from sorted(pool, key=lambda s: s.cost)
 
 
-class Fallbacks(Stage):
+class Fallbacks(Container):
     """Children in order; the first that yields any solution wins."""
 
     kind = "fallbacks"
-
-    def __init__(self, name: str, children: list[Stage]) -> None:
-        super().__init__(name)
-        self.children = children
-
-    def register(self, ctx: PlanContext) -> None:
-        """Register self and children."""
-        super().register(ctx)
-        for c in self.children:
-            c.register(ctx)
 
     def solve(self, start: PlanState, ctx: PlanContext) -> Iterator[Solution]:
         """Yield the first child's solutions that has any."""

@@ -34,6 +34,7 @@ from bt_pour.verify.verifier import VerifiedTrajectory
 
 Progress = Callable[[float, float | None, str], None]
 Confirm = Callable[[str, dict[str, Any]], bool]
+AskUser = Callable[[str, list[str]], str | None]
 
 
 @dataclass
@@ -87,7 +88,8 @@ class ToolRuntime:
         # Built-in handlers a higher layer provides (e.g. the semantic layer's resolve_instruction),
         # called with (runtime, arguments, ask_user); the protocol layer does not import them.
         self.handlers: dict[str, Callable[..., dict[str, Any]]] = {}
-        self.ask_user: Callable[[str, list[str]], str | None] | None = None
+        self.ask_user: AskUser | None = None
+        self._hooks = threading.local()  # per-call confirm / ask_user (see call())
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -102,10 +104,18 @@ class ToolRuntime:
         session: str = "local",
         read_only: bool = False,
         progress: Progress | None = None,
+        confirm: Confirm | None = None,
+        ask_user: AskUser | None = None,
     ) -> dict[str, Any]:
-        """Run one call; always returns a structured result and writes one audit record."""
+        """Run one call; always returns a structured result and writes one audit record.
+
+        `confirm` and `ask_user` reach the person behind this call (e.g. one MCP client); they
+        apply to this call only (held per thread), over the runtime-wide defaults.
+        """
         t0 = time.perf_counter()
         record: dict[str, Any] = {"session": session, "tool": name, "arguments": arguments}
+        outer = getattr(self._hooks, "value", (None, None))
+        self._hooks.value = (confirm or outer[0], ask_user or outer[1])
         try:
             result = self._call(name, arguments, read_only, progress, record)
         except FailureError as exc:
@@ -132,7 +142,13 @@ class ToolRuntime:
         record["duration_s"] = round(time.perf_counter() - t0, 4)
         if self.audit is not None:
             self.audit.append(record)
+        self._hooks.value = outer
         return result
+
+    def _current_hooks(self) -> tuple[Confirm | None, AskUser | None]:
+        """This call's confirm and ask_user, else the runtime's."""
+        confirm, ask = getattr(self._hooks, "value", (None, None))
+        return confirm or self.confirm, ask or self.ask_user
 
     def _failed(self, name: Any, failure: Failure) -> dict[str, Any]:
         return {
@@ -179,7 +195,7 @@ class ToolRuntime:
         elif m.handler == "find_objects":
             data = {"matches": find(self.scene, **args)}
         elif m.handler in self.handlers:
-            data = self.handlers[m.handler](self, args, self.ask_user)
+            data = self.handlers[m.handler](self, args, self._current_hooks()[1])
         else:
             raise fail(FailureCode.ExecutionFailed, f"no built-in handler {m.handler!r}", stage="runtime")
         return {"ok": True, "tool": m.name, "data": data}
@@ -284,7 +300,8 @@ class ToolRuntime:
     def _execute(
         self, tool: str, vt: VerifiedTrajectory, summary: dict[str, Any], progress: Progress | None
     ) -> dict[str, Any]:
-        if self.confirm is not None and not self.confirm(tool, summary):
+        confirm = self._current_hooks()[0]
+        if confirm is not None and not confirm(tool, summary):
             return {
                 "ok": False,
                 "executed": False,
@@ -337,7 +354,3 @@ class ToolRuntime:
         dt = parts[0].dt
         zeros = np.zeros_like(q)
         return Trajectory(parts[0].joint_names, dt, np.arange(len(q)) * dt, q, zeros, zeros, segs)
-
-    def current_q(self) -> np.ndarray:
-        """The backend's joint state."""
-        return self.backend.joint_state()

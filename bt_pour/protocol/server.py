@@ -91,12 +91,17 @@ def build_server(
                 return None
             return str((res.content or {}).get("answer") or "") or None
 
-        runtime.ask_user = ask_user
-        if confirm:
-            runtime.confirm = ask
         try:
             result = await anyio.to_thread.run_sync(
-                lambda: runtime.call(name, arguments, session=session, read_only=read_only, progress=progress),
+                lambda: runtime.call(
+                    name,
+                    arguments,
+                    session=session,
+                    read_only=read_only,
+                    progress=progress,
+                    confirm=ask if confirm else None,
+                    ask_user=ask_user,
+                ),
                 abandon_on_cancel=True,
             )
         except anyio.get_cancelled_exc_class():

@@ -72,7 +72,6 @@ def link_proxies(spec: RobotSpec) -> dict[str, list[Proxy]]:
     upper_arm = j["joint3"].xyz  # elbow position in link2
     wrist = j["joint4"].xyz  # forearm end in link3 (elbow offset along x, forearm along y)
     flange = j["joint6"].xyz  # flange in link5
-    half_pi = math.pi / 2
     return {
         "link_base": [Proxy("cylinder", (0.09, 0.26), (0.0, 0.0, 0.13))],
         "link1": [axis_housing(0.08, 0.20, (0.0, 0.0, -0.03))],
@@ -83,7 +82,7 @@ def link_proxies(spec: RobotSpec) -> dict[str, list[Proxy]]:
         ],
         "link4": [axis_housing(0.055, 0.10, (0.0, 0.0, -0.05))],
         "link5": [axis_housing(0.05, 0.12), *segment((0, 0, 0), (0, flange[1] * 0.8, 0), 0.045)],
-        "link6": [axis_housing(0.042, 0.03, (0.0, 0.0, -0.015), (0.0, 0.0, half_pi * 0))],
+        "link6": [axis_housing(0.042, 0.03, (0.0, 0.0, -0.015))],
         GRIPPER_LINK: [Proxy("box", GRIPPER_BODY["size"], GRIPPER_BODY["xyz"])],
     }
 

@@ -13,7 +13,6 @@ from bt_pour.bt.blackboard import TaskState
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.semantic.decisions import Clarify, TaskDecision, Unsupported
-from bt_pour.semantic.offline import OfflineResolver
 
 AskUser = Callable[[str, list[str]], str | None]
 
@@ -34,11 +33,11 @@ class ReadOnlySession:
 
 
 class OfflineClarifier:
-    """Ground the question in get_scene / find_objects, ask the user, resolve the answer; repeat."""
+    """Ground the question in find_objects, ask the user, resolve the answer; repeat."""
 
     def __init__(
         self,
-        resolver: OfflineResolver,
+        resolver: Any,
         session: ReadOnlySession,
         scene: Callable[[], PlanningScene],
         pending: Clarify,
@@ -49,66 +48,22 @@ class OfflineClarifier:
 
     def run(self, max_questions: int) -> TaskState | dict[str, Any]:
         """Settle the task within the allowed questions, or report why not."""
-        decision: Clarify | TaskDecision | Unsupported = self.pending
-        asked = 0
-        while isinstance(decision, Clarify) and asked < max_questions:
+        decision: Any = self.pending
+        while isinstance(decision, Clarify) and len(self.transcript) < max_questions:
             facts = self.session.call("find_objects", {})
             known = {o["id"] for o in facts.get("data", {}).get("matches", [])}
-            candidates = [c for c in decision.candidates if c in known]
-            reply = self.ask(decision.question, candidates)
-            asked += 1
+            reply = self.ask(decision.question, [c for c in decision.candidates if c in known])
             self.transcript.append({"question": decision.question, "answer": reply})
             if reply is None:
                 break
-            decision = self.resolver.answer(decision, reply, self.scene())
-        if isinstance(decision, TaskDecision):
-            return decision.task
-        if isinstance(decision, Unsupported):
-            return {
-                "code": "PreconditionFailed",
-                "stage": "clarification",
-                "message": f"unsupported: {decision.reason}",
-            }
-        return {
-            "code": "Ambiguous",
-            "stage": "clarification",
-            "message": decision.question,
-            "evidence": {"candidates": decision.candidates, "questions": self.transcript},
-        }
+            decision = self._next(decision, reply)
+        return self._outcome(decision)
 
+    def _next(self, decision: Clarify, reply: str) -> Any:
+        """The decision after one answer: the offline resolver binds the asked-about slot."""
+        return self.resolver.answer(decision, reply, self.scene())
 
-class ModelClarifier(OfflineClarifier):
-    """Clarification with a language model: the person's answers go back to the model with the instruction."""
-
-    def __init__(
-        self,
-        resolver: Any,
-        session: ReadOnlySession,
-        scene: Callable[[], PlanningScene],
-        pending: Clarify,
-        ask: AskUser,
-        instruction: str,
-    ) -> None:
-        super().__init__(resolver, session, scene, pending, ask)
-        self.instruction = instruction
-
-    def run(self, max_questions: int) -> TaskState | dict[str, Any]:
-        """Ask, hand the answers back to the model, bind what it settles."""
-        decision: Any = self.pending
-        asked = 0
-        answers: list[str] = []
-        while isinstance(decision, Clarify) and asked < max_questions:
-            self.session.call("find_objects", {})
-            reply = self.ask(decision.question, decision.candidates)
-            asked += 1
-            self.transcript.append({"question": decision.question, "answer": reply})
-            if reply is None:
-                break
-            answers.append(reply)
-            text = self.instruction + "".join(
-                f" (asked: {q['question']} answered: {q['answer']})" for q in self.transcript
-            )
-            decision = self.resolver.resolve(text, self.scene())
+    def _outcome(self, decision: Any) -> TaskState | dict[str, Any]:
         if isinstance(decision, TaskDecision):
             return decision.task
         if isinstance(decision, Unsupported):
@@ -129,3 +84,24 @@ class ModelClarifier(OfflineClarifier):
             "stage": "clarification",
             "message": getattr(decision, "message", "the resolver failed"),
         }
+
+
+class ModelClarifier(OfflineClarifier):
+    """Clarification with a language model: the person's answers go back to the model with the instruction."""
+
+    def __init__(
+        self,
+        resolver: Any,
+        session: ReadOnlySession,
+        scene: Callable[[], PlanningScene],
+        pending: Clarify,
+        ask: AskUser,
+        instruction: str,
+    ) -> None:
+        super().__init__(resolver, session, scene, pending, ask)
+        self.instruction = instruction
+
+    def _next(self, decision: Clarify, reply: str) -> Any:
+        """Ask the model again with every question and answer so far."""
+        text = self.instruction + "".join(f" (asked: {q['question']} answered: {q['answer']})" for q in self.transcript)
+        return self.resolver.resolve(text, self.scene())

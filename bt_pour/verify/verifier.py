@@ -214,15 +214,20 @@ class Verifier:
         live = scene.copy()
         segments = traj.segments or []
         collided = singular = tilted = False
+        worlds: dict[Any, CollisionWorld] = {}
         for seg in segments:
-            world = CollisionWorld(self.robot, live)
+            # The scene changes only at grasp/release events: one collision world per revision.
+            key = live.revision
+            world = worlds.get(key)
+            if world is None:
+                world = worlds[key] = CollisionWorld(self.robot, live)
             container = live.held is not None and live.objects[live.held.object_id].spec.is_container
             r_obj = live.held.tcp_to_object.rotation if live.held is not None else None
             prev_q, prev_p = None, None
             for k in range(seg.i0, seg.i1 + 1):
                 q = traj.q[k]
                 pin.forwardKinematics(m, d, q)
-                tcp = pin.updateFramePlacement(m, d, fid)
+                tcp = pin.updateFramePlacement(m, d, fid).copy()
                 if container and not seg.tilt_allowed:
                     tilt = math.degrees(math.acos(max(-1.0, min(1.0, (tcp.rotation @ r_obj)[2, 2]))))
                     rep.max_tilt_outside_pour_deg = max(rep.max_tilt_outside_pour_deg, tilt)
@@ -277,9 +282,7 @@ class Verifier:
                         dist, _ = world.clearance(qp)
                         rep.clearance_t.append(float(traj.t[k]))
                         rep.clearance_m.append(dist)
-                # Recompute the TCP of q itself (probes moved the data).
-                pin.forwardKinematics(m, d, q)
-                prev_q, prev_p = q, pin.updateFramePlacement(m, d, fid).translation.copy()
+                prev_q, prev_p = q, tcp.translation
             if seg.event is not None:
                 seg.event.apply(live)
 

@@ -27,7 +27,6 @@ import meshcat.geometry as mg  # noqa: E402
 import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 
-from bt_pour.motion.path import GripperEvent  # noqa: E402
 from bt_pour.motion.trajectory import Trajectory  # noqa: E402
 from bt_pour.robot.model import RobotModel  # noqa: E402
 from bt_pour.scene.collision import object_geometry  # noqa: E402
@@ -235,4 +234,4 @@ def _translation(x: float, y: float, z: float) -> np.ndarray:
     return m
 
 
-__all__ = ["SceneViewer", "LoopbackServer", "GripperEvent"]
+__all__ = ["SceneViewer", "LoopbackServer"]
