@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -10,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError
 from bt_pour.motion.context import FaultInjector, PlanContext, PlannerSettings
 from bt_pour.motion.path import PlanState
@@ -97,7 +97,7 @@ class MotionPlanner:
         q_start: np.ndarray,
         seed: int = 0,
         faults: FaultInjector | None = None,
-        cancel: threading.Event | None = None,
+        cancel: CancelToken | None = None,
         progress: Callable[[str], None] | None = None,
         deadline_s: float = 20.0,
     ) -> PlanOutcome:
@@ -112,6 +112,8 @@ class MotionPlanner:
             stage.register(ctx)
             for sol in stage.solve(start, ctx):
                 attempts += 1
+                if cancel is not None:
+                    cancel.check("verify")
                 if progress:
                     progress(f"verifying candidate {attempts}")
                 traj = parametrize(sol.pieces, self.robot.joint_names, self.limits)

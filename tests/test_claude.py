@@ -100,7 +100,6 @@ def test_cli_resolve_with_claude_against_the_fake_api():
     import json
     import os
 
-
     with FakeMessagesAPI([tool_use("bind_task", {"source": "cup_A", "target": "cup_B", "pour": True})]) as api:
         env = {**os.environ, "ANTHROPIC_API_KEY": "test-key", "ANTHROPIC_BASE_URL": api.url}
         r = run_cli(

@@ -6,7 +6,9 @@ import ast
 from pathlib import Path
 
 ORDER = [
+    "resources",
     "failures",
+    "cancel",
     "robot",
     "scene",
     "motion",

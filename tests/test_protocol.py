@@ -348,7 +348,6 @@ def test_fuzz_valid_calls_are_accepted(tilt, duration, dry, obj):
 
 def test_audit_show_and_replay(tmp_path):
 
-
     log = tmp_path / "audit.jsonl"
     rt = runtime(audit=AuditLog(log))
     rt.call("pick", {"object": "cup_A"})

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.verify.verifier import VerifiedTrajectory
@@ -27,12 +28,18 @@ class ExecutionResult:
 
 
 class Backend(ABC):
-    """Execute a VerifiedTrajectory, drive the gripper, report joint state, stop."""
+    """Execute a VerifiedTrajectory, drive the gripper, report joint state, stop.
+
+    Every motion runs under the caller's CancelToken: `run` refuses to start once it is set, and
+    `execute` polls it between samples. `stop()` cancels whatever motion is running now; the
+    backend never clears a token, so a stop that lands between two phases of a call is not lost.
+    """
 
     name = "backend"
 
     def __init__(self) -> None:
-        self.stop_event = threading.Event()
+        self._active: CancelToken | None = None
+        self._active_lock = threading.Lock()
 
     def admit(self, vt: object, scene: PlanningScene) -> VerifiedTrajectory:
         """Refuse anything but an authentic VerifiedTrajectory of the current scene revision from here."""
@@ -69,21 +76,39 @@ class Backend(ABC):
         return vt
 
     def run(
-        self, vt: object, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
+        self,
+        vt: object,
+        scene: PlanningScene,
+        progress: Callable[[float, float], None] | None = None,
+        cancel: CancelToken | None = None,
     ) -> ExecutionResult:
-        """Admit then execute; every refusal or fault comes back as data."""
+        """Admit then execute under the call's token; every refusal, stop or fault comes back as data."""
+        token = cancel if cancel is not None else CancelToken()
         try:
             verified = self.admit(vt, scene)
+            token.check(f"{self.name} backend")
         except FailureError as exc:
             return ExecutionResult(False, 0.0, self.joint_state(), exc.failure)
-        self.stop_event.clear()
-        return self.execute(verified, scene, progress)
+        with self._active_lock:
+            self._active = token
+        try:
+            # Checked again under the lock: a stop() that raced the hand-over is not lost.
+            if token.cancelled:
+                return ExecutionResult(False, 0.0, self.joint_state(), token.failure(f"{self.name} backend").failure)
+            return self.execute(verified, scene, progress, token)
+        finally:
+            with self._active_lock:
+                self._active = None
 
     @abstractmethod
     def execute(
-        self, vt: VerifiedTrajectory, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
+        self,
+        vt: VerifiedTrajectory,
+        scene: PlanningScene,
+        progress: Callable[[float, float], None] | None,
+        cancel: CancelToken,
     ) -> ExecutionResult:
-        """Move along an admitted trajectory, applying its gripper and pour events to the scene."""
+        """Move along an admitted trajectory, applying its gripper and pour events; stop when `cancel` is set."""
 
     @abstractmethod
     def joint_state(self) -> np.ndarray:
@@ -95,4 +120,11 @@ class Backend(ABC):
 
     def stop(self) -> None:
         """Halt at once; a running execute() returns Cancelled."""
-        self.stop_event.set()
+        with self._active_lock:
+            if self._active is not None:
+                self._active.cancel()
+
+    def stopped_result(self, t: float, q: np.ndarray, cancel: CancelToken) -> ExecutionResult:
+        """The result of a motion cut short by a stop at time t."""
+        f = cancel.failure(f"{self.name} backend").failure
+        return ExecutionResult(False, t, q.copy(), f.model_copy(update={"evidence": {"t": round(t, 3)}}))

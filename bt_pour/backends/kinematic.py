@@ -8,7 +8,7 @@ from collections.abc import Callable
 import numpy as np
 
 from bt_pour.backends.base import Backend, ExecutionResult
-from bt_pour.failures import Failure, FailureCode
+from bt_pour.cancel import CancelToken
 from bt_pour.motion.safe_pose import SAFE_Q
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.verify.verifier import VerifiedTrajectory
@@ -35,25 +35,19 @@ class KinematicBackend(Backend):
         self.gripper_width = width
 
     def execute(
-        self, vt: VerifiedTrajectory, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
+        self,
+        vt: VerifiedTrajectory,
+        scene: PlanningScene,
+        progress: Callable[[float, float], None] | None,
+        cancel: CancelToken,
     ) -> ExecutionResult:
         """Step through the samples; apply each segment's event when the segment ends."""
         traj = vt.trajectory
         t0 = time.perf_counter()
         ends = {seg.i1: seg for seg in traj.segments if seg.event is not None}
         for k in range(len(traj.t)):
-            if self.stop_event.is_set():
-                return ExecutionResult(
-                    False,
-                    float(traj.t[k]),
-                    self.q.copy(),
-                    Failure(
-                        code=FailureCode.Cancelled,
-                        stage="kinematic backend",
-                        message="stopped on request",
-                        evidence={"t": float(traj.t[k])},
-                    ),
-                )
+            if cancel.cancelled:
+                return self.stopped_result(float(traj.t[k]), self.q, cancel)
             self.q = traj.q[k].copy()
             seg = ends.get(k)
             if seg is not None:
@@ -62,8 +56,8 @@ class KinematicBackend(Backend):
                     self.gripper_width = seg.event.width
             if self.speed > 0:
                 delay = traj.t[k] / self.speed - (time.perf_counter() - t0)
-                if delay > 0:
-                    time.sleep(delay)
+                if delay > 0 and cancel.wait(delay):
+                    continue
             if progress is not None and k % 100 == 0:
                 progress(float(traj.t[k]), traj.duration)
         self.executed.append(vt.digest)

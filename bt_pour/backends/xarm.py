@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from bt_pour.backends.base import Backend, ExecutionResult
+from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.path import GripperEvent
 from bt_pour.scene.planning_scene import PlanningScene
@@ -163,14 +164,18 @@ class XArmBackend(Backend):
         return np.asarray(angles[:6], dtype=float)
 
     def run(
-        self, vt: object, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
+        self,
+        vt: object,
+        scene: PlanningScene,
+        progress: Callable[[float, float], None] | None = None,
+        cancel: CancelToken | None = None,
     ) -> ExecutionResult:
         """Connect if needed, admit (verified, current revision, start matches), then stream."""
         try:
             self._require()
         except FailureError as exc:
             return ExecutionResult(False, 0.0, np.full(6, np.nan), exc.failure)
-        return super().run(vt, scene, progress)
+        return super().run(vt, scene, progress, cancel)
 
     def set_gripper(self, width: float) -> None:
         """Drive the gripper to a finger gap (m)."""
@@ -186,16 +191,24 @@ class XArmBackend(Backend):
             )
 
     def execute(
-        self, vt: VerifiedTrajectory, scene: PlanningScene, progress: Callable[[float, float], None] | None = None
+        self,
+        vt: VerifiedTrajectory,
+        scene: PlanningScene,
+        progress: Callable[[float, float], None] | None,
+        cancel: CancelToken,
     ) -> ExecutionResult:
-        """Stream every sample at the fixed rate; apply gripper and pour events at segment ends."""
+        """Stream every sample at the fixed rate; apply gripper and pour events at segment ends.
+
+        The gripper call blocks until the fingers arrive while the arm holds still; the schedule is
+        then rebased so the next sample goes out one period later, never in a burst to catch up.
+        """
         api = self.api
         traj = vt.trajectory
         period = 1.0 / self.rate_hz
         ends = {seg.i1: seg for seg in traj.segments if seg.event is not None}
         t0 = self.clock()
         for k in range(len(traj.t)):
-            if self.stop_event.is_set():
+            if cancel.cancelled:
                 self._halt()
                 return self._failed(k, traj, FailureCode.Cancelled, "stopped on request")
             if not getattr(api, "connected", False):
@@ -229,6 +242,7 @@ class XArmBackend(Backend):
                     except FailureError as exc:
                         self._halt()
                         return ExecutionResult(False, float(traj.t[k]), traj.q[k].copy(), exc.failure)
+                    t0 = self.clock() - k * period
                 seg.event.apply(scene)
             if progress is not None and k % 100 == 0:
                 progress(float(traj.t[k]), traj.duration)

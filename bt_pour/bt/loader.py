@@ -32,6 +32,7 @@ from bt_pour.bt.executor import ToolExecutor
 from bt_pour.failures import FailureError
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.protocol.validation import Validator
+from bt_pour.resources import data_dir
 
 KINDS = (
     "sequence",
@@ -116,7 +117,7 @@ class TreeLoader:
         self.registry = registry
         self.executor = executor
         self.options = options or BuildOptions()
-        self.root_dir = root_dir or Path(__file__).resolve().parents[2]
+        self.root_dir = root_dir or data_dir("trees").parent
         self.validator = Validator(registry)
         self._counter = 0
 

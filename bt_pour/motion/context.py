@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
@@ -12,6 +11,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.path import PlanState
 from bt_pour.robot.ik import IKSolver
@@ -92,7 +92,7 @@ class PlanContext:
         settings: PlannerSettings | None = None,
         seed: int = 0,
         faults: FaultInjector | None = None,
-        cancel: threading.Event | None = None,
+        cancel: CancelToken | None = None,
         progress: Callable[[str], None] | None = None,
     ) -> None:
         self.robot = robot
@@ -180,8 +180,8 @@ class PlanContext:
 
     def check_cancel(self) -> None:
         """Raise Cancelled if the caller asked to stop."""
-        if self.cancel is not None and self.cancel.is_set():
-            raise fail(FailureCode.Cancelled, "planning cancelled by the caller")
+        if self.cancel is not None:
+            self.cancel.check("planning")
         if self.deadline is not None and time.perf_counter() > self.deadline:
             raise fail(FailureCode.PlanningFailed, "planning time budget exhausted", stage="planner")
 

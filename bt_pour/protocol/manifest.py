@@ -2,15 +2,21 @@
 
 from __future__ import annotations
 
+import inspect
 from pathlib import Path
 from typing import Any, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from bt_pour.motion.templates import TEMPLATES
+from bt_pour.resources import MissingData, data_dir
+
 ParamType = Literal["object_id", "number", "integer", "boolean", "string"]
 ToolKind = Literal["read_only", "actuating", "configuring", "stop"]
 PRECONDITIONS = {"gripper_empty", "holding", "holding_container", "above_target"}
+# Built-in handlers: the runtime's own, and resolve_instruction (installed by the semantic layer).
+HANDLERS = {"get_scene", "find_objects", "setup_scene", "execute_plan", "stop", "resolve_instruction"}
 
 
 class ReferenceSpec(BaseModel):
@@ -74,7 +80,29 @@ class SkillManifest(BaseModel):
         unknown = set(self.preconditions) - PRECONDITIONS
         if unknown:
             raise ValueError(f"unknown preconditions {sorted(unknown)}; known: {sorted(PRECONDITIONS)}")
+        if self.handler is not None and self.handler not in HANDLERS:
+            raise ValueError(f"handler: unknown built-in {self.handler!r} (known: {', '.join(sorted(HANDLERS))})")
+        if self.template is not None:
+            self._matches_template()
         return self
+
+    def _matches_template(self) -> None:
+        """The template exists and takes exactly the manifest's parameters (checked at load, not at call time)."""
+        fn = TEMPLATES.get(self.template)
+        if fn is None:
+            raise ValueError(f"template: no stage template {self.template!r} (known: {', '.join(sorted(TEMPLATES))})")
+        sig = list(inspect.signature(fn).parameters.values())[2:]  # after (scene, settings)
+        takes = {p.name for p in sig}
+        needs = {p.name for p in sig if p.default is inspect.Parameter.empty}
+        extra = sorted(set(self.parameters) - takes)
+        if extra:
+            raise ValueError(
+                f"parameters.{extra[0]}: template {self.template!r} takes no such argument "
+                f"(it takes: {', '.join(sorted(takes)) or 'none'})"
+            )
+        missing = sorted(needs - set(self.parameters))
+        if missing:
+            raise ValueError(f"parameters: template {self.template!r} needs {', '.join(missing)}")
 
     @property
     def read_only(self) -> bool:
@@ -92,21 +120,37 @@ class ManifestError(ValueError):
 
 
 def default_skill_dirs() -> list[Path]:
-    """The repository's skills/ folder."""
-    return [Path(__file__).resolve().parents[2] / "skills"]
+    """The shipped skills/ folder."""
+    return [data_dir("skills")]
 
 
 def load_manifests(dirs: list[Path] | None = None) -> dict[str, SkillManifest]:
     """Every manifest in the folders (later folders may add skills, not redefine them)."""
     out: dict[str, SkillManifest] = {}
-    for d in dirs or default_skill_dirs():
+    try:
+        folders = dirs or default_skill_dirs()
+    except MissingData as exc:
+        raise ManifestError(str(exc)) from None
+    for d in folders:
+        if not Path(d).is_dir():
+            raise ManifestError(f"{d}: skills folder not found")
         for path in sorted(Path(d).glob("*.yaml")):
             try:
-                data = yaml.safe_load(path.read_text())
+                data = yaml.safe_load(path.read_text(encoding="utf-8"))
+                if not isinstance(data, dict):
+                    raise ManifestError(f"{path}: a manifest is a mapping with name, description, kind, ...")
                 m = SkillManifest.model_validate({**data, "source": str(path)})
-            except (yaml.YAMLError, ValidationError, TypeError) as exc:
-                raise ManifestError(f"{path}: {exc}") from None
+            except ValidationError as exc:
+                e = exc.errors()[0]
+                loc = ".".join(str(x) for x in e["loc"])
+                raise ManifestError(
+                    f"{path}: {loc + ': ' if loc else ''}{e['msg'].removeprefix('Value error, ')}"
+                ) from None
+            except (yaml.YAMLError, OSError, UnicodeDecodeError) as exc:
+                raise ManifestError(f"{path}: {type(exc).__name__}: {exc}") from None
             if m.name in out:
                 raise ManifestError(f"{path}: skill {m.name!r} is already defined in {out[m.name].source}")
             out[m.name] = m
+    if not out:
+        raise ManifestError(f"{', '.join(str(d) for d in folders)}: no skill manifests (*.yaml) found")
     return out

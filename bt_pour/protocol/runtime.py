@@ -20,6 +20,7 @@ import numpy as np
 
 from bt_pour.backends.base import Backend
 from bt_pour.backends.kinematic import KinematicBackend
+from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.context import FaultInjector
 from bt_pour.motion.safe_pose import SAFE_Q
@@ -80,7 +81,7 @@ class ToolRuntime:
         self.seed = seed  # base seed; each further call of a tool plans with the next one
         self.tickets: dict[str, PlanTicket] = {}
         self._busy = threading.Lock()
-        self._cancel = threading.Event()
+        self._current: CancelToken | None = None  # the token of the actuating call in progress
         self._attempts: dict[str, int] = {}
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
         self.executed: list[VerifiedTrajectory] = []  # what the bound backend ran, in order
@@ -175,16 +176,17 @@ class ToolRuntime:
             return self._read_only(call.manifest, call.arguments)
         if not self._busy.acquire(blocking=False):
             raise fail(FailureCode.Busy, "another actuating call is running; try again when it ends", stage="runtime")
+        token = self._current = CancelToken()
         try:
-            self._cancel.clear()
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
             m = call.manifest
             if m.handler == "setup_scene":
                 return self._setup_scene(call.arguments["scene"])
             if m.handler == "execute_plan":
-                return self._execute_ticket(call.arguments["plan_id"], progress, record)
-            return self._actuate(m, call.arguments, call.dry_run, progress, record)
+                return self._execute_ticket(call.arguments["plan_id"], progress, record, token)
+            return self._actuate(m, call.arguments, call.dry_run, progress, record, token)
         finally:
+            self._current = None
             self._busy.release()
 
     # -- handlers ---------------------------------------------------------------------------------
@@ -201,7 +203,9 @@ class ToolRuntime:
         return {"ok": True, "tool": m.name, "data": data}
 
     def _stop(self) -> dict[str, Any]:
-        self._cancel.set()
+        token = self._current
+        if token is not None:
+            token.cancel()
         self.backend.stop()
         return {
             "ok": True,
@@ -217,7 +221,13 @@ class ToolRuntime:
         return {"ok": True, "tool": "setup_scene", "data": scene_facts(self.scene)}
 
     def _actuate(
-        self, m: SkillManifest, args: dict[str, Any], dry_run: bool, progress: Progress | None, record: dict[str, Any]
+        self,
+        m: SkillManifest,
+        args: dict[str, Any],
+        dry_run: bool,
+        progress: Progress | None,
+        record: dict[str, Any],
+        cancel: CancelToken,
     ) -> dict[str, Any]:
         attempt = self._attempts.get(m.name, 0)
         self._attempts[m.name] = attempt + 1
@@ -232,7 +242,7 @@ class ToolRuntime:
             self.backend.joint_state(),
             seed=seed,
             faults=self.faults,
-            cancel=self._cancel,
+            cancel=cancel,
             progress=(lambda msg: progress(0.0, None, msg)) if progress else None,
         )
         record["stages"] = outcome.stages
@@ -260,9 +270,11 @@ class ToolRuntime:
             ticket = PlanTicket(uuid.uuid4().hex[:16], m.name, vt, summary, time.time() + self.ticket_ttl_s)
             self.tickets[ticket.plan_id] = ticket
             return {"ok": True, **base, "executed": False, "plan_id": ticket.plan_id}
-        return {**base, **self._execute(m.name, vt, summary, progress)}
+        return {**base, **self._execute(m.name, vt, summary, progress, cancel)}
 
-    def _execute_ticket(self, plan_id: str, progress: Progress | None, record: dict[str, Any]) -> dict[str, Any]:
+    def _execute_ticket(
+        self, plan_id: str, progress: Progress | None, record: dict[str, Any], cancel: CancelToken
+    ) -> dict[str, Any]:
         ticket = self.tickets.get(plan_id)
         if ticket is None:
             raise fail(
@@ -294,12 +306,16 @@ class ToolRuntime:
             "tool": "execute_plan",
             "plan_id": plan_id,
             "summary": ticket.summary,
-            **self._execute(ticket.tool, ticket.verified, ticket.summary, progress),
+            **self._execute(ticket.tool, ticket.verified, ticket.summary, progress, cancel),
         }
 
     def _execute(
-        self, tool: str, vt: VerifiedTrajectory, summary: dict[str, Any], progress: Progress | None
+        self, tool: str, vt: VerifiedTrajectory, summary: dict[str, Any], progress: Progress | None, cancel: CancelToken
     ) -> dict[str, Any]:
+        try:
+            cancel.check("confirmation")
+        except FailureError as exc:
+            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
         confirm = self._current_hooks()[0]
         if confirm is not None and not confirm(tool, summary):
             return {
@@ -311,12 +327,12 @@ class ToolRuntime:
             }
         if self.preflight:
             sim = KinematicBackend(q0=self.backend.joint_state())
-            res = sim.run(vt, self.scene.copy())
+            res = sim.run(vt, self.scene.copy(), cancel=cancel)
             if not res.ok:
                 return {"ok": False, "executed": False, "failure": res.failure.model_dump(mode="json")}
         t0 = time.perf_counter()
         cb = (lambda t, total: progress(t, total, f"executing {tool}")) if progress else None
-        res = self.backend.run(vt, self.scene, cb)
+        res = self.backend.run(vt, self.scene, cb, cancel)
         if res.ok:
             self.executed.append(vt)
         out: dict[str, Any] = {"ok": res.ok, "executed": res.ok, "execution_time_s": round(time.perf_counter() - t0, 4)}

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from bt_pour import data_path
+from bt_pour.resources import builtin_scene
 from bt_pour.scene.description import SceneDescription, SceneObject, load_scene_file
 
 _revisions = itertools.count(1)
@@ -160,6 +160,5 @@ class PlanningScene:
 
 
 def builtin_scene_path(name: str = "default") -> Path:
-    """Path of a scene shipped in the repository's scenes/ folder (or the package's copy)."""
-    repo = Path(__file__).resolve().parents[2] / "scenes" / f"{name}.yaml"
-    return repo if repo.exists() else data_path("scenes", f"{name}.yaml")
+    """Path of a scene shipped with the package."""
+    return builtin_scene(name)

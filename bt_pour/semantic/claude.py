@@ -14,7 +14,6 @@ import hashlib
 import json
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import anthropic
@@ -22,11 +21,11 @@ import yaml
 from pydantic import ValidationError
 
 from bt_pour.bt.blackboard import TaskState
+from bt_pour.resources import data_file
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import find, scene_facts
 from bt_pour.semantic.decisions import Clarify, Decision, TaskDecision, Unsupported
 
-ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_MODEL = "claude-sonnet-4-20250514"
 
 
@@ -44,7 +43,7 @@ class ResolverFailure:
 
 def tool_specs() -> list[dict[str, Any]]:
     """The tools offered to the model, with descriptions from agent/prompts/tools.yaml."""
-    desc = yaml.safe_load((ROOT / "agent" / "prompts" / "tools.yaml").read_text())
+    desc = yaml.safe_load(data_file("agent", "prompts", "tools.yaml").read_text())
     bind = TaskState.model_json_schema()
     bind.pop("title", None)
     return [
@@ -112,7 +111,7 @@ class ClaudeResolver:
         self.max_turns = max_turns
         self.max_binding_retries = max_binding_retries
         self.record = record
-        self.system = (ROOT / "agent" / "prompts" / "system.md").read_text()
+        self.system = data_file("agent", "prompts", "system.md").read_text()
         self.tools = tool_specs()
 
     def resolve(self, instruction: str, scene: PlanningScene) -> Decision | ResolverFailure:

@@ -17,11 +17,11 @@ from typing import Any
 import yaml
 
 from bt_pour.bt.blackboard import TaskState
+from bt_pour.resources import data_file
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import Viewpoint, scene_facts
 from bt_pour.semantic.decisions import Clarify, Decision, TaskDecision, Unsupported
 
-ROOT = Path(__file__).resolve().parents[2]
 FRUIT_NAMES = {"apple", "apples", "orange", "oranges", "banana", "bananas"}
 ORDINALS = {"first": 0, "second": 1, "third": 2, "fourth": 3, "last": -1}
 MULTI = {"both", "all", "each", "every"}
@@ -29,7 +29,7 @@ MULTI = {"both", "all", "each", "every"}
 
 def load_vocabulary(path: Path | None = None) -> dict[str, Any]:
     """The vocabulary file (agent/vocabulary.yaml)."""
-    return yaml.safe_load((path or ROOT / "agent" / "vocabulary.yaml").read_text())
+    return yaml.safe_load((path or data_file("agent", "vocabulary.yaml")).read_text())
 
 
 @dataclass
