@@ -1,0 +1,1 @@
+"""The MuJoCo physics backend: generated world model, physical execution, material models, rendering."""
