@@ -262,7 +262,8 @@ def robot_xml(spec: RobotSpec | None = None, settings: dict[str, Any] | None = N
     for k, (jname, jt) in enumerate(spec.joints.items()):
         acts.append(
             f'<velocity name="{jname}/velocity" joint="{jname}" kv="{arm["kv"][k]}" '
-            f'ctrlrange="{-jt.velocity * 1.5:.9g} {jt.velocity * 1.5:.9g}" forcerange="{-jt.effort:.9g} {jt.effort:.9g}"/>'
+            f'ctrlrange="{-jt.velocity * 1.5:.9g} {jt.velocity * 1.5:.9g}" '
+            f'forcerange="{-jt.effort:.9g} {jt.effort:.9g}"/>'
         )
     # Tendon length is the mean slide travel; its force splits half to each finger.
     acts.append(
@@ -450,7 +451,8 @@ def build_world_xml(
             f'<material name={quoteattr(p.name)} texture={quoteattr(p.name)} texrepeat="1 1" texuniform="false"/>'
         )
         xml = (
-            f'<geom name={quoteattr("plane/" + p.name)} type="box" size="{p.size[0] / 2:.9g} {p.size[1] / 2:.9g} 0.0005" '
+            f'<geom name={quoteattr("plane/" + p.name)} type="box" '
+            f'size="{p.size[0] / 2:.9g} {p.size[1] / 2:.9g} 0.0005" '
             f'pos="{_f(p.pos)}" quat="{_f(p.quat)}" material={quoteattr(p.name)} contype="0" conaffinity="0" mass="0"/>'
         )
         (body_planes.setdefault(p.body, []) if p.body else world_planes).append(xml)
