@@ -22,10 +22,13 @@ class FailureCode(StrEnum):
     ExecutionFailed = "ExecutionFailed"
     Cancelled = "Cancelled"
     Busy = "Busy"
+    GraspFailed = "GraspFailed"  # the close ended without the object in the hand (re-observe and re-plan)
+    ObjectDropped = "ObjectDropped"  # the object left the hand while carried, or fell when released
+    Spilled = "Spilled"  # a pour's material did not land in the target
 
 
 TRANSIENT: frozenset[FailureCode] = frozenset(
-    {FailureCode.PlanningFailed, FailureCode.TargetUnreachable, FailureCode.VerificationFailed}
+    {FailureCode.PlanningFailed, FailureCode.TargetUnreachable, FailureCode.VerificationFailed, FailureCode.GraspFailed}
 )
 
 

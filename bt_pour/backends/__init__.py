@@ -14,6 +14,7 @@ from bt_pour.backends.base import Backend
 BACKENDS: dict[str, str] = {
     "kinematic": "bt_pour.backends.kinematic:KinematicBackend",
     "xarm": "bt_pour.backends.xarm:XArmBackend",
+    "mujoco": "bt_pour.backends.mujoco.backend:MujocoBackend",
 }
 
 

@@ -5,7 +5,8 @@ from __future__ import annotations
 import threading
 from abc import ABC, abstractmethod
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -18,13 +19,99 @@ START_TOLERANCE = 1e-3  # rad: measured joints must match the trajectory's first
 
 
 @dataclass
+class GraspCheck:
+    """Whether a close on an object ended with the object in the hand, and what that was judged on."""
+
+    object_id: str
+    held: bool
+    finger_gap_m: float | None  # measured gap after closing (None if the backend cannot measure it)
+    expected_gap_m: float  # the object's width the plan closed on
+    t: float
+    evidence: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class ReleaseCheck:
+    """Where a released object came to rest: tilt from upright, distance from the planned spot."""
+
+    object_id: str
+    tilt_deg: float | None
+    offset_m: float | None
+    free_of_hand: bool
+    t: float
+
+
+@dataclass
+class DropEvent:
+    """The held object left the hand while it was being carried."""
+
+    object_id: str
+    t: float
+    stage: str
+    evidence: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class PourMeasure:
+    """Where the material of one pour went, as fractions of the source's material (by mass) before it."""
+
+    source: str
+    target: str
+    material: str
+    kind: str  # liquid | granular | discrete
+    mass_kg: float
+    in_target: float
+    spilled: float
+    left_in_source: float
+    pieces: int = 0  # discrete: how many pieces
+    broken: int = 0  # discrete: pieces whose peak contact force exceeded the break threshold
+    model: str = "planned"  # what measured it: planned (kinematic), reduced-order, particles
+
+
+@dataclass
+class Feedback:
+    """What really happened during one execution, as the backend measured it.
+
+    `measured_by` says how much to trust it: the kinematic backend reports the planned state
+    (a grasp always holds), the physics backend what the simulation did, the arm what its SDK reads.
+    """
+
+    measured_by: str
+    held_object: str | None = None
+    finger_gap_m: float | None = None
+    grasps: list[GraspCheck] = field(default_factory=list)
+    releases: list[ReleaseCheck] = field(default_factory=list)
+    drops: list[DropEvent] = field(default_factory=list)
+    pours: list[PourMeasure] = field(default_factory=list)
+    unplanned_contacts: list[dict[str, Any]] = field(default_factory=list)
+    max_tracking_error_rad: float | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain-data form for results and audit records (floats rounded)."""
+        return _rounded(asdict(self))
+
+
+def _rounded(x: Any) -> Any:
+    if isinstance(x, np.generic):
+        x = x.item()
+    if isinstance(x, float):
+        return round(x, 5)
+    if isinstance(x, dict):
+        return {k: _rounded(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_rounded(v) for v in x]
+    return x
+
+
+@dataclass
 class ExecutionResult:
-    """What a backend did: whether it finished, how far it got, and the failure if it did not."""
+    """What a backend did: whether it finished, how far it got, the failure if it did not, what it measured."""
 
     ok: bool
     executed_s: float
     final_q: np.ndarray
     failure: Failure | None = None
+    feedback: Feedback | None = None
 
 
 class Backend(ABC):
@@ -117,6 +204,10 @@ class Backend(ABC):
     @abstractmethod
     def set_gripper(self, width: float) -> None:
         """Open or close the fingers to a gap (m)."""
+
+    def bind_scene(self, scene: PlanningScene) -> None:
+        """A new scene was set up (setup_scene): backends that simulate a world rebuild it here."""
+        return None
 
     def stop(self) -> None:
         """Halt at once; a running execute() returns Cancelled."""

@@ -7,9 +7,11 @@ from collections.abc import Callable
 
 import numpy as np
 
-from bt_pour.backends.base import Backend, ExecutionResult
+from bt_pour.backends.base import Backend, ExecutionResult, Feedback, GraspCheck, PourMeasure, ReleaseCheck
 from bt_pour.cancel import CancelToken
+from bt_pour.motion.path import GripperEvent, PourEvent
 from bt_pour.motion.safe_pose import SAFE_Q
+from bt_pour.scene.description import MATERIAL_KINDS
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.verify.verifier import VerifiedTrajectory
 
@@ -45,12 +47,14 @@ class KinematicBackend(Backend):
         traj = vt.trajectory
         t0 = time.perf_counter()
         ends = {seg.i1: seg for seg in traj.segments if seg.event is not None}
+        fb = Feedback(measured_by="planned state (kinematic backend: every grasp holds, every pour lands)")
         for k in range(len(traj.t)):
             if cancel.cancelled:
                 return self.stopped_result(float(traj.t[k]), self.q, cancel)
             self.q = traj.q[k].copy()
             seg = ends.get(k)
             if seg is not None:
+                planned_feedback(seg.event, scene, float(traj.t[k]), fb)
                 seg.event.apply(scene)
                 if hasattr(seg.event, "width"):
                     self.gripper_width = seg.event.width
@@ -61,4 +65,29 @@ class KinematicBackend(Backend):
             if progress is not None and k % 100 == 0:
                 progress(float(traj.t[k]), traj.duration)
         self.executed.append(vt.digest)
-        return ExecutionResult(True, traj.duration, self.q.copy())
+        fb.held_object = scene.held.object_id if scene.held else None
+        fb.finger_gap_m = self.gripper_width
+        fb.max_tracking_error_rad = 0.0
+        return ExecutionResult(True, traj.duration, self.q.copy(), feedback=fb)
+
+
+def planned_feedback(event: GripperEvent | PourEvent, scene: PlanningScene, t: float, fb: Feedback) -> None:
+    """The trivial truth of an event about to be applied as planned: it happens exactly as planned."""
+    if isinstance(event, GripperEvent) and event.action == "close" and event.object_id is not None:
+        fb.grasps.append(GraspCheck(event.object_id, True, event.width, event.width, t, {"planned": True}))
+    elif isinstance(event, GripperEvent) and event.action == "open" and scene.held is not None:
+        fb.releases.append(ReleaseCheck(scene.held.object_id, 0.0, 0.0, True, t))
+    elif isinstance(event, PourEvent):
+        src = scene.objects[event.source].spec
+        fb.pours.append(
+            PourMeasure(
+                event.source,
+                event.target,
+                src.material or "none",
+                MATERIAL_KINDS.get(src.material or "none", "none"),
+                0.0,
+                in_target=event.fraction,
+                spilled=0.0,
+                left_in_source=1.0 - event.fraction,
+            )
+        )

@@ -27,6 +27,7 @@ from bt_pour.motion.safe_pose import SAFE_Q
 from bt_pour.planner import MotionPlanner
 from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.manifest import SkillManifest, load_manifests
+from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
 from bt_pour.protocol.validation import Validator
 from bt_pour.robot.model import RobotModel, default_robot
 from bt_pour.scene.planning_scene import PlanningScene, builtin_scene_path
@@ -34,6 +35,7 @@ from bt_pour.scene.summary import find, scene_facts
 from bt_pour.verify.verifier import VerifiedTrajectory
 
 Progress = Callable[[float, float | None, str], None]
+Observe = Callable[[PlanningScene], str | None]  # updates object poses in place; returns what observed it
 Confirm = Callable[[str, dict[str, Any]], bool]
 AskUser = Callable[[str, list[str]], str | None]
 
@@ -91,6 +93,12 @@ class ToolRuntime:
         self.handlers: dict[str, Callable[..., dict[str, Any]]] = {}
         self.ask_user: AskUser | None = None
         self._hooks = threading.local()  # per-call confirm / ask_user (see call())
+        # After a GraspFailed the next actuating call first re-observes the scene through this hook
+        # (perception: camera -> new object poses). Without it the retry re-plans on the same belief.
+        self.observe: Observe | None = None
+        self.checks = SkillChecks()
+        self._reobserve = False
+        self.feedback: list[dict[str, Any]] = []  # every execution's measured feedback, in order
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -232,6 +240,9 @@ class ToolRuntime:
         attempt = self._attempts.get(m.name, 0)
         self._attempts[m.name] = attempt + 1
         seed = self.seed + attempt
+        if self._reobserve and self.observe is not None and not dry_run:
+            record["reobserved_by"] = self.observe(self.scene)
+        self._reobserve = False
         if progress:
             progress(0.0, None, f"planning {m.name}")
         self.planner_entries += 1
@@ -336,9 +347,27 @@ class ToolRuntime:
         if res.ok:
             self.executed.append(vt)
         out: dict[str, Any] = {"ok": res.ok, "executed": res.ok, "execution_time_s": round(time.perf_counter() - t0, 4)}
-        if not res.ok:
-            out["failure"] = res.failure.model_dump(mode="json")
+        failure = res.failure
+        if res.feedback is not None:
+            out["feedback"] = res.feedback.as_dict()
+            self.feedback.append({"tool": tool, **out["feedback"]})
+            m = self.registry.get(tool)
+            checked = check_skill_outcome(m.template if m else tool, res.feedback, self.scene, self.checks)
+            failure = failure or checked
+        if failure is not None:
+            out["ok"] = False
+            out["failure"] = failure.model_dump(mode="json")
+            if failure.code == FailureCode.GraspFailed:
+                self._forget_failed_grasp(failure)
         return out
+
+    def _forget_failed_grasp(self, failure: Failure) -> None:
+        """After a failed grasp the scene must not say the object is held; the next call re-observes first."""
+        held = self.scene.held
+        if held is not None and held.object_id == failure.evidence.get("object"):
+            gap = failure.evidence.get("finger_gap_m")
+            self.scene.detach(held.picked_from or self.scene.objects[held.object_id].pose, opening=gap)
+        self._reobserve = True
 
     @staticmethod
     def _summary(outcome: Any) -> dict[str, Any]:

@@ -154,6 +154,12 @@ class PlanningScene:
         self.objects[target].spec = new_dst
         self._bump()
 
+    def set_fill(self, object_id: str, fill: float) -> None:
+        """Book how full a container is now (e.g. what a measured pour left in its source)."""
+        st = self.objects[object_id]
+        st.spec = st.spec.model_copy(update={"fill": float(min(1.0, max(0.0, fill)))})
+        self._bump()
+
     def held_object_pose(self, tcp: pin.SE3) -> pin.SE3 | None:
         """World pose of the held object for a TCP pose."""
         return tcp * self.held.tcp_to_object if self.held else None

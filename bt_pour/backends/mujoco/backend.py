@@ -1,0 +1,423 @@
+"""The MuJoCo physics backend: verified trajectories run on a simulated UF850 with a force-limited gripper.
+
+The arm's servos track every verified sample (position reference plus its velocity, at the
+simulation's own 2 ms step, linearly interpolated between the 10 ms samples). The gripper closes
+with a limited force and holds the object by contact friction only (no weld, no teleport): if it
+slips, it slips. Material flows by itself under the chosen material model. After each execution
+the backend reports what the simulation did (`Feedback`): grasps held or not, drops, releases,
+where the material went, unplanned contacts of the arm, and the tracking error.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from bt_pour.backends.base import (
+    Backend,
+    DropEvent,
+    ExecutionResult,
+    Feedback,
+    GraspCheck,
+    ReleaseCheck,
+)
+from bt_pour.backends.mujoco.materials import MaterialModel, make_material_model
+from bt_pour.backends.mujoco.model import physics_settings
+from bt_pour.backends.mujoco.sim import Simulation
+from bt_pour.cancel import CancelToken
+from bt_pour.failures import Failure, FailureCode
+from bt_pour.motion.path import GripperEvent, PourEvent
+from bt_pour.motion.safe_pose import SAFE_Q
+from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.verify.verifier import VerifiedTrajectory
+
+LOST_AFTER_S = 0.1  # both pads off the object this long while carrying: it was dropped
+SETTLE_S = 0.15  # hold at the end of every trajectory: the arm and what it moved come to rest
+
+
+class MujocoBackend(Backend):
+    """Physics backend over MuJoCo (CPU, headless)."""
+
+    name = "mujoco"
+
+    def __init__(
+        self,
+        q0: np.ndarray | None = None,
+        material: str = "reduced",
+        video: str | None = None,
+        realtime: float = 0.0,
+        seed: int = 0,
+        settings: dict[str, Any] | None = None,
+        video_fps: float = 25.0,
+    ) -> None:
+        super().__init__()
+        self.q0 = np.array(SAFE_Q if q0 is None else q0, dtype=float)
+        self.material_name = material
+        self.settings = settings or physics_settings()
+        self.seed = seed
+        self.realtime = realtime
+        self.sim: Simulation | None = None
+        self.material: MaterialModel | None = None
+        self.video_path = video
+        self.video_fps = video_fps
+        self.recorder: Any = None
+        self.start_poses: dict[str, pin.SE3] = {}
+        self.wall_s = 0.0  # wall time spent simulating
+        self.sim_s = 0.0  # simulated time
+        self.contacts_seen: list[dict[str, Any]] = []
+
+    # -- world -------------------------------------------------------------------------------------
+    def bind_scene(self, scene: PlanningScene) -> None:
+        """Build the simulated world from the scene as it stands (its object poses) and reset the arm."""
+        q = self.sim.arm_state() if self.sim is not None else self.q0
+        if self.sim is None or self.sim.scene_uid != scene.uid:
+            q = self.q0
+        self.sim = Simulation(scene, q, self.settings)
+        self.material = make_material_model(self.material_name, self.settings, self.seed)
+        self.material.bind(self.sim)
+        self.start_poses = {oid: self.sim.object_pose(oid) for oid in scene.objects}
+        self.contacts_seen = []
+        if self.video_path and self.recorder is None:
+            from bt_pour.backends.mujoco.render import VideoRecorder
+
+            self.recorder = VideoRecorder(self.video_path, self.video_fps)
+
+    def _ensure(self, scene: PlanningScene) -> Simulation:
+        if self.sim is None or self.sim.scene_uid != scene.uid:
+            self.bind_scene(scene)
+        return self.sim
+
+    def displace(self, object_id: str, dx: float, dy: float) -> None:
+        """Move an object in the simulated world only (tests: the world differs from the planning scene)."""
+        sim = self.sim
+        b = sim.body[object_id]
+        adr = sim.model.jnt_qposadr[sim.model.body_jntadr[b]]
+        sim.data.qpos[adr : adr + 2] += (dx, dy)
+        import mujoco
+
+        mujoco.mj_forward(sim.model, sim.data)
+        sim.hold(sim.arm_state(), 0.1)
+
+    # -- Backend -----------------------------------------------------------------------------------
+    def joint_state(self) -> np.ndarray:
+        """Measured arm joints (the start configuration before the world exists)."""
+        return self.sim.arm_state() if self.sim is not None else self.q0.copy()
+
+    def set_gripper(self, width: float) -> None:
+        """Drive the fingers to a gap and wait for them (0.6 s of simulated time)."""
+        if self.sim is None:
+            return
+        self.sim.command_gap(width)
+        self.sim.hold(self.sim.arm_state(), 0.6)
+
+    def close(self) -> None:
+        """Finish the video, if one is being written."""
+        if self.recorder is not None:
+            self.recorder.close()
+            self.recorder = None
+
+    def execute(
+        self,
+        vt: VerifiedTrajectory,
+        scene: PlanningScene,
+        progress: Callable[[float, float], None] | None,
+        cancel: CancelToken,
+    ) -> ExecutionResult:
+        """Track the samples at the simulation's step; close, carry, release and pour physically."""
+        sim = self._ensure(scene)
+        mat = self.material
+        traj = vt.trajectory
+        dt = traj.dt
+        sub = max(1, int(round(dt / sim.model.opt.timestep)))
+        g = self.settings["gripper"]
+        fb = Feedback(measured_by=f"MuJoCo simulation ({mat.name} material)")
+        starts = {s.i0: s for s in traj.segments if s.kind == "gripper" and isinstance(s.event, GripperEvent)}
+        ends = {s.i1: s for s in traj.segments if s.event is not None}
+        pour_segs = [s for s in traj.segments if s.kind == "pour"]
+        pour_event = next((s.event for s in traj.segments if isinstance(s.event, PourEvent)), None)
+        ramp: tuple[int, int, float, float] | None = None  # (k0, k1, gap0, gap1)
+        pending_grasp: dict[str, Any] | None = None
+        pending_release: list[tuple[str, pin.SE3 | None, str | None]] = []
+        allowed: set[str] = set()  # objects the hand may touch now (being grasped, held, just released)
+        if scene.held is not None:
+            allowed.add(scene.held.object_id)
+            pending_grasp = self._grasp_state(scene.held.object_id, scene.held.opening, carried=True)
+        releasing = False
+        lost_for = 0
+        max_err = 0.0
+        t_wall0 = time.perf_counter()
+        sim_t0 = sim.t
+        next_frame = sim.t
+        stage_of = _stage_lookup(traj)
+        for k in range(len(traj.t)):
+            if cancel.cancelled:
+                return self._stopped(k, traj, cancel, fb, max_err)
+            seg = starts.get(k)
+            if seg is not None:
+                ev = seg.event
+                gap1 = max(0.0, ev.width - float(g["close_margin"])) if ev.action == "close" else ev.width
+                ramp = (seg.i0, seg.i1, sim.commanded_gap(), gap1)
+                if ev.action == "close" and ev.object_id:
+                    allowed.add(ev.object_id)
+                releasing = ev.action == "open"
+            if pour_event is not None and pour_segs and k == pour_segs[0].i0:
+                mat.before_pour(sim, pour_event.source, pour_event.target)
+            q_next = traj.q[min(k + 1, len(traj.t) - 1)]
+            qd_next = traj.qd[min(k + 1, len(traj.t) - 1)]
+            for j in range(sub):
+                a = (j + 1) / sub
+                sim.servo(traj.q[k] + a * (q_next - traj.q[k]), traj.qd[k] + a * (qd_next - traj.qd[k]))
+                if ramp is not None:
+                    k0, k1, g0, g1 = ramp
+                    u = min(1.0, (k + a - k0) / max(1, k1 - k0 - 1))
+                    sim.command_gap(g0 + u * (g1 - g0))
+                sim.step()
+                mat.substep(sim)
+            mat.update(sim, dt)
+            max_err = max(max_err, float(np.max(np.abs(sim.arm_state() - q_next))))
+            self._watch_contacts(sim, allowed, stage_of(k), fb)
+            if self.recorder is not None and sim.t >= next_frame:
+                self.recorder.frame(sim)
+                next_frame += 1.0 / self.video_fps
+            # Carrying: the object must stay between the pads.
+            if pending_grasp is not None and pending_grasp.get("attached") and not releasing:
+                forces = sim.pad_contact(pending_grasp["object"])
+                lost_for = lost_for + 1 if min(forces.values()) <= 0.0 else 0
+                self._track_slip(sim, pending_grasp)
+                if lost_for * dt >= LOST_AFTER_S and scene.held is not None:
+                    return self._dropped(k, traj, scene, sim, pending_grasp, stage_of(k), fb, max_err)
+            end = ends.get(k)
+            if end is not None:
+                ev = end.event
+                if isinstance(ev, GripperEvent) and ev.action == "close" and ev.object_id:
+                    ramp = None
+                    pending_grasp = self._close_check(sim, scene, ev, fb)
+                elif isinstance(ev, GripperEvent) and ev.action == "open":
+                    ramp = None
+                    if scene.held is not None:
+                        pending_release.append((scene.held.object_id, ev.object_pose, ev.inside))
+                        ev.apply(scene)
+                    else:
+                        scene.set_gripper(ev.width)
+                    pending_grasp = None
+                    releasing = False
+                elif isinstance(ev, GripperEvent):
+                    ramp = None
+                    scene.set_gripper(ev.width)
+                # A PourEvent is booked from the measurement at the end of the trajectory.
+            if self.realtime > 0:
+                lag = (sim.t - sim_t0) / self.realtime - (time.perf_counter() - t_wall0)
+                if lag > 0 and cancel.wait(lag):
+                    continue
+            if progress is not None and k % 100 == 0:
+                progress(float(traj.t[k]), traj.duration)
+        sim.hold(traj.q[-1], SETTLE_S)
+        self._finish(sim, scene, fb, pending_grasp, pending_release, pour_event)
+        fb.max_tracking_error_rad = max_err
+        fb.held_object = scene.held.object_id if scene.held is not None else None
+        fb.finger_gap_m = sim.finger_gap()
+        self.wall_s += time.perf_counter() - t_wall0
+        self.sim_s += sim.t - sim_t0
+        return ExecutionResult(True, traj.duration, sim.arm_state(), feedback=fb)
+
+    # -- checks ------------------------------------------------------------------------------------
+    def _grasp_state(self, oid: str, expected: float, carried: bool = False) -> dict[str, Any]:
+        sim = self.sim
+        tcp, obj = sim.tcp_pose(), sim.object_pose(oid)
+        return {
+            "object": oid,
+            "expected": expected,
+            "attached": True,
+            "carried": carried,
+            "rel": tcp.actInv(obj),
+            "tcp_z": float(tcp.translation[2]),
+            "obj_z": float(obj.translation[2]),
+            "slip_deg": 0.0,
+            "slip_m": 0.0,
+            "t": sim.t,
+        }
+
+    def _track_slip(self, sim: Simulation, st: dict[str, Any]) -> None:
+        rel = sim.tcp_pose().actInv(sim.object_pose(st["object"]))
+        d = st["rel"].actInv(rel)
+        st["slip_deg"] = max(st["slip_deg"], math.degrees(float(np.linalg.norm(pin.log3(d.rotation)))))
+        st["slip_m"] = max(st["slip_m"], float(np.linalg.norm(d.translation)))
+
+    def _close_check(self, sim: Simulation, scene: PlanningScene, ev: GripperEvent, fb: Feedback) -> dict[str, Any]:
+        """After closing: both pads press on the object and the gap is neither closed nor open."""
+        gap = sim.finger_gap()
+        forces = sim.pad_contact(ev.object_id)
+        closed = float(self.settings["gripper"]["closed_gap"])
+        both = min(forces.values()) > 0.0
+        if both and closed < gap < ev.width + 0.01:
+            ev.apply(scene)
+            return self._grasp_state(ev.object_id, ev.width)
+        scene.set_gripper(gap)
+        fb.grasps.append(
+            GraspCheck(
+                ev.object_id,
+                False,
+                gap,
+                ev.width,
+                sim.t,
+                {
+                    "pad_force_n": {k: round(v, 2) for k, v in forces.items()},
+                    "closed_on_nothing": gap <= closed,
+                    "reason": "fingers closed on nothing" if gap <= closed else "not both pads on the object",
+                },
+            )
+        )
+        return {"object": ev.object_id, "attached": False}
+
+    def _finish(
+        self,
+        sim: Simulation,
+        scene: PlanningScene,
+        fb: Feedback,
+        grasp: dict[str, Any] | None,
+        releases: list[tuple[str, pin.SE3 | None, str | None]],
+        pour_event: PourEvent | None,
+    ) -> None:
+        """Checks that need the whole motion: held after the lift, where released objects rest, the pour."""
+        if grasp is not None and grasp.get("attached") and not grasp.get("carried"):
+            oid = grasp["object"]
+            forces = sim.pad_contact(oid)
+            gap = sim.finger_gap()
+            rise_hand = sim.tcp_pose().translation[2] - grasp["tcp_z"]
+            rise_obj = sim.object_pose(oid).translation[2] - grasp["obj_z"]
+            lifted = rise_hand < 0.02 or rise_obj >= 0.5 * rise_hand
+            held = min(forces.values()) > 0.0 and gap > float(self.settings["gripper"]["closed_gap"]) and lifted
+            fb.grasps.append(
+                GraspCheck(
+                    oid,
+                    held,
+                    gap,
+                    grasp["expected"],
+                    sim.t,
+                    {
+                        "pad_force_n": {k: round(v, 2) for k, v in forces.items()},
+                        "hand_rise_m": round(float(rise_hand), 4),
+                        "object_rise_m": round(float(rise_obj), 4),
+                        "slip_deg": round(grasp["slip_deg"], 2),
+                        "slip_m": round(grasp["slip_m"], 4),
+                    },
+                )
+            )
+            if not held and scene.held is not None and scene.held.object_id == oid:
+                scene.detach(scene.held.picked_from or scene.objects[oid].pose, opening=gap)
+        elif grasp is not None and grasp.get("carried") and scene.held is not None:
+            fb.grasps.append(
+                GraspCheck(
+                    grasp["object"],
+                    True,
+                    sim.finger_gap(),
+                    grasp["expected"],
+                    sim.t,
+                    {"carried": True, "slip_deg": round(grasp["slip_deg"], 2), "slip_m": round(grasp["slip_m"], 4)},
+                )
+            )
+        for oid, planned, _inside in releases:
+            pose = sim.object_pose(oid)
+            offset = None
+            if planned is not None:
+                offset = float(np.linalg.norm(pose.translation[:2] - planned.translation[:2]))
+            forces = sim.pad_contact(oid)
+            fb.releases.append(ReleaseCheck(oid, sim.tilt_deg(oid), offset, max(forces.values()) <= 0.0, sim.t))
+        if pour_event is not None:
+            m = self.material.measure(sim, pour_event.source, pour_event.target)
+            if m is not None:
+                fb.pours.append(m)
+                # Book what the simulation measured (one pour per source): the target gets what landed in
+                # it, the source keeps what stayed in it, the rest is gone (spilled).
+                fill0 = scene.objects[pour_event.source].spec.fill
+                if fill0 > 0:
+                    scene.transfer(pour_event.source, pour_event.target, min(1.0, m.in_target))
+                    scene.set_fill(pour_event.source, fill0 * m.left_in_source)
+
+    def _watch_contacts(self, sim: Simulation, allowed: set[str], stage: str, fb: Feedback) -> None:
+        """Record the first contact of each arm part with anything but the object it is handling."""
+        seen = {(c["robot_geom"], c["with"]) for c in self.contacts_seen}
+        import mujoco
+
+        for g1, g2, f in sim.contacts():
+            for a, b in ((g1, g2), (g2, g1)):
+                if not sim.robot_geom[a] or sim.robot_geom[b]:
+                    continue
+                other = sim.owner[b] or "material"
+                if other in allowed or other == "material" or f <= 0.0:
+                    continue
+                key = (mujoco.mj_id2name(sim.model, mujoco.mjtObj.mjOBJ_GEOM, a), other)
+                if key in seen:
+                    continue
+                seen.add(key)
+                rec = {
+                    "robot_geom": key[0],
+                    "with": other,
+                    "t": round(sim.t, 3),
+                    "stage": stage,
+                    "force_n": round(f, 2),
+                }
+                self.contacts_seen.append(rec)
+                fb.unplanned_contacts.append(rec)
+
+    # -- early ends --------------------------------------------------------------------------------
+    def _dropped(
+        self,
+        k: int,
+        traj: Any,
+        scene: PlanningScene,
+        sim: Simulation,
+        grasp: dict[str, Any],
+        stage: str,
+        fb: Feedback,
+        max_err: float,
+    ) -> ExecutionResult:
+        """The object fell out of the hand: stop here, let it land, tell the scene the hand is empty."""
+        oid = grasp["object"]
+        sim.hold(sim.arm_state(), 0.5)
+        believed = sim.tcp_pose() * scene.held.tcp_to_object
+        scene.detach(believed, opening=sim.finger_gap())
+        ev = DropEvent(
+            oid,
+            float(traj.t[k]),
+            stage,
+            {"finger_gap_m": round(sim.finger_gap(), 4), "slip_deg": round(grasp["slip_deg"], 2)},
+        )
+        fb.drops.append(ev)
+        fb.max_tracking_error_rad = max_err
+        fb.held_object = None
+        fb.finger_gap_m = sim.finger_gap()
+        failure = Failure(
+            code=FailureCode.ObjectDropped,
+            stage=f"{self.name} backend: {stage}",
+            message=f"{oid} left the hand while it was carried; the arm stopped",
+            evidence={"object": oid, "t": round(float(traj.t[k]), 3)},
+        )
+        return ExecutionResult(False, float(traj.t[k]), sim.arm_state(), failure, fb)
+
+    def _stopped(self, k: int, traj: Any, cancel: CancelToken, fb: Feedback, max_err: float) -> ExecutionResult:
+        """A stop: the servos hold where the arm is; nothing more moves."""
+        sim = self.sim
+        q = sim.arm_state()
+        sim.hold(q, 0.05)
+        res = self.stopped_result(float(traj.t[k]), sim.arm_state(), cancel)
+        fb.max_tracking_error_rad = max_err
+        res.feedback = fb
+        return res
+
+
+def _stage_lookup(traj: Any) -> Callable[[int], str]:
+    bounds = [(s.i0, s.i1, s.stage) for s in traj.segments]
+
+    def stage_at(k: int) -> str:
+        for i0, i1, name in bounds:
+            if i0 <= k <= i1:
+                return name
+        return "trajectory"
+
+    return stage_at
