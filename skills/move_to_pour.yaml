@@ -13,5 +13,5 @@ parameters:
     description: tilt the coming pour will use (checked ahead)
     minimum: 0
     maximum: 135
-    default: 100
+    optional: true  # default: the material class's maximum tilt (liquid 110, granular 130, discrete 120)
 preconditions: [holding_container]

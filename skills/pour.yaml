@@ -13,12 +13,12 @@ parameters:
     description: final tilt from upright
     minimum: 0
     maximum: 135
-    default: 100
+    optional: true  # default: the material class's maximum tilt (liquid 110, granular 130, discrete 120)
   duration_s:
     type: number
     unit: s
     description: hold at the final tilt
     exclusive_minimum: 0
     maximum: 10
-    default: 2
+    optional: true  # default: the material class's hold (liquid 1.5 s, granular 2.5 s, discrete 2 s)
 preconditions: [holding_container, above_target]

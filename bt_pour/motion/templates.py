@@ -45,7 +45,7 @@ def pick(scene: PlanningScene, settings: PlannerSettings, object: str) -> Stage:
 
 def move_to_pour(scene: PlanningScene, settings: PlannerSettings, target: str, tilt_deg: float | None = None) -> Stage:
     """Carry the held container upright to a pose whose lip is over the target, tilt-checked ahead."""
-    look = math.radians(tilt_deg) if tilt_deg is not None else DEFAULT_TILT_MAX
+    look = math.radians(tilt_deg) if tilt_deg is not None else None  # None: the material's own maximum tilt
     return Serial(
         f"move_to_pour {target}",
         [
@@ -59,17 +59,16 @@ def pour(
     scene: PlanningScene,
     settings: PlannerSettings,
     target: str,
-    tilt_deg: float = 100.0,
-    duration_s: float = 2.0,
+    tilt_deg: float | None = None,
+    duration_s: float | None = None,
     max_rate_deg_s: float | None = None,
 ) -> Stage:
-    """Staged tilt about the lip, dwell per step, hold, return upright."""
+    """Fast tilt to below the spill angle, flow-limited tilt, hold, return upright (tilt/hold per material)."""
     rate = math.radians(max_rate_deg_s) if max_rate_deg_s else DEFAULT_OMEGA_MAX
+    tilt = math.radians(tilt_deg) if tilt_deg is not None else None
     return Serial(
         f"pour into {target}",
-        [
-            StagedPour(f"pour into {target} / tilt and hold", target, math.radians(tilt_deg), duration_s, rate),
-        ],
+        [StagedPour(f"pour into {target} / tilt and hold", target, tilt, duration_s, rate)],
     )
 
 

@@ -20,6 +20,7 @@ import numpy as np
 import pinocchio as pin
 
 from bt_pour.failures import Failure, FailureCode, FailureError
+from bt_pour.motion.pour import transport_tilt_bound
 from bt_pour.motion.timing import TimingLimits
 from bt_pour.motion.trajectory import Trajectory
 from bt_pour.robot.model import RobotModel
@@ -223,6 +224,8 @@ class Verifier:
                 world = worlds[key] = CollisionWorld(self.robot, live)
             container = live.held is not None and live.objects[live.held.object_id].spec.is_container
             r_obj = live.held.tcp_to_object.rotation if live.held is not None else None
+            # A filled container may tilt only to its spill angle minus a margin (and never past the cap).
+            bound = transport_tilt_bound(live.objects[live.held.object_id].spec, s.tilt_bound) if container else 0.0
             prev_q, prev_p = None, None
             for k in range(seg.i0, seg.i1 + 1):
                 q = traj.q[k]
@@ -231,14 +234,14 @@ class Verifier:
                 if container and not seg.tilt_allowed:
                     tilt = math.degrees(math.acos(max(-1.0, min(1.0, (tcp.rotation @ r_obj)[2, 2]))))
                     rep.max_tilt_outside_pour_deg = max(rep.max_tilt_outside_pour_deg, tilt)
-                    if tilt > math.degrees(s.tilt_bound) and not tilted:
+                    if tilt > math.degrees(bound) and not tilted:
                         tilted = True
                         self._add(
                             rep,
                             "held container tilted outside a pour stage",
                             seg.stage,
                             tilt_deg=round(tilt, 2),
-                            bound_deg=round(math.degrees(s.tilt_bound), 2),
+                            bound_deg=round(math.degrees(bound), 2),
                             t=round(float(traj.t[k]), 3),
                         )
                 if prev_q is not None:

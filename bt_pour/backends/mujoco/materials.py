@@ -275,7 +275,8 @@ class ReducedOrderMaterial(MaterialModel):
             down /= nd
             rim = pose.translation + axis * float(v.spec.height)
             lip = rim + down * v.radius
-            b = np.array([down[0], down[1], 0.0])
+            # The stream leaves along the tilt: over the lip below 90 deg, along the cup's lower wall past it.
+            b = np.array([axis[0], axis[1], 0.0])
             b /= max(np.linalg.norm(b), 1e-9)
             side = np.cross([0.0, 0.0, 1.0], b)
             speed = flow.exit_speed(head, float(p["velocity_coefficient"]))
