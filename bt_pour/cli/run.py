@@ -14,7 +14,7 @@ from bt_pour.bt.blackboard import TaskBlackboard, TaskState
 from bt_pour.bt.executor import InProcessExecutor, McpExecutor
 from bt_pour.bt.loader import BuildOptions, TreeError, TreeLoader
 from bt_pour.bt.runner import run_tree
-from bt_pour.cli import viz
+from bt_pour.cli import physics, viz
 from bt_pour.cli.output import print_json
 from bt_pour.cli.resolve import make_resolver
 from bt_pour.failures import FailureError
@@ -57,7 +57,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--model", default=None, help="Claude model id (default: Claude Sonnet 4)")
     p.add_argument("--viewpoint", choices=["robot", "user"], default="robot", help="whose left and right")
     p.add_argument("--max-questions", type=int, default=2)
-    p.add_argument("--backend", choices=["kinematic", "xarm"], default="kinematic")
+    p.add_argument("--backend", choices=physics.BACKEND_CHOICES, default="kinematic")
     p.add_argument("--robot-ip", help="the UF850's address (with --backend xarm)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(
@@ -71,6 +71,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true")
     p.add_argument("--quiet", action="store_true", help="no per-tick lines")
     viz.add_arguments(p)
+    physics.add_backend_arguments(p)
     p.add_argument("--report", help="write a run report (.html or .md) of what was executed")
     p.set_defaults(func=run)
 
@@ -124,6 +125,11 @@ def run(args: argparse.Namespace) -> int:
             backend.connect()
         except FailureError as exc:
             return _report(args, {"ok": False, "failure": exc.failure.model_dump(mode="json"), "tool_calls": []})
+    if backend is None:
+        built = physics.backend_from_args(args)
+        if isinstance(built, dict):
+            return _report(args, {"ok": False, "failure": built})
+        backend = built
     runtime = ToolRuntime(scene, backend, audit=AuditLog(log_path), faults=_faults(args.inject_fault), seed=args.seed)
     scene_at_start = scene.copy()
     executor = InProcessExecutor(runtime, session="bt-run")
@@ -187,6 +193,19 @@ def run(args: argparse.Namespace) -> int:
             "audit_log": str(log_path),
             "via": "mcp" if args.via_mcp else "in-process",
         }
+        physics.close_backend(runtime.backend)
+        if not args.via_mcp:
+            doc["outcome"], doc["_outcome_lines"], outcome = physics.outcome_block(
+                args, runtime.backend, runtime.scene, scene_at_start, task
+            )
+            doc["backend"] = runtime.backend.name
+            if doc["ok"] and not outcome.success:
+                doc["ok"] = False
+                doc["failure"] = {
+                    "code": "ExecutionFailed",
+                    "stage": "trial outcome",
+                    "message": "; ".join(outcome.reasons),
+                }
         if args.viz or args.viz_html:
             viz.show(args, runtime.robot, scene_at_start, runtime.executed_trajectory(), summary.failure)
         if args.report:
@@ -306,6 +325,7 @@ def _resolve(args: argparse.Namespace, runtime: ToolRuntime, log_path: Path) -> 
 
 
 def _report(args: argparse.Namespace, doc: dict[str, Any]) -> int:
+    lines = doc.pop("_outcome_lines", None)
     if args.json:
         print_json(doc)
     else:
@@ -322,6 +342,8 @@ def _report(args: argparse.Namespace, doc: dict[str, Any]) -> int:
         if doc.get("tool_calls"):
             for c in doc["tool_calls"]:
                 print(f"  {c['tool']} {c['arguments']} -> {'ok' if c['ok'] else c.get('failure')}")
+        for line in lines or []:
+            print(line)
         if doc.get("audit_log"):
             print(f"audit log: {doc['audit_log']}")
     sys.stdout.flush()

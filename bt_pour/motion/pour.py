@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pinocchio as pin
@@ -23,6 +23,7 @@ from bt_pour.motion.cartesian import follow_poses
 from bt_pour.motion.context import PlanContext
 from bt_pour.motion.path import PathPiece, PlanState, PourEvent, Solution
 from bt_pour.motion.stages import Candidate, Generator, Propagator
+from bt_pour.robot.urdf import FINGER_DEPTH, FINGER_THICKNESS
 from bt_pour.scene.description import MATERIAL_KINDS, SceneObject
 
 UP = np.array([0.0, 0.0, 1.0])
@@ -77,13 +78,30 @@ class PourPlan:
     source_depth: float
     target_radius: float  # outer (footprint)
     source_volume: float = 0.0  # m^3 of liquid or granular material in the source
+    body_points: tuple[tuple[float, float], ...] = ()  # (depth below the lip, outward offset toward b)
+    lip_table: tuple[float, ...] = ()  # lip height at every whole degree of tilt, smooth and non-increasing
 
     def lip_height(self, tilt: float) -> float:
-        """Lip height above the target's rim at a tilt: as low as the source's body clears the rim."""
-        t = math.tan(min(max(tilt, 1e-3), math.radians(89.0)))
-        need = (self.target_radius - self.inset + BODY_MARGIN) / t + BODY_MARGIN
-        if tilt >= math.pi / 2:
-            need = BODY_MARGIN
+        """Lip height above the target's rim at a tilt (interpolated from the smooth table)."""
+        if not self.lip_table:
+            return self.required_lip_height(tilt)
+        return float(np.interp(math.degrees(tilt), np.arange(len(self.lip_table)), self.lip_table))
+
+    def required_lip_height(self, tilt: float) -> float:
+        """The lowest lip height at which the source and the fingers clear the target's rim at a tilt.
+
+        Each body point (in the plane of the pour, relative to the lip: `depth` below it, `out`
+        toward the target) turns about the lip; a point that comes over the target's footprint
+        must stay BODY_MARGIN above the rim.
+        """
+        c, s = math.cos(tilt), math.sin(tilt)
+        need = 0.0
+        reach = self.inset - self.target_radius - BODY_MARGIN  # the footprint's near edge, relative to the lip
+        for depth, out in self.body_points:
+            x = -depth * s + out * c
+            z = -depth * c - out * s
+            if x >= reach:
+                need = max(need, -z + BODY_MARGIN)
         return min(self.lip_high, max(self.lip_low, need))
 
     def poured_volume(self, tilt: float) -> float:
@@ -106,10 +124,31 @@ class PourPlan:
         }
 
 
+def body_points(source: SceneObject, grasp_z: float | None) -> tuple[tuple[float, float], ...]:
+    """Outline of the source and the two finger pads in the plane of the pour, relative to the lip.
+
+    Points are (depth below the lip, offset toward the target); the near wall is at offset 0, the far
+    wall at -2r. The fingers press on the near and far sides at the grasp height.
+    """
+    h, r = source.proxy_height, source.footprint_radius
+    pts = [(d, 0.0) for d in np.linspace(0.0, h, 12)] + [(h, -x) for x in np.linspace(0.0, 2 * r, 6)]
+    pts += [(d, -2 * r) for d in np.linspace(0.0, h, 6)]
+    if grasp_z is not None:
+        depth = h - grasp_z
+        for dd in (-FINGER_DEPTH / 2, FINGER_DEPTH / 2):
+            for w in (0.0, FINGER_THICKNESS + 0.002):
+                pts += [(depth + dd, w), (depth + dd, -2 * r - w)]
+    return tuple((float(a), float(b)) for a, b in pts)
+
+
 def pour_plan(
-    source: SceneObject, target: SceneObject, tilt: float | None = None, hold_s: float | None = None
+    source: SceneObject,
+    target: SceneObject,
+    tilt: float | None = None,
+    hold_s: float | None = None,
+    grasp_z: float | None = None,
 ) -> PourPlan:
-    """Derive a pour's geometry from the source, the target's opening and the material class."""
+    """Derive a pour's geometry from the source, the target's opening, the material class and the grasp."""
     kind = MATERIAL_KINDS.get(source.material or "none", "none")
     prof = PROFILES.get(kind, PROFILES["liquid"])
     r_s = max(1e-3, source.footprint_radius - WALL)
@@ -150,8 +189,19 @@ def pour_plan(
         h_s,
         r_t,
         volume,
+        body_points(source, grasp_z),
     )
-    return plan
+    return replace(plan, lip_table=_smooth_lip_table(plan))
+
+
+def _smooth_lip_table(plan: PourPlan) -> tuple[float, ...]:
+    """Required lip heights per degree made non-increasing and smooth (a kinked path times slowly), never lower."""
+    need = np.array([plan.required_lip_height(math.radians(d)) for d in range(181)])
+    env = np.maximum.accumulate(need[::-1])[::-1]
+    k = np.exp(-0.5 * (np.arange(-30, 31) / 10.0) ** 2)
+    smooth = np.convolve(np.pad(env, 30, mode="edge"), k / k.sum(), mode="valid")
+    smooth += max(0.0, float(np.max(env - smooth)))
+    return tuple(float(v) for v in np.clip(smooth, plan.lip_low, plan.lip_high))
 
 
 def transport_tilt_bound(source: SceneObject, cap: float = math.radians(12.0)) -> float:
@@ -223,7 +273,7 @@ class PourPoseGenerator(Generator):
             raise fail(FailureCode.PreconditionFailed, "not holding a container", stage=self.name)
         src = scene.objects[scene.held.object_id]
         tgt = scene.objects[self.target_id]
-        plan = pour_plan(src.spec, tgt.spec, self.lookahead_tilt)
+        plan = pour_plan(src.spec, tgt.spec, self.lookahead_tilt, grasp_z=grasp_height(scene))
         rs = src.spec.footprint_radius
         t_xy = tgt.pose.translation[:2]
         tcp = ctx.robot.tcp_pose(start.q, ctx.ik.data)
@@ -279,6 +329,12 @@ class PourPoseGenerator(Generator):
             )
         if not any_ik:
             raise ctx.unreachable(self.name, f"pour pose over {self.target_id}", stats, tgt.pose.translation)
+
+
+def grasp_height(scene: object) -> float | None:
+    """Height of the TCP above the held object's base (where the fingers are), or None."""
+    held = getattr(scene, "held", None)
+    return float(held.tcp_to_object.inverse().translation[2]) if held is not None else None
 
 
 def pour_frame(ctx: PlanContext, state: PlanState, target_id: str) -> tuple[pin.SE3, np.ndarray, np.ndarray, float]:
@@ -348,7 +404,7 @@ class StagedPour(Propagator):
         if scene.held is None or self.target_id not in scene.objects:
             raise fail(FailureCode.PreconditionFailed, "pour needs a held container and a target", stage=self.name)
         src, tgt = scene.objects[scene.held.object_id], scene.objects[self.target_id]
-        plan = pour_plan(src.spec, tgt.spec, self.tilt, self.hold_s)
+        plan = pour_plan(src.spec, tgt.spec, self.tilt, self.hold_s, grasp_height(scene))
         frame = pour_frame(ctx, state, self.target_id)
         pieces: list[PathPiece] = []
         q = state.q
@@ -358,7 +414,7 @@ class StagedPour(Propagator):
             marks.append(plan.fast_tilt)
         n_slow = max(1, int(math.ceil((plan.max_tilt - marks[-1]) / self.chunk))) if plan.max_tilt > marks[-1] else 0
         marks += [marks[-1] + (plan.max_tilt - marks[-1]) * (k + 1) / n_slow for k in range(n_slow)]
-        path, path_tilt = [q], [0.0]
+        forward: list[tuple[np.ndarray, np.ndarray]] = []
         for k, (a0, a1) in enumerate(zip(marks[:-1], marks[1:], strict=True)):
             fast = k == 0 and plan.fast_tilt > 1e-3
             label = f"{self.name} / {'tilt to the spill angle' if fast else f'flow-limited tilt {k}'}"
@@ -370,8 +426,7 @@ class StagedPour(Propagator):
                 else:
                     limits.append((prof, min(self.max_rate, plan.profile.slow_rate), "tilt_rate_rad_s"))
             pieces.append(PathPiece(label, "pour", wps, tilt_allowed=True, scene=scene, rate_limits=limits))
-            path += list(wps[1:])
-            path_tilt += list(prof[1:])
+            forward.append((wps, prof))
             q = wps[-1]
         event = PourEvent(scene.held.object_id, self.target_id)
         pieces.append(
@@ -385,19 +440,21 @@ class StagedPour(Propagator):
                 scene=scene,
             )
         )
-        back = np.array(path[::-1])
-        back[-1] = state.q
-        tilt_back = np.array(path_tilt[::-1])
         end_scene = scene.copy()
         event.apply(end_scene)
-        pieces.append(
-            PathPiece(
-                f"{self.name} / return upright",
-                "pour",
-                back,
-                tilt_allowed=True,
-                scene=end_scene,
-                rate_limits=[(tilt_back, self.max_rate, "tilt_rate_rad_s")],
+        # Back upright along the same path, piece by piece (each joins the next at rest).
+        for k, (wps, prof) in enumerate(reversed(forward)):
+            back = wps[::-1].copy()
+            if k == len(forward) - 1:
+                back[-1] = state.q
+            pieces.append(
+                PathPiece(
+                    f"{self.name} / return upright {k + 1}",
+                    "pour",
+                    back,
+                    tilt_allowed=True,
+                    scene=end_scene,
+                    rate_limits=[(prof[::-1].copy(), self.max_rate, "tilt_rate_rad_s")],
+                )
             )
-        )
         return Solution(pieces, PlanState(state.q.copy(), end_scene), cost=sum(p.length for p in pieces))

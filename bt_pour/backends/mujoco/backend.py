@@ -29,6 +29,7 @@ from bt_pour.backends.base import (
 from bt_pour.backends.mujoco.materials import MaterialModel, make_material_model
 from bt_pour.backends.mujoco.model import physics_settings
 from bt_pour.backends.mujoco.sim import Simulation
+from bt_pour.backends.outcome import SourceState, WorldState, planned_world
 from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode
 from bt_pour.motion.path import GripperEvent, PourEvent
@@ -224,6 +225,33 @@ class MujocoBackend(Backend):
         self.wall_s += time.perf_counter() - t_wall0
         self.sim_s += sim.t - sim_t0
         return ExecutionResult(True, traj.duration, sim.arm_state(), feedback=fb)
+
+    def measure_world(
+        self,
+        scene: PlanningScene,
+        start_scene: PlanningScene,
+        pours: list[tuple[str, str]],
+        places: list[tuple[str, str]],
+    ) -> WorldState:
+        """The trial's end state as simulated: material by where it is, sources by where they stand."""
+        world = WorldState(f"MuJoCo simulation ({self.material.name if self.material else 'no'} material)")
+        sim = self.sim
+        if sim is None:
+            return planned_world(scene, start_scene, pours, places, "nothing simulated yet")
+        for src, tgt in pours:
+            m = self.material.measure(sim, src, tgt)
+            if m is not None:
+                world.pours.append(m)
+        for oid in dict.fromkeys([s for s, _ in pours]):
+            p0, p1 = self.start_poses[oid], sim.object_pose(oid)
+            off = float(np.linalg.norm(p1.translation[:2] - p0.translation[:2]))
+            in_hand = max(sim.pad_contact(oid).values()) > 0.0
+            world.sources.append(SourceState(oid, sim.tilt_deg(oid), off, in_hand))
+        for oid, tgt in places:
+            where = self.material.container_at(sim, sim.object_pose(oid).translation + np.array([0, 0, 0.01]))
+            world.placed[oid] = tgt if where == tgt else None
+        world.unplanned_contacts = list(self.contacts_seen)
+        return world
 
     # -- checks ------------------------------------------------------------------------------------
     def _grasp_state(self, oid: str, expected: float, carried: bool = False) -> dict[str, Any]:
