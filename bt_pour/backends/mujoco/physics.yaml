@@ -12,6 +12,7 @@ solver:
   tolerance: 1.0e-8
   solver_rigid: Newton     # few contacts (arm, cups, eggs): Newton converges in a few iterations
   solver_particles: CG     # piles of spheres: Newton is ~15x slower per step than CG there
+  sleep: true              # islands at rest are not stepped until something awake touches them: ~10x cheaper steps on a table of still objects
 
 arm:
   # Link masses (kg) are estimates: the published description gives only the base and the gripper.
