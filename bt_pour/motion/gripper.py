@@ -36,6 +36,9 @@ class OpenGripper(Propagator):
                     pose.rotation,
                     np.array([pose.translation[0], pose.translation[1], container.pose.translation[2] + 0.01]),
                 )
+            elif abs(pose.translation[2] - scene.table_height) < 0.01:
+                # Released just above the table: it comes to rest on it.
+                pose = pin.SE3(pose.rotation, np.array([*pose.translation[:2], scene.table_height]))
         event = GripperEvent("open", width, object_id=oid, object_pose=pose, inside=self.inside)
         piece = PathPiece(
             self.name, "gripper", np.array([state.q, state.q]), hold_s=GRIPPER_TIME_S, event=event, scene=state.scene

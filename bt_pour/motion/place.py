@@ -13,7 +13,8 @@ from bt_pour.motion.context import PlanContext
 from bt_pour.motion.path import PlanState
 from bt_pour.motion.stages import Candidate, Generator
 
-DROP_HEIGHT = 0.015  # an object put into a container is released this far above its rim
+DROP_HEIGHT = 0.008  # an object put into a container is released this far above its rim (planning keeps 4 mm)
+RELEASE_HEIGHT = 0.003  # a source put back is released 3 mm above the table: never pressed into it, a short drop
 
 
 class PlaceGenerator(Generator):
@@ -41,13 +42,13 @@ class PlaceGenerator(Generator):
         obj = scene.objects[oid]
         if self.target_id is None and self.position is None:
             home = getattr(held, "picked_from", None) or obj.pose
-            return [pin.SE3(np.eye(3), home.translation.copy())]
+            return [pin.SE3(np.eye(3), home.translation + np.array([0.0, 0.0, RELEASE_HEIGHT]))]
         if self.position is not None:
-            return [pin.SE3(np.eye(3), np.array([*self.position, scene.table_height]))]
+            return [pin.SE3(np.eye(3), np.array([*self.position, scene.table_height + RELEASE_HEIGHT]))]
         tgt = scene.objects[self.target_id]
         if not tgt.spec.is_container:
             # On top of a box-like support.
-            return [pin.SE3(np.eye(3), np.array([*tgt.pose.translation[:2], tgt.top_z]))]
+            return [pin.SE3(np.eye(3), np.array([*tgt.pose.translation[:2], tgt.top_z + RELEASE_HEIGHT]))]
         return [pin.SE3(np.eye(3), np.array([*tgt.pose.translation[:2], tgt.top_z + DROP_HEIGHT]))]
 
     def candidates(self, start: PlanState, ctx: PlanContext) -> Iterator[Candidate]:

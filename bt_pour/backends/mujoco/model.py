@@ -389,7 +389,11 @@ def object_xml(o: SceneObject, pose: pin.SE3, s: dict[str, Any] | None = None) -
         geoms = [
             f'<geom name="{name}/body" type="ellipsoid" size="{r:.9g} {r:.9g} {h / 2:.9g}" pos="0 0 {h / 2:.9g}" '
             f'density="{ob["fruit_density"]}" rgba="{_f(rgba)}" friction="{fr}" condim="4" '
-            f'contype="{SCENE_BIT}" conaffinity="15"/>'
+            f'contype="{SCENE_BIT}" conaffinity="15"/>',
+            # A fruit's flattened base (an apple's or orange's): it stands, it does not roll away.
+            f'<geom name="{name}/base" type="cylinder" size="{0.55 * r:.9g} 0.003" pos="0 0 0.003" '
+            f'density="{ob["fruit_density"]}" rgba="{_f(rgba)}" friction="{fr}" condim="4" '
+            f'contype="{SCENE_BIT}" conaffinity="15"/>',
         ]
     elif o.is_cylinder:
         r, h = float(o.radius), float(o.height)
