@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from bt_pour.backends.base import Backend, ExecutionResult
+from bt_pour.backends.base import Backend, DropEvent, ExecutionResult, Feedback, GraspCheck, ReleaseCheck
 from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.path import GripperEvent
@@ -25,6 +25,7 @@ from bt_pour.verify.verifier import VerifiedTrajectory
 
 STREAM_HZ = 100.0
 GRIPPER_OPEN_POS = 850.0  # SDK gripper units at the 85 mm opening
+CLOSED_GAP = 0.004  # a gap below this after closing: the fingers closed on nothing
 API_CODES = {  # xarm.x3.code.APIState, with the manufacturer's meanings
     -1: "not connected",
     -2: "not ready (motion not enabled or state not set)",
@@ -190,6 +191,28 @@ class XArmBackend(Backend):
                 sdk_code=int(code),
             )
 
+    def gripper_gap(self) -> float | None:
+        """The measured finger gap (m) from the SDK's gripper position, or None if it cannot be read."""
+        read = getattr(self.api, "get_gripper_position", None)
+        if read is None:
+            return None
+        try:
+            code, pos = read()
+        except Exception:  # noqa: BLE001 - an unreadable gripper is reported as unknown, never as held
+            return None
+        if code != 0 or pos is None:
+            return None
+        return float(pos) / GRIPPER_OPEN_POS * 0.085
+
+    def _grasp_check(self, ev: GripperEvent, t: float) -> GraspCheck:
+        """After closing: the fingers stalled on the object (gap between closed-on-nothing and open)."""
+        gap = self.gripper_gap()
+        held = gap is None or CLOSED_GAP < gap < ev.width + 0.01
+        evidence = {"sdk_gripper_position": None if gap is None else round(gap / 0.085 * GRIPPER_OPEN_POS, 1)}
+        if gap is None:
+            evidence["note"] = "gripper position unreadable: held assumed from the command"
+        return GraspCheck(ev.object_id or "", held, gap, ev.width, t, evidence)
+
     def execute(
         self,
         vt: VerifiedTrajectory,
@@ -206,6 +229,7 @@ class XArmBackend(Backend):
         traj = vt.trajectory
         period = 1.0 / self.rate_hz
         ends = {seg.i1: seg for seg in traj.segments if seg.event is not None}
+        fb = Feedback(measured_by="xArm SDK (gripper position, joint state)")
         t0 = self.clock()
         for k in range(len(traj.t)):
             if cancel.cancelled:
@@ -243,13 +267,33 @@ class XArmBackend(Backend):
                         self._halt()
                         return ExecutionResult(False, float(traj.t[k]), traj.q[k].copy(), exc.failure)
                     t0 = self.clock() - k * period
-                seg.event.apply(scene)
+                    ev = seg.event
+                    missed = False
+                    if ev.action == "close" and ev.object_id is not None:
+                        check = self._grasp_check(ev, float(traj.t[k]))
+                        fb.grasps.append(check)
+                        missed = not check.held
+                    elif ev.action == "open" and scene.held is not None:
+                        fb.releases.append(ReleaseCheck(scene.held.object_id, None, None, True, float(traj.t[k])))
+                    if missed:
+                        scene.set_gripper(fb.grasps[-1].finger_gap_m or 0.0)  # the scene must not say it is held
+                    else:
+                        seg.event.apply(scene)
+                else:
+                    seg.event.apply(scene)
             if progress is not None and k % 100 == 0:
                 progress(float(traj.t[k]), traj.duration)
             delay = t0 + (k + 1) * period - self.clock()
             if delay > 0:
                 self.sleep(delay)
-        return ExecutionResult(True, traj.duration, traj.q[-1].copy())
+        gap = self.gripper_gap()
+        if scene.held is not None and gap is not None and gap <= CLOSED_GAP:
+            oid = scene.held.object_id
+            fb.drops.append(DropEvent(oid, traj.duration, "end of motion", {"finger_gap_m": round(gap, 4)}))
+            scene.detach(scene.held.picked_from or scene.objects[oid].pose, opening=gap)
+        fb.held_object = scene.held.object_id if scene.held is not None else None
+        fb.finger_gap_m = gap
+        return ExecutionResult(True, traj.duration, traj.q[-1].copy(), feedback=fb)
 
     def stop(self) -> None:
         """Stop at once (state 4 is the SDK's stop)."""

@@ -368,7 +368,7 @@ def _pieces_xml(o: SceneObject, pose: pin.SE3, s: dict[str, Any]) -> list[str]:
             f'<freejoint name="material/{o.id}/piece_{k}"/>'
             f'<geom name="material/{o.id}/piece_{k}" type="ellipsoid" size="{_f(size)}" mass="{mass}" '
             f'rgba="{_f(MATERIAL_RGBA["discrete"])}" friction="{_f(d["friction"])}" solref="{_f(d["solref"])}" '
-            f'condim="4" contype="{SCENE_BIT}" conaffinity="15"/></body>'
+            f'condim="4" priority="2" contype="{SCENE_BIT}" conaffinity="15"/></body>'
         )
     return out
 

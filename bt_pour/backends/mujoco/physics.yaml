@@ -72,9 +72,9 @@ materials:
     candy_size: [0.009, 0.009, 0.006]
     candy_mass: 0.004
     packing: 0.6                      # fraction of the container's inner volume the pieces fill at fill = 1
-    break_force: 25.0                 # N: peak contact force on an egg above which the shell counts as cracked
+    break_force: 45.0                 # N: hen egg shells crack at 35-45 N in compression; here a drop of ~10 cm onto ceramic (1.4 m/s) peaks at 48 N, 8 cm at 38 N, 20 cm at 61 N
     friction: [0.6, 0.005, 0.0001]
-    solref: [0.004, 1.0]              # a stiff shell: impact forces follow the drop speed
+    solref: [0.004, 1.0]              # a stiff shell (priority 2: its contacts use these, not the softer partner's)
   particles:
     # MuJoCo particles (validation and video): spawned when the pour starts, the fill carried as lumped mass before.
     liquid: {radius: 0.005, max_count: 160, friction: [0.05, 0.0, 0.0], solref: [0.004, 1.0], condim: 1}
