@@ -355,9 +355,11 @@ class ParticleMaterial(MaterialModel):
         kind = MATERIAL_KINDS[v.material]
         ps = self.s["materials"]["particles"]
         cfg = ps[kind]
-        r = float(cfg["radius"])
+        # As many spheres as the budget allows, sized so their pile fills the volume the material did.
         volume = v.mass / float(self.s["materials"]["density"][v.material])
+        r = float(cfg["radius"])
         n = int(min(cfg["max_count"], max(1, round(volume * ps["packing"] / (4 / 3 * math.pi * r**3)))))
+        r = max(r, (volume * ps["packing"] / (n * 4 / 3 * math.pi)) ** (1 / 3))
         points = self._pack(v, r, n)
         pose = sim.object_pose(source)
         each = v.mass / n
@@ -379,6 +381,7 @@ class ParticleMaterial(MaterialModel):
                 condim=int(cfg["condim"]),
                 contype=8,
                 conaffinity=1 | 8,
+                priority=3,  # the particle's own contact parameters (condim, friction) win over the wall's
                 rgba=[0.35, 0.55, 0.95, 1.0] if kind == "liquid" else [0.30, 0.18, 0.08, 1.0],
             )
             names.append(name)
@@ -391,7 +394,8 @@ class ParticleMaterial(MaterialModel):
         for vv in self.vessels.values():
             if vv.id != source:
                 self._sync_mass(sim, vv)
-        sim.model.opt.solver = getattr(mujoco.mjtSolver, f"mjSOL_{self.s['solver']['solver_particles']}")
+        solver = str(self.s["solver"]["solver_particles"]).upper()
+        sim.model.opt.solver = getattr(mujoco.mjtSolver, f"mjSOL_{solver}")
         self._names[source] = names
         self.particles[source] = [mujoco.mj_name2id(sim.model, mujoco.mjtObj.mjOBJ_BODY, nm) for nm in names]
         self.particle_mass[source] = each

@@ -11,7 +11,7 @@ solver:
   iterations: 50
   tolerance: 1.0e-8
   solver_rigid: Newton     # few contacts (arm, cups, eggs): Newton converges in a few iterations
-  solver_particles: CG     # piles of spheres: Newton is ~15x slower per step than CG there
+  solver_particles: Newton # CG is cheaper per step on a pile, but at 50-100 iterations it let the friction-held cup slip out under it; Newton holds it (2.3 ms/step with 80 spheres in the cup)
   sleep: true              # islands at rest are not stepped until something awake touches them: ~10x cheaper steps on a table of still objects
 
 arm:
@@ -77,8 +77,11 @@ materials:
     solref: [0.004, 1.0]              # a stiff shell (priority 2: its contacts use these, not the softer partner's)
   particles:
     # MuJoCo particles (validation and video): spawned when the pour starts, the fill carried as lumped mass before.
-    liquid: {radius: 0.005, max_count: 160, friction: [0.05, 0.0, 0.0], solref: [0.004, 1.0], condim: 1}
-    granular: {radius: 0.0055, max_count: 220, friction: [0.8, 0.01, 0.0001], solref: [0.004, 1.0], condim: 3}
+    # radius is the smallest sphere; with more material than max_count spheres of it hold, the spheres grow so
+    # the pile still fills the volume the material did (the spill angle depends on the fill level).
+    # Cost: ~560 contacts and 5 ms/step with 160 spheres in a cup, ~2.3 ms/step with 80 (2 cores, Newton).
+    liquid: {radius: 0.005, max_count: 80, friction: [0.05, 0.0, 0.0], solref: [0.004, 1.0], condim: 1}    # nearly frictionless
+    granular: {radius: 0.005, max_count: 100, friction: [0.8, 0.01, 0.0001], solref: [0.004, 1.0], condim: 3}  # beans grip each other: the pile keeps a repose angle
     packing: 0.55                     # random close packing of equal spheres is ~0.64; a poured fill sits looser
 
 cameras:

@@ -147,5 +147,10 @@ class Simulation:
 
     def recompile(self) -> None:
         """Recompile the spec after adding bodies (particles), keeping the state of everything that was there."""
+        t, ctrl = float(self.data.time), self.data.ctrl.copy()
         self.model, self.data = self.spec.recompile(self.model, self.data)
+        # The servo references and the clock are inputs, not state: carry them over too.
+        self.data.time = t
+        self.data.ctrl[: len(ctrl)] = ctrl
+        mujoco.mj_forward(self.model, self.data)
         self.reindex()
