@@ -68,7 +68,7 @@ def test_generated_schemas_are_strict_draft_2020_12(registry):
 def test_pydantic_model_matches_the_manifest(registry):
     model = arguments_model(registry["pour"])
     ok = model(target="cup_B", tilt_deg=90)
-    assert ok.duration_s == 2
+    assert ok.duration_s is None  # optional: the pour derives its hold from the material class
     with pytest.raises(ValidationError):
         model(target="cup_B", tilt_deg=200)
     with pytest.raises(ValidationError):

@@ -10,6 +10,7 @@ from pathlib import Path
 import anyio
 
 from bt_pour.backends.kinematic import KinematicBackend
+from bt_pour.cli import physics
 from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.server import build_server, http_app, is_loopback, serve_stdio
@@ -25,14 +26,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8765)
     p.add_argument("--scene", default=str(builtin_scene_path("default")))
-    p.add_argument("--backend", choices=["kinematic"], default="kinematic")
+    p.add_argument("--backend", choices=["kinematic", "mujoco"], default="kinematic")
     p.add_argument(
         "--realtime",
         type=float,
         default=0.0,
         metavar="SPEED",
-        help="pace the kinematic backend at SPEED x real time (0: as fast as possible)",
+        help="pace the backend at SPEED x real time (0: as fast as possible)",
     )
+    physics.add_backend_arguments(p, outcome=False)
     p.add_argument("--token", help="bearer token required on every HTTP request (mandatory off loopback)")
     p.add_argument("--read-only", action="store_true", help="list and accept only read-only tools")
     p.add_argument("--preflight", action="store_true", help="run every motion on the kinematic backend first")
@@ -61,9 +63,13 @@ def run(args: argparse.Namespace) -> int:
         from bt_pour.protocol.manifest import default_skill_dirs
 
         dirs = default_skill_dirs() + [Path(d) for d in args.skills]
+    backend = physics.backend_from_args(args, realtime=args.realtime)
+    if isinstance(backend, dict):
+        print(f"{backend['field']}: {backend['message']}", file=sys.stderr)
+        return 2
     runtime = ToolRuntime(
         scene,
-        KinematicBackend(speed=args.realtime),
+        backend or KinematicBackend(speed=args.realtime),
         audit=AuditLog(log_path),
         preflight=args.preflight,
         skill_dirs=dirs,

@@ -107,6 +107,10 @@ def output_schema(m: SkillManifest) -> dict[str, Any]:
             "planning_time_s": {"type": "number"},
             "execution_time_s": {"type": "number"},
             "trajectory_sha256": {"type": "string"},
+            "feedback": {
+                "type": "object",
+                "description": "what the backend measured: grasps held, drops, releases, where the material went",
+            },
         }
     else:
         props["data"] = {"type": "object"}

@@ -225,6 +225,7 @@ class ToolRuntime:
         self.scene = PlanningScene.load(builtin_scene_path(name))
         if isinstance(self.backend, KinematicBackend):
             self.backend.q = SAFE_Q.copy()
+        self.backend.bind_scene(self.scene)
         self.tickets.clear()
         return {"ok": True, "tool": "setup_scene", "data": scene_facts(self.scene)}
 
