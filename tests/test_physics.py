@@ -181,3 +181,30 @@ def test_outcome_thresholds_are_flags_printed_with_the_result():
     t = OutcomeThresholds(min_fraction=0.9, max_source_tilt_deg=5, max_source_offset_m=0.02)
     assert t.flags() == "--min-transfer 0.9 --max-source-tilt 5 --max-source-offset 0.02"
     assert math.isclose(OutcomeThresholds().min_fraction, 0.8)
+
+
+SHIPPED = [
+    ("default", "cup_water", "cup_red"),
+    ("t1", "cup_A", "cup_B"),
+    ("t2", "cup_A", "bowl_T"),
+    ("t2", "cup_C", "bowl_T"),
+    ("t2", "cup_D", "bowl_T"),
+    ("t3", "cup_water", "cup_target"),
+    ("t3", "cup_beans", "bowl_big"),
+    ("t3", "mug_eggs", "bowl_big"),
+    ("t4", "cup_A", "cup_B"),
+]
+
+
+@pytest.mark.long
+@pytest.mark.parametrize("material", ["reduced", "particles"])
+@pytest.mark.parametrize(("scene", "source", "target"), SHIPPED)
+def test_every_shipped_pour_lands_95_percent_and_breaks_no_egg(scene, source, target, material):
+    rt, be, start = _runtime(scene, material=material)
+    calls = [("pick", {"object": source}), ("move_to_pour", {"target": target}), ("pour", {"target": target})]
+    res = _run(rt, [*calls, ("place", {})])
+    assert all(r["ok"] for r in res), [r.get("failure") for r in res]
+    out = trial_outcome(measure_world(be, rt.scene, start, [(source, target)]))
+    p = out.world.pours[0]
+    assert p.in_target >= 0.95 and p.broken == 0, out.lines()
+    assert out.success, out.lines()

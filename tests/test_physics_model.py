@@ -63,3 +63,62 @@ def test_containers_are_open_vessels_with_their_colour():
     m_water = m.body_subtreemass[world.body_id(object_body("cup_water"))]
     m_empty = m.body_subtreemass[world.body_id(object_body("cup_red"))]
     assert m_water - m_empty == pytest.approx(1000 * 0.6 * np.pi * 0.032**2 * 0.095, rel=0.02)
+
+
+def test_cameras_and_a_textured_plane_are_part_of_the_built_world(tmp_path):
+    import imageio.v3 as iio
+
+    from bt_pour.backends.mujoco.model import Camera, TexturedPlane
+
+    board = np.zeros((64, 96, 3), dtype=np.uint8)
+    board[::16, :] = 255
+    board[:, ::16] = 255
+    png = tmp_path / "board.png"
+    iio.imwrite(png, board)
+    cams = [
+        Camera("top", (0.45, 0.0, 1.2), target=(0.45, 0.0, 0.0), fovy=50.0),
+        Camera("hand", (0.07, 0.0, 0.03), xyaxes=(0, 1, 0, 1, 0, 0), body="xarm_gripper_base_link"),
+    ]
+    plane = TexturedPlane("board", png, (0.24, 0.16), (0.45, 0.0, 0.0006))
+    world = build_world(load("t1"), cameras=cams, planes=[plane])
+    m = world.model
+    assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_CAMERA, "top") >= 0
+    hand = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_CAMERA, "hand")
+    assert m.cam_bodyid[hand] == world.body_id("xarm_gripper_base_link")
+    g = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "plane/board")
+    assert g >= 0 and m.geom_contype[g] == 0 and m.geom_conaffinity[g] == 0  # seen, never touched
+    assert world.object_of_geom(g) is None
+    with pytest.raises(ValueError, match="unknown body"):
+        build_world(load("t1"), cameras=[Camera("x", (0, 0, 0), body="no_such_link")])
+
+
+def test_pour_flow_relations():
+    from bt_pour.motion import flow
+
+    r, h = 0.032, 0.095
+    assert flow.capacity(r, h, 0.0) == pytest.approx(np.pi * r * r * h)
+    caps = [flow.capacity(r, h, np.radians(d)) for d in range(0, 95, 5)]
+    assert all(a >= b for a, b in zip(caps, caps[1:], strict=False)) and caps[-1] == 0.0
+    v = 0.6 * np.pi * r * r * h
+    assert flow.capacity(r, h, flow.spill_angle(r, h, v)) == pytest.approx(v, rel=1e-4)
+    # The weir passes four times the flow at twice the head; the inverse gives the head back.
+    q1, q2 = flow.weir_flow(r, 1.0, 0.005, 0.62), flow.weir_flow(r, 1.0, 0.010, 0.62)
+    assert q2 == pytest.approx(4 * q1)
+    assert flow.head_for_flow(r, 1.0, q1, 0.62) == pytest.approx(0.005)
+    assert flow.jet_range(1.0, 0.05) == pytest.approx(np.sqrt(2 * 0.05 / 9.81))
+
+
+def test_pour_plan_keeps_the_stream_inside_and_the_body_clear():
+    from bt_pour.motion.pour import pour_plan
+
+    scene = load("t3")
+    for src, tgt in (("cup_water", "cup_target"), ("cup_beans", "bowl_big"), ("mug_eggs", "bowl_big")):
+        s, t = scene.objects[src].spec, scene.objects[tgt].spec
+        plan = pour_plan(s, t, grasp_z=0.065)
+        assert 0.0 <= plan.inset <= t.radius - 0.003 - plan.profile.edge_margin + 1e-9
+        heights = [plan.lip_height(np.radians(d)) for d in range(0, 181, 5)]
+        assert all(a >= b - 1e-9 for a, b in zip(heights, heights[1:], strict=False))  # the lip only comes down
+        assert all(plan.lip_height(np.radians(d)) >= plan.required_lip_height(np.radians(d)) - 1e-9 for d in range(181))
+        assert plan.fast_tilt < plan.spill_angle <= plan.max_tilt + np.radians(40)
+    beans = pour_plan(scene.objects["cup_beans"].spec, scene.objects["bowl_big"].spec)
+    assert np.degrees(beans.max_tilt) > 90 + 32  # granular empties only past 90 deg + repose
