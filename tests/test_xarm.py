@@ -105,7 +105,7 @@ def test_call_order_rate_and_gripper(pick_plan):
     assert ("set_mode", 1) in fake.calls and ("set_state", 0) in fake.calls
     assert names[6] == "get_servo_angle"  # start state checked before anything moves
     assert fake.streamed == len(vt.trajectory.t)
-    assert ("set_gripper_position", 700) in fake.calls  # closes to the cup's 70 mm
+    assert ("set_gripper_position", 500) in fake.calls  # 20 mm below the cup's 70 mm: it squeezes, then stalls
     gaps = np.diff(fake.stream_times)
     # 100 Hz on average (individual gaps jitter with the machine; the schedule does not drift).
     assert abs((fake.stream_times[-1] - fake.stream_times[0]) / (len(gaps)) - 0.01) < 0.003

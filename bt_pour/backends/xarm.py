@@ -26,6 +26,7 @@ from bt_pour.verify.verifier import VerifiedTrajectory
 STREAM_HZ = 100.0
 GRIPPER_OPEN_POS = 850.0  # SDK gripper units at the 85 mm opening
 CLOSED_GAP = 0.004  # a gap below this after closing: the fingers closed on nothing
+CLOSE_MARGIN = 0.02  # a grasp commands this much less than the object's width: the drive squeezes, then stalls on it
 API_CODES = {  # xarm.x3.code.APIState, with the manufacturer's meanings
     -1: "not connected",
     -2: "not ready (motion not enabled or state not set)",
@@ -205,9 +206,9 @@ class XArmBackend(Backend):
         return float(pos) / GRIPPER_OPEN_POS * 0.085
 
     def _grasp_check(self, ev: GripperEvent, t: float) -> GraspCheck:
-        """After closing: the fingers stalled on the object (gap between closed-on-nothing and open)."""
+        """After closing: the fingers stalled on the object, well before the squeeze they were commanded to."""
         gap = self.gripper_gap()
-        held = gap is None or CLOSED_GAP < gap < ev.width + 0.01
+        held = gap is None or (max(CLOSED_GAP, ev.width - CLOSE_MARGIN / 2) < gap < ev.width + 0.01)
         evidence = {"sdk_gripper_position": None if gap is None else round(gap / 0.085 * GRIPPER_OPEN_POS, 1)}
         if gap is None:
             evidence["note"] = "gripper position unreadable: held assumed from the command"
@@ -261,13 +262,14 @@ class XArmBackend(Backend):
             seg = ends.get(k)
             if seg is not None:
                 if isinstance(seg.event, GripperEvent):
+                    ev = seg.event
+                    grasp = ev.action == "close" and ev.object_id is not None
                     try:
-                        self.set_gripper(seg.event.width)
+                        self.set_gripper(max(0.0, ev.width - CLOSE_MARGIN) if grasp else ev.width)
                     except FailureError as exc:
                         self._halt()
                         return ExecutionResult(False, float(traj.t[k]), traj.q[k].copy(), exc.failure)
                     t0 = self.clock() - k * period
-                    ev = seg.event
                     missed = False
                     if ev.action == "close" and ev.object_id is not None:
                         check = self._grasp_check(ev, float(traj.t[k]))
