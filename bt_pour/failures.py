@@ -22,6 +22,7 @@ class FailureCode(StrEnum):
     ExecutionFailed = "ExecutionFailed"
     Cancelled = "Cancelled"
     Busy = "Busy"
+    InvalidScene = "InvalidScene"  # a scene file or description that cannot be used (names file and field)
 
 
 TRANSIENT: frozenset[FailureCode] = frozenset(

@@ -100,6 +100,7 @@ class MotionPlanner:
         cancel: CancelToken | None = None,
         progress: Callable[[str], None] | None = None,
         deadline_s: float = 20.0,
+        on_phase: Callable[[str], None] | None = None,
     ) -> PlanOutcome:
         """Search, time and verify; failures come back as data naming the stage."""
         t0 = time.perf_counter()
@@ -112,6 +113,8 @@ class MotionPlanner:
             stage.register(ctx)
             for sol in stage.solve(start, ctx):
                 attempts += 1
+                if on_phase is not None:
+                    on_phase("verify")
                 if cancel is not None:
                     cancel.check("verify")
                 if progress:

@@ -47,3 +47,20 @@ def run_cli(*args: str, env: dict | None = None, timeout: float = 300):
         stdin=subprocess.DEVNULL,
         env=env,
     )
+
+
+def cli(capsys, *args: str) -> tuple[int, str, str]:
+    """Run `bt-pour ARGS` in this process (main(argv)); exit code, stdout, stderr."""
+    import os
+
+    from bt_pour.cli.main import main
+
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        capsys.readouterr()
+        code = main(list(args))
+    finally:
+        os.chdir(cwd)
+    out, err = capsys.readouterr()
+    return code, out, err

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-import subprocess
+import threading
 from pathlib import Path
 
 import py_trees
@@ -13,12 +13,12 @@ from py_trees.common import Status
 from bt_pour.backends.kinematic import KinematicBackend
 from bt_pour.bt.blackboard import TaskBlackboard, TaskState
 from bt_pour.bt.executor import InProcessExecutor
-from bt_pour.bt.loader import BuildOptions, TreeError, TreeLoader
+from bt_pour.bt.loader import TreeError, TreeLoader
 from bt_pour.bt.runner import run_tree
+from bt_pour.engine import Engine
 from bt_pour.failures import FailureError
-from bt_pour.motion.context import FaultInjector
 from bt_pour.protocol.runtime import ToolRuntime
-from tests.conftest import ROOT, load, run_cli
+from tests.conftest import ROOT, SCENES, cli, load
 
 TASKS = {
     "t1": ("pour.yaml", TaskState(source="cup_A", target="cup_B")),
@@ -29,49 +29,43 @@ TASKS = {
 }
 
 
-def engine(
-    scene: str,
-    tree: str,
-    task: TaskState,
-    seed: int = 0,
-    options: BuildOptions | None = None,
-    faults: FaultInjector | None = None,
-    backend: KinematicBackend | None = None,
-):
-    rt = ToolRuntime(load(scene), backend or KinematicBackend(), seed=seed, faults=faults)
-    ex = InProcessExecutor(rt)
-    board = TaskBlackboard(ex.known_ids)
-    board.clear()
-    board.write_state(task)
-    loaded = TreeLoader(rt.registry, ex, options).load(ROOT / "trees" / tree)
-    return rt, ex, loaded
+def engine(scene: str, seed: int = 0, faults: dict | None = None, **kw) -> Engine:
+    return Engine(SCENES / f"{scene}.yaml", audit_log=False, seed=seed, faults=faults, **kw)
 
 
 @pytest.mark.parametrize("name", list(TASKS))
-def test_canonical_trees_succeed_for_ten_seeds(name):
+def test_canonical_trees_succeed(name):
     tree, task = TASKS[name]
-    for seed in range(10):
-        rt, ex, loaded = engine(name, tree, task, seed=seed * 7)
-        summary = run_tree(loaded, ex)
-        assert summary.ok, (seed, summary.failure)
-        assert rt.scene.held is None
+    e = engine(name, seed=7)
+    res = e.run(task)
+    assert res.ok, res.failure
+    assert res.tree == tree.removesuffix(".yaml") and e.scene.held is None and res.holding is None
+    assert res.motion_duration_s > 0
     if name == "t2":
-        assert [c[0] for c in ex.calls].count("pour") == 3
-        assert rt.scene.get("bowl_T").spec.fill > 0
+        assert [c["tool"] for c in res.tool_calls].count("pour") == 3
+        assert e.scene.get("bowl_T").spec.fill > 0
+
+
+@pytest.mark.long
+@pytest.mark.parametrize("name", list(TASKS))
+def test_canonical_trees_succeed_for_ten_seeds(name):
+    _, task = TASKS[name]
+    for seed in range(10):
+        res = engine(name, seed=seed * 7).run(task)
+        assert res.ok, (seed, res.failure)
 
 
 def test_fruit_runs_with_only_its_tree_and_manifests():
-    rt, ex, loaded = engine("fruit", "pick_place.yaml", TASKS["fruit"][1])
-    assert run_tree(loaded, ex).ok
-    assert rt.scene.get("apple").inside == "bowl"
-    assert {c[0] for c in ex.calls} == {"pick", "place", "go_to_safe_pose"}
+    e = engine("fruit")
+    assert e.run(TASKS["fruit"][1]).ok
+    assert e.scene.get("apple").inside == "bowl"
+    assert {c[0] for c in e.steps(TASKS["fruit"][1])} == {"pick", "place", "go_to_safe_pose"}
 
 
 def test_a_transient_fault_is_recovered_by_retry_at_the_failed_step():
-    rt, ex, loaded = engine("t1", "pour.yaml", TASKS["t1"][1], faults=FaultInjector({"move_to_pour": 1}))
-    summary = run_tree(loaded, ex)
-    assert summary.ok and summary.retries_used == 1
-    tools = [c[0] for c in ex.calls]
+    res = engine("t1", faults={"move_to_pour": 1}).run(TASKS["t1"][1])
+    assert res.ok and res.retries_used == 1
+    tools = [c["tool"] for c in res.tool_calls]
     # Resumed at move_to_pour: pick ran once; the arm went through the safe pose before the retry.
     assert tools.count("pick") == 1 and tools.count("move_to_pour") == 2
     i = tools.index("move_to_pour")
@@ -79,39 +73,33 @@ def test_a_transient_fault_is_recovered_by_retry_at_the_failed_step():
 
 
 def test_the_same_fault_is_fatal_without_retry():
-    rt, ex, loaded = engine(
-        "t1", "pour.yaml", TASKS["t1"][1], options=BuildOptions(retry=False), faults=FaultInjector({"move_to_pour": 1})
-    )
-    summary = run_tree(loaded, ex)
-    assert not summary.ok
-    assert summary.failure["code"] == "PlanningFailed" and "move_to_pour" in summary.failure["stage"]
-    assert [c[0] for c in ex.calls].count("move_to_pour") == 1
+    res = engine("t1", faults={"move_to_pour": 1}).run(TASKS["t1"][1], retry=False)
+    assert not res.ok
+    assert res.failure["code"] == "PlanningFailed" and "move_to_pour" in res.failure["stage"]
+    assert [c["tool"] for c in res.tool_calls].count("move_to_pour") == 1
+    assert res.holding == "cup_A"  # the summary says the cup is still in the hand
 
 
 def test_non_transient_failures_are_not_retried(tmp_path):
     tree = tmp_path / "bad_target.yaml"
     tree.write_text("name: x\nroot:\n  retry: {skill: pick, args: {object: ghost}}\n  attempts: 5\n")
-    rt = ToolRuntime(load("t1"), KinematicBackend())
-    ex = InProcessExecutor(rt)
-    loaded = TreeLoader(rt.registry, ex).load(tree)
-    summary = run_tree(loaded, ex)
-    assert not summary.ok and summary.failure["code"] == "UnknownObject"
-    assert len(ex.calls) == 1 and summary.retries_used == 0
+    res = engine("t1").run(TaskState(), tree=tree)
+    assert not res.ok and res.failure["code"] == "UnknownObject"
+    assert len(res.tool_calls) == 1 and res.retries_used == 0
 
 
 def test_no_safe_pose_skips_the_safe_pose_moves():
-    rt, ex, loaded = engine("t1", "pour.yaml", TASKS["t1"][1], options=BuildOptions(safe_pose=False))
-    assert run_tree(loaded, ex).ok
-    assert "go_to_safe_pose" not in [c[0] for c in ex.calls]
+    res = engine("t1").run(TASKS["t1"][1], safe_pose=False)
+    assert res.ok
+    assert "go_to_safe_pose" not in [c["tool"] for c in res.tool_calls]
 
 
 def test_a_tick_never_blocks_while_a_skill_runs():
-    rt, ex, loaded = engine(
-        "t1",
-        "pick_place.yaml",
-        TaskState(source="cup_A", target="cup_B", pour=False),
-        backend=KinematicBackend(speed=4.0),
-    )
+    rt = ToolRuntime(load("t1"), KinematicBackend(speed=4.0))
+    ex = InProcessExecutor(rt)
+    board = TaskBlackboard(ex.known_ids)
+    board.write_state(TaskState(source="cup_A", target="cup_B", pour=False))
+    loaded = TreeLoader(rt.registry, ex, board=board).load(ROOT / "trees" / "pick_place.yaml")
     bt = py_trees.trees.BehaviourTree(loaded.root)
     bt.tick()
     leaf = loaded.leaves[0]
@@ -121,17 +109,15 @@ def test_a_tick_never_blocks_while_a_skill_runs():
 
 @pytest.mark.parametrize("scene", ["t1", "t2", "t3", "t4", "fruit", "default"])
 def test_the_scripted_baseline_runs_on_every_scene(scene):
-    rt = ToolRuntime(load(scene), KinematicBackend())
-    ex = InProcessExecutor(rt)
-    TaskBlackboard.clear()
-    loaded = TreeLoader(rt.registry, ex).load(ROOT / "trees" / "baselines" / f"{scene}.yaml")
+    e = engine(scene)
+    loaded = e.load_tree(e.tree_for(TaskState(), baseline=True))
     assert not loaded.slots and not loaded.retries
-    assert run_tree(loaded, ex).ok
+    res = e.run(TaskState(), mode="baseline")
+    assert res.ok, res.failure
 
 
 def test_typed_blackboard_rejects_bad_writes_and_changes_nothing():
     board = TaskBlackboard(lambda: {"cup_A", "cup_B"})
-    board.clear()
     board.write("task.target", "cup_B")
     with pytest.raises(FailureError) as err:
         board.write("task.target", "cup_Z")
@@ -144,6 +130,42 @@ def test_typed_blackboard_rejects_bad_writes_and_changes_nothing():
     with pytest.raises(FailureError):
         board.write("task.joint2", 1.0)
     assert board.read().target == "cup_B" and board.read().tilt_deg is None
+
+
+def test_two_engines_in_one_process_share_no_task_state():
+    a, b = engine("t1"), engine("t1")
+    ta, tb = TaskState(source="cup_A", target="cup_B"), TaskState(source="cup_B", target="cup_A")
+    results = {}
+    threads = [
+        threading.Thread(target=lambda: results.__setitem__("a", a.run(ta))),
+        threading.Thread(target=lambda: results.__setitem__("b", b.run(tb))),
+    ]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(120)
+    assert results["a"].ok and results["b"].ok
+    assert results["a"].tool_calls[0]["arguments"] == {"object": "cup_A"}
+    assert results["b"].tool_calls[0]["arguments"] == {"object": "cup_B"}
+    # Nothing of either run is left on the global blackboard under the default namespace.
+    assert not any(k.startswith("/task/") for k in py_trees.blackboard.Blackboard.storage)
+
+
+def test_skill_classes_are_keyed_by_manifest_content(tmp_path):
+    from bt_pour.bt.behaviours import skill_class
+    from bt_pour.protocol.manifest import load_manifests
+
+    base = load_manifests()
+    extra = tmp_path / "skills"
+    extra.mkdir()
+    for p in (ROOT / "skills").glob("*.yaml"):
+        text = p.read_text()
+        if p.stem == "pour":
+            text = text.replace("maximum: 135", "maximum: 90")
+        (extra / p.name).write_text(text)
+    other = load_manifests([extra])
+    assert skill_class(base["pick"]) is skill_class(other["pick"])
+    assert skill_class(base["pour"]) is not skill_class(other["pour"])
 
 
 @pytest.mark.parametrize(
@@ -160,6 +182,10 @@ def test_typed_blackboard_rejects_bad_writes_and_changes_nothing():
         ("name: x\nroot:\n  skill: pick\n  args: {}\n", 3, "needs 'object'"),
         ("name: x\nroot:\n  skill: pick\n  args: {object: cup_A, joint: 2}\n", 3, "no parameter 'joint'"),
         ("name: x\nroot:\n  dance: []\n", 3, "unknown node kind 'dance'"),
+        ("name: x\nroot:\n  retry: {skill: pick, args: {object: cup_A}}\n  atempts: 7\n", 3, "unknown option 'atempts'"),
+        ("name: x\nroot:\n  retry: {skill: pick, args: {object: cup_A}}\n  attempts: 1e9\n", 3, "attempts must be"),
+        ("name: x\nroot:\n  timeout: {skill: pick, args: {object: cup_A}}\n  seconds: .nan\n", 3, "seconds must be"),
+        ("name: x\nroot: &a\n  sequence: [*a]\n", 3, "aliases are not allowed"),
     ],
 )
 def test_malformed_trees_fail_with_file_line_and_reason(tmp_path, text, line, reason):
@@ -172,6 +198,33 @@ def test_malformed_trees_fail_with_file_line_and_reason(tmp_path, text, line, re
     assert reason in err.value.reason
 
 
+def test_every_problem_in_a_tree_file_is_reported(tmp_path):
+    f = tmp_path / "bad.yaml"
+    f.write_text(
+        "name: x\nroot:\n  sequence:\n    - {skill: throw}\n    - {skill: pick, args: {object: cup_A, joint: 2}}\n"
+        "    - {skill: pour, args: {target: cup_B, tilt_deg: 400}}\n"
+    )
+    with pytest.raises(TreeError) as err:
+        TreeLoader(ToolRuntime(load("t1")).registry).load(f)
+    assert [e.line for e in err.value.errors] == [4, 5, 6]
+
+
+def test_a_step_may_mix_slot_arguments_and_literals(tmp_path):
+    f = tmp_path / "mixed.yaml"
+    f.write_text("name: x\nroot:\n  skill: pour\n  args: {target: {slot: task.target}, tilt_deg: 90}\n")
+    loaded = TreeLoader(ToolRuntime(load("t1")).registry).load(f)
+    assert loaded.leaves[0].literals == {"tilt_deg": 90} and loaded.leaves[0].slots == {"target": "task.target"}
+
+
+def test_include_is_relative_to_the_including_file(tmp_path):
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "leaf.yaml").write_text("name: leaf\nroot: {skill: go_to_safe_pose, args: {}}\n")
+    (sub / "top.yaml").write_text("name: top\nroot:\n  include: leaf.yaml\n")
+    loaded = TreeLoader(ToolRuntime(load("t1")).registry).load(sub / "top.yaml")
+    assert [leaf.skill for leaf in loaded.leaves] == ["go_to_safe_pose"]
+
+
 def test_include_cycles_are_reported(tmp_path):
     (tmp_path / "a.yaml").write_text(f"name: a\nroot:\n  include: {tmp_path / 'b.yaml'}\n")
     (tmp_path / "b.yaml").write_text(f"name: b\nroot:\n  include: {tmp_path / 'a.yaml'}\n")
@@ -179,97 +232,69 @@ def test_include_cycles_are_reported(tmp_path):
         TreeLoader(ToolRuntime(load("t1")).registry).load(tmp_path / "a.yaml")
 
 
-def _cli(*args: str) -> subprocess.CompletedProcess:
-    return run_cli(*args)
+def test_plan_and_sequencer_steps_come_from_the_tree():
+    e = engine("t2")
+    steps = e.steps(TASKS["t2"][1])
+    assert [s[0] for s in steps if s[0] != "go_to_safe_pose"] == ["pick", "move_to_pour", "pour", "place"] * 3
+    assert [s[1].get("object") for s in steps if s[0] == "pick"] == ["cup_A", "cup_C", "cup_D"]
+    assert [s[0] for s in e.steps(TASKS["t1"][1], safe_pose=False)] == ["pick", "move_to_pour", "pour", "place"]
 
 
-def test_cli_run_json_summary(tmp_path: Path):
-    r = _cli(
-        "run",
-        "--scene",
-        "scenes/t1.yaml",
-        "--source",
-        "cup_A",
-        "--target",
-        "cup_B",
-        "--json",
-        "--audit-log",
-        str(tmp_path / "a.jsonl"),
-        "--inject-fault",
-        "move_to_pour=1",
-    )
-    assert r.returncode == 0, r.stdout + r.stderr
-    doc = json.loads(r.stdout)
+def test_cli_run_json_summary(tmp_path: Path, capsys):
+    args = ["run", "--scene", "scenes/t1.yaml", "--source", "cup_A", "--target", "cup_B", "--json"]
+    code, out, _ = cli(capsys, *args, "--audit-log", str(tmp_path / "a.jsonl"), "--inject-fault", "move_to_pour=1")
+    assert code == 0, out
+    doc = json.loads(out)
     assert doc["ok"] and doc["retries_used"] == 1 and doc["audit_log"].endswith("a.jsonl")
     assert [c["tool"] for c in doc["tool_calls"]][:2] == ["pick", "go_to_safe_pose"]
-    r = _cli(
-        "run",
-        "--scene",
-        "scenes/t1.yaml",
-        "--source",
-        "cup_A",
-        "--target",
-        "cup_B",
-        "--json",
-        "--no-retry",
-        "--audit-log",
-        str(tmp_path / "b.jsonl"),
-        "--inject-fault",
-        "move_to_pour=1",
+    assert doc["motion_duration_s"] > 1 and doc["holding"] is None
+    code, out, _ = cli(
+        capsys, *args, "--no-retry", "--audit-log", str(tmp_path / "b.jsonl"), "--inject-fault", "move_to_pour=1"
     )
-    assert r.returncode == 1 and json.loads(r.stdout)["failure"]["code"] == "PlanningFailed"
+    doc = json.loads(out)
+    assert code == 1 and doc["failure"]["code"] == "PlanningFailed" and doc["holding"] == "cup_A"
 
 
-def test_cli_trees_validate_and_show():
-    r = _cli("trees", "validate", *[str(p) for p in sorted((ROOT / "trees").rglob("*.yaml"))])
-    assert r.returncode == 0, r.stdout
-    r = _cli("trees", "show", "trees/pour.yaml")
-    assert r.returncode == 0 and "move_to_pour" in r.stdout
-    r = _cli("trees", "show", "trees/pour.yaml", "--dot")
-    assert r.returncode == 0 and "digraph" in r.stdout
+def test_an_unknown_fault_stage_lists_the_valid_names(capsys, tmp_path):
+    args = ["run", "--scene", "t1", "--source", "cup_A", "--target", "cup_B", "--json", "--inject-fault", "mvoe=1"]
+    code, out, _ = cli(capsys, *args, "--audit-log", str(tmp_path / "a.jsonl"))
+    doc = json.loads(out)
+    assert code == 1 and "mvoe" in doc["failure"]["message"] and "move_to_pour cup_B / transfer" in doc["failure"]["message"]
+    assert not doc.get("tool_calls")
+
+
+def test_cli_trees_validate_and_show(capsys):
+    code, out, _ = cli(capsys, "trees", "validate", *[str(p) for p in sorted((ROOT / "trees").rglob("*.yaml"))])
+    assert code == 0, out
+    code, out, _ = cli(capsys, "trees", "show", "trees/pour.yaml")
+    assert code == 0 and "move_to_pour" in out
+    code, out, _ = cli(capsys, "trees", "show", "trees/pour.yaml", "--dot")
+    assert code == 0 and "digraph" in out
 
 
 @pytest.mark.parametrize("name", list(TASKS))
 def test_no_task_graph_mode_runs_on_the_same_scenes(name):
-    from bt_pour.semantic.sequencer import LABEL, run_sequence
+    from bt_pour.semantic.sequencer import LABEL
 
     _, task = TASKS[name]
-    rt = ToolRuntime(load(name), KinematicBackend())
-    ex = InProcessExecutor(rt)
-    doc = run_sequence(task, ex)
-    assert doc["ok"], doc["failure"]
-    assert doc["sequencer"] == LABEL and doc["mode"] == "no-task-graph"
+    res = engine(name).run(task, mode="no_task_graph")
+    assert res.ok, res.failure
+    assert res.labels["sequencer"] == LABEL and res.mode == "no_task_graph" and res.tree == "none (no task graph)"
 
 
 def test_no_task_graph_mode_retries_transient_faults_too():
-    from bt_pour.semantic.sequencer import run_sequence
-
-    rt = ToolRuntime(load("t1"), KinematicBackend(), faults=FaultInjector({"pour into": 1}))
-    doc = run_sequence(TASKS["t1"][1], InProcessExecutor(rt))
-    assert doc["ok"] and doc["retries_used"] == 1
-    rt = ToolRuntime(load("t1"), KinematicBackend(), faults=FaultInjector({"pour into": 1}))
-    doc = run_sequence(TASKS["t1"][1], InProcessExecutor(rt), retry=False)
-    assert not doc["ok"] and doc["failure"]["code"] == "PlanningFailed"
+    res = engine("t1", faults={"pour into": 1}).run(TASKS["t1"][1], mode="no_task_graph")
+    assert res.ok and res.retries_used == 1
+    res = engine("t1", faults={"pour into": 1}).run(TASKS["t1"][1], mode="no_task_graph", retry=False)
+    assert not res.ok and res.failure["code"] == "PlanningFailed"
 
 
 def test_leaves_can_call_the_tools_through_mcp(tmp_path):
-    r = _cli(
-        "run",
-        "--scene",
-        "scenes/t1.yaml",
-        "--source",
-        "cup_A",
-        "--target",
-        "cup_B",
-        "--via-mcp",
-        "--json",
-        "--audit-log",
-        str(tmp_path / "a.jsonl"),
-    )
-    assert r.returncode == 0, r.stdout + r.stderr
-    doc = json.loads(r.stdout)
-    assert doc["ok"] and doc["via"] == "mcp"
-    assert [c["tool"] for c in doc["tool_calls"]] == [
+    e = Engine(SCENES / "t1.yaml", audit_log=tmp_path / "a.jsonl")
+    res = e.run(TASKS["t1"][1], via_mcp=True)
+    assert res.ok, res.failure
+    assert res.via == "mcp"
+    assert [c["tool"] for c in res.tool_calls] == [
         "pick",
         "go_to_safe_pose",
         "move_to_pour",
@@ -279,4 +304,4 @@ def test_leaves_can_call_the_tools_through_mcp(tmp_path):
     ]
     from bt_pour.protocol.audit import read_log
 
-    assert any(rec["session"].startswith("stdio") for rec in read_log(tmp_path / "a.jsonl"))
+    assert any(str(rec.get("session", "")).startswith("stdio") for rec in read_log(tmp_path / "a.jsonl"))

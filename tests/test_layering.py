@@ -7,6 +7,7 @@ from pathlib import Path
 
 ORDER = [
     "resources",
+    "outputs",
     "failures",
     "cancel",
     "robot",
@@ -18,6 +19,7 @@ ORDER = [
     "protocol",
     "bt",
     "semantic",
+    "engine",
     "viz",
     "cli",
 ]

@@ -4,5 +4,5 @@ description: Pour every object of task.sources into task.target, one after the o
 root:
   for_each: task.sources
   as: task.source
-  do: {include: trees/pour.yaml}
+  do: {include: pour.yaml}
   name: every source

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from collections import deque
 from collections.abc import Callable
 
 import numpy as np
@@ -24,7 +25,7 @@ class KinematicBackend(Backend):
         self.q = np.array(SAFE_Q if q0 is None else q0, dtype=float)
         self.speed = speed
         self.gripper_width = 0.085
-        self.executed: list[str] = []  # digests of what ran, for tests and audits
+        self.executed: deque[str] = deque(maxlen=256)  # digests of what ran, for tests and audits
 
     def joint_state(self) -> np.ndarray:
         """Current simulated joints."""

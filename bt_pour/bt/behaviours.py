@@ -1,7 +1,8 @@
-"""Leaves and composites: skill calls (typed ports, never blocking a tick), conditions, for-each."""
+"""Leaves: skill calls (typed ports, never blocking a tick) and conditions on the task and the gripper."""
 
 from __future__ import annotations
 
+import hashlib
 import threading
 from typing import Any
 
@@ -9,7 +10,7 @@ import py_trees
 from py_trees.common import Status
 from py_trees.ports import NoDataAvailable, PortInformation, PortsMixin
 
-from bt_pour.bt.blackboard import NAMESPACE, slot_key
+from bt_pour.bt.blackboard import FAILURE_KEY, NAMESPACE, reader, slot_key
 from bt_pour.bt.executor import ToolExecutor
 from bt_pour.failures import TRANSIENT, FailureCode
 from bt_pour.protocol.manifest import SkillManifest
@@ -21,22 +22,30 @@ _CLASSES: dict[str, type] = {}
 class SkillCall(PortsMixin, py_trees.behaviour.Behaviour):
     """Call one tool: RUNNING while it plans and executes (in a worker thread), then SUCCESS or FAILURE.
 
-    Arguments bound to task slots are input ports remapped to the slot's blackboard key; literal
-    arguments are fixed at load time. A failure is written to `/task/last_failure`.
+    Arguments bound to task slots are input ports remapped to the slot's blackboard key (in the
+    run's namespace); literal arguments are fixed at load time. A failure is written to the
+    namespace's `last_failure`.
     """
 
     INPUT_PORTS: dict[str, PortInformation] = {}
     OUTPUT_PORTS: dict[str, PortInformation] = {}
     skill: str = ""
 
-    def __init__(self, name: str, executor: ToolExecutor, literals: dict[str, Any], slots: dict[str, str]) -> None:
+    def __init__(
+        self,
+        name: str,
+        executor: ToolExecutor,
+        literals: dict[str, Any],
+        slots: dict[str, str],
+        namespace: str = NAMESPACE,
+    ) -> None:
         super().__init__(name=name)
         self.executor = executor
         self.literals = dict(literals)
         self.slots = dict(slots)
-        self.setup_ports(port_remappings={port: slot_key(slot) for port, slot in slots.items()})
-        self.failures = py_trees.blackboard.Client(name=f"{name} failures")
-        self.failures.register_key(NAMESPACE + "/last_failure", access=py_trees.common.Access.WRITE)
+        self.setup_ports(port_remappings={port: slot_key(slot, namespace) for port, slot in slots.items()})
+        self.failure_key = slot_key(FAILURE_KEY, namespace)
+        self.failures = reader(f"{name} failures", [self.failure_key], write=True)
         self._thread: threading.Thread | None = None
         self.result: dict[str, Any] | None = None
         self.last_failure: dict[str, Any] | None = None
@@ -75,7 +84,7 @@ class SkillCall(PortsMixin, py_trees.behaviour.Behaviour):
             self.feedback_message = f"{self.skill}: ok"
             return Status.SUCCESS
         self.last_failure = res.get("failure")
-        self.failures.set(NAMESPACE + "/last_failure", {"skill": self.skill, **(self.last_failure or {})})
+        self.failures.set(self.failure_key, {"skill": self.skill, **(self.last_failure or {})})
         self.feedback_message = f"{self.skill}: {self.last_failure.get('code')} {self.last_failure.get('message')}"
         return Status.FAILURE
 
@@ -92,90 +101,54 @@ class SkillCall(PortsMixin, py_trees.behaviour.Behaviour):
 
 
 def skill_class(m: SkillManifest) -> type[SkillCall]:
-    """A SkillCall subclass whose typed input ports are the manifest's parameters."""
-    if m.name in _CLASSES:
-        return _CLASSES[m.name]
+    """A SkillCall subclass whose typed input ports are the manifest's parameters.
+
+    Classes are keyed by the manifest's content, so two registries with a same-named skill of
+    different parameters (two engines, an extra skills folder) never share a class.
+    """
+    key = hashlib.sha256(m.model_dump_json(exclude={"source"}).encode()).hexdigest()
+    if key in _CLASSES:
+        return _CLASSES[key]
     ports = {
         k: PortInformation(data_type=_PORT_TYPES[p.type], required=False, description=p.description)
         for k, p in m.parameters.items()
     }
     cls = type(
-        f"Skill_{m.name}",
+        f"Skill_{m.name}_{key[:8]}",
         (SkillCall,),
         {"INPUT_PORTS": ports, "OUTPUT_PORTS": {}, "skill": m.name, "__doc__": m.description},
     )
-    _CLASSES[m.name] = cls
+    _CLASSES[key] = cls
     return cls
 
 
 class Holding(py_trees.behaviour.Behaviour):
     """SUCCESS if the gripper holds the object in a slot (or anything, with no slot)."""
 
-    def __init__(self, name: str, executor: ToolExecutor, slot: str | None = None) -> None:
+    def __init__(self, name: str, executor: ToolExecutor, key: str | None = None) -> None:
         super().__init__(name=name)
         self.executor = executor
-        self.key = slot_key(slot) if slot else None
+        self.key = key
+        self.board = reader(name, [key]) if key else None
 
     def update(self) -> Status:
         """Check the gripper."""
         held = self.executor.held()
         if self.key is None:
             return Status.SUCCESS if held else Status.FAILURE
-        want = py_trees.blackboard.Blackboard.storage.get(self.key)
+        want = self.board.get(self.key) if self.board.exists(self.key) else None
         return Status.SUCCESS if held is not None and held == want else Status.FAILURE
 
 
 class SlotSet(py_trees.behaviour.Behaviour):
     """SUCCESS if a task slot has a value."""
 
-    def __init__(self, name: str, slot: str) -> None:
+    def __init__(self, name: str, key: str) -> None:
         super().__init__(name=name)
-        self.key = slot_key(slot)
+        self.key = key
+        self.board = reader(name, [key])
 
     def update(self) -> Status:
         """Check the blackboard."""
-        value = py_trees.blackboard.Blackboard.storage.get(self.key)
+        value = self.board.get(self.key) if self.board.exists(self.key) else None
         return Status.SUCCESS if value not in (None, []) else Status.FAILURE
-
-
-class ForEach(py_trees.composites.Composite):
-    """Run the child once per item of a list slot, writing each item to a slot first (T2: every source)."""
-
-    def __init__(self, name: str, items_slot: str, as_slot: str, child: py_trees.behaviour.Behaviour) -> None:
-        super().__init__(name=name, children=[child])
-        self.items_key = slot_key(items_slot)
-        self.as_key = slot_key(as_slot)
-        self.index = 0
-
-    def tick(self):  # noqa: ANN201 - py_trees' generator protocol
-        """Tick the child for the current item; advance on success, fail on failure."""
-        if self.status != Status.RUNNING:
-            self.index = 0
-            self.current_child = self.children[0]
-            self._start_item()
-        child = self.children[0]
-        yield from child.tick()
-        if child.status == Status.SUCCESS:
-            self.index += 1
-            items = py_trees.blackboard.Blackboard.storage.get(self.items_key) or []
-            if self.index >= len(items):
-                self.status = Status.SUCCESS
-            else:
-                child.stop(Status.INVALID)
-                self._start_item()
-                self.status = Status.RUNNING
-        elif child.status == Status.FAILURE:
-            self.status = Status.FAILURE
-        else:
-            self.status = Status.RUNNING
-        yield self
-
-    def _start_item(self) -> None:
-        items = py_trees.blackboard.Blackboard.storage.get(self.items_key) or []
-        if self.index < len(items):
-            py_trees.blackboard.Blackboard.set(self.as_key, items[self.index])
-        self.feedback_message = f"item {self.index + 1} of {len(items)}"
-
-    def update(self) -> Status:
-        """Unused: tick() drives the status."""
-        return self.status

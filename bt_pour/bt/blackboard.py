@@ -1,7 +1,13 @@
-"""The typed task state of DESIGN.md on the py_trees blackboard; bad writes are rejected at write time."""
+"""The typed task state of DESIGN.md on the py_trees blackboard; bad writes are rejected at write time.
+
+Every engine (and every run of one) keeps its task under its own namespace, e.g. `/e1a2b/task`,
+written and read only through py_trees blackboard clients, so two engines in one process never
+see each other's slots.
+"""
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 from typing import Annotated, Any
 
@@ -12,6 +18,7 @@ from bt_pour.failures import FailureCode, fail
 from bt_pour.scene.description import ObjectId
 
 NAMESPACE = "/task"
+_spaces = itertools.count(1)
 
 
 class TaskState(BaseModel):
@@ -21,7 +28,7 @@ class TaskState(BaseModel):
     source: ObjectId | None = None
     target: ObjectId | None = None
     pour: bool = True
-    sources: list[ObjectId] = Field(default_factory=list)
+    sources: list[ObjectId] = Field(default_factory=list, max_length=16)
     tilt_deg: Annotated[float, Field(ge=0, le=135)] | None = None
     duration_s: Annotated[float, Field(gt=0, le=10)] | None = None
 
@@ -35,22 +42,32 @@ SLOT_TYPES: dict[str, str] = {
     "duration_s": "number",
 }
 ID_SLOTS = {"source", "target"}
+FAILURE_KEY = "last_failure"
 
 
-def slot_key(slot: str) -> str:
-    """Blackboard key of a slot name like `task.target`."""
-    return NAMESPACE + "/" + slot.removeprefix("task.")
+def new_namespace(prefix: str = "run") -> str:
+    """A namespace no other engine or run in this process uses."""
+    return f"/{prefix}{next(_spaces)}{NAMESPACE}"
+
+
+def slot_key(slot: str, namespace: str = NAMESPACE) -> str:
+    """Blackboard key of a slot name like `task.target` under a namespace."""
+    return namespace + "/" + slot.removeprefix("task.")
 
 
 class TaskBlackboard:
     """Writes task slots to the blackboard after checking their type and that ids exist in the scene."""
 
-    def __init__(self, known_ids: Callable[[], set[str]]) -> None:
+    def __init__(self, known_ids: Callable[[], set[str]], namespace: str | None = None) -> None:
         self.known_ids = known_ids
+        self.namespace = namespace or new_namespace()
         self.client = py_trees.blackboard.Client(name="task state")
-        for slot in SLOT_TYPES:
-            self.client.register_key(slot_key(slot), access=py_trees.common.Access.WRITE)
-        self.client.register_key(NAMESPACE + "/last_failure", access=py_trees.common.Access.WRITE)
+        for slot in [*SLOT_TYPES, FAILURE_KEY]:
+            self.client.register_key(self.key(slot), access=py_trees.common.Access.WRITE)
+
+    def key(self, slot: str) -> str:
+        """The absolute blackboard key of a slot in this board's namespace."""
+        return slot_key(slot, self.namespace)
 
     def write(self, slot: str, value: Any) -> None:
         """Set one slot; raise FailureError (SchemaInvalid / UnknownObject) and change nothing if it is bad."""
@@ -66,27 +83,39 @@ class TaskBlackboard:
         for oid in ids:
             if oid not in known:
                 raise fail(FailureCode.UnknownObject, f"{slot}: no object {oid!r} in the scene", field=slot)
-        self.client.set(slot_key(name), getattr(checked, name))
+        self.client.set(self.key(name), getattr(checked, name))
 
     def write_state(self, state: TaskState) -> None:
-        """Write every slot of a task state."""
+        """Write every slot of a task state (all checked before any is written)."""
         for name in SLOT_TYPES:
             value = getattr(state, name)
             if value is not None:
                 self.write(name, value)
 
+    def get(self, slot: str) -> Any:
+        """The value of a slot (or the last failure), None if unset."""
+        return self.client.get(self.key(slot)) if self.client.exists(self.key(slot)) else None
+
     def read(self) -> TaskState:
         """The task state as it stands on the blackboard."""
-        data = {}
-        storage = py_trees.blackboard.Blackboard.storage
-        for name in SLOT_TYPES:
-            key = slot_key(name)
-            if key in storage:
-                data[name] = storage[key]
-        return TaskState.model_validate(data)
+        data = {name: self.get(name) for name in SLOT_TYPES}
+        return TaskState.model_validate({k: v for k, v in data.items() if v is not None})
 
-    @staticmethod
-    def clear() -> None:
+    @property
+    def last_failure(self) -> dict[str, Any] | None:
+        """The failure the last failing leaf wrote."""
+        return self.get(FAILURE_KEY)
+
+    def clear(self) -> None:
         """Remove the task state (a fresh run)."""
-        for name in [*SLOT_TYPES, "last_failure"]:
-            py_trees.blackboard.Blackboard.unset(slot_key(name))
+        for name in [*SLOT_TYPES, FAILURE_KEY]:
+            self.client.unset(self.key(name))
+
+
+def reader(name: str, keys: list[str], write: bool = False) -> py_trees.blackboard.Client:
+    """A blackboard client of a behaviour with access to absolute keys."""
+    client = py_trees.blackboard.Client(name=name)
+    access = py_trees.common.Access.WRITE if write else py_trees.common.Access.READ
+    for k in keys:
+        client.register_key(k, access=access)
+    return client

@@ -8,7 +8,7 @@ from typing import Any, Protocol
 import py_trees
 from py_trees.common import Status
 
-from bt_pour.bt.blackboard import NAMESPACE, TaskBlackboard, TaskState
+from bt_pour.bt.blackboard import FAILURE_KEY, TaskBlackboard, TaskState, reader
 from bt_pour.failures import FailureError
 
 
@@ -29,8 +29,8 @@ class Clarify(py_trees.behaviour.Behaviour):
         self.agent, self.board, self.max_questions = agent, board, max_questions
         self._thread: threading.Thread | None = None
         self._out: TaskState | dict[str, Any] | None = None
-        self.failures = py_trees.blackboard.Client(name=f"{name} failures")
-        self.failures.register_key(NAMESPACE + "/last_failure", access=py_trees.common.Access.WRITE)
+        self.failure_key = board.key(FAILURE_KEY) if board is not None else None
+        self.failures = reader(f"{name} failures", [self.failure_key], write=True) if self.failure_key else None
 
     def initialise(self) -> None:
         """Start the agent."""
@@ -55,6 +55,7 @@ class Clarify(py_trees.behaviour.Behaviour):
             else:
                 self.feedback_message = f"settled: source {out.source}, target {out.target}"
                 return Status.SUCCESS
-        self.failures.set(NAMESPACE + "/last_failure", out or {"code": "Ambiguous", "message": "no answer"})
+        if self.failures is not None:
+            self.failures.set(self.failure_key, out or {"code": "Ambiguous", "message": "no answer"})
         self.feedback_message = (out or {}).get("message", "unresolved")
         return Status.FAILURE

@@ -16,26 +16,30 @@ def _failed_leaf(node: py_trees.behaviour.Behaviour) -> SkillCall | None:
     return None
 
 
-class Retry(py_trees.decorators.Decorator):
-    """Re-run the child after a transient failure (new seed, next candidate), up to `attempts` times.
+class TransientRetry(py_trees.decorators.Retry):
+    """py_trees' Retry for transient failures only, through the safe pose before each new attempt.
 
-    SchemaInvalid, UnknownObject, PreconditionFailed, Cancelled and the rest are not retried.
-    With a `safe_pose` leaf the arm first goes through the verified safe pose.
+    PlanningFailed, TargetUnreachable, VerificationFailed (and GraspFailed) are retried with a new
+    seed and the next candidates; SchemaInvalid, UnknownObject, PreconditionFailed, Cancelled and
+    the rest fail at once. `num_failures` is the number of attempts, as in py_trees.
     """
 
     def __init__(
         self, name: str, child: py_trees.behaviour.Behaviour, attempts: int = 3, safe_pose: SkillCall | None = None
     ) -> None:
-        super().__init__(name=name, child=child)
-        self.attempts = attempts
+        super().__init__(name=name, child=child, num_failures=attempts)
         self.safe_pose = safe_pose
-        self.failures = 0
         self.retries_used = 0
         self._recovering = False
 
+    @property
+    def attempts(self) -> int:
+        """How many attempts the decorated step gets."""
+        return self.num_failures
+
     def initialise(self) -> None:
         """A fresh run of the decorated step."""
-        self.failures = 0
+        super().initialise()
         self._recovering = False
 
     def tick(self):  # noqa: ANN201 - py_trees' generator protocol
@@ -61,21 +65,22 @@ class Retry(py_trees.decorators.Decorator):
         yield from super().tick()
 
     def update(self) -> Status:
-        """Pass success through; retry transient failures; fail on the others or when out of attempts."""
+        """Pass success through; count and retry transient failures; fail on the others."""
         if self.decorated.status != Status.FAILURE:
-            return self.decorated.status
+            return super().update()
         leaf = _failed_leaf(self.decorated)
-        transient = leaf is not None and leaf.transient_failure
-        if not transient or self.failures + 1 >= self.attempts:
-            why = "not transient" if not transient else f"{self.attempts} attempts used"
-            self.feedback_message = f"giving up ({why})"
+        if leaf is None or not leaf.transient_failure:
+            self.feedback_message = "giving up (not transient)"
             return Status.FAILURE
-        self.failures += 1
-        self.retries_used += 1
-        self.feedback_message = f"retry {self.failures} of {self.attempts - 1} after {leaf.last_failure['code']}"
-        self.decorated.stop(Status.INVALID)
-        self._recovering = self.safe_pose is not None
-        return Status.RUNNING
+        status = super().update()
+        if status == Status.RUNNING:
+            self.retries_used += 1
+            self.feedback_message = f"retry {self.failures} of {self.attempts - 1} after {leaf.last_failure['code']}"
+            self.decorated.stop(Status.INVALID)
+            self._recovering = self.safe_pose is not None
+        else:
+            self.feedback_message = f"giving up ({self.attempts} attempts used)"
+        return status
 
 
 class SafePose(py_trees.decorators.Decorator):

@@ -24,24 +24,46 @@ class ToolExecutor(Protocol):
         """The id of the held object, if any."""
 
 
+def refused_after_stop(name: str) -> dict[str, Any]:
+    """The result of a call asked for after its run was stopped: it never reaches the tools."""
+    return {
+        "ok": False,
+        "tool": name,
+        "failure": {
+            "code": "Cancelled",
+            "stage": "executor",
+            "message": f"{name} not started: the run was stopped; nothing more moves",
+        },
+    }
+
+
 class InProcessExecutor:
-    """Tool calls straight into a ToolRuntime (same validation, audit and verification as MCP)."""
+    """Tool calls straight into a ToolRuntime (same validation, audit and verification as MCP).
+
+    After `stop()` the executor refuses every further call of its run, so a stop that lands
+    between two leaves is not followed by the next motion.
+    """
 
     def __init__(self, runtime: ToolRuntime, session: str = "bt") -> None:
         self.runtime = runtime
         self.session = session
         self.calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
         self._lock = threading.Lock()
+        self.stopped = threading.Event()
 
     def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
-        """Run one call through the runtime."""
-        res = self.runtime.call(name, arguments, session=self.session)
+        """Run one call through the runtime (refused once the run was stopped)."""
+        if self.stopped.is_set():
+            res = refused_after_stop(name)
+        else:
+            res = self.runtime.call(name, arguments, session=self.session)
         with self._lock:
             self.calls.append((name, arguments, res))
         return res
 
     def stop(self) -> None:
-        """Stop through the runtime (always accepted)."""
+        """Stop through the runtime (always accepted) and refuse further calls."""
+        self.stopped.set()
         self.runtime.call("stop", {}, session=self.session)
 
     def known_ids(self) -> set[str]:
@@ -83,9 +105,15 @@ class McpExecutor:
         self._stack.append(session_cm)
         self.portal.call(self.session.initialize)
         self._lock = threading.Lock()
+        self.stopped = threading.Event()
 
     def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
-        """One tool call over MCP; the structured result."""
+        """One tool call over MCP; the structured result (refused once the run was stopped)."""
+        if self.stopped.is_set():
+            out = refused_after_stop(name)
+            with self._lock:
+                self.calls.append((name, arguments, out))
+            return out
         try:
             res = self.portal.call(self.session.call_tool, name, arguments)
             out = dict(
@@ -109,7 +137,8 @@ class McpExecutor:
         return out
 
     def stop(self) -> None:
-        """Stop over MCP (always accepted by the server)."""
+        """Stop over MCP (always accepted by the server) and refuse further calls."""
+        self.stopped.set()
         self.portal.call(self.session.call_tool, "stop", {})
 
     def _scene(self) -> dict[str, Any]:

@@ -1,22 +1,25 @@
 """Behaviour trees as YAML (trees/*.yaml), validated and built into py_trees trees.
 
-A node is a mapping with exactly one kind key:
+A node is a mapping with exactly one kind key and only that kind's options:
 
     {sequence: [...]}  {selector: [...]}  {parallel: [...], policy: all|one}
-    {retry: NODE, attempts: 3}  {safe_pose: NODE, before: true, after: false, on_failure: false}
+    {retry: NODE, attempts: 3, safe_pose_before_retry: true}
+    {safe_pose: NODE, before: true, after: false, on_failure: false}
     {timeout: NODE, seconds: 60}  {inverter: NODE}
     {skill: pick, args: {object: {slot: task.source}, tilt_deg: 90}}
     {condition: holding, slot: task.source}  {condition: slot_set, slot: task.target}
     {for_each: task.sources, as: task.source, do: NODE}
     {clarify: {}, max_questions: 2}   (the clarification leaf: read-only tools and questions)
-    {include: trees/other.yaml}
+    {include: other.yaml}             (relative to the including file)
 
-Any node may carry `name:`. Loading fails with file, line and reason for an unknown skill or
-kind, an unbound or ill-typed slot, a literal outside the manifest's bounds, or an include cycle.
+Any node may carry `name:`. Loading reports every problem in the file, each with file, line and
+reason: an unknown skill, kind or option, an unbound or ill-typed slot, a literal outside the
+manifest's bounds, an include cycle. YAML aliases are refused (no "billion laughs").
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -24,30 +27,36 @@ from typing import Any
 import py_trees
 import yaml
 
-from bt_pour.bt.behaviours import ForEach, Holding, SkillCall, SlotSet, skill_class
-from bt_pour.bt.blackboard import SLOT_TYPES, TaskBlackboard
+from bt_pour.bt.behaviours import Holding, SkillCall, SlotSet, skill_class
+from bt_pour.bt.blackboard import NAMESPACE, SLOT_TYPES, TaskBlackboard, slot_key
 from bt_pour.bt.clarify import ClarificationAgent, Clarify
-from bt_pour.bt.decorators import Retry, SafePose
+from bt_pour.bt.decorators import SafePose, TransientRetry
 from bt_pour.bt.executor import ToolExecutor
 from bt_pour.failures import FailureError
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.protocol.validation import Validator
 from bt_pour.resources import data_dir
 
-KINDS = (
-    "sequence",
-    "selector",
-    "parallel",
-    "retry",
-    "safe_pose",
-    "timeout",
-    "inverter",
-    "skill",
-    "condition",
-    "for_each",
-    "include",
-    "clarify",
-)
+# Each node kind and the options it accepts besides its kind key and `name`.
+OPTIONS: dict[str, set[str]] = {
+    "sequence": set(),
+    "selector": set(),
+    "parallel": {"policy"},
+    "retry": {"attempts", "safe_pose_before_retry"},
+    "safe_pose": {"before", "after", "on_failure"},
+    "timeout": {"seconds"},
+    "inverter": set(),
+    "skill": {"args"},
+    "condition": {"slot"},
+    "for_each": {"as", "do"},
+    "include": set(),
+    "clarify": {"max_questions"},
+}
+KINDS = tuple(OPTIONS)
+MAX_ATTEMPTS = 20
+MAX_TIMEOUT_S = 3600.0
+MAX_DEPTH = 64  # nesting of YAML collections
+MAX_FILE_BYTES = 1_000_000
 _LINE = "__line__"
 _COMPATIBLE = {
     "object_id": {"object_id"},
@@ -59,24 +68,68 @@ _COMPATIBLE = {
 
 
 class TreeError(ValueError):
-    """A tree file that cannot be loaded: file, line, reason."""
+    """A tree file that cannot be loaded: every problem found, each with file, line and reason."""
 
-    def __init__(self, file: str, line: int | None, reason: str) -> None:
+    def __init__(self, file: str, line: int | None, reason: str, more: list[TreeError] | None = None) -> None:
         self.file, self.line, self.reason = file, line, reason
-        super().__init__(f"{file}:{line or '?'}: {reason}")
+        self.errors: list[TreeError] = [self, *(more or [])]
+        super().__init__("\n".join(f"{e.file}:{e.line or '?'}: {e.reason}" for e in self.errors))
 
 
 class _LineLoader(yaml.SafeLoader):
-    """YAML loader that remembers each mapping's line."""
+    """Safe YAML loader that remembers each mapping's line, refuses aliases and bounds nesting."""
+
+    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
+        """Compose one node; an alias (`*x`) is an error, as is nesting deeper than MAX_DEPTH."""
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise yaml.composer.ComposerError(
+                None, None, "YAML aliases are not allowed in tree files", event.start_mark
+            )
+        self._depth = getattr(self, "_depth", 0) + 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise yaml.composer.ComposerError(
+                    None, None, f"nesting deeper than {MAX_DEPTH} levels", self.peek_event().start_mark
+                )
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
 
 def _mapping(loader: _LineLoader, node: yaml.MappingNode) -> dict:
+    keys = [k.value for k, _ in node.value if isinstance(k, yaml.ScalarNode)]
+    dup = next((k for i, k in enumerate(keys) if k in keys[:i]), None)
+    if dup is not None:
+        raise yaml.constructor.ConstructorError(None, None, f"duplicate key {dup!r}", node.start_mark)
     data = loader.construct_mapping(node, deep=True)
     data[_LINE] = node.start_mark.line + 1
     return data
 
 
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+
+
+def read_yaml(path: Path, what: str = "tree") -> Any:
+    """Parse one YAML file with line numbers; TreeError naming the file for anything unreadable."""
+    try:
+        if path.is_dir():
+            raise TreeError(str(path), None, f"is a directory, not a {what} file")
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise TreeError(str(path), None, f"larger than {MAX_FILE_BYTES} bytes")
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise TreeError(str(path), None, "file not found") from None
+    except UnicodeDecodeError as exc:
+        raise TreeError(str(path), None, f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:
+        raise TreeError(str(path), None, f"cannot read: {exc.strerror or exc}") from None
+    try:
+        return yaml.load(text, Loader=_LineLoader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise TreeError(str(path), mark.line + 1 if mark else None, f"invalid YAML: {problem}") from None
 
 
 @dataclass
@@ -96,12 +149,14 @@ class LoadedTree:
     root: py_trees.behaviour.Behaviour
     slots: set[str] = field(default_factory=set)
     leaves: list[SkillCall] = field(default_factory=list)
-    retries: list[Retry] = field(default_factory=list)
+    retries: list[TransientRetry] = field(default_factory=list)
     description: str = ""
+    namespace: str = NAMESPACE
+    path: Path | None = None
 
 
 class TreeLoader:
-    """Validates tree files against the skill manifests and builds them."""
+    """Validates tree files against the skill manifests and builds them under one blackboard namespace."""
 
     def __init__(
         self,
@@ -111,46 +166,60 @@ class TreeLoader:
         root_dir: Path | None = None,
         clarifier: ClarificationAgent | None = None,
         board: TaskBlackboard | None = None,
+        namespace: str | None = None,
     ) -> None:
         self.clarifier = clarifier
         self.board = board
+        self.namespace = namespace or (board.namespace if board is not None else NAMESPACE)
         self.registry = registry
         self.executor = executor
         self.options = options or BuildOptions()
         self.root_dir = root_dir or data_dir("trees").parent
         self.validator = Validator(registry)
-        self._counter = 0
+        self._errors: list[TreeError] = []
 
     # -- files ------------------------------------------------------------------------------------
     def read(self, path: str | Path, stack: tuple[Path, ...] = ()) -> dict:
         """Parse a tree file (with line numbers)."""
-        p = self._resolve(path)
+        p = self.resolve(path)
         if p in stack:
             chain = " -> ".join(str(s) for s in (*stack, p))
             raise TreeError(str(stack[-1]), None, f"include cycle: {chain}")
-        try:
-            data = yaml.load(p.read_text(), Loader=_LineLoader)  # noqa: S506 - SafeLoader subclass
-        except FileNotFoundError:
-            raise TreeError(str(path), None, "file not found") from None
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            raise TreeError(str(p), mark.line + 1 if mark else None, f"invalid YAML: {exc}") from None
+        data = read_yaml(p)
         if not isinstance(data, dict) or "root" not in data:
             raise TreeError(str(p), 1, "a tree file is a mapping with `name` and `root`")
+        unknown = sorted(k for k in data if k not in ("name", "description", "root", _LINE))
+        if unknown:
+            raise TreeError(str(p), 1, f"unknown top-level key {unknown[0]!r} (allowed: name, description, root)")
         return data
 
-    def _resolve(self, path: str | Path) -> Path:
+    def resolve(self, path: str | Path, relative_to: Path | None = None) -> Path:
+        """A tree path: absolute; else relative to the including file (or the working directory), then shipped."""
         p = Path(path)
-        if not p.is_absolute() and not p.exists():
-            p = self.root_dir / p
-        return p.resolve()
+        if p.is_absolute():
+            return p.resolve()
+        first = relative_to.parent if relative_to is not None else Path.cwd()
+        for base in (first, self.root_dir, self.root_dir / "trees"):
+            if (base / p).exists():
+                return (base / p).resolve()
+        return (first / p).resolve()
 
     def load(self, path: str | Path) -> LoadedTree:
-        """Validate and build a tree file."""
-        p = self._resolve(path)
+        """Validate and build a tree file; TreeError lists every problem found."""
+        self._errors = []
+        p = self.resolve(path)
         data = self.read(p)
-        tree = LoadedTree(str(data.get("name", p.stem)), None, description=str(data.get("description", "")))
+        tree = LoadedTree(
+            str(data.get("name", p.stem)),
+            None,
+            description=str(data.get("description", "")),
+            namespace=self.namespace,
+            path=p,
+        )
         tree.root = self._node(data["root"], p, (p,), tree)
+        if self._errors:
+            first, *rest = self._errors
+            raise TreeError(first.file, first.line, first.reason, rest)
         return tree
 
     def validate(self, path: str | Path) -> LoadedTree:
@@ -158,74 +227,90 @@ class TreeLoader:
         return self.load(path)
 
     # -- nodes ------------------------------------------------------------------------------------
-    def _name(self, node: dict, default: str) -> str:
-        self._counter += 1
-        return str(node.get("name") or default)
-
     def _node(self, node: Any, file: Path, stack: tuple[Path, ...], tree: LoadedTree) -> py_trees.behaviour.Behaviour:
+        """Build one node; its own problems are collected (not raised) so the rest of the file is checked."""
+        try:
+            return self._build(node, file, stack, tree)
+        except TreeError as exc:
+            self._errors.extend(exc.errors)
+            return py_trees.behaviours.Failure(name="(invalid node)")
+
+    def _build(self, node: Any, file: Path, stack: tuple[Path, ...], tree: LoadedTree) -> py_trees.behaviour.Behaviour:
         if not isinstance(node, dict):
-            raise TreeError(str(file), None, f"a node must be a mapping, got {node!r}")
+            raise TreeError(str(file), None, f"a node must be a mapping, got {str(node)[:60]!r}")
         line = node.get(_LINE)
+        keys = [k for k in node if k != _LINE]
         kinds = [k for k in KINDS if k in node]
+
+        def err(reason: str) -> TreeError:
+            return TreeError(str(file), line, reason)
+
         if len(kinds) != 1:
-            unknown = [k for k in node if k not in (_LINE, "name") and k not in KINDS]
+            unknown = [k for k in keys if k != "name" and k not in KINDS and not any(k in o for o in OPTIONS.values())]
             why = f"unknown node kind {unknown[0]!r}" if unknown and not kinds else f"exactly one of {', '.join(KINDS)}"
-            raise TreeError(str(file), line, f"{why} (got keys {sorted(k for k in node if k != _LINE)})")
+            raise err(f"{why} (got keys {sorted(str(k) for k in keys)})")
         kind = kinds[0]
-        err = lambda reason: TreeError(str(file), line, reason)  # noqa: E731
+        extra = sorted(str(k) for k in keys if k not in ({kind, "name"} | OPTIONS[kind]))
+        if extra:
+            allowed = ", ".join(sorted(OPTIONS[kind] | {"name"}))
+            raise err(f"{kind}: unknown option {extra[0]!r} (allowed: {allowed})")
+        name = str(node.get("name") or "")
         if kind in ("sequence", "selector", "parallel"):
             kids = node[kind]
             if not isinstance(kids, list) or not kids:
                 raise err(f"{kind} needs a non-empty list of children")
             children = [self._node(k, file, stack, tree) for k in kids]
-            name = self._name(node, kind)
             if kind == "sequence":
-                return py_trees.composites.Sequence(name=name, memory=True, children=children)
+                return py_trees.composites.Sequence(name=name or kind, memory=True, children=children)
             if kind == "selector":
-                return py_trees.composites.Selector(name=name, memory=True, children=children)
-            policy = (
+                return py_trees.composites.Selector(name=name or kind, memory=True, children=children)
+            policy = node.get("policy", "all")
+            if policy not in ("all", "one"):
+                raise err(f"parallel policy must be all or one, got {policy!r}")
+            pol = (
                 py_trees.common.ParallelPolicy.SuccessOnOne()
-                if node.get("policy") == "one"
+                if policy == "one"
                 else py_trees.common.ParallelPolicy.SuccessOnAll()
             )
-            return py_trees.composites.Parallel(name=name, policy=policy, children=children)
+            return py_trees.composites.Parallel(name=name or kind, policy=pol, children=children)
         if kind == "retry":
             child = self._node(node["retry"], file, stack, tree)
-            attempts = int(node.get("attempts", 3))
-            if attempts < 1:
-                raise err("retry attempts must be at least 1")
+            attempts = node.get("attempts", 3)
+            if isinstance(attempts, bool) or not isinstance(attempts, int) or not 1 <= attempts <= MAX_ATTEMPTS:
+                raise err(f"retry attempts must be an integer from 1 to {MAX_ATTEMPTS}, got {attempts!r}")
+            before = self._flag(node, "safe_pose_before_retry", True, err)
             if not self.options.retry:
                 return child
-            safe = (
-                self._safe_leaf(tree) if node.get("safe_pose_before_retry", True) and self.options.safe_pose else None
-            )
-            r = Retry(self._name(node, f"retry x{attempts}"), child, self.options.attempts_override or attempts, safe)
+            safe = self._safe_leaf(tree) if before and self.options.safe_pose else None
+            n = self.options.attempts_override or attempts
+            r = TransientRetry(name or f"retry x{n}", child, n, safe)
             tree.retries.append(r)
             return r
         if kind == "safe_pose":
             child = self._node(node["safe_pose"], file, stack, tree)
+            flags = {
+                k: self._flag(node, k, d, err) for k, d in (("before", True), ("after", False), ("on_failure", False))
+            }
             if not self.options.safe_pose:
                 return child
-            return SafePose(
-                self._name(node, "safe pose"),
-                child,
-                self._safe_leaf(tree),
-                before=bool(node.get("before", True)),
-                after=bool(node.get("after", False)),
-                on_failure=bool(node.get("on_failure", False)),
-            )
+            return SafePose(name or "safe pose", child, self._safe_leaf(tree), **flags)
         if kind == "timeout":
             child = self._node(node["timeout"], file, stack, tree)
-            return py_trees.decorators.Timeout(
-                name=self._name(node, "timeout"), child=child, duration=float(node.get("seconds", 60))
-            )
+            seconds = node.get("seconds", 60)
+            ok = isinstance(seconds, int | float) and not isinstance(seconds, bool)
+            if not ok or not math.isfinite(seconds) or not 0 < seconds <= MAX_TIMEOUT_S:
+                raise err(f"timeout seconds must be a number in (0, {MAX_TIMEOUT_S:g}], got {seconds!r}")
+            return py_trees.decorators.Timeout(name=name or "timeout", child=child, duration=float(seconds))
         if kind == "inverter":
             return py_trees.decorators.Inverter(
-                name=self._name(node, "inverter"), child=self._node(node["inverter"], file, stack, tree)
+                name=name or "inverter", child=self._node(node["inverter"], file, stack, tree)
             )
         if kind == "include":
-            sub = self._resolve(node["include"])
-            data = self.read(sub, stack)
+            sub = self.resolve(str(node["include"]), relative_to=file)
+            try:
+                data = self.read(sub, stack)
+            except TreeError as exc:
+                raise err(f"include {node['include']!r}: {exc.reason}") from None
             return self._node(data["root"], sub, (*stack, sub), tree)
         if kind == "condition":
             cond = node["condition"]
@@ -233,32 +318,52 @@ class TreeLoader:
             if slot is not None:
                 self._check_slot(slot, None, file, line, tree)
             if cond == "holding":
-                return Holding(self._name(node, f"holding {slot or 'anything'}?"), self.executor, slot)
+                key = slot_key(str(slot), self.namespace) if slot else None
+                return Holding(name or f"holding {slot or 'anything'}?", self.executor, key)
             if cond == "slot_set":
                 if slot is None:
                     raise err("condition slot_set needs `slot`")
-                return SlotSet(self._name(node, f"{slot} set?"), slot)
+                return SlotSet(name or f"{slot} set?", slot_key(str(slot), self.namespace))
             raise err(f"unknown condition {cond!r} (holding, slot_set)")
         if kind == "clarify":
-            return Clarify(self._name(node, "clarify"), self.clarifier, self.board, int(node.get("max_questions", 2)))
+            mq = node.get("max_questions", 2)
+            if isinstance(mq, bool) or not isinstance(mq, int) or not 0 <= mq <= 10:
+                raise err(f"clarify max_questions must be an integer from 0 to 10, got {mq!r}")
+            return Clarify(name or "clarify", self.clarifier, self.board, mq)
         if kind == "for_each":
             items, as_slot = node["for_each"], node.get("as")
             if SLOT_TYPES.get(str(items).removeprefix("task.")) != "list":
                 raise err(f"for_each needs a list slot, got {items!r}")
             if as_slot is None:
                 raise err("for_each needs `as: task.<slot>`")
+            if "do" not in node:
+                raise err("for_each needs `do: NODE`")
             self._check_slot(as_slot, None, file, line, tree)
             tree.slots.add(str(items).removeprefix("task."))
-            child = self._node(node.get("do"), file, stack, tree)
-            return ForEach(self._name(node, f"for each {items}"), items, as_slot, child)
+            child = self._node(node["do"], file, stack, tree)
+            return py_trees.decorators.ForEach(
+                name=name or f"for each {items}",
+                child=child,
+                source_key=slot_key(str(items), self.namespace),
+                target_key=slot_key(str(as_slot), self.namespace),
+            )
         return self._skill(node, file, line, tree)
+
+    @staticmethod
+    def _flag(node: dict, key: str, default: bool, err: Any) -> bool:
+        value = node.get(key, default)
+        if not isinstance(value, bool):
+            raise err(f"{key} must be true or false, got {value!r}")
+        return value
 
     def _skill(self, node: dict, file: Path, line: int | None, tree: LoadedTree) -> SkillCall:
         name = node["skill"]
-        m = self.registry.get(name)
+        m = self.registry.get(name) if isinstance(name, str) else None
         if m is None:
             raise TreeError(str(file), line, f"unknown skill {name!r} (known: {', '.join(sorted(self.registry))})")
         args = node.get("args") or {}
+        if not isinstance(args, dict):
+            raise TreeError(str(file), line, f"skill {name}: args must be a mapping, got {args!r}")
         literals, slots = {}, {}
         for key, value in args.items():
             if key == _LINE:
@@ -271,6 +376,8 @@ class TreeLoader:
                 )
             p = m.parameters[key]
             if isinstance(value, dict) and "slot" in value:
+                if set(value) - {"slot", _LINE}:
+                    raise TreeError(str(file), line, f"skill {name}: {key}: a slot binding is {{slot: task.<name>}}")
                 self._check_slot(value["slot"], p.type, file, line, tree)
                 slots[key] = value["slot"]
             else:
@@ -280,11 +387,10 @@ class TreeLoader:
                 raise TreeError(str(file), line, f"skill {name} needs {key!r}: bind it to a slot or give a literal")
         if literals:
             try:
-                self.validator._schema(name, literals)
-                self.validator._range(m, literals)
+                self.validator.check_fields(name, literals)
             except FailureError as exc:
                 raise TreeError(str(file), line, f"skill {name}: {exc.failure.message}") from None
-        leaf = skill_class(m)(self._name(node, name), self.executor, literals, slots)
+        leaf = skill_class(m)(str(node.get("name") or name), self.executor, literals, slots, self.namespace)
         tree.leaves.append(leaf)
         return leaf
 
@@ -297,6 +403,6 @@ class TreeLoader:
         tree.slots.add(s)
 
     def _safe_leaf(self, tree: LoadedTree) -> SkillCall:
-        leaf = skill_class(self.registry["go_to_safe_pose"])("go_to_safe_pose", self.executor, {}, {})
+        leaf = skill_class(self.registry["go_to_safe_pose"])("go_to_safe_pose", self.executor, {}, {}, self.namespace)
         tree.leaves.append(leaf)
         return leaf

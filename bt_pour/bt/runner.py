@@ -1,4 +1,4 @@
-"""Tick a loaded tree to completion without blocking, print compact tick states, summarise the run."""
+"""Tick a loaded tree to completion without blocking (py_trees tick_tock), report tick states, summarise."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from typing import Any
 import py_trees
 from py_trees.common import Status
 
-from bt_pour.bt.blackboard import NAMESPACE
+from bt_pour.bt.blackboard import FAILURE_KEY, reader, slot_key
 from bt_pour.bt.executor import ToolExecutor
 from bt_pour.bt.loader import LoadedTree
 
@@ -54,47 +54,75 @@ def compact_state(root: py_trees.behaviour.Behaviour) -> str:
     return " > ".join(reversed(parts[-4:])) if parts else f"{marks[root.status]}{root.name}"
 
 
-def run_tree(
-    tree: LoadedTree,
-    executor: ToolExecutor,
-    period_s: float = 0.01,
-    timeout_s: float = 600.0,
-    on_tick: Callable[[int, str], None] | None = None,
-) -> RunSummary:
-    """Tick until the root leaves RUNNING; Ctrl-C stops the arm and ends the run as Cancelled."""
-    bt = py_trees.trees.BehaviourTree(tree.root)
-    t0 = time.perf_counter()
-    last = ""
-    ticks = 0
-    status = Status.INVALID
-    failure: dict[str, Any] | None = None
-    try:
-        while True:
-            bt.tick()
-            ticks += 1
-            status = tree.root.status
-            line = compact_state(tree.root)
-            if on_tick is not None and line != last:
-                on_tick(ticks, line)
-                last = line
-            if status != Status.RUNNING:
-                break
-            if time.perf_counter() - t0 > timeout_s:
-                tree.root.stop(Status.INVALID)
-                failure = {"code": "Cancelled", "stage": "runner", "message": f"run exceeded {timeout_s} s"}
-                break
-            time.sleep(period_s)
-    except KeyboardInterrupt:
-        executor.stop()
-        tree.root.stop(Status.INVALID)
-        failure = {"code": "Cancelled", "stage": "runner", "message": "interrupted (Ctrl-C); the arm was stopped"}
-        status = Status.FAILURE
-    if status == Status.FAILURE and failure is None:
-        failure = py_trees.blackboard.Blackboard.storage.get(NAMESPACE + "/last_failure")
-    calls = []
-    plan_t = exec_t = 0.0
-    if hasattr(executor, "calls"):
-        for name, args, res in executor.calls:
+class TreeRun:
+    """One run of a loaded tree, ticked by py_trees' `tick_tock` until the root leaves RUNNING.
+
+    `interrupt()` (from any thread) ends the run: no further tick, the running leaf's call is
+    stopped through the executor, and the run reports Cancelled.
+    """
+
+    def __init__(
+        self,
+        tree: LoadedTree,
+        executor: ToolExecutor,
+        period_s: float = 0.01,
+        timeout_s: float = 600.0,
+        on_tick: Callable[[int, str], None] | None = None,
+    ) -> None:
+        self.tree, self.executor = tree, executor
+        self.period_s, self.timeout_s, self.on_tick = period_s, timeout_s, on_tick
+        self.bt = py_trees.trees.BehaviourTree(tree.root)
+        self.ticks = 0
+        self._why: str | None = None
+        self._last = ""
+        self._t0 = 0.0
+
+    def interrupt(self, why: str = "stopped on request") -> None:
+        """Stop ticking and stop the arm."""
+        if self._why is None:
+            self._why = why
+        self.bt.interrupt()
+        self.executor.stop()
+
+    def _post_tick(self, bt: py_trees.trees.BehaviourTree) -> None:
+        self.ticks += 1
+        line = compact_state(self.tree.root)
+        if self.on_tick is not None and line != self._last:
+            self.on_tick(self.ticks, line)
+            self._last = line
+        if self._why is not None:
+            bt.interrupt()
+        elif time.perf_counter() - self._t0 > self.timeout_s and self.tree.root.status == Status.RUNNING:
+            self.interrupt(f"run exceeded {self.timeout_s:g} s")
+
+    def run(self) -> RunSummary:
+        """Tick to the end; Ctrl-C or interrupt() stop the arm and end the run as Cancelled."""
+        self._t0 = time.perf_counter()
+        self.bt.setup()  # no timeout: py_trees times setup with SIGINT, which only works on the main thread
+        try:
+            if self._why is None:
+                self.bt.tick_tock(
+                    period_ms=max(1, int(self.period_s * 1000)),
+                    stop_on_terminal_state=True,
+                    post_tick_handler=self._post_tick,
+                )
+        except KeyboardInterrupt:
+            self.interrupt("interrupted (Ctrl-C)")
+        root = self.tree.root
+        failure: dict[str, Any] | None = None
+        if self._why is not None or root.status == Status.RUNNING:
+            self.executor.stop()
+            root.stop(Status.INVALID)
+            why = self._why or "the run ended while a step was running"
+            failure = {"code": "Cancelled", "stage": "runner", "message": f"{why}; the arm was stopped"}
+            status = Status.FAILURE
+        else:
+            status = root.status
+        if status == Status.FAILURE and failure is None:
+            failure = _last_failure(self.tree)
+        calls = []
+        plan_t = exec_t = 0.0
+        for name, args, res in getattr(self.executor, "calls", []):
             calls.append(
                 {
                     "tool": name,
@@ -105,14 +133,32 @@ def run_tree(
             )
             plan_t += res.get("planning_time_s", 0.0) or 0.0
             exec_t += res.get("execution_time_s", 0.0) or 0.0
-    return RunSummary(
-        ok=status == Status.SUCCESS,
-        status=status.value,
-        failure=failure,
-        tool_calls=calls,
-        retries_used=sum(r.retries_used for r in tree.retries),
-        planning_time_s=plan_t,
-        execution_time_s=exec_t,
-        wall_time_s=time.perf_counter() - t0,
-        ticks=ticks,
-    )
+        return RunSummary(
+            ok=status == Status.SUCCESS,
+            status=status.value,
+            failure=failure,
+            tool_calls=calls,
+            retries_used=sum(r.retries_used for r in self.tree.retries),
+            planning_time_s=plan_t,
+            execution_time_s=exec_t,
+            wall_time_s=time.perf_counter() - self._t0,
+            ticks=self.ticks,
+        )
+
+
+def _last_failure(tree: LoadedTree) -> dict[str, Any] | None:
+    """The failure the last failing leaf wrote in the tree's namespace."""
+    key = slot_key(FAILURE_KEY, tree.namespace)
+    client = reader("run summary", [key])
+    return client.get(key) if client.exists(key) else None
+
+
+def run_tree(
+    tree: LoadedTree,
+    executor: ToolExecutor,
+    period_s: float = 0.01,
+    timeout_s: float = 600.0,
+    on_tick: Callable[[int, str], None] | None = None,
+) -> RunSummary:
+    """Tick a tree to completion (see TreeRun)."""
+    return TreeRun(tree, executor, period_s, timeout_s, on_tick).run()

@@ -1,12 +1,16 @@
-"""Entry point of the `bt-pour` command."""
+"""Entry point of the `bt-pour` command: subcommands register cheaply; each imports what it needs when it runs."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
+import traceback
 
 from bt_pour.cli import audit, plan, report, resolve, run, serve
+
+log = logging.getLogger("bt_pour")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -23,22 +27,62 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _check_outputs(args: argparse.Namespace) -> str | None:
+    """The first output path a command cannot write (checked before it does any work), as a message."""
+    from bt_pour.outputs import OutputPathError, check_output_path
+
+    for attr in getattr(args, "outputs", ()):
+        value = getattr(args, attr, None)
+        if value:
+            try:
+                check_output_path(value, "--" + attr.replace("_", "-"))
+            except OutputPathError as exc:
+                return str(exc)
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Parse and dispatch; unexpected errors become a structured message, never a traceback."""
+    """Parse and dispatch; unexpected errors become a structured message (traceback in the log), never a traceback."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    bad = _check_outputs(args)
+    if bad:
+        print(json.dumps({"ok": False, "failure": {"code": "SchemaInvalid", "stage": "arguments", "message": bad}}))
+        return 1
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
     except Exception as exc:  # noqa: BLE001 - the last line of defence for the command line
+        detail = traceback.format_exc()
+        log.error("internal error in bt-pour %s: %s\n%s", args.command, exc, detail)
+        path = _crash_log(detail)
         err = {
             "ok": False,
-            "failure": {"code": "ExecutionFailed", "stage": "bt-pour", "message": f"internal error: {exc}"},
+            "failure": {
+                "code": "ExecutionFailed",
+                "stage": "bt-pour",
+                "message": f"internal error ({type(exc).__name__}: {exc}); traceback in {path}",
+            },
         }
         print(json.dumps(err), file=sys.stderr)
         return 2
+
+
+def _crash_log(detail: str) -> str:
+    """Keep the traceback of an internal error where a maintainer can find it."""
+    from bt_pour.protocol.audit import audit_dir
+
+    try:
+        d = audit_dir()
+        d.mkdir(parents=True, exist_ok=True)
+        path = d / "internal-errors.log"
+        with path.open("a", encoding="utf-8") as f:
+            f.write(detail + "\n")
+        return str(path)
+    except OSError:
+        return "(unwritable; printed above)" if not print(detail, file=sys.stderr) else ""
 
 
 if __name__ == "__main__":

@@ -5,12 +5,12 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
+from bt_pour.outputs import write_text_atomic
 
-from bt_pour.motion.path import GripperEvent
-from bt_pour.motion.trajectory import Trajectory
+if TYPE_CHECKING:
+    from bt_pour.motion.trajectory import Trajectory
 
 
 def print_json(data: Any) -> None:
@@ -44,6 +44,10 @@ def stage_table(stages: list[dict[str, Any]]) -> str:
 
 def trajectory_document(traj: Trajectory, urdf: str, scene: str | None) -> dict[str, Any]:
     """The whole executed motion as plain data (joint_names, t, q, attached, gripper, urdf, scene)."""
+    import numpy as np
+
+    from bt_pour.motion.path import GripperEvent
+
     attached: list[dict[str, Any]] = []
     gripper: list[dict[str, Any]] = []
     open_since: dict[str, float] = {}
@@ -72,5 +76,10 @@ def trajectory_document(traj: Trajectory, urdf: str, scene: str | None) -> dict[
 
 
 def write_trajectory(path: str | Path, traj: Trajectory, urdf: str, scene: str | None) -> None:
-    """Write the trajectory document as JSON."""
-    Path(path).write_text(json.dumps(trajectory_document(traj, urdf, scene)))
+    """Write the trajectory document as JSON (whole or not at all)."""
+    write_text_atomic(path, json.dumps(trajectory_document(traj, urdf, scene)))
+
+
+def failed_doc(code: str, message: str, stage: str | None = None, field: str | None = None) -> dict[str, Any]:
+    """A failed run's document for a problem found before anything ran."""
+    return {"ok": False, "failure": {"code": code, "stage": stage, "field": field, "message": message}}

@@ -5,14 +5,6 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from bt_pour.motion.safe_pose import SAFE_Q
-from bt_pour.motion.tasks import canonical_steps
-from bt_pour.planner import MotionPlanner
-from bt_pour.robot.model import default_robot
-from bt_pour.scene.planning_scene import PlanningScene
-from bt_pour.verify.verifier import Verifier, VerifierSettings
-from bt_pour.viz.report import write_report
-
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
@@ -21,28 +13,36 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--source", action="append", required=True)
     p.add_argument("--target", required=True)
     p.add_argument("--no-pour", action="store_true")
+    p.add_argument("--no-safe-pose", action="store_true", help="leave out the tree's safe-pose moves")
+    p.add_argument("--velocity-scaling", type=float, default=0.5)
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", default="runs/report.html", help=".html or .md")
-    p.set_defaults(func=run)
+    p.add_argument("--out", default="report.html", help=".html or .md (default: report.html here)")
+    p.set_defaults(func=run, outputs=("out",))
 
 
 def run(args: argparse.Namespace) -> int:
     """Plan and write the report; exit 1 if the plan failed (the report says why)."""
-    robot = default_robot()
-    scene = PlanningScene.load(args.scene)
-    planner = MotionPlanner(robot)
-    outcome = planner.plan_sequence(
-        canonical_steps(scene, args.source, args.target, pour=not args.no_pour), scene, SAFE_Q, seed=args.seed
-    )
+    from bt_pour.cli.plan import _failed, build_task
+
+    built = build_task(args)
+    if isinstance(built, dict):
+        args.json = False
+        return _failed(args, built)
+    engine, task = built
+    from bt_pour.verify.verifier import Verifier, VerifierSettings
+    from bt_pour.viz.report import write_report
+
+    outcome = engine.plan(task, safe_pose=not args.no_safe_pose)
+    planner = engine.runtime.planner
     traj = outcome.verified.trajectory if outcome.ok else None
     clearance = None
     if traj is not None:
-        rep = Verifier(robot, planner.limits, VerifierSettings(clearance=True)).check(traj, scene)
+        rep = Verifier(engine.runtime.robot, planner.limits, VerifierSettings(clearance=True)).check(traj, engine.scene)
         clearance = (rep.clearance_t, rep.clearance_m)
     doc = outcome.as_dict()
     if clearance:
         doc.setdefault("verification", {})["min_clearance_m"] = round(min(clearance[1]), 4)
-    title = f"{scene.description.name}: {' + '.join(args.source)} -> {args.target}"
+    title = f"{engine.scene.description.name}: {' + '.join(args.source)} -> {args.target}"
     out = write_report(Path(args.out), title, doc, traj, clearance, planner.limits.velocity)
     print(f"report: {out}")
     return 0 if outcome.ok else 1

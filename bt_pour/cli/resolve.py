@@ -3,19 +3,15 @@
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable
-from typing import Any
 
-from bt_pour.cli.output import print_json
-from bt_pour.scene.planning_scene import PlanningScene
-from bt_pour.semantic.offline import OfflineResolver
+from bt_pour.cli.output import failed_doc, print_json
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("resolve", help="print what an instruction means in a scene (task, question or refusal)")
     p.add_argument("instruction")
-    p.add_argument("--scene", required=True)
+    p.add_argument("--scene", default="default", help="scene file, or a shipped scene's name (default: default)")
     p.add_argument(
         "--resolver",
         choices=["offline", "claude"],
@@ -28,28 +24,25 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def make_resolver(args: argparse.Namespace, record: Callable[[dict], None] | None = None) -> Any:
-    """The resolver asked for: offline (default) or Claude through the anthropic SDK."""
-    if getattr(args, "resolver", "offline") == "claude":
-        import os
-
-        from bt_pour.semantic.claude import DEFAULT_MODEL, ClaudeResolver, ResolverFailure
-
-        if not os.environ.get("ANTHROPIC_API_KEY"):
-
-            class _NoKey:
-                def resolve(self, *a: Any) -> ResolverFailure:
-                    return ResolverFailure("PreconditionFailed", "--resolver claude needs ANTHROPIC_API_KEY")
-
-            return _NoKey()
-        return ClaudeResolver(model=args.model or DEFAULT_MODEL, record=record)
-    return OfflineResolver(viewpoint=args.viewpoint)
-
-
 def run(args: argparse.Namespace) -> int:
     """Resolve and print; exit 0 for a task, 1 otherwise."""
-    decision = make_resolver(args).resolve(args.instruction, PlanningScene.load(args.scene))
-    doc = decision.as_dict()
+    from bt_pour.scene.description import SceneError, load_scene_file
+    from bt_pour.scene.planning_scene import PlanningScene
+    from bt_pour.semantic.resolution import make_resolver, uniform
+
+    try:
+        path = args.scene
+        if not path.endswith((".yaml", ".yml")):
+            from bt_pour.resources import builtin_scene
+
+            path = str(builtin_scene(path))
+        scene = PlanningScene.from_description(load_scene_file(path), path)
+    except SceneError as exc:
+        doc = failed_doc("InvalidScene", exc.expected, field=f"{exc.file}: {exc.field}")
+        print_json(doc) if args.json else print(f"failed: InvalidScene at {exc.file}: {exc.field}: {exc.expected}")
+        return 1
+    decision = make_resolver(args.resolver, viewpoint=args.viewpoint, model=args.model).resolve(args.instruction, scene)
+    doc = uniform(decision.as_dict())
     if args.json:
         print_json(doc)
     else:

@@ -4,18 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 from pathlib import Path
-
-import anyio
-
-from bt_pour.backends.kinematic import KinematicBackend
-from bt_pour.protocol.audit import AuditLog
-from bt_pour.protocol.runtime import ToolRuntime
-from bt_pour.protocol.server import build_server, http_app, is_loopback, serve_stdio
-from bt_pour.scene.description import SceneError
-from bt_pour.scene.planning_scene import PlanningScene, builtin_scene_path
-from bt_pour.semantic.tool import install as install_resolver
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -24,7 +13,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--transport", choices=["stdio", "http"], default="stdio")
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8765)
-    p.add_argument("--scene", default=str(builtin_scene_path("default")))
+    p.add_argument("--scene", default="default", help="scene file, or a shipped scene's name (default: default)")
     p.add_argument("--backend", choices=["kinematic"], default="kinematic")
     p.add_argument(
         "--realtime",
@@ -37,45 +26,54 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--read-only", action="store_true", help="list and accept only read-only tools")
     p.add_argument("--preflight", action="store_true", help="run every motion on the kinematic backend first")
     p.add_argument("--confirm", action="store_true", help="ask the user (MCP elicitation) before any motion")
-    p.add_argument("--audit-log", help="JSON Lines audit log (default runs/audit-<time>.jsonl)")
+    p.add_argument("--audit-log", help="JSON Lines audit log (default: a new file in ~/.local/state/bt_pour/audit)")
     p.add_argument("--skills", action="append", help="extra skill manifest folder (repeatable)")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, outputs=("audit_log",))
 
 
 def run(args: argparse.Namespace) -> int:
-    """Start serving; refuse to bind off loopback without a token."""
+    """Start serving through an Engine; refuse to bind off loopback without a token."""
+    from bt_pour.protocol.server import is_loopback
+
     if args.transport == "http" and not is_loopback(args.host) and not args.token:
         print(
             f"refusing to serve on {args.host} without --token: off loopback every request must carry a bearer token",
             file=sys.stderr,
         )
         return 2
+    import anyio
+
+    from bt_pour.engine import Engine
+    from bt_pour.protocol.audit import default_audit_path
+    from bt_pour.protocol.manifest import ManifestError, default_skill_dirs
+    from bt_pour.protocol.server import build_server, http_app, serve_stdio
+    from bt_pour.scene.description import SceneError
+
+    dirs = default_skill_dirs() + [Path(d) for d in args.skills] if args.skills else None
     try:
-        scene = PlanningScene.load(args.scene)
+        engine = Engine(
+            args.scene,
+            backend=args.backend,
+            backend_options={"speed": args.realtime} if args.backend == "kinematic" else {},
+            audit_log=args.audit_log or default_audit_path("serve"),
+            preflight=args.preflight,
+            skill_dirs=dirs,
+            feasibility_check=False,
+        )
     except SceneError as exc:
         print(f"bad scene: {exc}", file=sys.stderr)
-        return 2
-    log_path = Path(args.audit_log or f"runs/audit-{time.strftime('%Y%m%d-%H%M%S')}.jsonl")
-    dirs = None
-    if args.skills:
-        from bt_pour.protocol.manifest import default_skill_dirs
-
-        dirs = default_skill_dirs() + [Path(d) for d in args.skills]
-    runtime = ToolRuntime(
-        scene,
-        KinematicBackend(speed=args.realtime),
-        audit=AuditLog(log_path),
-        preflight=args.preflight,
-        skill_dirs=dirs,
-    )
-    install_resolver(runtime)  # the semantic layer's resolve_instruction tool
+        return 1
+    except ManifestError as exc:
+        print(f"bad skills: {exc}", file=sys.stderr)
+        return 1
     server = build_server(
-        runtime,
+        engine.runtime,
         read_only=args.read_only,
         confirm=args.confirm,
         session_name=f"{args.transport}{'-ro' if args.read_only else ''}",
     )
-    print(f"bt-pour serve: {args.transport}, scene {scene.description.name}, audit log {log_path}", file=sys.stderr)
+    name = engine.scene.description.name
+    print(f"bt-pour serve: {args.transport}, scene {name}, audit log {engine.audit_path}", file=sys.stderr)
     if args.transport == "stdio":
         anyio.run(serve_stdio, server)
         return 0

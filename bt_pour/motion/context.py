@@ -52,6 +52,7 @@ class StageRecord:
     time_s: float = 0.0
     failures: dict[str, int] = field(default_factory=dict)
     last_failure: Failure | None = None
+    base_name: str = ""
 
     def as_dict(self) -> dict[str, Any]:
         """Plain-data form for JSON reports."""
@@ -103,7 +104,8 @@ class PlanContext:
         self.faults = faults or FaultInjector()
         self.cancel = cancel
         self.progress = progress
-        self.records: dict[str, StageRecord] = {}
+        self.records: dict[int, StageRecord] = {}
+        self._stages: list[Any] = []
         self._worlds: dict[tuple[str, int], CollisionWorld] = {}
         self.deadline: float | None = None
 
@@ -185,11 +187,19 @@ class PlanContext:
         if self.deadline is not None and time.perf_counter() > self.deadline:
             raise fail(FailureCode.PlanningFailed, "planning time budget exhausted", stage="planner")
 
-    def record(self, name: str, kind: str) -> StageRecord:
-        """The report line of a stage (created on first use, in pipeline order)."""
-        rec = self.records.get(name)
+    def record(self, stage: Any) -> StageRecord:
+        """The report line of a stage, keyed by the stage itself (created on first use, in pipeline order).
+
+        Two stages of one name (T2: each source's `place original spot`) keep their own lines; the
+        later one is labelled `name (2)`.
+        """
+        rec = self.records.get(id(stage))
         if rec is None:
-            rec = self.records[name] = StageRecord(name, kind, depth=len(self.records))
+            same = sum(1 for r in self.records.values() if r.base_name == stage.name)
+            label = stage.name if not same else f"{stage.name} ({same + 1})"
+            rec = self.records[id(stage)] = StageRecord(label, stage.kind, depth=len(self.records))
+            rec.base_name = stage.name
+            self._stages.append(stage)  # keep it alive: its id keys the record
         return rec
 
     @contextmanager

@@ -44,11 +44,17 @@ class Stage:
 
     def register(self, ctx: PlanContext) -> None:
         """Create this stage's report line (in evaluation order)."""
-        ctx.record(self.name, self.kind)
+        ctx.record(self)
 
     def solve(self, start: PlanState, ctx: PlanContext) -> Iterator[Solution]:
         """Solutions from a start state, best first; empty if none."""
         raise NotImplementedError
+
+    def iterate(self) -> Iterator[Stage]:
+        """This stage and every stage under it, in evaluation order."""
+        yield self
+        for child in getattr(self, "children", []):
+            yield from child.iterate()
 
 
 class Generator(Stage):
@@ -98,7 +104,7 @@ class Connector(Stage):
 
 def _attempt(stage: Stage, ctx: PlanContext, fn: Callable[[], Solution]) -> Solution | None:
     """Run one stage computation with bookkeeping; failures are recorded and turn into None."""
-    rec = ctx.record(stage.name, stage.kind)
+    rec = ctx.record(stage)
     rec.tried += 1
     ctx.check_cancel()
     with ctx.timed(rec):
@@ -116,7 +122,7 @@ def _attempt(stage: Stage, ctx: PlanContext, fn: Callable[[], Solution]) -> Solu
 
 def _counted(stage: Generator, it: Iterator[Candidate], ctx: PlanContext) -> Iterator[Candidate]:
     """Iterate a generator's candidates, counting them and turning a FailureError into a recorded failure."""
-    rec = ctx.record(stage.name, stage.kind)
+    rec = ctx.record(stage)
     n = 0
     while n < ctx.settings.max_candidates:
         ctx.check_cancel()
@@ -207,7 +213,7 @@ class Serial(Container):
     def solve(self, start: PlanState, ctx: PlanContext) -> Iterator[Solution]:
         """Depth-first over candidates; yields complete solutions best-first."""
         self.register(ctx)
-        rec = ctx.record(self.name, self.kind)
+        rec = ctx.record(self)
         rec.tried += 1
         found = False
         if self.pivot is None:
@@ -247,7 +253,7 @@ class Serial(Container):
                     head = _shifted(head, delta, ctx)
                     if head is None:
                         ctx.note_failure(
-                            ctx.record(connector.name, connector.kind),
+                            ctx.record(connector),
                             Failure(
                                 code=FailureCode.PlanningFailed,
                                 stage=connector.name,
@@ -284,7 +290,7 @@ class Alternatives(Container):
                 pool.append(sol)
                 if i + 1 >= self.per_child:
                     break
-        rec = ctx.record(self.name, self.kind)
+        rec = ctx.record(self)
         rec.tried += 1
         if pool:
             rec.succeeded += 1
@@ -301,7 +307,7 @@ class Fallbacks(Container):
     def solve(self, start: PlanState, ctx: PlanContext) -> Iterator[Solution]:
         """Yield the first child's solutions that has any."""
         self.register(ctx)
-        rec = ctx.record(self.name, self.kind)
+        rec = ctx.record(self)
         rec.tried += 1
         for child in self.children:
             any_found = False

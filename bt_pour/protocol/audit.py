@@ -10,6 +10,21 @@ from pathlib import Path
 from typing import Any
 
 
+def audit_dir() -> Path:
+    """The per-user folder runs write their audit logs to: $BT_POUR_AUDIT_DIR, else $XDG_STATE_HOME/bt_pour/audit
+    (default ~/.local/state/bt_pour/audit)."""
+    explicit = os.environ.get("BT_POUR_AUDIT_DIR")
+    if explicit:
+        return Path(explicit)
+    state = os.environ.get("XDG_STATE_HOME") or str(Path.home() / ".local" / "state")
+    return Path(state) / "bt_pour" / "audit"
+
+
+def default_audit_path(kind: str = "run") -> Path:
+    """A new log file name in the per-user folder, unique per process: `<kind>-<time>-<pid>.jsonl`."""
+    return audit_dir() / f"{kind}-{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}.jsonl"
+
+
 class AuditLog:
     """Each record is written, flushed and fsynced under a lock; a killed process leaves whole lines."""
 

@@ -6,6 +6,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
+from bt_pour.failures import FailureCode
 from bt_pour.protocol.manifest import ParameterSpec, SkillManifest
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
@@ -67,19 +68,7 @@ FAILURE_SCHEMA: dict[str, Any] = {
     "properties": {
         "code": {
             "type": "string",
-            "enum": [
-                "SchemaInvalid",
-                "OutOfRange",
-                "UnknownObject",
-                "PreconditionFailed",
-                "Ambiguous",
-                "TargetUnreachable",
-                "PlanningFailed",
-                "VerificationFailed",
-                "ExecutionFailed",
-                "Cancelled",
-                "Busy",
-            ],
+            "enum": [c.value for c in FailureCode],  # declared once, in bt_pour.failures
         },
         "stage": {"type": ["string", "null"]},
         "field": {"type": ["string", "null"]},

@@ -11,6 +11,7 @@ from __future__ import annotations
 import threading
 import time
 import uuid
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,6 +35,9 @@ from bt_pour.scene.summary import find, scene_facts
 from bt_pour.verify.verifier import VerifiedTrajectory
 
 Progress = Callable[[float, float | None, str], None]
+# The phases of an actuating call, in order; a stop is honoured at the start of each (see _enter).
+PHASES = ("validate", "plan", "verify", "confirm", "preflight", "execute")
+HISTORY = 256  # executed motions and stage reports kept for viewers and reports
 Confirm = Callable[[str, dict[str, Any]], bool]
 AskUser = Callable[[str, list[str]], str | None]
 
@@ -84,13 +88,16 @@ class ToolRuntime:
         self._current: CancelToken | None = None  # the token of the actuating call in progress
         self._attempts: dict[str, int] = {}
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
-        self.executed: list[VerifiedTrajectory] = []  # what the bound backend ran, in order
-        self._report_calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
+        # What the bound backend ran, in order, and each motion call's stage report: bounded histories.
+        self.executed: deque[VerifiedTrajectory] = deque(maxlen=HISTORY)
+        self.motion_duration_s = 0.0  # seconds of motion the bound backend has executed, in all
+        self.report_calls: deque[tuple[str, dict[str, Any], dict[str, Any]]] = deque(maxlen=HISTORY)
         # Built-in handlers a higher layer provides (e.g. the semantic layer's resolve_instruction),
         # called with (runtime, arguments, ask_user); the protocol layer does not import them.
         self.handlers: dict[str, Callable[..., dict[str, Any]]] = {}
         self.ask_user: AskUser | None = None
         self._hooks = threading.local()  # per-call confirm / ask_user (see call())
+        self.phase_hook: Callable[[str], None] | None = None  # told as each phase of an actuating call begins
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -107,18 +114,20 @@ class ToolRuntime:
         progress: Progress | None = None,
         confirm: Confirm | None = None,
         ask_user: AskUser | None = None,
+        cancel: CancelToken | None = None,
     ) -> dict[str, Any]:
         """Run one call; always returns a structured result and writes one audit record.
 
         `confirm` and `ask_user` reach the person behind this call (e.g. one MCP client); they
-        apply to this call only (held per thread), over the runtime-wide defaults.
+        apply to this call only (held per thread), over the runtime-wide defaults. `cancel` is the
+        caller's own stop flag for this call (a new one is made if none is given); `stop` sets it.
         """
         t0 = time.perf_counter()
-        record: dict[str, Any] = {"session": session, "tool": name, "arguments": arguments}
+        record: dict[str, Any] = {"type": "call", "session": session, "tool": name, "arguments": arguments}
         outer = getattr(self._hooks, "value", (None, None))
         self._hooks.value = (confirm or outer[0], ask_user or outer[1])
         try:
-            result = self._call(name, arguments, read_only, progress, record)
+            result = self._call(name, arguments, read_only, progress, record, cancel)
         except FailureError as exc:
             result = self._failed(name, exc.failure)
         except Exception as exc:  # noqa: BLE001 - last line: a bug becomes a structured failure, not a traceback
@@ -158,8 +167,20 @@ class ToolRuntime:
             "failure": failure.model_dump(mode="json"),
         }
 
+    def _enter(self, phase: str, cancel: CancelToken) -> None:
+        """Start a phase of an actuating call: tell the hook, then honour a stop that arrived before it."""
+        if self.phase_hook is not None:
+            self.phase_hook(phase)
+        cancel.check(phase)
+
     def _call(
-        self, name: Any, arguments: Any, read_only: bool, progress: Progress | None, record: dict[str, Any]
+        self,
+        name: Any,
+        arguments: Any,
+        read_only: bool,
+        progress: Progress | None,
+        record: dict[str, Any],
+        cancel: CancelToken | None = None,
     ) -> dict[str, Any]:
         m = self.registry.get(name) if isinstance(name, str) else None
         if m is not None and m.kind == "stop":
@@ -176,8 +197,9 @@ class ToolRuntime:
             return self._read_only(call.manifest, call.arguments)
         if not self._busy.acquire(blocking=False):
             raise fail(FailureCode.Busy, "another actuating call is running; try again when it ends", stage="runtime")
-        token = self._current = CancelToken()
+        token = self._current = cancel if cancel is not None else CancelToken()
         try:
+            self._enter("validate", token)
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
             m = call.manifest
             if m.handler == "setup_scene":
@@ -232,6 +254,7 @@ class ToolRuntime:
         attempt = self._attempts.get(m.name, 0)
         self._attempts[m.name] = attempt + 1
         seed = self.seed + attempt
+        self._enter("plan", cancel)
         if progress:
             progress(0.0, None, f"planning {m.name}")
         self.planner_entries += 1
@@ -244,9 +267,10 @@ class ToolRuntime:
             faults=self.faults,
             cancel=cancel,
             progress=(lambda msg: progress(0.0, None, msg)) if progress else None,
+            on_phase=lambda phase: self._enter(phase, cancel),
         )
         record["stages"] = outcome.stages
-        self._report_calls.append((m.name, args, {"stages": outcome.stages}))
+        self.report_calls.append((m.name, args, {"stages": outcome.stages}))
         record["planning_time_s"] = round(outcome.planning_time_s, 4)
         if not outcome.ok:
             return {
@@ -313,7 +337,7 @@ class ToolRuntime:
         self, tool: str, vt: VerifiedTrajectory, summary: dict[str, Any], progress: Progress | None, cancel: CancelToken
     ) -> dict[str, Any]:
         try:
-            cancel.check("confirmation")
+            self._enter("confirm", cancel)
         except FailureError as exc:
             return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
         confirm = self._current_hooks()[0]
@@ -325,16 +349,25 @@ class ToolRuntime:
                     code=FailureCode.Cancelled, stage="confirmation", message="the user declined; nothing moved"
                 ).model_dump(mode="json"),
             }
+        try:
+            self._enter("preflight", cancel)
+        except FailureError as exc:
+            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
         if self.preflight:
             sim = KinematicBackend(q0=self.backend.joint_state())
             res = sim.run(vt, self.scene.copy(), cancel=cancel)
             if not res.ok:
                 return {"ok": False, "executed": False, "failure": res.failure.model_dump(mode="json")}
+        try:
+            self._enter("execute", cancel)
+        except FailureError as exc:
+            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
         t0 = time.perf_counter()
         cb = (lambda t, total: progress(t, total, f"executing {tool}")) if progress else None
         res = self.backend.run(vt, self.scene, cb, cancel)
         if res.ok:
             self.executed.append(vt)
+        self.motion_duration_s += res.executed_s
         out: dict[str, Any] = {"ok": res.ok, "executed": res.ok, "execution_time_s": round(time.perf_counter() - t0, 4)}
         if not res.ok:
             out["failure"] = res.failure.model_dump(mode="json")
@@ -352,21 +385,31 @@ class ToolRuntime:
         }
 
     def executed_trajectory(self) -> Any:
-        """Everything executed so far as one trajectory (for the viewer), or None."""
+        """Everything executed so far as one continuous trajectory (real velocities, joined segments), or None.
+
+        Each executed motion starts where the previous one ended (the backend checks it), so the
+        first sample of every later motion is the last of the one before and is dropped; times run on.
+        """
         if not self.executed:
             return None
         from bt_pour.motion.trajectory import TimedSegment, Trajectory
 
         parts = [vt.trajectory for vt in self.executed]
-        qs, segs, offset = [], [], 0
-        for tr in parts:
-            qs.append(tr.q)
+        first = parts[0]
+        t, q, qd, qdd = [first.t], [first.q], [first.qd], [first.qdd]
+        segs = list(first.segments)
+        offset, t_end = len(first.t) - 1, float(first.t[-1])
+        for tr in parts[1:]:
+            t.append(tr.t[1:] + t_end)
+            q.append(tr.q[1:])
+            qd.append(tr.qd[1:])
+            qdd.append(tr.qdd[1:])
             segs += [
                 TimedSegment(s.stage, s.kind, s.i0 + offset, s.i1 + offset, s.tilt_allowed, s.event)
                 for s in tr.segments
             ]
-            offset += len(tr.q)
-        q = np.vstack(qs)
-        dt = parts[0].dt
-        zeros = np.zeros_like(q)
-        return Trajectory(parts[0].joint_names, dt, np.arange(len(q)) * dt, q, zeros, zeros, segs)
+            offset += len(tr.t) - 1
+            t_end += float(tr.t[-1])
+        return Trajectory(
+            first.joint_names, first.dt, np.concatenate(t), np.vstack(q), np.vstack(qd), np.vstack(qdd), segs
+        )

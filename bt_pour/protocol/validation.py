@@ -42,9 +42,18 @@ class Validator:
         }
 
     def validate(
-        self, name: object, arguments: object, scene: PlanningScene, q: np.ndarray | None = None
+        self,
+        name: object,
+        arguments: object,
+        scene: PlanningScene,
+        q: np.ndarray | None = None,
+        state_checks: bool = True,
     ) -> ValidatedCall:
-        """Return the validated call or raise FailureError (SchemaInvalid, OutOfRange, UnknownObject, ...)."""
+        """Return the validated call or raise FailureError (SchemaInvalid, OutOfRange, UnknownObject, ...).
+
+        `state_checks=False` leaves out what depends on the gripper's state at the time of the call
+        (what is held, preconditions): for the later steps of a sequence planned ahead as a whole.
+        """
         if not isinstance(name, str) or name not in self.registry:
             raise fail(
                 FailureCode.SchemaInvalid,
@@ -60,18 +69,29 @@ class Validator:
         self._range(m, args)
         filled = {k: (args[k] if k in args else p.default) for k, p in m.parameters.items()}
         filled = {k: v for k, v in filled.items() if v is not None}
-        self._references(m, filled, scene, q)
+        self._references(m, filled, scene, q, state_checks)
         return ValidatedCall(m, filled, bool(args.get("dry_run", False)))
 
-    def _schema(self, name: str, args: dict) -> None:
-        errors = sorted(self._validators[name].iter_errors(args), key=lambda e: (list(e.absolute_path), e.message))
+    def check_fields(self, name: str, fields: dict[str, Any]) -> None:
+        """Stages 1 and 2 for some of a call's fields only (a tree's literals): types, no unknown names, bounds.
+
+        Required fields are not asked for here: the rest of the call comes from task slots at run time.
+        """
+        schema = self._validators[name].schema
+        partial = jsonschema.Draft202012Validator({**schema, "required": []})
+        self._schema(name, fields, partial)
+        self._range(self.registry[name], fields)
+
+    def _schema(self, name: str, args: dict, validator: jsonschema.Draft202012Validator | None = None) -> None:
+        validator = validator or self._validators[name]
+        errors = sorted(validator.iter_errors(args), key=lambda e: (list(e.absolute_path), e.message))
         if errors:
             e = errors[0]
             path = "/" + "/".join(str(p) for p in e.absolute_path)
             if e.validator == "additionalProperties":
-                extra = sorted(set(args) - set(self._validators[name].schema["properties"]))
+                extra = sorted(set(args) - set(validator.schema["properties"]))
                 path, msg = f"/{extra[0]}", f"unexpected field {extra[0]!r} (allowed: "
-                msg += ", ".join(self._validators[name].schema["properties"]) + ")"
+                msg += ", ".join(validator.schema["properties"]) + ")"
             elif e.validator == "required":
                 missing = e.message.split("'")[1] if "'" in e.message else "?"
                 path, msg = f"/{missing}", f"required field {missing!r} is missing"
@@ -99,8 +119,10 @@ class Validator:
                         bound=bound,
                     )
 
-    def _references(self, m: SkillManifest, args: dict, scene: PlanningScene, q: np.ndarray | None) -> None:
-        held = scene.held.object_id if scene.held else None
+    def _references(
+        self, m: SkillManifest, args: dict, scene: PlanningScene, q: np.ndarray | None, state_checks: bool = True
+    ) -> None:
+        held = scene.held.object_id if scene.held and state_checks else None
         for key, p in m.parameters.items():
             if p.reference is None or key not in args:
                 continue
@@ -149,8 +171,9 @@ class Validator:
                     stage="reference",
                     field=f"/{key}",
                 )
-        for pre in m.preconditions:
-            self._precondition(pre, m, args, scene, q)
+        if state_checks:
+            for pre in m.preconditions:
+                self._precondition(pre, m, args, scene, q)
 
     def _precondition(self, pre: str, m: SkillManifest, args: dict, scene: PlanningScene, q: np.ndarray | None) -> None:
         held = scene.held.object_id if scene.held else None

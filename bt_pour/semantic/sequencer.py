@@ -11,42 +11,26 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from bt_pour.bt.blackboard import TaskState
 from bt_pour.failures import TRANSIENT, FailureCode
 
 LABEL = "offline sequencer (stands in for a language model sequencing its own tool calls)"
 
 
-def plan_calls(task: TaskState) -> list[tuple[str, dict[str, Any]]]:
-    """The calls a model would make for the task, in order."""
-    calls: list[tuple[str, dict[str, Any]]] = []
-    extra = {k: v for k, v in (("tilt_deg", task.tilt_deg), ("duration_s", task.duration_s)) if v is not None}
-    for src in task.sources or [task.source]:
-        calls.append(("pick", {"object": src}))
-        if task.pour:
-            calls.append(("go_to_safe_pose", {}))
-            calls.append(
-                (
-                    "move_to_pour",
-                    {"target": task.target, **({"tilt_deg": task.tilt_deg} if task.tilt_deg is not None else {})},
-                )
-            )
-            calls.append(("pour", {"target": task.target, **extra}))
-            calls.append(("go_to_safe_pose", {}))
-            calls.append(("place", {}))
-        else:
-            calls.append(("go_to_safe_pose", {}))
-            calls.append(("place", {"target": task.target}))
-    return calls
-
-
 def run_sequence(
-    task: TaskState, executor: Any, retry: bool = True, safe_pose: bool = True, attempts: int = 3
+    steps: list[tuple[str, dict[str, Any]]],
+    executor: Any,
+    retry: bool = True,
+    safe_pose: bool = True,
+    attempts: int = 3,
 ) -> dict[str, Any]:
-    """Execute the planned calls; on a transient failure retry the same call (after the safe pose)."""
+    """Make the calls in order; on a transient failure retry the same call (after the safe pose).
+
+    `steps` is the call list a model would write for the task: the canonical task's calls
+    (`bt_pour.bt.steps.tree_steps`), with nothing of the tree's structure around them.
+    """
     t0 = time.perf_counter()
     retries = 0
-    for name, args in plan_calls(task):
+    for name, args in steps:
         if name == "go_to_safe_pose" and not safe_pose:
             continue
         for attempt in range(attempts if retry else 1):

@@ -1,7 +1,9 @@
-"""The `resolve_instruction` tool: the offline resolver and its clarification track behind the MCP server.
+"""The `resolve_instruction` tool: the resolver and its clarification track behind the MCP server.
 
 Questions go to the connected client's user through the runtime's `ask_user` (MCP elicitation
 when served); the read-only tools it consults are a read-only runtime session. It moves nothing.
+The decision has one shape: `task` with slots, `clarify` with `question` and `candidates`, or
+`unsupported` with `reason`.
 """
 
 from __future__ import annotations
@@ -10,9 +12,7 @@ from collections.abc import Callable
 from typing import Any
 
 from bt_pour.protocol.runtime import ToolRuntime
-from bt_pour.semantic.clarification import OfflineClarifier, ReadOnlySession
-from bt_pour.semantic.decisions import Clarify, TaskDecision
-from bt_pour.semantic.offline import OfflineResolver
+from bt_pour.semantic.resolution import make_resolver, resolve_task
 
 
 def resolve_instruction(
@@ -22,26 +22,8 @@ def resolve_instruction(
     max_questions: int = 2,
 ) -> dict[str, Any]:
     """The decision as data: a task (slots), or why not (a question left open, or a refusal)."""
-    resolver = OfflineResolver()
-    decision = resolver.resolve(args["instruction"], runtime.scene)
-    questions: list[dict[str, Any]] = []
-    if isinstance(decision, Clarify) and ask is not None:
-        clarifier = OfflineClarifier(
-            resolver, ReadOnlySession(runtime, session="resolve_instruction"), lambda: runtime.scene, decision, ask
-        )
-        out = clarifier.run(max_questions)
-        questions = clarifier.transcript
-        if not isinstance(out, dict):
-            decision = TaskDecision(out)
-        else:
-            return {
-                "decision": {
-                    "kind": "clarify" if out.get("code") == "Ambiguous" else "unsupported",
-                    "message": out.get("message"),
-                },
-                "questions": questions,
-            }
-    return {"decision": decision.as_dict(), "questions": questions}
+    res = resolve_task(make_resolver("offline"), runtime, args["instruction"], ask, max_questions)
+    return {"decision": res.decision, "questions": res.questions}
 
 
 def install(runtime: ToolRuntime) -> None:

@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402 - after choosing the headless back
 import numpy as np  # noqa: E402
 
 from bt_pour.motion.trajectory import Trajectory  # noqa: E402
+from bt_pour.outputs import check_output_path, write_text_atomic  # noqa: E402
 
 
 def _segment_spans(ax: Any, traj: Trajectory) -> None:
@@ -62,19 +63,31 @@ def write_report(
     clearance: tuple[list[float], list[float]] | None,
     limits_v: np.ndarray,
 ) -> Path:
-    """Write an HTML (.html) or Markdown (other suffix) report with its PNGs beside it."""
+    """Write an HTML (.html) or Markdown (other suffix) report with its PNGs beside it.
+
+    The PNG names carry the report's own file name (`r.html` -> `r.html_joints.png`), so an HTML
+    and a Markdown report side by side never share plots. The verdict shown is the verifier's
+    (`outcome["verification"]["ok"]`), apart from whether the task itself succeeded.
+    """
+    out = check_output_path(out, "report")
     out.parent.mkdir(parents=True, exist_ok=True)
-    stem = out.with_suffix("")
     pngs = {}
     if traj is not None:
         if clearance is not None and clearance[0]:
-            pngs["clearance"] = stem.with_name(stem.name + "_clearance.png")
+            pngs["clearance"] = out.with_name(out.name + "_clearance.png")
             plot_clearance(*clearance, traj, pngs["clearance"])
-        pngs["joints"] = stem.with_name(stem.name + "_joints.png")
+        pngs["joints"] = out.with_name(out.name + "_joints.png")
         plot_joints(traj, pngs["joints"], limits_v)
     rows = outcome.get("stages", [])
     verdict = outcome.get("verification") or {}
     failure = outcome.get("failure")
+    verified = bool(verdict.get("ok"))
+    task_line = "task succeeded" if outcome.get("ok") else f"task failed: {failure}"
+    verdict_line = (
+        "verified: every executed motion passed the verifier"
+        if verified
+        else ("not verified" + (f": {verdict.get('failures')}" if verdict.get("failures") else ""))
+    )
     if out.suffix == ".html":
         table = "".join(
             f"<tr><td>{html.escape(s['stage'])}</td><td>{s['kind']}</td><td>{s['tried']}</td>"
@@ -85,7 +98,8 @@ def write_report(
         )
         imgs = "".join(f'<h2>{k}</h2><img src="{p.name}" alt="{k}">' for k, p in pngs.items())
         status = (
-            "<p class=ok>verified</p>" if outcome.get("ok") else f"<p class=bad>failed: {html.escape(str(failure))}</p>"
+            f"<p class={'ok' if outcome.get('ok') else 'bad'}>{html.escape(task_line)}</p>"
+            f"<p class={'ok' if verified else 'bad'}>{html.escape(verdict_line)}</p>"
         )
         duration = outcome.get("trajectory", {}).get("duration_s", 0)
         body = f"""<!doctype html><html><head><meta charset="utf-8"><title>{html.escape(title)}</title>
@@ -101,12 +115,14 @@ min clearance {verdict.get("min_clearance_m")} m.</p>
 <th>result</th><th>failures</th></tr>{table}</table>
 <h2>Choices</h2><ul>{"".join(f"<li>{html.escape(c)}</li>" for c in outcome.get("choices", []))}</ul>
 <h2>Verifier verdict</h2><pre>{html.escape(str(verdict))}</pre>{imgs}</body></html>"""
-        out.write_text(body)
+        write_text_atomic(out, body)
     else:
         lines = [
             f"# {title}",
             "",
-            "verified" if outcome.get("ok") else f"failed: {failure}",
+            task_line,
+            "",
+            verdict_line,
             "",
             f"Planning time {outcome.get('planning_time_s', 0):.3f} s; motion "
             f"{outcome.get('trajectory', {}).get('duration_s', 0)} s.",
@@ -123,5 +139,5 @@ min clearance {verdict.get("min_clearance_m")} m.</p>
         ]
         lines += ["", "## Verifier verdict", "", f"`{verdict}`", ""]
         lines += [f"![{k}]({p.name})" for k, p in pngs.items()]
-        out.write_text("\n".join(lines) + "\n")
+        write_text_atomic(out, "\n".join(lines) + "\n")
     return out

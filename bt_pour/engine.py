@@ -1,0 +1,544 @@
+"""The application object: one live scene, one backend, one tool runtime, a resolver and the canonical trees.
+
+Every entry point runs tasks through an `Engine`: the `bt-pour` CLI, the MCP server, the tests,
+a notebook and the evaluation harness. A run resolves an instruction (or takes typed slots),
+picks the canonical tree, ticks it with py_trees, and reports what happened as data; progress
+goes to subscribers as events. Engines share no state: each run keeps its task on its own
+blackboard namespace, and each engine has its own runtime, backend and audit log.
+
+    from bt_pour import Engine
+    with Engine("default") as engine:
+        result = engine.run("pour the water into the cup on the right")
+        print(result.ok, result.tool_calls)
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import tempfile
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from bt_pour.backends import Backend, make_backend
+from bt_pour.bt.blackboard import TaskBlackboard, TaskState
+from bt_pour.bt.executor import InProcessExecutor
+from bt_pour.bt.loader import BuildOptions, LoadedTree, TreeError, TreeLoader
+from bt_pour.bt.runner import TreeRun
+from bt_pour.bt.steps import Step, tree_steps
+from bt_pour.failures import Failure, FailureCode, FailureError, fail
+from bt_pour.motion.context import FaultInjector
+from bt_pour.motion.timing import TimingLimits
+from bt_pour.planner import MotionPlanner, PlanOutcome
+from bt_pour.protocol.audit import AuditLog, default_audit_path
+from bt_pour.protocol.runtime import ToolRuntime
+from bt_pour.resources import builtin_scene, data_file
+from bt_pour.robot.model import default_robot
+from bt_pour.scene.description import SceneDescription, SceneError
+from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.semantic.resolution import AskUser, Resolution, make_resolver, resolve_task
+from bt_pour.semantic.sequencer import LABEL as SEQUENCER_LABEL
+from bt_pour.semantic.sequencer import run_sequence
+from bt_pour.semantic.tool import install as install_resolve_instruction
+
+Listener = Callable[["EngineEvent"], None]
+MODES = ("tree", "no_task_graph", "baseline")
+
+
+@dataclass(frozen=True)
+class EngineEvent:
+    """Something that happened during a run: `resolved`, `question`, `tick`, `call`, `progress`, `finished`."""
+
+    kind: str
+    data: dict[str, Any]
+
+
+@dataclass
+class RunResult:
+    """What a run did: success or the structured failure, the calls made, times, and where the arm is left."""
+
+    ok: bool
+    failure: dict[str, Any] | None
+    task: TaskState | None
+    mode: str = "tree"
+    tree: str | None = None
+    tool_calls: list[dict[str, Any]] = field(default_factory=list)
+    retries_used: int = 0
+    planning_time_s: float = 0.0
+    execution_time_s: float = 0.0
+    motion_duration_s: float = 0.0
+    wall_time_s: float = 0.0
+    holding: str | None = None
+    questions: list[dict[str, Any]] = field(default_factory=list)
+    resolution: dict[str, Any] | None = None
+    audit_log: str | None = None
+    labels: dict[str, str] = field(default_factory=dict)  # stand-ins used (resolver, sequencer), as text
+    via: str = "in-process"
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain data (the `bt-pour run --json` document)."""
+        out = dataclasses.asdict(self)
+        out["task"] = self.task.model_dump() if self.task is not None else None
+        for k in ("planning_time_s", "execution_time_s", "motion_duration_s", "wall_time_s"):
+            out[k] = round(out[k], 4)
+        return out
+
+
+class Engine:
+    """bt_pour as a Python object: resolve, plan, run and stop tasks on one scene and one backend."""
+
+    def __init__(
+        self,
+        scene: str | Path | PlanningScene | SceneDescription = "default",
+        *,
+        backend: str | Backend = "kinematic",
+        backend_options: dict[str, Any] | None = None,
+        resolver: str | Any = "offline",
+        model: str | None = None,
+        viewpoint: str = "robot",
+        audit_log: str | Path | bool | None = True,
+        seed: int = 0,
+        faults: dict[str, int] | None = None,
+        skill_dirs: list[Path] | None = None,
+        preflight: bool = False,
+        velocity_scaling: float = 0.5,
+        max_questions: int = 2,
+        tick_period_s: float = 0.01,
+        run_timeout_s: float = 600.0,
+        feasibility_check: bool = True,
+    ) -> None:
+        self.scene_file, scene_obj = self._load_scene(scene)
+        self._listeners: list[Listener] = []
+        self._lock = threading.Lock()
+        self._active: TreeRun | InProcessExecutor | None = None
+        self.max_questions = max_questions
+        self.tick_period_s, self.run_timeout_s = tick_period_s, run_timeout_s
+        self.feasibility_check = feasibility_check
+        self.seed = seed
+        self._motion_before = 0.0
+        if audit_log is True or audit_log is None:
+            self.audit_path: Path | None = default_audit_path("run")
+        elif audit_log is False:
+            self.audit_path = None
+        else:
+            self.audit_path = Path(audit_log)
+        audit = AuditLog(self.audit_path) if self.audit_path is not None else None
+        self.backend = backend if isinstance(backend, Backend) else make_backend(backend, **(backend_options or {}))
+        robot = default_robot()
+        limits = TimingLimits.for_robot(robot.velocity_limit, velocity_scaling=velocity_scaling)
+        self.faults = FaultInjector(dict(faults)) if faults else None
+        self.runtime = ToolRuntime(
+            scene_obj,
+            self.backend,
+            robot=robot,
+            skill_dirs=skill_dirs,
+            planner=MotionPlanner(robot, limits=limits),
+            audit=audit,
+            preflight=preflight,
+            faults=self.faults,
+            seed=seed,
+        )
+        install_resolve_instruction(self.runtime)
+        self.resolver_name = resolver if isinstance(resolver, str) else type(resolver).__name__
+        record = (lambda rec: audit.append({"type": "resolver", "session": "resolver", **rec})) if audit else None
+        self.resolver = (
+            make_resolver(resolver, viewpoint=viewpoint, model=model, record=record)
+            if isinstance(resolver, str)
+            else resolver
+        )
+        if hasattr(self.resolver, "read_only_tools"):
+            from bt_pour.semantic.clarification import ReadOnlySession
+
+            self.resolver.read_only_tools = ReadOnlySession(self.runtime, session="claude").call
+        if audit is not None:
+            audit.append(self._scene_record())
+
+    # -- set-up -----------------------------------------------------------------------------------
+    @staticmethod
+    def _load_scene(scene: str | Path | PlanningScene | SceneDescription) -> tuple[Path | None, PlanningScene]:
+        """A scene by shipped name, file path, description or live scene; SceneError if it is bad."""
+        if isinstance(scene, PlanningScene):
+            return (Path(scene.source) if scene.source else None), scene
+        if isinstance(scene, SceneDescription):
+            return None, PlanningScene.from_description(scene)
+        path = Path(scene)
+        if not path.suffix and not path.exists():
+            path = builtin_scene(str(scene))
+            if not path.exists():
+                raise SceneError(str(scene), "<file>", "a scene file, or the name of a shipped scene")
+        return path, PlanningScene.load(path)
+
+    def _scene_record(self) -> dict[str, Any]:
+        desc = self.scene.description.model_dump(mode="json", by_alias=True)
+        digest = hashlib.sha256(yaml.safe_dump(desc, sort_keys=True).encode()).hexdigest()[:16]
+        return {
+            "type": "scene",
+            "session": "engine",
+            "tool": "scene",
+            "scene_file": str(self.scene_file) if self.scene_file else None,
+            "scene_digest": digest,
+            "seed": self.seed,
+            "backend": self.backend.name,
+            "scene": desc,
+        }
+
+    @property
+    def scene(self) -> PlanningScene:
+        """The live planning scene (it changes as tasks run)."""
+        return self.runtime.scene
+
+    def subscribe(self, listener: Listener) -> Callable[[], None]:
+        """Receive every event; returns a function that unsubscribes."""
+        self._listeners.append(listener)
+        return lambda: self._listeners.remove(listener) if listener in self._listeners else None
+
+    def _emit(self, kind: str, **data: Any) -> None:
+        event = EngineEvent(kind, data)
+        for fn in list(self._listeners):
+            fn(event)
+
+    # -- tasks ------------------------------------------------------------------------------------
+    def task(
+        self,
+        source: str | list[str] | None = None,
+        target: str | None = None,
+        pour: bool = True,
+        tilt_deg: float | None = None,
+        duration_s: float | None = None,
+    ) -> TaskState:
+        """A typed task for this scene (FailureError if a slot is ill-typed or names no object)."""
+        sources = [source] if isinstance(source, str) else list(source or [])
+        values = {"target": target, "pour": pour, "tilt_deg": tilt_deg, "duration_s": duration_s}
+        if sources:
+            values.update(source=sources[0], sources=sources)
+        board = TaskBlackboard(lambda: set(self.scene.objects))
+        try:
+            for slot, value in values.items():
+                if value is not None:
+                    board.write(slot, value)
+            return board.read()
+        finally:
+            board.clear()
+
+    def resolve(self, text: str, answers: list[str] | None = None, ask: AskUser | None = None) -> Resolution:
+        """What an instruction means here: the task, or the question left open, or why not. Moves nothing."""
+        pending = list(answers or [])
+
+        def answer(question: str, candidates: list[str]) -> str | None:
+            reply = pending.pop(0) if pending else (ask(question, candidates) if ask is not None else None)
+            self._emit("question", question=question, candidates=candidates, answer=reply)
+            return reply
+
+        can_ask = bool(pending) or ask is not None
+        res = resolve_task(
+            self.resolver, self.runtime, text, answer if can_ask else None, self.max_questions, self.resolver_name
+        )
+        self._emit("resolved", **res.as_dict())
+        return res
+
+    def load_tree(self, path: str | Path, board: TaskBlackboard | None = None, **options: Any) -> LoadedTree:
+        """Load a tree against this engine's skills (TreeError lists every problem in the file)."""
+        executor = options.pop("executor", None)
+        return TreeLoader(self.runtime.registry, executor, BuildOptions(**options), board=board).load(path)
+
+    def tree_for(self, task: TaskState, tree: str | Path | None = None, baseline: bool = False) -> Path:
+        """The tree a task runs: the one asked for, the scene's scripted baseline, or the canonical one."""
+        if tree is not None:
+            return Path(tree)
+        if baseline:
+            return data_file("trees", "baselines", f"{self.scene.description.name}.yaml")
+        if not task.pour:
+            return data_file("trees", "pick_place.yaml")
+        return data_file("trees", "multi_pour.yaml" if len(task.sources) > 1 else "pour.yaml")
+
+    def steps(self, task: TaskState, tree: str | Path | None = None, safe_pose: bool = True) -> list[Step]:
+        """The calls the task's tree makes when nothing fails (the one definition of the canonical task)."""
+        return tree_steps(self.load_tree(self.tree_for(task, tree)), task, safe_pose=safe_pose)
+
+    def plan(self, task: TaskState, tree: str | Path | None = None, safe_pose: bool = True) -> PlanOutcome:
+        """Plan and verify the task's whole call list from here as one motion, moving nothing.
+
+        Every step is validated like a tool call first (schema, range, references), so no entry
+        point can plan what the manifests forbid.
+        """
+        steps = self.steps(task, tree, safe_pose)
+        rt = self.runtime
+        q = rt.backend.joint_state()
+        t0 = time.perf_counter()
+        templated: list[Step] = []
+        try:
+            for name, args in steps:
+                call = rt.validator.validate(name, args, rt.scene, q, state_checks=False)
+                if call.manifest.template is None:
+                    raise fail(FailureCode.PreconditionFailed, f"{name} is not a motion", field="steps")
+                templated.append((call.manifest.template, call.arguments))
+        except FailureError as exc:
+            return PlanOutcome(False, None, exc.failure, [], time.perf_counter() - t0)
+        return rt.planner.plan_sequence(templated, rt.scene, q, seed=self.seed)
+
+    def check_faults(self, task: TaskState, tree: str | Path | None = None) -> None:
+        """Refuse fault-injection patterns that match no stage of this task (ValueError listing the valid names)."""
+        if self.faults is None:
+            return
+        names = self.stage_names(task, tree)
+        bad = [p for p in self.faults.remaining if not any(p in n for n in names)]
+        if bad:
+            raise ValueError(f"--inject-fault {bad[0]!r} matches no stage of this task; stages: {', '.join(names)}")
+
+    def stage_names(self, task: TaskState, tree: str | Path | None = None) -> list[str]:
+        """Every stage name the task's steps build (what fault patterns and reports refer to)."""
+        from bt_pour.motion.templates import build
+
+        rt, out = self.runtime, []
+        for name, args in self.steps(task, tree):
+            call = rt.validator.validate(name, args, rt.scene, None, state_checks=False)
+            stage = build(call.manifest.template, rt.scene, rt.planner.settings, **call.arguments)
+            out += [s.name for s in stage.iterate()]
+        return list(dict.fromkeys(out))
+
+    # -- running ----------------------------------------------------------------------------------
+    def run(
+        self,
+        task: TaskState | str,
+        *,
+        answers: list[str] | None = None,
+        ask: AskUser | None = None,
+        tree: str | Path | None = None,
+        mode: str = "tree",
+        retry: bool = True,
+        safe_pose: bool = True,
+        via_mcp: bool = False,
+        tilt_deg: float | None = None,
+        duration_s: float | None = None,
+    ) -> RunResult:
+        """Run a task (or an instruction, resolved first) to the end; every outcome comes back as data.
+
+        `tilt_deg` / `duration_s` override the task's pour parameters (checked like any slot).
+        """
+        t0 = time.perf_counter()
+        self._motion_before = self.runtime.motion_duration_s
+        if mode not in MODES:
+            raise ValueError(f"unknown mode {mode!r} (known: {', '.join(MODES)})")
+        labels: dict[str, str] = {}
+        resolution = None
+        if isinstance(task, str):
+            resolution = self.resolve(task, answers, ask)
+            labels["resolver"] = self._resolver_label()
+            if not resolution.ok:
+                return self._finish(
+                    RunResult(
+                        False,
+                        resolution.failure,
+                        None,
+                        mode,
+                        resolution=resolution.decision,
+                        questions=resolution.questions,
+                        labels=labels,
+                    ),
+                    t0,
+                )
+            task = resolution.task
+        if mode == "baseline":
+            task = TaskState()
+        overrides = {k: v for k, v in (("tilt_deg", tilt_deg), ("duration_s", duration_s)) if v is not None}
+        if overrides:
+            try:
+                task = TaskState.model_validate({**task.model_dump(), **overrides})
+            except ValueError as exc:
+                failure = {"code": "OutOfRange", "field": "task", "message": str(exc).splitlines()[-1].strip()}
+                return self._finish(RunResult(False, failure, task, mode, labels=labels), t0)
+        try:
+            tree_path = self.tree_for(task, tree, baseline=mode == "baseline")
+            loaded = self.load_tree(tree_path)  # checks the file before anything moves
+            steps = tree_steps(loaded, task, safe_pose=safe_pose)
+        except TreeError as exc:
+            failure = {"code": "SchemaInvalid", "stage": "tree loader", "message": str(exc)}
+            return self._finish(RunResult(False, failure, task, mode, labels=labels), t0)
+        except FailureError as exc:
+            return self._finish(RunResult(False, exc.failure.model_dump(mode="json"), task, mode, labels=labels), t0)
+        early = self._feasibility(task, tree_path, mode, safe_pose) if self.feasibility_check else None
+        if early is not None:
+            return self._finish(RunResult(False, early, task, mode, tree=loaded.name, labels=labels), t0)
+        if mode == "no_task_graph":
+            labels["sequencer"] = SEQUENCER_LABEL
+            executor = self._executor()
+            with self._running(executor):
+                doc = run_sequence(steps, executor, retry=retry, safe_pose=safe_pose)
+            result = RunResult(
+                doc["ok"],
+                doc["failure"],
+                task,
+                mode,
+                tree="none (no task graph)",
+                tool_calls=doc["tool_calls"],
+                retries_used=doc["retries_used"],
+                planning_time_s=doc["planning_time_s"],
+                execution_time_s=doc["execution_time_s"],
+                labels=labels,
+            )
+            return self._finish(result, t0, resolution)
+        return self._run_tree(task, tree_path, mode, retry, safe_pose, via_mcp, labels, resolution, t0)
+
+    def _run_tree(
+        self,
+        task: TaskState,
+        tree_path: Path,
+        mode: str,
+        retry: bool,
+        safe_pose: bool,
+        via_mcp: bool,
+        labels: dict[str, str],
+        resolution: Resolution | None,
+        t0: float,
+    ) -> RunResult:
+        executor: Any = self._mcp_executor() if via_mcp else self._executor()
+        try:
+            board = TaskBlackboard(executor.known_ids)
+            board.write_state(task)
+            loaded = self.load_tree(tree_path, board=board, executor=executor, retry=retry, safe_pose=safe_pose)
+            run = TreeRun(
+                loaded,
+                executor,
+                self.tick_period_s,
+                self.run_timeout_s,
+                on_tick=lambda k, line: self._emit("tick", tick=k, state=line),
+            )
+            with self._running(run):
+                summary = run.run()
+            board.clear()
+            calls = summary.tool_calls
+            result = RunResult(
+                summary.ok,
+                summary.failure,
+                task,
+                mode,
+                tree=loaded.name,
+                tool_calls=calls,
+                retries_used=summary.retries_used,
+                planning_time_s=summary.planning_time_s,
+                execution_time_s=summary.execution_time_s,
+                labels=labels,
+                via="mcp" if via_mcp else "in-process",
+            )
+        except FailureError as exc:
+            result = RunResult(False, exc.failure.model_dump(mode="json"), task, mode, labels=labels)
+        finally:
+            if via_mcp:
+                executor.close()
+        return self._finish(result, t0, resolution)
+
+    def _feasibility(self, task: TaskState, tree: Path, mode: str, safe_pose: bool) -> dict[str, Any] | None:
+        """Plan the whole task ahead (moving nothing): a target out of reach is found before the source is picked.
+
+        Only TargetUnreachable stops the run here, and only if it persists over the seeds a retry
+        would use; any other planning trouble is left to the tree's own recovery.
+        """
+        if mode != "tree" or not task.pour:
+            return None
+        failure: Failure | None = None
+        for k in range(3):
+            outcome = self.plan_with_seed(task, tree, safe_pose, self.seed + 101 * k)
+            if outcome.ok or outcome.failure is None or outcome.failure.code != FailureCode.TargetUnreachable:
+                return None
+            failure = outcome.failure
+        doc = failure.model_dump(mode="json")
+        doc["message"] = f"{doc['message']} (found while planning the whole task ahead; nothing moved)"
+        return doc
+
+    def plan_with_seed(self, task: TaskState, tree: Path, safe_pose: bool, seed: int) -> PlanOutcome:
+        """`plan` with another seed."""
+        saved, self.seed = self.seed, seed
+        try:
+            return self.plan(task, tree, safe_pose)
+        finally:
+            self.seed = saved
+
+    def _executor(self) -> InProcessExecutor:
+        ex = InProcessExecutor(self.runtime, session="bt-run")
+        inner = ex.call
+
+        def call(name: str, arguments: dict[str, Any]) -> dict[str, Any]:
+            res = inner(name, arguments)
+            self._emit("call", tool=name, arguments=arguments, result=res)
+            return res
+
+        ex.call = call  # type: ignore[method-assign]
+        return ex
+
+    def _mcp_executor(self) -> Any:
+        from bt_pour.bt.executor import McpExecutor
+
+        scene_file = self.scene_file
+        if scene_file is None:  # the server needs a file: write this scene's description to one
+            tmp = Path(tempfile.mkdtemp(prefix="bt_pour-")) / "scene.yaml"
+            tmp.write_text(yaml.safe_dump(self.scene.description.model_dump(mode="json", by_alias=True)))
+            scene_file = tmp
+        args = ["--scene", str(Path(scene_file).resolve())]
+        if self.audit_path is not None:
+            args += ["--audit-log", str(self.audit_path)]
+        return McpExecutor(args)
+
+    def _running(self, active: Any) -> Any:
+        engine = self
+
+        class _Active:
+            def __enter__(self) -> None:
+                with engine._lock:
+                    engine._active = active
+
+            def __exit__(self, *exc: Any) -> None:
+                with engine._lock:
+                    engine._active = None
+
+        return _Active()
+
+    def _resolver_label(self) -> str:
+        if self.resolver_name == "offline":
+            return "offline resolver (rule-based; stands in for a language model)"
+        return f"{self.resolver_name} resolver"
+
+    def _finish(self, result: RunResult, t0: float, resolution: Resolution | None = None) -> RunResult:
+        rt = self.runtime
+        result.motion_duration_s = rt.motion_duration_s - self._motion_before
+        result.holding = rt.scene.held.object_id if rt.scene.held else None
+        result.audit_log = str(self.audit_path) if self.audit_path else None
+        result.wall_time_s = time.perf_counter() - t0
+        if resolution is not None:
+            result.resolution = resolution.decision
+            result.questions = resolution.questions
+        self._emit("finished", **result.as_dict())
+        return result
+
+    # -- control ----------------------------------------------------------------------------------
+    def stop(self) -> None:
+        """Stop now, from any thread: the running call is cancelled, no further step starts, the arm halts."""
+        with self._lock:
+            active = self._active
+        if isinstance(active, TreeRun):
+            active.interrupt("stopped on request")
+        elif active is not None:
+            active.stop()
+        else:
+            self.runtime.call("stop", {}, session="engine")
+
+    def executed_trajectory(self) -> Any:
+        """Everything the backend executed so far, as one trajectory (for viewers and reports)."""
+        return self.runtime.executed_trajectory()
+
+    def close(self) -> None:
+        """Stop anything running and close the audit log."""
+        self.stop()
+        if self.runtime.audit is not None:
+            self.runtime.audit.close()
+
+    def __enter__(self) -> Engine:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()

@@ -1,0 +1,174 @@
+"""From an instruction to a settled task: the resolver's decision, then the clarification subtree if it asks.
+
+One flow for every entry point (the Engine, the `resolve_instruction` MCP tool): a clear
+instruction binds the slots at once; an ambiguous one runs `trees/clarify.yaml` (read-only tools
+and questions to the person); a refusal or an unanswered question ends with a structured failure,
+and nothing moves. Every decision is audited as a resolver record.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from bt_pour.bt.blackboard import TaskBlackboard, TaskState
+from bt_pour.bt.clarify import Clarify as ClarifyLeaf
+from bt_pour.bt.executor import InProcessExecutor
+from bt_pour.bt.loader import TreeLoader
+from bt_pour.bt.runner import run_tree
+from bt_pour.protocol.runtime import ToolRuntime
+from bt_pour.resources import data_file
+from bt_pour.semantic.clarification import ModelClarifier, OfflineClarifier, ReadOnlySession
+from bt_pour.semantic.decisions import Clarify, TaskDecision, Unsupported
+
+AskUser = Callable[[str, list[str]], str | None]
+RESOLVERS = ("offline", "claude")
+
+
+@dataclass
+class Resolution:
+    """What an instruction came to: the task (slots), or the failure that stopped it, and the questions asked."""
+
+    decision: dict[str, Any]
+    task: TaskState | None = None
+    failure: dict[str, Any] | None = None
+    questions: list[dict[str, Any]] = field(default_factory=list)
+    resolver: str = "offline"
+
+    @property
+    def ok(self) -> bool:
+        """Whether the task is settled."""
+        return self.task is not None
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain data."""
+        out: dict[str, Any] = {"decision": self.decision, "questions": self.questions, "resolver": self.resolver}
+        if self.failure is not None:
+            out["failure"] = self.failure
+        return out
+
+
+def make_resolver(
+    name: str = "offline",
+    viewpoint: str = "robot",
+    model: str | None = None,
+    record: Callable[[dict[str, Any]], None] | None = None,
+) -> Any:
+    """The resolver asked for: offline (the embedded default) or Claude through the anthropic SDK."""
+    if name == "claude":
+        import os
+
+        from bt_pour.semantic.claude import DEFAULT_MODEL, ClaudeResolver, ResolverFailure
+
+        if not os.environ.get("ANTHROPIC_API_KEY"):
+
+            class _NoKey:
+                """Stands where Claude would: every decision is the missing-key failure."""
+
+                def resolve(self, *_: Any) -> ResolverFailure:
+                    return ResolverFailure("PreconditionFailed", "--resolver claude needs ANTHROPIC_API_KEY")
+
+            return _NoKey()
+        return ClaudeResolver(model=model or DEFAULT_MODEL, record=record)
+    if name != "offline":
+        raise ValueError(f"unknown resolver {name!r} (known: {', '.join(RESOLVERS)})")
+    from bt_pour.semantic.offline import OfflineResolver
+
+    return OfflineResolver(viewpoint=viewpoint)
+
+
+def uniform(decision: dict[str, Any]) -> dict[str, Any]:
+    """A decision in the one documented shape: `unsupported` has `reason`; `clarify` has `question` and `candidates`."""
+    kind = decision.get("kind")
+    if kind == "unsupported":
+        return {"kind": kind, "reason": decision.get("reason") or decision.get("message") or "not supported"}
+    if kind == "clarify":
+        return {
+            **decision,
+            "question": decision.get("question") or decision.get("message") or "which one do you mean?",
+            "candidates": list(decision.get("candidates") or []),
+        }
+    return decision
+
+
+def resolve_task(
+    resolver: Any,
+    runtime: ToolRuntime,
+    text: str,
+    ask: AskUser | None = None,
+    max_questions: int = 2,
+    label: str = "offline",
+) -> Resolution:
+    """Resolve, clarify when asked to (if someone can answer), audit; never moves anything."""
+    audit = runtime.audit
+    decision = resolver.resolve(text, runtime.scene)
+    if not isinstance(decision, TaskDecision | Clarify | Unsupported):  # a ResolverFailure
+        failure = {"code": decision.code, "stage": f"resolver ({label})", "message": decision.message}
+        out = Resolution(decision.as_dict(), failure=failure, resolver=label)
+        _record(audit, text, out)
+        return out
+    if isinstance(decision, TaskDecision):
+        out = Resolution(decision.as_dict(), task=decision.task, resolver=label)
+    elif isinstance(decision, Unsupported):
+        failure = {"code": "PreconditionFailed", "stage": "resolver", "message": f"unsupported: {decision.reason}"}
+        out = Resolution(uniform(decision.as_dict()), failure=failure, resolver=label)
+    elif ask is None or max_questions <= 0:
+        failure = {
+            "code": "Ambiguous",
+            "stage": "resolver",
+            "message": decision.question,
+            "evidence": {"candidates": decision.candidates},
+        }
+        out = Resolution(uniform(decision.as_dict()), failure=failure, resolver=label)
+    else:
+        out = _clarify(resolver, runtime, text, decision, ask, max_questions, label)
+    _record(audit, text, out)
+    return out
+
+
+def _clarify(
+    resolver: Any, runtime: ToolRuntime, text: str, pending: Clarify, ask: AskUser, max_questions: int, label: str
+) -> Resolution:
+    """Run the clarification subtree: read-only tools and questions until the slots are bound, or give up."""
+    session = ReadOnlySession(runtime)
+    if hasattr(resolver, "answer"):  # the resolver carries its own conversation on
+        clarifier: OfflineClarifier = OfflineClarifier(resolver, session, lambda: runtime.scene, pending, ask)
+    else:
+        clarifier = ModelClarifier(resolver, session, lambda: runtime.scene, pending, ask, text)
+    board = TaskBlackboard(lambda: set(runtime.scene.objects))
+    loader = TreeLoader(runtime.registry, None, clarifier=clarifier, board=board)
+    tree = loader.load(data_file("trees", "clarify.yaml"))
+    for node in tree.root.iterate():
+        if isinstance(node, ClarifyLeaf):
+            node.max_questions = max_questions
+    summary = run_tree(tree, InProcessExecutor(runtime, session="clarify"))
+    questions = list(clarifier.transcript)
+    task = board.read() if summary.ok else None
+    board.clear()
+    if task is not None:
+        return Resolution(TaskDecision(task).as_dict(), task=task, questions=questions, resolver=label)
+    failure = summary.failure or {"code": "Ambiguous", "stage": "clarification", "message": "unresolved"}
+    if failure.get("code") == "Ambiguous":
+        cands = (failure.get("evidence") or {}).get("candidates") or pending.candidates
+        decision = {"kind": "clarify", "question": failure.get("message") or pending.question, "candidates": cands}
+    else:
+        decision = {"kind": "unsupported", "reason": str(failure.get("message", "")).removeprefix("unsupported: ")}
+    return Resolution(uniform(decision), failure=failure, questions=questions, resolver=label)
+
+
+def _record(audit: Any, text: str, res: Resolution) -> None:
+    if audit is None:
+        return
+    audit.append(
+        {
+            "type": "resolver",
+            "session": "resolver",
+            "tool": "resolve",
+            "resolver": res.resolver,
+            "arguments": {"instruction": text[:2000]},
+            "result": res.decision.get("kind") if res.ok or res.failure is None else res.failure.get("code"),
+            "decision": res.decision,
+            "questions": res.questions,
+        }
+    )
