@@ -130,6 +130,9 @@ class Engine:
             self.audit_path = Path(audit_log)
         audit = AuditLog(self.audit_path) if self.audit_path is not None else None
         self.backend = backend if isinstance(backend, Backend) else make_backend(backend, **(backend_options or {}))
+        connect = getattr(self.backend, "connect", None)
+        if callable(connect) and getattr(self.backend, "api", True) is None:
+            connect()  # a real device: fail now (FailureError), before anything is resolved or planned
         robot = default_robot()
         limits = TimingLimits.for_robot(robot.velocity_limit, velocity_scaling=velocity_scaling)
         self.faults = FaultInjector(dict(faults)) if faults else None
@@ -532,8 +535,11 @@ class Engine:
         return self.runtime.executed_trajectory()
 
     def close(self) -> None:
-        """Stop anything running and close the audit log."""
-        self.stop()
+        """Stop anything still running and close the audit log."""
+        with self._lock:
+            running = self._active is not None
+        if running:
+            self.stop()
         if self.runtime.audit is not None:
             self.runtime.audit.close()
 

@@ -14,7 +14,6 @@ from bt_pour.backends.kinematic import KinematicBackend
 from bt_pour.bt.blackboard import TaskBlackboard, TaskState
 from bt_pour.bt.executor import InProcessExecutor
 from bt_pour.bt.loader import TreeError, TreeLoader
-from bt_pour.bt.runner import run_tree
 from bt_pour.engine import Engine
 from bt_pour.failures import FailureError
 from bt_pour.protocol.runtime import ToolRuntime
@@ -182,7 +181,11 @@ def test_skill_classes_are_keyed_by_manifest_content(tmp_path):
         ("name: x\nroot:\n  skill: pick\n  args: {}\n", 3, "needs 'object'"),
         ("name: x\nroot:\n  skill: pick\n  args: {object: cup_A, joint: 2}\n", 3, "no parameter 'joint'"),
         ("name: x\nroot:\n  dance: []\n", 3, "unknown node kind 'dance'"),
-        ("name: x\nroot:\n  retry: {skill: pick, args: {object: cup_A}}\n  atempts: 7\n", 3, "unknown option 'atempts'"),
+        (
+            "name: x\nroot:\n  retry: {skill: pick, args: {object: cup_A}}\n  atempts: 7\n",
+            3,
+            "unknown option 'atempts'",
+        ),
         ("name: x\nroot:\n  retry: {skill: pick, args: {object: cup_A}}\n  attempts: 1e9\n", 3, "attempts must be"),
         ("name: x\nroot:\n  timeout: {skill: pick, args: {object: cup_A}}\n  seconds: .nan\n", 3, "seconds must be"),
         ("name: x\nroot: &a\n  sequence: [*a]\n", 3, "aliases are not allowed"),
@@ -259,7 +262,11 @@ def test_an_unknown_fault_stage_lists_the_valid_names(capsys, tmp_path):
     args = ["run", "--scene", "t1", "--source", "cup_A", "--target", "cup_B", "--json", "--inject-fault", "mvoe=1"]
     code, out, _ = cli(capsys, *args, "--audit-log", str(tmp_path / "a.jsonl"))
     doc = json.loads(out)
-    assert code == 1 and "mvoe" in doc["failure"]["message"] and "move_to_pour cup_B / transfer" in doc["failure"]["message"]
+    assert (
+        code == 1
+        and "mvoe" in doc["failure"]["message"]
+        and "move_to_pour cup_B / transfer" in doc["failure"]["message"]
+    )
     assert not doc.get("tool_calls")
 
 

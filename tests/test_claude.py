@@ -140,8 +140,9 @@ def test_cli_run_with_claude_failure_moves_nothing(tmp_path):
         )
     assert r.returncode == 1
     assert json.loads(r.stdout)["failure"]["stage"] == "resolver (claude)"
-    tools = {rec["tool"] for rec in read_log(tmp_path / "a.jsonl")}
-    assert tools <= {"claude", "resolve"}
+    records = read_log(tmp_path / "a.jsonl")
+    assert {rec["type"] for rec in records} <= {"scene", "resolver"}  # no tool call at all
+    assert {rec["tool"] for rec in records if rec["type"] == "resolver"} <= {"claude", "resolve"}
 
 
 def test_the_models_read_only_tools_go_through_a_read_only_session():

@@ -34,7 +34,15 @@ def test_plan_t1_json_and_trajectory_file(tmp_path: Path):
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
     assert doc["ok"] is True and doc["planning_time_s"] > 0
-    assert [s["tool"] for s in doc["steps"]] == ["pick", "move_to_pour", "pour", "place"]
+    # The steps are the canonical tree's nominal path, safe-pose moves included.
+    assert [s["tool"] for s in doc["steps"]] == [
+        "pick",
+        "go_to_safe_pose",
+        "move_to_pour",
+        "pour",
+        "go_to_safe_pose",
+        "place",
+    ]
     assert all("stage" in s and "result" in s for s in doc["stages"])
     traj = json.loads(out.read_text())
     assert traj["joint_names"] == [f"joint{i}" for i in range(1, 7)]

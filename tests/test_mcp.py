@@ -85,7 +85,7 @@ def test_stdio_t1_end_to_end_with_progress_and_structured_failures(tmp_path):
     assert codes == ["OutOfRange", "UnknownObject", "SchemaInvalid"]
     assert all(r.is_error for r in results[4:])
     assert any(m and m.startswith("planning") for m in seen) and any(m and m.startswith("executing") for m in seen)
-    records = read_log(log)
+    records = [r for r in read_log(log) if r.get("type") == "call"]
     assert [r["tool"] for r in records] == [c[0] for c in T1] + ["pour", "pick", "pick"]
 
 
@@ -214,7 +214,7 @@ def test_sigkill_mid_call_keeps_every_completed_record(tmp_path):
     finally:
         srv.proc.wait(10)
     assert srv.proc.returncode == -signal.SIGKILL
-    records = read_log(log)
+    records = [r for r in read_log(log) if r.get("type") == "call"]
     assert [r["tool"] for r in records] == ["get_scene", "find_objects"]
     assert all(line.endswith("}") for line in Path(log).read_text().splitlines())
 
@@ -257,7 +257,7 @@ def test_cancelling_a_call_stops_the_arm(tmp_path):
 
     scene = run_stdio(go, "--realtime", "1.0", "--audit-log", str(log))
     assert scene.structured_content["data"]["held"] is None
-    results = {r["tool"]: r["result"] for r in read_log(log)}
+    results = {r["tool"]: r["result"] for r in read_log(log) if r.get("type") == "call"}
     assert results["pick"] == "Cancelled"
 
 
@@ -312,5 +312,5 @@ def test_resolve_instruction_asks_the_user_through_elicitation(tmp_path):
     data = res.structured_content["data"]
     assert asked and "Which cup" in asked[0]
     assert data["decision"] == {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": True}
-    tools = [r["tool"] for r in read_log(tmp_path / "a.jsonl")]
+    tools = [r["tool"] for r in read_log(tmp_path / "a.jsonl") if r.get("type") == "call"]
     assert set(tools) <= {"resolve_instruction", "find_objects", "get_scene"}  # nothing actuating

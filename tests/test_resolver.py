@@ -105,9 +105,11 @@ def test_run_halts_when_still_ambiguous_and_nothing_moves(tmp_path):
     assert r.returncode == 1
     doc = json.loads(r.stdout)
     assert doc["failure"]["code"] == "Ambiguous" and doc["tool_calls"] == []
-    tools = [rec["tool"] for rec in read_log(log)]
-    assert tools[0] == "resolve" and "find_objects" in tools
-    assert set(tools) <= {"resolve", "clarify", "find_objects", "get_scene"}  # no actuating call at all
+    records = read_log(log)
+    assert records[0]["type"] == "scene"
+    calls = [rec["tool"] for rec in records if rec["type"] == "call"]
+    assert "find_objects" in calls and [r for r in records if r["type"] == "resolver"]
+    assert set(calls) <= {"find_objects", "get_scene"}  # no actuating call at all
 
 
 def test_the_clarification_session_cannot_actuate():

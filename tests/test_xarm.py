@@ -10,11 +10,28 @@ import pytest
 
 from bt_pour.backends.xarm import XArmBackend
 from bt_pour.motion.safe_pose import SAFE_Q
-from tests.conftest import load, run_cli
+from tests.conftest import cli, load
+
+
+class FakeClock:
+    """Simulated time: sleeping advances it; a blocking device call advances it too."""
+
+    def __init__(self) -> None:
+        self.t = 0.0
+
+    def now(self) -> float:
+        return self.t
+
+    def sleep(self, s: float) -> None:
+        self.t += max(0.0, s)
 
 
 class FakeXArmAPI:
-    """Records every call; can refuse to connect, return an error code, drop the link or sit elsewhere."""
+    """Records every call; can refuse to connect, return an error code, drop the link or sit elsewhere.
+
+    Like the real SDK, `set_gripper_position(wait=True)` blocks until the fingers arrive (here:
+    it advances the shared clock by `gripper_s`), while the arm holds still.
+    """
 
     def __init__(
         self,
@@ -25,7 +42,11 @@ class FakeXArmAPI:
         code: int = -8,
         disconnect_at: int | None = None,
         controller_error_at: int | None = None,
+        clock: FakeClock | None = None,
+        gripper_s: float = 0.8,
     ) -> None:
+        self.clock = clock or FakeClock()
+        self.gripper_s = gripper_s
         self.ip, self.q = ip, np.array(q0, float)
         self.refuse, self.fail_at, self.code = refuse, fail_at, code
         self.disconnect_at, self.controller_error_at = disconnect_at, controller_error_at
@@ -67,7 +88,7 @@ class FakeXArmAPI:
         k = self.streamed
         self.streamed += 1
         self.calls.append(("set_servo_angle_j",))
-        self.stream_times.append(time.perf_counter())
+        self.stream_times.append(self.clock.now())
         if self.disconnect_at is not None and k >= self.disconnect_at:
             self.connected = False
         if self.controller_error_at is not None and k == self.controller_error_at:
@@ -79,6 +100,9 @@ class FakeXArmAPI:
 
     def set_gripper_position(self, pos, wait=True):
         self.calls.append(("set_gripper_position", round(pos)))
+        self.gripper_at = self.streamed
+        if wait:
+            self.clock.sleep(self.gripper_s)
         return 0
 
 
@@ -92,7 +116,8 @@ def pick_plan(planner):
 
 def backend(**kw) -> tuple[XArmBackend, FakeXArmAPI]:
     fake = FakeXArmAPI("10.0.0.9", **kw)
-    return XArmBackend("10.0.0.9", api_factory=lambda ip: fake), fake
+    be = XArmBackend("10.0.0.9", api_factory=lambda ip: fake, clock=fake.clock.now, sleep=fake.clock.sleep)
+    return be, fake
 
 
 def test_call_order_rate_and_gripper(pick_plan):
@@ -107,8 +132,21 @@ def test_call_order_rate_and_gripper(pick_plan):
     assert fake.streamed == len(vt.trajectory.t)
     assert ("set_gripper_position", 700) in fake.calls  # closes to the cup's 70 mm
     gaps = np.diff(fake.stream_times)
-    # 100 Hz on average (individual gaps jitter with the machine; the schedule does not drift).
-    assert abs((fake.stream_times[-1] - fake.stream_times[0]) / (len(gaps)) - 0.01) < 0.003
+    k = fake.gripper_at  # the gap that spans the blocking gripper call
+    assert np.allclose(np.delete(gaps, k - 1), 0.01, atol=1e-9)  # exactly 100 Hz on the schedule
+    assert gaps[k - 1] >= fake.gripper_s
+
+
+def test_no_burst_after_a_blocking_gripper_call(pick_plan):
+    """After the fingers close the stream resumes one period later; it never catches up on missed samples."""
+    scene, vt = pick_plan
+    be, fake = backend(gripper_s=1.5)
+    assert be.run(vt, scene.copy()).ok
+    gaps = np.diff(fake.stream_times)
+    assert gaps.min() >= 0.01 - 1e-9, f"{int((gaps < 0.005).sum())} samples sent in a burst"
+    q = np.array(vt.trajectory.q)
+    speed = np.abs(np.diff(q, axis=0)) / gaps[:, None]
+    assert speed.max() <= np.abs(np.diff(q, axis=0)).max() / 0.01 + 1e-9  # never faster than verified
 
 
 @pytest.mark.parametrize(
@@ -153,9 +191,10 @@ def test_no_arm_is_a_fast_structured_failure():
     assert not res.ok and "cannot connect to the arm at 10.0.0.9" in res.failure.message
 
 
-def test_cli_run_with_no_arm_fails_within_seconds_without_a_traceback(tmp_path):
+def test_cli_run_with_no_arm_fails_within_seconds_without_a_traceback(tmp_path, capsys):
     t0 = time.perf_counter()
-    r = run_cli(
+    code, out, err = cli(
+        capsys,
         "run",
         "pour the water into the cup",
         "--scene",
@@ -167,10 +206,9 @@ def test_cli_run_with_no_arm_fails_within_seconds_without_a_traceback(tmp_path):
         "--json",
         "--audit-log",
         str(tmp_path / "a.jsonl"),
-        timeout=120,
     )
-    assert r.returncode == 1
-    doc = json.loads(r.stdout)
+    assert code == 1
+    doc = json.loads(out)
     assert doc["failure"]["code"] == "ExecutionFailed" and "127.0.0.1" in doc["failure"]["message"]
-    assert "Traceback" not in r.stderr
+    assert "Traceback" not in err
     assert time.perf_counter() - t0 < 60

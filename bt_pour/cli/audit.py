@@ -19,7 +19,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     show.set_defaults(func=run_show)
     rep = asub.add_parser("replay", help="re-run the calls on the kinematic backend; report differences")
     rep.add_argument("log")
-    rep.add_argument("--scene", required=True)
+    rep.add_argument("--scene", help="the scene to replay on (default: the one the log records)")
     rep.add_argument("--json", action="store_true")
     rep.set_defaults(func=run_replay)
 
@@ -36,7 +36,11 @@ def run_show(args: argparse.Namespace) -> int:
 
 def run_replay(args: argparse.Namespace) -> int:
     """Replay; exit 1 if any outcome differs."""
-    rows = replay(args.log, args.scene)
+    try:
+        rows = replay(args.log, args.scene)
+    except ValueError as exc:
+        print(str(exc))
+        return 1
     if args.json:
         print_json(rows)
     else:

@@ -14,10 +14,12 @@ from typing import Any
 
 import anyio
 import anyio.from_thread
+import anyio.lowlevel
 import anyio.to_thread
 import mcp_types as types
 from mcp.server.lowlevel import Server
 
+from bt_pour.cancel import CancelToken
 from bt_pour.protocol.contracts import input_schema, output_schema
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.protocol.runtime import ToolRuntime
@@ -52,11 +54,13 @@ def build_server(
 
     async def call_tool(ctx: Any, params: types.CallToolRequestParams) -> types.CallToolResult:
         name, arguments = params.name, params.arguments
+        # The loop's token lets any thread of this call (a tree's leaf thread too) reach the client.
+        loop = anyio.lowlevel.current_token()
         session = f"{session_name}:{ctx.session_id}" if getattr(ctx, "session_id", None) else session_name
 
         def progress(done: float, total: float | None, message: str) -> None:
             try:
-                anyio.from_thread.run(ctx.session.report_progress, done, total, message)
+                anyio.from_thread.run(ctx.session.report_progress, done, total, message, token=loop)
             except Exception:  # noqa: BLE001 - a client that went away must not break the motion
                 pass
 
@@ -72,7 +76,7 @@ def build_server(
                 f"{summary.get('verification', {}).get('min_manipulability')}. Execute?"
             )
             try:
-                res = anyio.from_thread.run(ctx.session.elicit_form, text, schema)
+                res = anyio.from_thread.run(ctx.session.elicit_form, text, schema, token=loop)
             except Exception:  # noqa: BLE001 - no back-channel or the client failed: do not move
                 return False
             return res.action == "accept" and bool((res.content or {}).get("approve"))
@@ -84,13 +88,16 @@ def build_server(
                 "required": ["answer"],
             }
             try:
-                res = anyio.from_thread.run(ctx.session.elicit_form, question, schema)
+                res = anyio.from_thread.run(ctx.session.elicit_form, question, schema, token=loop)
             except Exception:  # noqa: BLE001 - no back-channel: the question stays open
                 return None
             if res.action != "accept":
                 return None
             return str((res.content or {}).get("answer") or "") or None
 
+        # The call's own stop flag exists before its worker starts, so a cancellation that arrives
+        # at any moment (even before the worker has begun) is seen by every later phase of the call.
+        token = CancelToken()
         try:
             result = await anyio.to_thread.run_sync(
                 lambda: runtime.call(
@@ -101,12 +108,14 @@ def build_server(
                     progress=progress,
                     confirm=ask if confirm else None,
                     ask_user=ask_user,
+                    cancel=token,
                 ),
                 abandon_on_cancel=True,
             )
         except anyio.get_cancelled_exc_class():
             # The client cancelled: stop planning and the arm now; the worker then returns Cancelled
             # and writes its audit record.
+            token.cancel("cancelled by the client")
             runtime.call("stop", {}, session=session)
             raise
         text = json.dumps(result, default=str)

@@ -27,7 +27,9 @@ import meshcat.geometry as mg  # noqa: E402
 import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 
+from bt_pour.motion.safe_pose import SAFE_Q  # noqa: E402
 from bt_pour.motion.trajectory import Trajectory  # noqa: E402
+from bt_pour.outputs import write_text_atomic  # noqa: E402
 from bt_pour.robot.model import RobotModel  # noqa: E402
 from bt_pour.scene.collision import object_geometry  # noqa: E402
 from bt_pour.scene.planning_scene import PlanningScene  # noqa: E402
@@ -152,6 +154,14 @@ class SceneViewer:
             shape, fix = _shape(obj.geometry)
             self._fix[f"robot/{i}"] = fix
             self.vis[f"robot/{i}"].set_object(shape, mg.MeshLambertMaterial(color=ROBOT_COLOR))
+        self.show(SAFE_Q)  # never collapsed at the origin, also before an animation plays
+        self.frame_table()
+
+    def frame_table(self) -> None:
+        """Point the camera at the table's centre from across it, a little above (three.js frame: y up)."""
+        t = self.scene.description.table
+        self.vis["/Cameras/default"].set_transform(_translation(t.center[0], t.center[1], t.height + 0.15))
+        self.vis["/Cameras/default/rotated/<object>"].set_property("position", [1.1, 0.75, 0.55])
 
     def robot_transforms(self, q: np.ndarray) -> dict[str, np.ndarray]:
         """World transforms of every robot proxy at q."""
@@ -188,6 +198,7 @@ class SceneViewer:
                     if live.held is None or oid != live.held.object_id:
                         f[f"scene/objects/{oid}"].set_transform(st.pose.homogeneous)
         self.vis.set_animation(anim, play=False)
+        self.show(traj.q[0])  # the page opens at the first frame, not at an empty pose
         return anim
 
     def draw_failure(self, failure: dict[str, Any], q: np.ndarray | None = None) -> None:
@@ -218,10 +229,7 @@ class SceneViewer:
 
     def write_static_html(self, path: str | Path) -> Path:
         """A self-contained HTML page of the scene and its animation (no server needed to open it)."""
-        out = Path(path)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(self.vis.static_html())
-        return out
+        return write_text_atomic(path, self.vis.static_html())
 
     def close(self) -> None:
         """Stop the server."""
