@@ -32,7 +32,7 @@ from bt_pour.bt.executor import InProcessExecutor
 from bt_pour.bt.loader import BuildOptions, LoadedTree, TreeError, TreeLoader
 from bt_pour.bt.runner import TreeRun
 from bt_pour.bt.steps import Step, tree_steps
-from bt_pour.failures import Failure, FailureCode, FailureError, fail
+from bt_pour.failures import FailureCode, FailureError, fail
 from bt_pour.motion.context import FaultInjector
 from bt_pour.motion.timing import TimingLimits
 from bt_pour.planner import MotionPlanner, PlanOutcome
@@ -439,28 +439,17 @@ class Engine:
     def _feasibility(self, task: TaskState, tree: Path, mode: str, safe_pose: bool) -> dict[str, Any] | None:
         """Plan the whole task ahead (moving nothing): a target out of reach is found before the source is picked.
 
-        Only TargetUnreachable stops the run here, and only if it persists over the seeds a retry
-        would use; any other planning trouble is left to the tree's own recovery.
+        Only TargetUnreachable stops the run here (the closed-form IK finds every solution, so a
+        retry would not find one either); any other planning trouble is left to the tree's recovery.
         """
         if mode != "tree" or not task.pour:
             return None
-        failure: Failure | None = None
-        for k in range(3):
-            outcome = self.plan_with_seed(task, tree, safe_pose, self.seed + 101 * k)
-            if outcome.ok or outcome.failure is None or outcome.failure.code != FailureCode.TargetUnreachable:
-                return None
-            failure = outcome.failure
-        doc = failure.model_dump(mode="json")
+        outcome = self.plan(task, tree, safe_pose)
+        if outcome.ok or outcome.failure is None or outcome.failure.code != FailureCode.TargetUnreachable:
+            return None
+        doc = outcome.failure.model_dump(mode="json")
         doc["message"] = f"{doc['message']} (found while planning the whole task ahead; nothing moved)"
         return doc
-
-    def plan_with_seed(self, task: TaskState, tree: Path, safe_pose: bool, seed: int) -> PlanOutcome:
-        """`plan` with another seed."""
-        saved, self.seed = self.seed, seed
-        try:
-            return self.plan(task, tree, safe_pose)
-        finally:
-            self.seed = saved
 
     def _executor(self) -> InProcessExecutor:
         ex = InProcessExecutor(self.runtime, session="bt-run")

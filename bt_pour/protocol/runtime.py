@@ -8,8 +8,10 @@ if the scene revision still matches and the ticket has not expired.
 
 from __future__ import annotations
 
+import logging
 import threading
 import time
+import traceback
 import uuid
 from collections import deque
 from collections.abc import Callable
@@ -34,6 +36,7 @@ from bt_pour.scene.planning_scene import PlanningScene, builtin_scene_path
 from bt_pour.scene.summary import find, scene_facts
 from bt_pour.verify.verifier import VerifiedTrajectory
 
+log = logging.getLogger(__name__)
 Progress = Callable[[float, float | None, str], None]
 # The phases of an actuating call, in order; a stop is honoured at the start of each (see _enter).
 PHASES = ("validate", "plan", "verify", "confirm", "preflight", "execute")
@@ -131,10 +134,15 @@ class ToolRuntime:
         except FailureError as exc:
             result = self._failed(name, exc.failure)
         except Exception as exc:  # noqa: BLE001 - last line: a bug becomes a structured failure, not a traceback
+            detail = traceback.format_exc()
+            log.error("internal error in %s: %s\n%s", name, exc, detail)
+            record["traceback"] = detail[-4000:]
             result = self._failed(
                 name,
                 Failure(
-                    code=FailureCode.ExecutionFailed, stage="runtime", message=f"internal error ({type(exc).__name__})"
+                    code=FailureCode.ExecutionFailed,
+                    stage="runtime",
+                    message=f"internal error ({type(exc).__name__}: {str(exc)[:200]}); traceback in the audit log",
                 ),
             )
         result["scene_revision"] = str(self.scene.revision)

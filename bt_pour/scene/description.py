@@ -178,4 +178,5 @@ def load_scene_file(path: str | Path) -> SceneDescription:
         raise SceneError(str(path), where, f"valid YAML ({getattr(exc, 'problem', exc)})") from None
     if not isinstance(data, dict):
         raise SceneError(str(path), "<root>", "a mapping with name, table and objects")
+    data.setdefault("name", path.stem)  # a user's own scene may leave the name out
     return parse_scene(data, str(path))
