@@ -64,3 +64,28 @@ def cli(capsys, *args: str) -> tuple[int, str, str]:
         os.chdir(cwd)
     out, err = capsys.readouterr()
     return code, out, err
+
+
+def run_inproc(*args: str, env: dict | None = None, timeout: float | None = None):
+    """`bt-pour ARGS` in this process (main(argv)), with run_cli's result shape: returncode, stdout, stderr."""
+    import contextlib
+    import io
+    import os
+    import subprocess
+
+    from bt_pour.cli.main import main
+
+    out, err = io.StringIO(), io.StringIO()
+    saved_env, cwd = dict(os.environ), os.getcwd()
+    if env is not None:
+        os.environ.clear()
+        os.environ.update(env)
+    os.chdir(ROOT)
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            code = main(list(args))
+    finally:
+        os.chdir(cwd)
+        os.environ.clear()
+        os.environ.update(saved_env)
+    return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())

@@ -7,7 +7,7 @@ import pytest
 
 from bt_pour.semantic.claude import ClaudeResolver, ResolverFailure
 from bt_pour.semantic.decisions import Clarify, TaskDecision, Unsupported
-from tests.conftest import load, run_cli
+from tests.conftest import load, run_inproc
 from tests.fake_anthropic import FakeMessagesAPI, text_reply, tool_use
 
 
@@ -102,7 +102,7 @@ def test_cli_resolve_with_claude_against_the_fake_api():
 
     with FakeMessagesAPI([tool_use("bind_task", {"source": "cup_A", "target": "cup_B", "pour": True})]) as api:
         env = {**os.environ, "ANTHROPIC_API_KEY": "test-key", "ANTHROPIC_BASE_URL": api.url}
-        r = run_cli(
+        r = run_inproc(
             "resolve",
             "pour the water into the cup",
             "--scene",
@@ -125,7 +125,7 @@ def test_cli_run_with_claude_failure_moves_nothing(tmp_path):
 
     with FakeMessagesAPI([("status", 500)]) as api:
         env = {**os.environ, "ANTHROPIC_API_KEY": "test-key", "ANTHROPIC_BASE_URL": api.url}
-        r = run_cli(
+        r = run_inproc(
             "run",
             "pour the water into the cup",
             "--scene",

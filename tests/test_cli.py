@@ -8,11 +8,11 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import run_cli
+from tests.conftest import run_cli, run_inproc
 
 
 def bt_pour(*args: str) -> subprocess.CompletedProcess:
-    return run_cli(*args)
+    return run_inproc(*args)
 
 
 def test_plan_t1_json_and_trajectory_file(tmp_path: Path):
@@ -87,9 +87,10 @@ def test_plan_failures_exit_non_zero_with_the_structured_failure(args, code, whe
 
 
 def test_a_bad_scene_file_is_a_clear_error(tmp_path: Path):
+    """A true subprocess smoke test: exit code 1 and no traceback, as a user sees them."""
     bad = tmp_path / "bad.yaml"
     bad.write_text("name: x\nobjects:\n  - {id: c, class: cup, position: [0.4, 0.1], radius: 0.03}\n")
-    r = bt_pour("plan", "--scene", str(bad), "--source", "c", "--target", "c")
-    assert r.returncode != 0
+    r = run_cli("plan", "--scene", str(bad), "--source", "c", "--target", "c")
+    assert r.returncode == 1
     assert str(bad) in r.stdout + r.stderr and "objects[0]" in r.stdout + r.stderr
     assert "Traceback" not in r.stderr

@@ -265,6 +265,8 @@ INSPECTOR = ROOT / ".cache" / "inspector" / "node_modules" / ".bin" / "mcp-inspe
 
 
 def _inspector(*args: str) -> dict:
+    if not INSPECTOR.exists():
+        pytest.skip("the MCP Inspector CLI is not installed (scripts/setup.sh --test installs it with npm when it can)")
     r = subprocess.run([str(INSPECTOR), "--cli", *args], cwd=ROOT, capture_output=True, text=True, timeout=180)
     assert r.returncode == 0, r.stdout + r.stderr
     return json.loads(r.stdout[r.stdout.index("{") :])

@@ -147,6 +147,7 @@ def test_every_plan_has_a_stage_report(planner):
     assert all({"stage", "tried", "result", "time_s"} <= set(s) for s in out.stages)
 
 
+@pytest.mark.long
 @pytest.mark.parametrize("name", ["t1", "t2", "t3", "t4", "fruit"])
 def test_twenty_seeds_all_succeed(planner, name):
     failures = []

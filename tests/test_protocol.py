@@ -19,7 +19,7 @@ from bt_pour.protocol.contracts import DRAFT, arguments_model, input_schema, out
 from bt_pour.protocol.manifest import default_skill_dirs, load_manifests
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.validation import Validator
-from tests.conftest import load, run_cli
+from tests.conftest import load, run_inproc
 
 NAMES = {
     "setup_scene",
@@ -353,11 +353,11 @@ def test_audit_show_and_replay(tmp_path):
     rt.call("pick", {"object": "cup_A"})
     rt.call("pour", {"target": "cup_B", "tilt_deg": 500})
     rt.call("move_to_pour", {"target": "cup_B"})
-    r = run_cli("audit", "show", str(log), timeout=120)
+    r = run_inproc("audit", "show", str(log), timeout=120)
     assert r.returncode == 0 and "OutOfRange" in r.stdout and "move_to_pour" in r.stdout
-    r = run_cli("audit", "replay", str(log), "--scene", "scenes/t1.yaml", "--json", timeout=300)
+    r = run_inproc("audit", "replay", str(log), "--scene", "scenes/t1.yaml", "--json", timeout=300)
     rows = json.loads(r.stdout)
     assert r.returncode == 0 and [x["replayed"] for x in rows] == ["ok", "OutOfRange", "ok"]
     # On another scene the same calls come out differently, and replay says so.
-    r = run_cli("audit", "replay", str(log), "--scene", "scenes/fruit.yaml", "--json", timeout=300)
+    r = run_inproc("audit", "replay", str(log), "--scene", "scenes/fruit.yaml", "--json", timeout=300)
     assert r.returncode == 1 and json.loads(r.stdout)[0]["replayed"] == "UnknownObject"

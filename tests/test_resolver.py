@@ -11,7 +11,7 @@ import yaml
 from bt_pour.protocol.audit import read_log
 from bt_pour.semantic.decisions import Clarify, TaskDecision
 from bt_pour.semantic.offline import OfflineResolver
-from tests.conftest import ROOT, load, run_cli
+from tests.conftest import ROOT, load, run_inproc
 
 CASES = [
     (f.stem, c)
@@ -59,7 +59,7 @@ def test_user_viewpoint_mirrors_left_and_right():
 
 
 def _cli(*args: str) -> subprocess.CompletedProcess:
-    return run_cli(*args)
+    return run_inproc(*args)
 
 
 def test_resolve_cli_prints_only_the_decision():

@@ -5,8 +5,6 @@ from __future__ import annotations
 import argparse
 
 from bt_pour.cli.output import print_json
-from bt_pour.protocol.audit import read_log
-from bt_pour.protocol.replay import replay, table
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -26,6 +24,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run_show(args: argparse.Namespace) -> int:
     """Print the log."""
+    from bt_pour.protocol.audit import read_log
+    from bt_pour.protocol.replay import table
+
     records = read_log(args.log)
     if args.json:
         print_json(records)
@@ -36,6 +37,8 @@ def run_show(args: argparse.Namespace) -> int:
 
 def run_replay(args: argparse.Namespace) -> int:
     """Replay; exit 1 if any outcome differs."""
+    from bt_pour.protocol.replay import replay
+
     try:
         rows = replay(args.log, args.scene)
     except ValueError as exc:

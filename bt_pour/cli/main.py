@@ -11,6 +11,19 @@ import traceback
 from bt_pour.cli import audit, plan, report, resolve, run, serve
 
 log = logging.getLogger("bt_pour")
+# Top-level modules of the optional parts, and the extra that installs each.
+EXTRAS = {
+    "anthropic": "claude",
+    "meshcat": "viz",
+    "matplotlib": "viz",
+    "xarm": "xarm",
+    "mujoco": "physics",
+    "imageio": "physics",
+    "cv2": "perception",
+    "ultralytics": "yolo",
+    "pyrealsense2": "realsense",
+    "ray": "eval",
+}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -55,6 +68,16 @@ def main(argv: list[str] | None = None) -> int:
         print("interrupted", file=sys.stderr)
         return 130
     except Exception as exc:  # noqa: BLE001 - the last line of defence for the command line
+        extra = EXTRAS.get((exc.name or "").split(".")[0]) if isinstance(exc, ModuleNotFoundError) else None
+        if extra is not None:
+            msg = f"this needs bt_pour's optional part [{extra}] ({exc.name} is not installed): "
+            failure = {
+                "code": "PreconditionFailed",
+                "stage": "bt-pour",
+                "message": msg + f"pip install 'bt_pour[{extra}]'",
+            }
+            print(json.dumps({"ok": False, "failure": failure}))
+            return 1
         detail = traceback.format_exc()
         log.error("internal error in bt-pour %s: %s\n%s", args.command, exc, detail)
         path = _crash_log(detail)
