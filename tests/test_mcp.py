@@ -13,6 +13,7 @@ from pathlib import Path
 
 import anyio
 import httpx2
+import pytest
 from mcp.client.session import ClientSession
 from mcp.client.stdio import StdioServerParameters, stdio_client
 from mcp.client.streamable_http import streamable_http_client
