@@ -253,3 +253,14 @@ def test_the_wheel_installs_and_runs_outside_the_checkout(tmp_path):
     assert r.returncode == 0, r.stderr
     n_tools, ok = r.stdout.split()
     assert int(n_tools) == len(list((ROOT / "skills").glob("*.yaml"))) and ok == "True"
+
+
+def test_the_stage_report_keeps_each_stage_in_execution_order():
+    e = Engine(SCENES / "t2.yaml", audit_log=False)
+    task = e.task(["cup_A", "cup_C"], "bowl_T")
+    out = e.plan(task, safe_pose=False)
+    assert out.ok, out.failure
+    names = [s["stage"] for s in out.stages]
+    place = [n for n in names if n.startswith("place original spot") and "/" not in n]
+    assert place == ["place original spot", "place original spot (2)"]  # one line per source, not merged
+    assert names.index("pick cup_A") < names.index("place original spot") < names.index("pick cup_C")
