@@ -16,10 +16,10 @@ import numpy as np
 import pinocchio as pin
 from ompl import util as ou
 
+from bt_pour.engine import Engine
 from bt_pour.motion.connect import JointSpacePlanner
 from bt_pour.motion.context import PlanContext
 from bt_pour.motion.safe_pose import SAFE_Q
-from bt_pour.motion.tasks import canonical_steps
 from bt_pour.planner import MotionPlanner
 from bt_pour.robot.ik import IKSolver
 from bt_pour.robot.model import default_robot
@@ -97,6 +97,12 @@ def bench_rrt(robot, scene, n: int = 20) -> dict:
         times.append(res.time_s)
         ok += res.path is not None
     return {"median_ms": 1000 * statistics.median(times), "p90_ms": 1000 * pct(times, 90), "success": ok / n, "n": n}
+
+
+def canonical_steps(scene: PlanningScene, sources: list[str], target: str) -> list:
+    """The canonical pour's (template, arguments) steps, read off its tree."""
+    e = Engine(scene.copy(), audit_log=False, feasibility_check=False)
+    return e.template_steps(e.task(sources, target), safe_pose=False)
 
 
 def bench_task(robot, name: str, sources: list[str], target: str, seeds: int) -> dict:

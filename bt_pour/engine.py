@@ -264,26 +264,33 @@ class Engine:
         """The calls the task's tree makes when nothing fails (the one definition of the canonical task)."""
         return tree_steps(self.load_tree(self.tree_for(task, tree)), task, safe_pose=safe_pose)
 
-    def plan(self, task: TaskState, tree: str | Path | None = None, safe_pose: bool = True) -> PlanOutcome:
-        """Plan and verify the task's whole call list from here as one motion, moving nothing.
+    def template_steps(
+        self, task: TaskState, tree: str | Path | None = None, safe_pose: bool = True
+    ) -> list[tuple[str, dict[str, Any]]]:
+        """The task's calls as (stage template, validated arguments), for the planner.
 
-        Every step is validated like a tool call first (schema, range, references), so no entry
-        point can plan what the manifests forbid.
+        Every step is validated like a tool call (schema, range, references), so no entry point can
+        plan what the manifests forbid; FailureError names the step's field otherwise.
         """
-        steps = self.steps(task, tree, safe_pose)
         rt = self.runtime
         q = rt.backend.joint_state()
+        out: list[tuple[str, dict[str, Any]]] = []
+        for name, args in self.steps(task, tree, safe_pose):
+            call = rt.validator.validate(name, args, rt.scene, q, state_checks=False)
+            if call.manifest.template is None:
+                raise fail(FailureCode.PreconditionFailed, f"{name} is not a motion", field="steps")
+            out.append((call.manifest.template, call.arguments))
+        return out
+
+    def plan(self, task: TaskState, tree: str | Path | None = None, safe_pose: bool = True) -> PlanOutcome:
+        """Plan and verify the task's whole call list from here as one motion, moving nothing."""
+        rt = self.runtime
         t0 = time.perf_counter()
-        templated: list[Step] = []
         try:
-            for name, args in steps:
-                call = rt.validator.validate(name, args, rt.scene, q, state_checks=False)
-                if call.manifest.template is None:
-                    raise fail(FailureCode.PreconditionFailed, f"{name} is not a motion", field="steps")
-                templated.append((call.manifest.template, call.arguments))
+            steps = self.template_steps(task, tree, safe_pose)
         except FailureError as exc:
             return PlanOutcome(False, None, exc.failure, [], time.perf_counter() - t0)
-        return rt.planner.plan_sequence(templated, rt.scene, q, seed=self.seed)
+        return rt.planner.plan_sequence(steps, rt.scene, rt.backend.joint_state(), seed=self.seed)
 
     def check_faults(self, task: TaskState, tree: str | Path | None = None) -> None:
         """Refuse fault-injection patterns that match no stage of this task (ValueError listing the valid names)."""

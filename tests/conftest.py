@@ -89,3 +89,11 @@ def run_inproc(*args: str, env: dict | None = None, timeout: float | None = None
         os.environ.clear()
         os.environ.update(saved_env)
     return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
+
+
+def canonical_steps(scene: PlanningScene, sources: list[str], target: str, pour: bool = True) -> list:
+    """The canonical task's (template, arguments) steps for a scene, read off its tree (no safe-pose moves)."""
+    from bt_pour.engine import Engine
+
+    e = Engine(scene.copy(), audit_log=False, feasibility_check=False)
+    return e.template_steps(e.task(sources, target, pour), safe_pose=False)

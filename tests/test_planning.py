@@ -10,8 +10,7 @@ import pytest
 from bt_pour.failures import FailureCode, FailureError
 from bt_pour.motion.constraints import tilt_of
 from bt_pour.motion.safe_pose import SAFE_Q
-from bt_pour.motion.tasks import canonical_steps
-from tests.conftest import load
+from tests.conftest import canonical_steps, load
 
 TASKS = {
     "t1": (["cup_A"], "cup_B", True),

@@ -13,10 +13,9 @@ from hypothesis import strategies as st
 from bt_pour.backends.kinematic import KinematicBackend
 from bt_pour.failures import FailureCode, FailureError
 from bt_pour.motion.safe_pose import SAFE_Q
-from bt_pour.motion.tasks import canonical_steps
 from bt_pour.motion.trajectory import Trajectory
 from bt_pour.verify.verifier import VerifiedTrajectory
-from tests.conftest import load
+from tests.conftest import canonical_steps, load
 
 HYP = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 

@@ -11,8 +11,7 @@ import time
 import pytest
 
 from bt_pour.motion.safe_pose import SAFE_Q
-from bt_pour.motion.tasks import canonical_steps
-from tests.conftest import ROOT, load, run_inproc
+from tests.conftest import ROOT, canonical_steps, load, run_inproc
 
 
 def _commands(html: str) -> list[dict]:
