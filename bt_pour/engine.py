@@ -48,7 +48,8 @@ from bt_pour.semantic.sequencer import run_sequence
 from bt_pour.semantic.tool import install as install_resolve_instruction
 
 Listener = Callable[["EngineEvent"], None]
-MODES = ("tree", "no_task_graph", "baseline")
+MODES = ("tree", "no_task_graph", "fsm", "baseline")  # baseline: the scene's own scripted FSM
+FSM_LABEL = "fsm engine (scripted state machine; references bound by fixed rules, no resolver, no retry)"
 
 
 @dataclass(frozen=True)
@@ -250,12 +251,10 @@ class Engine:
         executor = options.pop("executor", None)
         return TreeLoader(self.runtime.registry, executor, BuildOptions(**options), board=board).load(path)
 
-    def tree_for(self, task: TaskState, tree: str | Path | None = None, baseline: bool = False) -> Path:
-        """The tree a task runs: the one asked for, the scene's scripted baseline, or the canonical one."""
+    def tree_for(self, task: TaskState, tree: str | Path | None = None) -> Path:
+        """The tree a task runs: the one asked for, or the canonical one."""
         if tree is not None:
             return Path(tree)
-        if baseline:
-            return data_file("trees", "baselines", f"{self.scene.description.name}.yaml")
         if not task.pour:
             return data_file("trees", "pick_place.yaml")
         return data_file("trees", "multi_pour.yaml" if len(task.sources) > 1 else "pour.yaml")
@@ -326,10 +325,15 @@ class Engine:
         via_mcp: bool = False,
         tilt_deg: float | None = None,
         duration_s: float | None = None,
+        fsm: str | Path | None = None,
+        fsm_params: dict[str, Any] | None = None,
     ) -> RunResult:
         """Run a task (or an instruction, resolved first) to the end; every outcome comes back as data.
 
         `tilt_deg` / `duration_s` override the task's pour parameters (checked like any slot).
+        `mode="fsm"` runs the state machine `fsm` (mode "baseline": the scene's own, trees/fsm/<scene>.yaml)
+        with its references bound by its fixed rules (`fsm_params` fill its `${...}` parameters); the
+        task and the resolver are not used.
         """
         t0 = time.perf_counter()
         self._motion_before = self.runtime.motion_duration_s
@@ -337,6 +341,8 @@ class Engine:
             raise ValueError(f"unknown mode {mode!r} (known: {', '.join(MODES)})")
         labels: dict[str, str] = {}
         resolution = None
+        if mode in ("fsm", "baseline"):
+            return self._run_fsm(fsm, fsm_params, mode, t0)
         if isinstance(task, str):
             resolution = self.resolve(task, answers, ask)
             labels["resolver"] = self._resolver_label()
@@ -354,8 +360,6 @@ class Engine:
                     t0,
                 )
             task = resolution.task
-        if mode == "baseline":
-            task = TaskState()
         overrides = {k: v for k, v in (("tilt_deg", tilt_deg), ("duration_s", duration_s)) if v is not None}
         if overrides:
             try:
@@ -364,7 +368,7 @@ class Engine:
                 failure = {"code": "OutOfRange", "field": "task", "message": str(exc).splitlines()[-1].strip()}
                 return self._finish(RunResult(False, failure, task, mode, labels=labels), t0)
         try:
-            tree_path = self.tree_for(task, tree, baseline=mode == "baseline")
+            tree_path = self.tree_for(task, tree)
             loaded = self.load_tree(tree_path)  # checks the file before anything moves
             steps = tree_steps(loaded, task, safe_pose=safe_pose)
         except TreeError as exc:
@@ -442,6 +446,32 @@ class Engine:
             if via_mcp:
                 executor.close()
         return self._finish(result, t0, resolution)
+
+    def fsm_for(self, fsm: str | Path | None = None) -> Path:
+        """The machine file to run: the one asked for, or the scene's scripted FSM (trees/fsm/<scene>.yaml)."""
+        return Path(fsm) if fsm is not None else data_file("trees", "fsm", f"{self.scene.description.name}.yaml")
+
+    def _run_fsm(self, fsm: str | Path | None, params: dict[str, Any] | None, mode: str, t0: float) -> RunResult:
+        from bt_pour.fsm.machine import FsmRun, bind_references, load_machine
+
+        labels = {"engine": FSM_LABEL}
+        path = self.fsm_for(fsm)
+        try:
+            spec = load_machine(path, self.runtime.registry)
+        except TreeError as exc:
+            failure = {"code": "SchemaInvalid", "stage": "fsm loader", "message": str(exc)}
+            return self._finish(RunResult(False, failure, None, mode, labels=labels), t0)
+        bindings = bind_references(spec, self.scene, params)
+        if "failure" in bindings:
+            return self._finish(RunResult(False, bindings["failure"], None, mode, tree=spec.name, labels=labels), t0)
+        executor = self._executor()
+        with self._running(executor):
+            out = FsmRun(spec, executor, bindings).run()
+        labels["bindings"] = ", ".join(f"{k}={v}" for k, v in bindings.items())
+        result = RunResult(out.ok, out.failure, None, mode, tree=spec.name, tool_calls=out.tool_calls,
+                           planning_time_s=out.planning_time_s, execution_time_s=out.execution_time_s,
+                           labels=labels)  # fmt: skip
+        return self._finish(result, t0)
 
     def _feasibility(self, task: TaskState, tree: Path, mode: str, safe_pose: bool) -> dict[str, Any] | None:
         """Plan the whole task ahead (moving nothing): a target out of reach is found before the source is picked.

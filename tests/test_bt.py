@@ -107,12 +107,11 @@ def test_a_tick_never_blocks_while_a_skill_runs():
 
 
 @pytest.mark.parametrize("scene", ["t1", "t2", "t3", "t4", "fruit", "default"])
-def test_the_scripted_baseline_runs_on_every_scene(scene):
-    e = engine(scene)
-    loaded = e.load_tree(e.tree_for(TaskState(), baseline=True))
-    assert not loaded.slots and not loaded.retries
-    res = e.run(TaskState(), mode="baseline")
+def test_the_scripted_fsm_baseline_runs_on_every_scene(scene):
+    res = engine(scene).run(TaskState(), mode="baseline")
     assert res.ok, res.failure
+    assert res.tree == f"fsm_{scene}" and res.retries_used == 0 and "fsm engine" in res.labels["engine"]
+    assert "go_to_safe_pose" not in [c["tool"] for c in res.tool_calls]
 
 
 def test_typed_blackboard_rejects_bad_writes_and_changes_nothing():

@@ -18,6 +18,7 @@ ORDER = [
     "backends",
     "protocol",
     "bt",
+    "fsm",
     "semantic",
     "engine",
     "viz",

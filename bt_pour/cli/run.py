@@ -22,7 +22,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tilt", type=float, help="pour tilt (deg)")
     p.add_argument("--duration", type=float, help="hold at full tilt (s)")
     p.add_argument("--tree", help="a tree file instead of the canonical one")
-    p.add_argument("--baseline", action="store_true", help="the scripted baseline tree of the scene")
+    p.add_argument("--engine", choices=["bt", "fsm"], default="bt", help="behaviour tree (default) or state machine")
+    p.add_argument("--fsm", help="state-machine file for --engine fsm (default: trees/fsm/<scene>.yaml)")
+    p.add_argument("--fsm-param", action="append", default=[], metavar="NAME=VALUE", help="fill ${NAME} in the FSM")
+    p.add_argument("--baseline", action="store_true", help="the scene's scripted FSM (same as --engine fsm)")
     p.add_argument(
         "--no-task-graph",
         action="store_true",
@@ -84,7 +87,8 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         return _report(args, failed_doc("SchemaInvalid", str(exc), field="arguments"))
     sources = args.source or []
-    if not args.instruction and not (sources and args.target) and not args.baseline:
+    fsm = args.baseline or args.engine == "fsm"
+    if not args.instruction and not (sources and args.target) and not fsm:
         return _report(args, failed_doc("Ambiguous", "give an instruction, or --source and --target", stage="resolver"))
     try:
         engine = Engine(
@@ -109,21 +113,22 @@ def run(args: argparse.Namespace) -> int:
         scene_at_start = engine.scene.copy()
         try:
             task: Any
-            if args.instruction and not (sources and args.target):
-                task = args.instruction
-            elif args.baseline:
+            if fsm:
                 from bt_pour.bt.blackboard import TaskState
 
                 task = TaskState()
+            elif args.instruction and not (sources and args.target):
+                task = args.instruction
             else:
                 task = engine.task(sources, args.target, not args.no_pour)
-            if not isinstance(task, str) and not args.baseline:
+            if not isinstance(task, str) and not fsm:
                 engine.check_faults(task, args.tree)
         except FailureError as exc:
             return _report(args, {"ok": False, "failure": exc.failure.model_dump(mode="json")})
         except ValueError as exc:
             return _report(args, failed_doc("SchemaInvalid", str(exc), field="--inject-fault"))
-        mode = "baseline" if args.baseline else ("no_task_graph" if args.no_task_graph else "tree")
+        mode = "fsm" if fsm else ("no_task_graph" if args.no_task_graph else "tree")
+        params = dict(p.partition("=")[::2] for p in args.fsm_param)
         ask = _terminal_prompt if (sys.stdin.isatty() and not args.json) else None
         result = engine.run(
             task,
@@ -136,6 +141,8 @@ def run(args: argparse.Namespace) -> int:
             retry=not args.no_retry,
             safe_pose=not args.no_safe_pose,
             via_mcp=args.via_mcp,
+            fsm=args.fsm,
+            fsm_params=params,
         )
         doc = result.as_dict()
         if args.viz or args.viz_html:
@@ -245,13 +252,20 @@ def _loader() -> Any:
 
 
 def run_validate(args: argparse.Namespace) -> int:
-    """Validate each file; print every problem; exit 1 if any is bad."""
-    from bt_pour.bt.loader import TreeError
+    """Validate each tree or state-machine file; print every problem; exit 1 if any is bad."""
+    from bt_pour.bt.loader import TreeError, read_yaml
+    from bt_pour.fsm.machine import load_machine
 
     bad = 0
+    loader = _loader()
     for f in args.files:
         try:
-            t = _loader().validate(f)
+            data = read_yaml(Path(f).resolve())
+            if isinstance(data, dict) and "states" in data:
+                m = load_machine(f, loader.registry)
+                print(f"{f}: ok (state machine {m.name}; {len(m.states)} states; binds {', '.join(m.bind)})")
+                continue
+            t = loader.validate(f)
             print(f"{f}: ok ({t.name}; slots {', '.join(sorted(t.slots)) or 'none'}; {len(t.leaves)} skill leaves)")
         except TreeError as exc:
             bad += 1

@@ -1,0 +1,280 @@
+"""The FSM task engine: a scripted finite-state machine of skills, read from YAML, run on the `transitions` library.
+
+A machine file (trees/fsm/*.yaml) names its states, each a skill call with literal arguments or
+references (`$source`) to objects bound once at the start by fixed rules — never by a resolver:
+
+    name: fsm_t1
+    bind:
+      source: {material: water}                       # find_objects filters; the first match ...
+      target: {object_class: cup, empty: true, side: right, select: nearest}
+    initial: pick
+    states:
+      pick:  {skill: pick, args: {object: $source}, next: move}
+      move:  {skill: move_to_pour, args: {target: $target}, next: pour}
+      pour:  {skill: pour, args: {target: $target, tilt_deg: 100, duration_s: 2}, next: place}
+      place: {skill: place, next: done}
+
+Rules may use `${name}` parameters given by the caller (e.g. the material of a T3 trial), with
+defaults under `params:`.
+`done` and `failed` are the terminal states; a failing skill goes to its `on_failure` state
+(default `failed`): no retry, no safe pose unless a state calls it. Files are validated like
+trees: unknown skills, options or references, literals outside the manifest's bounds and
+unreachable states are reported with file and line, every one of them.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from transitions import Machine
+
+from bt_pour.bt.loader import _LINE, TreeError, read_yaml
+from bt_pour.failures import FailureError
+from bt_pour.protocol.manifest import SkillManifest
+from bt_pour.protocol.validation import Validator
+from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.scene.summary import find
+
+TERMINAL = ("done", "failed")
+FILTERS = ("object_class", "color", "material", "empty", "side")
+SELECT = ("first", "nearest", "farthest", "leftmost", "rightmost")
+RULE_KEYS = {*FILTERS, "select", "all", "id"}
+STATE_KEYS = {"skill", "args", "next", "on_failure"}
+
+
+@dataclass
+class FsmState:
+    """One state: the skill it calls and where it goes on success and on failure."""
+
+    name: str
+    skill: str
+    args: dict[str, Any]
+    next: str
+    on_failure: str = "failed"
+
+
+@dataclass
+class FsmSpec:
+    """A validated machine file."""
+
+    name: str
+    description: str
+    bind: dict[str, dict[str, Any]]
+    initial: str
+    states: dict[str, FsmState]
+    path: Path | None = None
+    params: dict[str, Any] = field(default_factory=dict)  # defaults of the `${name}` parameters
+
+
+@dataclass
+class FsmResult:
+    """What a machine run did: the final state, the calls made, the bound references."""
+
+    ok: bool
+    final_state: str
+    failure: dict[str, Any] | None
+    bindings: dict[str, Any]
+    path: list[str] = field(default_factory=list)
+    tool_calls: list[dict[str, Any]] = field(default_factory=list)
+    planning_time_s: float = 0.0
+    execution_time_s: float = 0.0
+    wall_time_s: float = 0.0
+
+
+def load_machine(path: str | Path, registry: dict[str, SkillManifest]) -> FsmSpec:
+    """Read and validate a machine file against the skill manifests; TreeError lists every problem."""
+    p = Path(path).resolve()
+    data = read_yaml(p, "state-machine")
+    errors: list[TreeError] = []
+
+    def err(line: int | None, reason: str) -> None:
+        errors.append(TreeError(str(p), line, reason))
+
+    if not isinstance(data, dict) or "states" not in data:
+        raise TreeError(str(p), 1, "a state-machine file is a mapping with `name`, `bind`, `initial` and `states`")
+    for k in data:
+        if k not in ("name", "description", "params", "bind", "initial", "states", _LINE):
+            err(1, f"unknown top-level key {k!r} (allowed: name, description, params, bind, initial, states)")
+    params = {k: v for k, v in (data.get("params") or {}).items() if k != _LINE}
+    bind = data.get("bind") or {}
+    if not isinstance(bind, dict):
+        err(data.get(_LINE), "bind must be a mapping of reference -> rule")
+        bind = {}
+    rules: dict[str, dict[str, Any]] = {}
+    for ref, rule in bind.items():
+        if ref == _LINE:
+            continue
+        if isinstance(rule, str):
+            rule = {"id": rule}
+        if not isinstance(rule, dict):
+            err(bind.get(_LINE), f"bind.{ref}: a rule is an object id or a mapping of filters")
+            continue
+        extra = sorted(set(rule) - RULE_KEYS - {_LINE})
+        if extra:
+            err(rule.get(_LINE), f"bind.{ref}: unknown filter {extra[0]!r} (allowed: {', '.join(sorted(RULE_KEYS))})")
+        if rule.get("select", "first") not in SELECT:
+            err(rule.get(_LINE), f"bind.{ref}: select must be one of {', '.join(SELECT)}")
+        rules[ref] = {k: v for k, v in rule.items() if k != _LINE}
+    raw_states = data.get("states")
+    if not isinstance(raw_states, dict) or not [k for k in raw_states if k != _LINE]:
+        raise TreeError(str(p), data.get(_LINE), "states must be a non-empty mapping of name -> state")
+    names = [k for k in raw_states if k != _LINE]
+    states: dict[str, FsmState] = {}
+    validator = Validator(registry)
+    for name in names:
+        st = raw_states[name]
+        line = st.get(_LINE) if isinstance(st, dict) else raw_states.get(_LINE)
+        if name in TERMINAL:
+            err(line, f"{name!r} is a terminal state and cannot be defined")
+            continue
+        if not isinstance(st, dict) or "skill" not in st:
+            err(line, f"state {name}: needs `skill`")
+            continue
+        extra = sorted(str(k) for k in set(st) - STATE_KEYS - {_LINE})
+        if extra:
+            err(line, f"state {name}: unknown option {extra[0]!r} (allowed: {', '.join(sorted(STATE_KEYS))})")
+        m = registry.get(st["skill"])
+        if m is None:
+            err(line, f"state {name}: unknown skill {st['skill']!r} (known: {', '.join(sorted(registry))})")
+            continue
+        args = {k: v for k, v in (st.get("args") or {}).items() if k != _LINE}
+        literals = {}
+        for key, value in args.items():
+            if key not in m.parameters:
+                err(line, f"state {name}: skill {m.name} has no parameter {key!r}")
+            elif isinstance(value, str) and value.startswith("$"):
+                if value[1:] not in rules:
+                    err(line, f"state {name}: {key}: unbound reference {value!r} (bound: {', '.join(rules) or 'none'})")
+                elif m.parameters[key].type != "object_id":
+                    err(line, f"state {name}: {key}: a reference binds an object id, the parameter is a number")
+            else:
+                literals[key] = value
+        for key, spec in m.parameters.items():
+            if spec.required and key not in args:
+                err(line, f"state {name}: skill {m.name} needs {key!r}")
+        if literals:
+            try:
+                validator.check_fields(m.name, literals)
+            except FailureError as exc:
+                err(line, f"state {name}: skill {m.name}: {exc.failure.message}")
+        for edge in ("next", "on_failure"):
+            dest = st.get(edge, "failed" if edge == "on_failure" else None)
+            if dest is None:
+                err(line, f"state {name}: needs `next` (a state, or done)")
+            elif dest not in names and dest not in TERMINAL:
+                err(line, f"state {name}: {edge} {dest!r} is not a state (states: {', '.join([*names, *TERMINAL])})")
+        states[name] = FsmState(name, m.name, args, st.get("next", "done"), st.get("on_failure", "failed"))
+    initial = data.get("initial", names[0])
+    if initial not in states and not errors:
+        err(data.get(_LINE), f"initial state {initial!r} is not defined")
+    reachable, todo = set(), [initial]
+    while todo:
+        s = todo.pop()
+        if s in reachable or s not in states:
+            continue
+        reachable.add(s)
+        todo += [states[s].next, states[s].on_failure]
+    for s in states:
+        if s not in reachable:
+            err(raw_states[s].get(_LINE) if isinstance(raw_states[s], dict) else None, f"state {s} is unreachable")
+    if errors:
+        first, *rest = errors
+        raise TreeError(first.file, first.line, first.reason, rest)
+    name, desc = str(data.get("name", p.stem)), str(data.get("description", ""))
+    return FsmSpec(name, desc, rules, initial, states, p, params)
+
+
+def bind_references(
+    spec: FsmSpec, scene: PlanningScene, params: dict[str, Any] | None = None
+) -> dict[str, Any] | dict[str, dict]:
+    """Each reference's object id (a list for `all: true`) by its fixed rule; {"failure": ...} if one finds nothing."""
+    out: dict[str, Any] = {}
+    for ref, rule in spec.bind.items():
+        filled = {k: _param(v, {**spec.params, **(params or {})}) for k, v in rule.items()}
+        if "id" in filled:
+            ids = [filled["id"]] if filled["id"] in scene.objects else []
+        else:
+            matches = find(scene, **{k: filled[k] for k in FILTERS if k in filled and k != "side"})
+            if "side" in filled:
+                matches = [f for f in matches if f["side"] == filled["side"]]
+            matches = _ordered(matches, filled.get("select", "first"))
+            ids = [f["id"] for f in matches]
+        if not ids:
+            return {
+                "failure": {
+                    "code": "UnknownObject",
+                    "stage": f"fsm bind {ref}",
+                    "message": f"no object in the scene fits the rule for {ref} ({filled})",
+                }
+            }
+        out[ref] = ids if filled.get("all") else ids[0]
+    return out
+
+
+def _param(value: Any, params: dict[str, Any]) -> Any:
+    if isinstance(value, str) and value.startswith("${") and value.endswith("}"):
+        return params.get(value[2:-1])
+    return value
+
+
+def _ordered(matches: list[dict], select: str) -> list[dict]:
+    """Matches in a rule's order: scene order, by distance from the base, or by the robot's left/right (+y left)."""
+    if select == "nearest":
+        return sorted(matches, key=lambda f: f["distance_m"])
+    if select == "farthest":
+        return sorted(matches, key=lambda f: -f["distance_m"])
+    if select == "leftmost":
+        return sorted(matches, key=lambda f: -f["position_m"][1])
+    if select == "rightmost":
+        return sorted(matches, key=lambda f: f["position_m"][1])
+    return matches
+
+
+class FsmRun:
+    """One run of a machine: `transitions` keeps the state and the legal moves; each state calls its skill."""
+
+    def __init__(self, spec: FsmSpec, executor: Any, bindings: dict[str, Any]) -> None:
+        self.spec, self.executor, self.bindings = spec, executor, bindings
+        states = [*spec.states, *TERMINAL]
+        edges = [{"trigger": "succeed", "source": s.name, "dest": s.next} for s in spec.states.values()]
+        edges += [{"trigger": "fail", "source": s.name, "dest": s.on_failure} for s in spec.states.values()]
+        self.machine = Machine(
+            model=self, states=states, transitions=edges, initial=spec.initial, auto_transitions=False
+        )
+        self.state: str
+        self.failure: dict[str, Any] | None = None
+
+    def arguments(self, st: FsmState) -> dict[str, Any]:
+        """A state's call arguments with its references filled in."""
+        return {k: self.bindings[v[1:]] if isinstance(v, str) and v.startswith("$") else v for k, v in st.args.items()}
+
+    def run(self, max_steps: int = 200) -> FsmResult:
+        """Step until a terminal state (or the step bound, against a machine that loops on failure)."""
+        t0 = time.perf_counter()
+        visited = [self.state]
+        for _ in range(max_steps):
+            if self.state in TERMINAL:
+                break
+            st = self.spec.states[self.state]
+            res = self.executor.call(st.skill, self.arguments(st))
+            if res.get("ok"):
+                self.succeed()
+            else:
+                self.failure = {"skill": st.skill, "fsm_state": st.name, **(res.get("failure") or {})}
+                self.fail()
+            visited.append(self.state)
+        else:
+            self.failure = {"code": "Cancelled", "stage": "fsm", "message": f"no terminal state in {max_steps} steps"}
+        calls, plan_t, exec_t = [], 0.0, 0.0
+        for name, args, res in getattr(self.executor, "calls", []):
+            calls.append({"tool": name, "arguments": args, "ok": res.get("ok"),
+                          **({"failure": res["failure"]["code"]} if not res.get("ok") else {})})  # fmt: skip
+            plan_t += res.get("planning_time_s", 0.0) or 0.0
+            exec_t += res.get("execution_time_s", 0.0) or 0.0
+        ok = self.state == "done"
+        failure = None if ok else (self.failure or {"code": "ExecutionFailed", "stage": "fsm", "message": "failed"})
+        return FsmResult(ok, self.state, failure, self.bindings, visited, calls, plan_t, exec_t,
+                         time.perf_counter() - t0)  # fmt: skip

@@ -1,0 +1,13 @@
+# Scripted FSM for T4 (cluttered scene), authored for the nominal scene: the blue cup of water into the empty
+# white cup on the right. No retry, no safe pose.
+name: fsm_t4
+description: Pour the blue cup of water into the empty white cup on the right, then put it back.
+bind:
+  source: {object_class: cup, color: blue}
+  target: {object_class: cup, empty: true, side: right, select: farthest}
+initial: pick
+states:
+  pick:  {skill: pick, args: {object: $source}, next: move}
+  move:  {skill: move_to_pour, args: {target: $target}, next: pour}
+  pour:  {skill: pour, args: {target: $target, tilt_deg: 100, duration_s: 2}, next: place}
+  place: {skill: place, next: done}
