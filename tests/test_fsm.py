@@ -52,7 +52,7 @@ def test_malformed_machines_fail_with_file_line_and_reason(tmp_path, text, line,
 
 def test_references_are_bound_by_fixed_rules_not_by_language():
     spec = load_machine(ROOT / "trees" / "fsm" / "t2.yaml", REGISTRY)
-    assert bind_references(spec, load("t2")) == {"first": "cup_A", "second": "cup_C", "third": "cup_D",
+    assert bind_references(spec, load("t2")) == {"first": "cup_A", "second": "cup_D", "third": "cup_C",
                                                  "target": "bowl_T"}  # fmt: skip
     t3 = load_machine(ROOT / "trees" / "fsm" / "t3.yaml", REGISTRY)
     assert bind_references(t3, load("t3"))["source"] == "cup_beans"  # the file's default parameter

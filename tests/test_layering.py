@@ -22,6 +22,7 @@ ORDER = [
     "semantic",
     "engine",
     "viz",
+    "eval",
     "cli",
 ]
 PKG = Path(__file__).resolve().parents[1] / "bt_pour"

@@ -14,6 +14,7 @@ references (`$source`) to objects bound once at the start by fixed rules — nev
       pour:  {skill: pour, args: {target: $target, tilt_deg: 100, duration_s: 2}, next: place}
       place: {skill: place, next: done}
 
+A rule marked `optional: true` may find nothing; the states that use it are then skipped.
 Rules may use `${name}` parameters given by the caller (e.g. the material of a T3 trial), with
 defaults under `params:`.
 `done` and `failed` are the terminal states; a failing skill goes to its `on_failure` state
@@ -41,7 +42,7 @@ from bt_pour.scene.summary import find
 TERMINAL = ("done", "failed")
 FILTERS = ("object_class", "color", "material", "empty", "side")
 SELECT = ("first", "nearest", "farthest", "leftmost", "rightmost")
-RULE_KEYS = {*FILTERS, "select", "all", "id"}
+RULE_KEYS = {*FILTERS, "select", "all", "id", "optional"}
 STATE_KEYS = {"skill", "args", "next", "on_failure"}
 
 
@@ -190,8 +191,13 @@ def load_machine(path: str | Path, registry: dict[str, SkillManifest]) -> FsmSpe
 def bind_references(
     spec: FsmSpec, scene: PlanningScene, params: dict[str, Any] | None = None
 ) -> dict[str, Any] | dict[str, dict]:
-    """Each reference's object id (a list for `all: true`) by its fixed rule; {"failure": ...} if one finds nothing."""
+    """Each reference's object id (a list for `all: true`) by its fixed rule; {"failure": ...} if one finds nothing.
+
+    Rules are applied in file order and never bind an object an earlier rule already bound, so
+    `first`, `second`, `third` name different cups.
+    """
     out: dict[str, Any] = {}
+    taken: set[str] = set()
     for ref, rule in spec.bind.items():
         filled = {k: _param(v, {**spec.params, **(params or {})}) for k, v in rule.items()}
         if "id" in filled:
@@ -201,7 +207,10 @@ def bind_references(
             if "side" in filled:
                 matches = [f for f in matches if f["side"] == filled["side"]]
             matches = _ordered(matches, filled.get("select", "first"))
-            ids = [f["id"] for f in matches]
+            ids = [f["id"] for f in matches if f["id"] not in taken]
+        if not ids and filled.get("optional"):
+            out[ref] = None  # the states that use it are skipped
+            continue
         if not ids:
             return {
                 "failure": {
@@ -211,6 +220,7 @@ def bind_references(
                 }
             }
         out[ref] = ids if filled.get("all") else ids[0]
+        taken.update(ids if filled.get("all") else ids[:1])
     return out
 
 
@@ -259,6 +269,10 @@ class FsmRun:
             if self.state in TERMINAL:
                 break
             st = self.spec.states[self.state]
+            if any(isinstance(v, str) and v.startswith("$") and self.bindings[v[1:]] is None for v in st.args.values()):
+                self.succeed()  # an optional reference found nothing: this state has nothing to do
+                visited.append(self.state)
+                continue
             res = self.executor.call(st.skill, self.arguments(st))
             if res.get("ok"):
                 self.succeed()

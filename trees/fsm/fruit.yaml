@@ -1,8 +1,10 @@
-# Scripted FSM for the fruit task, authored for the nominal scene: the red fruit into the bowl. No retry, no safe pose.
+# Scripted FSM for the fruit task, authored for the nominal scene: the named fruit (parameter `fruit`) into the
+# bowl. No retry, no safe pose.
 name: fsm_fruit
-description: Put the red fruit into the bowl.
+description: Put the given fruit into the bowl.
+params: {fruit: apple}
 bind:
-  source: {object_class: fruit, color: red}
+  source: {object_class: fruit, id: "${fruit}"}
   target: {object_class: bowl}
 initial: pick
 states:

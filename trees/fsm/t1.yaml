@@ -1,10 +1,9 @@
-# Scripted FSM for T1 (single pour), authored for the nominal scene: the cup of water into the empty cup on the
-# right. References are bound once by fixed rules (never by the resolver); no retry, no safe pose.
+# Scripted FSM for T1 (single pour), authored for the nominal scene: the cup of liquid into the empty cup. References are bound once by fixed rules (never by the resolver); no retry, no safe pose.
 name: fsm_t1
-description: Pour the water-filled cup into the empty cup on the robot's right, then put it back.
+description: Pour the filled cup into the empty cup, then put it back.
 bind:
-  source: {material: water, select: nearest}
-  target: {object_class: cup, empty: true, side: right, select: nearest}
+  source: {object_class: cup, empty: false, select: nearest}
+  target: {object_class: cup, empty: true, select: nearest}
 initial: pick
 states:
   pick:  {skill: pick, args: {object: $source}, next: move}

@@ -1,11 +1,11 @@
-# Scripted FSM for T2 (multi-source pour), authored for the nominal scene: three filled cups into the bowl, left
-# to right as the robot sees them. Fixed rules bind each source; no retry, no safe pose.
+# Scripted FSM for T2 (multi-source pour), authored for the nominal scene: up to three filled cups into the bowl,
+# left to right as the robot sees them. Fixed rules bind each source; no retry, no safe pose.
 name: fsm_t2
-description: Pour the three filled cups into the bowl one after the other, each put back after its pour.
+description: Pour the (two or three) filled cups into the bowl one after the other, each put back after its pour.
 bind:
   first: {object_class: cup, empty: false, select: leftmost}
-  second: {object_class: cup, material: juice}
-  third: {object_class: cup, empty: false, select: rightmost}
+  second: {object_class: cup, empty: false, select: rightmost, optional: true}
+  third: {object_class: cup, empty: false, optional: true}
   target: {object_class: bowl, select: nearest}
 initial: pick_1
 states:

@@ -1,10 +1,10 @@
 # Scripted FSM for T4 (cluttered scene), authored for the nominal scene: the blue cup of water into the empty
-# white cup on the right. No retry, no safe pose.
+# white cup. No retry, no safe pose.
 name: fsm_t4
-description: Pour the blue cup of water into the empty white cup on the right, then put it back.
+description: Pour the blue cup of water into the empty white cup, then put it back.
 bind:
   source: {object_class: cup, color: blue}
-  target: {object_class: cup, empty: true, side: right, select: farthest}
+  target: {object_class: cup, color: white, empty: true, select: farthest}
 initial: pick
 states:
   pick:  {skill: pick, args: {object: $source}, next: move}

@@ -1,0 +1,42 @@
+"""Success rates with Wilson score intervals (the right interval for a few dozen Bernoulli trials)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+Z95 = 1.959963984540054
+
+
+@dataclass(frozen=True)
+class Rate:
+    """k successes of n, with the Wilson 95 % interval."""
+
+    k: int
+    n: int
+
+    @property
+    def p(self) -> float:
+        """The success fraction (0 for no trials)."""
+        return self.k / self.n if self.n else 0.0
+
+    @property
+    def interval(self) -> tuple[float, float]:
+        """Wilson score interval at 95 %."""
+        return wilson(self.k, self.n)
+
+    def text(self) -> str:
+        """`72.5 % [57.2, 83.9] (29/40)`."""
+        lo, hi = self.interval
+        return f"{100 * self.p:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}] ({self.k}/{self.n})"
+
+
+def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """Wilson score interval for k successes in n trials (0, 1 for n = 0)."""
+    if n <= 0:
+        return 0.0, 1.0
+    p = k / n
+    d = 1 + z * z / n
+    centre = (p + z * z / (2 * n)) / d
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return max(0.0, centre - half), min(1.0, centre + half)

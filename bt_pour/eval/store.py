@@ -1,0 +1,79 @@
+"""The trial log: one JSON line per finished trial, fsynced as it ends, so a killed run resumes and loses nothing."""
+
+from __future__ import annotations
+
+import json
+import os
+import threading
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+TrialKey = tuple[str, str, int]  # (task family, condition, seed)
+
+
+def key_of(record: dict[str, Any]) -> TrialKey:
+    """The identity of a trial record."""
+    return str(record["task"]), str(record["condition"]), int(record["seed"])
+
+
+class TrialLog:
+    """Append-only JSONL of trial records; a torn last line (a kill mid-write) is ignored and rewritten."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._lock = threading.Lock()
+        self._repair()
+        self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+
+    def _repair(self) -> None:
+        """Drop a torn last line so the next record starts on a line of its own."""
+        if not self.path.exists():
+            return
+        data = self.path.read_bytes()
+        if data and not data.endswith(b"\n"):
+            keep = data[: data.rfind(b"\n") + 1]
+            self.path.write_bytes(keep)
+
+    def records(self) -> list[dict[str, Any]]:
+        """Every complete record, in the order written."""
+        return read_trials(self.path)
+
+    def done(self) -> set[TrialKey]:
+        """The trials already recorded (what a resumed run skips)."""
+        return {key_of(r) for r in self.records()}
+
+    def append(self, record: dict[str, Any]) -> None:
+        """Write one record as one line with one write(), then fsync."""
+        line = (json.dumps(record, sort_keys=True, default=str) + "\n").encode()
+        with self._lock:
+            os.write(self._fd, line)
+            os.fsync(self._fd)
+
+    def close(self) -> None:
+        """Close the file."""
+        with self._lock:
+            if self._fd >= 0:
+                os.close(self._fd)
+                self._fd = -1
+
+
+def read_trials(path: str | Path) -> list[dict[str, Any]]:
+    """The complete records of a trial log; the last record of a trial key wins (none is counted twice)."""
+    p = Path(path)
+    if not p.exists():
+        return []
+    out: dict[TrialKey, dict[str, Any]] = {}
+    for line in p.read_text().splitlines():
+        try:
+            rec = json.loads(line)
+            out[key_of(rec)] = rec
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError):
+            continue
+    return list(out.values())
+
+
+def pending(keys: Iterable[TrialKey], done: set[TrialKey]) -> list[TrialKey]:
+    """The trials of a plan not yet recorded, in plan order."""
+    return [k for k in keys if k not in done]
