@@ -8,6 +8,7 @@ them where they stand. Both are found through `importlib.resources`; a missing f
 from __future__ import annotations
 
 from importlib.resources import files
+from importlib.util import find_spec
 from pathlib import Path
 from typing import Literal
 
@@ -26,10 +27,15 @@ def data_dir(kind: DataKind) -> Path:
     packaged = Path(str(files("bt_pour").joinpath("_data", kind)))
     if packaged.is_dir():
         return packaged
-    checkout = Path(str(files("bt_pour"))).parent / kind
-    if checkout.is_dir() and (checkout.parent / "pyproject.toml").is_file():
-        return checkout
-    raise MissingData(f"bt_pour's {kind}/ folder is not installed (looked in {packaged} and {checkout})")
+    # An editable install's package spans the checkout and site-packages (the compiled module).
+    spec = find_spec("bt_pour")
+    looked = [str(packaged)]
+    for location in (spec.submodule_search_locations or []) if spec else []:
+        checkout = Path(location).parent / kind
+        looked.append(str(checkout))
+        if checkout.is_dir() and (checkout.parent / "pyproject.toml").is_file():
+            return checkout
+    raise MissingData(f"bt_pour's {kind}/ folder is not installed (looked in {' and '.join(looked)})")
 
 
 def data_file(kind: DataKind, *parts: str) -> Path:

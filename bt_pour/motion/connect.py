@@ -1,6 +1,12 @@
-"""Connectors: collision-free joint-space paths with OMPL's RRTConnect, a pinocchio + coal validity
-checker and OMPL's path simplifier. `JointSpacePlanner` is the planner on its own, for any
-validity function (see `bt_pour.motion.standalone` for any URDF plus primitive obstacles)."""
+"""Connectors: collision-free joint-space paths with OMPL's RRTConnect, the compiled checker and
+OMPL's path simplifier. `JointSpacePlanner` is the planner on its own, for any validity function
+and, when given one, a motion check that proves whole edges (see `bt_pour.motion.standalone` for
+any URDF plus primitive obstacles).
+
+Every edge OMPL asks about (tree extensions, the straight-line try, every shortcut of the
+simplifier) goes to the motion check in one call; with the compiled checker that is a distance
+certificate, so a returned path is collision-free between its waypoints, not only at samples.
+"""
 
 from __future__ import annotations
 
@@ -21,18 +27,22 @@ from bt_pour.motion.path import PathPiece, PlanState, Solution
 from bt_pour.motion.stages import Connector
 
 ou.setLogLevel(ou.LOG_NONE)
-CHECKS_PER_SECOND = 25_000  # validity checks RRTConnect may spend per second of its nominal timeout
+# Work RRTConnect may spend per second of its nominal timeout: validity queries plus the checker's
+# distance evaluations, counted rather than timed so a loaded machine gets the same search.
+CHECKS_PER_SECOND = 150_000
 
 
 @dataclass
 class PlannerResult:
-    """Outcome of one query: waypoints (None on failure), status text, validity checks and time."""
+    """Outcome of one query: waypoints (None on failure), status, queries, work, wall and CPU time."""
 
     path: np.ndarray | None
     status: str
     checks: int
     time_s: float
     straight_line: bool = False
+    cpu_s: float = 0.0
+    work: int = 0
 
 
 def interpolate(path: np.ndarray, resolution: float) -> np.ndarray:
@@ -45,8 +55,27 @@ def interpolate(path: np.ndarray, resolution: float) -> np.ndarray:
     return np.array(out)
 
 
+class _EdgeValidator(ob.MotionValidator):
+    """OMPL motion validator that hands each edge to one call of the planner's motion check."""
+
+    def __init__(self, si: ob.SpaceInformation, planner: JointSpacePlanner) -> None:
+        super().__init__(si)
+        self.planner = planner
+
+    def checkMotion(self, s1: ob.State, s2: ob.State, *last_valid: object) -> bool:  # noqa: N802 - OMPL's name
+        """Whether the straight edge s1 -> s2 is valid."""
+        p = self.planner
+        dim = p.dim
+        return p.motion_valid(np.array([s1[i] for i in range(dim)]), np.array([s2[i] for i in range(dim)]))
+
+
 class JointSpacePlanner:
-    """RRTConnect between two configurations of a box-bounded space with a validity callback."""
+    """RRTConnect between two configurations of a box-bounded space with a validity callback.
+
+    `motion_valid` (a, b) -> bool proves a whole straight edge; without it edges are sampled
+    every `resolution`. `work` returns the effort spent so far (e.g. the checker's distance
+    evaluations), which with the validity queries makes up the search budget.
+    """
 
     def __init__(
         self,
@@ -57,8 +86,12 @@ class JointSpacePlanner:
         simplify_time: float = 0.05,
         range: float | None = 1.0,  # noqa: A002 - OMPL's name for the extension step
         window: float | None = math.pi,
+        motion_valid: Callable[[np.ndarray, np.ndarray], bool] | None = None,
+        work: Callable[[], int] | None = None,
     ) -> None:
         self.is_valid_q = is_valid
+        self.motion_valid_q = motion_valid
+        self.work = work
         self.lower = np.asarray(lower, dtype=float)
         self.upper = np.asarray(upper, dtype=float)
         self.dim = len(self.lower)
@@ -67,6 +100,7 @@ class JointSpacePlanner:
         self.range = range
         self.window = window
         self.checks = 0
+        self.edges = 0
 
     def bounds(self, start: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Sampling bounds: the limits, narrowed for joints that turn more than a revolution.
@@ -87,23 +121,47 @@ class JointSpacePlanner:
         return bool(self.is_valid_q(x))
 
     def motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
-        """Whether the straight segment a -> b is valid at the planner's resolution."""
+        """Whether the straight segment a -> b is valid: proven by the motion check, else sampled."""
+        self.edges += 1
+        if self.motion_valid_q is not None:
+            self.checks += 1
+            return bool(self.motion_valid_q(a, b))
         n = max(1, int(math.ceil(float(np.max(np.abs(b - a))) / self.resolution)))
         return all(self._valid(a + (b - a) * (k / n)) for k in range(1, n + 1))
+
+    def _result(
+        self, path: np.ndarray | None, status: str, t0: float, c0: float, work0: int, straight: bool = False
+    ) -> PlannerResult:
+        return PlannerResult(
+            path,
+            status,
+            self.checks,
+            time.perf_counter() - t0,
+            straight,
+            time.thread_time() - c0,
+            self.effort() - work0,
+        )
+
+    def effort(self) -> int:
+        """Work spent so far: validity queries plus the motion check's own evaluations."""
+        return self.checks + (self.work() if self.work is not None else 0)
 
     def plan(
         self, start: np.ndarray, goal: np.ndarray, timeout: float = 1.0, try_straight: bool = True
     ) -> PlannerResult:
         """A simplified collision-free polyline from start to goal (inclusive), or the reason there is none."""
         t0 = time.perf_counter()
+        c0 = time.thread_time()
         self.checks = 0
+        self.edges = 0
+        work0 = self.effort()
         start, goal = np.asarray(start, float), np.asarray(goal, float)
         if not self._valid(start):
-            return PlannerResult(None, "invalid start", self.checks, time.perf_counter() - t0)
+            return self._result(None, "invalid start", t0, c0, work0)
         if not self._valid(goal):
-            return PlannerResult(None, "invalid goal", self.checks, time.perf_counter() - t0)
+            return self._result(None, "invalid goal", t0, c0, work0)
         if try_straight and self.motion_valid(start, goal):
-            return PlannerResult(np.array([start, goal]), "straight line", self.checks, time.perf_counter() - t0, True)
+            return self._result(np.array([start, goal]), "straight line", t0, c0, work0, True)
 
         space = ob.RealVectorStateSpace(self.dim)
         bounds = ob.RealVectorBounds(self.dim)
@@ -114,8 +172,11 @@ class JointSpacePlanner:
         space.setBounds(bounds)
         si = ob.SpaceInformation(space)
         dim = self.dim
-        si.setStateValidityChecker(lambda s: self._valid(np.fromiter((s[i] for i in range(dim)), float, dim)))
+        si.setStateValidityChecker(lambda s: self._valid(np.array([s[i] for i in range(dim)])))
         si.setStateValidityCheckingResolution(self.resolution / space.getMaximumExtent())
+        validator = _EdgeValidator(si, self) if self.motion_valid_q is not None else None
+        if validator is not None:
+            si.setMotionValidator(validator)
         si.setup()
         s, g = space.allocState(), space.allocState()
         space.copyFromReals(s, start.tolist())
@@ -127,21 +188,21 @@ class JointSpacePlanner:
             planner.setRange(self.range)
         planner.setProblemDefinition(pdef)
         planner.setup()
-        # Stop on a budget of validity checks, not on the clock alone: the same query gets the same
-        # effort on a loaded machine (CHECKS_PER_SECOND is what this machine does unloaded); the
-        # clock only caps a pathological case.
-        budget = self.checks + int(timeout * CHECKS_PER_SECOND)
-        t_cap = time.perf_counter() + 4 * timeout
+        # Stop on a budget of work, not on the clock: the same query gets the same effort on a
+        # loaded machine (CHECKS_PER_SECOND is about what this machine does unloaded). This thread's
+        # CPU time only caps a pathological case; other processes' load does not count.
+        budget = work0 + int(timeout * CHECKS_PER_SECOND)
+        cpu_cap = c0 + 4 * timeout
         status = planner.solve(
-            ob.PlannerTerminationCondition(lambda: self.checks >= budget or time.perf_counter() >= t_cap)
+            ob.PlannerTerminationCondition(lambda: self.effort() >= budget or time.thread_time() >= cpu_cap)
         )
         if not pdef.hasExactSolution():
-            return PlannerResult(None, f"RRTConnect: {status.asString()}", self.checks, time.perf_counter() - t0)
+            return self._result(None, f"RRTConnect: {status.asString()}", t0, c0, work0)
         path = pdef.getSolutionPath()
         og.PathSimplifier(si).simplify(path, self.simplify_time)
         wps = np.array([[path.getState(i)[j] for j in range(dim)] for i in range(path.getStateCount())])
         wps[0], wps[-1] = start, goal
-        return PlannerResult(wps, "RRTConnect", self.checks, time.perf_counter() - t0)
+        return self._result(wps, "RRTConnect", t0, c0, work0)
 
 
 class JointConnector(Connector):
@@ -158,7 +219,15 @@ class JointConnector(Connector):
         if holds_container(a.scene):
             piece = self._connect_upright(a, b, ctx)
         else:
-            planner = JointSpacePlanner(ctx.validity(a.scene), robot.lower, robot.upper, s.connect_resolution)
+            world = ctx.world(a.scene)
+            planner = JointSpacePlanner(
+                world.is_valid,
+                robot.lower,
+                robot.upper,
+                s.connect_resolution,
+                motion_valid=world.motion_valid,
+                work=lambda: world.checker.evaluations,
+            )
             result = None
             for _ in range(s.connect_attempts):
                 result = planner.plan(a.q, b.q, s.connect_timeout)
@@ -185,11 +254,18 @@ class JointConnector(Connector):
         chart = UprightChart(ctx.ik, a.scene.held.tcp_to_object, math.copysign(1.0, a.q[4]))
         xa, xb = chart.encode(a.q), chart.encode(b.q)
         xb[3] = xa[3] + (xb[3] - xa[3] + math.pi) % (2 * math.pi) - math.pi
-        q_valid = ctx.validity(a.scene)
+        world = ctx.world(a.scene)
+        checker = chart.attach(world.checker)
+        step = s.connect_resolution / 2
 
         def valid(x: np.ndarray) -> bool:
-            q = chart.decode(x)
-            return q is not None and q_valid(q)
+            world.checks += 1
+            return checker.chart_valid(x)
+
+        def motion(x0: np.ndarray, x1: np.ndarray) -> bool:
+            # The chart edge decoded every half degree and the joint polyline through it proven free.
+            world.checks += 1
+            return checker.chart_motion_valid(x0, x1, step)
 
         robot = ctx.robot
         last = "no upright collision-free path"
@@ -200,19 +276,18 @@ class JointConnector(Connector):
             goal[3] += turn
             lo = np.concatenate([robot.lower[:3], [min(xa[3], goal[3]) - math.pi / 2]])
             hi = np.concatenate([robot.upper[:3], [max(xa[3], goal[3]) + math.pi / 2]])
-            planner = JointSpacePlanner(valid, lo, hi, resolution=s.connect_resolution / 2)
+            planner = JointSpacePlanner(
+                valid, lo, hi, resolution=step, motion_valid=motion, work=lambda: checker.evaluations
+            )
             result = planner.plan(xa, goal, s.connect_timeout)
             if result.path is None:
                 last = f"no upright collision-free path ({result.status})"
                 continue
-            dense = interpolate(result.path, s.connect_resolution)
-            qs = [a.q.copy()]
-            for x in dense[1:]:
-                q = chart.decode(x, qs[-1])
-                if q is None:
-                    break
-                qs.append(q)
-            else:
+            dense = interpolate(result.path, step)
+            decoded, ok = checker.chart_decode(np.ascontiguousarray(dense), a.q)
+            if all(ok):
+                qs = list(decoded)
+                qs[0] = a.q.copy()
                 # The goal may be reached with a multi-turn joint one revolution away from b.q:
                 # the same pose; the serial container shifts the rest of the plan to match.
                 turns = np.round((qs[-1] - b.q) / (2 * math.pi))
@@ -225,5 +300,6 @@ class JointConnector(Connector):
                     return PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
                 last = "upright path crosses a wrist joint limit"
                 continue
-            last = "upright path leaves the wrist's range"
+            else:
+                last = "upright path leaves the wrist's range"
         raise fail(FailureCode.PlanningFailed, last, stage=self.name)

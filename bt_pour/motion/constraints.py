@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
+from bt_pour._native import Checker
 from bt_pour.robot.ik import IKSolver
 from bt_pour.scene.planning_scene import PlanningScene
 
@@ -46,6 +47,13 @@ class UprightChart:
         self.r_tcp_obj = tcp_to_object.rotation.copy()
         self.branch = 1.0 if branch >= 0 else -1.0
         self.q5_limit = float(self.robot.upper[4])
+
+    def attach(self, checker: Checker) -> Checker:
+        """The compiled checker set up to decode and check this chart (wrist solved in compiled code)."""
+        checker.set_chart(
+            3, np.ascontiguousarray(self.ik.A), np.ascontiguousarray(self.r_tcp_obj), self.branch, self.q5_limit
+        )
+        return checker
 
     def encode(self, q: np.ndarray) -> np.ndarray:
         """Chart coordinates of a configuration (assumed upright)."""

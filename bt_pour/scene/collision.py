@@ -1,9 +1,11 @@
 """Collision checking of the robot against the planning scene with pinocchio + coal.
 
 One `CollisionWorld` is built per scene revision: the robot's proxies, the table, every standing
-object and the held object (attached to joint6), with the pairs that matter. Queries run
-pinocchio's forward kinematics and coal's broad-phase manager, which skips far-apart pairs
-before any narrow-phase test.
+object and the held object (attached to joint6), with the pairs that matter. Planning queries
+(states, straight edges, whole polylines) run in the compiled checker built from the same model
+(`bt_pour.scene.certified`): one call per query, edges proven free by distance bounds rather than
+sampled. pinocchio + coal's broad-phase manager stays the reference: it names colliding bodies,
+measures clearance, and the tests hold the two to each other.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import pinocchio as pin
 
 from bt_pour.robot.model import RobotModel
 from bt_pour.robot.urdf import FINGER_LINKS
+from bt_pour.scene.certified import native_checker
 from bt_pour.scene.description import SceneObject
 from bt_pour.scene.planning_scene import ObjectState, PlanningScene
 
@@ -45,6 +48,25 @@ def object_geometry(obj: ObjectState | SceneObject) -> tuple[coal.CollisionGeome
     else:
         shape = coal.Box(*map(float, spec.size))
     return shape, pin.SE3(np.eye(3), np.array([0.0, 0.0, h / 2 + SUPPORT_GAP]))
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """The compiled checker's verdict on a polyline.
+
+    `ok`: proven collision-free. Otherwise `u` is the path position (row index + fraction) where the
+    proof stopped, `pair` the collision pair, and `kind` 1 if that pair is within its margin there,
+    2 if the clearance was too small to prove anything (or the evaluation cap was hit).
+    `pair_min`/`pair_min_u`: each pair's smallest distance bound met along the path, and where.
+    """
+
+    ok: bool
+    u: float
+    pair: int
+    kind: int
+    evaluations: int
+    pair_min: np.ndarray
+    pair_min_u: np.ndarray
 
 
 class CollisionWorld:
@@ -116,17 +138,44 @@ class CollisionWorld:
             req.enable_contact = True
         self.data = model.createData()
         self.manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(model, gm, self.geom_data)
+        pairs = [(cp.first, cp.second) for cp in gm.collisionPairs]
+        margins = [self.geom_data.collisionRequests[k].security_margin for k in range(len(pairs))]
+        inf = np.full(model.nq, np.inf)
+        # Joint limits are not a collision: the checker here answers for geometry only.
+        self.checker = native_checker(model, gm, pairs, margins, lower=-inf, upper=inf)
         self.checks = 0
 
     # -- queries ----------------------------------------------------------------------------------
     def in_collision(self, q: np.ndarray) -> bool:
-        """Whether any checked pair collides at q (broad phase, stops at the first hit)."""
+        """Whether any checked pair is within its margin at q (compiled checker, stops at the first hit)."""
         self.checks += 1
-        return bool(pin.computeCollisions(self.robot.model, self.data, self.manager, q, True))
+        return not self.checker.valid(np.ascontiguousarray(q, dtype=float))
 
     def is_valid(self, q: np.ndarray) -> bool:
-        """Collision-free at q."""
-        return not self.in_collision(q)
+        """Collision-free at q (with this world's padding)."""
+        self.checks += 1
+        return self.checker.valid(np.ascontiguousarray(q, dtype=float))
+
+    def motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the straight joint-space segment a -> b is proven collision-free."""
+        self.checks += 1
+        return self.checker.motion_valid(np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float))
+
+    def certify(self, path: np.ndarray, min_gap: float = 1e-6, max_evaluations: int = 200_000) -> Certificate:
+        """Prove the polyline through the rows of `path` collision-free, or say where the proof fails."""
+        self.checks += 1
+        q = np.ascontiguousarray(path, dtype=float)
+        ok, u, pair, kind, evals, pmin, pu = self.checker.certify(q, min_gap, max_evaluations)
+        return Certificate(ok, float(u), int(pair), int(kind), int(evals), pmin, pu)
+
+    def in_collision_coal(self, q: np.ndarray) -> bool:
+        """The reference answer: coal's broad phase and narrow phase, stopping at the first hit."""
+        return bool(pin.computeCollisions(self.robot.model, self.data, self.manager, q, True))
+
+    def pair_bodies(self, k: int) -> Contact:
+        """The two bodies of collision pair k."""
+        cp = self.geom_model.collisionPairs[k]
+        return Contact(self.body[cp.first], self.body[cp.second])
 
     def contacts(self, q: np.ndarray) -> list[Contact]:
         """Every colliding pair at q, named by body."""
