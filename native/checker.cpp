@@ -17,6 +17,8 @@
 #include <nanobind/stl/vector.h>
 
 #include <cstdint>
+#include <queue>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -66,7 +68,37 @@ struct Geom {
 struct Pair {
   int a, b;
   double margin;
+  int row = 0;  // the pair's sweep row: joints moving a or b relative to each other
 };
+
+// An enclosing capsule of a shape (segment +-half along a local axis, radius), for cheap bounds.
+struct Hull {
+  int axis = 2;
+  double half = 0, radius = 0;
+};
+
+// Segment-segment distance (Ericson 5.1.9).
+inline double segment_distance(const V3& p1, const V3& q1, const V3& p2, const V3& q2) {
+  const V3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.norm2(), e = d2.norm2(), f = d2.dot(r);
+  double s, t;
+  if (a <= 1e-18 && e <= 1e-18) return r.norm();
+  if (a <= 1e-18) {
+    s = 0, t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-18) {
+      t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), den = a * e - b * b;
+      s = den > 1e-18 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+      else if (t > 1) t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+    }
+  }
+  return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
+}
 
 struct Chart {
   bool set = false;
@@ -117,7 +149,24 @@ class Checker {
       }
     }
     for (size_t p = 0; p < pairs.shape(0); ++p)
-      pairs_.push_back({static_cast<int>(pairs(p, 0)), static_cast<int>(pairs(p, 1)), margins(p)});
+      pairs_.push_back({static_cast<int>(pairs(p, 0)), static_cast<int>(pairs(p, 1)), margins(p), 0});
+    hulls_.resize(ng);
+    for (size_t g = 0; g < ng; ++g) {
+      const Shape& sh = geoms_[g].shape;
+      Hull& h = hulls_[g];
+      switch (sh.kind) {
+        case kCapsule: h.half = sh.b, h.radius = sh.radius; break;
+        case kCylinder: h.half = sh.b, h.radius = sh.a; break;
+        case kBox: {
+          const double e[3] = {sh.a, sh.b, sh.c};
+          h.axis = static_cast<int>(std::max_element(e, e + 3) - e);
+          h.half = e[h.axis];
+          h.radius = std::hypot(e[(h.axis + 1) % 3], e[(h.axis + 2) % 3]);
+          break;
+        }
+        default: h.half = 0, h.radius = sh.bound;
+      }
+    }
     nq_ = q_fixed.shape(0);
     q_.assign(q_fixed.data(), q_fixed.data() + nq_);
     for (size_t k = 0; k < active.shape(0); ++k) active_.push_back(static_cast<int>(active(k)));
@@ -128,11 +177,27 @@ class Checker {
     sweep_.assign(sweep.data(), sweep.data() + ng * na_);
     jpose_.resize(nj);
     gpose_.resize(ng);
-    moving_.resize(ng);
-    for (size_t g = 0; g < ng; ++g) {
-      double s = 0;
-      for (size_t j = 0; j < na_; ++j) s += sweep_[g * na_ + j];
-      moving_[g] = s > 0;
+    // Joints that carry both shapes of a pair move them rigidly together: only the others count.
+    auto chain = [&](int joint) {
+      std::vector<char> on(nj, 0);
+      for (int j = joint; j > 0; j = joints_[j].parent) on[j] = 1;
+      return on;
+    };
+    std::vector<int> active_of_joint(nj, -1);
+    for (size_t i = 1; i < nj; ++i)
+      for (size_t k = 0; k < na_; ++k)
+        if (active_[k] == joints_[i].q) active_of_joint[i] = static_cast<int>(k);
+    for (Pair& p : pairs_) {
+      const auto ca = chain(geoms_[p.a].joint), cb = chain(geoms_[p.b].joint);
+      std::vector<double> row(na_);
+      for (size_t k = 0; k < na_; ++k) row[k] = sweep_[p.a * na_ + k] + sweep_[p.b * na_ + k];
+      for (size_t i = 1; i < nj; ++i)
+        if (ca[i] && cb[i] && active_of_joint[i] >= 0) row[active_of_joint[i]] = 0;
+      int found = -1;
+      for (size_t r = 0; r < rows_.size(); ++r)
+        if (rows_[r] == row) found = static_cast<int>(r);
+      if (found < 0) found = static_cast<int>(rows_.size()), rows_.push_back(row);
+      p.row = found;
     }
   }
 
@@ -327,7 +392,8 @@ class Checker {
   size_t nq_ = 0, na_ = 0;
   std::vector<double> q_, lower_, upper_, sweep_;
   std::vector<Pose> jpose_, gpose_;
-  std::vector<char> moving_;
+  std::vector<std::vector<double>> rows_;
+  std::vector<Hull> hulls_;
   Chart chart_;
   int64_t evals_ = 0;
   double min_gap_ = kMinGap;
@@ -363,10 +429,29 @@ class Checker {
     for (size_t g = 0; g < geoms_.size(); ++g) gpose_[g] = jpose_[geoms_[g].joint] * geoms_[g].placement;
   }
 
-  // Bounding-sphere lower bound; cheap, valid, loose.
+  // A cheap valid lower bound: enclosing capsules, and a box's face planes against the other capsule.
   double sphere_lb(const Pair& p) const {
-    const Geom &A = geoms_[p.a], &B = geoms_[p.b];
-    return (gpose_[p.a].t - gpose_[p.b].t).norm() - A.shape.bound - B.shape.bound;
+    const Hull &ha = hulls_[p.a], &hb = hulls_[p.b];
+    const Pose &pa = gpose_[p.a], &pb = gpose_[p.b];
+    const V3 aa = pa.R.col(ha.axis) * ha.half, ab = pb.R.col(hb.axis) * hb.half;
+    const V3 a0 = pa.t - aa, a1 = pa.t + aa, b0 = pb.t - ab, b1 = pb.t + ab;
+    double lb = segment_distance(a0, a1, b0, b1) - ha.radius - hb.radius;
+    if (geoms_[p.a].shape.kind == kBox) lb = std::max(lb, box_face_lb(p.a, b0, b1, hb.radius));
+    if (geoms_[p.b].shape.kind == kBox) lb = std::max(lb, box_face_lb(p.b, a0, a1, ha.radius));
+    return lb;
+  }
+  // Separation of a capsule (segment s0-s1, radius r) from box g along the box's own axes.
+  double box_face_lb(int g, const V3& s0, const V3& s1, double r) const {
+    const Pose& P = gpose_[g];
+    const Shape& sh = geoms_[g].shape;
+    const V3 l0 = P.R.tmul(s0 - P.t), l1 = P.R.tmul(s1 - P.t);
+    const double h[3] = {sh.a, sh.b, sh.c}, x0[3] = {l0.x, l0.y, l0.z}, x1[3] = {l1.x, l1.y, l1.z};
+    double best = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      best = std::max(best, std::min(x0[k], x1[k]) - h[k]);
+      best = std::max(best, -h[k] - std::max(x0[k], x1[k]));
+    }
+    return best - r;
   }
   double exact_lb(const Pair& p) {
     ++evals_;
@@ -386,29 +471,31 @@ class Checker {
   Result certify_rows(const double* Q, size_t n, std::vector<double>* pmin, std::vector<double>* pu = nullptr) {
     Result res;
     const int64_t evals0 = evals_;
-    const size_t ng = geoms_.size();
-    // Cumulative sweep bound of every shape at every row.
-    std::vector<double> D(ng * n, 0.0);
+    const size_t nr = rows_.size();
+    // Cumulative sweep bound of every pair row at every path row.
+    std::vector<double> D(nr * n, 0.0);
+    std::vector<double> dq(na_);
     for (size_t k = 1; k < n; ++k) {
-      for (size_t g = 0; g < ng; ++g) {
+      for (size_t j = 0; j < na_; ++j) dq[j] = std::fabs(Q[k * na_ + j] - Q[(k - 1) * na_ + j]);
+      for (size_t r = 0; r < nr; ++r) {
         double s = 0;
-        if (moving_[g])
-          for (size_t j = 0; j < na_; ++j) s += std::fabs(Q[k * na_ + j] - Q[(k - 1) * na_ + j]) * sweep_[g * na_ + j];
-        D[g * n + k] = D[g * n + k - 1] + s;
+        const double* w = rows_[r].data();
+        for (size_t j = 0; j < na_; ++j) s += dq[j] * w[j];
+        D[r * n + k] = D[r * n + k - 1] + s;
       }
     }
     const double end = static_cast<double>(n - 1);
-    auto cum = [&](int g, double u) {  // the summed bound of shape g at path position u
+    auto cum = [&](int r, double u) {  // the summed bound of pair row r at path position u
       const size_t k = std::min(static_cast<size_t>(u), n - 1);
-      if (k >= n - 1) return D[g * n + n - 1];
+      if (k >= n - 1) return D[r * n + n - 1];
       const double f = u - k;
-      return D[g * n + k] + f * (D[g * n + k + 1] - D[g * n + k]);
+      return D[r * n + k] + f * (D[r * n + k + 1] - D[r * n + k]);
     };
     // First position past u where the pair's summed bound has grown by `budget`.
     auto horizon = [&](const Pair& p, double u, double budget) {
-      const double target = cum(p.a, u) + cum(p.b, u) + budget;
-      const int a = p.a, b = p.b;
-      auto at = [&](size_t k) { return D[a * n + k] + D[b * n + k]; };
+      const int r = p.row;
+      const double target = cum(r, u) + budget;
+      auto at = [&](size_t k) { return D[r * n + k]; };
       if (at(n - 1) <= target) return end + 1.0;  // proven to the end
       size_t lo = static_cast<size_t>(u), hi = n - 1;  // at(hi) > target
       while (hi - lo > 1) {
@@ -420,10 +507,19 @@ class Checker {
       const double f = c1 > c0 ? (target - c0) / (c1 - c0) : 0.0;
       return std::max(u, static_cast<double>(lo) + std::clamp(f, 0.0, 1.0));
     };
-    std::vector<double> until(pairs_.size(), -1.0);
+    // Pairs wait in a min-heap on the position where their proof runs out.
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> due;
+    for (size_t i = 0; i < pairs_.size(); ++i) due.push({0.0, static_cast<int>(i)});
     std::vector<double> x(na_);
-    double u = 0;
-    while (true) {
+    std::vector<int> batch;
+    int64_t steps = 0;
+    while (!due.empty() && due.top().first <= end) {
+      const double u = due.top().first;
+      if (++steps > 4 * max_evals_ || evals_ - evals0 > max_evals_) {
+        res.ok = false, res.u = u, res.kind = 2;
+        break;
+      }
       const size_t k = std::min(static_cast<size_t>(u), n - 1);
       const double f = u - k;
       for (size_t j = 0; j < na_; ++j) {
@@ -431,42 +527,32 @@ class Checker {
         x[j] = k + 1 < n ? q0 + f * (Q[(k + 1) * na_ + j] - q0) : q0;
       }
       fk(x.data());
-      double next = end + 1.0;
-      for (size_t i = 0; i < pairs_.size(); ++i) {
+      // Pairs due shortly after u are re-measured here too (early is still sound): one
+      // configuration serves many pairs.
+      const double window = u + 0.02 * end;
+      batch.clear();
+      while (!due.empty() && due.top().first <= window) batch.push_back(due.top().second), due.pop();
+      for (const int i : batch) {
         const Pair& p = pairs_[i];
-        if (until[i] <= u) {
-          // The cheap bound first: far pairs are often proven to the end by it alone.
-          double d = sphere_lb(p);
-          double h = d > p.margin + min_gap_ ? horizon(p, u, d - p.margin) : -1.0;
-          if (h <= end) {
-            const double e = exact_lb(p);
-            if (e > d) d = e, h = -1.0;
-            if (pmin && d < (*pmin)[i]) (*pmin)[i] = d, (*pu)[i] = u;
-            if (d <= p.margin) {
-              res.ok = false, res.u = u, res.pair = static_cast<int>(i), res.kind = 1;
-              res.evals = evals_ - evals0;
-              return res;
-            }
-            if (d - p.margin < min_gap_) {
-              res.ok = false, res.u = u, res.pair = static_cast<int>(i), res.kind = 2;
-              res.evals = evals_ - evals0;
-              return res;
-            }
-            if (h < 0) h = horizon(p, u, d - p.margin);
-          } else if (pmin && d < (*pmin)[i]) {
-            (*pmin)[i] = d, (*pu)[i] = u;
+        // The cheap bound first: far pairs are often proven to the end by it alone.
+        double d = sphere_lb(p);
+        double h = d > p.margin + min_gap_ ? horizon(p, u, d - p.margin) : -1.0;
+        // GJK only where the cheap bound proves too little: a short horizon or none.
+        if (h < 0 || (h <= end && h - u < 0.25 * (end - u))) {
+          const double e = exact_lb(p);
+          if (e > d) d = e, h = -1.0;
+          if (pmin && d < (*pmin)[i]) (*pmin)[i] = d, (*pu)[i] = u;
+          if (d <= p.margin || d - p.margin < min_gap_) {
+            res.ok = false, res.u = u, res.pair = i, res.kind = d <= p.margin ? 1 : 2;
+            res.evals = evals_ - evals0;
+            return res;
           }
-          // Guarantee progress: a horizon equal to u would re-measure the same point forever.
-          until[i] = h > u ? h : u + 1e-12;
+          if (h < 0) h = horizon(p, u, d - p.margin);
+        } else if (pmin && d < (*pmin)[i]) {
+          (*pmin)[i] = d, (*pu)[i] = u;
         }
-        next = std::min(next, until[i]);
+        if (h <= end) due.push({h > u ? h : std::nextafter(u, end + 1.0), i});
       }
-      if (next > end) break;
-      if (evals_ - evals0 > max_evals_) {
-        res.ok = false, res.u = u, res.kind = 2;
-        break;
-      }
-      u = next;
     }
     res.evals = evals_ - evals0;
     return res;
