@@ -1,8 +1,9 @@
-"""The verifier: replays a whole timed trajectory densely against the scene it was planned on.
+"""The verifier: checks a whole timed trajectory against the scene it was planned on.
 
 It rejects joint-limit, velocity and acceleration violations, discontinuities, any collision
-(world, self, held object), near-singular configurations and a held container tilted beyond a
-small bound outside pour stages. A passing trajectory comes back as a `VerifiedTrajectory`, signed
+(world, self, held object) anywhere along the motion (certified by distance bounds between
+samples, with python-fcl re-measuring the closest poses), near-singular configurations and a held
+container tilted beyond a small bound outside pour stages. A passing trajectory comes back as a `VerifiedTrajectory`, signed
 with this process's key and bound to the scene revision; nothing else can construct one.
 """
 
@@ -17,14 +18,14 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import pinocchio as pin
 
 from bt_pour.failures import Failure, FailureCode, FailureError
 from bt_pour.motion.timing import TimingLimits
 from bt_pour.motion.trajectory import Trajectory
 from bt_pour.robot.model import RobotModel
-from bt_pour.scene.collision import CollisionWorld
+from bt_pour.scene.collision import Certificate, CollisionWorld
 from bt_pour.scene.planning_scene import PlanningScene, SceneRevision
+from bt_pour.verify.crosscheck import Disagreement, FclCrossCheck
 
 _KEY = secrets.token_bytes(32)
 _TOKEN = object()
@@ -34,8 +35,8 @@ _TOKEN = object()
 class VerifierSettings:
     """How densely and how strictly to check."""
 
-    max_joint_step: float = math.radians(1.0)
-    max_tcp_step: float = 0.005
+    cross_check_poses: int = 4  # poses of least clearance per segment that python-fcl re-measures
+    cross_check_pairs: int = 6  # the closest pairs at each of those poses
     velocity_tolerance: float = 1.05
     acceleration_tolerance: float = 1.10
     min_manipulability: float = 1e-3
@@ -52,6 +53,7 @@ class VerificationReport:
     failures: list[Failure] = field(default_factory=list)
     samples: int = 0
     collision_checks: int = 0
+    cross_checked_poses: int = 0
     min_manipulability: float = math.inf
     max_tilt_outside_pour_deg: float = 0.0
     clearance_t: list[float] = field(default_factory=list)
@@ -63,6 +65,7 @@ class VerificationReport:
             "ok": self.ok,
             "samples": self.samples,
             "collision_checks": self.collision_checks,
+            "cross_checked_poses": self.cross_checked_poses,
             "min_manipulability": round(self.min_manipulability, 5) if math.isfinite(self.min_manipulability) else None,
             "max_tilt_outside_pour_deg": round(self.max_tilt_outside_pour_deg, 3),
             "min_clearance_m": round(min(self.clearance_m), 4) if self.clearance_m else None,
@@ -96,6 +99,12 @@ class VerifiedTrajectory:
     def is_authentic(self) -> bool:
         """Whether the samples and revision are exactly those the verifier signed."""
         return hmac.compare_digest(self.signature, self._sign()) and self.digest == self.trajectory.digest()
+
+
+def _at(q: np.ndarray, u: float) -> np.ndarray:
+    """The configuration at path position u (row index + fraction) of the polyline through q's rows."""
+    k = min(int(u), len(q) - 1)
+    return q[k] + (u - k) * (q[min(k + 1, len(q) - 1)] - q[k])
 
 
 class Verifier:
@@ -208,83 +217,152 @@ class Verifier:
     def _replay(
         self, traj: Trajectory, scene: PlanningScene, rep: VerificationReport, stage_at: Callable[[int], str]
     ) -> None:
-        """Collisions, singularity and tilt at densely spaced configurations, segment by segment."""
+        """Collisions (certified), singularity and tilt over the whole motion, segment by segment.
+
+        The motion between samples is the straight joint-space step the backends stream, so each
+        segment's samples form a polyline the compiled checker proves collision-free (distance
+        bounds, not sampling). Kinematics for tilt and manipulability is batched per segment.
+        python-fcl then re-measures the poses of least clearance (see `crosscheck`).
+        """
         s = self.settings
-        m, d, fid = self.robot.model, self.data, self.robot.tcp_frame
         live = scene.copy()
         segments = traj.segments or []
-        collided = singular = tilted = False
-        worlds: dict[Any, CollisionWorld] = {}
+        collided = singular = tilted = disagreed = False
+        worlds: dict[Any, tuple[CollisionWorld, FclCrossCheck]] = {}
+        tcp = self.robot.model.frames[self.robot.tcp_frame]
+        tcp_joint, tcp_local = tcp.parentJoint, np.ascontiguousarray(tcp.placement.homogeneous)
         for seg in segments:
             # The scene changes only at grasp/release events: one collision world per revision.
             key = live.revision
-            world = worlds.get(key)
-            if world is None:
-                world = worlds[key] = CollisionWorld(self.robot, live)
+            if key not in worlds:
+                w = CollisionWorld(self.robot, live)
+                worlds[key] = (w, FclCrossCheck(w))
+            world, twin = worlds[key]
+            q = np.ascontiguousarray(traj.q[seg.i0 : seg.i1 + 1])
+            t = traj.t[seg.i0 : seg.i1 + 1]
+            checker = world.checker
             container = live.held is not None and live.objects[live.held.object_id].spec.is_container
-            r_obj = live.held.tcp_to_object.rotation if live.held is not None else None
-            prev_q, prev_p = None, None
-            for k in range(seg.i0, seg.i1 + 1):
-                q = traj.q[k]
-                pin.forwardKinematics(m, d, q)
-                tcp = pin.updateFramePlacement(m, d, fid).copy()
-                if container and not seg.tilt_allowed:
-                    tilt = math.degrees(math.acos(max(-1.0, min(1.0, (tcp.rotation @ r_obj)[2, 2]))))
-                    rep.max_tilt_outside_pour_deg = max(rep.max_tilt_outside_pour_deg, tilt)
-                    if tilt > math.degrees(s.tilt_bound) and not tilted:
-                        tilted = True
-                        self._add(
-                            rep,
-                            "held container tilted outside a pour stage",
-                            seg.stage,
-                            tilt_deg=round(tilt, 2),
-                            bound_deg=round(math.degrees(s.tilt_bound), 2),
-                            t=round(float(traj.t[k]), 3),
-                        )
-                if prev_q is not None:
-                    jstep = float(np.max(np.abs(q - prev_q)))
-                    pstep = float(np.linalg.norm(tcp.translation - prev_p))
-                    if jstep < s.max_joint_step and pstep < s.max_tcp_step and k != seg.i1:
-                        continue
-                    n = max(1, int(math.ceil(max(jstep / s.max_joint_step, pstep / s.max_tcp_step))))
-                    probes = [prev_q + (q - prev_q) * (i / n) for i in range(1, n + 1)]
-                else:
-                    probes = [q]
-                for qp in probes:
-                    rep.collision_checks += 1
-                    if world.in_collision(qp) and not collided:
-                        collided = True
-                        c = world.contacts(qp)
-                        self._add(
-                            rep,
-                            "collision",
-                            seg.stage,
-                            contacts=[x.as_dict() for x in c],
-                            t=round(float(traj.t[k]), 3),
-                            q=[round(float(v), 5) for v in qp],
-                        )
-                    # Singularities matter where the motion is defined in task space (Cartesian
-                    # moves, tilts) and at stage boundaries; a joint-space move may pass through one.
-                    task_space = seg.kind in ("cartesian", "pour") or k in (seg.i0, seg.i1)
-                    mu = self.robot.manipulability(qp, d) if task_space else math.inf
-                    rep.min_manipulability = min(rep.min_manipulability, mu)
-                    if mu < s.min_manipulability and not singular:
-                        singular = True
-                        self._add(
-                            rep,
-                            "near-singular configuration",
-                            seg.stage,
-                            manipulability=round(mu, 5),
-                            bound=s.min_manipulability,
-                            t=round(float(traj.t[k]), 3),
-                        )
-                    if s.clearance:
-                        dist, _ = world.clearance(qp)
-                        rep.clearance_t.append(float(traj.t[k]))
-                        rep.clearance_m.append(dist)
-                prev_q, prev_p = q, tcp.translation
+            if container and not seg.tilt_allowed:
+                poses = checker.frame_poses(q, tcp_joint, tcp_local)
+                r_obj = live.held.tcp_to_object.rotation
+                cos_tilt = np.clip(poses[:, 2, :3] @ r_obj[:, 2], -1.0, 1.0)
+                tilt = np.degrees(np.arccos(cos_tilt))
+                k = int(np.argmax(tilt))
+                rep.max_tilt_outside_pour_deg = max(rep.max_tilt_outside_pour_deg, float(tilt[k]))
+                if tilt[k] > math.degrees(s.tilt_bound) and not tilted:
+                    tilted = True
+                    first = int(np.argmax(tilt > math.degrees(s.tilt_bound)))
+                    self._add(
+                        rep,
+                        "held container tilted outside a pour stage",
+                        seg.stage,
+                        tilt_deg=round(float(tilt[first]), 2),
+                        bound_deg=round(math.degrees(s.tilt_bound), 2),
+                        t=round(float(t[first]), 3),
+                    )
+            # Singularities matter where the motion is defined in task space (Cartesian moves,
+            # tilts) and at stage boundaries; a joint-space move may pass through one.
+            rows = np.arange(len(q)) if seg.kind in ("cartesian", "pour") else np.array([0, len(q) - 1])
+            mu = checker.manipulability(np.ascontiguousarray(q[rows]), tcp_joint, tcp_local)
+            k = int(np.argmin(mu))
+            rep.min_manipulability = min(rep.min_manipulability, float(mu[k]))
+            if mu[k] < s.min_manipulability and not singular:
+                singular = True
+                first = int(np.argmax(mu < s.min_manipulability))
+                self._add(
+                    rep,
+                    "near-singular configuration",
+                    seg.stage,
+                    manipulability=round(float(mu[first]), 5),
+                    bound=s.min_manipulability,
+                    t=round(float(t[rows[first]]), 3),
+                )
+            cert = world.certify(q)
+            rep.collision_checks += cert.evaluations
+            if not cert.ok and not collided:
+                collided = True
+                u, kind = cert.u, cert.kind
+                if kind == 2:
+                    # The proof stalled approaching a contact: find the contact just beyond it.
+                    for du in np.geomspace(1e-6, 1.0, 40):
+                        if cert.u + du <= len(q) - 1 and world.in_collision(_at(q, cert.u + du)):
+                            u, kind = cert.u + du, 1
+                            break
+                k = min(int(u), len(q) - 1)
+                qc = _at(q, u)
+                tc = float(np.interp(u, np.arange(len(t)), t))
+                contacts = world.contacts(qc) or [world.pair_bodies(cert.pair)]
+                self._add(
+                    rep,
+                    "collision" if kind == 1 else "collision not excluded: clearance too small to certify",
+                    seg.stage,
+                    contacts=[x.as_dict() for x in contacts],
+                    # The sample that ends the failing step (as the sampled replay reported it).
+                    t=round(float(t[min(int(math.ceil(u)), len(t) - 1)]), 3),
+                    t_exact=round(tc, 4),
+                    q=[round(float(v), 5) for v in qc],
+                )
+            elif cert.ok and not disagreed:
+                found = self._cross_check(q, cert, world, twin)
+                rep.cross_checked_poses += found[1]
+                if found[0]:
+                    disagreed = True
+                    d = found[0][0]
+                    self._add(
+                        rep,
+                        "independent narrow phase (python-fcl) disagrees with the certificate",
+                        seg.stage,
+                        pair=world.pair_bodies(d.pair).as_dict(),
+                        q=d.q,
+                        fcl_distance_m=d.fcl_distance,
+                        certified_bound_m=d.certified_bound,
+                        disagreements=len(found[0]),
+                    )
+            if s.clearance:
+                rep.clearance_t.extend(float(v) for v in t)
+                rep.clearance_m.extend(float(v) for v in checker.clearance_many(q))
             if seg.event is not None:
                 seg.event.apply(live)
+
+    def _cross_check(
+        self, q: np.ndarray, cert: Certificate, world: CollisionWorld, twin: FclCrossCheck
+    ) -> tuple[list[Disagreement], int]:
+        """python-fcl at the segment's poses of least certified clearance: the closest pairs there."""
+        n = self.settings.cross_check_poses
+        order = np.argsort(cert.pair_min)
+        chosen: list[float] = []
+        for k in order:
+            u = float(cert.pair_min_u[k])
+            if not np.isfinite(cert.pair_min[k]) or any(abs(u - c) < 1e-9 for c in chosen):
+                continue
+            chosen.append(u)
+            if len(chosen) >= n:
+                break
+        out: list[Disagreement] = []
+        for u in chosen:
+            qu = _at(q, u)
+            bounds = world.checker.distances(np.ascontiguousarray(qu))
+            near = [int(p) for p in np.argsort(bounds)[: self.settings.cross_check_pairs]]
+            out.extend(twin.disagreements(qu, near, bounds))
+        return out, len(chosen)
+
+    def sampled_collisions(self, traj: Trajectory, scene: PlanningScene, step: float) -> list[tuple[float, list]]:
+        """Sampling cross-check (for tests): coal at interpolated configurations at most `step` rad apart."""
+        live = scene.copy()
+        out = []
+        for seg in traj.segments:
+            world = CollisionWorld(self.robot, live)
+            q = traj.q[seg.i0 : seg.i1 + 1]
+            for k in range(len(q) - 1):
+                n = max(1, int(math.ceil(float(np.max(np.abs(q[k + 1] - q[k]))) / step)))
+                for i in range(n + 1):
+                    qi = q[k] + (q[k + 1] - q[k]) * (i / n)
+                    if world.in_collision_coal(qi):
+                        out.append((float(traj.t[seg.i0 + k]), world.contacts(qi)))
+                        break
+            if seg.event is not None:
+                seg.event.apply(live)
+        return out
 
     @staticmethod
     def _add(rep: VerificationReport, message: str, stage: str, **evidence: Any) -> None:
