@@ -99,13 +99,17 @@ class MotionPlanner:
         faults: FaultInjector | None = None,
         cancel: CancelToken | None = None,
         progress: Callable[[str], None] | None = None,
-        deadline_s: float = 20.0,
+        cpu_budget_s: float = 20.0,
         on_phase: Callable[[str], None] | None = None,
     ) -> PlanOutcome:
-        """Search, time and verify; failures come back as data naming the stage."""
+        """Search, time and verify; failures come back as data naming the stage.
+
+        `cpu_budget_s` bounds the CPU time of the planning thread (not the wall clock), so a loaded
+        machine gets the same search; the RRT queries inside have their own work budgets.
+        """
         t0 = time.perf_counter()
         ctx = PlanContext(self.robot, self.settings, seed=seed, faults=faults, cancel=cancel, progress=progress)
-        ctx.deadline = t0 + deadline_s
+        ctx.deadline = time.thread_time() + cpu_budget_s
         start = PlanState(np.asarray(q_start, float).copy(), scene.copy())
         failure: Failure | None = None
         attempts = 0

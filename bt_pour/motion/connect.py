@@ -205,6 +205,31 @@ class JointSpacePlanner:
         return self._result(wps, "RRTConnect", t0, c0, work0)
 
 
+def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = math.radians(1.0)) -> np.ndarray:
+    """The polyline with every interior corner replaced by a parabolic blend, sampled densely.
+
+    Each corner is cut at most `radius` (rad, and under half of either segment) from the vertex and
+    joined by a quadratic Bezier curve, so the arm can pass it without stopping.
+    """
+    if len(path) < 3:
+        return interpolate(path, resolution)
+    cuts = []
+    for i in range(1, len(path) - 1):
+        d_in, d_out = path[i] - path[i - 1], path[i + 1] - path[i]
+        n_in, n_out = float(np.linalg.norm(d_in)), float(np.linalg.norm(d_out))
+        r = min(radius, 0.45 * n_in, 0.45 * n_out)
+        cuts.append((path[i] - r * d_in / max(n_in, 1e-12), path[i], path[i] + r * d_out / max(n_out, 1e-12)))
+    out = [path[0]]
+    for p0, v, p2 in cuts:
+        out.extend(interpolate(np.array([out[-1], p0]), resolution)[1:])
+        span = float(max(np.max(np.abs(p0 - v)), np.max(np.abs(p2 - v))))
+        n = max(4, int(math.ceil(2 * span / resolution)))
+        u = np.linspace(0.0, 1.0, n + 1)[1:, None]
+        out.extend((1 - u) ** 2 * p0 + 2 * u * (1 - u) * v + u**2 * p2)
+    out.extend(interpolate(np.array([out[-1], path[-1]]), resolution)[1:])
+    return np.array(out)
+
+
 class JointConnector(Connector):
     """Connect two states; with a container in the hand, plan in the upright chart so it never tilts."""
 
@@ -241,6 +266,11 @@ class JointConnector(Connector):
                     checks=result.checks,
                 )
             piece = PathPiece(self.name, "connect", result.path, dense=False, scene=a.scene)
+            if len(result.path) > 2:
+                # Corners blended so the timing need not stop there, kept only if proven free too.
+                smooth = blend_corners(result.path)
+                if world.certify(smooth).ok:
+                    piece = PathPiece(self.name, "connect", smooth, dense=True, scene=a.scene)
         return Solution([piece], PlanState(piece.end, a.scene), cost=piece.length)
 
     def _connect_upright(self, a: PlanState, b: PlanState, ctx: PlanContext) -> PathPiece:

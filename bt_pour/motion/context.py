@@ -107,7 +107,7 @@ class PlanContext:
         self.records: dict[int, StageRecord] = {}
         self._stages: list[Any] = []
         self._worlds: dict[tuple[str, int], CollisionWorld] = {}
-        self.deadline: float | None = None
+        self.deadline: float | None = None  # on this thread's CPU clock (time.thread_time)
 
     def world(self, scene: PlanningScene) -> CollisionWorld:
         """The collision world of a scene revision (built once, then cached)."""
@@ -184,8 +184,8 @@ class PlanContext:
         """Raise Cancelled if the caller asked to stop."""
         if self.cancel is not None:
             self.cancel.check("planning")
-        if self.deadline is not None and time.perf_counter() > self.deadline:
-            raise fail(FailureCode.PlanningFailed, "planning time budget exhausted", stage="planner")
+        if self.deadline is not None and time.thread_time() > self.deadline:
+            raise fail(FailureCode.PlanningFailed, "planning CPU budget exhausted", stage="planner")
 
     def record(self, stage: Any) -> StageRecord:
         """The report line of a stage, keyed by the stage itself (created on first use, in pipeline order).
