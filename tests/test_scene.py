@@ -168,3 +168,35 @@ def test_robot_in_an_object_is_a_named_collision(robot):
 
 def test_every_shipped_scene_file_is_listed():
     assert sorted(p.stem for p in SCENES.glob("*.yaml")) == sorted(SHIPPED)
+
+
+def test_compiled_checker_agrees_with_coal_and_bounds_its_distances(robot):
+    world = CollisionWorld(robot, load("t4"))
+    rng = np.random.default_rng(0)
+    for q in (rng.uniform(robot.lower, robot.upper) for _ in range(400)):
+        assert world.in_collision(q) == world.in_collision_coal(q)
+        bounds = world.checker.distances(q)
+        pin.computeDistances(robot.model, world.data, world.geom_model, world.geom_data, q)
+        coal_d = np.array([r.min_distance for r in world.geom_data.distanceResults])
+        apart = coal_d > 0
+        assert np.all(bounds[apart] <= coal_d[apart] + 1e-7)  # a lower bound
+        assert np.all(bounds[apart] >= coal_d[apart] - 1e-4)  # and a tight one
+
+
+def test_a_certified_edge_is_free_when_sampled_densely(robot):
+    world = CollisionWorld(robot, load("t4"), padding=0.004)
+    rng = np.random.default_rng(1)
+    proven = refuted = 0
+    while proven + refuted < 60:
+        a = rng.uniform(robot.lower, robot.upper)
+        b = a + rng.uniform(-0.8, 0.8, 6)
+        if not (world.is_valid(a) and world.is_valid(b)):
+            continue
+        cert = world.certify(np.array([a, b]))
+        dense = [a + (b - a) * u for u in np.linspace(0, 1, 1 + int(np.max(np.abs(b - a)) / np.radians(0.2)))]
+        if cert.ok:
+            proven += 1
+            assert all(world.is_valid(q) for q in dense)
+        else:
+            refuted += 1
+    assert proven > 0

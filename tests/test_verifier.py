@@ -206,3 +206,21 @@ def test_verification_is_dense(planner, good):
     # At least one check per degree of the largest joint travel.
     travel = np.sum(np.max(np.abs(np.diff(traj.q, axis=0)), axis=1))
     assert rep.collision_checks >= math.degrees(travel) * 0.9
+
+
+def test_the_certificate_matches_a_dense_sampled_replay(planner, good):
+    scene, vt = good
+    assert planner.verifier.sampled_collisions(vt.trajectory, scene, np.radians(0.5)) == []
+    assert vt.report.cross_checked_poses > 0
+
+
+def test_a_disagreeing_independent_narrow_phase_blocks_the_signature(planner, good, monkeypatch):
+    from bt_pour.verify import crosscheck
+
+    scene, vt = good
+    monkeypatch.setattr(crosscheck.FclCrossCheck, "distances", lambda self, q, pairs: [0.0] * len(pairs))
+    with pytest.raises(FailureError) as err:
+        planner.verifier.verify(vt.trajectory, scene)
+    f = err.value.failure
+    assert "python-fcl" in f.message
+    assert f.evidence["fcl_distance_m"] == 0.0 and f.evidence["certified_bound_m"] > 0

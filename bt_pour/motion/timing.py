@@ -311,12 +311,19 @@ def _time_piece(piece: PathPiece, lim: TimingLimits) -> tuple[np.ndarray, np.nda
     return time_dense(piece, lim) if piece.dense else time_polyline(piece.waypoints, lim)
 
 
+def _joinable(piece: PathPiece) -> bool:
+    """Whether a piece may be passed through without stopping: a moving smooth path or one straight segment.
+
+    A polyline with corners (an RRT path whose blend could not be proven free) stops at each vertex.
+    """
+    return piece.kind in ("connect", "cartesian") and piece.length > 1e-9 and (piece.dense or len(piece.waypoints) == 2)
+
+
 def _runs(pieces: list[PathPiece]) -> list[list[PathPiece]]:
-    """Consecutive connect/Cartesian pieces are one run; holds, gripper events and each tilt stand alone."""
+    """Joinable pieces in a row are one run; holds, gripper events, each tilt and cornered polylines stand alone."""
     runs: list[list[PathPiece]] = []
     for piece in pieces:
-        joinable = piece.kind in ("connect", "cartesian") and piece.length > 1e-9
-        if joinable and runs and runs[-1][-1].kind in ("connect", "cartesian") and runs[-1][-1].length > 1e-9:
+        if _joinable(piece) and runs and _joinable(runs[-1][-1]):
             runs[-1].append(piece)
         else:
             runs.append([piece])
@@ -340,7 +347,7 @@ def parametrize(
             timed = [(first, np.tile(first.end, (steps, 1)), np.zeros((steps, n)), np.zeros((steps, n)))]
         else:
             timed = None
-            if through_waypoints and (len(run) > 1 or first.kind != "hold"):
+            if through_waypoints and (_joinable(first) or first.kind == "pour"):
                 for scale in (1.0, 0.85, 0.7, 0.5):
                     try:
                         p, v, acc, ends = time_run(run, lim, scale)

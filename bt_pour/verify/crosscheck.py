@@ -83,7 +83,9 @@ class FclCrossCheck:
             if fcl.collide(self.objects[a], self.objects[b], fcl.CollisionRequest(), fcl.CollisionResult()):
                 out.append(0.0)
                 continue
-            out.append(float(fcl.distance(self.objects[a], self.objects[b], fcl.DistanceRequest(), fcl.DistanceResult())))
+            out.append(
+                float(fcl.distance(self.objects[a], self.objects[b], fcl.DistanceRequest(), fcl.DistanceResult()))
+            )
         return out
 
     def disagreements(self, q: np.ndarray, pairs: list[int], bounds: np.ndarray) -> list[Disagreement]:
