@@ -233,7 +233,6 @@ def time_run(pieces: list[PathPiece], lim: TimingLimits, scale: float = 1.0) -> 
     s_knots, q_knots, piece_ends, caps = _run_path(pieces)
     rates = caps.pop()
     length = float(s_knots[-1])
-    n = q_knots.shape[1]
     if length < 1e-9:
         raise RunTimingError("run does not move")
     spline = CubicSpline(s_knots, q_knots, bc_type="natural" if len(s_knots) > 2 else "not-a-knot")

@@ -3,8 +3,9 @@
 It rejects joint-limit, velocity and acceleration violations, discontinuities, any collision
 (world, self, held object) anywhere along the motion (certified by distance bounds between
 samples, with python-fcl re-measuring the closest poses), near-singular configurations and a held
-container tilted beyond a small bound outside pour stages. A passing trajectory comes back as a `VerifiedTrajectory`, signed
-with this process's key and bound to the scene revision; nothing else can construct one.
+container tilted beyond a small bound outside pour stages. A passing trajectory comes back as a
+`VerifiedTrajectory`, signed with this process's key and bound to the scene revision; nothing else
+can construct one.
 """
 
 from __future__ import annotations
