@@ -205,7 +205,16 @@ def test_the_wheel_installs_and_runs_outside_the_checkout(tmp_path):
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True, timeout=120)
     site = next((venv / "lib").glob("python3*/site-packages"))
     deps = Path(np.__file__).parents[1]  # this environment's site-packages, with its own .pth files
-    (site / "zz_deps.pth").write_text(f"import site; site.addsitedir({str(deps)!r})\n")
+    # The dev env's .pth files, except its editable bt_pour hook (it would shadow the wheel).
+    (site / "_zz_deps.py").write_text(
+        "import os, site, sys\n"
+        f"d = {str(deps)!r}\n"
+        "sys.path.append(d)\n"
+        "for n in sorted(os.listdir(d)):\n"
+        "    if n.endswith('.pth') and 'bt_pour' not in n:\n"
+        "        site.addpackage(d, n, set(sys.path))\n"
+    )
+    (site / "zz_deps.pth").write_text("import _zz_deps\n")
     r = subprocess.run(
         [
             sys.executable,
