@@ -1,0 +1,181 @@
+"""Run trials: one world per (task, seed), one condition, every outcome measured in the simulated world.
+
+`run_trial` is a plain function of picklable arguments, so the same call runs in this process, in
+a local process pool or as a Ray task, and gives the same record for the same seed (OMPL's seed
+generator is reset per trial; the world and the engine are built from the seed). Records are
+written to the trial log as each trial ends; `run_plan` skips what the log already holds.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+import traceback
+from collections.abc import Callable, Iterable
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import asdict, dataclass, field
+from multiprocessing import get_context
+from typing import Any
+
+from bt_pour.eval.conditions import CONDITIONS, fsm_file
+from bt_pour.eval.store import TrialKey, TrialLog, pending
+from bt_pour.eval.worlds import generate
+
+
+@dataclass(frozen=True)
+class TrialOptions:
+    """What every trial of a run shares: backend, material model, perception, resolver, success thresholds."""
+
+    backend: str = "mujoco"
+    material_model: str = "reduced"
+    perception: str | None = "color"  # detector name, or None to start from the scene file's poses
+    resolver: str = "offline"
+    min_fraction: float = 0.8
+    max_source_tilt_deg: float = 10.0
+    max_source_offset_m: float = 0.03
+    run_timeout_s: float = 600.0
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def run_trial(task: str, condition: str, seed: int, options: TrialOptions) -> dict[str, Any]:
+    """One trial, start to finish, as a record; an internal error is a record too (code InternalError)."""
+    t0, c0 = time.perf_counter(), time.process_time()
+    trial = generate(task, seed)
+    base = {
+        "task": task,
+        "condition": condition,
+        "seed": seed,
+        "world_digest": trial.digest,
+        "instruction": trial.instruction,
+        "tags": trial.tags,
+        "options": asdict(options),
+        "pid": os.getpid(),
+    }
+    try:
+        body = _run(trial, CONDITIONS[condition], seed, options)
+    except Exception as exc:  # noqa: BLE001 - a broken trial is data, the run goes on
+        body = {
+            "success": False,
+            "failure": {"code": "InternalError", "stage": "harness", "message": f"{type(exc).__name__}: {exc}"},
+            "traceback": traceback.format_exc()[-4000:],
+        }
+    body["wall_s"] = round(time.perf_counter() - t0, 3)
+    body["cpu_s"] = round(time.process_time() - c0, 3)
+    return {**base, **body}
+
+
+def _run(trial: Any, cond: Any, seed: int, options: TrialOptions) -> dict[str, Any]:
+    from ompl import util as ou
+
+    from bt_pour.backends.outcome import OutcomeThresholds, measure_world, trial_outcome
+    from bt_pour.engine import Engine
+    from bt_pour.scene.description import parse_scene
+
+    ou.RNG.setSeed(seed + 1)  # the seed sequence restarts, so this trial's planners sample as on any worker
+    backend_options = {"material_model": options.material_model} if options.backend == "mujoco" else {}
+    engine = Engine(
+        parse_scene(trial.scene, f"trial {trial.task} seed {seed}"),
+        backend=options.backend,
+        backend_options={**backend_options, **options.extra.get("backend_options", {})},
+        resolver=options.resolver,
+        audit_log=False,
+        seed=seed,
+        run_timeout_s=options.run_timeout_s,
+    )
+    perceived = None
+    if options.perception:
+        perceived = engine.perceive(options.perception)
+        if perceived is not None and "failure" in perceived:
+            return {"success": False, "failure": perceived["failure"], "perception": perceived}
+    start = engine.scene.copy()
+    world_start = getattr(engine.backend, "world_scene", lambda: start)()
+    result = engine.run(
+        trial.instruction,
+        mode=cond.mode,
+        retry=cond.retry,
+        safe_pose=cond.safe_pose,
+        fsm=fsm_file(trial.task),
+        fsm_params=trial.fsm_params,
+    )
+    world = measure_world(engine.backend, engine.scene, world_start, trial.pours, trial.places)
+    thresholds = OutcomeThresholds(options.min_fraction, options.max_source_tilt_deg, options.max_source_offset_m)
+    outcome = trial_outcome(world, thresholds)
+    failure = result.failure
+    if failure is None and not outcome.success:
+        failure = {"code": "OutcomeFailed", "stage": "outcome", "message": "; ".join(outcome.reasons)}
+    return {
+        "success": outcome.success,
+        "run_ok": result.ok,
+        "failure": failure,
+        "outcome": outcome.as_dict(),
+        "retries_used": result.retries_used,
+        "tool_calls": [
+            {"tool": c["tool"], "ok": c["ok"], **({"failure": c["failure"]} if "failure" in c else {})}
+            for c in result.tool_calls
+        ],
+        "planning_time_s": round(result.planning_time_s, 4),
+        "execution_time_s": round(result.execution_time_s, 4),
+        "motion_duration_s": round(result.motion_duration_s, 3),
+        "labels": result.labels,
+        "resolution": result.resolution,
+        "perception": perceived,
+    }
+
+
+def plan_keys(tasks: Iterable[str], conditions: Iterable[str], trials: int, first_seed: int = 0) -> list[TrialKey]:
+    """Every (task, condition, seed) of a run, interleaved so partial results cover every cell."""
+    tasks, conditions = list(tasks), list(conditions)
+    return [(t, c, s) for s in range(first_seed, first_seed + trials) for t in tasks for c in conditions]
+
+
+def run_plan(
+    keys: list[TrialKey],
+    log: TrialLog,
+    options: TrialOptions,
+    workers: int = 1,
+    ray_address: str | None = None,
+    on_record: Callable[[dict[str, Any]], None] | None = None,
+) -> int:
+    """Run every trial the log does not hold yet, in this process, a pool of `workers`, or on Ray; returns how many."""
+    todo = pending(keys, log.done())
+
+    def done(rec: dict[str, Any]) -> None:
+        log.append(rec)
+        if on_record is not None:
+            on_record(rec)
+
+    if ray_address is not None:
+        return _run_ray(todo, options, ray_address, workers, done)
+    if workers <= 1:
+        for t, c, s in todo:
+            done(run_trial(t, c, s, options))
+        return len(todo)
+    # Fresh interpreters (spawn): MuJoCo's and OMPL's global state is never forked mid-use.
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+        futures = {pool.submit(run_trial, t, c, s, options) for t, c, s in todo}
+        while futures:
+            finished, futures = wait(futures, return_when=FIRST_COMPLETED)
+            for f in finished:
+                done(f.result())
+    return len(todo)
+
+
+def _run_ray(
+    todo: list[TrialKey], options: TrialOptions, address: str, workers: int, done: Callable[[dict], None]
+) -> int:
+    import ray
+
+    if not ray.is_initialized():
+        ray.init(
+            address=None if address == "local" else address,
+            num_cpus=workers if address == "local" else None,
+            include_dashboard=False,
+            log_to_driver=False,
+        )
+    remote = ray.remote(num_cpus=1)(run_trial)
+    refs = [remote.remote(t, c, s, options) for t, c, s in todo]
+    while refs:
+        ready, refs = ray.wait(refs, num_returns=1)
+        for r in ready:
+            done(ray.get(r))
+    return len(todo)
