@@ -100,7 +100,7 @@ def bench_trials(runs: int) -> list[str]:
         ("T3", "t3", [("cup_water", "cup_target"), ("cup_beans", "bowl_big"), ("mug_eggs", "bowl_big")]),
     ]
     for label, scene, pours in cases:
-        rs = [trial(scene, pours, lambda: MujocoBackend(material="reduced"), seed=k) for k in range(runs)]
+        rs = [trial(scene, pours, lambda: MujocoBackend(material_model="reduced"), seed=k) for k in range(runs)]
         med = statistics.median(r["wall"] for r in rs)
         sim = statistics.median(r["sim"] for r in rs)
         rtf = sim / statistics.median(r["sim_wall"] for r in rs)
@@ -117,7 +117,7 @@ def bench_trials(runs: int) -> list[str]:
         f"{sum(r['ok'] for r in rs)}/{runs} |"
     )
     print(lines[-1], flush=True)
-    r = trial("default", [("cup_water", "cup_red")], lambda: MujocoBackend(material="particles"))
+    r = trial("default", [("cup_water", "cup_red")], lambda: MujocoBackend(material_model="particles"))
     s = physics_settings()
     lines.append(
         f"| T1 (default scene) | mujoco, particles ({r['particles']} spheres) | 1 | {r['wall']:.1f} | {r['sim']:.1f} | "
@@ -157,7 +157,7 @@ def bench_scenes(models: tuple[str, ...]) -> list[str]:
         cells = []
         material = PlanningScene.load(ROOT / "scenes" / f"{scene}.yaml").objects[src].spec.material
         for m in models:
-            r = trial(scene, [(src, tgt)], lambda m=m: MujocoBackend(material=m))
+            r = trial(scene, [(src, tgt)], lambda m=m: MujocoBackend(material_model=m))
             frac = r["fractions"][0] if r["fractions"] else float("nan")
             broken = f", {r['broken'][0]} broken" if material == "eggs" else ""
             cells.append(f"{100 * frac:.1f} %{broken} ({r['wall']:.0f})" + ("" if r["ok"] else " FAILED"))

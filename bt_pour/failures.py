@@ -25,6 +25,7 @@ class FailureCode(StrEnum):
     GraspFailed = "GraspFailed"  # the close ended without the object in the hand (re-observe and re-plan)
     ObjectDropped = "ObjectDropped"  # the object left the hand while carried, or fell when released
     Spilled = "Spilled"  # a pour's material did not land in the target
+    InvalidScene = "InvalidScene"  # a scene file or description that cannot be used (names file and field)
 
 
 TRANSIENT: frozenset[FailureCode] = frozenset(

@@ -47,3 +47,53 @@ def run_cli(*args: str, env: dict | None = None, timeout: float = 300):
         stdin=subprocess.DEVNULL,
         env=env,
     )
+
+
+def cli(capsys, *args: str) -> tuple[int, str, str]:
+    """Run `bt-pour ARGS` in this process (main(argv)); exit code, stdout, stderr."""
+    import os
+
+    from bt_pour.cli.main import main
+
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        capsys.readouterr()
+        code = main(list(args))
+    finally:
+        os.chdir(cwd)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def run_inproc(*args: str, env: dict | None = None, timeout: float | None = None):
+    """`bt-pour ARGS` in this process (main(argv)), with run_cli's result shape: returncode, stdout, stderr."""
+    import contextlib
+    import io
+    import os
+    import subprocess
+
+    from bt_pour.cli.main import main
+
+    out, err = io.StringIO(), io.StringIO()
+    saved_env, cwd = dict(os.environ), os.getcwd()
+    if env is not None:
+        os.environ.clear()
+        os.environ.update(env)
+    os.chdir(ROOT)
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            code = main(list(args))
+    finally:
+        os.chdir(cwd)
+        os.environ.clear()
+        os.environ.update(saved_env)
+    return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
+
+
+def canonical_steps(scene: PlanningScene, sources: list[str], target: str, pour: bool = True) -> list:
+    """The canonical task's (template, arguments) steps for a scene, read off its tree (no safe-pose moves)."""
+    from bt_pour.engine import Engine
+
+    e = Engine(scene.copy(), audit_log=False, feasibility_check=False)
+    return e.template_steps(e.task(sources, target, pour), safe_pose=False)

@@ -7,6 +7,7 @@ from pathlib import Path
 
 ORDER = [
     "resources",
+    "outputs",
     "failures",
     "cancel",
     "robot",
@@ -17,8 +18,11 @@ ORDER = [
     "backends",
     "protocol",
     "bt",
+    "fsm",
     "semantic",
+    "engine",
     "viz",
+    "eval",
     "cli",
 ]
 PKG = Path(__file__).resolve().parents[1] / "bt_pour"

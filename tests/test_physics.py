@@ -36,7 +36,7 @@ def _run(rt, calls):
 
 def _runtime(scene_name, material="reduced", seed=0):
     scene = load(scene_name)
-    backend = MujocoBackend(material=material, seed=seed)
+    backend = MujocoBackend(material_model=material, seed=seed)
     return ToolRuntime(scene, backend, seed=seed), backend, scene.copy()
 
 

@@ -10,8 +10,7 @@ import pytest
 from bt_pour.failures import FailureCode, FailureError
 from bt_pour.motion.constraints import tilt_of
 from bt_pour.motion.safe_pose import SAFE_Q
-from bt_pour.motion.tasks import canonical_steps
-from tests.conftest import load
+from tests.conftest import canonical_steps, load
 
 TASKS = {
     "t1": (["cup_A"], "cup_B", True),
@@ -147,6 +146,7 @@ def test_every_plan_has_a_stage_report(planner):
     assert all({"stage", "tried", "result", "time_s"} <= set(s) for s in out.stages)
 
 
+@pytest.mark.long
 @pytest.mark.parametrize("name", ["t1", "t2", "t3", "t4", "fruit"])
 def test_twenty_seeds_all_succeed(planner, name):
     failures = []

@@ -209,6 +209,10 @@ class Backend(ABC):
         """A new scene was set up (setup_scene): backends that simulate a world rebuild it here."""
         return None
 
+    def close(self) -> None:
+        """Finish what the backend writes (e.g. a video) and release what it holds; the default holds nothing."""
+        return None
+
     def stop(self) -> None:
         """Halt at once; a running execute() returns Cancelled."""
         with self._active_lock:

@@ -1,8 +1,9 @@
 """Backend and outcome options shared by `bt-pour run` and `bt-pour serve`: build the backend, print the outcome.
 
-Kept apart from the commands so they can be wired into any front end: `add_backend_arguments`
-(flags), `backend_from_args` (the Backend the flags ask for, or a structured failure) and
-`outcome_block` (the trial outcome measured by that backend, as data and as printable lines).
+Kept apart from the commands so any front end can wire them in: `add_backend_arguments` (flags),
+`backend_options` (the Engine's backend name and options the flags ask for) and `attach_outcome`
+(the trial outcome measured by that backend, put into a run's document with printable lines).
+Imports stay inside the functions: `bt-pour --help` must not load numpy or MuJoCo.
 """
 
 from __future__ import annotations
@@ -10,14 +11,12 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from bt_pour.backends.base import Backend
-from bt_pour.backends.outcome import OutcomeThresholds, TrialOutcome, measure_world, trial_outcome
-
-BACKEND_CHOICES = ["kinematic", "mujoco", "xarm"]
+# The defaults of bt_pour.backends.outcome.OutcomeThresholds (a test keeps them equal).
+MIN_TRANSFER, MAX_SOURCE_TILT_DEG, MAX_SOURCE_OFFSET_M = 0.8, 10.0, 0.03
 
 
 def add_backend_arguments(p: argparse.ArgumentParser, outcome: bool = True) -> None:
-    """Physics flags (--material-model, --video, --physics-realtime) and, for run, the outcome thresholds."""
+    """Physics flags (--material-model, --video) and, for run, --realtime and the outcome thresholds."""
     p.add_argument(
         "--material-model",
         choices=["reduced", "particles"],
@@ -25,54 +24,52 @@ def add_backend_arguments(p: argparse.ArgumentParser, outcome: bool = True) -> N
         help="with --backend mujoco: fast reduced-order flow (default) or MuJoCo particles",
     )
     p.add_argument("--video", metavar="FILE.mp4", help="with --backend mujoco: render the run (overview | wrist)")
-    if outcome:
-        p.add_argument(
-            "--realtime",
-            nargs="?",
-            const=1.0,
-            type=float,
-            default=0.0,
-            metavar="SPEED",
-            help="pace execution at SPEED x real time (default 1 when given; 0: as fast as possible)",
-        )
-        t = OutcomeThresholds()
-        p.add_argument("--min-transfer", type=float, default=t.min_fraction, help="mass fraction into the target")
-        p.add_argument("--max-source-tilt", type=float, default=t.max_source_tilt_deg, help="deg")
-        p.add_argument("--max-source-offset", type=float, default=t.max_source_offset_m, help="m")
-        p.add_argument("--allow-arm-contact", action="store_true", help="unplanned arm contact does not fail a trial")
+    if not outcome:
+        return
+    p.add_argument(
+        "--realtime",
+        nargs="?",
+        const=1.0,
+        type=float,
+        default=0.0,
+        metavar="SPEED",
+        help="pace execution at SPEED x real time (1 when given alone; default 0: as fast as possible)",
+    )
+    p.add_argument("--min-transfer", type=float, default=MIN_TRANSFER, help="mass fraction that must reach the target")
+    p.add_argument("--max-source-tilt", type=float, default=MAX_SOURCE_TILT_DEG, help="deg from upright, at the end")
+    p.add_argument("--max-source-offset", type=float, default=MAX_SOURCE_OFFSET_M, help="m from its spot, at the end")
+    p.add_argument("--allow-arm-contact", action="store_true", help="unplanned arm contact does not fail a trial")
 
 
-def backend_from_args(args: argparse.Namespace, realtime: float | None = None) -> Backend | dict[str, Any] | None:
-    """The backend the flags ask for (None: the kinematic default), or a failure dict naming the flag."""
+def backend_options(args: argparse.Namespace, realtime: float | None = None) -> tuple[str, dict[str, Any]]:
+    """The Engine's backend name and options for kinematic or mujoco (ValueError naming a bad flag)."""
     name = getattr(args, "backend", "kinematic")
     speed = float(realtime if realtime is not None else getattr(args, "realtime", 0.0) or 0.0)
+    if speed < 0:
+        raise ValueError("--realtime must be >= 0")
     if name == "mujoco":
-        try:
-            from bt_pour.backends.mujoco.backend import MujocoBackend
-        except ImportError as exc:
-            return {
-                "code": "PreconditionFailed",
-                "field": "--backend",
-                "message": f"--backend mujoco needs the [physics] extra (pip install 'bt_pour[physics]'): {exc}",
-            }
         video = getattr(args, "video", None)
         if video and not str(video).endswith(".mp4"):
-            return {"code": "SchemaInvalid", "field": "--video", "message": "--video must name an .mp4 file"}
-        return MujocoBackend(
-            material=getattr(args, "material_model", "reduced"),
-            video=video,
-            realtime=speed,
-            seed=int(getattr(args, "seed", 0) or 0),
-        )
-    if name == "kinematic" and speed > 0:
-        from bt_pour.backends.kinematic import KinematicBackend
+            raise ValueError(f"--video {video!r}: expected an .mp4 file")
+        try:
+            import mujoco  # noqa: F401
+        except ImportError as exc:
+            raise ValueError(f"--backend mujoco needs the [physics] extra (pip install 'bt_pour[physics]'): {exc}") from None
+        return "mujoco", {
+            "material_model": getattr(args, "material_model", "reduced"),
+            "video": video,
+            "realtime": speed,
+            "seed": int(getattr(args, "seed", 0) or 0),
+        }
+    if getattr(args, "video", None):
+        raise ValueError("--video needs --backend mujoco")
+    return name, ({"speed": speed} if name == "kinematic" else {})
 
-        return KinematicBackend(speed=speed)
-    return None
 
-
-def thresholds_from_args(args: argparse.Namespace) -> OutcomeThresholds:
+def thresholds(args: argparse.Namespace) -> Any:
     """The outcome thresholds the flags set."""
+    from bt_pour.backends.outcome import OutcomeThresholds
+
     return OutcomeThresholds(
         min_fraction=args.min_transfer,
         max_source_tilt_deg=args.max_source_tilt,
@@ -81,21 +78,26 @@ def thresholds_from_args(args: argparse.Namespace) -> OutcomeThresholds:
     )
 
 
-def outcome_block(
-    args: argparse.Namespace, backend: Backend, scene: Any, start_scene: Any, task: Any
-) -> tuple[dict[str, Any], list[str], TrialOutcome]:
-    """The trial outcome of a task as the backend measured it: (data, printable lines, the outcome)."""
+def outcome_block(args: argparse.Namespace, backend: Any, scene: Any, start_scene: Any, task: Any) -> Any:
+    """The trial outcome of a task as the backend measured it (a `TrialOutcome`)."""
+    from bt_pour.backends.outcome import measure_world, trial_outcome
+
     sources = list(getattr(task, "sources", None) or ([task.source] if getattr(task, "source", None) else []))
     target = getattr(task, "target", None)
-    pours = [(s, target) for s in sources if target] if getattr(task, "pour", True) else []
-    places = [(s, target) for s in sources if target] if not getattr(task, "pour", True) else []
-    world = measure_world(backend, scene, start_scene, pours, places)
-    out = trial_outcome(world, thresholds_from_args(args))
-    return out.as_dict(), out.lines(), out
+    pour = bool(getattr(task, "pour", True))
+    pairs = [(s, target) for s in sources if target]
+    world = measure_world(backend, scene, start_scene, pairs if pour else [], [] if pour else pairs)
+    return trial_outcome(world, thresholds(args))
 
 
-def close_backend(backend: Backend | None) -> None:
-    """Finish what a backend writes at the end of a run (the video)."""
-    close = getattr(backend, "close", None)
-    if close is not None:
-        close()
+def attach_outcome(
+    args: argparse.Namespace, doc: dict[str, Any], backend: Any, scene: Any, start_scene: Any, task: Any
+) -> list[str]:
+    """Put the outcome into a run's document (a failed outcome fails the run); return its printable lines."""
+    out = outcome_block(args, backend, scene, start_scene, task)
+    doc["outcome"] = out.as_dict()
+    doc["backend"] = backend.name
+    if doc.get("ok") and not out.success:
+        doc["ok"] = False
+        doc["failure"] = {"code": "ExecutionFailed", "stage": "trial outcome", "message": "; ".join(out.reasons)}
+    return out.lines()

@@ -68,7 +68,7 @@ FAILURE_SCHEMA: dict[str, Any] = {
     "properties": {
         "code": {
             "type": "string",
-            "enum": [c.value for c in FailureCode],
+            "enum": [c.value for c in FailureCode],  # declared once, in bt_pour.failures
         },
         "stage": {"type": ["string", "null"]},
         "field": {"type": ["string", "null"]},

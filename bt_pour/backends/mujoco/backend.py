@@ -49,7 +49,7 @@ class MujocoBackend(Backend):
     def __init__(
         self,
         q0: np.ndarray | None = None,
-        material: str = "reduced",
+        material_model: str = "reduced",
         video: str | None = None,
         realtime: float = 0.0,
         seed: int = 0,
@@ -58,7 +58,7 @@ class MujocoBackend(Backend):
     ) -> None:
         super().__init__()
         self.q0 = np.array(SAFE_Q if q0 is None else q0, dtype=float)
-        self.material_name = material
+        self.material_name = material_model
         self.settings = settings or physics_settings()
         self.seed = seed
         self.realtime = realtime

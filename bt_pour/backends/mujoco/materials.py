@@ -62,7 +62,7 @@ class MaterialModel:
         self.initial: dict[str, float] = {}  # source id -> kg it held at the start
         self.pieces: dict[str, list[int]] = {}  # source id -> body ids of its rigid pieces
         self.peak_force: dict[int, float] = {}  # piece body -> peak contact force (N)
-        self._piece_geoms: np.ndarray = np.zeros(0, dtype=int)
+        self._is_piece: np.ndarray = np.zeros(0, dtype=bool)
         self._piece_of_geom: dict[int, int] = {}
         self.mass_at_pour: dict[str, float] = {}
 
@@ -97,7 +97,7 @@ class MaterialModel:
 
     def _find_pieces(self, sim: Simulation) -> None:
         m = sim.model
-        geoms = []
+        self._is_piece = np.zeros(m.ngeom, dtype=bool)
         for g in range(m.ngeom):
             name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
             if name.startswith("material/") and "/piece_" in name:
@@ -106,9 +106,8 @@ class MaterialModel:
                 if b not in self.pieces.setdefault(src, []):
                     self.pieces[src].append(b)
                     self.peak_force.setdefault(b, 0.0)
-                geoms.append(g)
+                self._is_piece[g] = True
                 self._piece_of_geom[g] = b
-        self._piece_geoms = np.array(geoms, dtype=int)
 
     # -- stepping ----------------------------------------------------------------------------------
     def update(self, sim: Simulation, dt: float) -> None:
@@ -117,11 +116,14 @@ class MaterialModel:
 
     def substep(self, sim: Simulation) -> None:
         """After every physics step: peak contact forces on the rigid pieces (eggs crack on impact)."""
-        if not len(self._piece_geoms) or sim.data.ncon == 0:
+        n = sim.data.ncon
+        if not self._piece_of_geom or n == 0:
             return
         con = sim.data.contact
-        g1, g2 = con.geom1[: sim.data.ncon], con.geom2[: sim.data.ncon]
-        hits = np.nonzero(np.isin(g1, self._piece_geoms) | np.isin(g2, self._piece_geoms))[0]
+        g1, g2 = con.geom1[:n], con.geom2[:n]
+        hits = np.flatnonzero(self._is_piece[g1] | self._is_piece[g2])
+        if not len(hits):
+            return
         f6 = np.zeros(6)
         for i in hits:
             mujoco.mj_contactForce(sim.model, sim.data, int(i), f6)

@@ -1,0 +1,12 @@
+# Scripted FSM for T1 (single pour), authored for the nominal scene: the cup of liquid into the empty cup. References are bound once by fixed rules (never by the resolver); no retry, no safe pose.
+name: fsm_t1
+description: Pour the filled cup into the empty cup, then put it back.
+bind:
+  source: {object_class: cup, empty: false, select: nearest}
+  target: {object_class: cup, empty: true, select: nearest}
+initial: pick
+states:
+  pick:  {skill: pick, args: {object: $source}, next: move}
+  move:  {skill: move_to_pour, args: {target: $target}, next: pour}
+  pour:  {skill: pour, args: {target: $target, tilt_deg: 100, duration_s: 2}, next: place}
+  place: {skill: place, next: done}
