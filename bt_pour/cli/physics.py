@@ -54,7 +54,8 @@ def backend_options(args: argparse.Namespace, realtime: float | None = None) -> 
         try:
             import mujoco  # noqa: F401
         except ImportError as exc:
-            raise ValueError(f"--backend mujoco needs the [physics] extra (pip install 'bt_pour[physics]'): {exc}") from None
+            need = "--backend mujoco needs the [physics] extra (pip install 'bt_pour[physics]')"
+            raise ValueError(f"{need}: {exc}") from None
         return "mujoco", {
             "material_model": getattr(args, "material_model", "reduced"),
             "video": video,
