@@ -53,3 +53,23 @@ def test_serve_with_the_physics_backend_returns_feedback():
     assert res.structured_content["ok"], res.structured_content
     fb = res.structured_content["feedback"]
     assert fb["measured_by"].startswith("MuJoCo") and fb["grasps"][0]["held"]
+
+
+def test_the_cli_threshold_defaults_are_the_outcome_defaults():
+    from bt_pour.backends.outcome import OutcomeThresholds
+    from bt_pour.cli import physics
+
+    t = OutcomeThresholds()
+    assert (physics.MIN_TRANSFER, physics.MAX_SOURCE_TILT_DEG, physics.MAX_SOURCE_OFFSET_M) == (
+        t.min_fraction,
+        t.max_source_tilt_deg,
+        t.max_source_offset_m,
+    )
+
+
+def test_bad_physics_flags_are_structured_failures(tmp_path):
+    r = run_cli("run", "--scene", "t1", "--source", "cup_A", "--target", "cup_B", "--backend", "mujoco",
+                "--video", str(tmp_path / "x.avi"), "--json")  # fmt: skip
+    assert r.returncode == 1
+    doc = json.loads(r.stdout)
+    assert doc["failure"]["code"] == "SchemaInvalid" and ".mp4" in doc["failure"]["message"]
