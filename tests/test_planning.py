@@ -72,7 +72,10 @@ def test_pour_keeps_the_lip_over_the_target_and_tilts_within_bounds(planner, rob
                     assert lip[2] > target.top_z
         if seg.event is not None:
             seg.event.apply(live)
-    assert math.degrees(max_tilt) == pytest.approx(100.0, abs=1.0)
+    from bt_pour.motion.pour import PROFILES
+
+    # No tilt was asked for: the pour tilts to its material class's maximum (water: 110 deg).
+    assert max_tilt == pytest.approx(PROFILES["liquid"].max_tilt, abs=math.radians(1.0))
     assert out.verified.report.max_tilt_outside_pour_deg < 12.0
 
 
