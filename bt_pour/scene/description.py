@@ -116,6 +116,26 @@ class SceneObject(BaseModel):
         return self.fill <= 0.0 or self.material in (None, "none")
 
 
+class CameraMount(BaseModel):
+    """Where the eye-to-hand RGB-D camera stands in the base frame: its optical centre and the point it looks at.
+
+    This is the simulated world's true mount; perception never reads it (it estimates the mount by
+    calibration). `file` names a camera file (intrinsics, depth noise) instead of the packaged D435i one.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+    position: tuple[float, float, float] = (1.20, 0.0, 0.62)
+    look_at: tuple[float, float, float] = (0.45, 0.0, 0.05)
+    roll_deg: Annotated[float, Field(ge=-180, le=180)] = 0.0
+    file: str | None = None
+
+    @model_validator(mode="after")
+    def _looks_somewhere(self) -> CameraMount:
+        if math.dist(self.position, self.look_at) < 0.05:
+            raise ValueError("look_at must be at least 5 cm from position")
+        return self
+
+
 class SceneDescription(BaseModel):
     """A whole scene file."""
 
@@ -124,6 +144,7 @@ class SceneDescription(BaseModel):
     description: str = ""
     table: Table = Table()
     objects: list[SceneObject] = Field(default_factory=list)
+    camera: CameraMount | None = None  # optional; perception uses CameraMount() when absent
 
     @model_validator(mode="after")
     def _consistent(self) -> SceneDescription:

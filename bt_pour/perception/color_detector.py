@@ -1,0 +1,363 @@
+"""The `color` detector: OpenCV segmentation by colour, height above the table plane and depth discontinuities.
+
+No weights and no simulator ground truth: it sees only the colour image and the aligned depth. Steps:
+fit the dominant plane (the table) to the depth by RANSAC; the foreground is what stands above it
+(and holes whose colour is not the table's); cut it along depth discontinuities and colour-group
+boundaries; merge the pieces whose footprints on the plane overlap (a cup's rim, inside and fill);
+name each part's colour from its hue (or value, if achromatic) and its class from shape and size
+priors (`data/classes.yaml`); keep those above their class's confidence threshold.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+from typing import Any
+
+import cv2
+import numpy as np
+import yaml
+
+from bt_pour.perception.camera import Intrinsics
+from bt_pour.perception.detection import Detection, Thresholds, check_image
+
+
+@lru_cache(maxsize=1)
+def color_table() -> dict[str, Any]:
+    """The named colours (data/colors.yaml)."""
+    return yaml.safe_load(resources.files(__package__).joinpath("data", "colors.yaml").read_text())
+
+
+@lru_cache(maxsize=1)
+def class_priors() -> dict[str, dict[str, Any]]:
+    """Shape and size priors per class (data/classes.yaml)."""
+    return yaml.safe_load(resources.files(__package__).joinpath("data", "classes.yaml").read_text())
+
+
+@lru_cache(maxsize=1)
+def _hue_lut() -> tuple[np.ndarray, list[str]]:
+    """Hue (0..180) -> colour-group index (1..n; 0 is achromatic), and the group names."""
+    names: list[str] = []
+    lut = np.zeros(256, dtype=np.uint8)
+    for name, lo, hi in color_table()["hues"]:
+        if name not in names:
+            names.append(name)
+        lut[int(lo) : int(hi)] = names.index(name) + 1
+    return lut, names
+
+
+def name_color(hsv_pixels: np.ndarray) -> str:
+    """The colour name of a set of HSV pixels (N x 3): hue mode if mostly saturated, else white/gray/black."""
+    t = color_table()
+    if len(hsv_pixels) == 0:
+        return "unknown"
+    s, v = hsv_pixels[:, 1].astype(int), hsv_pixels[:, 2].astype(int)
+    chroma = s >= t["achromatic_s"]
+    if chroma.mean() < 0.4:
+        bright = float(np.percentile(v, 75))
+        return "white" if bright >= t["white_v"] else ("gray" if bright >= t["black_v"] else "black")
+    lut, names = _hue_lut()
+    groups = lut[hsv_pixels[chroma, 0]]
+    counts = np.bincount(groups, minlength=len(names) + 1)
+    counts[0] = 0
+    name = names[int(np.argmax(counts)) - 1]
+    if name in ("orange", "red") and float(np.percentile(v[chroma], 90)) < t["brown_v"]:
+        return "brown"
+    return name
+
+
+@dataclass(frozen=True)
+class Plane:
+    """A plane n.p + d = 0 in the camera frame, n oriented toward the camera (heights above it are positive)."""
+
+    normal: np.ndarray
+    offset: float
+    inlier_fraction: float
+
+    def basis(self) -> tuple[np.ndarray, np.ndarray]:
+        """Two orthonormal in-plane axes (footprint coordinates)."""
+        n = self.normal
+        a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+        e1 = np.cross(n, a)
+        e1 /= np.linalg.norm(e1)
+        return e1, np.cross(n, e1)
+
+
+def fit_plane(points: np.ndarray, rng: np.random.Generator, iterations: int = 80, tol: float = 0.008) -> Plane | None:
+    """The dominant plane of a point cloud (RANSAC, then least squares on the inliers), or None."""
+    n_pts = len(points)
+    if n_pts < 50:
+        return None
+    best, best_count = None, 0
+    idx = rng.integers(0, n_pts, size=(iterations, 3))
+    for i, j, k in idx:
+        a, b, c = points[i], points[j], points[k]
+        n = np.cross(b - a, c - a)
+        norm = np.linalg.norm(n)
+        if norm < 1e-9:
+            continue
+        n /= norm
+        d = -float(n @ a)
+        count = int((np.abs(points @ n + d) < tol).sum())
+        if count > best_count:
+            best, best_count = (n, d), count
+    if best is None:
+        return None
+    n, d = best
+    inl = points[np.abs(points @ n + d) < tol]
+    centre = inl.mean(axis=0)
+    _, _, vt = np.linalg.svd(inl - centre, full_matrices=False)
+    n = vt[2]
+    d = -float(n @ centre)
+    if d < 0:  # the camera (origin) is on the positive side
+        n, d = -n, -d
+    return Plane(n, d, best_count / n_pts)
+
+
+def _membership(x: float, lo: float, hi: float, soft: float = 0.3) -> float:
+    """1 inside [lo, hi], falling linearly to 0 at `soft` of the range's scale outside it."""
+    if lo <= x <= hi:
+        return 1.0
+    scale = soft * max(hi, 1e-6)
+    gap = lo - x if x < lo else x - hi
+    return max(0.0, 1.0 - gap / scale)
+
+
+class ColorDetector:
+    """Segments objects by colour, height above the table and depth edges; names them from shape and size priors."""
+
+    name = "color"
+    is_oracle = False
+
+    def __init__(
+        self,
+        intrinsics: Intrinsics,
+        thresholds: Thresholds | None = None,
+        min_area_px: int = 120,
+        min_height_m: float = 0.012,
+        seed: int = 0,
+    ) -> None:
+        self.intrinsics = intrinsics
+        self.thresholds = thresholds or Thresholds()
+        self.min_area_px = min_area_px
+        self.min_height_m = min_height_m
+        self.seed = seed
+        rx, ry = intrinsics.ray_grid()
+        self._rx, self._ry = np.ascontiguousarray(rx), np.ascontiguousarray(ry)
+        self.last_plane: Plane | None = None  # the table plane of the last frame (diagnostics)
+
+    # -- the interface ----------------------------------------------------------------------------
+    def detect(self, rgb: np.ndarray, depth: np.ndarray | None = None) -> list[Detection]:
+        """Detections above their class's threshold (without depth: colour contrast only, classes by box aspect)."""
+        rgb, depth = check_image(rgb, depth)
+        if depth is None:
+            return self.thresholds.filter(self._colour_only(rgb))
+        return self.thresholds.filter(self._with_depth(rgb, depth))
+
+    # -- with depth -------------------------------------------------------------------------------
+    def _with_depth(self, rgb: np.ndarray, z: np.ndarray) -> list[Detection]:
+        rng = np.random.default_rng(self.seed)
+        valid = z > 0
+        X, Y = self._rx * z, self._ry * z
+        sub = valid[::6, ::6]
+        pts = np.stack([X[::6, ::6][sub], Y[::6, ::6][sub], z[::6, ::6][sub]], axis=1).astype(np.float64)
+        plane = fit_plane(pts, rng)
+        self.last_plane = plane
+        if plane is None or plane.inlier_fraction < 0.2:
+            return self._colour_only(rgb)
+        n = plane.normal.astype(np.float32)
+        h = X * n[0] + Y * n[1] + z * n[2] + np.float32(plane.offset)
+        hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV)
+        lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.int16)
+        table_px = valid & (np.abs(h) < 0.006)
+        table_lab = np.median(lab[table_px][::17], axis=0) if table_px.any() else np.median(lab.reshape(-1, 3), axis=0)
+        differs = np.abs(lab - table_lab.astype(np.int16)).sum(axis=2) > 45
+        fg = (valid & (h > self.min_height_m)) | (~valid & differs)
+        fg = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
+        # cuts: depth steps (relative to depth, above the noise) and boundaries between colour groups
+        zz = np.where(valid, z, 0.0)
+        step = 0.012 + 0.02 * zz
+        cut = np.zeros_like(fg)
+        dx = np.abs(np.diff(zz, axis=1)) > step[:, 1:]
+        dy = np.abs(np.diff(zz, axis=0)) > step[1:, :]
+        cut[:, 1:] |= dx
+        cut[1:, :] |= dy
+        lut, _ = _hue_lut()
+        group = np.where(hsv[..., 1] >= color_table()["achromatic_s"], lut[hsv[..., 0]], 0).astype(np.uint8)
+        cut[:, 1:] |= group[:, 1:] != group[:, :-1]
+        cut[1:, :] |= group[1:, :] != group[:-1, :]
+        cut &= valid  # holes are not boundaries
+        count, labels, stats, _ = cv2.connectedComponentsWithStats((fg & ~cut).astype(np.uint8), connectivity=4)
+        e1, e2 = plane.basis()
+        pieces = []
+        for lab_id in range(1, count):
+            x0, y0, w, hh, area = (int(v) for v in stats[lab_id])
+            if area < 25:
+                continue
+            crop = labels[y0 : y0 + hh, x0 : x0 + w] == lab_id
+            zc = z[y0 : y0 + hh, x0 : x0 + w][crop]
+            ok = zc > 0
+            P = np.stack(
+                [X[y0 : y0 + hh, x0 : x0 + w][crop][ok], Y[y0 : y0 + hh, x0 : x0 + w][crop][ok], zc[ok]], axis=1
+            ).astype(np.float64)
+            pieces.append(
+                {
+                    "ids": [lab_id],
+                    "box": [x0, y0, x0 + w, y0 + hh],
+                    "area": area,
+                    "h": P @ plane.normal + plane.offset,
+                    "xy": np.stack([P @ e1, P @ e2], axis=1),
+                }
+            )
+        parts = _merge_by_footprint(pieces)
+        out = []
+        for part in parts:
+            if part["area"] < self.min_area_px or len(part["h"]) < 15:
+                continue
+            x0, y0, x1, y1 = part["box"]
+            mask = np.zeros(z.shape, dtype=bool)
+            mask[y0:y1, x0:x1] = np.isin(labels[y0:y1, x0:x1], part["ids"])
+            sub_mask = cv2.morphologyEx(mask[y0:y1, x0:x1].astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8))
+            mask[y0:y1, x0:x1] = sub_mask.astype(bool) & fg[y0:y1, x0:x1] | mask[y0:y1, x0:x1]
+            feats = _features(part["h"], part["xy"])
+            feats["invalid_fraction"] = float(1.0 - valid[mask].mean())
+            if feats["top"] < self.min_height_m:
+                continue
+            label, score = _classify(feats)
+            color = name_color(hsv[mask])
+            out.append(Detection(label, score, (x0, y0, x1, y1), mask, color, self.name, {"features": feats}))
+        return out
+
+    # -- colour only ------------------------------------------------------------------------------
+    def _colour_only(self, rgb: np.ndarray) -> list[Detection]:
+        """Without depth: regions that differ in colour from the dominant background; classes by box aspect only."""
+        lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.int16)
+        background = np.median(lab.reshape(-1, 3)[::31], axis=0).astype(np.int16)
+        fg = (np.abs(lab - background).sum(axis=2) > 45).astype(np.uint8)
+        fg = cv2.morphologyEx(fg, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+        count, labels, stats, _ = cv2.connectedComponentsWithStats(fg, connectivity=4)
+        hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV)
+        out = []
+        for i in range(1, count):
+            x0, y0, w, h, area = (int(v) for v in stats[i])
+            if area < self.min_area_px:
+                continue
+            mask = labels == i
+            aspect = h / max(w, 1)
+            label = "bottle" if aspect > 2.2 else ("bowl" if aspect < 0.7 else "cup")
+            score = 0.5 * min(1.0, area / (w * h) / 0.7)  # no depth: never a confident detection
+            out.append(Detection(label, score, (x0, y0, x0 + w, y0 + h), mask, name_color(hsv[mask]), self.name))
+        return out
+
+
+def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Merge pieces whose footprints on the table plane overlap (one object cut by its rim, inside or content)."""
+    parts = [p for p in pieces if len(p["h"]) >= 5]
+    holes = [p for p in pieces if len(p["h"]) < 5]
+    changed = True
+    while changed:
+        changed = False
+        parts.sort(key=lambda p: -p["area"])
+        for i in range(len(parts)):
+            for j in range(i + 1, len(parts)):
+                a, b = parts[i], parts[j]
+                if not _boxes_touch(a["box"], b["box"], 4):
+                    continue
+                ca, cb = np.median(a["xy"], axis=0), np.median(b["xy"], axis=0)
+                ra = 0.5 * float(np.ptp(a["xy"], axis=0).max())
+                rb = 0.5 * float(np.ptp(b["xy"], axis=0).max())
+                if np.linalg.norm(ca - cb) < 0.6 * max(ra, rb) + 0.005:
+                    parts[i] = _join(a, b)
+                    del parts[j]
+                    changed = True
+                    break
+            if changed:
+                break
+    for hole in holes:  # depthless pieces (glass, dropouts) join the part whose box holds them, if any
+        for k, p in enumerate(parts):
+            if _boxes_touch(p["box"], hole["box"], 0) and _box_inside(hole["box"], p["box"], 6):
+                parts[k] = _join(p, hole)
+                break
+        else:
+            parts.append(hole)
+    return parts
+
+
+def _join(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
+    return {
+        "ids": a["ids"] + b["ids"],
+        "box": [min(a["box"][0], b["box"][0]), min(a["box"][1], b["box"][1]), max(a["box"][2], b["box"][2]), max(a["box"][3], b["box"][3])],
+        "area": a["area"] + b["area"],
+        "h": np.concatenate([a["h"], b["h"]]),
+        "xy": np.concatenate([a["xy"], b["xy"]]),
+    }
+
+
+def _boxes_touch(a: list[int], b: list[int], margin: int) -> bool:
+    return not (a[2] + margin < b[0] or b[2] + margin < a[0] or a[3] + margin < b[1] or b[3] + margin < a[1])
+
+
+def _box_inside(inner: list[int], outer: list[int], margin: int) -> bool:
+    return (
+        inner[0] >= outer[0] - margin
+        and inner[1] >= outer[1] - margin
+        and inner[2] <= outer[2] + margin
+        and inner[3] <= outer[3] + margin
+    )
+
+
+def _rect(xy: np.ndarray) -> tuple[tuple[float, float], tuple[float, float], float, float]:
+    """minAreaRect of a point set's hull, and the hull's area divided by the rectangle's (1 for a box, pi/4 for a disc)."""
+    pts = xy.astype(np.float32).reshape(-1, 1, 2)
+    hull = cv2.convexHull(pts)
+    centre, sides, angle = cv2.minAreaRect(hull)
+    area = sides[0] * sides[1]
+    fill = float(cv2.contourArea(hull) / area) if area > 1e-9 else 0.0
+    return centre, sides, angle, fill
+
+
+def _features(h: np.ndarray, xy: np.ndarray) -> dict[str, float]:
+    """Top height, footprint width and length, rectangularity of the top, and how hollow the top is."""
+    top = float(np.percentile(h, 97))
+    upper = xy[h > 0.3 * top]
+    if len(upper) < 5:
+        upper = xy
+    centre, sides, _, _ = _rect(upper)
+    width, length = max(sides), min(sides)
+    top_pts = xy[h > top - max(0.012, 0.12 * top)]
+    rect_fill = _rect(top_pts)[3] if len(top_pts) >= 8 else 0.8
+    c = np.asarray(centre)
+    central = np.linalg.norm(xy - c, axis=1) < 0.4 * width / 2
+    hollow_ratio = float(np.median(h[central]) / top) if central.sum() >= 5 else float("nan")
+    return {
+        "top": top,
+        "width": float(width),
+        "length": float(length),
+        "rect_fill": rect_fill,
+        "hollow_ratio": hollow_ratio,
+        "points": float(len(h)),
+    }
+
+
+def _classify(f: dict[str, float]) -> tuple[str, float]:
+    """The best class for the features and its score (product of soft prior memberships)."""
+    is_box = float(np.clip((f["rect_fill"] - 0.84) / 0.08, 0.0, 1.0))
+    hollow = f["hollow_ratio"]
+    hollow_score = 0.5 if not np.isfinite(hollow) else float(np.clip((0.95 - hollow) / 0.12, 0.0, 1.0))
+    transparent = float(np.clip((f.get("invalid_fraction", 0.0) - 0.3) / 0.2, 0.0, 1.0))
+    best, best_score = "obstacle", 0.0
+    for name, prior in class_priors().items():
+        s = _membership(f["top"], *prior["height"]) * _membership(f["width"], *prior["width"])
+        s *= is_box if prior["shape"] == "box" else 1.0 - is_box
+        if prior["hollow"] is True:
+            s *= hollow_score
+        elif prior["hollow"] is False:
+            s *= 1.0 - hollow_score
+        s *= transparent if prior.get("transparent") else 1.0 - 0.5 * transparent
+        if s > best_score:
+            best, best_score = name, s
+    quality = min(1.0, f["points"] / 150.0)
+    if best_score == 0.0:  # something stands on the table but fits no prior: an obstacle proxy, low confidence
+        return "obstacle", 0.25 * quality
+    return best, best_score * (0.6 + 0.4 * quality)
