@@ -115,13 +115,13 @@ def fit_plane(points: np.ndarray, rng: np.random.Generator, iterations: int = 80
     return Plane(n, d, best_count / n_pts)
 
 
-def _membership(x: float, lo: float, hi: float, soft: float = 0.3) -> float:
-    """1 inside [lo, hi], falling linearly to 0 at `soft` of the range's scale outside it."""
+def _membership(x: float, lo: float, hi: float, soft: float = 0.25) -> float:
+    """1 inside [lo, hi], falling linearly to 0 at a fraction `soft` of the nearer bound beyond it."""
     if lo <= x <= hi:
         return 1.0
-    scale = soft * max(hi, 1e-6)
-    gap = lo - x if x < lo else x - hi
-    return max(0.0, 1.0 - gap / scale)
+    if x < lo:
+        return max(0.0, 1.0 - (lo - x) / (soft * max(lo, 1e-6)))
+    return max(0.0, 1.0 - (x - hi) / (soft * max(hi, 1e-6)))
 
 
 class ColorDetector:
@@ -173,7 +173,11 @@ class ColorDetector:
         table_px = valid & (np.abs(h) < 0.006)
         table_lab = np.median(lab[table_px][::17], axis=0) if table_px.any() else np.median(lab.reshape(-1, 3), axis=0)
         differs = np.abs(lab - table_lab.astype(np.int16)).sum(axis=2) > 45
-        fg = (valid & (h > self.min_height_m)) | (~valid & differs)
+        raised = valid & (h > self.min_height_m)
+        # a hole is foreground only beside something raised and if it is not table-coloured (glass, dropouts
+        # on an object); the empty background beyond the sensor's range is neither
+        near_raised = cv2.dilate(raised.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
+        fg = raised | (~valid & differs & near_raised)
         fg = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
         # cuts: depth steps (relative to depth, above the noise) and boundaries between colour groups
         zz = np.where(valid, z, 0.0)
@@ -188,7 +192,9 @@ class ColorDetector:
         cut[:, 1:] |= group[:, 1:] != group[:, :-1]
         cut[1:, :] |= group[1:, :] != group[:-1, :]
         cut &= valid  # holes are not boundaries
-        count, labels, stats, _ = cv2.connectedComponentsWithStats((fg & ~cut).astype(np.uint8), connectivity=4)
+        # holes never connect two pieces (a dropout band between two objects would bridge them); they
+        # rejoin their object's mask when it is closed below
+        count, labels, stats, _ = cv2.connectedComponentsWithStats((fg & valid & ~cut).astype(np.uint8), connectivity=4)
         e1, e2 = plane.basis()
         pieces = []
         for lab_id in range(1, count):
@@ -208,6 +214,7 @@ class ColorDetector:
                     "area": area,
                     "h": P @ plane.normal + plane.offset,
                     "xy": np.stack([P @ e1, P @ e2], axis=1),
+                    "group": int(np.bincount(group[y0 : y0 + hh, x0 : x0 + w][crop]).argmax()),
                 }
             )
         parts = _merge_by_footprint(pieces)
@@ -251,23 +258,42 @@ class ColorDetector:
         return out
 
 
+def _footprint(piece: dict[str, Any]) -> tuple[np.ndarray, float]:
+    """Robust centre and radius of a piece's footprint on the plane (flying pixels do not widen it)."""
+    if "footprint" not in piece:
+        xy = piece["xy"]
+        lo, hi = np.percentile(xy, 5, axis=0), np.percentile(xy, 95, axis=0)
+        piece["footprint"] = ((lo + hi) / 2, 0.5 * float(np.max(hi - lo)))
+    return piece["footprint"]
+
+
+def _top(piece: dict[str, Any]) -> float:
+    return float(np.percentile(piece["h"], 97))
+
+
 def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Merge pieces whose footprints on the table plane overlap (one object cut by its rim, inside or content)."""
+    """Merge pieces of one object: image-adjacent pieces one of whose footprints holds the other's centre (a cup's
+    outer wall, rim, inside and content), whatever their colour."""
     parts = [p for p in pieces if len(p["h"]) >= 5]
     holes = [p for p in pieces if len(p["h"]) < 5]
     changed = True
     while changed:
         changed = False
-        parts.sort(key=lambda p: -p["area"])
+        parts.sort(key=lambda p: -len(p["h"]))
         for i in range(len(parts)):
             for j in range(i + 1, len(parts)):
                 a, b = parts[i], parts[j]
                 if not _boxes_touch(a["box"], b["box"], 4):
                     continue
-                ca, cb = np.median(a["xy"], axis=0), np.median(b["xy"], axis=0)
-                ra = 0.5 * float(np.ptp(a["xy"], axis=0).max())
-                rb = 0.5 * float(np.ptp(b["xy"], axis=0).max())
-                if np.linalg.norm(ca - cb) < 0.6 * max(ra, rb) + 0.005:
+                ca, ra = _footprint(a)
+                cb, rb = _footprint(b)
+                # two arcs of one rim (near outer wall, far inner wall) have centres about a radius apart;
+                # pieces of one object share a colour, or one lies inside and below the other (content, floor)
+                # a piece within another's footprint (a highlight, a label) is part of it, whatever its colour
+                d = float(np.linalg.norm(ca - cb))
+                inside = _top(b) < _top(a) - 0.01 or _top(a) < _top(b) - 0.01
+                arcs = (a["group"] == b["group"] or inside) and d < 1.5 * max(ra, rb, 0.01) + 0.005
+                if arcs or d + min(ra, rb) < max(ra, rb) + 0.005:
                     parts[i] = _join(a, b)
                     del parts[j]
                     changed = True
@@ -286,6 +312,7 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
 
 def _join(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
     return {
+        "group": a["group"] if len(a["h"]) >= len(b["h"]) else b["group"],
         "ids": a["ids"] + b["ids"],
         "box": [min(a["box"][0], b["box"][0]), min(a["box"][1], b["box"][1]), max(a["box"][2], b["box"][2]), max(a["box"][3], b["box"][3])],
         "area": a["area"] + b["area"],
@@ -307,18 +334,24 @@ def _box_inside(inner: list[int], outer: list[int], margin: int) -> bool:
     )
 
 
-def _rect(xy: np.ndarray) -> tuple[tuple[float, float], tuple[float, float], float, float]:
-    """minAreaRect of a point set's hull, and the hull's area divided by the rectangle's (1 for a box, pi/4 for a disc)."""
+def _rect(xy: np.ndarray) -> tuple[np.ndarray, tuple[float, float], np.ndarray, float]:
+    """Oriented extent of a noisy footprint: centre, sides (2nd-98th percentile along the hull's rectangle axes),
+    axes, and the hull's area over its rectangle's (1 for a box, pi/4 for a disc)."""
     pts = xy.astype(np.float32).reshape(-1, 1, 2)
     hull = cv2.convexHull(pts)
-    centre, sides, angle = cv2.minAreaRect(hull)
-    area = sides[0] * sides[1]
+    _, hull_sides, angle = cv2.minAreaRect(hull)
+    area = hull_sides[0] * hull_sides[1]
     fill = float(cv2.contourArea(hull) / area) if area > 1e-9 else 0.0
-    return centre, sides, angle, fill
+    a = np.radians(angle)
+    axes = np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]])
+    proj = xy @ axes.T
+    lo, hi = np.percentile(proj, 2, axis=0), np.percentile(proj, 98, axis=0)
+    centre = ((lo + hi) / 2) @ axes
+    return centre, (float(hi[0] - lo[0]), float(hi[1] - lo[1])), axes, fill
 
 
 def _features(h: np.ndarray, xy: np.ndarray) -> dict[str, float]:
-    """Top height, footprint width and length, rectangularity of the top, and how hollow the top is."""
+    """Top height, footprint width and length, rectangularity of the top, and where the top points lie (rim or dome)."""
     top = float(np.percentile(h, 97))
     upper = xy[h > 0.3 * top]
     if len(upper) < 5:
@@ -327,15 +360,14 @@ def _features(h: np.ndarray, xy: np.ndarray) -> dict[str, float]:
     width, length = max(sides), min(sides)
     top_pts = xy[h > top - max(0.012, 0.12 * top)]
     rect_fill = _rect(top_pts)[3] if len(top_pts) >= 8 else 0.8
-    c = np.asarray(centre)
-    central = np.linalg.norm(xy - c, axis=1) < 0.4 * width / 2
-    hollow_ratio = float(np.median(h[central]) / top) if central.sum() >= 5 else float("nan")
+    # a container's top is its rim (points far from the axis), a fruit's a dome (points near it)
+    rim = float(np.median(np.linalg.norm(top_pts - centre, axis=1)) / (width / 2)) if len(top_pts) >= 8 else float("nan")
     return {
         "top": top,
         "width": float(width),
         "length": float(length),
         "rect_fill": rect_fill,
-        "hollow_ratio": hollow_ratio,
+        "rim_ratio": rim,
         "points": float(len(h)),
     }
 
@@ -343,8 +375,8 @@ def _features(h: np.ndarray, xy: np.ndarray) -> dict[str, float]:
 def _classify(f: dict[str, float]) -> tuple[str, float]:
     """The best class for the features and its score (product of soft prior memberships)."""
     is_box = float(np.clip((f["rect_fill"] - 0.84) / 0.08, 0.0, 1.0))
-    hollow = f["hollow_ratio"]
-    hollow_score = 0.5 if not np.isfinite(hollow) else float(np.clip((0.95 - hollow) / 0.12, 0.0, 1.0))
+    rim = f["rim_ratio"]
+    hollow_score = 0.5 if not np.isfinite(rim) else float(np.clip((rim - 0.55) / 0.2, 0.0, 1.0))
     transparent = float(np.clip((f.get("invalid_fraction", 0.0) - 0.3) / 0.2, 0.0, 1.0))
     best, best_score = "obstacle", 0.0
     for name, prior in class_priors().items():

@@ -79,6 +79,7 @@ FAILURE_SCHEMA: dict[str, Any] = {
                 "ExecutionFailed",
                 "Cancelled",
                 "Busy",
+                "PerceptionFailed",
             ],
         },
         "stage": {"type": ["string", "null"]},

@@ -1,0 +1,364 @@
+"""Lifting: detections + aligned depth + extrinsics -> base-frame objects with cylinder or box proxies.
+
+Per detection: the depth pixels of its mask (or, for a box-only detector, those near the median depth
+of the box's centre), deprojected and moved to the base frame with T_base_camera; the robot's own
+links are filtered out (its joint state and collision proxies, as MoveIt's self filter does); then a
+proxy is fitted: a cylinder's radius from the silhouette width at the object's depth, its axis by a
+fixed-radius circle fit to the visible surface, a box's footprint from the oriented rectangle of its
+points; the height from the top surface. Anything wrong (no depth in a box, an object off the table)
+raises a structured failure naming the detection; callers inject all objects or none.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import cv2
+import numpy as np
+
+from bt_pour.failures import FailureCode, fail
+from bt_pour.perception.camera import CameraModel
+from bt_pour.perception.detection import Detection
+from bt_pour.scene.description import SceneObject, Table
+
+# Detector label -> scene class (COCO names included for a stock YOLO); anything else is an obstacle proxy.
+LABEL_CLASSES: dict[str, str] = {
+    "cup": "cup",
+    "mug": "mug",
+    "glass": "glass",
+    "wine glass": "glass",
+    "bowl": "bowl",
+    "bottle": "bottle",
+    "pitcher": "pitcher",
+    "jug": "jug",
+    "vase": "jug",
+    "fruit": "fruit",
+    "apple": "fruit",
+    "orange": "fruit",
+    "banana": "fruit",
+    "box": "box",
+    "book": "box",
+    "cell phone": "box",
+    "obstacle": "obstacle",
+}
+BOX_CLASSES = frozenset({"box", "obstacle"})
+MIN_POINTS = 30  # fewer valid depth pixels than this in a detection: its depth box is empty
+ABOVE_TABLE_M = 0.006  # points closer to the table top than this belong to the table
+
+
+@dataclass
+class PerceivedObject:
+    """An object the camera found, in the base frame, with the proxy the planner will use."""
+
+    id: str
+    object_class: str
+    label: str
+    color: str | None
+    position: tuple[float, float]
+    yaw: float
+    height: float
+    radius: float | None = None
+    size: tuple[float, float, float] | None = None
+    score: float = 0.0
+    detector: str = ""
+    points: int = 0
+    box: tuple[int, int, int, int] = (0, 0, 0, 0)
+    evidence: dict[str, Any] = field(default_factory=dict)
+
+    def scene_object(self) -> SceneObject:
+        """The scene-file object this becomes (no material: the camera does not know what is inside)."""
+        data: dict[str, Any] = {
+            "id": self.id,
+            "class": self.object_class,
+            "position": [round(self.position[0], 5), round(self.position[1], 5)],
+            "yaw": round(self.yaw, 5),
+            "color": self.color if self.color not in (None, "unknown") else None,
+            "description": f"perceived by the {self.detector} detector as {self.label!r} (score {self.score:.2f})",
+        }
+        if self.size is not None:
+            data["size"] = [round(v, 5) for v in self.size]
+        else:
+            data["radius"] = round(float(self.radius), 5)
+            data["height"] = round(self.height, 5)
+        return SceneObject.model_validate(data)
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready summary."""
+        out: dict[str, Any] = {
+            "id": self.id,
+            "class": self.object_class,
+            "label": self.label,
+            "color": self.color,
+            "position": [round(v, 4) for v in self.position],
+            "yaw_deg": round(math.degrees(self.yaw), 2),
+            "height": round(self.height, 4),
+            "score": round(self.score, 3),
+            "detector": self.detector,
+            "points": self.points,
+            "box": list(self.box),
+        }
+        if self.size is not None:
+            out["size"] = [round(v, 4) for v in self.size]
+        else:
+            out["radius"] = round(float(self.radius), 4)
+        return out
+
+
+class RobotSelfFilter:
+    """Tells whether points lie on the robot (within a margin of its collision proxies at its joint state)."""
+
+    def __init__(self, robot: Any, q: np.ndarray, margin: float = 0.02) -> None:
+        import coal
+        import pinocchio as pin
+
+        self._coal = coal
+        self.margin = margin
+        data = robot.model.createData()
+        gdata = robot.collision_model.createData()
+        pin.updateGeometryPlacements(robot.model, data, robot.collision_model, gdata, np.asarray(q, float))
+        self._geoms = [
+            (g.geometry, coal.Transform3s(gdata.oMg[k].rotation, gdata.oMg[k].translation))
+            for k, g in enumerate(robot.collision_model.geometryObjects)
+        ]
+        self._probe = coal.Sphere(1e-4)
+        self._req = coal.DistanceRequest()
+
+    def fraction_on_robot(self, points: np.ndarray, samples: int = 40) -> float:
+        """Fraction of (a sample of) the points within the margin of the robot."""
+        if len(points) == 0:
+            return 0.0
+        idx = np.linspace(0, len(points) - 1, min(samples, len(points))).astype(int)
+        hits = 0
+        for p in points[idx]:
+            tf = self._coal.Transform3s(np.eye(3), np.asarray(p, float))
+            for shape, pose in self._geoms:
+                res = self._coal.DistanceResult()
+                if self._coal.distance(self._probe, tf, shape, pose, self._req, res) < self.margin:
+                    hits += 1
+                    break
+        return hits / len(idx)
+
+
+class Lifter:
+    """Turns detections and the aligned depth into base-frame objects (all of them, or a structured failure)."""
+
+    def __init__(self, camera: CameraModel, table: Table, self_filter: RobotSelfFilter | None = None) -> None:
+        if camera.T_base_camera is None:
+            raise fail(
+                FailureCode.PreconditionFailed,
+                f"{camera.source}: the camera has no extrinsic (T_base_camera); run `bt-pour calibrate`",
+                stage="lifting",
+                field="T_base_camera",
+            )
+        self.camera = camera
+        self.table = table
+        self.self_filter = self_filter
+        rx, ry = camera.intrinsics.ray_grid()
+        self._rx, self._ry = np.ascontiguousarray(rx), np.ascontiguousarray(ry)
+
+    def lift(
+        self,
+        detections: list[Detection],
+        depth: np.ndarray,
+        previous: dict[str, tuple[str, tuple[float, float]]] | None = None,
+    ) -> tuple[list[PerceivedObject], list[dict[str, Any]]]:
+        """The objects (with ids, see `assign_ids`), and what was set aside (robot links); FailureError on bad input."""
+        objects, skipped = [], []
+        for k, det in enumerate(detections):
+            pts, n_valid = self._points(det, depth, k)
+            if self.self_filter is not None and self.self_filter.fraction_on_robot(pts) > 0.5:
+                skipped.append({"detection": k, "label": det.label, "box": list(det.box), "reason": "the robot itself"})
+                continue
+            objects.append(self._fit(det, pts, n_valid, depth, k))
+        assign_ids(objects, previous)
+        for obj in objects:
+            self._check_on_table(obj)
+        return objects, skipped
+
+    # -- points -----------------------------------------------------------------------------------
+    def _points(self, det: Detection, depth: np.ndarray, k: int) -> tuple[np.ndarray, int]:
+        h, w = depth.shape
+        x0, y0, x1, y1 = (int(v) for v in det.box)
+        x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, w), min(y1, h)
+        where = f"detection {k} ({det.label!r}, box {list(det.box)})"
+        if x1 <= x0 or y1 <= y0:
+            raise fail(FailureCode.PerceptionFailed, f"{where} lies outside the image", stage="lifting", field=f"detections[{k}]")
+        region = det.mask[y0:y1, x0:x1] if det.mask is not None else np.ones((y1 - y0, x1 - x0), dtype=bool)
+        z = depth[y0:y1, x0:x1]
+        ok = region & (z > 0)
+        if det.mask is None and ok.sum() >= MIN_POINTS:
+            # a box also holds background: keep pixels near the median depth of its central part
+            cy0, cy1 = (y1 - y0) // 4, 3 * (y1 - y0) // 4 + 1
+            cx0, cx1 = (x1 - x0) // 4, 3 * (x1 - x0) // 4 + 1
+            centre = z[cy0:cy1, cx0:cx1]
+            if (centre > 0).sum() >= 5:
+                z_med = float(np.median(centre[centre > 0]))
+                width_m = (x1 - x0) * z_med / self.camera.intrinsics.fx
+                ok &= np.abs(z - z_med) < max(0.6 * width_m, 0.05)
+        n_valid = int(ok.sum())
+        if n_valid < MIN_POINTS:
+            raise fail(
+                FailureCode.PerceptionFailed,
+                f"{where} has no usable depth ({n_valid} valid pixels, need {MIN_POINTS}): empty depth box",
+                stage="lifting",
+                field=f"detections[{k}]",
+                valid_pixels=n_valid,
+            )
+        zz = z[ok]
+        cam = np.stack([self._rx[y0:y1, x0:x1][ok] * zz, self._ry[y0:y1, x0:x1][ok] * zz, zz], axis=1).astype(np.float64)
+        base = self.camera.to_base(cam)
+        base = base[base[:, 2] > self.table.height + ABOVE_TABLE_M]
+        if len(base) < MIN_POINTS // 2:
+            raise fail(
+                FailureCode.PerceptionFailed,
+                f"{where}: only {len(base)} of its depth points stand above the table",
+                stage="lifting",
+                field=f"detections[{k}]",
+            )
+        return base, n_valid
+
+    # -- proxies ----------------------------------------------------------------------------------
+    def _fit(self, det: Detection, pts: np.ndarray, n_valid: int, depth: np.ndarray, k: int) -> PerceivedObject:
+        cls = LABEL_CLASSES.get(det.label.lower(), "obstacle")
+        table_z = self.table.height
+        height = float(np.percentile(pts[:, 2], 98) - table_z)
+        common = {
+            "id": "",
+            "object_class": cls,
+            "label": det.label,
+            "color": det.color,
+            "score": float(det.score),
+            "detector": det.detector,
+            "points": int(len(pts)),
+            "box": tuple(int(v) for v in det.box),
+        }
+        if cls in BOX_CLASSES:
+            upper = pts[pts[:, 2] > table_z + 0.3 * height, :2]
+            centre, sides, yaw = _oriented_extent(upper if len(upper) >= 10 else pts[:, :2])
+            sx, sy = max(sides[0], 0.01), max(sides[1], 0.01)
+            return PerceivedObject(
+                position=(float(centre[0]), float(centre[1])),
+                yaw=yaw,
+                height=height,
+                size=(sx, sy, max(height, 0.01)),
+                **common,
+            )
+        side = pts[(pts[:, 2] > table_z + 0.1 * height) & (pts[:, 2] < table_z + 0.9 * height), :2]
+        if len(side) < 10:
+            side = pts[:, :2]
+        radius = self._lateral_radius(side)
+        centre = self._circle_centre(side, radius)
+        return PerceivedObject(
+            position=(float(centre[0]), float(centre[1])),
+            yaw=0.0,
+            height=max(height, 0.01),
+            radius=float(np.clip(radius, 0.01, 0.5)),
+            evidence={"silhouette_radius": round(float(radius), 4)},
+            **common,
+        )
+
+    def _lateral_radius(self, xy: np.ndarray) -> float:
+        """Half the visible surface's extent across the line of sight: the silhouette's width at the object's own
+        depth (depth noise runs along the line of sight, so it barely widens it)."""
+        cam = self.camera.T_base_camera.translation[:2]
+        away = np.median(xy, axis=0) - cam
+        across = np.array([-away[1], away[0]]) / max(np.linalg.norm(away), 1e-9)
+        s = xy @ across
+        return float(np.percentile(s, 99.5) - np.percentile(s, 0.5)) / 2
+
+    def _silhouette_radius(self, det: Detection, depth: np.ndarray) -> float:
+        """Radius from the silhouette's widest row at the depth of the axis (z_axis = z_front + r)."""
+        f = self.camera.intrinsics.fx
+        x0, y0, x1, y1 = det.box
+        if det.mask is not None:
+            rows = det.mask[y0:y1, x0:x1]
+            widths = rows.shape[1] - np.argmax(rows[:, ::-1], axis=1) - np.argmax(rows, axis=1)
+            widths = np.where(rows.any(axis=1), widths, 0)
+            w_px = float(np.percentile(widths[widths > 0], 90)) if (widths > 0).any() else float(x1 - x0)
+            z = depth[y0:y1, x0:x1][rows & (depth[y0:y1, x0:x1] > 0)]
+        else:
+            w_px = float(x1 - x0)
+            z = depth[y0:y1, x0:x1][depth[y0:y1, x0:x1] > 0]
+        z_front = float(np.percentile(z, 30)) if len(z) else 1.0
+        return w_px * z_front / max(2 * f - w_px, 1.0)
+
+    def _circle_centre(self, xy: np.ndarray, radius: float) -> np.ndarray:
+        """Centre of a circle of known radius through the visible surface (Gauss-Newton from behind the surface)."""
+        cam = self.camera.T_base_camera.translation[:2]
+        med = np.median(xy, axis=0)
+        away = med - cam
+        away /= max(np.linalg.norm(away), 1e-9)
+        # the median visible point of a cylinder sits about 0.87 r in front of its axis
+        c = med + 0.87 * radius * away
+        for _ in range(10):
+            d = xy - c
+            dist = np.maximum(np.linalg.norm(d, axis=1), 1e-9)
+            r = dist - radius
+            J = -d / dist[:, None]
+            w = 1.0 / (1.0 + (r / 0.005) ** 2)  # Cauchy weights: flying pixels do not pull the axis
+            A = J.T @ (J * w[:, None])
+            step = np.linalg.solve(A + 1e-9 * np.eye(2), -(J.T @ (w * r)))
+            c = c + step
+            if np.linalg.norm(step) < 1e-5:
+                break
+        return c
+
+    def _check_on_table(self, obj: PerceivedObject) -> None:
+        t = self.table
+        x, y = obj.position
+        reach = obj.radius if obj.radius is not None else math.hypot(obj.size[0], obj.size[1]) / 2
+        dx, dy = abs(x - t.center[0]), abs(y - t.center[1])
+        if dx > t.size[0] / 2 or dy > t.size[1] / 2:
+            raise fail(
+                FailureCode.PerceptionFailed,
+                f"{obj.id or obj.label} ({obj.label!r}, {obj.color}) at ({x:.3f}, {y:.3f}) is outside the table "
+                f"(centre {list(t.center)}, size {list(t.size)}); nothing was injected",
+                stage="lifting",
+                field=obj.id or obj.label,
+                position=[round(x, 4), round(y, 4)],
+                footprint_radius=round(float(reach), 4),
+            )
+
+
+def _oriented_extent(xy: np.ndarray) -> tuple[np.ndarray, tuple[float, float], float]:
+    """Centre, sides and yaw (rad, in [-pi/2, pi/2)) of the oriented rectangle holding 96 % of the points."""
+    hull = cv2.convexHull(xy.astype(np.float32).reshape(-1, 1, 2))
+    _, _, angle = cv2.minAreaRect(hull)
+    a = math.radians(angle)
+    axes = np.array([[math.cos(a), math.sin(a)], [-math.sin(a), math.cos(a)]])
+    proj = xy @ axes.T
+    lo, hi = np.percentile(proj, 2, axis=0), np.percentile(proj, 98, axis=0)
+    centre = ((lo + hi) / 2) @ axes
+    yaw = (a + math.pi / 2) % math.pi - math.pi / 2
+    return centre, (float(hi[0] - lo[0]), float(hi[1] - lo[1])), yaw
+
+
+def assign_ids(objects: list[PerceivedObject], previous: dict[str, tuple[str, tuple[float, float]]] | None = None) -> None:
+    """Give every object an id: the previous one of the same class within 5 cm, else class_colour (+ _2, _3 ...).
+
+    New names are handed out left to right from the robot's view (descending y), so the same scene
+    always gets the same names.
+    """
+    taken: set[str] = set()
+    prev = dict(previous or {})
+    for obj in sorted(objects, key=lambda o: -o.score):
+        best, best_d = None, 0.05
+        for pid, (pcls, pxy) in prev.items():
+            d = math.dist(pxy, obj.position)
+            if pcls == obj.object_class and d < best_d and pid not in taken:
+                best, best_d = pid, d
+        if best is not None:
+            obj.id = best
+            taken.add(best)
+    for obj in sorted(objects, key=lambda o: (-o.position[1], o.position[0])):
+        if obj.id:
+            continue
+        stem = obj.object_class + (f"_{obj.color}" if obj.color and obj.color != "unknown" else "")
+        name, n = stem, 1
+        while name in taken:
+            n += 1
+            name = f"{stem}_{n}"
+        obj.id = name
+        taken.add(name)

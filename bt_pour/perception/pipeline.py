@@ -1,0 +1,290 @@
+"""The perception pipeline: camera frame -> detections -> base-frame objects -> a perceived scene ready to inject.
+
+`perceive_scene(world, ...)` is what `bt-pour run --perception`, `bt-pour perceive` and the Engine call:
+the world (a scene file) only builds the simulated world the camera looks at; what comes back is
+what the robot believes, with the detector named (and marked if it is the oracle). `evaluate`
+compares it with the world's ground truth.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import pinocchio as pin
+from pydantic import ValidationError
+
+from bt_pour.failures import Failure, FailureCode, FailureError, fail
+from bt_pour.motion.safe_pose import SAFE_Q
+from bt_pour.perception.calibration import BoardSpec, BoardView, CalibrationResult, calibrate_extrinsic, fixture_placements
+from bt_pour.perception.camera import CameraFileError, CameraModel, camera_for_mount, load_camera_file, mount_pose, pose_error
+from bt_pour.perception.color_detector import ColorDetector, name_color
+from bt_pour.perception.detection import DETECTORS, Detection, Detector
+from bt_pour.perception.frames import RGBDFrame
+from bt_pour.perception.lifting import Lifter, PerceivedObject, RobotSelfFilter
+from bt_pour.perception.sensor import Placement, SimulatedRGBD
+from bt_pour.robot.model import RobotModel, default_robot
+from bt_pour.scene.description import SceneDescription, SceneObject
+from bt_pour.scene.planning_scene import PlanningScene
+
+
+@dataclass
+class PerceptionResult:
+    """What the camera made of one frame: the perceived scene and how it was reached."""
+
+    description: SceneDescription
+    objects: list[PerceivedObject]
+    detections: list[Detection]
+    skipped: list[dict[str, Any]]
+    frame: RGBDFrame
+    detector: str
+    oracle: bool
+    timing: dict[str, float] = field(default_factory=dict)
+    calibration: dict[str, Any] | None = None
+
+    def scene(self, source: str | None = None) -> PlanningScene:
+        """A new planning scene (new identity and revision) of what was perceived."""
+        return PlanningScene.from_description(self.description, source)
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready summary (the oracle is named as such)."""
+        return {
+            "detector": self.detector + (" (oracle: simulator ground truth, not a real detector)" if self.oracle else ""),
+            "oracle": self.oracle,
+            "frame": {"source": self.frame.source, "index": self.frame.index, "size": list(self.frame.rgb.shape[1::-1])},
+            "detections": [d.as_dict() for d in self.detections],
+            "objects": [o.as_dict() for o in self.objects],
+            "skipped": self.skipped,
+            "timing_cpu_s": {k: round(v, 4) for k, v in self.timing.items()},
+            "calibration": self.calibration,
+        }
+
+
+def make_detector(
+    name: str, camera: CameraModel, weights: str | None = None, sensor: SimulatedRGBD | None = None
+) -> Detector:
+    """A detector by name: `color` (default), `yolo` (needs weights) or `oracle` (needs the simulated sensor)."""
+    if name == "color":
+        return ColorDetector(camera.intrinsics)
+    if name == "yolo":
+        if not weights:
+            raise fail(FailureCode.SchemaInvalid, "--detector yolo needs --weights FILE", stage="detector", field="--weights")
+        from bt_pour.perception.yolo_detector import YoloDetector
+
+        return YoloDetector(weights)
+    if name == "oracle":
+        if sensor is None:
+            raise fail(
+                FailureCode.PreconditionFailed,
+                "the oracle detector needs the simulated camera (it reads the simulator's segmentation)",
+                stage="detector",
+                field="--detector",
+            )
+        from bt_pour.perception.oracle_detector import OracleDetector
+
+        return OracleDetector(sensor)
+    raise fail(
+        FailureCode.SchemaInvalid,
+        f"unknown detector {name!r} (known: {', '.join(DETECTORS)})",
+        stage="detector",
+        field="--detector",
+    )
+
+
+def perceive_frame(
+    frame: RGBDFrame,
+    camera: CameraModel,
+    detector: Detector,
+    world_table: Any,
+    name: str = "perceived",
+    self_filter: RobotSelfFilter | None = None,
+    previous: dict[str, tuple[str, tuple[float, float]]] | None = None,
+) -> PerceptionResult:
+    """Detect, lift and build the perceived scene description of one frame (FailureError on bad input)."""
+    t0 = time.process_time()
+    detections = detector.detect(frame.rgb, frame.depth)
+    t1 = time.process_time()
+    for d in detections:
+        if d.color is None:
+            d.color = _box_color(frame.rgb, d)
+    lifter = Lifter(camera, world_table, self_filter)
+    objects, skipped = lifter.lift(detections, frame.depth, previous)
+    t2 = time.process_time()
+    desc = perceived_description(name, world_table, objects, detector)
+    t3 = time.process_time()
+    return PerceptionResult(
+        desc,
+        objects,
+        detections,
+        skipped,
+        frame,
+        detector.name,
+        bool(getattr(detector, "is_oracle", False)),
+        {"detect": t1 - t0, "lift": t2 - t1, "scene": t3 - t2},
+    )
+
+
+def perceived_description(name: str, table: Any, objects: list[PerceivedObject], detector: Detector) -> SceneDescription:
+    """The scene description of perceived objects on the known table (PerceptionFailed naming a bad object)."""
+    specs: list[SceneObject] = []
+    for obj in objects:
+        try:
+            specs.append(obj.scene_object())
+        except ValidationError as exc:
+            err = exc.errors()[0]
+            raise fail(
+                FailureCode.PerceptionFailed,
+                f"{obj.id} ({obj.label!r}): its proxy is not a valid scene object: "
+                f"{'.'.join(str(p) for p in err['loc'])}: {err['msg']}",
+                stage="lifting",
+                field=obj.id,
+            ) from None
+    what = "oracle (simulator ground truth)" if getattr(detector, "is_oracle", False) else detector.name
+    try:
+        return SceneDescription(
+            name=name, description=f"perceived by the camera ({what} detector)", table=table, objects=specs
+        )
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        raise fail(FailureCode.PerceptionFailed, f"perceived scene: {err['msg']}", stage="lifting") from None
+
+
+def _box_color(rgb: np.ndarray, det: Detection) -> str:
+    """Colour name of a box-only detection's central part."""
+    x0, y0, x1, y1 = det.box
+    cx0, cx1 = x0 + (x1 - x0) // 4, x1 - (x1 - x0) // 4
+    cy0, cy1 = y0 + (y1 - y0) // 4, y1 - (y1 - y0) // 4
+    patch = rgb[cy0 : max(cy1, cy0 + 1), cx0 : max(cx1, cx0 + 1)]
+    if det.mask is not None:
+        patch = rgb[det.mask]
+    hsv = cv2.cvtColor(patch.reshape(-1, 1, 3), cv2.COLOR_RGB2HSV).reshape(-1, 3)
+    return name_color(hsv)
+
+
+# -- calibration in simulation --------------------------------------------------------------------
+def calibrate_in_simulation(
+    world: SceneDescription, camera: CameraModel, mount: pin.SE3, spec: BoardSpec | None = None, seed: int = 0
+) -> tuple[CalibrationResult, list[BoardView]]:
+    """Render the ChArUco board at the fixture poses on the (emptied) table and estimate T_base_camera."""
+    spec = spec or BoardSpec()
+    empty = SceneDescription(name=f"{world.name} (calibration)", table=world.table)
+    placements = fixture_placements(world.table, spec)
+    views = []
+    first = Placement("charuco", str(spec.image_file()), spec.plate_size, placements[0][1])
+    with SimulatedRGBD(empty, camera, mount, seed=seed, boards=[first]) as sensor:
+        for name, pose in placements:
+            sensor.move_board("charuco", pose)
+            views.append(BoardView(name, sensor.read().rgb, pose))
+    return calibrate_extrinsic(views, spec, camera.intrinsics), views
+
+
+# -- the entry point ------------------------------------------------------------------------------
+def perceive_scene(
+    world: PlanningScene | SceneDescription,
+    camera: CameraModel | None = None,
+    detector: str = "color",
+    weights: str | None = None,
+    q: np.ndarray | None = None,
+    seed: int = 0,
+    robot: RobotModel | None = None,
+    scene_file: str | Path | None = None,
+) -> PerceptionResult | Failure:
+    """Look at the simulated world with its camera and return what the robot perceives, or a structured Failure.
+
+    The world's YAML poses build only the simulated world. The camera's extrinsic comes from its
+    camera file; an uncalibrated camera is calibrated first, in simulation, with the ChArUco board
+    (the true mount, from the scene's `camera:` section, is used only to render).
+    """
+    try:
+        live = world if isinstance(world, PlanningScene) else PlanningScene.from_description(world)
+        desc = live.description
+        cam = camera or camera_for_mount(desc.camera, scene_file)
+        mount = mount_pose(desc.camera)
+        calibration = None
+        if not cam.calibrated:
+            result, _ = calibrate_in_simulation(desc, cam, mount, seed=seed)
+            t_err, r_err = pose_error(result.T_base_camera, mount)
+            calibration = {
+                **result.record(),
+                "in_simulation": True,
+                "error_vs_truth": {"translation_mm": round(t_err * 1000, 3), "rotation_deg": round(r_err, 4)},
+            }
+            cam = cam.with_extrinsic(result.T_base_camera, calibration)
+        q = SAFE_Q if q is None else np.asarray(q, float)
+        with SimulatedRGBD(live, cam, mount, q=q, seed=seed) as sensor:
+            frame = sensor.read()
+            det = make_detector(detector, cam, weights, sensor)
+            self_filter = RobotSelfFilter(robot or default_robot(), q)
+            out = perceive_frame(frame, cam, det, desc.table, f"{desc.name} (perceived)", self_filter)
+        out.calibration = calibration or ({"from_camera_file": cam.source, **cam.calibration} if cam.calibration else None)
+        return out
+    except FailureError as exc:
+        return exc.failure
+    except CameraFileError as exc:
+        return exc.as_failure().failure
+
+
+# -- ground truth comparison ----------------------------------------------------------------------
+def evaluate(result: PerceptionResult, world: PlanningScene) -> dict[str, Any]:
+    """Per object: the world object it matches (nearest, same footprint), position and orientation error.
+
+    Orientation error is taken modulo the proxy's symmetry: none for an upright cylinder (rotationally
+    symmetric, upright by construction), 180° for a box (90° if its footprint is square).
+    """
+    truth = {oid: st for oid, st in world.objects.items()}
+    pairs = []
+    for obj in result.objects:
+        for oid, st in truth.items():
+            d = math.dist(obj.position, st.pose.translation[:2])
+            pairs.append((d, obj.id, oid))
+    pairs.sort()
+    used_p, used_t, rows = set(), set(), []
+    by_id = {o.id: o for o in result.objects}
+    for d, pid, oid in pairs:
+        if pid in used_p or oid in used_t or d > 0.10:
+            continue
+        used_p.add(pid)
+        used_t.add(oid)
+        obj, st = by_id[pid], truth[oid]
+        spec = st.spec
+        row: dict[str, Any] = {
+            "perceived": pid,
+            "truth": oid,
+            "class_ok": obj.object_class == spec.object_class,
+            "class": obj.object_class,
+            "true_class": spec.object_class,
+            "position_error_mm": round(d * 1000, 2),
+            "height_error_mm": round((obj.height - spec.proxy_height) * 1000, 2),
+        }
+        if spec.is_cylinder and obj.radius is not None:
+            row["radius_error_mm"] = round((obj.radius - float(spec.radius)) * 1000, 2)
+        row["orientation_error_deg"] = _yaw_error(obj, spec, st.pose)
+        rows.append(row)
+    pos = [r["position_error_mm"] for r in rows]
+    return {
+        "matched": rows,
+        "missed": sorted(set(truth) - used_t),
+        "spurious": sorted(set(by_id) - used_p),
+        "median_position_error_mm": float(np.median(pos)) if pos else None,
+        "max_position_error_mm": float(np.max(pos)) if pos else None,
+        "oracle": result.oracle,
+    }
+
+
+def _yaw_error(obj: PerceivedObject, spec: SceneObject, pose: pin.SE3) -> float | None:
+    if spec.is_cylinder or obj.size is None:
+        return None
+    true_yaw = math.atan2(pose.rotation[1, 0], pose.rotation[0, 0])
+    sym = math.pi / 2 if abs(spec.size[0] - spec.size[1]) < 0.01 else math.pi
+    e = (obj.yaw - true_yaw) % sym
+    return round(math.degrees(min(e, sym - e)), 2)
+
+
+def load_camera(path: str | None) -> CameraModel:
+    """The camera file given on the command line, else the packaged D435i (CameraFileError if bad)."""
+    return load_camera_file(path) if path else load_camera_file()
