@@ -22,7 +22,7 @@ class FailureCode(StrEnum):
     ExecutionFailed = "ExecutionFailed"
     Cancelled = "Cancelled"
     Busy = "Busy"
-    PerceptionFailed = "PerceptionFailed"  # the camera could not ground the scene (no board, empty depth, off the table)
+    PerceptionFailed = "PerceptionFailed"  # the camera could not ground the scene (no board, no depth, off table)
 
 
 TRANSIENT: frozenset[FailureCode] = frozenset(

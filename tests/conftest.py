@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
+
+# Offscreen rendering (perception, video) needs the GL backend chosen before mujoco is first imported.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 import pytest
 

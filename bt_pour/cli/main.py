@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from bt_pour.cli import audit, plan, report, resolve, run, serve
+from bt_pour.cli import audit, calibrate, perceive, plan, report, resolve, run, serve
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -20,6 +20,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_trees_parser(sub)
     resolve.add_parser(sub)
     report.add_parser(sub)
+    perceive.add_parser(sub)
+    calibrate.add_parser(sub)
     return parser
 
 

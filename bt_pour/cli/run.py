@@ -14,7 +14,7 @@ from bt_pour.bt.blackboard import TaskBlackboard, TaskState
 from bt_pour.bt.executor import InProcessExecutor, McpExecutor
 from bt_pour.bt.loader import BuildOptions, TreeError, TreeLoader
 from bt_pour.bt.runner import run_tree
-from bt_pour.cli import viz
+from bt_pour.cli import perceive, viz
 from bt_pour.cli.output import print_json
 from bt_pour.cli.resolve import make_resolver
 from bt_pour.failures import FailureError
@@ -72,6 +72,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--quiet", action="store_true", help="no per-tick lines")
     viz.add_arguments(p)
     p.add_argument("--report", help="write a run report (.html or .md) of what was executed")
+    p.add_argument(
+        "--perception",
+        action="store_true",
+        help="start from the camera: the scene file only builds the simulated world",
+    )
+    perceive.add_perception_arguments(p)
     p.set_defaults(func=run)
 
 
@@ -125,7 +131,24 @@ def run(args: argparse.Namespace) -> int:
         except FailureError as exc:
             return _report(args, {"ok": False, "failure": exc.failure.model_dump(mode="json"), "tool_calls": []})
     runtime = ToolRuntime(scene, backend, audit=AuditLog(log_path), faults=_faults(args.inject_fault), seed=args.seed)
-    scene_at_start = scene.copy()
+    perception: dict[str, Any] = {}
+    if args.perception:
+        if args.via_mcp:
+            return _report(
+                args,
+                {
+                    "ok": False,
+                    "failure": {
+                        "code": "SchemaInvalid",
+                        "field": "--perception",
+                        "message": "--perception does not combine with --via-mcp",
+                    },
+                },
+            )
+        failed, perception = perceive.ground_runtime(args, runtime, scene)
+        if failed:
+            return _report(args, {**failed, "tool_calls": [], "audit_log": str(log_path)})
+    scene_at_start = runtime.scene.copy()
     executor = InProcessExecutor(runtime, session="bt-run")
     sources = args.source or []
     if args.instruction and not (sources and args.target):
@@ -187,6 +210,8 @@ def run(args: argparse.Namespace) -> int:
             "audit_log": str(log_path),
             "via": "mcp" if args.via_mcp else "in-process",
         }
+        if perception:
+            doc["perception"] = {k: perception[k] for k in ("detector", "oracle", "objects", "calibration")}
         if args.viz or args.viz_html:
             viz.show(args, runtime.robot, scene_at_start, runtime.executed_trajectory(), summary.failure)
         if args.report:

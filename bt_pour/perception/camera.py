@@ -66,7 +66,7 @@ class Intrinsics:
         return math.degrees(2 * math.atan(self.height / 2 / self.fy))
 
     def project(self, points: np.ndarray) -> np.ndarray:
-        """Pixel coordinates (N, 2) of camera-frame points (N, 3) (no distortion: the simulated and aligned streams have none)."""
+        """Pixel coordinates (N, 2) of camera-frame points (N, 3); no distortion (the aligned streams have none)."""
         p = np.atleast_2d(np.asarray(points, dtype=float))
         z = p[:, 2]
         return np.stack([self.fx * p[:, 0] / z + self.cx, self.fy * p[:, 1] / z + self.cy], axis=1)
@@ -192,7 +192,9 @@ def rigid_from_matrix(matrix: Any, file: str = "<camera>", field_name: str = "T_
     if abs(np.linalg.det(M)) < 1e-9:
         raise CameraFileError(file, field_name, "an invertible transform (its determinant is 0)")
     if not np.allclose(M[3], [0.0, 0.0, 0.0, 1.0], atol=1e-9):
-        raise CameraFileError(file, field_name, f"a rigid transform: its last row must be [0, 0, 0, 1], got {M[3].tolist()}")
+        raise CameraFileError(
+            file, field_name, f"a rigid transform: its last row must be [0, 0, 0, 1], got {M[3].tolist()}"
+        )
     R = M[:3, :3]
     ortho = float(np.abs(R.T @ R - np.eye(3)).max())
     det = float(np.linalg.det(R))
@@ -262,7 +264,7 @@ def save_camera_file(camera: CameraModel, path: str | Path) -> Path:
         doc["calibration"] = camera.calibration
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    header = "# Camera file written by `bt-pour calibrate`: colour intrinsics, depth sensor, T_base_camera (camera -> base).\n"
+    header = "# Camera file written by `bt-pour calibrate`: intrinsics, depth sensor, T_base_camera (camera -> base).\n"
     path.write_text(header + yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
     return path
 

@@ -314,7 +314,12 @@ def _join(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
     return {
         "group": a["group"] if len(a["h"]) >= len(b["h"]) else b["group"],
         "ids": a["ids"] + b["ids"],
-        "box": [min(a["box"][0], b["box"][0]), min(a["box"][1], b["box"][1]), max(a["box"][2], b["box"][2]), max(a["box"][3], b["box"][3])],
+        "box": [
+            min(a["box"][0], b["box"][0]),
+            min(a["box"][1], b["box"][1]),
+            max(a["box"][2], b["box"][2]),
+            max(a["box"][3], b["box"][3]),
+        ],
         "area": a["area"] + b["area"],
         "h": np.concatenate([a["h"], b["h"]]),
         "xy": np.concatenate([a["xy"], b["xy"]]),
@@ -361,7 +366,9 @@ def _features(h: np.ndarray, xy: np.ndarray) -> dict[str, float]:
     top_pts = xy[h > top - max(0.012, 0.12 * top)]
     rect_fill = _rect(top_pts)[3] if len(top_pts) >= 8 else 0.8
     # a container's top is its rim (points far from the axis), a fruit's a dome (points near it)
-    rim = float(np.median(np.linalg.norm(top_pts - centre, axis=1)) / (width / 2)) if len(top_pts) >= 8 else float("nan")
+    rim = (
+        float(np.median(np.linalg.norm(top_pts - centre, axis=1)) / (width / 2)) if len(top_pts) >= 8 else float("nan")
+    )
     return {
         "top": top,
         "width": float(width),

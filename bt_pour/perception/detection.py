@@ -102,7 +102,12 @@ def check_image(rgb: object, depth: object = None) -> tuple[np.ndarray, np.ndarr
     """The colour image as H x W x 3 uint8 and the depth as H x W float, or a SchemaInvalid failure."""
     if not isinstance(rgb, np.ndarray) or rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
         shape = getattr(rgb, "shape", None)
-        raise fail(FailureCode.SchemaInvalid, f"rgb must be an H x W x 3 uint8 image (got {shape})", stage="detector", field="rgb")
+        raise fail(
+            FailureCode.SchemaInvalid,
+            f"rgb must be an H x W x 3 uint8 image (got {shape})",
+            stage="detector",
+            field="rgb",
+        )
     if depth is None:
         return rgb, None
     if not isinstance(depth, np.ndarray) or depth.shape != rgb.shape[:2]:

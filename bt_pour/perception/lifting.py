@@ -184,7 +184,12 @@ class Lifter:
         x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, w), min(y1, h)
         where = f"detection {k} ({det.label!r}, box {list(det.box)})"
         if x1 <= x0 or y1 <= y0:
-            raise fail(FailureCode.PerceptionFailed, f"{where} lies outside the image", stage="lifting", field=f"detections[{k}]")
+            raise fail(
+                FailureCode.PerceptionFailed,
+                f"{where} lies outside the image",
+                stage="lifting",
+                field=f"detections[{k}]",
+            )
         region = det.mask[y0:y1, x0:x1] if det.mask is not None else np.ones((y1 - y0, x1 - x0), dtype=bool)
         z = depth[y0:y1, x0:x1]
         ok = region & (z > 0)
@@ -207,7 +212,9 @@ class Lifter:
                 valid_pixels=n_valid,
             )
         zz = z[ok]
-        cam = np.stack([self._rx[y0:y1, x0:x1][ok] * zz, self._ry[y0:y1, x0:x1][ok] * zz, zz], axis=1).astype(np.float64)
+        cam = np.stack([self._rx[y0:y1, x0:x1][ok] * zz, self._ry[y0:y1, x0:x1][ok] * zz, zz], axis=1).astype(
+            np.float64
+        )
         base = self.camera.to_base(cam)
         base = base[base[:, 2] > self.table.height + ABOVE_TABLE_M]
         if len(base) < MIN_POINTS // 2:
@@ -335,7 +342,9 @@ def _oriented_extent(xy: np.ndarray) -> tuple[np.ndarray, tuple[float, float], f
     return centre, (float(hi[0] - lo[0]), float(hi[1] - lo[1])), yaw
 
 
-def assign_ids(objects: list[PerceivedObject], previous: dict[str, tuple[str, tuple[float, float]]] | None = None) -> None:
+def assign_ids(
+    objects: list[PerceivedObject], previous: dict[str, tuple[str, tuple[float, float]]] | None = None
+) -> None:
     """Give every object an id: the previous one of the same class within 5 cm, else class_colour (+ _2, _3 ...).
 
     New names are handed out left to right from the robot's view (descending y), so the same scene

@@ -21,8 +21,21 @@ from pydantic import ValidationError
 
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.safe_pose import SAFE_Q
-from bt_pour.perception.calibration import BoardSpec, BoardView, CalibrationResult, calibrate_extrinsic, fixture_placements
-from bt_pour.perception.camera import CameraFileError, CameraModel, camera_for_mount, load_camera_file, mount_pose, pose_error
+from bt_pour.perception.calibration import (
+    BoardSpec,
+    BoardView,
+    CalibrationResult,
+    calibrate_extrinsic,
+    fixture_placements,
+)
+from bt_pour.perception.camera import (
+    CameraFileError,
+    CameraModel,
+    camera_for_mount,
+    load_camera_file,
+    mount_pose,
+    pose_error,
+)
 from bt_pour.perception.color_detector import ColorDetector, name_color
 from bt_pour.perception.detection import DETECTORS, Detection, Detector
 from bt_pour.perception.frames import RGBDFrame
@@ -54,9 +67,14 @@ class PerceptionResult:
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready summary (the oracle is named as such)."""
         return {
-            "detector": self.detector + (" (oracle: simulator ground truth, not a real detector)" if self.oracle else ""),
+            "detector": self.detector
+            + (" (oracle: simulator ground truth, not a real detector)" if self.oracle else ""),
             "oracle": self.oracle,
-            "frame": {"source": self.frame.source, "index": self.frame.index, "size": list(self.frame.rgb.shape[1::-1])},
+            "frame": {
+                "source": self.frame.source,
+                "index": self.frame.index,
+                "size": list(self.frame.rgb.shape[1::-1]),
+            },
             "detections": [d.as_dict() for d in self.detections],
             "objects": [o.as_dict() for o in self.objects],
             "skipped": self.skipped,
@@ -73,7 +91,9 @@ def make_detector(
         return ColorDetector(camera.intrinsics)
     if name == "yolo":
         if not weights:
-            raise fail(FailureCode.SchemaInvalid, "--detector yolo needs --weights FILE", stage="detector", field="--weights")
+            raise fail(
+                FailureCode.SchemaInvalid, "--detector yolo needs --weights FILE", stage="detector", field="--weights"
+            )
         from bt_pour.perception.yolo_detector import YoloDetector
 
         return YoloDetector(weights)
@@ -129,7 +149,9 @@ def perceive_frame(
     )
 
 
-def perceived_description(name: str, table: Any, objects: list[PerceivedObject], detector: Detector) -> SceneDescription:
+def perceived_description(
+    name: str, table: Any, objects: list[PerceivedObject], detector: Detector
+) -> SceneDescription:
     """The scene description of perceived objects on the known table (PerceptionFailed naming a bad object)."""
     specs: list[SceneObject] = []
     for obj in objects:
@@ -221,7 +243,9 @@ def perceive_scene(
             det = make_detector(detector, cam, weights, sensor)
             self_filter = RobotSelfFilter(robot or default_robot(), q)
             out = perceive_frame(frame, cam, det, desc.table, f"{desc.name} (perceived)", self_filter)
-        out.calibration = calibration or ({"from_camera_file": cam.source, **cam.calibration} if cam.calibration else None)
+        out.calibration = calibration or (
+            {"from_camera_file": cam.source, **cam.calibration} if cam.calibration else None
+        )
         return out
     except FailureError as exc:
         return exc.failure

@@ -250,7 +250,8 @@ def _set_intrinsics(m: Any, cam_id: int, i: Any) -> None:
     """Give the compiled camera the exact pinhole intrinsics (focal lengths and principal point, in pixels).
 
     MuJoCo takes intrinsics in length units on a sensor: with a sensor of W x H "pixels" of 1 um,
-    fx px = fx um. Its principal point is an offset of the sensor centre from the principal point (measured: both signs opposite to OpenCV's), and the centre
+    fx px = fx um. Its principal point is an offset whose signs are opposite to OpenCV's (measured by
+    the tests), and the centre
     of a W-pixel sensor is pixel coordinate W/2 - 0.5 in OpenCV's convention.
     """
     pix = 1e-6

@@ -29,7 +29,9 @@ class YoloDetector:
     ) -> None:
         path = Path(weights)
         if not path.is_file():
-            raise fail(FailureCode.SchemaInvalid, f"{path}: weights file not found", stage="detector", field="--weights")
+            raise fail(
+                FailureCode.SchemaInvalid, f"{path}: weights file not found", stage="detector", field="--weights"
+            )
         try:
             from ultralytics import YOLO
         except ImportError as exc:
@@ -76,7 +78,12 @@ class YoloDetector:
         out = []
         for k in range(len(xyxy)):
             x0, y0, x1, y1 = xyxy[k]
-            box = (int(np.floor(max(x0, 0))), int(np.floor(max(y0, 0))), int(np.ceil(min(x1, w))), int(np.ceil(min(y1, h))))
+            box = (
+                int(np.floor(max(x0, 0))),
+                int(np.floor(max(y0, 0))),
+                int(np.ceil(min(x1, w))),
+                int(np.ceil(min(y1, h))),
+            )
             mask = None
             if polys is not None and len(polys[k]) >= 3:
                 m = np.zeros((h, w), dtype=np.uint8)

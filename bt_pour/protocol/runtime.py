@@ -29,6 +29,7 @@ from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.manifest import SkillManifest, load_manifests
 from bt_pour.protocol.validation import Validator
 from bt_pour.robot.model import RobotModel, default_robot
+from bt_pour.scene.description import SceneDescription, SceneError, parse_scene
 from bt_pour.scene.planning_scene import PlanningScene, builtin_scene_path
 from bt_pour.scene.summary import find, scene_facts
 from bt_pour.verify.verifier import VerifiedTrajectory
@@ -91,6 +92,10 @@ class ToolRuntime:
         self.handlers: dict[str, Callable[..., dict[str, Any]]] = {}
         self.ask_user: AskUser | None = None
         self._hooks = threading.local()  # per-call confirm / ask_user (see call())
+        # The camera, installed by a higher layer (the CLI or Engine, from bt_pour.perception): called with
+        # (scene name, detector) for `setup_scene {source: camera}`, it returns an object with
+        # `.description` (the perceived SceneDescription) and `.as_dict()`, or a Failure.
+        self.perception: Callable[[str, str], Any] | None = None
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -181,6 +186,10 @@ class ToolRuntime:
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
             m = call.manifest
             if m.handler == "setup_scene":
+                if call.arguments.get("source", "file") == "camera":
+                    return self._setup_from_camera(
+                        call.arguments["scene"], call.arguments.get("detector", "color"), record
+                    )
                 return self._setup_scene(call.arguments["scene"])
             if m.handler == "execute_plan":
                 return self._execute_ticket(call.arguments["plan_id"], progress, record, token)
@@ -219,6 +228,80 @@ class ToolRuntime:
             self.backend.q = SAFE_Q.copy()
         self.tickets.clear()
         return {"ok": True, "tool": "setup_scene", "data": scene_facts(self.scene)}
+
+    def _setup_from_camera(self, name: str, detector: str, record: dict[str, Any]) -> dict[str, Any]:
+        if self.perception is None:
+            raise fail(
+                FailureCode.PreconditionFailed,
+                "no camera is bound to this runtime (start it with perception)",
+                stage="precondition",
+                field="/source",
+            )
+        result = self.perception(name, detector)
+        if isinstance(result, Failure):
+            raise FailureError(result)
+        return self._inject(result.description, f"camera:{name}", result.as_dict(), record)
+
+    def setup_perceived(
+        self,
+        description: SceneDescription | dict[str, Any],
+        origin: str,
+        report: dict[str, Any] | None = None,
+        session: str = "local",
+    ) -> dict[str, Any]:
+        """Replace the scene with a perceived one as one audited `setup_scene` call (a new revision: earlier plans
+        become stale). The description (a model or its data) is validated in the three stages first; on any
+        failure nothing changes."""
+        t0 = time.perf_counter()
+        objs = description.objects if isinstance(description, SceneDescription) else description.get("objects", [])
+        ids = [o.id if hasattr(o, "id") else (o.get("id") if isinstance(o, dict) else None) for o in objs]
+        record: dict[str, Any] = {
+            "session": session,
+            "tool": "setup_scene",
+            "arguments": {"source": "camera", "origin": origin, "objects": ids},
+        }
+        if not self._busy.acquire(blocking=False):
+            result = self._failed(
+                "setup_scene",
+                Failure(code=FailureCode.Busy, stage="runtime", message="another actuating call is running"),
+            )
+        else:
+            try:
+                result = self._inject(description, origin, report, record)
+            except FailureError as exc:
+                result = self._failed("setup_scene", exc.failure)
+            finally:
+                self._busy.release()
+        result["scene_revision"] = str(self.scene.revision)
+        record["validation"] = "ok" if result["ok"] else result["failure"]
+        record["result"] = "ok" if result["ok"] else result["failure"]["code"]
+        record["duration_s"] = round(time.perf_counter() - t0, 4)
+        if self.audit is not None:
+            self.audit.append(record)
+        return result
+
+    def _inject(
+        self, description: Any, origin: str, report: dict[str, Any] | None, record: dict[str, Any]
+    ) -> dict[str, Any]:
+        """Validate a perceived scene (schema, range, reference) and make it the live scene; all or nothing."""
+        desc = validate_perceived_scene(description, origin)
+        if self.scene.held is not None:
+            raise fail(
+                FailureCode.PreconditionFailed,
+                f"the gripper holds {self.scene.held.object_id}; re-grounding the scene needs an empty gripper",
+                stage="precondition",
+                field="gripper",
+            )
+        self.scene = PlanningScene.from_description(desc, origin)
+        if isinstance(self.backend, KinematicBackend):
+            self.backend.q = SAFE_Q.copy()
+        self.tickets.clear()
+        if report is not None:
+            record["perception"] = {k: report[k] for k in ("detector", "oracle", "objects") if k in report}
+        data = scene_facts(self.scene)
+        if report is not None:
+            data["perception"] = report
+        return {"ok": True, "tool": "setup_scene", "data": data}
 
     def _actuate(
         self,
@@ -370,3 +453,27 @@ class ToolRuntime:
         dt = parts[0].dt
         zeros = np.zeros_like(q)
         return Trajectory(parts[0].joint_names, dt, np.arange(len(q)) * dt, q, zeros, zeros, segs)
+
+
+def validate_perceived_scene(description: Any, origin: str) -> SceneDescription:
+    """A perceived scene checked in the three stages (schema and range by the scene model, then references:
+    unique ids and every object on the table); raises FailureError naming the field."""
+    try:
+        data = description.model_dump(by_alias=True) if isinstance(description, SceneDescription) else description
+        desc = parse_scene(data, origin)
+    except SceneError as exc:
+        code = FailureCode.OutOfRange if "off the table" in exc.expected or "less than" in exc.expected else None
+        raise fail(
+            code or FailureCode.SchemaInvalid, str(exc), stage="range" if code else "schema", field=exc.field
+        ) from None
+    t = desc.table
+    for i, o in enumerate(desc.objects):
+        x, y = o.position[0], o.position[1]
+        if abs(x - t.center[0]) > t.size[0] / 2 or abs(y - t.center[1]) > t.size[1] / 2:
+            raise fail(
+                FailureCode.OutOfRange,
+                f"{o.id} at ({x:.3f}, {y:.3f}) is off the table",
+                stage="reference",
+                field=f"objects[{i}].position",
+            )
+    return desc

@@ -1,0 +1,143 @@
+"""`bt-pour calibrate`: the camera-to-base extrinsic from views of the 5 x 7 ChArUco board; writes the camera file.
+
+In simulation (default) the board is rendered at the fixture poses on the scene's table, seen from the
+scene's true camera mount; with `--views FILE` the images and board poses come from a YAML file (a real
+camera: `views: [{image: PATH, T_base_plate: 4x4}]`, the plate face up, image x along its x).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from bt_pour.cli.output import print_json
+from bt_pour.failures import Failure, FailureCode, FailureError
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser(
+        "calibrate", help="estimate the camera's extrinsic from ChArUco board views; write the camera file"
+    )
+    p.add_argument("--scene", default=None, help="scene file (simulation: its table and camera mount)")
+    p.add_argument("--views", help="YAML of real views: {views: [{image: PATH, T_base_plate: 4x4}]}")
+    p.add_argument("--camera-file", help="intrinsics to start from (default: the scene's, else the packaged D435i)")
+    p.add_argument("--out", default="camera.yaml", help="camera file to write (default camera.yaml)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=run_calibrate)
+
+
+def _views_from_file(path: str) -> list[Any]:
+    """Board views of a real camera from a YAML file (FailureError naming the file and field)."""
+    import cv2
+
+    from bt_pour.perception.calibration import BoardView
+    from bt_pour.perception.camera import CameraFileError, rigid_from_matrix
+
+    try:
+        doc = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise FailureError(Failure(code=FailureCode.SchemaInvalid, field="--views", message=f"{path}: {exc}")) from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("views"), list) or not doc["views"]:
+        raise FailureError(
+            Failure(code=FailureCode.SchemaInvalid, field="views", message=f"{path}: views: a non-empty list")
+        )
+    out = []
+    for i, v in enumerate(doc["views"]):
+        where = f"views[{i}]"
+        if not isinstance(v, dict) or "image" not in v or "T_base_plate" not in v:
+            raise FailureError(
+                Failure(code=FailureCode.SchemaInvalid, field=where, message=f"{path}: {where}: image and T_base_plate")
+            )
+        img_path = Path(v["image"]) if Path(v["image"]).is_absolute() else Path(path).parent / v["image"]
+        img = cv2.imread(str(img_path), cv2.IMREAD_COLOR)
+        if img is None:
+            raise FailureError(
+                Failure(
+                    code=FailureCode.SchemaInvalid, field=f"{where}.image", message=f"{img_path}: not a readable image"
+                )
+            )
+        try:
+            pose = rigid_from_matrix(v["T_base_plate"], path, f"{where}.T_base_plate")
+        except CameraFileError as exc:
+            raise exc.as_failure() from None
+        out.append(BoardView(img_path.name, cv2.cvtColor(img, cv2.COLOR_BGR2RGB), pose))
+    return out
+
+
+def calibrate(args: argparse.Namespace) -> dict[str, Any]:
+    """Estimate, write and describe; raises FailureError."""
+    from bt_pour.perception.calibration import BoardSpec, calibrate_extrinsic
+    from bt_pour.perception.camera import (
+        CameraFileError,
+        camera_for_mount,
+        load_camera_file,
+        mount_pose,
+        pose_error,
+        save_camera_file,
+    )
+    from bt_pour.perception.pipeline import calibrate_in_simulation
+    from bt_pour.resources import builtin_scene
+    from bt_pour.scene.description import SceneError, load_scene_file
+
+    spec = BoardSpec()
+    scene_path = args.scene or str(builtin_scene("default"))
+    try:
+        desc = load_scene_file(scene_path)
+    except SceneError as exc:
+        raise FailureError(Failure(code=FailureCode.SchemaInvalid, field=exc.field, message=str(exc))) from None
+    try:
+        camera = load_camera_file(args.camera_file) if args.camera_file else camera_for_mount(desc.camera, scene_path)
+    except CameraFileError as exc:
+        raise exc.as_failure() from None
+    truth = None
+    if args.views:
+        result = calibrate_extrinsic(_views_from_file(args.views), spec, camera.intrinsics)
+        source = args.views
+    else:
+        mount = mount_pose(desc.camera)
+        result, _ = calibrate_in_simulation(desc, camera, mount, spec, seed=args.seed)
+        t_err, r_err = pose_error(result.T_base_camera, mount)
+        truth = {"translation_mm": round(t_err * 1000, 3), "rotation_deg": round(r_err, 4)}
+        source = f"simulation of {scene_path}"
+    record = {**result.record(), "source": source}
+    if truth:
+        record["error_vs_truth"] = truth
+    path = save_camera_file(camera.with_extrinsic(result.T_base_camera, record), args.out)
+    T = result.T_base_camera
+    return {
+        "ok": True,
+        "camera_file": str(path),
+        "rms_px": round(result.rms_px, 4),
+        "views": [{"name": v.name, "corners": v.corners, "rms_px": round(v.rms_px, 4)} for v in result.views],
+        "T_base_camera": [[round(float(x), 6) for x in row] for row in T.homogeneous],
+        "error_vs_truth": truth,
+    }
+
+
+def run_calibrate(args: argparse.Namespace) -> int:
+    """Calibrate; exit 0 with the camera file written, 1 with a structured failure."""
+    try:
+        doc = calibrate(args)
+    except FailureError as exc:
+        doc = {"ok": False, "failure": exc.failure.model_dump(mode="json")}
+    if args.json:
+        print_json(doc)
+    elif doc["ok"]:
+        for v in doc["views"]:
+            print(f"  {v['name']:10} {v['corners']:3d} corners, reprojection {v['rms_px']:.3f} px")
+        print(f"reprojection error: {doc['rms_px']:.3f} px (RMS over all corners)")
+        if doc["error_vs_truth"]:
+            e = doc["error_vs_truth"]
+            print(f"extrinsic error vs the simulated mount: {e['translation_mm']:.2f} mm, {e['rotation_deg']:.3f} deg")
+        print(f"wrote {doc['camera_file']}")
+    else:
+        f = doc["failure"]
+        print(f"failed: {f['code']} at {f.get('stage') or f.get('field')}: {f['message']}")
+    sys.stdout.flush()
+    return 0 if doc["ok"] else 1

@@ -1,0 +1,138 @@
+"""`bt-pour perceive`: what the robot believes from its camera, and how far that is from the simulated truth.
+
+Also `ground_runtime`, which `bt-pour run --perception` (and the Engine) use to start a run from the camera.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+from bt_pour.cli.output import print_json
+from bt_pour.failures import Failure, FailureCode
+from bt_pour.scene.description import SceneError
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser("perceive", help="detect and lift the scene's objects from the (simulated) RGB-D camera")
+    p.add_argument("--scene", required=True, help="scene file: builds the simulated world the camera looks at")
+    add_perception_arguments(p)
+    p.add_argument("--seed", type=int, default=0, help="sensor noise seed")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--image-out", help="PNG: detections on the colour image beside the colourised depth")
+    p.set_defaults(func=run_perceive)
+
+
+def add_perception_arguments(p: argparse.ArgumentParser) -> None:
+    """--detector, --weights, --camera-file (shared with `run --perception`)."""
+    p.add_argument("--detector", choices=["color", "yolo", "oracle"], default="color")
+    p.add_argument("--weights", help="YOLO weights (with --detector yolo)")
+    p.add_argument("--camera-file", help="camera file (default: the scene's, else the packaged D435i)")
+
+
+def _failure_doc(f: Failure) -> dict[str, Any]:
+    return {"ok": False, "failure": f.model_dump(mode="json")}
+
+
+def _perceive(args: argparse.Namespace, world: Any) -> Any:
+    """Run the pipeline on a loaded world scene; a Failure or a PerceptionResult."""
+    from bt_pour.perception.camera import CameraFileError, load_camera_file
+    from bt_pour.perception.pipeline import perceive_scene
+
+    camera = None
+    if args.camera_file:
+        try:
+            camera = load_camera_file(args.camera_file)
+        except CameraFileError as exc:
+            return exc.as_failure().failure
+    return perceive_scene(
+        world, camera, args.detector, args.weights, seed=getattr(args, "seed", 0), scene_file=args.scene
+    )
+
+
+def _load_world(path: str) -> Any:
+    from bt_pour.scene.planning_scene import PlanningScene
+
+    try:
+        return PlanningScene.load(path)
+    except SceneError as exc:
+        return Failure(code=FailureCode.SchemaInvalid, field=exc.field, message=str(exc))
+
+
+def run_perceive(args: argparse.Namespace) -> int:
+    """Perceive and report; exit 0 when every step succeeded, 1 with the structured failure."""
+    from bt_pour.perception.pipeline import evaluate
+
+    world = _load_world(args.scene)
+    result = world if isinstance(world, Failure) else _perceive(args, world)
+    if isinstance(result, Failure):
+        doc = _failure_doc(result)
+        if args.json:
+            print_json(doc)
+        else:
+            where = result.stage or result.field
+            print(f"failed: {result.code.value}" + (f" at {where}" if where else "") + f": {result.message}")
+        return 1
+    errors = evaluate(result, world)
+    doc: dict[str, Any] = {"ok": True, "scene": args.scene, **result.as_dict(), "errors_vs_ground_truth": errors}
+    if args.image_out:
+        from bt_pour.perception.draw import write_overlay
+
+        doc["image"] = write_overlay(result, args.image_out, errors)
+    if args.json:
+        print_json(doc)
+        return 0
+    _print(doc)
+    return 0
+
+
+def _print(doc: dict[str, Any]) -> None:
+    print(f"detector: {doc['detector']}")
+    cal = doc.get("calibration") or {}
+    if cal:
+        line = f"extrinsics: {cal.get('method', 'camera file')}, reprojection {cal.get('rms_px', '?')} px"
+        if "error_vs_truth" in cal:
+            e = cal["error_vs_truth"]
+            line += f"; vs truth {e['translation_mm']} mm, {e['rotation_deg']} deg (simulation)"
+        print(line)
+    err = {r["perceived"]: r for r in doc["errors_vs_ground_truth"]["matched"]}
+    print(f"{'id':16} {'class':9} {'colour':7} {'x':>7} {'y':>7} {'r/size':>16} {'h':>6}  error vs truth")
+    for o in doc["objects"]:
+        dims = f"r {o['radius']:.3f}" if "radius" in o else "x".join(f"{v:.3f}" for v in o["size"][:2])
+        e = err.get(o["id"])
+        what = "no match in the world"
+        if e:
+            what = f"{e['truth']}: {e['position_error_mm']:.1f} mm"
+            if e.get("orientation_error_deg") is not None:
+                what += f", yaw {e['orientation_error_deg']:.1f} deg"
+            if not e["class_ok"]:
+                what += f" (true class {e['true_class']})"
+        print(
+            f"{o['id']:16} {o['class']:9} {str(o['color']):7} {o['position'][0]:7.3f} {o['position'][1]:7.3f} "
+            f"{dims:>16} {o['height']:6.3f}  {what}"
+        )
+    ev = doc["errors_vs_ground_truth"]
+    if ev["missed"]:
+        print(f"missed: {', '.join(ev['missed'])}")
+    for s in doc.get("skipped", []):
+        print(f"set aside: {s['label']} at {s['box']} ({s['reason']})")
+    t = doc["timing_cpu_s"]
+    print(f"cpu: detect {t['detect'] * 1000:.1f} ms, lift {t['lift'] * 1000:.1f} ms, scene {t['scene'] * 1000:.2f} ms")
+    if doc.get("image"):
+        print(f"image: {doc['image']}")
+    sys.stdout.flush()
+
+
+def ground_runtime(args: argparse.Namespace, runtime: Any, world: Any) -> tuple[dict[str, Any] | None, dict[str, Any]]:
+    """`run --perception`: replace the runtime's scene by what the camera sees of the world (an audited
+    setup_scene, a new revision). Returns (failure document or None, perception report); on failure
+    nothing was changed."""
+    result = _perceive(args, world)
+    if isinstance(result, Failure):
+        return _failure_doc(result), {}
+    res = runtime.setup_perceived(result.description, f"camera:{args.scene}", result.as_dict(), session="bt-run")
+    if not res["ok"]:
+        return {"ok": False, "failure": res["failure"]}, {}
+    return None, result.as_dict()
