@@ -8,6 +8,10 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install --quiet --upgrade pip >/dev/null
 if [ "${1:-}" = "--test" ]; then
+  # torch + torchvision for the YOLO detector: the pair on this machine's disk (pip takes it from there; the
+  # CPU-only torch 2.13 wheel beside it cannot load PyPI's torchvision ops), asked for first so that nothing
+  # later resolves a newer torch from the registry.
+  .venv/bin/python -m pip install --quiet "torch==2.14.1" "torchvision==0.29.1"
   .venv/bin/python -m pip install --quiet -e ".[test]"
   # Debian's Chromium for the viewer's headless screenshot test.
   if ! command -v chromium >/dev/null 2>&1; then

@@ -15,6 +15,7 @@ ORDER = [
     "verify",
     "planner",
     "backends",
+    "perception",  # renders through backends.mujoco's world; the runtime (protocol) consumes its scenes
     "protocol",
     "bt",
     "semantic",

@@ -162,7 +162,8 @@ def test_perceive_cli_json(tmp_path):
 def test_perceive_cli_bad_camera_file_is_a_structured_failure(tmp_path):
     bad = tmp_path / "cam.yaml"
     bad.write_text(
-        "name: x\nwidth: 640\nheight: 480\nfx: 615\nfy: 615\ncx: 319.5\ncy: 239.5\nT_base_camera: [[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]\n"
+        "name: x\nwidth: 640\nheight: 480\nfx: 615\nfy: 615\ncx: 319.5\ncy: 239.5\n"
+        "T_base_camera: [[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]\n"
     )
     r = run_cli("perceive", "--scene", "scenes/default.yaml", "--camera-file", str(bad), "--json")
     assert r.returncode == 1 and "Traceback" not in r.stderr

@@ -245,6 +245,8 @@ class Lifter:
             upper = pts[pts[:, 2] > table_z + 0.3 * height, :2]
             centre, sides, yaw = _oriented_extent(upper if len(upper) >= 10 else pts[:, :2])
             sx, sy = max(sides[0], 0.01), max(sides[1], 0.01)
+            if sy > sx:  # the box's x is its long side
+                sx, sy, yaw = sy, sx, (yaw + math.pi) % math.pi - math.pi / 2
             return PerceivedObject(
                 position=(float(centre[0]), float(centre[1])),
                 yaw=yaw,

@@ -301,11 +301,15 @@ def evaluate(result: PerceptionResult, world: PlanningScene) -> dict[str, Any]:
 
 
 def _yaw_error(obj: PerceivedObject, spec: SceneObject, pose: pin.SE3) -> float | None:
+    """Yaw error of a box, comparing the directions of the long sides (modulo 180°, or 90° if nearly square)."""
     if spec.is_cylinder or obj.size is None:
         return None
     true_yaw = math.atan2(pose.rotation[1, 0], pose.rotation[0, 0])
-    sym = math.pi / 2 if abs(spec.size[0] - spec.size[1]) < 0.01 else math.pi
-    e = (obj.yaw - true_yaw) % sym
+    if spec.size[1] > spec.size[0]:
+        true_yaw += math.pi / 2
+    est_yaw = obj.yaw + (math.pi / 2 if obj.size[1] > obj.size[0] else 0.0)
+    sym = math.pi / 2 if abs(spec.size[0] - spec.size[1]) < 0.015 else math.pi
+    e = (est_yaw - true_yaw) % sym
     return round(math.degrees(min(e, sym - e)), 2)
 
 
