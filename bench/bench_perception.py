@@ -217,8 +217,8 @@ def write_results(args, stats, cal, timing) -> None:
         "# Perception benchmark",
         "",
         f"Machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-        f"Python {platform.python_version()}; {args.scenes} randomised scenes per scenario, seed {args.seed}; D435i noise model; extrinsic from the "
-        "in-simulation ChArUco calibration.",
+        f"Python {platform.python_version()}; {args.scenes} randomised scenes per scenario, seed {args.seed}; "
+        "D435i noise model; extrinsic from the in-simulation ChArUco calibration.",
         "",
         "## Pose error per scenario (matched objects)",
         "",
@@ -237,9 +237,10 @@ def write_results(args, stats, cal, timing) -> None:
             )
     lines += [
         "",
-        "Position error: distance between the perceived and the true proxy axis (cylinders) or footprint centre "
-        "(boxes) on the table. Orientation error: boxes' yaw modulo their symmetry (cylinders are rotationally symmetric and "
-        "upright by construction). An object counts as found when a perceived object lies within 10 cm of it.",
+        "Position error: distance between the perceived and the true proxy axis (cylinders) or footprint "
+        "centre (boxes) on the table. Orientation error: boxes' yaw modulo their symmetry (cylinders are "
+        "rotationally symmetric and upright by construction). An object counts as found when a perceived "
+        "object lies within 10 cm of it.",
         "",
         "## Calibration (ChArUco 5x7, 6 fixture views, over seeds)",
         "",
