@@ -306,7 +306,7 @@ def test_bad_perceived_scene_changes_nothing(tmp_path):
     desc["objects"][1]["position"] = [0.45, -0.2]
     desc["objects"][1]["radius"] = -1
     res = rt.setup_perceived(desc, "camera:test")
-    assert not res["ok"] and res["failure"]["code"] == "SchemaInvalid"
+    assert not res["ok"] and res["failure"]["code"] == "InvalidScene"
     assert rt.scene.revision == before and set(rt.scene.objects) == objects
 
 

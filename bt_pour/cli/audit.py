@@ -5,8 +5,6 @@ from __future__ import annotations
 import argparse
 
 from bt_pour.cli.output import print_json
-from bt_pour.protocol.audit import read_log
-from bt_pour.protocol.replay import replay, table
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -19,13 +17,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     show.set_defaults(func=run_show)
     rep = asub.add_parser("replay", help="re-run the calls on the kinematic backend; report differences")
     rep.add_argument("log")
-    rep.add_argument("--scene", required=True)
+    rep.add_argument("--scene", help="the scene to replay on (default: the one the log records)")
     rep.add_argument("--json", action="store_true")
     rep.set_defaults(func=run_replay)
 
 
 def run_show(args: argparse.Namespace) -> int:
     """Print the log."""
+    from bt_pour.protocol.audit import read_log
+    from bt_pour.protocol.replay import table
+
     records = read_log(args.log)
     if args.json:
         print_json(records)
@@ -36,7 +37,13 @@ def run_show(args: argparse.Namespace) -> int:
 
 def run_replay(args: argparse.Namespace) -> int:
     """Replay; exit 1 if any outcome differs."""
-    rows = replay(args.log, args.scene)
+    from bt_pour.protocol.replay import replay
+
+    try:
+        rows = replay(args.log, args.scene)
+    except ValueError as exc:
+        print(str(exc))
+        return 1
     if args.json:
         print_json(rows)
     else:

@@ -90,7 +90,9 @@ def calibrate(args: argparse.Namespace) -> dict[str, Any]:
     try:
         desc = load_scene_file(scene_path)
     except SceneError as exc:
-        raise FailureError(Failure(code=FailureCode.SchemaInvalid, field=exc.field, message=str(exc))) from None
+        raise FailureError(
+            Failure(code=FailureCode.InvalidScene, field=f"{exc.file}: {exc.field}", message=str(exc))
+        ) from None
     try:
         camera = load_camera_file(args.camera_file) if args.camera_file else camera_for_mount(desc.camera, scene_path)
     except CameraFileError as exc:

@@ -58,7 +58,7 @@ def _load_world(path: str) -> Any:
     try:
         return PlanningScene.load(path)
     except SceneError as exc:
-        return Failure(code=FailureCode.SchemaInvalid, field=exc.field, message=str(exc))
+        return Failure(code=FailureCode.InvalidScene, field=f"{exc.file}: {exc.field}", message=str(exc))
 
 
 def run_perceive(args: argparse.Namespace) -> int:
