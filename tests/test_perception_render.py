@@ -192,8 +192,9 @@ def test_run_with_perception_end_to_end_on_the_default_scene(tmp_path):
     doc = json.loads(r.stdout)
     assert doc["ok"] and doc["perception"]["detector"] == "color"
     assert {o["id"] for o in doc["perception"]["objects"]} >= {"cup_blue", "cup_red"}
-    lines = [json.loads(x) for x in log.read_text().splitlines()]
-    assert lines[0]["tool"] == "setup_scene" and lines[0]["arguments"]["source"] == "camera"
+    tools = [json.loads(x) for x in log.read_text().splitlines()]
+    first_call = next(r for r in tools if r.get("tool") not in ("scene", None))
+    assert first_call["tool"] == "setup_scene" and first_call["arguments"]["source"] == "camera"
     # the YAML ids are not what the robot believes: they are refused
     r2 = run_cli(
         "run",

@@ -9,7 +9,9 @@ never in the estimator. Rendering is offscreen: EGL by default (`MUJOCO_GL`), OS
 
 from __future__ import annotations
 
+import importlib.util
 import os
+import sys
 import time
 from dataclasses import dataclass
 from typing import Any
@@ -32,6 +34,14 @@ GLOSSY_COLORS = frozenset({"silver", "chrome", "steel", "metal", "gold"})
 RGB_NOISE = 2.0  # colour noise (8-bit levels, 1 sigma): a D435i colour stream in indoor light
 
 
+def load_before_gl() -> None:
+    """Import triton (torch's GPU kernel compiler, which torchvision pulls in) before the first GL context, if it is
+    installed: it and Mesa's llvmpipe each bundle LLVM, and triton loaded after Mesa crashes the process
+    (measured here: a segfault in triton/knobs.py when the YOLO detector ran after a render)."""
+    if "triton" not in sys.modules and importlib.util.find_spec("triton") is not None:
+        import triton  # noqa: F401
+
+
 def egl_unavailable_reason() -> str | None:
     """None if an offscreen GL context can be made here, else why not (for tests that need rendering)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
@@ -39,6 +49,7 @@ def egl_unavailable_reason() -> str | None:
         import mujoco
     except ImportError:
         return "mujoco is not installed (the [physics] extra)"
+    load_before_gl()
     try:
         ctx = mujoco.GLContext(16, 16)
         ctx.make_current()
@@ -108,6 +119,7 @@ class SimulatedRGBD:
         m.vis.map.zfar = 10.0 / m.stat.extent
         self._set_arm(SAFE_Q if q is None else np.asarray(q, float))
         self._show_robot = show_robot
+        load_before_gl()
         self._gl = mujoco.GLContext(i.width, i.height)
         self._gl.make_current()
         self._ctx = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_100.value)

@@ -8,6 +8,8 @@ glass`, `apple`, `orange` ... are known). ultralytics and torch are the `[yolo]`
 
 from __future__ import annotations
 
+import importlib.util
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +33,14 @@ class YoloDetector:
         if not path.is_file():
             raise fail(
                 FailureCode.SchemaInvalid, f"{path}: weights file not found", stage="detector", field="--weights"
+            )
+        if _llvm_clash():
+            raise fail(
+                FailureCode.PreconditionFailed,
+                "an OpenGL (Mesa) context was made in this process before torch was loaded; torch's triton and "
+                "Mesa both bundle LLVM and loading triton now would crash: create the YOLO detector first",
+                stage="detector",
+                field="--detector",
             )
         try:
             from ultralytics import YOLO
@@ -92,3 +102,14 @@ class YoloDetector:
             label = str(names.get(int(cls[k]), f"class_{cls[k]}"))
             out.append(Detection(label, float(conf[k]), box, mask, None, self.name, {"class_index": int(cls[k])}))
         return out
+
+
+def _llvm_clash() -> bool:
+    """Whether Mesa's LLVM is loaded and triton (its own LLVM) not yet: importing torchvision now would crash."""
+    if "triton" in sys.modules or importlib.util.find_spec("triton") is None:
+        return False
+    try:
+        with open("/proc/self/maps", encoding="utf-8") as maps:
+            return any("libLLVM" in line for line in maps)
+    except OSError:
+        return False
