@@ -220,3 +220,18 @@ def test_frames_are_deterministic_with_the_seed():
     assert np.array_equal(frames[0].depth, frames[1].depth) and np.array_equal(frames[0].rgb, frames[1].rgb)
     assert math.isfinite(float(frames[0].depth.mean()))
     assert isinstance(pin.SE3.Identity(), pin.SE3)
+
+
+def test_setup_scene_from_the_simulated_camera_through_the_runtime():
+    from bt_pour.perception.pipeline import simulated_camera
+    from bt_pour.protocol.runtime import ToolRuntime
+
+    rt = ToolRuntime(load("default"))
+    rt.perception = simulated_camera()
+    before = rt.scene.revision
+    res = rt.call("setup_scene", {"scene": "t1", "source": "camera", "detector": "oracle"})
+    assert res["ok"], res
+    assert rt.scene.revision != before and len(rt.scene.objects) == len(load("t1").objects)
+    assert res["data"]["perception"]["oracle"] is True and "oracle" in res["data"]["perception"]["detector"]
+    again = rt.call("setup_scene", {"scene": "t1", "source": "camera"})  # calibrated once, then kept
+    assert again["ok"] and again["data"]["perception"]["calibration"]["in_simulation"]

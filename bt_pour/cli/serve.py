@@ -28,6 +28,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--confirm", action="store_true", help="ask the user (MCP elicitation) before any motion")
     p.add_argument("--audit-log", help="JSON Lines audit log (default: a new file in ~/.local/state/bt_pour/audit)")
     p.add_argument("--skills", action="append", help="extra skill manifest folder (repeatable)")
+    p.add_argument(
+        "--perception", action="store_true", help="bind the simulated camera: setup_scene {source: camera} perceives"
+    )
+    p.add_argument("--weights", help="YOLO weights for setup_scene {detector: yolo}")
     p.set_defaults(func=run, outputs=("audit_log",))
 
 
@@ -66,6 +70,10 @@ def run(args: argparse.Namespace) -> int:
     except ManifestError as exc:
         print(f"bad skills: {exc}", file=sys.stderr)
         return 1
+    if args.perception:
+        from bt_pour.perception.pipeline import simulated_camera
+
+        engine.runtime.perception = simulated_camera(weights=args.weights)
     server = build_server(
         engine.runtime,
         read_only=args.read_only,

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -59,6 +60,7 @@ class PerceptionResult:
     oracle: bool
     timing: dict[str, float] = field(default_factory=dict)
     calibration: dict[str, Any] | None = None
+    extrinsic: pin.SE3 | None = None  # the T_base_camera perception used (estimated, never the true mount)
 
     def scene(self, source: str | None = None) -> PlanningScene:
         """A new planning scene (new identity and revision) of what was perceived."""
@@ -246,11 +248,34 @@ def perceive_scene(
         out.calibration = calibration or (
             {"from_camera_file": cam.source, **cam.calibration} if cam.calibration else None
         )
+        out.extrinsic = cam.T_base_camera
         return out
     except FailureError as exc:
         return exc.failure
     except CameraFileError as exc:
         return exc.as_failure().failure
+
+
+def simulated_camera(
+    camera: CameraModel | None = None, weights: str | None = None, seed: int = 0
+) -> Callable[[str, str], PerceptionResult | Failure]:
+    """A camera for `ToolRuntime.perception`: perceive the shipped scene `name` (its simulated world) with a detector.
+
+    An uncalibrated camera is calibrated once, on the first call, and the estimate is kept.
+    """
+    from bt_pour.resources import builtin_scene
+
+    state: dict[str, CameraModel | None] = {"camera": camera}
+
+    def provide(name: str, detector: str) -> PerceptionResult | Failure:
+        world = PlanningScene.load(builtin_scene(name))
+        out = perceive_scene(world, state["camera"], detector, weights, seed=seed)
+        if isinstance(out, PerceptionResult) and state["camera"] is None and out.calibration:
+            cam = camera_for_mount(world.description.camera)
+            state["camera"] = cam.with_extrinsic(out.extrinsic, out.calibration) if out.extrinsic is not None else None
+        return out
+
+    return provide
 
 
 # -- ground truth comparison ----------------------------------------------------------------------
