@@ -82,6 +82,8 @@ class PerceivedObject:
         else:
             data["radius"] = round(float(self.radius), 5)
             data["height"] = round(self.height, 5)
+        if "label" in SceneObject.model_fields:  # the open-vocabulary name (issue 13's field), when the scene has it
+            data["label"] = self.label
         return SceneObject.model_validate(data)
 
     def as_dict(self) -> dict[str, Any]:

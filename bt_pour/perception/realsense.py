@@ -49,6 +49,9 @@ class RealSenseSource:
         self.name = "realsense"
         self._count = 0
         rsm = self.rs
+        # with nothing plugged in, pipeline.start waits 15 s before it says so; the device list answers at once
+        if hasattr(rsm, "context") and len(rsm.context().query_devices()) == 0:
+            raise fail(FailureCode.PerceptionFailed, "RealSense: No device connected", stage="realsense")
         self.pipeline = rsm.pipeline()
         config = rsm.config()
         if serial:
