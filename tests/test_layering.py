@@ -19,9 +19,11 @@ ORDER = [
     "perception",  # renders through backends.mujoco's world; the runtime (protocol) consumes its scenes
     "protocol",
     "bt",
+    "fsm",
     "semantic",
     "engine",
     "viz",
+    "eval",
     "cli",
 ]
 PKG = Path(__file__).resolve().parents[1] / "bt_pour"
