@@ -9,6 +9,7 @@ glass`, `apple`, `orange` ... are known). ultralytics and torch are the `[yolo]`
 from __future__ import annotations
 
 import importlib.util
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -42,6 +43,8 @@ class YoloDetector:
                 stage="detector",
                 field="--detector",
             )
+        # the weights are local: ultralytics needs no network (no online checks, no usage events)
+        os.environ.setdefault("YOLO_OFFLINE", "1")
         try:
             from ultralytics import YOLO
         except ImportError as exc:
