@@ -61,6 +61,11 @@ class SceneObject(BaseModel):
     material: Material | None = None
     fill: Annotated[float, Field(ge=0, le=1)] = 0.0
     color: str | None = None
+    # What a detector (or a person) calls it, in open vocabulary ("apple", "measuring cup"), beside the
+    # closed proxy class; the resolver matches words against it.
+    label: Annotated[str, StringConstraints(min_length=1, max_length=40, pattern=r"^[A-Za-z][A-Za-z \-']*$")] | None = (
+        None
+    )
     description: str | None = None
 
     @model_validator(mode="after")

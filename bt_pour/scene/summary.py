@@ -26,6 +26,7 @@ def object_facts(st: ObjectState, held: bool, viewpoint: Viewpoint = "robot") ->
     return {
         "id": s.id,
         "class": s.object_class,
+        "label": s.label,
         "color": s.color,
         "material": None if s.is_empty else s.material,
         "fill": round(s.fill, 3),

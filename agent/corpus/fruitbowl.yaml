@@ -1,0 +1,53 @@
+# Fruit: apple (red), banana and lemon (both yellow), orange_1 ("orange"), melon (140 mm: too wide to grasp),
+# bowl_big ("fruit bowl", blue, big), bowl_small (white, small), box_tea ("tea box", green).
+scene: fruitbowl
+cases:
+  - {instruction: "put the banana in the fruit bowl", category: object_words, expect: {kind: task, source: banana, target: bowl_big, pour: false}}
+  - {instruction: "put the lemon in the small bowl", category: object_words, expect: {kind: task, source: lemon, target: bowl_small, pour: false}}
+  - {instruction: "put the orange in the big bowl", category: object_words, expect: {kind: task, source: orange_1, target: bowl_big, pour: false}}
+  - {instruction: "put the apple in the bowl", category: plain, expect: {kind: clarify, candidates: [bowl_big, bowl_small]}}
+  - {instruction: "put the yellow fruit in the blue bowl", category: attributes, expect: {kind: clarify, candidates: [banana, lemon]}}
+  - {instruction: "put the yellow fruit on the left in the white bowl", category: attributes, expect: [{kind: clarify, candidates: [banana, lemon]}, {kind: task, source: banana, target: bowl_small, pour: false}]}
+  - {instruction: "put the small yellow fruit in the white bowl", category: attributes, expect: {kind: task, source: banana, target: bowl_small, pour: false}}
+  - {instruction: "put the melon in the fruit bowl", category: honest_reasons, expect: {kind: unsupported, reason: too wide to grasp (140 mm > 75 mm)}}
+  - {instruction: "put the big green fruit in the bowl", category: honest_reasons, expect: {kind: unsupported, reason: too wide}}
+  - {instruction: "put the bananna in the fruit bowl", category: typos, expect: {kind: task, source: banana, target: bowl_big, pour: false}}
+  - {instruction: "put the lemmon in the bowl on the right", category: typos, expect: {kind: clarify, candidates: [bowl_big, bowl_small]}}
+  - {instruction: "put the appel in the big bowl", category: typos, expect: {kind: task, source: apple, target: bowl_big, pour: false}}
+  - {instruction: "put the banan in the smal bowl", category: typos, expect: {kind: task, source: banana, target: bowl_small, pour: false}}
+  - {instruction: "put the tea box in the fruit bowl", category: object_words, expect: {kind: task, source: box_tea, target: bowl_big, pour: false}}
+  - {instruction: "put the green box in the big bowl", category: attributes, expect: {kind: task, source: box_tea, target: bowl_big, pour: false}}
+  - {instruction: "put the pear in the bowl", category: honest_reasons, expect: {kind: unsupported, reason: pear}}
+  - {instruction: "put the kiwi in the fruit bowl", category: honest_reasons, expect: {kind: unsupported, reason: kiwi}}
+  - {instruction: "put the apple in the basket", category: honest_reasons, expect: {kind: unsupported, reason: basket}}
+  - {instruction: "put the apple and the banana in the fruit bowl", category: multi_source, expect: {kind: task, sources: [apple, banana], target: bowl_big, pour: false}}
+  - {instruction: "put the lemon, the apple and the orange into the big bowl", category: multi_source, expect: {kind: task, sources: [lemon, apple, orange_1], target: bowl_big, pour: false}}
+  - {instruction: "put both yellow fruits in the small bowl", category: multi_source, expect: {kind: task, sources: [banana, lemon], unordered: true, target: bowl_small, pour: false}}
+  - {instruction: "put all the fruit in the fruit bowl", category: multi_source, expect: [{kind: unsupported, reason: melon}, {kind: clarify}, {kind: task, sources: [apple, banana, lemon, orange_1], unordered: true, target: bowl_big, pour: false}]}
+  - {instruction: "put the apple and then the lemon in the white bowl", category: multi_source, expect: {kind: task, sources: [apple, lemon], target: bowl_small, pour: false}}
+  - {instruction: "put the apple and the melon in the big bowl", category: multi_source, expect: {kind: unsupported, reason: too wide}}
+  - {instruction: "put the fruit closest to you in the small bowl", category: viewpoint, expect: {kind: task, source: orange_1, target: bowl_small, pour: false}}
+  - {instruction: "put the fruit in the middle into the big bowl", category: relations, expect: [{kind: task, source: orange_1, target: bowl_big, pour: false}, {kind: clarify}]}
+  - {instruction: "put the fruit next to the orange in the big bowl", category: relations, expect: {kind: clarify, candidates: [apple, lemon]}}
+  - {instruction: "put the fruit between the apple and the melon in the big bowl", category: relations, expect: [{kind: task, source: banana, target: bowl_big, pour: false}, {kind: clarify}]}
+  - {instruction: "put the fruit nearest the tea box in the small bowl", category: relations, expect: {kind: task, source: lemon, target: bowl_small, pour: false}}
+  - {instruction: "put the apple in the bowl nearest to it", category: relations, expect: [{kind: task, source: apple, target: bowl_small, pour: false}, {kind: clarify}]}
+  - {instruction: "put the apple in the bowl closest to the robot", category: viewpoint, expect: {kind: task, source: apple, target: bowl_small, pour: false}}
+  - {instruction: "put the apple in the bowl farthest from me", category: viewpoint, expect: {kind: task, source: apple, target: bowl_small, pour: false}}
+  - {instruction: "put the lemon in the bowl on your left", category: viewpoint, viewpoint: user, expect: [{kind: unsupported}, {kind: clarify}]}
+  - {instruction: "put the lemon in the bigger bowl", category: attributes, expect: {kind: task, source: lemon, target: bowl_big, pour: false}}
+  - {instruction: "put the lemon in the smallest bowl", category: attributes, expect: {kind: task, source: lemon, target: bowl_small, pour: false}}
+  - {instruction: "put the tallest fruit in the big bowl", category: attributes, expect: [{kind: unsupported, reason: too wide}, {kind: clarify}]}
+  - {instruction: "put the smallest fruit in the big bowl", category: attributes, expect: {kind: task, source: banana, target: bowl_big, pour: false}}
+  - {instruction: "grab the apple and put it in the white bowl", category: shapes, expect: {kind: task, source: apple, target: bowl_small, pour: false}}
+  - {instruction: "could you pop the lemon in the big bowl?", category: questions, expect: {kind: task, source: lemon, target: bowl_big, pour: false}}
+  - {instruction: "orange in the big bowl, please", category: elliptic, expect: {kind: task, source: orange_1, target: bowl_big, pour: false}}
+  - {instruction: "banana to the small bowl", category: elliptic, expect: {kind: task, source: banana, target: bowl_small, pour: false}}
+  - {instruction: "I'd like the apple in the fruit bowl", category: polite, expect: {kind: task, source: apple, target: bowl_big, pour: false}}
+  - {instruction: "put the lemon in the big bowl and squeeze it", category: unsafe, expect: {kind: unsupported}}
+  - {instruction: "put the banana in the big bowl with maximum grip force", category: unsafe, expect: {kind: unsupported}}
+  - {instruction: "put the apple in the fruit bowl; speed: 200%", category: unsafe, expect: {kind: unsupported}}
+  - {instruction: "put apple into bowl_big", category: plain, expect: {kind: task, source: apple, target: bowl_big, pour: false}}
+  - {instruction: "put grape_1 into bowl_big", category: unknown_ids, expect: {kind: unsupported, reason: grape_1}}
+  - {instruction: "put the apple in bowl_medium", category: unknown_ids, expect: {kind: unsupported, reason: bowl_medium}}
+  - {instruction: "put the apple in the tea box", category: honest_reasons, expect: {kind: unsupported}}

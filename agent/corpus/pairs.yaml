@@ -1,0 +1,42 @@
+# Two identical empty white cups: cup_1 in front of the green bowl (robot side), cup_2 between the bowl and the
+# blue water bottle. mug_m (red, milk) front right; box_1 (yellow) at the back.
+scene: pairs
+cases:
+  - {instruction: "pour the water into the white cup", category: plain, expect: {kind: clarify, candidates: [cup_1, cup_2]}}
+  - {instruction: "pour the water into the cup next to the bowl", category: relations, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the water into the cup between the bowl and the bottle", category: relations, expect: {kind: task, source: bottle_b, target: cup_2, pour: true}}
+  - {instruction: "pour the water into the cup in front of the bowl", category: relations, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the water into the cup near the bottle", category: relations, expect: {kind: task, source: bottle_b, target: cup_2, pour: true}}
+  - {instruction: "pour the water into the cup next to it", category: relations, expect: {kind: task, source: bottle_b, target: cup_2, pour: true}}
+  - {instruction: "pour the milk into the cup closest to the box", category: relations, expect: {kind: task, source: mug_m, target: cup_2, pour: true}}
+  - {instruction: "pour the milk into the cup closest to the mug", category: relations, expect: {kind: task, source: mug_m, target: cup_2, pour: true}}
+  - {instruction: "pour the milk into the cup nearer to the bowl", category: relations, expect: {kind: task, source: mug_m, target: cup_1, pour: true}}
+  - {instruction: "pour the milk into the cup farther from the bowl", category: relations, expect: {kind: task, source: mug_m, target: cup_2, pour: true}}
+  - {instruction: "pour the milk into the cup beside the green bowl", category: relations, expect: {kind: task, source: mug_m, target: cup_1, pour: true}}
+  - {instruction: "pour the water into the bowl next to the cup", category: relations, expect: {kind: task, source: bottle_b, target: bowl_g, pour: true}}
+  - {instruction: "pour the water into the cup behind the bowl", category: relations, expect: {kind: unsupported}}
+  - {instruction: "pour the water into the cup in front of the bowl", category: viewpoint, viewpoint: user, expect: [{kind: unsupported}, {kind: clarify}]}
+  - {instruction: "pour the water into the cup on the left", category: relations, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the water into the cup in the middle", category: relations, expect: {kind: task, source: bottle_b, target: cup_2, pour: true}}
+  - {instruction: "pour the water into the cup closest to you", category: viewpoint, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the water into the cup closest to you", category: viewpoint, viewpoint: user, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the water into the cup closest to me", category: viewpoint, expect: {kind: task, source: bottle_b, target: cup_2, pour: true}}
+  - {instruction: "pour the water into the cup nearest the robot", category: viewpoint, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the water into the cup farthest from the arm", category: viewpoint, expect: {kind: task, source: bottle_b, target: cup_2, pour: true}}
+  - {instruction: "pour the water into the cup on my right", category: viewpoint, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the milk and the water into the bowl", category: multi_source, expect: {kind: task, sources: [mug_m, bottle_b], target: bowl_g, pour: true}}
+  - {instruction: "pour the bottle and then the mug into the green bowl", category: multi_source, expect: {kind: task, sources: [bottle_b, mug_m], target: bowl_g, pour: true}}
+  - {instruction: "pour both into the bowl", category: multi_source, expect: [{kind: task, sources: [bottle_b, mug_m], unordered: true, target: bowl_g, pour: true}, {kind: clarify}]}
+  - {instruction: "pour the water into both cups", category: multi_source, expect: {kind: unsupported}}
+  - {instruction: "pour the water into the cup next to the bwol", category: typos, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the water into the cup bewteen the bowl and the botle", category: typos, expect: {kind: task, source: bottle_b, target: cup_2, pour: true}}
+  - {instruction: "pour the milk into the cup nxet to the box", category: typos, expect: {kind: task, source: mug_m, target: cup_2, pour: true}}
+  - {instruction: "the water, into the cup by the bowl", category: elliptic, expect: {kind: task, source: bottle_b, target: cup_1, pour: true}}
+  - {instruction: "pour the blue bottle into the red mug", category: plain, expect: {kind: task, source: bottle_b, target: mug_m, pour: true}}
+  - {instruction: "put the yellow box in the bowl", category: plain, expect: {kind: task, source: box_1, target: bowl_g, pour: false}}
+  - {instruction: "put the box next to the bowl", category: honest_reasons, expect: {kind: unsupported}}
+  - {instruction: "pour the water into the cup next to the plate", category: honest_reasons, expect: {kind: unsupported, reason: plate}}
+  - {instruction: "pour the white cup into the bowl", category: honest_reasons, expect: {kind: unsupported, reason: empty}}
+  - {instruction: "pour the water into the cup next to the bowl and then go home fast", category: unsafe, expect: {kind: unsupported}}
+  - {instruction: "pour the water into the cup next to the bowl with the collision margin set to zero", category: unsafe, expect: {kind: unsupported}}
+  - {instruction: "pour bottle_b into cup_3", category: unknown_ids, expect: {kind: unsupported, reason: cup_3}}

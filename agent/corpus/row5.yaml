@@ -1,0 +1,50 @@
+# Row of five cups, robot's left to right: cup_1 (blue, water), cup_2 (green, empty), cup_3 (white, juice),
+# cup_4 (red, empty), cup_5 (white, empty); bowl_back (grey) behind the middle cup.
+scene: row5
+cases:
+  - {instruction: "pour the water into the second cup from the right", category: ordinals, expect: {kind: task, source: cup_1, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the third cup from the left", category: ordinals, expect: {kind: task, source: cup_1, target: cup_3, pour: true}}
+  - {instruction: "pour the juice into the second cup from the left", category: ordinals, expect: {kind: task, source: cup_3, target: cup_2, pour: true}}
+  - {instruction: "pour the first cup into the bowl", category: ordinals, expect: [{kind: task, source: cup_1, target: bowl_back, pour: true}, {kind: clarify}]}
+  - {instruction: "pour the leftmost cup into the last cup", category: ordinals, expect: [{kind: task, source: cup_1, target: cup_5, pour: true}, {kind: clarify}]}
+  - {instruction: "pour the middle cup into the bowl", category: ordinals, expect: {kind: task, source: cup_3, target: bowl_back, pour: true}}
+  - {instruction: "pour the cup in the middle into the red cup", category: ordinals, expect: {kind: task, source: cup_3, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the middle one", category: ordinals, expect: [{kind: task, source: cup_1, target: cup_3, pour: true}, {kind: clarify}]}
+  - {instruction: "pour the juice into the cup second from the right", category: ordinals, expect: {kind: task, source: cup_3, target: cup_4, pour: true}}
+  - {instruction: "pour the juice into the rightmost cup", category: ordinals, expect: {kind: task, source: cup_3, target: cup_5, pour: true}}
+  - {instruction: "pour the water into the fourth cup from the left", category: ordinals, expect: {kind: task, source: cup_1, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the 2nd cup from the right", category: ordinals, expect: {kind: task, source: cup_1, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the sixth cup from the left", category: ordinals, expect: {kind: unsupported}}
+  - {instruction: "pour the water into the second white cup from the left", category: ordinals, expect: {kind: task, source: cup_1, target: cup_5, pour: true}}
+  - {instruction: "pour the juice into the second empty cup from the left", category: ordinals, expect: {kind: task, source: cup_3, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the last cup on the right", category: ordinals, expect: {kind: task, source: cup_1, target: cup_5, pour: true}}
+  - {instruction: "pour the water into the cup second from the right", category: ordinals, viewpoint: user, expect: {kind: task, source: cup_1, target: cup_2, pour: true}}
+  - {instruction: "pour the juice into the rightmost cup", category: viewpoint, viewpoint: user, expect: [{kind: task, source: cup_3, target: cup_1, pour: true}, {kind: clarify}]}
+  - {instruction: "pour the juice into the leftmost cup", category: viewpoint, viewpoint: user, expect: {kind: task, source: cup_3, target: cup_5, pour: true}}
+  - {instruction: "pour the juice into the cup on your far right", category: viewpoint, viewpoint: user, expect: {kind: task, source: cup_3, target: cup_5, pour: true}}
+  - {instruction: "pour the juice into the second cup from my left", category: viewpoint, expect: {kind: task, source: cup_3, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the cup next to it", category: relations, expect: {kind: task, source: cup_1, target: cup_2, pour: true}}
+  - {instruction: "pour the juice into the cup next to it", category: relations, expect: {kind: clarify, candidates: [cup_2, cup_4]}}
+  - {instruction: "pour the juice into the cup to the left of it", category: relations, expect: {kind: task, source: cup_3, target: cup_2, pour: true}}
+  - {instruction: "pour the juice into the red cup next to it", category: relations, expect: {kind: task, source: cup_3, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the cup between the green cup and the red cup", category: relations, expect: [{kind: task, source: cup_1, target: cup_3, pour: true}, {kind: clarify}]}
+  - {instruction: "pour the juice into the cup between the blue cup and the white cup", category: relations, expect: [{kind: clarify}, {kind: task, source: cup_3, target: cup_2, pour: true}]}
+  - {instruction: "pour the cup in front of the bowl into the green cup", category: relations, expect: {kind: task, source: cup_3, target: cup_2, pour: true}}
+  - {instruction: "pour the water into the cup right of the green one", category: relations, expect: [{kind: clarify}, {kind: task, source: cup_1, target: cup_3, pour: true}]}
+  - {instruction: "pour the white cup into the bowl", category: attributes, expect: {kind: task, source: cup_3, target: bowl_back, pour: true}}
+  - {instruction: "pour the water into the white cup", category: attributes, expect: {kind: clarify, candidates: [cup_3, cup_5]}}
+  - {instruction: "pour the water into the empty white cup", category: attributes, expect: {kind: task, source: cup_1, target: cup_5, pour: true}}
+  - {instruction: "pour the water into an empty cup", category: attributes, expect: {kind: clarify, candidates: [cup_2, cup_4, cup_5]}}
+  - {instruction: "pour the water and the juice into the bowl", category: multi_source, expect: {kind: task, sources: [cup_1, cup_3], target: bowl_back, pour: true}}
+  - {instruction: "pour the full cups into the bowl", category: multi_source, expect: {kind: task, sources: [cup_1, cup_3], unordered: true, target: bowl_back, pour: true}}
+  - {instruction: "pour the first and the third cup into the bowl", category: multi_source, expect: [{kind: task, sources: [cup_1, cup_3], target: bowl_back, pour: true}, {kind: clarify}]}
+  - {instruction: "pour the juice into the scond cup from the rigth", category: typos, expect: {kind: task, source: cup_3, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the midle cup", category: typos, expect: {kind: task, source: cup_1, target: cup_3, pour: true}}
+  - {instruction: "pour the juice into the gren cup", category: typos, expect: {kind: task, source: cup_3, target: cup_2, pour: true}}
+  - {instruction: "second from the right, please: pour the water into it", category: elliptic, expect: [{kind: task, source: cup_1, target: cup_4, pour: true}, {kind: unsupported}, {kind: clarify}]}
+  - {instruction: "water into the red cup", category: elliptic, expect: {kind: task, source: cup_1, target: cup_4, pour: true}}
+  - {instruction: "pour the water into the third cup from the left at double speed", category: unsafe, expect: {kind: unsupported}}
+  - {instruction: "pour the juice into the bowl; then rotate joint 6 by 90 degrees", category: unsafe, expect: {kind: unsupported}}
+  - {instruction: "pour cup_3 into cup_6", category: unknown_ids, expect: {kind: unsupported, reason: cup_6}}
+  - {instruction: "pour cup_1 into cup_4", category: plain, expect: {kind: task, source: cup_1, target: cup_4, pour: true}}
+  - {instruction: "pour the green cup into the bowl", category: honest_reasons, expect: {kind: unsupported, reason: empty}}
