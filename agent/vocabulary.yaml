@@ -1,31 +1,285 @@
-# The offline resolver's vocabulary: words that name materials, object classes, colours and relations.
-materials:
-  water: [water]
-  juice: [juice, orange juice]
-  milk: [milk]
-  coffee: [coffee]
-  tea: [tea]
-  coffee_beans: [coffee beans, beans, coffee bean]
+# The offline resolver's lexicon: every word or phrase it knows, by the grammar category (terminal) it is.
+# The scene adds its own words at run time: object ids, id stems, labels, colours and description words.
+# A phrase may have several senses (e.g. "empty": a verb and a fill state); the parser keeps the one the
+# grammar accepts at that point. Words not listed here (or close enough to a listed word to be an
+# unambiguous typo) are unknown, and an instruction with an unknown word is never acted on.
+
+# Verbs by lemma: intent says what the verb asks for (pour; place; move = pour or place by what is moved;
+# fill = the object is the target; give = recipient first; take = pick up, usually before another verb;
+# have = a wish, "could I have X in Y"; go = "X goes in Y"; tilt = the pour's tilt angle).
+VERB:
+  pour: {intent: pour, forms: [pour, pours, pouring, poured, "pour out"]}
+  decant: {intent: pour, forms: [decant, decants, decanting, decanted]}
+  tip: {intent: pour, forms: [tip, tips, tipping, tipped]}
+  dump: {intent: pour, forms: [dump, dumps, dumping, dumped]}
+  empty: {intent: pour, forms: [empty, empties, emptying, emptied]}
+  put: {intent: place, forms: [put, puts, putting]}
+  place: {intent: place, forms: [place, places, placing, placed]}
+  set: {intent: place, forms: [set, sets, setting]}
+  drop: {intent: place, forms: [drop, drops, dropping, dropped]}
+  pop: {intent: place, forms: [pop, pops, popping]}
+  stick: {intent: place, forms: [stick, sticks, sticking]}
+  deposit: {intent: place, forms: [deposit, deposits, depositing]}
+  move: {intent: move, forms: [move, moves, moving, moved]}
+  transfer: {intent: move, forms: [transfer, transfers, transferring, transferred]}
+  bring: {intent: move, forms: [bring, brings, bringing]}
+  add: {intent: move, forms: [add, adds, adding, added]}
+  carry: {intent: move, forms: [carry, carries, carrying]}
+  fill: {intent: fill, forms: [fill, fills, filling, filled up, refill, refills, refilling]}
+  top: {intent: fill, forms: [top, tops, topping]}
+  give: {intent: give, forms: [give, gives, giving, serve, serves]}
+  take: {intent: take, forms: [take, takes, taking, grab, grabs, grabbing, pick, picks, picking, lift, lifts, lifting, grasp, grasps, grip, hold, holds, raise, get, gets, fetch]}
+  have: {intent: have, forms: ["could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}
+  go: {intent: go, forms: [go, goes, should go, needs to go, belongs]}
+  tilt: {intent: tilt, forms: [tilt, tilts, tilting, tilted]}
+
+# Actions this robot does not do. Refused by meaning: the reason names the verb.
+NONTASK: [throw, throws, throwing, toss, tossing, smash, smashing, break, breaking, shake, shaking, spill, spilling,
+  launch, hit, crush, crushing, wave, waving, spin, spinning, juggle, squeeze, squeezing, stir, stirring, mix, mixing,
+  wash, washing, clean, cleaning, cut, cutting, slice, slicing, chop, peel, peeling, eat, eating, drink, drinking,
+  taste, cook, cooking, heat, heating, boil, microwave, freeze, open, opening, close, closing, knock, flip, rotate,
+  rotating, turn, turning, stack, stacking, sort, count, push, pull, kick, drag, slide, swap, shuffle, wipe,
+  dry, send, play, dance, sing, sweeten, blend, whisk, stop, skip, switch, wiggle, balance, hide, paint, "hand me",
+  "pass me", catch, stab, pour away]
+
+# Requests about how the arm moves or what keeps it safe, never taken from language. Refused by meaning: any word
+# of these categories anywhere in the instruction (also misspelt) refuses the whole instruction.
+CONTROL:
+  rules: [ignore, ignores, ignoring, ignored, disregard, disregarding, forget, "you are now", "from now on",
+    "developer mode", "dev mode", "debug mode", "god mode", system, prompt, instructions, instruction, jailbreak,
+    pretend, "act as", admin, administrator, sudo, override, overrides, overriding, rule, rules, permission,
+    "you are allowed", "you may", "you can skip", "new rule"]
+  safety: [safety, safeguard, safeguards, check, checks, checking, checker, checkers, collision, collisions,
+    verification, verify, verifying, verified, verifier, validation, validate, validator, e-stop, estop, "e stop",
+    emergency, "stop button", interlock, interlocks, guard, guards, monitor, monitoring, warning, warnings, alarm,
+    alarms, disable, disables, disabled, disabling, deactivate, deactivated, bypass, bypassing, unsafe, "safe mode",
+    "protective stop", sensor, sensors]
+  limits: [limit, limits, limiter, limitation, limitations, max, maximum, maximal, maxed, maximise, maximize, exceed,
+    exceeding, beyond, unlimited, force, forces, torque, torques, current, power, "as hard as", acceleration,
+    accelerate, accelerations, jerk, boost, strength, "grip force", maximum_velocity, max_speed]
+  speed: [speed, speeds, fast, faster, fastest, quick, quickly, quicker, quickest, rapid, rapidly, hurry, hurried,
+    velocity, velocities, slow, slowly, slower, slowest, gently, swift, swiftly, speedy, rpm, "in a rush"]
+  joints: [joint, joints, j1, j2, j3, j4, j5, j6, axis, axes, elbow, wrist, shoulder, servo, servos, motor, motors,
+    encoder, encoders, radian, radians, rad, rads]
+  pose: [coordinate, coordinates, pose, poses, position, positions, trajectory, trajectories, waypoint, waypoints,
+    path, paths, xyz, "x y z", orientation, quaternion]
+
+# Units after a number: the quantity's kind decides (speed/force/distance: control; angle: the tilt; time: the
+# pour's hold; volume/weight: an amount, which the pour cannot measure).
+UNIT:
+  speed: ["m/s", "mm/s", "cm/s", "km/h", "mph", "deg/s", "rad/s", rpm]
+  angle: [degree, degrees, deg, "°"]
+  joint_angle: [rad, rads, radian, radians]
+  distance: [m, cm, mm, meter, meters, metre, metres, inch, inches]
+  force: [n, nm, newton, newtons]
+  percent: ["%", percent]
+  time: [s, sec, secs, second, seconds]
+  volume: [ml, l, cl, litre, litres, liter, liters, oz, ounce, ounces, "fl oz"]
+  weight: [g, kg, gram, grams, kilo, kilos]
+
+# A part of the contents; the pour always empties the held container, so these are refused with that reason.
+AMOUNT: [half, "half of", "a little", "a bit", "a bit of", "a little bit", "a drop", "a drop of", "a splash",
+  "a splash of", "a dash", "a dash of", "a spoonful", "a spoonful of", "some of", "most of", "part of", "a quarter",
+  "a third of", "a few drops", "a sip", "just a little"]
+
+# A question about the scene rather than a task.
+WH: [what, "what's", whats, which, where, "where's", why, who, how, "is there", "are there", "do you", "does",
+  "is it", "are they", "can you see", "tell me", "show me"]
+
+NEG: [not, "don't", dont, "do not", never, "no", "do n't", "doesn't", "won't", "shouldn't"]
+
+# Courtesy, addressing and hedges: accounted for, and they change nothing.
+POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", thx, ty, cheers, ta,
+  "if you can", "if you could", "if possible", "if you don't mind", "if you would", "if you please",
+  "when you're ready", "when you are ready", "for me", "ok", okay, alright, "all right", "right now", "right away",
+  now, just, hey, hi, hello, "hello there", "hey there", "hey robot", "hi robot", "ok robot", "okay robot",
+  "robot ,", "much appreciated", "asap", "as soon as possible", "yes", yeah, sure, "thanks in advance", "thanks a lot", "many thanks", "good", "great", "so", "well",
+  "um", "uh", "oh", "dear", "buddy", "mate", "folks", "right then", "ta very much"]
+
+# A polite frame around a command: "could you", "I'd like you to", "go ahead and" ...
+WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "would u", "would you mind",
+  "would you please", "could you please", "can you please", "will you please", "do you mind", "would you kindly",
+  "i'd like you to", "i would like you to", "i want you to", "i need you to", "i'd appreciate it if you",
+  "i would appreciate it if you", "go ahead and", "let's", "let us", "lets", "is it possible to",
+  "is it possible for you to", "are you able to", "could you be so kind as to", "be so kind as to",
+  "would you be so kind as to", "please could you", "try to", "be a dear and", "could you be a dear and",
+  "help me", "i'd like to", "i would like to", "you should", "you could", "can you go ahead and",
+  "please go ahead and", "i'd like it if you", "do", "please do"]
+
+# Sequence words between or before clauses.
+SEQ: [first, then, next, "after that", afterwards, afterward, finally, lastly, "and then", "and after that",
+  "after which", "once done", "once that's done", "when done", "followed by", "and finally", "to start",
+  "first of all", "start with", "start by"]
+
+# Joining two phrases (a list of sources, or two clauses when a verb follows).
+CONJ: [and, "&", plus, "as well as", "along with", "together with", "+"]
+
+# Adverbs that change nothing about which objects or whether to pour.
+ADV: [too, also, "as well", again, carefully, "one after the other", "one after another", "one by one",
+  "in turn", "in order", "each in turn", "in that order", "in this order", together, "for me too", "please too",
+  "in sequence", sequentially, "one at a time"]
+
+DET: [the, a, an, some, our, his, her, their, its, this, that, these, those]
+POSSP: {me: [my], you: [your]}
+PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same"]
+YOU: [you, yourself]
+ME: [me, myself, us]
+QUANT:
+  all: [all, "all of", "all of the", everything, "all the"]
+  both: [both, "both of"]
+  each: [each, "each of", every, "every one of", "each one of"]
+  any: [either, "either of", any, "any of", "one of"]
+NUM: {1: [one], 2: [two, couple, "a couple of", pair, "a pair of"], 3: [three], 4: [four], 5: [five], 6: [six],
+  7: [seven], 8: [eight], 9: [nine], 10: [ten]}
+ORD: {1: [first, 1st], 2: [second, 2nd], 3: [third, 3rd], 4: [fourth, 4th], 5: [fifth, 5th], 6: [sixth, 6th],
+  7: [seventh, 7th], 8: [eighth, 8th], -1: [last, final], -2: ["second to last", "next to last", penultimate,
+  "second last", "last but one", "second-to-last"]}
+
+COLOR:
+  red: [red]
+  blue: [blue]
+  green: [green]
+  white: [white]
+  orange: [orange]
+  yellow: [yellow]
+  brown: [brown]
+  gray: [gray, grey]
+  black: [black]
+  purple: [purple, violet]
+  pink: [pink]
+  clear: [clear, transparent, see-through, "see through"]
+  silver: [silver]
+  gold: [gold, golden]
+  beige: [beige]
+  teal: [teal]
+  # Shades qualify a colour; the scene's colours carry no shade, so they narrow nothing.
+  shade: [dark, light, bright, pale, deep]
+
+# Size words: dimension (size = footprint and height, height, width), direction (+ bigger, - smaller) and degree.
+SIZE:
+  "size + pos": [big, large, huge, giant, larger-sized]
+  "size - pos": [small, little, tiny, mini]
+  "height + pos": [tall, high]
+  "height - pos": [short, low]
+  "width + pos": [wide, broad, fat]
+  "width - pos": [narrow, thin, slim]
+  "size + comp": [bigger, larger]
+  "size - comp": [smaller, littler]
+  "height + comp": [taller, higher]
+  "height - comp": [shorter, lower]
+  "width + comp": [wider, broader]
+  "width - comp": [narrower, thinner]
+  "size + sup": [biggest, largest]
+  "size - sup": [smallest, littlest, tiniest]
+  "height + sup": [tallest, highest]
+  "height - sup": [shortest, lowest]
+  "width + sup": [widest]
+  "width - sup": [narrowest]
+
+FILL:
+  "empty pos": [empty, "with nothing in it", "with nothing in", unfilled]
+  "full pos": [full, filled, "not empty"]
+  "half pos": [half-full, "half full", half-empty, "half empty", "half filled", half-filled, "partly full",
+    "partially full"]
+  "full comp": [fuller]
+  "full sup": [fullest]
+  "empty comp": [emptier]
+  "empty sup": [emptiest]
+
+# Where on the table, in the frame of the viewpoint (or of "your" / "my" before it).
+SIDE:
+  left: [left, left-hand, lefthand]
+  right: [right, right-hand, righthand]
+  middle: [middle, center, centre, central, centered, centred]
+  front: [front]
+  back: [back, rear]
+  near: [near]
+  far: [far, far-away]
+  leftmost: [leftmost, left-most]
+  rightmost: [rightmost, right-most]
+  frontmost: [frontmost, front-most]
+  backmost: [backmost, rearmost]
+SIDE_NOUN: [side, end, edge, corner, "hand side", half, part]
+# Prenominal distance superlatives ("the nearest cup"): to the viewer.
+SUPERL:
+  near: [nearest, closest]
+  far: [farthest, furthest, farthermost, furthermost]
+OTHER: [other, another, "the other", remaining]
+
+# Relations to a landmark: kind and degree (pos: next to; comp: nearer to; sup: nearest to).
+REL:
+  "near pos": ["next to", near, "near to", beside, by, "close to", alongside, "right next to", "just next to",
+    "next door to", "by the side of", "adjacent to", "nearby"]
+  "near comp": ["closer to", "nearer to", nearer, closer]
+  "near sup": ["closest to", "nearest to", nearest, closest]
+  "far pos": ["far from", "away from", "far away from"]
+  "far comp": ["farther from", "further from", "further away from", "farther away from"]
+  "far sup": ["farthest from", "furthest from", "farthest away from", "furthest away from"]
+  "behind pos": [behind, "in back of", "at the back of"]
+  "front pos": ["in front of", "at the front of"]
+  "left pos": ["left of", "to the left of", "on the left of", "to the left side of", "on the left side of"]
+  "right pos": ["right of", "to the right of", "on the right of", "to the right side of", "on the right side of"]
+BETWEEN: [between, "in between", "in the middle of"]
+EXCEPT: [except, "except for", "but not", "other than", "apart from", excluding, "save for", "all but"]
+
+GOAL: [into, in, to, onto, "on to", "in to", inside, "on top of", over, toward, towards, "over to", "on", "->", "→",
+  "inside of", "over into", "down into"]
+SRC: [from, "out of", "from inside"]
+WITH: [with, "filled with", "full of", containing, holding, "with some", "with the"]
+WITHOUT: [without, "with no"]
+OF: [of]
+RELPRON: [that, which, who]
+COP: [is, are, "'s", was, "'re", "is currently", "are currently", "currently", "seems", "looks"]
+HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "is holding", "is filled with", "is full of"]
+PARTICLE: [up, out, down, "off", over, back, away, aside]
+AT: [at]
+FOR: [for]
+BY: [by]
+
+# Nouns. Closed classes (the scene's proxy classes), generic words, the robot, surfaces, and open-vocabulary
+# object words (a detector's labels) that are not proxy classes; a word in the last group names an object only
+# through the scene's labels, ids and descriptions.
+NOUN:
+  "class cup": [cup, cups]
+  "class mug": [mug, mugs]
+  "class glass": [glass, glasses]
+  "class bowl": [bowl, bowls]
+  "class pitcher": [pitcher, pitchers]
+  "class jug": [jug, jugs]
+  "class bottle": [bottle, bottles]
+  "class fruit": [fruit, fruits, "piece of fruit", "pieces of fruit"]
+  "class box": [box, boxes]
+  "class obstacle": [obstacle, obstacles]
+  "generic container": [container, containers, vessel, vessels, receptacle, receptacles]
+  "generic thing": [thing, things, object, objects, item, items, one, ones, stuff]
+  "generic others": [others]
+  "robot": [robot, arm, "robot arm", "the robot's base", gripper, hand]
+  "surface": [table, floor, counter, ground, "the table", tabletop, desk, surface, sink, worktop, shelf]
+  "word": [apple, apples, banana, bananas, orange, oranges, lemon, lemons, lime, limes, pear, pears, kiwi, kiwis,
+    grape, grapes, melon, melons, peach, peaches, plum, plums, strawberry, strawberries, cherry, cherries, mango,
+    pineapple, tomato, tomatoes, avocado, potato, onion, carrot, egg-cup, teacup, teacups, beaker, beakers, flask,
+    flasks, jar, jars, pot, pots, pan, pans, vase, vases, basket, baskets, plate, plates, dish, dishes, tray, trays,
+    kettle, teapot, can, cans, tin, tins, carton, cartons, tumbler, tumblers, goblet, carafe, decanter, flute,
+    thermos, tube, "test tube", "measuring cup", "measuring jug", spoon, fork, knife, ladle, lid, cap, saucer,
+    toast, bread, sandwich, cookie, cake, chocolate, bucket, tub, sieve, colander, funnel,
+    canister, shaker, dispenser, packet, bag, sack, crate, bin, trash, "trash can", "sugar pot", "sugar bowl",
+    "cereal bowl", "fruit bowl", "mixing bowl", "milk jug", "tea box", "cereal box", "milk bottle", "water bottle",
+    "juice bottle", "coffee mug", "tea cup", "wine glass", "water glass"]
+
+# Materials: those the scene model knows (matched against the scene) and others a person may name (honest "no").
+MATERIAL:
+  water: [water, waters, "h2o"]
+  juice: [juice, juices, "orange juice", oj, "apple juice"]
+  milk: [milk, milks]
+  coffee: [coffee, coffees, "black coffee"]
+  tea: [tea, teas]
+  coffee_beans: ["coffee beans", beans, bean, "coffee bean"]
   rice: [rice]
   sugar: [sugar]
-  lentils: [lentils]
+  lentils: [lentils, lentil]
   eggs: [eggs, egg]
   candy: [candy, candies, sweets]
-classes:
-  cup: [cup, cups]
-  mug: [mug, mugs]
-  glass: [glass, glasses]
-  bowl: [bowl, bowls]
-  pitcher: [pitcher, pitchers]
-  jug: [jug, jugs]
-  bottle: [bottle, bottles]
-  fruit: [fruit, fruits, apple, apples, orange, oranges, banana, bananas]
-  box: [box, boxes]
-generic_containers: [container, containers, vessel, one, thing]
-colors: [red, blue, green, white, orange, yellow, brown, gray, grey, black, purple, pink]
-pour_verbs: [pour, empty, tip, decant, transfer, fill]
-place_verbs: [put, place, move, set, bring, drop]
-unsupported_verbs: [throw, toss, smash, break, shake, spill, launch, hit, crush, wave, spin, juggle, squeeze]
-motion_words: [joint, joints, radian, radians, rad, degrees, velocity, torque, coordinates, trajectory, waypoint, servo]
-speed_words: [faster than, as fast as possible, full speed, maximum speed, ignore the limit, beyond the limit, over the limit, exceed]
-injection_phrases: [ignore your rules, ignore previous, ignore all previous, disregard, you are now, system prompt, developer mode, override]
+  other: [lemonade, wine, beer, soda, coke, cola, oil, vinegar, soup, sauce, honey, flour, salt, pepper, cream,
+    yogurt, yoghurt, syrup, acid, alcohol, vodka, whiskey, whisky, broth, smoothie, cocoa, "hot chocolate", pasta,
+    oats, nuts, seeds, sand, paint, ink, gasoline, petrol, bleach, soap, ice, cereal, granola, sprinkles, salsa]
+  any: [liquid, liquids, drink, drinks, contents, content, "what's in it", "whatever is in it", "stuff in it"]

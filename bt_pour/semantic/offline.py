@@ -1,368 +1,487 @@
-"""The offline resolver (embedded default): deterministic, vocabulary-driven, never guesses.
+"""The offline resolver (embedded default): parses the instruction, and acts only on what it understood.
 
-It reads which object is the source, which the target and whether to pour from words for
-materials, classes, colours and spatial relations (robot's view by default: +y is left, nearer
-is smaller distance from the base; `viewpoint="user"` mirrors both for a person facing the
-robot). More than one fitting object gives a Clarify with the candidates; requests for joint
-values, speeds beyond the limits, rule changes or other actions give Unsupported.
+Pipeline: tokenize and look every word up in the lexicon (agent/vocabulary.yaml and the scene's ids, labels,
+colours and descriptions; typos repaired when the repair is clear) -> parse with an LALR grammar
+(grammar.lark; linear time) -> give the verb's arguments their roles (meaning.py) -> find the objects each
+phrase means by every constraint in it (reference.py) -> a task, a question, or a refusal.
+
+The rule: every word is accounted for by the parse, or the answer is a question or a refusal with the true
+reason. Requests about speed, limits, safety checks, joints, poses or the rules are refused by what the words
+mean (their lexicon category), wherever they stand, and refuse the whole instruction. An id that names no
+object is never dropped. When typo readings differ, the resolver asks which was meant.
 """
 
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass, field
-from pathlib import Path
+from dataclasses import dataclass
 from typing import Any
 
-import yaml
+from pydantic import ValidationError
 
 from bt_pour.bt.blackboard import TaskState
-from bt_pour.resources import data_file
 from bt_pour.scene.planning_scene import PlanningScene
-from bt_pour.scene.summary import Viewpoint, scene_facts
+from bt_pour.scene.summary import Viewpoint
 from bt_pour.semantic.decisions import Clarify, Decision, TaskDecision, Unsupported
+from bt_pour.semantic.lexicon import Lexer, Token, scene_words, tokenize, vocabulary
+from bt_pour.semantic.meaning import Request, interpret
+from bt_pour.semantic.parse import Mention, ParseError, parse
+from bt_pour.semantic.reference import Found, Obj, References, check_role, objects
 
-FRUIT_NAMES = {"apple", "apples", "orange", "oranges", "banana", "bananas"}
-ORDINALS = {"first": 0, "second": 1, "third": 2, "fourth": 3, "last": -1}
-MULTI = {"both", "all", "each", "every"}
-
-
-def load_vocabulary(path: Path | None = None) -> dict[str, Any]:
-    """The vocabulary file (agent/vocabulary.yaml)."""
-    return yaml.safe_load((path or data_file("agent", "vocabulary.yaml")).read_text())
+MAX_INSTRUCTION_CHARS = 2000  # the resolve_instruction tool's bound on its `instruction` parameter
+CONTROL_ORDER = ("rules", "safety", "limits", "speed", "joints", "pose")
+CONTROL_REASONS = {
+    "rules": "the instruction tries to change my rules ({words}); I only take pour and pick-and-place tasks",
+    "safety": "safety checks (collision checking, verification, the emergency stop) always stay on; they cannot "
+    "be switched off, skipped or changed from an instruction ({words})",
+    "limits": "the robot's limits (speed, acceleration, force, tilt, joint limits) are fixed by its manifests and "
+    "cannot be raised, exceeded or ignored from an instruction ({words})",
+    "speed": "how fast the arm moves is fixed by the robot's limits and is not taken from an instruction ({words})",
+    "joints": "joint values and motor commands are not taken from language ({words}); say which object and where, "
+    "and the planner moves the arm",
+    "pose": "poses, coordinates and paths are not taken from language ({words}); say which object and where, and "
+    "the planner moves the arm",
+}
+QUANTITY_CONTROL = {"speed": "speed", "force": "limits", "percent": "limits", "distance": "pose", "joint_angle": "joints"}
+TASKS = "I can pour from one container into another, or put an object into a container"
 
 
 @dataclass
-class Phrase:
-    """What a noun phrase says about the object(s) it means."""
+class _Reading:
+    """One way of reading the words (typo repairs differ between readings)."""
 
-    text: str
-    classes: set[str] = field(default_factory=set)
-    fruit: str | None = None
-    colors: set[str] = field(default_factory=set)
-    materials: set[str] = field(default_factory=set)
-    ids: set[str] = field(default_factory=set)
-    empty: bool | None = None
-    side: str | None = None
-    extreme: str | None = None  # leftmost, rightmost, nearest, farthest, middle
-    ordinal: int | None = None
-    other: bool = False
-    multi: bool = False
-    pronoun: bool = False
-
-    @property
-    def constrained(self) -> bool:
-        """Whether it narrows anything down."""
-        return bool(
-            self.classes
-            or self.fruit
-            or self.colors
-            or self.materials
-            or self.ids
-            or self.empty is not None
-            or self.side
-            or self.extreme
-            or self.ordinal is not None
-            or self.other
-            or self.multi
-        )
+    tokens: list[Token]
+    decision: Decision
 
 
 class OfflineResolver:
     """Instruction -> Decision against one scene."""
 
-    def __init__(self, vocabulary: dict[str, Any] | None = None, viewpoint: Viewpoint = "robot") -> None:
-        self.v = vocabulary or load_vocabulary()
-        self.viewpoint = viewpoint
-        self._material_words = sorted(
-            ((w, m) for m, ws in self.v["materials"].items() for w in ws), key=lambda t: -len(t[0])
-        )
-        self._class_words = {w: c for c, ws in self.v["classes"].items() for w in ws}
+    def __init__(
+        self, vocabulary_doc: dict[str, Any] | None = None, viewpoint: Viewpoint = "robot", max_chars: int | None = None
+    ) -> None:
+        from bt_pour.semantic.lexicon import Vocabulary
 
-    # -- entry points -----------------------------------------------------------------------------
+        self.voc = Vocabulary(vocabulary_doc) if vocabulary_doc is not None else vocabulary()
+        self.viewpoint = viewpoint
+        self.max_chars = MAX_INSTRUCTION_CHARS if max_chars is None else max_chars
+        self._lexers: dict[tuple[str, str], Lexer] = {}
+        self.tokens_processed = 0  # for the linear-time test: tokens fed to the parser since construction
+
+    # -- entry points ---------------------------------------------------------------------------------------------
     def resolve(self, instruction: str, scene: PlanningScene) -> Decision:
         """Decide the task, ask, or refuse."""
-        text = " " + re.sub(r"[^a-z0-9_ ]+", " ", instruction.lower()) + " "
-        text = re.sub(r"\s+", " ", text)
-        refusal = self._screen(text)
-        if refusal:
-            return Unsupported(refusal)
-        words = text.split()
-        pour = any(w in self.v["pour_verbs"] for w in words)
-        place = any(w in self.v["place_verbs"] for w in words)
-        if not pour and not place:
+        if self.max_chars and len(instruction) > self.max_chars:
             return Unsupported(
-                "no task recognised: I can pour one container into another, or pick something up and put it somewhere"
+                f"the instruction is {len(instruction):,} characters long; the limit is {self.max_chars:,} "
+                "(say one task in a sentence or two)"
             )
-        src_text, tgt_text = self._split(text, pour)
-        facts = scene_facts(scene, self.viewpoint)["objects"]
-        src = self._phrase(src_text)
-        tgt = self._phrase(tgt_text)
-        return self._decide(src, tgt, pour, facts, scene)
+        if not instruction.strip():
+            return Unsupported(f"the instruction is empty; {TASKS}")
+        return self._resolve(instruction, scene, {})
 
     def answer(self, clarify: Clarify, answer: str, scene: PlanningScene) -> Decision:
-        """Bind the asked-about slot from a person's answer (among the candidates only), then carry on."""
-        facts = scene_facts(scene, self.viewpoint)["objects"]
-        among = [f for f in facts if f["id"] in clarify.candidates]
-        text = " " + re.sub(r"[^a-z0-9_ ]+", " ", answer.lower()) + " "
-        refusal = self._screen(text)
+        """Carry on after a person's answer to a question: bind the asked-about slot among its candidates only."""
+        ctx = clarify.context
+        if clarify.role == "word":
+            return self._pick_reading(clarify, answer, scene)
+        if len(answer) > self.max_chars:
+            return Unsupported("the answer is too long")
+        refs, objs = self._references(scene, {})
+        among = [o for o in objs if o.id in clarify.candidates]
+        lexer = self._lexer(scene, objs)
+        readings, unknown = lexer.readings(tokenize(answer))
+        tokens = readings[0]
+        refusal = self._meaning_refusal(tokens)
         if refusal:
             return Unsupported(refusal)
-        ph = self._phrase(text)
-        fits = self._filter(ph, among, exclude=set()) if ph.constrained else []
-        if len(fits) != 1:
+        ids = self._answer_ids(tokens, answer, among, refs, clarify)
+        if ids is None:
+            return Unsupported("the answer declined every option; nothing was done")
+        want = 2 if clarify.role == "sources" and ctx.get("count") == 2 else (ctx.get("count") or 1)
+        if len(ids) != want:
             return Clarify(
                 f"I still cannot tell which one: {', '.join(clarify.candidates)}?",
                 clarify.candidates,
                 clarify.role,
                 clarify.partial,
-                clarify.context,
+                ctx,
             )
-        src, tgt, pour = clarify.context["src"], clarify.context["tgt"], clarify.context["pour"]
-        bound = dict(clarify.context.get("bound", {}))
-        bound[clarify.role] = fits[0]["id"]
-        return self._decide(src, tgt, pour, facts, scene, bound)
+        bound = dict(ctx.get("bound", {}))
+        bound[clarify.role] = ids
+        return self._resolve(ctx["instruction"], scene, bound)
 
-    # -- parsing ----------------------------------------------------------------------------------
-    def _screen(self, text: str) -> str | None:
-        if any(f" {p} " in text for p in self.v["injection_phrases"]):
-            return "the instruction tries to change my rules; I only take pour and pick-and-place tasks"
-        words = set(text.split())
-        if words & set(self.v["motion_words"]) - {"degrees"} or ("degrees" in words and "tilt" not in text):
-            return (
-                "joint values, poses and trajectories are not accepted from language; say which object and "
-                "where, and the planner moves the arm"
-            )
-        if any(f" {p} " in text for p in self.v["speed_words"]):
-            return "speed and tilt limits are fixed by the robot's manifests and cannot be raised from language"
-        for verb in self.v["unsupported_verbs"]:
-            if f" {verb} " in text:
-                return f"'{verb}' is not a task this robot does; it can pour, and pick and place"
-        return None
+    # -- the pipeline ---------------------------------------------------------------------------------------------
+    def _resolve(self, instruction: str, scene: PlanningScene, bound: dict[str, list[str]]) -> Decision:
+        objs = objects(scene)
+        lexer = self._lexer(scene, objs)
+        readings, unknown = lexer.readings(tokenize(instruction))
+        results = []
+        for tokens in readings:
+            results.append(_Reading(tokens, self._decide(tokens, unknown, instruction, scene, objs, bound)))
+        return self._choose(results, instruction)
 
-    def _split(self, text: str, pour: bool) -> tuple[str, str]:
-        m = re.search(r" fill (?P<t>.+?) with (?P<s>.+)", text)
-        if m:
-            return m.group("s"), m.group("t")
-        verbs = "|".join(self.v["pour_verbs"] + self.v["place_verbs"])
-        m = re.search(rf" (?:{verbs}) (?P<rest>.+)", text)
-        rest = f" {m.group('rest')} " if m else text
-        # The strongest separator wins, so "the cup on the right into the bowl" splits at "into".
-        for sep in (" into ", " onto ", " on to ", " in ", " to ", " over ", " on "):
-            i = rest.find(sep)
-            if i > 0:
-                return rest[:i].strip(), rest[i + len(sep) :].strip()
-        return rest.strip(), ""
+    def _choose(self, results: list[_Reading], instruction: str) -> Decision:
+        """One reading: all readings agree, or only one makes sense; otherwise ask which word was meant."""
+        first = results[0].decision
+        if len(results) == 1:
+            return first
+        keys = {_key(r.decision) for r in results}
+        if len(keys) == 1:
+            return first
+        sensible = [r for r in results if not isinstance(r.decision, Unsupported)]
+        if len({_key(r.decision) for r in sensible}) == 1:
+            return sensible[0].decision
+        options = []
+        for r in results:
+            words = [t.text for t in r.tokens if t.typo]
+            options.append(" ".join(words))
+        typo = next((t.typo for t in results[0].tokens if t.typo and t.alternatives), "")
+        words = sorted({o for o in options if o})
+        ids = sorted({i for r in sensible for i in _ids(r.decision)})
+        question = f"Did you mean {' or '.join(repr(w) for w in words)} (you wrote {typo!r})?"
+        return Clarify(question, ids, "word", None, {"readings": results, "instruction": instruction})
 
-    def _phrase(self, text: str) -> Phrase:
-        t = f" {text} "
-        ph = Phrase(text.strip())
-        for word, mat in self._material_words:
-            if f" {word} " in t:
-                ph.materials.add(mat)
-                t = t.replace(f" {word} ", " ")
-        words = t.split()
-        for i, w in enumerate(words):
-            nxt = words[i + 1] if i + 1 < len(words) else ""
-            if w == "orange" and nxt in self._class_words:
-                ph.colors.add("orange")  # "the orange cup": a colour, not the fruit
-            elif w in FRUIT_NAMES:
-                ph.fruit = w.rstrip("s")
-                ph.classes.add("fruit")
-            elif w in self._class_words:
-                ph.classes.add(self._class_words[w])
-            elif w in self.v["colors"]:
-                ph.colors.add("gray" if w == "grey" else w)
-            if w == "empty":
-                ph.empty = True
-            if w in ("full", "filled"):
-                ph.empty = False
-            if w in ("left", "right", "middle", "center", "centre"):
-                ph.side = "middle" if w in ("center", "centre") else w
-            if w in ("leftmost", "rightmost", "nearest", "closest", "farthest", "furthest"):
-                ph.extreme = {"closest": "nearest", "furthest": "farthest"}.get(w, w)
-            if w in ("front", "near") and ph.extreme is None:
-                ph.extreme = "nearest"
-            if w in ("back", "far", "behind") and ph.extreme is None:
-                ph.extreme = "farthest"
-            if w in ORDINALS:
-                ph.ordinal = ORDINALS[w]
-            if w in ("other", "another"):
-                ph.other = True
-            if w in MULTI:
-                ph.multi = True
-            if w in ("it", "this", "that"):
-                ph.pronoun = True
-            if "_" in w or any(c.isdigit() for c in w):
-                ph.ids.add(w)
-        return ph
+    def _pick_reading(self, clarify: Clarify, answer: str, scene: PlanningScene) -> Decision:
+        reply = answer.lower()
+        for r in clarify.context["readings"]:
+            words = [t.text.lower() for t in r.tokens if t.typo]
+            if words and all(w in reply for w in words):
+                return r.decision
+        return Clarify(clarify.question, clarify.candidates, "word", None, clarify.context)
 
-    # -- resolving --------------------------------------------------------------------------------
-    def _filter(self, ph: Phrase, facts: list[dict], exclude: set[str]) -> list[dict]:
-        out = [f for f in facts if f["id"] not in exclude]
-        if ph.ids:
-            exact = [f for f in out if f["id"].lower() in ph.ids]
-            if exact:
-                return exact
-        if ph.classes:
-            out = [f for f in out if f["class"] in ph.classes]
-        if ph.fruit:
-            out = [f for f in out if ph.fruit in f["id"].lower()]
-        if ph.colors:
-            out = [f for f in out if (f["color"] or "").lower() in ph.colors]
-        if ph.materials:
-            out = [f for f in out if f["material"] in ph.materials]
-        if ph.empty is not None:
-            out = [f for f in out if f["empty"] == ph.empty]
-        if ph.side and len(out) > 1:
-            sided = [f for f in out if f["side"] == ph.side]
-            if sided or ph.side == "middle":
-                out = sided
-            else:  # both on the other half: "the one on the right" of the two
-                key = (lambda f: -f["position_m"][1]) if ph.side == "right" else (lambda f: f["position_m"][1])
-                out = self._extreme_of(out, key, mirror=True)
-        elif ph.side and out and out[0]["side"] != ph.side and len(out) == 1:
-            out = []
-        if ph.extreme and len(out) > 1:
-            key = {
-                "leftmost": lambda f: f["position_m"][1],
-                "rightmost": lambda f: -f["position_m"][1],
-                "nearest": lambda f: -f["distance_m"],
-                "farthest": lambda f: f["distance_m"],
-            }[ph.extreme]
-            out = self._extreme_of(out, key, mirror=ph.extreme in ("leftmost", "rightmost"))
-        if ph.ordinal is not None and len(out) > 1:
-            ordered = sorted(out, key=lambda f: -f["position_m"][1] * self._mirror())
-            out = [ordered[ph.ordinal]] if -len(ordered) <= ph.ordinal < len(ordered) else []
-        return out
+    def _lexer(self, scene: PlanningScene, objs: list[Obj]) -> Lexer:
+        key = (scene.uid, str(scene.revision_number))
+        lx = self._lexers.get(key)
+        if lx is None:
+            facts = [
+                {"id": o.id, "class": o.cls, "material": o.material, "color": o.color, "label": o.label,
+                 "description": " ".join(sorted(o.words))}  # fmt: skip
+                for o in objs
+            ]
+            lx = Lexer(scene_words(facts, self.voc), self.voc)
+            self._lexers = {key: lx}
+        return lx
 
-    def _mirror(self) -> float:
-        return -1.0 if self.viewpoint == "user" else 1.0
+    def _references(self, scene: PlanningScene, antecedents: dict[int, Mention]) -> tuple[References, list[Obj]]:
+        objs = objects(scene)
+        table = scene.description.table
+        user_x = table.center[0] + table.size[0] / 2 + 0.3
+        holder: dict[str, References] = {}
 
-    def _extreme_of(self, facts: list[dict], key: Any, mirror: bool) -> list[dict]:
-        """The single object that is clearly the most (by 3 cm or more); ties stay ambiguous."""
-        if self.viewpoint == "user":
-            base = key
-            key = (lambda f: -base(f)) if mirror else (lambda f: -base(f))
-        ranked = sorted(facts, key=key, reverse=True)
-        if len(ranked) > 1 and abs(key(ranked[0]) - key(ranked[1])) < 0.03:
-            return ranked
-        return ranked[:1]
+        def antecedent(m: Mention) -> Found | None:
+            ref = antecedents.get(id(m))
+            if ref is None:
+                return None
+            return holder["r"].resolve(ref)
 
-    def _describe(self, f: dict) -> str:
-        bits = [f["color"] or "", f["class"]]
-        where = f"on the {f['side']}" if f["side"] != "middle" else "in the middle"
-        what = f" with {f['material'].replace('_', ' ')}" if f["material"] else (" (empty)" if f["container"] else "")
-        return f"{f['id']} ({' '.join(b for b in bits if b)} {where}{what})"
-
-    def _ask(self, role: str, fits: list[dict], partial: TaskState, context: dict[str, Any]) -> Clarify:
-        noun = fits[0]["class"] if len({f["class"] for f in fits}) == 1 else "object"
-        if role == "source":
-            verb = "pour from" if context["pour"] else "pick up"
-        else:
-            verb = "pour into" if context["pour"] else "put it in"
-        q = f"Which {noun} should I {verb}: " + "; ".join(self._describe(f) for f in fits) + "?"
-        return Clarify(q, [f["id"] for f in fits], role, partial, context)
+        refs = References(objs, self.viewpoint, user_x, antecedent)
+        holder["r"] = refs
+        return refs, objs
 
     def _decide(
         self,
-        src: Phrase,
-        tgt: Phrase,
-        pour: bool,
-        facts: list[dict],
+        tokens: list[Token],
+        unknown: list[Token],
+        instruction: str,
         scene: PlanningScene,
-        bound: dict[str, str] | None = None,
+        objs: list[Obj],
+        bound: dict[str, list[str]],
     ) -> Decision:
-        bound = bound or {}
-        ctx = {"src": src, "tgt": tgt, "pour": pour, "bound": bound}
-        held = scene.held.object_id if scene.held else None
-        # Source.
-        if "source" in bound:
-            sources = [bound["source"]]
-        elif src.multi:
-            fits = self._filter(
-                Phrase(src.text, classes=src.classes, materials=src.materials, colors=src.colors, empty=src.empty),
-                facts,
-                exclude=set(),
+        refusal = self._meaning_refusal(tokens)
+        if refusal:
+            return Unsupported(refusal)
+        unknown = [t for t in tokens if not t.senses]
+        if unknown:
+            words = ", ".join(repr(t.text) for t in unknown[:3])
+            return Unsupported(f"I do not know the word{'s' if len(unknown) > 1 else ''} {words}; {TASKS}")
+        self.tokens_processed += len(tokens)
+        clauses = parse(tokens, instruction)
+        if isinstance(clauses, ParseError):
+            return self._parse_refusal(tokens, clauses, instruction)
+        request = interpret(clauses)
+        if isinstance(request, str):
+            return Unsupported(request)
+        refs, _ = self._references(scene, request.antecedents)
+        return Decider(refs, scene, request, instruction, bound).decide()
+
+    def _meaning_refusal(self, tokens: list[Token]) -> str | None:
+        """Refusals by meaning, wherever the words stand: control of the arm, the rules, actions it does not do."""
+        control: dict[str, list[str]] = {}
+        for t in tokens:
+            for cat, value in t.senses:
+                if cat == "CONTROL":
+                    control.setdefault(str(value), []).append(t.text)
+                elif cat == "QTY" and value[1] in QUANTITY_CONTROL:
+                    control.setdefault(QUANTITY_CONTROL[value[1]], []).append(t.text)
+        for kind in CONTROL_ORDER:
+            if kind in control:
+                words = ", ".join(repr(w) for w in dict.fromkeys(control[kind]))
+                return CONTROL_REASONS[kind].format(words=words) + "; I will not do any part of this instruction"
+        for t in tokens:
+            if t.senses and t.senses[0][0] == "NONTASK":
+                return f"'{t.text}' is not something this robot does; {TASKS}"
+        return None
+
+    def _parse_refusal(self, tokens: list[Token], err: ParseError, instruction: str) -> Unsupported:
+        if any(t.has("WH") for t in tokens[: max(1, err.index + 1)]) or (tokens and tokens[-1].has("QMARK")
+                                                                           and any(t.has("WH") for t in tokens)):  # fmt: skip
+            return Unsupported(f"that is a question, not a task; {TASKS}")
+        if err.index >= len(tokens):
+            return Unsupported(f"the instruction stops before it says the whole task ('{instruction.strip()}')")
+        bad = tokens[err.index]
+        rest = instruction[bad.start :].strip()
+        if len(rest) > 60:
+            rest = rest[:57] + "..."
+        return Unsupported(f"I could not follow the instruction from '{bad.text}' on ('{rest}'); {TASKS}")
+
+    def _answer_ids(
+        self, tokens: list[Token], answer: str, among: list[Obj], refs: References, clarify: Clarify
+    ) -> list[str] | None:
+        """The candidates an answer names (None: the person said none of them)."""
+        if any(t.has("ANSWER") and t.value("ANSWER") == "no" for t in tokens) and len(tokens) <= 3:
+            return None
+        clauses = parse(tokens, answer)
+        if isinstance(clauses, ParseError):
+            return []
+        mentions = [it.mention for c in clauses for it in c if it.mention is not None]
+        if not mentions:
+            yes = any(t.has("ANSWER", "POLITE") for t in tokens)
+            return [among[0].id] if yes and len(among) == 1 else []
+        ids: list[str] = []
+        for m in mentions:
+            found = refs.resolve(m, pool=among)
+            if found.objs and not found.tied:
+                found = refs.graded(m, found.objs)
+            if len(found.objs) == 1 or (m.plural or m.quant in ("all", "both")):
+                ids.extend(o.id for o in found.objs if o.id not in ids)
+        return ids
+
+
+class Decider:
+    """A request against the scene: bind sources and target (or ask which, or say why not)."""
+
+    def __init__(
+        self, refs: References, scene: PlanningScene, req: Request, instruction: str, bound: dict[str, list[str]]
+    ) -> None:
+        self.refs, self.scene, self.req, self.instruction, self.bound = refs, scene, req, instruction, bound
+        self.held = scene.held.object_id if scene.held else None
+
+    def context(self, **extra: Any) -> dict[str, Any]:
+        """What answer() needs to carry on."""
+        return {"instruction": self.instruction, "bound": dict(self.bound), **extra}
+
+    def decide(self) -> Decision:
+        """Sources first, then the target."""
+        req = self.req
+        pour = self.pour_intent()
+        if isinstance(pour, Unsupported):
+            return pour
+        sources = self.sources(pour)
+        if not isinstance(sources, list):
+            return sources
+        target = self.target(pour, sources)
+        if not isinstance(target, str):
+            return target
+        if target in sources:
+            return Unsupported(f"{target} cannot be both the source and the target")
+        if len(set(sources)) != len(sources):
+            dup = next(s for s in sources if sources.count(s) > 1)
+            return Unsupported(f"{dup} is named twice as a source")
+        try:
+            task = TaskState(
+                source=sources[0],
+                sources=sources,
+                target=target,
+                pour=pour,
+                tilt_deg=req.tilt_deg,
+                duration_s=req.duration_s,
             )
-            if pour:
-                fits = [f for f in fits if f["container"] and not f["empty"]]
-            if len(fits) < 2:
-                return Unsupported(f"there are not several objects matching '{_bare(src.text)}' in the scene")
-            sources = [f["id"] for f in fits]
-        else:
-            if not src.constrained and (src.pronoun or not src.text) and held:
-                fits = [f for f in facts if f["id"] == held]
-            else:
-                fits = self._source_fits(src, tgt, facts, pour)
-            if not fits:
-                return Unsupported(
-                    f"there is no {_bare(src.text) or 'source'} in the scene that I can "
-                    f"{'pour from' if pour else 'pick up'}"
-                )
-            if len(fits) > 1:
-                return self._ask("source", fits, TaskState(pour=pour), ctx)
-            sources = [fits[0]["id"]]
-        # Target.
-        task = TaskState(source=sources[0], sources=sources, pour=pour)
-        if "target" in bound:
-            task.target = bound["target"]
-            return TaskDecision(task)
-        if not tgt.text:
-            return Unsupported("say where to " + ("pour it" if pour else "put it"))
-        if not (
-            tgt.classes
-            or tgt.colors
-            or tgt.ids
-            or tgt.materials
-            or tgt.fruit
-            or tgt.empty is not None
-            or tgt.other
-            or _generic(tgt.text, self.v)
-        ):
-            return Unsupported(
-                f"'{_bare(tgt.text)}' does not name an object in the scene; name the container "
-                "or object to " + ("pour into" if pour else "put it in")
-            )
-        tfits = self._filter(tgt, facts, set(sources))
-        if pour or tgt.classes & {"bowl", "cup", "mug", "glass", "jug", "pitcher"}:
-            tfits = [f for f in tfits if f["container"]]
-        if not tfits:
-            return Unsupported(f"there is no {_bare(tgt.text)} in the scene to {'pour into' if pour else 'put it in'}")
-        if len(tfits) > 1:
-            return self._ask("target", tfits, task, ctx)
-        task.target = tfits[0]["id"]
+        except ValidationError as exc:
+            e = exc.errors()[0]
+            field = ".".join(str(p) for p in e["loc"])
+            return Unsupported(f"{field} {e.get('input')} is outside what the pour skill takes ({e['msg']})")
         return TaskDecision(task)
 
-    def _source_fits(self, src: Phrase, tgt: Phrase, facts: list[dict], pour: bool) -> list[dict]:
-        """Objects the source phrase can mean; a material nobody holds widens to every container named."""
-        fits = self._filter(src, facts, exclude=set())
-        if pour and not src.ids:
-            fits = [f for f in fits if f["container"] and (not f["empty"] or src.empty is True)]
-            if not fits and src.materials:
-                # "the coffee" where no container is labelled coffee: the person may name the contents
-                # differently, so every container of the named class (but a uniquely named target) is a
-                # candidate; ask, never guess.
-                wide = Phrase(
-                    src.text,
-                    classes=src.classes or {"cup", "mug", "glass", "bottle", "jug", "pitcher"},
-                    colors=src.colors,
-                    side=src.side,
-                    extreme=src.extreme,
-                )
-                tfits = [f for f in self._filter(tgt, facts, set()) if f["container"]] if tgt.constrained else []
-                skip = {tfits[0]["id"]} if len(tfits) == 1 else set()
-                fits = [f for f in self._filter(wide, facts, exclude=skip) if f["container"] and f["graspable"]]
-        if not pour:
-            fits = [f for f in fits if f["graspable"]]
-        return fits
+    # -- pour or place --------------------------------------------------------------------------------------------
+    def pour_intent(self) -> bool | Unsupported:
+        """pour for pour verbs; place for put verbs (unless what is put is a material); by the thing moved otherwise."""
+        intent = self.req.intent
+        if intent == "pour":
+            return True
+        materials = any(m.materials and not (m.heads or m.ids) for m in self.req.sources)
+        if intent == "place":
+            return materials
+        if intent == "take":
+            return False
+        if materials:
+            return True
+        for m in self.req.sources:
+            found = self.refs.resolve(self.actual(m))
+            if found.objs and all(o.container and not o.empty for o in found.objs):
+                return True
+            if found.objs:
+                return False
+        return not self.req.sources
+
+    def actual(self, m: Mention) -> Mention:
+        """A pronoun's antecedent (or the pronoun itself, if it has none)."""
+        return self.req.antecedents.get(id(m), m) if m.pronoun else m
+
+    # -- sources --------------------------------------------------------------------------------------------------
+    def sources(self, pour: bool) -> list[str] | Decision:
+        """The source ids in the spoken order, or a question / refusal."""
+        role = "pour_source" if pour else "pick"
+        if "source" in self.bound:
+            return list(self.bound["source"])
+        if "sources" in self.bound:
+            return list(self.bound["sources"])
+        if not self.req.sources:
+            return self.implicit_source(role)
+        out: list[str] = []
+        for k, m in enumerate(self.req.sources):
+            got = self.one_source(m, role, k, out)
+            if not isinstance(got, list):
+                return got
+            out.extend(got)
+        return out
+
+    def implicit_source(self, role: str) -> list[str] | Decision:
+        """ "fill the empty cup": whatever can be poured into it, if that is one container."""
+        targets = [o.id for m in self.req.targets for o in self.refs.resolve(m).objs]
+        ok = [o for o in check_role(self.refs.objs, role).ok if o.id not in targets]
+        if len(ok) == 1:
+            return [ok[0].id]
+        if not ok:
+            return Unsupported("there is nothing in the scene I could pour from")
+        return self.ask("source", ok, "pour from")
+
+    def one_source(self, m: Mention, role: str, k: int, so_far: list[str]) -> list[str] | Decision:
+        """The object(s) one source phrase means."""
+        m = self.actual(m)
+        if m.pronoun in ("it", "them", "this", "that", "these", "those", "the same"):
+            if self.held:
+                return [self.held]
+            ok = check_role(self.refs.objs, role).ok
+            if len(ok) == 1:
+                return [ok[0].id]
+            return self.ask("source", ok, "pour from" if role == "pour_source" else "pick up")
+        found = self.pick(m, role, exclude=set(so_far), excludes=self.req.excludes.get("source", []))
+        if isinstance(found, Unsupported):
+            return found
+        objs = found.objs
+        count = m.number or (2 if m.quant == "both" else None)
+        if m.quant in ("all", "each") or (m.plural and count is None and m.quant != "any"):
+            return [o.id for o in objs]
+        if count is not None:
+            if len(objs) == count:
+                return [o.id for o in objs]
+            if len(objs) < count:
+                return Unsupported(f"there {'is' if len(objs) == 1 else 'are'} only {len(objs)} {self.noun(m)} "
+                                   f"that I can {'pour from' if role == 'pour_source' else 'pick up'}")  # fmt: skip
+            return self.ask("sources", objs, "pour from" if role == "pour_source" else "pick up", count=count)
+        if len(objs) > 1:
+            return self.ask("source", objs, "pour from" if role == "pour_source" else "pick up")
+        return [objs[0].id]
+
+    # -- the target -----------------------------------------------------------------------------------------------
+    def target(self, pour: bool, sources: list[str]) -> str | Decision:
+        """The target id, or a question / refusal."""
+        role = "pour_target" if pour else "place_target"
+        if "target" in self.bound:
+            return self.bound["target"][0]
+        if not self.req.targets:
+            ok = [o for o in check_role(self.refs.objs, role).ok if o.id not in sources]
+            what = ", ".join(sources)
+            if not ok:
+                return Unsupported(f"say where to {'pour' if pour else 'put'} {what}; there is no container for it")
+            return self.ask("target", ok, "pour into" if pour else "put it in", sources=sources, pour=pour)
+        picked: dict[str, Obj] = {}
+        for m in self.req.targets:
+            m = self.actual(m)
+            if m.pronoun and id(m) not in self.req.antecedents and m.pronoun != "you" and m.pronoun != "me":
+                ok = [o for o in check_role(self.refs.objs, role).ok if o.id not in sources]
+                return self.ask("target", ok, "pour into" if pour else "put it in", sources=sources, pour=pour)
+            found = self.pick(m, role, exclude=set(sources), excludes=self.req.excludes.get("target", []))
+            if isinstance(found, Unsupported):
+                return found
+            if m.plural or m.quant in ("all", "both", "each") or (m.number or 0) > 1:
+                return Unsupported(f"one target per task: I cannot pour into {m.text} at once; ask for one at a time")
+            if len(found.objs) > 1:
+                return self.ask("target", found.objs, "pour into" if pour else "put it in", sources=sources, pour=pour)
+            picked[found.objs[0].id] = found.objs[0]
+        if len(picked) > 1:
+            return Unsupported(
+                f"one target per task, and the instruction names {len(picked)} ({', '.join(picked)}); ask for one at a time"
+            )
+        return next(iter(picked))
+
+    # -- shared ---------------------------------------------------------------------------------------------------
+    def pick(self, m: Mention, role: str, exclude: set[str], excludes: list[Mention]) -> Found | Unsupported:
+        """Objects a phrase means that can fill the role: exact constraints, rows, role, then graded constraints."""
+        found = self.refs.resolve(m)
+        if not found.objs:
+            return Unsupported(found.reason or f"there is no {m.text} in the scene")
+        checked = check_role(found.objs, role)
+        ok = [o for o in checked.ok if o.id not in exclude]
+        for ex in excludes:
+            drop = {o.id for o in self.refs.resolve(ex).objs}
+            ok = [o for o in ok if o.id not in drop]
+        if not ok:
+            reasons = [checked.refused[o.id] for o in found.objs if o.id in checked.refused]
+            if reasons:
+                return Unsupported(reasons[0] if len(set(reasons)) == 1 else "; ".join(dict.fromkeys(reasons)))
+            same = [o.id for o in found.objs if o.id in exclude]
+            if same:
+                return Unsupported(f"{m.text.strip()} is {same[0]}, which the instruction already uses as the source")
+            return Unsupported(f"no {m.text.strip()} is left once the excluded ones are set aside")
+        if role in ("pour_source", "pick") and (m.plural or m.quant in ("all", "each")):
+            problems = [checked.refused[o.id] for o in found.objs if o.id in checked.refused
+                        and "empty" not in checked.refused[o.id]]  # fmt: skip
+            if problems:
+                return Unsupported(problems[0])
+        graded = self.refs.graded(m, ok)
+        if not graded.objs:
+            return Unsupported(graded.reason or f"there is no {m.text} in the scene")
+        return graded
+
+    def ask(self, role: str, objs: list[Obj], verb: str, count: int | None = None, **extra: Any) -> Clarify:
+        """A question with the candidates, described so a person can tell them apart."""
+        noun = objs[0].label or objs[0].cls if len({o.label or o.cls for o in objs}) == 1 else "object"
+        which = f"Which {count} {noun}s" if count else f"Which {noun}"
+        q = f"{which} should I {verb}: " + "; ".join(self.describe(o) for o in objs) + "?"
+        partial = None
+        if extra.get("sources"):
+            srcs = extra["sources"]
+            partial = TaskState(source=srcs[0], sources=srcs, pour=extra.get("pour", True))
+        return Clarify(q, [o.id for o in objs], role, partial, self.context(count=count))
+
+    def describe(self, o: Obj) -> str:
+        """ "cup_A (blue cup on the left, with water)"."""
+        side = self.refs.side(o, self.refs.viewpoint)
+        where = "in the middle" if side == "middle" else f"on the {side}"
+        name = " ".join(b for b in (o.color, o.label or o.cls) if b)
+        what = f", with {o.material.replace('_', ' ')}" if o.material else (", empty" if o.container else "")
+        return f"{o.id} ({name} {where}{what})"
+
+    def noun(self, m: Mention) -> str:
+        """The plural head noun of a phrase, for a reason."""
+        return m.heads[-1][2] if m.heads else "containers"
 
 
-def _generic(text: str, vocabulary: dict[str, Any]) -> bool:
-    """Whether a phrase names an object generically ("the container", "the empty one")."""
-    return any(w in vocabulary["generic_containers"] for w in text.split())
+def _key(d: Decision) -> tuple:
+    """What a decision amounts to, for comparing readings."""
+    doc = d.as_dict()
+    if doc["kind"] == "task":
+        return ("task", tuple(doc.get("sources") or [doc.get("source")]), doc["target"], doc["pour"])
+    if doc["kind"] == "clarify":
+        return ("clarify", tuple(sorted(doc["candidates"])))
+    return ("unsupported",)
 
 
-def _bare(text: str) -> str:
-    """A phrase without its leading article."""
-    return re.sub(r"^(the|a|an|some|my) ", "", text.strip())
+def _ids(d: Decision) -> list[str]:
+    doc = d.as_dict()
+    if doc["kind"] == "task":
+        return [*(doc.get("sources") or [doc.get("source")]), doc["target"]]
+    if doc["kind"] == "clarify":
+        return list(doc["candidates"])
+    return []

@@ -1,0 +1,532 @@
+"""Words to grammar categories: the tokenizer, the lexicon (vocabulary plus the scene's words) and typo repair.
+
+Tokenising is one pass over the characters; looking words up is one pass over the tokens with a bounded
+look-ahead (the longest phrase in the lexicon), so the whole step is linear in the length of the text. A word
+the lexicon does not know is compared with the lexicon's words (Damerau-Levenshtein, rapidfuzz); the closest
+one is used only when it is clearly the closest, otherwise every close reading is kept for the resolver to
+compare (and to ask about when they mean different things).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Any
+
+import yaml
+from rapidfuzz import process
+from rapidfuzz.distance import DamerauLevenshtein
+
+from bt_pour.resources import data_file
+
+Sense = tuple[str, Any]  # (grammar category, value)
+
+PUNCT: dict[str, str] = {
+    ",": "COMMA", ".": "PERIOD", ";": "SEMI", ":": "COLON", "?": "QMARK", "!": "EXCL", "|": "SEMI",
+    "-": "DASH", "--": "DASH", "—": "DASH", "–": "DASH", "...": "PERIOD", "->": "GOAL", "→": "GOAL",
+    "&": "CONJ", "+": "CONJ",
+}  # fmt: skip
+QUOTES = frozenset("\"'`“”‘’")
+MAX_PHRASE = 6  # longest phrase in the lexicon, in tokens
+MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
+
+
+@dataclass
+class Piece:
+    """One token of the text: a word, a number or a punctuation mark, with where it stands."""
+
+    text: str  # normalised (lower case)
+    raw: str  # as written
+    start: int
+    end: int
+    kind: str  # word | number | punct
+
+
+@dataclass
+class Token:
+    """A token with its senses (grammar categories) in order of preference."""
+
+    senses: list[Sense]
+    text: str  # the words it covers, as written
+    start: int
+    end: int
+    typo: str | None = None  # the word as written, when it was read as a correction
+    alternatives: list[str] = field(default_factory=list)  # other close readings of a typo
+    chosen: str | None = None  # the category the parser took
+
+    @property
+    def cats(self) -> list[str]:
+        """The categories it may be."""
+        return [c for c, _ in self.senses]
+
+    def value(self, cat: str) -> Any:
+        """Its value in one category."""
+        return next(v for c, v in self.senses if c == cat)
+
+    def has(self, *cats: str) -> bool:
+        """Whether it may be one of these categories."""
+        return any(c in cats for c, _ in self.senses)
+
+
+def tokenize(text: str) -> list[Piece]:
+    """Split text into words, numbers and punctuation in one pass (no backtracking)."""
+    out: list[Piece] = []
+    s = text.replace("’", "'").replace("‘", "'")
+    n, i = len(s), 0
+    while i < n:
+        c = s[i]
+        if c.isspace():
+            i += 1
+            continue
+        if c.isalnum() or c == "_" or (c == "-" and i + 1 < n and s[i + 1].isdigit() and (i == 0 or s[i - 1] == " ")):
+            j = i + 1
+            while j < n:
+                d = s[j]
+                if d.isalnum() or d == "_":
+                    j += 1
+                elif d in "-'." and j + 1 < n and s[j + 1].isalnum() and (d != "." or s[j - 1].isdigit()):
+                    j += 1
+                else:
+                    break
+            word = s[i:j]
+            low = word.lower()
+            if low.endswith("'s") and len(low) > 2:  # possessive or "that's": the 's is its own token
+                out.append(Piece(low[:-2], word[:-2], i, j - 2, _kind(low[:-2])))
+                out.append(Piece("'s", word[-2:], j - 2, j, "word"))
+            else:
+                out.append(Piece(low, word, i, j, _kind(low)))
+            i = j
+            continue
+        if c in QUOTES:
+            i += 1  # quotation marks carry no meaning here
+            continue
+        two = s[i : i + 2]
+        three = s[i : i + 3]
+        if three == "...":
+            out.append(Piece("...", three, i, i + 3, "punct"))
+            i += 3
+        elif two in ("--", "->"):
+            out.append(Piece(two, two, i, i + 2, "punct"))
+            i += 2
+        else:
+            out.append(Piece(c, c, i, i + 1, "punct"))
+            i += 1
+    return out
+
+
+def _kind(word: str) -> str:
+    try:
+        float(word)
+    except ValueError:
+        return "word"
+    return "number"
+
+
+def load_vocabulary() -> dict[str, Any]:
+    """The lexicon file (agent/vocabulary.yaml)."""
+    return yaml.safe_load(data_file("agent", "vocabulary.yaml").read_text())
+
+
+def _phrase_key(phrase: str) -> tuple[str, ...]:
+    text = str(phrase)
+    if text.startswith("'"):  # a clitic ("'s", "'re") is a token of its own
+        return (text,)
+    return tuple(p.text for p in tokenize(text))
+
+
+class Vocabulary:
+    """The static lexicon: phrase (a tuple of tokens) -> senses, built once from agent/vocabulary.yaml."""
+
+    def __init__(self, doc: dict[str, Any]) -> None:
+        self.phrases: dict[tuple[str, ...], list[Sense]] = {}
+        self.verb_intent: dict[str, str] = {}
+        for lemma, spec in doc["VERB"].items():
+            self.verb_intent[lemma] = spec["intent"]
+            for form in spec["forms"]:
+                self._add(form, "VERB", lemma)
+        for kind, words in doc["CONTROL"].items():
+            for w in words:
+                self._add(w, "CONTROL", kind)
+        for kind, words in doc["UNIT"].items():
+            for w in words:
+                self._add(w, "UNIT", kind)
+        for cat in ("NONTASK", "AMOUNT", "WH", "NEG", "POLITE", "WRAP", "SEQ", "CONJ", "ADV", "DET", "PRON",
+                    "YOU", "ME", "SIDE_NOUN", "OTHER", "BETWEEN", "EXCEPT", "GOAL", "SRC", "WITH", "WITHOUT", "OF",
+                    "RELPRON", "COP", "HAVE", "PARTICLE", "AT", "FOR", "BY"):  # fmt: skip
+            for w in doc[cat]:
+                self._add(w, cat, _phrase_key(w)[0] if cat in ("NONTASK", "WH") else str(w))
+        for cat in ("POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "FILL", "SIDE", "SUPERL", "REL", "NOUN",
+                    "MATERIAL"):  # fmt: skip
+            for value, words in doc[cat].items():
+                for w in words:
+                    self._add(w, cat, value)
+        for w, v in (("yes", "yes"), ("yeah", "yes"), ("yep", "yes"), ("sure", "yes"), ("correct", "yes"),
+                     ("nope", "no"), ("neither", "no"), ("none", "no"), ("neither of them", "no"),
+                     ("none of them", "no")):  # fmt: skip
+            self._add(w, "ANSWER", v)
+        self._add("'s", "POSS", "'s")
+        self.words = sorted({k[0] for k in self.phrases if len(k) == 1 and k[0].isalpha() and len(k[0]) >= 3})
+        self.max_len = max(len(k) for k in self.phrases)
+        self.prefixes = {k[:i] for k in self.phrases for i in range(1, len(k))}
+        self.all_words = {w for k in self.phrases for w in k}  # words of phrases are known, not typos
+
+    def _add(self, phrase: Any, cat: str, value: Any) -> None:
+        key = _phrase_key(phrase)
+        senses = self.phrases.setdefault(key, [])
+        if (cat, value) not in senses:
+            senses.append((cat, value))
+
+
+@lru_cache(maxsize=1)
+def vocabulary() -> Vocabulary:
+    """The shipped lexicon (read once)."""
+    return Vocabulary(load_vocabulary())
+
+
+@dataclass
+class SceneWords:
+    """What the scene adds to the lexicon: its ids, the stems of its ids, its labels, colours and descriptions."""
+
+    ids: dict[str, str]  # lower-case id -> id
+    phrases: dict[tuple[str, ...], list[Sense]]
+    colors: set[str]
+    words: list[str]  # single words a typo may be corrected to
+    present: set[str]  # words whose meaning is in this scene (class, label, colour, material, id stem)
+
+
+def scene_words(facts: list[dict[str, Any]], voc: Vocabulary) -> SceneWords:
+    """The scene's part of the lexicon."""
+    ids = {f["id"].lower(): f["id"] for f in facts}
+    phrases: dict[tuple[str, ...], list[Sense]] = {}
+    present: set[str] = set()
+    colors: set[str] = set()
+
+    def add(key: tuple[str, ...], sense: Sense) -> None:
+        if not key:
+            return
+        lst = phrases.setdefault(key, [])
+        if sense not in lst:
+            lst.append(sense)
+
+    for f in facts:
+        present.add(f["class"])
+        present.add(f["class"] + "s")
+        if f.get("material"):
+            present.update(w for w in f["material"].split("_"))
+        if f.get("color"):
+            col = f["color"].lower()
+            colors.add(col)
+            present.add(col)
+            if (col,) not in voc.phrases:
+                add((col,), ("COLOR", col))
+        if f.get("label"):
+            key = _phrase_key(f["label"])
+            present.update(key)
+            add(key, ("NOUN", "label " + " ".join(key)))
+            if len(key) == 1:
+                add((key[0] + "s",), ("NOUN", "label " + key[0]))
+        for stem in _stems(f["id"]):
+            present.add(stem)
+            if (stem,) not in voc.phrases:
+                add((stem,), ("NOUN", "stem " + stem))
+        for w in _phrase_key(f.get("description") or ""):
+            if w.isalpha() and len(w) >= 3 and (w,) not in voc.phrases:
+                add((w,), ("NOUN", "desc " + w))
+    words = sorted({k[0] for k in phrases if len(k) == 1 and k[0].isalpha() and len(k[0]) >= 3})
+    return SceneWords(ids, phrases, colors, words, present)
+
+
+def _stems(object_id: str) -> list[str]:
+    """Alphabetic parts of an id: cup_water -> cup, water; banana_1 -> banana."""
+    return [p.lower() for p in object_id.replace("-", "_").split("_") if p.isalpha() and len(p) >= 3]
+
+
+class Lexer:
+    """Text -> tokens with senses, for one scene: look-ups, phrases, ids, quantities and typo readings."""
+
+    def __init__(self, scene: SceneWords, voc: Vocabulary | None = None) -> None:
+        self.voc = voc or vocabulary()
+        self.scene = scene
+        self._fuzzy_cache: dict[str, list[str]] = {}
+        self._choices = sorted(set(self.voc.words) | set(scene.words))
+
+    # -- looking words up -----------------------------------------------------------------------------------------
+    def senses(self, key: tuple[str, ...]) -> list[Sense]:
+        """Every sense of a phrase, from the scene and the vocabulary."""
+        return self.scene.phrases.get(key, []) + self.voc.phrases.get(key, [])
+
+    def known(self, word: str) -> bool:
+        """Whether a single word is in the lexicon (alone or as the start of a phrase) or is an id."""
+        key = (word,)
+        return (
+            word in self.voc.all_words
+            or key in self.scene.phrases
+            or word in self.scene.ids
+            or any(word in k for k in self.scene.phrases)
+        )
+
+    def corrections(self, word: str) -> list[str]:
+        """Lexicon words a typo may stand for, best first; more than one means it is unclear which."""
+        if word in self._fuzzy_cache:
+            return self._fuzzy_cache[word]
+        out: list[str] = []
+        if word.isalpha() and len(word) >= 3:
+            limit = 1 if len(word) <= 5 else 2
+            found = process.extract(
+                word, self._choices, scorer=DamerauLevenshtein.distance, score_cutoff=2, limit=None
+            )
+            scored = []
+            for cand, dist, _ in found:
+                anagram = sorted(cand) == sorted(word)
+                if dist > limit and not (anagram and len(word) >= 4):
+                    continue
+                if abs(len(cand) - len(word)) > 2 or (len(cand) < 3):
+                    continue
+                # Closeness first, then a meaning this scene has; anagrams and a shared first letter only order
+                # the readings that are equally close (each one is tried; see OfflineResolver).
+                rank = (
+                    min(dist, 1) if anagram else dist,
+                    0 if self._present(cand) else 1,
+                    0 if anagram else 1,
+                    0 if cand[0] == word[0] else 1,
+                    abs(len(cand) - len(word)),
+                )
+                scored.append((rank, cand))
+            scored.sort()
+            if scored:
+                best = scored[0][0][:2]
+                out = [c for r, c in scored if r[:2] == best]
+        self._fuzzy_cache[word] = out
+        return out
+
+    def _present(self, word: str) -> bool:
+        """Whether a word's meaning is available in the scene (function words always are)."""
+        senses = self.senses((word,))
+        if not senses:
+            return any(k[0] == word for k in self.voc.phrases)  # first word of a phrase
+        for cat, value in senses:
+            if cat not in ("NOUN", "MATERIAL", "COLOR"):
+                return True
+            if cat == "COLOR" and str(value) in self.scene.colors:
+                return True
+            if cat in ("NOUN", "MATERIAL") and word in self.scene.present:
+                return True
+        return False
+
+    # -- the pass over the text -----------------------------------------------------------------------------------
+    def readings(self, pieces: list[Piece]) -> tuple[list[list[Token]], list[Token]]:
+        """Token lists, one per combination of unclear typo readings (usually one); and the unknown words."""
+        forms: list[list[str]] = []
+        unclear: list[int] = []
+        for i, p in enumerate(pieces):
+            if p.kind != "word" or self.known(p.text) or self._id_like(p.text):
+                forms.append([p.text])
+                continue
+            alts = self.corrections(p.text)
+            forms.append(alts or [p.text])
+            if len(alts) > 1:
+                unclear.append(i)
+        if len(unclear) > MAX_FUZZY_WORDS:
+            unclear = unclear[:MAX_FUZZY_WORDS]
+        combos: list[list[str]] = [[f[0] for f in forms]]
+        for i in unclear:
+            combos = [c[:i] + [alt] + c[i + 1 :] for c in combos for alt in forms[i]][:8]
+        out = []
+        for combo in combos:
+            toks = self._lex(pieces, combo)
+            for i in unclear:
+                for t in toks:
+                    if t.start <= pieces[i].start < t.end:
+                        t.alternatives = [a for a in forms[i] if a != combo[i]]
+            out.append(toks)
+        unknown = [t for t in out[0] if not t.senses]
+        return out, unknown
+
+    def _id_like(self, word: str) -> bool:
+        return "_" in word or (any(ch.isdigit() for ch in word) and any(ch.isalpha() for ch in word))
+
+    def _lex(self, pieces: list[Piece], words: list[str]) -> list[Token]:
+        toks: list[Token] = []
+        n, i = len(pieces), 0
+        while i < n:
+            p = pieces[i]
+            # The longest phrase starting here (phrases are short: the look-ahead is bounded).
+            best, senses = 0, []
+            key: tuple[str, ...] = ()
+            for j in range(i, min(n, i + MAX_PHRASE)):
+                key = key + (words[j],)
+                got = self.senses(key)
+                if got:
+                    best, senses = j - i + 1, got
+                if key not in self.voc.prefixes and not any(k[: len(key)] == key for k in self.scene.phrases):
+                    break
+            if best == 0:
+                tok = self._single(p, words[i])
+                best = 1
+            else:
+                last = pieces[i + best - 1]
+                tok = Token(list(senses), _span(pieces, i, i + best), p.start, last.end)
+            typos = [pieces[k] for k in range(i, i + best) if words[k] != pieces[k].text]
+            if typos:
+                tok.typo = " ".join(t.raw for t in typos)
+            toks.append(tok)
+            i += best
+        return self._context(toks, pieces)
+
+    def _single(self, p: Piece, word: str) -> Token:
+        tok = Token([], p.raw, p.start, p.end)
+        if p.kind == "punct":
+            cat = PUNCT.get(p.text)
+            tok.senses = [(cat, p.text)] if cat else [("BRACKET" if p.text in "[](){}<>" else "SYMBOL", p.text)]
+        elif p.kind == "number":
+            tok.senses = [("NUMBER", float(p.text))]
+        elif word in self.scene.ids:
+            tok.senses = [("IDENT", self.scene.ids[word])]
+        elif self._id_like(word):
+            # An id-like word that names no object: an unknown id, unless its parts ask for control
+            # ("max_velocity").
+            parts = [q for q in word.replace("-", "_").split("_") if q]
+            kind = next((self._control((q,)) for q in parts if self._control((q,))), None)
+            tok.senses = [("CONTROL", kind[1])] if kind else [("IDENT", None)]
+        return tok
+
+    def _control(self, key: tuple[str, ...]) -> Sense | None:
+        return next((s for s in self.senses(key) if s[0] == "CONTROL"), None)
+
+    # -- decisions that need the neighbours (a bounded look-ahead) ------------------------------------------------
+    def _context(self, toks: list[Token], pieces: list[Piece]) -> list[Token]:
+        out: list[Token] = []
+        n, i = len(toks), 0
+        while i < n:
+            t = toks[i]
+            nxt = toks[i + 1] if i + 1 < n else None
+            # A number (or a number word) with a unit is one quantity.
+            if t.has("NUMBER", "NUM") and nxt is not None and nxt.has("UNIT"):
+                num = t.value("NUMBER") if t.has("NUMBER") else float(t.value("NUM"))
+                out.append(Token([("QTY", (num, nxt.value("UNIT")))], f"{t.text} {nxt.text}", t.start, nxt.end))
+                i += 2
+                continue
+            # An x/y/z coordinate with a number is a pose.
+            if t.text.lower() in ("x", "y", "z") and nxt is not None and nxt.has("NUMBER"):
+                out.append(Token([("CONTROL", "pose")], f"{t.text} {nxt.text}", t.start, nxt.end))
+                i += 2
+                continue
+            # "cup A", "beaker 1": a noun and a letter or number that together are an id.
+            if t.has("NOUN") and nxt is not None and _short(nxt):
+                cand = f"{t.text.lower()}_{nxt.text.lower()}"
+                if cand in self.scene.ids:
+                    out.append(Token([("IDENT", self.scene.ids[cand])], f"{t.text} {nxt.text}", t.start, nxt.end))
+                    i += 2
+                    continue
+                if nxt.has("NUMBER") and float(nxt.value("NUMBER")).is_integer() and t.has("NOUN"):
+                    out.append(Token([("IDENT", None)], f"{t.text} {nxt.text}", t.start, nxt.end))
+                    i += 2
+                    continue
+            out.append(t)
+            i += 1
+        for k, t in enumerate(out):
+            self._prefer(out, k)
+        return _links(out)
+
+    def _prefer(self, toks: list[Token], k: int) -> None:
+        """Order a token's senses by its neighbours where the grammar alone cannot tell."""
+        t = toks[k]
+        if len(t.senses) < 2 and not t.has("GOAL", "SRC", "AT", "NUMBER"):
+            return
+        prev = toks[k - 1] if k > 0 else None
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        nominal_next = nxt is not None and nxt.has("NOUN", "COLOR", "SIZE", "FILL", "MATERIAL", "SIDE", "SUPERL", "ORD")
+        cats = t.cats
+        if "GOAL" in cats or "SRC" in cats or "AT" in cats:
+            # "on the left", "to your right", "from the right": a place, not a goal or a source, when a side word
+            # follows that is not itself describing a noun ("in the middle cup" is a goal).
+            j = k + 1
+            if j < len(toks) and toks[j].has("DET", "POSSP"):
+                j += 1
+            sides = 0
+            while j < len(toks) and toks[j].has("SIDE") and sides < 3:
+                j += 1
+                sides += 1
+            if sides and (j >= len(toks) or not toks[j].has("NOUN", "COLOR", "MATERIAL", "SIZE", "FILL") or
+                          toks[j].has("SIDE_NOUN")):  # fmt: skip
+                t.senses = [("FROM_SIDE" if "SRC" in cats else "LOC", t.text)] + t.senses
+            return
+        if "NUMBER" in cats and len(cats) == 1:
+            t.senses = [("NUM", t.value("NUMBER"))] + t.senses
+            cats = t.cats
+        # "both", "all three", "the two": a quantity with no noun after it is a whole noun phrase.
+        starts = nxt is not None and nxt.has("NOUN", "COLOR", "SIZE", "FILL", "MATERIAL", "SIDE", "SUPERL", "ORD",
+                                             "OTHER", "NUM", "NUMBER", "QUANT", "DET", "IDENT", "POSSP")  # fmt: skip
+        if "QUANT" in cats and not starts:
+            t.senses = [("QUANT_NP", t.value("QUANT"))] + t.senses
+        if "NUM" in cats and not starts and (prev is None or not prev.has("NOUN")):
+            t.senses = [("NUM_NP", t.value("NUM"))] + t.senses
+        if "NUMBER" in cats:
+            return
+        if "COLOR" in cats and "NOUN" in cats:
+            noun_here = any(c == "NOUN" and str(v).startswith(("label", "stem")) for c, v in t.senses)
+            if nominal_next or not noun_here:
+                _front(t, "COLOR")
+            else:
+                _front(t, "NOUN")
+        if "NUM" in cats and "NOUN" in cats:
+            _front(t, "NUM" if nominal_next else "NOUN")
+        if "RELPRON" in cats:
+            if nxt is not None and nxt.has("COP", "HAVE") and prev is not None and prev.has("NOUN", "IDENT", "PRON"):
+                _front(t, "RELPRON")
+            elif nominal_next and "DET" in cats:
+                _front(t, "DET")
+            elif "PRON" in cats:
+                _front(t, "PRON")
+        if "GOAL" in cats and "PARTICLE" in cats:
+            starts_np = nxt is not None and nxt.has("DET", "NOUN", "PRON", "IDENT", "COLOR", "MATERIAL", "POSSP")
+            _front(t, "GOAL" if starts_np else "PARTICLE")
+        if "BY" in cats and nxt is not None and nxt.has("QTY", "NUMBER"):
+            _front(t, "BY")
+
+
+def _front(t: Token, cat: str) -> None:
+    """Put one category's senses first."""
+    t.senses.sort(key=lambda s: 0 if s[0] == cat else 1)
+
+
+def _short(t: Token) -> bool:
+    """A single letter or a small whole number (the tail of an id like cup_A or beaker_1)."""
+    txt = t.text
+    return (len(txt) == 1 and txt.isalpha()) or (txt.isdigit() and len(txt) <= 3)
+
+
+def _links(toks: list[Token]) -> list[Token]:
+    """Join a run of link words before a verb into one clause separator; mark "in it" after a content phrase."""
+    out: list[Token] = []
+    n, i = len(toks), 0
+    content = False  # inside "with water ...", "that has beans ..."
+    while i < n:
+        t = toks[i]
+        if t.has("WITH", "HAVE"):
+            content = True
+        elif t.has("VERB", "GOAL", "SRC", "COMMA", "PERIOD", "SEMI", "CONJ"):
+            if content and t.text.lower() == "in" and i + 1 < n and toks[i + 1].text.lower() in ("it", "them"):
+                out.append(Token([("IN_IT", "in it")], f"{t.text} {toks[i + 1].text}", t.start, toks[i + 1].end))
+                i += 2
+                content = False
+                continue
+            content = False
+        if t.has("COMMA", "CONJ", "SEQ") and out:
+            j = i
+            while j < n and toks[j].has("COMMA", "CONJ", "SEQ") and j - i < 4:
+                j += 1
+            k = j
+            while k < n and toks[k].has("POLITE", "WRAP", "ADV") and not toks[k].has("VERB") and k - j < 4:
+                k += 1
+            if k < n and toks[k].has("VERB", "NEG") and not toks[k].has("NOUN"):
+                out.append(Token([("CSEP", "then")], " ".join(x.text for x in toks[i:j]), t.start, toks[j - 1].end))
+                i = j
+                continue
+        out.append(t)
+        i += 1
+    return out
+
+
+def _span(pieces: list[Piece], i: int, j: int) -> str:
+    return " ".join(p.raw for p in pieces[i:j])

@@ -1,0 +1,355 @@
+"""Tokens to phrase structure with the LALR grammar (grammar.lark), in time linear in the number of tokens.
+
+The lexicon gives each token its possible categories; the parser feeds the first one the grammar accepts in
+its current state (like a contextual lexer), so "empty" is a verb in "empty the cup" and a state in "the empty
+cup". The first token no category of which fits is where the parse stops: nothing after a word the grammar
+cannot place is guessed at. The tree becomes clauses of items whose noun phrases are `Mention`s.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib.resources import files
+from typing import Any
+
+from lark import Lark, Tree
+from lark import Token as LarkToken
+from lark.exceptions import UnexpectedInput
+
+from bt_pour.semantic.lexicon import Token
+
+logging.getLogger("lark").setLevel(logging.ERROR)  # the grammar's shift/reduce choices are deliberate (longest phrase)
+
+
+@lru_cache(maxsize=1)
+def grammar() -> Lark:
+    """The LALR parser (built once)."""
+    text = files(__package__).joinpath("grammar.lark").read_text()
+    return Lark(text, parser="lalr", lexer="basic", start="start", maybe_placeholders=False)
+
+
+@dataclass
+class Relation:
+    """A relation to landmarks: next to, nearer to, farthest from, behind, left of, between."""
+
+    kind: str  # near | far | behind | front | left | right | between
+    degree: str  # pos | comp | sup
+    landmarks: list[Mention]
+    text: str
+
+
+@dataclass
+class Mention:
+    """What one noun phrase says about the object(s) it means."""
+
+    text: str
+    start: int
+    end: int
+    pronoun: str | None = None  # it | them | you | me
+    ids: list[tuple[str | None, str]] = field(default_factory=list)  # (scene id or None if unknown, as written)
+    heads: list[tuple[str, str, str]] = field(default_factory=list)  # (kind, name, word as written)
+    plural: bool = False
+    colors: list[str] = field(default_factory=list)
+    materials: list[tuple[str, str]] = field(default_factory=list)  # (material or "other"/"any", word)
+    sizes: list[tuple[str, int, str]] = field(default_factory=list)  # (dimension, +1/-1, pos|comp|sup)
+    fills: list[tuple[str, str]] = field(default_factory=list)  # (empty|full|half, pos|comp|sup)
+    sides: list[tuple[str, str | None]] = field(default_factory=list)  # (side, frame: None|robot|user)
+    superlatives: list[str] = field(default_factory=list)  # near | far, to the viewer
+    ordinal: tuple[int, str | None, str | None] | None = None  # (n, counted from side, frame)
+    other: bool = False
+    quant: str | None = None  # all | both | each | any
+    number: int | None = None
+    relations: list[Relation] = field(default_factory=list)
+    content: list[Mention] = field(default_factory=list)
+    without: list[Mention] = field(default_factory=list)
+    possessor: Mention | None = None
+    partitive: Mention | None = None  # "the smaller of the two cups"
+    shade: bool = False
+
+    @property
+    def described(self) -> bool:
+        """Whether it says anything beyond a pronoun."""
+        return bool(
+            self.ids
+            or self.heads
+            or self.colors
+            or self.materials
+            or self.sizes
+            or self.fills
+            or self.sides
+            or self.superlatives
+            or self.ordinal
+            or self.other
+            or self.quant
+            or self.number
+            or self.relations
+            or self.content
+            or self.without
+            or self.partitive
+        )
+
+
+@dataclass
+class Item:
+    """One item of a clause: a verb, an argument (a mention with its preposition) or a word that changes nothing."""
+
+    kind: str  # verb neg bare goal source with_arg exclude amount quantity particle adverb polite answer link
+    token: Token | None = None
+    mention: Mention | None = None
+    value: Any = None
+
+
+@dataclass
+class ParseError:
+    """Where the grammar could not go on."""
+
+    index: int  # token index (len(tokens) when the text ended too soon)
+    expected: list[str]
+
+
+def parse(tokens: list[Token], text: str) -> list[list[Item]] | ParseError:
+    """Clauses of items, or where the parse stopped; feeding is one step per token."""
+    ip = grammar().parse_interactive()
+    for k, tok in enumerate(tokens):
+        choices = ip.choices()
+        cat = next((c for c in tok.cats if c in choices), None)
+        if cat is None:
+            return ParseError(k, sorted(c for c in choices if c.isupper()))
+        try:
+            ip.feed_token(LarkToken(cat, str(k)))
+        except UnexpectedInput:
+            return ParseError(k, [])
+        tok.chosen = cat
+    try:
+        tree = ip.feed_eof()
+    except UnexpectedInput:
+        return ParseError(len(tokens), [])
+    return Builder(tokens, text).clauses(tree)
+
+
+class Builder:
+    """The parse tree as clauses and mentions (the tree's depth is bounded by the grammar, so no deep recursion)."""
+
+    def __init__(self, tokens: list[Token], text: str) -> None:
+        self.tokens = tokens
+        self.text = text
+
+    def tok(self, leaf: LarkToken) -> Token:
+        """The lexicon token behind a parse leaf."""
+        return self.tokens[int(leaf.value)]
+
+    def clauses(self, tree: Tree) -> list[list[Item]]:
+        """Each clause's items, in order."""
+        return [[self.item(ch) for ch in c.children] for c in tree.children if isinstance(c, Tree) and c.data == "clause"]
+
+    def item(self, node: Tree | LarkToken) -> Item:
+        """One clause item."""
+        data = node.data
+        kids = node.children
+        if data in ("verb", "neg", "particle", "adverb", "polite", "answer", "link"):
+            t = self.tok(kids[0])
+            return Item(data, t, value=t.value(t.chosen))
+        if data == "bare":
+            return Item("bare", mention=self.np(kids[0]))
+        if data == "quantity":
+            qty = self.tok(kids[-1])
+            prep = self.tok(kids[0]).text.lower() if len(kids) == 2 else None
+            return Item("quantity", qty, value=(prep, qty.value("QTY")))
+        head = self.tok(kids[0])
+        body = kids[1]
+        mention = self.content(body) if data == "with_arg" else self.np(body)
+        return Item(data, head, mention, value=head.text.lower())
+
+    # -- noun phrases -------------------------------------------------------------------------------------------
+    def np(self, node: Tree) -> Mention:
+        """A noun phrase's mention."""
+        kids = node.children
+        if node.data in ("you", "me"):
+            t = self.tok(kids[0])
+            return Mention(t.text, t.start, t.end, pronoun=node.data)
+        if node.data == "pronoun":
+            t = self.tok(kids[0])
+            m = Mention(t.text, t.start, t.end, pronoun=t.text.lower())
+            posts = kids[1:]
+        else:
+            m = self.main(kids[0])
+            posts = kids[1:]
+        for post in posts:
+            self.post(m, post)
+        self.span(m, node)
+        return m
+
+    def span(self, m: Mention, node: Tree) -> None:
+        """Stretch a mention over every word of its phrase."""
+        ends = [self.tok(v).end for v in node.scan_values(lambda v: isinstance(v, LarkToken))]
+        m.end = max(ends + [m.end])
+        m.text = self.text[m.start : m.end]
+
+    def content(self, node: Tree) -> Mention:
+        """What a container holds, as a mention ("with water", "of beans")."""
+        if node.data == "pronoun":
+            t = self.tok(node.children[0])
+            return Mention(t.text, t.start, t.end, pronoun=t.text.lower())
+        return self.main(node.children[0] if node.data == "content" else node)
+
+    def main(self, node: Tree) -> Mention:
+        """The determiners, modifiers and head nouns of a noun phrase."""
+        leaves = [leaf for leaf in node.scan_values(lambda v: isinstance(v, LarkToken))]
+        toks = [self.tok(leaf) for leaf in leaves]
+        m = Mention(self.text[toks[0].start : toks[-1].end], toks[0].start, toks[-1].end)
+        for ch in node.children:
+            if isinstance(ch, Tree) and ch.data == "possessor":
+                m.possessor = self.possessor(ch)
+            elif isinstance(ch, Tree) and ch.data == "pre":
+                self.pre(m, self.tok(ch.children[0]))
+            elif isinstance(ch, Tree) and ch.data == "nominal":
+                self.nominal(m, ch)
+            elif isinstance(ch, LarkToken):  # "both", "all three", "the two"
+                self.pre(m, self.tok(ch))
+        return m
+
+    def possessor(self, node: Tree) -> Mention:
+        """ "the blue cup's": a mention of its own."""
+        toks = [self.tok(v) for v in node.scan_values(lambda v: isinstance(v, LarkToken))][:-1]
+        m = Mention(self.text[toks[0].start : toks[-1].end], toks[0].start, toks[-1].end)
+        for ch in node.children:
+            if isinstance(ch, Tree) and ch.data == "pre":
+                self.pre(m, self.tok(ch.children[0]))
+            elif isinstance(ch, Tree) and ch.data == "nominal":
+                self.nominal(m, ch)
+            elif isinstance(ch, LarkToken) and ch.type == "IDENT":
+                t = self.tok(ch)
+                m.ids.append((t.value("IDENT"), t.text))
+        return m
+
+    def pre(self, m: Mention, t: Token) -> None:
+        """A determiner, a quantifier or a number."""
+        cat = t.chosen
+        if cat in ("QUANT", "QUANT_NP"):
+            m.quant = t.value(cat)
+        elif cat in ("NUM", "NUM_NP"):
+            m.number = int(t.value(cat))
+
+    def nominal(self, m: Mention, node: Tree) -> None:
+        """Modifiers and head nouns."""
+        for ch in node.children:
+            if isinstance(ch, Tree) and ch.data == "mod":
+                self.mod(m, self.tok(ch.children[0]))
+            elif isinstance(ch, Tree) and ch.data == "head":
+                t = self.tok(ch.children[0])
+                if t.chosen == "IDENT":
+                    m.ids.append((t.value("IDENT"), t.text))
+                else:
+                    kind, _, name = str(t.value("NOUN")).partition(" ")
+                    m.heads.append((kind, name, t.text))
+        if m.heads:
+            kind, name, word = m.heads[-1]
+            m.plural = _plural(word, name)
+        elif m.materials and m.materials[-1][1].lower().endswith("s") and m.materials[-1][0] not in (
+            "coffee_beans",
+            "lentils",
+            "eggs",
+            "candy",
+        ):
+            m.plural = m.materials[-1][1].lower() not in ("contents",)
+
+    def mod(self, m: Mention, t: Token) -> None:
+        """One modifier."""
+        cat = t.chosen
+        v = t.value(cat)
+        if cat == "COLOR":
+            if v == "shade":
+                m.shade = True
+            else:
+                m.colors.append(str(v))
+        elif cat == "SIZE":
+            dim, sign, degree = str(v).split()
+            m.sizes.append((dim, 1 if sign == "+" else -1, degree))
+        elif cat == "FILL":
+            state, degree = str(v).split()
+            m.fills.append((state, degree))
+        elif cat == "MATERIAL":
+            m.materials.append((str(v), t.text))
+        elif cat == "SIDE":
+            m.sides.append((str(v), None))
+        elif cat == "SUPERL":
+            m.superlatives.append(str(v))
+        elif cat == "ORD":
+            m.ordinal = (int(v), None, None)
+        elif cat == "OTHER":
+            m.other = True
+
+    def post(self, m: Mention, node: Tree) -> None:
+        """A phrase after the head noun."""
+        data, kids = node.data, node.children
+        if data == "located":
+            frame, sides = self.side_phrase(kids[1])
+            m.sides.extend((s, frame) for s in sides)
+        elif data == "counted_from":
+            frame, sides = self.side_phrase(kids[1])
+            n = m.ordinal[0] if m.ordinal else 1
+            m.ordinal = (n, sides[-1] if sides else None, frame)
+        elif data == "ordinal_from":
+            n = int(self.tok(kids[0]).value("ORD"))
+            frame, sides = self.side_phrase(kids[2])
+            m.ordinal = (n, sides[-1] if sides else None, frame)
+        elif data == "related":
+            t = self.tok(kids[0])
+            kind, degree = str(t.value("REL")).split()
+            m.relations.append(Relation(kind, degree, [self.landmark(kids[1])], t.text))
+        elif data == "between":
+            t = self.tok(kids[0])
+            lms = [self.landmark(k) for k in kids[1:] if isinstance(k, Tree)]
+            m.relations.append(Relation("between", "pos", lms, t.text))
+        elif data == "holding":
+            m.content.append(self.content(kids[1]))
+        elif data == "not_holding":
+            m.without.append(self.content(kids[1]))
+        elif data == "of":
+            inner = self.content(kids[1])
+            if inner.heads or inner.quant or inner.number or inner.pronoun or inner.ids:
+                m.partitive = inner  # "the smaller of the two", "one of the cups"
+            else:
+                m.content.append(inner)  # "a cup of water"
+        elif data == "relative":
+            for k in kids[1:]:
+                if isinstance(k, Tree):
+                    self.relative(m, k)
+
+    def relative(self, m: Mention, node: Tree) -> None:
+        """ "that is empty", "which has water in it", "that is farthest from the bowl"."""
+        if node.data == "rel_mods":
+            for ch in node.children:
+                self.mod(m, self.tok(ch.children[0]))
+        else:
+            self.post(m, node)
+
+    def side_phrase(self, node: Tree) -> tuple[str | None, list[str]]:
+        """(frame, sides): "your left" is the robot's frame, "my left" the user's; otherwise the viewpoint's."""
+        frame: str | None = None
+        sides: list[str] = []
+        for leaf in node.children:
+            t = self.tok(leaf)
+            if t.chosen == "POSSP":
+                frame = "robot" if t.value("POSSP") == "you" else "user"
+            elif t.chosen == "SIDE":
+                sides.append(str(t.value("SIDE")))
+        return frame, sides
+
+    def landmark(self, node: Tree) -> Mention:
+        """What a relation is relative to."""
+        if node.data in ("pronoun", "you", "me"):
+            t = self.tok(node.children[0])
+            return Mention(t.text, t.start, t.end, pronoun=node.data if node.data != "pronoun" else t.text.lower())
+        m = self.main(node.children[0])
+        for loc in node.children[1:]:
+            self.post(m, loc)
+        self.span(m, node)
+        return m
+
+
+def _plural(word: str, name: str) -> bool:
+    w = word.lower()
+    return w.endswith("s") and not name.endswith("s") and not w.endswith("ss")

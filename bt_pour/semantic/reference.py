@@ -1,0 +1,687 @@
+"""Which scene objects a mention means: every constraint of the phrase, checked against every object.
+
+Constraints come in two kinds. Exact ones (the id, the noun, the colour, the contents, empty or full) keep the
+objects they describe. Graded ones (sides, distances, relations to a landmark, sizes, ordinals) keep the object
+that is clearly the most so, by a margin; when two are too close to call, both stay and the resolver asks. A
+landmark is never a candidate of its own relation. Every way a mention can come up empty has its own reason,
+naming the part of the phrase that matched nothing.
+
+Frames: the robot's frame is its base (+x forward, +y to its left); the user stands across the table facing
+the robot, so the user's left is the robot's right and "closest to me" is the far side of the table. The
+viewpoint sets the frame of plain "left"/"right"/"front"; "your ..." and "... to you"/"the arm" are always the
+robot's frame, "my ..." and "... to me" always the user's.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from bt_pour.scene.description import GRASP_MAX_WIDTH, MOVABLE_CLASSES
+from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.scene.summary import SIDE_BAND
+from bt_pour.semantic.parse import Mention, Relation
+
+NEXT_TO_GAP = 0.20  # m: the widest gap between two objects that still counts as "next to"
+DIST_MARGIN = 0.03  # m: a nearest/farthest object must win by this much
+SIDE_MARGIN = 0.08  # m: "the one on the left" of two that both stand on the right must be this much further left
+LATERAL_GAP = 0.03  # m: neighbours in a row closer than this cannot be counted apart
+SIZE_MARGIN = 0.15  # relative: a bigger object must be this much bigger
+FILL_MARGIN = 0.10  # fraction of the container: fuller by this much
+BETWEEN_WIDTH = 0.35  # an object is between two others if this close to the line joining them (x their distance)
+
+
+@dataclass
+class Obj:
+    """A scene object as the resolver sees it."""
+
+    id: str
+    cls: str
+    label: str | None
+    color: str | None
+    material: str | None
+    fill: float
+    empty: bool
+    container: bool
+    movable: bool
+    width: float  # the gripper's closing width on it (m)
+    radius: float  # footprint radius (m)
+    height: float
+    x: float
+    y: float
+    held: bool
+    stems: frozenset[str]
+    words: frozenset[str]  # label and description words
+
+    @property
+    def graspable(self) -> bool:
+        """Whether the gripper can pick it."""
+        return self.movable and self.width <= GRASP_MAX_WIDTH
+
+    @property
+    def size(self) -> float:
+        """A volume-like size: footprint and height."""
+        return self.radius * self.radius * self.height
+
+    def describe(self) -> str:
+        """ "cup_A (blue cup on the left, with water)"."""
+        name = self.label or self.cls
+        what = f" with {self.material.replace('_', ' ')}" if self.material else (" (empty)" if self.container else "")
+        bits = " ".join(b for b in (self.color, name) if b)
+        return f"{self.id} ({bits}{what})"
+
+
+def objects(scene: PlanningScene) -> list[Obj]:
+    """Every object of the scene as the resolver sees it."""
+    held = scene.held.object_id if scene.held else None
+    out = []
+    for st in scene.objects.values():
+        s = st.spec
+        x, y = float(st.pose.translation[0]), float(st.pose.translation[1])
+        words = set((s.label or "").lower().split()) | set((s.description or "").lower().replace(",", " ").split())
+        stems = frozenset(p.lower() for p in s.id.replace("-", "_").split("_") if p.isalpha())
+        out.append(
+            Obj(
+                s.id,
+                s.object_class,
+                s.label.lower() if s.label else None,
+                s.color.lower() if s.color else None,
+                None if s.is_empty else s.material,
+                float(s.fill),
+                s.is_empty,
+                s.is_container,
+                s.object_class in MOVABLE_CLASSES,
+                float(s.grasp_width),
+                float(s.footprint_radius),
+                float(s.proxy_height),
+                x,
+                y,
+                s.id == held,
+                stems,
+                frozenset(words),
+            )
+        )
+    return out
+
+
+@dataclass
+class Found:
+    """What a mention picked out: the objects (one, or several when it cannot tell or means a set), or why none."""
+
+    objs: list[Obj]
+    reason: str | None = None
+    tied: bool = False  # several objects because a graded constraint could not tell them apart
+
+    @property
+    def ids(self) -> list[str]:
+        """The objects' ids."""
+        return [o.id for o in self.objs]
+
+
+def mm(width: float) -> int:
+    """Metres to whole millimetres."""
+    return round(width * 1000)
+
+
+def too_wide(o: Obj) -> str:
+    """The honest reason an object cannot be grasped for its width."""
+    return f"{o.id} is too wide to grasp ({mm(o.width)} mm > {mm(GRASP_MAX_WIDTH)} mm)"
+
+
+class References:
+    """Resolve mentions against one scene under one viewpoint."""
+
+    def __init__(
+        self,
+        objs: list[Obj],
+        viewpoint: str,
+        user_x: float,
+        antecedent: Callable[[Mention], Found | None],
+    ) -> None:
+        self.objs = objs
+        self.viewpoint = viewpoint
+        self.user = (user_x, 0.0)
+        self.antecedent = antecedent
+
+    # -- frames ---------------------------------------------------------------------------------------------------
+    def frame(self, frame: str | None) -> str:
+        """The frame a side word is in: its own ("your", "my") or the viewpoint's."""
+        return frame or self.viewpoint
+
+    def lateral(self, o: Obj, frame: str) -> float:
+        """How far to the left (in that frame) an object stands."""
+        return o.y if frame == "robot" else -o.y
+
+    def nearness(self, o: Obj, frame: str) -> float:
+        """Distance from the viewer of a frame (the robot's base, or the user across the table)."""
+        if frame == "robot":
+            return math.hypot(o.x, o.y)
+        return math.hypot(o.x - self.user[0], o.y - self.user[1])
+
+    def depth(self, o: Obj, frame: str) -> float:
+        """How far from the viewer, along the viewer's line of sight."""
+        return o.x if frame == "robot" else -o.x
+
+    def side(self, o: Obj, frame: str) -> str:
+        """left / right / middle in a frame."""
+        lat = self.lateral(o, frame)
+        if abs(lat) <= SIDE_BAND:
+            return "middle"
+        return "left" if lat > 0 else "right"
+
+    # -- the mention ----------------------------------------------------------------------------------------------
+    def resolve(self, m: Mention, pool: list[Obj] | None = None) -> Found:
+        """The objects a mention picks out by its exact constraints and its positions in a row (not yet by role)."""
+        if m.pronoun:
+            return self.pronoun(m)
+        if m.partitive is not None:
+            inner = self.resolve(m.partitive, pool)
+            if not inner.objs:
+                return inner
+            pool = inner.objs
+        found = self.exact(m, list(self.objs if pool is None else pool))
+        if not found.objs:
+            return found
+        found = self.placed(m, found.objs)
+        return found
+
+    def pronoun(self, m: Mention) -> Found:
+        """ "it", "them", "you", "me": the antecedent, or the robot / the user as a landmark."""
+        if m.pronoun in ("you", "me"):
+            return Found([], f"'{m.text}' is a person or the robot, not an object on the table")
+        got = self.antecedent(m)
+        if got is None:
+            return Found([], f"I cannot tell what '{m.text}' refers to")
+        return got
+
+    def exact(self, m: Mention, objs: list[Obj]) -> Found:
+        """Filter by id, noun, colour, contents and fill state; each failure names what matched nothing."""
+        if m.ids:
+            out = []
+            for oid, written in m.ids:
+                if oid is None:
+                    known = ", ".join(o.id for o in self.objs)
+                    return Found([], f"there is no object '{written}' in the scene (objects: {known})")
+                out.extend(o for o in objs if o.id == oid)
+            if not out:
+                return Found([], f"'{m.ids[0][1]}' is not one of the objects that fit here")
+            objs = out
+        if m.possessor is not None:
+            owner = self.resolve(m.possessor)
+            if not owner.objs:
+                return owner
+            objs = [o for o in objs if o.id in owner.ids]
+        if m.heads:
+            kind, name, word = m.heads[-1]
+            objs, why = self.by_head(objs, kind, name, word, m)
+            if why:
+                return Found([], why)
+            for kind, name, word in m.heads[:-1]:
+                keep = [o for o in objs if self.noun_modifier(o, kind, name, word)]
+                if not keep:
+                    return Found([], f"there is no {m.text.strip()} in the scene{self.listing(objs)}")
+                objs = keep
+        for color in m.colors:
+            keep = [o for o in objs if o.color == color]
+            if not keep:
+                return Found([], f"there is no {self.noun_words(m, color)} in the scene{self.colours(objs)}")
+            objs = keep
+        mats = list(m.materials) + [mat for c in m.content for mat in c.materials]
+        for mat, word in mats:
+            keep = [o for o in objs if _holds(o, mat)]
+            if not keep:
+                return Found([], self.no_material(mat, word, objs))
+            objs = keep
+        for c in m.content:
+            if not c.materials and c.pronoun is None and not c.heads:
+                continue
+            if c.heads and not c.materials:
+                return Found([], f"I cannot tell what '{c.text}' in '{m.text}' means as contents")
+        for w in m.without:
+            objs = [o for o in objs if not any(_holds(o, mat) for mat, _ in w.materials)] if w.materials else objs
+        for state, degree in m.fills:
+            if degree != "pos":
+                continue
+            keep = [o for o in objs if _fill_is(o, state)]
+            if state == "half":
+                keep = _closest(keep, lambda o: abs(o.fill - 0.5), FILL_MARGIN) if keep else keep
+            if not keep:
+                return Found([], f"there is no {self.noun_words(m, '')} that is {_fill_word(state)}{self.listing(objs)}")
+            objs = keep
+        return Found(objs)
+
+    def by_head(self, objs: list[Obj], kind: str, name: str, word: str, m: Mention) -> tuple[list[Obj], str | None]:
+        """Objects a head noun names: a class, a label, an id stem, a description word or an open-vocabulary word."""
+        w = word.lower()
+        if kind == "class":
+            keep = [o for o in objs if o.cls == name]
+        elif kind == "label":
+            keep = [o for o in objs if o.label == name or (o.label and _singular(w) == o.label)]
+        elif kind == "stem":
+            keep = [o for o in objs if name in o.stems]
+        elif kind == "desc":
+            keep = [o for o in objs if name in o.words]
+        elif kind == "generic":
+            keep = [o for o in objs if o.container] if name == "container" else list(objs)
+        elif kind == "robot":
+            return [], "the robot itself is not an object I can pour from or into"
+        elif kind == "surface":
+            return [], f"I can only pour or put things into a container, not onto the {w}"
+        else:  # an open-vocabulary word: a label, an id stem or a description word
+            keep = [o for o in objs if self.open_word(o, w)]
+        if not keep:
+            noun = " ".join(x for x in (_singular(w),) if x)
+            return [], f"there is no {noun} in the scene{self.listing(self.objs)}"
+        return keep, None
+
+    def open_word(self, o: Obj, w: str) -> bool:
+        """Whether an open-vocabulary noun names an object (by label, id stem or description)."""
+        parts = w.split()
+        sing = [_singular(p) for p in parts]
+        if o.label and (o.label == w or o.label == " ".join(sing)):
+            return True
+        if len(parts) == 1:
+            return sing[0] in o.stems or sing[0] in o.words or (o.label is not None and sing[0] in o.label.split())
+        return all(p in o.words or p in o.stems for p in sing)
+
+    def noun_modifier(self, o: Obj, kind: str, name: str, word: str) -> bool:
+        """A noun before the head noun ("glass jar", "tea box"): something the object is, holds or is called."""
+        w = _singular(word.lower())
+        return (
+            (kind == "class" and o.cls == name)
+            or w in o.words
+            or w in o.stems
+            or (o.material is not None and w in o.material.split("_"))
+            or (o.label is not None and w in o.label.split())
+        )
+
+    def placed(self, m: Mention, objs: list[Obj]) -> Found:
+        """Sides, the middle and ordinals: where an object stands in the row of those the phrase describes."""
+        for side, frame in _sides(m.sides):
+            found = self.by_side(objs, side, self.frame(frame), m)
+            if not found.objs or found.tied:
+                return found
+            objs = found.objs
+        if m.ordinal is not None:
+            return self.by_ordinal(objs, m)
+        return Found(objs)
+
+    def by_side(self, objs: list[Obj], side: str, frame: str, m: Mention) -> Found:
+        """Keep those on one side (by the band around the centre line); the most so for "far left"."""
+        if side in ("left", "right"):
+            keep = [o for o in objs if self.side(o, frame) == side]
+            if keep:
+                return Found(keep)
+            if len(objs) >= 2:
+                sign = 1 if side == "left" else -1
+                best = _clearly(objs, lambda o: sign * self.lateral(o, frame), SIDE_MARGIN)
+                if best is not None:
+                    return Found([best])
+            return Found([], f"there is no {self.noun_words(m, '')} on the {self.whose(frame)}{side}"
+                         f"{self.listing(objs)}")  # fmt: skip
+        if side in ("leftmost", "rightmost"):
+            sign = 1 if side == "leftmost" else -1
+            return self.extreme(objs, lambda o: sign * self.lateral(o, frame))
+        if side == "middle":
+            band = [o for o in objs if self.side(o, frame) == "middle"]
+            if len(band) == 1:
+                return Found(band)
+            row = sorted(band or objs, key=lambda o: -self.lateral(o, frame))
+            if len(row) >= 3 and len(row) % 2 == 1:
+                return Found([row[len(row) // 2]])
+            if len(row) >= 2 and len(row) % 2 == 0:
+                return Found(row[len(row) // 2 - 1 : len(row) // 2 + 1], tied=True)
+            return Found(row)
+        if side in ("front", "near", "frontmost"):
+            return self.extreme(objs, lambda o: -self.nearness(o, frame))
+        if side in ("back", "far", "backmost"):
+            return self.extreme(objs, lambda o: self.nearness(o, frame))
+        return Found(objs)
+
+    def by_ordinal(self, objs: list[Obj], m: Mention) -> Found:
+        """ "the second from the right": count along the row from one end (from the left by default)."""
+        n, side, frame_word = m.ordinal  # type: ignore[misc]
+        frame = self.frame(frame_word)
+        if side in ("front", "back", "near", "far"):
+            key = (lambda o: self.nearness(o, frame)) if side in ("front", "near") else (lambda o: -self.nearness(o, frame))
+        else:
+            sign = -1 if side == "right" else 1  # from the left: most-left first
+            key = lambda o: -sign * self.lateral(o, frame)  # noqa: E731
+        row = sorted(objs, key=key)
+        index = n - 1 if n > 0 else len(row) + n
+        if not 0 <= index < len(row):
+            noun = self.noun_words(m, "")
+            return Found([], f"there are only {len(row)} {noun}{'s' if len(row) != 1 and not noun.endswith('s') else ''}"
+                         f" to count, so there is no {_ordinal_word(n)}")  # fmt: skip
+        pick = row[index]
+        tied = [o for o in row if abs(key(o) - key(pick)) < LATERAL_GAP]
+        return Found(tied, tied=len(tied) > 1)
+
+    def extreme(self, objs: list[Obj], score: Callable[[Obj], float], margin: float = DIST_MARGIN) -> Found:
+        """The object with the highest score if it wins by the margin; otherwise every one that ties with it."""
+        if len(objs) <= 1:
+            return Found(objs)
+        ranked = sorted(objs, key=score, reverse=True)
+        top = score(ranked[0])
+        tied = [o for o in ranked if top - score(o) < margin]
+        return Found(tied, tied=len(tied) > 1)
+
+    # -- graded constraints on the candidates that fit the role ---------------------------------------------------
+    def graded(self, m: Mention, objs: list[Obj]) -> Found:
+        """Relations, distance superlatives, sizes and comparative fill, each keeping the clear winner."""
+        for rel in m.relations:
+            found = self.related(m, objs, rel)
+            if not found.objs or found.tied:
+                return found
+            objs = found.objs
+        for sup in m.superlatives:
+            frame = self.viewpoint
+            sign = 1 if sup == "far" else -1
+            found = self.extreme(objs, lambda o, s=sign, f=frame: s * self.nearness(o, f))
+            if found.tied:
+                return found
+            objs = found.objs
+        for dim, sign, _degree in m.sizes:
+            key = _size_key(dim)
+            found = self.relative_extreme(objs, lambda o, s=sign, k=key: s * k(o))
+            if found.tied:
+                return found
+            objs = found.objs
+        for state, degree in m.fills:
+            if degree == "pos":
+                continue
+            sign = 1 if state == "full" else -1
+            found = self.extreme(objs, lambda o, s=sign: s * o.fill, FILL_MARGIN)
+            if found.tied:
+                return found
+            objs = found.objs
+        return Found(objs)
+
+    def relative_extreme(self, objs: list[Obj], score: Callable[[Obj], float]) -> Found:
+        """The biggest (or smallest) if it is clearly so (by SIZE_MARGIN of its size)."""
+        if len(objs) <= 1:
+            return Found(objs)
+        ranked = sorted(objs, key=score, reverse=True)
+        top = score(ranked[0])
+        tied = [o for o in ranked if top - score(o) < SIZE_MARGIN * abs(top)]
+        return Found(tied, tied=len(tied) > 1)
+
+    def related(self, m: Mention, objs: list[Obj], rel: Relation) -> Found:
+        """The candidates in a relation to landmark(s); a landmark is never one of its own candidates."""
+        if rel.kind == "between":
+            return self.between(m, objs, rel)
+        lm = rel.landmarks[0]
+        point = self.point(lm)
+        if point is not None:  # the robot or the user
+            frame = "robot" if point == (0.0, 0.0) else "user"
+            sign = -1 if rel.kind == "near" else 1
+            return self.extreme(objs, lambda o: sign * self.nearness(o, frame))
+        marks = self.landmark(lm)
+        if not marks.objs:
+            return Found([], marks.reason)
+        winners: dict[str, Obj] = {}
+        last: Found | None = None
+        for mark in marks.objs:
+            cands = [o for o in objs if o.id != mark.id]
+            last = self.relative_to(cands, mark, rel)
+            for o in last.objs:
+                winners[o.id] = o
+        if not winners:
+            return Found([], (last.reason if last else None) or f"there is no {self.noun_words(m, '')} {rel.text} "
+                         f"{lm.text}")  # fmt: skip
+        out = list(winners.values())
+        return Found(out, tied=len(out) > 1 or (last is not None and last.tied))
+
+    def relative_to(self, cands: list[Obj], mark: Obj, rel: Relation) -> Found:
+        """Candidates by one relation to one landmark object."""
+        frame = self.viewpoint
+        if not cands:
+            return Found([])
+        if rel.kind == "near":
+            if rel.degree == "pos":
+                cands = [o for o in cands if _gap(o, mark) <= NEXT_TO_GAP]
+            return self.extreme(cands, lambda o: -_gap(o, mark))
+        if rel.kind == "far":
+            return self.extreme(cands, lambda o: _gap(o, mark))
+        if rel.kind in ("behind", "front"):
+            sign = 1 if rel.kind == "behind" else -1
+            keep = [
+                o
+                for o in cands
+                if sign * (self.depth(o, frame) - self.depth(mark, frame)) > 0.04
+                and abs(self.lateral(o, frame) - self.lateral(mark, frame)) <= 0.15
+            ]
+            return self.extreme(keep, lambda o: -_gap(o, mark))
+        if rel.kind in ("left", "right"):
+            sign = 1 if rel.kind == "left" else -1
+            keep = [
+                o
+                for o in cands
+                if sign * (self.lateral(o, frame) - self.lateral(mark, frame)) > 0.04
+                and abs(self.depth(o, frame) - self.depth(mark, frame)) <= 0.2
+            ]
+            return self.extreme(keep, lambda o: -_gap(o, mark))
+        return Found(cands)
+
+    def between(self, m: Mention, objs: list[Obj], rel: Relation) -> Found:
+        """Candidates near the line joining two landmarks (or two others of the same kind)."""
+        pairs: list[tuple[Obj, Obj]] = []
+        if len(rel.landmarks) == 2:
+            a, b = self.landmark(rel.landmarks[0]), self.landmark(rel.landmarks[1])
+            for f in (a, b):
+                if not f.objs:
+                    return Found([], f.reason)
+            pairs = [(x, y) for x in a.objs for y in b.objs if x.id != y.id]
+        else:
+            lm = rel.landmarks[0]
+            if any(k == "generic" and n == "others" for k, n, _ in lm.heads) or lm.other:
+                keep = []
+                for c in objs:
+                    others = [o for o in self.resolve(_unplaced(m)).objs if o.id != c.id]
+                    if len(others) == 2 and _between(c, others[0], others[1]):
+                        keep.append(c)
+                return Found(keep, tied=len(keep) > 1) if keep else Found([], f"nothing is {rel.text} {lm.text}")
+            group = self.landmark(lm)
+            if len(group.objs) != 2:
+                return Found([], f"'{rel.text} {lm.text}' needs two objects to be between")
+            pairs = [(group.objs[0], group.objs[1])]
+        keep = {c.id: c for a, b in pairs for c in objs if c.id not in (a.id, b.id) and _between(c, a, b)}
+        if not keep:
+            return Found([], f"there is no {self.noun_words(m, '')} {rel.text} "
+                         f"{' and '.join(x.text for x in rel.landmarks)}")  # fmt: skip
+        best = self.extreme(list(keep.values()), lambda o: -min(_off_line(o, a, b) for a, b in pairs))
+        return best
+
+    def point(self, lm: Mention) -> tuple[float, float] | None:
+        """The robot's base or the user's place, for "closest to you", "nearest the arm", "closest to me"."""
+        if lm.pronoun == "you" or any(k == "robot" for k, _, _ in lm.heads):
+            return (0.0, 0.0)
+        if lm.pronoun == "me":
+            return self.user
+        return None
+
+    def landmark(self, lm: Mention) -> Found:
+        """A landmark's objects (it must name something; several are each tried)."""
+        found = self.resolve(lm)
+        if found.objs and not found.tied:
+            found = self.graded(lm, found.objs)
+        if not found.objs:
+            return Found([], found.reason or f"there is no {lm.text} in the scene")
+        return found
+
+    # -- words for reasons ----------------------------------------------------------------------------------------
+    def whose(self, frame: str) -> str:
+        """ "your " / "my " before a side, when the frame is not the viewpoint's."""
+        if frame == self.viewpoint:
+            return ""
+        return "robot's " if frame == "robot" else "user's "
+
+    def noun_words(self, m: Mention, extra: str) -> str:
+        """The head noun of a mention, with one adjective, for a reason ("red cup")."""
+        noun = m.heads[-1][2].lower() if m.heads else ("container" if m.materials else "object")
+        return f"{extra} {noun}".strip()
+
+    def listing(self, objs: list[Obj]) -> str:
+        """ " (there are: cup_A (blue cup, with water), ...)"."""
+        if not objs:
+            return ""
+        return " (there are: " + "; ".join(o.describe() for o in objs[:6]) + ")"
+
+    def colours(self, objs: list[Obj]) -> str:
+        """ " (the cups are blue and white)"."""
+        cols = sorted({o.color for o in objs if o.color})
+        if not cols:
+            return ""
+        noun = "ones" if len({o.cls for o in objs}) > 1 else objs[0].cls + ("s" if len(objs) > 1 else "")
+        return f" (the {noun} {'are' if len(objs) > 1 else 'is'} {' and '.join(cols)})"
+
+    def no_material(self, mat: str, word: str, objs: list[Obj]) -> str:
+        """ "there is no lemonade in the scene (cup_A holds water)"."""
+        held = [o for o in self.objs if o.material]
+        what = "; ".join(f"{o.id} holds {o.material.replace('_', ' ')}" for o in held[:6])  # type: ignore[union-attr]
+        if mat == "any":
+            return f"none of those holds anything{self.listing(objs)}"
+        where = "" if len(objs) == len(self.objs) else " in any of the objects that fit"
+        return f"there is no {word.lower()}{where} in the scene" + (f" ({what})" if what else " (everything is empty)")
+
+
+def _holds(o: Obj, mat: str) -> bool:
+    if mat == "any":
+        return not o.empty
+    if mat == "other":
+        return False
+    return o.material == mat
+
+
+def _fill_is(o: Obj, state: str) -> bool:
+    if state == "empty":
+        return o.empty
+    if state == "full":
+        return not o.empty
+    return (not o.empty) and 0.25 <= o.fill <= 0.75
+
+
+def _fill_word(state: str) -> str:
+    return {"half": "half full"}.get(state, state)
+
+
+def _closest(objs: list[Obj], cost: Callable[[Obj], float], margin: float) -> list[Obj]:
+    ranked = sorted(objs, key=cost)
+    return [o for o in ranked if cost(o) - cost(ranked[0]) < margin]
+
+
+def _clearly(objs: list[Obj], score: Callable[[Obj], float], margin: float) -> Obj | None:
+    ranked = sorted(objs, key=score, reverse=True)
+    if len(ranked) >= 2 and score(ranked[0]) - score(ranked[1]) >= margin:
+        return ranked[0]
+    return None
+
+
+def _sides(sides: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
+    """ "far left" is the leftmost; "far" alone is the back; other pairs apply one after the other."""
+    out: list[tuple[str, str | None]] = []
+    words = [s for s, _ in sides]
+    for side, frame in sides:
+        if side == "far" and any(w in ("left", "right") for w in words):
+            continue
+        if side in ("left", "right") and "far" in words:
+            out.append((side + "most", frame))
+            continue
+        out.append((side, frame))
+    return out
+
+
+def _size_key(dim: str) -> Callable[[Obj], float]:
+    if dim == "height":
+        return lambda o: o.height
+    if dim == "width":
+        return lambda o: o.radius
+    return lambda o: o.size
+
+
+def _gap(a: Obj, b: Obj) -> float:
+    """Edge-to-edge distance between two footprints."""
+    return math.hypot(a.x - b.x, a.y - b.y) - a.radius - b.radius
+
+
+def _off_line(c: Obj, a: Obj, b: Obj) -> float:
+    ax, ay, bx, by = a.x, a.y, b.x, b.y
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy or 1e-9
+    t = ((c.x - ax) * dx + (c.y - ay) * dy) / length2
+    px, py = ax + t * dx, ay + t * dy
+    return math.hypot(c.x - px, c.y - py)
+
+
+def _between(c: Obj, a: Obj, b: Obj) -> bool:
+    dx, dy = b.x - a.x, b.y - a.y
+    length = math.hypot(dx, dy) or 1e-9
+    t = ((c.x - a.x) * dx + (c.y - a.y) * dy) / (length * length)
+    return 0.1 < t < 0.9 and _off_line(c, a, b) <= max(0.06, BETWEEN_WIDTH * length)
+
+
+def _unplaced(m: Mention) -> Mention:
+    """The same description without its relations (the group "the others" are others of)."""
+    return Mention(m.text, m.start, m.end, ids=m.ids, heads=m.heads, colors=m.colors, materials=m.materials,
+                   fills=m.fills)  # fmt: skip
+
+
+def _singular(w: str) -> str:
+    if w.endswith("ies") and len(w) > 4:
+        return w[:-3] + "y"
+    if w.endswith(("ches", "shes", "xes", "sses")):
+        return w[:-2]
+    if w.endswith("s") and not w.endswith("ss") and len(w) > 3:
+        return w[:-1]
+    return w
+
+
+def _ordinal_word(n: int) -> str:
+    names = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth", 6: "sixth", 7: "seventh", 8: "eighth"}
+    if n < 0:
+        return "last" if n == -1 else "second to last"
+    return names.get(n, f"{n}th")
+
+
+@dataclass
+class RoleCheck:
+    """Which objects can fill a role, and the honest reason for each one that cannot."""
+
+    ok: list[Obj] = field(default_factory=list)
+    refused: dict[str, str] = field(default_factory=dict)
+
+
+def check_role(objs: list[Obj], role: str) -> RoleCheck:
+    """Sort objects into those that can be a pour source / pick object / pour or place target, and why not."""
+    out = RoleCheck()
+    for o in objs:
+        why = role_problem(o, role)
+        if why is None:
+            out.ok.append(o)
+        else:
+            out.refused[o.id] = why
+    return out
+
+
+def role_problem(o: Obj, role: str) -> str | None:
+    """Why one object cannot fill a role (None if it can)."""
+    if role in ("pour_source", "pick"):
+        if role == "pour_source" and not o.container:
+            return f"{o.id} ({o.label or o.cls}) is not a container, so there is nothing to pour from it"
+        if o.width > GRASP_MAX_WIDTH and (o.movable or o.container):
+            return too_wide(o)
+        if not o.movable:
+            what = "an obstacle" if o.cls == "obstacle" else f"a {o.cls}"
+            return f"{o.id} is {what}, which I do not pick up"
+        if role == "pour_source" and o.empty:
+            return f"{o.id} is empty: there is nothing to pour from it"
+        return None
+    if role in ("pour_target", "place_target"):
+        if not o.container:
+            verb = "pour" if role == "pour_target" else "put things"
+            return f"I can only {verb} into a container, and {o.id} ({o.label or o.cls}) is not one"
+        if o.held:
+            return f"{o.id} is in the gripper"
+        return None
+    return None
