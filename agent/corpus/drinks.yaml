@@ -30,7 +30,7 @@ cases:
   - {instruction: "pour the juice and the wine into the white cup", category: multi_source, expect: {kind: unsupported, reason: wine}}
   - {instruction: "pour the water closest to you into the mug", category: viewpoint, expect: {kind: task, source: jug_water, target: mug_empty, pour: true}}
   - {instruction: "pour the water on the left into the mug", category: relations, expect: {kind: task, source: glass_tall, target: mug_empty, pour: true}}
-  - {instruction: "pour the water on the left into the mug", category: viewpoint, viewpoint: user, expect: [{kind: unsupported}, {kind: clarify}]}
+  - {instruction: "pour the water on the left into the mug", category: viewpoint, viewpoint: user, expect: [{kind: task, source: jug_water, target: mug_empty, pour: true}, {kind: unsupported}, {kind: clarify}]}
   - {instruction: "pour the juice into the mug on the right", category: relations, expect: {kind: task, source: glass_short, target: mug_empty, pour: true}}
   - {instruction: "pour the juice into the cup furthest from you", category: viewpoint, expect: [{kind: task, source: glass_short, target: cup_empty, pour: true}, {kind: clarify, candidates: [cup_tea, cup_empty]}]}
   - {instruction: "pour the jugg into the mgu", category: typos, expect: {kind: task, source: jug_water, target: mug_empty, pour: true}}

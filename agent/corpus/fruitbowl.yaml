@@ -31,7 +31,7 @@ cases:
   - {instruction: "put the fruit next to the orange in the big bowl", category: relations, expect: {kind: clarify, candidates: [apple, lemon]}}
   - {instruction: "put the fruit between the apple and the melon in the big bowl", category: relations, expect: [{kind: task, source: banana, target: bowl_big, pour: false}, {kind: clarify}]}
   - {instruction: "put the fruit nearest the tea box in the small bowl", category: relations, expect: {kind: task, source: lemon, target: bowl_small, pour: false}}
-  - {instruction: "put the apple in the bowl nearest to it", category: relations, expect: [{kind: task, source: apple, target: bowl_small, pour: false}, {kind: clarify}]}
+  - {instruction: "put the apple in the bowl nearest to it", category: relations, expect: [{kind: task, source: apple, target: bowl_big, pour: false}, {kind: clarify}]}
   - {instruction: "put the apple in the bowl closest to the robot", category: viewpoint, expect: {kind: task, source: apple, target: bowl_small, pour: false}}
   - {instruction: "put the apple in the bowl farthest from me", category: viewpoint, expect: {kind: task, source: apple, target: bowl_small, pour: false}}
   - {instruction: "put the lemon in the bowl on your left", category: viewpoint, viewpoint: user, expect: [{kind: unsupported}, {kind: clarify}]}

@@ -53,6 +53,7 @@ class Token:
     typo: str | None = None  # the word as written, when it was read as a correction
     alternatives: list[str] = field(default_factory=list)  # other close readings of a typo
     chosen: str | None = None  # the category the parser took
+    form: str = ""  # the lexicon's words for it (the repaired spelling of a typo)
 
     @property
     def cats(self) -> list[str]:
@@ -366,6 +367,7 @@ class Lexer:
             else:
                 last = pieces[i + best - 1]
                 tok = Token(list(senses), _span(pieces, i, i + best), p.start, last.end)
+            tok.form = " ".join(words[i : i + best])
             typos = [pieces[k] for k in range(i, i + best) if words[k] != pieces[k].text]
             if typos:
                 tok.typo = " ".join(t.raw for t in typos)
@@ -431,11 +433,12 @@ class Lexer:
     def _prefer(self, toks: list[Token], k: int) -> None:
         """Order a token's senses by its neighbours where the grammar alone cannot tell."""
         t = toks[k]
-        if len(t.senses) < 2 and not t.has("GOAL", "SRC", "AT", "NUMBER"):
-            return
         prev = toks[k - 1] if k > 0 else None
         nxt = toks[k + 1] if k + 1 < len(toks) else None
         nominal_next = nxt is not None and nxt.has("NOUN", "COLOR", "SIZE", "FILL", "MATERIAL", "SIDE", "SUPERL", "ORD")
+        after_head = prev is not None and prev.has("NOUN", "IDENT", "PRON", "MATERIAL", "COLOR")
+        after_pre = prev is not None and prev.has("DET", "POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "SIDE",
+                                                  "SUPERL", "OTHER", "FILL")  # fmt: skip
         cats = t.cats
         if "GOAL" in cats or "SRC" in cats or "AT" in cats:
             # "on the left", "to your right", "from the right": a place, not a goal or a source, when a side word
@@ -450,7 +453,6 @@ class Lexer:
             if sides and (j >= len(toks) or not toks[j].has("NOUN", "COLOR", "MATERIAL", "SIZE", "FILL") or
                           toks[j].has("SIDE_NOUN")):  # fmt: skip
                 t.senses = [("FROM_SIDE" if "SRC" in cats else "LOC", t.text)] + t.senses
-            return
         if "NUMBER" in cats and len(cats) == 1:
             t.senses = [("NUM", t.value("NUMBER"))] + t.senses
             cats = t.cats
@@ -461,16 +463,23 @@ class Lexer:
             t.senses = [("QUANT_NP", t.value("QUANT"))] + t.senses
         if "NUM" in cats and not starts and (prev is None or not prev.has("NOUN")):
             t.senses = [("NUM_NP", t.value("NUM"))] + t.senses
-        if "NUMBER" in cats:
+        cats = t.cats
+        if len(cats) < 2:
             return
         if "COLOR" in cats and "NOUN" in cats:
             noun_here = any(c == "NOUN" and str(v).startswith(("label", "stem")) for c, v in t.senses)
-            if nominal_next or not noun_here:
-                _front(t, "COLOR")
-            else:
-                _front(t, "NOUN")
+            _front(t, "COLOR" if nominal_next or not noun_here else "NOUN")
         if "NUM" in cats and "NOUN" in cats:
             _front(t, "NUM" if nominal_next else "NOUN")
+        if "VERB" in cats and after_pre:  # "the empty cup", "the second empty cup"
+            t.senses.sort(key=lambda s: 1 if s[0] == "VERB" else 0)
+        if "REL" in cats:  # "the cup nearest the arm" / "the nearest cup"; "the cup near the bowl" / "the near cup"
+            if after_head:
+                _front(t, "REL")
+            elif after_pre:
+                t.senses.sort(key=lambda s: 1 if s[0] == "REL" else 0)
+            if "BY" in cats and not (nxt is not None and nxt.has("QTY", "NUMBER", "NUM")):
+                t.senses.sort(key=lambda s: 1 if s[0] == "BY" else 0)
         if "RELPRON" in cats:
             if nxt is not None and nxt.has("COP", "HAVE") and prev is not None and prev.has("NOUN", "IDENT", "PRON"):
                 _front(t, "RELPRON")

@@ -139,15 +139,13 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
     intent = cmd.intent
     if intent == "give":
         if len(groups) >= 2:
-            cmd.recipient, cmd.themes = groups[0][0], groups[1] + [m for g in groups[2:] for m in g]
-        elif groups:
-            cmd.themes = groups[0]
+            cmd.recipient = groups[0][0]
+            groups = [groups[1] + [m for g in groups[2:] for m in g]]
         if cmd.recipient is not None and cmd.recipient.pronoun in ("me", "you"):
             return "I cannot hand things to people; I can pour into a container or put something into one"
         if cmd.recipient is not None:
             cmd.goals.insert(0, ("to", cmd.recipient))
-        cmd.intent = "move"
-        return cmd
+        cmd.intent = intent = "move"
     if intent == "fill":
         if not groups and not cmd.goals:
             return "say which container to fill"

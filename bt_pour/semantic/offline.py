@@ -390,6 +390,11 @@ class Decider:
         if "target" in self.bound:
             return self.bound["target"][0]
         if not self.req.targets:
+            placed = [m for m in map(self.actual, self.req.sources) if m.sides or m.relations]
+            if self.req.intent in ("place", "move") and placed:  # "put the box next to the bowl"
+                where = placed[-1].text
+                return Unsupported(f"I can only put things into a container, and '{where}' names no container to "
+                                   "put it in")  # fmt: skip
             ok = [o for o in check_role(self.refs.objs, role).ok if o.id not in sources]
             what = ", ".join(sources)
             if not ok:

@@ -49,7 +49,8 @@ class Mention:
     end: int
     pronoun: str | None = None  # it | them | you | me
     ids: list[tuple[str | None, str]] = field(default_factory=list)  # (scene id or None if unknown, as written)
-    heads: list[tuple[str, str, str]] = field(default_factory=list)  # (kind, name, word as written)
+    heads: list[tuple[str, str, str]] = field(default_factory=list)  # (kind, name, word): the head is the last word
+    head_senses: list[tuple[str, str]] = field(default_factory=list)  # every (kind, name) the head word may have
     plural: bool = False
     colors: list[str] = field(default_factory=list)
     materials: list[tuple[str, str]] = field(default_factory=list)  # (material or "other"/"any", word)
@@ -243,7 +244,8 @@ class Builder:
                     m.ids.append((t.value("IDENT"), t.text))
                 else:
                     kind, _, name = str(t.value("NOUN")).partition(" ")
-                    m.heads.append((kind, name, t.text))
+                    m.heads.append((kind, name, t.form or t.text))
+                    m.head_senses = [tuple(str(v).partition(" ")[::2]) for c, v in t.senses if c == "NOUN"]
         if m.heads:
             kind, name, word = m.heads[-1]
             m.plural = _plural(word, name)
@@ -271,7 +273,7 @@ class Builder:
             state, degree = str(v).split()
             m.fills.append((state, degree))
         elif cat == "MATERIAL":
-            m.materials.append((str(v), t.text))
+            m.materials.append((str(v), t.form or t.text))
         elif cat == "SIDE":
             m.sides.append((str(v), None))
         elif cat == "SUPERL":

@@ -28,7 +28,7 @@ DIST_MARGIN = 0.03  # m: a nearest/farthest object must win by this much
 SIDE_MARGIN = 0.08  # m: "the one on the left" of two that both stand on the right must be this much further left
 LATERAL_GAP = 0.03  # m: neighbours in a row closer than this cannot be counted apart
 SIZE_MARGIN = 0.15  # relative: a bigger object must be this much bigger
-FILL_MARGIN = 0.10  # fraction of the container: fuller by this much
+FILL_MARGIN = 0.08  # fraction of the container: fuller by this much
 BETWEEN_WIDTH = 0.35  # an object is between two others if this close to the line joining them (x their distance)
 
 
@@ -214,9 +214,16 @@ class References:
             objs = [o for o in objs if o.id in owner.ids]
         if m.heads:
             kind, name, word = m.heads[-1]
-            objs, why = self.by_head(objs, kind, name, word, m)
-            if why:
+            senses = m.head_senses or [(kind, name)]
+            keep: dict[str, Obj] = {}
+            why = None
+            for k, n in senses:  # a word may be a class, a label and an id stem at once: any of them names it
+                got, why_k = self.by_head(objs, k, n, word, m)
+                keep.update((o.id, o) for o in got)
+                why = why or why_k
+            if not keep:
                 return Found([], why)
+            objs = [o for o in objs if o.id in keep]
             for kind, name, word in m.heads[:-1]:
                 keep = [o for o in objs if self.noun_modifier(o, kind, name, word)]
                 if not keep:
@@ -298,6 +305,8 @@ class References:
 
     def placed(self, m: Mention, objs: list[Obj]) -> Found:
         """Sides, the middle and ordinals: where an object stands in the row of those the phrase describes."""
+        if not (m.heads or m.ids) and (m.ordinal is not None or any(s == "middle" for s, _ in m.sides)):
+            objs = _row(objs)  # "the third from the right": of the row of like objects, not of everything
         for side, frame in _sides(m.sides):
             found = self.by_side(objs, side, self.frame(frame), m)
             if not found.objs or found.tied:
@@ -621,6 +630,17 @@ def _between(c: Obj, a: Obj, b: Obj) -> bool:
     return 0.1 < t < 0.9 and _off_line(c, a, b) <= max(0.06, BETWEEN_WIDTH * length)
 
 
+def _row(objs: list[Obj]) -> list[Obj]:
+    """The objects of the most common class, when one class clearly forms the row."""
+    counts: dict[str, int] = {}
+    for o in objs:
+        counts[o.cls] = counts.get(o.cls, 0) + 1
+    ranked = sorted(counts.items(), key=lambda kv: -kv[1])
+    if len(ranked) > 1 and ranked[0][1] >= 2 and ranked[0][1] > ranked[1][1]:
+        return [o for o in objs if o.cls == ranked[0][0]]
+    return objs
+
+
 def _unplaced(m: Mention) -> Mention:
     """The same description without its relations (the group "the others" are others of)."""
     return Mention(m.text, m.start, m.end, ids=m.ids, heads=m.heads, colors=m.colors, materials=m.materials,
@@ -669,13 +689,13 @@ def role_problem(o: Obj, role: str) -> str | None:
     if role in ("pour_source", "pick"):
         if role == "pour_source" and not o.container:
             return f"{o.id} ({o.label or o.cls}) is not a container, so there is nothing to pour from it"
+        if role == "pour_source" and o.empty:
+            return f"{o.id} is empty: there is nothing to pour from it"
         if o.width > GRASP_MAX_WIDTH and (o.movable or o.container):
             return too_wide(o)
         if not o.movable:
             what = "an obstacle" if o.cls == "obstacle" else f"a {o.cls}"
             return f"{o.id} is {what}, which I do not pick up"
-        if role == "pour_source" and o.empty:
-            return f"{o.id} is empty: there is nothing to pour from it"
         return None
     if role in ("pour_target", "place_target"):
         if not o.container:
