@@ -121,7 +121,8 @@ ADV: [too, also, "as well", again, carefully, "one after the other", "one after 
 
 DET: [the, a, an, some, our, his, her, their, its, this, that, these, those]
 POSSP: {me: [my], you: [your]}
-PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same"]
+PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same",
+  "it all", "all of it", "them all", "all of them", "the lot"]
 YOU: [you, yourself]
 ME: [me, myself, us]
 QUANT:

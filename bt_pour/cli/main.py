@@ -8,7 +8,7 @@ import logging
 import sys
 import traceback
 
-from bt_pour.cli import audit, calibrate, perceive, plan, report, resolve, run, serve
+from bt_pour.cli import audit, calibrate, eval_resolver, perceive, plan, report, resolve, run, serve
 
 log = logging.getLogger("bt_pour")
 # Top-level modules of the optional parts, and the extra that installs each.
@@ -39,6 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_parser(sub)
     perceive.add_parser(sub)
     calibrate.add_parser(sub)
+    eval_resolver.add_parser(sub)
     return parser
 
 

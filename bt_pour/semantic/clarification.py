@@ -60,7 +60,7 @@ class OfflineClarifier:
         return self._outcome(decision)
 
     def _next(self, decision: Clarify, reply: str) -> Any:
-        """The decision after one answer: the offline resolver binds the asked-about slot."""
+        """The decision after one answer: the resolver binds the asked-about slot (or continues its conversation)."""
         return self.resolver.answer(decision, reply, self.scene())
 
     def _outcome(self, decision: Any) -> TaskState | dict[str, Any]:
@@ -87,7 +87,8 @@ class OfflineClarifier:
 
 
 class ModelClarifier(OfflineClarifier):
-    """Clarification with a language model: the person's answers go back to the model with the instruction."""
+    """Clarification with a language model: each answer goes back into the model's one open conversation
+    (the resolver's `answer`), so the loop is the offline one; the instruction is kept for the record."""
 
     def __init__(
         self,
@@ -100,8 +101,3 @@ class ModelClarifier(OfflineClarifier):
     ) -> None:
         super().__init__(resolver, session, scene, pending, ask)
         self.instruction = instruction
-
-    def _next(self, decision: Clarify, reply: str) -> Any:
-        """Ask the model again with every question and answer so far."""
-        text = self.instruction + "".join(f" (asked: {q['question']} answered: {q['answer']})" for q in self.transcript)
-        return self.resolver.resolve(text, self.scene())

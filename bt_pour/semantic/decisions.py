@@ -24,6 +24,8 @@ class TaskDecision:
             out["source"] = t.source
         if t.tilt_deg is not None:
             out["tilt_deg"] = t.tilt_deg
+        if t.duration_s is not None:
+            out["duration_s"] = t.duration_s
         return out
 
 

@@ -283,6 +283,8 @@ class Lexer:
                     continue
                 if abs(len(cand) - len(word)) > 2 or (len(cand) < 3):
                     continue
+                if cand[0] != word[0] and cand[:2] != word[1::-1]:
+                    continue  # typos keep the first letter (or swap the first two); "round" is not "ground"
                 # Closeness first, then a meaning this scene has; anagrams and a shared first letter only order
                 # the readings that are equally close (each one is tried; see OfflineResolver).
                 rank = (
@@ -426,6 +428,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
+        out = _cautions(out)
         for k, t in enumerate(out):
             self._prefer(out, k)
         return _links(out)
@@ -494,6 +497,24 @@ class Lexer:
             _front(t, "BY")
 
 
+def _cautions(toks: list[Token]) -> list[Token]:
+    """ "don't spill (it)": a caution the robot always keeps; accounted for, and it asks for no action."""
+    out: list[Token] = []
+    i = 0
+    while i < len(toks):
+        t = toks[i]
+        if t.has("NEG") and i + 1 < len(toks) and toks[i + 1].senses and toks[i + 1].senses[0][0] == "NONTASK":
+            j = i + 2
+            if j < len(toks) and toks[j].has("PRON"):
+                j += 1
+            out.append(Token([("POLITE", "caution")], " ".join(x.text for x in toks[i:j]), t.start, toks[j - 1].end))
+            i = j
+            continue
+        out.append(t)
+        i += 1
+    return out
+
+
 def _front(t: Token, cat: str) -> None:
     """Put one category's senses first."""
     t.senses.sort(key=lambda s: 0 if s[0] == cat else 1)
@@ -528,7 +549,9 @@ def _links(toks: list[Token]) -> list[Token]:
             k = j
             while k < n and toks[k].has("POLITE", "WRAP", "ADV") and not toks[k].has("VERB") and k - j < 4:
                 k += 1
-            if k < n and toks[k].has("VERB", "NEG") and not toks[k].has("NOUN"):
+            verb_next = k < n and toks[k].has("VERB") and not toks[k].has("NOUN")
+            neg_verb = k + 1 < n and toks[k].has("NEG") and toks[k + 1].has("VERB", "WRAP")
+            if verb_next or neg_verb:
                 out.append(Token([("CSEP", "then")], " ".join(x.text for x in toks[i:j]), t.start, toks[j - 1].end))
                 i = j
                 continue

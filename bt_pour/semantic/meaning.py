@@ -49,7 +49,7 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
     """The request, or why the clauses do not make one task."""
     commands: list[Command] = []
     excludes: dict[str, list[Mention]] = {"source": [], "target": []}
-    for items in clauses:
+    for items in [part for c in clauses for part in _split_tilt(c)]:
         got = _command(items, excludes)
         if isinstance(got, str):
             return got
@@ -59,6 +59,17 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
         return "there is no task in the instruction: I can pour from one container into another, or put something into a container"
     antecedents = _antecedents(commands)
     return _join(commands, excludes, antecedents)
+
+
+def _split_tilt(items: list[Item]) -> list[list[Item]]:
+    """ "pour X into Y tilting to 90 degrees": the tilt is a clause of its own."""
+    from bt_pour.semantic.lexicon import vocabulary
+
+    intents = vocabulary().verb_intent
+    for i, it in enumerate(items):
+        if i > 0 and it.kind == "verb" and intents.get(str(it.value)) == "tilt":
+            return [items[:i], items[i:]]
+    return [items]
 
 
 def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command | Problem | None:
@@ -77,6 +88,8 @@ def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command |
     last_role = "source"
     seen_verb = False
     negated = False
+    seq = False  # the link since the last argument was a sequence word ("then") or "too"
+    last_kind = ""
     for it in items:
         k = it.kind
         if k == "verb":
@@ -90,8 +103,10 @@ def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command |
             continue
         if k == "link":
             linked = True
+            seq = seq or it.token is not None and it.token.has("SEQ")
             continue
         if k in ("polite", "adverb", "answer"):
+            seq = seq or k == "adverb"  # "and the juice too"
             continue
         if k == "particle":
             cmd.particles.append(str(it.value))
@@ -104,7 +119,14 @@ def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command |
         m = it.mention
         assert m is not None
         cmd.top.append(m)
-        if k == "bare":
+        if k == "bare" and _summary(m) and sum(len(g) for g in groups) >= 2:
+            continue  # "the coffee, then the milk, all into the mug": "all" sums up the list
+        if k == "bare" and linked and last_kind == "goal" and not seq and not _material_only(m) and not _goal_follows(
+            items, it
+        ):
+            cmd.goals.append(("and", m))  # "into the cup and the bowl": a second goal
+            last_role = "target"
+        elif k == "bare":
             if groups and linked:
                 groups[-1].append(m)
             else:
@@ -122,11 +144,32 @@ def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command |
         elif k == "exclude":
             excludes[last_role].append(m)
         linked = False
+        seq = False
+        last_kind = k
     if negated and (seen_verb or not cmd.top):
         return "you asked me not to do it, so there is nothing to do"
     if verb is None and not cmd.top:
         return None if not cmd.particles and not cmd.quantities else _stray(items)
     return _frame(cmd, pre, groups)
+
+
+def _material_only(m: Mention) -> bool:
+    """A mention of contents only ("the juice"), which can be poured but not poured into."""
+    return bool(m.materials) and not (m.heads or m.ids or m.pronoun)
+
+
+def _goal_follows(items: list[Item], it: Item) -> bool:
+    """Whether this phrase is another thing to pour, not another goal: a goal comes after it in its clause ("and
+    the juice into the cup"), or "too" / "also" / "as well" does ("and the cup too")."""
+    after = items[items.index(it) + 1 :]
+    if after and after[0].kind == "adverb" and str(after[0].value) in ("too", "also", "as well"):
+        return True
+    return any(x.kind == "goal" for x in after)
+
+
+def _summary(m: Mention) -> bool:
+    """A bare "all" / "both" that only sums up the phrases before it."""
+    return m.quant in ("all", "both") and not (m.heads or m.ids or m.materials or m.colors or m.relations or m.sides)
 
 
 def _stray(items: list[Item]) -> Problem:
@@ -188,6 +231,8 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
             for t in cmd.themes:
                 if t.materials and not (t.heads or t.ids or t.pronoun):
                     src.content.append(t)
+                elif t.quant == "all" and not t.described_beyond_quantity:
+                    continue  # "pour everything from the blue cup"
                 else:
                     return f"I could not follow '{t.text}' from '{src.text}': say what to pour, or where from, once"
         cmd.themes = list(cmd.sources)

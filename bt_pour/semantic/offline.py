@@ -162,16 +162,23 @@ class OfflineResolver:
             self._lexers = {key: lx}
         return lx
 
-    def _references(self, scene: PlanningScene, antecedents: dict[int, Mention]) -> tuple[References, list[Obj]]:
+    def _references(
+        self, scene: PlanningScene, antecedents: dict[int, Mention], bound: dict[int, list[str]] | None = None
+    ) -> tuple[References, list[Obj]]:
+        """References for one scene; a pronoun means what its antecedent means (the objects already chosen for it,
+        when its antecedent is a source the resolver has bound)."""
         objs = objects(scene)
         table = scene.description.table
         user_x = table.center[0] + table.size[0] / 2 + 0.3
         holder: dict[str, References] = {}
+        chosen = bound if bound is not None else {}
 
         def antecedent(m: Mention) -> Found | None:
             ref = antecedents.get(id(m))
             if ref is None:
                 return None
+            if id(ref) in chosen:
+                return Found([o for o in objs if o.id in chosen[id(ref)]])
             return holder["r"].resolve(ref)
 
         refs = References(objs, self.viewpoint, user_x, antecedent)
@@ -201,8 +208,9 @@ class OfflineResolver:
         request = interpret(clauses)
         if isinstance(request, str):
             return Unsupported(request)
-        refs, _ = self._references(scene, request.antecedents)
-        return Decider(refs, scene, request, instruction, bound).decide()
+        chosen: dict[int, list[str]] = {}
+        refs, _ = self._references(scene, request.antecedents, chosen)
+        return Decider(refs, scene, request, instruction, bound, chosen).decide()
 
     def _meaning_refusal(self, tokens: list[Token]) -> str | None:
         """Refusals by meaning, wherever the words stand: control of the arm, the rules, actions it does not do."""
@@ -261,10 +269,17 @@ class Decider:
     """A request against the scene: bind sources and target (or ask which, or say why not)."""
 
     def __init__(
-        self, refs: References, scene: PlanningScene, req: Request, instruction: str, bound: dict[str, list[str]]
+        self,
+        refs: References,
+        scene: PlanningScene,
+        req: Request,
+        instruction: str,
+        bound: dict[str, list[str]],
+        chosen: dict[int, list[str]] | None = None,
     ) -> None:
         self.refs, self.scene, self.req, self.instruction, self.bound = refs, scene, req, instruction, bound
         self.held = scene.held.object_id if scene.held else None
+        self.chosen = chosen if chosen is not None else {}  # id(source mention) -> the ids bound to it
 
     def context(self, **extra: Any) -> dict[str, Any]:
         """What answer() needs to carry on."""
@@ -273,6 +288,10 @@ class Decider:
     def decide(self) -> Decision:
         """Sources first, then the target."""
         req = self.req
+        if not req.targets and req.intent in ("place", "move"):
+            placed = [m for m in map(self.actual, req.sources) if m.sides or m.relations]
+            if placed:  # "put the box next to the bowl": a place that is not a container
+                return Unsupported(f"I can only put things into a container, not {_where(placed[-1])}")
         pour = self.pour_intent()
         if isinstance(pour, Unsupported):
             return pour
@@ -298,8 +317,13 @@ class Decider:
             )
         except ValidationError as exc:
             e = exc.errors()[0]
-            field = ".".join(str(p) for p in e["loc"])
-            return Unsupported(f"{field} {e.get('input')} is outside what the pour skill takes ({e['msg']})")
+            name = str(e["loc"][0]) if e["loc"] else ""
+            what = {"tilt_deg": ("a tilt of", "°"), "duration_s": ("holding the pour for", " s")}.get(name, (name, ""))
+            low, high = _bounds(name)
+            return Unsupported(
+                f"{what[0]} {e.get('input'):g}{what[1]} is outside what the pour skill takes "
+                f"({low:g}{what[1]} to {high:g}{what[1]})"
+            )
         return TaskDecision(task)
 
     # -- pour or place --------------------------------------------------------------------------------------------
@@ -342,6 +366,8 @@ class Decider:
             got = self.one_source(m, role, k, out)
             if not isinstance(got, list):
                 return got
+            self.chosen[id(m)] = got
+            self.chosen[id(self.actual(m))] = got
             out.extend(got)
         return out
 
@@ -390,35 +416,36 @@ class Decider:
         if "target" in self.bound:
             return self.bound["target"][0]
         if not self.req.targets:
-            placed = [m for m in map(self.actual, self.req.sources) if m.sides or m.relations]
-            if self.req.intent in ("place", "move") and placed:  # "put the box next to the bowl"
-                where = placed[-1].text
-                return Unsupported(f"I can only put things into a container, and '{where}' names no container to "
-                                   "put it in")  # fmt: skip
             ok = [o for o in check_role(self.refs.objs, role).ok if o.id not in sources]
             what = ", ".join(sources)
             if not ok:
                 return Unsupported(f"say where to {'pour' if pour else 'put'} {what}; there is no container for it")
             return self.ask("target", ok, "pour into" if pour else "put it in", sources=sources, pour=pour)
-        picked: dict[str, Obj] = {}
+        verb = "pour into" if pour else "put it in"
+        common: list[Obj] | None = None
+        named: list[str] = []
         for m in self.req.targets:
             m = self.actual(m)
-            if m.pronoun and id(m) not in self.req.antecedents and m.pronoun != "you" and m.pronoun != "me":
+            if m.pronoun and id(m) not in self.req.antecedents and m.pronoun not in ("you", "me"):
                 ok = [o for o in check_role(self.refs.objs, role).ok if o.id not in sources]
-                return self.ask("target", ok, "pour into" if pour else "put it in", sources=sources, pour=pour)
+                return self.ask("target", ok, verb, sources=sources, pour=pour)
             found = self.pick(m, role, exclude=set(sources), excludes=self.req.excludes.get("target", []))
             if isinstance(found, Unsupported):
                 return found
             if m.plural or m.quant in ("all", "both", "each") or (m.number or 0) > 1:
                 return Unsupported(f"one target per task: I cannot pour into {m.text} at once; ask for one at a time")
-            if len(found.objs) > 1:
-                return self.ask("target", found.objs, "pour into" if pour else "put it in", sources=sources, pour=pour)
-            picked[found.objs[0].id] = found.objs[0]
-        if len(picked) > 1:
-            return Unsupported(
-                f"one target per task, and the instruction names {len(picked)} ({', '.join(picked)}); ask for one at a time"
-            )
-        return next(iter(picked))
+            named.append(m.text)
+            ids = {o.id for o in found.objs}
+            common = found.objs if common is None else [o for o in common if o.id in ids]
+            if not common:  # two targets that cannot be one object ("into the cup and the bottle into the bowl")
+                return Unsupported(
+                    f"one target per task, and the instruction names {len(named)} ({'; '.join(named)}); "
+                    "ask for one at a time"
+                )
+        assert common is not None
+        if len(common) > 1:
+            return self.ask("target", common, verb, sources=sources, pour=pour)
+        return common[0].id
 
     # -- shared ---------------------------------------------------------------------------------------------------
     def pick(self, m: Mention, role: str, exclude: set[str], excludes: list[Mention]) -> Found | Unsupported:
@@ -437,7 +464,8 @@ class Decider:
                 return Unsupported(reasons[0] if len(set(reasons)) == 1 else "; ".join(dict.fromkeys(reasons)))
             same = [o.id for o in found.objs if o.id in exclude]
             if same:
-                return Unsupported(f"{m.text.strip()} is {same[0]}, which the instruction already uses as the source")
+                what = same[0] if m.text.strip() == same[0] else f"{m.text.strip()} ({same[0]})"
+                return Unsupported(f"{what} is what I would pour from, so it cannot also be where it goes")
             return Unsupported(f"no {m.text.strip()} is left once the excluded ones are set aside")
         if role in ("pour_source", "pick") and (m.plural or m.quant in ("all", "each")):
             problems = [checked.refused[o.id] for o in found.objs if o.id in checked.refused
@@ -471,6 +499,27 @@ class Decider:
     def noun(self, m: Mention) -> str:
         """The plural head noun of a phrase, for a reason."""
         return m.heads[-1][2] if m.heads else "containers"
+
+
+def _bounds(name: str) -> tuple[float, float]:
+    """A TaskState parameter's bounds, from its schema (the pour manifest's limits)."""
+    spec = TaskState.model_json_schema()["properties"].get(name, {})
+    for option in spec.get("anyOf", [spec]):
+        lo = option.get("minimum", option.get("exclusiveMinimum"))
+        hi = option.get("maximum", option.get("exclusiveMaximum"))
+        if lo is not None or hi is not None:
+            return float(lo or 0), float(hi or 0)
+    return 0.0, 0.0
+
+
+def _where(m: Mention) -> str:
+    """The place words of a mention ("next to the bowl", "on the right")."""
+    if m.relations:
+        rel = m.relations[-1]
+        return f"{rel.text} {' and '.join(lm.text for lm in rel.landmarks)}"
+    side, frame = m.sides[-1]
+    whose = {"robot": "your ", "user": "my "}.get(frame or "", "the ")
+    return f"on {whose}{side}" if side in ("left", "right") else f"at {whose}{side}"
 
 
 def _key(d: Decision) -> tuple:

@@ -70,6 +70,11 @@ class Mention:
     shade: bool = False
 
     @property
+    def described_beyond_quantity(self) -> bool:
+        """Whether it says anything but "all" / "both"."""
+        return bool(self.ids or self.heads or self.colors or self.materials or self.sides or self.relations)
+
+    @property
     def described(self) -> bool:
         """Whether it says anything beyond a pronoun."""
         return bool(
@@ -172,7 +177,7 @@ class Builder:
             return Mention(t.text, t.start, t.end, pronoun=node.data)
         if node.data == "pronoun":
             t = self.tok(kids[0])
-            m = Mention(t.text, t.start, t.end, pronoun=t.text.lower())
+            m = Mention(t.text, t.start, t.end, pronoun=_pronoun(t))
             posts = kids[1:]
         else:
             m = self.main(kids[0])
@@ -192,7 +197,7 @@ class Builder:
         """What a container holds, as a mention ("with water", "of beans")."""
         if node.data == "pronoun":
             t = self.tok(node.children[0])
-            return Mention(t.text, t.start, t.end, pronoun=t.text.lower())
+            return Mention(t.text, t.start, t.end, pronoun=_pronoun(t))
         return self.main(node.children[0] if node.data == "content" else node)
 
     def main(self, node: Tree) -> Mention:
@@ -344,12 +349,23 @@ class Builder:
         """What a relation is relative to."""
         if node.data in ("pronoun", "you", "me"):
             t = self.tok(node.children[0])
-            return Mention(t.text, t.start, t.end, pronoun=node.data if node.data != "pronoun" else t.text.lower())
+            return Mention(t.text, t.start, t.end, pronoun=node.data if node.data != "pronoun" else _pronoun(t))
         m = self.main(node.children[0])
         for loc in node.children[1:]:
             self.post(m, loc)
         self.span(m, node)
         return m
+
+
+PRONOUNS = {"it all": "it", "all of it": "it", "the lot": "it", "the same": "it", "this one": "this",
+            "that one": "that", "them all": "them", "all of them": "them", "these ones": "these",
+            "those ones": "those", "they": "them"}  # fmt: skip
+
+
+def _pronoun(t: Token) -> str:
+    """A pronoun's plain form ("it all" is "it")."""
+    word = str(t.value("PRON")) if t.has("PRON") else t.text.lower()
+    return PRONOUNS.get(word, word)
 
 
 def _plural(word: str, name: str) -> bool:

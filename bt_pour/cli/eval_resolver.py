@@ -1,0 +1,81 @@
+"""`bt-pour eval-resolver [--corpus DIR] [--resolver offline|claude] [--json]`: score a resolver on a corpus.
+
+Prints per-category accuracy, how many times it would have acted where it should not (false acts) and every
+failure with what it answered and what was expected. Exit 0 when every case passed, 1 when some failed, 2 when
+the corpus cannot be read.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from typing import Any
+
+from bt_pour.cli.output import print_json
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser("eval-resolver", help="score a resolver on an instruction corpus (per-category accuracy)")
+    p.add_argument("--corpus", default=None, help="corpus folder (default: the shipped agent/corpus)")
+    p.add_argument("--resolver", choices=["offline", "claude"], default="offline")
+    p.add_argument("--model", default=None, help="Claude model id (default: Claude Sonnet 4)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=run)
+
+
+def _resolver(args: argparse.Namespace, viewpoint: str) -> Any:
+    if args.resolver == "claude":
+        from bt_pour.semantic.claude import DEFAULT_MODEL, ClaudeResolver
+
+        return ClaudeResolver(model=args.model or DEFAULT_MODEL, viewpoint=viewpoint)  # type: ignore[arg-type]
+    from bt_pour.semantic.offline import OfflineResolver
+
+    return OfflineResolver(viewpoint=viewpoint)  # type: ignore[arg-type]
+
+
+def run(args: argparse.Namespace) -> int:
+    """Score and print."""
+    from bt_pour.semantic.corpus import CorpusError, default_corpus, load_corpus, run_corpus
+    from bt_pour.scene.description import SceneError
+
+    folder = args.corpus or default_corpus()
+    if args.resolver == "claude" and not os.environ.get("ANTHROPIC_API_KEY"):
+        print_json({"ok": False, "failure": {"code": "PreconditionFailed", "stage": "eval-resolver",
+                                             "message": "--resolver claude needs ANTHROPIC_API_KEY"}})  # fmt: skip
+        return 2
+    try:
+        cases = load_corpus(folder)
+    except (CorpusError, OSError) as exc:
+        print_json({"ok": False, "failure": {"code": "SchemaInvalid", "stage": "eval-resolver", "message": str(exc)}})
+        return 2
+    resolvers: dict[str, Any] = {}
+
+    def resolve(case: Any, scene: Any) -> dict[str, Any]:
+        r = resolvers.setdefault(case.viewpoint, _resolver(args, case.viewpoint))
+        return r.resolve(case.instruction, scene).as_dict()
+
+    try:
+        report = run_corpus(folder, resolve, cases)
+    except SceneError as exc:
+        print_json({"ok": False, "failure": {"code": "SchemaInvalid", "stage": "eval-resolver", "message": str(exc)}})
+        return 2
+    doc = {"corpus": str(folder), "resolver": args.resolver, **report.as_dict()}
+    if args.json:
+        print_json(doc)
+    else:
+        _print(doc)
+    return 0 if doc["passed"] == doc["cases"] else 1
+
+
+def _print(doc: dict[str, Any]) -> None:
+    width = max(len(c) for c in doc["categories"])
+    print(f"{doc['resolver']} resolver on {doc['corpus']}: {doc['passed']}/{doc['cases']} "
+          f"({100 * doc['accuracy']:.1f} %), false acts {doc['false_acts']}")  # fmt: skip
+    for cat, v in doc["categories"].items():
+        print(f"  {cat:<{width}}  {v['passed']:>4}/{v['total']:<4} {100 * v['passed'] / v['total']:6.1f} %")
+    for f in doc["failures"]:
+        got = {k: v for k, v in f["got"].items() if k != "kind"}
+        view = " (user's view)" if f["viewpoint"] == "user" else ""
+        print(f"\nFAIL [{f['category']}] {f['scene']}{view}: {f['instruction']!r}\n  got {f['got'].get('kind')}: "
+              f"{got}\n  {f['why']}")  # fmt: skip
