@@ -184,6 +184,12 @@ def vocabulary() -> Vocabulary:
     return Vocabulary(load_vocabulary())
 
 
+def color_name(word: str) -> str:
+    """A colour word's canonical name ("grey" -> "gray", "transparent" -> "clear"); unknown colours stay as written."""
+    w = word.lower()
+    return next((str(v) for c, v in vocabulary().phrases.get((w,), []) if c == "COLOR" and v != "shade"), w)
+
+
 @dataclass
 class SceneWords:
     """What the scene adds to the lexicon: its ids, the stems of its ids, its labels, colours and descriptions."""
@@ -216,7 +222,7 @@ def scene_words(facts: list[dict[str, Any]], voc: Vocabulary) -> SceneWords:
             present.update(w for w in f["material"].split("_"))
         if f.get("color"):
             col = f["color"].lower()
-            colors.add(col)
+            colors.add(color_name(col))
             present.add(col)
             if (col,) not in voc.phrases:
                 add((col,), ("COLOR", col))
@@ -250,6 +256,8 @@ class Lexer:
         self.scene = scene
         self._fuzzy_cache: dict[str, list[str]] = {}
         self._choices = sorted(set(self.voc.words) | set(scene.words))
+        self._scene_words = {w for k in scene.phrases for w in k}
+        self._prefixes = self.voc.prefixes | {k[:i] for k in scene.phrases for i in range(1, len(k))}
 
     # -- looking words up -----------------------------------------------------------------------------------------
     def senses(self, key: tuple[str, ...]) -> list[Sense]:
@@ -259,11 +267,8 @@ class Lexer:
     def known(self, word: str) -> bool:
         """Whether a single word is in the lexicon (alone or as the start of a phrase) or is an id."""
         key = (word,)
-        return (
-            word in self.voc.all_words
-            or key in self.scene.phrases
-            or word in self.scene.ids
-            or any(word in k for k in self.scene.phrases)
+        return word in self.voc.all_words or key in self.scene.phrases or word in self.scene.ids or (
+            word in self._scene_words
         )
 
     def corrections(self, word: str) -> list[str]:
@@ -361,7 +366,7 @@ class Lexer:
                 got = self.senses(key)
                 if got:
                     best, senses = j - i + 1, got
-                if key not in self.voc.prefixes and not any(k[: len(key)] == key for k in self.scene.phrases):
+                if key not in self._prefixes:
                     break
             if best == 0:
                 tok = self._single(p, words[i])

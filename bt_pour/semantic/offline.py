@@ -133,7 +133,7 @@ class OfflineResolver:
             return sensible[0].decision
         options = []
         for r in results:
-            words = [t.text for t in r.tokens if t.typo]
+            words = [t.form for t in r.tokens if t.typo and t.alternatives]
             options.append(" ".join(words))
         typo = next((t.typo for t in results[0].tokens if t.typo and t.alternatives), "")
         words = sorted({o for o in options if o})
@@ -144,7 +144,7 @@ class OfflineResolver:
     def _pick_reading(self, clarify: Clarify, answer: str, scene: PlanningScene) -> Decision:
         reply = answer.lower()
         for r in clarify.context["readings"]:
-            words = [t.text.lower() for t in r.tokens if t.typo]
+            words = [t.form.lower() for t in r.tokens if t.typo and t.alternatives]
             if words and all(w in reply for w in words):
                 return r.decision
         return Clarify(clarify.question, clarify.candidates, "word", None, clarify.context)

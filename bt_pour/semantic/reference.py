@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from bt_pour.scene.description import GRASP_MAX_WIDTH, MOVABLE_CLASSES
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import SIDE_BAND
+from bt_pour.semantic.lexicon import color_name
 from bt_pour.semantic.parse import Mention, Relation
 
 NEXT_TO_GAP = 0.20  # m: the widest gap between two objects that still counts as "next to"
@@ -86,7 +87,7 @@ def objects(scene: PlanningScene) -> list[Obj]:
                 s.id,
                 s.object_class,
                 s.label.lower() if s.label else None,
-                s.color.lower() if s.color else None,
+                color_name(s.color) if s.color else None,
                 None if s.is_empty else s.material,
                 float(s.fill),
                 s.is_empty,
