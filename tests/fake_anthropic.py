@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import threading
 import time
+from collections.abc import Callable
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
 
@@ -38,10 +39,12 @@ def text_reply(text: str, stop: str = "end_turn") -> dict[str, Any]:
 
 
 class FakeMessagesAPI:
-    """Serves scripted replies in order: a dict (200 JSON), ("status", code) or ("delay", seconds, reply)."""
+    """Serves scripted replies in order: a dict (200 JSON), ("status", code) or ("delay", seconds, reply); or, with
+    `route`, the reply route(request body) chooses (replaying recorded answers by instruction)."""
 
-    def __init__(self, script: list[Any]) -> None:
-        self.script = list(script)
+    def __init__(self, script: list[Any] | None = None, route: Callable[[dict[str, Any]], Any] | None = None) -> None:
+        self.script = list(script or [])
+        self.route = route
         self.requests: list[dict[str, Any]] = []
         outer = self
 
@@ -53,7 +56,10 @@ class FakeMessagesAPI:
                 body = json.loads(self.rfile.read(int(self.headers.get("content-length", 0))) or b"{}")
                 headers = {k.lower(): v for k, v in self.headers.items()}
                 outer.requests.append({"path": self.path, "body": body, "headers": headers})
-                item = outer.script.pop(0) if outer.script else ("status", 500)
+                if outer.route is not None:
+                    item = outer.route(body)
+                else:
+                    item = outer.script.pop(0) if outer.script else ("status", 500)
                 if isinstance(item, tuple) and item[0] == "delay":
                     time.sleep(item[1])
                     item = item[2]

@@ -158,3 +158,86 @@ def test_the_models_read_only_tools_go_through_a_read_only_session():
     assert isinstance(d, TaskDecision)
     assert [c[0] for c in session.calls] == ["get_scene"] and rt.planner_entries == 0
     assert session.call("pick", {"object": "cup_A"})["ok"] is False
+
+
+def test_a_question_keeps_one_conversation_and_the_answer_is_its_tool_result():
+    script = [
+        tool_use("ask_user", {"question": "Which cup?", "candidates": ["cup_B", "cup_C"]}, uid="ask_1"),
+        tool_use("bind_task", {"source": "cup_A", "target": "cup_C", "pour": True}, uid="bind_1"),
+    ]
+    with FakeMessagesAPI(script) as api:
+        r = resolver(api)
+        q = r.resolve("pour the blue cup into the white cup", load("t4"))
+        assert isinstance(q, Clarify) and q.candidates == ["cup_B", "cup_C"]
+        d = r.answer(q, "the one in front", load("t4"))
+        first, second = (req["body"]["messages"] for req in api.requests)
+    assert isinstance(d, TaskDecision) and d.task.target == "cup_C"
+    # The same conversation, two turns longer: the model's question, then the answer as that call's result.
+    assert second[0] == first[0] and len(first) == 1 and len(second) == 3
+    assert second[0]["content"].count("pour the blue cup into the white cup") == 1
+    assert second[1]["role"] == "assistant" and second[1]["content"][0]["id"] == "ask_1"
+    result = second[2]["content"][0]
+    assert result["type"] == "tool_result" and result["tool_use_id"] == "ask_1"
+    assert result["content"] == "The person answered: the one in front"
+
+
+def test_the_model_clarifier_answers_through_the_open_conversation():
+    from bt_pour.protocol.runtime import ToolRuntime
+    from bt_pour.semantic.clarification import ModelClarifier, ReadOnlySession
+
+    rt = ToolRuntime(load("t4"))
+    script = [
+        tool_use("ask_user", {"question": "Which cup?", "candidates": ["cup_B", "cup_C"]}, uid="a1"),
+        tool_use("ask_user", {"question": "Front or back?", "candidates": ["cup_B", "cup_C"]}, uid="a2"),
+        tool_use("bind_task", {"source": "cup_A", "target": "cup_B", "pour": True}, uid="b1"),
+    ]
+    answers = ["a white one", "the back one"]
+    with FakeMessagesAPI(script) as api:
+        r = resolver(api)
+        q = r.resolve("pour the blue cup into the white cup", load("t4"))
+        c = ModelClarifier(r, ReadOnlySession(rt), lambda: rt.scene, q, lambda *_: answers.pop(0), "unused")
+        out = c.run(max_questions=3)
+        last = api.requests[-1]["body"]["messages"]
+    assert out.target == "cup_B" and [t["answer"] for t in c.transcript] == ["a white one", "the back one"]
+    assert len(last) == 5 and [m["role"] for m in last] == ["user", "assistant", "user", "assistant", "user"]
+    assert rt.planner_entries == 0
+
+
+def test_the_corpus_against_the_fake_with_recorded_answers():
+    """Every agent/corpus case through the real SDK, the Claude resolver's validation and the corpus scorer,
+    replaying tests/data/claude_corpus.json (its `source` says whether a model or the corpus wrote it; with
+    scripted answers this checks the plumbing on every case, not a model's judgement)."""
+    import json
+
+    from bt_pour.semantic.corpus import load_corpus, run_corpus
+    from tests.conftest import ROOT
+    from tests.record_claude_corpus import key
+
+    rec = json.loads((ROOT / "tests" / "data" / "claude_corpus.json").read_text())
+    seen_labels: list[bool] = []
+
+    def route(body: dict) -> dict:
+        first = body["messages"][0]["content"]
+        facts = json.loads(first.split("\n", 1)[1].split("\n\nInstruction", 1)[0])
+        instruction = first.split("<<<", 1)[1].rsplit(">>>", 1)[0]
+        seen_labels.append(all("label" in o for o in facts["objects"]))
+        calls = rec["cases"][key(facts["scene"], facts["viewpoint"], instruction)]
+        turn = sum(1 for m in body["messages"] if m["role"] == "assistant")
+        call = calls[min(turn, len(calls) - 1)]
+        return tool_use(call["name"], call["input"], uid=f"toolu_{turn}")
+
+    cases = load_corpus(ROOT / "agent" / "corpus")
+    with FakeMessagesAPI(route=route) as api:
+        client = anthropic.Anthropic(api_key="test-key", base_url=api.url, max_retries=0)
+        by_view = {vp: ClaudeResolver(client, viewpoint=vp) for vp in ("robot", "user")}
+        report = run_corpus(
+            ROOT / "agent" / "corpus", lambda c, s: by_view[c.viewpoint].resolve(c.instruction, s).as_dict(), cases
+        )
+        turns = len(api.requests)
+    assert turns > len(cases)  # read-only look-ups and sent-back bindings took extra turns
+    assert all(seen_labels)
+    failures = [(o.case.instruction, o.got, o.why) for o in report.outcomes if not o.ok]
+    if rec["source"].startswith("scripted"):
+        assert failures == []
+    else:  # a real recording: report how the model did, never act wrongly
+        assert report.as_dict()["false_acts"] == 0, failures

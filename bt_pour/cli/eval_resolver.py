@@ -36,13 +36,21 @@ def _resolver(args: argparse.Namespace, viewpoint: str) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Score and print."""
-    from bt_pour.semantic.corpus import CorpusError, default_corpus, load_corpus, run_corpus
     from bt_pour.scene.description import SceneError
+    from bt_pour.semantic.corpus import CorpusError, default_corpus, load_corpus, run_corpus
 
     folder = args.corpus or default_corpus()
     if args.resolver == "claude" and not os.environ.get("ANTHROPIC_API_KEY"):
-        print_json({"ok": False, "failure": {"code": "PreconditionFailed", "stage": "eval-resolver",
-                                             "message": "--resolver claude needs ANTHROPIC_API_KEY"}})  # fmt: skip
+        print_json(
+            {
+                "ok": False,
+                "failure": {
+                    "code": "PreconditionFailed",
+                    "stage": "eval-resolver",
+                    "message": "--resolver claude needs ANTHROPIC_API_KEY",
+                },
+            }
+        )
         return 2
     try:
         cases = load_corpus(folder)
@@ -70,12 +78,16 @@ def run(args: argparse.Namespace) -> int:
 
 def _print(doc: dict[str, Any]) -> None:
     width = max(len(c) for c in doc["categories"])
-    print(f"{doc['resolver']} resolver on {doc['corpus']}: {doc['passed']}/{doc['cases']} "
-          f"({100 * doc['accuracy']:.1f} %), false acts {doc['false_acts']}")  # fmt: skip
+    print(
+        f"{doc['resolver']} resolver on {doc['corpus']}: {doc['passed']}/{doc['cases']} "
+        f"({100 * doc['accuracy']:.1f} %), false acts {doc['false_acts']}"
+    )
     for cat, v in doc["categories"].items():
         print(f"  {cat:<{width}}  {v['passed']:>4}/{v['total']:<4} {100 * v['passed'] / v['total']:6.1f} %")
     for f in doc["failures"]:
         got = {k: v for k, v in f["got"].items() if k != "kind"}
         view = " (user's view)" if f["viewpoint"] == "user" else ""
-        print(f"\nFAIL [{f['category']}] {f['scene']}{view}: {f['instruction']!r}\n  got {f['got'].get('kind')}: "
-              f"{got}\n  {f['why']}")  # fmt: skip
+        print(
+            f"\nFAIL [{f['category']}] {f['scene']}{view}: {f['instruction']!r}\n  got {f['got'].get('kind')}: "
+            f"{got}\n  {f['why']}"
+        )

@@ -76,8 +76,14 @@ def load_corpus(folder: Path | str) -> list[Case]:
                 if not isinstance(e, dict) or e.get("kind") not in ("task", "clarify", "unsupported"):
                     raise CorpusError(f"{where}.expect: each decision needs kind task, clarify or unsupported")
             cases.append(
-                Case(f.name, str(c.get("scene", doc["scene"])), c["instruction"], str(c.get("category", "plain")),
-                     expect, str(c.get("viewpoint", "robot")))  # fmt: skip
+                Case(
+                    f.name,
+                    str(c.get("scene", doc["scene"])),
+                    c["instruction"],
+                    str(c.get("category", "plain")),
+                    expect,
+                    str(c.get("viewpoint", "robot")),
+                )
             )
     return cases
 
@@ -156,8 +162,15 @@ class Report:
             "false_acts": sum(o.false_act for o in self.outcomes),
             "categories": {c: {"passed": p, "total": t} for c, (p, t) in self.by_category().items()},
             "failures": [
-                {"file": o.case.file, "scene": o.case.scene, "instruction": o.case.instruction,
-                 "category": o.case.category, "viewpoint": o.case.viewpoint, "got": o.got, "why": o.why}  # fmt: skip
+                {
+                    "file": o.case.file,
+                    "scene": o.case.scene,
+                    "instruction": o.case.instruction,
+                    "category": o.case.category,
+                    "viewpoint": o.case.viewpoint,
+                    "got": o.got,
+                    "why": o.why,
+                }
                 for o in self.outcomes
                 if not o.ok
             ],

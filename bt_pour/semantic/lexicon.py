@@ -22,10 +22,23 @@ from bt_pour.resources import data_file
 Sense = tuple[str, Any]  # (grammar category, value)
 
 PUNCT: dict[str, str] = {
-    ",": "COMMA", ".": "PERIOD", ";": "SEMI", ":": "COLON", "?": "QMARK", "!": "EXCL", "|": "SEMI",
-    "-": "DASH", "--": "DASH", "—": "DASH", "–": "DASH", "...": "PERIOD", "->": "GOAL", "→": "GOAL",
-    "&": "CONJ", "+": "CONJ",
-}  # fmt: skip
+    ",": "COMMA",
+    ".": "PERIOD",
+    ";": "SEMI",
+    ":": "COLON",
+    "?": "QMARK",
+    "!": "EXCL",
+    "|": "SEMI",
+    "-": "DASH",
+    "--": "DASH",
+    "—": "DASH",
+    "–": "DASH",
+    "...": "PERIOD",
+    "->": "GOAL",
+    "→": "GOAL",
+    "&": "CONJ",
+    "+": "CONJ",
+}
 QUOTES = frozenset("\"'`“”‘’")
 MAX_PHRASE = 6  # longest phrase in the lexicon, in tokens
 MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
@@ -151,19 +164,68 @@ class Vocabulary:
         for kind, words in doc["UNIT"].items():
             for w in words:
                 self._add(w, "UNIT", kind)
-        for cat in ("NONTASK", "AMOUNT", "WH", "NEG", "POLITE", "WRAP", "SEQ", "CONJ", "ADV", "DET", "PRON",
-                    "YOU", "ME", "SIDE_NOUN", "OTHER", "BETWEEN", "EXCEPT", "GOAL", "SRC", "WITH", "WITHOUT", "OF",
-                    "RELPRON", "COP", "HAVE", "PARTICLE", "AT", "FOR", "BY"):  # fmt: skip
+        for cat in (
+            "NONTASK",
+            "AMOUNT",
+            "WH",
+            "NEG",
+            "POLITE",
+            "WRAP",
+            "SEQ",
+            "CONJ",
+            "ADV",
+            "DET",
+            "PRON",
+            "YOU",
+            "ME",
+            "SIDE_NOUN",
+            "OTHER",
+            "BETWEEN",
+            "EXCEPT",
+            "GOAL",
+            "SRC",
+            "WITH",
+            "WITHOUT",
+            "OF",
+            "RELPRON",
+            "COP",
+            "HAVE",
+            "PARTICLE",
+            "AT",
+            "FOR",
+            "BY",
+        ):
             for w in doc[cat]:
                 self._add(w, cat, _phrase_key(w)[0] if cat in ("NONTASK", "WH") else str(w))
-        for cat in ("POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "FILL", "SIDE", "SUPERL", "REL", "NOUN",
-                    "MATERIAL"):  # fmt: skip
+        for cat in (
+            "POSSP",
+            "QUANT",
+            "NUM",
+            "ORD",
+            "COLOR",
+            "SIZE",
+            "FILL",
+            "SIDE",
+            "SUPERL",
+            "REL",
+            "NOUN",
+            "MATERIAL",
+        ):
             for value, words in doc[cat].items():
                 for w in words:
                     self._add(w, cat, value)
-        for w, v in (("yes", "yes"), ("yeah", "yes"), ("yep", "yes"), ("sure", "yes"), ("correct", "yes"),
-                     ("nope", "no"), ("neither", "no"), ("none", "no"), ("neither of them", "no"),
-                     ("none of them", "no")):  # fmt: skip
+        for w, v in (
+            ("yes", "yes"),
+            ("yeah", "yes"),
+            ("yep", "yes"),
+            ("sure", "yes"),
+            ("correct", "yes"),
+            ("nope", "no"),
+            ("neither", "no"),
+            ("none", "no"),
+            ("neither of them", "no"),
+            ("none of them", "no"),
+        ):
             self._add(w, "ANSWER", v)
         self._add("'s", "POSS", "'s")
         self.words = sorted({k[0] for k in self.phrases if len(k) == 1 and k[0].isalpha() and len(k[0]) >= 3})
@@ -267,8 +329,11 @@ class Lexer:
     def known(self, word: str) -> bool:
         """Whether a single word is in the lexicon (alone or as the start of a phrase) or is an id."""
         key = (word,)
-        return word in self.voc.all_words or key in self.scene.phrases or word in self.scene.ids or (
-            word in self._scene_words
+        return (
+            word in self.voc.all_words
+            or key in self.scene.phrases
+            or word in self.scene.ids
+            or (word in self._scene_words)
         )
 
     def corrections(self, word: str) -> list[str]:
@@ -278,9 +343,7 @@ class Lexer:
         out: list[str] = []
         if word.isalpha() and len(word) >= 3:
             limit = 1 if len(word) <= 5 else 2
-            found = process.extract(
-                word, self._choices, scorer=DamerauLevenshtein.distance, score_cutoff=2, limit=None
-            )
+            found = process.extract(word, self._choices, scorer=DamerauLevenshtein.distance, score_cutoff=2, limit=None)
             scored = []
             for cand, dist, _ in found:
                 anagram = sorted(cand) == sorted(word)
@@ -434,7 +497,7 @@ class Lexer:
             out.append(t)
             i += 1
         out = _cautions(out)
-        for k, t in enumerate(out):
+        for k in range(len(out)):
             self._prefer(out, k)
         return _links(out)
 
@@ -445,8 +508,9 @@ class Lexer:
         nxt = toks[k + 1] if k + 1 < len(toks) else None
         nominal_next = nxt is not None and nxt.has("NOUN", "COLOR", "SIZE", "FILL", "MATERIAL", "SIDE", "SUPERL", "ORD")
         after_head = prev is not None and prev.has("NOUN", "IDENT", "PRON", "MATERIAL", "COLOR")
-        after_pre = prev is not None and prev.has("DET", "POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "SIDE",
-                                                  "SUPERL", "OTHER", "FILL")  # fmt: skip
+        after_pre = prev is not None and prev.has(
+            "DET", "POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "SIDE", "SUPERL", "OTHER", "FILL"
+        )
         cats = t.cats
         if "GOAL" in cats or "SRC" in cats or "AT" in cats:
             # "on the left", "to your right", "from the right": a place, not a goal or a source, when a side word
@@ -458,15 +522,33 @@ class Lexer:
             while j < len(toks) and toks[j].has("SIDE") and sides < 3:
                 j += 1
                 sides += 1
-            if sides and (j >= len(toks) or not toks[j].has("NOUN", "COLOR", "MATERIAL", "SIZE", "FILL") or
-                          toks[j].has("SIDE_NOUN")):  # fmt: skip
+            if sides and (
+                j >= len(toks)
+                or not toks[j].has("NOUN", "COLOR", "MATERIAL", "SIZE", "FILL")
+                or toks[j].has("SIDE_NOUN")
+            ):
                 t.senses = [("FROM_SIDE" if "SRC" in cats else "LOC", t.text)] + t.senses
         if "NUMBER" in cats and len(cats) == 1:
             t.senses = [("NUM", t.value("NUMBER"))] + t.senses
             cats = t.cats
         # "both", "all three", "the two": a quantity with no noun after it is a whole noun phrase.
-        starts = nxt is not None and nxt.has("NOUN", "COLOR", "SIZE", "FILL", "MATERIAL", "SIDE", "SUPERL", "ORD",
-                                             "OTHER", "NUM", "NUMBER", "QUANT", "DET", "IDENT", "POSSP")  # fmt: skip
+        starts = nxt is not None and nxt.has(
+            "NOUN",
+            "COLOR",
+            "SIZE",
+            "FILL",
+            "MATERIAL",
+            "SIDE",
+            "SUPERL",
+            "ORD",
+            "OTHER",
+            "NUM",
+            "NUMBER",
+            "QUANT",
+            "DET",
+            "IDENT",
+            "POSSP",
+        )
         if "QUANT" in cats and not starts:
             t.senses = [("QUANT_NP", t.value("QUANT"))] + t.senses
         if "NUM" in cats and not starts and (prev is None or not prev.has("NOUN")):

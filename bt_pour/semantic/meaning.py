@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from bt_pour.semantic.parse import Item, Mention
 
 Problem = str  # why the instruction is not a task I can take (an unsupported reason)
+NO_TASK = "there is no task in the instruction: I can pour from one container into another, or put something into one"
 
 
 @dataclass
@@ -56,7 +57,7 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
         if got is not None:
             commands.append(got)
     if not commands:
-        return "there is no task in the instruction: I can pour from one container into another, or put something into a container"
+        return NO_TASK
     antecedents = _antecedents(commands)
     return _join(commands, excludes, antecedents)
 
@@ -121,8 +122,13 @@ def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command |
         cmd.top.append(m)
         if k == "bare" and _summary(m) and sum(len(g) for g in groups) >= 2:
             continue  # "the coffee, then the milk, all into the mug": "all" sums up the list
-        if k == "bare" and linked and last_kind == "goal" and not seq and not _material_only(m) and not _goal_follows(
-            items, it
+        if (
+            k == "bare"
+            and linked
+            and last_kind == "goal"
+            and not seq
+            and not _material_only(m)
+            and not _goal_follows(items, it)
         ):
             cmd.goals.append(("and", m))  # "into the cup and the bowl": a second goal
             last_role = "target"
@@ -243,7 +249,9 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
     return cmd
 
 
-def _join(commands: list[Command], excludes: dict[str, list[Mention]], antecedents: dict[int, Mention]) -> Request | Problem:
+def _join(
+    commands: list[Command], excludes: dict[str, list[Mention]], antecedents: dict[int, Mention]
+) -> Request | Problem:
     """One request from the clauses: a grab and then a pour of "it" is one task; later clauses add sources."""
     intent: str | None = None
     sources: list[Mention] = []
@@ -290,7 +298,7 @@ def _join(commands: list[Command], excludes: dict[str, list[Mention]], anteceden
     if carried and not sources:
         return Request("take", carried, [], excludes, antecedents, tilt, duration)
     if not sources and not implicit and not targets:
-        return "there is no task in the instruction: I can pour from one container into another, or put something into a container"
+        return NO_TASK
     return Request(intent or "move", sources, targets, excludes, antecedents, tilt, duration, implicit)
 
 
@@ -312,8 +320,13 @@ def _quantities(cmd: Command) -> tuple[float | None, float | None] | Problem:
 def mentions_in_order(m: Mention) -> list[Mention]:
     """A mention and every mention inside it (landmarks, contents, possessor), in the order written."""
     out = [m]
-    for inner in [*([m.possessor] if m.possessor else []), *([m.partitive] if m.partitive else []), *m.content,
-                  *m.without, *[lm for r in m.relations for lm in r.landmarks]]:  # fmt: skip
+    for inner in [
+        *([m.possessor] if m.possessor else []),
+        *([m.partitive] if m.partitive else []),
+        *m.content,
+        *m.without,
+        *[lm for r in m.relations for lm in r.landmarks],
+    ]:
         out.extend(mentions_in_order(inner))
     return sorted(out, key=lambda x: (x.start, -x.end))
 

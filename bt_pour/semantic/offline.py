@@ -41,7 +41,13 @@ CONTROL_REASONS = {
     "pose": "poses, coordinates and paths are not taken from language ({words}); say which object and where, and "
     "the planner moves the arm",
 }
-QUANTITY_CONTROL = {"speed": "speed", "force": "limits", "percent": "limits", "distance": "pose", "joint_angle": "joints"}
+QUANTITY_CONTROL = {
+    "speed": "speed",
+    "force": "limits",
+    "percent": "limits",
+    "distance": "pose",
+    "joint_angle": "joints",
+}
 TASKS = "I can pour from one container into another, or put an object into a container"
 
 
@@ -154,8 +160,14 @@ class OfflineResolver:
         lx = self._lexers.get(key)
         if lx is None:
             facts = [
-                {"id": o.id, "class": o.cls, "material": o.material, "color": o.color, "label": o.label,
-                 "description": " ".join(sorted(o.words))}  # fmt: skip
+                {
+                    "id": o.id,
+                    "class": o.cls,
+                    "material": o.material,
+                    "color": o.color,
+                    "label": o.label,
+                    "description": " ".join(sorted(o.words)),
+                }
                 for o in objs
             ]
             lx = Lexer(scene_words(facts, self.voc), self.voc)
@@ -231,8 +243,9 @@ class OfflineResolver:
         return None
 
     def _parse_refusal(self, tokens: list[Token], err: ParseError, instruction: str) -> Unsupported:
-        if any(t.has("WH") for t in tokens[: max(1, err.index + 1)]) or (tokens and tokens[-1].has("QMARK")
-                                                                           and any(t.has("WH") for t in tokens)):  # fmt: skip
+        if any(t.has("WH") for t in tokens[: max(1, err.index + 1)]) or (
+            tokens and tokens[-1].has("QMARK") and any(t.has("WH") for t in tokens)
+        ):
             return Unsupported(f"that is a question, not a task; {TASKS}")
         if err.index >= len(tokens):
             return Unsupported(f"the instruction stops before it says the whole task ('{instruction.strip()}')")
@@ -402,8 +415,10 @@ class Decider:
             if len(objs) == count:
                 return [o.id for o in objs]
             if len(objs) < count:
-                return Unsupported(f"there {'is' if len(objs) == 1 else 'are'} only {len(objs)} {self.noun(m)} "
-                                   f"that I can {'pour from' if role == 'pour_source' else 'pick up'}")  # fmt: skip
+                return Unsupported(
+                    f"there {'is' if len(objs) == 1 else 'are'} only {len(objs)} {self.noun(m)} "
+                    f"that I can {'pour from' if role == 'pour_source' else 'pick up'}"
+                )
             return self.ask("sources", objs, "pour from" if role == "pour_source" else "pick up", count=count)
         if len(objs) > 1:
             return self.ask("source", objs, "pour from" if role == "pour_source" else "pick up")
@@ -468,8 +483,11 @@ class Decider:
                 return Unsupported(f"{what} is what I would pour from, so it cannot also be where it goes")
             return Unsupported(f"no {m.text.strip()} is left once the excluded ones are set aside")
         if role in ("pour_source", "pick") and (m.plural or m.quant in ("all", "each")):
-            problems = [checked.refused[o.id] for o in found.objs if o.id in checked.refused
-                        and "empty" not in checked.refused[o.id]]  # fmt: skip
+            problems = [
+                checked.refused[o.id]
+                for o in found.objs
+                if o.id in checked.refused and "empty" not in checked.refused[o.id]
+            ]
             if problems:
                 return Unsupported(problems[0])
         graded = self.refs.graded(m, ok)

@@ -148,7 +148,9 @@ class Builder:
 
     def clauses(self, tree: Tree) -> list[list[Item]]:
         """Each clause's items, in order."""
-        return [[self.item(ch) for ch in c.children] for c in tree.children if isinstance(c, Tree) and c.data == "clause"]
+        return [
+            [self.item(ch) for ch in c.children] for c in tree.children if isinstance(c, Tree) and c.data == "clause"
+        ]
 
     def item(self, node: Tree | LarkToken) -> Item:
         """One clause item."""
@@ -254,11 +256,16 @@ class Builder:
         if m.heads:
             kind, name, word = m.heads[-1]
             m.plural = _plural(word, name)
-        elif m.materials and m.materials[-1][1].lower().endswith("s") and m.materials[-1][0] not in (
-            "coffee_beans",
-            "lentils",
-            "eggs",
-            "candy",
+        elif (
+            m.materials
+            and m.materials[-1][1].lower().endswith("s")
+            and m.materials[-1][0]
+            not in (
+                "coffee_beans",
+                "lentils",
+                "eggs",
+                "candy",
+            )
         ):
             m.plural = m.materials[-1][1].lower() not in ("contents",)
 
@@ -357,9 +364,19 @@ class Builder:
         return m
 
 
-PRONOUNS = {"it all": "it", "all of it": "it", "the lot": "it", "the same": "it", "this one": "this",
-            "that one": "that", "them all": "them", "all of them": "them", "these ones": "these",
-            "those ones": "those", "they": "them"}  # fmt: skip
+PRONOUNS = {
+    "it all": "it",
+    "all of it": "it",
+    "the lot": "it",
+    "the same": "it",
+    "this one": "this",
+    "that one": "that",
+    "them all": "them",
+    "all of them": "them",
+    "these ones": "these",
+    "those ones": "those",
+    "they": "them",
+}
 
 
 def _pronoun(t: Token) -> str:

@@ -255,7 +255,9 @@ class References:
             if state == "half":
                 keep = _closest(keep, lambda o: abs(o.fill - 0.5), FILL_MARGIN) if keep else keep
             if not keep:
-                return Found([], f"there is no {self.noun_words(m, '')} that is {_fill_word(state)}{self.listing(objs)}")
+                return Found(
+                    [], f"there is no {self.noun_words(m, '')} that is {_fill_word(state)}{self.listing(objs)}"
+                )
             objs = keep
         return Found(objs)
 
@@ -328,8 +330,9 @@ class References:
                 best = _clearly(objs, lambda o: sign * self.lateral(o, frame), SIDE_MARGIN)
                 if best is not None:
                     return Found([best])
-            return Found([], f"there is no {self.noun_words(m, '')} on the {self.whose(frame)}{side}"
-                         f"{self.listing(objs)}")  # fmt: skip
+            return Found(
+                [], f"there is no {self.noun_words(m, '')} on the {self.whose(frame)}{side}{self.listing(objs)}"
+            )
         if side in ("leftmost", "rightmost"):
             sign = 1 if side == "leftmost" else -1
             return self.extreme(objs, lambda o: sign * self.lateral(o, frame))
@@ -354,7 +357,11 @@ class References:
         n, side, frame_word = m.ordinal  # type: ignore[misc]
         frame = self.frame(frame_word)
         if side in ("front", "back", "near", "far"):
-            key = (lambda o: self.nearness(o, frame)) if side in ("front", "near") else (lambda o: -self.nearness(o, frame))
+            key = (
+                (lambda o: self.nearness(o, frame))
+                if side in ("front", "near")
+                else (lambda o: -self.nearness(o, frame))
+            )
         else:
             sign = -1 if side == "right" else 1  # from the left: most-left first
             key = lambda o: -sign * self.lateral(o, frame)  # noqa: E731
@@ -362,8 +369,11 @@ class References:
         index = n - 1 if n > 0 else len(row) + n
         if not 0 <= index < len(row):
             noun = self.noun_words(m, "")
-            return Found([], f"there are only {len(row)} {noun}{'s' if len(row) != 1 and not noun.endswith('s') else ''}"
-                         f" to count, so there is no {_ordinal_word(n)}")  # fmt: skip
+            return Found(
+                [],
+                f"there are only {len(row)} {noun}{'s' if len(row) != 1 and not noun.endswith('s') else ''}"
+                f" to count, so there is no {_ordinal_word(n)}",
+            )
         pick = row[index]
         tied = [o for o in row if abs(key(o) - key(pick)) < LATERAL_GAP]
         return Found(tied, tied=len(tied) > 1)
@@ -438,8 +448,9 @@ class References:
             for o in last.objs:
                 winners[o.id] = o
         if not winners:
-            return Found([], (last.reason if last else None) or f"there is no {self.noun_words(m, '')} {rel.text} "
-                         f"{lm.text}")  # fmt: skip
+            return Found(
+                [], (last.reason if last else None) or f"there is no {self.noun_words(m, '')} {rel.text} {lm.text}"
+            )
         out = list(winners.values())
         return Found(out, tied=len(out) > 1 or (last is not None and last.tied))
 
@@ -498,8 +509,9 @@ class References:
             pairs = [(group.objs[0], group.objs[1])]
         keep = {c.id: c for a, b in pairs for c in objs if c.id not in (a.id, b.id) and _between(c, a, b)}
         if not keep:
-            return Found([], f"there is no {self.noun_words(m, '')} {rel.text} "
-                         f"{' and '.join(x.text for x in rel.landmarks)}")  # fmt: skip
+            return Found(
+                [], f"there is no {self.noun_words(m, '')} {rel.text} {' and '.join(x.text for x in rel.landmarks)}"
+            )
         best = self.extreme(list(keep.values()), lambda o: -min(_off_line(o, a, b) for a, b in pairs))
         return best
 
@@ -644,8 +656,9 @@ def _row(objs: list[Obj]) -> list[Obj]:
 
 def _unplaced(m: Mention) -> Mention:
     """The same description without its relations (the group "the others" are others of)."""
-    return Mention(m.text, m.start, m.end, ids=m.ids, heads=m.heads, colors=m.colors, materials=m.materials,
-                   fills=m.fills)  # fmt: skip
+    return Mention(
+        m.text, m.start, m.end, ids=m.ids, heads=m.heads, colors=m.colors, materials=m.materials, fills=m.fills
+    )
 
 
 def _singular(w: str) -> str:

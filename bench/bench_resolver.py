@@ -1,0 +1,125 @@
+"""Offline resolver speed: CPU time per instruction over the corpora, and adversarial inputs (linear time).
+
+Run: .venv/bin/python bench/bench_resolver.py [--out bench/results_resolver.md]
+
+Per instruction: CPU time (time.process_time) of one resolve on a scene whose lexicon is already built
+(the steady state of a session), median and p95 over every case of agent/corpus and agent/corpus_heldout;
+also the first resolve on a fresh scene (lexicon built). Adversarial texts of 2 kB and 200 kB (the
+2,000-character limit lifted) show the cost per character staying flat; the shipped default refuses them
+at once. The old resolver's `" fill (?P<t>.+?) with (?P<s>.+)"` pattern is timed on the same "fill ..."
+input for comparison (it is quadratic: only 20 kB is tried).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.semantic.corpus import load_corpus, scene_path
+from bt_pour.semantic.offline import OfflineResolver
+
+ROOT = Path(__file__).resolve().parents[1]
+ADVERSARIAL = {
+    'many "fill", no "with"': lambda n: "fill " * (n // 5),
+    'many "and"': lambda n: "pour the water " + "and the water " * (n // 14) + "into the cup",
+    "nested brackets": lambda n: "(" * (n // 2) + "pour the water" + ")" * (n // 2),
+}
+
+
+def machine() -> str:
+    from bench.bench_core import machine as m
+
+    return m()
+
+
+def per_instruction(folder: Path) -> tuple[list[float], list[float]]:
+    warm, cold = [], []
+    scenes: dict[str, PlanningScene] = {}
+    resolvers = {"robot": OfflineResolver(), "user": OfflineResolver(viewpoint="user")}
+    for case in load_corpus(folder):
+        if case.scene not in scenes:
+            scenes[case.scene] = PlanningScene.load(scene_path(folder, case.scene))
+            fresh = OfflineResolver(viewpoint=case.viewpoint)  # type: ignore[arg-type]
+            t0 = time.process_time()
+            fresh.resolve(case.instruction, scenes[case.scene])
+            cold.append(time.process_time() - t0)
+        r = resolvers[case.viewpoint]
+        r.resolve(case.instruction, scenes[case.scene])  # the scene's lexicon is built once per session
+        t0 = time.process_time()
+        for _ in range(3):
+            r.resolve(case.instruction, scenes[case.scene])
+        warm.append((time.process_time() - t0) / 3)
+    return warm, cold
+
+
+def adversarial(scene: PlanningScene) -> list[tuple[str, float, float]]:
+    out = []
+    for name, make in ADVERSARIAL.items():
+        costs = []
+        for n in (2_000, 200_000):
+            r = OfflineResolver(max_chars=0)
+            text = make(n)
+            t0 = time.process_time()
+            r.resolve(text, scene)
+            costs.append(time.process_time() - t0)
+        out.append((name, costs[0], costs[1]))
+    return out
+
+
+def old_regex(n: int) -> float:
+    text = " " + "fill " * (n // 5)
+    t0 = time.process_time()
+    re.search(r" fill (?P<t>.+?) with (?P<s>.+)", text)
+    return time.process_time() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results_resolver.md"))
+    args = ap.parse_args()
+    rows = []
+    for label, folder in (
+        ("tuned corpus", ROOT / "agent" / "corpus"),
+        ("held-out corpus", ROOT / "agent" / "corpus_heldout"),
+    ):
+        warm, cold = per_instruction(folder)
+        ms = [1000 * t for t in warm]
+        rows.append(
+            f"| offline resolver, {label} ({len(ms)} instructions), CPU per instruction | median "
+            f"{statistics.median(ms):.2f} ms, p95 {np.percentile(ms, 95):.2f} ms, max {max(ms):.2f} ms; first on a "
+            f"new scene median {1000 * statistics.median(cold):.1f} ms |"
+        )
+    t1 = PlanningScene.load(ROOT / "scenes" / "t1.yaml")
+    for name, small, big in adversarial(t1):
+        rows.append(
+            f"| adversarial {name}: 2 kB / 200 kB (limit lifted), CPU | {1000 * small:.1f} ms / {1000 * big:.0f} ms "
+            f"(x{big / max(small, 1e-9):.0f} for x100 the text) |"
+        )
+    rows.append(
+        f'| the old resolver\'s `fill (.+?) with (.+)` regex on 2 kB / 20 kB of "fill", CPU | '
+        f"{1000 * old_regex(2_000):.1f} ms / {1000 * old_regex(20_000):.0f} ms |"
+    )
+    text = "\n".join(
+        [
+            "# Offline resolver benchmark",
+            "",
+            f"Machine: {machine()}",
+            "",
+            "| benchmark | result |",
+            "|---|---|",
+            *rows,
+            "",
+        ]
+    )
+    Path(args.out).write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
