@@ -203,8 +203,8 @@ SIDE:
 SIDE_NOUN: [side, end, edge, corner, "hand side", half, part]
 # Prenominal distance superlatives ("the nearest cup"): to the viewer.
 SUPERL:
-  near: [nearest, closest]
-  far: [farthest, furthest, farthermost, furthermost]
+  near: [nearest, closest, nearer, closer]
+  far: [farthest, furthest, farthermost, furthermost, farther, further, "farther away", "further away", "far away"]
 OTHER: [other, another, "the other", remaining]
 
 # Relations to a landmark: kind and degree (pos: next to; comp: nearer to; sup: nearest to).

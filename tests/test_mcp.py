@@ -306,14 +306,15 @@ def test_resolve_instruction_asks_the_user_through_elicitation(tmp_path):
 
     async def answer(ctx, params):
         asked.append(params.message)
-        return types.ElicitResult(action="accept", content={"answer": "the one on the left"})
+        return types.ElicitResult(action="accept", content={"answer": "the blue one"})
 
     async def go(s):
-        return await s.call_tool("resolve_instruction", {"instruction": "pour the coffee into the cup"})
+        return await s.call_tool("resolve_instruction", {"instruction": "pour the cup on the left into the bowl"})
 
-    res = run_stdio(go, "--read-only", "--audit-log", str(tmp_path / "a.jsonl"), elicit=answer)
+    args = ("--scene", "scenes/t2.yaml", "--read-only", "--audit-log", str(tmp_path / "a.jsonl"))
+    res = run_stdio(go, *args, elicit=answer)
     data = res.structured_content["data"]
     assert asked and "Which cup" in asked[0]
-    assert data["decision"] == {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": True}
+    assert data["decision"] == {"kind": "task", "source": "cup_A", "target": "bowl_T", "pour": True}
     tools = [r["tool"] for r in read_log(tmp_path / "a.jsonl") if r.get("type") == "call"]
     assert set(tools) <= {"resolve_instruction", "find_objects", "get_scene"}  # nothing actuating

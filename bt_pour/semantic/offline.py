@@ -447,7 +447,7 @@ class Decider:
             found = self.pick(m, role, exclude=set(sources), excludes=self.req.excludes.get("target", []))
             if isinstance(found, Unsupported):
                 return found
-            if m.plural or m.quant in ("all", "both", "each") or (m.number or 0) > 1:
+            if (m.plural and m.quant != "any") or m.quant in ("all", "both", "each") or (m.number or 0) > 1:
                 return Unsupported(f"one target per task: I cannot pour into {m.text} at once; ask for one at a time")
             named.append(m.text)
             ids = {o.id for o in found.objs}
@@ -497,8 +497,13 @@ class Decider:
 
     def ask(self, role: str, objs: list[Obj], verb: str, count: int | None = None, **extra: Any) -> Clarify:
         """A question with the candidates, described so a person can tell them apart."""
-        noun = objs[0].label or objs[0].cls if len({o.label or o.cls for o in objs}) == 1 else "object"
+        if len({o.label or o.cls for o in objs}) == 1:
+            noun = objs[0].label or objs[0].cls
+        else:
+            noun = objs[0].cls if len({o.cls for o in objs}) == 1 else "object"
         which = f"Which {count} {noun}s" if count else f"Which {noun}"
+        if extra.get("sources") and verb == "put it in":
+            verb = f"put {' and '.join(extra['sources'])} in"
         q = f"{which} should I {verb}: " + "; ".join(self.describe(o) for o in objs) + "?"
         partial = None
         if extra.get("sources"):

@@ -54,6 +54,7 @@ class Obj:
     held: bool
     stems: frozenset[str]
     words: frozenset[str]  # label and description words
+    nouns: frozenset[str]  # the head nouns of its label and description ("jar" of "wide glass sugar jar")
 
     @property
     def graspable(self) -> bool:
@@ -82,6 +83,7 @@ def objects(scene: PlanningScene) -> list[Obj]:
         x, y = float(st.pose.translation[0]), float(st.pose.translation[1])
         words = set((s.label or "").lower().split()) | set((s.description or "").lower().replace(",", " ").split())
         stems = frozenset(p.lower() for p in s.id.replace("-", "_").split("_") if p.isalpha())
+        nouns = frozenset(text.lower().split()[-1] for text in (s.label, s.description) if text and text.split())
         out.append(
             Obj(
                 s.id,
@@ -101,6 +103,7 @@ def objects(scene: PlanningScene) -> list[Obj]:
                 s.id == held,
                 stems,
                 frozenset(words),
+                nouns,
             )
         )
     return out
@@ -265,7 +268,10 @@ class References:
         """Objects a head noun names: a class, a label, an id stem, a description word or an open-vocabulary word."""
         w = word.lower()
         if kind == "class":
-            keep = [o for o in objs if o.cls == name]
+            # The class word names its class, and anything whose id or description says it ("tall_box", a
+            # "tall cereal box" obstacle); an object labelled otherwise ("jar" on a cup proxy) only if nothing else.
+            strong = [o for o in objs if self.class_word(o, name)]
+            keep = strong or [o for o in objs if o.cls == name]
         elif kind == "label":
             keep = [o for o in objs if o.label == name or (o.label and _singular(w) == o.label)]
         elif kind == "stem":
@@ -284,6 +290,12 @@ class References:
             noun = " ".join(x for x in (_singular(w),) if x)
             return [], f"there is no {noun} in the scene{self.listing(self.objs)}"
         return keep, None
+
+    def class_word(self, o: Obj, name: str) -> bool:
+        """Whether a class word plainly names an object (not only through its collision proxy)."""
+        if name in o.stems or name in o.nouns:
+            return True
+        return o.cls == name and (o.label is None or o.label.endswith(name))
 
     def open_word(self, o: Obj, w: str) -> bool:
         """Whether an open-vocabulary noun names an object (by label, id stem or description)."""
