@@ -7,12 +7,14 @@ import time
 
 import pytest
 import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from bt_pour.protocol.audit import read_log
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.semantic.corpus import load_corpus, matches, run_corpus, scene_path, score
 from bt_pour.semantic.decisions import Clarify, TaskDecision, Unsupported
-from bt_pour.semantic.lexicon import tokenize
+from bt_pour.semantic.lexicon import tokenize, vocabulary
 from bt_pour.semantic.offline import MAX_INSTRUCTION_CHARS, OfflineResolver
 from tests.conftest import ROOT, load, run_inproc
 
@@ -391,3 +393,38 @@ def test_run_refuses_unsupported_requests(tmp_path):
         str(tmp_path / "a.jsonl"),
     )
     assert r.returncode == 1 and "unsupported" in json.loads(r.stdout)["failure"]["message"]
+
+
+def test_moving_a_full_container_to_another_asks_whether_to_pour_or_put_it():
+    r = OfflineResolver()
+    scene = load("t1")
+    q = r.resolve("move the blue cup to the white cup", scene)
+    assert isinstance(q, Clarify) and q.role == "intent" and q.candidates == []
+    poured = r.answer(q, "pour it", scene)
+    assert isinstance(poured, TaskDecision) and poured.task.pour and poured.task.target == "cup_B"
+    put = r.answer(q, "put it there", scene)
+    assert isinstance(put, Unsupported) and "does not fit into cup_B (70 mm)" in put.reason
+    # Contents named, or no verb at all: pour.
+    assert r.resolve("move the water from the blue cup to the white cup", scene).as_dict()["pour"] is True
+    assert r.resolve("the blue cup into the white cup", scene).as_dict()["pour"] is True
+
+
+WORDS = sorted({" ".join(k) for k in vocabulary().phrases})
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    st.lists(st.sampled_from(WORDS + ["cup_A", "cup_Z", ",", "(", "]", "3", "-1.5", "'s", "zzq"]), max_size=14),
+    st.text(max_size=40),
+)
+def test_any_text_gets_a_well_formed_decision_and_never_raises(words, noise):
+    scene = load("t4")
+    for text in (" ".join(words), noise, " ".join(words) + noise):
+        doc = _RESOLVERS["robot"].resolve(text, scene).as_dict()
+        assert doc["kind"] in ("task", "clarify", "unsupported")
+        if doc["kind"] == "unsupported":
+            assert doc["reason"]
+        elif doc["kind"] == "clarify":
+            assert doc["question"] and isinstance(doc["candidates"], list)
+        else:
+            assert set(doc.get("sources") or [doc["source"]]) <= set(scene.objects) and doc["target"] in scene.objects

@@ -28,6 +28,7 @@ class Command:
     withs: list[Mention] = field(default_factory=list)  # "with X" not after a noun ("fill it up with water")
     recipient: Mention | None = None
     particles: list[str] = field(default_factory=list)
+    same_goal: bool = False  # "in" with no object: into the target named before
     quantities: list[tuple[str | None, tuple[float, str]]] = field(default_factory=list)
     top: list[Mention] = field(default_factory=list)  # the clause's arguments, in order
 
@@ -36,7 +37,7 @@ class Command:
 class Request:
     """What the instruction asks for: sources in the spoken order, the target, and bounded skill parameters."""
 
-    intent: str | None  # pour | place | move (by what is moved) | take (nothing said about where)
+    intent: str | None  # pour | place | move (by what is moved) | elliptic (no verb) | take (no "where")
     sources: list[Mention]
     targets: list[Mention]
     excludes: dict[str, list[Mention]]  # role -> mentions the person excluded ("not the blue one")
@@ -111,6 +112,9 @@ def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command |
             continue
         if k == "particle":
             cmd.particles.append(str(it.value))
+            continue
+        if k == "goal_same":
+            cmd.same_goal = True
             continue
         if k == "amount":
             return f"I cannot pour a part of the contents ('{it.token.text}'): the pour empties the container I hold"
@@ -206,6 +210,7 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
             for m in what:
                 if m.materials and not (m.heads or m.ids or m.pronoun):
                     cmd.sources[0].content.append(m)
+                    cmd.sources[0].moves_contents = True
                 else:
                     return f"I could not follow '{m.text}' with '{cmd.sources[0].text}': say where to fill from once"
             cmd.themes = list(cmd.sources)
@@ -228,7 +233,14 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
         return f"I could not tell what '{a.text}' and '{b.text}' are to each other (say 'into' or 'from')"
     cmd.themes = groups[0] if groups else []
     # "pour the water in the blue cup into the bowl": the first goal says where the theme is.
-    if len(cmd.goals) >= 2 and cmd.goals[0][0] in ("in", "inside") and cmd.themes:
+    if (
+        len(cmd.goals) == 2
+        and cmd.goals[0][0] in ("in", "inside")
+        and cmd.goals[1][0] not in ("in", "inside", "and")
+        and cmd.themes
+        and cmd.goals[0][1].start > cmd.themes[-1].start
+        and len(cmd.themes) == 1
+    ):
         where = cmd.goals.pop(0)[1]
         cmd.sources.append(where)
     if cmd.sources and cmd.themes:
@@ -237,6 +249,7 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
             for t in cmd.themes:
                 if t.materials and not (t.heads or t.ids or t.pronoun):
                     src.content.append(t)
+                    src.moves_contents = True
                 elif t.quant == "all" and not t.described_beyond_quantity:
                     continue  # "pour everything from the blue cup"
                 else:
@@ -281,6 +294,17 @@ def _join(
         themes = cmd.themes
         if not themes and carried:
             themes = carried
+        for t in themes:
+            ref = antecedents.get(id(t))
+            if ref is not None and any(ref is g for g in targets):
+                return (
+                    f"one task at a time: '{t.text}' in '{cmd.verb} {t.text}' is what the first part pours into; "
+                    "ask for the second part after the first is done"
+                )
+        if cmd.same_goal and not cmd.goals:
+            if not targets:
+                return f"say where to {cmd.verb or 'pour'} it ('in' what?)"
+            cmd.goals = [("into", targets[-1])]
         if carried and themes and all(t.pronoun in ("it", "them") for t in themes):
             for t in themes:
                 antecedents.setdefault(id(t), carried[0])
@@ -299,7 +323,8 @@ def _join(
         return Request("take", carried, [], excludes, antecedents, tilt, duration)
     if not sources and not implicit and not targets:
         return NO_TASK
-    return Request(intent or "move", sources, targets, excludes, antecedents, tilt, duration, implicit)
+    # No verb at all ("juice into the bowl"): what is moved decides, as for "move", but a full container is poured.
+    return Request(intent or "elliptic", sources, targets, excludes, antecedents, tilt, duration, implicit)
 
 
 def _quantities(cmd: Command) -> tuple[float | None, float | None] | Problem:

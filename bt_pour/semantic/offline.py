@@ -25,7 +25,7 @@ from bt_pour.semantic.decisions import Clarify, Decision, TaskDecision, Unsuppor
 from bt_pour.semantic.lexicon import Lexer, Token, scene_words, tokenize, vocabulary
 from bt_pour.semantic.meaning import Request, interpret
 from bt_pour.semantic.parse import Mention, ParseError, parse
-from bt_pour.semantic.reference import Found, Obj, References, check_role, objects
+from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects
 
 MAX_INSTRUCTION_CHARS = 2000  # the resolve_instruction tool's bound on its `instruction` parameter
 CONTROL_ORDER = ("rules", "safety", "limits", "speed", "joints", "pose")
@@ -90,6 +90,8 @@ class OfflineResolver:
         ctx = clarify.context
         if clarify.role == "word":
             return self._pick_reading(clarify, answer, scene)
+        if clarify.role == "intent":
+            return self._pick_intent(clarify, answer, scene)
         if len(answer) > self.max_chars:
             return Unsupported("the answer is too long")
         refs, objs = self._references(scene, {})
@@ -146,6 +148,16 @@ class OfflineResolver:
         ids = sorted({i for r in sensible for i in _ids(r.decision)})
         question = f"Did you mean {' or '.join(repr(w) for w in words)} (you wrote {typo!r})?"
         return Clarify(question, ids, "word", None, {"readings": results, "instruction": instruction})
+
+    def _pick_intent(self, clarify: Clarify, answer: str, scene: PlanningScene) -> Decision:
+        """ "pour" or "put": carry on with that."""
+        tokens = self._lexer(scene, objects(scene)).readings(tokenize(answer))[0][0]
+        intents = {self.voc.verb_intent.get(str(t.value("VERB"))) for t in tokens if t.has("VERB")}
+        want = "pour" if intents & {"pour", "fill"} else ("place" if intents & {"place", "take"} else None)
+        if want is None:
+            return Clarify(clarify.question, [], "intent", None, clarify.context)
+        bound = {**clarify.context.get("bound", {}), "intent": [want]}
+        return self._resolve(clarify.context["instruction"], scene, bound)
 
     def _pick_reading(self, clarify: Clarify, answer: str, scene: PlanningScene) -> Decision:
         reply = answer.lower()
@@ -306,7 +318,7 @@ class Decider:
             if placed:  # "put the box next to the bowl": a place that is not a container
                 return Unsupported(f"I can only put things into a container, not {_where(placed[-1])}")
         pour = self.pour_intent()
-        if isinstance(pour, Unsupported):
+        if not isinstance(pour, bool):
             return pour
         sources = self.sources(pour)
         if not isinstance(sources, list):
@@ -316,6 +328,15 @@ class Decider:
             return target
         if target in sources:
             return Unsupported(f"{target} cannot be both the source and the target")
+        if not pour:
+            by_id = {o.id: o for o in self.refs.objs}
+            into = by_id[target]
+            for s in sources:
+                o = by_id[s]
+                if o.radius >= into.radius:  # it must fit inside the opening
+                    return Unsupported(
+                        f"{s} ({mm(2 * o.radius)} mm across) does not fit into {target} ({mm(2 * into.radius)} mm)"
+                    )
         if len(set(sources)) != len(sources):
             dup = next(s for s in sources if sources.count(s) > 1)
             return Unsupported(f"{dup} is named twice as a source")
@@ -340,12 +361,18 @@ class Decider:
         return TaskDecision(task)
 
     # -- pour or place --------------------------------------------------------------------------------------------
-    def pour_intent(self) -> bool | Unsupported:
-        """pour for pour verbs; place for put verbs (unless what is put is a material); by the thing moved otherwise."""
+    def pour_intent(self) -> bool | Decision:
+        """pour for pour verbs; place for put verbs (unless what is put is a material); by the thing moved otherwise:
+        contents are poured, objects put; a full container "moved" to a container is asked about."""
         intent = self.req.intent
+        if "intent" in self.bound:
+            return self.bound["intent"][0] == "pour"
         if intent == "pour":
             return True
-        materials = any(m.materials and not (m.heads or m.ids) for m in self.req.sources)
+        materials = any(
+            (m.materials and not (m.heads or m.ids or m.pronoun)) or m.moves_contents
+            for m in map(self.actual, self.req.sources)
+        )
         if intent == "place":
             return materials
         if intent == "take":
@@ -355,7 +382,16 @@ class Decider:
         for m in self.req.sources:
             found = self.refs.resolve(self.actual(m))
             if found.objs and all(o.container and not o.empty for o in found.objs):
-                return True
+                if intent == "elliptic":
+                    return True
+                what = self.actual(m).text
+                return Clarify(
+                    f"Should I pour {what} out, or put {what} itself there (say 'pour' or 'put')?",
+                    [],
+                    "intent",
+                    None,
+                    self.context(),
+                )
             if found.objs:
                 return False
         return not self.req.sources
@@ -480,6 +516,8 @@ class Decider:
             same = [o.id for o in found.objs if o.id in exclude]
             if same:
                 what = same[0] if m.text.strip() == same[0] else f"{m.text.strip()} ({same[0]})"
+                if role in ("pour_source", "pick"):
+                    return Unsupported(f"{what} is named twice as a source")
                 return Unsupported(f"{what} is what I would pour from, so it cannot also be where it goes")
             return Unsupported(f"no {m.text.strip()} is left once the excluded ones are set aside")
         if role in ("pour_source", "pick") and (m.plural or m.quant in ("all", "each")):

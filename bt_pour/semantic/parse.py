@@ -68,6 +68,7 @@ class Mention:
     possessor: Mention | None = None
     partitive: Mention | None = None  # "the smaller of the two cups"
     shade: bool = False
+    moves_contents: bool = False  # "the water from the blue cup": the contents are what moves (so: pour)
 
     @property
     def described_beyond_quantity(self) -> bool:
@@ -101,7 +102,7 @@ class Mention:
 class Item:
     """One item of a clause: a verb, an argument (a mention with its preposition) or a word that changes nothing."""
 
-    kind: str  # verb neg bare goal source with_arg exclude amount quantity particle adverb polite answer link
+    kind: str  # verb neg bare goal goal_same source with_arg exclude amount quantity particle adverb polite answer link
     token: Token | None = None
     mention: Mention | None = None
     value: Any = None
@@ -161,6 +162,9 @@ class Builder:
             return Item(data, t, value=t.value(t.chosen))
         if data == "bare":
             return Item("bare", mention=self.np(kids[0]))
+        if data == "goal_same":  # "pour the water in as well": into the target already named
+            t = self.tok(kids[0])
+            return Item("goal_same", t, value=t.text.lower())
         if data == "quantity":
             qty = self.tok(kids[-1])
             prep = self.tok(kids[0]).text.lower() if len(kids) == 2 else None
