@@ -70,7 +70,7 @@ def make_resolver(
                     return ResolverFailure("PreconditionFailed", "--resolver claude needs ANTHROPIC_API_KEY")
 
             return _NoKey()
-        return ClaudeResolver(model=model or DEFAULT_MODEL, record=record)
+        return ClaudeResolver(model=model or DEFAULT_MODEL, record=record, viewpoint=viewpoint)  # type: ignore[arg-type]
     if name != "offline":
         raise ValueError(f"unknown resolver {name!r} (known: {', '.join(RESOLVERS)})")
     from bt_pour.semantic.offline import OfflineResolver
