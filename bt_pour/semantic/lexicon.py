@@ -9,6 +9,7 @@ compare (and to ask about when they mean different things).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any
@@ -584,22 +585,37 @@ class Lexer:
             _front(t, "BY")
 
 
-def _cautions(toks: list[Token]) -> list[Token]:
-    """ "don't spill (it)": a caution the robot always keeps; accounted for, and it asks for no action."""
+def _merge_runs(toks: list[Token], rule: Callable[[list[Token], int, bool], tuple[int, Sense] | None]) -> list[Token]:
+    """Replace each run of tokens a rule recognises (rule(tokens, i, anything before) -> (end, sense)) by one token."""
     out: list[Token] = []
     i = 0
     while i < len(toks):
-        t = toks[i]
-        if t.has("NEG") and i + 1 < len(toks) and toks[i + 1].senses and toks[i + 1].senses[0][0] == "NONTASK":
-            j = i + 2
-            if j < len(toks) and toks[j].has("PRON"):
-                j += 1
-            out.append(Token([("POLITE", "caution")], " ".join(x.text for x in toks[i:j]), t.start, toks[j - 1].end))
-            i = j
-            continue
-        out.append(t)
-        i += 1
+        got = rule(toks, i, bool(out))
+        if got is None:
+            out.append(toks[i])
+            i += 1
+        else:
+            out.append(_joined(toks[i : got[0]], got[1]))
+            i = got[0]
     return out
+
+
+def _cautions(toks: list[Token]) -> list[Token]:
+    """ "don't spill (it)": a caution the robot always keeps; accounted for, and it asks for no action."""
+
+    def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
+        nxt = toks[i + 1] if i + 1 < len(toks) else None
+        if not (toks[i].has("NEG") and nxt is not None and nxt.senses and nxt.senses[0][0] == "NONTASK"):
+            return None
+        j = i + 2
+        return (j + 1 if j < len(toks) and toks[j].has("PRON") else j), ("POLITE", "caution")
+
+    return _merge_runs(toks, rule)
+
+
+def _joined(run: list[Token], sense: Sense) -> Token:
+    """Several tokens read as one, with one sense."""
+    return Token([sense], " ".join(x.text for x in run), run[0].start, run[-1].end)
 
 
 def _front(t: Token, cat: str) -> None:
@@ -615,36 +631,30 @@ def _short(t: Token) -> bool:
 
 def _links(toks: list[Token]) -> list[Token]:
     """Join a run of link words before a verb into one clause separator; mark "in it" after a content phrase."""
-    out: list[Token] = []
-    n, i = len(toks), 0
-    content = False  # inside "with water ...", "that has beans ..."
-    while i < n:
+    n = len(toks)
+    state = {"content": False}  # inside "with water ...", "that has beans ..."
+
+    def rule(toks: list[Token], i: int, anything_before: bool) -> tuple[int, Sense] | None:
         t = toks[i]
         if t.has("WITH", "HAVE"):
-            content = True
+            state["content"] = True
         elif t.has("VERB", "GOAL", "SRC", "COMMA", "PERIOD", "SEMI", "CONJ"):
-            if content and t.text.lower() == "in" and i + 1 < n and toks[i + 1].text.lower() in ("it", "them"):
-                out.append(Token([("IN_IT", "in it")], f"{t.text} {toks[i + 1].text}", t.start, toks[i + 1].end))
-                i += 2
-                content = False
-                continue
-            content = False
-        if t.has("COMMA", "CONJ", "SEQ") and out:
-            j = i
-            while j < n and toks[j].has("COMMA", "CONJ", "SEQ") and j - i < 4:
-                j += 1
-            k = j
-            while k < n and toks[k].has("POLITE", "WRAP", "ADV") and not toks[k].has("VERB") and k - j < 4:
-                k += 1
-            verb_next = k < n and toks[k].has("VERB") and not toks[k].has("NOUN")
-            neg_verb = k + 1 < n and toks[k].has("NEG") and toks[k + 1].has("VERB", "WRAP")
-            if verb_next or neg_verb:
-                out.append(Token([("CSEP", "then")], " ".join(x.text for x in toks[i:j]), t.start, toks[j - 1].end))
-                i = j
-                continue
-        out.append(t)
-        i += 1
-    return out
+            was, state["content"] = state["content"], False
+            if was and t.text.lower() == "in" and i + 1 < n and toks[i + 1].text.lower() in ("it", "them"):
+                return i + 2, ("IN_IT", "in it")
+        if not (t.has("COMMA", "CONJ", "SEQ") and anything_before):
+            return None
+        j = i
+        while j < n and toks[j].has("COMMA", "CONJ", "SEQ") and j - i < 4:
+            j += 1
+        k = j
+        while k < n and toks[k].has("POLITE", "WRAP", "ADV") and not toks[k].has("VERB") and k - j < 4:
+            k += 1
+        verb_next = k < n and toks[k].has("VERB") and not toks[k].has("NOUN")
+        neg_verb = k + 1 < n and toks[k].has("NEG") and toks[k + 1].has("VERB", "WRAP")
+        return (j, ("CSEP", "then")) if verb_next or neg_verb else None
+
+    return _merge_runs(toks, rule)
 
 
 def _span(pieces: list[Piece], i: int, j: int) -> str:

@@ -477,22 +477,20 @@ class References:
             return self.extreme(cands, lambda o: -_gap(o, mark))
         if rel.kind == "far":
             return self.extreme(cands, lambda o: _gap(o, mark))
-        if rel.kind in ("behind", "front"):
-            sign = 1 if rel.kind == "behind" else -1
+        # behind / in front of: along the viewer's line of sight; left / right of: across it.
+        axes = {
+            "behind": (self.depth, self.lateral, 1, 0.15),
+            "front": (self.depth, self.lateral, -1, 0.15),
+            "left": (self.lateral, self.depth, 1, 0.2),
+            "right": (self.lateral, self.depth, -1, 0.2),
+        }
+        if rel.kind in axes:
+            along, across, sign, width = axes[rel.kind]
             keep = [
                 o
                 for o in cands
-                if sign * (self.depth(o, frame) - self.depth(mark, frame)) > 0.04
-                and abs(self.lateral(o, frame) - self.lateral(mark, frame)) <= 0.15
-            ]
-            return self.extreme(keep, lambda o: -_gap(o, mark))
-        if rel.kind in ("left", "right"):
-            sign = 1 if rel.kind == "left" else -1
-            keep = [
-                o
-                for o in cands
-                if sign * (self.lateral(o, frame) - self.lateral(mark, frame)) > 0.04
-                and abs(self.depth(o, frame) - self.depth(mark, frame)) <= 0.2
+                if sign * (along(o, frame) - along(mark, frame)) > 0.04
+                and abs(across(o, frame) - across(mark, frame)) <= width
             ]
             return self.extreme(keep, lambda o: -_gap(o, mark))
         return Found(cands)
