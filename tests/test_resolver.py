@@ -428,3 +428,12 @@ def test_any_text_gets_a_well_formed_decision_and_never_raises(words, noise):
             assert doc["question"] and isinstance(doc["candidates"], list)
         else:
             assert set(doc.get("sources") or [doc["source"]]) <= set(scene.objects) and doc["target"] in scene.objects
+
+
+def test_an_answer_by_position_counts_the_question_s_own_list():
+    r = OfflineResolver()
+    kitchen = PlanningScene.load(scene_path(CORPUS, "kitchen"))
+    q = r.resolve("pour both coffees into the bowl", kitchen)
+    assert isinstance(q, Clarify) and q.candidates == ["bowl_big", "bowl_small"]
+    assert r.answer(q, "the second one", kitchen).as_dict()["target"] == "bowl_small"
+    assert r.answer(q, "the first", kitchen).as_dict()["target"] == "bowl_big"

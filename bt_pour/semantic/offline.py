@@ -282,6 +282,12 @@ class OfflineResolver:
             return [among[0].id] if yes and len(among) == 1 else []
         ids: list[str] = []
         for m in mentions:
+            if m.ordinal is not None and m.ordinal[1] is None and not (m.ids or m.colors or m.materials or m.sides):
+                n = m.ordinal[0]  # "the second one": the second the question listed
+                listed = [c for c in clarify.candidates if c in {o.id for o in among}]
+                k = n - 1 if n > 0 else len(listed) + n
+                ids.extend([listed[k]] if 0 <= k < len(listed) else [])
+                continue
             found = refs.resolve(m, pool=among)
             if found.objs and not found.tied:
                 found = refs.graded(m, found.objs)
