@@ -130,11 +130,11 @@ def tokenize(text: str) -> list[Piece]:
 
 
 def _kind(word: str) -> str:
-    try:
-        float(word)
-    except ValueError:
-        return "word"
-    return "number"
+    """A number is written with digits ("2", "0.5", "-1.2"); "inf", "nan" and "1e9" are words."""
+    body = word.lstrip("-")
+    if body and all(c in "0123456789." for c in body) and body.count(".") <= 1 and body.strip("."):
+        return "number"
+    return "word"
 
 
 def load_vocabulary() -> dict[str, Any]:
@@ -626,7 +626,7 @@ def _front(t: Token, cat: str) -> None:
 def _short(t: Token) -> bool:
     """A single letter or a small whole number (the tail of an id like cup_A or beaker_1)."""
     txt = t.text
-    return (len(txt) == 1 and txt.isalpha()) or (txt.isdigit() and len(txt) <= 3)
+    return (len(txt) == 1 and txt.isalpha()) or (t.has("NUMBER") and len(txt) <= 3)
 
 
 def _links(toks: list[Token]) -> list[Token]:

@@ -125,7 +125,12 @@ class OfflineResolver:
         readings, unknown = lexer.readings(tokenize(instruction))
         results = []
         for tokens in readings:
-            results.append(_Reading(tokens, self._decide(tokens, unknown, instruction, scene, objs, bound)))
+            decision = self._decide(tokens, unknown, instruction, scene, objs, bound)
+            if isinstance(decision, Unsupported):  # a reason that quotes a repaired word says what was written
+                read = [f"'{t.typo}' as '{t.form}'" for t in tokens if t.typo and t.form in decision.reason]
+                if read:
+                    decision = Unsupported(f"{decision.reason} (I read {', '.join(read)})")
+            results.append(_Reading(tokens, decision))
         return self._choose(results, instruction)
 
     def _choose(self, results: list[_Reading], instruction: str) -> Decision:
