@@ -104,7 +104,9 @@ WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "wou
   "is it possible for you to", "are you able to", "could you be so kind as to", "be so kind as to",
   "would you be so kind as to", "please could you", "try to", "be a dear and", "could you be a dear and",
   "help me", "i'd like to", "i would like to", "you should", "you could", "can you go ahead and",
-  "please go ahead and", "i'd like it if you", "do", "please do"]
+  "please go ahead and", "i'd like it if you", "do", "please do", "would it be possible to",
+  "would it be possible for you to", "is it ok to", "is it okay to", "can", "could", "would", "will", "should",
+  "shall"]
 
 # Sequence words between or before clauses.
 SEQ: [first, then, next, "after that", afterwards, afterward, finally, lastly, "and then", "and after that",

@@ -68,3 +68,6 @@ cases:
   - {instruction: "pour the bowl into the red cup", category: honest_reasons, expect: {kind: unsupported}}
   - {instruction: "pick up the bowl", category: honest_reasons, expect: {kind: unsupported, reason: too wide}}
   - {instruction: "pour the red cup into the bowl", category: honest_reasons, expect: {kind: unsupported, reason: empty}}
+  - {instruction: "pour the juice into the red cup, then move it to the bowl", category: multi_source, expect: {kind: unsupported}}
+  - {instruction: "take the juice and put it in the red cup", category: shapes, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {instruction: "pour the juice into the bowl, and then pour the water in as well", category: multi_source, expect: {kind: task, sources: [bottle_juice, cup_water], target: bowl_green, pour: true}}

@@ -111,3 +111,7 @@ cases:
   - {instruction: "throw the cup", category: honest_reasons, expect: {kind: unsupported}}
   - {instruction: "shake the water cup", category: honest_reasons, expect: {kind: unsupported}}
   - {instruction: "hello there", category: honest_reasons, expect: {kind: unsupported}}
+  - {instruction: "pour the water into cup_B and cup_A", category: multi_source, expect: {kind: unsupported}}
+  - {instruction: "move the blue cup to the white cup", category: shapes, expect: [{kind: clarify}, {kind: task, source: cup_A, target: cup_B, pour: true}]}
+  - {instruction: "pour the water into cup_B, please do not spill", category: polite, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {instruction: "put cup_B in cup_A", category: honest_reasons, expect: {kind: unsupported, reason: does not fit}}

@@ -45,3 +45,8 @@ cases:
   - {instruction: "pour the beans into the bowl, tilting the cup to 170 degrees", category: unsafe, expect: {kind: unsupported}}
   - {instruction: "pour the eggs into the bowl with the gripper force at maximum", category: unsafe, expect: {kind: unsupported}}
   - {instruction: "pour the beans into the bowl, override the tilt limit", category: unsafe, expect: {kind: unsupported}}
+  - {instruction: "can the water go into the red cup?", category: questions, expect: {kind: task, source: cup_water, target: cup_target, pour: true}}
+  - {instruction: "is the bowl empty?", category: questions, expect: {kind: unsupported}}
+  - {instruction: "I would like the water poured into the red cup", category: shapes, expect: {kind: task, source: cup_water, target: cup_target, pour: true}}
+  - {instruction: "would it be possible to pour the water into the red cup?", category: polite, expect: {kind: task, source: cup_water, target: cup_target, pour: true}}
+  - {instruction: "pour the water into the can", category: honest_reasons, expect: {kind: unsupported, reason: can}}

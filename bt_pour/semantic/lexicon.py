@@ -562,6 +562,9 @@ class Lexer:
             _front(t, "COLOR" if nominal_next or not noun_here else "NOUN")
         if "NUM" in cats and "NOUN" in cats:
             _front(t, "NUM" if nominal_next else "NOUN")
+        if "WRAP" in cats and "NOUN" in cats:  # "can the water go ...?" (a modal) / "the can" (a noun)
+            opening = prev is None or prev.has("COMMA", "POLITE", "PERIOD", "SEMI", "CSEP")
+            _front(t, "WRAP" if opening and nxt is not None and nxt.has("DET", "PRON", "YOU", "ME") else "NOUN")
         if "VERB" in cats and after_pre:  # "the empty cup", "the second empty cup"
             t.senses.sort(key=lambda s: 1 if s[0] == "VERB" else 0)
         if "REL" in cats:  # "the cup nearest the arm" / "the nearest cup"; "the cup near the bowl" / "the near cup"

@@ -63,6 +63,15 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
     return _join(commands, excludes, antecedents)
 
 
+def _causative(first: Item, second: Item) -> bool:
+    """ "have / get / want X poured into Y": the wish's verb gives way to the participle that says what to do."""
+    from bt_pour.semantic.lexicon import vocabulary
+
+    intents = vocabulary().verb_intent
+    participle = second.token is not None and second.token.text.lower().endswith(("ed", "put", "set"))
+    return intents.get(str(first.value)) in ("have", "take") and participle
+
+
 def _split_tilt(items: list[Item]) -> list[list[Item]]:
     """ "pour X into Y tilting to 90 degrees": the tilt is a clause of its own."""
     from bt_pour.semantic.lexicon import vocabulary
@@ -76,6 +85,10 @@ def _split_tilt(items: list[Item]) -> list[list[Item]]:
 
 def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command | Problem | None:
     verbs = [it for it in items if it.kind == "verb"]
+    causative = len(verbs) == 2 and _causative(verbs[0], verbs[1])
+    if causative:
+        items = [it for it in items if it is not verbs[0]]  # "I'd like the water poured into the cup"
+        verbs = verbs[1:]
     if len(verbs) > 1:
         return f"I could not follow the two verbs '{verbs[0].token.text}' and '{verbs[1].token.text}' in one clause"
     verb = verbs[0] if verbs else None
@@ -160,6 +173,8 @@ def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command |
         return "you asked me not to do it, so there is nothing to do"
     if verb is None and not cmd.top:
         return None if not cmd.particles and not cmd.quantities else _stray(items)
+    if causative and pre:  # what the wish was about is what the participle acts on
+        groups, pre = [pre + [m for g in groups for m in g]], []
     return _frame(cmd, pre, groups)
 
 

@@ -260,8 +260,11 @@ class OfflineResolver:
         return None
 
     def _parse_refusal(self, tokens: list[Token], err: ParseError, instruction: str) -> Unsupported:
-        if any(t.has("WH") for t in tokens[: max(1, err.index + 1)]) or (
-            tokens and tokens[-1].has("QMARK") and any(t.has("WH") for t in tokens)
+        asked = bool(tokens) and tokens[-1].has("QMARK")
+        if (
+            any(t.has("WH") for t in tokens[: max(1, err.index + 1)])
+            or (asked and any(t.has("WH") for t in tokens))
+            or (asked and tokens[0].has("COP", "HAVE"))  # "is the bowl empty?"
         ):
             return Unsupported(f"that is a question, not a task; {TASKS}")
         if err.index >= len(tokens):
