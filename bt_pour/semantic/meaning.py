@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from bt_pour.semantic.lexicon import vocabulary
 from bt_pour.semantic.parse import Item, Mention
 
 Problem = str  # why the instruction is not a task I can take (an unsupported reason)
@@ -65,8 +66,6 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
 
 def _causative(first: Item, second: Item) -> bool:
     """ "have / get / want X poured into Y": the wish's verb gives way to the participle that says what to do."""
-    from bt_pour.semantic.lexicon import vocabulary
-
     intents = vocabulary().verb_intent
     participle = second.token is not None and second.token.text.lower().endswith(("ed", "put", "set"))
     return intents.get(str(first.value)) in ("have", "take") and participle
@@ -74,8 +73,6 @@ def _causative(first: Item, second: Item) -> bool:
 
 def _split_tilt(items: list[Item]) -> list[list[Item]]:
     """ "pour X into Y tilting to 90 degrees": the tilt is a clause of its own."""
-    from bt_pour.semantic.lexicon import vocabulary
-
     intents = vocabulary().verb_intent
     for i, it in enumerate(items):
         if i > 0 and it.kind == "verb" and intents.get(str(it.value)) == "tilt":
@@ -92,8 +89,6 @@ def _command(items: list[Item], excludes: dict[str, list[Mention]]) -> Command |
     if len(verbs) > 1:
         return f"I could not follow the two verbs '{verbs[0].token.text}' and '{verbs[1].token.text}' in one clause"
     verb = verbs[0] if verbs else None
-    from bt_pour.semantic.lexicon import vocabulary
-
     lemma = str(verb.value) if verb else ""
     intent = vocabulary().verb_intent.get(lemma) if verb else None
     cmd = Command(intent, verb.token.text if verb else "")

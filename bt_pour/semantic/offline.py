@@ -22,7 +22,8 @@ from bt_pour.bt.blackboard import TaskState
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import Viewpoint
 from bt_pour.semantic.decisions import Clarify, Decision, TaskDecision, Unsupported
-from bt_pour.semantic.lexicon import Lexer, Token, scene_words, tokenize, vocabulary
+from bt_pour.semantic.lexicon import Lexer, Token, Vocabulary, scene_words, tokenize
+from bt_pour.semantic.lexicon import vocabulary as shipped_vocabulary
 from bt_pour.semantic.meaning import Request, interpret
 from bt_pour.semantic.parse import Mention, ParseError, parse
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects
@@ -63,11 +64,9 @@ class OfflineResolver:
     """Instruction -> Decision against one scene."""
 
     def __init__(
-        self, vocabulary_doc: dict[str, Any] | None = None, viewpoint: Viewpoint = "robot", max_chars: int | None = None
+        self, vocabulary: dict[str, Any] | None = None, viewpoint: Viewpoint = "robot", max_chars: int | None = None
     ) -> None:
-        from bt_pour.semantic.lexicon import Vocabulary
-
-        self.voc = Vocabulary(vocabulary_doc) if vocabulary_doc is not None else vocabulary()
+        self.voc = Vocabulary(vocabulary) if vocabulary is not None else shipped_vocabulary()
         self.viewpoint = viewpoint
         self.max_chars = MAX_INSTRUCTION_CHARS if max_chars is None else max_chars
         self._lexers: dict[tuple[str, str], Lexer] = {}
@@ -97,15 +96,14 @@ class OfflineResolver:
         refs, objs = self._references(scene, {})
         among = [o for o in objs if o.id in clarify.candidates]
         lexer = self._lexer(scene, objs)
-        readings, unknown = lexer.readings(tokenize(answer))
-        tokens = readings[0]
+        tokens = lexer.readings(tokenize(answer))[0][0]
         refusal = self._meaning_refusal(tokens)
         if refusal:
             return Unsupported(refusal)
         ids = self._answer_ids(tokens, answer, among, refs, clarify)
         if ids is None:
             return Unsupported("the answer declined every option; nothing was done")
-        want = 2 if clarify.role == "sources" and ctx.get("count") == 2 else (ctx.get("count") or 1)
+        want = ctx.get("count") or 1
         if len(ids) != want:
             return Clarify(
                 f"I still cannot tell which one: {', '.join(clarify.candidates)}?",
@@ -122,10 +120,9 @@ class OfflineResolver:
     def _resolve(self, instruction: str, scene: PlanningScene, bound: dict[str, list[str]]) -> Decision:
         objs = objects(scene)
         lexer = self._lexer(scene, objs)
-        readings, unknown = lexer.readings(tokenize(instruction))
         results = []
-        for tokens in readings:
-            decision = self._decide(tokens, unknown, instruction, scene, objs, bound)
+        for tokens in lexer.readings(tokenize(instruction))[0]:
+            decision = self._decide(tokens, instruction, scene, objs, bound)
             if isinstance(decision, Unsupported):  # a reason that quotes a repaired word says what was written
                 read = [f"'{t.typo}' as '{t.form}'" for t in tokens if t.typo and t.form in decision.reason]
                 if read:
@@ -217,7 +214,6 @@ class OfflineResolver:
     def _decide(
         self,
         tokens: list[Token],
-        unknown: list[Token],
         instruction: str,
         scene: PlanningScene,
         objs: list[Obj],
