@@ -26,6 +26,7 @@ class FailureCode(StrEnum):
     ObjectDropped = "ObjectDropped"  # the object left the hand while carried, or fell when released
     Spilled = "Spilled"  # a pour's material did not land in the target
     InvalidScene = "InvalidScene"  # a scene file or description that cannot be used (names file and field)
+    PerceptionFailed = "PerceptionFailed"  # the camera could not ground the scene (no board, no depth, off table)
 
 
 TRANSIENT: frozenset[FailureCode] = frozenset(

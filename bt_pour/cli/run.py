@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from bt_pour.cli import physics, viz
+from bt_pour.cli import perceive, physics, viz
 from bt_pour.cli.output import failed_doc, print_json
 
 
@@ -55,6 +55,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     viz.add_arguments(p)
     physics.add_backend_arguments(p)
     p.add_argument("--report", help="write a run report (.html or .md) of what was executed")
+    p.add_argument(
+        "--perception",
+        action="store_true",
+        help="start from the camera: the scene file only builds the simulated world",
+    )
+    perceive.add_perception_arguments(p)
     p.set_defaults(func=run, outputs=("audit_log", "report", "viz_html"))
 
 
@@ -111,6 +117,16 @@ def run(args: argparse.Namespace) -> int:
     with engine:
         if not args.json and not args.quiet:
             engine.subscribe(_printer)
+        perception: dict[str, Any] = {}
+        if args.perception:  # the run starts from what the camera sees (a new, audited scene revision)
+            if args.via_mcp:
+                return _report(
+                    args,
+                    failed_doc("SchemaInvalid", "--perception does not combine with --via-mcp", field="--perception"),
+                )
+            failed, perception = perceive.ground_runtime(args, engine.runtime, engine.scene)
+            if failed:
+                return _report(args, {**failed, "tool_calls": [], "audit_log": str(engine.audit_path)})
         scene_at_start = engine.scene.copy()
         try:
             task: Any
@@ -146,6 +162,8 @@ def run(args: argparse.Namespace) -> int:
             fsm_params=params,
         )
         doc = result.as_dict()
+        if perception:
+            doc["perception"] = {k: perception[k] for k in ("detector", "oracle", "objects", "calibration")}
         engine.backend.close()  # finish what it writes (the video) before measuring and reporting
         if not args.via_mcp:
             doc["_outcome_lines"] = physics.attach_outcome(
