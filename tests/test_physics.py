@@ -208,3 +208,17 @@ def test_every_shipped_pour_lands_95_percent_and_breaks_no_egg(scene, source, ta
     p = out.world.pours[0]
     assert p.in_target >= 0.95 and p.broken == 0, out.lines()
     assert out.success, out.lines()
+
+
+def test_a_perceived_scene_is_a_new_belief_not_a_new_world():
+    rt, be, _ = _runtime("t1")
+    truth = be.sim.object_pose("cup_A").translation.copy()
+    data = rt.scene.description.model_dump(by_alias=True, exclude_none=True)
+    for o in data["objects"]:
+        if o["id"] == "cup_A":
+            o["position"] = [o["position"][0] + 0.01, o["position"][1]]
+    res = rt.setup_perceived(data, "test: shifted belief (stand-in for a camera)")
+    assert res["ok"], res
+    assert rt.scene.objects["cup_A"].pose.translation[0] == pytest.approx(truth[0] + 0.01)
+    assert rt.call("pick", {"object": "cup_A"})["ok"]
+    assert be.world_scene().objects["cup_A"].pose.translation[0] == pytest.approx(truth[0])  # the world's own truth

@@ -114,6 +114,7 @@ class ToolRuntime:
         # `.description` (the perceived SceneDescription) and `.as_dict()`, or a Failure.
         self.perception: Callable[[str, str], Any] | None = None
         self.phase_hook: Callable[[str], None] | None = None  # told as each phase of an actuating call begins
+        self.backend.bind_scene(self.scene)  # a simulating backend builds its world from the scene it starts on
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:

@@ -68,17 +68,21 @@ class MujocoBackend(Backend):
         self.video_fps = video_fps
         self.recorder: Any = None
         self.start_poses: dict[str, pin.SE3] = {}
+        self.world_source: PlanningScene | None = None
         self.wall_s = 0.0  # wall time spent simulating
         self.sim_s = 0.0  # simulated time
         self.contacts_seen: list[dict[str, Any]] = []
 
     # -- world -------------------------------------------------------------------------------------
     def bind_scene(self, scene: PlanningScene) -> None:
-        """Build the simulated world from the scene as it stands (its object poses) and reset the arm."""
-        q = self.sim.arm_state() if self.sim is not None else self.q0
-        if self.sim is None or self.sim.scene_uid != scene.uid:
-            q = self.q0
-        self.sim = Simulation(scene, q, self.settings)
+        """Build the simulated world from a scene (the ground truth: its object poses) and reset the arm.
+
+        Called for a new world (the runtime's start, `setup_scene`). A planning scene that changes
+        identity later (a perceived scene, a re-observation) is a new belief about the same world:
+        the world is not rebuilt from it.
+        """
+        self.sim = Simulation(scene, self.q0, self.settings)
+        self.world_source = scene.copy()
         self.material = make_material_model(self.material_name, self.settings, self.seed)
         self.material.bind(self.sim)
         self.start_poses = {oid: self.sim.object_pose(oid) for oid in scene.objects}
@@ -89,9 +93,13 @@ class MujocoBackend(Backend):
             self.recorder = VideoRecorder(self.video_path, self.video_fps)
 
     def _ensure(self, scene: PlanningScene) -> Simulation:
-        if self.sim is None or self.sim.scene_uid != scene.uid:
+        if self.sim is None:
             self.bind_scene(scene)
         return self.sim
+
+    def world_scene(self) -> PlanningScene | None:
+        """The scene the simulated world was built from (its ground truth at the start), or None."""
+        return self.world_source.copy() if self.world_source is not None else None
 
     def displace(self, object_id: str, dx: float, dy: float) -> None:
         """Move an object in the simulated world only (tests: the world differs from the planning scene)."""
