@@ -84,7 +84,9 @@ class TrialOutcome:
         th = self.thresholds
         out = [f"outcome: {'success' if self.success else 'FAILED'} (measured by {self.measured_by})"]
         for p in self.world.pours:
-            if p.kind == "discrete":
+            if p.kind not in ("liquid", "granular", "discrete"):
+                out.append(f"  {p.source} -> {p.target}: no known material to measure [{p.model}]")
+            elif p.kind == "discrete":
                 out.append(
                     f"  {p.source} -> {p.target} ({p.material}, {p.pieces} pieces): "
                     f"{round(p.in_target * p.pieces)} in target, {round(p.spilled * p.pieces)} spilled, "
@@ -124,6 +126,8 @@ def trial_outcome(world: WorldState, thresholds: OutcomeThresholds | None = None
     th = thresholds or OutcomeThresholds()
     reasons: list[str] = []
     for p in world.pours:
+        if p.kind not in ("liquid", "granular", "discrete"):
+            continue  # no known material (e.g. a perceived scene: a camera cannot see contents): nothing to weigh
         if p.kind == "discrete":
             if p.in_target < 1.0 - 1e-9:
                 reasons.append(f"only {round(p.in_target * p.pieces)} of {p.pieces} {p.material} reached {p.target}")

@@ -51,11 +51,11 @@ def backend_options(args: argparse.Namespace, realtime: float | None = None) -> 
         video = getattr(args, "video", None)
         if video and not str(video).endswith(".mp4"):
             raise ValueError(f"--video {video!r}: expected an .mp4 file")
-        try:
-            import mujoco  # noqa: F401
-        except ImportError as exc:
-            need = "--backend mujoco needs the [physics] extra (pip install 'bt_pour[physics]')"
-            raise ValueError(f"{need}: {exc}") from None
+        import importlib.util
+
+        # Looked up, not imported: mujoco picks its GL platform (MUJOCO_GL) when first imported.
+        if importlib.util.find_spec("mujoco") is None:
+            raise ValueError("--backend mujoco needs the [physics] extra (pip install 'bt_pour[physics]')")
         return "mujoco", {
             "material_model": getattr(args, "material_model", "reduced"),
             "video": video,

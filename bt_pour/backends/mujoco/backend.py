@@ -139,6 +139,9 @@ class MujocoBackend(Backend):
     ) -> ExecutionResult:
         """Track the samples at the simulation's step; close, carry, release and pour physically."""
         sim = self._ensure(scene)
+        for oid in scene.objects:
+            if oid not in sim.body:  # a perceived scene's name: the world's object nearest where it believes it is
+                sim.alias[oid] = self._world_id(oid, scene)
         mat = self.material
         traj = vt.trajectory
         dt = traj.dt
@@ -154,7 +157,7 @@ class MujocoBackend(Backend):
         pending_release: list[tuple[str, pin.SE3 | None, str | None]] = []
         allowed: set[str] = set()  # objects the hand may touch now (being grasped, held, just released)
         if scene.held is not None:
-            allowed.add(scene.held.object_id)
+            allowed.add(sim.resolve(scene.held.object_id))
             pending_grasp = self._grasp_state(scene.held.object_id, scene.held.opening, carried=True)
         releasing = False
         lost_for = 0
@@ -172,10 +175,10 @@ class MujocoBackend(Backend):
                 gap1 = max(0.0, ev.width - float(g["close_margin"])) if ev.action == "close" else ev.width
                 ramp = (seg.i0, seg.i1, sim.commanded_gap(), gap1)
                 if ev.action == "close" and ev.object_id:
-                    allowed.add(ev.object_id)
+                    allowed.add(sim.resolve(ev.object_id))
                 releasing = ev.action == "open"
             if pour_event is not None and pour_segs and k == pour_segs[0].i0:
-                mat.before_pour(sim, pour_event.source, pour_event.target)
+                mat.before_pour(sim, sim.resolve(pour_event.source), sim.resolve(pour_event.target))
             q_next = traj.q[min(k + 1, len(traj.t) - 1)]
             qd_next = traj.qd[min(k + 1, len(traj.t) - 1)]
             for j in range(sub):
@@ -246,6 +249,15 @@ class MujocoBackend(Backend):
         sim = self.sim
         if sim is None:
             return planned_world(scene, start_scene, pours, places, "nothing simulated yet")
+        # A perceived scene names objects its own way: each id is the world's object nearest where the
+        # planning scene (at the start) put it.
+        ids = {oid: self._world_id(oid, start_scene) for pair in [*pours, *places] for oid in pair}
+        if any(a != b for a, b in ids.items()):
+            world.measured_by += ", objects matched to the world by position: " + ", ".join(
+                f"{a}={b}" for a, b in ids.items() if a != b
+            )
+        pours = [(ids[a], ids[b]) for a, b in pours]
+        places = [(ids[a], ids[b]) for a, b in places]
         for src, tgt in pours:
             m = self.material.measure(sim, src, tgt)
             if m is not None:
@@ -260,6 +272,15 @@ class MujocoBackend(Backend):
             world.placed[oid] = tgt if where == tgt else None
         world.unplanned_contacts = list(self.contacts_seen)
         return world
+
+    def _world_id(self, oid: str, scene: PlanningScene) -> str:
+        """The world's id of an object the planning scene names (itself, or the nearest world object)."""
+        if oid in self.sim.body:
+            return oid
+        if oid in self.sim.alias:
+            return self.sim.alias[oid]
+        where = scene.objects[oid].pose.translation[:2] if oid in scene.objects else np.zeros(2)
+        return min(self.start_poses, key=lambda w: float(np.linalg.norm(self.start_poses[w].translation[:2] - where)))
 
     # -- checks ------------------------------------------------------------------------------------
     def _grasp_state(self, oid: str, expected: float, carried: bool = False) -> dict[str, Any]:
@@ -365,7 +386,7 @@ class MujocoBackend(Backend):
             forces = sim.pad_contact(oid)
             fb.releases.append(ReleaseCheck(oid, sim.tilt_deg(oid), offset, max(forces.values()) <= 0.0, sim.t))
         if pour_event is not None:
-            m = self.material.measure(sim, pour_event.source, pour_event.target)
+            m = self.material.measure(sim, sim.resolve(pour_event.source), sim.resolve(pour_event.target))
             if m is not None:
                 fb.pours.append(m)
                 # Book what the simulation measured (one pour per source): the target gets what landed in

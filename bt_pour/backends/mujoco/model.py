@@ -477,7 +477,7 @@ def build_world_xml(
 <compiler angle="radian" autolimits="true"/>
 <option timestep="{sol["timestep"]}" integrator="{sol["integrator"]}" cone="{sol["cone"]}" impratio="{sol["impratio"]}"
         noslip_iterations="{sol["noslip_iterations"]}" iterations="{sol["iterations"]}" tolerance="{sol["tolerance"]}"
-        solver="{sol["solver_rigid"]}"><flag sleep="{"enable" if sol.get("sleep") else "disable"}"/></option>
+        solver="{sol["solver_rigid"]}"/>
 <size memory="64M"/>
 <visual><global offwidth="{w}" offheight="{h}"/><quality shadowsize="0" offsamples="0"/>
 <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/></visual>

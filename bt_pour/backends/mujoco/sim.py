@@ -3,17 +3,14 @@
 from __future__ import annotations
 
 import math
-import os
 from typing import Any
 
-os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; read when mujoco is first imported
+import mujoco
+import numpy as np
+import pinocchio as pin
 
-import mujoco  # noqa: E402
-import numpy as np  # noqa: E402
-import pinocchio as pin  # noqa: E402
-
-from bt_pour.backends.mujoco.model import World, build_world, geom_owners, object_body, physics_settings  # noqa: E402
-from bt_pour.scene.planning_scene import PlanningScene  # noqa: E402
+from bt_pour.backends.mujoco.model import World, build_world, geom_owners, object_body, physics_settings
+from bt_pour.scene.planning_scene import PlanningScene
 
 
 class Simulation:
@@ -24,10 +21,16 @@ class Simulation:
         self.world: World = build_world(scene, settings=self.settings)
         self.spec = self.world.spec
         self.model = self.world.model
+        if self.settings["solver"].get("sleep"):
+            # Sleeping is a flag of this simulation, not of the MJCF (a world built only for rendering, the
+            # perception camera's, moves its bodies freely); MuJoCo prepares it at compile time.
+            self.spec.option.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+            self.model = self.spec.compile()
         self.data = mujoco.MjData(self.model)
         self.scene_uid = scene.uid
         self.object_ids = list(scene.objects)
         self.containers = {oid: st.spec for oid, st in scene.objects.items()}
+        self.alias: dict[str, str] = {}  # a planning scene's id -> the world's (a perceived scene names its own)
         self.reindex()
         self.data.qpos[self.arm_q] = q0
         self.data.ctrl[self.act_pos] = q0
@@ -63,6 +66,10 @@ class Simulation:
         self.object_of_body = {b: oid for oid, b in self.body.items()}
         self.stroke = float(self.settings["gripper"]["stroke"])
 
+    def resolve(self, oid: str) -> str:
+        """The world's id of an object named by the planning scene."""
+        return self.alias.get(oid, oid)
+
     # -- state -------------------------------------------------------------------------------------
     @property
     def t(self) -> float:
@@ -87,7 +94,7 @@ class Simulation:
 
     def object_pose(self, oid: str) -> pin.SE3:
         """World pose of an object's base frame."""
-        b = self.body[oid]
+        b = self.body[self.resolve(oid)]
         return pin.SE3(self.data.xmat[b].reshape(3, 3).copy(), self.data.xpos[b].copy())
 
     def tcp_pose(self) -> pin.SE3:
@@ -97,14 +104,14 @@ class Simulation:
 
     def tilt_deg(self, oid: str) -> float:
         """An object's tilt from upright (deg)."""
-        zz = float(self.data.xmat[self.body[oid]][8])
+        zz = float(self.data.xmat[self.body[self.resolve(oid)]][8])
         return math.degrees(math.acos(max(-1.0, min(1.0, zz))))
 
     def point_velocity(self, oid: str, point: np.ndarray) -> np.ndarray:
         """World velocity of a point fixed to an object's body."""
         vel = np.zeros(6)
-        mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_BODY, self.body[oid], vel, 0)
-        b = self.body[oid]
+        b = self.body[self.resolve(oid)]
+        mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_BODY, b, vel, 0)
         return vel[3:] + np.cross(vel[:3], point - self.data.xpos[b])
 
     # -- contacts ----------------------------------------------------------------------------------
@@ -121,7 +128,7 @@ class Simulation:
     def pad_contact(self, oid: str) -> dict[str, float]:
         """Normal force (N) each finger pad presses on an object with."""
         forces = {"left": 0.0, "right": 0.0}
-        body = self.body[oid]
+        body = self.body[self.resolve(oid)]
         pads = {g: s for s, g in self.pads.items()}
         for g1, g2, f in self.contacts():
             for a, b in ((g1, g2), (g2, g1)):
