@@ -9,8 +9,19 @@ import mujoco
 import numpy as np
 
 
+def _load_before_gl() -> None:
+    """Import triton (torch's compiler, present with the YOLO detector) before any GL context exists: loaded
+    after one, it segfaults in triton/knobs.py (measured by the perception side, bt_pour.perception.sensor)."""
+    import importlib.util
+    import sys
+
+    if "triton" not in sys.modules and importlib.util.find_spec("triton") is not None:
+        import triton  # noqa: F401
+
+
 def _gl_context(width: int, height: int) -> Any:
     """An offscreen GL context: the one MUJOCO_GL names, else EGL, else OSMesa."""
+    _load_before_gl()
     errors = []
     for name in dict.fromkeys([os.environ.get("MUJOCO_GL", "egl"), "egl", "osmesa"]):
         try:
