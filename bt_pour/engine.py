@@ -42,7 +42,8 @@ from bt_pour.resources import builtin_scene, data_file
 from bt_pour.robot.model import default_robot
 from bt_pour.scene.description import SceneDescription, SceneError
 from bt_pour.scene.planning_scene import PlanningScene
-from bt_pour.semantic.resolution import AskUser, Resolution, make_resolver, resolve_task
+from bt_pour.semantic.resolution import AskUser, Resolution, resolve_task
+from bt_pour.semantic.resolvers import make_resolver
 from bt_pour.semantic.sequencer import LABEL as SEQUENCER_LABEL
 from bt_pour.semantic.sequencer import run_sequence
 from bt_pour.semantic.tool import install as install_resolve_instruction

@@ -9,28 +9,16 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable
-from typing import Annotated, Any
+from typing import Any
 
 import py_trees
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import ValidationError
 
+from bt_pour.bt.task import TaskState
 from bt_pour.failures import FailureCode, fail
-from bt_pour.scene.description import ObjectId
 
 NAMESPACE = "/task"
 _spaces = itertools.count(1)
-
-
-class TaskState(BaseModel):
-    """What the semantic layer may write: which objects, whether to pour, bounded skill parameters."""
-
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
-    source: ObjectId | None = None
-    target: ObjectId | None = None
-    pour: bool = True
-    sources: list[ObjectId] = Field(default_factory=list, max_length=16)
-    tilt_deg: Annotated[float, Field(ge=0, le=135)] | None = None
-    duration_s: Annotated[float, Field(gt=0, le=10)] | None = None
 
 
 SLOT_TYPES: dict[str, str] = {

@@ -7,10 +7,23 @@ import json
 import logging
 import sys
 import traceback
-
-from bt_pour.cli import audit, calibrate, eval_resolver, perceive, plan, report, resolve, run, serve
+from importlib import import_module
 
 log = logging.getLogger("bt_pour")
+# Each subcommand: the module (and function) that registers its arguments, and its one-line help. Only the
+# module of the subcommand being run is imported, so `bt-pour --help` and light commands start fast.
+COMMANDS: dict[str, tuple[str, str, str]] = {
+    "run": ("bt_pour.cli.run", "add_parser", "resolve an instruction and run its behaviour tree"),
+    "plan": ("bt_pour.cli.plan", "add_parser", "plan and verify the canonical task (its tree's steps) without moving"),
+    "resolve": ("bt_pour.cli.resolve", "add_parser", "print what an instruction means in a scene"),
+    "serve": ("bt_pour.cli.serve", "add_parser", "serve the skills as MCP tools (stdio or streamable HTTP)"),
+    "trees": ("bt_pour.cli.run", "add_trees_parser", "validate or show behaviour-tree and state-machine files"),
+    "audit": ("bt_pour.cli.audit", "add_parser", "read or replay an audit log"),
+    "report": ("bt_pour.cli.report", "add_parser", "write a plan report (stage table, timings, clearance, joints)"),
+    "perceive": ("bt_pour.cli.perceive", "add_parser", "detect and lift the scene's objects from the RGB-D camera"),
+    "calibrate": ("bt_pour.cli.calibrate", "add_parser", "camera-to-base extrinsics from ChArUco board views"),
+    "eval-resolver": ("bt_pour.cli.eval_resolver", "add_parser", "score a resolver on an instruction corpus"),
+}
 # Top-level modules of the optional parts, and the extra that installs each.
 EXTRAS = {
     "anthropic": "claude",
@@ -26,20 +39,15 @@ EXTRAS = {
 }
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """All subcommands."""
+def build_parser(command: str | None = None, everything: bool = False) -> argparse.ArgumentParser:
+    """The parser: every subcommand by name and help, with the full arguments of `command` (of all: `everything`)."""
     parser = argparse.ArgumentParser(prog="bt-pour", description="Safe, language-guided pouring with a UF850.")
     sub = parser.add_subparsers(dest="command", required=True)
-    plan.add_parser(sub)
-    serve.add_parser(sub)
-    audit.add_parser(sub)
-    run.add_parser(sub)
-    run.add_trees_parser(sub)
-    resolve.add_parser(sub)
-    report.add_parser(sub)
-    perceive.add_parser(sub)
-    calibrate.add_parser(sub)
-    eval_resolver.add_parser(sub)
+    for name, (module, fn, text) in COMMANDS.items():
+        if everything or name == command:
+            getattr(import_module(module), fn)(sub)
+        else:
+            sub.add_parser(name, help=text)
     return parser
 
 
@@ -59,7 +67,9 @@ def _check_outputs(args: argparse.Namespace) -> str | None:
 
 def main(argv: list[str] | None = None) -> int:
     """Parse and dispatch; unexpected errors become a structured message (traceback in the log), never a traceback."""
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    command = next((a for a in argv if not a.startswith("-")), None)
+    parser = build_parser(command)
     args = parser.parse_args(argv)
     bad = _check_outputs(args)
     if bad:

@@ -27,8 +27,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Resolve and print; exit 0 for a task, 1 otherwise."""
     from bt_pour.scene.description import SceneError, load_scene_file
-    from bt_pour.scene.planning_scene import PlanningScene
-    from bt_pour.semantic.resolution import make_resolver, uniform
+    from bt_pour.scene.view import SceneView
+    from bt_pour.semantic.resolvers import make_resolver, uniform
 
     try:
         path = args.scene
@@ -36,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
             from bt_pour.resources import builtin_scene
 
             path = str(builtin_scene(path))
-        scene = PlanningScene.from_description(load_scene_file(path), path)
+        scene = SceneView.from_description(load_scene_file(path))
     except SceneError as exc:
         doc = failed_doc("InvalidScene", exc.expected, field=f"{exc.file}: {exc.field}")
         print_json(doc) if args.json else print(f"failed: InvalidScene at {exc.file}: {exc.field}: {exc.expected}")

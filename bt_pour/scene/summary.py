@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import math
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
-from bt_pour.scene.planning_scene import ObjectState, PlanningScene
+if TYPE_CHECKING:
+    from bt_pour.scene.planning_scene import ObjectState, PlanningScene
+
 
 Viewpoint = Literal["robot", "user"]
 SIDE_BAND = 0.05  # m either side of the centre line that counts as "middle"

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from bt_pour.bt.blackboard import TaskState
+from bt_pour.bt.task import TaskState
 
 
 @dataclass

@@ -139,7 +139,10 @@ def _kind(word: str) -> str:
 
 def load_vocabulary() -> dict[str, Any]:
     """The lexicon file (agent/vocabulary.yaml)."""
-    return yaml.safe_load(data_file("agent", "vocabulary.yaml").read_text())
+    # libyaml when present: the pure-Python scanner costs ~0.3 s on this file at every start.
+    return yaml.load(
+        data_file("agent", "vocabulary.yaml").read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    )
 
 
 def _phrase_key(phrase: str) -> tuple[str, ...]:

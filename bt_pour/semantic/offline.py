@@ -14,12 +14,11 @@ object is never dropped. When typo readings differ, the resolver asks which was 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import ValidationError
 
-from bt_pour.bt.blackboard import TaskState
-from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.bt.task import TaskState
 from bt_pour.scene.summary import Viewpoint
 from bt_pour.semantic.decisions import Clarify, Decision, TaskDecision, Unsupported
 from bt_pour.semantic.lexicon import Lexer, Token, Vocabulary, scene_words, tokenize
@@ -27,6 +26,9 @@ from bt_pour.semantic.lexicon import vocabulary as shipped_vocabulary
 from bt_pour.semantic.meaning import Request, interpret
 from bt_pour.semantic.parse import Mention, ParseError, parse
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects
+
+if TYPE_CHECKING:
+    from bt_pour.scene.planning_scene import PlanningScene
 
 MAX_INSTRUCTION_CHARS = 2000  # the resolve_instruction tool's bound on its `instruction` parameter
 CONTROL_ORDER = ("rules", "safety", "limits", "speed", "joints", "pose")

@@ -12,6 +12,7 @@ import logging
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib.resources import files
+from pathlib import Path
 from typing import Any
 
 from lark import Lark, Tree
@@ -25,9 +26,30 @@ logging.getLogger("lark").setLevel(logging.ERROR)  # the grammar's shift/reduce 
 
 @lru_cache(maxsize=1)
 def grammar() -> Lark:
-    """The LALR parser (built once)."""
+    """The LALR parser, built once per grammar text and kept in the user's cache folder (building it costs ~0.3 s)."""
     text = files(__package__).joinpath("grammar.lark").read_text()
-    return Lark(text, parser="lalr", lexer="basic", start="start", maybe_placeholders=False)
+    options = {"parser": "lalr", "lexer": "basic", "start": "start", "maybe_placeholders": False}
+    cache = _cache_file(text)
+    try:
+        return Lark(text, cache=str(cache) if cache else False, **options)
+    except OSError:  # an unwritable or damaged cache never stops the resolver
+        return Lark(text, **options)
+
+
+def _cache_file(text: str) -> Path | None:
+    """Where the built parser is cached: $XDG_CACHE_HOME/bt_pour (default ~/.cache/bt_pour), keyed by the grammar."""
+    import hashlib
+    import os
+
+    import lark
+
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "bt_pour"
+    try:
+        base.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    key = hashlib.sha256(f"{lark.__version__}\n{text}".encode()).hexdigest()[:16]
+    return base / f"grammar-{key}.lark.cache"
 
 
 @dataclass

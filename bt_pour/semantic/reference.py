@@ -17,12 +17,15 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from bt_pour.scene.description import GRASP_MAX_WIDTH, MOVABLE_CLASSES
-from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import SIDE_BAND
 from bt_pour.semantic.lexicon import color_name
 from bt_pour.semantic.parse import Mention, Relation
+
+if TYPE_CHECKING:
+    from bt_pour.scene.planning_scene import PlanningScene
 
 NEXT_TO_GAP = 0.20  # m: the widest gap between two objects that still counts as "next to"
 DIST_MARGIN = 0.03  # m: a nearest/farthest object must win by this much

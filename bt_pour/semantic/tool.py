@@ -12,7 +12,8 @@ from collections.abc import Callable
 from typing import Any
 
 from bt_pour.protocol.runtime import ToolRuntime
-from bt_pour.semantic.resolution import make_resolver, resolve_task
+from bt_pour.semantic.resolution import resolve_task
+from bt_pour.semantic.resolvers import make_resolver
 
 
 def resolve_instruction(

@@ -1,0 +1,21 @@
+"""The task state of DESIGN.md: the only thing the semantic layer writes (typed slots, never a pose)."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from bt_pour.scene.description import ObjectId
+
+
+class TaskState(BaseModel):
+    """What the semantic layer may write: which objects, whether to pour, bounded skill parameters."""
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    source: ObjectId | None = None
+    target: ObjectId | None = None
+    pour: bool = True
+    sources: list[ObjectId] = Field(default_factory=list, max_length=16)
+    tilt_deg: Annotated[float, Field(ge=0, le=135)] | None = None
+    duration_s: Annotated[float, Field(gt=0, le=10)] | None = None
