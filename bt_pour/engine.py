@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+from pydantic import ValidationError
 
 from bt_pour.backends import Backend, make_backend
 from bt_pour.bt.blackboard import TaskBlackboard, TaskState
@@ -365,8 +366,10 @@ class Engine:
         if overrides:
             try:
                 task = TaskState.model_validate({**task.model_dump(), **overrides})
-            except ValueError as exc:
-                failure = {"code": "OutOfRange", "field": "task", "message": str(exc).splitlines()[-1].strip()}
+            except ValidationError as exc:
+                e = exc.errors()[0]
+                where = ".".join(str(x) for x in e["loc"])
+                failure = {"code": "OutOfRange", "field": f"task.{where}", "message": f"{where}: {e['msg']}"}
                 return self._finish(RunResult(False, failure, task, mode, labels=labels), t0)
         try:
             tree_path = self.tree_for(task, tree)
