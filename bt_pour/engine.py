@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+from pydantic import ValidationError
 
 from bt_pour.backends import Backend, make_backend
 from bt_pour.bt.blackboard import TaskBlackboard, TaskState
@@ -42,7 +43,8 @@ from bt_pour.resources import builtin_scene, data_file
 from bt_pour.robot.model import default_robot
 from bt_pour.scene.description import SceneDescription, SceneError
 from bt_pour.scene.planning_scene import PlanningScene
-from bt_pour.semantic.resolution import AskUser, Resolution, make_resolver, resolve_task
+from bt_pour.semantic.resolution import AskUser, Resolution, resolve_task
+from bt_pour.semantic.resolvers import make_resolver
 from bt_pour.semantic.sequencer import LABEL as SEQUENCER_LABEL
 from bt_pour.semantic.sequencer import run_sequence
 from bt_pour.semantic.tool import install as install_resolve_instruction
@@ -364,8 +366,10 @@ class Engine:
         if overrides:
             try:
                 task = TaskState.model_validate({**task.model_dump(), **overrides})
-            except ValueError as exc:
-                failure = {"code": "OutOfRange", "field": "task", "message": str(exc).splitlines()[-1].strip()}
+            except ValidationError as exc:
+                e = exc.errors()[0]
+                where = ".".join(str(x) for x in e["loc"])
+                failure = {"code": "OutOfRange", "field": f"task.{where}", "message": f"{where}: {e['msg']}"}
                 return self._finish(RunResult(False, failure, task, mode, labels=labels), t0)
         try:
             tree_path = self.tree_for(task, tree)
