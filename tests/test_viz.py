@@ -190,8 +190,13 @@ def _colour_counts(png) -> dict[str, int]:
 def test_screenshot_of_the_live_viewer_shows_robot_and_scene(viewer_and_plan, tmp_path):
     v, out = viewer_and_plan
     v.show(out.verified.trajectory.q[0])
-    png = tmp_path / "viewer.png"
-    _screenshot(v.url, png, tmp_path)
-    counts = _colour_counts(png)
+    # Chromium's virtual time does not wait for the scene's websocket messages; on a loaded machine the
+    # first screenshot can come before the robot's objects arrived, so take up to three.
+    for attempt in range(3):
+        png = tmp_path / f"viewer{attempt}.png"
+        _screenshot(v.url, png, tmp_path)
+        counts = _colour_counts(png)
+        if counts["robot orange"] > 300:
+            break
     assert counts["robot orange"] > 300 and counts["table brown"] > 3000, counts
     assert counts["distinct colours"] > 100, counts
