@@ -72,10 +72,46 @@ struct Pair {
 };
 
 // An enclosing capsule of a shape (segment +-half along a local axis, radius), for cheap bounds.
+// An enclosing capsule in the shape's frame: segment centre +- dir * half, radius.
 struct Hull {
-  int axis = 2;
+  V3 centre{0, 0, 0}, dir{0, 0, 1};
   double half = 0, radius = 0;
 };
+
+// A capsule enclosing a vertex set: its segment along the principal axis through the centroid.
+inline Hull enclosing_capsule(const std::vector<V3>& v, double sweep_radius) {
+  Hull h;
+  if (v.empty()) return h;
+  V3 c{0, 0, 0};
+  for (const V3& p : v) c = c + p;
+  c = c * (1.0 / v.size());
+  double C[9] = {};
+  for (const V3& p : v) {
+    const double d[3] = {p.x - c.x, p.y - c.y, p.z - c.z};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) C[3 * i + j] += d[i] * d[j];
+  }
+  V3 a{1, 1, 1};  // power iteration for the largest principal axis
+  for (int it = 0; it < 50; ++it) {
+    const V3 n{C[0] * a.x + C[1] * a.y + C[2] * a.z, C[3] * a.x + C[4] * a.y + C[5] * a.z,
+               C[6] * a.x + C[7] * a.y + C[8] * a.z};
+    const double l = n.norm();
+    if (l < 1e-15) break;
+    a = n * (1.0 / l);
+  }
+  a = a * (1.0 / a.norm());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, r = 0;
+  for (const V3& p : v) {
+    const double t = (p - c).dot(a);
+    lo = std::min(lo, t), hi = std::max(hi, t);
+    r = std::max(r, ((p - c) - a * t).norm());
+  }
+  h.centre = c + a * (0.5 * (lo + hi));
+  h.dir = a;
+  h.half = 0.5 * (hi - lo);
+  h.radius = r + sweep_radius;
+  return h;
+}
 
 // Segment-segment distance (Ericson 5.1.9).
 inline double segment_distance(const V3& p1, const V3& q1, const V3& p2, const V3& q2) {
@@ -159,9 +195,16 @@ class Checker {
         case kCylinder: h.half = sh.b, h.radius = sh.a; break;
         case kBox: {
           const double e[3] = {sh.a, sh.b, sh.c};
-          h.axis = static_cast<int>(std::max_element(e, e + 3) - e);
-          h.half = e[h.axis];
-          h.radius = std::hypot(e[(h.axis + 1) % 3], e[(h.axis + 2) % 3]);
+          const int axis = static_cast<int>(std::max_element(e, e + 3) - e);
+          h.dir = {axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, axis == 2 ? 1.0 : 0.0};
+          h.half = e[axis];
+          h.radius = std::hypot(e[(axis + 1) % 3], e[(axis + 2) % 3]);
+          break;
+        }
+        case kConvex: {
+          // The tighter of the principal-axis capsule and the sphere about the origin.
+          h = enclosing_capsule(sh.verts, sh.radius);
+          if (h.half + h.radius > sh.bound) h = Hull{}, h.radius = sh.bound;
           break;
         }
         default: h.half = 0, h.radius = sh.bound;
@@ -259,8 +302,16 @@ class Checker {
     std::vector<double> Q(a.data(), a.data() + na_);
     Q.insert(Q.end(), b.data(), b.data() + na_);
     if (!within_limits(a.data()) || !within_limits(b.data())) return false;
+    // Most edges a planner asks about collide: probe states along the edge first, in bisection
+    // order (midpoint first), which finds a collision in a few checks. Only an edge whose probes
+    // are all free is certified; the probes decide nothing on their own.
+    if (!probes_free(a.data(), b.data())) return false;
     return certify_rows(Q.data(), 2, nullptr).ok;
   }
+
+  // Spacing (max-norm, rad) of the states probed along an edge before certifying it; 0 = no probes.
+  void set_probe_spacing(double spacing) { probe_ = std::max(0.0, spacing); }
+  double probe_spacing() const { return probe_; }
 
   // Certify the polyline through the rows of X. Returns (ok, u, pair, kind, evaluations, pair_min, pair_min_u):
   // u is the path position (row index + fraction) where the proof failed, kind 0 = proven,
@@ -397,6 +448,7 @@ class Checker {
   Chart chart_;
   int64_t evals_ = 0;
   double min_gap_ = kMinGap;
+  double probe_ = 0.0;
   int64_t max_evals_ = kMaxEvals;
 
   void check_dof(size_t n) const {
@@ -433,8 +485,9 @@ class Checker {
   double sphere_lb(const Pair& p) const {
     const Hull &ha = hulls_[p.a], &hb = hulls_[p.b];
     const Pose &pa = gpose_[p.a], &pb = gpose_[p.b];
-    const V3 aa = pa.R.col(ha.axis) * ha.half, ab = pb.R.col(hb.axis) * hb.half;
-    const V3 a0 = pa.t - aa, a1 = pa.t + aa, b0 = pb.t - ab, b1 = pb.t + ab;
+    const V3 aa = pa.R * (ha.dir * ha.half), ab = pb.R * (hb.dir * hb.half);
+    const V3 ca = pa.act(ha.centre), cb = pb.act(hb.centre);
+    const V3 a0 = ca - aa, a1 = ca + aa, b0 = cb - ab, b1 = cb + ab;
     double lb = segment_distance(a0, a1, b0, b1) - ha.radius - hb.radius;
     if (geoms_[p.a].shape.kind == kBox) lb = std::max(lb, box_face_lb(p.a, b0, b1, hb.radius));
     if (geoms_[p.b].shape.kind == kBox) lb = std::max(lb, box_face_lb(p.b, a0, a1, ha.radius));
@@ -456,6 +509,28 @@ class Checker {
   double exact_lb(const Pair& p) {
     ++evals_;
     return distance_lower_bound(geoms_[p.a].shape, gpose_[p.a], geoms_[p.b].shape, gpose_[p.b]);
+  }
+
+  bool probes_free(const double* a, const double* b) {
+    if (probe_ <= 0) return true;
+    double span = 0;
+    for (size_t j = 0; j < na_; ++j) span = std::max(span, std::fabs(b[j] - a[j]));
+    const size_t n = static_cast<size_t>(std::ceil(span / probe_));
+    if (n < 2) return true;
+    std::vector<double> x(na_);
+    std::vector<char> seen(n + 1, 0);
+    size_t left = n - 1;
+    // Interior points in bisection order (1/2, 1/4, 3/4, 1/8, ...), each once.
+    for (size_t level = 2; left > 0; level *= 2)
+      for (size_t k = 1; k < level && left > 0; k += 2) {
+        const size_t i = std::min(n - 1, std::max<size_t>(1, (k * n + level / 2) / level));
+        if (seen[i]) continue;
+        seen[i] = 1, --left;
+        const double f = static_cast<double>(i) / static_cast<double>(n);
+        for (size_t j = 0; j < na_; ++j) x[j] = a[j] + f * (b[j] - a[j]);
+        if (!valid_at(x.data())) return false;
+      }
+    return true;
   }
 
   bool valid_at(const double* x) {
@@ -637,6 +712,8 @@ NB_MODULE(_native, m) {
       .def("distances", &Checker::distances)
       .def("clearance_many", &Checker::clearance_many)
       .def("motion_valid", &Checker::motion_valid)
+      .def("set_probe_spacing", &Checker::set_probe_spacing)
+      .def_prop_ro("probe_spacing", &Checker::probe_spacing)
       .def("certify", &Checker::certify)
       .def("frame_poses", &Checker::frame_poses)
       .def("manipulability", &Checker::manipulability)

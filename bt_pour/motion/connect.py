@@ -83,7 +83,6 @@ class JointSpacePlanner:
         lower: np.ndarray,
         upper: np.ndarray,
         resolution: float = math.radians(1.0),
-        simplify_time: float = 0.05,
         range: float | None = 1.0,  # noqa: A002 - OMPL's name for the extension step
         window: float | None = math.pi,
         motion_valid: Callable[[np.ndarray, np.ndarray], bool] | None = None,
@@ -96,7 +95,6 @@ class JointSpacePlanner:
         self.upper = np.asarray(upper, dtype=float)
         self.dim = len(self.lower)
         self.resolution = resolution
-        self.simplify_time = simplify_time
         self.range = range
         self.window = window
         self.checks = 0
@@ -199,10 +197,26 @@ class JointSpacePlanner:
         if not pdef.hasExactSolution():
             return self._result(None, f"RRTConnect: {status.asString()}", t0, c0, work0)
         path = pdef.getSolutionPath()
-        og.PathSimplifier(si).simplify(path, self.simplify_time)
+        simplify(og.PathSimplifier(si), path)
         wps = np.array([[path.getState(i)[j] for j in range(dim)] for i in range(path.getStateCount())])
         wps[0], wps[-1] = start, goal
         return self._result(wps, "RRTConnect", t0, c0, work0)
+
+
+def simplify(ps: og.PathSimplifier, path: og.PathGeometric, rounds: int = 5) -> None:
+    """OMPL's simplification on a budget of steps, not of time: what `PathSimplifier.simplify` runs
+    (vertex reduction, close-vertex collapse, shortcuts between points on segments, each round
+    repeated while it helps) without its B-spline smoothing, whose many short edges cost most of the
+    certified checks and which the corner blends replace."""
+    more = ps.reduceVertices(path)
+    ps.collapseCloseVertices(path)
+    for _ in range(rounds):
+        if not more:
+            break
+        more = ps.reduceVertices(path)
+    for _ in range(rounds):
+        if not ps.partialShortcutPath(path):
+            break
 
 
 def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = math.radians(1.0)) -> np.ndarray:
