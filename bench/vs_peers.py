@@ -8,7 +8,8 @@ between them is not (re-checked with coal every 0.005 rad). Every planner runs R
 * bt_pour: `StandalonePlanner` (OMPL RRTConnect, straight-line try, OMPL's simplifier; every state
   and edge in the compiled checker, edges certified by distance bounds, meshes as convex hulls);
 * bare loop: OMPL RRTConnect as SimpleSetup sets it up (auto range, default motion resolution), validity =
-  pinocchio + coal broad phase on the meshes, in Python; once as is and once simplified (`PathSimplifier.simplifyMax`, what `SimpleSetup.simplifySolution` runs);
+  pinocchio + coal broad phase on the meshes, in Python; once as is and once simplified
+  (`PathSimplifier.simplifyMax`, what `SimpleSetup.simplifySolution` runs);
 * mplib 0.2.1 (OMPL + FCL in C++; RRTConnect, auto range, its simplifier);
 * pyroboplan 1.3.1 (pure Python on pinocchio + coal; bidirectional RRT-Connect, then its shortcutting).
 
@@ -88,7 +89,7 @@ def problems(sp: StandalonePlanner, n: int, seed: int) -> list[tuple[np.ndarray,
 
 
 def bare_loop(sp: StandalonePlanner, simplify: bool) -> Callable[[np.ndarray, np.ndarray, float], np.ndarray | None]:
-    """OMPL RRTConnect (auto range, default resolution) with a Python validity callback on pinocchio + coal's broad phase."""
+    """OMPL RRTConnect (auto range, default resolution), a Python validity callback on pinocchio + coal's broad phase."""
     model, data, manager = sp.model, sp.data, sp.manager
     full = sp.q_full.copy()
     idx = sp.active_q
@@ -194,7 +195,8 @@ def main() -> None:
         "bare loop + simplifyMax": bare_loop(sp, simplify=True),
     }
     notes = []
-    for name, make in (("mplib 0.2.1", lambda: mplib_planner(urdf_for_mplib(urdf), srdf, obs)), ("pyroboplan 1.3.1", None)):
+    peers = (("mplib 0.2.1", lambda: mplib_planner(urdf_for_mplib(urdf), srdf, obs)), ("pyroboplan 1.3.1", None))
+    for name, make in peers:
         if any(s in name for s in args.skip):
             continue
         try:

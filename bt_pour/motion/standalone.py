@@ -26,7 +26,7 @@ import numpy as np
 import pinocchio as pin
 
 from bt_pour.motion.connect import JointSpacePlanner, PlannerResult, interpolate
-from bt_pour.scene.certified import mesh_vertices, native_checker
+from bt_pour.scene.certified import native_checker
 
 
 @dataclass(frozen=True)
