@@ -89,7 +89,7 @@ def problems(sp: StandalonePlanner, n: int, seed: int) -> list[tuple[np.ndarray,
 
 
 def bare_loop(sp: StandalonePlanner, simplify: bool) -> Callable[[np.ndarray, np.ndarray, float], np.ndarray | None]:
-    """OMPL RRTConnect (auto range, default resolution), a Python validity callback on pinocchio + coal's broad phase."""
+    """OMPL RRTConnect (auto range, default resolution), Python validity on pinocchio + coal's broad phase."""
     model, data, manager = sp.model, sp.data, sp.manager
     full = sp.q_full.copy()
     idx = sp.active_q
@@ -175,6 +175,11 @@ def urdf_for_mplib(urdf: Path) -> Path:
     return out
 
 
+def joins(path: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether a returned path starts at a and ends at b."""
+    return len(path) >= 2 and np.allclose(path[0], a, atol=1e-6) and np.allclose(path[-1], b, atol=1e-6)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--problems", type=int, default=50)
@@ -209,7 +214,7 @@ def main() -> None:
             c0 = time.process_time()
             path = plan(a, b, args.timeout)
             rows[name].cpu.append(time.process_time() - c0)
-            if path is not None and not (np.allclose(path[0], a, atol=1e-6) and np.allclose(path[-1], b, atol=1e-6)):
+            if path is not None and not joins(path, a, b):
                 path = None  # a path that does not join start and goal is no solution
             rows[name].paths.append(path)
         print(f"problem {k + 1}/{len(probs)}", flush=True)
@@ -231,9 +236,7 @@ def main() -> None:
         ok = [(p, ab) for p, ab in zip(row.paths, probs, strict=True) if p is not None]
         cert = sum(sp.certify(p) for p, _ in ok)
         clean = sum(sp.check_path(p, RECHECK) for p, _ in ok)
-        ratio = [
-            float(np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1)) / np.linalg.norm(b - a)) for p, (a, b) in ok
-        ]
+        ratio = [float(np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1)) / np.linalg.norm(b - a)) for p, (a, b) in ok]
         med = statistics.median(row.cpu)
         lines.append(
             f"| {row.name} | {len(ok)}/{len(probs)} | {cert}/{len(ok)} | {clean}/{len(ok)} | {1000 * med:.1f} ms | "

@@ -220,10 +220,13 @@ def simplify(ps: og.PathSimplifier, path: og.PathGeometric, rounds: int = 5) -> 
 
 
 def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = math.radians(1.0)) -> np.ndarray:
-    """The polyline with every interior corner replaced by a parabolic blend, sampled densely.
+    """The polyline with every interior corner replaced by a curvature-continuous blend, sampled densely.
 
     Each corner is cut at most `radius` (rad, and under half of either segment) from the vertex and
-    joined by a quadratic Bezier curve, so the arm can pass it without stopping.
+    joined by a quintic Bezier curve whose first three control points lie on the incoming segment and
+    last three on the outgoing one: its curvature grows from zero and falls back to zero, so the arm
+    can pass the corner without stopping and without a jump in acceleration. The curve stays in the
+    triangle of the cut points and the vertex.
     """
     if len(path) < 3:
         return interpolate(path, resolution)
@@ -232,14 +235,16 @@ def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = ma
         d_in, d_out = path[i] - path[i - 1], path[i + 1] - path[i]
         n_in, n_out = float(np.linalg.norm(d_in)), float(np.linalg.norm(d_out))
         r = min(radius, 0.45 * n_in, 0.45 * n_out)
-        cuts.append((path[i] - r * d_in / max(n_in, 1e-12), path[i], path[i] + r * d_out / max(n_out, 1e-12)))
+        u, w = d_in / max(n_in, 1e-12), d_out / max(n_out, 1e-12)
+        cuts.append(np.array([path[i] + k * r * (u if k < 0 else w) for k in (-1, -2 / 3, -1 / 3, 1 / 3, 2 / 3, 1)]))
     out = [path[0]]
-    for p0, v, p2 in cuts:
-        out.extend(interpolate(np.array([out[-1], p0]), resolution)[1:])
-        span = float(max(np.max(np.abs(p0 - v)), np.max(np.abs(p2 - v))))
-        n = max(4, int(math.ceil(2 * span / resolution)))
-        u = np.linspace(0.0, 1.0, n + 1)[1:, None]
-        out.extend((1 - u) ** 2 * p0 + 2 * u * (1 - u) * v + u**2 * p2)
+    bern = [math.comb(5, k) for k in range(6)]
+    for ctrl in cuts:
+        out.extend(interpolate(np.array([out[-1], ctrl[0]]), resolution)[1:])
+        span = float(np.max(np.abs(ctrl[-1] - ctrl[0])))
+        n = max(6, int(math.ceil(1.5 * span / resolution)))
+        t = np.linspace(0.0, 1.0, n + 1)[1:, None]
+        out.extend(sum(bern[k] * t**k * (1 - t) ** (5 - k) * ctrl[k] for k in range(6)))
     out.extend(interpolate(np.array([out[-1], path[-1]]), resolution)[1:])
     return np.array(out)
 
@@ -313,6 +318,7 @@ class JointConnector(Connector):
 
         robot = ctx.robot
         last = "no upright collision-free path"
+        fallback: PathPiece | None = None
         # The yaw is an angle: the goal's yaw and yaw +- 2 pi reach the same pose with the wrist
         # wound differently; try the nearest first.
         for turn in (0.0, 2 * math.pi, -2 * math.pi):
@@ -341,9 +347,18 @@ class JointConnector(Connector):
                 qs[-1] = b.q + 2 * math.pi * turns
                 wps = np.array(qs)
                 if robot.within_limits(wps.max(axis=0)) and robot.within_limits(wps.min(axis=0)):
-                    return PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
+                    piece = PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
+                    if not np.any(turns):
+                        return piece
+                    # Ending a revolution away costs a whole extra turn of the wrist: keep it only
+                    # if no other winding of the yaw reaches the goal itself.
+                    if fallback is None or piece.length < fallback.length:
+                        fallback = piece
+                    continue
                 last = "upright path crosses a wrist joint limit"
                 continue
             else:
                 last = "upright path leaves the wrist's range"
+        if fallback is not None:
+            return fallback
         raise fail(FailureCode.PlanningFailed, last, stage=self.name)

@@ -15,11 +15,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from ruckig import InputParameter, Result, Ruckig, Synchronization
 from ruckig import Trajectory as RuckigTrajectory
-from scipy.interpolate import CubicSpline
+from scipy.interpolate import CubicSpline, PchipInterpolator
+from toppra import algorithm, constraint
+from toppra.interpolator import AbstractGeometricPath
 
 from bt_pour.motion.path import PathPiece
 from bt_pour.motion.trajectory import TimedSegment, Trajectory
@@ -218,88 +221,249 @@ def interpolate_polyline(path: np.ndarray, resolution: float) -> np.ndarray:
     return np.array(out)
 
 
-def _stop_distance(v0: float, v1: float, a: float, j: float) -> float:
-    """Length of the jerk-limited speed change v0 -> v1 (zero acceleration at both ends).
+class _RunPath(AbstractGeometricPath):
+    """A run's geometric path for TOPP-RA: the joint spline q(s), plus the coordinate s itself.
 
-    The S-curve is point-symmetric about its middle, so its mean speed is (v0 + v1) / 2.
+    The extra coordinate carries the path-speed bound (its velocity is the path speed).
     """
-    dv = abs(v0 - v1)
-    t = dv / a + a / j if dv >= a * a / j else 2 * np.sqrt(dv / j)
-    return 0.5 * (v0 + v1) * t
+
+    def __init__(self, spline: CubicSpline, length: float) -> None:
+        self.spline, self.length = spline, length
+
+    def __call__(self, path_positions: float | np.ndarray, order: int = 0) -> np.ndarray:
+        """Joint values (or derivatives) and s (or its derivative) at arc lengths."""
+        s = np.atleast_1d(np.asarray(path_positions, float))
+        last = s if order == 0 else (np.ones_like(s) if order == 1 else np.zeros_like(s))
+        out = np.hstack([self.spline(s, order), last[:, None]])
+        return out if np.ndim(path_positions) else out[0]
+
+    @property
+    def dof(self) -> int:
+        """Joints plus the path coordinate."""
+        return self.spline.c.shape[-1] + 1
+
+    @property
+    def path_interval(self) -> np.ndarray:
+        """[0, length]."""
+        return np.array([0.0, self.length])
+
+
+def _speed_bound(
+    spline: CubicSpline,
+    grid: np.ndarray,
+    lim: TimingLimits,
+    caps: list[np.ndarray],
+    rates: np.ndarray,
+    s_knots: np.ndarray,
+    scale: float,
+    width: float,
+) -> np.ndarray:
+    """The largest path speed at each grid point, eroded so a window of `width` seconds stays under it.
+
+    At each point: every joint's velocity, the speed at which the path's curvature alone uses
+    0.9 x scale of a joint's acceleration, a quarter of the jerk for the spline's third derivative,
+    and each rate cap. The jerk smoothing averages speeds over `width` seconds, so near a slow point
+    the bound rises no faster than 2 / width per unit of path.
+    """
+    d1, d2 = np.abs(spline(grid, 1)), np.abs(spline(grid, 2))
+    vs = 1.0 if scale >= 1.0 else scale
+    with np.errstate(divide="ignore"):
+        bound = np.min(lim.velocity * vs / np.maximum(d1, 1e-12), axis=1)
+        bound = np.minimum(bound, np.min(np.sqrt(0.9 * scale * lim.acceleration / np.maximum(d2, 1e-12)), axis=1))
+        # The spline's third derivative is constant between knots: q''' sd^3 may use half of the jerk.
+        mid = 0.5 * (grid[1:] + grid[:-1])
+        d3 = np.abs(spline(mid, 3))
+        d3 = np.maximum(np.vstack([d3[:1], d3]), np.vstack([d3, d3[-1:]]))
+        bound = np.minimum(bound, np.min(np.cbrt(0.5 * scale * lim.jerk / np.maximum(d3, 1e-12)), axis=1))
+        for prof, rate in zip(caps, rates, strict=True):
+            dp = np.abs(PchipInterpolator(s_knots, prof)(grid, 1))
+            bound = np.minimum(bound, rate * vs / np.maximum(dp, 1e-12))
+    # A point d away from a slower one may go at most 2 d / width faster: within width/2 s of it
+    # the arm cannot reach that point (a cone, in two vectorised passes).
+    c = 2.0 / width
+    fwd = c * grid + np.minimum.accumulate(bound - c * grid)
+    bwd = -c * grid + np.minimum.accumulate((bound + c * grid)[::-1])[::-1]
+    eroded = np.minimum(fwd, bwd)
+    return eroded
+
+
+@lru_cache(maxsize=16)
+def _acceleration_constraint(limits: tuple[float, ...]) -> constraint.JointAccelerationConstraint:
+    """toppra's joint acceleration constraint for these limits (and a free path coordinate), built once."""
+    alim = np.append(np.asarray(limits), 1e9)
+    return constraint.JointAccelerationConstraint(np.column_stack([-alim, alim]))
+
+
+def _topp(path: _RunPath, lim: TimingLimits, scale: float, grid: np.ndarray, bound: np.ndarray) -> np.ndarray:
+    """TOPP-RA's time-optimal path speed at the grid points, rest to rest, under `bound` and 0.9 x scale of a."""
+    n = path.dof - 1
+    # toppra asks for the bounds at each grid point by its value: answer from a table.
+    table = np.empty((len(grid), n + 1, 2))
+    table[:, :n, 0], table[:, :n, 1] = -1e9, 1e9
+    table[:, n, 0], table[:, n, 1] = -bound, bound
+    at = {float(g): i for i, g in enumerate(grid)}
+
+    def vlim(s: float) -> np.ndarray:
+        i = at.get(float(s))
+        return table[i] if i is not None else table[int(np.clip(np.searchsorted(grid, s), 0, len(grid) - 1))]
+
+    constraints = [
+        constraint.JointVelocityConstraintVarying(vlim),
+        _acceleration_constraint(tuple(float(a) for a in lim.acceleration * 0.9 * scale)),
+    ]
+    instance = algorithm.TOPPRA(constraints, path, gridpoints=grid, solver_wrapper="seidel")
+    _, sd, _ = instance.compute_parameterization(0.0, 0.0)
+    if sd is None or not np.all(np.isfinite(sd)):
+        raise RunTimingError("TOPP-RA found no feasible parametrisation")
+    return np.maximum(np.asarray(sd, float), 0.0)
+
+
+def _box_filtered(grid: np.ndarray, sd: np.ndarray, width: float, h: float) -> tuple[np.ndarray, ...]:
+    """s(t), sd(t), sdd(t) on a time grid of step h: the TOPP-RA profile averaged over a sliding window.
+
+    TOPP-RA's acceleration is bang-bang; averaging s(t) over `width` seconds makes the acceleration
+    a continuous ramp (its jumps of at most 2a become slopes of at most 2a / width, the jerk) and
+    lengthens the motion by `width`. The averaged speed at t is the mean of speeds met within
+    width/2 of t, so it stays under the limits except where the limit curve dips sharply (checked
+    after, with a slower retry).
+    """
+    ds = np.diff(grid)
+    mean = 0.5 * (sd[:-1] + sd[1:])
+    if np.any(mean <= 1e-12):
+        raise RunTimingError("the path speed is zero inside the run")
+    dt = ds / mean
+    t_knots = np.concatenate([[0.0], np.cumsum(dt)])
+    total = float(t_knots[-1])
+    tt = np.arange(0.0, total + h, h)
+    i = np.clip(np.searchsorted(t_knots, tt, side="right") - 1, 0, len(ds) - 1)
+    acc = (sd[1:] ** 2 - sd[:-1] ** 2) / (2 * ds)
+    tau = np.clip(tt - t_knots[i], 0.0, dt[i])
+    s = np.minimum(grid[i] + sd[i] * tau + 0.5 * acc[i] * tau * tau, grid[-1])
+    s[-1] = grid[-1]
+    m = max(2, int(round(width / h)))
+    padded = np.concatenate([np.zeros(m), s, np.full(m, grid[-1])])
+    c = np.concatenate([[0.0], np.cumsum(padded)])
+    # Window of m samples ending at each index: the mean position over the last `width` seconds.
+    sf = (c[m:] - c[:-m]) / m
+    sf = sf[: len(s) + m]
+    sf = np.clip(sf, 0.0, grid[-1])
+    sdf = np.gradient(sf, h)
+    sddf = np.gradient(sdf, h)
+    return sf, sdf, sddf
+
+
+KNOT_SPACING = 0.03  # rad of joint-space arc length between the spline's knots
+JERK_SHARE = 0.8  # of each joint's jerk limit the smoothing window may use (curvature terms share the rest)
+
+
+def _resampled(
+    s: np.ndarray, q: np.ndarray, ends: list[float], caps: list[np.ndarray], spacing: float
+) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
+    """Knots every `spacing` along the run's polyline (each piece's end kept exactly).
+
+    The stages sample their paths finely (5 mm, 1 deg); a cubic spline through every such point
+    follows each small kink and the rounding of its numbers with large third derivatives, which
+    the jerk limit turns into crawling. Through points `spacing` apart on the same polyline the
+    spline is smooth and stays within a fraction of a milliradian of it on smooth stretches.
+    """
+    marks = [0.0, *ends]
+    out = [np.array([0.0])]
+    for a, b in zip(marks[:-1], marks[1:], strict=True):
+        if b - a <= 1e-12:
+            continue
+        n = max(1, int(np.ceil((b - a) / spacing)))
+        out.append(np.linspace(a, b, n + 1)[1:])
+    sr = np.concatenate(out)
+    qr = np.column_stack([np.interp(sr, s, q[:, j]) for j in range(q.shape[1])])
+    qr[0], qr[-1] = q[0], q[-1]
+    return sr, qr, [np.interp(sr, s, c) for c in caps]
+
+
+REPAIR_ROUNDS = 6
+
+
+def _sampled(
+    spline: CubicSpline,
+    grid: np.ndarray,
+    sd: np.ndarray,
+    width: float,
+    lim: TimingLimits,
+    caps: list[np.ndarray],
+    rates: np.ndarray,
+    s_knots: np.ndarray,
+) -> tuple[np.ndarray, ...]:
+    """Samples of the smoothed profile every dt, and the path positions where a limit is exceeded.
+
+    Checked: every joint's velocity, acceleration and jerk (the change of acceleration between
+    samples over dt), and each rate cap (the profile's change between samples over dt, 2 % slack
+    for its interpolation).
+    """
+    h = lim.dt / 10
+    sf, sdf, sddf = _box_filtered(grid, sd, width, h)
+    steps = max(1, int(np.ceil((len(sf) - 1) * h / lim.dt - 1e-9)))
+    idx = np.minimum(np.arange(1, steps + 1) * 10, len(sf) - 1)
+    s_, sd_, sdd_ = sf[idx], sdf[idx], sddf[idx]
+    length = float(grid[-1])
+    s_[-1], sd_[-1], sdd_[-1] = length, 0.0, 0.0
+    if np.any(np.diff(s_) < -1e-12):
+        raise RunTimingError("the path parameter runs backwards")
+    d1 = spline(s_, 1)
+    q = spline(s_)
+    qd = d1 * sd_[:, None]
+    qdd = spline(s_, 2) * (sd_**2)[:, None] + d1 * sdd_[:, None]
+    jerk = np.diff(np.vstack([np.zeros((1, q.shape[1])), qdd]), axis=0) / lim.dt
+    over = (
+        np.any(np.abs(qd) > lim.velocity * 1.0001, axis=1)
+        | np.any(np.abs(qdd) > lim.acceleration * 1.0001, axis=1)
+        | np.any(np.abs(jerk) > lim.jerk * 1.0001, axis=1)
+    )
+    for prof, rate in zip(caps, rates, strict=True):
+        p = np.interp(np.concatenate([[0.0], s_]), s_knots, prof)
+        over |= np.abs(np.diff(p)) / lim.dt > rate * 1.02
+    return q, qd, qdd, s_, s_[over]
 
 
 def time_run(pieces: list[PathPiece], lim: TimingLimits, scale: float = 1.0) -> tuple[np.ndarray, ...]:
-    """Samples (after the first) of one run timed through its waypoints, and each piece's last sample index."""
+    """Samples (after the first) of one run timed through its waypoints, and each piece's last sample index.
+
+    The run's path is a C2 cubic spline q(s) through points of its waypoints' polyline every
+    KNOT_SPACING (and every piece's end); TOPP-RA (toppra) finds the time-optimal speed along it
+    under every joint's velocity and acceleration limit, each piece's rate caps (TCP speed, tilt
+    rate, ...) and a bound for the spline's third derivative, then a sliding-window average of s(t)
+    limits the jerk. Velocity, acceleration, jerk and caps are checked on the final samples.
+    """
     s_knots, q_knots, piece_ends, caps = _run_path(pieces)
     rates = caps.pop()
     length = float(s_knots[-1])
     if length < 1e-9:
         raise RunTimingError("run does not move")
+    s_knots, q_knots, caps = _resampled(s_knots, q_knots, piece_ends, caps, KNOT_SPACING)
     spline = CubicSpline(s_knots, q_knots, bc_type="natural" if len(s_knots) > 2 else "not-a-knot")
-    grid = np.linspace(0.0, length, max(64, min(4000, 3 * len(s_knots))))
-    d1, d2 = spline(grid, 1), spline(grid, 2)
-    d1max = np.maximum(np.max(np.abs(d1), axis=0), 1e-9)
-    # Velocity limit curve: joint velocities, the centripetal half of each joint's acceleration, the caps.
-    with np.errstate(divide="ignore"):
-        vlc = np.min(lim.velocity / np.maximum(np.abs(d1), 1e-12), axis=1)
-        vlc = np.minimum(vlc, np.min(np.sqrt(0.3 * lim.acceleration / np.maximum(np.abs(d2), 1e-12)), axis=1))
-        for prof, rate in zip(caps, rates, strict=True):
-            dp = np.abs(np.gradient(np.interp(grid, s_knots, prof), grid))
-            vlc = np.minimum(vlc, rate / np.maximum(dp, 1e-12))
-    vlc *= scale
-    a = float(np.min(0.7 * lim.acceleration / d1max)) * scale
-    j = float(np.min(0.5 * lim.jerk / d1max)) * scale
-    # Sections of nearly constant limit, each crossed by one ruckig profile.
-    edges, lo_v = [0], vlc[0]
-    for i in range(1, len(grid)):
-        lo_v = min(lo_v, vlc[i])
-        if vlc[i] > 1.4 * lo_v or vlc[i] < lo_v / 1.4 or grid[i] - grid[edges[-1]] > 0.6:
-            if grid[i] - grid[edges[-1]] > 0.01:
-                edges.append(i)
-                lo_v = vlc[i]
-    if edges[-1] != len(grid) - 1:
-        edges.append(len(grid) - 1)
-    edges = np.array(edges)
-    count = len(edges) - 1
-    vmax = np.array([float(np.min(vlc[edges[i] : edges[i + 1] + 1])) for i in range(count)])
-    sb = grid[edges]
-    vb = np.zeros(count + 1)
-    vb[1:-1] = np.minimum(vmax[:-1], vmax[1:])
-    for _ in range(3):  # make every pass-through speed reachable from its neighbours
-        for i in range(1, count + 1):
-            while vb[i] > vb[i - 1] and _stop_distance(vb[i - 1], vb[i], a, j) > sb[i] - sb[i - 1]:
-                vb[i] = max(vb[i - 1], 0.95 * vb[i] - 1e-6)
-        for i in range(count - 1, -1, -1):
-            while vb[i] > vb[i + 1] and _stop_distance(vb[i], vb[i + 1], a, j) > sb[i + 1] - sb[i]:
-                vb[i] = max(vb[i + 1], 0.95 * vb[i] - 1e-6)
-    profiles, t0 = [], [0.0]
-    for i in range(count):
-        inp = InputParameter(1)
-        inp.current_position, inp.current_velocity, inp.current_acceleration = [sb[i]], [vb[i]], [0.0]
-        inp.target_position, inp.target_velocity, inp.target_acceleration = [sb[i + 1]], [vb[i + 1]], [0.0]
-        inp.max_velocity, inp.max_acceleration, inp.max_jerk = [max(vmax[i], vb[i], vb[i + 1])], [a], [j]
-        traj = RuckigTrajectory(1)
-        if Ruckig(1).calculate(inp, traj) not in (Result.Working, Result.Finished):
-            raise RunTimingError("ruckig found no section profile")
-        profiles.append(traj)
-        t0.append(t0[-1] + traj.duration)
-    steps = max(1, int(np.ceil(t0[-1] / lim.dt - 1e-9)))
-    times = np.minimum(np.arange(1, steps + 1) * lim.dt, t0[-1])
-    sec = np.clip(np.searchsorted(t0, times, side="right") - 1, 0, count - 1)
-    sv = np.empty((steps, 3))
-    for k, (tk, i) in enumerate(zip(times, sec, strict=True)):
-        p, v, acc = profiles[i].at_time(min(tk - t0[i], profiles[i].duration))
-        sv[k] = (p[0], v[0], acc[0])
-    sv[-1] = (length, 0.0, 0.0)
-    if np.any(np.diff(np.concatenate([[0.0], sv[:, 0]])) < -1e-9) or np.any(sv[:, 1] < -1e-6):
-        raise RunTimingError("the path parameter runs backwards")
-    s_, sd, sdd = np.clip(sv[:, 0], 0, length), sv[:, 1], sv[:, 2]
-    q = spline(s_)
-    qd = spline(s_, 1) * sd[:, None]
-    qdd = spline(s_, 2) * (sd**2)[:, None] + spline(s_, 1) * sdd[:, None]
+    # Grid: the knots (the spline's curvature is largest there; the samples are checked after).
+    grid = s_knots
+    if len(grid) < 41:
+        grid = np.linspace(0.0, length, 41)
+    # The window that turns the largest acceleration jump (2 a) into a ramp within the jerk limit
+    # (0.6 of the jerk; the path's curvature terms get the rest); wider on the slower retries.
+    width = float(np.max(2 * 0.9 * scale * lim.acceleration / (JERK_SHARE * lim.jerk))) / scale**2
+    bound = _speed_bound(spline, grid, lim, caps, rates, s_knots, scale, width)
+    path = _RunPath(spline, length)
+    # TOPP-RA, smoothing, then every limit checked on the samples; where one is exceeded the speed
+    # bound is lowered locally and the profile recomputed (a few rounds), so one tight spot does
+    # not slow the whole run.
+    for _ in range(REPAIR_ROUNDS):
+        sd = _topp(path, lim, scale, grid, bound)
+        q, qd, qdd, s_, bad = _sampled(spline, grid, sd, width, lim, caps, rates, s_knots)
+        if not len(bad):
+            break
+        near = np.zeros(len(grid), dtype=bool)
+        for sb in bad:
+            near |= np.abs(grid - sb) <= 0.05
+        bound = np.where(near, 0.7 * bound, bound)
+    else:
+        raise RunTimingError("limits exceeded after local repairs")
     q[-1] = q_knots[-1]
-    if not (np.all(np.abs(qd) <= lim.velocity * 1.0001) and np.all(np.abs(qdd) <= lim.acceleration * 1.0001)):
-        raise RunTimingError("limits exceeded")
+    steps = len(q)
     ends = [int(np.searchsorted(s_, e - 1e-9)) for e in piece_ends]
     ends[-1] = steps - 1
     return q, qd, qdd, np.array(ends)
@@ -310,19 +474,28 @@ def _time_piece(piece: PathPiece, lim: TimingLimits) -> tuple[np.ndarray, np.nda
     return time_dense(piece, lim) if piece.dense else time_polyline(piece.waypoints, lim)
 
 
-def _joinable(piece: PathPiece) -> bool:
-    """Whether a piece may be passed through without stopping: a moving smooth path or one straight segment.
+def _family(piece: PathPiece) -> str | None:
+    """Which pieces a piece may be passed through with, without stopping (None: it stands alone).
 
-    A polyline with corners (an RRT path whose blend could not be proven free) stops at each vertex.
+    Connections and Cartesian moves join each other; consecutive tilts of a pour join each other
+    (a pour's rests are its hold pieces). A polyline with corners (an RRT path whose blend could not
+    be proven free) stops at each vertex; holds and gripper events are rests.
     """
-    return piece.kind in ("connect", "cartesian") and piece.length > 1e-9 and (piece.dense or len(piece.waypoints) == 2)
+    if piece.length <= 1e-9:
+        return None
+    if piece.kind in ("connect", "cartesian") and (piece.dense or len(piece.waypoints) == 2):
+        return "move"
+    if piece.kind == "pour":
+        return "pour"
+    return None
 
 
 def _runs(pieces: list[PathPiece]) -> list[list[PathPiece]]:
-    """Joinable pieces in a row are one run; holds, gripper events, each tilt and cornered polylines stand alone."""
+    """Consecutive pieces of one family are one run; everything else stands alone."""
     runs: list[list[PathPiece]] = []
     for piece in pieces:
-        if _joinable(piece) and runs and _joinable(runs[-1][-1]):
+        fam = _family(piece)
+        if fam is not None and runs and _family(runs[-1][-1]) == fam:
             runs[-1].append(piece)
         else:
             runs.append([piece])
@@ -346,8 +519,8 @@ def parametrize(
             timed = [(first, np.tile(first.end, (steps, 1)), np.zeros((steps, n)), np.zeros((steps, n)))]
         else:
             timed = None
-            if through_waypoints and (_joinable(first) or first.kind == "pour"):
-                for scale in (1.0, 0.85, 0.7, 0.5):
+            if through_waypoints and _family(first) is not None:
+                for scale in (1.0, 0.8, 0.6, 0.4):
                     try:
                         p, v, acc, ends = time_run(run, lim, scale)
                     except RunTimingError:
@@ -358,10 +531,9 @@ def parametrize(
                         for piece, a, b in zip(run, starts, ends, strict=True)
                     ]
                     break
-            rest = [(piece, *_time_piece(piece, lim)) for piece in run]
-            # Keep whichever is quicker: a run of short straight moves can be faster stopping.
-            if timed is None or sum(len(x[1]) for x in rest) < sum(len(x[1]) for x in timed):
-                timed = rest
+            if timed is None:
+                # Rest to rest: stopping at every vertex (polylines) or one profile per piece.
+                timed = [(piece, *_time_piece(piece, lim)) for piece in run]
         for piece, p, v, acc in timed:
             segments.append(
                 TimedSegment(piece.stage, piece.kind, count - 1, count - 1 + len(p), piece.tilt_allowed, piece.event)
