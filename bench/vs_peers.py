@@ -11,7 +11,8 @@ between them is not (re-checked with coal every 0.005 rad). Every planner runs R
   pinocchio + coal broad phase on the meshes, in Python; once as is and once simplified
   (`PathSimplifier.simplifyMax`, what `SimpleSetup.simplifySolution` runs);
 * mplib 0.2.1 (OMPL + FCL in C++; RRTConnect, auto range, its simplifier);
-* pyroboplan 1.3.1 (pure Python on pinocchio + coal; bidirectional RRT-Connect, then its shortcutting).
+* pyroboplan 1.3.1 (pure Python on pinocchio + coal; bidirectional RRT-Connect, no shortcutting: see
+  `pyroboplan_planner`).
 
 Every returned path is checked twice: certified by bt_pour's compiled checker (convex hulls, the
 whole polyline proven free) and re-sampled with coal on the meshes every 0.005 rad. Path length is
@@ -148,8 +149,11 @@ def mplib_planner(urdf: Path, srdf: Path, obs: list) -> Callable[[np.ndarray, np
 
 
 def pyroboplan_planner(sp: StandalonePlanner) -> Callable[[np.ndarray, np.ndarray, float], np.ndarray | None]:
-    """pyroboplan's bidirectional RRT-Connect and shortcutting on the arm (fingers locked), same geometry."""
-    from pyroboplan.planning.path_shortcutting import shortcut_path
+    """pyroboplan's bidirectional RRT-Connect on the arm (fingers locked), same geometry.
+
+    Its `shortcut_path` is left out: on this set it returned shortcuts that collide when re-checked
+    (its own RRT paths do not), which would make the row measure a bug rather than the planner.
+    """
     from pyroboplan.planning.rrt import RRTPlanner, RRTPlannerOptions
 
     lock = [i for i in range(1, sp.model.njoints) if sp.model.names[i] not in ARM]
@@ -160,9 +164,7 @@ def pyroboplan_planner(sp: StandalonePlanner) -> Callable[[np.ndarray, np.ndarra
             max_step_size=0.05, rrt_connect=True, bidirectional_rrt=True, max_planning_time=timeout, rng_seed=0
         )
         path = RRTPlanner(model, geom, opts).plan(a, b)
-        if path is None:
-            return None
-        return np.array(shortcut_path(model, geom, path, max_iters=100, max_step_size=0.05))
+        return None if path is None else np.array(path)
 
     return plan
 
