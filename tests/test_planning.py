@@ -155,3 +155,15 @@ def test_twenty_seeds_all_succeed(planner, name):
         if not out.ok:
             failures.append((seed, str(out.failure)))
     assert not failures
+
+
+@pytest.mark.long
+@pytest.mark.parametrize("name", ["t1", "t4"])
+def test_a_hundred_seeds_all_succeed(planner, name):
+    # Issue 14's sweep: no seed may fail (planning budgets are work and CPU based, not wall clock).
+    failures = []
+    for seed in range(100):
+        _, out = plan(planner, name, seed)
+        if not out.ok:
+            failures.append((seed, out.failure.stage, out.failure.message))
+    assert not failures

@@ -86,7 +86,6 @@ def test_a_run_of_pieces_is_timed_through_its_waypoints_without_stopping(robot, 
     assert traj.duration <= stopping.duration + 1e-9  # the quicker of the two timings is kept
 
 
-@pytest.mark.xfail(strict=True, reason="issue 14: the sectioned run timing is still slower than rest-to-rest here")
 def test_two_smooth_pieces_pass_their_junction_without_stopping(robot, limits):
     t = np.linspace(0.0, 1.0, 60)[:, None]
     d1 = np.array([0.6, -0.3, 0.2, 0.4, 0.3, 0.0])
@@ -94,3 +93,58 @@ def test_two_smooth_pieces_pass_their_junction_without_stopping(robot, limits):
     pieces = [PathPiece("a", "cartesian", t * d1), PathPiece("b", "cartesian", second)]
     traj = parametrize(pieces, robot.joint_names, limits)
     assert np.linalg.norm(traj.qd[traj.segments[0].i1]) > 0.05
+
+
+def _jerk(traj):
+    return np.abs(np.diff(traj.qdd, axis=0)) / traj.dt
+
+
+def test_a_run_keeps_every_joint_within_its_jerk_limit(robot, limits):
+    t = np.linspace(0.0, 1.0, 60)[:, None]
+    d1 = np.array([0.6, -0.3, 0.2, 0.4, 0.3, 0.0])
+    second = d1 + t * np.array([0.3, 0.4, -0.2, 0.1, 0.0, 0.5])
+    pieces = [PathPiece("a", "cartesian", t * d1), PathPiece("b", "cartesian", second)]
+    traj = parametrize(pieces, robot.joint_names, limits)
+    assert np.all(_jerk(traj) <= limits.jerk * 1.0001)
+
+
+@pytest.fixture(scope="module")
+def t1_plan(planner):
+    from tests.conftest import canonical_steps, load
+
+    from bt_pour.motion.safe_pose import SAFE_Q
+
+    scene = load("t1")
+    out = planner.plan_sequence(canonical_steps(scene, ["cup_A"], "cup_B"), scene, SAFE_Q, seed=0)
+    assert out.ok, out.failure
+    return out.verified.trajectory
+
+
+def test_a_planned_task_keeps_velocity_acceleration_and_jerk_limits(t1_plan, limits):
+    traj = t1_plan
+    assert np.all(np.abs(traj.qd) <= limits.velocity * 1.0001)
+    assert np.all(np.abs(traj.qdd) <= limits.acceleration * 1.0001)
+    assert np.all(_jerk(traj) <= limits.jerk * 1.0001)
+
+
+def test_cartesian_moves_keep_the_tcp_speed_cap_and_tilts_the_tilt_rate(robot, t1_plan):
+    traj = t1_plan
+    data = robot.new_data()
+    poses = [robot.tcp_pose(q, data) for q in traj.q]
+    for seg in traj.segments:
+        if seg.kind == "cartesian":
+            p = np.array([poses[k].translation for k in range(seg.i0, seg.i1 + 1)])
+            speed = np.linalg.norm(np.diff(p, axis=0), axis=1) / traj.dt
+            assert speed.max() <= 0.1 * 1.03, seg.stage  # the cap is set on the planned path's length
+        if seg.kind == "pour":
+            z = np.array([poses[k].rotation[:, 2] for k in range(seg.i0, seg.i1 + 1)])
+            turn = np.arccos(np.clip(np.sum(z[1:] * z[:-1], axis=1), -1.0, 1.0)) / traj.dt
+            assert turn.max() <= np.radians(60.0) * 1.03, seg.stage
+
+
+def test_the_arm_keeps_moving_between_a_connection_and_its_cartesian_move(t1_plan):
+    traj = t1_plan
+    names = [s.stage for s in traj.segments]
+    seg = traj.segments[names.index("pick cup_A / move to pre-grasp")]
+    assert traj.segments[names.index("pick cup_A / approach")].i0 == seg.i1
+    assert np.linalg.norm(traj.qd[seg.i1]) > 1e-3
