@@ -33,6 +33,10 @@ def follow_poses(
     robot = ctx.robot
     s = ctx.settings
     check_tilt = holds_container(scene) and not tilt_allowed
+    # The held object's axis in the TCP frame: its tilt is the angle of R_tcp @ axis to the vertical.
+    obj_axis = scene.held.tcp_to_object.rotation[:, 2].copy() if check_tilt else None
+    lo, hi = robot.lower - 1e-9, robot.upper + 1e-9
+    cos_bound = float(np.cos(s.tilt_bound))
     out = [np.array(q0, dtype=float)]
     q = out[0]
     for k, target in enumerate(poses):
@@ -55,7 +59,7 @@ def follow_poses(
                 waypoint=k,
                 joint_step_rad=round(step, 4),
             )
-        if not robot.within_limits(qn):
+        if not (np.all(qn >= lo) and np.all(qn <= hi)):
             j = int(np.argmax(np.maximum(robot.lower - qn, qn - robot.upper)))
             raise fail(
                 FailureCode.PlanningFailed,
@@ -75,8 +79,10 @@ def follow_poses(
                 q=[round(float(v), 5) for v in qn],
             )
         if check_tilt:
-            tilt = tilt_of(held_rotation(ctx.ik, qn, scene))
-            if tilt > s.tilt_bound:
+            # refine() left the TCP placement of qn in the IK data: no second FK pass.
+            cos_tilt = float(ctx.ik.data.oMf[robot.tcp_frame].rotation[2] @ obj_axis)
+            if cos_tilt < cos_bound:
+                tilt = tilt_of(held_rotation(ctx.ik, qn, scene))
                 raise fail(
                     FailureCode.PlanningFailed,
                     "Cartesian path tilts the held container",

@@ -58,6 +58,9 @@ class IKSolver:
         self.robot = robot
         self.options = options or IKOptions()
         self.data = robot.new_data()
+        m = robot.model
+        self._clip = (m.lowerPositionLimit - 1.0, m.upperPositionLimit + 1.0)
+        self._damping = self.options.damping * np.eye(6)
         self._calibrate()
 
     def _calibrate(self) -> None:
@@ -150,23 +153,29 @@ class IKSolver:
 
     # -- damped least squares -------------------------------------------------------------------
     def refine(self, target: pin.SE3, q0: np.ndarray, max_iterations: int | None = None) -> np.ndarray | None:
-        """Damped least squares from q0 to the target; None if it does not converge."""
+        """Damped least squares from q0 to the target; None if it does not converge.
+
+        On success `self.data` holds the kinematics of the returned configuration (its frame
+        placements are current), so callers can read the TCP pose without another FK pass.
+        """
         o = self.options
         m, d, fid = self.robot.model, self.data, self.robot.tcp_frame
         q = np.array(q0, dtype=float)
-        lo, hi = m.lowerPositionLimit, m.upperPositionLimit
+        lo, hi = self._clip
+        p_tol, r_tol = o.position_tol**2, o.rotation_tol**2
         for _ in range(max_iterations or o.max_iterations):
             pin.forwardKinematics(m, d, q)
             current = pin.updateFramePlacement(m, d, fid)
             err = pose_error(current, target)
-            if np.linalg.norm(err[:3]) < o.position_tol and np.linalg.norm(err[3:]) < o.rotation_tol:
+            # Squared norms of the 3-vectors by plain dot products: this runs per waypoint and iteration.
+            if float(err[:3] @ err[:3]) < p_tol and float(err[3:] @ err[3:]) < r_tol:
                 return q
             J = pin.computeFrameJacobian(m, d, q, fid, pin.LOCAL)
-            dq = J.T @ np.linalg.solve(J @ J.T + o.damping * np.eye(6), err)
-            step = np.max(np.abs(dq))
+            dq = J.T @ np.linalg.solve(J @ J.T + self._damping, err)
+            step = float(np.abs(dq).max())
             if step > 0.5:
                 dq *= 0.5 / step
-            q = np.clip(q + dq, lo - 1.0, hi + 1.0)
+            q = np.minimum(np.maximum(q + dq, lo), hi)
         return None
 
     # -- public ---------------------------------------------------------------------------------
