@@ -110,9 +110,8 @@ def test_a_run_keeps_every_joint_within_its_jerk_limit(robot, limits):
 
 @pytest.fixture(scope="module")
 def t1_plan(planner):
-    from tests.conftest import canonical_steps, load
-
     from bt_pour.motion.safe_pose import SAFE_Q
+    from tests.conftest import canonical_steps, load
 
     scene = load("t1")
     out = planner.plan_sequence(canonical_steps(scene, ["cup_A"], "cup_B"), scene, SAFE_Q, seed=0)

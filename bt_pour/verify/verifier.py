@@ -303,7 +303,9 @@ class Verifier:
                     t_exact=round(tc, 4),
                     q=[round(float(v), 5) for v in qc],
                 )
-            elif cert.ok and not disagreed:
+            elif cert.ok and not disagreed and (seg is segments[0] or float(np.ptp(q, axis=0).max()) > 1e-9):
+                # A segment that does not move (a hold, a gripper event) repeats the pose the
+                # segment before it ended on, which was cross-checked there.
                 found = self._cross_check(q, cert, world, twin)
                 rep.cross_checked_poses += found[1]
                 if found[0]:
