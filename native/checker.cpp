@@ -421,6 +421,22 @@ class Checker {
       if (!decode(x, i ? &Q[(i - 1) * na_] : ref.data(), &Q[i * na_])) return false;
       if (!within_limits(&Q[i * na_])) return false;
     }
+    // Probes first, as for joint-space edges: rows about `probe_` apart, in bisection order.
+    if (probe_ > 0) {
+      const int every = std::max(1, static_cast<int>(std::round(probe_ / step)));
+      const int m = n / every;
+      if (m >= 2) {
+        std::vector<char> seen(m + 1, 0);
+        int left = m - 1;
+        for (int level = 2; left > 0; level *= 2)
+          for (int k = 1; k < level && left > 0; k += 2) {
+            const int i = std::min(m - 1, std::max(1, (k * m + level / 2) / level));
+            if (seen[i]) continue;
+            seen[i] = 1, --left;
+            if (!valid_at(&Q[static_cast<size_t>(i) * every * na_])) return false;
+          }
+      }
+    }
     return certify_rows(Q.data(), n + 1, nullptr).ok;
   }
 

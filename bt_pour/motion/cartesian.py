@@ -39,9 +39,14 @@ def follow_poses(
     cos_bound = float(np.cos(s.tilt_bound))
     out = [np.array(q0, dtype=float)]
     q = out[0]
+    step_q = np.zeros_like(q)
     for k, target in enumerate(poses):
         ctx.check_cancel()
-        qn = ctx.ik.refine(target, q, max_iterations=25)
+        # Start from the last step continued: consecutive poses are evenly spaced, so this is
+        # nearly the answer and DLS converges in one or two iterations instead of three or four.
+        qn = ctx.ik.refine(target, q + step_q, max_iterations=25)
+        if qn is None and k:
+            qn = ctx.ik.refine(target, q, max_iterations=25)
         if qn is None:
             raise fail(
                 FailureCode.PlanningFailed,
@@ -90,6 +95,7 @@ def follow_poses(
                     tilt_deg=round(float(np.degrees(tilt)), 2),
                 )
         out.append(qn)
+        step_q = qn - q
         q = qn
     return np.array(out)
 

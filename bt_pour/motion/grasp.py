@@ -19,13 +19,18 @@ FINGER_HALF_HEIGHT = 0.0125  # finger pads reach this far above and below the TC
 
 def grasp_frame(approach: np.ndarray, x_up: bool) -> np.ndarray:
     """TCP rotation for an approach direction: z along it, fingers closing horizontally across it."""
-    z = approach / np.linalg.norm(approach)
-    side = np.cross(z, UP) if x_up else np.cross(UP, z)
-    if np.linalg.norm(side) < 1e-9:  # straight down: fingers close along world y
-        side = np.array([0.0, 1.0, 0.0])
-    y = side / np.linalg.norm(side)
-    x = np.cross(y, z)
-    return np.column_stack([x, y, z])
+    # Plain arithmetic on 3-vectors: np.cross and np.linalg.norm cost microseconds each, and the
+    # generator builds thousands of these frames per plan.
+    zx, zy, zz = (float(v) for v in approach)
+    n = math.sqrt(zx * zx + zy * zy + zz * zz)
+    zx, zy, zz = zx / n, zy / n, zz / n
+    sx, sy = (zy, -zx) if x_up else (-zy, zx)  # z x up, or up x z (both horizontal)
+    ns = math.hypot(sx, sy)
+    if ns < 1e-9:  # straight down: fingers close along world y
+        sx, sy, ns = 0.0, 1.0, 1.0
+    yx, yy = sx / ns, sy / ns
+    # x = y x z with y = (yx, yy, 0)
+    return np.array([[yy * zz, yx, zx], [-yx * zz, yy, zy], [yx * zy - yy * zx, 0.0, zz]])
 
 
 def side_grasp_frame(approach: np.ndarray, x_up: bool) -> np.ndarray:

@@ -63,7 +63,25 @@ def mesh_vertices(geometry: coal.CollisionGeometry) -> np.ndarray | None:
 
 
 def _joint(model: pin.Model, i: int) -> tuple[int, np.ndarray]:
-    """(kind 0 revolute / 1 prismatic, unit axis) of joint i."""
+    """(kind 0 revolute / 1 prismatic, unit axis) of joint i (read once per model)."""
+    return _joints(model)[i]
+
+
+_JOINTS: dict[int, tuple[pin.Model, list[tuple[int, np.ndarray]]]] = {}
+
+
+def _joints(model: pin.Model) -> list[tuple[int, np.ndarray]]:
+    """Every joint's (kind, axis), cached by model: collision worlds are built per scene revision."""
+    hit = _JOINTS.get(id(model))
+    if hit is None or hit[0] is not model:
+        hit = _JOINTS[id(model)] = (
+            model,
+            [(0, np.zeros(3))] + [_read_joint(model, i) for i in range(1, model.njoints)],
+        )
+    return hit[1]
+
+
+def _read_joint(model: pin.Model, i: int) -> tuple[int, np.ndarray]:
     j = model.joints[i]
     name = j.shortname()
     if name in _REVOLUTE:

@@ -25,6 +25,7 @@ from bt_pour.scene.planning_scene import ObjectState, PlanningScene
 # Proxies float this far above their support so an object resting on the table is not "in collision".
 SUPPORT_GAP = 0.001
 TABLE = "table"
+PROBE_SPACING = 0.1  # rad (max-norm) between the states probed along an edge before certifying it
 
 
 @dataclass(frozen=True)
@@ -111,39 +112,68 @@ class CollisionWorld:
         self.held_geometry = held_id
 
         base_ids = {i for i in range(self.n_robot) if self.body[i] == robot.spec.base_link}
+        # The robot's own (self-collision) pairs come first, then robot/held object vs world.
+        pairs: list[tuple[int, int]] = [(cp.first, cp.second) for cp in gm.collisionPairs]
+        new_from = len(pairs)
         for r in range(self.n_robot):
             for w in world_ids:
                 if r in base_ids and self.body[w] == TABLE:
                     continue  # the base stands on the table
-                gm.addCollisionPair(pin.CollisionPair(r, w))
+                pairs.append((r, w))
         if held_id is not None:
-            for w in world_ids:
-                gm.addCollisionPair(pin.CollisionPair(w, held_id))
-            for r in range(self.n_robot):
-                if r not in finger_ids:
-                    gm.addCollisionPair(pin.CollisionPair(r, held_id))
-
-        self.geom_model = gm
-        self.geom_data = pin.GeometryData(gm)
+            pairs.extend((w, held_id) for w in world_ids)
+            pairs.extend((r, held_id) for r in range(self.n_robot) if r not in finger_ids)
+        for pa, pb in pairs[new_from:]:
+            gm.addCollisionPair(pin.CollisionPair(pa, pb))
         table_id = world_ids[0]
-        for k, cp in enumerate(gm.collisionPairs):
-            # Padding keeps planned motion clear of the world. Self pairs are enclosed by
-            # conservative proxies already, and the held object starts and ends resting on the table.
-            self_pair = cp.first < self.n_robot and cp.second < self.n_robot
-            exempt = self_pair or (held_id is not None and {cp.first, cp.second} == {held_id, table_id})
-            req = self.geom_data.collisionRequests[k]
-            req.security_margin = 0.0 if exempt else padding
-            # coal 3.0 misses deep overlaps of near-coaxial cylinders (a cup held right above
-            # another) when contacts are off: GJK stops early. With contacts on, EPA settles it.
-            req.enable_contact = True
-        self.data = model.createData()
-        self.manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(model, gm, self.geom_data)
-        pairs = [(cp.first, cp.second) for cp in gm.collisionPairs]
-        margins = [self.geom_data.collisionRequests[k].security_margin for k in range(len(pairs))]
+        # Padding keeps planned motion clear of the world. Self pairs are enclosed by conservative
+        # proxies already, and the held object starts and ends resting on the table.
+        exempt_held = {held_id, table_id} if held_id is not None else None
+        self.margins = [
+            0.0 if (pa < self.n_robot and pb < self.n_robot) or {pa, pb} == exempt_held else padding for pa, pb in pairs
+        ]
+        self.pairs = pairs
+        self.geom_model = gm
+        self._geom_data: pin.GeometryData | None = None
+        self._data: pin.Data | None = None
+        self._manager: object | None = None
         inf = np.full(model.nq, np.inf)
         # Joint limits are not a collision: the checker here answers for geometry only.
-        self.checker = native_checker(model, gm, pairs, margins, lower=-inf, upper=inf)
+        self.checker = native_checker(model, gm, pairs, self.margins, lower=-inf, upper=inf)
+        # Edges (joint space and upright chart) are probed every PROBE_SPACING before they are
+        # certified: most edges a planner tries collide, and a probe finds that in one state check.
+        self.checker.set_probe_spacing(PROBE_SPACING)
         self.checks = 0
+
+    # -- the coal reference, built on first use (planning and verifying rarely need it) ------------
+    @property
+    def geom_data(self) -> pin.GeometryData:
+        """pinocchio geometry data with one collision request per pair (margins as the checker's)."""
+        if self._geom_data is None:
+            gd = pin.GeometryData(self.geom_model)
+            for req, margin in zip(gd.collisionRequests, self.margins, strict=True):
+                req.security_margin = margin
+                # coal 3.0 misses deep overlaps of near-coaxial cylinders (a cup held right above
+                # another) when contacts are off: GJK stops early. With contacts on, EPA settles it.
+                req.enable_contact = True
+            self._geom_data = gd
+        return self._geom_data
+
+    @property
+    def data(self) -> pin.Data:
+        """pinocchio kinematic data for the coal queries."""
+        if self._data is None:
+            self._data = self.robot.model.createData()
+        return self._data
+
+    @property
+    def manager(self) -> object:
+        """coal's broad-phase manager over this world (the reference state check)."""
+        if self._manager is None:
+            self._manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(
+                self.robot.model, self.geom_model, self.geom_data
+            )
+        return self._manager
 
     # -- queries ----------------------------------------------------------------------------------
     def in_collision(self, q: np.ndarray) -> bool:
@@ -174,8 +204,8 @@ class CollisionWorld:
 
     def pair_bodies(self, k: int) -> Contact:
         """The two bodies of collision pair k."""
-        cp = self.geom_model.collisionPairs[k]
-        return Contact(self.body[cp.first], self.body[cp.second])
+        a, b = self.pairs[k]
+        return Contact(self.body[a], self.body[b])
 
     def contacts(self, q: np.ndarray) -> list[Contact]:
         """Every colliding pair at q, named by body."""

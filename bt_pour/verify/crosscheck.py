@@ -91,7 +91,7 @@ class FclCrossCheck:
     def disagreements(self, q: np.ndarray, pairs: list[int], bounds: np.ndarray) -> list[Disagreement]:
         """Pairs FCL finds in contact (within margin) or closer than the certified bound at q."""
         out = []
-        margins = [self.world.geom_data.collisionRequests[k].security_margin for k in pairs]
+        margins = [self.world.margins[k] for k in pairs]
         for k, d, m in zip(pairs, self.distances(q, pairs), margins, strict=True):
             bound = float(bounds[k])
             if d <= m or bound > d + DISTANCE_TOLERANCE:
