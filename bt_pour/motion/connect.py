@@ -292,6 +292,24 @@ class JointConnector(Connector):
                     piece = PathPiece(self.name, "connect", smooth, dense=True, scene=a.scene)
         return Solution([piece], PlanState(piece.end, a.scene), cost=piece.length)
 
+    @staticmethod
+    def _decoded(
+        checker: object, world: object, chart_path: np.ndarray, q_ref: np.ndarray, step: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The chart path decoded to joints: with its corners blended in the chart if that is proven free.
+
+        A corner of the chart polyline is a kink in joint space, where the arm must all but stop;
+        the blended path is kept only if every decoded point is valid and the whole decoded polyline
+        is certified (else the plain polyline, whose edges were certified while planning).
+        """
+        if len(chart_path) > 2:
+            smooth = blend_corners(chart_path, radius=0.2, resolution=step)
+            decoded, ok = checker.chart_decode(np.ascontiguousarray(smooth), q_ref)
+            if all(ok) and world.certify(np.ascontiguousarray(decoded)).ok:
+                return decoded, ok
+        dense = interpolate(chart_path, step)
+        return checker.chart_decode(np.ascontiguousarray(dense), q_ref)
+
     def _connect_upright(self, a: PlanState, b: PlanState, ctx: PlanContext) -> PathPiece:
         s = ctx.settings
         if ctx.ik.branches(a.q)[1] != ctx.ik.branches(b.q)[1]:
@@ -333,8 +351,7 @@ class JointConnector(Connector):
             if result.path is None:
                 last = f"no upright collision-free path ({result.status})"
                 continue
-            dense = interpolate(result.path, step)
-            decoded, ok = checker.chart_decode(np.ascontiguousarray(dense), a.q)
+            decoded, ok = self._decoded(checker, world, result.path, a.q, step)
             if all(ok):
                 qs = list(decoded)
                 qs[0] = a.q.copy()
