@@ -189,6 +189,7 @@ def main() -> None:
     ap.add_argument("--skip", action="append", default=[], help="planner names to leave out")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results_peers.md"))
     args = ap.parse_args()
+    ou.RNG.setSeed(7)  # OMPL's sampler (every OMPL-based planner here shares it): the same searches each run
     share = share_dir()
     d = share / "example-robot-data" / "robots" / "panda_description"
     urdf, srdf = d / "urdf" / "panda.urdf", d / "srdf" / "panda.srdf"
