@@ -33,11 +33,20 @@ def follow_poses(
     robot = ctx.robot
     s = ctx.settings
     check_tilt = holds_container(scene) and not tilt_allowed
+    # The held object's axis in the TCP frame: its tilt is the angle of R_tcp @ axis to the vertical.
+    obj_axis = scene.held.tcp_to_object.rotation[:, 2].copy() if check_tilt else None
+    lo, hi = robot.lower - 1e-9, robot.upper + 1e-9
+    cos_bound = float(np.cos(s.tilt_bound))
     out = [np.array(q0, dtype=float)]
     q = out[0]
+    step_q = np.zeros_like(q)
     for k, target in enumerate(poses):
         ctx.check_cancel()
-        qn = ctx.ik.refine(target, q, max_iterations=25)
+        # Start from the last step continued: consecutive poses are evenly spaced, so this is
+        # nearly the answer and DLS converges in one or two iterations instead of three or four.
+        qn = ctx.ik.refine(target, q + step_q, max_iterations=25)
+        if qn is None and k:
+            qn = ctx.ik.refine(target, q, max_iterations=25)
         if qn is None:
             raise fail(
                 FailureCode.PlanningFailed,
@@ -55,7 +64,7 @@ def follow_poses(
                 waypoint=k,
                 joint_step_rad=round(step, 4),
             )
-        if not robot.within_limits(qn):
+        if not (np.all(qn >= lo) and np.all(qn <= hi)):
             j = int(np.argmax(np.maximum(robot.lower - qn, qn - robot.upper)))
             raise fail(
                 FailureCode.PlanningFailed,
@@ -75,8 +84,10 @@ def follow_poses(
                 q=[round(float(v), 5) for v in qn],
             )
         if check_tilt:
-            tilt = tilt_of(held_rotation(ctx.ik, qn, scene))
-            if tilt > s.tilt_bound:
+            # refine() left the TCP placement of qn in the IK data: no second FK pass.
+            cos_tilt = float(ctx.ik.data.oMf[robot.tcp_frame].rotation[2] @ obj_axis)
+            if cos_tilt < cos_bound:
+                tilt = tilt_of(held_rotation(ctx.ik, qn, scene))
                 raise fail(
                     FailureCode.PlanningFailed,
                     "Cartesian path tilts the held container",
@@ -84,6 +95,7 @@ def follow_poses(
                     tilt_deg=round(float(np.degrees(tilt)), 2),
                 )
         out.append(qn)
+        step_q = qn - q
         q = qn
     return np.array(out)
 

@@ -83,7 +83,6 @@ class JointSpacePlanner:
         lower: np.ndarray,
         upper: np.ndarray,
         resolution: float = math.radians(1.0),
-        simplify_time: float = 0.05,
         range: float | None = 1.0,  # noqa: A002 - OMPL's name for the extension step
         window: float | None = math.pi,
         motion_valid: Callable[[np.ndarray, np.ndarray], bool] | None = None,
@@ -96,7 +95,6 @@ class JointSpacePlanner:
         self.upper = np.asarray(upper, dtype=float)
         self.dim = len(self.lower)
         self.resolution = resolution
-        self.simplify_time = simplify_time
         self.range = range
         self.window = window
         self.checks = 0
@@ -199,17 +197,36 @@ class JointSpacePlanner:
         if not pdef.hasExactSolution():
             return self._result(None, f"RRTConnect: {status.asString()}", t0, c0, work0)
         path = pdef.getSolutionPath()
-        og.PathSimplifier(si).simplify(path, self.simplify_time)
+        simplify(og.PathSimplifier(si), path)
         wps = np.array([[path.getState(i)[j] for j in range(dim)] for i in range(path.getStateCount())])
         wps[0], wps[-1] = start, goal
         return self._result(wps, "RRTConnect", t0, c0, work0)
 
 
+def simplify(ps: og.PathSimplifier, path: og.PathGeometric, rounds: int = 5) -> None:
+    """OMPL's simplification on a budget of steps, not of time: what `PathSimplifier.simplify` runs
+    (vertex reduction, close-vertex collapse, shortcuts between points on segments, each round
+    repeated while it helps) without its B-spline smoothing, whose many short edges cost most of the
+    certified checks and which the corner blends replace."""
+    more = ps.reduceVertices(path)
+    ps.collapseCloseVertices(path)
+    for _ in range(rounds):
+        if not more:
+            break
+        more = ps.reduceVertices(path)
+    for _ in range(rounds):
+        if not ps.partialShortcutPath(path):
+            break
+
+
 def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = math.radians(1.0)) -> np.ndarray:
-    """The polyline with every interior corner replaced by a parabolic blend, sampled densely.
+    """The polyline with every interior corner replaced by a curvature-continuous blend, sampled densely.
 
     Each corner is cut at most `radius` (rad, and under half of either segment) from the vertex and
-    joined by a quadratic Bezier curve, so the arm can pass it without stopping.
+    joined by a quintic Bezier curve whose first three control points lie on the incoming segment and
+    last three on the outgoing one: its curvature grows from zero and falls back to zero, so the arm
+    can pass the corner without stopping and without a jump in acceleration. The curve stays in the
+    triangle of the cut points and the vertex.
     """
     if len(path) < 3:
         return interpolate(path, resolution)
@@ -218,14 +235,16 @@ def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = ma
         d_in, d_out = path[i] - path[i - 1], path[i + 1] - path[i]
         n_in, n_out = float(np.linalg.norm(d_in)), float(np.linalg.norm(d_out))
         r = min(radius, 0.45 * n_in, 0.45 * n_out)
-        cuts.append((path[i] - r * d_in / max(n_in, 1e-12), path[i], path[i] + r * d_out / max(n_out, 1e-12)))
+        u, w = d_in / max(n_in, 1e-12), d_out / max(n_out, 1e-12)
+        cuts.append(np.array([path[i] + k * r * (u if k < 0 else w) for k in (-1, -2 / 3, -1 / 3, 1 / 3, 2 / 3, 1)]))
     out = [path[0]]
-    for p0, v, p2 in cuts:
-        out.extend(interpolate(np.array([out[-1], p0]), resolution)[1:])
-        span = float(max(np.max(np.abs(p0 - v)), np.max(np.abs(p2 - v))))
-        n = max(4, int(math.ceil(2 * span / resolution)))
-        u = np.linspace(0.0, 1.0, n + 1)[1:, None]
-        out.extend((1 - u) ** 2 * p0 + 2 * u * (1 - u) * v + u**2 * p2)
+    bern = [math.comb(5, k) for k in range(6)]
+    for ctrl in cuts:
+        out.extend(interpolate(np.array([out[-1], ctrl[0]]), resolution)[1:])
+        span = float(np.max(np.abs(ctrl[-1] - ctrl[0])))
+        n = max(6, int(math.ceil(1.5 * span / resolution)))
+        t = np.linspace(0.0, 1.0, n + 1)[1:, None]
+        out.extend(sum(bern[k] * t**k * (1 - t) ** (5 - k) * ctrl[k] for k in range(6)))
     out.extend(interpolate(np.array([out[-1], path[-1]]), resolution)[1:])
     return np.array(out)
 
@@ -273,6 +292,24 @@ class JointConnector(Connector):
                     piece = PathPiece(self.name, "connect", smooth, dense=True, scene=a.scene)
         return Solution([piece], PlanState(piece.end, a.scene), cost=piece.length)
 
+    @staticmethod
+    def _decoded(
+        checker: object, world: object, chart_path: np.ndarray, q_ref: np.ndarray, step: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The chart path decoded to joints: with its corners blended in the chart if that is proven free.
+
+        A corner of the chart polyline is a kink in joint space, where the arm must all but stop;
+        the blended path is kept only if every decoded point is valid and the whole decoded polyline
+        is certified (else the plain polyline, whose edges were certified while planning).
+        """
+        if len(chart_path) > 2:
+            smooth = blend_corners(chart_path, radius=0.2, resolution=step)
+            decoded, ok = checker.chart_decode(np.ascontiguousarray(smooth), q_ref)
+            if all(ok) and world.certify(np.ascontiguousarray(decoded)).ok:
+                return decoded, ok
+        dense = interpolate(chart_path, step)
+        return checker.chart_decode(np.ascontiguousarray(dense), q_ref)
+
     def _connect_upright(self, a: PlanState, b: PlanState, ctx: PlanContext) -> PathPiece:
         s = ctx.settings
         if ctx.ik.branches(a.q)[1] != ctx.ik.branches(b.q)[1]:
@@ -299,6 +336,7 @@ class JointConnector(Connector):
 
         robot = ctx.robot
         last = "no upright collision-free path"
+        fallback: PathPiece | None = None
         # The yaw is an angle: the goal's yaw and yaw +- 2 pi reach the same pose with the wrist
         # wound differently; try the nearest first.
         for turn in (0.0, 2 * math.pi, -2 * math.pi):
@@ -313,8 +351,7 @@ class JointConnector(Connector):
             if result.path is None:
                 last = f"no upright collision-free path ({result.status})"
                 continue
-            dense = interpolate(result.path, step)
-            decoded, ok = checker.chart_decode(np.ascontiguousarray(dense), a.q)
+            decoded, ok = self._decoded(checker, world, result.path, a.q, step)
             if all(ok):
                 qs = list(decoded)
                 qs[0] = a.q.copy()
@@ -327,9 +364,18 @@ class JointConnector(Connector):
                 qs[-1] = b.q + 2 * math.pi * turns
                 wps = np.array(qs)
                 if robot.within_limits(wps.max(axis=0)) and robot.within_limits(wps.min(axis=0)):
-                    return PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
+                    piece = PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
+                    if not np.any(turns):
+                        return piece
+                    # Ending a revolution away costs a whole extra turn of the wrist: keep it only
+                    # if no other winding of the yaw reaches the goal itself.
+                    if fallback is None or piece.length < fallback.length:
+                        fallback = piece
+                    continue
                 last = "upright path crosses a wrist joint limit"
                 continue
             else:
                 last = "upright path leaves the wrist's range"
+        if fallback is not None:
+            return fallback
         raise fail(FailureCode.PlanningFailed, last, stage=self.name)
