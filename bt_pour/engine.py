@@ -93,6 +93,19 @@ class RunResult:
         return out
 
 
+_CAMERAS: dict[str, Any] = {}
+
+
+def _calibrated_camera(desc: SceneDescription) -> Any:
+    """The scene's camera, calibrated once per process and mount (ChArUco in simulation; it costs seconds)."""
+    from bt_pour.perception.pipeline import calibrated_camera_for
+
+    key = desc.camera.model_dump_json() if desc.camera is not None else "default"
+    if key not in _CAMERAS:
+        _CAMERAS[key] = calibrated_camera_for(desc)
+    return _CAMERAS[key]
+
+
 class Engine:
     """bt_pour as a Python object: resolve, plan, run and stop tasks on one scene and one backend."""
 
@@ -162,6 +175,7 @@ class Engine:
             from bt_pour.semantic.clarification import ReadOnlySession
 
             self.resolver.read_only_tools = ReadOnlySession(self.runtime, session="claude").call
+        self._inventory = scene_obj.copy()  # the scene as the file states it: names, contents, nominal poses
         if audit is not None:
             audit.append(self._scene_record())
 
@@ -547,6 +561,38 @@ class Engine:
             result.questions = resolution.questions
         self._emit("finished", **result.as_dict())
         return result
+
+    # -- perception -------------------------------------------------------------------------------
+    def perceive(
+        self, detector: str = "color", weights: str | None = None, camera_file: str | Path | None = None
+    ) -> dict[str, Any]:
+        """Replace the planning scene by what the camera sees (an audited setup_scene, a new revision).
+
+        The simulated camera looks at the backend's world (or, without a simulation, at the scene
+        file's world); names and contents come from the scene file's inventory by position
+        (`bt_pour.perception.inventory`). Returns the perception report, or {"failure": ...} with
+        nothing changed.
+        """
+        from bt_pour.perception.camera import CameraFileError, load_camera_file
+        from bt_pour.perception.inventory import associate
+        from bt_pour.perception.pipeline import perceive_scene
+
+        world_of = getattr(self.backend, "world_scene", None)
+        world = (world_of() if callable(world_of) else None) or self._inventory
+        try:
+            camera = load_camera_file(camera_file) if camera_file else _calibrated_camera(world.description)
+        except CameraFileError as exc:
+            return {"failure": exc.as_failure().failure.model_dump(mode="json")}
+        result = perceive_scene(world, camera, detector, weights, q=self.backend.joint_state(), seed=self.seed)
+        if not hasattr(result, "description"):  # a Failure
+            return {"failure": result.model_dump(mode="json")}
+        desc, assoc = associate(result.description, self._inventory.description)
+        report = {**result.as_dict(), "inventory": assoc}
+        res = self.runtime.setup_perceived(desc, f"camera:{self.scene.description.name}", report, session="engine")
+        if not res["ok"]:
+            return {"failure": res["failure"]}
+        self._emit("perceived", **{k: report[k] for k in ("detector", "objects", "inventory")})
+        return report
 
     # -- control ----------------------------------------------------------------------------------
     def stop(self) -> None:

@@ -23,6 +23,7 @@ COMMANDS: dict[str, tuple[str, str, str]] = {
     "perceive": ("bt_pour.cli.perceive", "add_parser", "detect and lift the scene's objects from the RGB-D camera"),
     "calibrate": ("bt_pour.cli.calibrate", "add_parser", "camera-to-base extrinsics from ChArUco board views"),
     "eval-resolver": ("bt_pour.cli.eval_resolver", "add_parser", "score a resolver on an instruction corpus"),
+    "eval": ("bt_pour.cli.eval", "add_parser", "run randomised trials per task and condition; the success tables"),
 }
 # Top-level modules of the optional parts, and the extra that installs each.
 EXTRAS = {

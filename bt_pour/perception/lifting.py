@@ -127,6 +127,15 @@ class RobotSelfFilter:
         self._probe = coal.Sphere(1e-4)
         self._req = coal.DistanceRequest()
 
+    def on_robot(self, points: np.ndarray) -> np.ndarray:
+        """Per point: whether it lies within the margin of a robot proxy (exact distances to the primitive shapes)."""
+        pts = np.asarray(points, float).reshape(-1, 3)
+        near = np.zeros(len(pts), dtype=bool)
+        for shape, pose in self._geoms:
+            local = (pts - np.asarray(pose.getTranslation())) @ np.asarray(pose.getRotation())
+            near |= _distance_to_shape(shape, local) < self.margin
+        return near
+
     def fraction_on_robot(self, points: np.ndarray, samples: int = 40) -> float:
         """Fraction of (a sample of) the points within the margin of the robot."""
         if len(points) == 0:
@@ -141,6 +150,31 @@ class RobotSelfFilter:
                     hits += 1
                     break
         return hits / len(idx)
+
+
+def _distance_to_shape(shape: Any, local: np.ndarray) -> np.ndarray:
+    """Signed distance of points (in the shape's frame) to a coal primitive; its bounding box for other shapes."""
+    kind = type(shape).__name__
+    if kind == "Sphere":
+        return np.linalg.norm(local, axis=1) - shape.radius
+    if kind == "Capsule":
+        h = shape.halfLength
+        axis = np.zeros_like(local)
+        axis[:, 2] = np.clip(local[:, 2], -h, h)
+        return np.linalg.norm(local - axis, axis=1) - shape.radius
+    if kind == "Cylinder":
+        radial = np.hypot(local[:, 0], local[:, 1]) - shape.radius
+        axial = np.abs(local[:, 2]) - shape.halfLength
+        outside = np.hypot(np.maximum(radial, 0.0), np.maximum(axial, 0.0))
+        return np.where((radial < 0) & (axial < 0), np.maximum(radial, axial), outside)
+    if kind == "Box":
+        q = np.abs(local) - np.asarray(shape.halfSide)
+        return np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
+    shape.computeLocalAABB()
+    box = shape.aabb_local
+    lo, hi = np.asarray(box.min_), np.asarray(box.max_)
+    q = np.maximum(lo - local, local - hi)
+    return np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
 
 
 class Lifter:
@@ -170,9 +204,17 @@ class Lifter:
         objects, skipped = [], []
         for k, det in enumerate(detections):
             pts, n_valid = self._points(det, depth, k)
-            if self.self_filter is not None and self.self_filter.fraction_on_robot(pts) > 0.5:
-                skipped.append({"detection": k, "label": det.label, "box": list(det.box), "reason": "the robot itself"})
-                continue
+            if self.self_filter is not None:
+                # A segment may join the arm and an object behind or below it (a tall box under the raised
+                # arm): drop the arm's points and keep the object if enough of it stands on the table.
+                off = pts[~self.self_filter.on_robot(pts)]
+                standing = off[:, 2] < self.table.height + 0.05 if len(off) else np.zeros(0, dtype=bool)
+                if len(off) < MIN_POINTS or not standing.any():
+                    skipped.append(
+                        {"detection": k, "label": det.label, "box": list(det.box), "reason": "the robot itself"}
+                    )
+                    continue
+                pts = off
             objects.append(self._fit(det, pts, n_valid, depth, k))
         assign_ids(objects, previous)
         for obj in objects:

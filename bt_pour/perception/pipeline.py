@@ -207,6 +207,22 @@ def calibrate_in_simulation(
     return calibrate_extrinsic(views, spec, camera.intrinsics), views
 
 
+def calibrated_camera_for(world: SceneDescription, scene_file: str | Path | None = None, seed: int = 0) -> CameraModel:
+    """The world's camera with its extrinsic estimated from the ChArUco board in simulation (if its file has none)."""
+    cam = camera_for_mount(world.camera, scene_file)
+    if cam.calibrated:
+        return cam
+    mount = mount_pose(world.camera)
+    result, _ = calibrate_in_simulation(world, cam, mount, seed=seed)
+    t_err, r_err = pose_error(result.T_base_camera, mount)
+    record = {
+        **result.record(),
+        "in_simulation": True,
+        "error_vs_truth": {"translation_mm": round(t_err * 1000, 3), "rotation_deg": round(r_err, 4)},
+    }
+    return cam.with_extrinsic(result.T_base_camera, record)
+
+
 # -- the entry point ------------------------------------------------------------------------------
 def perceive_scene(
     world: PlanningScene | SceneDescription,
@@ -227,18 +243,12 @@ def perceive_scene(
     try:
         live = world if isinstance(world, PlanningScene) else PlanningScene.from_description(world)
         desc = live.description
-        cam = camera or camera_for_mount(desc.camera, scene_file)
         mount = mount_pose(desc.camera)
         calibration = None
+        cam = camera or camera_for_mount(desc.camera, scene_file)
         if not cam.calibrated:
-            result, _ = calibrate_in_simulation(desc, cam, mount, seed=seed)
-            t_err, r_err = pose_error(result.T_base_camera, mount)
-            calibration = {
-                **result.record(),
-                "in_simulation": True,
-                "error_vs_truth": {"translation_mm": round(t_err * 1000, 3), "rotation_deg": round(r_err, 4)},
-            }
-            cam = cam.with_extrinsic(result.T_base_camera, calibration)
+            cam = calibrated_camera_for(desc, scene_file, seed)
+            calibration = cam.calibration
         q = SAFE_Q if q is None else np.asarray(q, float)
         with SimulatedRGBD(live, cam, mount, q=q, seed=seed) as sensor:
             frame = sensor.read()

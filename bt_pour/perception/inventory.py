@@ -1,0 +1,66 @@
+"""What the camera cannot see: contents and names, from the scene file's inventory, associated by position.
+
+A camera sees where objects are, how big, what colour and what kind; it does not see that a cup
+holds water, nor the name a person (or a scripted rule) uses for it. Those come from the scene
+file, read as an inventory ("a cup of water stands on the left"): each perceived object takes the
+id, material, fill, label and description of the inventory object nearest to it (one to one,
+closest pairs first, within `max_distance_m`). Pose, size, class and colour stay what the camera
+measured, with its error. Unmatched perceived objects keep their own ids and no contents; an
+inventory object nobody matched was not seen, and is not in the planning scene.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from bt_pour.scene.description import SceneDescription
+
+CARRIED = ("id", "material", "fill", "label", "description")
+
+
+def associate(
+    perceived: SceneDescription, inventory: SceneDescription, max_distance_m: float = 0.06
+) -> tuple[SceneDescription, dict[str, Any]]:
+    """The perceived scene with the inventory's names and contents carried over, and the association made."""
+    pairs = sorted(
+        (math.dist(p.position[:2], q.position[:2]), i, j)
+        for i, p in enumerate(perceived.objects)
+        for j, q in enumerate(inventory.objects)
+    )
+    match: dict[int, int] = {}
+    used: set[int] = set()
+    for d, i, j in pairs:
+        if d > max_distance_m:
+            break
+        if i not in match and j not in used:
+            match[i], used = j, used | {j}
+    taken = {inventory.objects[j].id for j in match.values()}
+    objects = []
+    for i, p in enumerate(perceived.objects):
+        data = p.model_dump(by_alias=True, exclude_none=True)
+        if i in match:
+            inv = inventory.objects[match[i]].model_dump(by_alias=True, exclude_none=True)
+            data.update({k: inv[k] for k in CARRIED if k in inv})
+            if not p.is_container:  # contents only go into something that can hold them
+                data.pop("material", None)
+                data["fill"] = 0.0
+        elif data["id"] in taken:
+            data["id"] = f"{data['id']}_seen"
+        objects.append(data)
+    out = SceneDescription.model_validate(
+        {**perceived.model_dump(by_alias=True, exclude_none=True), "objects": objects}
+    )
+    report = {
+        "rule": "names and contents from the scene file's inventory, associated by position "
+        f"(nearest first, within {max_distance_m * 1000:.0f} mm); poses, sizes, classes, colours from the camera",
+        "matched": {perceived.objects[i].id: inventory.objects[j].id for i, j in match.items()},
+        "unmatched_perceived": [p.id for i, p in enumerate(perceived.objects) if i not in match],
+        "not_seen": [q.id for j, q in enumerate(inventory.objects) if j not in used],
+        "distance_to_inventory_mm": {
+            inventory.objects[j].id: round(1000 * math.dist(perceived.objects[i].position[:2], q.position[:2]), 1)
+            for i, j in match.items()
+            for q in [inventory.objects[j]]
+        },
+    }
+    return out, report
