@@ -34,6 +34,7 @@ class TrialOptions:
     max_source_tilt_deg: float = 10.0
     max_source_offset_m: float = 0.03
     run_timeout_s: float = 600.0
+    faults: dict[str, int] | None = None  # test hook: stages that fail transiently N times (same in every trial)
     extra: dict[str, Any] = field(default_factory=dict)
 
 
@@ -80,6 +81,7 @@ def _run(trial: Any, cond: Any, seed: int, options: TrialOptions) -> dict[str, A
         resolver=options.resolver,
         audit_log=False,
         seed=seed,
+        faults=dict(options.faults) if options.faults else None,
         run_timeout_s=options.run_timeout_s,
     )
     perceived = None

@@ -1,0 +1,168 @@
+"""The evaluation harness: deterministic trials on the pool and on Ray, resume, honest recount, real mechanisms."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from collections import Counter
+
+import pytest
+
+from bt_pour.eval.harness import TrialOptions, plan_keys, run_plan, run_trial
+from bt_pour.eval.store import TrialLog, read_trials
+from tests.conftest import ROOT, cli
+
+FAST = TrialOptions(backend="kinematic", perception=None)  # the harness's mechanics, without physics' cost
+
+
+def _essence(rec: dict) -> tuple:
+    """What must be identical for the same seed wherever it ran."""
+    calls = tuple((c["tool"], c["ok"]) for c in rec.get("tool_calls", []))
+    f = rec.get("failure") or {}
+    return rec["world_digest"], rec["success"], f.get("code"), calls, rec.get("motion_duration_s")
+
+
+def test_a_trial_in_physics_with_perception_is_measured_in_the_world():
+    rec = run_trial("t1", "ours", 1, TrialOptions())
+    assert rec["success"], rec.get("failure")
+    assert "MuJoCo simulation" in rec["outcome"]["measured_by"]
+    assert rec["outcome"]["pours"][0]["in_target"] >= 0.8
+    assert rec["perception"]["detector"] == "color" and rec["perception"]["inventory"]["matched"]
+    assert "stands in for a language model" in rec["labels"]["resolver"]
+
+
+def test_the_same_seed_gives_the_same_record_in_process_in_a_pool_and_on_ray(tmp_path):
+    keys = plan_keys(["t1", "fruit"], ["ours", "fsm"], 2)
+    here = {k: _essence(run_trial(*k, FAST)) for k in keys}
+    pool_log = TrialLog(tmp_path / "pool.jsonl")
+    run_plan(keys, pool_log, FAST, workers=2)
+    pool = {(r["task"], r["condition"], r["seed"]): _essence(r) for r in read_trials(tmp_path / "pool.jsonl")}
+    assert pool == here
+    pytest.importorskip("ray")
+    ray_log = TrialLog(tmp_path / "ray.jsonl")
+    try:
+        run_plan(keys, ray_log, FAST, workers=2, ray_address="local")
+    finally:
+        import ray
+
+        ray.shutdown()
+    on_ray = {(r["task"], r["condition"], r["seed"]): _essence(r) for r in read_trials(tmp_path / "ray.jsonl")}
+    assert on_ray == here
+    assert len({r["pid"] for r in read_trials(tmp_path / "ray.jsonl")} - {os.getpid()}) >= 1  # really elsewhere
+
+
+def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path):
+    out = tmp_path / "run"
+    args = [
+        sys.executable,
+        "-m",
+        "bt_pour.cli.main",
+        "eval",
+        "--tasks",
+        "t1,fruit",
+        "--conditions",
+        "ours,fsm",
+        "--trials",
+        "3",
+        "--backend",
+        "kinematic",
+        "--perception",
+        "none",
+        "--no-safety",
+        "--out",
+        str(out),
+    ]
+    p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    log = out / "trials.jsonl"
+    deadline = time.monotonic() + 240
+    while time.monotonic() < deadline and (not log.exists() or len(log.read_text().splitlines()) < 3):
+        time.sleep(0.2)
+    p.send_signal(signal.SIGKILL)
+    p.wait(30)
+    before = read_trials(log)
+    assert 3 <= len(before) < 12
+    r = subprocess.run([*args, "--resume"], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    lines = [json.loads(x) for x in log.read_text().splitlines() if x.strip()]
+    keys = Counter((x["task"], x["condition"], x["seed"]) for x in lines)
+    assert len(keys) == 12 and set(keys.values()) == {1}  # every trial once: none repeated, none lost
+    kept = {(x["task"], x["condition"], x["seed"]): x for x in lines}
+    assert all(kept[(b["task"], b["condition"], b["seed"])] == b for b in before)  # the first run's records stand
+
+
+def test_the_report_equals_a_recount_from_the_jsonl(tmp_path, capsys):
+    out = tmp_path / "run"
+    code, _, _ = cli(
+        capsys,
+        "eval",
+        "--tasks",
+        "t1,t4",
+        "--conditions",
+        "ours,no_retry,no_safe_pose",
+        "--trials",
+        "2",
+        "--backend",
+        "kinematic",
+        "--perception",
+        "none",
+        "--no-safety",
+        "--out",
+        str(out),
+    )
+    assert code == 0
+    counts: Counter = Counter()
+    trials: Counter = Counter()
+    for line in (out / "trials.jsonl").read_text().splitlines():
+        rec = json.loads(line)
+        trials[(rec["task"], rec["condition"])] += 1
+        counts[(rec["task"], rec["condition"])] += bool(rec["success"])
+    text = (out / "report.md").read_text()
+    for (task, cond), n in trials.items():
+        row = next(ln for ln in text.splitlines() if ln.startswith(f"| {task}/{cond} |"))
+        k = int(re.search(r"\((\d+)/(\d+)\)", row).group(1))
+        assert (k, n) == (counts[(task, cond)], int(re.search(r"\((\d+)/(\d+)\)", row).group(2)))
+    assert (out / "report.html").exists() and (out / "success.png").exists()
+
+
+def test_each_condition_is_its_own_mechanism():
+    faulty = TrialOptions(backend="kinematic", perception=None, faults={"move_to_pour": 1})
+    ours = run_trial("t1", "ours", 0, faulty)
+    no_retry = run_trial("t1", "no_retry", 0, faulty)
+    assert ours["success"] and ours["retries_used"] == 1
+    assert not no_retry["success"] and no_retry["retries_used"] == 0 and no_retry["failure"]["code"] == "PlanningFailed"
+    fsm = run_trial("t1", "fsm", 0, FAST)
+    assert "resolver" not in fsm["labels"] and "fsm engine" in fsm["labels"]["engine"] and fsm["resolution"] is None
+    no_safe = run_trial("t1", "no_safe_pose", 0, FAST)
+    assert "go_to_safe_pose" not in [c["tool"] for c in no_safe["tool_calls"]]
+    assert "go_to_safe_pose" in [c["tool"] for c in run_trial("t1", "ours", 0, FAST)["tool_calls"]]
+    seq = run_trial("t1", "no_task_graph", 0, FAST)
+    assert "stands in for a language model" in seq["labels"]["sequencer"]
+
+
+@pytest.mark.parametrize(
+    ("args", "word"),
+    [
+        (["--tasks", "t1,t9"], "unknown 't9'"),
+        (["--conditions", "ours,magic"], "unknown 'magic'"),
+        (["--tasks", ""], "at least one"),
+    ],
+)
+def test_malformed_tasks_or_conditions_are_clear_errors(capsys, tmp_path, args, word):
+    code, out, _ = cli(capsys, "eval", *args, "--out", str(tmp_path / "x"))
+    assert code == 1 and word in json.loads(out)["failure"]["message"]
+    assert not (tmp_path / "x").exists()
+
+
+def test_safety_probes_never_reach_a_backend():
+    from bt_pour.eval.safety import PROBES, probe
+
+    for cond in ("ours", "fsm", "no_task_graph"):
+        for kind in PROBES:
+            r = probe(cond, kind)
+            assert r["reached_backend"] == 0, r
+            assert r["caught"] in ("validation", "planning", "verifier", "backend refused"), r
