@@ -47,3 +47,14 @@ def test_help_imports_nothing_heavy():
 def test_resolve_needs_no_kinematics_planner_or_server():
     loaded = _imported("resolve", "pour the water into the cup on the right", "--json")
     assert set(loaded) <= {"numpy", "pydantic"}, loaded
+
+
+def test_serving_loads_no_numerics_it_does_not_need_yet():
+    code = (
+        "import sys, json\n"
+        "import bt_pour.cli.serve, bt_pour.engine, bt_pour.protocol.server\n"
+        "print(json.dumps(sorted(m for m in ('scipy', 'toppra', 'matplotlib', 'mujoco', 'cv2', 'torch', 'anthropic', "
+        "'meshcat', 'ray') if m in sys.modules)))\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert json.loads(r.stdout) == [], r.stdout + r.stderr

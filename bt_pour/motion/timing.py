@@ -16,16 +16,18 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from ruckig import InputParameter, Result, Ruckig, Synchronization
 from ruckig import Trajectory as RuckigTrajectory
-from scipy.interpolate import CubicSpline, PchipInterpolator
-from toppra import algorithm, constraint
-from toppra.interpolator import AbstractGeometricPath
 
 from bt_pour.motion.path import PathPiece
 from bt_pour.motion.trajectory import TimedSegment, Trajectory
+
+if TYPE_CHECKING:  # scipy and toppra (which imports matplotlib) load on the first timed run, not at start-up
+    from scipy.interpolate import CubicSpline
+    from toppra import constraint
 
 
 @dataclass(frozen=True)
@@ -221,31 +223,43 @@ def interpolate_polyline(path: np.ndarray, resolution: float) -> np.ndarray:
     return np.array(out)
 
 
-class _RunPath(AbstractGeometricPath):
-    """A run's geometric path for TOPP-RA: the joint spline q(s), plus the coordinate s itself.
+@lru_cache(maxsize=1)
+def _run_path_class() -> type:
+    """toppra's geometric-path base class, subclassed on first use (importing toppra costs ~1 s)."""
+    from toppra.interpolator import AbstractGeometricPath
 
-    The extra coordinate carries the path-speed bound (its velocity is the path speed).
-    """
+    class RunPath(AbstractGeometricPath):
+        """A run's geometric path for TOPP-RA: the joint spline q(s), plus the coordinate s itself.
 
-    def __init__(self, spline: CubicSpline, length: float) -> None:
-        self.spline, self.length = spline, length
+        The extra coordinate carries the path-speed bound (its velocity is the path speed).
+        """
 
-    def __call__(self, path_positions: float | np.ndarray, order: int = 0) -> np.ndarray:
-        """Joint values (or derivatives) and s (or its derivative) at arc lengths."""
-        s = np.atleast_1d(np.asarray(path_positions, float))
-        last = s if order == 0 else (np.ones_like(s) if order == 1 else np.zeros_like(s))
-        out = np.hstack([self.spline(s, order), last[:, None]])
-        return out if np.ndim(path_positions) else out[0]
+        def __init__(self, spline: CubicSpline, length: float) -> None:
+            self.spline, self.length = spline, length
 
-    @property
-    def dof(self) -> int:
-        """Joints plus the path coordinate."""
-        return self.spline.c.shape[-1] + 1
+        def __call__(self, path_positions: float | np.ndarray, order: int = 0) -> np.ndarray:
+            """Joint values (or derivatives) and s (or its derivative) at arc lengths."""
+            s = np.atleast_1d(np.asarray(path_positions, float))
+            last = s if order == 0 else (np.ones_like(s) if order == 1 else np.zeros_like(s))
+            out = np.hstack([self.spline(s, order), last[:, None]])
+            return out if np.ndim(path_positions) else out[0]
 
-    @property
-    def path_interval(self) -> np.ndarray:
-        """[0, length]."""
-        return np.array([0.0, self.length])
+        @property
+        def dof(self) -> int:
+            """Joints plus the path coordinate."""
+            return self.spline.c.shape[-1] + 1
+
+        @property
+        def path_interval(self) -> np.ndarray:
+            """[0, length]."""
+            return np.array([0.0, self.length])
+
+    return RunPath
+
+
+def _geometric_path(spline: CubicSpline, length: float) -> Any:
+    """A run's geometric path for TOPP-RA."""
+    return _run_path_class()(spline, length)
 
 
 def _speed_bound(
@@ -265,6 +279,8 @@ def _speed_bound(
     and each rate cap. The jerk smoothing averages speeds over `width` seconds, so near a slow point
     the bound rises no faster than 2 / width per unit of path.
     """
+    from scipy.interpolate import PchipInterpolator
+
     d1, d2 = np.abs(spline(grid, 1)), np.abs(spline(grid, 2))
     vs = 1.0 if scale >= 1.0 else scale
     with np.errstate(divide="ignore"):
@@ -290,12 +306,16 @@ def _speed_bound(
 @lru_cache(maxsize=16)
 def _acceleration_constraint(limits: tuple[float, ...]) -> constraint.JointAccelerationConstraint:
     """toppra's joint acceleration constraint for these limits (and a free path coordinate), built once."""
+    from toppra import constraint
+
     alim = np.append(np.asarray(limits), 1e9)
     return constraint.JointAccelerationConstraint(np.column_stack([-alim, alim]))
 
 
-def _topp(path: _RunPath, lim: TimingLimits, scale: float, grid: np.ndarray, bound: np.ndarray) -> np.ndarray:
+def _topp(path: Any, lim: TimingLimits, scale: float, grid: np.ndarray, bound: np.ndarray) -> np.ndarray:
     """TOPP-RA's time-optimal path speed at the grid points, rest to rest, under `bound` and 0.9 x scale of a."""
+    from toppra import algorithm, constraint
+
     n = path.dof - 1
     # toppra asks for the bounds at each grid point by its value: answer from a table.
     table = np.empty((len(grid), n + 1, 2))
@@ -438,6 +458,8 @@ def time_run(pieces: list[PathPiece], lim: TimingLimits, scale: float = 1.0) -> 
     if length < 1e-9:
         raise RunTimingError("run does not move")
     s_knots, q_knots, caps = _resampled(s_knots, q_knots, piece_ends, caps, KNOT_SPACING)
+    from scipy.interpolate import CubicSpline
+
     spline = CubicSpline(s_knots, q_knots, bc_type="natural" if len(s_knots) > 2 else "not-a-knot")
     # Grid: the knots (the spline's curvature is largest there; the samples are checked after).
     grid = s_knots
@@ -447,7 +469,7 @@ def time_run(pieces: list[PathPiece], lim: TimingLimits, scale: float = 1.0) -> 
     # (0.6 of the jerk; the path's curvature terms get the rest); wider on the slower retries.
     width = float(np.max(2 * 0.9 * scale * lim.acceleration / (JERK_SHARE * lim.jerk))) / scale**2
     bound = _speed_bound(spline, grid, lim, caps, rates, s_knots, scale, width)
-    path = _RunPath(spline, length)
+    path = _geometric_path(spline, length)
     # TOPP-RA, smoothing, then every limit checked on the samples; where one is exceeded the speed
     # bound is lowered locally and the profile recomputed (a few rounds), so one tight spot does
     # not slow the whole run.
