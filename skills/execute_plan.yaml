@@ -6,3 +6,4 @@ parameters:
   plan_id:
     type: string
     description: the plan ticket returned by a dry run
+    max_length: 32

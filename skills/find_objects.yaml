@@ -6,14 +6,17 @@ parameters:
   object_class:
     type: string
     description: object class, e.g. cup, bowl, fruit
+    max_length: 32
     optional: true
   color:
     type: string
     description: colour name, e.g. red
+    max_length: 32
     optional: true
   material:
     type: string
     description: material held, e.g. water, coffee_beans
+    max_length: 32
     optional: true
   empty:
     type: boolean

@@ -6,3 +6,4 @@ parameters:
   instruction:
     type: string
     description: the person's instruction, e.g. "pour the water into the cup on the right"
+    max_length: 2000

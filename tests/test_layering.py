@@ -7,6 +7,7 @@ from pathlib import Path
 
 ORDER = [
     "resources",
+    "yamlfile",
     "outputs",
     "failures",
     "cancel",

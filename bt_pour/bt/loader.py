@@ -36,6 +36,8 @@ from bt_pour.failures import FailureError
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.protocol.validation import Validator
 from bt_pour.resources import data_dir
+from bt_pour.yamlfile import StrictLoader, YamlFileError, strict_mapping
+from bt_pour.yamlfile import read_yaml as read_strict_yaml
 
 # Each node kind and the options it accepts besides its kind key and `name`.
 OPTIONS: dict[str, set[str]] = {
@@ -55,8 +57,6 @@ OPTIONS: dict[str, set[str]] = {
 KINDS = tuple(OPTIONS)
 MAX_ATTEMPTS = 20
 MAX_TIMEOUT_S = 3600.0
-MAX_DEPTH = 64  # nesting of YAML collections
-MAX_FILE_BYTES = 1_000_000
 _LINE = "__line__"
 _COMPATIBLE = {
     "object_id": {"object_id"},
@@ -76,33 +76,12 @@ class TreeError(ValueError):
         super().__init__("\n".join(f"{e.file}:{e.line or '?'}: {e.reason}" for e in self.errors))
 
 
-class _LineLoader(yaml.SafeLoader):
-    """Safe YAML loader that remembers each mapping's line, refuses aliases and bounds nesting."""
-
-    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
-        """Compose one node; an alias (`*x`) is an error, as is nesting deeper than MAX_DEPTH."""
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
-            raise yaml.composer.ComposerError(
-                None, None, "YAML aliases are not allowed in tree files", event.start_mark
-            )
-        self._depth = getattr(self, "_depth", 0) + 1
-        try:
-            if self._depth > MAX_DEPTH:
-                raise yaml.composer.ComposerError(
-                    None, None, f"nesting deeper than {MAX_DEPTH} levels", self.peek_event().start_mark
-                )
-            return super().compose_node(parent, index)
-        finally:
-            self._depth -= 1
+class _LineLoader(StrictLoader):
+    """The strict loader (no aliases, bounded nesting, no duplicate keys) that remembers each mapping's line."""
 
 
 def _mapping(loader: _LineLoader, node: yaml.MappingNode) -> dict:
-    keys = [k.value for k, _ in node.value if isinstance(k, yaml.ScalarNode)]
-    dup = next((k for i, k in enumerate(keys) if k in keys[:i]), None)
-    if dup is not None:
-        raise yaml.constructor.ConstructorError(None, None, f"duplicate key {dup!r}", node.start_mark)
-    data = loader.construct_mapping(node, deep=True)
+    data = strict_mapping(loader, node)
     data[_LINE] = node.start_mark.line + 1
     return data
 
@@ -113,23 +92,9 @@ _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _map
 def read_yaml(path: Path, what: str = "tree") -> Any:
     """Parse one YAML file with line numbers; TreeError naming the file for anything unreadable."""
     try:
-        if path.is_dir():
-            raise TreeError(str(path), None, f"is a directory, not a {what} file")
-        if path.stat().st_size > MAX_FILE_BYTES:
-            raise TreeError(str(path), None, f"larger than {MAX_FILE_BYTES} bytes")
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise TreeError(str(path), None, "file not found") from None
-    except UnicodeDecodeError as exc:
-        raise TreeError(str(path), None, f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
-    except OSError as exc:
-        raise TreeError(str(path), None, f"cannot read: {exc.strerror or exc}") from None
-    try:
-        return yaml.load(text, Loader=_LineLoader)  # noqa: S506 - a SafeLoader subclass
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise TreeError(str(path), mark.line + 1 if mark else None, f"invalid YAML: {problem}") from None
+        return read_strict_yaml(path, what, _LineLoader)
+    except YamlFileError as exc:
+        raise TreeError(exc.file, exc.line, exc.reason) from None
 
 
 @dataclass

@@ -8,6 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from bt_pour.failures import FailureCode
 from bt_pour.protocol.manifest import ParameterSpec, SkillManifest
+from bt_pour.scene.description import OBJECT_ID_PATTERN
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
 _JSON_TYPES = {
@@ -16,6 +17,7 @@ _JSON_TYPES = {
     "integer": "integer",
     "boolean": "boolean",
     "string": "string",
+    "array": "array",
 }
 _PY_TYPES: dict[str, Any] = {"object_id": str, "number": float, "integer": int, "boolean": bool, "string": str}
 
@@ -25,9 +27,11 @@ def parameter_schema(p: ParameterSpec, bounds: bool = True) -> dict[str, Any]:
     s: dict[str, Any] = {"type": _JSON_TYPES[p.type]}
     if p.description:
         s["description"] = p.description + (f" ({p.unit})" if p.unit else "")
-    if p.type == "object_id":
-        s["minLength"] = 1
-        s["pattern"] = r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$"
+    if p.type == "array":
+        s["items"] = _scalar_schema(p.items, p.string_bound)  # type: ignore[arg-type]
+        s["maxItems"] = p.max_items
+    else:
+        s |= _scalar_schema(p.type, p.string_bound)
     if p.enum is not None:
         s["enum"] = p.enum
     if bounds:
@@ -42,6 +46,17 @@ def parameter_schema(p: ParameterSpec, bounds: bool = True) -> dict[str, Any]:
                 s[js] = v
     if p.default is not None:
         s["default"] = p.default
+    return s
+
+
+def _scalar_schema(kind: str, max_length: int | None) -> dict[str, Any]:
+    """Type and length bounds of one scalar (a parameter, or an array's item)."""
+    s: dict[str, Any] = {"type": _JSON_TYPES[kind]}
+    if kind == "object_id":
+        s["minLength"] = 1
+        s["pattern"] = OBJECT_ID_PATTERN
+    if max_length is not None:
+        s["maxLength"] = max_length
     return s
 
 
@@ -119,7 +134,11 @@ def arguments_model(m: SkillManifest) -> type[BaseModel]:
         ):
             if getattr(p, key) is not None:
                 kw[pyd] = getattr(p, key)
-        typ = _PY_TYPES[p.type]
+        if p.string_bound is not None and p.type != "array":
+            kw["max_length"] = p.string_bound
+        typ = _PY_TYPES[p.type] if p.type != "array" else list[_item_type(p)]
+        if p.type == "array":
+            kw["max_length"] = p.max_items
         if p.required:
             fields[name] = (typ, Field(..., **kw))
         else:
@@ -129,3 +148,11 @@ def arguments_model(m: SkillManifest) -> type[BaseModel]:
     model = create_model(f"{m.name.title().replace('_', '')}Arguments", __config__=ConfigDict(extra="forbid"), **fields)
     model.__doc__ = m.description
     return model
+
+
+def _item_type(p: ParameterSpec) -> Any:
+    """An array parameter's item type for pydantic, with the items' string bound."""
+    from typing import Annotated
+
+    base = _PY_TYPES[p.items]  # type: ignore[index]
+    return Annotated[base, Field(max_length=p.string_bound)] if p.string_bound is not None else base

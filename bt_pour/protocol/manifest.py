@@ -6,13 +6,17 @@ import inspect
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from bt_pour.motion.templates import TEMPLATES
 from bt_pour.resources import MissingData, data_dir
+from bt_pour.yamlfile import YamlFileError, read_yaml
 
-ParamType = Literal["object_id", "number", "integer", "boolean", "string"]
+ParamType = Literal["object_id", "number", "integer", "boolean", "string", "array"]
+ItemType = Literal["object_id", "number", "integer", "boolean", "string"]
+OBJECT_ID_MAX_LENGTH = 64  # the scene's id pattern allows 1 + 63 characters
+MAX_STRING_LENGTH = 10_000  # no manifest may allow more (the HTTP body limit is far above any bounded call)
+MAX_ARRAY_ITEMS = 256
 ToolKind = Literal["read_only", "actuating", "configuring", "stop"]
 PRECONDITIONS = {"gripper_empty", "holding", "holding_container", "above_target"}
 # Built-in handlers: the runtime's own, and resolve_instruction (installed by the semantic layer).
@@ -41,9 +45,12 @@ class ParameterSpec(BaseModel):
     exclusive_minimum: float | None = None
     exclusive_maximum: float | None = None
     default: Any = None
-    enum: list[Any] | None = None
+    enum: list[Any] | None = Field(default=None, max_length=MAX_ARRAY_ITEMS)
     optional: bool = False
     reference: ReferenceSpec | None = None
+    max_length: int | None = Field(default=None, ge=1, le=MAX_STRING_LENGTH)  # strings: longest accepted
+    items: ItemType | None = None  # arrays: the type of every item
+    max_items: int | None = Field(default=None, ge=1, le=MAX_ARRAY_ITEMS)  # arrays: most items accepted
 
     @model_validator(mode="after")
     def _consistent(self) -> ParameterSpec:
@@ -52,7 +59,27 @@ class ParameterSpec(BaseModel):
         bounds = (self.minimum, self.maximum, self.exclusive_minimum, self.exclusive_maximum)
         if any(b is not None for b in bounds) and self.type not in ("number", "integer"):
             raise ValueError("bounds apply to number and integer parameters only")
+        # Every string and array is bounded: an unbounded one lets one call cost what it likes.
+        if self.type == "string" and self.max_length is None and self.enum is None:
+            raise ValueError("a string parameter needs max_length (or an enum)")
+        if self.max_length is not None and self.type not in ("string", "object_id"):
+            raise ValueError("max_length applies to string parameters only")
+        if self.type == "array" and (self.items is None or self.max_items is None):
+            raise ValueError("an array parameter needs items (its item type) and max_items")
+        if self.type != "array" and (self.items is not None or self.max_items is not None):
+            raise ValueError("items and max_items apply to array parameters only")
         return self
+
+    @property
+    def string_bound(self) -> int | None:
+        """The longest string this parameter (or each of its items) accepts: stated, from the enum, or the id bound."""
+        if self.type == "object_id" or self.items == "object_id":
+            return min(self.max_length or OBJECT_ID_MAX_LENGTH, OBJECT_ID_MAX_LENGTH)
+        if self.max_length is not None:
+            return self.max_length
+        if self.enum is not None and self.type == "string":
+            return max((len(str(e)) for e in self.enum), default=1)
+        return None
 
     @property
     def required(self) -> bool:
@@ -133,10 +160,10 @@ def load_manifests(dirs: list[Path] | None = None) -> dict[str, SkillManifest]:
         raise ManifestError(str(exc)) from None
     for d in folders:
         if not Path(d).is_dir():
-            raise ManifestError(f"{d}: skills folder not found")
+            raise ManifestError(f"{d}: {'is not a folder' if Path(d).exists() else 'skills folder not found'}")
         for path in sorted(Path(d).glob("*.yaml")):
             try:
-                data = yaml.safe_load(path.read_text(encoding="utf-8"))
+                data = read_yaml(path, "skill manifest")
                 if not isinstance(data, dict):
                     raise ManifestError(f"{path}: a manifest is a mapping with name, description, kind, ...")
                 m = SkillManifest.model_validate({**data, "source": str(path)})
@@ -146,8 +173,8 @@ def load_manifests(dirs: list[Path] | None = None) -> dict[str, SkillManifest]:
                 raise ManifestError(
                     f"{path}: {loc + ': ' if loc else ''}{e['msg'].removeprefix('Value error, ')}"
                 ) from None
-            except (yaml.YAMLError, OSError, UnicodeDecodeError) as exc:
-                raise ManifestError(f"{path}: {type(exc).__name__}: {exc}") from None
+            except YamlFileError as exc:
+                raise ManifestError(str(exc)) from None
             if m.name in out:
                 raise ManifestError(f"{path}: skill {m.name!r} is already defined in {out[m.name].source}")
             out[m.name] = m

@@ -1,7 +1,8 @@
 """Three-stage validation of a tool call; the first failure wins and nothing reaches the planner.
 
-1. schema: the tool exists, arguments are an object of the right types, required fields, no extras;
-2. range: every numeric bound of the manifest;
+1. schema: the tool exists, arguments are an object of the right types, required fields, no extras,
+   every string and array within its length bound, and the whole call small and shallow;
+2. range: every numeric bound of the manifest (compared exactly: a 400-digit integer is out of range);
 3. reference and preconditions: ids exist in the current scene with a fitting class, the target is
    not the held object, the gripper state fits.
 """
@@ -20,6 +21,11 @@ from bt_pour.protocol.contracts import input_schema
 from bt_pour.protocol.manifest import ParameterSpec, SkillManifest
 from bt_pour.robot.model import RobotModel
 from bt_pour.scene.planning_scene import PlanningScene
+
+# No call of any manifest needs more: a bound on the work (and the audit) one call can cause.
+MAX_ARGUMENT_NODES = 256
+MAX_ARGUMENT_DEPTH = 8
+MAX_MESSAGE = 300  # characters of a failure message that quotes a caller's value
 
 
 @dataclass
@@ -57,7 +63,7 @@ class Validator:
         if not isinstance(name, str) or name not in self.registry:
             raise fail(
                 FailureCode.SchemaInvalid,
-                f"unknown tool {name!r}; known: {', '.join(sorted(self.registry))}",
+                f"unknown tool {shown(name)}; known: {', '.join(sorted(self.registry))}",
                 stage="schema",
                 field="/name",
             )
@@ -65,6 +71,7 @@ class Validator:
         args = {} if arguments is None else arguments
         if not isinstance(args, dict):
             raise fail(FailureCode.SchemaInvalid, "arguments must be an object", stage="schema", field="/arguments")
+        check_size(args)
         self._schema(name, args)
         self._range(m, args)
         filled = {k: (args[k] if k in args else p.default) for k, p in m.parameters.items()}
@@ -77,6 +84,7 @@ class Validator:
 
         Required fields are not asked for here: the rest of the call comes from task slots at run time.
         """
+        check_size(fields)
         schema = self._validators[name].schema
         partial = jsonschema.Draft202012Validator({**schema, "required": []})
         self._schema(name, fields, partial)
@@ -90,14 +98,18 @@ class Validator:
             path = "/" + "/".join(str(p) for p in e.absolute_path)
             if e.validator == "additionalProperties":
                 extra = sorted(set(args) - set(validator.schema["properties"]))
-                path, msg = f"/{extra[0]}", f"unexpected field {extra[0]!r} (allowed: "
+                path, msg = f"/{shown(extra[0], 64)[1:-1]}", f"unexpected field {shown(extra[0], 64)} (allowed: "
                 msg += ", ".join(validator.schema["properties"]) + ")"
             elif e.validator == "required":
                 missing = e.message.split("'")[1] if "'" in e.message else "?"
                 path, msg = f"/{missing}", f"required field {missing!r} is missing"
+            elif e.validator == "maxLength":
+                msg = f"{len(e.instance)} characters; at most {e.validator_value} are accepted"
+            elif e.validator == "maxItems":
+                msg = f"{len(e.instance)} items; at most {e.validator_value} are accepted"
             else:
-                msg = e.message
-            raise fail(FailureCode.SchemaInvalid, msg, stage="schema", field=path)
+                msg = e.message if len(e.message) <= MAX_MESSAGE else e.message[:MAX_MESSAGE] + "..."
+            raise fail(FailureCode.SchemaInvalid, msg, stage="schema", field=path[:100])
         for key, value in args.items():
             if isinstance(value, float) and not math.isfinite(value):
                 raise fail(FailureCode.SchemaInvalid, f"{key} must be a finite number", stage="schema", field=f"/{key}")
@@ -107,15 +119,15 @@ class Validator:
         for key, p in m.parameters.items():
             if key not in args or p.type not in ("number", "integer"):
                 continue
-            v = float(args[key])
+            v = args[key]  # int or float: Python compares them exactly, with no overflow
             for bound, ok, word in _bounds(p):
                 if not ok(v, bound):
                     raise fail(
                         FailureCode.OutOfRange,
-                        f"{key} = {v:g}{' ' + p.unit if p.unit else ''} must be {word} {bound:g}",
+                        f"{key} = {_number(v)}{' ' + p.unit if p.unit else ''} must be {word} {bound:g}",
                         stage="range",
                         field=f"/{key}",
-                        value=v,
+                        value=v if isinstance(v, float) or abs(v) < 2**53 else _number(v),
                         bound=bound,
                     )
 
@@ -226,3 +238,40 @@ def _bounds(p: ParameterSpec):  # noqa: ANN202 - a small private helper yielding
         yield p.exclusive_minimum, lambda v, b: v > b, "greater than"
     if p.exclusive_maximum is not None:
         yield p.exclusive_maximum, lambda v, b: v < b, "less than"
+
+
+def check_size(args: Any) -> None:
+    """Refuse a call too large or too deeply nested for any manifest, before anything walks it further."""
+    nodes = 0
+    stack: list[tuple[Any, int]] = [(args, 1)]
+    while stack:
+        value, depth = stack.pop()
+        nodes += 1
+        if nodes > MAX_ARGUMENT_NODES or depth > MAX_ARGUMENT_DEPTH:
+            what = f"more than {MAX_ARGUMENT_NODES} values" if nodes > MAX_ARGUMENT_NODES else "nested too deeply"
+            raise fail(
+                FailureCode.SchemaInvalid,
+                f"arguments are {what} (no tool takes more than {MAX_ARGUMENT_NODES} values, "
+                f"{MAX_ARGUMENT_DEPTH} levels deep)",
+                stage="schema",
+                field="/arguments",
+            )
+        if isinstance(value, dict):
+            stack.extend((v, depth + 1) for v in value.values())
+        elif isinstance(value, list | tuple):
+            stack.extend((v, depth + 1) for v in value)
+
+
+def shown(value: Any, limit: int = 80) -> str:
+    """A caller's value quoted in a message, at most `limit` characters of it."""
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 64:
+        return _number(value)
+    text = repr(value) if len(str(value)) <= 10 * limit else repr(str(value)[: 10 * limit])
+    return text if len(text) <= limit else text[: limit - 4] + "...'"
+
+
+def _number(v: float | int) -> str:
+    """A number for a message; an integer too large to print whole is described by its size."""
+    if isinstance(v, int) and not isinstance(v, bool) and v.bit_length() > 64:
+        return f"{'-' if v < 0 else ''}(an integer of about {int(v.bit_length() * 0.30103) + 1} digits)"
+    return f"{v:g}" if isinstance(v, float) else str(v)

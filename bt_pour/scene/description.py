@@ -6,16 +6,24 @@ import math
 from pathlib import Path
 from typing import Annotated, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, ValidationError, model_validator
 
-ObjectId = Annotated[str, StringConstraints(pattern=r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$")]
+from bt_pour.scene.footprint import Footprint, overlap
+from bt_pour.yamlfile import YamlFileError, read_yaml
+
+OBJECT_ID_PATTERN = r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$"
+ObjectId = Annotated[str, StringConstraints(pattern=OBJECT_ID_PATTERN)]
 
 ObjectClass = Literal["cup", "mug", "glass", "bowl", "bottle", "pitcher", "jug", "fruit", "box", "obstacle"]
 CONTAINER_CLASSES: frozenset[str] = frozenset({"cup", "mug", "glass", "bowl", "bottle", "pitcher", "jug"})
 POUR_SOURCE_CLASSES: frozenset[str] = frozenset({"cup", "mug", "glass", "bottle", "pitcher", "jug"})
 MOVABLE_CLASSES: frozenset[str] = frozenset({"cup", "mug", "glass", "bottle", "pitcher", "jug", "fruit", "box"})
 GRASP_MAX_WIDTH = 0.075  # widest object (m) the 85 mm gripper closes on with room to approach
+MAX_OBJECTS = 64  # a stated bound: planning cost grows with the object count; more is refused at load
+BELOW_TABLE_TOLERANCE = 1e-3  # m an object's base may sit below the table top (rounding in a file)
+Text = Annotated[str, StringConstraints(max_length=500)]
+ShortText = Annotated[str, StringConstraints(max_length=64)]
+Extent = Annotated[float, Field(gt=0, le=2)]  # m, one side of a box proxy
 
 Material = Literal[
     "water", "juice", "milk", "coffee", "tea", "coffee_beans", "rice", "sugar", "lentils", "eggs", "candy", "none"
@@ -38,35 +46,33 @@ class SceneError(ValueError):
 class Table(BaseModel):
     """The support surface; its top is at z = height in the robot base frame."""
 
-    model_config = ConfigDict(extra="forbid")
-    height: float = 0.0
-    size: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] = (1.3, 1.6)
-    center: tuple[float, float] = (0.35, 0.0)
-    thickness: Annotated[float, Field(gt=0)] = 0.04
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    height: Annotated[float, Field(ge=-1.0, le=1.0)] = 0.0
+    size: tuple[Annotated[float, Field(gt=0, le=10)], Annotated[float, Field(gt=0, le=10)]] = (1.3, 1.6)
+    center: tuple[Annotated[float, Field(ge=-10, le=10)], Annotated[float, Field(ge=-10, le=10)]] = (0.35, 0.0)
+    thickness: Annotated[float, Field(gt=0, le=1)] = 0.04
 
 
 class SceneObject(BaseModel):
     """One object on the table with its collision proxy (a vertical cylinder or a box)."""
 
-    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+    model_config = ConfigDict(extra="forbid", populate_by_name=True, allow_inf_nan=False)
     id: ObjectId
     object_class: ObjectClass = Field(alias="class")
     position: tuple[float, float] | tuple[float, float, float]
-    yaw: float = 0.0
+    yaw: Annotated[float, Field(ge=-10.0, le=10.0)] = 0.0  # rad
     radius: Annotated[float, Field(gt=0, le=0.5)] | None = None
     height: Annotated[float, Field(gt=0, le=1.0)] | None = None
-    size: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] | None = (
-        None
-    )
+    size: tuple[Extent, Extent, Extent] | None = None
     material: Material | None = None
     fill: Annotated[float, Field(ge=0, le=1)] = 0.0
-    color: str | None = None
+    color: ShortText | None = None
     # What a detector (or a person) calls it, in open vocabulary ("apple", "measuring cup"), beside the
     # closed proxy class; the resolver matches words against it.
     label: Annotated[str, StringConstraints(min_length=1, max_length=40, pattern=r"^[A-Za-z][A-Za-z \-']*$")] | None = (
         None
     )
-    description: str | None = None
+    description: Text | None = None
 
     @model_validator(mode="after")
     def _one_proxy(self) -> SceneObject:
@@ -80,6 +86,15 @@ class SceneObject(BaseModel):
         if self.material not in (None, "none") and self.object_class not in CONTAINER_CLASSES | {"box"}:
             raise ValueError(f"material {self.material!r} needs a container, not a {self.object_class}")
         return self
+
+    def footprint(self, table_height: float) -> Footprint:
+        """The proxy as an upright footprint (for the overlap check of a scene file)."""
+        x, y = self.position[0], self.position[1]
+        z = self.position[2] if len(self.position) == 3 else table_height
+        if self.is_cylinder:
+            return Footprint(x, y, z, self.yaw, self.proxy_height, radius=float(self.radius))  # type: ignore[arg-type]
+        sx, sy, _ = self.size  # type: ignore[misc]
+        return Footprint(x, y, z, self.yaw, self.proxy_height, half=(sx / 2, sy / 2))
 
     @property
     def is_cylinder(self) -> bool:
@@ -144,11 +159,11 @@ class CameraMount(BaseModel):
 class SceneDescription(BaseModel):
     """A whole scene file."""
 
-    model_config = ConfigDict(extra="forbid")
-    name: str
-    description: str = ""
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    name: ShortText
+    description: Text = ""
     table: Table = Table()
-    objects: list[SceneObject] = Field(default_factory=list)
+    objects: list[SceneObject] = Field(default_factory=list, max_length=MAX_OBJECTS)
     camera: CameraMount | None = None  # optional; perception uses CameraMount() when absent
 
     @model_validator(mode="after")
@@ -161,8 +176,21 @@ class SceneDescription(BaseModel):
             tx, ty = self.table.center
             sx, sy = self.table.size
             x, y = o.position[0], o.position[1]
-            if len(o.position) == 2 and not (abs(x - tx) <= sx / 2 and abs(y - ty) <= sy / 2):
+            if not (abs(x - tx) <= sx / 2 and abs(y - ty) <= sy / 2):
                 raise ValueError(f"objects[{i}].position: {o.id!r} at ({x}, {y}) is off the table")
+            if len(o.position) == 3 and o.position[2] < self.table.height - BELOW_TABLE_TOLERANCE:
+                raise ValueError(
+                    f"objects[{i}].position: {o.id!r} at z = {o.position[2]} is below the table top "
+                    f"(z = {self.table.height})"
+                )
+        prints = [o.footprint(self.table.height) for o in self.objects]
+        for i, a in enumerate(prints):
+            for j in range(i):
+                if overlap(a, prints[j]):
+                    raise ValueError(
+                        f"objects[{i}].position: {self.objects[i].id!r} overlaps {self.objects[j].id!r}; "
+                        "objects may touch but not interpenetrate"
+                    )
         return self
 
 
@@ -195,13 +223,9 @@ def load_scene_file(path: str | Path) -> SceneDescription:
     """Read and validate a scene YAML file."""
     path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise SceneError(str(path), "<file>", "file not found") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark else "<file>"
-        raise SceneError(str(path), where, f"valid YAML ({getattr(exc, 'problem', exc)})") from None
+        data = read_yaml(path, "scene")
+    except YamlFileError as exc:
+        raise SceneError(str(path), f"line {exc.line}" if exc.line else "<file>", exc.reason) from None
     if not isinstance(data, dict):
         raise SceneError(str(path), "<root>", "a mapping with name, table and objects")
     data.setdefault("name", path.stem)  # a user's own scene may leave the name out
