@@ -234,6 +234,7 @@ class Engine:
     ) -> TaskState:
         """A typed task for this scene (FailureError if a slot is ill-typed or names no object)."""
         sources = [source] if isinstance(source, str) else list(source or [])
+        self._check_pour_slots(tilt_deg, duration_s)
         values = {"target": target, "pour": pour, "tilt_deg": tilt_deg, "duration_s": duration_s}
         if sources:
             values.update(source=sources[0], sources=sources)
@@ -245,6 +246,12 @@ class Engine:
             return board.read()
         finally:
             board.clear()
+
+    def _check_pour_slots(self, tilt_deg: float | None, duration_s: float | None) -> None:
+        """Pour parameters given directly are checked like the pour tool's arguments (one validation path)."""
+        fields = {k: v for k, v in (("tilt_deg", tilt_deg), ("duration_s", duration_s)) if v is not None}
+        if fields and "pour" in self.runtime.registry:
+            self.runtime.validator.check_fields("pour", fields)
 
     def resolve(self, text: str, answers: list[str] | None = None, ask: AskUser | None = None) -> Resolution:
         """What an instruction means here: the task, or the question left open, or why not. Moves nothing."""
@@ -379,7 +386,10 @@ class Engine:
         overrides = {k: v for k, v in (("tilt_deg", tilt_deg), ("duration_s", duration_s)) if v is not None}
         if overrides:
             try:
+                self._check_pour_slots(tilt_deg, duration_s)
                 task = TaskState.model_validate({**task.model_dump(), **overrides})
+            except FailureError as exc:
+                failure = exc.failure.model_dump(mode="json")
             except ValidationError as exc:
                 e = exc.errors()[0]
                 where = ".".join(str(x) for x in e["loc"])

@@ -21,4 +21,11 @@ parameters:
     exclusive_minimum: 0
     maximum: 10
     optional: true  # default: the material class's hold (liquid 1.5 s, granular 2.5 s, discrete 2 s)
+  max_rate_deg_s:
+    type: number
+    unit: deg/s
+    description: fastest tilt rate (the verifier checks the motion against this bound)
+    minimum: 5
+    maximum: 60
+    optional: true
 preconditions: [holding_container, above_target]

@@ -98,7 +98,7 @@ def test_read_only_server_lists_and_accepts_only_read_only_tools():
         return tools, res, scene
 
     tools, res, scene = run_stdio(go, "--read-only")
-    assert sorted(tools) == ["find_objects", "get_scene", "resolve_instruction"]
+    assert sorted(tools) == ["find_objects", "get_scene", "resolve_instruction", "stop"]
     assert res.is_error and "read-only" in res.structured_content["failure"]["message"]
     assert scene.structured_content["ok"]
 
@@ -215,9 +215,13 @@ def test_sigkill_mid_call_keeps_every_completed_record(tmp_path):
     finally:
         srv.proc.wait(10)
     assert srv.proc.returncode == -signal.SIGKILL
-    records = [r for r in read_log(log) if r.get("type") == "call"]
+    everything = read_log(log)
+    records = [r for r in everything if r.get("type") == "call"]
     assert [r["tool"] for r in records] == ["get_scene", "find_objects"]
     assert all(line.endswith("}") for line in Path(log).read_text().splitlines())
+    # The motion that was running when the process died left its intent on disk (it moved; nothing says how far).
+    intents = [r for r in everything if r.get("type") == "intent"]
+    assert [r["tool"] for r in intents] == ["pick"] and intents[0]["trajectory_sha256"]
 
 
 def test_confirm_asks_the_user_and_moves_nothing_on_decline(tmp_path):

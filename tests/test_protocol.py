@@ -135,8 +135,13 @@ def test_t1_sequence_in_process_with_audit(tmp_path):
         assert res["ok"], res
         assert res["executed"] and res["trajectory_sha256"]
     assert rt.scene.get("cup_B").spec.material == "water"
-    records = read_log(log)
+    everything = read_log(log)
+    records = [r for r in everything if r["type"] == "call"]
     assert [r["tool"] for r in records] == [c[0] for c in calls]
+    # Each motion's intent is on disk before its outcome, under the same call id.
+    intents = [r for r in everything if r["type"] == "intent"]
+    assert [r["call_id"] for r in intents] == [r["call_id"] for r in records]
+    assert all(everything.index(i) < everything.index(r) for i, r in zip(intents, records, strict=True))
     for r in records:
         assert {
             "time",
@@ -198,7 +203,7 @@ def test_scene_change_makes_execute_refuse():
 def test_read_only_session_refuses_actuating_calls():
     rt = runtime()
     names = {m.name for m in rt.tools(read_only=True)}
-    assert names == {"get_scene", "find_objects", "resolve_instruction"}
+    assert names == {"get_scene", "find_objects", "resolve_instruction", "stop"}
     res = rt.call("pick", {"object": "cup_A"}, read_only=True)
     assert res["failure"]["code"] == "PreconditionFailed" and "read-only" in res["failure"]["message"]
     assert rt.planner_entries == 0
@@ -242,7 +247,7 @@ def test_an_extra_manifest_adds_a_skill_without_code_changes(tmp_path):
     )
     (tmp_path / "count_cups.yaml").write_text(
         "name: count_cups\ndescription: Cups by colour.\nkind: read_only\nhandler: find_objects\n"
-        "parameters:\n  color: {type: string, optional: true}\n"
+        "parameters:\n  color: {type: string, optional: true, max_length: 32}\n"
     )
     rt = ToolRuntime(
         load("t1"),

@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
 from bt_pour.cli import physics
+
+TOKEN_ENV = "BT_POUR_TOKEN"
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -25,7 +28,32 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="pace the backend at SPEED x real time (0: as fast as possible)",
     )
     physics.add_backend_arguments(p, outcome=False)
-    p.add_argument("--token", help="bearer token required on every HTTP request (mandatory off loopback)")
+    p.add_argument(
+        "--token",
+        help=f"bearer token required on every HTTP request (mandatory off loopback); ${TOKEN_ENV} is read if not "
+        "given (better: a command line is visible to every user of the machine)",
+    )
+    p.add_argument(
+        "--allowed-host",
+        action="append",
+        default=[],
+        metavar="HOST",
+        help="another Host header name this server answers to (default: the bind address; DNS-rebinding check)",
+    )
+    p.add_argument(
+        "--allowed-origin",
+        action="append",
+        default=[],
+        metavar="ORIGIN",
+        help="a browser Origin allowed to call (e.g. http://localhost:6274); others get 403",
+    )
+    p.add_argument(
+        "--request-timeout",
+        type=float,
+        default=10.0,
+        metavar="S",
+        help="a request's headers and body must arrive within S seconds (default 10)",
+    )
     p.add_argument("--read-only", action="store_true", help="list and accept only read-only tools")
     p.add_argument("--preflight", action="store_true", help="run every motion on the kinematic backend first")
     p.add_argument("--confirm", action="store_true", help="ask the user (MCP elicitation) before any motion")
@@ -40,8 +68,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Start serving through an Engine; refuse to bind off loopback without a token."""
+    import math
+
     from bt_pour.protocol.server import is_loopback
 
+    args.token = args.token or os.environ.get(TOKEN_ENV) or None
+    if not 0 < args.port < 65536:
+        print(f"--port {args.port}: must be in 1..65535", file=sys.stderr)
+        return 2
+    if not (math.isfinite(args.request_timeout) and 0 < args.request_timeout <= 600):
+        print(f"--request-timeout {args.request_timeout:g}: must be in (0, 600] seconds", file=sys.stderr)
+        return 2
     if args.transport == "http" and not is_loopback(args.host) and not args.token:
         print(
             f"refusing to serve on {args.host} without --token: off loopback every request must carry a bearer token",
@@ -51,9 +88,10 @@ def run(args: argparse.Namespace) -> int:
     import anyio
 
     from bt_pour.engine import Engine
+    from bt_pour.failures import FailureError
     from bt_pour.protocol.audit import default_audit_path
     from bt_pour.protocol.manifest import ManifestError, default_skill_dirs
-    from bt_pour.protocol.server import build_server, http_app, serve_stdio
+    from bt_pour.protocol.server import build_server, http_app, serve_http, serve_stdio
     from bt_pour.scene.description import SceneError
 
     dirs = default_skill_dirs() + [Path(d) for d in args.skills] if args.skills else None
@@ -78,6 +116,9 @@ def run(args: argparse.Namespace) -> int:
     except ManifestError as exc:
         print(f"bad skills: {exc}", file=sys.stderr)
         return 1
+    except FailureError as exc:
+        print(f"cannot serve: {exc.failure.message}", file=sys.stderr)
+        return 1
     if args.perception:
         from bt_pour.perception.pipeline import simulated_camera
 
@@ -93,9 +134,7 @@ def run(args: argparse.Namespace) -> int:
     if args.transport == "stdio":
         anyio.run(serve_stdio, server)
         return 0
-    import uvicorn
-
-    app = http_app(server, args.host, args.token)
+    app = http_app(server, args.host, args.token, args.port, args.allowed_host, args.allowed_origin)
     print(f"listening on http://{args.host}:{args.port}/mcp", file=sys.stderr, flush=True)
-    uvicorn.Server(uvicorn.Config(app, host=args.host, port=args.port, log_level="warning")).run()
+    serve_http(app, args.host, args.port, args.request_timeout)
     return 0

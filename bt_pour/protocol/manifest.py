@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import inspect
+import math
 from pathlib import Path
 from typing import Any, Literal
 
@@ -180,4 +181,31 @@ def load_manifests(dirs: list[Path] | None = None) -> dict[str, SkillManifest]:
             out[m.name] = m
     if not out:
         raise ManifestError(f"{', '.join(str(d) for d in folders)}: no skill manifests (*.yaml) found")
+    return out
+
+
+# The pour template's parameters whose manifest maxima the verifier enforces on the motion itself.
+_POUR_BOUNDS = {"tilt_deg": ("pour_tilt_max", math.radians), "duration_s": ("pour_hold_max", float),
+                "max_rate_deg_s": ("pour_rate_max", math.radians)}  # fmt: skip
+
+
+def pour_limits(registry: dict[str, SkillManifest]) -> dict[str, float | None]:
+    """The verifier's pour bounds: the loosest maximum any manifest bound to the pour template allows.
+
+    A parameter a manifest does not expose is fixed at the template's default for its calls; one it
+    exposes without a maximum leaves that quantity unbounded (None).
+    """
+    out: dict[str, float | None] = {}
+    for m in registry.values():
+        if m.template != "pour":
+            continue
+        defaults = {p.name: p.default for p in inspect.signature(TEMPLATES["pour"]).parameters.values()}
+        for param, (key, convert) in _POUR_BOUNDS.items():
+            spec = m.parameters.get(param)
+            limit = spec.maximum if spec is not None else defaults.get(param)
+            value = None if limit is None or limit is inspect.Parameter.empty else convert(limit)
+            if key in out and (out[key] is None or value is None):
+                out[key] = None
+            else:
+                out[key] = value if key not in out else max(out[key], value)  # type: ignore[type-var]
     return out

@@ -1,13 +1,16 @@
 """The tool runtime: the one door to the planner. Validates, plans, verifies, executes, audits.
 
 Every call returns a structured result (`ok`, `tool`, `failure` or data) and leaves one audit
-record; nothing raises to the caller. Actuating calls run one at a time (`Busy` otherwise);
-`stop` is always accepted. `dry_run` calls return a plan ticket that `execute_plan` runs later
+record; nothing raises to the caller. Before the arm moves, an intent record is on disk: if it
+cannot be written, nothing moves. Actuating calls run one at a time (`Busy` otherwise); `stop`
+is validated like any tool and always accepted, from any session (an emergency stop stops every
+motion). `dry_run` calls return a plan ticket that only the same session's `execute_plan` runs,
 if the scene revision still matches and the ticket has not expired.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import threading
 import time
@@ -28,8 +31,8 @@ from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.context import FaultInjector
 from bt_pour.motion.safe_pose import SAFE_Q
 from bt_pour.planner import MotionPlanner
-from bt_pour.protocol.audit import AuditLog
-from bt_pour.protocol.manifest import SkillManifest, load_manifests
+from bt_pour.protocol.audit import AuditLog, bounded
+from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
 from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
 from bt_pour.protocol.validation import Validator
 from bt_pour.robot.model import RobotModel, default_robot
@@ -44,6 +47,7 @@ Observe = Callable[[PlanningScene], str | None]  # updates object poses in place
 # The phases of an actuating call, in order; a stop is honoured at the start of each (see _enter).
 PHASES = ("validate", "plan", "verify", "confirm", "preflight", "execute")
 HISTORY = 256  # executed motions and stage reports kept for viewers and reports
+MAX_TICKETS = 32  # plan tickets held at once (each holds a whole verified trajectory); the oldest goes first
 Confirm = Callable[[str, dict[str, Any]], bool]
 AskUser = Callable[[str, list[str]], str | None]
 
@@ -57,6 +61,7 @@ class PlanTicket:
     verified: VerifiedTrajectory
     summary: dict[str, Any]
     expires: float
+    session: str = "local"  # only the session that made the plan may execute it
 
 
 class ToolRuntime:
@@ -83,6 +88,9 @@ class ToolRuntime:
         self.registry = registry or load_manifests(skill_dirs)
         self.validator = Validator(self.registry, self.robot)
         self.planner = planner or MotionPlanner(self.robot)
+        # The verifier holds every motion to the pour manifest's bounds too, whoever planned it.
+        verifier = self.planner.verifier
+        verifier.settings = dataclasses.replace(verifier.settings, **pour_limits(self.registry))
         self.audit = audit
         self.preflight = preflight
         self.confirm = confirm
@@ -108,7 +116,7 @@ class ToolRuntime:
         self.observe: Observe | None = None
         self.checks = SkillChecks()
         self._reobserve = False
-        self.feedback: list[dict[str, Any]] = []  # every execution's measured feedback, in order
+        self.feedback: deque[dict[str, Any]] = deque(maxlen=HISTORY)  # each execution's measured feedback, in order
         # The camera, installed by a higher layer (the CLI or Engine, from bt_pour.perception): called with
         # (scene name, detector) for `setup_scene {source: camera}`, it returns an object with
         # `.description` (the perceived SceneDescription) and `.as_dict()`, or a Failure.
@@ -118,8 +126,8 @@ class ToolRuntime:
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
-        """Manifests this session may list."""
-        return [m for m in self.registry.values() if m.read_only or not read_only]
+        """Manifests this session may list and call (a read-only session: read-only tools and stop)."""
+        return [m for m in self.registry.values() if m.read_only or m.kind == "stop" or not read_only]
 
     # -- calling ----------------------------------------------------------------------------------
     def call(
@@ -140,7 +148,13 @@ class ToolRuntime:
         caller's own stop flag for this call (a new one is made if none is given); `stop` sets it.
         """
         t0 = time.perf_counter()
-        record: dict[str, Any] = {"type": "call", "session": session, "tool": name, "arguments": arguments}
+        record: dict[str, Any] = {
+            "type": "call",
+            "session": bounded(session),
+            "call_id": uuid.uuid4().hex[:12],
+            "tool": bounded(name if isinstance(name, str) else repr(name)),
+            "arguments": bounded(arguments),
+        }
         outer = getattr(self._hooks, "value", (None, None))
         self._hooks.value = (confirm or outer[0], ask_user or outer[1])
         try:
@@ -173,7 +187,11 @@ class ToolRuntime:
             record["failure"] = result["failure"]
         record["duration_s"] = round(time.perf_counter() - t0, 4)
         if self.audit is not None:
-            self.audit.append(record)
+            try:
+                self.audit.append(record)
+            except OSError as exc:  # the call is over (and any motion with it): say so, do not raise
+                log.error("audit log %s: %s", self.audit.path, exc)
+                result["audit_error"] = f"the audit log {self.audit.path} could not record this call ({exc})"
         self._hooks.value = outer
         return result
 
@@ -185,7 +203,7 @@ class ToolRuntime:
     def _failed(self, name: Any, failure: Failure) -> dict[str, Any]:
         return {
             "ok": False,
-            "tool": name if isinstance(name, str) else str(name),
+            "tool": name if isinstance(name, str) and name in self.registry else bounded(str(name)[:64]),
             "failure": failure.model_dump(mode="json"),
         }
 
@@ -206,6 +224,8 @@ class ToolRuntime:
     ) -> dict[str, Any]:
         m = self.registry.get(name) if isinstance(name, str) else None
         if m is not None and m.kind == "stop":
+            # Validated like any tool (junk arguments are refused), but never waits for a lock.
+            self.validator.validate(name, arguments, self.scene, None, state_checks=False)
             return self._stop()
         if read_only and m is not None and not m.read_only:
             raise fail(
@@ -395,15 +415,28 @@ class ToolRuntime:
             "trajectory_sha256": vt.digest,
         }
         if dry_run:
-            ticket = PlanTicket(uuid.uuid4().hex[:16], m.name, vt, summary, time.time() + self.ticket_ttl_s)
-            self.tickets[ticket.plan_id] = ticket
+            ticket = PlanTicket(
+                uuid.uuid4().hex[:16], m.name, vt, summary, time.time() + self.ticket_ttl_s, record["session"]
+            )
+            self._keep_ticket(ticket)
             return {"ok": True, **base, "executed": False, "plan_id": ticket.plan_id}
-        return {**base, **self._execute(m.name, vt, summary, progress, cancel)}
+        return {**base, **self._execute(m.name, vt, summary, progress, cancel, record)}
+
+    def _keep_ticket(self, ticket: PlanTicket) -> None:
+        """Hold a new ticket: expired ones are swept first, and past MAX_TICKETS the oldest is dropped."""
+        now = time.time()
+        for pid in [p for p, t in self.tickets.items() if t.expires < now]:
+            del self.tickets[pid]
+        while len(self.tickets) >= MAX_TICKETS:
+            del self.tickets[min(self.tickets, key=lambda p: self.tickets[p].expires)]
+        self.tickets[ticket.plan_id] = ticket
 
     def _execute_ticket(
         self, plan_id: str, progress: Progress | None, record: dict[str, Any], cancel: CancelToken
     ) -> dict[str, Any]:
         ticket = self.tickets.get(plan_id)
+        if ticket is not None and ticket.session != record["session"]:
+            ticket = None  # another session's plan: refused as if unknown (its existence is not told)
         if ticket is None:
             raise fail(
                 FailureCode.PreconditionFailed,
@@ -434,11 +467,17 @@ class ToolRuntime:
             "tool": "execute_plan",
             "plan_id": plan_id,
             "summary": ticket.summary,
-            **self._execute(ticket.tool, ticket.verified, ticket.summary, progress, cancel),
+            **self._execute(ticket.tool, ticket.verified, ticket.summary, progress, cancel, record),
         }
 
     def _execute(
-        self, tool: str, vt: VerifiedTrajectory, summary: dict[str, Any], progress: Progress | None, cancel: CancelToken
+        self,
+        tool: str,
+        vt: VerifiedTrajectory,
+        summary: dict[str, Any],
+        progress: Progress | None,
+        cancel: CancelToken,
+        record: dict[str, Any],
     ) -> dict[str, Any]:
         try:
             self._enter("confirm", cancel)
@@ -466,6 +505,9 @@ class ToolRuntime:
             self._enter("execute", cancel)
         except FailureError as exc:
             return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
+        refused = self._record_intent(tool, vt, record)
+        if refused is not None:
+            return {"ok": False, "executed": False, "failure": refused.model_dump(mode="json")}
         t0 = time.perf_counter()
         cb = (lambda t, total: progress(t, total, f"executing {tool}")) if progress else None
         res = self.backend.run(vt, self.scene, cb, cancel)
@@ -494,6 +536,33 @@ class ToolRuntime:
             gap = failure.evidence.get("finger_gap_m")
             self.scene.detach(held.picked_from or self.scene.objects[held.object_id].pose, opening=gap)
         self._reobserve = True
+
+    def _record_intent(self, tool: str, vt: VerifiedTrajectory, record: dict[str, Any]) -> Failure | None:
+        """Put on disk what is about to move, before it moves; the failure (nothing moves) if that cannot be done."""
+        if self.audit is None:
+            return None
+        intent = {
+            "type": "intent",
+            "session": record["session"],
+            "call_id": record["call_id"],
+            "tool": tool,
+            "result": "moving",
+            "trajectory_sha256": vt.digest,
+            "scene_revision": str(vt.revision),
+            "motion_s": round(vt.trajectory.duration, 3),
+        }
+        try:
+            self.audit.append(intent)
+        except OSError as exc:
+            log.error("audit log %s: %s; refusing to move", self.audit.path, exc)
+            return Failure(
+                code=FailureCode.ExecutionFailed,
+                stage="audit",
+                field="audit_log",
+                message=f"cannot write the audit log {self.audit.path} ({exc}); nothing moved",
+            )
+        record["intent"] = True
+        return None
 
     @staticmethod
     def _summary(outcome: Any) -> dict[str, Any]:

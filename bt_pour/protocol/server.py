@@ -3,13 +3,27 @@
 Tools are listed from skill manifests with their generated input/output schemas and annotations;
 a call runs in a worker thread (planning is CPU-bound and must not block the event loop), reports
 progress while planning and executing, and is cancelled (planner and backend stopped) when the
-client cancels the request. A read-only server lists and accepts only read-only tools.
+client cancels the request. A read-only server lists and accepts only read-only tools and `stop`.
+
+What an outside client cannot do (see the README's security section):
+- delay `stop`: it runs on its own thread limiter, never behind busy workers, and every other
+  call's input is bounded (manifest lengths, a small HTTP body limit), so no single call holds the
+  interpreter long; other calls share small limiters (read-only and actuating apart);
+- reach the server from a web page (DNS rebinding): every HTTP bind checks Host against the bind
+  address and port and Origin against an allow-list, with or without a token;
+- run another session's plan: tickets and audit records carry the connection's id;
+- hold connections open: a request must arrive whole (headers and body) within a deadline, and
+  the number of connections is capped.
 """
 
 from __future__ import annotations
 
+import hashlib
+import hmac
 import ipaddress
 import json
+import socket
+import uuid
 from typing import Any
 
 import anyio
@@ -20,11 +34,18 @@ import mcp_types as types
 from mcp.server.lowlevel import Server
 
 from bt_pour.cancel import CancelToken
+from bt_pour.protocol.audit import connection_id
 from bt_pour.protocol.contracts import input_schema, output_schema
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.protocol.runtime import ToolRuntime
 
 SERVER_NAME = "bt_pour"
+MAX_REQUEST_BODY = 256 * 1024  # bytes; the largest valid call is a few kB (every string is bounded)
+READ_ONLY_WORKERS = 4  # read-only calls running at once (more wait their turn, off the stop path)
+ACTUATING_WORKERS = 2  # one moves; a second gets Busy at once
+STOP_WORKERS = 8  # stop has a limiter of its own: it never waits for a busy worker
+REQUEST_TIMEOUT_S = 10.0  # a request's headers and body must arrive within this (slowloris)
+MAX_CONNECTIONS = 256  # open HTTP connections; beyond, uvicorn answers 503
 
 
 def tool_definition(m: SkillManifest) -> types.Tool:
@@ -44,10 +65,35 @@ def tool_definition(m: SkillManifest) -> types.Tool:
     )
 
 
+def connection_of(ctx: Any, process_id: str) -> str:
+    """The id of the connection a request came on: over HTTP from its transport session, else this process's.
+
+    The MCP session id is a capability (whoever knows it speaks for the session), so only a hash of
+    it is kept. An HTTP request without one (stateless mode) gets an id of its own.
+    """
+    request = getattr(ctx, "request", None)
+    headers = getattr(request, "headers", None)
+    if headers is not None:
+        sid = headers.get("mcp-session-id")
+        if sid:
+            return "http-" + hashlib.sha256(sid.encode("utf-8", "replace")).hexdigest()[:12]
+        return "http-once-" + uuid.uuid4().hex[:8]
+    return process_id
+
+
 def build_server(
     runtime: ToolRuntime, read_only: bool = False, confirm: bool = False, session_name: str = "mcp"
 ) -> Server:
     """An MCP server bound to one runtime."""
+    process_id = f"{session_name}-{uuid.uuid4().hex[:8]}"
+    limiters: dict[str, anyio.CapacityLimiter] = {}
+
+    def limiter(kind: str) -> anyio.CapacityLimiter:
+        # Made on first use, inside the event loop that serves.
+        if kind not in limiters:
+            total = {"stop": STOP_WORKERS, "read_only": READ_ONLY_WORKERS}.get(kind, ACTUATING_WORKERS)
+            limiters[kind] = anyio.CapacityLimiter(total)
+        return limiters[kind]
 
     async def list_tools(ctx: Any, params: Any) -> types.ListToolsResult:
         return types.ListToolsResult(tools=[tool_definition(m) for m in runtime.tools(read_only)])
@@ -56,7 +102,11 @@ def build_server(
         name, arguments = params.name, params.arguments
         # The loop's token lets any thread of this call (a tree's leaf thread too) reach the client.
         loop = anyio.lowlevel.current_token()
-        session = f"{session_name}:{ctx.session_id}" if getattr(ctx, "session_id", None) else session_name
+        conn = connection_of(ctx, process_id)
+        connection_id.set(conn)  # every audit record this call writes (in any thread) names the connection
+        session = f"{session_name}:{conn}"
+        m = runtime.registry.get(name)
+        kind = "stop" if m is not None and m.kind == "stop" else ("read_only" if m is None or m.read_only else "act")
 
         def progress(done: float, total: float | None, message: str) -> None:
             try:
@@ -111,6 +161,7 @@ def build_server(
                     cancel=token,
                 ),
                 abandon_on_cancel=True,
+                limiter=limiter(kind),
             )
         except anyio.get_cancelled_exc_class():
             # The client cancelled: stop planning and the arm now; the worker then returns Cancelled
@@ -146,36 +197,151 @@ def is_loopback(host: str) -> bool:
 
 
 async def serve_stdio(server: Server) -> None:
-    """Serve one client over stdin/stdout."""
-    from mcp.server.stdio import stdio_server
+    """Serve one client over stdin/stdout; every line gets an answer, even one the SDK cannot parse."""
+    from bt_pour.protocol.stdio import serve_stdio as serve_checked
 
-    async with stdio_server() as (read, write):
-        await server.run(read, write, server.create_initialization_options())
+    await serve_checked(server, MAX_REQUEST_BODY)
 
 
-def http_app(server: Server, host: str, token: str | None):  # noqa: ANN201 - a Starlette app
-    """The streamable-HTTP app, with a bearer-token check on every request when a token is set."""
+def allowed_hosts(host: str, port: int, extra: list[str] | None = None) -> list[str]:
+    """Host header values a request may carry: the bind address and port (and this machine's names for a wildcard)."""
+    names = {host}
+    if host in ("localhost", "127.0.0.1", "::1"):
+        names |= {"localhost", "127.0.0.1", "::1"}
+    if host in ("0.0.0.0", "::", ""):
+        names |= {"localhost", "127.0.0.1", "::1", socket.gethostname()}
+        try:
+            names |= {str(ai[4][0]) for ai in socket.getaddrinfo(socket.gethostname(), None)}
+        except OSError:
+            pass
+    out = []
+    for n in sorted(names | set(extra or [])):
+        if ":" in n and not n.startswith("["):
+            n = f"[{n}]"  # an IPv6 literal in a Host header
+        out.append(n if n.endswith(f":{port}") else f"{n}:{port}")
+    return out
+
+
+def transport_security(host: str, port: int, hosts: list[str] | None = None, origins: list[str] | None = None) -> Any:
+    """DNS-rebinding protection for one bind: Host must name this server; Origin, if sent, must be allowed."""
+    from mcp.server.transport_security import TransportSecuritySettings
+
+    allowed = allowed_hosts(host, port, hosts)
+    return TransportSecuritySettings(
+        enable_dns_rebinding_protection=True,
+        allowed_hosts=allowed,
+        allowed_origins=[f"http://{h}" for h in allowed] + list(origins or []),
+    )
+
+
+def http_app(
+    server: Server,
+    host: str,
+    token: str | None,
+    port: int = 8765,
+    hosts: list[str] | None = None,
+    origins: list[str] | None = None,
+) -> Any:
+    """The streamable-HTTP app: Host/Origin checked on every bind, bodies bounded, a bearer token if set."""
     from starlette.responses import JSONResponse
 
-    app = server.streamable_http_app(host=host, transport_security=None if is_loopback(host) else _open_hosts())
+    app = server.streamable_http_app(
+        host=host,
+        transport_security=transport_security(host, port, hosts, origins),
+        max_request_body_size=MAX_REQUEST_BODY,
+    )
     if token is None:
         return app
+    expected = token.encode("utf-8")
 
     async def guarded(scope: dict, receive: Any, send: Any) -> None:
         if scope["type"] == "http":
-            headers = {k.decode().lower(): v.decode() for k, v in scope.get("headers", [])}
-            if headers.get("authorization") != f"Bearer {token}":
-                resp = JSONResponse(
-                    {"error": "unauthorized", "detail": "missing or wrong bearer token"}, status_code=401
+            status, why = _check_bearer(scope.get("headers", []), expected)
+            if status != 200:
+                error = "bad request" if status == 400 else "unauthorized"
+                headers = {"WWW-Authenticate": 'Bearer realm="bt_pour"'} if status == 401 else None
+                await JSONResponse({"error": error, "detail": why}, status_code=status, headers=headers)(
+                    scope, receive, send
                 )
-                await resp(scope, receive, send)
                 return
         await app(scope, receive, send)
 
     return guarded
 
 
-def _open_hosts() -> Any:
-    from mcp.server.transport_security import TransportSecuritySettings
+def _check_bearer(headers: list[tuple[bytes, bytes]], expected: bytes) -> tuple[int, str]:
+    """200 if exactly one `Authorization: Bearer <token>` header carries the token (compared in constant time)."""
+    values = [v for k, v in headers if k.lower() == b"authorization"]
+    if len(values) != 1:
+        return 401, "missing or wrong bearer token" if not values else "more than one Authorization header"
+    try:
+        value = values[0].decode("ascii")
+    except UnicodeDecodeError:
+        return 400, "the Authorization header is not ASCII"
+    scheme, _, credentials = value.strip().partition(" ")
+    if scheme.lower() != "bearer":  # auth schemes are case-insensitive (RFC 7235)
+        return 401, "missing or wrong bearer token"
+    if not hmac.compare_digest(credentials.strip().encode("ascii"), expected):
+        return 401, "missing or wrong bearer token"
+    return 200, ""
 
-    return TransportSecuritySettings(enable_dns_rebinding_protection=False)
+
+def serve_http(app: Any, host: str, port: int, request_timeout_s: float = REQUEST_TIMEOUT_S) -> None:
+    """Run the app under uvicorn with a request-read deadline and a connection cap (no slowloris)."""
+    import uvicorn
+
+    protocol = type("TimedH11Protocol", (_TimedH11Protocol,), {"request_timeout_s": request_timeout_s})
+    config = uvicorn.Config(
+        app, host=host, port=port, log_level="warning", http=protocol, limit_concurrency=MAX_CONNECTIONS
+    )
+    uvicorn.Server(config).run()
+
+
+def _timed_protocol_base() -> type:
+    from uvicorn.protocols.http.h11_impl import H11Protocol
+
+    return H11Protocol
+
+
+class _TimedH11Protocol(_timed_protocol_base()):  # type: ignore[misc]
+    """uvicorn's h11 protocol with a deadline for reading each request (headers and body) from the client."""
+
+    request_timeout_s = REQUEST_TIMEOUT_S
+
+    def connection_made(self, transport: Any) -> None:
+        """Arm the deadline for the first request."""
+        self._read_deadline: Any = None
+        super().connection_made(transport)
+        self._arm()
+
+    def handle_events(self) -> None:
+        """Parse what arrived; once the client has sent a whole request, its deadline is off."""
+        import h11
+
+        super().handle_events()
+        if self.conn.their_state in (h11.DONE, h11.MUST_CLOSE, h11.CLOSED, h11.ERROR):
+            self._disarm()
+
+    def on_response_complete(self) -> None:
+        """Waiting for the next request on this connection: a new deadline."""
+        self._arm()
+        super().on_response_complete()
+
+    def connection_lost(self, exc: Exception | None) -> None:
+        """No deadline for a closed connection."""
+        self._disarm()
+        super().connection_lost(exc)
+
+    def _arm(self) -> None:
+        self._disarm()
+        self._read_deadline = self.loop.call_later(self.request_timeout_s, self._too_slow)
+
+    def _disarm(self) -> None:
+        if getattr(self, "_read_deadline", None) is not None:
+            self._read_deadline.cancel()
+            self._read_deadline = None
+
+    def _too_slow(self) -> None:
+        self._read_deadline = None
+        if not self.transport.is_closing():
+            self.transport.close()

@@ -45,6 +45,10 @@ class VerifierSettings:
     tilt_bound: float = math.radians(12.0)
     position_tolerance: float = 1e-6
     clearance: bool = False  # also compute the clearance profile (slower; for reports)
+    # The pour skill's manifest bounds (the runtime passes them from the registry; None: not checked).
+    pour_tilt_max: float | None = None  # rad, the held container's tilt in a pour
+    pour_rate_max: float | None = None  # rad/s, how fast it tilts
+    pour_hold_max: float | None = None  # s, one hold at a tilt
 
 
 @dataclass
@@ -213,6 +217,7 @@ class Verifier:
                 self._add(rep, "discontinuity: segments do not join", b.stage, t=round(float(t[b.i0]), 3))
 
         self._replay(traj, scene, rep, stage_at)
+        self._check_pour(traj, scene, rep)
         rep.ok = not rep.failures
         return rep
 
@@ -369,6 +374,47 @@ class Verifier:
             if seg.event is not None:
                 seg.event.apply(live)
         return out
+
+    def _check_pour(self, traj: Trajectory, scene: PlanningScene, rep: VerificationReport) -> None:
+        """The held container's tilt, tilt rate and holds in pour stages, against the pour manifest's bounds."""
+        s = self.settings
+        if s.pour_tilt_max is None and s.pour_rate_max is None and s.pour_hold_max is None:
+            return
+        data = self.robot.new_data()
+        live = scene.copy()
+        found: set[str] = set()
+        for seg in traj.segments or []:
+            held = live.held
+            if seg.tilt_allowed and held is not None and live.objects[held.object_id].spec.is_container:
+                t = traj.t[seg.i0 : seg.i1 + 1]
+                tilt = np.empty(len(t))
+                for i, q in enumerate(traj.q[seg.i0 : seg.i1 + 1]):
+                    z = (self.robot.tcp_pose(q, data).rotation @ held.tcp_to_object.rotation)[2, 2]
+                    tilt[i] = math.acos(max(-1.0, min(1.0, z)))
+                checks = []  # (what, measured, bound, slack, evidence key, sample)
+                k = int(np.argmax(tilt))
+                checks.append(("pour tilt", tilt[k], s.pour_tilt_max, math.radians(0.5), "tilt_deg", k))
+                if len(t) > 1:
+                    rate = np.abs(np.diff(tilt)) / np.diff(t)
+                    k = int(np.argmax(rate))
+                    slack = (s.velocity_tolerance - 1.0) * (s.pour_rate_max or 0.0)
+                    checks.append(("pour tilt rate", rate[k], s.pour_rate_max, slack, "rate_deg_s", k))
+                if seg.kind == "hold":
+                    checks.append(("pour hold", t[-1] - t[0], s.pour_hold_max, traj.dt, "hold_s", 0))
+                for what, value, bound, slack, key, i in checks:
+                    if bound is None or value <= bound + slack or what in found:
+                        continue
+                    found.add(what)
+                    scale = 1.0 if key == "hold_s" else math.degrees(1.0)
+                    self._add(
+                        rep,
+                        f"{what} beyond the pour skill's bound",
+                        seg.stage,
+                        **{key: round(float(value) * scale, 3), "bound": round(float(bound) * scale, 3)},
+                        t=round(float(t[i]), 3),
+                    )
+            if seg.event is not None:
+                seg.event.apply(live)
 
     @staticmethod
     def _add(rep: VerificationReport, message: str, stage: str, **evidence: Any) -> None:
