@@ -6,9 +6,11 @@ progress while planning and executing, and is cancelled (planner and backend sto
 client cancels the request. A read-only server lists and accepts only read-only tools and `stop`.
 
 What an outside client cannot do (see the README's security section):
-- delay `stop`: it runs on its own thread limiter, never behind busy workers, and every other
-  call's input is bounded (manifest lengths, a small HTTP body limit), so no single call holds the
-  interpreter long; other calls share small limiters (read-only and actuating apart);
+- delay `stop`: it runs on its own thread limiter, never behind busy workers; every other call's
+  input is bounded (manifest lengths, a small HTTP body limit), so no single call holds the
+  interpreter long; and one read-only call computes at a time (CPython's GIL shares the
+  interpreter between threads: with many computing threads the event loop, which serves `stop`,
+  waits its turn behind each of them), while a call waiting for its user's answer gives its turn up;
 - reach the server from a web page (DNS rebinding): every HTTP bind checks Host against the bind
   address and port and Origin against an allow-list, with or without a token;
 - run another session's plan: tickets and audit records carry the connection's id;
@@ -23,7 +25,10 @@ import hmac
 import ipaddress
 import json
 import socket
+import threading
 import uuid
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 import anyio
@@ -41,11 +46,46 @@ from bt_pour.protocol.runtime import ToolRuntime
 
 SERVER_NAME = "bt_pour"
 MAX_REQUEST_BODY = 256 * 1024  # bytes; the largest valid call is a few kB (every string is bounded)
-READ_ONLY_WORKERS = 4  # read-only calls running at once (more wait their turn, off the stop path)
+READ_ONLY_WORKERS = 16  # threads of read-only calls (waiting for the compute gate or their user)
+READ_ONLY_COMPUTING = 1  # of those, computing at once (see ComputeGate)
 ACTUATING_WORKERS = 2  # one moves; a second gets Busy at once
 STOP_WORKERS = 8  # stop has a limiter of its own: it never waits for a busy worker
 REQUEST_TIMEOUT_S = 10.0  # a request's headers and body must arrive within this (slowloris)
 MAX_CONNECTIONS = 256  # open HTTP connections; beyond, uvicorn answers 503
+
+
+class ComputeGate:
+    """How many calls may compute at once; a call waiting on its user (elicitation) gives its turn up."""
+
+    def __init__(self, n: int) -> None:
+        self._sem = threading.Semaphore(n)
+        self._holding = threading.local()
+
+    def enter(self, cancel: CancelToken) -> bool:
+        """Wait for a turn; False if the call was cancelled first."""
+        while not self._sem.acquire(timeout=0.05):
+            if cancel.cancelled:
+                return False
+        self._holding.value = True
+        return True
+
+    def leave(self) -> None:
+        """Give the turn back."""
+        self._holding.value = False
+        self._sem.release()
+
+    @contextmanager
+    def released(self) -> Iterator[None]:
+        """Give the turn up while waiting (if this thread holds one), and take one again after."""
+        held = getattr(self._holding, "value", False)
+        if held:
+            self.leave()
+        try:
+            yield
+        finally:
+            if held:
+                self._sem.acquire()
+                self._holding.value = True
 
 
 def tool_definition(m: SkillManifest) -> types.Tool:
@@ -87,6 +127,7 @@ def build_server(
     """An MCP server bound to one runtime."""
     process_id = f"{session_name}-{uuid.uuid4().hex[:8]}"
     limiters: dict[str, anyio.CapacityLimiter] = {}
+    gate = ComputeGate(READ_ONLY_COMPUTING)
 
     def limiter(kind: str) -> anyio.CapacityLimiter:
         # Made on first use, inside the event loop that serves.
@@ -138,7 +179,8 @@ def build_server(
                 "required": ["answer"],
             }
             try:
-                res = anyio.from_thread.run(ctx.session.elicit_form, question, schema, token=loop)
+                with gate.released():
+                    res = anyio.from_thread.run(ctx.session.elicit_form, question, schema, token=loop)
             except Exception:  # noqa: BLE001 - no back-channel: the question stays open
                 return None
             if res.action != "accept":
@@ -148,9 +190,13 @@ def build_server(
         # The call's own stop flag exists before its worker starts, so a cancellation that arrives
         # at any moment (even before the worker has begun) is seen by every later phase of the call.
         token = CancelToken()
-        try:
-            result = await anyio.to_thread.run_sync(
-                lambda: runtime.call(
+
+        def work() -> dict[str, Any]:
+            gated = kind == "read_only"
+            if gated and not gate.enter(token):
+                return {"ok": False, "tool": name, "failure": token.failure("queued").failure.model_dump(mode="json")}
+            try:
+                return runtime.call(
                     name,
                     arguments,
                     session=session,
@@ -159,10 +205,13 @@ def build_server(
                     confirm=ask if confirm else None,
                     ask_user=ask_user,
                     cancel=token,
-                ),
-                abandon_on_cancel=True,
-                limiter=limiter(kind),
-            )
+                )
+            finally:
+                if gated:
+                    gate.leave()
+
+        try:
+            result = await anyio.to_thread.run_sync(work, abandon_on_cancel=True, limiter=limiter(kind))
         except anyio.get_cancelled_exc_class():
             # The client cancelled: stop planning and the arm now; the worker then returns Cancelled
             # and writes its audit record.
