@@ -380,7 +380,7 @@ class Verifier:
         s = self.settings
         if s.pour_tilt_max is None and s.pour_rate_max is None and s.pour_hold_max is None:
             return
-        data = self.robot.new_data()
+        data = self.data
         live = scene.copy()
         found: set[str] = set()
         for seg in traj.segments or []:
