@@ -177,7 +177,15 @@ class Engine:
             self.resolver.read_only_tools = ReadOnlySession(self.runtime, session="claude").call
         self._inventory = scene_obj.copy()  # the scene as the file states it: names, contents, nominal poses
         if audit is not None:
-            audit.append(self._scene_record())
+            try:
+                audit.append(self._scene_record())
+            except OSError as exc:  # e.g. a full disk: refuse now, before anything is resolved or moved
+                raise fail(
+                    FailureCode.ExecutionFailed,
+                    f"cannot write the audit log {self.audit_path} ({exc}); nothing ran",
+                    stage="audit",
+                    field="audit_log",
+                ) from None
 
     # -- set-up -----------------------------------------------------------------------------------
     @staticmethod

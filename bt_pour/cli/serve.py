@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 from pathlib import Path
@@ -129,6 +130,10 @@ def run(args: argparse.Namespace) -> int:
         confirm=args.confirm,
         session_name=f"{args.transport}{'-ro' if args.read_only else ''}",
     )
+    # Everything built so far lives as long as the server: keep it out of the garbage collector's
+    # full passes, which otherwise stop the interpreter (stop included) ~0.1 s at a time.
+    gc.collect()
+    gc.freeze()
     name = engine.scene.description.name
     print(f"bt-pour serve: {args.transport}, scene {name}, audit log {engine.audit_path}", file=sys.stderr)
     if args.transport == "stdio":

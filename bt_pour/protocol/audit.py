@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from bt_pour.failures import FailureCode, fail
+from bt_pour.outputs import OutputPathError, check_output_path
 
 # The connection a call came from (an MCP connection id, set by the server per request; "local" in process).
 connection_id: contextvars.ContextVar[str] = contextvars.ContextVar("bt_pour_connection", default="local")
@@ -49,6 +50,10 @@ class AuditLog:
         self.path = Path(path)
         self._lock = threading.Lock()
         self._fd = -1
+        try:
+            check_output_path(self.path, "audit log")  # not a directory, not under /proc, /sys or /dev
+        except OutputPathError as exc:
+            raise fail(FailureCode.ExecutionFailed, f"{exc}; nothing ran", stage="audit", field="audit_log") from None
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)

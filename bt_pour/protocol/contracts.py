@@ -94,6 +94,42 @@ FAILURE_SCHEMA: dict[str, Any] = {
 }
 
 
+def _branch(kind: str, required: list[str], **props: Any) -> dict[str, Any]:
+    return {
+        "type": "object",
+        "properties": {"kind": {"const": kind}, **props},
+        "required": ["kind", *required],
+        "additionalProperties": False,
+    }
+
+
+_TEXT = {"type": "string", "minLength": 1}
+# What an instruction came to (`resolve_instruction`'s data.decision, `bt-pour resolve --json`): one shape.
+DECISION_SCHEMA: dict[str, Any] = {
+    "$schema": DRAFT,
+    "oneOf": [
+        _branch(
+            "task",
+            ["target", "pour"],
+            source={"type": ["string", "null"]},
+            sources={"type": "array", "items": {"type": "string"}},
+            target={"type": ["string", "null"]},
+            pour={"type": "boolean"},
+            tilt_deg={"type": "number"},
+        ),
+        _branch(
+            "clarify",
+            ["question", "candidates"],
+            question=_TEXT,
+            candidates={"type": "array", "items": {"type": "string"}},
+            slot={"type": "string"},
+        ),
+        _branch("unsupported", ["reason"], reason=_TEXT),
+        _branch("failure", ["code", "reason"], code=_TEXT, reason=_TEXT),  # the resolver could not decide
+    ],
+}
+
+
 def output_schema(m: SkillManifest) -> dict[str, Any]:
     """The structured result every call of this tool returns (MCP `outputSchema`)."""
     props: dict[str, Any] = {
@@ -116,6 +152,9 @@ def output_schema(m: SkillManifest) -> dict[str, Any]:
                 "description": "what the backend measured: grasps held, drops, releases, where the material went",
             },
         }
+    elif m.handler == "resolve_instruction":
+        decision = {k: v for k, v in DECISION_SCHEMA.items() if k != "$schema"}
+        props["data"] = {"type": "object", "properties": {"decision": decision, "questions": {"type": "array"}}}
     else:
         props["data"] = {"type": "object"}
     return {"$schema": DRAFT, "type": "object", "properties": props, "required": ["ok", "tool"]}

@@ -61,10 +61,11 @@ class ParameterSpec(BaseModel):
         if any(b is not None for b in bounds) and self.type not in ("number", "integer"):
             raise ValueError("bounds apply to number and integer parameters only")
         # Every string and array is bounded: an unbounded one lets one call cost what it likes.
-        if self.type == "string" and self.max_length is None and self.enum is None:
-            raise ValueError("a string parameter needs max_length (or an enum)")
-        if self.max_length is not None and self.type not in ("string", "object_id"):
-            raise ValueError("max_length applies to string parameters only")
+        strings = self.type == "string" or (self.type == "array" and self.items == "string")
+        if strings and self.max_length is None and self.enum is None:
+            raise ValueError("a string parameter (or an array of strings) needs max_length (or an enum)")
+        if self.max_length is not None and not (strings or "object_id" in (self.type, self.items)):
+            raise ValueError("max_length applies to string parameters (and arrays of strings) only")
         if self.type == "array" and (self.items is None or self.max_items is None):
             raise ValueError("an array parameter needs items (its item type) and max_items")
         if self.type != "array" and (self.items is not None or self.max_items is not None):

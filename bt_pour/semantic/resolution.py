@@ -62,7 +62,7 @@ def resolve_task(
     decision = resolver.resolve(text, runtime.scene)
     if not isinstance(decision, TaskDecision | Clarify | Unsupported):  # a ResolverFailure
         failure = {"code": decision.code, "stage": f"resolver ({label})", "message": decision.message}
-        out = Resolution(decision.as_dict(), failure=failure, resolver=label)
+        out = Resolution(uniform(decision.as_dict()), failure=failure, resolver=label)
         _record(audit, text, out)
         return out
     if isinstance(decision, TaskDecision):

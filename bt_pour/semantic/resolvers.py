@@ -38,10 +38,15 @@ def make_resolver(
 
 
 def uniform(decision: dict[str, Any]) -> dict[str, Any]:
-    """A decision in the one documented shape: `unsupported` has `reason`; `clarify` has `question` and `candidates`."""
+    """A decision in the one documented shape (`bt_pour.protocol.contracts.DECISION_SCHEMA`): `unsupported` has
+    `reason`; `clarify` has `question` and `candidates`; a resolver that could not decide is `failure` with `code`
+    and `reason`."""
     kind = decision.get("kind")
     if kind == "unsupported":
         return {"kind": kind, "reason": decision.get("reason") or decision.get("message") or "not supported"}
+    if kind == "failure":
+        reason = decision.get("reason") or decision.get("message") or "the resolver could not decide"
+        return {"kind": kind, "code": str(decision.get("code") or "ExecutionFailed"), "reason": reason}
     if kind == "clarify":
         return {
             **decision,
