@@ -93,6 +93,27 @@ def served(tmp_path):
         s.stop()
 
 
+@pytest.fixture(scope="module")
+def plain(tmp_path_factory):
+    """One plain loopback server for the tests that need nothing else (starting one costs seconds)."""
+    srv = Served("--request-timeout", "1.5", tmp=tmp_path_factory.mktemp("plain"))
+    yield srv
+    srv.stop()
+
+
+@pytest.fixture(scope="module")
+def tokened(tmp_path_factory):
+    """One server with a bearer token and one allowed browser origin."""
+    srv = Served("--token", "s3cret", "--allowed-origin", "http://localhost:6274", tmp=tmp_path_factory.mktemp("tok"))
+    yield srv
+    srv.stop()
+
+
+def new_records(srv: Served, since: int) -> list[dict]:
+    """The audit records a server wrote after the first `since` (module-scoped servers are shared)."""
+    return read_log(srv.log)[since:]
+
+
 async def _session(url: str, fn, token: str | None = None):
     headers = {"Authorization": f"Bearer {token}"} if token else {}
     async with httpx2.AsyncClient(headers=headers, timeout=120) as client:
@@ -151,9 +172,9 @@ def test_an_oversized_instruction_is_refused_before_the_resolver_and_logged_shor
     assert rec["arguments"]["instruction"].endswith("(1000005 characters)")
 
 
-def test_http_bodies_over_the_limit_get_413(served):
+def test_http_bodies_over_the_limit_get_413(plain):
     """Guards item 1 (and keeps the 50 MB result): bodies past 256 KiB are refused with 413 before parsing."""
-    srv = served()
+    srv = plain
     for size in (MAX_REQUEST_BODY + 1, 50_000_000):
         body = b'{"jsonrpc":"2.0","id":1,"method":"ping","params":{"x":"' + b"a" * size + b'"}}'
         r = httpx2.post(srv.url, content=body, headers=MCP_HEADERS, timeout=60)
@@ -189,7 +210,7 @@ anyio.run(main)
     )
 
 
-def test_stop_answers_within_100ms_while_another_clients_worst_case_input_runs(served):
+def test_stop_answers_within_100ms_while_another_clients_worst_case_input_runs(plain):
     """Guards item 1: `stop` is served on a path no busy worker, regex or GIL-holding call delays.
 
     Another client (its own process) keeps four calls in flight: the resolver's slowest accepted
@@ -200,7 +221,7 @@ def test_stop_answers_within_100ms_while_another_clients_worst_case_input_runs(s
     idle stop latency)`, the median and 80th percentile under load must be within `bound` and the
     slowest within 2 x `bound`.
     """
-    srv = served()
+    srv = plain
     sizes = [2000, 2000, len(WORST), 250_000]
 
     async def measure(s: ClientSession, n: int) -> list[float]:
@@ -241,9 +262,10 @@ def test_stop_answers_within_100ms_while_another_clients_worst_case_input_runs(s
 
 
 @pytest.mark.parametrize("host", ["127.0.0.2", "127.0.0.1"])
-def test_dns_rebinding_is_refused_on_every_loopback_address(served, host):
+def test_dns_rebinding_is_refused_on_every_loopback_address(served, plain, host):
     """Guards item 2: a foreign Host or Origin is refused on any bind (127.0.0.2 used to accept and run `pick`)."""
-    srv = served(host=host)
+    srv = served(host=host) if host != plain.host else plain
+    since = len(read_log(srv.log))
     evil = {**MCP_HEADERS, "Host": "evil.example", "Origin": "http://evil.example"}
     r = httpx2.post(srv.url, json=INIT, headers=evil, timeout=30)
     assert r.status_code in (403, 421) and "mcp-session-id" not in r.headers
@@ -251,12 +273,12 @@ def test_dns_rebinding_is_refused_on_every_loopback_address(served, host):
     assert r.status_code == 403
     r = httpx2.post(srv.url, json=INIT, headers=MCP_HEADERS, timeout=30)  # a local client, no Origin
     assert r.status_code == 200 and r.headers.get("mcp-session-id")
-    assert not [x for x in read_log(srv.log) if x.get("type") == "call"]
+    assert not [x for x in new_records(srv, since) if x.get("type") == "call"]
 
 
-def test_origin_is_checked_with_a_token_too_and_can_be_allowed(served):
+def test_origin_is_checked_with_a_token_too_and_can_be_allowed(tokened):
     """Guards item 2: a bearer token does not switch the Origin check off; --allowed-origin admits one origin."""
-    srv = served("--token", "s3cret", "--allowed-origin", "http://localhost:6274")
+    srv = tokened
     auth = {**MCP_HEADERS, "Authorization": "Bearer s3cret"}
     r = httpx2.post(srv.url, json=INIT, headers={**auth, "Origin": "http://evil.example"}, timeout=30)
     assert r.status_code == 403
@@ -316,9 +338,10 @@ def test_an_audit_log_that_is_no_file_is_refused_before_anything_runs(path, caps
 # -- 4. sessions over HTTP -----------------------------------------------------------------------------------------
 
 
-def test_http_sessions_are_told_apart_and_tickets_bound_to_their_session(served):
+def test_http_sessions_are_told_apart_and_tickets_bound_to_their_session(plain):
     """Guards item 4: client B cannot execute client A's plan_id; every audit record names its connection."""
-    srv = served()
+    srv = plain
+    since = len(read_log(srv.log))
 
     async def go():
         async with httpx2.AsyncClient(timeout=120) as ca, httpx2.AsyncClient(timeout=120) as cb:
@@ -336,7 +359,7 @@ def test_http_sessions_are_told_apart_and_tickets_bound_to_their_session(served)
         plan["ok"] and stolen["failure"]["code"] == "PreconditionFailed" and "no plan" in stolen["failure"]["message"]
     )
     assert mine["ok"] and mine["executed"]
-    records = read_log(srv.log)
+    records = new_records(srv, since)
     calls = [r for r in records if r.get("type") == "call"]
     assert len({r["connection"] for r in calls}) == 2 and all(r["connection"].startswith("http-") for r in calls)
     assert len({r["session"] for r in calls}) == 2 and "http" not in {r["session"] for r in calls}
@@ -453,9 +476,9 @@ def test_plan_tickets_expire_and_are_capped():
     assert rt.executed.maxlen and rt.report_calls.maxlen  # histories are bounded too
 
 
-def test_slow_clients_are_disconnected(served):
+def test_slow_clients_are_disconnected(plain):
     """Guards item 7: slowloris connections (headers or body never finished) are closed after --request-timeout."""
-    srv = served("--request-timeout", "1")
+    srv = plain  # --request-timeout 1.5
     socks = []
     for i in range(40):
         s = socket.create_connection((srv.host, srv.port), timeout=10)
@@ -464,7 +487,7 @@ def test_slow_clients_are_disconnected(served):
         else:
             s.sendall(b"GET /mcp HTTP/1.1\r\nHost: 127.0.0.1\r\n")  # headers never end
         socks.append(s)
-    time.sleep(3.0)
+    time.sleep(3.5)
     closed = 0
     for s in socks:
         s.settimeout(5)
@@ -489,11 +512,12 @@ def test_a_scene_with_too_many_objects_is_refused_at_load(tmp_path):
     cups = [
         f"{{id: c{i}, class: cup, position: [{-2 + (i % 100) * 0.04:.2f}, {-2 + (i // 100) * 0.04:.2f}], "
         "radius: 0.01, height: 0.05}"
-        for i in range(10_000)
+        for i in range(1000)
     ]
     big = "table: {size: [9, 9], center: [0, 0]}\n"
-    with pytest.raises(SceneError, match=f"at most {MAX_OBJECTS}"):
-        load_scene_file(_scene(tmp_path, cups, big))
+    for n in (MAX_OBJECTS + 1, 1000):
+        with pytest.raises(SceneError, match=f"at most {MAX_OBJECTS}"):
+            load_scene_file(_scene(tmp_path, cups[:n], big))
     assert len(load_scene_file(_scene(tmp_path, cups[:MAX_OBJECTS], big)).objects) == MAX_OBJECTS
 
 
@@ -517,10 +541,10 @@ BYPASSES = [
 ]
 
 
-def test_token_check(served):
+def test_token_check(tokened):
     """Guards item 8: 13 bypasses get 401; `bearer` in any case is accepted (RFC 7235); a non-UTF-8 header is a
     400 and no traceback on the server (it raised UnicodeDecodeError)."""
-    srv = served("--token", "s3cret")
+    srv = tokened
     for headers in BYPASSES:
         assert httpx2.post(srv.url, json=INIT, headers={**MCP_HEADERS, **headers}, timeout=30).status_code == 401
     assert httpx2.post(f"{srv.url}?token=s3cret", json=INIT, headers=MCP_HEADERS, timeout=30).status_code == 401

@@ -208,6 +208,9 @@ def _loc(loc: tuple) -> str:
 
 def parse_scene(data: object, file: str = "<scene>") -> SceneDescription:
     """Validate scene data; raise SceneError naming the file, field and expectation."""
+    objects = data.get("objects") if isinstance(data, dict) else None
+    if isinstance(objects, list) and len(objects) > MAX_OBJECTS:  # refused before validating thousands
+        raise SceneError(file, "objects", f"at most {MAX_OBJECTS} objects (this scene has {len(objects)})")
     try:
         return SceneDescription.model_validate(data)
     except ValidationError as exc:
