@@ -101,14 +101,6 @@ def plain(tmp_path_factory):
     srv.stop()
 
 
-@pytest.fixture(scope="module")
-def tokened(tmp_path_factory):
-    """One server with a bearer token and one allowed browser origin."""
-    srv = Served("--token", "s3cret", "--allowed-origin", "http://localhost:6274", tmp=tmp_path_factory.mktemp("tok"))
-    yield srv
-    srv.stop()
-
-
 def new_records(srv: Served, since: int) -> list[dict]:
     """The audit records a server wrote after the first `since` (module-scoped servers are shared)."""
     return read_log(srv.log)[since:]
@@ -276,14 +268,19 @@ def test_dns_rebinding_is_refused_on_every_loopback_address(served, plain, host)
     assert not [x for x in new_records(srv, since) if x.get("type") == "call"]
 
 
-def test_origin_is_checked_with_a_token_too_and_can_be_allowed(tokened):
-    """Guards item 2: a bearer token does not switch the Origin check off; --allowed-origin admits one origin."""
-    srv = tokened
-    auth = {**MCP_HEADERS, "Authorization": "Bearer s3cret"}
+def test_origin_and_host_are_checked_with_a_token_too_and_an_origin_can_be_allowed(served):
+    """Guards item 2: a bearer token does not switch the Host/Origin checks off (off loopback the old server turned
+    DNS-rebinding protection off entirely); --allowed-origin admits one origin."""
+    token = os.urandom(8).hex()
+    srv = served("--token", token, "--allowed-origin", "http://localhost:6274", host="0.0.0.0")
+    auth = {**MCP_HEADERS, "Authorization": f"Bearer {token}"}
     r = httpx2.post(srv.url, json=INIT, headers={**auth, "Origin": "http://evil.example"}, timeout=30)
     assert r.status_code == 403
+    r = httpx2.post(srv.url, json=INIT, headers={**auth, "Host": "evil.example"}, timeout=30)
+    assert r.status_code == 421
     r = httpx2.post(srv.url, json=INIT, headers={**auth, "Origin": "http://localhost:6274"}, timeout=30)
     assert r.status_code == 200
+    assert httpx2.post(srv.url, json=INIT, headers=MCP_HEADERS, timeout=30).status_code == 401
 
 
 # -- 3. audit before motion ----------------------------------------------------------------------------------------
@@ -541,10 +538,10 @@ BYPASSES = [
 ]
 
 
-def test_token_check(tokened):
+def test_token_check(served):
     """Guards item 8: 13 bypasses get 401; `bearer` in any case is accepted (RFC 7235); a non-UTF-8 header is a
     400 and no traceback on the server (it raised UnicodeDecodeError)."""
-    srv = tokened
+    srv = served("--token", "s3cret")
     for headers in BYPASSES:
         assert httpx2.post(srv.url, json=INIT, headers={**MCP_HEADERS, **headers}, timeout=30).status_code == 401
     assert httpx2.post(f"{srv.url}?token=s3cret", json=INIT, headers=MCP_HEADERS, timeout=30).status_code == 401
@@ -562,6 +559,20 @@ def test_token_check(tokened):
             status = s.recv(4096).split(b"\r\n", 1)[0]
         assert status.split()[1] in (b"400", b"200"), status
     assert "Traceback" not in srv.stderr()
+
+
+def test_the_token_is_compared_in_constant_time(monkeypatch):
+    """Guards item 8: the bearer token goes through hmac.compare_digest (a `!=` on strings leaks its prefix)."""
+    import hmac
+
+    from bt_pour.protocol import server
+
+    seen = []
+    real = hmac.compare_digest
+    monkeypatch.setattr(hmac, "compare_digest", lambda a, b: seen.append((a, b)) or real(a, b))
+    assert server._check_bearer([(b"authorization", b"bearer s3cret")], b"s3cret")[0] == 200
+    assert server._check_bearer([(b"Authorization", b"Bearer s3cre")], b"s3cret")[0] == 401
+    assert seen == [(b"s3cret", b"s3cret"), (b"s3cre", b"s3cret")]
 
 
 # -- 9. bad files and paths ---------------------------------------------------------------------------------------
