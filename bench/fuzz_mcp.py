@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import random
 import string
@@ -76,6 +77,8 @@ def _broken(prop: dict[str, Any], rng: random.Random) -> Any:
     """A value this property refuses (or that tests its edge)."""
     kind = prop.get("type")
     options: list[Any] = [_junk(rng), None, [], {}, "x" * rng.choice([1, 70, 3000, 100_000])]
+    if kind in ("number", "integer") and rng.random() < 0.6:
+        options = []  # mostly numbers past a bound: the range stage, not the schema, must catch them
     if kind in ("number", "integer"):
         hi = prop.get("maximum", prop.get("exclusiveMaximum"))
         lo = prop.get("minimum", prop.get("exclusiveMinimum"))
@@ -83,7 +86,7 @@ def _broken(prop: dict[str, Any], rng: random.Random) -> Any:
             options += [hi + rng.choice([1e-9, 1, 1e6]), int(hi) + 10**400, prop.get("exclusiveMaximum", hi + 1)]
         if lo is not None:
             options += [lo - rng.choice([1e-9, 1, 1e6]), int(lo) - 10**400, prop.get("exclusiveMinimum", lo - 1)]
-        options += ["90", True, 1e308, -(10**399)]
+        options += ["90", True, 1e308, -(10**399)] if options else [1e308, -(10**399)]
     if kind == "string":
         n = prop.get("maxLength", 64)
         options += ["a" * (n + 1), "9abc", "cup A", "ghost_" + str(rng.randrange(100)), "", "\ud7ff" * 3, 42]
@@ -96,7 +99,10 @@ def make_call(tools: list[dict[str, Any]], rng: random.Random, ids: list[str]) -
     """(name, arguments, meant_valid) derived from one tool's input schema."""
     if rng.random() < 0.04:
         return rng.choice(["", "pick ", "PICK", "rm_rf", "__init__", "x" * 500, "get_scene\n"]), {}, False
-    tool = rng.choice(tools)
+    numeric = [
+        t for t in tools if any(p.get("type") in ("number", "integer") for p in t["inputSchema"]["properties"].values())
+    ]
+    tool = rng.choice(numeric if numeric and rng.random() < 0.15 else tools)
     schema = tool["inputSchema"]
     props: dict[str, Any] = schema.get("properties", {})
     required = set(schema.get("required", []))
@@ -109,7 +115,12 @@ def make_call(tools: list[dict[str, Any]], rng: random.Random, ids: list[str]) -
     if rng.random() < 0.08:
         return tool["name"], args, True
     mutation = rng.randrange(6)
-    if mutation == 0 and props:
+    numbers = [k for k, p in props.items() if p.get("type") in ("number", "integer")]
+    if numbers and rng.random() < 0.5:
+        key = rng.choice(numbers)
+        hi = props[key].get("maximum", props[key].get("exclusiveMaximum", 0))
+        args[key] = rng.choice([hi + 1e-6, hi * 3 + 1, int(hi) + 10 ** rng.randrange(20, 400), -1e6])
+    elif mutation == 0 and props:
         key = rng.choice(list(props))
         args[key] = _broken(props[key], rng)
     elif mutation == 1:
@@ -220,9 +231,10 @@ def main() -> None:
     args = ap.parse_args()
     rep = run_fuzz(args.calls, args.seed)
     rows = "\n".join(f"| {code} | {n} |" for code, n in rep["codes"].items())
+    cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name")), "?")
     text = (
         f"# MCP fuzz (stdio, `bench/fuzz_mcp.py --calls {args.calls} --seed {args.seed}`)\n\n"
-        f"Machine: {platform.processor() or platform.machine()}, Python {platform.python_version()}; "
+        f"Machine: {cpu}, {os.cpu_count()} cores, Python {platform.python_version()}; {time.strftime('%Y-%m-%d')}; "
         f"{rep['elapsed_s']} s wall.\n\n| result | calls |\n|---|---|\n{rows}\n\n"
         f"Calls {rep['calls']}; tracebacks {rep['tracebacks']}; hangs {rep['hangs']}; server crashed: "
         f"{rep['crashed']}; invalid calls reaching the planner {rep['invalid_reaching_planner']}; internal errors "

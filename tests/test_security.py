@@ -34,8 +34,6 @@ from bt_pour.scene.description import MAX_OBJECTS, SceneError, load_scene_file
 from tests.conftest import ROOT, load, run_inproc
 from tests.test_mcp import _free_port, serve_args
 
-# The resolver's slowest input shape (many "fill" and no "with"): quadratic in the old parser.
-WORST = "pour " + "fill x " * 6000
 INIT = {
     "jsonrpc": "2.0",
     "id": 1,
@@ -174,70 +172,24 @@ def test_http_bodies_over_the_limit_get_413(plain):
     assert "Traceback" not in srv.stderr()
 
 
-def _hammer(url: str, sizes: list[int], seconds: float) -> subprocess.Popen:
-    """Another client (its own process): concurrent resolve_instruction calls, one per size of WORST, `seconds` long."""
-    code = f"""
-import anyio, httpx2, sys
-WORST = "pour " + "fill x " * 40_000
-texts = [WORST[:n] for n in {sizes!r}]
-from mcp.client.session import ClientSession
-from mcp.client.streamable_http import streamable_http_client
-async def main():
-    async with httpx2.AsyncClient(timeout=120) as c:
-        async with streamable_http_client({url!r}, http_client=c) as (r, w), ClientSession(r, w) as s:
-            await s.initialize()
-            print("ready", flush=True)
-            async def loop(text):
-                while True:
-                    await s.call_tool("resolve_instruction", {{"instruction": text}})
-            with anyio.move_on_after({seconds}):
-                async with anyio.create_task_group() as tg:
-                    for text in texts:
-                        tg.start_soon(loop, text)
-anyio.run(main)
-"""
-    # Niced: an attacker's own CPU is not the server's to spend (on this shared machine it would be).
-    return subprocess.Popen(
-        [sys.executable, "-c", code], cwd=ROOT, stdout=subprocess.PIPE, text=True, preexec_fn=lambda: os.nice(19)
-    )
-
-
 def test_stop_answers_within_100ms_while_another_clients_worst_case_input_runs(plain):
     """Guards item 1: `stop` is served on a path no busy worker, regex or GIL-holding call delays.
 
-    Another client (its own process) keeps four calls in flight: the resolver's slowest accepted
-    input (2,000 characters of "fill x ...") twice, and 42 kB and 250 kB versions of it (refused by
-    the schema, after the server has read and parsed them). On the old server a 30 kB instruction
-    held the interpreter for seconds and `stop` took 5.9 s. The machine is shared, so the issue's
-    100 ms is asserted against a baseline measured here: with `bound = max(0.1 s, 3 x the median
-    idle stop latency)`, the median and 80th percentile under load must be within `bound` and the
-    slowest within 2 x `bound`.
+    Another client (its own niced process: its CPU is not the server's) keeps four calls in
+    flight: the resolver's slowest accepted input (2,000 characters of "fill x ...") twice, and
+    42 kB and 250 kB versions of it (refused by the schema, after the server has read and parsed
+    them). On the old server a 30 kB instruction held the interpreter for seconds and `stop`
+    took 5.9 s. The machine is shared, so the issue's 100 ms is asserted against a baseline
+    measured here: with `bound = max(0.1 s, 3 x the median idle stop latency)`, the median and
+    80th percentile under load must be within `bound` and the slowest within 2 x `bound`.
     """
-    srv = plain
-    sizes = [2000, 2000, len(WORST), 250_000]
+    sys.path.insert(0, str(ROOT))
+    from bench.stop_latency import idle_and_loaded
 
-    async def measure(s: ClientSession, n: int) -> list[float]:
-        out = []
-        for _ in range(n):
-            t0 = time.perf_counter()
-            res = await s.call_tool("stop", {})
-            out.append(time.perf_counter() - t0)
-            assert res.structured_content["ok"]
-            await anyio.sleep(0.05)
-        return out
+    srv = plain
 
     async def go(s: ClientSession):
-        await measure(s, 3)  # warm up
-        idle = await measure(s, 15)
-        other = _hammer(srv.url, sizes, 60)
-        try:
-            assert other.stdout.readline().strip() == "ready"
-            await anyio.sleep(1.0)
-            loaded = await measure(s, 15)
-        finally:
-            other.kill()
-            other.wait(10)
-        return idle, loaded
+        return await idle_and_loaded(s, srv.url, 15)
 
     idle, loaded = anyio.run(_session, srv.url, go)
     bound = max(0.1, 3 * statistics.median(idle))
