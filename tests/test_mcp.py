@@ -110,26 +110,26 @@ def _free_port() -> int:
 
 
 class HttpServer:
-    """A `bt-pour serve --transport http` subprocess on a free loopback port."""
+    """A `bt-pour serve --transport http` subprocess on a free port of a loopback (or any) address."""
 
-    def __init__(self, *extra: str) -> None:
-        self.port = _free_port()
-        self.url = f"http://127.0.0.1:{self.port}/mcp"
+    def __init__(self, *extra: str, host: str = "127.0.0.1", stderr: object = subprocess.PIPE) -> None:
+        self.host, self.port = host, _free_port()
+        self.url = f"http://{host}:{self.port}/mcp"
         self.proc = subprocess.Popen(
-            [sys.executable, *serve_args("--transport", "http", "--port", str(self.port), *extra)],
+            [sys.executable, *serve_args("--transport", "http", "--host", host, "--port", str(self.port), *extra)],
             cwd=ROOT,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
+            stdout=subprocess.DEVNULL,
+            stderr=stderr,
             text=True,
         )
         deadline = time.time() + 60
         while time.time() < deadline:
             try:
-                with socket.create_connection(("127.0.0.1", self.port), timeout=0.2):
+                with socket.create_connection((host, self.port), timeout=0.2):
                     return
             except OSError:
                 if self.proc.poll() is not None:
-                    raise RuntimeError(self.proc.stderr.read()) from None
+                    raise RuntimeError(self.proc.stderr.read() if self.proc.stderr else "server exited") from None
                 time.sleep(0.1)
         raise RuntimeError("server did not start")
 

@@ -10,6 +10,8 @@ import statistics
 import subprocess
 import sys
 import time
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
 from pathlib import Path
 
 import anyio
@@ -32,7 +34,7 @@ from bt_pour.protocol.runtime import MAX_TICKETS, ToolRuntime
 from bt_pour.protocol.server import MAX_REQUEST_BODY, build_server
 from bt_pour.scene.description import MAX_OBJECTS, SceneError, load_scene_file
 from tests.conftest import ROOT, load, run_inproc
-from tests.test_mcp import _free_port, serve_args
+from tests.test_mcp import HttpServer, _http_session, serve_args
 
 INIT = {
     "jsonrpc": "2.0",
@@ -43,39 +45,17 @@ INIT = {
 MCP_HEADERS = {"Accept": "application/json, text/event-stream", "Content-Type": "application/json"}
 
 
-class Served:
-    """`bt-pour serve --transport http` on a free port of any loopback address; its stderr is kept."""
+class Served(HttpServer):
+    """The test_mcp server with its own audit log and its stderr kept in a file (to look for tracebacks)."""
 
     def __init__(self, *extra: str, host: str = "127.0.0.1", tmp: Path | None = None) -> None:
-        self.host, self.port = host, _free_port()
-        self.url = f"http://{host}:{self.port}/mcp"
-        self.log = (tmp or Path("/tmp")) / f"audit-{self.port}.jsonl"
-        self.err = (tmp or Path("/tmp")) / f"stderr-{self.port}.txt"
-        args = ["--transport", "http", "--host", host, "--port", str(self.port), "--audit-log", str(self.log)]
-        self.proc = subprocess.Popen(
-            [sys.executable, *serve_args(*args, *extra)], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=self.err.open("w")
-        )
-        deadline = time.time() + 60
-        while time.time() < deadline:
-            try:
-                with socket.create_connection((host, self.port), timeout=0.2):
-                    return
-            except OSError:
-                if self.proc.poll() is not None:
-                    raise RuntimeError(self.err.read_text()) from None
-                time.sleep(0.1)
-        raise RuntimeError("server did not start")
+        tag = os.urandom(4).hex()
+        self.log = (tmp or Path("/tmp")) / f"audit-{tag}.jsonl"
+        self.err = (tmp or Path("/tmp")) / f"stderr-{tag}.txt"
+        super().__init__("--audit-log", str(self.log), *extra, host=host, stderr=self.err.open("w"))
 
     def stderr(self) -> str:
         return self.err.read_text()
-
-    def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.terminate()
-            try:
-                self.proc.wait(10)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
 
 
 @pytest.fixture
@@ -99,17 +79,20 @@ def plain(tmp_path_factory):
     srv.stop()
 
 
+@asynccontextmanager
+async def two_sessions(url: str) -> AsyncIterator[tuple[ClientSession, ClientSession]]:
+    """Two MCP clients on two HTTP connections to one server, initialised."""
+    async with httpx2.AsyncClient(timeout=120) as ca, httpx2.AsyncClient(timeout=120) as cb:
+        async with streamable_http_client(url, http_client=ca) as (ra, wa), ClientSession(ra, wa) as a:
+            async with streamable_http_client(url, http_client=cb) as (rb, wb), ClientSession(rb, wb) as b:
+                await a.initialize()
+                await b.initialize()
+                yield a, b
+
+
 def new_records(srv: Served, since: int) -> list[dict]:
     """The audit records a server wrote after the first `since` (module-scoped servers are shared)."""
     return read_log(srv.log)[since:]
-
-
-async def _session(url: str, fn, token: str | None = None):
-    headers = {"Authorization": f"Bearer {token}"} if token else {}
-    async with httpx2.AsyncClient(headers=headers, timeout=120) as client:
-        async with streamable_http_client(url, http_client=client) as (r, w), ClientSession(r, w) as s:
-            await s.initialize()
-            return await fn(s)
 
 
 def runtime(scene: str = "t1", **kw) -> ToolRuntime:
@@ -191,7 +174,7 @@ def test_stop_answers_within_100ms_while_another_clients_worst_case_input_runs(p
     async def go(s: ClientSession):
         return await idle_and_loaded(s, srv.url, 15)
 
-    idle, loaded = anyio.run(_session, srv.url, go)
+    idle, loaded = anyio.run(_http_session, srv.url, go)
     bound = max(0.1, 3 * statistics.median(idle))
     loaded.sort()
     print(f"stop latency idle median {statistics.median(idle):.4f} s; loaded median {statistics.median(loaded):.4f}"
@@ -293,15 +276,11 @@ def test_http_sessions_are_told_apart_and_tickets_bound_to_their_session(plain):
     since = len(read_log(srv.log))
 
     async def go():
-        async with httpx2.AsyncClient(timeout=120) as ca, httpx2.AsyncClient(timeout=120) as cb:
-            async with streamable_http_client(srv.url, http_client=ca) as (ra, wa), ClientSession(ra, wa) as a:
-                async with streamable_http_client(srv.url, http_client=cb) as (rb, wb), ClientSession(rb, wb) as b:
-                    await a.initialize()
-                    await b.initialize()
-                    plan = (await a.call_tool("pick", {"object": "cup_A", "dry_run": True})).structured_content
-                    stolen = (await b.call_tool("execute_plan", {"plan_id": plan["plan_id"]})).structured_content
-                    mine = (await a.call_tool("execute_plan", {"plan_id": plan["plan_id"]})).structured_content
-                    return plan, stolen, mine
+        async with two_sessions(srv.url) as (a, b):
+            plan = (await a.call_tool("pick", {"object": "cup_A", "dry_run": True})).structured_content
+            stolen = (await b.call_tool("execute_plan", {"plan_id": plan["plan_id"]})).structured_content
+            mine = (await a.call_tool("execute_plan", {"plan_id": plan["plan_id"]})).structured_content
+            return plan, stolen, mine
 
     plan, stolen, mine = anyio.run(go)
     assert (
@@ -321,21 +300,17 @@ def test_an_emergency_stop_from_any_session_stops_the_motion(served):
     srv = served("--realtime", "1.0")
 
     async def go():
-        async with httpx2.AsyncClient(timeout=120) as ca, httpx2.AsyncClient(timeout=120) as cb:
-            async with streamable_http_client(srv.url, http_client=ca) as (ra, wa), ClientSession(ra, wa) as a:
-                async with streamable_http_client(srv.url, http_client=cb) as (rb, wb), ClientSession(rb, wb) as b:
-                    await a.initialize()
-                    await b.initialize()
-                    out = {}
+        async with two_sessions(srv.url) as (a, b):
+            out = {}
 
-                    async def move():
-                        out["pick"] = (await a.call_tool("pick", {"object": "cup_A"})).structured_content
+            async def move():
+                out["pick"] = (await a.call_tool("pick", {"object": "cup_A"})).structured_content
 
-                    async with anyio.create_task_group() as tg:
-                        tg.start_soon(move)
-                        await anyio.sleep(2.0)  # planning, then seconds of paced motion
-                        out["stop"] = (await b.call_tool("stop", {})).structured_content
-                    return out
+            async with anyio.create_task_group() as tg:
+                tg.start_soon(move)
+                await anyio.sleep(2.0)  # planning, then seconds of paced motion
+                out["stop"] = (await b.call_tool("stop", {})).structured_content
+            return out
 
     out = anyio.run(go)
     assert out["stop"]["ok"] and out["pick"]["failure"]["code"] == "Cancelled"
