@@ -1,9 +1,10 @@
 """How long `stop` takes to answer over HTTP, idle and while another client sends the worst input it can.
 
 The other client runs in its own process, niced (an attacker's CPU is not the server's to spend),
-and keeps calls in flight: the resolver's slowest accepted instruction (2,000 characters of
-"fill x ..." with no "with") and bodies the schema refuses after the server has read them (42 kB,
-250 kB). Wall time on a shared machine: read the idle and loaded numbers of the same run together.
+and keeps calls in flight: the resolver's slowest accepted instructions (2,000 characters of the
+adversarial shapes of `bench_resolver.py`: nested brackets, many "and") and bodies the schema
+refuses after the server has read them (42 kB, 250 kB). Wall time on a shared machine: read the
+idle and loaded numbers of the same run together.
 
     .venv/bin/python bench/stop_latency.py          # -> bench/results_stop.md
 """
@@ -24,18 +25,24 @@ from typing import Any
 import anyio
 
 ROOT = Path(__file__).resolve().parents[1]
-WORST = "pour " + "fill x " * 6000  # many "fill", no "with": the old parser's quadratic case
-LOAD_SIZES = [2000, 2000, len(WORST), 250_000]
+# (adversarial shape of bench_resolver.py, characters): two the schema accepts, two it refuses after parsing
+LOAD = [
+    ("nested brackets", 2000),
+    ('many "and"', 2000),
+    ('many "fill", no "with"', 42_000),
+    ("nested brackets", 250_000),
+]
 
 
-def hammer(url: str, sizes: list[int], seconds: float) -> subprocess.Popen:
-    """Another client (its own niced process): concurrent resolve_instruction calls, one per text size."""
+def hammer(url: str, load: list[tuple[str, int]], seconds: float) -> subprocess.Popen:
+    """Another client (its own niced process): concurrent resolve_instruction calls, one per (shape, size)."""
     code = f"""
-import anyio, httpx2
+import anyio, httpx2, sys
+sys.path.insert(0, {str(ROOT)!r})
+from bench.bench_resolver import ADVERSARIAL
 from mcp.client.session import ClientSession
 from mcp.client.streamable_http import streamable_http_client
-WORST = "pour " + "fill x " * 40_000
-texts = [WORST[:n] for n in {sizes!r}]
+texts = [ADVERSARIAL[shape](n)[:n] for shape, n in {load!r}]
 async def main():
     async with httpx2.AsyncClient(timeout=120) as c:
         async with streamable_http_client({url!r}, http_client=c) as (r, w), ClientSession(r, w) as s:
@@ -72,7 +79,7 @@ async def idle_and_loaded(session: Any, url: str, n: int = 15) -> tuple[list[flo
     """Stop latencies with nothing else running, then while `hammer` runs."""
     await stop_latencies(session, 3)  # warm up
     idle = await stop_latencies(session, n)
-    other = hammer(url, LOAD_SIZES, 60 + n)
+    other = hammer(url, LOAD, 60 + n)
     try:
         if other.stdout.readline().strip() != "ready":
             raise RuntimeError("the loading client did not start")
@@ -128,7 +135,7 @@ def main() -> None:
         f"# stop latency over HTTP (`bench/stop_latency.py`)\n\nMachine: {cpu}, {os.cpu_count()} cores, Python "
         f"{platform.python_version()}; {time.strftime('%Y-%m-%d')}; load average {os.getloadavg()[0]:.1f}.\n\n"
         f"| condition | median ms | p90 ms | max ms |\n|---|---|---|---|\n{row('idle', idle)}\n"
-        f"{row('another client: worst accepted instruction + 42 kB / 250 kB bodies', loaded)}\n"
+        f"{row('another client: worst accepted instructions + 42 kB / 250 kB bodies', loaded)}\n"
     )
     (ROOT / "bench" / "results_stop.md").write_text(text)
     print(text)

@@ -162,9 +162,9 @@ def test_stop_answers_within_100ms_while_another_clients_worst_case_input_runs(p
     """Guards item 1: `stop` is served on a path no busy worker, regex or GIL-holding call delays.
 
     Another client (its own niced process: its CPU is not the server's) keeps four calls in
-    flight: the resolver's slowest accepted input (2,000 characters of "fill x ...") twice, and
-    42 kB and 250 kB versions of it (refused by the schema, after the server has read and parsed
-    them). On the old server a 30 kB instruction held the interpreter for seconds and `stop`
+    flight: the resolver's slowest accepted inputs (2,000 characters of nested brackets and of
+    many "and"), and 42 kB and 250 kB adversarial instructions (refused by the schema, after the
+    server has read and parsed them). On the old server a 30 kB instruction held the interpreter for seconds and `stop`
     took 5.9 s. The machine is shared, so the issue's 100 ms is asserted against a baseline
     measured here: with `bound = max(0.1 s, 3 x the median idle stop latency)`, the median and
     80th percentile under load must be within `bound` and the slowest within 2 x `bound`.

@@ -143,7 +143,7 @@ class CameraMount(BaseModel):
     calibration). `file` names a camera file (intrinsics, depth noise) instead of the packaged D435i one.
     """
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     position: tuple[float, float, float] = (1.20, 0.0, 0.62)
     look_at: tuple[float, float, float] = (0.45, 0.0, 0.05)
     roll_deg: Annotated[float, Field(ge=-180, le=180)] = 0.0
