@@ -8,9 +8,10 @@ client cancels the request. A read-only server lists and accepts only read-only 
 What an outside client cannot do (see the README's security section):
 - delay `stop`: it runs on its own thread limiter, never behind busy workers; every other call's
   input is bounded (manifest lengths, a small HTTP body limit), so no single call holds the
-  interpreter long; and one read-only call computes at a time (CPython's GIL shares the
-  interpreter between threads: with many computing threads the event loop, which serves `stop`,
-  waits its turn behind each of them), while a call waiting for its user's answer gives its turn up;
+  interpreter long; and one read-only call computes at a time, back to back at most half the
+  time (CPython's GIL shares the interpreter between threads: with computing threads the event
+  loop, which serves `stop`, waits its turn behind each of them), while a call waiting for its
+  user's answer gives its turn up;
 - reach the server from a web page (DNS rebinding): every HTTP bind checks Host against the bind
   address and port and Origin against an allow-list, with or without a token;
 - run another session's plan: tickets and audit records carry the connection's id;
@@ -26,6 +27,7 @@ import ipaddress
 import json
 import socket
 import threading
+import time
 import uuid
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -48,6 +50,8 @@ SERVER_NAME = "bt_pour"
 MAX_REQUEST_BODY = 256 * 1024  # bytes; the largest valid call is a few kB (every string is bounded)
 READ_ONLY_WORKERS = 16  # threads of read-only calls (waiting for the compute gate or their user)
 READ_ONLY_COMPUTING = 1  # of those, computing at once (see ComputeGate)
+READ_ONLY_DUTY = 0.5  # and back to back at most half the time
+MAX_PAUSE_S = 0.1  # the longest pause between two read-only calls
 ACTUATING_WORKERS = 2  # one moves; a second gets Busy at once
 STOP_WORKERS = 8  # stop has a limiter of its own: it never waits for a busy worker
 REQUEST_TIMEOUT_S = 10.0  # a request's headers and body must arrive within this (slowloris)
@@ -55,29 +59,40 @@ MAX_CONNECTIONS = 256  # open HTTP connections; beyond, uvicorn answers 503
 
 
 class ComputeGate:
-    """How many calls may compute at once; a call waiting on its user (elicitation) gives its turn up."""
+    """Calls compute one at a time, and back to back at most `duty` of the time: the rest of the
+    interpreter (one GIL) is the event loop's, which serves `stop`. A call waiting on its user
+    (elicitation) gives its turn up."""
 
-    def __init__(self, n: int) -> None:
+    def __init__(self, n: int = 1, duty: float = 0.5) -> None:
         self._sem = threading.Semaphore(n)
         self._holding = threading.local()
+        self._rest = (1.0 - duty) / duty  # seconds of pause per second computed
+        self._free_at = 0.0  # when the next turn may start (after the last one's pause)
 
     def enter(self, cancel: CancelToken) -> bool:
-        """Wait for a turn; False if the call was cancelled first."""
+        """Wait for a turn (and the pause after the last one); False if the call was cancelled first."""
         while not self._sem.acquire(timeout=0.05):
             if cancel.cancelled:
                 return False
-        self._holding.value = True
+        pause = self._free_at - time.perf_counter()
+        if pause > 0:
+            time.sleep(min(pause, MAX_PAUSE_S))
+        self._holding.value = time.perf_counter()
         return True
 
     def leave(self) -> None:
-        """Give the turn back."""
-        self._holding.value = False
+        """Give the turn back; the next one starts after a pause in proportion to this one's length."""
+        start = getattr(self._holding, "value", None)
+        now = time.perf_counter()
+        if start is not None:
+            self._free_at = now + self._rest * (now - start)
+        self._holding.value = None
         self._sem.release()
 
     @contextmanager
     def released(self) -> Iterator[None]:
         """Give the turn up while waiting (if this thread holds one), and take one again after."""
-        held = getattr(self._holding, "value", False)
+        held = getattr(self._holding, "value", None) is not None
         if held:
             self.leave()
         try:
@@ -85,7 +100,7 @@ class ComputeGate:
         finally:
             if held:
                 self._sem.acquire()
-                self._holding.value = True
+                self._holding.value = time.perf_counter()
 
 
 def tool_definition(m: SkillManifest) -> types.Tool:
@@ -127,7 +142,7 @@ def build_server(
     """An MCP server bound to one runtime."""
     process_id = f"{session_name}-{uuid.uuid4().hex[:8]}"
     limiters: dict[str, anyio.CapacityLimiter] = {}
-    gate = ComputeGate(READ_ONLY_COMPUTING)
+    gate = ComputeGate(READ_ONLY_COMPUTING, READ_ONLY_DUTY)
 
     def limiter(kind: str) -> anyio.CapacityLimiter:
         # Made on first use, inside the event loop that serves.
