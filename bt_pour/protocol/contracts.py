@@ -116,6 +116,7 @@ DECISION_SCHEMA: dict[str, Any] = {
             target={"type": ["string", "null"]},
             pour={"type": "boolean"},
             tilt_deg={"type": "number"},
+            duration_s={"type": "number"},
         ),
         _branch(
             "clarify",
@@ -153,7 +154,11 @@ def output_schema(m: SkillManifest) -> dict[str, Any]:
             },
         }
     elif m.handler == "resolve_instruction":
-        decision = {k: v for k, v in DECISION_SCHEMA.items() if k != "$schema"}
+        # What clients may rely on (the required fields of each kind); the strict form, with no other
+        # fields, is DECISION_SCHEMA itself, held by the tests, so a new field cannot break a client.
+        decision = {
+            "oneOf": [{k: v for k, v in b.items() if k != "additionalProperties"} for b in DECISION_SCHEMA["oneOf"]]
+        }
         props["data"] = {"type": "object", "properties": {"decision": decision, "questions": {"type": "array"}}}
     else:
         props["data"] = {"type": "object"}
