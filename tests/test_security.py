@@ -769,8 +769,20 @@ def test_fuzzed_calls_over_a_real_mcp_session_are_all_typed(tmp_path):
 
     report = run_fuzz(n_calls=300, seed=1, audit=tmp_path / "a.jsonl")
     assert report["calls"] == 300 and report["tracebacks"] == 0 and report["hangs"] == 0 and report["crashed"] is False
-    assert report["invalid_reaching_planner"] == 0
+    assert report["invalid_reaching_planner"] == report["internal_errors"] == 0
     assert set(report["codes"]) <= {
         "ok", "SchemaInvalid", "OutOfRange", "UnknownObject", "PreconditionFailed", "Busy", "jsonrpc-error",
         "TargetUnreachable", "PlanningFailed", "Cancelled",
     }  # fmt: skip
+
+
+@pytest.mark.long
+def test_fuzz_3200_calls_over_a_real_mcp_session(tmp_path):
+    """The issue's full fuzz size (also `bench/fuzz_mcp.py --calls 3200`): 3,200 schema-derived calls, all typed."""
+    sys.path.insert(0, str(ROOT))
+    from bench.fuzz_mcp import run_fuzz
+
+    report = run_fuzz(n_calls=3200, seed=0, audit=tmp_path / "a.jsonl")
+    print(report)
+    assert report["calls"] == 3200 and report["tracebacks"] == report["hangs"] == 0 and not report["crashed"]
+    assert report["invalid_reaching_planner"] == report["internal_errors"] == 0
