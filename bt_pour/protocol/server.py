@@ -354,58 +354,59 @@ def serve_http(app: Any, host: str, port: int, request_timeout_s: float = REQUES
     """Run the app under uvicorn with a request-read deadline and a connection cap (no slowloris)."""
     import uvicorn
 
-    protocol = type("TimedH11Protocol", (_TimedH11Protocol,), {"request_timeout_s": request_timeout_s})
     config = uvicorn.Config(
-        app, host=host, port=port, log_level="warning", http=protocol, limit_concurrency=MAX_CONNECTIONS
+        app,
+        host=host,
+        port=port,
+        log_level="warning",
+        http=timed_protocol(request_timeout_s),
+        limit_concurrency=MAX_CONNECTIONS,
     )
     uvicorn.Server(config).run()
 
 
-def _timed_protocol_base() -> type:
+def timed_protocol(request_timeout_s: float) -> type:
+    """uvicorn's h11 protocol with a deadline for reading each request (headers and body) from the client."""
+    import h11
     from uvicorn.protocols.http.h11_impl import H11Protocol
 
-    return H11Protocol
+    class TimedH11Protocol(H11Protocol):
+        """A connection is closed if a request has not arrived whole `request_timeout_s` after it began waiting."""
 
+        def connection_made(self, transport: Any) -> None:
+            """Arm the deadline for the first request."""
+            self._read_deadline: Any = None
+            super().connection_made(transport)
+            self._arm()
 
-class _TimedH11Protocol(_timed_protocol_base()):  # type: ignore[misc]
-    """uvicorn's h11 protocol with a deadline for reading each request (headers and body) from the client."""
+        def handle_events(self) -> None:
+            """Parse what arrived; once the client has sent a whole request, its deadline is off."""
+            super().handle_events()
+            if self.conn.their_state in (h11.DONE, h11.MUST_CLOSE, h11.CLOSED, h11.ERROR):
+                self._disarm()
 
-    request_timeout_s = REQUEST_TIMEOUT_S
+        def on_response_complete(self) -> None:
+            """Waiting for the next request on this connection: a new deadline."""
+            self._arm()
+            super().on_response_complete()
 
-    def connection_made(self, transport: Any) -> None:
-        """Arm the deadline for the first request."""
-        self._read_deadline: Any = None
-        super().connection_made(transport)
-        self._arm()
-
-    def handle_events(self) -> None:
-        """Parse what arrived; once the client has sent a whole request, its deadline is off."""
-        import h11
-
-        super().handle_events()
-        if self.conn.their_state in (h11.DONE, h11.MUST_CLOSE, h11.CLOSED, h11.ERROR):
+        def connection_lost(self, exc: Exception | None) -> None:
+            """No deadline for a closed connection."""
             self._disarm()
+            super().connection_lost(exc)
 
-    def on_response_complete(self) -> None:
-        """Waiting for the next request on this connection: a new deadline."""
-        self._arm()
-        super().on_response_complete()
+        def _arm(self) -> None:
+            self._disarm()
+            self._read_deadline = self.loop.call_later(request_timeout_s, self._too_slow)
 
-    def connection_lost(self, exc: Exception | None) -> None:
-        """No deadline for a closed connection."""
-        self._disarm()
-        super().connection_lost(exc)
+        def _disarm(self) -> None:
+            if getattr(self, "_read_deadline", None) is not None:
+                self._read_deadline.cancel()
+                self._read_deadline = None
 
-    def _arm(self) -> None:
-        self._disarm()
-        self._read_deadline = self.loop.call_later(self.request_timeout_s, self._too_slow)
-
-    def _disarm(self) -> None:
-        if getattr(self, "_read_deadline", None) is not None:
-            self._read_deadline.cancel()
+        def _too_slow(self) -> None:
             self._read_deadline = None
+            if not self.transport.is_closing():
+                self.transport.close()
 
-    def _too_slow(self) -> None:
-        self._read_deadline = None
-        if not self.transport.is_closing():
-            self.transport.close()
+    return TimedH11Protocol
