@@ -397,7 +397,9 @@ class Engine:
                 self._check_pour_slots(tilt_deg, duration_s)
                 task = TaskState.model_validate({**task.model_dump(), **overrides})
             except FailureError as exc:
-                failure = exc.failure.model_dump(mode="json")
+                return self._finish(
+                    RunResult(False, exc.failure.model_dump(mode="json"), task, mode, labels=labels), t0
+                )
             except ValidationError as exc:
                 e = exc.errors()[0]
                 where = ".".join(str(x) for x in e["loc"])
