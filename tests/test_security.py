@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import json
 import os
@@ -36,6 +37,7 @@ from bt_pour.protocol.runtime import MAX_TICKETS, ToolRuntime
 from bt_pour.protocol.server import MAX_REQUEST_BODY, build_server
 from bt_pour.resources import data_file
 from bt_pour.scene.description import MAX_OBJECTS, SceneError, load_scene_file
+from bt_pour.verify.verifier import Verifier
 from tests.conftest import ROOT, load, run_inproc
 from tests.test_mcp import HttpServer, _http_session, serve_args
 
@@ -332,25 +334,37 @@ def test_plan_tilt_300_is_out_of_range(capsys):
     assert r.returncode == 1 and f["field"] == "/duration_s" and "finite" in f["message"]
 
 
-@pytest.mark.parametrize(
-    ("args", "what"),
-    [
-        ({"tilt_deg": 300}, "pour tilt"),
-        ({"tilt_deg": 100, "duration_s": 30}, "pour hold"),
-        ({"tilt_deg": 100, "max_rate_deg_s": 200}, "pour tilt rate"),
-    ],
-)
-def test_the_verifier_holds_a_pour_to_the_manifest_bounds(args, what):
-    """Guards item 5: a pour planned past the manifest (tilt, rate, hold) by a caller that skipped validation
-    is not verified (the verifier had no tilt bound for pour stages)."""
+@pytest.fixture(scope="module")
+def over_the_cup():
+    """A runtime holding cup_A over cup_B, ready to pour."""
     rt = runtime()
     assert rt.call("pick", {"object": "cup_A"})["ok"] and rt.call("move_to_pour", {"target": "cup_B"})["ok"]
+    return rt
+
+
+@pytest.mark.parametrize(("args", "what"), [({"tilt_deg": 160}, "pour tilt"), ({"duration_s": 30}, "pour hold")])
+def test_the_verifier_holds_a_pour_to_the_manifest_bounds(over_the_cup, args, what):
+    """Guards item 5: a pour planned past the manifest (tilt, hold) by a caller that skipped validation is not
+    verified (the verifier had no tilt bound for pour stages: a 300 deg pour was "verified")."""
+    rt = over_the_cup
     out = rt.planner.plan("pour", {"target": "cup_B", **args}, rt.scene, rt.backend.joint_state())
     assert not out.ok and out.failure.code == "VerificationFailed" and out.failure.message.startswith(what + " ")
-    ok = rt.planner.plan(
-        "pour", {"target": "cup_B", "tilt_deg": 135, "max_rate_deg_s": 60}, rt.scene, rt.backend.joint_state()
-    )
+    ok = rt.planner.plan("pour", {"target": "cup_B", "tilt_deg": 135}, rt.scene, rt.backend.joint_state())
     assert ok.ok, ok.failure
+
+
+def test_the_verifier_measures_the_pours_tilt_rate(over_the_cup):
+    """Guards item 5: the tilt rate is measured on the motion itself against the manifest's bound. The UF850's
+    joint limits keep a planned pour near 50 deg/s (under the manifest's 60), so the check is shown by holding
+    the same verified pour to a tighter bound."""
+    rt = over_the_cup
+    out = rt.planner.plan("pour", {"target": "cup_B", "max_rate_deg_s": 60}, rt.scene, rt.backend.joint_state())
+    assert out.ok and rt.planner.verifier.settings.pour_rate_max == pytest.approx(np.radians(60))
+    v = rt.planner.verifier
+    tight = Verifier(rt.robot, v.limits, dataclasses.replace(v.settings, pour_rate_max=np.radians(10)))
+    failures = tight.check(out.verified.trajectory, rt.scene).failures
+    assert [f.message for f in failures] == ["pour tilt rate beyond the pour skill's bound"]
+    assert failures[0].evidence["rate_deg_s"] > 10
 
 
 # -- 6. stop and odd numbers ---------------------------------------------------------------------------------------
