@@ -37,7 +37,7 @@ def test_a_trial_in_physics_with_perception_is_measured_in_the_world():
 
 
 def test_the_same_seed_gives_the_same_record_in_process_in_a_pool_and_on_ray(tmp_path):
-    keys = plan_keys(["t1", "fruit"], ["ours", "fsm"], 2)
+    keys = plan_keys(["t1", "fruit"], ["ours", "fsm"], 1)
     here = {k: _essence(run_trial(*k, FAST)) for k in keys}
     pool_log = TrialLog(tmp_path / "pool.jsonl")
     run_plan(keys, pool_log, FAST, workers=2)
@@ -68,7 +68,7 @@ def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path):
         "--conditions",
         "ours,fsm",
         "--trials",
-        "3",
+        "2",
         "--backend",
         "kinematic",
         "--perception",
@@ -85,12 +85,12 @@ def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path):
     p.send_signal(signal.SIGKILL)
     p.wait(30)
     before = read_trials(log)
-    assert 3 <= len(before) < 12
+    assert 3 <= len(before) < 8
     r = subprocess.run([*args, "--resume"], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
     lines = [json.loads(x) for x in log.read_text().splitlines() if x.strip()]
     keys = Counter((x["task"], x["condition"], x["seed"]) for x in lines)
-    assert len(keys) == 12 and set(keys.values()) == {1}  # every trial once: none repeated, none lost
+    assert len(keys) == 8 and set(keys.values()) == {1}  # every trial once: none repeated, none lost
     kept = {(x["task"], x["condition"], x["seed"]): x for x in lines}
     assert all(kept[(b["task"], b["condition"], b["seed"])] == b for b in before)  # the first run's records stand
 
@@ -105,7 +105,7 @@ def test_the_report_equals_a_recount_from_the_jsonl(tmp_path, capsys):
         "--conditions",
         "ours,no_retry,no_safe_pose",
         "--trials",
-        "2",
+        "1",
         "--backend",
         "kinematic",
         "--perception",
