@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from bt_pour.eval.stats import Rate, wilson
+from bt_pour.eval.stats import Rate, difference, wilson
 from bt_pour.eval.store import TrialLog, read_trials
 from bt_pour.eval.worlds import FAMILIES, generate
 from bt_pour.scene.description import parse_scene
@@ -38,6 +38,12 @@ def test_wilson_intervals():
     lo, hi = wilson(8, 10)
     assert 0.49 < lo < 0.5 and 0.94 < hi < 0.95  # the textbook 80 % of 10
     assert Rate(29, 40).text().startswith("72.5 %")
+
+
+def test_difference_interval_is_newcombes():
+    d, lo, hi = difference(Rate(56, 70), Rate(48, 80))  # Newcombe (1998), method 10: 0.0524 to 0.3339
+    assert abs(d - 0.2) < 1e-9 and abs(lo - 0.0524) < 5e-4 and abs(hi - 0.3339) < 5e-4
+    assert difference(Rate(0, 0), Rate(3, 10)) == (0.0, -1.0, 1.0)
 
 
 def test_the_trial_log_survives_a_torn_line_and_counts_each_trial_once(tmp_path):

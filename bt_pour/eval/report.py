@@ -15,13 +15,14 @@ from typing import Any
 import yaml
 
 from bt_pour.eval.conditions import SEED_NAMES
-from bt_pour.eval.stats import Rate
+from bt_pour.eval.stats import Rate, difference
 from bt_pour.eval.worlds import generate
 from bt_pour.outputs import write_text_atomic
 
 MAIN = ("ours", "fsm", "no_task_graph")
 ABLATIONS = ("ours", "no_safe_pose", "no_retry")
 TASKS = ("t1", "t2", "t3", "t4")
+SEED_TRIALS = 10  # physical trials per cell in the seed's tables
 
 
 def seed_reference() -> dict[str, Any]:
@@ -73,14 +74,20 @@ def _mean(summary: dict[str, Any], cond: str, tasks: tuple[str, ...]) -> str:
     return Rate(k, n).text() if n else "—"
 
 
+def _seed_cell(p: float, n: int = SEED_TRIALS) -> str:
+    """A seed cell (a fraction of its 10 real trials) with the Wilson interval those trials allow."""
+    return Rate(round(p * n), n).text()
+
+
 def tables(summary: dict[str, Any], ref: dict[str, Any]) -> list[tuple[str, list[str], list[list[str]]]]:
     """(title, header, rows) of the main table, the ablation table and the fruit task."""
     out = []
     for title, conds, key in (("Main comparison", MAIN, "main"), ("Ablations", ABLATIONS, "ablations")):
-        header = ["task"] + [f"{c} (ours: rate [95 % CI] (k/n))" for c in conds] + [f"seed {c}" for c in conds]
+        header = ["task"] + [f"{c}, simulated: rate [95 % CI] (k/n)" for c in conds]
+        header += [f"seed {c} (10 real trials)" for c in conds]
         rows = []
         for t in TASKS:
-            seed = [f"{100 * ref[key][SEED_NAMES.get(c, c)][t]:.0f} %" for c in conds]
+            seed = [_seed_cell(ref[key][SEED_NAMES.get(c, c)][t]) for c in conds]
             rows.append([t] + [_cell(summary, t, c) for c in conds] + seed)
         means = [f"{100 * ref['means'][SEED_NAMES.get(c, c)]:.1f} %" for c in conds]
         rows.append(["mean"] + [_mean(summary, c, TASKS) for c in conds] + means)
@@ -88,9 +95,38 @@ def tables(summary: dict[str, Any], ref: dict[str, Any]) -> list[tuple[str, list
     conds = [c for c in ("ours", "fsm", "no_task_graph", "no_retry", "no_safe_pose") if f"fruit/{c}" in summary]
     if conds:
         header = ["task", *conds, "seed (ours)"]
-        row = ["fruit", *[_cell(summary, "fruit", c) for c in conds], f"{100 * ref['fruit_grasp_and_place']:.0f} %"]
+        row = ["fruit", *[_cell(summary, "fruit", c) for c in conds], _seed_cell(ref["fruit_grasp_and_place"])]
         out.append(("Fruit grasp-and-place", header, [row]))
     return out
+
+
+def difference_rows(summary: dict[str, Any], ref: dict[str, Any]) -> list[list[str]]:
+    """Ours minus each other condition over T1-T4 pooled, with Newcombe's interval, beside the seed's."""
+
+    def pooled(cond: str) -> Rate:
+        cells = [summary[f"{t}/{cond}"] for t in TASKS if f"{t}/{cond}" in summary]
+        return Rate(sum(c["k"] for c in cells), sum(c["n"] for c in cells))
+
+    ours = pooled("ours")
+    seed_ours = Rate(round(ref["means"]["ours"] * 4 * SEED_TRIALS), 4 * SEED_TRIALS)
+    rows = []
+    for cond in ("fsm", "no_task_graph", "no_safe_pose", "no_retry"):
+        other = pooled(cond)
+        if not ours.n or not other.n:
+            continue
+        d, lo, hi = difference(ours, other)
+        seed_other = Rate(round(ref["means"][SEED_NAMES.get(cond, cond)] * 4 * SEED_TRIALS), 4 * SEED_TRIALS)
+        sd, slo, shi = difference(seed_ours, seed_other)
+        verdict = "ours better" if lo > 0 else "ours worse" if hi < 0 else "not separated"
+        rows.append(
+            [
+                f"ours - {cond}",
+                f"{100 * d:+.1f} pts [{100 * lo:+.1f}, {100 * hi:+.1f}] ({ours.k}/{ours.n} vs {other.k}/{other.n})",
+                verdict,
+                f"{100 * sd:+.1f} pts [{100 * slo:+.1f}, {100 * shi:+.1f}]",
+            ]
+        )
+    return rows
 
 
 def failure_rows(summary: dict[str, Any]) -> list[list[str]]:
@@ -152,6 +188,14 @@ def write(out_dir: Path, records: list[dict[str, Any]], safety: dict[str, Any] |
     out_dir.mkdir(parents=True, exist_ok=True)
     png = plot(summary, out_dir / "success.png") if summary else None
     sections = tables(summary, ref)
+    if diffs := difference_rows(summary, ref):
+        sections.append(
+            (
+                "Differences from ours (T1-T4 pooled, Newcombe 95 %)",
+                ["comparison", "simulated", "verdict", "seed (40 real trials each)"],
+                diffs,
+            )
+        )
     sections.append(
         ("Failures by stage and code", ["cell", "success", "retries per success", "failures"], failure_rows(summary))
     )

@@ -40,3 +40,14 @@ def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     centre = (p + z * z / (2 * n)) / d
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
     return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def difference(a: Rate, b: Rate) -> tuple[float, float, float]:
+    """a's rate minus b's, with Newcombe's 95 % interval (hybrid score, from the two Wilson intervals)."""
+    if not a.n or not b.n:
+        return 0.0, -1.0, 1.0
+    (l1, u1), (l2, u2) = a.interval, b.interval
+    d = a.p - b.p
+    lo = d - math.sqrt((a.p - l1) ** 2 + (u2 - b.p) ** 2)
+    hi = d + math.sqrt((u1 - a.p) ** 2 + (b.p - l2) ** 2)
+    return d, max(-1.0, lo), min(1.0, hi)
