@@ -93,8 +93,10 @@ class TrialOutcome:
                     f"{round(p.left_in_source * p.pieces)} left in source, {p.broken} broken [{p.model}]"
                 )
             else:
+                # The kinematic backend books fill fractions only: it has no material mass to state.
+                mass = f", {p.mass_kg * 1000:.0f} g" if p.mass_kg > 0 else ""
                 out.append(
-                    f"  {p.source} -> {p.target} ({p.material}, {p.mass_kg * 1000:.0f} g): "
+                    f"  {p.source} -> {p.target} ({p.material}{mass}): "
                     f"{100 * p.in_target:.1f} % in target (>= {100 * th.min_fraction:.0f} %), "
                     f"{100 * p.spilled:.1f} % spilled, {100 * p.left_in_source:.1f} % left in source [{p.model}]"
                 )
