@@ -38,6 +38,10 @@ def test_wilson_intervals():
     lo, hi = wilson(8, 10)
     assert 0.49 < lo < 0.5 and 0.94 < hi < 0.95  # the textbook 80 % of 10
     assert Rate(29, 40).text().startswith("72.5 %")
+    for n in range(1, 61):  # the interval always holds the observed rate (a 0 % or 100 % cell's error bar)
+        for k in range(n + 1):
+            lo, hi = wilson(k, n)
+            assert lo <= k / n <= hi
 
 
 def test_difference_interval_is_newcombes():
