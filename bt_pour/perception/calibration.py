@@ -172,7 +172,7 @@ def calibrate_extrinsic(views: list[BoardView], spec: BoardSpec, intr: Intrinsic
 
 
 def fixture_placements(table: Table, spec: BoardSpec) -> list[tuple[str, pin.SE3]]:
-    """Board poses for a calibration in simulation: flat at four spots of the workspace and two leaning on a 35° wedge.
+    """Board poses for a calibration in simulation: flat at four spots of the workspace and two leaning sideways on a 35° wedge.
 
     Spread over the area the objects stand in, so the estimate is good where it is used.
     """
@@ -180,9 +180,11 @@ def fixture_placements(table: Table, spec: BoardSpec) -> list[tuple[str, pin.SE3
     out = []
     for k, (x, y, yaw) in enumerate([(0.42, 0.18, 10), (0.42, -0.18, -10), (0.62, 0.12, 80), (0.60, -0.14, 95)]):
         out.append((f"flat_{k + 1}", pin.SE3(pin.rpy.rpyToMatrix(0, 0, math.radians(yaw)), np.array([x, y, z]))))
-    # leaning toward the camera (+x): the plate's top edge rests higher, tilted about base y by 35 degrees
-    for k, (x, y) in enumerate([(0.50, 0.05), (0.50, -0.25)]):
-        R = pin.rpy.rpyToMatrix(0, 0, math.radians(90)) @ pin.rpy.rpyToMatrix(math.radians(35), 0, 0)
+    # leaning sideways (tilted 35 degrees about base x, one toward +y and one toward -y): a board leaning
+    # toward a camera that looks down ~55 degrees would face it squarely, and a fronto-parallel view
+    # constrains the board's rotation poorly (single-view PnP off by ~1 deg there)
+    for k, (x, y, yaw) in enumerate([(0.50, 0.05, 0), (0.50, -0.25, 180)]):
+        R = pin.rpy.rpyToMatrix(0, 0, math.radians(yaw)) @ pin.rpy.rpyToMatrix(math.radians(35), 0, 0)
         h = spec.plate_size[1] / 2 * math.sin(math.radians(35))
         out.append((f"wedge_{k + 1}", pin.SE3(R, np.array([x, y, table.height + h + 0.001]))))
     return out
