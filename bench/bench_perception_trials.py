@@ -189,7 +189,7 @@ def table(results: list[dict[str, Any]], key: str) -> list[str]:
     head = "family" if key == "family" else "true class (spurious: perceived class)"
     lines = [
         f"| {head} | detector | found / total | missed | spurious | class wrong | position median / p95 (mm) "
-        "| box yaw median / p95 (deg) | size error median / p95 (mm) | height error median / p95 (mm) "
+        "| box yaw median / p95 (deg) | size error p5 / median / p95 (mm) | height error p5 / median / p95 (mm) "
         "| enclosing margin p95 (mm) |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
@@ -202,15 +202,15 @@ def table(results: list[dict[str, Any]], key: str) -> list[str]:
             rows = a["rows"]
             pos = [r["position_mm"] for r in rows]
             yaw = [r["yaw_deg"] for r in rows if r["yaw_deg"] is not None]
-            size = [abs(r["size_mm"]) for r in rows if r["size_mm"] is not None]
-            hgt = [abs(r["height_mm"]) for r in rows]
+            size = [r["size_mm"] for r in rows if r["size_mm"] is not None]
+            hgt = [r["height_mm"] for r in rows]
             marg = [r["margin_mm"] for r in rows]
             label = det + (" (oracle: ground-truth segmentation)" if det == "oracle" else "")
             failed = f" ({a['failed']} frames failed)" if a["failed"] else ""
             lines.append(
                 f"| {n} | {label} | {a['found']}/{a['total']}{failed} | {a['missed']} | {a['spurious']} | "
                 f"{a['confused']} | {_pct(pos, 50)} / {_pct(pos, 95)} | {_pct(yaw, 50)} / {_pct(yaw, 95)} | "
-                f"{_pct(size, 50)} / {_pct(size, 95)} | {_pct(hgt, 50)} / {_pct(hgt, 95)} | {_pct(marg, 95)} |"
+                f"{_pct(size, 5)} / {_pct(size, 50)} / {_pct(size, 95)} | {_pct(hgt, 5)} / {_pct(hgt, 50)} / {_pct(hgt, 95)} | {_pct(marg, 95)} |"
             )
     return lines
 
@@ -319,6 +319,16 @@ def write(args: argparse.Namespace, results: list[dict[str, Any]], mount: Camera
             lines.append(f"- {r['family']} seed {r['seed']}: frame failed: {c['failure']}")
         elif c["missed"] or c["spurious"]:
             lines.append(f"- {r['family']} seed {r['seed']}: missed {c['missed'] or '-'}; spurious {c['spurious'] or '-'}")
+    lines += ["", "## Largest position errors (colour detector)", ""]
+    worst = sorted(
+        ((row["position_mm"], r["family"], r["seed"], row) for r in results if "rows" in r["color"] for row in r["color"]["rows"]),
+        key=lambda t: -t[0],
+    )[:8]
+    for err, fam, seed, row in worst:
+        lines.append(
+            f"- {fam} seed {seed}: {row['truth']} ({row['class']}, seen as {row['perceived_class']}): "
+            f"{err:.1f} mm, height {row['height_mm']:+.1f} mm, size {row['size_mm'] if row['size_mm'] is None else round(row['size_mm'], 1)} mm"
+        )
     summary = {det: overall(results, det) for det in DETECTORS}
     lines += ["", "## Totals", "", "```", json.dumps(summary, indent=1), "```"]
     text = "\n".join(lines) + "\n"

@@ -10,6 +10,7 @@ priors (`data/classes.yaml`); keep those above their class's confidence threshol
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -21,6 +22,9 @@ import yaml
 
 from bt_pour.perception.camera import Intrinsics
 from bt_pour.perception.detection import Detection, Thresholds, check_image
+
+
+ARC_GAP_PX = 14  # image gap (px) across which two arcs of one rim may still be joined (a bowl's floor between)
 
 
 @lru_cache(maxsize=1)
@@ -45,6 +49,11 @@ def _hue_lut() -> tuple[np.ndarray, list[str]]:
             names.append(name)
         lut[int(lo) : int(hi)] = names.index(name) + 1
     return lut, names
+
+
+def _lab(rgb_pixels: np.ndarray) -> np.ndarray:
+    """CIELAB (OpenCV's 8-bit scaling) of N x 3 RGB pixels, as int16."""
+    return cv2.cvtColor(rgb_pixels.reshape(-1, 1, 3), cv2.COLOR_RGB2LAB).reshape(-1, 3).astype(np.int16)
 
 
 def name_color(hsv_pixels: np.ndarray) -> str:
@@ -160,8 +169,8 @@ class ColorDetector:
         rng = np.random.default_rng(self.seed)
         valid = z > 0
         X, Y = self._rx * z, self._ry * z
-        sub = valid[::6, ::6]
-        pts = np.stack([X[::6, ::6][sub], Y[::6, ::6][sub], z[::6, ::6][sub]], axis=1).astype(np.float64)
+        sub = valid[::8, ::8]
+        pts = np.stack([X[::8, ::8][sub], Y[::8, ::8][sub], z[::8, ::8][sub]], axis=1).astype(np.float64)
         plane = fit_plane(pts, rng)
         self.last_plane = plane
         if plane is None or plane.inlier_fraction < 0.2:
@@ -169,15 +178,17 @@ class ColorDetector:
         n = plane.normal.astype(np.float32)
         h = X * n[0] + Y * n[1] + z * n[2] + np.float32(plane.offset)
         hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV)
-        lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.int16)
-        table_px = valid & (np.abs(h) < 0.006)
-        table_lab = np.median(lab[table_px][::17], axis=0) if table_px.any() else np.median(lab.reshape(-1, 3), axis=0)
-        differs = np.abs(lab - table_lab.astype(np.int16)).sum(axis=2) > 45
+        table_px = valid[::4, ::4] & (np.abs(h[::4, ::4]) < 0.006)
+        sample = rgb[::4, ::4][table_px] if table_px.any() else rgb[::4, ::4].reshape(-1, 3)
+        table_lab = np.median(_lab(sample), axis=0)
         raised = valid & (h > self.min_height_m)
         # a hole is foreground only beside something raised and if it is not table-coloured (glass, dropouts
         # on an object); the empty background beyond the sensor's range is neither
         near_raised = cv2.dilate(raised.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
-        fg = raised | (~valid & differs & near_raised)
+        fg = raised.copy()
+        hole = ~valid & near_raised
+        if hole.any():
+            fg[hole] = np.abs(_lab(rgb[hole]) - table_lab).sum(axis=1) > 45
         fg = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
         # cuts: depth steps (relative to depth, above the noise) and boundaries between colour groups
         zz = np.where(valid, z, 0.0)
@@ -227,12 +238,15 @@ class ColorDetector:
             mask[y0:y1, x0:x1] = np.isin(labels[y0:y1, x0:x1], part["ids"])
             sub_mask = cv2.morphologyEx(mask[y0:y1, x0:x1].astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8))
             mask[y0:y1, x0:x1] = sub_mask.astype(bool) & fg[y0:y1, x0:x1] | mask[y0:y1, x0:x1]
-            feats = _features(part["h"], part["xy"])
-            feats["invalid_fraction"] = float(1.0 - valid[mask].mean())
+            step = max(1, len(part["h"]) // 3000)  # the shape statistics need a few thousand points, not all
+            feats = _features(part["h"][::step], part["xy"][::step])
+            box_mask = mask[y0:y1, x0:x1]
+            feats["invalid_fraction"] = float(1.0 - valid[y0:y1, x0:x1][box_mask].mean())
             if feats["top"] < self.min_height_m:
                 continue
             label, score = _classify(feats)
-            color = name_color(hsv[mask])
+            px = hsv[y0:y1, x0:x1][box_mask]
+            color = name_color(px[:: max(1, len(px) // 2000)])
             out.append(Detection(label, score, (x0, y0, x1, y1), mask, color, self.name, {"features": feats}))
         return out
 
@@ -261,14 +275,41 @@ class ColorDetector:
 def _footprint(piece: dict[str, Any]) -> tuple[np.ndarray, float]:
     """Robust centre and radius of a piece's footprint on the plane (flying pixels do not widen it)."""
     if "footprint" not in piece:
-        xy = piece["xy"]
+        xy = piece["xy"][:: max(1, len(piece["xy"]) // 1000)]
         lo, hi = np.percentile(xy, 5, axis=0), np.percentile(xy, 95, axis=0)
         piece["footprint"] = ((lo + hi) / 2, 0.5 * float(np.max(hi - lo)))
     return piece["footprint"]
 
 
+def _union_radius(a: dict[str, Any], b: dict[str, Any]) -> float:
+    """Half the widest extent of two pieces' footprints together (1st-99th percentile: a small piece still counts)."""
+    xy = np.concatenate([a["xy"], b["xy"]])
+    lo, hi = np.percentile(xy, 1, axis=0), np.percentile(xy, 99, axis=0)
+    return 0.5 * float(np.max(hi - lo))
+
+
+def _one_circle(a: dict[str, Any], b: dict[str, Any], max_radius: float = 0.13, tol: float = 0.004) -> bool:
+    """Whether two pieces' footprints lie on one circle (algebraic fit; median residual under `tol`, both pieces)."""
+    if len(a["xy"]) < 20 or len(b["xy"]) < 20:
+        return False
+    pa, pb = a["xy"][:: max(1, len(a["xy"]) // 600)], b["xy"][:: max(1, len(b["xy"]) // 600)]
+    xy = np.concatenate([pa, pb])
+    A = np.column_stack([2 * xy, np.ones(len(xy))])
+    sol, *_ = np.linalg.lstsq(A, (xy**2).sum(axis=1), rcond=None)
+    centre, c = sol[:2], sol[2]
+    r2 = c + centre @ centre
+    if r2 <= 0 or r2 > max_radius**2:
+        return False
+    r = math.sqrt(r2)
+    res_a = np.abs(np.linalg.norm(pa - centre, axis=1) - r)
+    res_b = np.abs(np.linalg.norm(pb - centre, axis=1) - r)
+    return float(np.median(res_a)) < tol and float(np.median(res_b)) < tol
+
+
 def _top(piece: dict[str, Any]) -> float:
-    return float(np.percentile(piece["h"], 97))
+    if "top" not in piece:
+        piece["top"] = float(np.percentile(piece["h"], 97))
+    return piece["top"]
 
 
 def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -276,6 +317,7 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
     outer wall, rim, inside and content), whatever their colour."""
     parts = [p for p in pieces if len(p["h"]) >= 5]
     holes = [p for p in pieces if len(p["h"]) < 5]
+    kept: set[tuple[tuple[int, ...], tuple[int, ...]]] = set()  # pairs already judged apart (a join makes new ids)
     changed = True
     while changed:
         changed = False
@@ -283,7 +325,8 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
         for i in range(len(parts)):
             for j in range(i + 1, len(parts)):
                 a, b = parts[i], parts[j]
-                if not _boxes_touch(a["box"], b["box"], 4):
+                pair = (tuple(a["ids"]), tuple(b["ids"]))
+                if pair in kept or not _boxes_touch(a["box"], b["box"], ARC_GAP_PX):
                     continue
                 ca, ra = _footprint(a)
                 cb, rb = _footprint(b)
@@ -292,12 +335,24 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
                 # a piece within another's footprint (a highlight, a label) is part of it, whatever its colour
                 d = float(np.linalg.norm(ca - cb))
                 inside = _top(b) < _top(a) - 0.01 or _top(a) < _top(b) - 0.01
-                arcs = (a["group"] == b["group"] or inside) and d < 1.5 * max(ra, rb, 0.01) + 0.005
-                if arcs or d + min(ra, rb) < max(ra, rb) + 0.005:
+                related = a["group"] == b["group"] or inside
+                touch = _boxes_touch(a["box"], b["box"], 4)
+                arcs = related and touch and d < 1.5 * max(ra, rb, 0.01) + 0.005
+                # seen from above, a rim splits into the near outer wall and the far inner wall (and a bowl's
+                # low floor may lie between them in the image): two arcs whose union is no wider than
+                # either (two objects side by side, or one behind the other, would be about twice as wide)
+                if related and not arcs and d < 2.2 * max(ra, rb, 0.01):
+                    arcs = _union_radius(a, b) < 1.2 * max(ra, rb) + 0.006
+                # an occluder may hide part of the rim, so that neither arc spans the diameter: then the arcs
+                # must share the rim's height and lie on one circle of a container's size
+                if related and not arcs and abs(_top(a) - _top(b)) < 0.015 and d < 0.2:
+                    arcs = _one_circle(a, b)
+                if arcs or (touch and d + min(ra, rb) < max(ra, rb) + 0.005):
                     parts[i] = _join(a, b)
                     del parts[j]
                     changed = True
                     break
+                kept.add(pair)
             if changed:
                 break
     for hole in holes:  # depthless pieces (glass, dropouts) join the part whose box holds them, if any

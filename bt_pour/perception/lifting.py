@@ -46,6 +46,7 @@ LABEL_CLASSES: dict[str, str] = {
 BOX_CLASSES = frozenset({"box", "obstacle"})
 MIN_POINTS = 30  # fewer valid depth pixels than this in a detection: its depth box is empty
 ABOVE_TABLE_M = 0.006  # points closer to the table top than this belong to the table
+GAUSS_TAIL_RATIO = 0.3173  # P(x > mu + sigma) / P(x > mu) for a Gaussian
 
 
 @dataclass
@@ -124,6 +125,10 @@ class RobotSelfFilter:
             (g.geometry, coal.Transform3s(gdata.oMg[k].rotation, gdata.oMg[k].translation))
             for k, g in enumerate(robot.collision_model.geometryObjects)
         ]
+        # world-frame boxes round each proxy (grown by the margin): only points inside one get exact distances
+        self._boxes = [_world_box(shape, pose, margin) for shape, pose in self._geoms]
+        self._lo = np.min([b[0] for b in self._boxes], axis=0)
+        self._hi = np.max([b[1] for b in self._boxes], axis=0)
         self._probe = coal.Sphere(1e-4)
         self._req = coal.DistanceRequest()
 
@@ -131,9 +136,18 @@ class RobotSelfFilter:
         """Per point: whether it lies within the margin of a robot proxy (exact distances to the primitive shapes)."""
         pts = np.asarray(points, float).reshape(-1, 3)
         near = np.zeros(len(pts), dtype=bool)
-        for shape, pose in self._geoms:
-            local = (pts - np.asarray(pose.getTranslation())) @ np.asarray(pose.getRotation())
-            near |= _distance_to_shape(shape, local) < self.margin
+        candidates = np.nonzero(np.all((pts >= self._lo) & (pts <= self._hi), axis=1))[0]
+        if len(candidates) == 0:
+            return near
+        sub = pts[candidates]
+        hit = np.zeros(len(sub), dtype=bool)
+        for (shape, pose), (lo, hi) in zip(self._geoms, self._boxes, strict=True):
+            idx = np.nonzero(~hit & np.all((sub >= lo) & (sub <= hi), axis=1))[0]
+            if len(idx) == 0:
+                continue
+            local = (sub[idx] - np.asarray(pose.getTranslation())) @ np.asarray(pose.getRotation())
+            hit[idx] = _distance_to_shape(shape, local) < self.margin
+        near[candidates] = hit
         return near
 
     def fraction_on_robot(self, points: np.ndarray, samples: int = 40) -> float:
@@ -150,6 +164,15 @@ class RobotSelfFilter:
                     hits += 1
                     break
         return hits / len(idx)
+
+
+def _world_box(shape: Any, pose: Any, margin: float) -> tuple[np.ndarray, np.ndarray]:
+    """The axis-aligned world box round a coal shape at a pose, grown by `margin`."""
+    shape.computeLocalAABB()
+    lo, hi = np.asarray(shape.aabb_local.min_), np.asarray(shape.aabb_local.max_)
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    world = corners @ np.asarray(pose.getRotation()).T + np.asarray(pose.getTranslation())
+    return world.min(axis=0) - margin, world.max(axis=0) + margin
 
 
 def _distance_to_shape(shape: Any, local: np.ndarray) -> np.ndarray:
@@ -274,7 +297,7 @@ class Lifter:
     def _fit(self, det: Detection, pts: np.ndarray, n_valid: int, depth: np.ndarray, k: int) -> PerceivedObject:
         cls = LABEL_CLASSES.get(det.label.lower(), "obstacle")
         table_z = self.table.height
-        height = float(np.percentile(pts[:, 2], 98) - table_z)
+        height, sigma_v = self._top_height(pts)
         common = {
             "id": "",
             "object_class": cls,
@@ -287,7 +310,12 @@ class Lifter:
         }
         if cls in BOX_CLASSES:
             upper = pts[pts[:, 2] > table_z + 0.3 * height, :2]
-            centre, sides, yaw = _oriented_extent(upper if len(upper) >= 10 else pts[:, :2])
+            # the top face shows the whole footprint but holds few of the points (the side faces facing
+            # the camera hold most): its extent is taken on its own, then joined with the sides'
+            top = pts[pts[:, 2] > table_z + height - max(0.01, 2.5 * sigma_v), :2]
+            centre, sides, yaw = _oriented_extent(
+                upper if len(upper) >= 10 else pts[:, :2], top if len(top) >= 30 else None
+            )
             sx, sy = max(sides[0], 0.01), max(sides[1], 0.01)
             if sy > sx:  # the box's x is its long side
                 sx, sy, yaw = sy, sx, (yaw + math.pi) % math.pi - math.pi / 2
@@ -311,6 +339,25 @@ class Lifter:
             evidence={"silhouette_radius": round(float(radius), 4)},
             **common,
         )
+
+    def _top_height(self, pts: np.ndarray) -> tuple[float, float]:
+        """Height of the top surface above the table, and the depth noise's vertical part there (m).
+
+        With a camera looking down, depth noise has a vertical part sigma_v = sigma_z(z) |ray_z| / z
+        (the camera file's depth-noise model: the sensor's datasheet numbers, not the simulator's
+        truth), so the highest points lie above the top by up to ~2 sigma_v — how far depends on how
+        many points the top holds (a box's face: many; a cup's rim: few). The top is instead the highest
+        height t at which the points above t + sigma_v are as many, relative to those above t, as for
+        a Gaussian about t (31.7 %): exact for a flat top, up to 0.7 sigma_v low for a rim over walls.
+        """
+        z98 = float(np.percentile(pts[:, 2], 98))
+        T = self.camera.T_base_camera
+        near_top = pts[pts[:, 2] > z98 - 0.02]
+        rel = near_top - T.translation
+        z_cam = np.maximum(rel @ T.rotation[:, 2], 1e-3)
+        sigma_v = float(np.median(self.camera.depth.sigma(z_cam) * np.abs(rel[:, 2]) / z_cam))
+        top = _tail_top(pts[:, 2], sigma_v)
+        return top - self.table.height, sigma_v
 
     def _lateral_radius(self, xy: np.ndarray) -> float:
         """Half the visible surface's extent across the line of sight: the silhouette's width at the object's own
@@ -338,25 +385,24 @@ class Lifter:
         return w_px * z_front / max(2 * f - w_px, 1.0)
 
     def _circle_centre(self, xy: np.ndarray, radius: float) -> np.ndarray:
-        """Centre of a circle of known radius through the visible surface (Gauss-Newton from behind the surface)."""
+        """Centre of a circle of known radius through the visible surface (robust Gauss-Newton, best of two starts).
+
+        Seen from the side, only the near wall shows and the median visible point sits about 0.87 r in
+        front of the axis; seen from above, the rim and the far inner wall show too and the median is
+        near the axis. Both starts are refined and the one that fits the points better wins.
+        """
         cam = self.camera.T_base_camera.translation[:2]
+        if len(xy) > 800:  # the fit needs the shape, not every pixel
+            xy = xy[:: len(xy) // 500]
         med = np.median(xy, axis=0)
         away = med - cam
         away /= max(np.linalg.norm(away), 1e-9)
-        # the median visible point of a cylinder sits about 0.87 r in front of its axis
-        c = med + 0.87 * radius * away
-        for _ in range(10):
-            d = xy - c
-            dist = np.maximum(np.linalg.norm(d, axis=1), 1e-9)
-            r = dist - radius
-            J = -d / dist[:, None]
-            w = 1.0 / (1.0 + (r / 0.005) ** 2)  # Cauchy weights: flying pixels do not pull the axis
-            A = J.T @ (J * w[:, None])
-            step = np.linalg.solve(A + 1e-9 * np.eye(2), -(J.T @ (w * r)))
-            c = c + step
-            if np.linalg.norm(step) < 1e-5:
-                break
-        return c
+        best, best_cost = med, math.inf
+        for start in (med + 0.87 * radius * away, med):
+            c, cost = _fit_circle(xy, start, radius)
+            if cost < best_cost:
+                best, best_cost = c, cost
+        return best
 
     def _check_on_table(self, obj: PerceivedObject) -> None:
         t = self.table
@@ -375,14 +421,50 @@ class Lifter:
             )
 
 
-def _oriented_extent(xy: np.ndarray) -> tuple[np.ndarray, tuple[float, float], float]:
-    """Centre, sides and yaw (rad, in [-pi/2, pi/2)) of the oriented rectangle holding 96 % of the points."""
-    hull = cv2.convexHull(xy.astype(np.float32).reshape(-1, 1, 2))
+def _tail_top(z: np.ndarray, sigma: float, min_tail: int = 20) -> float:
+    """The highest t with #(z > t + sigma) / #(z > t) >= 1 - Phi(1) / 0.5 (a Gaussian about t), or the 98th percentile."""
+    if sigma <= 1e-6 or len(z) < 2 * min_tail:
+        return float(np.percentile(z, 98))
+    hs = np.sort(z)[::-1]  # descending
+    k = np.arange(min_tail, len(hs))
+    t = hs[k]
+    above = len(hs) - np.searchsorted(hs[::-1], t + sigma, side="right")  # count of z > t + sigma
+    ok = np.nonzero(above / k >= GAUSS_TAIL_RATIO)[0]
+    return float(t[ok[0]]) if len(ok) else float(np.percentile(z, 98))
+
+
+def _fit_circle(xy: np.ndarray, start: np.ndarray, radius: float, scale: float = 0.005) -> tuple[np.ndarray, float]:
+    """Gauss-Newton fit of a circle's centre (radius fixed) with Cauchy weights; the centre and its robust cost."""
+    c = np.asarray(start, float).copy()
+    for _ in range(12):
+        d = xy - c
+        dist = np.maximum(np.linalg.norm(d, axis=1), 1e-9)
+        r = dist - radius
+        J = -d / dist[:, None]
+        w = 1.0 / (1.0 + (r / scale) ** 2)  # Cauchy weights: flying pixels and inner walls do not pull the axis
+        A = J.T @ (J * w[:, None])
+        step = np.linalg.solve(A + 1e-9 * np.eye(2), -(J.T @ (w * r)))
+        c = c + step
+        if step @ step < 1e-10:  # 0.01 mm
+            break
+    r = np.linalg.norm(xy - c, axis=1) - radius
+    return c, float(np.log1p((r / scale) ** 2).mean())
+
+
+def _oriented_extent(
+    xy: np.ndarray, top: np.ndarray | None = None
+) -> tuple[np.ndarray, tuple[float, float], float]:
+    """Centre, sides and yaw (rad, in [-pi/2, pi/2)) of the oriented rectangle holding 96 % of the points
+    (and 98 % of the top face's, if given: the union of both extents)."""
+    hull = cv2.convexHull((top if top is not None else xy).astype(np.float32).reshape(-1, 1, 2))
     _, _, angle = cv2.minAreaRect(hull)
     a = math.radians(angle)
     axes = np.array([[math.cos(a), math.sin(a)], [-math.sin(a), math.cos(a)]])
     proj = xy @ axes.T
     lo, hi = np.percentile(proj, 2, axis=0), np.percentile(proj, 98, axis=0)
+    if top is not None:
+        tp = top @ axes.T
+        lo, hi = np.minimum(lo, np.percentile(tp, 1, axis=0)), np.maximum(hi, np.percentile(tp, 99, axis=0))
     centre = ((lo + hi) / 2) @ axes
     yaw = (a + math.pi / 2) % math.pi - math.pi / 2
     return centre, (float(hi[0] - lo[0]), float(hi[1] - lo[1])), yaw
