@@ -1,4 +1,4 @@
-"""Perception on the evaluation harness's trial worlds: what the camera finds, misses and invents, and how far off it is.
+"""Perception on the harness's trial worlds: what the camera finds, misses and invents, and how far off it is.
 
     nice -n 10 .venv/bin/python bench/bench_perception_trials.py [--seeds 10] [--families t1,t2,t3,t4,fruit]
         [--mount X,Y,Z:LX,LY,LZ] [--tag NAME] [--no-write] [--write-margins]
@@ -40,43 +40,19 @@ from bt_pour.failures import FailureError  # noqa: E402
 from bt_pour.motion.safe_pose import SAFE_Q  # noqa: E402
 from bt_pour.perception.camera import mount_pose  # noqa: E402
 from bt_pour.perception.color_detector import ColorDetector  # noqa: E402
-from bt_pour.perception.lifting import PerceivedObject, RobotSelfFilter  # noqa: E402
+from bt_pour.perception.lifting import RobotSelfFilter  # noqa: E402
+from bt_pour.perception.margins import enclosing_inflation  # noqa: E402
 from bt_pour.perception.oracle_detector import OracleDetector  # noqa: E402
 from bt_pour.perception.pipeline import calibrated_camera_for, evaluate, perceive_frame  # noqa: E402
 from bt_pour.perception.sensor import SimulatedRGBD  # noqa: E402
 from bt_pour.protocol.runtime import ToolRuntime  # noqa: E402
 from bt_pour.robot.model import default_robot  # noqa: E402
-from bt_pour.scene.description import CameraMount, SceneObject, parse_scene  # noqa: E402
+from bt_pour.scene.description import CameraMount, parse_scene  # noqa: E402
 from bt_pour.scene.planning_scene import PlanningScene  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 MARGINS_FILE = HERE.parent / "bt_pour" / "perception" / "data" / "margins.yaml"
 DETECTORS = ("color", "oracle")
-
-
-# -- geometry of the comparison -------------------------------------------------------------------
-def _footprint_corners(spec: SceneObject, xy: np.ndarray, yaw: float) -> np.ndarray:
-    """Corners of a box footprint, or 32 points round a cylinder's, in the base frame."""
-    if spec.is_cylinder:
-        a = np.linspace(0, 2 * math.pi, 32, endpoint=False)
-        return xy + float(spec.radius) * np.stack([np.cos(a), np.sin(a)], axis=1)
-    hx, hy = spec.size[0] / 2, spec.size[1] / 2
-    c, s = math.cos(yaw), math.sin(yaw)
-    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
-    return xy + local @ np.array([[c, s], [-s, c]])
-
-
-def enclosing_margin(obj: PerceivedObject, spec: SceneObject, true_xy: np.ndarray, true_yaw: float) -> float:
-    """Smallest inflation of the perceived footprint that holds the whole true footprint (m; 0 if it already does)."""
-    pts = _footprint_corners(spec, true_xy, true_yaw)
-    centre = np.asarray(obj.position)
-    if obj.radius is not None:
-        return max(0.0, float(np.max(np.linalg.norm(pts - centre, axis=1))) - float(obj.radius))
-    c, s = math.cos(obj.yaw), math.sin(obj.yaw)
-    local = (pts - centre) @ np.array([[c, -s], [s, c]])
-    out = np.abs(local) - np.array([obj.size[0] / 2, obj.size[1] / 2])
-    # inflating a box by m moves each side out by m: the needed m is the largest excess on either axis
-    return max(0.0, float(np.max(out)))
 
 
 def _true_yaw(st: Any) -> float:
@@ -104,7 +80,10 @@ def perceive_trial(
             try:
                 result = perceive_frame(frame, camera, det, desc.table, desc.name, self_filter)
             except FailureError as exc:
-                out[name] = {"failure": exc.failure.message, "truth": {oid: st.spec.object_class for oid, st in world.objects.items()}}
+                out[name] = {
+                    "failure": exc.failure.message,
+                    "truth": {oid: st.spec.object_class for oid, st in world.objects.items()},
+                }
                 continue
             runtime = ToolRuntime(world.copy())
             c1 = time.process_time()
@@ -116,6 +95,7 @@ def perceive_trial(
             for r in ev["matched"]:
                 st, obj = world.objects[r["truth"]], by_id[r["perceived"]]
                 spec = st.spec
+                need = enclosing_inflation(obj, spec, st.pose.translation[:2], _true_yaw(st))
                 row = {
                     "truth": r["truth"],
                     "class": spec.object_class,
@@ -123,8 +103,8 @@ def perceive_trial(
                     "position_mm": r["position_error_mm"],
                     "height_mm": r["height_error_mm"],
                     "yaw_deg": r["orientation_error_deg"],
-                    "margin_mm": 1000 * enclosing_margin(obj, spec, st.pose.translation[:2], _true_yaw(st)),
-                    "height_short_mm": max(0.0, -r["height_error_mm"]),
+                    "margin_mm": 1000 * need[0],
+                    "height_short_mm": 1000 * need[1],
                 }
                 if spec.is_cylinder and obj.radius is not None:
                     row["size_mm"] = 1000 * (obj.radius - float(spec.radius))
@@ -163,7 +143,7 @@ def aggregate(results: list[dict[str, Any]], det: str, key: str) -> dict[str, di
     for res in results:
         d = res[det]
         if "failure" in d:
-            for oid, cls in d["truth"].items():
+            for cls in d["truth"].values():
                 a = acc[res["family"] if key == "family" else cls]
                 a["total"] += 1
                 a["missed"] += 1
@@ -210,7 +190,8 @@ def table(results: list[dict[str, Any]], key: str) -> list[str]:
             lines.append(
                 f"| {n} | {label} | {a['found']}/{a['total']}{failed} | {a['missed']} | {a['spurious']} | "
                 f"{a['confused']} | {_pct(pos, 50)} / {_pct(pos, 95)} | {_pct(yaw, 50)} / {_pct(yaw, 95)} | "
-                f"{_pct(size, 5)} / {_pct(size, 50)} / {_pct(size, 95)} | {_pct(hgt, 5)} / {_pct(hgt, 50)} / {_pct(hgt, 95)} | {_pct(marg, 95)} |"
+                f"{_pct(size, 5)} / {_pct(size, 50)} / {_pct(size, 95)} | "
+                f"{_pct(hgt, 5)} / {_pct(hgt, 50)} / {_pct(hgt, 95)} | {_pct(marg, 95)} |"
             )
     return lines
 
@@ -233,14 +214,16 @@ def overall(results: list[dict[str, Any]], det: str) -> dict[str, Any]:
 
 
 def margins_doc(results: list[dict[str, Any]], args: argparse.Namespace, mount: CameraMount) -> dict[str, Any]:
-    """Per class p95 of the enclosing footprint margin and of the height shortfall (colour detector), in metres."""
-    agg = aggregate(results, "color", "class")
+    """Per perceived class (what the planner knows at run time) p95 of the enclosing footprint margin and of the
+    height shortfall (colour detector), in metres."""
+    by_class: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for res in results:
+        for r in res["color"].get("rows", []):
+            by_class[r["perceived_class"]].append(r)
     classes = {}
-    for cls, a in sorted(agg.items()):
-        if not a["rows"]:
-            continue
-        m = [r["margin_mm"] for r in a["rows"]]
-        h = [r["height_short_mm"] for r in a["rows"]]
+    for cls, rows in sorted(by_class.items()):
+        m = [r["margin_mm"] for r in rows]
+        h = [r["height_short_mm"] for r in rows]
         classes[cls] = {
             "footprint_m": round(float(np.percentile(m, 95)) / 1000, 4),
             "height_m": round(float(np.percentile(h, 95)) / 1000, 4),
@@ -252,7 +235,7 @@ def margins_doc(results: list[dict[str, Any]], args: argparse.Namespace, mount: 
         "detector": "color",
         "worlds": f"bt_pour.eval.worlds, families {','.join(args.families)}, seeds 0-{args.seeds - 1}",
         "mount": {"position": list(mount.position), "look_at": list(mount.look_at)},
-        "statistic": "p95 over matched objects of the inflation that makes the perceived proxy enclose the true one",
+        "statistic": "per perceived class, p95 over matched objects of the growth making the proxy enclose the truth",
         "classes": classes,
     }
 
@@ -262,7 +245,10 @@ def run(args: argparse.Namespace) -> None:
     if args.mount:
         p, la = (tuple(float(v) for v in part.split(",")) for part in args.mount.split(":"))
         mount = CameraMount(position=p, look_at=la)
-    first = parse_scene({**generate(args.families[0], 0).scene, **({"camera": mount.model_dump(exclude_none=True)} if mount else {})}, "calibration")
+    first = parse_scene(
+        {**generate(args.families[0], 0).scene, **({"camera": mount.model_dump(exclude_none=True)} if mount else {})},
+        "calibration",
+    )
     camera = calibrated_camera_for(first)
     cal = camera.calibration.get("error_vs_truth", {})
     self_filter = RobotSelfFilter(default_robot(), SAFE_Q)
@@ -318,16 +304,24 @@ def write(args: argparse.Namespace, results: list[dict[str, Any]], mount: Camera
         if "failure" in c:
             lines.append(f"- {r['family']} seed {r['seed']}: frame failed: {c['failure']}")
         elif c["missed"] or c["spurious"]:
-            lines.append(f"- {r['family']} seed {r['seed']}: missed {c['missed'] or '-'}; spurious {c['spurious'] or '-'}")
+            lines.append(
+                f"- {r['family']} seed {r['seed']}: missed {c['missed'] or '-'}; spurious {c['spurious'] or '-'}"
+            )
     lines += ["", "## Largest position errors (colour detector)", ""]
     worst = sorted(
-        ((row["position_mm"], r["family"], r["seed"], row) for r in results if "rows" in r["color"] for row in r["color"]["rows"]),
+        (
+            (row["position_mm"], r["family"], r["seed"], row)
+            for r in results
+            if "rows" in r["color"]
+            for row in r["color"]["rows"]
+        ),
         key=lambda t: -t[0],
     )[:8]
     for err, fam, seed, row in worst:
+        size = "not comparable" if row["size_mm"] is None else f"{row['size_mm']:+.1f} mm"
         lines.append(
             f"- {fam} seed {seed}: {row['truth']} ({row['class']}, seen as {row['perceived_class']}): "
-            f"{err:.1f} mm, height {row['height_mm']:+.1f} mm, size {row['size_mm'] if row['size_mm'] is None else round(row['size_mm'], 1)} mm"
+            f"{err:.1f} mm, height {row['height_mm']:+.1f} mm, size {size}"
         )
     summary = {det: overall(results, det) for det in DETECTORS}
     lines += ["", "## Totals", "", "```", json.dumps(summary, indent=1), "```"]
@@ -338,7 +332,7 @@ def write(args: argparse.Namespace, results: list[dict[str, Any]], mount: Camera
         (HERE / f"results_perception_trials{suffix}.md").write_text(text)
     if args.write_margins:
         doc = margins_doc(results, args, mount)
-        header = "# Uncertainty margins of perceived proxies (written by the bench named in `source`; do not hand-edit).\n"
+        header = "# Uncertainty margins of perceived proxies (written by the bench in `source`; do not hand-edit).\n"
         MARGINS_FILE.write_text(header + yaml.safe_dump(doc, sort_keys=False))
         print(f"wrote {MARGINS_FILE}")
 

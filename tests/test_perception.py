@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pinocchio as pin
@@ -59,7 +60,24 @@ def test_look_at_pose_points_the_optical_axis_at_the_target():
     assert np.allclose(z, to_target / np.linalg.norm(to_target))
     assert T.rotation[2, 1] < 0  # image y (down) points down in the world: the image is upright
     assert np.allclose(T.rotation.T @ T.rotation, np.eye(3)) and np.linalg.det(T.rotation) == pytest.approx(1)
-    assert np.allclose(mount_pose(None).translation, (1.20, 0.0, 0.62))
+    assert np.allclose(mount_pose(None).translation, (1.05, 0.0, 1.00))
+
+
+def test_default_mount_sees_every_place_the_trial_worlds_use():
+    # footprint extremes the harness's generator can produce (objects up to 9 cm in radius, the outer band), the
+    # rims of 22 cm bottles anywhere and the top of T4's 40 cm box between source and target: all well inside
+    from bt_pour.eval.worlds import EDGE_BAND, X_RANGE, Y_MAX
+
+    x_lo, x_hi, y_hi = X_RANGE[0] - 0.09, X_RANGE[1] + 0.04 + 0.03, Y_MAX + 0.02 + 0.03
+    ground = [(x, y, 0.0) for x in (x_lo, x_hi) for y in (-y_hi, y_hi)]
+    bottles = [(x, y, 0.22) for x in (X_RANGE[0] - 0.03, x_hi) for y in (-y_hi, y_hi)]
+    box_tops = [(x, y, 0.41) for x in (X_RANGE[0] - 0.06, X_RANGE[1] + 0.06) for y in (-0.1, 0.1)]
+    T = mount_pose(None)
+    i = load_camera_file().intrinsics
+    uv = i.project((np.array(ground + bottles + box_tops) - T.translation) @ T.rotation)
+    assert EDGE_BAND[1] < y_hi
+    assert uv[:, 0].min() > 30 and uv[:, 0].max() < i.width - 30, uv
+    assert uv[:, 1].min() > 30 and uv[:, 1].max() < i.height - 30, uv
 
 
 def test_depth_linearisation_inverts_the_perspective_buffer():
@@ -200,7 +218,9 @@ def calibrated_camera():
 
 
 def test_lifting_recovers_a_cylinder_from_an_exact_depth_image(calibrated_camera):
-    cam = calibrated_camera
+    # an exact depth image comes from a sensor without noise: its camera says so (the top-height estimate
+    # reads the depth-noise model of the camera file)
+    cam = replace(calibrated_camera, depth=replace(calibrated_camera.depth, subpixel=0.0))
     depth, mask = _synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.45, -0.1), 0.035, 0.10)
     ys, xs = np.nonzero(mask)
     det = Detection("cup", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), mask, "red", "test")
@@ -215,6 +235,44 @@ def test_lifting_recovers_a_cylinder_from_an_exact_depth_image(calibrated_camera
     det_box = Detection("cup", 0.9, det.box, None, "red", "test")
     objs2, _ = Lifter(cam, Table()).lift([det_box], depth)
     assert math.dist(objs2[0].position, (0.45, -0.1)) < 0.006
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_lifting_height_and_axis_under_the_sensors_depth_noise(calibrated_camera, seed):
+    # with the D435i noise model (sigma ~5 mm at 1.2 m, about 4 mm of it vertical from this mount) the highest
+    # points lie ~2 sigma above a flat top; the top is read from the noise tail instead, within 2.5 mm
+    cam = calibrated_camera
+    depth, mask = _synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    noisy = apply_sensor_model(depth, cam.depth, np.random.default_rng(seed), cam.intrinsics.fx)
+    ys, xs = np.nonzero(mask)
+    det = Detection("cup", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), mask, "red", "test")
+    (o,), _ = Lifter(cam, Table()).lift([det], noisy)
+    assert o.height == pytest.approx(0.10, abs=0.0025)
+    assert math.dist(o.position, (0.45, -0.1)) < 0.003
+    assert float(np.percentile(noisy[mask & (noisy > 0)], 2)) > 0  # the sensor model did add noise
+    assert np.percentile(np.abs(noisy - depth)[mask & (noisy > 0)], 90) > 0.003
+
+
+def test_an_object_whose_top_is_out_of_view_gets_the_top_edge_rays_height(calibrated_camera):
+    # a 0.9 m column at the far side of the workspace: its top is above the image; the proxy must reach at
+    # least as high as the camera could not rule out (the top edge's ray over its footprint), and say so
+    cam = replace(calibrated_camera, depth=replace(calibrated_camera.depth, subpixel=0.0))
+    depth, mask = _synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.30, 0.0), 0.04, 0.90)
+    assert mask[0].any()  # the image really cuts it
+    ys, xs = np.nonzero(mask)
+    det = Detection("obstacle", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), mask, "gray", "test")
+    (o,), _ = Lifter(cam, Table()).lift([det], depth)
+    assert o.evidence["cut_by_border"] == ["top"] and "top-edge ray" in o.evidence["height_from"]
+    visible = float(o.evidence["visible_height"])
+    assert o.height > visible + 0.01 and o.height < 0.90
+    # the raised top, over the footprint's outline, projects onto the image's top edge or above it
+    T = cam.T_base_camera
+    a = np.linspace(0, 2 * math.pi, 16, endpoint=False)
+    ring = np.column_stack([o.position[0] + o.size[0] / 2 * np.cos(a), o.position[1] + o.size[0] / 2 * np.sin(a)])
+    top = np.column_stack([ring, np.full(len(ring), o.height)])
+    v = cam.intrinsics.project((top - T.translation) @ T.rotation)[:, 1]
+    assert v.min() == pytest.approx(-0.5, abs=0.05)
+    assert o.as_dict()["cut_by_border"] == ["top"]
 
 
 def test_empty_depth_box_fails_naming_the_detection(calibrated_camera):

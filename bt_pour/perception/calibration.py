@@ -172,7 +172,7 @@ def calibrate_extrinsic(views: list[BoardView], spec: BoardSpec, intr: Intrinsic
 
 
 def fixture_placements(table: Table, spec: BoardSpec) -> list[tuple[str, pin.SE3]]:
-    """Board poses for a calibration in simulation: flat at four spots of the workspace and two leaning sideways on a 35° wedge.
+    """Board poses for calibrating in simulation: flat at four spots of the workspace, two leaning sideways (35° wedge).
 
     Spread over the area the objects stand in, so the estimate is good where it is used.
     """

@@ -23,8 +23,8 @@ import yaml
 from bt_pour.perception.camera import Intrinsics
 from bt_pour.perception.detection import Detection, Thresholds, check_image
 
-
 ARC_GAP_PX = 14  # image gap (px) across which two arcs of one rim may still be joined (a bowl's floor between)
+TRANSPARENT_HOLES = 0.35  # a silhouette with more of its pixels depthless than this is a transparent object
 
 
 @lru_cache(maxsize=1)
@@ -200,8 +200,10 @@ class ColorDetector:
         cut[1:, :] |= dy
         lut, _ = _hue_lut()
         group = np.where(hsv[..., 1] >= color_table()["achromatic_s"], lut[hsv[..., 0]], 0).astype(np.uint8)
-        cut[:, 1:] |= group[:, 1:] != group[:, :-1]
-        cut[1:, :] |= group[1:, :] != group[:-1, :]
+        colour_cut = np.zeros_like(fg)
+        colour_cut[:, 1:] = group[:, 1:] != group[:, :-1]
+        colour_cut[1:, :] |= group[1:, :] != group[:-1, :]
+        cut |= colour_cut
         cut &= valid  # holes are not boundaries
         # holes never connect two pieces (a dropout band between two objects would bridge them); they
         # rejoin their object's mask when it is closed below
@@ -229,6 +231,7 @@ class ColorDetector:
                 }
             )
         parts = _merge_by_footprint(pieces)
+        parts = self._join_transparent(parts, labels, stats[:, 4], fg & ~colour_cut, valid)
         out = []
         for part in parts:
             if part["area"] < self.min_area_px or len(part["h"]) < 15:
@@ -238,6 +241,9 @@ class ColorDetector:
             mask[y0:y1, x0:x1] = np.isin(labels[y0:y1, x0:x1], part["ids"])
             sub_mask = cv2.morphologyEx(mask[y0:y1, x0:x1].astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8))
             mask[y0:y1, x0:x1] = sub_mask.astype(bool) & fg[y0:y1, x0:x1] | mask[y0:y1, x0:x1]
+            if "blob" in part:  # a transparent object's mask is its whole silhouette, holes included
+                bx0, by0, bmask = part["blob"]
+                mask[by0 : by0 + bmask.shape[0], bx0 : bx0 + bmask.shape[1]] |= bmask
             step = max(1, len(part["h"]) // 3000)  # the shape statistics need a few thousand points, not all
             feats = _features(part["h"][::step], part["xy"][::step])
             box_mask = mask[y0:y1, x0:x1]
@@ -249,6 +255,55 @@ class ColorDetector:
             color = name_color(px[:: max(1, len(px) // 2000)])
             out.append(Detection(label, score, (x0, y0, x1, y1), mask, color, self.name, {"features": feats}))
         return out
+
+    def _join_transparent(
+        self,
+        parts: list[dict[str, Any]],
+        labels: np.ndarray,
+        label_area: np.ndarray,
+        silhouettes: np.ndarray,
+        valid: np.ndarray,
+    ) -> list[dict[str, Any]]:
+        """Join the depth fragments of a transparent object (glass): a silhouette of one colour whose pixels
+        mostly have no depth holds several parts; those lying mostly inside it become one part.
+
+        The silhouette is the foreground with its depthless, not-table-coloured pixels, cut only at
+        colour-group boundaries; an opaque object beside the glass keeps its own part (its pixels
+        have depth, so it does not lie mostly inside a depthless silhouette).
+        """
+        count, blobs, stats, _ = cv2.connectedComponentsWithStats(silhouettes.astype(np.uint8), connectivity=4)
+        owner = {i: k for k, p in enumerate(parts) for i in p["ids"]}
+        joined: dict[int, list[int]] = {}
+        for b in range(1, count):
+            x0, y0, w, h, area = (int(v) for v in stats[b])
+            if area < self.min_area_px:
+                continue
+            inside = blobs[y0 : y0 + h, x0 : x0 + w] == b
+            if float(valid[y0 : y0 + h, x0 : x0 + w][inside].mean()) > 1.0 - TRANSPARENT_HOLES:
+                continue
+            ids, counts = np.unique(labels[y0 : y0 + h, x0 : x0 + w][inside], return_counts=True)
+            within: dict[int, int] = {}
+            for i, c in zip(ids.tolist(), counts.tolist(), strict=True):
+                if i in owner:
+                    within[owner[i]] = within.get(owner[i], 0) + c
+            members = sorted(
+                k for k, c in within.items() if c >= 0.6 * sum(int(label_area[i]) for i in parts[k]["ids"])
+            )
+            if members:
+                joined[members[0]] = members
+                parts[members[0]]["blob"] = (x0, y0, inside)
+        if not joined:
+            return parts
+        drop = set()
+        for first, members in joined.items():
+            for k in members[1:]:
+                if k in drop or k in joined:
+                    continue
+                blob = parts[first]["blob"]
+                parts[first] = _join(parts[first], parts[k])
+                parts[first]["blob"] = blob
+                drop.add(k)
+        return [p for k, p in enumerate(parts) if k not in drop]
 
     # -- colour only ------------------------------------------------------------------------------
     def _colour_only(self, rgb: np.ndarray) -> list[Detection]:
@@ -282,10 +337,16 @@ def _footprint(piece: dict[str, Any]) -> tuple[np.ndarray, float]:
 
 
 def _union_radius(a: dict[str, Any], b: dict[str, Any]) -> float:
-    """Half the widest extent of two pieces' footprints together (1st-99th percentile: a small piece still counts)."""
-    xy = np.concatenate([a["xy"], b["xy"]])
-    lo, hi = np.percentile(xy, 1, axis=0), np.percentile(xy, 99, axis=0)
-    return 0.5 * float(np.max(hi - lo))
+    """Half the extent of two pieces' footprints together along the line joining their centres (each piece's own
+    1st-99th percentile bounds, so a small piece counts in full)."""
+    ca, cb = _footprint(a)[0], _footprint(b)[0]
+    u = cb - ca
+    u = u / max(float(np.linalg.norm(u)), 1e-9)
+    pa = a["xy"][:: max(1, len(a["xy"]) // 1000)] @ u
+    pb = b["xy"][:: max(1, len(b["xy"]) // 1000)] @ u
+    lo = min(np.percentile(pa, 1), np.percentile(pb, 1))
+    hi = max(np.percentile(pa, 99), np.percentile(pb, 99))
+    return 0.5 * float(hi - lo)
 
 
 def _one_circle(a: dict[str, Any], b: dict[str, Any], max_radius: float = 0.13, tol: float = 0.004) -> bool:
@@ -334,18 +395,20 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
                 # pieces of one object share a colour, or one lies inside and below the other (content, floor)
                 # a piece within another's footprint (a highlight, a label) is part of it, whatever its colour
                 d = float(np.linalg.norm(ca - cb))
-                inside = _top(b) < _top(a) - 0.01 or _top(a) < _top(b) - 0.01
+                # one lies inside the other's footprint and below its top: a cup's content, a bowl's floor
+                inside = (_top(b) < _top(a) - 0.01 and d < ra) or (_top(a) < _top(b) - 0.01 and d < rb)
                 related = a["group"] == b["group"] or inside
                 touch = _boxes_touch(a["box"], b["box"], 4)
                 arcs = related and touch and d < 1.5 * max(ra, rb, 0.01) + 0.005
                 # seen from above, a rim splits into the near outer wall and the far inner wall (and a bowl's
                 # low floor may lie between them in the image): two arcs whose union is no wider than
                 # either (two objects side by side, or one behind the other, would be about twice as wide)
-                if related and not arcs and d < 2.2 * max(ra, rb, 0.01):
+                same_rim = abs(_top(a) - _top(b)) < 0.015
+                if related and same_rim and not arcs and d < 2.2 * max(ra, rb, 0.01):
                     arcs = _union_radius(a, b) < 1.2 * max(ra, rb) + 0.006
                 # an occluder may hide part of the rim, so that neither arc spans the diameter: then the arcs
                 # must share the rim's height and lie on one circle of a container's size
-                if related and not arcs and abs(_top(a) - _top(b)) < 0.015 and d < 0.2:
+                if related and same_rim and not arcs and d < 0.2:
                     arcs = _one_circle(a, b)
                 if arcs or (touch and d + min(ra, rb) < max(ra, rb) + 0.005):
                     parts[i] = _join(a, b)

@@ -46,6 +46,8 @@ LABEL_CLASSES: dict[str, str] = {
 BOX_CLASSES = frozenset({"box", "obstacle"})
 MIN_POINTS = 30  # fewer valid depth pixels than this in a detection: its depth box is empty
 ABOVE_TABLE_M = 0.006  # points closer to the table top than this belong to the table
+MAX_HEIGHT_M = 1.0  # tallest proxy a scene holds
+STANDING_M = 0.05  # an object has points this close to the table (it stands on it)
 GAUSS_TAIL_RATIO = 0.3173  # P(x > mu + sigma) / P(x > mu) for a Gaussian
 
 
@@ -67,9 +69,26 @@ class PerceivedObject:
     points: int = 0
     box: tuple[int, int, int, int] = (0, 0, 0, 0)
     evidence: dict[str, Any] = field(default_factory=dict)
+    # uncertainty margin (footprint, height; m) the proxy grows by in the planning scene, and why
+    margin: tuple[float, float] = (0.0, 0.0)
+    margin_reason: str = ""
+
+    @property
+    def grasp_width(self) -> float:
+        """Width the fingers would close to (measured, without margin)."""
+        return 2 * float(self.radius) if self.size is None else float(min(self.size[:2]))
+
+    def proxy_dims(self) -> tuple[float | None, tuple[float, float, float] | None, float]:
+        """Radius, box size and height of the planning proxy: the measured ones grown by the margin."""
+        fm, hm = self.margin
+        if self.size is not None:
+            size = (self.size[0] + 2 * fm, self.size[1] + 2 * fm, self.size[2] + hm)
+            return None, size, size[2]
+        return float(self.radius) + fm, None, self.height + hm
 
     def scene_object(self) -> SceneObject:
         """The scene-file object this becomes (no material: the camera does not know what is inside)."""
+        radius, size, height = self.proxy_dims()
         data: dict[str, Any] = {
             "id": self.id,
             "class": self.object_class,
@@ -78,11 +97,11 @@ class PerceivedObject:
             "color": self.color if self.color not in (None, "unknown") else None,
             "description": f"perceived by the {self.detector} detector as {self.label!r} (score {self.score:.2f})",
         }
-        if self.size is not None:
-            data["size"] = [round(v, 5) for v in self.size]
+        if size is not None:
+            data["size"] = [round(v, 5) for v in size]
         else:
-            data["radius"] = round(float(self.radius), 5)
-            data["height"] = round(self.height, 5)
+            data["radius"] = round(float(radius), 5)
+            data["height"] = round(height, 5)
         if "label" in SceneObject.model_fields:  # the open-vocabulary name (issue 13's field), when the scene has it
             data["label"] = self.label
         return SceneObject.model_validate(data)
@@ -106,6 +125,11 @@ class PerceivedObject:
             out["size"] = [round(v, 4) for v in self.size]
         else:
             out["radius"] = round(float(self.radius), 4)
+        out["margin_mm"] = [round(1000 * self.margin[0], 1), round(1000 * self.margin[1], 1)]
+        if self.margin_reason:
+            out["margin_reason"] = self.margin_reason
+        if self.evidence.get("cut_by_border"):
+            out["cut_by_border"] = self.evidence["cut_by_border"]
         return out
 
 
@@ -227,18 +251,25 @@ class Lifter:
         objects, skipped = [], []
         for k, det in enumerate(detections):
             pts, n_valid = self._points(det, depth, k)
+            where = {"detection": k, "label": det.label, "box": list(det.box)}
             if self.self_filter is not None:
                 # A segment may join the arm and an object behind or below it (a tall box under the raised
                 # arm): drop the arm's points and keep the object if enough of it stands on the table.
-                off = pts[~self.self_filter.on_robot(pts)]
-                standing = off[:, 2] < self.table.height + 0.05 if len(off) else np.zeros(0, dtype=bool)
-                if len(off) < MIN_POINTS or not standing.any():
+                on = self.self_filter.on_robot(pts)
+                if len(pts) - int(on.sum()) < MIN_POINTS:
                     skipped.append(
-                        {"detection": k, "label": det.label, "box": list(det.box), "reason": "the robot itself"}
+                        {**where, "reason": "the robot itself", "points_on_robot": f"{int(on.sum())}/{len(pts)}"}
                     )
                     continue
-                pts = off
-            objects.append(self._fit(det, pts, n_valid, depth, k))
+                pts = pts[~on]
+            if not (pts[:, 2] < self.table.height + STANDING_M).any():
+                # nothing stands on the table: a surface seen inside or on top of another object (a bottle's
+                # content), or a part of the robot the self filter did not reach
+                skipped.append({**where, "reason": f"floating: no point within {STANDING_M * 100:.0f} cm of the table"})
+                continue
+            obj = self._fit(det, pts, n_valid, depth, k)
+            self._border_cut(obj, det, depth.shape)
+            objects.append(obj)
         assign_ids(objects, previous)
         for obj in objects:
             self._check_on_table(obj)
@@ -340,6 +371,54 @@ class Lifter:
             **common,
         )
 
+    def _border_cut(self, obj: PerceivedObject, det: Detection, shape: tuple[int, int]) -> None:
+        """Mark an object the image border cuts; if its top is cut off, raise it to the top border's ray.
+
+        Above the image's top edge the camera sees nothing, so an object reaching it may be taller than
+        what is visible: its proxy is raised to the height at which the top edge's ray passes over its
+        footprint (the highest such height over the footprint's outline), so the planner keeps the arm
+        out of everything the camera could not rule out. Side and bottom cuts are marked: the footprint
+        is what is visible, grown only by the margin.
+        """
+        h, w = shape
+        x0, y0, x1, y1 = det.box
+        m = det.mask
+        sides = []
+        if y0 <= 0 and (m is None or m[0, max(x0, 0) : x1].any()):
+            sides.append("top")
+        if y1 >= h and (m is None or m[h - 1, max(x0, 0) : x1].any()):
+            sides.append("bottom")
+        if x0 <= 0 and (m is None or m[max(y0, 0) : y1, 0].any()):
+            sides.append("left")
+        if x1 >= w and (m is None or m[max(y0, 0) : y1, w - 1].any()):
+            sides.append("right")
+        if not sides:
+            return
+        obj.evidence["cut_by_border"] = sides
+        if "top" not in sides:
+            return
+        ray = self._top_ray_height(_outline(obj)) - self.table.height
+        if ray > obj.height:
+            obj.evidence["visible_height"] = round(obj.height, 4)
+            obj.evidence["height_from"] = "the image's top-edge ray over its footprint (its top is out of view)"
+            obj.height = float(min(ray, MAX_HEIGHT_M))
+            if obj.size is not None:
+                obj.size = (obj.size[0], obj.size[1], obj.height)
+
+    def _top_ray_height(self, xy: np.ndarray) -> float:
+        """Highest base-frame z, over footprint points, at which the ray of the image's top edge passes."""
+        T, i = self.camera.T_base_camera, self.camera.intrinsics
+        r1, r2 = T.rotation[:, 1], T.rotation[:, 2]
+        d = np.column_stack(
+            [xy[:, 0] - T.translation[0], xy[:, 1] - T.translation[1], -np.full(len(xy), T.translation[2])]
+        )
+        k = -0.5 - i.cy  # the top edge of the first row
+        a1, a2 = d @ r1, d @ r2
+        den = i.fy * r1[2] - k * r2[2]
+        if abs(den) < 1e-9:
+            return math.inf
+        return float(np.max((k * a2 - i.fy * a1) / den))
+
     def _top_height(self, pts: np.ndarray) -> tuple[float, float]:
         """Height of the top surface above the table, and the depth noise's vertical part there (m).
 
@@ -421,8 +500,20 @@ class Lifter:
             )
 
 
+def _outline(obj: PerceivedObject) -> np.ndarray:
+    """Footprint outline of a perceived proxy (16 points round a cylinder, 4 corners of a box), base frame."""
+    c = np.asarray(obj.position, float)
+    if obj.size is None:
+        a = np.linspace(0, 2 * math.pi, 16, endpoint=False)
+        return c + float(obj.radius) * np.column_stack([np.cos(a), np.sin(a)])
+    hx, hy = obj.size[0] / 2, obj.size[1] / 2
+    cy, sy = math.cos(obj.yaw), math.sin(obj.yaw)
+    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
+    return c + local @ np.array([[cy, sy], [-sy, cy]])
+
+
 def _tail_top(z: np.ndarray, sigma: float, min_tail: int = 20) -> float:
-    """The highest t with #(z > t + sigma) / #(z > t) >= 1 - Phi(1) / 0.5 (a Gaussian about t), or the 98th percentile."""
+    """The highest t with #(z > t + sigma) / #(z > t) >= (1 - Phi(1)) / 0.5 (as about a Gaussian's mean), else p98."""
     if sigma <= 1e-6 or len(z) < 2 * min_tail:
         return float(np.percentile(z, 98))
     hs = np.sort(z)[::-1]  # descending
@@ -451,9 +542,7 @@ def _fit_circle(xy: np.ndarray, start: np.ndarray, radius: float, scale: float =
     return c, float(np.log1p((r / scale) ** 2).mean())
 
 
-def _oriented_extent(
-    xy: np.ndarray, top: np.ndarray | None = None
-) -> tuple[np.ndarray, tuple[float, float], float]:
+def _oriented_extent(xy: np.ndarray, top: np.ndarray | None = None) -> tuple[np.ndarray, tuple[float, float], float]:
     """Centre, sides and yaw (rad, in [-pi/2, pi/2)) of the oriented rectangle holding 96 % of the points
     (and 98 % of the top face's, if given: the union of both extents)."""
     hull = cv2.convexHull((top if top is not None else xy).astype(np.float32).reshape(-1, 1, 2))

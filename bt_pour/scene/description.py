@@ -145,9 +145,9 @@ class CameraMount(BaseModel):
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     # Default: a tripod just beyond the table's far end, 1 m above its top, looking down ~56 deg at the
-    # workspace: x 0.25-0.68 m, |y| <= 0.38 m and 0.41 m tall objects all stay >= 38 px inside the image.
+    # workspace: every footprint, bottle rim and tall-box top the trial worlds use stays >= 35 px inside the image.
     position: tuple[float, float, float] = (1.05, 0.0, 1.00)
-    look_at: tuple[float, float, float] = (0.40, 0.0, 0.05)
+    look_at: tuple[float, float, float] = (0.40, 0.0, 0.10)
     roll_deg: Annotated[float, Field(ge=-180, le=180)] = 0.0
     file: str | None = None
 
