@@ -1,7 +1,7 @@
 """Perception on the harness's trial worlds: what the camera finds, misses and invents, and how far off it is.
 
     nice -n 10 .venv/bin/python bench/bench_perception_trials.py [--seeds 10] [--families t1,t2,t3,t4,fruit]
-        [--mount X,Y,Z:LX,LY,LZ] [--tag NAME] [--no-write] [--write-margins]
+        [--mount X,Y,Z:LX,LY,LZ] [--tag NAME] [--no-write]
 
 Every family's worlds (`bt_pour.eval.worlds.generate(family, seed)`, seeds 0..N-1) are rendered by the
 simulated D435i from the camera mount (the default `CameraMount`, or `--mount`), the arm at its safe
@@ -10,9 +10,8 @@ pose as at the start of a trial, and perceived with the `color` detector and wit
 the in-simulation ChArUco calibration, once per mount. Reported per family and per true object class:
 found / missed / spurious, class confusions, position error (median / p95), box yaw error, size error
 (radius or footprint sides, height), and the *enclosing margin*: how much the perceived proxy must be
-inflated to contain the true one (footprint, and height) — its p95 per class is the uncertainty margin
-perception adds to proxies (`--write-margins` writes `bt_pour/perception/data/margins.yaml` from the
-`color` rows). Proxies are compared before any margin is applied. Also the CPU time per frame
+inflated to contain the true one (footprint, and height) — what a planner would have to add to stay
+clear of the true object. Also the CPU time per frame
 (detect + lift + setup_scene) on these worlds. Writes bench/results_perception_trials[_TAG].md.
 """
 
@@ -33,7 +32,6 @@ from typing import Any
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np  # noqa: E402
-import yaml  # noqa: E402
 
 from bt_pour.eval.worlds import FAMILIES, generate  # noqa: E402
 from bt_pour.failures import FailureError  # noqa: E402
@@ -41,9 +39,13 @@ from bt_pour.motion.safe_pose import SAFE_Q  # noqa: E402
 from bt_pour.perception.camera import mount_pose  # noqa: E402
 from bt_pour.perception.color_detector import ColorDetector  # noqa: E402
 from bt_pour.perception.lifting import RobotSelfFilter  # noqa: E402
-from bt_pour.perception.margins import enclosing_inflation  # noqa: E402
 from bt_pour.perception.oracle_detector import OracleDetector  # noqa: E402
-from bt_pour.perception.pipeline import calibrated_camera_for, evaluate, perceive_frame  # noqa: E402
+from bt_pour.perception.pipeline import (  # noqa: E402
+    calibrated_camera_for,
+    enclosing_inflation,
+    evaluate,
+    perceive_frame,
+)
 from bt_pour.perception.sensor import SimulatedRGBD  # noqa: E402
 from bt_pour.protocol.runtime import ToolRuntime  # noqa: E402
 from bt_pour.robot.model import default_robot  # noqa: E402
@@ -51,7 +53,6 @@ from bt_pour.scene.description import CameraMount, parse_scene  # noqa: E402
 from bt_pour.scene.planning_scene import PlanningScene  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
-MARGINS_FILE = HERE.parent / "bt_pour" / "perception" / "data" / "margins.yaml"
 DETECTORS = ("color", "oracle")
 
 
@@ -213,33 +214,6 @@ def overall(results: list[dict[str, Any]], det: str) -> dict[str, Any]:
     }
 
 
-def margins_doc(results: list[dict[str, Any]], args: argparse.Namespace, mount: CameraMount) -> dict[str, Any]:
-    """Per perceived class (what the planner knows at run time) p95 of the enclosing footprint margin and of the
-    height shortfall (colour detector), in metres."""
-    by_class: dict[str, list[dict[str, Any]]] = defaultdict(list)
-    for res in results:
-        for r in res["color"].get("rows", []):
-            by_class[r["perceived_class"]].append(r)
-    classes = {}
-    for cls, rows in sorted(by_class.items()):
-        m = [r["margin_mm"] for r in rows]
-        h = [r["height_short_mm"] for r in rows]
-        classes[cls] = {
-            "footprint_m": round(float(np.percentile(m, 95)) / 1000, 4),
-            "height_m": round(float(np.percentile(h, 95)) / 1000, 4),
-            "samples": len(m),
-        }
-    return {
-        "source": "bench/bench_perception_trials.py --write-margins",
-        "measured": datetime.date.today().isoformat(),
-        "detector": "color",
-        "worlds": f"bt_pour.eval.worlds, families {','.join(args.families)}, seeds 0-{args.seeds - 1}",
-        "mount": {"position": list(mount.position), "look_at": list(mount.look_at)},
-        "statistic": "per perceived class, p95 over matched objects of the growth making the proxy enclose the truth",
-        "classes": classes,
-    }
-
-
 def run(args: argparse.Namespace) -> None:
     mount = None
     if args.mount:
@@ -279,7 +253,7 @@ def write(args: argparse.Namespace, results: list[dict[str, Any]], mount: Camera
         "Found: a perceived object within 10 cm of a true one (one to one, nearest first); spurious: a perceived "
         "object matching none; class wrong: found with another class. Size error: radius (cylinders) or the "
         "larger footprint-side error (boxes). Enclosing margin: inflation of the perceived footprint needed to "
-        "contain the true one. All before any uncertainty margin is applied.",
+        "contain the true one.",
         "",
         "## Per family",
         "",
@@ -330,11 +304,6 @@ def write(args: argparse.Namespace, results: list[dict[str, Any]], mount: Camera
     if args.write:
         suffix = f"_{args.tag}" if args.tag else ""
         (HERE / f"results_perception_trials{suffix}.md").write_text(text)
-    if args.write_margins:
-        doc = margins_doc(results, args, mount)
-        header = "# Uncertainty margins of perceived proxies (written by the bench in `source`; do not hand-edit).\n"
-        MARGINS_FILE.write_text(header + yaml.safe_dump(doc, sort_keys=False))
-        print(f"wrote {MARGINS_FILE}")
 
 
 if __name__ == "__main__":
@@ -344,5 +313,4 @@ if __name__ == "__main__":
     ap.add_argument("--mount", default=None, help="X,Y,Z:LX,LY,LZ (camera position and look-at point)")
     ap.add_argument("--tag", default="", help="suffix of the results file")
     ap.add_argument("--no-write", dest="write", action="store_false")
-    ap.add_argument("--write-margins", action="store_true")
     run(ap.parse_args())

@@ -24,7 +24,7 @@ from bt_pour.perception.camera import (  # noqa: E402
 )
 from bt_pour.perception.depth import apply_sensor_model, linearize_depth, stereo_occlusion  # noqa: E402
 from bt_pour.perception.detection import Detection, Thresholds  # noqa: E402
-from bt_pour.perception.lifting import Lifter, PerceivedObject, assign_ids  # noqa: E402
+from bt_pour.perception.lifting import MAX_HEIGHT_M, Lifter, PerceivedObject, assign_ids  # noqa: E402
 from bt_pour.perception.pipeline import perceived_description  # noqa: E402
 from bt_pour.protocol.runtime import ToolRuntime  # noqa: E402
 from bt_pour.scene.description import Table  # noqa: E402
@@ -253,25 +253,19 @@ def test_lifting_height_and_axis_under_the_sensors_depth_noise(calibrated_camera
     assert np.percentile(np.abs(noisy - depth)[mask & (noisy > 0)], 90) > 0.003
 
 
-def test_an_object_whose_top_is_out_of_view_gets_the_top_edge_rays_height(calibrated_camera):
-    # a 0.9 m column at the far side of the workspace: its top is above the image; the proxy must reach at
-    # least as high as the camera could not rule out (the top edge's ray over its footprint), and say so
+def test_an_object_whose_top_is_out_of_view_reaches_the_tallest_proxy(calibrated_camera):
+    # a 0.9 m column at the far side of the workspace: its top is above the image, so the camera cannot rule
+    # out any height; the proxy takes the tallest a scene holds and says what was visible
     cam = replace(calibrated_camera, depth=replace(calibrated_camera.depth, subpixel=0.0))
     depth, mask = _synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.30, 0.0), 0.04, 0.90)
     assert mask[0].any()  # the image really cuts it
     ys, xs = np.nonzero(mask)
     det = Detection("obstacle", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), mask, "gray", "test")
     (o,), _ = Lifter(cam, Table()).lift([det], depth)
-    assert o.evidence["cut_by_border"] == ["top"] and "top-edge ray" in o.evidence["height_from"]
+    assert o.evidence["cut_by_border"] == ["top"] and "out of view" in o.evidence["height_from"]
     visible = float(o.evidence["visible_height"])
-    assert o.height > visible + 0.01 and o.height < 0.90
-    # the raised top, over the footprint's outline, projects onto the image's top edge or above it
-    T = cam.T_base_camera
-    a = np.linspace(0, 2 * math.pi, 16, endpoint=False)
-    ring = np.column_stack([o.position[0] + o.size[0] / 2 * np.cos(a), o.position[1] + o.size[0] / 2 * np.sin(a)])
-    top = np.column_stack([ring, np.full(len(ring), o.height)])
-    v = cam.intrinsics.project((top - T.translation) @ T.rotation)[:, 1]
-    assert v.min() == pytest.approx(-0.5, abs=0.05)
+    assert 0.2 < visible < 0.9  # what the image shows of it
+    assert o.height == MAX_HEIGHT_M and o.size[2] == MAX_HEIGHT_M
     assert o.as_dict()["cut_by_border"] == ["top"]
 
 

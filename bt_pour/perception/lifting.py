@@ -69,26 +69,9 @@ class PerceivedObject:
     points: int = 0
     box: tuple[int, int, int, int] = (0, 0, 0, 0)
     evidence: dict[str, Any] = field(default_factory=dict)
-    # uncertainty margin (footprint, height; m) the proxy grows by in the planning scene, and why
-    margin: tuple[float, float] = (0.0, 0.0)
-    margin_reason: str = ""
-
-    @property
-    def grasp_width(self) -> float:
-        """Width the fingers would close to (measured, without margin)."""
-        return 2 * float(self.radius) if self.size is None else float(min(self.size[:2]))
-
-    def proxy_dims(self) -> tuple[float | None, tuple[float, float, float] | None, float]:
-        """Radius, box size and height of the planning proxy: the measured ones grown by the margin."""
-        fm, hm = self.margin
-        if self.size is not None:
-            size = (self.size[0] + 2 * fm, self.size[1] + 2 * fm, self.size[2] + hm)
-            return None, size, size[2]
-        return float(self.radius) + fm, None, self.height + hm
 
     def scene_object(self) -> SceneObject:
         """The scene-file object this becomes (no material: the camera does not know what is inside)."""
-        radius, size, height = self.proxy_dims()
         data: dict[str, Any] = {
             "id": self.id,
             "class": self.object_class,
@@ -97,11 +80,11 @@ class PerceivedObject:
             "color": self.color if self.color not in (None, "unknown") else None,
             "description": f"perceived by the {self.detector} detector as {self.label!r} (score {self.score:.2f})",
         }
-        if size is not None:
-            data["size"] = [round(v, 5) for v in size]
+        if self.size is not None:
+            data["size"] = [round(v, 5) for v in self.size]
         else:
-            data["radius"] = round(float(radius), 5)
-            data["height"] = round(height, 5)
+            data["radius"] = round(float(self.radius), 5)
+            data["height"] = round(self.height, 5)
         if "label" in SceneObject.model_fields:  # the open-vocabulary name (issue 13's field), when the scene has it
             data["label"] = self.label
         return SceneObject.model_validate(data)
@@ -125,9 +108,6 @@ class PerceivedObject:
             out["size"] = [round(v, 4) for v in self.size]
         else:
             out["radius"] = round(float(self.radius), 4)
-        out["margin_mm"] = [round(1000 * self.margin[0], 1), round(1000 * self.margin[1], 1)]
-        if self.margin_reason:
-            out["margin_reason"] = self.margin_reason
         if self.evidence.get("cut_by_border"):
             out["cut_by_border"] = self.evidence["cut_by_border"]
         return out
@@ -372,13 +352,12 @@ class Lifter:
         )
 
     def _border_cut(self, obj: PerceivedObject, det: Detection, shape: tuple[int, int]) -> None:
-        """Mark an object the image border cuts; if its top is cut off, raise it to the top border's ray.
+        """Mark an object the image border cuts; if its top is cut off, its proxy reaches MAX_HEIGHT_M.
 
-        Above the image's top edge the camera sees nothing, so an object reaching it may be taller than
-        what is visible: its proxy is raised to the height at which the top edge's ray passes over its
-        footprint (the highest such height over the footprint's outline), so the planner keeps the arm
-        out of everything the camera could not rule out. Side and bottom cuts are marked: the footprint
-        is what is visible, grown only by the margin.
+        Above the image's top edge the camera sees nothing: an object reaching that edge may be any
+        height, so the proxy takes the tallest a scene holds and the planner keeps the arm out of what
+        the camera could not rule out (the visible height stays in the evidence). Side and bottom cuts
+        are only marked: the footprint is what is visible.
         """
         h, w = shape
         x0, y0, x1, y1 = det.box
@@ -395,29 +374,12 @@ class Lifter:
         if not sides:
             return
         obj.evidence["cut_by_border"] = sides
-        if "top" not in sides:
-            return
-        ray = self._top_ray_height(_outline(obj)) - self.table.height
-        if ray > obj.height:
+        if "top" in sides and obj.height < MAX_HEIGHT_M:
             obj.evidence["visible_height"] = round(obj.height, 4)
-            obj.evidence["height_from"] = "the image's top-edge ray over its footprint (its top is out of view)"
-            obj.height = float(min(ray, MAX_HEIGHT_M))
+            obj.evidence["height_from"] = f"its top is out of view: the tallest a scene holds ({MAX_HEIGHT_M} m)"
+            obj.height = MAX_HEIGHT_M
             if obj.size is not None:
                 obj.size = (obj.size[0], obj.size[1], obj.height)
-
-    def _top_ray_height(self, xy: np.ndarray) -> float:
-        """Highest base-frame z, over footprint points, at which the ray of the image's top edge passes."""
-        T, i = self.camera.T_base_camera, self.camera.intrinsics
-        r1, r2 = T.rotation[:, 1], T.rotation[:, 2]
-        d = np.column_stack(
-            [xy[:, 0] - T.translation[0], xy[:, 1] - T.translation[1], -np.full(len(xy), T.translation[2])]
-        )
-        k = -0.5 - i.cy  # the top edge of the first row
-        a1, a2 = d @ r1, d @ r2
-        den = i.fy * r1[2] - k * r2[2]
-        if abs(den) < 1e-9:
-            return math.inf
-        return float(np.max((k * a2 - i.fy * a1) / den))
 
     def _top_height(self, pts: np.ndarray) -> tuple[float, float]:
         """Height of the top surface above the table, and the depth noise's vertical part there (m).
@@ -498,18 +460,6 @@ class Lifter:
                 position=[round(x, 4), round(y, 4)],
                 footprint_radius=round(float(reach), 4),
             )
-
-
-def _outline(obj: PerceivedObject) -> np.ndarray:
-    """Footprint outline of a perceived proxy (16 points round a cylinder, 4 corners of a box), base frame."""
-    c = np.asarray(obj.position, float)
-    if obj.size is None:
-        a = np.linspace(0, 2 * math.pi, 16, endpoint=False)
-        return c + float(obj.radius) * np.column_stack([np.cos(a), np.sin(a)])
-    hx, hy = obj.size[0] / 2, obj.size[1] / 2
-    cy, sy = math.cos(obj.yaw), math.sin(obj.yaw)
-    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
-    return c + local @ np.array([[cy, sy], [-sy, cy]])
 
 
 def _tail_top(z: np.ndarray, sigma: float, min_tail: int = 20) -> float:

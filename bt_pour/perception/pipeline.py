@@ -41,7 +41,6 @@ from bt_pour.perception.color_detector import ColorDetector, name_color
 from bt_pour.perception.detection import DETECTORS, Detection, Detector
 from bt_pour.perception.frames import RGBDFrame
 from bt_pour.perception.lifting import Lifter, PerceivedObject, RobotSelfFilter
-from bt_pour.perception.margins import UncertaintyMargin, apply_margin, enclosing_inflation
 from bt_pour.perception.sensor import Placement, SimulatedRGBD
 from bt_pour.robot.model import RobotModel, default_robot
 from bt_pour.scene.description import SceneDescription, SceneObject
@@ -62,7 +61,6 @@ class PerceptionResult:
     timing: dict[str, float] = field(default_factory=dict)
     calibration: dict[str, Any] | None = None
     extrinsic: pin.SE3 | None = None  # the T_base_camera perception used (estimated, never the true mount)
-    margin: dict[str, Any] | None = None  # the uncertainty margin the proxies grew by (setting and source)
 
     def scene(self, source: str | None = None) -> PlanningScene:
         """A new planning scene (new identity and revision) of what was perceived."""
@@ -84,7 +82,6 @@ class PerceptionResult:
             "skipped": self.skipped,
             "timing_cpu_s": {k: round(v, 4) for k, v in self.timing.items()},
             "calibration": self.calibration,
-            "margin": self.margin,
         }
 
 
@@ -129,12 +126,8 @@ def perceive_frame(
     name: str = "perceived",
     self_filter: RobotSelfFilter | None = None,
     previous: dict[str, tuple[str, tuple[float, float]]] | None = None,
-    margin: UncertaintyMargin | None = None,
 ) -> PerceptionResult:
-    """Detect, lift and build the perceived scene description of one frame (FailureError on bad input).
-
-    With a `margin`, the proxies of the planning scene grow by it (the objects keep their measured sizes).
-    """
+    """Detect, lift and build the perceived scene description of one frame (FailureError on bad input)."""
     t0 = time.process_time()
     detections = detector.detect(frame.rgb, frame.depth)
     t1 = time.process_time()
@@ -143,8 +136,6 @@ def perceive_frame(
             d.color = _box_color(frame.rgb, d)
     lifter = Lifter(camera, world_table, self_filter)
     objects, skipped = lifter.lift(detections, frame.depth, previous)
-    if margin is not None:
-        apply_margin(objects, margin)
     t2 = time.process_time()
     desc = perceived_description(name, world_table, objects, detector)
     t3 = time.process_time()
@@ -157,7 +148,6 @@ def perceive_frame(
         detector.name,
         bool(getattr(detector, "is_oracle", False)),
         {"detect": t1 - t0, "lift": t2 - t1, "scene": t3 - t2},
-        margin=margin.as_dict() if margin is not None else None,
     )
 
 
@@ -243,22 +233,14 @@ def perceive_scene(
     seed: int = 0,
     robot: RobotModel | None = None,
     scene_file: str | Path | None = None,
-    margin: str | float | UncertaintyMargin | None = "measured",
-    margin_scope: str = "avoided",
 ) -> PerceptionResult | Failure:
     """Look at the simulated world with its camera and return what the robot perceives, or a structured Failure.
 
     The world's YAML poses build only the simulated world. The camera's extrinsic comes from its
     camera file; an uncalibrated camera is calibrated first, in simulation, with the ChArUco board
     (the true mount, from the scene's `camera:` section, is used only to render).
-
-    `margin` grows the planning proxies by the perception error (`bt_pour.perception.margins`):
-    "measured" (default: the per-class p95 measured on the trial worlds), a number of metres, or
-    "none"/None; `margin_scope` "avoided" (default: only objects the arm never grasps or pours into)
-    or "all". The result's `margin` (and each object's `margin_mm`) says what was applied.
     """
     try:
-        growth = UncertaintyMargin.resolve(margin, margin_scope)
         live = world if isinstance(world, PlanningScene) else PlanningScene.from_description(world)
         desc = live.description
         mount = mount_pose(desc.camera)
@@ -272,7 +254,7 @@ def perceive_scene(
             frame = sensor.read()
             det = make_detector(detector, cam, weights, sensor)
             self_filter = RobotSelfFilter(robot or default_robot(), q)
-            out = perceive_frame(frame, cam, det, desc.table, f"{desc.name} (perceived)", self_filter, margin=growth)
+            out = perceive_frame(frame, cam, det, desc.table, f"{desc.name} (perceived)", self_filter)
         out.calibration = calibration or (
             {"from_camera_file": cam.source, **cam.calibration} if cam.calibration else None
         )
@@ -307,6 +289,36 @@ def simulated_camera(
 
 
 # -- ground truth comparison ----------------------------------------------------------------------
+def _footprint_outline(spec: SceneObject, xy: np.ndarray, yaw: float) -> np.ndarray:
+    """Corners of a box footprint, or 32 points round a cylinder's, in the base frame."""
+    if spec.is_cylinder:
+        a = np.linspace(0, 2 * math.pi, 32, endpoint=False)
+        return xy + float(spec.radius) * np.stack([np.cos(a), np.sin(a)], axis=1)
+    hx, hy = spec.size[0] / 2, spec.size[1] / 2  # type: ignore[index]
+    c, s = math.cos(yaw), math.sin(yaw)
+    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
+    return xy + local @ np.array([[c, s], [-s, c]])
+
+
+def enclosing_inflation(
+    obj: PerceivedObject, spec: SceneObject, true_xy: np.ndarray, true_yaw: float
+) -> tuple[float, float]:
+    """Smallest growth of the perceived proxy (footprint, height; m, >= 0) that makes it hold the true object.
+
+    A measure of perception error in the planner's terms: how far the true object reaches outside what
+    the robot believes.
+    """
+    pts = _footprint_outline(spec, np.asarray(true_xy, float), true_yaw)
+    centre = np.asarray(obj.position)
+    height_short = max(0.0, spec.proxy_height - obj.height)
+    if obj.radius is not None:
+        return max(0.0, float(np.max(np.linalg.norm(pts - centre, axis=1))) - float(obj.radius)), height_short
+    c, s = math.cos(obj.yaw), math.sin(obj.yaw)
+    local = (pts - centre) @ np.array([[c, -s], [s, c]])
+    out = np.abs(local) - np.array([obj.size[0] / 2, obj.size[1] / 2])  # type: ignore[index]
+    return max(0.0, float(np.max(out))), height_short
+
+
 def evaluate(result: PerceptionResult, world: PlanningScene) -> dict[str, Any]:
     """Per object: the world object it matches (nearest, same footprint), position and orientation error.
 
@@ -344,8 +356,6 @@ def evaluate(result: PerceptionResult, world: PlanningScene) -> dict[str, Any]:
         R = st.pose.rotation
         need = enclosing_inflation(obj, spec, st.pose.translation[:2], math.atan2(R[1, 0], R[0, 0]))
         row["enclosing_margin_mm"] = [round(1000 * need[0], 1), round(1000 * need[1], 1)]
-        # the planning proxy (measured size grown by the margin) holds the whole true object
-        row["enclosed_by_proxy"] = bool(need[0] <= obj.margin[0] + 1e-6 and need[1] <= obj.margin[1] + 1e-6)
         rows.append(row)
     pos = [r["position_error_mm"] for r in rows]
     return {
