@@ -24,6 +24,7 @@ from bt_pour.perception.camera import Intrinsics
 from bt_pour.perception.detection import Detection, Thresholds, check_image
 
 ARC_GAP_PX = 14  # image gap (px) across which two arcs of one rim may still be joined (a bowl's floor between)
+FACE_SHARE = 0.6  # a piece with this much of its footprint inside a touching piece's is one of its faces
 TRANSPARENT_HOLES = 0.35  # a silhouette with more of its pixels depthless than this is a transparent object
 
 
@@ -336,6 +337,14 @@ def _footprint(piece: dict[str, Any]) -> tuple[np.ndarray, float]:
     return piece["footprint"]
 
 
+def _share_of_footprint(small: dict[str, Any], big: dict[str, Any], grow: float = 0.006) -> float:
+    """Fraction of a piece's footprint points inside another's footprint (its convex hull grown by `grow`, m)."""
+    hull = cv2.convexHull(big["xy"][:: max(1, len(big["xy"]) // 1000)].astype(np.float32).reshape(-1, 1, 2))
+    pts = small["xy"][:: max(1, len(small["xy"]) // 200)]
+    inside = [cv2.pointPolygonTest(hull, (float(x), float(y)), True) > -grow for x, y in pts]
+    return float(np.mean(inside)) if inside else 0.0
+
+
 def _union_radius(a: dict[str, Any], b: dict[str, Any]) -> float:
     """Half the extent of two pieces' footprints together along the line joining their centres (each piece's own
     1st-99th percentile bounds, so a small piece counts in full)."""
@@ -410,7 +419,15 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
                 # must share the rim's height and lie on one circle of a container's size
                 if related and same_rim and not arcs and d < 0.2:
                     arcs = _one_circle(a, b)
-                if arcs or (touch and d + min(ra, rb) < max(ra, rb) + 0.005):
+                within = touch and d + min(ra, rb) < max(ra, rb) + 0.005
+                # a box's faces split at a shading-made colour boundary (a lit top, a darker side): the side
+                # face's footprint is a strip under the top face's edge, inside its footprint, never above it
+                if touch and not arcs and not within:
+                    within = any(
+                        _top(x) < _top(y) + 0.01 and _share_of_footprint(x, y) >= FACE_SHARE
+                        for x, y in ((a, b), (b, a))
+                    )
+                if arcs or within:
                     parts[i] = _join(a, b)
                     del parts[j]
                     changed = True
