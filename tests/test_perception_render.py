@@ -119,6 +119,23 @@ def test_colour_detector_finds_every_object_within_the_bound(calibrated, name):
     assert all(s["reason"] == "the robot itself" for s in result.skipped)
 
 
+@pytest.mark.parametrize(
+    ("position", "size", "yaw"),
+    [((0.3901, 0.1123), (0.0776, 0.0752, 0.0516), 1.3475), ((0.5935, 0.4865), (0.0764, 0.0874, 0.0567), 1.4821)],
+)
+def test_an_orange_box_whose_lit_top_reads_yellow_is_one_box(calibrated, position, size, yaw):
+    # shading puts the lit top face and the darker side face of an orange box in two colour groups; the
+    # side face's footprint lies under the top's edge and the two are one box, not a box and an
+    # overlapping fruit (which made the whole frame fail: perceived objects may not interpenetrate)
+    box = {"id": "box", "class": "box", "position": list(position), "size": list(size), "yaw": yaw}
+    world = SceneDescription(name="box", objects=[SceneObject.model_validate({**box, "color": "orange"})])
+    result = perceive_scene(world, calibrated[0], "color", seed=3)
+    assert hasattr(result, "objects"), result
+    (obj,) = result.objects
+    assert obj.object_class == "box"
+    assert math.dist(obj.position, position) * 1000 < BOX_BOUND_MM
+
+
 def test_oracle_is_labelled_wherever_shown(calibrated):
     cam = calibrated[0]
     world = load("t1")
