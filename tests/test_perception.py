@@ -379,3 +379,31 @@ def test_setup_scene_from_camera_over_the_tool_interface():
     ok = rt.call("setup_scene", {"scene": "default", "source": "camera"})
     assert ok["ok"] and ok["data"]["perception"]["detector"] == "color"
     assert set(rt.scene.objects) == {"cup_blue", "cup_red"}
+
+
+def _feats(**kw):
+    base = {"top": 0.098, "width": 0.073, "length": 0.066, "rect_fill": 0.79, "points": 1600.0}
+    return {**base, **kw}
+
+
+def test_a_mug_filled_to_its_rim_is_a_container_and_a_fruit_is_not():
+    # features measured on the trial worlds from the default mount: T3's mug of eggs shows a domed top (its
+    # content), like a fruit, but straight walls; a fruit narrows toward its top (taper 0.83-0.91 measured)
+    from bt_pour.perception.color_detector import _classify
+
+    assert _classify(_feats(rim_ratio=0.55, taper=1.03))[0] == "cup"  # eggs in a mug
+    assert _classify(_feats(rim_ratio=0.95, taper=1.0))[0] == "cup"  # an empty cup: its rim shows
+    fruit = _feats(top=0.077, width=0.058, length=0.054, rim_ratio=0.56)
+    assert _classify({**fruit, "taper": 0.914})[0] == "fruit"
+    assert _classify({**fruit, "taper": float("nan")})[0] == "fruit"  # too few points to tell: the rim decides
+
+
+def test_white_and_gray_go_by_the_median_value():
+    # a white cup's walls from the default mount (V 140-168, saturation ~0) and a gray box whose lit top face
+    # is a third of its pixels (V 190) over darker sides (V ~98)
+    from bt_pour.perception.color_detector import name_color
+
+    white = np.column_stack([np.zeros(300), np.full(300, 10), np.linspace(140, 168, 300)]).astype(np.uint8)
+    gray = np.column_stack([np.zeros(300), np.full(300, 5), np.r_[np.full(200, 98), np.full(100, 190)]])
+    assert name_color(white) == "white"
+    assert name_color(gray.astype(np.uint8)) == "gray"

@@ -65,7 +65,7 @@ def name_color(hsv_pixels: np.ndarray) -> str:
     s, v = hsv_pixels[:, 1].astype(int), hsv_pixels[:, 2].astype(int)
     chroma = s >= t["achromatic_s"]
     if chroma.mean() < 0.4:
-        bright = float(np.percentile(v, 75))
+        bright = float(np.median(v))
         return "white" if bright >= t["white_v"] else ("gray" if bright >= t["black_v"] else "black")
     lut, names = _hue_lut()
     groups = lut[hsv_pixels[chroma, 0]]
@@ -504,14 +504,28 @@ def _features(h: np.ndarray, xy: np.ndarray) -> dict[str, float]:
     rim = (
         float(np.median(np.linalg.norm(top_pts - centre, axis=1)) / (width / 2)) if len(top_pts) >= 8 else float("nan")
     )
+    # a sphere narrows toward its top (at 0.78-0.92 of its height it is ~0.83 as wide as across its middle);
+    # a cup's walls do not, even when its content fills it to the rim and its top looks like a dome
+    mid, upper_band = _band_width(xy, h, 0.3 * top, 0.6 * top), _band_width(xy, h, 0.78 * top, 0.92 * top)
     return {
         "top": top,
         "width": float(width),
         "length": float(length),
         "rect_fill": rect_fill,
         "rim_ratio": rim,
+        "taper": upper_band / mid if mid > 1e-6 else float("nan"),
         "points": float(len(h)),
     }
+
+
+def _band_width(xy: np.ndarray, h: np.ndarray, lo: float, hi: float) -> float:
+    """Widest 2nd-98th percentile extent, over eight directions, of the points with heights in (lo, hi) (nan if few)."""
+    band = xy[(h > lo) & (h < hi)]
+    if len(band) < 20:
+        return float("nan")
+    a = np.arange(8) * np.pi / 8
+    proj = band @ np.stack([np.cos(a), np.sin(a)])
+    return float(np.max(np.percentile(proj, 98, axis=0) - np.percentile(proj, 2, axis=0)))
 
 
 def _classify(f: dict[str, float]) -> tuple[str, float]:
@@ -519,6 +533,10 @@ def _classify(f: dict[str, float]) -> tuple[str, float]:
     is_box = float(np.clip((f["rect_fill"] - 0.84) / 0.08, 0.0, 1.0))
     rim = f["rim_ratio"]
     hollow_score = 0.5 if not np.isfinite(rim) else float(np.clip((rim - 0.55) / 0.2, 0.0, 1.0))
+    taper = f.get("taper", float("nan"))
+    narrows = float(np.clip((0.96 - taper) / 0.04, 0.0, 1.0)) if np.isfinite(taper) else 1.0
+    # straight walls under a domed top: a container filled to its rim (eggs in a mug), not a fruit
+    hollow_score = max(hollow_score, 1.0 - narrows)
     transparent = float(np.clip((f.get("invalid_fraction", 0.0) - 0.3) / 0.2, 0.0, 1.0))
     best, best_score = "obstacle", 0.0
     for name, prior in class_priors().items():
@@ -527,7 +545,7 @@ def _classify(f: dict[str, float]) -> tuple[str, float]:
         if prior["hollow"] is True:
             s *= hollow_score
         elif prior["hollow"] is False:
-            s *= 1.0 - hollow_score
+            s *= (1.0 - hollow_score) * (narrows if name == "fruit" else 1.0)
         s *= transparent if prior.get("transparent") else 1.0 - 0.5 * transparent
         if s > best_score:
             best, best_score = name, s

@@ -1,9 +1,11 @@
 # Named colours as the colour detector sees them, in OpenCV HSV (H 0-180, S and V 0-255). A pixel with
 # saturation below `achromatic_s` is white, gray or black by its value; otherwise its hue bin names it, and
 # a dim orange/red (value below `brown_v`, taken at the bright end of the object) is brown.
-# Tuned on the rendered scenes' lighting (headlight + sun): lit red ~175, lit brown ~95.
+# Tuned on the rendered scenes' lighting (headlight + sun): lit red ~175, lit brown ~95. White and gray go
+# by the median value (a gray box's lit top face is brighter than a white cup's walls): from the default
+# mount white cups and bowls have median V 148-164, the gray box 97-99, clear glass 87-95.
 achromatic_s: 55
-white_v: 175
+white_v: 130
 black_v: 70
 brown_v: 130
 hues:            # [from, to) in OpenCV hue units; red wraps around 180
