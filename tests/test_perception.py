@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pinocchio as pin
@@ -23,7 +24,7 @@ from bt_pour.perception.camera import (  # noqa: E402
 )
 from bt_pour.perception.depth import apply_sensor_model, linearize_depth, stereo_occlusion  # noqa: E402
 from bt_pour.perception.detection import Detection, Thresholds  # noqa: E402
-from bt_pour.perception.lifting import Lifter, PerceivedObject, assign_ids  # noqa: E402
+from bt_pour.perception.lifting import MAX_HEIGHT_M, Lifter, PerceivedObject, assign_ids  # noqa: E402
 from bt_pour.perception.pipeline import perceived_description  # noqa: E402
 from bt_pour.protocol.runtime import ToolRuntime  # noqa: E402
 from bt_pour.scene.description import Table  # noqa: E402
@@ -59,7 +60,24 @@ def test_look_at_pose_points_the_optical_axis_at_the_target():
     assert np.allclose(z, to_target / np.linalg.norm(to_target))
     assert T.rotation[2, 1] < 0  # image y (down) points down in the world: the image is upright
     assert np.allclose(T.rotation.T @ T.rotation, np.eye(3)) and np.linalg.det(T.rotation) == pytest.approx(1)
-    assert np.allclose(mount_pose(None).translation, (1.20, 0.0, 0.62))
+    assert np.allclose(mount_pose(None).translation, (1.05, 0.0, 1.00))
+
+
+def test_default_mount_sees_every_place_the_trial_worlds_use():
+    # footprint extremes the harness's generator can produce (objects up to 9 cm in radius, the outer band), the
+    # rims of 22 cm bottles anywhere and the top of T4's 40 cm box between source and target: all well inside
+    from bt_pour.eval.worlds import EDGE_BAND, X_RANGE, Y_MAX
+
+    x_lo, x_hi, y_hi = X_RANGE[0] - 0.09, X_RANGE[1] + 0.04 + 0.03, Y_MAX + 0.02 + 0.03
+    ground = [(x, y, 0.0) for x in (x_lo, x_hi) for y in (-y_hi, y_hi)]
+    bottles = [(x, y, 0.22) for x in (X_RANGE[0] - 0.03, x_hi) for y in (-y_hi, y_hi)]
+    box_tops = [(x, y, 0.41) for x in (X_RANGE[0] - 0.06, X_RANGE[1] + 0.06) for y in (-0.1, 0.1)]
+    T = mount_pose(None)
+    i = load_camera_file().intrinsics
+    uv = i.project((np.array(ground + bottles + box_tops) - T.translation) @ T.rotation)
+    assert EDGE_BAND[1] < y_hi
+    assert uv[:, 0].min() > 30 and uv[:, 0].max() < i.width - 30, uv
+    assert uv[:, 1].min() > 30 and uv[:, 1].max() < i.height - 30, uv
 
 
 def test_depth_linearisation_inverts_the_perspective_buffer():
@@ -200,7 +218,9 @@ def calibrated_camera():
 
 
 def test_lifting_recovers_a_cylinder_from_an_exact_depth_image(calibrated_camera):
-    cam = calibrated_camera
+    # an exact depth image comes from a sensor without noise: its camera says so (the top-height estimate
+    # reads the depth-noise model of the camera file)
+    cam = replace(calibrated_camera, depth=replace(calibrated_camera.depth, subpixel=0.0))
     depth, mask = _synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.45, -0.1), 0.035, 0.10)
     ys, xs = np.nonzero(mask)
     det = Detection("cup", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), mask, "red", "test")
@@ -215,6 +235,38 @@ def test_lifting_recovers_a_cylinder_from_an_exact_depth_image(calibrated_camera
     det_box = Detection("cup", 0.9, det.box, None, "red", "test")
     objs2, _ = Lifter(cam, Table()).lift([det_box], depth)
     assert math.dist(objs2[0].position, (0.45, -0.1)) < 0.006
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_lifting_height_and_axis_under_the_sensors_depth_noise(calibrated_camera, seed):
+    # with the D435i noise model (sigma ~5 mm at 1.2 m, about 4 mm of it vertical from this mount) the highest
+    # points lie ~2 sigma above a flat top; the top is read from the noise tail instead, within 2.5 mm
+    cam = calibrated_camera
+    depth, mask = _synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    noisy = apply_sensor_model(depth, cam.depth, np.random.default_rng(seed), cam.intrinsics.fx)
+    ys, xs = np.nonzero(mask)
+    det = Detection("cup", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), mask, "red", "test")
+    (o,), _ = Lifter(cam, Table()).lift([det], noisy)
+    assert o.height == pytest.approx(0.10, abs=0.0025)
+    assert math.dist(o.position, (0.45, -0.1)) < 0.003
+    assert float(np.percentile(noisy[mask & (noisy > 0)], 2)) > 0  # the sensor model did add noise
+    assert np.percentile(np.abs(noisy - depth)[mask & (noisy > 0)], 90) > 0.003
+
+
+def test_an_object_whose_top_is_out_of_view_reaches_the_tallest_proxy(calibrated_camera):
+    # a 0.9 m column at the far side of the workspace: its top is above the image, so the camera cannot rule
+    # out any height; the proxy takes the tallest a scene holds and says what was visible
+    cam = replace(calibrated_camera, depth=replace(calibrated_camera.depth, subpixel=0.0))
+    depth, mask = _synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.30, 0.0), 0.04, 0.90)
+    assert mask[0].any()  # the image really cuts it
+    ys, xs = np.nonzero(mask)
+    det = Detection("obstacle", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), mask, "gray", "test")
+    (o,), _ = Lifter(cam, Table()).lift([det], depth)
+    assert o.evidence["cut_by_border"] == ["top"] and "out of view" in o.evidence["height_from"]
+    visible = float(o.evidence["visible_height"])
+    assert 0.2 < visible < 0.9  # what the image shows of it
+    assert o.height == MAX_HEIGHT_M and o.size[2] == MAX_HEIGHT_M
+    assert o.as_dict()["cut_by_border"] == ["top"]
 
 
 def test_empty_depth_box_fails_naming_the_detection(calibrated_camera):
@@ -327,3 +379,31 @@ def test_setup_scene_from_camera_over_the_tool_interface():
     ok = rt.call("setup_scene", {"scene": "default", "source": "camera"})
     assert ok["ok"] and ok["data"]["perception"]["detector"] == "color"
     assert set(rt.scene.objects) == {"cup_blue", "cup_red"}
+
+
+def _feats(**kw):
+    base = {"top": 0.098, "width": 0.073, "length": 0.066, "rect_fill": 0.79, "points": 1600.0}
+    return {**base, **kw}
+
+
+def test_a_mug_filled_to_its_rim_is_a_container_and_a_fruit_is_not():
+    # features measured on the trial worlds from the default mount: T3's mug of eggs shows a domed top (its
+    # content), like a fruit, but straight walls; a fruit narrows toward its top (taper 0.83-0.91 measured)
+    from bt_pour.perception.color_detector import _classify
+
+    assert _classify(_feats(rim_ratio=0.55, taper=1.03))[0] == "cup"  # eggs in a mug
+    assert _classify(_feats(rim_ratio=0.95, taper=1.0))[0] == "cup"  # an empty cup: its rim shows
+    fruit = _feats(top=0.077, width=0.058, length=0.054, rim_ratio=0.56)
+    assert _classify({**fruit, "taper": 0.914})[0] == "fruit"
+    assert _classify({**fruit, "taper": float("nan")})[0] == "fruit"  # too few points to tell: the rim decides
+
+
+def test_white_and_gray_go_by_the_median_value():
+    # a white cup's walls from the default mount (V 140-168, saturation ~0) and a gray box whose lit top face
+    # is a third of its pixels (V 190) over darker sides (V ~98)
+    from bt_pour.perception.color_detector import name_color
+
+    white = np.column_stack([np.zeros(300), np.full(300, 10), np.linspace(140, 168, 300)]).astype(np.uint8)
+    gray = np.column_stack([np.zeros(300), np.full(300, 5), np.r_[np.full(200, 98), np.full(100, 190)]])
+    assert name_color(white) == "white"
+    assert name_color(gray.astype(np.uint8)) == "gray"

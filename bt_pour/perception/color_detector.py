@@ -10,6 +10,7 @@ priors (`data/classes.yaml`); keep those above their class's confidence threshol
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -21,6 +22,10 @@ import yaml
 
 from bt_pour.perception.camera import Intrinsics
 from bt_pour.perception.detection import Detection, Thresholds, check_image
+
+ARC_GAP_PX = 14  # image gap (px) across which two arcs of one rim may still be joined (a bowl's floor between)
+FACE_SHARE = 0.6  # a piece with this much of its footprint inside a touching piece's is one of its faces
+TRANSPARENT_HOLES = 0.35  # a silhouette with more of its pixels depthless than this is a transparent object
 
 
 @lru_cache(maxsize=1)
@@ -47,6 +52,11 @@ def _hue_lut() -> tuple[np.ndarray, list[str]]:
     return lut, names
 
 
+def _lab(rgb_pixels: np.ndarray) -> np.ndarray:
+    """CIELAB (OpenCV's 8-bit scaling) of N x 3 RGB pixels, as int16."""
+    return cv2.cvtColor(rgb_pixels.reshape(-1, 1, 3), cv2.COLOR_RGB2LAB).reshape(-1, 3).astype(np.int16)
+
+
 def name_color(hsv_pixels: np.ndarray) -> str:
     """The colour name of a set of HSV pixels (N x 3): hue mode if mostly saturated, else white/gray/black."""
     t = color_table()
@@ -55,7 +65,7 @@ def name_color(hsv_pixels: np.ndarray) -> str:
     s, v = hsv_pixels[:, 1].astype(int), hsv_pixels[:, 2].astype(int)
     chroma = s >= t["achromatic_s"]
     if chroma.mean() < 0.4:
-        bright = float(np.percentile(v, 75))
+        bright = float(np.median(v))
         return "white" if bright >= t["white_v"] else ("gray" if bright >= t["black_v"] else "black")
     lut, names = _hue_lut()
     groups = lut[hsv_pixels[chroma, 0]]
@@ -160,8 +170,8 @@ class ColorDetector:
         rng = np.random.default_rng(self.seed)
         valid = z > 0
         X, Y = self._rx * z, self._ry * z
-        sub = valid[::6, ::6]
-        pts = np.stack([X[::6, ::6][sub], Y[::6, ::6][sub], z[::6, ::6][sub]], axis=1).astype(np.float64)
+        sub = valid[::8, ::8]
+        pts = np.stack([X[::8, ::8][sub], Y[::8, ::8][sub], z[::8, ::8][sub]], axis=1).astype(np.float64)
         plane = fit_plane(pts, rng)
         self.last_plane = plane
         if plane is None or plane.inlier_fraction < 0.2:
@@ -169,15 +179,17 @@ class ColorDetector:
         n = plane.normal.astype(np.float32)
         h = X * n[0] + Y * n[1] + z * n[2] + np.float32(plane.offset)
         hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV)
-        lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.int16)
-        table_px = valid & (np.abs(h) < 0.006)
-        table_lab = np.median(lab[table_px][::17], axis=0) if table_px.any() else np.median(lab.reshape(-1, 3), axis=0)
-        differs = np.abs(lab - table_lab.astype(np.int16)).sum(axis=2) > 45
+        table_px = valid[::4, ::4] & (np.abs(h[::4, ::4]) < 0.006)
+        sample = rgb[::4, ::4][table_px] if table_px.any() else rgb[::4, ::4].reshape(-1, 3)
+        table_lab = np.median(_lab(sample), axis=0)
         raised = valid & (h > self.min_height_m)
         # a hole is foreground only beside something raised and if it is not table-coloured (glass, dropouts
         # on an object); the empty background beyond the sensor's range is neither
         near_raised = cv2.dilate(raised.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
-        fg = raised | (~valid & differs & near_raised)
+        fg = raised.copy()
+        hole = ~valid & near_raised
+        if hole.any():
+            fg[hole] = np.abs(_lab(rgb[hole]) - table_lab).sum(axis=1) > 45
         fg = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
         # cuts: depth steps (relative to depth, above the noise) and boundaries between colour groups
         zz = np.where(valid, z, 0.0)
@@ -189,8 +201,10 @@ class ColorDetector:
         cut[1:, :] |= dy
         lut, _ = _hue_lut()
         group = np.where(hsv[..., 1] >= color_table()["achromatic_s"], lut[hsv[..., 0]], 0).astype(np.uint8)
-        cut[:, 1:] |= group[:, 1:] != group[:, :-1]
-        cut[1:, :] |= group[1:, :] != group[:-1, :]
+        colour_cut = np.zeros_like(fg)
+        colour_cut[:, 1:] = group[:, 1:] != group[:, :-1]
+        colour_cut[1:, :] |= group[1:, :] != group[:-1, :]
+        cut |= colour_cut
         cut &= valid  # holes are not boundaries
         # holes never connect two pieces (a dropout band between two objects would bridge them); they
         # rejoin their object's mask when it is closed below
@@ -218,6 +232,7 @@ class ColorDetector:
                 }
             )
         parts = _merge_by_footprint(pieces)
+        parts = self._join_transparent(parts, labels, stats[:, 4], fg & ~colour_cut, valid)
         out = []
         for part in parts:
             if part["area"] < self.min_area_px or len(part["h"]) < 15:
@@ -227,14 +242,69 @@ class ColorDetector:
             mask[y0:y1, x0:x1] = np.isin(labels[y0:y1, x0:x1], part["ids"])
             sub_mask = cv2.morphologyEx(mask[y0:y1, x0:x1].astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8))
             mask[y0:y1, x0:x1] = sub_mask.astype(bool) & fg[y0:y1, x0:x1] | mask[y0:y1, x0:x1]
-            feats = _features(part["h"], part["xy"])
-            feats["invalid_fraction"] = float(1.0 - valid[mask].mean())
+            if "blob" in part:  # a transparent object's mask is its whole silhouette, holes included
+                bx0, by0, bmask = part["blob"]
+                mask[by0 : by0 + bmask.shape[0], bx0 : bx0 + bmask.shape[1]] |= bmask
+            step = max(1, len(part["h"]) // 3000)  # the shape statistics need a few thousand points, not all
+            feats = _features(part["h"][::step], part["xy"][::step])
+            box_mask = mask[y0:y1, x0:x1]
+            feats["invalid_fraction"] = float(1.0 - valid[y0:y1, x0:x1][box_mask].mean())
             if feats["top"] < self.min_height_m:
                 continue
             label, score = _classify(feats)
-            color = name_color(hsv[mask])
+            px = hsv[y0:y1, x0:x1][box_mask]
+            color = name_color(px[:: max(1, len(px) // 2000)])
             out.append(Detection(label, score, (x0, y0, x1, y1), mask, color, self.name, {"features": feats}))
         return out
+
+    def _join_transparent(
+        self,
+        parts: list[dict[str, Any]],
+        labels: np.ndarray,
+        label_area: np.ndarray,
+        silhouettes: np.ndarray,
+        valid: np.ndarray,
+    ) -> list[dict[str, Any]]:
+        """Join the depth fragments of a transparent object (glass): a silhouette of one colour whose pixels
+        mostly have no depth holds several parts; those lying mostly inside it become one part.
+
+        The silhouette is the foreground with its depthless, not-table-coloured pixels, cut only at
+        colour-group boundaries; an opaque object beside the glass keeps its own part (its pixels
+        have depth, so it does not lie mostly inside a depthless silhouette).
+        """
+        count, blobs, stats, _ = cv2.connectedComponentsWithStats(silhouettes.astype(np.uint8), connectivity=4)
+        owner = {i: k for k, p in enumerate(parts) for i in p["ids"]}
+        joined: dict[int, list[int]] = {}
+        for b in range(1, count):
+            x0, y0, w, h, area = (int(v) for v in stats[b])
+            if area < self.min_area_px:
+                continue
+            inside = blobs[y0 : y0 + h, x0 : x0 + w] == b
+            if float(valid[y0 : y0 + h, x0 : x0 + w][inside].mean()) > 1.0 - TRANSPARENT_HOLES:
+                continue
+            ids, counts = np.unique(labels[y0 : y0 + h, x0 : x0 + w][inside], return_counts=True)
+            within: dict[int, int] = {}
+            for i, c in zip(ids.tolist(), counts.tolist(), strict=True):
+                if i in owner:
+                    within[owner[i]] = within.get(owner[i], 0) + c
+            members = sorted(
+                k for k, c in within.items() if c >= 0.6 * sum(int(label_area[i]) for i in parts[k]["ids"])
+            )
+            if members:
+                joined[members[0]] = members
+                parts[members[0]]["blob"] = (x0, y0, inside)
+        if not joined:
+            return parts
+        drop = set()
+        for first, members in joined.items():
+            for k in members[1:]:
+                if k in drop or k in joined:
+                    continue
+                blob = parts[first]["blob"]
+                parts[first] = _join(parts[first], parts[k])
+                parts[first]["blob"] = blob
+                drop.add(k)
+        return [p for k, p in enumerate(parts) if k not in drop]
 
     # -- colour only ------------------------------------------------------------------------------
     def _colour_only(self, rgb: np.ndarray) -> list[Detection]:
@@ -261,14 +331,55 @@ class ColorDetector:
 def _footprint(piece: dict[str, Any]) -> tuple[np.ndarray, float]:
     """Robust centre and radius of a piece's footprint on the plane (flying pixels do not widen it)."""
     if "footprint" not in piece:
-        xy = piece["xy"]
+        xy = piece["xy"][:: max(1, len(piece["xy"]) // 1000)]
         lo, hi = np.percentile(xy, 5, axis=0), np.percentile(xy, 95, axis=0)
         piece["footprint"] = ((lo + hi) / 2, 0.5 * float(np.max(hi - lo)))
     return piece["footprint"]
 
 
+def _share_of_footprint(small: dict[str, Any], big: dict[str, Any], grow: float = 0.006) -> float:
+    """Fraction of a piece's footprint points inside another's footprint (its convex hull grown by `grow`, m)."""
+    hull = cv2.convexHull(big["xy"][:: max(1, len(big["xy"]) // 1000)].astype(np.float32).reshape(-1, 1, 2))
+    pts = small["xy"][:: max(1, len(small["xy"]) // 200)]
+    inside = [cv2.pointPolygonTest(hull, (float(x), float(y)), True) > -grow for x, y in pts]
+    return float(np.mean(inside)) if inside else 0.0
+
+
+def _union_radius(a: dict[str, Any], b: dict[str, Any]) -> float:
+    """Half the extent of two pieces' footprints together along the line joining their centres (each piece's own
+    1st-99th percentile bounds, so a small piece counts in full)."""
+    ca, cb = _footprint(a)[0], _footprint(b)[0]
+    u = cb - ca
+    u = u / max(float(np.linalg.norm(u)), 1e-9)
+    pa = a["xy"][:: max(1, len(a["xy"]) // 1000)] @ u
+    pb = b["xy"][:: max(1, len(b["xy"]) // 1000)] @ u
+    lo = min(np.percentile(pa, 1), np.percentile(pb, 1))
+    hi = max(np.percentile(pa, 99), np.percentile(pb, 99))
+    return 0.5 * float(hi - lo)
+
+
+def _one_circle(a: dict[str, Any], b: dict[str, Any], max_radius: float = 0.13, tol: float = 0.004) -> bool:
+    """Whether two pieces' footprints lie on one circle (algebraic fit; median residual under `tol`, both pieces)."""
+    if len(a["xy"]) < 20 or len(b["xy"]) < 20:
+        return False
+    pa, pb = a["xy"][:: max(1, len(a["xy"]) // 600)], b["xy"][:: max(1, len(b["xy"]) // 600)]
+    xy = np.concatenate([pa, pb])
+    A = np.column_stack([2 * xy, np.ones(len(xy))])
+    sol, *_ = np.linalg.lstsq(A, (xy**2).sum(axis=1), rcond=None)
+    centre, c = sol[:2], sol[2]
+    r2 = c + centre @ centre
+    if r2 <= 0 or r2 > max_radius**2:
+        return False
+    r = math.sqrt(r2)
+    res_a = np.abs(np.linalg.norm(pa - centre, axis=1) - r)
+    res_b = np.abs(np.linalg.norm(pb - centre, axis=1) - r)
+    return float(np.median(res_a)) < tol and float(np.median(res_b)) < tol
+
+
 def _top(piece: dict[str, Any]) -> float:
-    return float(np.percentile(piece["h"], 97))
+    if "top" not in piece:
+        piece["top"] = float(np.percentile(piece["h"], 97))
+    return piece["top"]
 
 
 def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -276,6 +387,7 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
     outer wall, rim, inside and content), whatever their colour."""
     parts = [p for p in pieces if len(p["h"]) >= 5]
     holes = [p for p in pieces if len(p["h"]) < 5]
+    kept: set[tuple[tuple[int, ...], tuple[int, ...]]] = set()  # pairs already judged apart (a join makes new ids)
     changed = True
     while changed:
         changed = False
@@ -283,7 +395,8 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
         for i in range(len(parts)):
             for j in range(i + 1, len(parts)):
                 a, b = parts[i], parts[j]
-                if not _boxes_touch(a["box"], b["box"], 4):
+                pair = (tuple(a["ids"]), tuple(b["ids"]))
+                if pair in kept or not _boxes_touch(a["box"], b["box"], ARC_GAP_PX):
                     continue
                 ca, ra = _footprint(a)
                 cb, rb = _footprint(b)
@@ -291,13 +404,35 @@ def _merge_by_footprint(pieces: list[dict[str, Any]]) -> list[dict[str, Any]]:
                 # pieces of one object share a colour, or one lies inside and below the other (content, floor)
                 # a piece within another's footprint (a highlight, a label) is part of it, whatever its colour
                 d = float(np.linalg.norm(ca - cb))
-                inside = _top(b) < _top(a) - 0.01 or _top(a) < _top(b) - 0.01
-                arcs = (a["group"] == b["group"] or inside) and d < 1.5 * max(ra, rb, 0.01) + 0.005
-                if arcs or d + min(ra, rb) < max(ra, rb) + 0.005:
+                # one lies inside the other's footprint and below its top: a cup's content, a bowl's floor
+                inside = (_top(b) < _top(a) - 0.01 and d < ra) or (_top(a) < _top(b) - 0.01 and d < rb)
+                related = a["group"] == b["group"] or inside
+                touch = _boxes_touch(a["box"], b["box"], 4)
+                arcs = related and touch and d < 1.5 * max(ra, rb, 0.01) + 0.005
+                # seen from above, a rim splits into the near outer wall and the far inner wall (and a bowl's
+                # low floor may lie between them in the image): two arcs whose union is no wider than
+                # either (two objects side by side, or one behind the other, would be about twice as wide)
+                same_rim = abs(_top(a) - _top(b)) < 0.015
+                if related and same_rim and not arcs and d < 2.2 * max(ra, rb, 0.01):
+                    arcs = _union_radius(a, b) < 1.2 * max(ra, rb) + 0.006
+                # an occluder may hide part of the rim, so that neither arc spans the diameter: then the arcs
+                # must share the rim's height and lie on one circle of a container's size
+                if related and same_rim and not arcs and d < 0.2:
+                    arcs = _one_circle(a, b)
+                within = touch and d + min(ra, rb) < max(ra, rb) + 0.005
+                # a box's faces split at a shading-made colour boundary (a lit top, a darker side): the side
+                # face's footprint is a strip under the top face's edge, inside its footprint, never above it
+                if touch and not arcs and not within:
+                    within = any(
+                        _top(x) < _top(y) + 0.01 and _share_of_footprint(x, y) >= FACE_SHARE
+                        for x, y in ((a, b), (b, a))
+                    )
+                if arcs or within:
                     parts[i] = _join(a, b)
                     del parts[j]
                     changed = True
                     break
+                kept.add(pair)
             if changed:
                 break
     for hole in holes:  # depthless pieces (glass, dropouts) join the part whose box holds them, if any
@@ -369,14 +504,28 @@ def _features(h: np.ndarray, xy: np.ndarray) -> dict[str, float]:
     rim = (
         float(np.median(np.linalg.norm(top_pts - centre, axis=1)) / (width / 2)) if len(top_pts) >= 8 else float("nan")
     )
+    # a sphere narrows toward its top (at 0.78-0.92 of its height it is ~0.83 as wide as across its middle);
+    # a cup's walls do not, even when its content fills it to the rim and its top looks like a dome
+    mid, upper_band = _band_width(xy, h, 0.3 * top, 0.6 * top), _band_width(xy, h, 0.78 * top, 0.92 * top)
     return {
         "top": top,
         "width": float(width),
         "length": float(length),
         "rect_fill": rect_fill,
         "rim_ratio": rim,
+        "taper": upper_band / mid if mid > 1e-6 else float("nan"),
         "points": float(len(h)),
     }
+
+
+def _band_width(xy: np.ndarray, h: np.ndarray, lo: float, hi: float) -> float:
+    """Widest 2nd-98th percentile extent, over eight directions, of the points with heights in (lo, hi) (nan if few)."""
+    band = xy[(h > lo) & (h < hi)]
+    if len(band) < 20:
+        return float("nan")
+    a = np.arange(8) * np.pi / 8
+    proj = band @ np.stack([np.cos(a), np.sin(a)])
+    return float(np.max(np.percentile(proj, 98, axis=0) - np.percentile(proj, 2, axis=0)))
 
 
 def _classify(f: dict[str, float]) -> tuple[str, float]:
@@ -384,6 +533,10 @@ def _classify(f: dict[str, float]) -> tuple[str, float]:
     is_box = float(np.clip((f["rect_fill"] - 0.84) / 0.08, 0.0, 1.0))
     rim = f["rim_ratio"]
     hollow_score = 0.5 if not np.isfinite(rim) else float(np.clip((rim - 0.55) / 0.2, 0.0, 1.0))
+    taper = f.get("taper", float("nan"))
+    narrows = float(np.clip((0.96 - taper) / 0.04, 0.0, 1.0)) if np.isfinite(taper) else 1.0
+    # straight walls under a domed top: a container filled to its rim (eggs in a mug), not a fruit
+    hollow_score = max(hollow_score, 1.0 - narrows)
     transparent = float(np.clip((f.get("invalid_fraction", 0.0) - 0.3) / 0.2, 0.0, 1.0))
     best, best_score = "obstacle", 0.0
     for name, prior in class_priors().items():
@@ -392,7 +545,7 @@ def _classify(f: dict[str, float]) -> tuple[str, float]:
         if prior["hollow"] is True:
             s *= hollow_score
         elif prior["hollow"] is False:
-            s *= 1.0 - hollow_score
+            s *= (1.0 - hollow_score) * (narrows if name == "fruit" else 1.0)
         s *= transparent if prior.get("transparent") else 1.0 - 0.5 * transparent
         if s > best_score:
             best, best_score = name, s

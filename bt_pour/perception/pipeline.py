@@ -289,6 +289,36 @@ def simulated_camera(
 
 
 # -- ground truth comparison ----------------------------------------------------------------------
+def _footprint_outline(spec: SceneObject, xy: np.ndarray, yaw: float) -> np.ndarray:
+    """Corners of a box footprint, or 32 points round a cylinder's, in the base frame."""
+    if spec.is_cylinder:
+        a = np.linspace(0, 2 * math.pi, 32, endpoint=False)
+        return xy + float(spec.radius) * np.stack([np.cos(a), np.sin(a)], axis=1)
+    hx, hy = spec.size[0] / 2, spec.size[1] / 2  # type: ignore[index]
+    c, s = math.cos(yaw), math.sin(yaw)
+    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
+    return xy + local @ np.array([[c, s], [-s, c]])
+
+
+def enclosing_inflation(
+    obj: PerceivedObject, spec: SceneObject, true_xy: np.ndarray, true_yaw: float
+) -> tuple[float, float]:
+    """Smallest growth of the perceived proxy (footprint, height; m, >= 0) that makes it hold the true object.
+
+    A measure of perception error in the planner's terms: how far the true object reaches outside what
+    the robot believes.
+    """
+    pts = _footprint_outline(spec, np.asarray(true_xy, float), true_yaw)
+    centre = np.asarray(obj.position)
+    height_short = max(0.0, spec.proxy_height - obj.height)
+    if obj.radius is not None:
+        return max(0.0, float(np.max(np.linalg.norm(pts - centre, axis=1))) - float(obj.radius)), height_short
+    c, s = math.cos(obj.yaw), math.sin(obj.yaw)
+    local = (pts - centre) @ np.array([[c, -s], [s, c]])
+    out = np.abs(local) - np.array([obj.size[0] / 2, obj.size[1] / 2])  # type: ignore[index]
+    return max(0.0, float(np.max(out))), height_short
+
+
 def evaluate(result: PerceptionResult, world: PlanningScene) -> dict[str, Any]:
     """Per object: the world object it matches (nearest, same footprint), position and orientation error.
 
@@ -323,6 +353,9 @@ def evaluate(result: PerceptionResult, world: PlanningScene) -> dict[str, Any]:
         if spec.is_cylinder and obj.radius is not None:
             row["radius_error_mm"] = round((obj.radius - float(spec.radius)) * 1000, 2)
         row["orientation_error_deg"] = _yaw_error(obj, spec, st.pose)
+        R = st.pose.rotation
+        need = enclosing_inflation(obj, spec, st.pose.translation[:2], math.atan2(R[1, 0], R[0, 0]))
+        row["enclosing_margin_mm"] = [round(1000 * need[0], 1), round(1000 * need[1], 1)]
         rows.append(row)
     pos = [r["position_error_mm"] for r in rows]
     return {
