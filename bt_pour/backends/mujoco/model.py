@@ -324,17 +324,26 @@ def _vessel(o: SceneObject, s: dict[str, Any], rgba: tuple[float, ...]) -> list[
     mid = r - t / 2
     half_w = mid * math.tan(math.pi / n) + t / 2  # segments overlap a little at the corners: no gaps
     wall_h = (h - tb) / 2
+    grip = bool(ob.get("grip_surface", False))
+    # With a grip surface the fingers touch the vessel's true round outside (a massless solid cylinder
+    # only they collide with), not the corners of the wall segments.
+    wall_aff = 15 & ~FINGER_BIT if grip else 15
     out = [
         f'<geom name="{name}/bottom" type="cylinder" size="{r:.9g} {tb / 2:.9g}" pos="0 0 {tb / 2:.9g}" '
-        f'density="{rho}" rgba="{col}" friction="{fr}" contype="{SCENE_BIT}" conaffinity="15"/>'
+        f'density="{rho}" rgba="{col}" friction="{fr}" contype="{SCENE_BIT}" conaffinity="{wall_aff}"/>'
     ]
+    if grip:
+        out.append(
+            f'<geom name="{name}/grip" type="cylinder" size="{r:.9g} {h / 2:.9g}" pos="0 0 {h / 2:.9g}" '
+            f'mass="0" rgba="{col}" friction="{fr}" contype="0" conaffinity="{FINGER_BIT}" group="3"/>'
+        )
     for k in range(n):
         a = 2 * math.pi * k / n
         q = _quat(pin.rpy.rpyToMatrix(0.0, 0.0, a))
         out.append(
             f'<geom name="{name}/wall_{k}" type="box" size="{t / 2:.9g} {half_w:.9g} {wall_h:.9g}" '
             f'pos="{mid * math.cos(a):.9g} {mid * math.sin(a):.9g} {tb + wall_h:.9g}" quat="{_f(q)}" '
-            f'density="{rho}" rgba="{col}" friction="{fr}" contype="{SCENE_BIT}" conaffinity="15"/>'
+            f'density="{rho}" rgba="{col}" friction="{fr}" contype="{SCENE_BIT}" conaffinity="{wall_aff}"/>'
         )
     mass = _material_mass(o, s)
     if mass > 0:
