@@ -91,12 +91,12 @@ def run(args: argparse.Namespace) -> list[dict[str, Any]]:
             if line.strip():
                 r = json.loads(line)
                 done[(r["task"], r["condition"], r["seed"], r.get("label", ""))] = r
-    keys = [
-        (t, c, s)
-        for s in range(args.first_seed, args.first_seed + args.seeds)
-        for t in args.tasks.split(",")
-        for c in args.conditions.split(",")
-    ]
+    seeds = (
+        [int(x) for x in args.seed_list.split(",")]
+        if args.seed_list
+        else range(args.first_seed, args.first_seed + args.seeds)
+    )
+    keys = [(t, c, s) for s in seeds for t in args.tasks.split(",") for c in args.conditions.split(",")]
     todo = [k for k in keys if (*k, args.label) not in done]
     out = [done[(*k, args.label)] for k in keys if (*k, args.label) in done]
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -152,7 +152,12 @@ def report(records: list[dict[str, Any]], args: argparse.Namespace, wall_s: floa
     ]
     for label in labels:
         recs = [r for r in records if r.get("label", "") == label]
-        lines += [f"## {label or 'run'}", "", "| family | condition | success | failures (code @ stage) |", "|---|---|---|---|"]
+        lines += [
+            f"## {label or 'run'}",
+            "",
+            "| family | condition | success | failures (code @ stage) |",
+            "|---|---|---|---|",
+        ]
         cells: dict[tuple[str, str], list[dict[str, Any]]] = defaultdict(list)
         for r in recs:
             cells[(r["task"], r["condition"])].append(r)
@@ -163,7 +168,15 @@ def report(records: list[dict[str, Any]], args: argparse.Namespace, wall_s: floa
             lines.append(f"| {task} | {cond} | {ok}/{len(rs)} | {why} |")
         slips = [max(r["physics_seen"]["slip_m"].values(), default=0.0) for r in recs if "physics_seen" in r]
         degs = [max(r["physics_seen"]["slip_deg"].values(), default=0.0) for r in recs if "physics_seen" in r]
-        eggs = [f for r in recs for fs in r.get("physics_seen", {}).get("egg_peak_n", {}).values() for f in fs]
+        # The eggs that were poured (T3 egg worlds), not those standing by in another world's mug.
+        eggs = [
+            f
+            for r in recs
+            if r.get("tags", {}).get("material") == "eggs"
+            for src, fs in r.get("physics_seen", {}).get("egg_peak_n", {}).items()
+            if any(src == s for s, _ in r.get("pours", [("mug_eggs", "")]))
+            for f in fs
+        ]
         lines.append("")
         if slips:
             lines.append(
@@ -174,7 +187,7 @@ def report(records: list[dict[str, Any]], args: argparse.Namespace, wall_s: floa
             )
         if eggs:
             lines.append(
-                f"Eggs' peak contact force ({len(eggs)} eggs in T3 egg worlds, every world's mug): median "
+                f"Poured eggs' peak contact force ({len(eggs)} eggs, T3 egg worlds): median "
                 f"{statistics.median(eggs):.1f} N, max {max(eggs):.1f} N; over the 45 N break threshold: "
                 f"{sum(1 for f in eggs if f > 45.0)}."
             )
@@ -190,6 +203,7 @@ def main() -> None:
     p.add_argument("--conditions", default="ours,fsm")
     p.add_argument("--seeds", type=int, default=8)
     p.add_argument("--first-seed", type=int, default=0)
+    p.add_argument("--seed-list", default="", help="comma-separated seeds instead of --seeds/--first-seed")
     p.add_argument("--material", default="reduced", choices=["reduced", "particles"])
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--label", default="", help="name of this run in the report (e.g. before / after)")

@@ -40,7 +40,7 @@ gripper:
   pad:
     condim: 4                         # torsional friction: holds the cup against the tilting torque
     friction: [1.0, 0.01, 0.0001]
-    solref: [0.01, 1.0]
+    solref: [0.004, 1.0]
     solimp: [0.95, 0.99, 0.001]
 
 objects:
