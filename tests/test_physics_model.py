@@ -122,3 +122,65 @@ def test_pour_plan_keeps_the_stream_inside_and_the_body_clear():
         assert plan.fast_tilt < plan.spill_angle <= plan.max_tilt + np.radians(40)
     beans = pour_plan(scene.objects["cup_beans"].spec, scene.objects["bowl_big"].spec)
     assert np.degrees(beans.max_tilt) > 90 + 32  # granular empties only past 90 deg + repose
+
+
+def _inside(shape, pose, p: np.ndarray, tol: float = 1e-9) -> bool:
+    """Whether world point p lies in a coal box or cylinder placed at `pose`."""
+    import coal
+
+    loc = pose.rotation.T @ (p - pose.translation)
+    if isinstance(shape, coal.Box):
+        return bool(np.all(np.abs(loc) <= np.asarray(shape.halfSide) + tol))
+    return bool(np.hypot(loc[0], loc[1]) <= shape.radius + tol and abs(loc[2]) <= shape.halfLength + tol)
+
+
+@pytest.mark.parametrize("name", ["default", "fruit", "t2", "t3", "t4"])
+def test_open_vessel_proxies_enclose_the_physical_bowl_and_leave_its_opening_free(name):
+    """Every point of a bowl's physical wall and bottom is inside the planner's open proxy; its inside is not."""
+    import coal
+    import pinocchio as pin
+
+    from bt_pour.scene.collision import SUPPORT_GAP, object_geometries, object_geometry, vessel_inner_radius
+
+    scene = load(name)
+    world = build_world(scene)
+    m, d = world.model, mujoco.MjData(world.model)
+    mujoco.mj_kinematics(m, d)
+    bowls = [st for st in scene.objects.values() if st.spec.object_class == "bowl"]
+    assert bowls
+    grid = np.array([(x, y, z) for x in (-1, 0, 1) for y in (-1, -0.5, 0, 0.5, 1) for z in (-1, 0, 1)], float)
+    for st in bowls:
+        pieces = object_geometries(st)
+        assert len(pieces) > 1, f"{st.spec.id} is modelled solid"
+        placed = [(shape, st.pose * local) for shape, local in pieces]
+        prefix = f"{object_body(st.spec.id)}/"
+        geoms = [
+            g
+            for g in range(m.ngeom)
+            if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "").startswith(prefix) and m.geom_contype[g] != 0
+        ]
+        assert geoms
+        for g in geoms:
+            rot, pos, size = d.geom_xmat[g].reshape(3, 3), d.geom_xpos[g], m.geom_size[g]
+            if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX:
+                local = grid * size
+            else:  # the bottom disc: its rim and axis, top and bottom
+                ang = np.linspace(0, 2 * np.pi, 48, endpoint=False)
+                ring = [(size[0] * np.cos(a), size[0] * np.sin(a), z * size[1]) for a in ang for z in (-1, 1)]
+                local = np.array(ring + [(0, 0, -size[1]), (0, 0, size[1])])
+            for p in local @ rot.T + pos:
+                # Proxies stand SUPPORT_GAP above the table (the solid one too): resting is not touching.
+                p[2] = max(p[2], st.pose.translation[2] + SUPPORT_GAP)
+                assert any(_inside(pc, pose, p, 1e-6) for pc, pose in placed), (st.spec.id, g, p)
+        # A 1 cm ball inside the opening, half-way up, touches no proxy piece; the solid proxy holds it.
+        ball = coal.Sphere(0.01)
+        inner = vessel_inner_radius(st.spec)
+        for off in ((0.0, 0.0), (inner - 0.012, 0.0), (0.0, -(inner - 0.012))):
+            at = st.pose.act(np.array([off[0], off[1], st.spec.proxy_height / 2]))
+            ball_pose = pin.SE3(np.eye(3), at)
+            for shape, pose in placed:
+                res = coal.DistanceResult()
+                coal.distance(shape, pose, ball, ball_pose, coal.DistanceRequest(), res)
+                assert res.min_distance > 0.0, (st.spec.id, off)
+        solid, local = object_geometry(st)
+        assert _inside(solid, st.pose * local, st.pose.act(np.array([0.0, 0.0, st.spec.proxy_height / 2])))

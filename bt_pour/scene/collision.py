@@ -10,6 +10,7 @@ measures clearance, and the tests hold the two to each other.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import coal
@@ -26,6 +27,15 @@ from bt_pour.scene.planning_scene import ObjectState, PlanningScene
 SUPPORT_GAP = 0.001
 TABLE = "table"
 PROBE_SPACING = 0.1  # rad (max-norm) between the states probed along an edge before certifying it
+# Open vessels: containers at least this wide (bowls; cups are 33-40 mm) are modelled as a bottom and a
+# wall (see is_open_vessel).
+OPEN_VESSEL_MIN_RADIUS = 0.05
+VESSEL_SEGMENTS = 12
+VESSEL_WALL = 0.004  # the proxy's wall encloses a real wall up to this thick (the physics model's is 3 mm)
+VESSEL_BOTTOM = 0.006  # and its bottom up to this thick (5 mm in the physics model)
+# A faceted real wall stands out past its nominal radius at its segments' corners (the physics model's
+# 16 overlapping boxes by up to 2.3 % of r): the proxy's outer faces are this far out.
+VESSEL_OUTSET = 0.025
 
 
 @dataclass(frozen=True)
@@ -41,7 +51,7 @@ class Contact:
 
 
 def object_geometry(obj: ObjectState | SceneObject) -> tuple[coal.CollisionGeometry, pin.SE3]:
-    """Coal shape of an object's proxy and its placement relative to the object frame (base centre)."""
+    """Coal shape of an object's solid proxy and its placement relative to the object frame (base centre)."""
     spec = obj.spec if hasattr(obj, "spec") else obj
     h = spec.proxy_height
     if spec.is_cylinder:
@@ -49,6 +59,47 @@ def object_geometry(obj: ObjectState | SceneObject) -> tuple[coal.CollisionGeome
     else:
         shape = coal.Box(*map(float, spec.size))
     return shape, pin.SE3(np.eye(3), np.array([0.0, 0.0, h / 2 + SUPPORT_GAP]))
+
+
+def is_open_vessel(spec: SceneObject) -> bool:
+    """Whether a standing container is modelled open (bottom and wall), so held things may reach into it.
+
+    Bowls and other wide containers are: eggs are lowered into them and fruit put inside. Cups stay
+    solid (nothing the gripper holds fits through a cup's opening, and a solid proxy is one pair
+    instead of a dozen).
+    """
+    return spec.is_container and spec.is_cylinder and float(spec.radius) >= OPEN_VESSEL_MIN_RADIUS
+
+
+def vessel_inner_radius(spec: SceneObject) -> float:
+    """Distance from an open vessel's axis to its proxy's inner wall faces (the opening's inscribed radius)."""
+    return (float(spec.radius) - VESSEL_WALL) * math.cos(math.pi / VESSEL_SEGMENTS)
+
+
+def object_geometries(obj: ObjectState | SceneObject) -> list[tuple[coal.CollisionGeometry, pin.SE3]]:
+    """The proxy shapes of an object relative to its base centre: one solid, or an open vessel's parts.
+
+    An open vessel is a bottom disc and a ring of VESSEL_SEGMENTS wall boxes that enclose the real wall:
+    outer faces VESSEL_OUTSET * r beyond the radius, inner faces inside the wall's inner surface at every
+    angle (vessel_inner_radius), each box wide enough to meet its neighbours at the outer corners.
+    """
+    spec = obj.spec if hasattr(obj, "spec") else obj
+    if not is_open_vessel(spec):
+        return [object_geometry(spec)]
+    r, h, n = float(spec.radius), float(spec.proxy_height), VESSEL_SEGMENTS
+    inner = vessel_inner_radius(spec)
+    outer = r * (1.0 + VESSEL_OUTSET)
+    thick = outer - inner
+    half_w = outer * math.tan(math.pi / n)
+    bottom = coal.Cylinder(outer, VESSEL_BOTTOM)
+    out = [(bottom, pin.SE3(np.eye(3), np.array([0.0, 0.0, VESSEL_BOTTOM / 2 + SUPPORT_GAP])))]
+    for k in range(n):
+        a = 2 * math.pi * k / n
+        rot = pin.rpy.rpyToMatrix(0.0, 0.0, a)
+        mid = inner + thick / 2
+        pos = np.array([mid * math.cos(a), mid * math.sin(a), h / 2 + SUPPORT_GAP])
+        out.append((coal.Box(thick, 2 * half_w, h), pin.SE3(rot, pos)))
+    return out
 
 
 @dataclass(frozen=True)
@@ -94,9 +145,10 @@ class CollisionWorld:
         world_ids.append(gm.addGeometryObject(pin.GeometryObject(TABLE, 0, 0, table_pose, table)))
         self.body.append(TABLE)
         for st in scene.world_objects():
-            shape, local = object_geometry(st)
-            world_ids.append(gm.addGeometryObject(pin.GeometryObject(st.spec.id, 0, 0, st.pose * local, shape)))
-            self.body.append(st.spec.id)
+            for k, (shape, local) in enumerate(object_geometries(st)):
+                name = st.spec.id if k == 0 else f"{st.spec.id}#{k}"
+                world_ids.append(gm.addGeometryObject(pin.GeometryObject(name, 0, 0, st.pose * local, shape)))
+                self.body.append(st.spec.id)
 
         held_id = None
         if scene.held is not None:
