@@ -267,7 +267,7 @@ class PourPoseGenerator(Generator):
         self.azimuths = [math.radians(a) for a in azimuths_deg]
 
     def candidates(self, start: PlanState, ctx: PlanContext) -> Iterator[Candidate]:
-        """IK-pruned pour poses, the ones nearest the source's side of the target first."""
+        """IK-pruned pour poses, the ones nearest the source's side of the target and the hand's heading first."""
         scene = start.scene
         if scene.held is None:
             raise fail(FailureCode.PreconditionFailed, "not holding a container", stage=self.name)
@@ -279,6 +279,7 @@ class PourPoseGenerator(Generator):
         tcp = ctx.robot.tcp_pose(start.q, ctx.ik.data)
         here = (tcp * scene.held.tcp_to_object).translation
         phi0 = math.atan2(here[1] - t_xy[1], here[0] - t_xy[0])
+        tool_z = tcp.rotation[:, 2]
         t_obj = scene.held.tcp_to_object
         d_obj = t_obj.rotation[2, :]  # tool z in object coordinates
         tried = 0
@@ -294,7 +295,9 @@ class PourPoseGenerator(Generator):
             centre = lip_xy - rs * b
             centre[2] = tgt.top_z + self.clearance
             a = np.cross(UP, b)
-            for sigma in (1.0, -1.0):
+            # The tool along +a or -a: the side the hand already faces first, so the carry does not
+            # swing the held container half a turn about the vertical (slip grows with that swing).
+            for sigma in sorted((1.0, -1.0), key=lambda s: -s * float(a @ tool_z)):
                 tried += 1
                 want = sigma * a
                 yaw = math.atan2(want[1], want[0]) - math.atan2(d_obj[1], d_obj[0])
