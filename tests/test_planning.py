@@ -170,3 +170,39 @@ def test_a_hundred_seeds_all_succeed(planner, name):
         if not out.ok:
             failures.append((seed, out.failure.stage, out.failure.message))
     assert not failures
+
+
+def test_a_tilt_that_brings_the_palm_over_the_rim_gets_a_lip_that_clears_it():
+    """T3 seed 1 (beans into a bowl, 130 deg): with the nominal lip every pour pose's tilt brings the palm
+    into the bowl's rim (TargetUnreachable before); the generator then tries the palm-clearing profile."""
+    from bt_pour.engine import Engine
+    from bt_pour.eval.worlds import generate
+    from bt_pour.motion.pour import pour_plans
+    from bt_pour.scene.description import parse_scene
+
+    trial = generate("t3", 1)
+    engine = Engine(parse_scene(trial.scene), audit_log=False)
+    seen: list[tuple[float, float]] = []
+    import bt_pour.motion.pour as pour
+
+    real = pour.pour_plans
+
+    def spy(scene, target_id, tilt, hold_s=None):
+        plans = real(scene, target_id, tilt, hold_s)
+        if len(plans) == 2:
+            nominal, palm = plans
+            for d in range(181):  # the palm's profile asks at least the nominal's, and its table keeps to it
+                need_n, need_p = nominal.required_lip_height(np.radians(d)), palm.required_lip_height(np.radians(d))
+                assert need_p >= need_n - 1e-9 and palm.lip_table[d] >= need_p - 1e-9
+            seen.append(max(palm.required_lip_height(np.radians(d)) - nominal.lip_table[d] for d in range(181)))
+        return plans
+
+    pour.pour_plans = spy
+    try:
+        result = engine.run(trial.instruction)
+    finally:
+        pour.pour_plans = real
+        engine.close()
+    assert result.ok, result.failure
+    assert seen and max(seen) > 0.003  # somewhere in the tilt the palm needs the lip higher than the nominal
+    assert pour_plans is real

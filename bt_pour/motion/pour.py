@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
@@ -23,7 +24,8 @@ from bt_pour.motion.cartesian import follow_poses
 from bt_pour.motion.context import PlanContext
 from bt_pour.motion.path import PathPiece, PlanState, PourEvent, Solution
 from bt_pour.motion.stages import Candidate, Generator, Propagator
-from bt_pour.robot.urdf import FINGER_DEPTH, FINGER_THICKNESS
+from bt_pour.robot.spec import load_spec
+from bt_pour.robot.urdf import FINGER_DEPTH, FINGER_THICKNESS, GRIPPER_BODY
 from bt_pour.scene.description import MATERIAL_KINDS, SceneObject
 
 UP = np.array([0.0, 0.0, 1.0])
@@ -56,7 +58,7 @@ PROFILES: dict[str, PourProfile] = {
     "discrete": PourProfile(0.012, None, math.radians(20), math.radians(120), 2.0, 0.0, 0.0, 0.0, 0.035),
 }
 PROFILES["none"] = PROFILES["liquid"]
-BODY_MARGIN = 0.012  # the source's body stays this far above the target's rim while it descends
+BODY_MARGIN = 0.012  # the source's body (and, when the plan clears the hand, the palm) stays this far above the rim
 
 
 @dataclass(frozen=True)
@@ -78,7 +80,9 @@ class PourPlan:
     source_depth: float
     target_radius: float  # outer (footprint)
     source_volume: float = 0.0  # m^3 of liquid or granular material in the source
-    body_points: tuple[tuple[float, float], ...] = ()  # (depth below the lip, outward offset toward b)
+    # (depth below the lip, offset toward b, distance from the plane of the pour); the palm's are off the plane
+    body_points: tuple[tuple[float, float, float], ...] = ()
+    clears_hand: bool = False  # the lip profile also keeps the gripper's palm above the target's rim
     lip_table: tuple[float, ...] = ()  # lip height at every whole degree of tilt, smooth and non-increasing
 
     def lip_height(self, tilt: float) -> float:
@@ -88,19 +92,20 @@ class PourPlan:
         return float(np.interp(math.degrees(tilt), np.arange(len(self.lip_table)), self.lip_table))
 
     def required_lip_height(self, tilt: float) -> float:
-        """The lowest lip height at which the source and the fingers clear the target's rim at a tilt.
+        """The lowest lip height at which the source and the fingers (and palm) clear the target's rim at a tilt.
 
-        Each body point (in the plane of the pour, relative to the lip: `depth` below it, `out`
-        toward the target) turns about the lip; a point that comes over the target's footprint
-        must stay BODY_MARGIN above the rim.
+        Each body point (relative to the lip: `depth` below it, `out` toward the target, `lat` off the
+        plane of the pour) turns about the lip; a point that comes over the target's footprint must
+        stay BODY_MARGIN above the rim.
         """
         c, s = math.cos(tilt), math.sin(tilt)
         need = 0.0
         reach = self.inset - self.target_radius - BODY_MARGIN  # the footprint's near edge, relative to the lip
-        for depth, out in self.body_points:
+        beside = self.target_radius + BODY_MARGIN
+        for depth, out, lat in self.body_points:
             x = -depth * s + out * c
             z = -depth * c - out * s
-            if x >= reach:
+            if x >= reach and lat <= beside:
                 need = max(need, -z + BODY_MARGIN)
         return min(self.lip_high, max(self.lip_low, need))
 
@@ -124,21 +129,58 @@ class PourPlan:
         }
 
 
-def body_points(source: SceneObject, grasp_z: float | None) -> tuple[tuple[float, float], ...]:
-    """Outline of the source and the two finger pads in the plane of the pour, relative to the lip.
+def body_points(
+    source: SceneObject, grasp_z: float | None, hand: pin.SE3 | None = None
+) -> tuple[tuple[float, float, float], ...]:
+    """Outline of the source and the two finger pads in the plane of the pour, relative to the lip; and the palm.
 
-    Points are (depth below the lip, offset toward the target); the near wall is at offset 0, the far
-    wall at -2r. The fingers press on the near and far sides at the grasp height.
+    Points are (depth below the lip, offset toward the target, distance from the plane of the pour);
+    the near wall is at offset 0, the far wall at -2r. The fingers press on the near and far sides at
+    the grasp height. `hand` (the TCP pose in the source's frame) adds the gripper body's box.
     """
     h, r = source.proxy_height, source.footprint_radius
-    pts = [(d, 0.0) for d in np.linspace(0.0, h, 12)] + [(h, -x) for x in np.linspace(0.0, 2 * r, 6)]
-    pts += [(d, -2 * r) for d in np.linspace(0.0, h, 6)]
+    pts = [(d, 0.0, 0.0) for d in np.linspace(0.0, h, 12)] + [(h, -x, 0.0) for x in np.linspace(0.0, 2 * r, 6)]
+    pts += [(d, -2 * r, 0.0) for d in np.linspace(0.0, h, 6)]
     if grasp_z is not None:
         depth = h - grasp_z
         for dd in (-FINGER_DEPTH / 2, FINGER_DEPTH / 2):
             for w in (0.0, FINGER_THICKNESS + 0.002):
-                pts += [(depth + dd, w), (depth + dd, -2 * r - w)]
-    return tuple((float(a), float(b)) for a, b in pts)
+                pts += [(depth + dd, w, 0.0), (depth + dd, -2 * r - w, 0.0)]
+    if hand is not None:
+        pts += palm_points(source, hand)
+    return tuple((float(a), float(b), float(c)) for a, b, c in pts)
+
+
+def palm_points(source: SceneObject, hand: pin.SE3) -> list[tuple[float, float, float]]:
+    """The gripper body's box, sampled, as pour points; for the tool along either sense of the tilt axis.
+
+    The pour pose holds the tool along the tilt axis, so the palm hangs beside the source, off the
+    plane of the pour; which side depends on the pose, and both are kept.
+    """
+    h, r = source.proxy_height, source.footprint_radius
+    tcp_z = float(load_spec().gripper.tcp_offset_xyz[2])
+    sx, sy, sz = (v / 2 for v in GRIPPER_BODY["size"])
+    cz = float(GRIPPER_BODY["xyz"][2]) - tcp_z
+    grid = np.array(
+        [
+            (x, y, cz + z)
+            for x in np.linspace(-sx, sx, 3)
+            for y in np.linspace(-sy, sy, 5)
+            for z in np.linspace(-sz, sz, 4)
+        ]
+    )
+    pts = grid @ hand.rotation.T + hand.translation  # in the source's frame (base centre, z up)
+    axis = hand.rotation[:, 2].copy()
+    axis[2] = 0.0
+    n = float(np.linalg.norm(axis))
+    if n < 1e-6:
+        return []
+    out = []
+    for sign in (1.0, -1.0):
+        a = sign * axis / n
+        b = np.array([a[1], -a[0], 0.0])  # toward the target when the tilt axis is a
+        out += [(h - float(p[2]), float(p @ b) - r, abs(float(p @ a))) for p in pts]
+    return out
 
 
 def pour_plan(
@@ -147,8 +189,12 @@ def pour_plan(
     tilt: float | None = None,
     hold_s: float | None = None,
     grasp_z: float | None = None,
+    hand: pin.SE3 | None = None,
 ) -> PourPlan:
-    """Derive a pour's geometry from the source, the target's opening, the material class and the grasp."""
+    """Derive a pour's geometry from the source, the target's opening, the material class and the grasp.
+
+    With `hand` (the TCP pose in the source's frame) the lip profile also keeps the palm above the rim.
+    """
     kind = MATERIAL_KINDS.get(source.material or "none", "none")
     prof = PROFILES.get(kind, PROFILES["liquid"])
     r_s = max(1e-3, source.footprint_radius - WALL)
@@ -189,7 +235,8 @@ def pour_plan(
         h_s,
         r_t,
         volume,
-        body_points(source, grasp_z),
+        body_points(source, grasp_z, hand),
+        hand is not None,
     )
     return replace(plan, lip_table=_smooth_lip_table(plan))
 
@@ -267,13 +314,19 @@ class PourPoseGenerator(Generator):
         self.azimuths = [math.radians(a) for a in azimuths_deg]
 
     def candidates(self, start: PlanState, ctx: PlanContext) -> Iterator[Candidate]:
-        """IK-pruned pour poses, the ones nearest the source's side of the target and the hand's heading first."""
+        """IK-pruned pour poses, the ones nearest the source's side of the target and the hand's heading first.
+
+        Every pose is first tried with the nominal (lowest) lip profile; the poses where that tilt ran
+        into something are tried again, after all of them, with the profile that keeps the palm above
+        the target's rim (a higher lip at the tilts where the hand comes over it).
+        """
         scene = start.scene
         if scene.held is None:
             raise fail(FailureCode.PreconditionFailed, "not holding a container", stage=self.name)
         src = scene.objects[scene.held.object_id]
         tgt = scene.objects[self.target_id]
-        plan = pour_plan(src.spec, tgt.spec, self.lookahead_tilt, grasp_z=grasp_height(scene))
+        plans = pour_plans(scene, self.target_id, self.lookahead_tilt)
+        plan = plans[0]
         rs = src.spec.footprint_radius
         t_xy = tgt.pose.translation[:2]
         tcp = ctx.robot.tcp_pose(start.q, ctx.ik.data)
@@ -287,6 +340,7 @@ class PourPoseGenerator(Generator):
         any_ik = False
         yielded = 0
         lookahead_failures: dict[str, int] = {}
+        retry: list[tuple[np.ndarray, str, float]] = []
         for off in sorted(self.azimuths, key=lambda a: abs(a) + ctx.jitter()):
             phi = phi0 + off
             outward = np.array([math.cos(phi), math.sin(phi), 0.0])
@@ -307,20 +361,25 @@ class PourPoseGenerator(Generator):
                 if not same_branch:
                     continue
                 any_ik = True
+                label = f"azimuth {math.degrees(off):+.0f} deg, tool z {'+' if sigma > 0 else '-'}a"
                 for q in same_branch[:2]:
-                    state = PlanState(q, scene)
-                    if self.check_ahead and plan.max_tilt > 0:
-                        try:
-                            pour_path(
-                                ctx, state, pour_frame(ctx, state, self.target_id), plan, 0.0, plan.max_tilt, self.name
-                            )
-                        except FailureError as exc:
-                            key = exc.failure.message
-                            lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
-                            continue
-                    label = f"azimuth {math.degrees(off):+.0f} deg, tool z {'+' if sigma > 0 else '-'}a"
-                    yielded += 1
-                    yield Candidate(state, abs(off) + 0.1 * float(np.linalg.norm(q - start.q)), label)
+                    cost = abs(off) + 0.1 * float(np.linalg.norm(q - start.q))
+                    why = self._tilt_fails(ctx, PlanState(q, scene), plan)
+                    if why is None:
+                        yielded += 1
+                        yield Candidate(PlanState(q, scene), cost, label)
+                        continue
+                    lookahead_failures[why] = lookahead_failures.get(why, 0) + 1
+                    if why == "Cartesian path collides" and len(plans) > 1:
+                        retry.append((q, label, cost))
+        for q, label, cost in retry:
+            why = self._tilt_fails(ctx, PlanState(q, scene), plans[1])
+            if why is None:
+                yielded += 1
+                yield Candidate(PlanState(q, scene), cost + math.pi, f"{label}, lip clears the palm")
+            else:
+                key = f"{why} (lip clearing the palm)"
+                lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
         if any_ik and not yielded:
             reason = max(lookahead_failures, key=lookahead_failures.get)
             raise fail(
@@ -332,6 +391,34 @@ class PourPoseGenerator(Generator):
             )
         if not any_ik:
             raise ctx.unreachable(self.name, f"pour pose over {self.target_id}", stats, tgt.pose.translation)
+
+    def _tilt_fails(self, ctx: PlanContext, state: PlanState, plan: PourPlan) -> str | None:
+        """Why the whole tilt from this pose fails (the first failure's message), or None when it does not."""
+        if not self.check_ahead or plan.max_tilt <= 0:
+            return None
+        try:
+            pour_path(ctx, state, pour_frame(ctx, state, self.target_id), plan, 0.0, plan.max_tilt, self.name)
+        except FailureError as exc:
+            return exc.failure.message
+        return None
+
+
+def pour_plans(scene: Any, target_id: str, tilt: float | None, hold_s: float | None = None) -> list[PourPlan]:
+    """The held source's lip profiles over a target, in the order to try them: nominal, then palm-clearing.
+
+    The nominal profile keeps the source and fingers above the rim (the lowest lip, the shortest fall);
+    the second also keeps the palm above it, and is left out where it is the same profile.
+    """
+    src, tgt = scene.objects[scene.held.object_id].spec, scene.objects[target_id].spec
+    nominal = pour_plan(src, tgt, tilt, hold_s, grasp_height(scene))
+    palm = pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand_pose(scene))
+    return [nominal] if palm.lip_table == nominal.lip_table else [nominal, palm]
+
+
+def hand_pose(scene: Any) -> pin.SE3 | None:
+    """The TCP pose in the held object's frame, or None."""
+    held = getattr(scene, "held", None)
+    return held.tcp_to_object.inverse() if held is not None else None
 
 
 def grasp_height(scene: object) -> float | None:
@@ -406,8 +493,19 @@ class StagedPour(Propagator):
         scene = state.scene
         if scene.held is None or self.target_id not in scene.objects:
             raise fail(FailureCode.PreconditionFailed, "pour needs a held container and a target", stage=self.name)
-        src, tgt = scene.objects[scene.held.object_id], scene.objects[self.target_id]
-        plan = pour_plan(src.spec, tgt.spec, self.tilt, self.hold_s, grasp_height(scene))
+        plans = pour_plans(scene, self.target_id, self.tilt, self.hold_s)
+        for plan in plans[:-1]:
+            try:
+                return self._pour(state, ctx, plan)
+            except FailureError as exc:
+                # As the pour pose generator does: a tilt that runs into something gets the palm-clearing lip.
+                if exc.failure.message != "Cartesian path collides":
+                    raise
+        return self._pour(state, ctx, plans[-1])
+
+    def _pour(self, state: PlanState, ctx: PlanContext, plan: PourPlan) -> Solution:
+        """The pour along one lip profile."""
+        scene = state.scene
         frame = pour_frame(ctx, state, self.target_id)
         pieces: list[PathPiece] = []
         q = state.q
