@@ -206,3 +206,19 @@ def test_a_tilt_that_brings_the_palm_over_the_rim_gets_a_lip_that_clears_it():
     assert result.ok, result.failure
     assert seen and max(seen) > 0.003  # somewhere in the tilt the palm needs the lip higher than the nominal
     assert pour_plans is real
+
+
+def test_the_safe_pose_rises_over_an_obstacle_under_it():
+    """T4 seed 5: the tall box stands under the safe position, where the held cup would meet it; the safe
+    pose generator takes the same position higher up (PlanningFailed before)."""
+    from bt_pour.engine import Engine
+    from bt_pour.eval.worlds import generate
+    from bt_pour.scene.description import parse_scene
+
+    trial = generate("t4", 5)
+    engine = Engine(parse_scene(trial.scene), audit_log=False)
+    try:
+        result = engine.run(trial.instruction)
+    finally:
+        engine.close()
+    assert result.ok, result.failure

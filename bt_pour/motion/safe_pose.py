@@ -25,10 +25,12 @@ class SafePoseGenerator(Generator):
         name: str,
         q_safe: np.ndarray | None = None,
         yaw_offsets_deg: tuple[float, ...] = (0, 30, -30, 60, -60, 90, -90, 135, -135, 180),
+        raises_m: tuple[float, ...] = (0.0, 0.10, 0.20),
     ) -> None:
         super().__init__(name)
         self.q_safe = SAFE_Q if q_safe is None else np.asarray(q_safe, float)
         self.yaws = [math.radians(a) for a in yaw_offsets_deg]
+        self.raises = raises_m
 
     def candidates(self, start: PlanState, ctx: PlanContext) -> Iterator[Candidate]:
         """Ranked safe states."""
@@ -49,18 +51,24 @@ class SafePoseGenerator(Generator):
         yaw_now = float(pin.rpy.matrixToRpy((ctx.robot.tcp_pose(start.q, ctx.ik.data) * t_obj).rotation)[2])
         found = []
         stats: dict[str, int] = {}
-        for dyaw in self.yaws:
-            r_obj = pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw)
-            r_tcp = r_obj @ t_obj.rotation.T
-            tcp = pin.SE3(r_tcp, safe_xyz)
-            for q in ctx.solve_ik(tcp, start, stats=stats):
-                found.append(
-                    Candidate(
-                        PlanState(q, scene),
-                        abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
-                        f"safe position, yaw {math.degrees(dyaw):+.0f} deg",
+        # Where the held object would meet something standing under the safe position (T4's tall box),
+        # the same position higher up: the lowest height with a free pose wins.
+        for dz in self.raises:
+            where = f"safe position raised {100 * dz:.0f} cm" if dz else "safe position"
+            for dyaw in self.yaws:
+                r_obj = pin.rpy.rpyToMatrix(0.0, 0.0, yaw_now + dyaw)
+                r_tcp = r_obj @ t_obj.rotation.T
+                tcp = pin.SE3(r_tcp, safe_xyz + np.array([0.0, 0.0, dz]))
+                for q in ctx.solve_ik(tcp, start, stats=stats):
+                    found.append(
+                        Candidate(
+                            PlanState(q, scene),
+                            abs(dyaw) + 0.1 * float(np.linalg.norm(q - start.q)),
+                            f"{where}, yaw {math.degrees(dyaw):+.0f} deg",
+                        )
                     )
-                )
+            if found:
+                break
         if not found:
             raise ctx.unreachable(self.name, "upright safe pose", stats, safe_xyz)
         found.sort(key=lambda c: c.cost)
