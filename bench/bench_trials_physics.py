@@ -20,8 +20,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import statistics
 import time
 from collections import Counter, defaultdict
@@ -30,19 +28,9 @@ from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
+from bench_physics import machine  # the same machine line as the physics bench (bench/ is on sys.path)
+
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def machine() -> str:
-    """CPU model, core count, Python and MuJoCo versions."""
-    import mujoco
-
-    cpu = "unknown CPU"
-    for line in Path("/proc/cpuinfo").read_text().splitlines():
-        if line.startswith("model name"):
-            cpu = line.split(":", 1)[1].strip()
-            break
-    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, MuJoCo {mujoco.__version__}"
 
 
 def one_trial(task: str, condition: str, seed: int, material: str) -> dict[str, Any]:

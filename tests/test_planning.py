@@ -175,37 +175,29 @@ def test_a_hundred_seeds_all_succeed(planner, name):
 def test_a_tilt_that_brings_the_palm_over_the_rim_gets_a_lip_that_clears_it():
     """T3 seed 1 (beans into a bowl, 130 deg): with the nominal lip every pour pose's tilt brings the palm
     into the bowl's rim (TargetUnreachable before); the generator then tries the palm-clearing profile."""
-    from bt_pour.engine import Engine
-    from bt_pour.eval.worlds import generate
-    from bt_pour.motion.pour import pour_plans
-    from bt_pour.scene.description import parse_scene
-
-    trial = generate("t3", 1)
-    engine = Engine(parse_scene(trial.scene), audit_log=False)
-    seen: list[tuple[float, float]] = []
     import bt_pour.motion.pour as pour
+    from bt_pour.eval.harness import TrialOptions, run_trial
 
-    real = pour.pour_plans
+    lifts: list[float] = []
+    real = pour.held_pour_plan
 
-    def spy(scene, target_id, tilt, hold_s=None):
-        plans = real(scene, target_id, tilt, hold_s)
-        if len(plans) == 2:
-            nominal, palm = plans
+    def spy(scene, target_id, tilt, hold_s=None, clear_palm=False):
+        plan = real(scene, target_id, tilt, hold_s, clear_palm)
+        if clear_palm:
+            nominal = real(scene, target_id, tilt, hold_s)
             for d in range(181):  # the palm's profile asks at least the nominal's, and its table keeps to it
-                need_n, need_p = nominal.required_lip_height(np.radians(d)), palm.required_lip_height(np.radians(d))
-                assert need_p >= need_n - 1e-9 and palm.lip_table[d] >= need_p - 1e-9
-            seen.append(max(palm.required_lip_height(np.radians(d)) - nominal.lip_table[d] for d in range(181)))
-        return plans
+                need_n, need_p = nominal.required_lip_height(np.radians(d)), plan.required_lip_height(np.radians(d))
+                assert need_p >= need_n - 1e-9 and plan.lip_table[d] >= need_p - 1e-9
+            lifts.append(max(plan.required_lip_height(np.radians(d)) - nominal.lip_table[d] for d in range(181)))
+        return plan
 
-    pour.pour_plans = spy
-    try:
-        result = engine.run(trial.instruction)
+    pour.held_pour_plan = spy
+    try:  # the harness's trial (its seed orders the candidates), planned and run on the kinematic backend
+        record = run_trial("t3", "ours", 1, TrialOptions(backend="kinematic", perception=None))
     finally:
-        pour.pour_plans = real
-        engine.close()
-    assert result.ok, result.failure
-    assert seen and max(seen) > 0.003  # somewhere in the tilt the palm needs the lip higher than the nominal
-    assert pour_plans is real
+        pour.held_pour_plan = real
+    assert record["success"], record.get("failure")
+    assert lifts and max(lifts) > 0.003  # somewhere in the tilt the palm needs the lip higher than the nominal
 
 
 def test_the_safe_pose_rises_over_an_obstacle_under_it():

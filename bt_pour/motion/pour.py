@@ -325,8 +325,8 @@ class PourPoseGenerator(Generator):
             raise fail(FailureCode.PreconditionFailed, "not holding a container", stage=self.name)
         src = scene.objects[scene.held.object_id]
         tgt = scene.objects[self.target_id]
-        plans = pour_plans(scene, self.target_id, self.lookahead_tilt)
-        plan = plans[0]
+        plan = held_pour_plan(scene, self.target_id, self.lookahead_tilt)
+        palm_plan: PourPlan | None = None  # computed only if a tilt collides
         rs = src.spec.footprint_radius
         t_xy = tgt.pose.translation[:2]
         tcp = ctx.robot.tcp_pose(start.q, ctx.ik.data)
@@ -370,10 +370,14 @@ class PourPoseGenerator(Generator):
                         yield Candidate(PlanState(q, scene), cost, label)
                         continue
                     lookahead_failures[why] = lookahead_failures.get(why, 0) + 1
-                    if why == "Cartesian path collides" and len(plans) > 1:
+                    if why == "Cartesian path collides":
                         retry.append((q, label, cost))
+        if retry:
+            palm_plan = held_pour_plan(scene, self.target_id, self.lookahead_tilt, clear_palm=True)
+            if palm_plan.lip_table == plan.lip_table:
+                retry = []  # the palm asks nothing more: the same tilt would collide again
         for q, label, cost in retry:
-            why = self._tilt_fails(ctx, PlanState(q, scene), plans[1])
+            why = self._tilt_fails(ctx, PlanState(q, scene), palm_plan)
             if why is None:
                 yielded += 1
                 yield Candidate(PlanState(q, scene), cost + math.pi, f"{label}, lip clears the palm")
@@ -403,16 +407,16 @@ class PourPoseGenerator(Generator):
         return None
 
 
-def pour_plans(scene: Any, target_id: str, tilt: float | None, hold_s: float | None = None) -> list[PourPlan]:
-    """The held source's lip profiles over a target, in the order to try them: nominal, then palm-clearing.
+def held_pour_plan(
+    scene: Any, target_id: str, tilt: float | None, hold_s: float | None = None, clear_palm: bool = False
+) -> PourPlan:
+    """The held source's pour over a target: the nominal lip profile, or the one that also keeps the palm clear.
 
     The nominal profile keeps the source and fingers above the rim (the lowest lip, the shortest fall);
-    the second also keeps the palm above it, and is left out where it is the same profile.
+    the palm-clearing one is the fallback where the nominal tilt runs the palm into the rim.
     """
     src, tgt = scene.objects[scene.held.object_id].spec, scene.objects[target_id].spec
-    nominal = pour_plan(src, tgt, tilt, hold_s, grasp_height(scene))
-    palm = pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand_pose(scene))
-    return [nominal] if palm.lip_table == nominal.lip_table else [nominal, palm]
+    return pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand_pose(scene) if clear_palm else None)
 
 
 def hand_pose(scene: Any) -> pin.SE3 | None:
@@ -493,15 +497,15 @@ class StagedPour(Propagator):
         scene = state.scene
         if scene.held is None or self.target_id not in scene.objects:
             raise fail(FailureCode.PreconditionFailed, "pour needs a held container and a target", stage=self.name)
-        plans = pour_plans(scene, self.target_id, self.tilt, self.hold_s)
-        for plan in plans[:-1]:
-            try:
-                return self._pour(state, ctx, plan)
-            except FailureError as exc:
-                # As the pour pose generator does: a tilt that runs into something gets the palm-clearing lip.
-                if exc.failure.message != "Cartesian path collides":
-                    raise
-        return self._pour(state, ctx, plans[-1])
+        plan = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s)
+        try:
+            return self._pour(state, ctx, plan)
+        except FailureError as exc:
+            # As the pour pose generator does: a tilt that runs into something gets the palm-clearing lip.
+            palm = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s, clear_palm=True)
+            if exc.failure.message != "Cartesian path collides" or palm.lip_table == plan.lip_table:
+                raise
+            return self._pour(state, ctx, palm)
 
     def _pour(self, state: PlanState, ctx: PlanContext, plan: PourPlan) -> Solution:
         """The pour along one lip profile."""
