@@ -126,6 +126,7 @@ class PourPlan:
             "lip_above_rim_m": round(self.lip_low, 4),
             "stream_speed_m_s": round(self.stream_speed, 3),
             "jet_range_m": round(self.jet_range, 4),
+            "lip_clears_palm": self.clears_hand,
         }
 
 
