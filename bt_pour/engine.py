@@ -45,7 +45,6 @@ from bt_pour.scene.description import SceneDescription, SceneError
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.semantic.resolution import AskUser, Resolution, resolve_task
 from bt_pour.semantic.resolvers import make_resolver
-from bt_pour.semantic.sequencer import LABEL as SEQUENCER_LABEL
 from bt_pour.semantic.sequencer import run_sequence
 from bt_pour.semantic.tool import install as install_resolve_instruction
 
@@ -418,10 +417,14 @@ class Engine:
         if early is not None:
             return self._finish(RunResult(False, early, task, mode, tree=loaded.name, labels=labels), t0)
         if mode == "no_task_graph":
-            labels["sequencer"] = SEQUENCER_LABEL
             executor = self._executor()
+            model_sequencer = self._model_sequencer()
             with self._running(executor):
-                doc = run_sequence(steps, executor, retry=retry, safe_pose=safe_pose)
+                if model_sequencer is not None:  # a language model with a key: it sequences the calls itself
+                    doc = model_sequencer.run(task.model_dump(mode="json"), self.scene, self.runtime.registry, executor)
+                else:
+                    doc = run_sequence(steps, executor, retry=retry, safe_pose=safe_pose)
+            labels["sequencer"] = doc["sequencer"]
             result = RunResult(
                 doc["ok"],
                 doc["failure"],
@@ -436,6 +439,15 @@ class Engine:
             )
             return self._finish(result, t0, resolution)
         return self._run_tree(task, tree_path, mode, retry, safe_pose, via_mcp, labels, resolution, t0)
+
+    def _model_sequencer(self) -> Any:
+        """Claude as the no-task-graph sequencer when the resolver is Claude (a key is set), else None."""
+        client = getattr(self.resolver, "client", None)
+        if client is None:
+            return None
+        from bt_pour.semantic.claude_sequencer import ClaudeSequencer
+
+        return ClaudeSequencer(client, self.resolver.model)
 
     def _run_tree(
         self,

@@ -241,3 +241,52 @@ def test_the_corpus_against_the_fake_with_recorded_answers():
         assert failures == []
     else:  # a real recording: report how the model did, never act wrongly
         assert report.as_dict()["false_acts"] == 0, failures
+
+
+def _offered(api: FakeMessagesAPI) -> list[list[str]]:
+    """The tool names the model was offered, per request."""
+    return [[t["name"] for t in r["body"].get("tools", [])] for r in api.requests]
+
+
+def test_no_task_graph_with_claude_lets_the_model_sequence_its_own_calls():
+    """--resolver claude in no_task_graph mode: the model (here the local fake) chooses every call; each goes through
+    the runtime, its result goes back as the tool's result, and the run is labelled with the model, not the stand-in."""
+    from bt_pour.bt.blackboard import TaskState
+    from bt_pour.engine import Engine
+
+    steps = [
+        ("pick", {"object": "cup_water"}),
+        ("go_to_safe_pose", {}),
+        ("move_to_pour", {"target": "cup_red"}),
+        ("pour", {"target": "cup_red"}),
+        ("go_to_safe_pose", {}),
+        ("place", {}),
+    ]
+    script = [tool_use(n, a, uid=f"toolu_{k}") for k, (n, a) in enumerate(steps)] + [text_reply("Done.")]
+    with FakeMessagesAPI(script) as api:
+        engine = Engine("default", resolver=resolver(api), audit_log=False)
+        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), mode="no_task_graph")
+        engine.close()
+    assert res.ok, res.failure
+    assert [c["tool"] for c in res.tool_calls] == [n for n, _ in steps]
+    assert res.labels["sequencer"].startswith("Claude (") and "stands in" not in res.labels["sequencer"]
+    offered = _offered(api)[0]
+    assert "pick" in offered and "setup_scene" not in offered and "stop" not in offered
+    # Every call after the first was answered with the previous call's result, as a tool_result.
+    for k, req in enumerate(api.requests[1:]):
+        last = req["body"]["messages"][-1]["content"][0]
+        assert last["type"] == "tool_result" and last["tool_use_id"] == f"toolu_{k}" and not last["is_error"]
+
+
+def test_no_task_graph_with_claude_is_not_retried_for_it():
+    """A failed call goes back to the model as an error; a model that then stops ends the run failed, unretried."""
+    from bt_pour.bt.blackboard import TaskState
+    from bt_pour.engine import Engine
+
+    script = [tool_use("pour", {"target": "cup_red"}), text_reply("I could not pour.")]
+    with FakeMessagesAPI(script) as api:
+        engine = Engine("default", resolver=resolver(api), audit_log=False)
+        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), mode="no_task_graph")
+        engine.close()
+    assert not res.ok and res.failure["code"] == "PreconditionFailed" and res.retries_used == 0
+    assert api.requests[1]["body"]["messages"][-1]["content"][0]["is_error"] is True

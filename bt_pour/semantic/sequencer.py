@@ -39,14 +39,17 @@ def run_sequence(
                 break
             code = FailureCode(res["failure"]["code"])
             if code not in TRANSIENT or not retry or attempt + 1 >= attempts:
-                return _summary(False, executor, retries, t0, res["failure"])
+                return call_summary(False, executor, retries, t0, res["failure"])
             retries += 1
             if safe_pose and name not in ("pour", "go_to_safe_pose"):
                 executor.call("go_to_safe_pose", {})
-    return _summary(True, executor, retries, t0, None)
+    return call_summary(True, executor, retries, t0, None)
 
 
-def _summary(ok: bool, executor: Any, retries: int, t0: float, failure: dict | None) -> dict[str, Any]:
+def call_summary(
+    ok: bool, executor: Any, retries: int, t0: float, failure: dict | None, sequencer: str = LABEL
+) -> dict[str, Any]:
+    """The run's summary from the executor's record of calls: what was called, how it went, the times."""
     calls = [
         {"tool": n, "arguments": a, "ok": r.get("ok"), **({"failure": r["failure"]["code"]} if not r.get("ok") else {})}
         for n, a, r in executor.calls
@@ -54,7 +57,7 @@ def _summary(ok: bool, executor: Any, retries: int, t0: float, failure: dict | N
     return {
         "ok": ok,
         "mode": "no-task-graph",
-        "sequencer": LABEL,
+        "sequencer": sequencer,
         "failure": failure,
         "tool_calls": calls,
         "retries_used": retries,
