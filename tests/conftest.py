@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
 
 # Offscreen rendering (perception, video) needs the GL backend chosen before mujoco is first imported.
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -35,6 +36,14 @@ def load(name: str) -> PlanningScene:
     if not path.exists():
         path = TEST_SCENES / f"{name}.yaml"
     return PlanningScene.load(path)
+
+
+def runtime(scene: str = "t1", **kw: Any) -> Any:
+    """A ToolRuntime over a shipped or test scene on the kinematic backend."""
+    from bt_pour.backends.kinematic import KinematicBackend
+    from bt_pour.protocol.runtime import ToolRuntime
+
+    return ToolRuntime(load(scene), KinematicBackend(), **kw)
 
 
 def run_cli(*args: str, env: dict | None = None, timeout: float = 300):

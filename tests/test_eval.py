@@ -18,6 +18,7 @@ from bt_pour.eval.store import TrialLog, read_trials
 from tests.conftest import ROOT, cli
 
 FAST = TrialOptions(backend="kinematic", perception=None)  # the harness's mechanics, without physics' cost
+FAST_ARGS = ("--backend", "kinematic", "--perception", "none", "--no-safety")  # FAST on the command line
 
 
 def _essence(rec: dict) -> tuple:
@@ -69,11 +70,7 @@ def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path):
         "ours,fsm",
         "--trials",
         "2",
-        "--backend",
-        "kinematic",
-        "--perception",
-        "none",
-        "--no-safety",
+        *FAST_ARGS,
         "--out",
         str(out),
     ]
@@ -106,11 +103,7 @@ def test_the_report_equals_a_recount_from_the_jsonl(tmp_path, capsys):
         "ours,no_retry,no_safe_pose",
         "--trials",
         "1",
-        "--backend",
-        "kinematic",
-        "--perception",
-        "none",
-        "--no-safety",
+        *FAST_ARGS,
         "--out",
         str(out),
     )
@@ -124,8 +117,8 @@ def test_the_report_equals_a_recount_from_the_jsonl(tmp_path, capsys):
     text = (out / "report.md").read_text()
     for (task, cond), n in trials.items():
         row = next(ln for ln in text.splitlines() if ln.startswith(f"| {task}/{cond} |"))
-        k = int(re.search(r"\((\d+)/(\d+)\)", row).group(1))
-        assert (k, n) == (counts[(task, cond)], int(re.search(r"\((\d+)/(\d+)\)", row).group(2)))
+        m = re.search(r"\((\d+)/(\d+)\)", row)
+        assert (int(m[1]), int(m[2])) == (counts[(task, cond)], n)
     assert (out / "report.html").exists() and (out / "success.png").exists()
 
 

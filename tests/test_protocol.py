@@ -19,7 +19,7 @@ from bt_pour.protocol.contracts import DRAFT, arguments_model, input_schema, out
 from bt_pour.protocol.manifest import default_skill_dirs, load_manifests
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.validation import Validator
-from tests.conftest import load, run_inproc
+from tests.conftest import load, run_inproc, runtime
 
 NAMES = {
     "setup_scene",
@@ -39,10 +39,6 @@ NAMES = {
 @pytest.fixture(scope="module")
 def registry():
     return load_manifests()
-
-
-def runtime(scene: str = "t1", **kw) -> ToolRuntime:
-    return ToolRuntime(load(scene), KinematicBackend(), **kw)
 
 
 def test_one_manifest_per_tool(registry):

@@ -38,7 +38,7 @@ from bt_pour.protocol.server import MAX_REQUEST_BODY, build_server
 from bt_pour.resources import data_file
 from bt_pour.scene.description import MAX_OBJECTS, SceneError, load_scene_file
 from bt_pour.verify.verifier import Verifier
-from tests.conftest import ROOT, load, run_inproc
+from tests.conftest import ROOT, load, run_inproc, runtime
 from tests.test_mcp import HttpServer, _http_session, serve_args
 
 INIT = {
@@ -98,10 +98,6 @@ async def two_sessions(url: str) -> AsyncIterator[tuple[ClientSession, ClientSes
 def new_records(srv: Served, since: int) -> list[dict]:
     """The audit records a server wrote after the first `since` (module-scoped servers are shared)."""
     return read_log(srv.log)[since:]
-
-
-def runtime(scene: str = "t1", **kw) -> ToolRuntime:
-    return ToolRuntime(load(scene), KinematicBackend(), **kw)
 
 
 # -- 1. bounded input; stop is never delayed ---------------------------------------------------------------------

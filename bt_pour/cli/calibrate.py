@@ -12,10 +12,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from bt_pour.cli.output import print_json
-from bt_pour.failures import Failure, FailureCode, FailureError
+from bt_pour.failures import FailureCode, FailureError, fail
+from bt_pour.yamlfile import YamlFileError, read_yaml
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -29,7 +28,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", default="camera.yaml", help="camera file to write (default camera.yaml)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true")
-    p.set_defaults(func=run_calibrate)
+    p.set_defaults(func=run_calibrate, outputs=("out",))
 
 
 def _views_from_file(path: str) -> list[Any]:
@@ -40,28 +39,20 @@ def _views_from_file(path: str) -> list[Any]:
     from bt_pour.perception.camera import CameraFileError, rigid_from_matrix
 
     try:
-        doc = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise FailureError(Failure(code=FailureCode.SchemaInvalid, field="--views", message=f"{path}: {exc}")) from None
+        doc = read_yaml(path, "views file")
+    except YamlFileError as exc:
+        raise fail(FailureCode.SchemaInvalid, str(exc), field="--views") from None
     if not isinstance(doc, dict) or not isinstance(doc.get("views"), list) or not doc["views"]:
-        raise FailureError(
-            Failure(code=FailureCode.SchemaInvalid, field="views", message=f"{path}: views: a non-empty list")
-        )
+        raise fail(FailureCode.SchemaInvalid, f"{path}: views: a non-empty list", field="views")
     out = []
     for i, v in enumerate(doc["views"]):
         where = f"views[{i}]"
         if not isinstance(v, dict) or "image" not in v or "T_base_plate" not in v:
-            raise FailureError(
-                Failure(code=FailureCode.SchemaInvalid, field=where, message=f"{path}: {where}: image and T_base_plate")
-            )
+            raise fail(FailureCode.SchemaInvalid, f"{path}: {where}: image and T_base_plate", field=where)
         img_path = Path(v["image"]) if Path(v["image"]).is_absolute() else Path(path).parent / v["image"]
         img = cv2.imread(str(img_path), cv2.IMREAD_COLOR)
         if img is None:
-            raise FailureError(
-                Failure(
-                    code=FailureCode.SchemaInvalid, field=f"{where}.image", message=f"{img_path}: not a readable image"
-                )
-            )
+            raise fail(FailureCode.SchemaInvalid, f"{img_path}: not a readable image", field=f"{where}.image")
         try:
             pose = rigid_from_matrix(v["T_base_plate"], path, f"{where}.T_base_plate")
         except CameraFileError as exc:
@@ -90,9 +81,7 @@ def calibrate(args: argparse.Namespace) -> dict[str, Any]:
     try:
         desc = load_scene_file(scene_path)
     except SceneError as exc:
-        raise FailureError(
-            Failure(code=FailureCode.InvalidScene, field=f"{exc.file}: {exc.field}", message=str(exc))
-        ) from None
+        raise fail(FailureCode.InvalidScene, str(exc), field=f"{exc.file}: {exc.field}") from None
     try:
         camera = load_camera_file(args.camera_file) if args.camera_file else camera_for_mount(desc.camera, scene_path)
     except CameraFileError as exc:

@@ -24,16 +24,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _resolver(args: argparse.Namespace, viewpoint: str) -> Any:
-    if args.resolver == "claude":
-        from bt_pour.semantic.claude import DEFAULT_MODEL, ClaudeResolver
-
-        return ClaudeResolver(model=args.model or DEFAULT_MODEL, viewpoint=viewpoint)  # type: ignore[arg-type]
-    from bt_pour.semantic.offline import OfflineResolver
-
-    return OfflineResolver(viewpoint=viewpoint)  # type: ignore[arg-type]
-
-
 def run(args: argparse.Namespace) -> int:
     """Score and print."""
     from bt_pour.scene.description import SceneError
@@ -57,11 +47,14 @@ def run(args: argparse.Namespace) -> int:
     except (CorpusError, OSError) as exc:
         print_json({"ok": False, "failure": {"code": "SchemaInvalid", "stage": "eval-resolver", "message": str(exc)}})
         return 2
-    resolvers: dict[str, Any] = {}
+    from bt_pour.semantic.resolvers import make_resolver
+
+    resolvers: dict[str, Any] = {}  # one per viewpoint, made when first needed
 
     def resolve(case: Any, scene: Any) -> dict[str, Any]:
-        r = resolvers.setdefault(case.viewpoint, _resolver(args, case.viewpoint))
-        return r.resolve(case.instruction, scene).as_dict()
+        if case.viewpoint not in resolvers:
+            resolvers[case.viewpoint] = make_resolver(args.resolver, case.viewpoint, args.model)
+        return resolvers[case.viewpoint].resolve(case.instruction, scene).as_dict()
 
     try:
         report = run_corpus(folder, resolve, cases)

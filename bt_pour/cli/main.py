@@ -40,12 +40,12 @@ EXTRAS = {
 }
 
 
-def build_parser(command: str | None = None, everything: bool = False) -> argparse.ArgumentParser:
-    """The parser: every subcommand by name and help, with the full arguments of `command` (of all: `everything`)."""
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The parser: every subcommand by name and help, with the full arguments of `command` only."""
     parser = argparse.ArgumentParser(prog="bt-pour", description="Safe, language-guided pouring with a UF850.")
     sub = parser.add_subparsers(dest="command", required=True)
     for name, (module, fn, text) in COMMANDS.items():
-        if everything or name == command:
+        if name == command:
             getattr(import_module(module), fn)(sub)
         else:
             sub.add_parser(name, help=text)

@@ -22,7 +22,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0, help="sensor noise seed")
     p.add_argument("--json", action="store_true")
     p.add_argument("--image-out", help="PNG: detections on the colour image beside the colourised depth")
-    p.set_defaults(func=run_perceive)
+    p.set_defaults(func=run_perceive, outputs=("image_out",))
 
 
 def add_perception_arguments(p: argparse.ArgumentParser) -> None:

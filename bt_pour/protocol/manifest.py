@@ -197,10 +197,10 @@ def pour_limits(registry: dict[str, SkillManifest]) -> dict[str, float | None]:
     exposes without a maximum leaves that quantity unbounded (None).
     """
     out: dict[str, float | None] = {}
+    defaults = {p.name: p.default for p in inspect.signature(TEMPLATES["pour"]).parameters.values()}
     for m in registry.values():
         if m.template != "pour":
             continue
-        defaults = {p.name: p.default for p in inspect.signature(TEMPLATES["pour"]).parameters.values()}
         for param, (key, convert) in _POUR_BOUNDS.items():
             spec = m.parameters.get(param)
             limit = spec.maximum if spec is not None else defaults.get(param)

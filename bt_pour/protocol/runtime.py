@@ -186,12 +186,7 @@ class ToolRuntime:
         if not result["ok"]:
             record["failure"] = result["failure"]
         record["duration_s"] = round(time.perf_counter() - t0, 4)
-        if self.audit is not None:
-            try:
-                self.audit.append(record)
-            except OSError as exc:  # the call is over (and any motion with it): say so, do not raise
-                log.error("audit log %s: %s", self.audit.path, exc)
-                result["audit_error"] = f"the audit log {self.audit.path} could not record this call ({exc})"
+        self._append_outcome(record, result)
         self._hooks.value = outer
         return result
 
@@ -203,7 +198,7 @@ class ToolRuntime:
     def _failed(self, name: Any, failure: Failure) -> dict[str, Any]:
         return {
             "ok": False,
-            "tool": name if isinstance(name, str) and name in self.registry else bounded(str(name)[:64]),
+            "tool": name if isinstance(name, str) and name in self.registry else str(name)[:64],
             "failure": failure.model_dump(mode="json"),
         }
 
@@ -336,9 +331,18 @@ class ToolRuntime:
         record["validation"] = "ok" if result["ok"] else result["failure"]
         record["result"] = "ok" if result["ok"] else result["failure"]["code"]
         record["duration_s"] = round(time.perf_counter() - t0, 4)
-        if self.audit is not None:
-            self.audit.append(record)
+        self._append_outcome(record, result)
         return result
+
+    def _append_outcome(self, record: dict[str, Any], result: dict[str, Any]) -> None:
+        """Write a finished call's record; a log that cannot take it is said in the result, never raised."""
+        if self.audit is None:
+            return
+        try:
+            self.audit.append(record)
+        except OSError as exc:  # the call is over (and any motion with it): say so, do not raise
+            log.error("audit log %s: %s", self.audit.path, exc)
+            result["audit_error"] = f"the audit log {self.audit.path} could not record this call ({exc})"
 
     def _inject(
         self, description: Any, origin: str, report: dict[str, Any] | None, record: dict[str, Any]

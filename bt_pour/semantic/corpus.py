@@ -14,10 +14,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from bt_pour.resources import builtin_scene, data_dir
 from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.yamlfile import YamlFileError, read_yaml
 
 
 class CorpusError(ValueError):
@@ -64,7 +63,10 @@ def load_corpus(folder: Path | str) -> list[Case]:
         raise CorpusError(f"{folder}: no corpus files (*.yaml)")
     cases: list[Case] = []
     for f in files:
-        doc = yaml.safe_load(f.read_text())
+        try:
+            doc = read_yaml(f, "corpus file")
+        except YamlFileError as exc:
+            raise CorpusError(str(exc)) from None
         if not isinstance(doc, dict) or "scene" not in doc or not isinstance(doc.get("cases"), list):
             raise CorpusError(f"{f}: a corpus file needs 'scene' and a list of 'cases'")
         for i, c in enumerate(doc["cases"]):
@@ -181,14 +183,12 @@ def run_corpus(
     folder: Path | str, resolve: Callable[[Case, PlanningScene], dict[str, Any]], cases: Iterable[Case] | None = None
 ) -> Report:
     """Resolve every case (scenes loaded once each) and score it."""
-    scenes: dict[str, PlanningScene] = {}
     report = Report()
     by_scene: dict[str, list[Case]] = defaultdict(list)
     for c in cases if cases is not None else load_corpus(folder):
         by_scene[c.scene].append(c)
     for name, group in by_scene.items():
-        if name not in scenes:
-            scenes[name] = PlanningScene.load(scene_path(folder, name))
+        scene = PlanningScene.load(scene_path(folder, name))
         for c in group:
-            report.outcomes.append(score(c, resolve(c, scenes[name])))
+            report.outcomes.append(score(c, resolve(c, scene)))
     return report

@@ -95,7 +95,8 @@ class OfflineResolver:
             return self._pick_intent(clarify, answer, scene)
         if len(answer) > self.max_chars:
             return Unsupported("the answer is too long")
-        refs, objs = self._references(scene, {})
+        objs = objects(scene)
+        refs = self._references(scene, objs, {})
         among = [o for o in objs if o.id in clarify.candidates]
         lexer = self._lexer(scene, objs)
         tokens = lexer.readings(tokenize(answer))[0][0]
@@ -191,14 +192,16 @@ class OfflineResolver:
         return lx
 
     def _references(
-        self, scene: PlanningScene, antecedents: dict[int, Mention], bound: dict[int, list[str]] | None = None
-    ) -> tuple[References, list[Obj]]:
+        self,
+        scene: PlanningScene,
+        objs: list[Obj],
+        antecedents: dict[int, Mention],
+        bound: dict[int, list[str]] | None = None,
+    ) -> References:
         """References for one scene; a pronoun means what its antecedent means (the objects already chosen for it,
         when its antecedent is a source the resolver has bound)."""
-        objs = objects(scene)
         table = scene.description.table
         user_x = table.center[0] + table.size[0] / 2 + 0.3
-        holder: dict[str, References] = {}
         chosen = bound if bound is not None else {}
 
         def antecedent(m: Mention) -> Found | None:
@@ -207,11 +210,10 @@ class OfflineResolver:
                 return None
             if id(ref) in chosen:
                 return Found([o for o in objs if o.id in chosen[id(ref)]])
-            return holder["r"].resolve(ref)
+            return refs.resolve(ref)  # bound below, before any lookup can run
 
         refs = References(objs, self.viewpoint, user_x, antecedent)
-        holder["r"] = refs
-        return refs, objs
+        return refs
 
     def _decide(
         self,
@@ -236,7 +238,7 @@ class OfflineResolver:
         if isinstance(request, str):
             return Unsupported(request)
         chosen: dict[int, list[str]] = {}
-        refs, _ = self._references(scene, request.antecedents, chosen)
+        refs = self._references(scene, objs, request.antecedents, chosen)
         return Decider(refs, scene, request, instruction, bound, chosen).decide()
 
     def _meaning_refusal(self, tokens: list[Token]) -> str | None:
