@@ -83,15 +83,20 @@ def test_a_run_of_pieces_is_timed_through_its_waypoints_without_stopping(robot, 
     assert np.all(np.abs(traj.qd) <= limits.velocity * 1.0001)
     assert np.all(np.abs(traj.qdd) <= limits.acceleration * 1.0001)
     assert traj.q[0] == pytest.approx(first[0]) and traj.q[-1] == pytest.approx(second[-1])
-    assert traj.duration <= stopping.duration + 1e-9  # the quicker of the two timings is kept
+    assert traj.duration <= stopping.duration + 1e-9  # through the waypoint is no slower than stopping there
 
 
-def test_two_smooth_pieces_pass_their_junction_without_stopping(robot, limits):
+def _junction_run(robot, limits):
+    """Two smooth Cartesian pieces that meet at an angle, timed as one run."""
     t = np.linspace(0.0, 1.0, 60)[:, None]
     d1 = np.array([0.6, -0.3, 0.2, 0.4, 0.3, 0.0])
     second = d1 + t * np.array([0.3, 0.4, -0.2, 0.1, 0.0, 0.5])
     pieces = [PathPiece("a", "cartesian", t * d1), PathPiece("b", "cartesian", second)]
-    traj = parametrize(pieces, robot.joint_names, limits)
+    return parametrize(pieces, robot.joint_names, limits)
+
+
+def test_two_smooth_pieces_pass_their_junction_without_stopping(robot, limits):
+    traj = _junction_run(robot, limits)
     assert np.linalg.norm(traj.qd[traj.segments[0].i1]) > 0.05
 
 
@@ -100,11 +105,7 @@ def _jerk(traj):
 
 
 def test_a_run_keeps_every_joint_within_its_jerk_limit(robot, limits):
-    t = np.linspace(0.0, 1.0, 60)[:, None]
-    d1 = np.array([0.6, -0.3, 0.2, 0.4, 0.3, 0.0])
-    second = d1 + t * np.array([0.3, 0.4, -0.2, 0.1, 0.0, 0.5])
-    pieces = [PathPiece("a", "cartesian", t * d1), PathPiece("b", "cartesian", second)]
-    traj = parametrize(pieces, robot.joint_names, limits)
+    traj = _junction_run(robot, limits)
     assert np.all(_jerk(traj) <= limits.jerk * 1.0001)
 
 

@@ -15,6 +15,8 @@ from bt_pour.motion.path import PathPiece, PlanState, Solution
 from bt_pour.motion.stages import Propagator
 from bt_pour.scene.planning_scene import PlanningScene
 
+PATH_COLLIDES = "Cartesian path collides"  # the message callers test to tell a collision from other failures
+
 
 def follow_poses(
     ctx: PlanContext,
@@ -77,7 +79,7 @@ def follow_poses(
             contacts = world.contacts(qn)
             raise fail(
                 FailureCode.PlanningFailed,
-                "Cartesian path collides",
+                PATH_COLLIDES,
                 stage=stage,
                 waypoint=k,
                 contacts=[c.as_dict() for c in contacts],

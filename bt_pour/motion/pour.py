@@ -10,6 +10,7 @@ coefficients), not read from any simulator.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
@@ -20,7 +21,7 @@ import pinocchio as pin
 
 from bt_pour.failures import FailureCode, FailureError, fail
 from bt_pour.motion import flow
-from bt_pour.motion.cartesian import follow_poses
+from bt_pour.motion.cartesian import PATH_COLLIDES, follow_poses
 from bt_pour.motion.context import PlanContext
 from bt_pour.motion.path import PathPiece, PlanState, PourEvent, Solution
 from bt_pour.motion.stages import Candidate, Generator, Propagator
@@ -159,18 +160,7 @@ def palm_points(source: SceneObject, hand: pin.SE3) -> list[tuple[float, float, 
     plane of the pour; which side depends on the pose, and both are kept.
     """
     h, r = source.proxy_height, source.footprint_radius
-    tcp_z = float(load_spec().gripper.tcp_offset_xyz[2])
-    sx, sy, sz = (v / 2 for v in GRIPPER_BODY["size"])
-    cz = float(GRIPPER_BODY["xyz"][2]) - tcp_z
-    grid = np.array(
-        [
-            (x, y, cz + z)
-            for x in np.linspace(-sx, sx, 3)
-            for y in np.linspace(-sy, sy, 5)
-            for z in np.linspace(-sz, sz, 4)
-        ]
-    )
-    pts = grid @ hand.rotation.T + hand.translation  # in the source's frame (base centre, z up)
+    pts = _palm_grid() @ hand.rotation.T + hand.translation  # in the source's frame (base centre, z up)
     axis = hand.rotation[:, 2].copy()
     axis[2] = 0.0
     n = float(np.linalg.norm(axis))
@@ -182,6 +172,22 @@ def palm_points(source: SceneObject, hand: pin.SE3) -> list[tuple[float, float, 
         b = np.array([a[1], -a[0], 0.0])  # toward the target when the tilt axis is a
         out += [(h - float(p[2]), float(p @ b) - r, abs(float(p @ a))) for p in pts]
     return out
+
+
+@functools.cache
+def _palm_grid() -> np.ndarray:
+    """Sample points of the gripper body's box in the TCP frame (the spec read once)."""
+    tcp_z = float(load_spec().gripper.tcp_offset_xyz[2])
+    sx, sy, sz = (v / 2 for v in GRIPPER_BODY["size"])
+    cz = float(GRIPPER_BODY["xyz"][2]) - tcp_z
+    return np.array(
+        [
+            (x, y, cz + z)
+            for x in np.linspace(-sx, sx, 3)
+            for y in np.linspace(-sy, sy, 5)
+            for z in np.linspace(-sz, sz, 4)
+        ]
+    )
 
 
 def pour_plan(
@@ -371,7 +377,7 @@ class PourPoseGenerator(Generator):
                         yield Candidate(PlanState(q, scene), cost, label)
                         continue
                     lookahead_failures[why] = lookahead_failures.get(why, 0) + 1
-                    if why == "Cartesian path collides":
+                    if why == PATH_COLLIDES:
                         retry.append((q, label, cost))
         if retry:
             palm_plan = held_pour_plan(scene, self.target_id, self.lookahead_tilt, clear_palm=True)
@@ -417,13 +423,8 @@ def held_pour_plan(
     the palm-clearing one is the fallback where the nominal tilt runs the palm into the rim.
     """
     src, tgt = scene.objects[scene.held.object_id].spec, scene.objects[target_id].spec
-    return pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand_pose(scene) if clear_palm else None)
-
-
-def hand_pose(scene: Any) -> pin.SE3 | None:
-    """The TCP pose in the held object's frame, or None."""
-    held = getattr(scene, "held", None)
-    return held.tcp_to_object.inverse() if held is not None else None
+    hand = scene.held.tcp_to_object.inverse() if clear_palm else None  # the TCP in the source's frame
+    return pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand)
 
 
 def grasp_height(scene: object) -> float | None:
@@ -503,8 +504,10 @@ class StagedPour(Propagator):
             return self._pour(state, ctx, plan)
         except FailureError as exc:
             # As the pour pose generator does: a tilt that runs into something gets the palm-clearing lip.
+            if exc.failure.message != PATH_COLLIDES:
+                raise
             palm = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s, clear_palm=True)
-            if exc.failure.message != "Cartesian path collides" or palm.lip_table == plan.lip_table:
+            if palm.lip_table == plan.lip_table:
                 raise
             return self._pour(state, ctx, palm)
 

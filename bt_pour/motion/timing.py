@@ -275,7 +275,7 @@ def _speed_bound(
     """The largest path speed at each grid point, eroded so a window of `width` seconds stays under it.
 
     At each point: every joint's velocity, the speed at which the path's curvature alone uses
-    0.9 x scale of a joint's acceleration, a quarter of the jerk for the spline's third derivative,
+    0.9 x scale of a joint's acceleration, half the jerk (x scale) for the spline's third derivative,
     and each rate cap. The jerk smoothing averages speeds over `width` seconds, so near a slow point
     the bound rises no faster than 2 / width per unit of path.
     """
@@ -373,7 +373,7 @@ def _box_filtered(grid: np.ndarray, sd: np.ndarray, width: float, h: float) -> t
 
 
 KNOT_SPACING = 0.03  # rad of joint-space arc length between the spline's knots
-JERK_SHARE = 0.8  # of each joint's jerk limit the smoothing window may use (curvature terms share the rest)
+JERK_SHARE = 0.8  # of each joint's jerk limit the smoothing window may use (the final samples are checked)
 
 
 def _resampled(
@@ -466,7 +466,7 @@ def time_run(pieces: list[PathPiece], lim: TimingLimits, scale: float = 1.0) -> 
     if len(grid) < 41:
         grid = np.linspace(0.0, length, 41)
     # The window that turns the largest acceleration jump (2 a) into a ramp within the jerk limit
-    # (0.6 of the jerk; the path's curvature terms get the rest); wider on the slower retries.
+    # (JERK_SHARE of the jerk; the final samples are checked and repaired); wider on the slower retries.
     width = float(np.max(2 * 0.9 * scale * lim.acceleration / (JERK_SHARE * lim.jerk))) / scale**2
     bound = _speed_bound(spline, grid, lim, caps, rates, s_knots, scale, width)
     path = _geometric_path(spline, length)

@@ -236,6 +236,7 @@ class Verifier:
         segments = traj.segments or []
         collided = singular = tilted = disagreed = False
         worlds: dict[Any, tuple[CollisionWorld, FclCrossCheck]] = {}
+        previous_key: Any = None  # the world the segment before was checked in
         tcp = self.robot.model.frames[self.robot.tcp_frame]
         tcp_joint, tcp_local = tcp.parentJoint, np.ascontiguousarray(tcp.placement.homogeneous)
         for seg in segments:
@@ -311,9 +312,10 @@ class Verifier:
                     t_exact=round(tc, 4),
                     q=[round(float(v), 5) for v in qc],
                 )
-            elif cert.ok and not disagreed and (seg is segments[0] or float(np.ptp(q, axis=0).max()) > 1e-9):
-                # A segment that does not move (a hold, a gripper event) repeats the pose the
-                # segment before it ended on, which was cross-checked there.
+            elif cert.ok and not disagreed and (key != previous_key or float(np.ptp(q, axis=0).max()) > 1e-9):
+                # A segment that does not move (a hold, a gripper event) repeats the pose the segment
+                # before it ended on, which was cross-checked there if that was in the same world (a
+                # grasp or release between them makes a new world: the pose is checked again in it).
                 found = self._cross_check(q, cert, world, twin)
                 rep.cross_checked_poses += found[1]
                 if found[0]:
@@ -332,6 +334,7 @@ class Verifier:
             if s.clearance:
                 rep.clearance_t.extend(float(v) for v in t)
                 rep.clearance_m.extend(float(v) for v in checker.clearance_many(q))
+            previous_key = key
             if seg.event is not None:
                 seg.event.apply(live)
 
