@@ -167,9 +167,8 @@ def plot(summary: dict[str, Any], path: Path) -> Path:
             p = r.p if r else 0.0
             a, b = r.interval if r else (0.0, 0.0)
             ps.append(p)
-            # Wilson's bound at k = 0 or k = n lands a rounding error inside p.
-            lo.append(max(0.0, p - a))
-            hi.append(max(0.0, b - p))
+            lo.append(p - a)  # stats.wilson keeps lo <= p <= hi exactly
+            hi.append(b - p)
         x = np.arange(len(tasks)) + (i - (len(conds) - 1) / 2) * w
         ax.bar(x, ps, w, yerr=[lo, hi], capsize=3, label=cond)
     ax.set_xticks(np.arange(len(tasks)), tasks)

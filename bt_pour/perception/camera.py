@@ -131,16 +131,20 @@ class CameraModel:
         """A copy standing at a new (estimated) pose."""
         return replace(self, T_base_camera=T_base_camera.copy(), calibration=dict(calibration or {}))
 
-    def to_base(self, points_cam: np.ndarray) -> np.ndarray:
-        """Camera-frame points (N, 3) in the base frame."""
+    def require_extrinsic(self, stage: str = "camera file") -> pin.SE3:
+        """The camera-to-base transform; a PreconditionFailed naming the camera file where it has none."""
         if self.T_base_camera is None:
             raise fail(
                 FailureCode.PreconditionFailed,
-                f"{self.source}: the camera has no extrinsic; run `bt-pour calibrate`",
-                stage="camera file",
+                f"{self.source}: the camera has no extrinsic (T_base_camera); run `bt-pour calibrate`",
+                stage=stage,
                 field="T_base_camera",
             )
-        T = self.T_base_camera
+        return self.T_base_camera
+
+    def to_base(self, points_cam: np.ndarray) -> np.ndarray:
+        """Camera-frame points (N, 3) in the base frame."""
+        T = self.require_extrinsic()
         return np.asarray(points_cam, dtype=float) @ T.rotation.T + T.translation
 
 

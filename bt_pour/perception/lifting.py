@@ -120,7 +120,6 @@ class RobotSelfFilter:
         import coal
         import pinocchio as pin
 
-        self._coal = coal
         self.margin = margin
         data = robot.model.createData()
         gdata = robot.collision_model.createData()
@@ -133,8 +132,6 @@ class RobotSelfFilter:
         self._boxes = [_world_box(shape, pose, margin) for shape, pose in self._geoms]
         self._lo = np.min([b[0] for b in self._boxes], axis=0)
         self._hi = np.max([b[1] for b in self._boxes], axis=0)
-        self._probe = coal.Sphere(1e-4)
-        self._req = coal.DistanceRequest()
 
     def on_robot(self, points: np.ndarray) -> np.ndarray:
         """Per point: whether it lies within the margin of a robot proxy (exact distances to the primitive shapes)."""
@@ -153,21 +150,6 @@ class RobotSelfFilter:
             hit[idx] = _distance_to_shape(shape, local) < self.margin
         near[candidates] = hit
         return near
-
-    def fraction_on_robot(self, points: np.ndarray, samples: int = 40) -> float:
-        """Fraction of (a sample of) the points within the margin of the robot."""
-        if len(points) == 0:
-            return 0.0
-        idx = np.linspace(0, len(points) - 1, min(samples, len(points))).astype(int)
-        hits = 0
-        for p in points[idx]:
-            tf = self._coal.Transform3s(np.eye(3), np.asarray(p, float))
-            for shape, pose in self._geoms:
-                res = self._coal.DistanceResult()
-                if self._coal.distance(self._probe, tf, shape, pose, self._req, res) < self.margin:
-                    hits += 1
-                    break
-        return hits / len(idx)
 
 
 def _world_box(shape: Any, pose: Any, margin: float) -> tuple[np.ndarray, np.ndarray]:
@@ -208,13 +190,7 @@ class Lifter:
     """Turns detections and the aligned depth into base-frame objects (all of them, or a structured failure)."""
 
     def __init__(self, camera: CameraModel, table: Table, self_filter: RobotSelfFilter | None = None) -> None:
-        if camera.T_base_camera is None:
-            raise fail(
-                FailureCode.PreconditionFailed,
-                f"{camera.source}: the camera has no extrinsic (T_base_camera); run `bt-pour calibrate`",
-                stage="lifting",
-                field="T_base_camera",
-            )
+        camera.require_extrinsic(stage="lifting")
         self.camera = camera
         self.table = table
         self.self_filter = self_filter
@@ -408,22 +384,6 @@ class Lifter:
         across = np.array([-away[1], away[0]]) / max(np.linalg.norm(away), 1e-9)
         s = xy @ across
         return float(np.percentile(s, 99.5) - np.percentile(s, 0.5)) / 2
-
-    def _silhouette_radius(self, det: Detection, depth: np.ndarray) -> float:
-        """Radius from the silhouette's widest row at the depth of the axis (z_axis = z_front + r)."""
-        f = self.camera.intrinsics.fx
-        x0, y0, x1, y1 = det.box
-        if det.mask is not None:
-            rows = det.mask[y0:y1, x0:x1]
-            widths = rows.shape[1] - np.argmax(rows[:, ::-1], axis=1) - np.argmax(rows, axis=1)
-            widths = np.where(rows.any(axis=1), widths, 0)
-            w_px = float(np.percentile(widths[widths > 0], 90)) if (widths > 0).any() else float(x1 - x0)
-            z = depth[y0:y1, x0:x1][rows & (depth[y0:y1, x0:x1] > 0)]
-        else:
-            w_px = float(x1 - x0)
-            z = depth[y0:y1, x0:x1][depth[y0:y1, x0:x1] > 0]
-        z_front = float(np.percentile(z, 30)) if len(z) else 1.0
-        return w_px * z_front / max(2 * f - w_px, 1.0)
 
     def _circle_centre(self, xy: np.ndarray, radius: float) -> np.ndarray:
         """Centre of a circle of known radius through the visible surface (robust Gauss-Newton, best of two starts).

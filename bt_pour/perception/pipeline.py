@@ -33,7 +33,6 @@ from bt_pour.perception.camera import (
     CameraFileError,
     CameraModel,
     camera_for_mount,
-    load_camera_file,
     mount_pose,
     pose_error,
 )
@@ -207,9 +206,17 @@ def calibrate_in_simulation(
     return calibrate_extrinsic(views, spec, camera.intrinsics), views
 
 
-def calibrated_camera_for(world: SceneDescription, scene_file: str | Path | None = None, seed: int = 0) -> CameraModel:
-    """The world's camera with its extrinsic estimated from the ChArUco board in simulation (if its file has none)."""
-    cam = camera_for_mount(world.camera, scene_file)
+def calibrated_camera_for(
+    world: SceneDescription,
+    scene_file: str | Path | None = None,
+    seed: int = 0,
+    camera: CameraModel | None = None,
+) -> CameraModel:
+    """The camera (default: the world's) with its extrinsic estimated in simulation (ChArUco) if it lacks one.
+
+    A camera given keeps its own intrinsics: only the extrinsic is estimated.
+    """
+    cam = camera or camera_for_mount(world.camera, scene_file)
     if cam.calibrated:
         return cam
     mount = mount_pose(world.camera)
@@ -247,7 +254,7 @@ def perceive_scene(
         calibration = None
         cam = camera or camera_for_mount(desc.camera, scene_file)
         if not cam.calibrated:
-            cam = calibrated_camera_for(desc, scene_file, seed)
+            cam = calibrated_camera_for(desc, scene_file, seed, cam)
             calibration = cam.calibration
         q = SAFE_Q if q is None else np.asarray(q, float)
         with SimulatedRGBD(live, cam, mount, q=q, seed=seed) as sensor:
@@ -379,8 +386,3 @@ def _yaw_error(obj: PerceivedObject, spec: SceneObject, pose: pin.SE3) -> float 
     sym = math.pi / 2 if abs(spec.size[0] - spec.size[1]) < 0.015 else math.pi
     e = (est_yaw - true_yaw) % sym
     return round(math.degrees(min(e, sym - e)), 2)
-
-
-def load_camera(path: str | None) -> CameraModel:
-    """The camera file given on the command line, else the packaged D435i (CameraFileError if bad)."""
-    return load_camera_file(path) if path else load_camera_file()

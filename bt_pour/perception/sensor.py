@@ -132,6 +132,7 @@ class SimulatedRGBD:
         self._cam.fixedcamid = self._cam_id
         self._rect = mujoco.MjrRect(0, 0, i.width, i.height)
         self._owners = [self.world.object_of_geom(g) for g in range(m.ngeom)]
+        self._surface_ids: dict[str, list[int]] = {}  # glass and glossy geoms, found on the first frame
         self._object_class = {oid: st.spec.object_class for oid, st in self.scene.objects.items()}
         self._object_color = {oid: (st.spec.color or "").lower() for oid, st in self.scene.objects.items()}
         self._count = 0
@@ -199,9 +200,7 @@ class SimulatedRGBD:
         rgb, buf = self.render_raw()
         z = self.true_depth(buf)
         geom_seg = self.render_segmentation()
-        owners_of_pixel = np.full(geom_seg.shape, -1, dtype=np.int32)
-        ok = geom_seg >= 0
-        owners_of_pixel[ok] = geom_seg[ok]
+        owners_of_pixel = geom_seg.copy()  # already -1 where no geom shows
         transparent = self._surface_mask(geom_seg, "transparent")
         glossy = self._surface_mask(geom_seg, "glossy")
         if self.noise:
@@ -216,7 +215,13 @@ class SimulatedRGBD:
         return self.last_frame
 
     def _surface_mask(self, geom_seg: np.ndarray, kind: str) -> np.ndarray:
-        """Pixels of transparent (glass) or glossy (metallic colours) objects."""
+        """Pixels of transparent (glass) or glossy (metallic colours) objects (the geom ids found once per sensor)."""
+        if kind not in self._surface_ids:
+            self._surface_ids[kind] = self._surface_geoms(kind)
+        ids = self._surface_ids[kind]
+        return np.isin(geom_seg, ids) if ids else np.zeros(geom_seg.shape, dtype=bool)
+
+    def _surface_geoms(self, kind: str) -> list[int]:
         ids = []
         for g, owner in enumerate(self._owners):
             if owner is None or owner in ("table", "robot"):
@@ -226,7 +231,7 @@ class SimulatedRGBD:
                 ids.append(g)
             if kind == "glossy" and col in GLOSSY_COLORS:
                 ids.append(g)
-        return np.isin(geom_seg, ids) if ids else np.zeros(geom_seg.shape, dtype=bool)
+        return ids
 
     def move_board(self, name: str, pose: pin.SE3) -> None:
         """Move a board plate (rendered with `boards=`) to a new pose without rebuilding the world."""

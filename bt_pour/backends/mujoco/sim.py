@@ -27,7 +27,6 @@ class Simulation:
             self.spec.option.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
             self.model = self.spec.compile()
         self.data = mujoco.MjData(self.model)
-        self.scene_uid = scene.uid
         self.object_ids = list(scene.objects)
         self.containers = {oid: st.spec for oid, st in scene.objects.items()}
         self.alias: dict[str, str] = {}  # a planning scene's id -> the world's (a perceived scene names its own)
