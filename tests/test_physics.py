@@ -142,9 +142,9 @@ def test_kinematic_backend_reports_the_trivial_truth():
 
 def _egl_available() -> bool:
     try:
-        from bt_pour.backends.mujoco.render import _gl_context
+        from bt_pour.backends.mujoco.render import gl_context
 
-        _gl_context(16, 16).free()
+        gl_context(16, 16).free()
         return True
     except Exception:  # noqa: BLE001
         return False

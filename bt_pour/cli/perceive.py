@@ -1,6 +1,7 @@
 """`bt-pour perceive`: what the robot believes from its camera, and how far that is from the simulated truth.
 
-Also `ground_runtime`, which `bt-pour run --perception` (and the Engine) use to start a run from the camera.
+Also `ground_runtime`, which `bt-pour run --perception` uses to start a run from the camera with the camera's
+own ids (the harness's `Engine.perceive` adds the scene file's names and contents by position, labelled).
 """
 
 from __future__ import annotations

@@ -278,18 +278,23 @@ def simulated_camera(
 ) -> Callable[[str, str], PerceptionResult | Failure]:
     """A camera for `ToolRuntime.perception`: perceive the shipped scene `name` (its simulated world) with a detector.
 
-    An uncalibrated camera is calibrated once, on the first call, and the estimate is kept.
+    An uncalibrated camera is calibrated once per scene (each scene has its own mount), and the estimate is kept.
     """
     from bt_pour.resources import builtin_scene
 
-    state: dict[str, CameraModel | None] = {"camera": camera}
+    calibrated: dict[str, CameraModel] = {}  # scene name -> its camera with the estimated extrinsic
 
     def provide(name: str, detector: str) -> PerceptionResult | Failure:
         world = PlanningScene.load(builtin_scene(name))
-        out = perceive_scene(world, state["camera"], detector, weights, seed=seed)
-        if isinstance(out, PerceptionResult) and state["camera"] is None and out.calibration:
-            cam = camera_for_mount(world.description.camera)
-            state["camera"] = cam.with_extrinsic(out.extrinsic, out.calibration) if out.extrinsic is not None else None
+        out = perceive_scene(world, calibrated.get(name, camera), detector, weights, seed=seed)
+        if (
+            isinstance(out, PerceptionResult)
+            and name not in calibrated
+            and out.calibration
+            and out.extrinsic is not None
+        ):
+            cam = camera or camera_for_mount(world.description.camera)
+            calibrated[name] = cam.with_extrinsic(out.extrinsic, out.calibration)
         return out
 
     return provide

@@ -9,9 +9,7 @@ never in the estimator. Rendering is offscreen: EGL by default (`MUJOCO_GL`), OS
 
 from __future__ import annotations
 
-import importlib.util
 import os
-import sys
 import time
 from dataclasses import dataclass
 from typing import Any
@@ -34,26 +32,15 @@ GLOSSY_COLORS = frozenset({"silver", "chrome", "steel", "metal", "gold"})
 RGB_NOISE = 2.0  # colour noise (8-bit levels, 1 sigma): a D435i colour stream in indoor light
 
 
-def load_before_gl() -> None:
-    """Import triton (torch's GPU kernel compiler, which torchvision pulls in) before the first GL context, if it is
-    installed: it and Mesa's llvmpipe each bundle LLVM, and triton loaded after Mesa crashes the process
-    (measured here: a segfault in triton/knobs.py when the YOLO detector ran after a render)."""
-    if "triton" not in sys.modules and importlib.util.find_spec("triton") is not None:
-        import triton  # noqa: F401
-
-
 def egl_unavailable_reason() -> str | None:
     """None if an offscreen GL context can be made here, else why not (for tests that need rendering)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
     try:
-        import mujoco
+        from bt_pour.backends.mujoco.render import gl_context
     except ImportError:
         return "mujoco is not installed (the [physics] extra)"
-    load_before_gl()
     try:
-        ctx = mujoco.GLContext(16, 16)
-        ctx.make_current()
-        ctx.free()
+        gl_context(16, 16).free()
     except Exception as exc:  # noqa: BLE001 - any GL failure means no offscreen rendering here
         return f"no offscreen OpenGL ({os.environ.get('MUJOCO_GL')}): {type(exc).__name__}: {exc}"
     return None
@@ -87,6 +74,7 @@ class SimulatedRGBD:
         import mujoco
 
         from bt_pour.backends.mujoco.model import Camera, TexturedPlane, build_world
+        from bt_pour.backends.mujoco.render import gl_context
 
         self._mj = mujoco
         self.camera = camera
@@ -119,8 +107,7 @@ class SimulatedRGBD:
         m.vis.map.zfar = 10.0 / m.stat.extent
         self._set_arm(SAFE_Q if q is None else np.asarray(q, float))
         self._show_robot = show_robot
-        load_before_gl()
-        self._gl = mujoco.GLContext(i.width, i.height)
+        self._gl = gl_context(i.width, i.height)
         self._gl.make_current()
         self._ctx = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_100.value)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, self._ctx)

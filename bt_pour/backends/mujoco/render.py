@@ -9,9 +9,10 @@ import mujoco
 import numpy as np
 
 
-def _load_before_gl() -> None:
-    """Import triton (torch's compiler, present with the YOLO detector) before any GL context exists: loaded
-    after one, it segfaults in triton/knobs.py (measured by the perception side, bt_pour.perception.sensor)."""
+def load_before_gl() -> None:
+    """Import triton (torch's GPU kernel compiler, which torchvision pulls in) before the first GL context, if it is
+    installed: it and Mesa's llvmpipe each bundle LLVM, and triton loaded after Mesa crashes the process
+    (measured here: a segfault in triton/knobs.py when the YOLO detector ran after a render)."""
     import importlib.util
     import sys
 
@@ -19,9 +20,9 @@ def _load_before_gl() -> None:
         import triton  # noqa: F401
 
 
-def _gl_context(width: int, height: int) -> Any:
-    """An offscreen GL context: the one MUJOCO_GL names, else EGL, else OSMesa."""
-    _load_before_gl()
+def gl_context(width: int, height: int) -> Any:
+    """An offscreen GL context, current: the one MUJOCO_GL names, else EGL, else OSMesa (RuntimeError if none)."""
+    load_before_gl()
     errors = []
     for name in dict.fromkeys([os.environ.get("MUJOCO_GL", "egl"), "egl", "osmesa"]):
         try:
@@ -44,7 +45,7 @@ class OffscreenRenderer:
 
     def __init__(self, model: Any, width: int = 480, height: int = 360) -> None:
         self.width, self.height = width, height
-        self.ctx = _gl_context(width, height)
+        self.ctx = gl_context(width, height)
         self.model = model
         self.scene = mujoco.MjvScene(model, maxgeom=4000)
         self.con = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100)
