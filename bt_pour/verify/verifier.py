@@ -120,7 +120,6 @@ class Verifier:
         self.robot = robot
         self.limits = limits
         self.settings = settings or VerifierSettings()
-        self.data = robot.new_data()
 
     def verify(self, traj: Trajectory, scene: PlanningScene) -> VerifiedTrajectory:
         """Check everything; return a VerifiedTrajectory or raise FailureError(VerificationFailed)."""
@@ -217,7 +216,6 @@ class Verifier:
                 self._add(rep, "discontinuity: segments do not join", b.stage, t=round(float(t[b.i0]), 3))
 
         self._replay(traj, scene, rep, stage_at)
-        self._check_pour(traj, scene, rep)
         rep.ok = not rep.failures
         return rep
 
@@ -237,6 +235,7 @@ class Verifier:
         collided = singular = tilted = disagreed = False
         worlds: dict[Any, tuple[CollisionWorld, FclCrossCheck]] = {}
         previous_key: Any = None  # the world the segment before was checked in
+        pour_found: set[str] = set()  # pour bounds already reported (each once)
         tcp = self.robot.model.frames[self.robot.tcp_frame]
         tcp_joint, tcp_local = tcp.parentJoint, np.ascontiguousarray(tcp.placement.homogeneous)
         for seg in segments:
@@ -252,10 +251,13 @@ class Verifier:
             container = live.held is not None and live.objects[live.held.object_id].spec.is_container
             # A filled container may tilt only to its spill angle minus a margin (and never past the cap).
             bound = transport_tilt_bound(live.objects[live.held.object_id].spec, s.tilt_bound) if container else 0.0
-            if container and not seg.tilt_allowed:
+            if container:
                 poses = checker.frame_poses(q, tcp_joint, tcp_local)
                 r_obj = live.held.tcp_to_object.rotation
                 cos_tilt = np.clip(poses[:, 2, :3] @ r_obj[:, 2], -1.0, 1.0)
+            if container and seg.tilt_allowed:
+                self._check_pour(seg, t, traj.dt, np.arccos(cos_tilt), rep, pour_found)
+            elif container:
                 tilt = np.degrees(np.arccos(cos_tilt))
                 k = int(np.argmax(tilt))
                 rep.max_tilt_outside_pour_deg = max(rep.max_tilt_outside_pour_deg, float(tilt[k]))
@@ -378,46 +380,33 @@ class Verifier:
                 seg.event.apply(live)
         return out
 
-    def _check_pour(self, traj: Trajectory, scene: PlanningScene, rep: VerificationReport) -> None:
-        """The held container's tilt, tilt rate and holds in pour stages, against the pour manifest's bounds."""
+    def _check_pour(
+        self, seg: Any, t: np.ndarray, dt: float, tilt: np.ndarray, rep: VerificationReport, found: set[str]
+    ) -> None:
+        """A pour segment's container tilt (rad per sample), tilt rate and hold, against the pour manifest's bounds."""
         s = self.settings
-        if s.pour_tilt_max is None and s.pour_rate_max is None and s.pour_hold_max is None:
-            return
-        data = self.data
-        live = scene.copy()
-        found: set[str] = set()
-        for seg in traj.segments or []:
-            held = live.held
-            if seg.tilt_allowed and held is not None and live.objects[held.object_id].spec.is_container:
-                t = traj.t[seg.i0 : seg.i1 + 1]
-                tilt = np.empty(len(t))
-                for i, q in enumerate(traj.q[seg.i0 : seg.i1 + 1]):
-                    z = (self.robot.tcp_pose(q, data).rotation @ held.tcp_to_object.rotation)[2, 2]
-                    tilt[i] = math.acos(max(-1.0, min(1.0, z)))
-                checks = []  # (what, measured, bound, slack, evidence key, sample)
-                k = int(np.argmax(tilt))
-                checks.append(("pour tilt", tilt[k], s.pour_tilt_max, math.radians(0.5), "tilt_deg", k))
-                if len(t) > 1:
-                    rate = np.abs(np.diff(tilt)) / np.diff(t)
-                    k = int(np.argmax(rate))
-                    slack = (s.velocity_tolerance - 1.0) * (s.pour_rate_max or 0.0)
-                    checks.append(("pour tilt rate", rate[k], s.pour_rate_max, slack, "rate_deg_s", k))
-                if seg.kind == "hold":
-                    checks.append(("pour hold", t[-1] - t[0], s.pour_hold_max, traj.dt, "hold_s", 0))
-                for what, value, bound, slack, key, i in checks:
-                    if bound is None or value <= bound + slack or what in found:
-                        continue
-                    found.add(what)
-                    scale = 1.0 if key == "hold_s" else math.degrees(1.0)
-                    self._add(
-                        rep,
-                        f"{what} beyond the pour skill's bound",
-                        seg.stage,
-                        **{key: round(float(value) * scale, 3), "bound": round(float(bound) * scale, 3)},
-                        t=round(float(t[i]), 3),
-                    )
-            if seg.event is not None:
-                seg.event.apply(live)
+        checks = []  # (what, measured, bound, slack, evidence key, sample)
+        k = int(np.argmax(tilt))
+        checks.append(("pour tilt", tilt[k], s.pour_tilt_max, math.radians(0.5), "tilt_deg", k))
+        if len(t) > 1:
+            rate = np.abs(np.diff(tilt)) / np.diff(t)
+            k = int(np.argmax(rate))
+            slack = (s.velocity_tolerance - 1.0) * (s.pour_rate_max or 0.0)
+            checks.append(("pour tilt rate", rate[k], s.pour_rate_max, slack, "rate_deg_s", k))
+        if seg.kind == "hold":
+            checks.append(("pour hold", t[-1] - t[0], s.pour_hold_max, dt, "hold_s", 0))
+        for what, value, bound, slack, key, i in checks:
+            if bound is None or value <= bound + slack or what in found:
+                continue
+            found.add(what)
+            scale = 1.0 if key == "hold_s" else math.degrees(1.0)
+            self._add(
+                rep,
+                f"{what} beyond the pour skill's bound",
+                seg.stage,
+                **{key: round(float(value) * scale, 3), "bound": round(float(bound) * scale, 3)},
+                t=round(float(t[i]), 3),
+            )
 
     @staticmethod
     def _add(rep: VerificationReport, message: str, stage: str, **evidence: Any) -> None:
