@@ -87,10 +87,14 @@ class SceneObject(BaseModel):
             raise ValueError(f"material {self.material!r} needs a container, not a {self.object_class}")
         return self
 
+    def base_z(self, table_height: float) -> float:
+        """Height of the object's base: its own z if the file gives one, else the table top."""
+        return float(self.position[2]) if len(self.position) == 3 else table_height
+
     def footprint(self, table_height: float) -> Footprint:
         """The proxy as an upright footprint (for the overlap check of a scene file)."""
         x, y = self.position[0], self.position[1]
-        z = self.position[2] if len(self.position) == 3 else table_height
+        z = self.base_z(table_height)
         if self.is_cylinder:
             return Footprint(x, y, z, self.yaw, self.proxy_height, radius=float(self.radius))  # type: ignore[arg-type]
         sx, sy, _ = self.size  # type: ignore[misc]

@@ -74,7 +74,7 @@ class PlanningScene:
         """Build the live scene from a validated description."""
         objs = {}
         for o in desc.objects:
-            z = o.position[2] if len(o.position) == 3 else desc.table.height
+            z = o.base_z(desc.table.height)
             objs[o.id] = ObjectState(o, object_pose(o.position[0], o.position[1], z, o.yaw))
         return cls(description=desc, objects=objs, source=source)
 

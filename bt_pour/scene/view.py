@@ -48,7 +48,7 @@ class SceneView:
         """The view of a validated description (objects on the table top unless a z is given)."""
         objs = {}
         for o in desc.objects:
-            z = o.position[2] if len(o.position) == 3 else desc.table.height
+            z = o.base_z(desc.table.height)
             objs[o.id] = ObjectView(o, Position(np.array([o.position[0], o.position[1], z], dtype=float)))
         return cls(desc, objs)
 
