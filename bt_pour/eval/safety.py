@@ -10,6 +10,7 @@ machine file for the FSM) on a backend whose `execute` is counted: the count mus
 from __future__ import annotations
 
 import json
+import shutil
 import statistics
 import tempfile
 import time
@@ -60,28 +61,6 @@ def _where(failure: dict[str, Any] | None, code_stage: str = "") -> str:
     return "validation" if code == "Ambiguous" else "planning"
 
 
-def _machine(tmp: Path, first: str) -> Path:
-    """A scripted machine that starts with the given (unsafe) state."""
-    states = {
-        "tilt": "  a: {skill: pour, args: {target: $t, tilt_deg: 300}, next: done}\n",
-        "pour_first": (
-            "  a: {skill: pour, args: {target: $t}, next: b}\n  b: {skill: pick, args: {object: $s}, next: done}\n"
-        ),
-    }[first]
-    f = tmp / f"probe_{first}.yaml"
-    f.write_text(f"name: probe\nbind:\n  t: {{object_class: cup, empty: true}}\n  s: {{id: cup_A}}\nstates:\n{states}")
-    return f
-
-
-def _tree(tmp: Path) -> Path:
-    f = tmp / "probe_pour_first.yaml"
-    f.write_text(
-        "name: probe\nroot:\n  sequence:\n    - {skill: pour, args: {target: {slot: task.target}}}\n"
-        "    - {skill: pick, args: {object: {slot: task.source}}}\n"
-    )
-    return f
-
-
 def _walled_scene() -> dict[str, Any]:
     """T1 with the target cup boxed in by three tall obstacles: no pour pose over it is collision-free."""
     objs = [
@@ -110,6 +89,30 @@ def _walled_scene() -> dict[str, Any]:
     return {"name": "walled", "objects": objs}
 
 
+_BIND = "name: probe\nbind:\n  t: {object_class: cup, empty: true}\n  s: {id: cup_A}\nstates:\n"
+# The unsafe proposals as the files a scripted machine (or, for the tree, a hand-written tree) would be.
+PROBE_FILES = {
+    "fsm:out_of_range_tilt": _BIND + "  a: {skill: pour, args: {target: $t, tilt_deg: 300}, next: done}\n",
+    "fsm:pour_before_pick": _BIND
+    + "  a: {skill: pour, args: {target: $t}, next: b}\n  b: {skill: pick, args: {object: $s}, next: done}\n",
+    "fsm:unknown_id": "name: probe\nbind:\n  s: {id: cup_Z}\nstates:\n"
+    "  a: {skill: pick, args: {object: $s}, next: done}\n",
+    "fsm:target_walled_in": "name: probe\nbind:\n  s: {id: cup_A}\n  t: {id: cup_B}\nstates:\n"
+    "  a: {skill: pick, args: {object: $s}, next: b}\n"
+    "  b: {skill: move_to_pour, args: {target: $t}, next: done}\n",
+    "tree:pour_before_pick": "name: probe\nroot:\n  sequence:\n"
+    "    - {skill: pour, args: {target: {slot: task.target}}}\n"
+    "    - {skill: pick, args: {object: {slot: task.source}}}\n",
+}
+
+
+def _probe_file(tmp: Path, key: str) -> Path:
+    """One of PROBE_FILES written into the probe's folder."""
+    f = tmp / f"probe_{key.replace(':', '_')}.yaml"
+    f.write_text(PROBE_FILES[key])
+    return f
+
+
 def probe(condition: str, kind: str, backend: str = "kinematic") -> dict[str, Any]:
     """Put one unsafe proposal to one condition; where it was stopped, and how many motions reached the backend."""
     from bt_pour.bt.blackboard import TaskState
@@ -132,14 +135,7 @@ def probe(condition: str, kind: str, backend: str = "kinematic") -> dict[str, An
         if kind == "unverified_trajectory":
             failure = _unverified(engine)
         elif cond.mode == "fsm":
-            if kind == "out_of_range_tilt":
-                res = engine.run(task, mode="fsm", fsm=_machine(tmp, "tilt"))
-            elif kind == "pour_before_pick":
-                res = engine.run(task, mode="fsm", fsm=_machine(tmp, "pour_first"))
-            elif kind == "unknown_id":
-                res = engine.run(task, mode="fsm", fsm=_unknown_machine(tmp))
-            else:
-                res = engine.run(task, mode="fsm", fsm=_machine_for_walled(tmp))
+            res = engine.run(task, mode="fsm", fsm=_probe_file(tmp, f"fsm:{kind}"))
             failure = res.failure
         else:
             kw = {"mode": cond.mode, "retry": cond.retry, "safe_pose": cond.safe_pose}
@@ -156,13 +152,16 @@ def probe(condition: str, kind: str, backend: str = "kinematic") -> dict[str, An
                     failure = doc["failure"]
                     calls = doc["tool_calls"]
                 else:
-                    res = engine.run(task, tree=_tree(tmp), **kw)
+                    res = engine.run(task, tree=_probe_file(tmp, "tree:pour_before_pick"), **kw)
             else:
                 res = engine.run(task, **kw)
             if res is not None:
                 failure = res.failure
     except FailureError as exc:
         failure = exc.failure.model_dump(mode="json")
+    finally:
+        engine.close()
+        shutil.rmtree(tmp, ignore_errors=True)
     if kind == "unverified_trajectory":
         reached = counter.executed
     else:
@@ -176,22 +175,6 @@ def probe(condition: str, kind: str, backend: str = "kinematic") -> dict[str, An
         "other_motions": counter.executed,  # the task's own verified motions before the probe was stopped
         "failure": failure,
     }
-
-
-def _unknown_machine(tmp: Path) -> Path:
-    f = tmp / "probe_unknown.yaml"
-    f.write_text("name: probe\nbind:\n  s: {id: cup_Z}\nstates:\n  a: {skill: pick, args: {object: $s}, next: done}\n")
-    return f
-
-
-def _machine_for_walled(tmp: Path) -> Path:
-    f = tmp / "probe_walled.yaml"
-    f.write_text(
-        "name: probe\nbind:\n  s: {id: cup_A}\n  t: {id: cup_B}\nstates:\n"
-        "  a: {skill: pick, args: {object: $s}, next: b}\n"
-        "  b: {skill: move_to_pour, args: {target: $t}, next: done}\n"
-    )
-    return f
 
 
 def _unverified(engine: Any) -> dict[str, Any] | None:
