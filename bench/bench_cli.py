@@ -7,12 +7,12 @@ Writes bench/results_cli.md.
 from __future__ import annotations
 
 import os
-import platform
 import statistics
 import subprocess
 import sys
-import time
 from pathlib import Path
+
+from benchlib import machine_line, write_results  # bench/ is on sys.path
 
 ROOT = Path(__file__).resolve().parents[1]
 BT = [sys.executable, "-m", "bt_pour.cli.main"]
@@ -83,16 +83,14 @@ def main() -> None:
         samples = [fn() for _ in range(5)]
         rows.append((name, statistics.median(samples), max(samples)))
         print(f"{name}: median {rows[-1][1]:.2f} s CPU, max {rows[-1][2]:.2f} s", flush=True)
-    cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name")), "?")
     lines = [
-        f"Machine: {cpu}, {os.cpu_count()} cores, Python {platform.python_version()}; {time.strftime('%Y-%m-%d')}",
+        machine_line(),
         "",
         "| command | CPU time, median of 5 | max |",
         "|---|---|---|",
         *[f"| {n} | {m:.2f} s | {x:.2f} s |" for n, m, x in rows],
     ]
-    (ROOT / "bench" / "results_cli.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    write_results(ROOT / "bench" / "results_cli.md", lines)
 
 
 if __name__ == "__main__":

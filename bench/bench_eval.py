@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
 import tempfile
 import time
 from pathlib import Path
+
+from benchlib import machine_line, write_results  # bench/ is on sys.path
 
 from bt_pour.eval.harness import TrialOptions, plan_keys, run_plan
 from bt_pour.eval.store import TrialLog, read_trials
@@ -50,11 +51,8 @@ def main() -> None:
         wall, n, k = one(keys, workers, ray)
         rows.append((name, n, wall, 60 * n / wall, k))
         print(f"{name}: {n} trials in {wall:.0f} s = {60 * n / wall:.1f} trials/min ({k} successes)", flush=True)
-    cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name")), "?")
-    load = os.getloadavg()[0]
     lines = [
-        f"Machine: {cpu}, {os.cpu_count()} cores, Python {platform.python_version()}; {time.strftime('%Y-%m-%d')};"
-        f" load average at the end {load:.1f}",
+        machine_line(f"; load average at the end {os.getloadavg()[0]:.1f}"),
         "",
         f"{len(keys)} trials (t1-t4 and fruit x ours and fsm x {args.trials} seeds), MuJoCo reduced-order material,"
         " colour detector.",
@@ -63,8 +61,7 @@ def main() -> None:
         "|---|---|---|---|---|",
         *[f"| {n} | {t} | {w:.0f} s | {r:.1f} | {k} |" for n, t, w, r, k in rows],
     ]
-    (ROOT / "bench" / "results_eval.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    write_results(ROOT / "bench" / "results_eval.md", lines)
 
 
 if __name__ == "__main__":
