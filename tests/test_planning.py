@@ -164,8 +164,9 @@ def test_twenty_seeds_all_succeed(planner, name):
 @pytest.mark.parametrize("name", ["t1", "t4"])
 def test_a_hundred_seeds_all_succeed(planner, name):
     # Issue 14's sweep: no seed may fail (planning budgets are work and CPU based, not wall clock).
+    # Seeds 0-19 are test_twenty_seeds_all_succeed's; together the two cover 0-99.
     failures = []
-    for seed in range(100):
+    for seed in range(20, 100):
         _, out = plan(planner, name, seed)
         if not out.ok:
             failures.append((seed, out.failure.stage, out.failure.message))
