@@ -4,8 +4,10 @@ The pour's geometry is derived from the source (radius, height, fill), the targe
 the material class (`pour_plan`): the lip sits a stated height above the target's rim, inset from
 the target's axis by the range of the stream it will pour; the tilt goes fast to just below the
 spill angle, then at a rate that keeps the outflow at a design flow, up to a maximum tilt and a hold
-per material class. These are the planner's own estimates (vessel walls, angle of repose, weir
-coefficients), not read from any simulator.
+per material class. Discrete pieces (eggs) poured into an open vessel are lowered into it: the hand
+behind and to one side of the source, the lip sliding and sinking into the opening as it tilts.
+These are the planner's own estimates (vessel walls, angle of repose, weir coefficients), not read
+from any simulator.
 """
 
 from __future__ import annotations
@@ -26,7 +28,8 @@ from bt_pour.motion.context import PlanContext
 from bt_pour.motion.path import PathPiece, PlanState, PourEvent, Solution
 from bt_pour.motion.stages import Candidate, Generator, Propagator
 from bt_pour.robot.spec import load_spec
-from bt_pour.robot.urdf import FINGER_DEPTH, FINGER_THICKNESS, GRIPPER_BODY
+from bt_pour.robot.urdf import FINGER_DEPTH, FINGER_THICKNESS, GRIPPER_BODY, Proxy, finger_proxy
+from bt_pour.scene.collision import VESSEL_BOTTOM, is_open_vessel, vessel_inner_radius
 from bt_pour.scene.description import MATERIAL_KINDS, SceneObject
 
 UP = np.array([0.0, 0.0, 1.0])
@@ -48,6 +51,8 @@ class PourProfile:
     discharge_coefficient: float  # weir Cd
     edge_margin: float  # the stream stays this far inside the target's inner wall (m)
     spill_margin: float = math.radians(5.0)  # the fast tilt stops this far below the spill angle
+    # Lip above the floor of an open target when the source is lowered into it (None: never lowered).
+    lowered_lip: float | None = None
 
 
 PROFILES: dict[str, PourProfile] = {
@@ -56,10 +61,21 @@ PROFILES: dict[str, PourProfile] = {
     # Beans and rice hold their surface at ~32 deg: the cup empties only past 90 + 32 deg.
     "granular": PourProfile(0.03, 30e-6, math.radians(30), math.radians(130), 2.5, math.radians(32), 0.6, 0.35, 0.008),
     # Eggs roll out one by one: low over the rim, a slow tilt, no stream.
-    "discrete": PourProfile(0.012, None, math.radians(20), math.radians(120), 2.0, 0.0, 0.0, 0.0, 0.035),
+    "discrete": PourProfile(0.012, None, math.radians(20), math.radians(120), 2.0, 0.0, 0.0, 0.0, 0.035, 0.0, 0.03),
 }
 PROFILES["none"] = PROFILES["liquid"]
 BODY_MARGIN = 0.012  # the source's body (and, when the plan clears the hand, the palm) stays this far above the rim
+# Tool headings (rad, from the pour direction about the vertical) of a lowered pour, the hand behind the source:
+# diagonal first, since straight behind turns the tool through the vertical, where this arm's wrist is singular
+# (the tool along the forearm) over a table; the palm stays above the rim either way.
+# A lowered pour (the source taken into an open target, the hand behind it and to one side): the tool's heading
+# from the pour direction about the vertical. Straight behind (0) turns the tool through the vertical, where this
+# arm's wrist is singular (the tool along the forearm) over a table; at 45 deg the source turned 15 deg in the
+# fingers (the tilt is then mostly about the fingers' axis, held only by the pads' torsional friction); at 60 deg
+# it turned 0.3-0.8 deg and the fingers still stay over the opening (measured on the T3 egg worlds).
+LOWERED_HEADINGS = (math.radians(60.0), math.radians(-60.0))
+LOWERED_RATE = math.radians(10.0)  # rad/s: lowered pieces roll out of the mouth instead of tumbling out
+CENTRE_WEIGHT = 0.5  # m of lip height a lowered lip trades per m nearer the target's axis
 
 
 @dataclass(frozen=True)
@@ -85,6 +101,10 @@ class PourPlan:
     body_points: tuple[tuple[float, float, float], ...] = ()
     clears_hand: bool = False  # the lip profile also keeps the gripper's palm above the target's rim
     lip_table: tuple[float, ...] = ()  # lip height at every whole degree of tilt, smooth and non-increasing
+    # (inner radius, floor below the rim) of an open target the source is lowered into; points over the
+    # opening then only stay BODY_MARGIN above its floor. None: the whole footprint counts as the rim.
+    opening: tuple[float, float] | None = None
+    inset_table: tuple[float, ...] = ()  # a lowered pour's lip inset at every whole degree (it slides along b)
 
     def lip_height(self, tilt: float) -> float:
         """Lip height above the target's rim at a tilt (interpolated from the smooth table)."""
@@ -92,21 +112,34 @@ class PourPlan:
             return self.required_lip_height(tilt)
         return float(np.interp(math.degrees(tilt), np.arange(len(self.lip_table)), self.lip_table))
 
+    def inset_at(self, tilt: float) -> float:
+        """The lip's distance from the target's axis toward the source at a tilt (a lowered lip slides)."""
+        if not self.inset_table:
+            return self.inset
+        return float(np.interp(math.degrees(tilt), np.arange(len(self.inset_table)), self.inset_table))
+
     def required_lip_height(self, tilt: float) -> float:
-        """The lowest lip height at which the source and the fingers (and palm) clear the target's rim at a tilt.
+        """The lowest lip height at which the source and the fingers (and palm) clear the target at a tilt.
 
         Each body point (relative to the lip: `depth` below it, `out` toward the target, `lat` off the
         plane of the pour) turns about the lip; a point that comes over the target's footprint must
-        stay BODY_MARGIN above the rim.
+        stay BODY_MARGIN above the rim, or, over the opening of a target it is lowered into, above its floor.
         """
         c, s = math.cos(tilt), math.sin(tilt)
-        need = 0.0
+        need = -math.inf
         reach = self.inset - self.target_radius - BODY_MARGIN  # the footprint's near edge, relative to the lip
         beside = self.target_radius + BODY_MARGIN
         for depth, out, lat in self.body_points:
             x = -depth * s + out * c
             z = -depth * c - out * s
-            if x >= reach and lat <= beside:
+            if self.opening is None:
+                if x >= reach and abs(lat) <= beside:
+                    need = max(need, -z + BODY_MARGIN)
+                continue
+            rho = math.hypot(x - self.inset_at(tilt), lat)  # from the target's axis
+            if rho <= self.opening[0] - BODY_MARGIN:
+                need = max(need, -self.opening[1] - z + BODY_MARGIN)
+            elif rho <= beside:
                 need = max(need, -z + BODY_MARGIN)
         return min(self.lip_high, max(self.lip_low, need))
 
@@ -128,6 +161,8 @@ class PourPlan:
             "stream_speed_m_s": round(self.stream_speed, 3),
             "jet_range_m": round(self.jet_range, 4),
             "lip_clears_palm": self.clears_hand,
+            "lowered_into_target": self.opening is not None,
+            "lowest_lip_above_rim_m": round(min(self.lip_table), 4) if self.lip_table else round(self.lip_low, 4),
         }
 
 
@@ -174,6 +209,41 @@ def palm_points(source: SceneObject, hand: pin.SE3) -> list[tuple[float, float, 
     return out
 
 
+def lowered_body_points(source: SceneObject, hand: pin.SE3, b: np.ndarray) -> tuple[tuple[float, float, float], ...]:
+    """The source's wall, the finger pads and the gripper body, sampled, as pour points for a pour toward b.
+
+    For a pour with the hand behind the source (tool along b), where the source goes into the target's
+    opening: the whole cylinder counts (its sides, not only its outline in the plane of the pour) and
+    the hand where it really is. `hand` is the TCP pose and b the pour direction in the source's frame.
+    """
+    h, r = source.proxy_height, source.footprint_radius
+    a = np.cross(UP, b)
+    phi = np.linspace(0.0, 2 * math.pi, 16, endpoint=False)
+    ring = np.stack([np.cos(phi), np.sin(phi)], axis=1) * r
+    wall = [(x, y, z) for z in np.linspace(0.0, h, 8) for x, y in ring] + [(0.0, 0.0, 0.0)]
+    pts = np.array(wall)
+    hand_pts = _hand_grid(2 * r) @ hand.rotation.T + hand.translation
+    out = np.concatenate([pts, hand_pts])
+    return tuple((float(h - p[2]), float(p @ b - r), float(p @ a)) for p in out)
+
+
+@functools.cache
+def _hand_grid(opening: float) -> np.ndarray:
+    """Sample points of the finger pads and the gripper body in the TCP frame, for a finger gap."""
+    tcp_z = float(load_spec().gripper.tcp_offset_xyz[2])
+    boxes = [finger_proxy(side, opening) for side in ("left", "right")]
+    boxes.append(Proxy("box", GRIPPER_BODY["size"], GRIPPER_BODY["xyz"]))
+    grid = []
+    for box in boxes:
+        half = np.asarray(box.dims, float) / 2
+        centre = np.asarray(box.xyz, float) - np.array([0.0, 0.0, tcp_z])
+        for u in np.linspace(-1, 1, 3):
+            for v in np.linspace(-1, 1, 3):
+                for w in np.linspace(-1, 1, 4):
+                    grid.append(centre + half * (u, v, w))
+    return np.array(grid)
+
+
 @functools.cache
 def _palm_grid() -> np.ndarray:
     """Sample points of the gripper body's box in the TCP frame (the spec read once)."""
@@ -197,10 +267,13 @@ def pour_plan(
     hold_s: float | None = None,
     grasp_z: float | None = None,
     hand: pin.SE3 | None = None,
+    lowered: float | None = None,
 ) -> PourPlan:
     """Derive a pour's geometry from the source, the target's opening, the material class and the grasp.
 
     With `hand` (the TCP pose in the source's frame) the lip profile also keeps the palm above the rim.
+    `lowered` (with `hand`: the tool's heading from the pour direction, one of LOWERED_HEADINGS): the source
+    goes into an open target's opening, down to the material's `lowered_lip` above its floor (`can_lower`).
     """
     kind = MATERIAL_KINDS.get(source.material or "none", "none")
     prof = PROFILES.get(kind, PROFILES["liquid"])
@@ -245,7 +318,83 @@ def pour_plan(
         body_points(source, grasp_z, hand),
         hand is not None,
     )
+    if lowered is not None:
+        if hand is None or not can_lower(source, target):
+            raise ValueError(f"{source.id} cannot be lowered into {target.id}")
+        return _lowered(plan, source, target, hand, lowered)
     return replace(plan, lip_table=_smooth_lip_table(plan))
+
+
+def can_lower(source: SceneObject, target: SceneObject) -> bool:
+    """Whether a pour may take the source into the target: its material is lowered and the target is open."""
+    prof = PROFILES.get(MATERIAL_KINDS.get(source.material or "none", "none"), PROFILES["liquid"])
+    return prof.lowered_lip is not None and is_open_vessel(target)
+
+
+def _lowered(plan: PourPlan, source: SceneObject, target: SceneObject, hand: pin.SE3, heading: float) -> PourPlan:
+    """The pour into an open target's opening: at each tilt the lip slides to where it can go lowest.
+
+    The source's silhouette changes as it turns (its body behind the lip when level, its mouth ahead
+    of it when steep), and no one place of the lip keeps it inside the opening all the way: the lip's
+    inset follows the best one, smoothed, held at the fast tilt's value before it.
+    """
+    tool = hand.rotation[:, 2].copy()
+    tool[2] = 0.0
+    b = pin.rpy.rpyToMatrix(0.0, 0.0, -heading) @ tool / max(float(np.linalg.norm(tool)), 1e-9)
+    depth = target.proxy_height - VESSEL_BOTTOM
+    inner = vessel_inner_radius(target)
+    base = replace(
+        plan,
+        profile=replace(plan.profile, slow_rate=min(plan.profile.slow_rate, LOWERED_RATE)),
+        lip_low=plan.profile.lowered_lip - depth,
+        body_points=lowered_body_points(source, hand, b),
+        clears_hand=True,
+        opening=(inner, depth),
+    )
+    insets = np.arange(plan.inset, -inner, -0.004)
+    need = _needs(base, np.radians(np.arange(181)), insets)  # (tilt, inset)
+    # Of the insets nearly as low as the best, the one nearest the axis: the pieces land mid-floor, with room
+    # to roll away from the mouth (against the far wall they stack up under it and the last one stays in).
+    best = insets[np.argmin(need + CENTRE_WEIGHT * np.abs(insets)[None, :], axis=1)]
+    first = int(math.degrees(plan.fast_tilt))
+    # Upright, the source's centre stays on its own side of the target's axis (that line is the pour direction).
+    best[:first] = max(float(best[first]), WALL + 0.005 - source.footprint_radius)
+    k = np.exp(-0.5 * (np.arange(-20, 21) / 8.0) ** 2)
+    inset_table = np.convolve(np.pad(best, 20, mode="edge"), k / k.sum(), mode="valid")
+    moved = replace(base, inset=float(inset_table[0]), inset_table=tuple(float(v) for v in inset_table))
+    return replace(moved, lip_table=_lowered_lip_table(moved))
+
+
+def _needs(plan: PourPlan, tilts: np.ndarray, insets: np.ndarray) -> np.ndarray:
+    """Required lip height (rim-relative) for every tilt and lip inset of a lowered plan, vectorised."""
+    pts = np.asarray(plan.body_points)
+    depth, out, lat = pts[:, 0], pts[:, 1], pts[:, 2]
+    c, s = np.cos(tilts)[:, None], np.sin(tilts)[:, None]
+    x = -depth * s + out * c  # (tilt, point)
+    z = -depth * c - out * s
+    rho = np.hypot(x[:, None, :] - insets[None, :, None], lat)  # (tilt, inset, point)
+    inside = rho <= plan.opening[0] - BODY_MARGIN
+    over = ~inside & (rho <= plan.target_radius + BODY_MARGIN)
+    req = np.where(inside, -plan.opening[1] - z[:, None, :] + BODY_MARGIN, -np.inf)
+    req = np.maximum(req, np.where(over, -z[:, None, :] + BODY_MARGIN, -np.inf))
+    return np.clip(req.max(axis=2), plan.lip_low, plan.lip_high)
+
+
+def _lowered_lip_table(plan: PourPlan) -> tuple[float, ...]:
+    """Lip heights per degree for a lowered pour: from the upright pose's height down while the tilt is fast.
+
+    Not made non-increasing: inside the target the lip may rise again at the end of the tilt, once
+    the pieces are out (the mouth swings toward the far wall). Smooth, and never below what is needed.
+    """
+    need = np.array([plan.required_lip_height(math.radians(d)) for d in range(181)])
+    env = np.array([need[max(0, d - 5) : d + 6].max() for d in range(181)])
+    k = np.exp(-0.5 * (np.arange(-15, 16) / 5.0) ** 2)
+    smooth = np.convolve(np.pad(env, 15, mode="edge"), k / k.sum(), mode="valid")
+    smooth += max(0.0, float(np.max(need - smooth)))
+    smooth = np.clip(smooth, plan.lip_low, plan.lip_high)
+    # The upright pour pose holds the lip at lip_high: the descent spreads over the fast tilt.
+    blend = np.clip(np.arange(181) / max(1.0, math.degrees(plan.fast_tilt)), 0.0, 1.0)
+    return tuple(float(v) for v in plan.lip_high + (smooth - plan.lip_high) * blend)
 
 
 def _smooth_lip_table(plan: PourPlan) -> tuple[float, ...]:
@@ -276,7 +425,10 @@ def axis_rotation(axis: np.ndarray, angle: float) -> np.ndarray:
 
 
 def pour_geometry(
-    source_pose: pin.SE3, source_radius: float, source_height: float, target_xy: np.ndarray
+    source_pose: pin.SE3,
+    source_radius: float,
+    source_height: float,
+    target_xy: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Pour direction b (horizontal, source -> target), tilt axis a = up x b and the lip point."""
     c = source_pose.translation
@@ -348,37 +500,50 @@ class PourPoseGenerator(Generator):
         yielded = 0
         lookahead_failures: dict[str, int] = {}
         retry: list[tuple[np.ndarray, str, float]] = []
-        for off in sorted(self.azimuths, key=lambda a: abs(a) + ctx.jitter()):
-            phi = phi0 + off
-            outward = np.array([math.cos(phi), math.sin(phi), 0.0])
-            b = -outward
-            lip_xy = np.array([*t_xy, 0.0]) - plan.inset * b
-            centre = lip_xy - rs * b
+        low_plans: list[tuple[float, PourPlan]] = []
+        if can_lower(src.spec, tgt.spec):
+            low_plans = [
+                (h, held_pour_plan(scene, self.target_id, self.lookahead_tilt, lowered=h)) for h in LOWERED_HEADINGS
+            ]
+        offsets = sorted(self.azimuths, key=lambda a: abs(a) + ctx.jitter())
+
+        def poses() -> Iterator[tuple[float, np.ndarray, np.ndarray, PourPlan, str]]:
+            # Lowered (hand behind the source) first where the material asks for it: the shortest fall.
+            for h, low in low_plans:
+                for off in offsets:
+                    b = -np.array([math.cos(phi0 + off), math.sin(phi0 + off), 0.0])
+                    want = pin.rpy.rpyToMatrix(0.0, 0.0, h) @ b
+                    yield off, b, want, low, f"lowered into the target, tool {math.degrees(h):+.0f} deg from the pour"
+            for off in offsets:
+                b = -np.array([math.cos(phi0 + off), math.sin(phi0 + off), 0.0])
+                a = np.cross(UP, b)
+                # The tool along +a or -a: the side the hand already faces first, so the carry does not
+                # swing the held container half a turn about the vertical (slip grows with that swing).
+                for sigma in sorted((1.0, -1.0), key=lambda s: -s * float(a @ tool_z)):
+                    yield off, b, sigma * a, plan, f"tool z {'+' if sigma > 0 else '-'}a"
+
+        for off, b, want, pose_plan, what in poses():
+            centre = np.array([*t_xy, 0.0]) - (pose_plan.inset + rs) * b
             centre[2] = tgt.top_z + self.clearance
-            a = np.cross(UP, b)
-            # The tool along +a or -a: the side the hand already faces first, so the carry does not
-            # swing the held container half a turn about the vertical (slip grows with that swing).
-            for sigma in sorted((1.0, -1.0), key=lambda s: -s * float(a @ tool_z)):
-                tried += 1
-                want = sigma * a
-                yaw = math.atan2(want[1], want[0]) - math.atan2(d_obj[1], d_obj[0])
-                obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), centre)
-                tcp_pose = obj_pose * t_obj.inverse()
-                same_branch = ctx.solve_ik(tcp_pose, start, stats=stats)
-                if not same_branch:
+            tried += 1
+            yaw = math.atan2(want[1], want[0]) - math.atan2(d_obj[1], d_obj[0])
+            obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), centre)
+            same_branch = ctx.solve_ik(obj_pose * t_obj.inverse(), start, stats=stats)
+            if not same_branch:
+                continue
+            any_ik = True
+            label = f"azimuth {math.degrees(off):+.0f} deg, {what}"
+            for q in same_branch[:2]:
+                cost = abs(off) + 0.1 * float(np.linalg.norm(q - start.q))
+                why = self._tilt_fails(ctx, PlanState(q, scene), pose_plan)
+                if why is None:
+                    yielded += 1
+                    yield Candidate(PlanState(q, scene), cost, label)
                     continue
-                any_ik = True
-                label = f"azimuth {math.degrees(off):+.0f} deg, tool z {'+' if sigma > 0 else '-'}a"
-                for q in same_branch[:2]:
-                    cost = abs(off) + 0.1 * float(np.linalg.norm(q - start.q))
-                    why = self._tilt_fails(ctx, PlanState(q, scene), plan)
-                    if why is None:
-                        yielded += 1
-                        yield Candidate(PlanState(q, scene), cost, label)
-                        continue
-                    lookahead_failures[why] = lookahead_failures.get(why, 0) + 1
-                    if why == PATH_COLLIDES:
-                        retry.append((q, label, cost))
+                key = why if pose_plan is plan else f"{why} (lowered)"
+                lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
+                if why == PATH_COLLIDES and pose_plan is plan:
+                    retry.append((q, label, cost))
         if retry:
             palm_plan = held_pour_plan(scene, self.target_id, self.lookahead_tilt, clear_palm=True)
             if palm_plan.lip_table == plan.lip_table:
@@ -415,16 +580,34 @@ class PourPoseGenerator(Generator):
 
 
 def held_pour_plan(
-    scene: Any, target_id: str, tilt: float | None, hold_s: float | None = None, clear_palm: bool = False
+    scene: Any,
+    target_id: str,
+    tilt: float | None,
+    hold_s: float | None = None,
+    clear_palm: bool = False,
+    lowered: float | None = None,
 ) -> PourPlan:
-    """The held source's pour over a target: the nominal lip profile, or the one that also keeps the palm clear.
+    """The held source's pour over a target: the nominal lip profile, the palm-clearing one, or the lowered one.
 
     The nominal profile keeps the source and fingers above the rim (the lowest lip, the shortest fall);
-    the palm-clearing one is the fallback where the nominal tilt runs the palm into the rim.
+    the palm-clearing one is the fallback where the nominal tilt runs the palm into the rim; the lowered
+    one (hand behind the source) takes the source into an open target.
     """
     src, tgt = scene.objects[scene.held.object_id].spec, scene.objects[target_id].spec
-    hand = scene.held.tcp_to_object.inverse() if clear_palm else None  # the TCP in the source's frame
-    return pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand)
+    hand = scene.held.tcp_to_object.inverse() if clear_palm or lowered is not None else None  # TCP in source frame
+    return pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand, lowered=lowered)
+
+
+def lowered_heading(tool_z: np.ndarray, source_xy: np.ndarray, target_xy: np.ndarray) -> float | None:
+    """The LOWERED_HEADINGS entry the tool's heading matches (within 20 deg) for a pour toward the target, else None."""
+    line = math.atan2(target_xy[1] - source_xy[1], target_xy[0] - source_xy[0])
+    if math.hypot(tool_z[0], tool_z[1]) < 1e-6:
+        return None
+    rel = math.atan2(tool_z[1], tool_z[0]) - line
+    for h in LOWERED_HEADINGS:
+        if abs(math.remainder(rel - h, 2 * math.pi)) < math.radians(20.0):
+            return h
+    return None
 
 
 def grasp_height(scene: object) -> float | None:
@@ -447,7 +630,8 @@ def pour_pose(frame: tuple[pin.SE3, np.ndarray, np.ndarray, float], plan: PourPl
     upright, a, lip, rim_z = frame
     pose = tilted(upright, a, lip, tilt)
     drop = max(0.0, (lip[2] - rim_z) - plan.lip_height(tilt))
-    return pin.SE3(pose.rotation, pose.translation - drop * UP)
+    slide = (plan.inset - plan.inset_at(tilt)) * np.cross(a, UP)  # toward the target as the inset shrinks
+    return pin.SE3(pose.rotation, pose.translation - drop * UP + slide)
 
 
 def pour_path(
@@ -461,7 +645,9 @@ def pour_path(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Waypoints from one tilt to another along the pour path; the tilt and poured-volume profiles."""
     t_inv = state.scene.held.tcp_to_object.inverse()
-    dz = abs(plan.lip_height(angle) - plan.lip_height(from_angle))
+    dz = abs(plan.lip_height(angle) - plan.lip_height(from_angle)) + abs(
+        plan.inset_at(angle) - plan.inset_at(from_angle)
+    )
     n = max(
         1, int(math.ceil(max(abs(angle - from_angle) / ctx.settings.rotation_step, dz / ctx.settings.cartesian_step)))
     )
@@ -499,6 +685,14 @@ class StagedPour(Propagator):
         scene = state.scene
         if scene.held is None or self.target_id not in scene.objects:
             raise fail(FailureCode.PreconditionFailed, "pour needs a held container and a target", stage=self.name)
+        src, tgt = scene.objects[scene.held.object_id], scene.objects[self.target_id]
+        if can_lower(src.spec, tgt.spec):
+            tcp = ctx.robot.tcp_pose(state.q, ctx.ik.data)
+            here = (tcp * scene.held.tcp_to_object).translation[:2]
+            heading = lowered_heading(tcp.rotation[:, 2], here, tgt.pose.translation[:2])
+            if heading is not None:  # the pour pose generator chose a lowered pose
+                low = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s, lowered=heading)
+                return self._pour(state, ctx, low)
         plan = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s)
         try:
             return self._pour(state, ctx, plan)

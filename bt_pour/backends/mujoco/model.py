@@ -367,11 +367,12 @@ def _pieces_xml(o: SceneObject, pose: pin.SE3, s: dict[str, Any]) -> list[str]:
     mass = float(d["egg_mass"] if o.material == "eggs" else d["candy_mass"])
     tb = float(s["objects"]["bottom_thickness"])
     out = []
-    # Lying on their side, stacked up the container's axis.
-    lying = _quat(pin.rpy.rpyToMatrix(0.0, math.pi / 2, 0.0))
+    # Lying on their side, stacked up the container's axis, each across the one below: lying along it,
+    # the upper one slid off sideways and wedged the pair between the walls (88 N in one trial world).
     for k in range(n):
         z = tb + size[0] * (2 * k + 1) + 0.002 * (k + 1)
         p = pose.act(np.array([0.0, 0.0, z]))
+        lying = _quat(pin.rpy.rpyToMatrix(0.0, 0.0, k * math.pi / 2) @ pin.rpy.rpyToMatrix(0.0, math.pi / 2, 0.0))
         out.append(
             f'<body name="material/{o.id}/piece_{k}" pos="{_f(p)}" quat="{_f(lying)}">'
             f'<freejoint name="material/{o.id}/piece_{k}"/>'
