@@ -222,3 +222,29 @@ def test_a_perceived_scene_is_a_new_belief_not_a_new_world():
     assert rt.scene.objects["cup_A"].pose.translation[0] == pytest.approx(truth[0] + 0.01)
     assert rt.call("pick", {"object": "cup_A"})["ok"]
     assert be.world_scene().objects["cup_A"].pose.translation[0] == pytest.approx(truth[0])  # the world's own truth
+
+
+@pytest.mark.parametrize("seed", [8, 59])
+def test_eggs_poured_into_a_bowl_are_lowered_into_it_and_none_breaks(seed):
+    """T3 egg worlds: seed 8 broke an egg when poured over the rim (51.6 N at the bowl floor vs the 45 N mark);
+    seed 59 broke both in the mug at the lift (the upper egg slid off the lower one and wedged the pair)."""
+    import bt_pour.motion.pour as pour
+    from bt_pour.eval.harness import TrialOptions, run_trial
+
+    plans: list = []
+    real = pour.StagedPour._pour
+
+    def spy(self, state, ctx, plan):
+        plans.append(plan)
+        return real(self, state, ctx, plan)
+
+    pour.StagedPour._pour = spy
+    try:
+        record = run_trial("t3", "ours", seed, TrialOptions(perception=None))
+    finally:
+        pour.StagedPour._pour = real
+    assert record["success"], record.get("failure")
+    (p,) = record["outcome"]["pours"]
+    assert p["pieces"] == 2 and p["broken"] == 0 and p["in_target"] == 1.0
+    assert plans and all(plan.opening is not None for plan in plans)  # lowered into the bowl, not over its rim
+    assert min(plans[-1].lip_table) < 0.0  # the lip goes below the rim

@@ -215,3 +215,48 @@ def test_the_safe_pose_rises_over_an_obstacle_under_it():
     finally:
         engine.close()
     assert result.ok, result.failure
+
+
+def test_a_lowered_pour_keeps_its_source_and_hand_clear_of_the_bowl_at_every_tilt():
+    """The lowered egg pour's lip profile (vectorised over tilts and insets) agrees with the per-tilt rule, and
+    no sampled point of the mug or the hand goes below what the bowl allows where it is."""
+    import math
+
+    import pinocchio as pin
+
+    from bt_pour.motion import pour
+    from bt_pour.scene.description import parse_scene
+
+    scene = parse_scene(
+        {
+            "name": "lowered pour",
+            "objects": [
+                {
+                    "id": "mug",
+                    "class": "mug",
+                    "position": [0.5, 0.1],
+                    "radius": 0.036,
+                    "height": 0.095,
+                    "material": "eggs",
+                    "fill": 0.5,
+                },
+                {"id": "bowl", "class": "bowl", "position": [0.5, -0.2], "radius": 0.085, "height": 0.07},
+            ]
+        },
+        "test",
+    )
+    src, tgt = (o for o in scene.objects)
+    heading = pour.LOWERED_HEADINGS[0]
+    # The TCP at the mug's axis, 45 mm up, the tool horizontal along the heading, the fingers closing across it.
+    tool = np.array([math.cos(heading), math.sin(heading), 0.0])
+    closing = np.cross([0.0, 0.0, 1.0], tool)
+    rot = np.column_stack([np.cross(closing, tool), closing, tool])
+    hand = pin.SE3(rot, np.array([0.0, 0.0, 0.045]))
+    plan = pour.pour_plan(src, tgt, grasp_z=0.045, hand=hand, lowered=heading)
+    assert plan.opening is not None and min(plan.lip_table) < 0.0
+    tilts = np.radians(np.arange(0, 181, 15))
+    insets = np.array([plan.inset_at(t) for t in tilts])
+    vec = pour._needs(plan, tilts, insets)
+    for i, t in enumerate(tilts):
+        assert vec[i, i] == pytest.approx(plan.required_lip_height(t), abs=1e-12)
+        assert plan.lip_height(t) >= plan.required_lip_height(t) - 1e-9  # the table never asks less
