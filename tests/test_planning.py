@@ -241,7 +241,7 @@ def test_a_lowered_pour_keeps_its_source_and_hand_clear_of_the_bowl_at_every_til
                     "fill": 0.5,
                 },
                 {"id": "bowl", "class": "bowl", "position": [0.5, -0.2], "radius": 0.085, "height": 0.07},
-            ]
+            ],
         },
         "test",
     )
