@@ -65,9 +65,6 @@ PROFILES: dict[str, PourProfile] = {
 }
 PROFILES["none"] = PROFILES["liquid"]
 BODY_MARGIN = 0.012  # the source's body (and, when the plan clears the hand, the palm) stays this far above the rim
-# Tool headings (rad, from the pour direction about the vertical) of a lowered pour, the hand behind the source:
-# diagonal first, since straight behind turns the tool through the vertical, where this arm's wrist is singular
-# (the tool along the forearm) over a table; the palm stays above the rim either way.
 # A lowered pour (the source taken into an open target, the hand behind it and to one side): the tool's heading
 # from the pour direction about the vertical. Straight behind (0) turns the tool through the vertical, where this
 # arm's wrist is singular (the tool along the forearm) over a table; at 45 deg the source turned 15 deg in the
@@ -212,9 +209,9 @@ def palm_points(source: SceneObject, hand: pin.SE3) -> list[tuple[float, float, 
 def lowered_body_points(source: SceneObject, hand: pin.SE3, b: np.ndarray) -> tuple[tuple[float, float, float], ...]:
     """The source's wall, the finger pads and the gripper body, sampled, as pour points for a pour toward b.
 
-    For a pour with the hand behind the source (tool along b), where the source goes into the target's
-    opening: the whole cylinder counts (its sides, not only its outline in the plane of the pour) and
-    the hand where it really is. `hand` is the TCP pose and b the pour direction in the source's frame.
+    For a lowered pour (the hand behind the source and to one side), where the source goes into the
+    target's opening: the whole cylinder counts (its sides, not only its outline in the plane of the
+    pour) and the hand where it really is. `hand` is the TCP pose and b the pour direction in the source's frame.
     """
     h, r = source.proxy_height, source.footprint_radius
     a = np.cross(UP, b)
@@ -425,10 +422,7 @@ def axis_rotation(axis: np.ndarray, angle: float) -> np.ndarray:
 
 
 def pour_geometry(
-    source_pose: pin.SE3,
-    source_radius: float,
-    source_height: float,
-    target_xy: np.ndarray,
+    source_pose: pin.SE3, source_radius: float, source_height: float, target_xy: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Pour direction b (horizontal, source -> target), tilt axis a = up x b and the lip point."""
     c = source_pose.translation
