@@ -61,7 +61,9 @@ PROFILES: dict[str, PourProfile] = {
     # Beans and rice hold their surface at ~32 deg: the cup empties only past 90 + 32 deg.
     "granular": PourProfile(0.03, 30e-6, math.radians(30), math.radians(130), 2.5, math.radians(32), 0.6, 0.35, 0.008),
     # Eggs roll out one by one: low over the rim, a slow tilt, no stream.
-    "discrete": PourProfile(0.012, None, math.radians(20), math.radians(120), 2.0, 0.0, 0.0, 0.0, 0.035, 0.0, 0.03),
+    "discrete": PourProfile(
+        0.012, None, math.radians(20), math.radians(120), 2.0, 0.0, 0.0, 0.0, 0.035, lowered_lip=0.03
+    ),
 }
 PROFILES["none"] = PROFILES["liquid"]
 BODY_MARGIN = 0.012  # the source's body (and, when the plan clears the hand, the palm) stays this far above the rim
