@@ -92,6 +92,39 @@ def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path):
     assert all(kept[(b["task"], b["condition"], b["seed"])] == b for b in before)  # the first run's records stand
 
 
+def _alive(pid: int) -> bool:
+    """Whether a process exists and is not a zombie."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+@pytest.mark.parametrize("how", [signal.SIGKILL, signal.SIGTERM])
+def test_pool_workers_stop_when_the_run_is_killed(tmp_path, how):
+    """A killed `bt-pour eval --workers 2` leaves no worker running trials (they ran on for 20 min once)."""
+    out = tmp_path / "run"
+    args = [sys.executable, "-m", "bt_pour.cli.main", "eval", "--tasks", "t1", "--conditions", "ours"]
+    args += ["--trials", "12", "--workers", "2", *FAST_ARGS, "--out", str(out)]
+    p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, text=True)
+    log = out / "trials.jsonl"
+    deadline = time.monotonic() + 240
+    while time.monotonic() < deadline and (not log.exists() or not log.read_text().strip()):
+        time.sleep(0.2)
+    workers = {json.loads(x)["pid"] for x in log.read_text().splitlines() if x.strip()}
+    assert workers and p.pid not in workers  # the trial ran in a pool worker
+    p.send_signal(how)
+    p.wait(60)
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and any(_alive(w) for w in workers):
+        time.sleep(0.2)
+    assert not any(_alive(w) for w in workers)
+    if how == signal.SIGTERM:
+        assert p.returncode == 130  # stopped like an interrupt, the log closed
+    assert len(read_trials(log)) < 12
+
+
 def test_the_report_equals_a_recount_from_the_jsonl(tmp_path, capsys):
     out = tmp_path / "run"
     code, _, _ = cli(

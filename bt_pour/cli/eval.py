@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 import time
 from pathlib import Path
@@ -83,12 +84,14 @@ def run(args: argparse.Namespace) -> int:
     log = TrialLog(log_path)
     progress = Progress(len(keys), len(log.done() & set(keys)))
     t0 = time.perf_counter()
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # a kill stops the run as Ctrl-C does
     try:
         run_plan(keys, log, options, workers=args.workers, ray_address=args.ray, on_record=progress.update)
     except KeyboardInterrupt:
         print("\ninterrupted: every finished trial is in the log; --resume continues", file=sys.stderr)
         return 130
     finally:
+        signal.signal(signal.SIGTERM, previous)
         log.close()
     records = [r for r in read_trials(log_path) if (r["task"], r["condition"], r["seed"]) in set(keys)]
     safety = None if args.no_safety else _safety(tasks, conditions, options, out)
@@ -128,3 +131,8 @@ class Progress:
             f"(cell {k}/{n}, {rec.get('wall_s', 0):.1f} s)",
             flush=True,
         )
+
+
+def _interrupt(signum: int, frame: object) -> None:
+    """SIGTERM handler: stop the run like an interrupt (the log is closed, workers get no more trials)."""
+    raise KeyboardInterrupt

@@ -9,6 +9,7 @@ written to the trial log as each trial ends; `run_plan` skips what the log alrea
 from __future__ import annotations
 
 import os
+import threading
 import time
 import traceback
 from collections.abc import Callable, Iterable
@@ -152,14 +153,34 @@ def run_plan(
         for t, c, s in todo:
             done(run_trial(t, c, s, options))
         return len(todo)
-    # Fresh interpreters (spawn): MuJoCo's and OMPL's global state is never forked mid-use.
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+    # Fresh interpreters (spawn): MuJoCo's and OMPL's global state is never forked mid-use. Workers
+    # exit when this process dies, and an interrupt cancels what has not started.
+    pool = ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=get_context("spawn"),
+        initializer=exit_with_parent,
+        initargs=(os.getpid(),),
+    )
+    try:
         futures = {pool.submit(run_trial, t, c, s, options) for t, c, s in todo}
         while futures:
             finished, futures = wait(futures, return_when=FIRST_COMPLETED)
             for f in finished:
                 done(f.result())
+    finally:
+        pool.shutdown(wait=False, cancel_futures=True)
     return len(todo)
+
+
+def exit_with_parent(parent_pid: int, period_s: float = 0.5) -> None:
+    """Worker initializer: end this process as soon as its parent is gone (killed, not only interrupted)."""
+
+    def watch() -> None:
+        while os.getppid() == parent_pid:
+            time.sleep(period_s)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
 
 
 def _run_ray(
