@@ -43,7 +43,7 @@ class PourProfile:
 
     lip_height: float  # lip above the target's rim while material flows (m)
     design_flow: float | None  # outflow (m^3/s) the tilt rate is slowed to; None: a fixed slow rate
-    slow_rate: float  # rad/s once the material moves, when there is no flow law (discrete pieces)
+    slow_rate: float  # rad/s at most once the material moves (the only limit where there is no flow law)
     max_tilt: float  # rad
     hold_s: float
     repose: float  # rad: the bulk's surface angle (0 for liquids)
@@ -57,7 +57,9 @@ class PourProfile:
 
 PROFILES: dict[str, PourProfile] = {
     # 3 cm drop: the stream (head ~7 mm at 25 ml/s, ~0.33 m/s) reaches ~2.6 cm; 100+ deg empties a cup.
-    "liquid": PourProfile(0.03, 25e-6, math.radians(30), math.radians(110), 1.5, 0.0, 0.9, 0.62, 0.008),
+    # Past the spill angle at most 10 deg/s: at 30 deg/s MuJoCo's particles still held half the water at 88 deg,
+    # where the quasi-static estimate had the cup empty, and the rush to 110 deg spilled 21-28 % past the cup.
+    "liquid": PourProfile(0.03, 25e-6, math.radians(10), math.radians(110), 1.5, 0.0, 0.9, 0.62, 0.008),
     # Beans and rice hold their surface at ~32 deg: the cup empties only past 90 + 32 deg.
     "granular": PourProfile(0.03, 30e-6, math.radians(30), math.radians(130), 2.5, math.radians(32), 0.6, 0.35, 0.008),
     # Eggs roll out one by one: low over the rim, a slow tilt, no stream.
@@ -720,10 +722,11 @@ class StagedPour(Propagator):
             wps, prof, vol = pour_path(ctx, PlanState(q, scene), frame, plan, a0, a1, label)
             limits = [(prof, self.max_rate, "tilt_rate_rad_s")]
             if not fast:
+                # Past the spill angle the tilt is also held to the class's slow rate: where the quasi-static
+                # estimate has the cup already empty, the real flow lags behind it.
+                limits.append((prof, min(self.max_rate, plan.profile.slow_rate), "tilt_rate_rad_s"))
                 if plan.profile.design_flow is not None:
                     limits.append((vol, plan.profile.design_flow, "outflow_m3_s"))
-                else:
-                    limits.append((prof, min(self.max_rate, plan.profile.slow_rate), "tilt_rate_rad_s"))
             pieces.append(PathPiece(label, "pour", wps, tilt_allowed=True, scene=scene, rate_limits=limits))
             forward.append((wps, prof))
             q = wps[-1]
