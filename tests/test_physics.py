@@ -225,7 +225,7 @@ def test_a_perceived_scene_is_a_new_belief_not_a_new_world():
 
 
 @pytest.mark.parametrize("seed", [8, 59])
-def test_eggs_poured_into_a_bowl_are_lowered_into_it_and_none_breaks(seed):
+def test_eggs_are_poured_from_inside_the_bowls_opening_and_none_breaks(seed):
     """T3 egg worlds: seed 8 broke an egg when poured over the rim (51.6 N at the bowl floor vs the 45 N mark);
     seed 59 broke both in the mug at the lift (the upper egg slid off the lower one and wedged the pair)."""
     import bt_pour.motion.pour as pour
@@ -246,5 +246,6 @@ def test_eggs_poured_into_a_bowl_are_lowered_into_it_and_none_breaks(seed):
     assert record["success"], record.get("failure")
     (p,) = record["outcome"]["pours"]
     assert p["pieces"] == 2 and p["broken"] == 0 and p["in_target"] == 1.0
-    assert plans and all(plan.opening is not None for plan in plans)  # lowered into the bowl, not over its rim
-    assert min(plans[-1].lip_table) < 0.0  # the lip goes below the rim
+    assert plans and all(plan.opening is not None for plan in plans)  # from inside the opening, hand behind
+    leave = slice(90, int(np.degrees(plans[-1].max_tilt)) + 1)  # where the eggs roll out (95-115 deg measured)
+    assert max(plans[-1].lip_table[leave]) < 0.03  # no palm-clearing lift (to ~4 cm) while they leave

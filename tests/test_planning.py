@@ -253,7 +253,7 @@ def test_a_lowered_pour_keeps_its_source_and_hand_clear_of_the_bowl_at_every_til
     rot = np.column_stack([np.cross(closing, tool), closing, tool])
     hand = pin.SE3(rot, np.array([0.0, 0.0, 0.045]))
     plan = pour.pour_plan(src, tgt, grasp_z=0.045, hand=hand, lowered=heading)
-    assert plan.opening is not None and min(plan.lip_table) < 0.0
+    assert plan.opening is not None and plan.inset_table  # over the opening, the lip sliding as it tilts
     tilts = np.radians(np.arange(0, 181, 15))
     insets = np.array([plan.inset_at(t) for t in tilts])
     vec = pour._needs(plan, tilts, insets)
