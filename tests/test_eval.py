@@ -101,28 +101,71 @@ def _alive(pid: int) -> bool:
         return False
 
 
-@pytest.mark.parametrize("how", [signal.SIGKILL, signal.SIGTERM])
-def test_pool_workers_stop_when_the_run_is_killed(tmp_path, how):
-    """A killed `bt-pour eval --workers 2` leaves no worker running trials (they ran on for 20 min once)."""
+def _records(log) -> list[dict]:
+    """The complete lines of a trial log being written (a last line without its newline is skipped)."""
+    text = log.read_text() if log.exists() else ""
+    return [json.loads(x) for x in text.split("\n")[:-1] if x.strip()]
+
+
+@pytest.mark.parametrize(("how", "workers"), [(signal.SIGKILL, 2), (signal.SIGTERM, 2), (signal.SIGTERM, 1)])
+def test_a_killed_run_stops_its_trials_and_logs_none_it_did_not_finish(tmp_path, how, workers):
+    """A killed `bt-pour eval` leaves no worker running trials (they ran on for 20 min once), and a SIGTERM
+    neither logs the trial it interrupted as a failure nor goes on to the next one."""
     out = tmp_path / "run"
     args = [sys.executable, "-m", "bt_pour.cli.main", "eval", "--tasks", "t1", "--conditions", "ours"]
-    args += ["--trials", "12", "--workers", "2", *FAST_ARGS, "--out", str(out)]
+    args += ["--trials", "12", "--workers", str(workers), *FAST_ARGS, "--out", str(out)]
     p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, text=True)
     log = out / "trials.jsonl"
-    deadline = time.monotonic() + 240
-    while time.monotonic() < deadline and (not log.exists() or not log.read_text().strip()):
-        time.sleep(0.2)
-    workers = {json.loads(x)["pid"] for x in log.read_text().splitlines() if x.strip()}
-    assert workers and p.pid not in workers  # the trial ran in a pool worker
-    p.send_signal(how)
-    p.wait(60)
-    deadline = time.monotonic() + 30
-    while time.monotonic() < deadline and any(_alive(w) for w in workers):
-        time.sleep(0.2)
-    assert not any(_alive(w) for w in workers)
-    if how == signal.SIGTERM:
-        assert p.returncode == 130  # stopped like an interrupt, the log closed
-    assert len(read_trials(log)) < 12
+    pids: set[int] = set()
+    try:
+        deadline = time.monotonic() + 240
+        while time.monotonic() < deadline and not _records(log):
+            time.sleep(0.2)
+        pids = {r["pid"] for r in _records(log)}
+        assert pids and (p.pid in pids) == (workers == 1)  # pool trials ran in workers
+        p.send_signal(how)
+        p.wait(60)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and any(_alive(w) for w in pids - {p.pid}):
+            time.sleep(0.2)
+        assert not any(_alive(w) for w in pids - {p.pid})
+        if how == signal.SIGTERM:
+            assert p.returncode == 130  # stopped as a run, the log closed
+        records = _records(log)
+        assert 1 <= len(records) < 12
+        assert all((r.get("failure") or {}).get("code") != "Cancelled" for r in records)
+    finally:
+        if p.poll() is None:
+            p.kill()
+        for w in pids - {p.pid}:
+            if _alive(w):
+                os.kill(w, signal.SIGKILL)
+
+
+def test_a_stop_inside_a_trial_ends_the_run_and_logs_nothing_for_that_trial(tmp_path, monkeypatch):
+    """The eval's signal handler raises RunInterrupted wherever it lands; inside a running tree it must not
+    become that trial's Cancelled failure (a KeyboardInterrupt does: the runner catches it)."""
+    from bt_pour.bt.runner import TreeRun
+    from bt_pour.eval.harness import RunInterrupted
+
+    real = TreeRun._post_tick
+    ticks = {"n": 0, "runs": set()}
+
+    def post_tick(self, tree):
+        ticks["runs"].add(id(self))
+        ticks["n"] += 1
+        if len(ticks["runs"]) == 2 and ticks["n"] % 5 == 0:  # the second trial's tree, mid-run (main thread)
+            raise RunInterrupted
+        return real(self, tree)
+
+    monkeypatch.setattr(TreeRun, "_post_tick", post_tick)
+    log = TrialLog(tmp_path / "trials.jsonl")
+    options = TrialOptions(backend="kinematic", perception=None)
+    with pytest.raises(RunInterrupted):
+        run_plan(plan_keys(["t1"], ["ours"], 4), log, options)
+    log.close()
+    records = read_trials(tmp_path / "trials.jsonl")
+    assert len(records) == 1 and records[0]["success"]  # the finished trial only
 
 
 def test_the_report_equals_a_recount_from_the_jsonl(tmp_path, capsys):

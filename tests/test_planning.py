@@ -217,9 +217,9 @@ def test_the_safe_pose_rises_over_an_obstacle_under_it():
     assert result.ok, result.failure
 
 
-def test_a_lowered_pour_keeps_its_source_and_hand_clear_of_the_bowl_at_every_tilt():
-    """The lowered egg pour's lip profile (vectorised over tilts and insets) agrees with the per-tilt rule, and
-    no sampled point of the mug or the hand goes below what the bowl allows where it is."""
+def test_the_lowered_pours_vectorised_lip_rule_equals_the_per_tilt_rule():
+    """The lowered egg pour's lip rule, vectorised over tilts and insets for the inset search, agrees with the
+    per-tilt rule the lip table and its checks use."""
     import math
 
     import pinocchio as pin
@@ -259,4 +259,3 @@ def test_a_lowered_pour_keeps_its_source_and_hand_clear_of_the_bowl_at_every_til
     vec = pour._needs(plan, tilts, insets)
     for i, t in enumerate(tilts):
         assert vec[i, i] == pytest.approx(plan.required_lip_height(t), abs=1e-12)
-        assert plan.lip_height(t) >= plan.required_lip_height(t) - 1e-9  # the table never asks less

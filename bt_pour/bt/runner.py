@@ -108,6 +108,11 @@ class TreeRun:
                 )
         except KeyboardInterrupt:
             self.interrupt("interrupted (Ctrl-C)")
+        except BaseException:
+            # A stop of the whole program (`bt-pour eval`'s RunInterrupted, SystemExit): the arm stops, and
+            # the stop goes on up instead of ending this run as a failure.
+            self.executor.stop()
+            raise
         root = self.tree.root
         failure: dict[str, Any] | None = None
         if self._why is not None or root.status == Status.RUNNING:

@@ -59,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
         print_json({"ok": False, "failure": {"code": "SchemaInvalid", "stage": "arguments", "message": str(exc)}})
         return 1
     from bt_pour.eval import report
-    from bt_pour.eval.harness import TrialOptions, plan_keys, run_plan
+    from bt_pour.eval.harness import RunInterrupted, TrialOptions, plan_keys, run_plan
     from bt_pour.eval.store import TrialLog, read_trials
 
     out = Path(args.out)
@@ -84,14 +84,17 @@ def run(args: argparse.Namespace) -> int:
     log = TrialLog(log_path)
     progress = Progress(len(keys), len(log.done() & set(keys)))
     t0 = time.perf_counter()
-    previous = signal.signal(signal.SIGTERM, _interrupt)  # a kill stops the run as Ctrl-C does
+    # Ctrl-C and a kill stop the whole run, not only the trial they land in (Ray keeps its own handlers).
+    stops = () if args.ray is not None else (signal.SIGINT, signal.SIGTERM)
+    previous = {sig: signal.signal(sig, _interrupt) for sig in stops}
     try:
         run_plan(keys, log, options, workers=args.workers, ray_address=args.ray, on_record=progress.update)
-    except KeyboardInterrupt:
+    except (RunInterrupted, KeyboardInterrupt):
         print("\ninterrupted: every finished trial is in the log; --resume continues", file=sys.stderr)
         return 130
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
         log.close()
     records = [r for r in read_trials(log_path) if (r["task"], r["condition"], r["seed"]) in set(keys)]
     safety = None if args.no_safety else _safety(tasks, conditions, options, out)
@@ -134,5 +137,7 @@ class Progress:
 
 
 def _interrupt(signum: int, frame: object) -> None:
-    """SIGTERM handler: stop the run like an interrupt (the log is closed, workers get no more trials)."""
-    raise KeyboardInterrupt
+    """SIGINT/SIGTERM handler: stop the run (the log is closed, running trials are dropped, workers end)."""
+    from bt_pour.eval.harness import RunInterrupted
+
+    raise RunInterrupted

@@ -154,7 +154,7 @@ def run_plan(
             done(run_trial(t, c, s, options))
         return len(todo)
     # Fresh interpreters (spawn): MuJoCo's and OMPL's global state is never forked mid-use. Workers
-    # exit when this process dies, and an interrupt cancels what has not started.
+    # exit when this process dies; an interrupt ends them and the trials they were running.
     pool = ProcessPoolExecutor(
         max_workers=workers,
         mp_context=get_context("spawn"),
@@ -167,9 +167,26 @@ def run_plan(
             finished, futures = wait(futures, return_when=FIRST_COMPLETED)
             for f in finished:
                 done(f.result())
-    finally:
+    except BaseException:
+        # Queued trials are already marked running, so cancelling does not stop them, and the
+        # interpreter would wait for them at exit: end the workers (their trials are not logged).
+        workers_now = list(getattr(pool, "_processes", {}).values())
         pool.shutdown(wait=False, cancel_futures=True)
+        for proc in workers_now:
+            proc.terminate()
+        for proc in workers_now:
+            proc.join(5)
+        raise
+    pool.shutdown(wait=True)
     return len(todo)
+
+
+class RunInterrupted(BaseException):  # noqa: N818 - a stop, not an error
+    """A stop of the whole run (SIGINT or SIGTERM to `bt-pour eval`): no trial catches it, none is logged for it.
+
+    A BaseException, not KeyboardInterrupt: the behaviour tree's runner turns a KeyboardInterrupt into
+    the trial's own Cancelled failure, which would be logged as a trial that failed.
+    """
 
 
 def exit_with_parent(parent_pid: int, period_s: float = 0.5) -> None:

@@ -163,7 +163,9 @@ class PourPlan:
             "jet_range_m": round(self.jet_range, 4),
             "lip_clears_palm": self.clears_hand,
             "lowered_into_target": self.opening is not None,
-            "lowest_lip_above_rim_m": round(min(self.lip_table), 4) if self.lip_table else round(self.lip_low, 4),
+            "lowest_lip_above_rim_m": round(min(self.lip_table[: round(math.degrees(self.max_tilt)) + 1]), 4)
+            if self.lip_table
+            else round(self.lip_low, 4),
         }
 
 
@@ -337,7 +339,8 @@ def _lowered(plan: PourPlan, source: SceneObject, target: SceneObject, hand: pin
 
     The source's silhouette changes as it turns (its body behind the lip when level, its mouth ahead
     of it when steep), and no one place of the lip keeps it inside the opening all the way: the lip's
-    inset follows the best one, smoothed, held at the fast tilt's value before it.
+    inset follows the best one, smoothed; up to the fast tilt it is that tilt's, or nearer the source if
+    that would take the upright source's centre past the target's axis (that line is the pour direction).
     """
     tool = hand.rotation[:, 2].copy()
     tool[2] = 0.0
@@ -357,11 +360,14 @@ def _lowered(plan: PourPlan, source: SceneObject, target: SceneObject, hand: pin
     # Of the insets nearly as low as the best, the one nearest the axis: the pieces land mid-floor, with room
     # to roll away from the mouth (against the far wall they stack up under it and the last one stays in).
     best = insets[np.argmin(need + CENTRE_WEIGHT * np.abs(insets)[None, :], axis=1)]
-    first = int(math.degrees(plan.fast_tilt))
+    # The material's own fast tilt, not a smaller asked-for tilt: the pose generator and the pour stage may be
+    # asked for different tilts and must agree on where the upright lip is.
+    first = min(180, round(math.degrees(max(0.0, plan.spill_angle - plan.profile.spill_margin))))
     # Upright, the source's centre stays on its own side of the target's axis (that line is the pour direction).
     best[:first] = max(float(best[first]), WALL + 0.005 - source.footprint_radius)
     k = np.exp(-0.5 * (np.arange(-20, 21) / 8.0) ** 2)
     inset_table = np.convolve(np.pad(best, 20, mode="edge"), k / k.sum(), mode="valid")
+    inset_table[0] = max(float(inset_table[0]), WALL + 0.005 - source.footprint_radius)  # the pour direction
     moved = replace(base, inset=float(inset_table[0]), inset_table=tuple(float(v) for v in inset_table))
     return replace(moved, lip_table=_lowered_lip_table(moved))
 
@@ -690,7 +696,10 @@ class StagedPour(Propagator):
             heading = lowered_heading(tcp.rotation[:, 2], here, tgt.pose.translation[:2])
             if heading is not None:  # the pour pose generator chose a lowered pose
                 low = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s, lowered=heading)
-                return self._pour(state, ctx, low)
+                try:
+                    return self._pour(state, ctx, low)
+                except FailureError:
+                    pass  # as from any pose: the plan over the rim, then the palm-clearing one
         plan = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s)
         try:
             return self._pour(state, ctx, plan)
