@@ -126,6 +126,8 @@ class PourPlan:
         plane of the pour) turns about the lip; a point that comes over the target's footprint must
         stay BODY_MARGIN above the rim, or, over the opening of a target it is lowered into, above its floor.
         """
+        if self.opening is not None:
+            return float(_needs(self, np.array([tilt]), np.array([self.inset_at(tilt)]), paired=True)[0])
         c, s = math.cos(tilt), math.sin(tilt)
         need = -math.inf
         reach = self.inset - self.target_radius - BODY_MARGIN  # the footprint's near edge, relative to the lip
@@ -133,14 +135,7 @@ class PourPlan:
         for depth, out, lat in self.body_points:
             x = -depth * s + out * c
             z = -depth * c - out * s
-            if self.opening is None:
-                if x >= reach and abs(lat) <= beside:
-                    need = max(need, -z + BODY_MARGIN)
-                continue
-            rho = math.hypot(x - self.inset_at(tilt), lat)  # from the target's axis
-            if rho <= self.opening[0] - BODY_MARGIN:
-                need = max(need, -self.opening[1] - z + BODY_MARGIN)
-            elif rho <= beside:
+            if x >= reach and abs(lat) <= beside:
                 need = max(need, -z + BODY_MARGIN)
         return min(self.lip_high, max(self.lip_low, need))
 
@@ -233,34 +228,24 @@ def lowered_body_points(source: SceneObject, hand: pin.SE3, b: np.ndarray) -> tu
 @functools.cache
 def _hand_grid(opening: float) -> np.ndarray:
     """Sample points of the finger pads and the gripper body in the TCP frame, for a finger gap."""
-    tcp_z = float(load_spec().gripper.tcp_offset_xyz[2])
     boxes = [finger_proxy(side, opening) for side in ("left", "right")]
     boxes.append(Proxy("box", GRIPPER_BODY["size"], GRIPPER_BODY["xyz"]))
-    grid = []
-    for box in boxes:
-        half = np.asarray(box.dims, float) / 2
-        centre = np.asarray(box.xyz, float) - np.array([0.0, 0.0, tcp_z])
-        for u in np.linspace(-1, 1, 3):
-            for v in np.linspace(-1, 1, 3):
-                for w in np.linspace(-1, 1, 4):
-                    grid.append(centre + half * (u, v, w))
-    return np.array(grid)
+    return np.concatenate([_box_points(box, (3, 3, 4)) for box in boxes])
 
 
 @functools.cache
 def _palm_grid() -> np.ndarray:
     """Sample points of the gripper body's box in the TCP frame (the spec read once)."""
+    return _box_points(Proxy("box", GRIPPER_BODY["size"], GRIPPER_BODY["xyz"]), (3, 5, 4))
+
+
+def _box_points(box: Proxy, counts: tuple[int, int, int]) -> np.ndarray:
+    """A grid of points through a gripper-frame box (corners included), in the TCP frame."""
     tcp_z = float(load_spec().gripper.tcp_offset_xyz[2])
-    sx, sy, sz = (v / 2 for v in GRIPPER_BODY["size"])
-    cz = float(GRIPPER_BODY["xyz"][2]) - tcp_z
-    return np.array(
-        [
-            (x, y, cz + z)
-            for x in np.linspace(-sx, sx, 3)
-            for y in np.linspace(-sy, sy, 5)
-            for z in np.linspace(-sz, sz, 4)
-        ]
-    )
+    half = np.asarray(box.dims, float) / 2
+    centre = np.asarray(box.xyz, float) - np.array([0.0, 0.0, tcp_z])
+    axes = [np.linspace(-h, h, n) for h, n in zip(half, counts, strict=True)]
+    return np.array([centre + (x, y, z) for x in axes[0] for y in axes[1] for z in axes[2]])
 
 
 def pour_plan(
@@ -364,27 +349,36 @@ def _lowered(plan: PourPlan, source: SceneObject, target: SceneObject, hand: pin
     # asked for different tilts and must agree on where the upright lip is.
     first = min(180, round(math.degrees(max(0.0, plan.spill_angle - plan.profile.spill_margin))))
     # Upright, the source's centre stays on its own side of the target's axis (that line is the pour direction).
-    best[:first] = max(float(best[first]), WALL + 0.005 - source.footprint_radius)
+    own_side = WALL + 0.005 - source.footprint_radius
+    best[:first] = max(float(best[first]), own_side)
     k = np.exp(-0.5 * (np.arange(-20, 21) / 8.0) ** 2)
     inset_table = np.convolve(np.pad(best, 20, mode="edge"), k / k.sum(), mode="valid")
-    inset_table[0] = max(float(inset_table[0]), WALL + 0.005 - source.footprint_radius)  # the pour direction
+    inset_table[0] = max(float(inset_table[0]), own_side)
     moved = replace(base, inset=float(inset_table[0]), inset_table=tuple(float(v) for v in inset_table))
     return replace(moved, lip_table=_lowered_lip_table(moved))
 
 
-def _needs(plan: PourPlan, tilts: np.ndarray, insets: np.ndarray) -> np.ndarray:
-    """Required lip height (rim-relative) for every tilt and lip inset of a lowered plan, vectorised."""
+def _needs(plan: PourPlan, tilts: np.ndarray, insets: np.ndarray, paired: bool = False) -> np.ndarray:
+    """Required lip height (rim-relative) of a lowered plan, vectorised: every (tilt, inset), or with
+    `paired` one inset per tilt.
+
+    A body point over the target's opening stays BODY_MARGIN above its floor, one over its wall or rim
+    BODY_MARGIN above the rim.
+    """
     pts = np.asarray(plan.body_points)
     depth, out, lat = pts[:, 0], pts[:, 1], pts[:, 2]
     c, s = np.cos(tilts)[:, None], np.sin(tilts)[:, None]
     x = -depth * s + out * c  # (tilt, point)
     z = -depth * c - out * s
-    rho = np.hypot(x[:, None, :] - insets[None, :, None], lat)  # (tilt, inset, point)
+    if paired:
+        rho = np.hypot(x - insets[:, None], lat)  # (tilt, point), from the target's axis
+    else:
+        rho, z = np.hypot(x[:, None, :] - insets[None, :, None], lat), z[:, None, :]  # (tilt, inset, point)
     inside = rho <= plan.opening[0] - BODY_MARGIN
     over = ~inside & (rho <= plan.target_radius + BODY_MARGIN)
-    req = np.where(inside, -plan.opening[1] - z[:, None, :] + BODY_MARGIN, -np.inf)
-    req = np.maximum(req, np.where(over, -z[:, None, :] + BODY_MARGIN, -np.inf))
-    return np.clip(req.max(axis=2), plan.lip_low, plan.lip_high)
+    req = np.where(inside, -plan.opening[1] - z + BODY_MARGIN, -np.inf)
+    req = np.maximum(req, np.where(over, -z + BODY_MARGIN, -np.inf))
+    return np.clip(req.max(axis=-1), plan.lip_low, plan.lip_high)
 
 
 def _lowered_lip_table(plan: PourPlan) -> tuple[float, ...]:
@@ -393,7 +387,8 @@ def _lowered_lip_table(plan: PourPlan) -> tuple[float, ...]:
     Not made non-increasing: inside the target the lip may rise again at the end of the tilt, once
     the pieces are out (the mouth swings toward the far wall). Smooth, and never below what is needed.
     """
-    need = np.array([plan.required_lip_height(math.radians(d)) for d in range(181)])
+    tilts = np.radians(np.arange(181))
+    need = _needs(plan, tilts, np.array([plan.inset_at(t) for t in tilts]), paired=True)
     env = np.array([need[max(0, d - 5) : d + 6].max() for d in range(181)])
     k = np.exp(-0.5 * (np.arange(-15, 16) / 5.0) ** 2)
     smooth = np.convolve(np.pad(env, 15, mode="edge"), k / k.sum(), mode="valid")
@@ -504,16 +499,13 @@ class PourPoseGenerator(Generator):
         yielded = 0
         lookahead_failures: dict[str, int] = {}
         retry: list[tuple[np.ndarray, str, float]] = []
-        low_plans: list[tuple[float, PourPlan]] = []
-        if can_lower(src.spec, tgt.spec):
-            low_plans = [
-                (h, held_pour_plan(scene, self.target_id, self.lookahead_tilt, lowered=h)) for h in LOWERED_HEADINGS
-            ]
+        headings = LOWERED_HEADINGS if can_lower(src.spec, tgt.spec) else ()
         offsets = sorted(self.azimuths, key=lambda a: abs(a) + ctx.jitter())
 
         def poses() -> Iterator[tuple[float, np.ndarray, np.ndarray, PourPlan, str]]:
             # Lowered (hand behind the source) first where the material asks for it: the shortest fall.
-            for h, low in low_plans:
+            for h in headings:
+                low = held_pour_plan(scene, self.target_id, self.lookahead_tilt, lowered=h)  # built when reached
                 for off in offsets:
                     b = -np.array([math.cos(phi0 + off), math.sin(phi0 + off), 0.0])
                     want = pin.rpy.rpyToMatrix(0.0, 0.0, h) @ b
