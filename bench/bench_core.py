@@ -152,6 +152,7 @@ def bench_task(robot, name: str, sources: list[str], target: str, seeds: int) ->
         scene = PlanningScene.load(ROOT / "scenes" / f"{name}.yaml")
         steps = canonical_steps(scene, sources, target)
         verify_cpu.clear()
+        ou.RNG.setSeed(seed + 1)  # OMPL's sampler too: each seed plans the same on every run
         t0 = time.process_time()
         out = planner.plan_sequence(steps, scene, SAFE_Q, seed=seed)
         times.append(time.process_time() - t0)

@@ -6,7 +6,10 @@ between them is not (re-checked with coal every 0.005 rad). Every planner runs R
 10 s timeout on the same problems, timed in CPU seconds (the machine is shared):
 
 * bt_pour: `StandalonePlanner` (OMPL RRTConnect, straight-line try, OMPL's simplifier; every state
-  and edge in the compiled checker, edges certified by distance bounds, meshes as convex hulls);
+  and edge in the compiled checker, meshes as convex hulls). Its search is lazy: RRTConnect and the
+  simplifier test edges by probes, the answer's edges are then certified by distance bounds (an
+  answer that cannot be is re-proven from RRTConnect's own path); once more with every edge the
+  search tries certified ("every edge proven while searching");
 * bare loop: OMPL RRTConnect as SimpleSetup sets it up (auto range, default motion resolution), validity =
   pinocchio + coal broad phase on the meshes, in Python; once as is and once simplified
   (`PathSimplifier.simplifyMax`, what `SimpleSetup.simplifySolution` runs);
@@ -197,8 +200,10 @@ def main() -> None:
     full = np.concatenate([np.zeros(7), FINGERS])
     sp = StandalonePlanner(urdf, srdf, obs, active_joints=ARM, fixed_q=full, package_dirs=[str(share)])
     probs = problems(sp, args.problems, seed=1)
+    eager = StandalonePlanner(urdf, srdf, obs, active_joints=ARM, fixed_q=full, package_dirs=[str(share)], lazy=False)
     planners: dict[str, Callable[[np.ndarray, np.ndarray, float], np.ndarray | None]] = {
         "bt_pour (certified edges)": lambda a, b, t: sp.plan(a, b, t).path,
+        "bt_pour, every edge proven while searching": lambda a, b, t: eager.plan(a, b, t).path,
         "bare loop (OMPL + pinocchio broad phase)": bare_loop(sp, simplify=False),
         "bare loop + simplifyMax": bare_loop(sp, simplify=True),
     }

@@ -210,6 +210,9 @@ class Checker {
         default: h.half = 0, h.radius = sh.bound;
       }
     }
+    centre_.resize(ng);
+    ball_.resize(ng);
+    for (size_t g = 0; g < ng; ++g) ball_[g] = hulls_[g].half + hulls_[g].radius;
     nq_ = q_fixed.shape(0);
     q_.assign(q_fixed.data(), q_fixed.data() + nq_);
     for (size_t k = 0; k < active.shape(0); ++k) active_.push_back(static_cast<int>(active(k)));
@@ -307,6 +310,15 @@ class Checker {
     // are all free is certified; the probes decide nothing on their own.
     if (!probes_free(a.data(), b.data())) return false;
     return certify_rows(Q.data(), 2, nullptr).ok;
+  }
+
+  // The edge a -> b sampled, not proven: both ends and the probes at least `clearance` beyond
+  // every pair's margin. For a lazy search, whose answer is then certified edge by edge.
+  bool motion_probe(Arr1 a, Arr1 b, double clearance) {
+    check_dof(a.shape(0));
+    check_dof(b.shape(0));
+    const Clearance keep(extra_, clearance);
+    return valid_at(a.data()) && valid_at(b.data()) && probes_free(a.data(), b.data());
   }
 
   // Spacing (max-norm, rad) of the states probed along an edge before certifying it; 0 = no probes.
@@ -408,7 +420,16 @@ class Checker {
   }
 
   // The chart edge a -> b decoded every `step` (max-norm in the chart) and certified as a polyline.
-  bool chart_motion_valid(Arr1 a, Arr1 b, double step) {
+  bool chart_motion_valid(Arr1 a, Arr1 b, double step) { return chart_motion(a, b, step, true); }
+
+  // The chart edge decoded and probed (its ends too) with `clearance` to spare, not proven: for a lazy search.
+  bool chart_motion_probe(Arr1 a, Arr1 b, double step, double clearance) {
+    const Clearance keep(extra_, clearance);
+    return chart_motion(a, b, step, false);
+  }
+
+ private:
+  bool chart_motion(Arr1 a, Arr1 b, double step, bool certified) {
     need_chart();
     double span = 0;
     for (int k = 0; k < 4; ++k) span = std::max(span, std::fabs(b(k) - a(k)));
@@ -437,12 +458,19 @@ class Checker {
           }
       }
     }
+    if (!certified) return valid_at(&Q[0]) && valid_at(&Q[static_cast<size_t>(n) * na_]);
     return certify_rows(Q.data(), n + 1, nullptr).ok;
   }
 
- private:
   static constexpr double kMinGap = 1e-6;
   static constexpr int64_t kMaxEvals = 200000;
+
+  // Extra clearance a probe asks of every pair, for the duration of one call.
+  struct Clearance {
+    double& slot;
+    Clearance(double& s, double v) : slot(s) { slot = std::max(0.0, v); }
+    ~Clearance() { slot = 0.0; }
+  };
 
   struct Result {
     bool ok = true;
@@ -461,10 +489,13 @@ class Checker {
   std::vector<Pose> jpose_, gpose_;
   std::vector<std::vector<double>> rows_;
   std::vector<Hull> hulls_;
+  std::vector<V3> centre_;    // each shape's enclosing sphere: its centre at the last FK
+  std::vector<double> ball_;  // and its radius
   Chart chart_;
   int64_t evals_ = 0;
   double min_gap_ = kMinGap;
   double probe_ = 0.0;
+  double extra_ = 0.0;  // the clearance probes ask beyond the margins (0 outside motion_probe)
   int64_t max_evals_ = kMaxEvals;
 
   void check_dof(size_t n) const {
@@ -494,8 +525,15 @@ class Checker {
       jpose_[i] = jpose_[j.parent] * j.placement * m;
     }
     if (!geometry) return;
-    for (size_t g = 0; g < geoms_.size(); ++g) gpose_[g] = jpose_[geoms_[g].joint] * geoms_[g].placement;
+    for (size_t g = 0; g < geoms_.size(); ++g) {
+      gpose_[g] = jpose_[geoms_[g].joint] * geoms_[g].placement;
+      centre_[g] = gpose_[g].act(hulls_[g].centre);
+    }
   }
+
+  // The cheapest valid lower bound, from spheres about the capsules' centres enclosing the shapes:
+  // most pairs are far apart, and this settles them before the capsule distance is computed.
+  double ball_lb(const Pair& p) const { return (centre_[p.a] - centre_[p.b]).norm() - ball_[p.a] - ball_[p.b]; }
 
   // A cheap valid lower bound: enclosing capsules, and a box's face planes against the other capsule.
   double sphere_lb(const Pair& p) const {
@@ -553,8 +591,9 @@ class Checker {
     if (!within_limits(x)) return false;
     fk(x);
     for (const Pair& p : pairs_) {
-      if (sphere_lb(p) > p.margin) continue;
-      if (exact_lb(p) <= p.margin) return false;
+      const double m = p.margin + extra_;
+      if (ball_lb(p) > m || sphere_lb(p) > m) continue;
+      if (exact_lb(p) <= m) return false;
     }
     return true;
   }
@@ -625,9 +664,13 @@ class Checker {
       while (!due.empty() && due.top().first <= window) batch.push_back(due.top().second), due.pop();
       for (const int i : batch) {
         const Pair& p = pairs_[i];
-        // The cheap bound first: far pairs are often proven to the end by it alone.
-        double d = sphere_lb(p);
+        // The cheap bounds first: far pairs are often proven to the end by them alone.
+        double d = ball_lb(p);
         double h = d > p.margin + min_gap_ ? horizon(p, u, d - p.margin) : -1.0;
+        if (h <= end) {
+          d = std::max(d, sphere_lb(p));
+          h = d > p.margin + min_gap_ ? horizon(p, u, d - p.margin) : -1.0;
+        }
         // GJK only where the cheap bound proves too little: a short horizon or none.
         if (h < 0 || (h <= end && h - u < 0.25 * (end - u))) {
           const double e = exact_lb(p);
@@ -728,6 +771,7 @@ NB_MODULE(_native, m) {
       .def("distances", &Checker::distances)
       .def("clearance_many", &Checker::clearance_many)
       .def("motion_valid", &Checker::motion_valid)
+      .def("motion_probe", &Checker::motion_probe)
       .def("set_probe_spacing", &Checker::set_probe_spacing)
       .def_prop_ro("probe_spacing", &Checker::probe_spacing)
       .def("certify", &Checker::certify)
@@ -735,5 +779,6 @@ NB_MODULE(_native, m) {
       .def("manipulability", &Checker::manipulability)
       .def("chart_decode", &Checker::chart_decode)
       .def("chart_valid", &Checker::chart_valid)
-      .def("chart_motion_valid", &Checker::chart_motion_valid);
+      .def("chart_motion_valid", &Checker::chart_motion_valid)
+      .def("chart_motion_probe", &Checker::chart_motion_probe);
 }

@@ -90,3 +90,57 @@ def test_an_edge_into_an_obstacle_is_refused_and_the_hull_is_never_less_safe(arm
             assert not arm.in_collision_coal(q)  # free for the hull means free for the mesh
     a, b = _blocked_problem(arm)
     assert not arm.motion_valid(a, b)
+
+
+def _disc_world():
+    """A 2-D joint space with a disc obstacle: exact validity, edges sampled finely as the 'proof'."""
+
+    def valid(q):
+        return float(np.hypot(*q)) > 1.0
+
+    def proven(a, b):
+        return all(valid(a + (b - a) * u) for u in np.linspace(0.0, 1.0, 400))
+
+    return valid, proven
+
+
+def test_a_lazy_answer_that_cannot_be_proven_is_searched_again_with_proven_edges():
+    from bt_pour.motion.connect import JointSpacePlanner
+
+    valid, proven = _disc_world()
+    lied = []
+
+    def lying_probe(a, b, clearance):  # passes any edge between valid ends, even through the disc
+        lied.append(clearance)
+        return valid(a) and valid(b)
+
+    planner = JointSpacePlanner(
+        valid, np.array([-3.0, -3.0]), np.array([3.0, 3.0]), motion_valid=proven, motion_probe=lying_probe
+    )
+    start, goal = np.array([-2.0, 0.1]), np.array([2.0, -0.1])
+    res = planner.plan(start, goal, timeout=1.0)
+    assert res.path is not None, res.status
+    assert planner.repairs == 1  # the probes' answer cut through the disc
+    assert all(proven(a, b) for a, b in zip(res.path[:-1], res.path[1:], strict=True))
+    assert np.allclose(res.path[0], start) and np.allclose(res.path[-1], goal)
+    assert 0.0 in lied and planner.shortcut_clearance in lied  # the search probes bare, shortcuts with clearance
+
+
+def test_a_lazy_searchs_answer_is_proven_edge_by_edge(arm):
+    a, b = _blocked_problem(arm)
+    planner = arm.planner()
+    res = planner.plan(a, b, timeout=2.0)
+    assert res.path is not None and planner.motion_probe_q is not None
+    assert all(arm.motion_valid(p, q) for p, q in zip(res.path[:-1], res.path[1:], strict=True))
+
+
+def test_a_probe_asks_its_clearance_of_every_pair(arm):
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        q = rng.uniform(arm.lower, arm.upper)
+        d = float(np.min(arm.checker.distances(q)))
+        if arm.is_valid(q) and 0.002 < d < 0.2:
+            break
+    assert arm.motion_probe(q, q, 0.5 * d)
+    assert not arm.motion_probe(q, q, 1.5 * d)
+    assert arm.is_valid(q)  # the clearance held only for that call

@@ -73,8 +73,12 @@ class JointSpacePlanner:
     """RRTConnect between two configurations of a box-bounded space with a validity callback.
 
     `motion_valid` (a, b) -> bool proves a whole straight edge; without it edges are sampled
-    every `resolution`. `work` returns the effort spent so far (e.g. the checker's distance
-    evaluations), which with the validity queries makes up the search budget.
+    every `resolution`. With `motion_probe` (a, b, clearance) -> bool too, a sampled edge check,
+    the search is lazy: RRTConnect and the simplifier test edges by probes, and only the answer's edges are
+    proven; if one cannot be, RRTConnect's own path is proven edge by edge (an edge that cannot be
+    replaced by a proven search between its ends) and simplified with every shortcut proven. `work`
+    returns the effort spent so far (e.g. the checker's distance evaluations), which with the
+    validity queries makes up the search budget.
     """
 
     def __init__(
@@ -87,9 +91,18 @@ class JointSpacePlanner:
         window: float | None = math.pi,
         motion_valid: Callable[[np.ndarray, np.ndarray], bool] | None = None,
         work: Callable[[], int] | None = None,
+        motion_probe: Callable[[np.ndarray, np.ndarray, float], bool] | None = None,
+        shortcut_clearance: float = 0.01,
     ) -> None:
         self.is_valid_q = is_valid
         self.motion_valid_q = motion_valid
+        self.motion_probe_q = motion_probe if motion_valid is not None else None
+        self.lazy = False  # while True, edges are probed, not proven
+        # A lazy shortcut's probes keep this much clearance (m): a shortcut hugs the obstacles it
+        # cuts past, and one the probes pass by less would often collide between them.
+        self.shortcut_clearance = shortcut_clearance
+        self.clearance = 0.0
+        self.repairs = 0  # lazy answers that could not be proven as they were
         self.work = work
         self.lower = np.asarray(lower, dtype=float)
         self.upper = np.asarray(upper, dtype=float)
@@ -123,6 +136,8 @@ class JointSpacePlanner:
         self.edges += 1
         if self.motion_valid_q is not None:
             self.checks += 1
+            if self.lazy and self.motion_probe_q is not None:
+                return bool(self.motion_probe_q(a, b, self.clearance))
             return bool(self.motion_valid_q(a, b))
         n = max(1, int(math.ceil(float(np.max(np.abs(b - a))) / self.resolution)))
         return all(self._valid(a + (b - a) * (k / n)) for k in range(1, n + 1))
@@ -160,7 +175,54 @@ class JointSpacePlanner:
             return self._result(None, "invalid goal", t0, c0, work0)
         if try_straight and self.motion_valid(start, goal):
             return self._result(np.array([start, goal]), "straight line", t0, c0, work0, True)
+        # Stop on a budget of work, not on the clock: the same query gets the same effort on a
+        # loaded machine (CHECKS_PER_SECOND is about what this machine does unloaded). This thread's
+        # CPU time only caps a pathological case; other processes' load does not count.
+        budget = work0 + int(timeout * CHECKS_PER_SECOND)
+        cpu_cap = c0 + 4 * timeout
+        si = self._space_information(start, goal)
+        if self.motion_probe_q is None:
+            raw, status = self._rrt(si, start, goal, budget, cpu_cap)
+            path = None if raw is None else self._simplified(si, raw)
+            return self._result(path, status, t0, c0, work0)
+        self.lazy = True
+        try:
+            raw, status = self._rrt(si, start, goal, budget, cpu_cap)
+            path = None if raw is None else self._simplified(si, raw)
+        finally:
+            self.lazy = False
+        if path is None or self._all_proven(path):
+            return self._result(path, status, t0, c0, work0)
+        # A shortcut the probes passed cannot be proven: prove the search's own path (its edges are
+        # short), replacing an edge that cannot be by a proven search between its ends, and simplify
+        # that with every shortcut proven.
+        self.repairs += 1
+        proven = self._proven(si, raw, budget, cpu_cap)
+        if proven is None:
+            raw, status = self._rrt(si, start, goal, budget, cpu_cap)
+            proven = raw
+        path = None if proven is None else self._simplified(si, proven)
+        return self._result(path, status, t0, c0, work0)
 
+    def _all_proven(self, path: np.ndarray) -> bool:
+        return all(self.motion_valid(a, b) for a, b in zip(path[:-1], path[1:], strict=True))
+
+    def _proven(self, si: ob.SpaceInformation, path: np.ndarray, budget: int, cpu_cap: float) -> np.ndarray | None:
+        """The path with every edge proven: one that cannot be is replaced by a proven search between
+        its ends (the probes found them valid); None if that finds nothing."""
+        out = [path[0]]
+        for a, b in zip(path[:-1], path[1:], strict=True):
+            if self.motion_valid(a, b):
+                out.append(b)
+                continue
+            detour, _ = self._rrt(si, a, b, budget, cpu_cap)
+            if detour is None:
+                return None
+            out.extend(detour[1:])
+        return np.array(out)
+
+    def _space_information(self, start: np.ndarray, goal: np.ndarray) -> ob.SpaceInformation:
+        """OMPL's space: the sampling bounds, the validity callback, edges to `motion_valid`."""
         space = ob.RealVectorStateSpace(self.dim)
         bounds = ob.RealVectorBounds(self.dim)
         lo, hi = self.bounds(start, goal)
@@ -172,10 +234,25 @@ class JointSpacePlanner:
         dim = self.dim
         si.setStateValidityChecker(lambda s: self._valid(np.array([s[i] for i in range(dim)])))
         si.setStateValidityCheckingResolution(self.resolution / space.getMaximumExtent())
-        validator = _EdgeValidator(si, self) if self.motion_valid_q is not None else None
-        if validator is not None:
-            si.setMotionValidator(validator)
+        if self.motion_valid_q is not None:
+            si.setMotionValidator(_EdgeValidator(si, self))
         si.setup()
+        return si
+
+    def _states(self, si: ob.SpaceInformation, path: np.ndarray) -> og.PathGeometric:
+        out = og.PathGeometric(si)
+        space = si.getStateSpace()
+        for q in path:
+            st = space.allocState()
+            space.copyFromReals(st, [float(v) for v in q])
+            out.append(st)
+        return out
+
+    def _rrt(
+        self, si: ob.SpaceInformation, start: np.ndarray, goal: np.ndarray, budget: int, cpu_cap: float
+    ) -> tuple[np.ndarray | None, str]:
+        """RRTConnect's path within the work budget: (waypoints, "RRTConnect") or (None, why)."""
+        space = si.getStateSpace()
         s, g = space.allocState(), space.allocState()
         space.copyFromReals(s, start.tolist())
         space.copyFromReals(g, goal.tolist())
@@ -186,21 +263,27 @@ class JointSpacePlanner:
             planner.setRange(self.range)
         planner.setProblemDefinition(pdef)
         planner.setup()
-        # Stop on a budget of work, not on the clock: the same query gets the same effort on a
-        # loaded machine (CHECKS_PER_SECOND is about what this machine does unloaded). This thread's
-        # CPU time only caps a pathological case; other processes' load does not count.
-        budget = work0 + int(timeout * CHECKS_PER_SECOND)
-        cpu_cap = c0 + 4 * timeout
         status = planner.solve(
             ob.PlannerTerminationCondition(lambda: self.effort() >= budget or time.thread_time() >= cpu_cap)
         )
         if not pdef.hasExactSolution():
-            return self._result(None, f"RRTConnect: {status.asString()}", t0, c0, work0)
+            return None, f"RRTConnect: {status.asString()}"
         path = pdef.getSolutionPath()
-        simplify(og.PathSimplifier(si), path)
-        wps = np.array([[path.getState(i)[j] for j in range(dim)] for i in range(path.getStateCount())])
+        wps = np.array([[path.getState(i)[j] for j in range(self.dim)] for i in range(path.getStateCount())])
         wps[0], wps[-1] = start, goal
-        return self._result(wps, "RRTConnect", t0, c0, work0)
+        return wps, "RRTConnect"
+
+    def _simplified(self, si: ob.SpaceInformation, path: np.ndarray) -> np.ndarray:
+        """The path through OMPL's simplifier (edges tested as `motion_valid` does at the time)."""
+        states = self._states(si, path)
+        self.clearance = self.shortcut_clearance
+        try:
+            simplify(og.PathSimplifier(si), states)
+        finally:
+            self.clearance = 0.0
+        wps = np.array([[states.getState(i)[j] for j in range(self.dim)] for i in range(states.getStateCount())])
+        wps[0], wps[-1] = path[0], path[-1]
+        return wps
 
 
 def simplify(ps: og.PathSimplifier, path: og.PathGeometric, rounds: int = 5) -> None:
@@ -271,6 +354,7 @@ class JointConnector(Connector):
                 s.connect_resolution,
                 motion_valid=world.motion_valid,
                 work=lambda: world.checker.evaluations,
+                motion_probe=world.motion_probe,
             )
             result = None
             for _ in range(s.connect_attempts):
@@ -334,6 +418,10 @@ class JointConnector(Connector):
             world.checks += 1
             return checker.chart_motion_valid(x0, x1, step)
 
+        def probe(x0: np.ndarray, x1: np.ndarray, clearance: float) -> bool:
+            world.checks += 1
+            return checker.chart_motion_probe(x0, x1, step, clearance)
+
         robot = ctx.robot
         last = "no upright collision-free path"
         fallback: PathPiece | None = None
@@ -345,7 +433,13 @@ class JointConnector(Connector):
             lo = np.concatenate([robot.lower[:3], [min(xa[3], goal[3]) - math.pi / 2]])
             hi = np.concatenate([robot.upper[:3], [max(xa[3], goal[3]) + math.pi / 2]])
             planner = JointSpacePlanner(
-                valid, lo, hi, resolution=step, motion_valid=motion, work=lambda: checker.evaluations
+                valid,
+                lo,
+                hi,
+                resolution=step,
+                motion_valid=motion,
+                work=lambda: checker.evaluations,
+                motion_probe=probe,
             )
             result = planner.plan(xa, goal, s.connect_timeout)
             if result.path is None:

@@ -91,6 +91,7 @@ class StandalonePlanner:
         padding: float = 0.0,
         range: float | None = 1.0,  # noqa: A002 - OMPL's name for the extension step
         probe_spacing: float = 0.1,
+        lazy: bool = True,
     ) -> None:
         self.model = pin.buildModelFromUrdf(str(urdf))
         self.geom = pin.buildGeomFromUrdf(self.model, str(urdf), pin.COLLISION, package_dirs=list(package_dirs))
@@ -121,6 +122,7 @@ class StandalonePlanner:
         self.lower = self.model.lowerPositionLimit[self.active_q]
         self.upper = self.model.upperPositionLimit[self.active_q]
         self.range = range
+        self.lazy = lazy
         # The compiled checker sees meshes as their convex hulls: never less safe than the meshes.
         hulls = self.geom.copy()
         for obj in hulls.geometryObjects:
@@ -158,8 +160,14 @@ class StandalonePlanner:
         self.checks += 1
         return self.checker.motion_valid(np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float))
 
+    def motion_probe(self, a: np.ndarray, b: np.ndarray, clearance: float = 0.0) -> bool:
+        """Whether a -> b is `clearance` free at its ends and probes (sampled, not proven: a lazy search's test)."""
+        self.checks += 1
+        a, b = np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float)
+        return self.checker.motion_probe(a, b, clearance)
+
     def planner(self) -> JointSpacePlanner:
-        """The OMPL RRTConnect planner wired to the compiled checker."""
+        """The OMPL RRTConnect planner wired to the compiled checker (lazy search, proven answer)."""
         return JointSpacePlanner(
             self.is_valid,
             self.lower,
@@ -167,6 +175,7 @@ class StandalonePlanner:
             range=self.range,
             motion_valid=self.motion_valid,
             work=lambda: self.checker.evaluations,
+            motion_probe=self.motion_probe if self.lazy else None,
         )
 
     def plan(self, start: np.ndarray, goal: np.ndarray, timeout: float = 1.0) -> PlannerResult:

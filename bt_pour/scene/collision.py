@@ -243,6 +243,13 @@ class CollisionWorld:
         self.checks += 1
         return self.checker.motion_valid(np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float))
 
+    def motion_probe(self, a: np.ndarray, b: np.ndarray, clearance: float = 0.0) -> bool:
+        """Whether a -> b is `clearance` free at its ends and at probes every PROBE_SPACING: sampled,
+        not proven (a lazy search's edge test; its answer is then proven with `motion_valid`)."""
+        self.checks += 1
+        a, b = np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float)
+        return self.checker.motion_probe(a, b, clearance)
+
     def certify(self, path: np.ndarray, min_gap: float = 1e-6, max_evaluations: int = 200_000) -> Certificate:
         """Prove the polyline through the rows of `path` collision-free, or say where the proof fails."""
         self.checks += 1
