@@ -171,6 +171,7 @@ def bench_task(robot, name: str, sources: list[str], target: str, seeds: int) ->
             stages.setdefault(k, []).append(v)
     return {
         "median_s": statistics.median(times),
+        "times": times,
         "p90_s": pct(times, 90),
         "success": ok / seeds,
         "n": seeds,

@@ -16,6 +16,7 @@
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <queue>
 #include <utility>
@@ -283,6 +284,31 @@ class Checker {
     std::vector<double> d(pairs_.size());
     for (size_t p = 0; p < pairs_.size(); ++p) d[p] = exact_lb(pairs_[p]);
     return owned(std::move(d), {pairs_.size()});
+  }
+
+  // The k pairs with the smallest distance lower bounds at x, nearest first: (pair indices, bounds).
+  // Pairs are measured in the order of their cheap bound, which no pair's distance is below, so
+  // measuring stops once the next cheap bound exceeds the k-th distance found.
+  nb::tuple closest_pairs(Arr1 x, size_t k) {
+    check_dof(x.shape(0));
+    fk(x.data());
+    const size_t np = pairs_.size();
+    k = std::min(k, np);
+    std::vector<std::pair<double, int>> cheap(np);
+    for (size_t p = 0; p < np; ++p) cheap[p] = {std::max(ball_lb(pairs_[p]), sphere_lb(pairs_[p])), static_cast<int>(p)};
+    std::sort(cheap.begin(), cheap.end());
+    std::vector<std::pair<double, int>> best;  // (distance, pair), sorted, at most k
+    for (const auto& [lb, p] : cheap) {
+      if (best.size() == k && k > 0 && lb > best.back().first) break;
+      const double d = exact_lb(pairs_[p]);
+      best.insert(std::upper_bound(best.begin(), best.end(), std::make_pair(d, p)), {d, p});
+      if (best.size() > k) best.pop_back();
+    }
+    std::vector<int64_t> idx;
+    std::vector<double> dist;
+    for (const auto& [d, p] : best) idx.push_back(p), dist.push_back(d);
+    const size_t n = idx.size();
+    return nb::make_tuple(owned(std::move(idx), {n}), owned(std::move(dist), {n}));
   }
 
   // Smallest lower bound over pairs at each row (margins not subtracted).
@@ -770,6 +796,7 @@ NB_MODULE(_native, m) {
       .def("valid_many", &Checker::valid_many)
       .def("distances", &Checker::distances)
       .def("clearance_many", &Checker::clearance_many)
+      .def("closest_pairs", &Checker::closest_pairs)
       .def("motion_valid", &Checker::motion_valid)
       .def("motion_probe", &Checker::motion_probe)
       .def("set_probe_spacing", &Checker::set_probe_spacing)

@@ -12,6 +12,7 @@ up its distance, so an edge is proven free, not sampled.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import coal
@@ -102,30 +103,39 @@ def sweep_bounds(
     active: Sequence[int],
 ) -> np.ndarray:
     """(geometries, active joints): how far any point of each shape can move per radian (or metre) of each joint."""
-    reach = np.zeros(model.njoints)  # largest travel of a prismatic joint
-    for i in range(1, model.njoints):
-        kind, _ = _joint(model, i)
-        if kind == 1:
-            q = model.idx_qs[i]
-            reach[i] = max(abs(model.lowerPositionLimit[q]), abs(model.upperPositionLimit[q]))
     col = {q: k for k, q in enumerate(active)}
+    chain = _chains(model)
     out = np.zeros((len(geom_model.geometryObjects), len(active)))
     for g, obj in enumerate(geom_model.geometryObjects):
-        i = obj.parentJoint
-        radius = float(np.linalg.norm(obj.placement.translation)) + float(bounds[g])
-        chain = []
-        while i > 0:
-            chain.append(i)
-            i = model.parents[i]
-        # chain[0] is the shape's own joint; walking up, the lever from joint j grows by j's child offsets.
-        lever = radius
-        for j in chain:
-            kind, _ = _joint(model, j)
-            q = model.idx_qs[j]
+        # Walking up from the shape's own joint, the lever about each joint grows by the offsets below it.
+        lever = math.hypot(*obj.placement.translation) + float(bounds[g])
+        for kind, q, step in chain[obj.parentJoint]:
             if q in col:
                 out[g, col[q]] = 1.0 if kind == 1 else lever
-            lever += float(np.linalg.norm(model.jointPlacements[j].translation)) + reach[j]
+            lever += step
     return out
+
+
+_CHAINS: dict[int, tuple[pin.Model, list[list[tuple[int, int, float]]]]] = {}
+
+
+def _chains(model: pin.Model) -> list[list[tuple[int, int, float]]]:
+    """Per joint, its chain to the world as (kind, configuration index, the lever it adds above it), cached by model."""
+    hit = _CHAINS.get(id(model))
+    if hit is None or hit[0] is not model:
+        joints = _joints(model)
+        step = [0.0] * model.njoints  # a joint's offset from its parent, plus a prismatic joint's largest travel
+        for i in range(1, model.njoints):
+            q = model.idx_qs[i]
+            reach = 0.0
+            if joints[i][0] == 1:
+                reach = max(abs(model.lowerPositionLimit[q]), abs(model.upperPositionLimit[q]))
+            step[i] = math.hypot(*model.jointPlacements[i].translation) + reach
+        chains: list[list[tuple[int, int, float]]] = [[]]
+        for i in range(1, model.njoints):
+            chains.append([(joints[i][0], model.idx_qs[i], step[i]), *chains[model.parents[i]]])
+        hit = _CHAINS[id(model)] = (model, chains)
+    return hit[1]
 
 
 def native_checker(

@@ -345,21 +345,18 @@ class Verifier:
     ) -> tuple[list[Disagreement], int]:
         """python-fcl at the segment's poses of least certified clearance: the closest pairs there."""
         n = self.settings.cross_check_poses
-        order = np.argsort(cert.pair_min)
-        chosen: list[float] = []
-        for k in order:
-            u = float(cert.pair_min_u[k])
-            if not np.isfinite(cert.pair_min[k]) or any(abs(u - c) < 1e-9 for c in chosen):
-                continue
-            chosen.append(u)
-            if len(chosen) >= n:
-                break
+        measured = np.flatnonzero(np.isfinite(cert.pair_min))
+        us = cert.pair_min_u[measured[np.argsort(cert.pair_min[measured], kind="stable")]]
+        # Distinct poses, least clearance first (pairs measured at one pose share its u exactly).
+        _, first = np.unique(us, return_index=True)
+        chosen = [float(u) for u in us[np.sort(first)[:n]]]
         out: list[Disagreement] = []
         for u in chosen:
             qu = _at(q, u)
-            bounds = world.checker.distances(np.ascontiguousarray(qu))
-            near = [int(p) for p in np.argsort(bounds)[: self.settings.cross_check_pairs]]
-            out.extend(twin.disagreements(qu, near, bounds))
+            near, nearest = world.checker.closest_pairs(np.ascontiguousarray(qu), self.settings.cross_check_pairs)
+            bounds = np.full(world.checker.pair_count, np.inf)
+            bounds[near] = nearest
+            out.extend(twin.disagreements(qu, [int(p) for p in near], bounds))
         return out, len(chosen)
 
     def sampled_collisions(self, traj: Trajectory, scene: PlanningScene, step: float) -> list[tuple[float, list]]:
