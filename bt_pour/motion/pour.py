@@ -215,7 +215,7 @@ def lowered_body_points(source: SceneObject, hand: pin.SE3, b: np.ndarray) -> tu
     pour) and the hand where it really is. `hand` is the TCP pose and b the pour direction in the source's frame.
     """
     h, r = source.proxy_height, source.footprint_radius
-    a = np.cross(UP, b)
+    a = up_cross(b)
     phi = np.linspace(0.0, 2 * math.pi, 16, endpoint=False)
     ring = np.stack([np.cos(phi), np.sin(phi)], axis=1) * r
     wall = [(x, y, z) for z in np.linspace(0.0, h, 8) for x, y in ring] + [(0.0, 0.0, 0.0)]
@@ -421,6 +421,11 @@ def transport_tilt_bound(source: SceneObject, cap: float = math.radians(12.0)) -
     return min(cap, max(math.radians(2.0), spill - prof.spill_margin))
 
 
+def up_cross(v: np.ndarray) -> np.ndarray:
+    """The vertical crossed with v, (-v_y, v_x, 0): np.cross costs microseconds, and poses are built per tilt step."""
+    return np.array([-float(v[1]), float(v[0]), 0.0])
+
+
 def axis_rotation(axis: np.ndarray, angle: float) -> np.ndarray:
     """Rotation matrix about a unit axis."""
     return pin.exp3(np.asarray(axis, float) * angle)
@@ -436,7 +441,7 @@ def pour_geometry(
     if n < 1e-6:
         raise ValueError("source is above the target's centre")
     b /= n
-    a = np.cross(UP, b)
+    a = up_cross(b)
     lip = c + source_radius * b + source_height * UP
     return b, a, lip
 
@@ -512,7 +517,7 @@ class PourPoseGenerator(Generator):
                     yield off, b, want, low, f"lowered into the target, tool {math.degrees(h):+.0f} deg from the pour"
             for off in offsets:
                 b = -np.array([math.cos(phi0 + off), math.sin(phi0 + off), 0.0])
-                a = np.cross(UP, b)
+                a = up_cross(b)
                 # The tool along +a or -a: the side the hand already faces first, so the carry does not
                 # swing the held container half a turn about the vertical (slip grows with that swing).
                 for sigma in sorted((1.0, -1.0), key=lambda s: -s * float(a @ tool_z)):
@@ -626,7 +631,7 @@ def pour_pose(frame: tuple[pin.SE3, np.ndarray, np.ndarray, float], plan: PourPl
     upright, a, lip, rim_z = frame
     pose = tilted(upright, a, lip, tilt)
     drop = max(0.0, (lip[2] - rim_z) - plan.lip_height(tilt))
-    slide = (plan.inset - plan.inset_at(tilt)) * np.cross(a, UP)  # toward the target as the inset shrinks
+    slide = -(plan.inset - plan.inset_at(tilt)) * up_cross(a)  # (a x up) toward the target as the inset shrinks
     return pin.SE3(pose.rotation, pose.translation - drop * UP + slide)
 
 
