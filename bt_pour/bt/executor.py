@@ -5,6 +5,7 @@ from __future__ import annotations
 import threading
 from typing import Any, Protocol
 
+from bt_pour.cancel import CancelToken
 from bt_pour.protocol.runtime import ToolRuntime
 
 
@@ -41,7 +42,9 @@ class InProcessExecutor:
     """Tool calls straight into a ToolRuntime (same validation, audit and verification as MCP).
 
     After `stop()` the executor refuses every further call of its run, so a stop that lands
-    between two leaves is not followed by the next motion.
+    between two leaves is not followed by the next motion. Each call carries its own cancel token,
+    made and registered before the call starts (under the lock `stop` takes), so a stop that lands
+    as a leaf's call begins cancels that call too: it never waits for the runtime to register it.
     """
 
     def __init__(self, runtime: ToolRuntime, session: str = "bt") -> None:
@@ -49,21 +52,34 @@ class InProcessExecutor:
         self.session = session
         self.calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
         self._lock = threading.Lock()
+        self._active: set[CancelToken] = set()
         self.stopped = threading.Event()
 
     def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
         """Run one call through the runtime (refused once the run was stopped)."""
-        if self.stopped.is_set():
+        token = CancelToken()
+        with self._lock:
+            refused = self.stopped.is_set()
+            if not refused:
+                self._active.add(token)
+        if refused:
             res = refused_after_stop(name)
         else:
-            res = self.runtime.call(name, arguments, session=self.session)
+            try:
+                res = self.runtime.call(name, arguments, session=self.session, cancel=token)
+            finally:
+                with self._lock:
+                    self._active.discard(token)
         with self._lock:
             self.calls.append((name, arguments, res))
         return res
 
     def stop(self) -> None:
-        """Stop through the runtime (always accepted) and refuse further calls."""
-        self.stopped.set()
+        """Stop through the runtime (always accepted), cancel the calls under way and refuse further ones."""
+        with self._lock:
+            self.stopped.set()
+            for token in self._active:
+                token.cancel()
         self.runtime.call("stop", {}, session=self.session)
 
     def known_ids(self) -> set[str]:
