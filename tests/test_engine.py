@@ -190,17 +190,11 @@ def test_outputs_are_checked_before_anything_runs(tmp_path, capsys):
     assert code == 1 and "/proc" in out
 
 
-def test_the_wheel_installs_and_runs_outside_the_checkout(tmp_path):
-    """Build the wheel, install it (no deps: they come from this environment) in a new venv, run from /tmp."""
-    dist = tmp_path / "dist"
-    r = subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "--quiet", "-w", str(dist), str(ROOT)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    assert r.returncode == 0, r.stderr
-    wheel = next(dist.glob("bt_pour-*.whl"))
+def test_the_wheel_installs_and_runs_outside_the_checkout(tmp_path, built_wheel):
+    """Build the wheel, install it (no deps: they come from this environment) in a new venv, run from /tmp.
+
+    The build (`pip wheel` of the checkout) started in the background when this test was collected (conftest)."""
+    wheel = built_wheel
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True, timeout=120)
     site = next((venv / "lib").glob("python3*/site-packages"))

@@ -26,7 +26,7 @@ from bt_pour.perception.camera import load_camera_file, mount_pose, pose_error  
 from bt_pour.perception.pipeline import calibrate_in_simulation, evaluate, perceive_scene  # noqa: E402
 from bt_pour.perception.sensor import SimulatedRGBD, egl_unavailable_reason  # noqa: E402
 from bt_pour.scene.description import SceneDescription, SceneObject  # noqa: E402
-from tests.conftest import SCENES, load, run_cli  # noqa: E402
+from tests.conftest import SCENES, load, run_cli, run_inproc  # noqa: E402
 
 _NO_EGL = egl_unavailable_reason()
 pytestmark = pytest.mark.skipif(_NO_EGL is not None, reason=f"needs offscreen rendering: {_NO_EGL}")
@@ -161,7 +161,7 @@ def test_glass_loses_depth_but_the_sensor_model_is_in_the_sensor_only():
 
 def test_perceive_cli_json(tmp_path):
     img = tmp_path / "seen.png"
-    r = run_cli("perceive", "--scene", "scenes/default.yaml", "--json", "--image-out", str(img))
+    r = run_inproc("perceive", "--scene", "scenes/default.yaml", "--json", "--image-out", str(img))
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
     assert doc["ok"] and doc["detector"] == "color" and not doc["oracle"]
@@ -190,11 +190,11 @@ def test_perceive_cli_bad_camera_file_is_a_structured_failure(tmp_path):
 
 def test_calibrate_cli_writes_a_camera_file_perceive_then_uses(tmp_path):
     out = tmp_path / "camera.yaml"
-    r = run_cli("calibrate", "--scene", "scenes/default.yaml", "--out", str(out), "--json")
+    r = run_inproc("calibrate", "--scene", "scenes/default.yaml", "--out", str(out), "--json")
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
     assert doc["rms_px"] < 0.3 and doc["error_vs_truth"]["translation_mm"] < 2 and out.exists()
-    r2 = run_cli("perceive", "--scene", "scenes/t1.yaml", "--camera-file", str(out), "--json")
+    r2 = run_inproc("perceive", "--scene", "scenes/t1.yaml", "--camera-file", str(out), "--json")
     assert r2.returncode == 0, r2.stderr
     assert json.loads(r2.stdout)["calibration"]["from_camera_file"] == str(out)
 
@@ -213,7 +213,7 @@ def test_run_with_perception_end_to_end_on_the_default_scene(tmp_path):
     first_call = next(r for r in tools if r.get("tool") not in ("scene", None))
     assert first_call["tool"] == "setup_scene" and first_call["arguments"]["source"] == "camera"
     # the YAML ids are not what the robot believes: they are refused
-    r2 = run_cli(
+    r2 = run_inproc(  # the first run was a user's process; the refusal needs none of its own
         "run",
         "--scene",
         "scenes/default.yaml",

@@ -8,7 +8,7 @@ import pytest
 
 pytest.importorskip("mujoco", reason="the [physics] extra (mujoco) is not installed")
 
-from tests.conftest import run_cli  # noqa: E402
+from tests.conftest import run_cli, run_inproc  # noqa: E402
 from tests.test_mcp import run_stdio  # noqa: E402
 
 
@@ -24,7 +24,7 @@ def test_run_with_the_physics_backend_prints_the_outcome_block_and_thresholds(tm
 
 
 def test_run_json_carries_the_measured_outcome_and_each_calls_feedback(tmp_path):
-    r = run_cli(
+    r = run_inproc(
         "run", "--scene", "scenes/t1.yaml", "--source", "cup_A", "--target", "cup_B", "--backend", "mujoco",
         "--json", "--audit-log", str(tmp_path / "a.jsonl"),
     )  # fmt: skip
@@ -37,7 +37,7 @@ def test_run_json_carries_the_measured_outcome_and_each_calls_feedback(tmp_path)
 
 
 def test_kinematic_run_reports_the_planned_outcome_as_such(tmp_path):
-    r = run_cli(
+    r = run_inproc(
         "run", "--scene", "scenes/t1.yaml", "--source", "cup_A", "--target", "cup_B", "--quiet",
         "--audit-log", str(tmp_path / "a.jsonl"),
     )  # fmt: skip
@@ -68,8 +68,8 @@ def test_the_cli_threshold_defaults_are_the_outcome_defaults():
 
 
 def test_bad_physics_flags_are_structured_failures(tmp_path):
-    r = run_cli("run", "--scene", "t1", "--source", "cup_A", "--target", "cup_B", "--backend", "mujoco",
-                "--video", str(tmp_path / "x.avi"), "--json")  # fmt: skip
+    r = run_inproc("run", "--scene", "t1", "--source", "cup_A", "--target", "cup_B", "--backend", "mujoco",
+                   "--video", str(tmp_path / "x.avi"), "--json")  # fmt: skip
     assert r.returncode == 1
     doc = json.loads(r.stdout)
     assert doc["failure"]["code"] == "SchemaInvalid" and ".mp4" in doc["failure"]["message"]
