@@ -37,9 +37,15 @@ def test_a_trial_in_physics_with_perception_is_measured_in_the_world():
     assert "stands in for a language model" in rec["labels"]["resolver"]
 
 
-def test_the_same_seed_gives_the_same_record_in_process_in_a_pool_and_on_ray(tmp_path):
-    keys = plan_keys(["t1", "fruit"], ["ours", "fsm"], 1)
-    here = {k: _essence(run_trial(*k, FAST)) for k in keys}
+@pytest.fixture(scope="module")
+def fast_records() -> dict[tuple, dict]:
+    """The FAST records of t1 and fruit under ours and fsm, seed 0, run in this process (tests only read them)."""
+    return {k: run_trial(*k, FAST) for k in plan_keys(["t1", "fruit"], ["ours", "fsm"], 1)}
+
+
+def test_the_same_seed_gives_the_same_record_in_process_in_a_pool_and_on_ray(tmp_path, fast_records):
+    keys = list(fast_records)
+    here = {k: _essence(rec) for k, rec in fast_records.items()}
     pool_log = TrialLog(tmp_path / "pool.jsonl")
     run_plan(keys, pool_log, FAST, workers=2)
     pool = {(r["task"], r["condition"], r["seed"]): _essence(r) for r in read_trials(tmp_path / "pool.jsonl")}
@@ -57,7 +63,7 @@ def test_the_same_seed_gives_the_same_record_in_process_in_a_pool_and_on_ray(tmp
     assert len({r["pid"] for r in read_trials(tmp_path / "ray.jsonl")} - {os.getpid()}) >= 1  # really elsewhere
 
 
-def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path):
+def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path, capsys):
     out = tmp_path / "run"
     args = [
         sys.executable,
@@ -83,8 +89,8 @@ def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path):
     p.wait(30)
     before = read_trials(log)
     assert 3 <= len(before) < 8
-    r = subprocess.run([*args, "--resume"], cwd=ROOT, capture_output=True, text=True, timeout=600)
-    assert r.returncode == 0, r.stdout + r.stderr
+    code, out_text, err_text = cli(capsys, *args[3:], "--resume")  # the resume needs no process of its own
+    assert code == 0, out_text + err_text
     lines = [json.loads(x) for x in log.read_text().splitlines() if x.strip()]
     keys = Counter((x["task"], x["condition"], x["seed"]) for x in lines)
     assert len(keys) == 8 and set(keys.values()) == {1}  # every trial once: none repeated, none lost
@@ -198,17 +204,17 @@ def test_the_report_equals_a_recount_from_the_jsonl(tmp_path, capsys):
     assert (out / "report.html").exists() and (out / "success.png").exists()
 
 
-def test_each_condition_is_its_own_mechanism():
+def test_each_condition_is_its_own_mechanism(fast_records):
     faulty = TrialOptions(backend="kinematic", perception=None, faults={"move_to_pour": 1})
     ours = run_trial("t1", "ours", 0, faulty)
     no_retry = run_trial("t1", "no_retry", 0, faulty)
     assert ours["success"] and ours["retries_used"] == 1
     assert not no_retry["success"] and no_retry["retries_used"] == 0 and no_retry["failure"]["code"] == "PlanningFailed"
-    fsm = run_trial("t1", "fsm", 0, FAST)
+    fsm = fast_records[("t1", "fsm", 0)]
     assert "resolver" not in fsm["labels"] and "fsm engine" in fsm["labels"]["engine"] and fsm["resolution"] is None
     no_safe = run_trial("t1", "no_safe_pose", 0, FAST)
     assert "go_to_safe_pose" not in [c["tool"] for c in no_safe["tool_calls"]]
-    assert "go_to_safe_pose" in [c["tool"] for c in run_trial("t1", "ours", 0, FAST)["tool_calls"]]
+    assert "go_to_safe_pose" in [c["tool"] for c in fast_records[("t1", "ours", 0)]["tool_calls"]]
     seq = run_trial("t1", "no_task_graph", 0, FAST)
     assert "stands in for a language model" in seq["labels"]["sequencer"]
 

@@ -260,8 +260,9 @@ ADVERSARIAL = {
 
 @pytest.mark.parametrize("name", list(ADVERSARIAL))
 def test_parsing_is_linear_in_the_input(name):
-    """200 kB of adversarial text (length limit lifted) costs about 100x a 2 kB text, not 10,000x: every token
-    is fed to the parser at most once, and CPU time per character stays flat (generous bound, same run)."""
+    """100 kB of adversarial text (length limit lifted) costs about 50x a 2 kB text, not 2,500x: every token
+    is fed to the parser at most once, and CPU time per character stays flat (generous bound, same run;
+    measured 66-96x, so 5x slack each side of the bound)."""
     scene = load("t1")
     make = ADVERSARIAL[name]
 
@@ -275,9 +276,9 @@ def test_parsing_is_linear_in_the_input(name):
 
     cost(2_000)  # warm caches
     small = min(cost(2_000)[0] for _ in range(3))
-    big, fed, words = cost(200_000)
+    big, fed, words = cost(100_000)
     assert fed <= words  # each token reaches the parser at most once
-    assert big / max(small, 1e-4) < 100 * 10, (big, small)  # quadratic would be ~10,000
+    assert big / max(small, 1e-4) < 50 * 10, (big, small)  # quadratic would be ~2,500
 
 
 # -- the CLI -------------------------------------------------------------------------------------------------------
