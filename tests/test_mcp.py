@@ -46,25 +46,14 @@ def run_stdio(fn, *extra: str, elicit=None):
     return anyio.run(lambda: _stdio_session(fn, *extra, elicit=elicit))
 
 
-def test_stdio_lists_tools_with_schemas_and_annotations():
-    async def go(s):
-        return (await s.list_tools()).tools
-
-    tools = {t.name: t for t in run_stdio(go)}
-    assert set(tools) >= {"pick", "pour", "get_scene", "stop", "execute_plan"}
-    pour = tools["pour"]
-    assert pour.input_schema["additionalProperties"] is False
-    assert pour.input_schema["properties"]["tilt_deg"]["maximum"] == 135
-    assert pour.output_schema["properties"]["ok"]["type"] == "boolean"
-    assert tools["get_scene"].annotations.read_only_hint is True
-    assert tools["pick"].annotations.read_only_hint is False and tools["pick"].annotations.destructive_hint is True
-
-
-def test_stdio_t1_end_to_end_with_progress_and_structured_failures(tmp_path):
-    log = tmp_path / "audit.jsonl"
-    seen = []
+@pytest.fixture(scope="module")
+def stdio_t1(tmp_path_factory):
+    """One stdio session on t1 (starting a server costs seconds): the tool list, T1 with progress, three bad calls."""
+    log = tmp_path_factory.mktemp("stdio") / "audit.jsonl"
+    seen: list = []
 
     async def go(s):
+        tools = (await s.list_tools()).tools
         out = []
 
         async def progress(p, total, message):
@@ -75,9 +64,25 @@ def test_stdio_t1_end_to_end_with_progress_and_structured_failures(tmp_path):
         out.append(await s.call_tool("pour", {"target": "cup_B", "tilt_deg": 300}))
         out.append(await s.call_tool("pick", {"object": "ghost"}))
         out.append(await s.call_tool("pick", {"object": "cup_A", "joint1": 3.0}))
-        return out
+        return tools, out
 
-    results = run_stdio(go, "--audit-log", str(log))
+    tools, results = run_stdio(go, "--audit-log", str(log))
+    return {"tools": tools, "results": results, "progress": seen, "log": log}
+
+
+def test_stdio_lists_tools_with_schemas_and_annotations(stdio_t1):
+    tools = {t.name: t for t in stdio_t1["tools"]}
+    assert set(tools) >= {"pick", "pour", "get_scene", "stop", "execute_plan"}
+    pour = tools["pour"]
+    assert pour.input_schema["additionalProperties"] is False
+    assert pour.input_schema["properties"]["tilt_deg"]["maximum"] == 135
+    assert pour.output_schema["properties"]["ok"]["type"] == "boolean"
+    assert tools["get_scene"].annotations.read_only_hint is True
+    assert tools["pick"].annotations.read_only_hint is False and tools["pick"].annotations.destructive_hint is True
+
+
+def test_stdio_t1_end_to_end_with_progress_and_structured_failures(stdio_t1):
+    results, seen, log = stdio_t1["results"], stdio_t1["progress"], stdio_t1["log"]
     for r in results[:4]:
         assert not r.is_error, r.structured_content
         assert r.structured_content["ok"] and r.structured_content["executed"]
@@ -150,22 +155,25 @@ async def _http_session(url: str, fn, token: str | None = None):
             return await fn(s)
 
 
-def test_http_t1_end_to_end(tmp_path):
-    srv = HttpServer("--audit-log", str(tmp_path / "audit.jsonl"))
-    try:
+@pytest.fixture(scope="module")
+def http_t1(tmp_path_factory):
+    """One plain HTTP server on t1 for the end-to-end run and the Inspector's read-only calls (each would start one)."""
+    srv = HttpServer("--audit-log", str(tmp_path_factory.mktemp("http") / "audit.jsonl"))
+    yield srv
+    srv.stop()
 
-        async def go(s):
-            tools = [t.name for t in (await s.list_tools()).tools]
-            results = [await s.call_tool(n, a) for n, a in T1]
-            bad = await s.call_tool("pour", {"target": "cup_B", "tilt_deg": -5})
-            return tools, results, bad
 
-        tools, results, bad = anyio.run(_http_session, srv.url, go)
-        assert "pour" in tools
-        assert all(r.structured_content["ok"] for r in results)
-        assert bad.structured_content["failure"]["code"] == "OutOfRange"
-    finally:
-        srv.stop()
+def test_http_t1_end_to_end(http_t1):
+    async def go(s):
+        tools = [t.name for t in (await s.list_tools()).tools]
+        results = [await s.call_tool(n, a) for n, a in T1]
+        bad = await s.call_tool("pour", {"target": "cup_B", "tilt_deg": -5})
+        return tools, results, bad
+
+    tools, results, bad = anyio.run(_http_session, http_t1.url, go)
+    assert "pour" in tools
+    assert all(r.structured_content["ok"] for r in results)
+    assert bad.structured_content["failure"]["code"] == "OutOfRange"
 
 
 def test_http_bearer_token_is_checked_on_every_request(tmp_path):
@@ -225,30 +233,33 @@ def test_sigkill_mid_call_keeps_every_completed_record(tmp_path):
 
 
 def test_confirm_asks_the_user_and_moves_nothing_on_decline(tmp_path):
+    """One session: the user declines the first pick (nothing moves), then accepts the next (it moves)."""
     import mcp_types as types
 
     asked = []
+    answers = iter(
+        [types.ElicitResult(action="decline"), types.ElicitResult(action="accept", content={"approve": True})]
+    )
 
-    async def decline(ctx, params):
+    async def answer(ctx, params):
         asked.append(params.message)
-        return types.ElicitResult(action="decline")
-
-    async def accept(ctx, params):
-        asked.append(params.message)
-        return types.ElicitResult(action="accept", content={"approve": True})
+        return next(answers)
 
     async def go(s):
         first = await s.call_tool("pick", {"object": "cup_A"})
         scene = await s.call_tool("get_scene", {})
-        return first, scene
+        asked_first = len(asked)
+        second = await s.call_tool("pick", {"object": "cup_A"})
+        return first, scene, asked_first, second, await s.call_tool("get_scene", {})
 
-    first, scene = run_stdio(go, "--confirm", "--audit-log", str(tmp_path / "a.jsonl"), elicit=decline)
-    assert asked and "pick" in asked[0]
+    first, scene, asked_first, second, scene2 = run_stdio(
+        go, "--confirm", "--audit-log", str(tmp_path / "a.jsonl"), elicit=answer
+    )
+    assert asked_first and "pick" in asked[0]
     assert first.structured_content["failure"]["code"] == "Cancelled"
     assert scene.structured_content["data"]["held"] is None
-    asked.clear()
-    first, scene = run_stdio(go, "--confirm", "--audit-log", str(tmp_path / "b.jsonl"), elicit=accept)
-    assert asked and first.structured_content["ok"] and scene.structured_content["data"]["held"] == "cup_A"
+    assert len(asked) > asked_first and "pick" in asked[-1]  # asked again, not remembered from the decline
+    assert second.structured_content["ok"] and scene2.structured_content["data"]["held"] == "cup_A"
 
 
 def test_cancelling_a_call_stops_the_arm(tmp_path):
@@ -292,15 +303,11 @@ def test_mcp_inspector_cli_over_stdio(tmp_path):
     assert res["structuredContent"]["ok"] is True
 
 
-def test_mcp_inspector_cli_over_http(tmp_path):
-    srv = HttpServer("--audit-log", str(tmp_path / "a.jsonl"))
-    try:
-        listed = _inspector(srv.url, "--transport", "http", "--method", "tools/list")
-        assert len(listed["tools"]) == 11
-        res = _inspector(srv.url, "--transport", "http", "--method", "tools/call", "--tool-name", "get_scene")
-        assert res["structuredContent"]["data"]["scene"] == "t1"
-    finally:
-        srv.stop()
+def test_mcp_inspector_cli_over_http(http_t1):
+    listed = _inspector(http_t1.url, "--transport", "http", "--method", "tools/list")
+    assert len(listed["tools"]) == 11
+    res = _inspector(http_t1.url, "--transport", "http", "--method", "tools/call", "--tool-name", "get_scene")
+    assert res["structuredContent"]["data"]["scene"] == "t1"
 
 
 def test_resolve_instruction_asks_the_user_through_elicitation(tmp_path):
