@@ -201,7 +201,7 @@ def test_calibrate_cli_writes_a_camera_file_perceive_then_uses(tmp_path):
 
 def test_run_with_perception_end_to_end_on_the_default_scene(tmp_path):
     log = tmp_path / "audit.jsonl"
-    r = run_cli(
+    r = run_inproc(
         "run", "--scene", "scenes/default.yaml", "--perception", "--source", "cup_blue", "--target", "cup_red",
         "--json", "--audit-log", str(log),
     )  # fmt: skip
@@ -213,7 +213,7 @@ def test_run_with_perception_end_to_end_on_the_default_scene(tmp_path):
     first_call = next(r for r in tools if r.get("tool") not in ("scene", None))
     assert first_call["tool"] == "setup_scene" and first_call["arguments"]["source"] == "camera"
     # the YAML ids are not what the robot believes: they are refused
-    r2 = run_inproc(  # the first run was a user's process; the refusal needs none of its own
+    r2 = run_inproc(
         "run",
         "--scene",
         "scenes/default.yaml",
