@@ -424,7 +424,7 @@ def test_slow_clients_are_disconnected(plain):
         else:
             s.sendall(b"GET /mcp HTTP/1.1\r\nHost: 127.0.0.1\r\n")  # headers never end
         socks.append(s)
-    time.sleep(3.5)
+    time.sleep(1.0)  # the recv below waits for the server's close (up to 5 s a socket): 6 s for a 1.5 s timeout
     closed = 0
     for s in socks:
         s.settimeout(5)
