@@ -1,4 +1,7 @@
-"""`bt-pour run/serve --backend mujoco` as a user runs them: the outcome block, the thresholds, the video."""
+"""`bt-pour run/serve --backend mujoco` as a user runs them: the outcome block, the thresholds, the video.
+
+`run` is called in this process (main(argv)); `serve` is a process of its own, and a `bt-pour run` process is
+the wheel test's (test_engine) and the bad-scene test's (test_cli)."""
 
 from __future__ import annotations
 
@@ -8,12 +11,12 @@ import pytest
 
 pytest.importorskip("mujoco", reason="the [physics] extra (mujoco) is not installed")
 
-from tests.conftest import run_cli, run_inproc  # noqa: E402
+from tests.conftest import run_inproc  # noqa: E402
 from tests.test_mcp import run_stdio  # noqa: E402
 
 
 def test_run_with_the_physics_backend_prints_the_outcome_block_and_thresholds(tmp_path):
-    r = run_cli(
+    r = run_inproc(
         "run", "pour the water into the cup on the right", "--scene", "scenes/default.yaml",
         "--backend", "mujoco", "--quiet", "--min-transfer", "0.9", "--audit-log", str(tmp_path / "a.jsonl"),
     )  # fmt: skip
