@@ -8,6 +8,7 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 from collections import Counter
 
@@ -172,6 +173,30 @@ def test_a_stop_inside_a_trial_ends_the_run_and_logs_nothing_for_that_trial(tmp_
     log.close()
     records = read_trials(tmp_path / "trials.jsonl")
     assert len(records) == 1 and records[0]["success"]  # the finished trial only
+
+
+def test_a_stop_whose_raise_was_lost_still_ends_the_run_at_the_next_trial(tmp_path, monkeypatch):
+    """A signal handler's raise can be dropped (inside a callback from compiled code); its flag is not."""
+    import bt_pour.eval.harness as harness
+
+    real = harness.run_trial
+    calls = []
+
+    def trial(*args, **kwargs):
+        calls.append(args)
+        rec = real(*args, **kwargs)
+        if len(calls) == 2:
+            harness.request_stop()  # as the handler does, its RunInterrupted lost inside this trial
+        return rec
+
+    monkeypatch.setattr(harness, "run_trial", trial)
+    monkeypatch.setattr(harness, "STOP_REQUESTED", threading.Event())
+    log = TrialLog(tmp_path / "trials.jsonl")
+    with pytest.raises(harness.RunInterrupted):
+        run_plan(plan_keys(["t1"], ["ours"], 4), log, TrialOptions(backend="kinematic", perception=None))
+    log.close()
+    assert len(calls) == 2  # no third trial started
+    assert len(read_trials(tmp_path / "trials.jsonl")) == 2  # both finished trials are logged
 
 
 def test_the_report_equals_a_recount_from_the_jsonl(tmp_path, capsys):

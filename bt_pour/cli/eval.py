@@ -59,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
         print_json({"ok": False, "failure": {"code": "SchemaInvalid", "stage": "arguments", "message": str(exc)}})
         return 1
     from bt_pour.eval import report
-    from bt_pour.eval.harness import RunInterrupted, TrialOptions, plan_keys, run_plan
+    from bt_pour.eval.harness import STOP_REQUESTED, RunInterrupted, TrialOptions, plan_keys, run_plan
     from bt_pour.eval.store import TrialLog, read_trials
 
     out = Path(args.out)
@@ -86,6 +86,7 @@ def run(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     # Ctrl-C and a kill stop the whole run, not only the trial they land in (Ray keeps its own handlers).
     stops = () if args.ray is not None else (signal.SIGINT, signal.SIGTERM)
+    STOP_REQUESTED.clear()
     previous = {sig: signal.signal(sig, _interrupt) for sig in stops}
     try:
         run_plan(keys, log, options, workers=args.workers, ray_address=args.ray, on_record=progress.update)
@@ -138,6 +139,7 @@ class Progress:
 
 def _interrupt(signum: int, frame: object) -> None:
     """SIGINT/SIGTERM handler: stop the run (the log is closed, running trials are dropped, workers end)."""
-    from bt_pour.eval.harness import RunInterrupted
+    from bt_pour.eval.harness import RunInterrupted, request_stop
 
+    request_stop()
     raise RunInterrupted

@@ -151,7 +151,9 @@ def run_plan(
         return _run_ray(todo, options, ray_address, workers, done)
     if workers <= 1:
         for t, c, s in todo:
+            check_stop()
             done(run_trial(t, c, s, options))
+        check_stop()
         return len(todo)
     # Fresh interpreters (spawn): MuJoCo's and OMPL's global state is never forked mid-use. Workers
     # exit when this process dies; an interrupt ends them and the trials they were running.
@@ -164,9 +166,11 @@ def run_plan(
     try:
         futures = {pool.submit(run_trial, t, c, s, options) for t, c, s in todo}
         while futures:
-            finished, futures = wait(futures, return_when=FIRST_COMPLETED)
+            check_stop()
+            finished, futures = wait(futures, timeout=0.5, return_when=FIRST_COMPLETED)
             for f in finished:
                 done(f.result())
+        check_stop()
     except BaseException:
         # Queued trials are already marked running, so cancelling does not stop them, and the
         # interpreter would wait for them at exit: end the workers (their trials are not logged).
@@ -187,6 +191,23 @@ class RunInterrupted(BaseException):  # noqa: N818 - a stop, not an error
     A BaseException, not KeyboardInterrupt: the behaviour tree's runner turns a KeyboardInterrupt into
     the trial's own Cancelled failure, which would be logged as a trial that failed.
     """
+
+
+# Set by a stop of the run. A signal handler's raise can be lost where the interpreter drops
+# exceptions (a Python callback inside compiled code, a finalizer): the run also stops at the next
+# trial boundary it reaches, so a stop is never lost, at worst late by the trial under way.
+STOP_REQUESTED = threading.Event()
+
+
+def request_stop() -> None:
+    """Ask the run to stop (a signal handler calls this, then raises RunInterrupted)."""
+    STOP_REQUESTED.set()
+
+
+def check_stop() -> None:
+    """Raise RunInterrupted if a stop was asked for."""
+    if STOP_REQUESTED.is_set():
+        raise RunInterrupted
 
 
 def exit_with_parent(parent_pid: int, period_s: float = 0.5) -> None:
