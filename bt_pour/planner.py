@@ -109,6 +109,7 @@ class MotionPlanner:
         """
         t0 = time.perf_counter()
         ctx = PlanContext(self.robot, self.settings, seed=seed, faults=faults, cancel=cancel, progress=progress)
+        ctx.timing = self.limits
         ctx.deadline = time.thread_time() + cpu_budget_s
         start = PlanState(np.asarray(q_start, float).copy(), scene.copy())
         failure: Failure | None = None

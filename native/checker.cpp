@@ -143,6 +143,7 @@ struct Chart {
   M3 A;
   M3 r_obj_t;  // transpose of the held object's rotation in the TCP frame
   double branch = 1, q5_limit = 0;
+  double q5_min = 0;  // |q5| kept at least this far from the wrist singularity (q5 = 0)
 };
 
 class Checker {
@@ -253,7 +254,7 @@ class Checker {
   int64_t evaluations() const { return evals_; }
   void reset_evaluations() { evals_ = 0; }
 
-  void set_chart(int wrist_joint, Arr2 A, Arr2 r_obj, double branch, double q5_limit) {
+  void set_chart(int wrist_joint, Arr2 A, Arr2 r_obj, double branch, double q5_limit, double q5_min) {
     chart_.set = true;
     chart_.wrist_joint = wrist_joint;
     for (int i = 0; i < 9; ++i) chart_.A.m[i] = A.data()[i];
@@ -262,6 +263,7 @@ class Checker {
     chart_.r_obj_t = r.transpose();
     chart_.branch = branch >= 0 ? 1 : -1;
     chart_.q5_limit = q5_limit;
+    chart_.q5_min = q5_min;
   }
 
   // -- states -------------------------------------------------------------------------------
@@ -732,7 +734,8 @@ class Checker {
     const M3 n = (jpose_[chart_.wrist_joint].R * chart_.A).transpose() * target;
     const double s5 = chart_.branch * std::hypot(n.m[2], n.m[5]);
     const double q5 = std::atan2(s5, n.m[8]);
-    if (std::fabs(q5) > chart_.q5_limit || std::fabs(std::sin(q5)) < 1e-3) return false;
+    if (std::fabs(q5) > chart_.q5_limit || std::fabs(q5) < chart_.q5_min || std::fabs(std::sin(q5)) < 1e-3)
+      return false;
     double q4 = std::atan2(n.m[5] / s5, n.m[2] / s5);
     double q6 = std::atan2(n.m[7] / s5, -n.m[6] / s5);
     const double two_pi = 2 * M_PI;
@@ -791,7 +794,8 @@ NB_MODULE(_native, m) {
       .def_prop_ro("pair_count", &Checker::pair_count)
       .def_prop_ro("evaluations", &Checker::evaluations)
       .def("reset_evaluations", &Checker::reset_evaluations)
-      .def("set_chart", &Checker::set_chart)
+      .def("set_chart", &Checker::set_chart, nb::arg("wrist_joint"), nb::arg("A"), nb::arg("r_obj"), nb::arg("branch"),
+           nb::arg("q5_limit"), nb::arg("q5_min") = 0.0)
       .def("valid", &Checker::valid)
       .def("valid_many", &Checker::valid_many)
       .def("distances", &Checker::distances)

@@ -22,14 +22,19 @@ from ompl import util as ou
 
 from bt_pour.failures import FailureCode, fail
 from bt_pour.motion.constraints import UprightChart, holds_container
-from bt_pour.motion.context import PlanContext
+from bt_pour.motion.context import PlanContext, PlannerSettings
 from bt_pour.motion.path import PathPiece, PlanState, Solution
 from bt_pour.motion.stages import Connector
+from bt_pour.motion.timing import RunTimingError, TimingLimits, time_run
 
 ou.setLogLevel(ou.LOG_NONE)
 # Work RRTConnect may spend per second of its nominal timeout: validity queries plus the checker's
 # distance evaluations, counted rather than timed so a loaded machine gets the same search.
 CHECKS_PER_SECOND = 150_000
+# Corner blend radii (rad, in joint space or in the chart), widest first: the arm passes a blended
+# corner at up to sqrt(acceleration x radius), so a wider blend is a faster one; a blended path is
+# kept only if proven free, else the next radius is tried, and last the plain polyline.
+BLEND_RADII = (0.5, 0.15)
 
 
 @dataclass
@@ -53,6 +58,19 @@ def interpolate(path: np.ndarray, resolution: float) -> np.ndarray:
         for k in range(1, n + 1):
             out.append(a + (b - a) * (k / n))
     return np.array(out)
+
+
+def duration_of(piece: PathPiece, limits: TimingLimits) -> float:
+    """How long the arm takes along a piece on its own, rest to rest, as the plan's timing would time it (s).
+
+    The chart's shortest path is not the arm's quickest: its wrist joints are not chart coordinates,
+    and the corners and curvature a decoded path has bound the speed more than the joint velocities.
+    """
+    try:
+        q = time_run([piece], limits)[0]
+    except RunTimingError:
+        return math.inf
+    return len(q) * limits.dt
 
 
 class _EdgeValidator(ob.MotionValidator):
@@ -113,18 +131,21 @@ class JointSpacePlanner:
         self.checks = 0
         self.edges = 0
 
-    def bounds(self, start: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def bounds(self, start: np.ndarray, goal: np.ndarray, box: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Sampling bounds: the limits, narrowed for joints that turn more than a revolution.
 
         A joint with a 4 pi range is sampled only within `window` of the span between start
-        and goal: the other revolutions add volume but no way around obstacles.
+        and goal: the other revolutions add volume but no way around obstacles. With `box`, every
+        coordinate is sampled only within `box` of that span.
         """
         lo, hi = self.lower.copy(), self.upper.copy()
-        if self.window is None:
-            return lo, hi
-        wide = (hi - lo) > 2 * math.pi + 1e-6
-        lo[wide] = np.maximum(lo[wide], np.minimum(start, goal)[wide] - self.window)
-        hi[wide] = np.minimum(hi[wide], np.maximum(start, goal)[wide] + self.window)
+        if self.window is not None:
+            wide = (hi - lo) > 2 * math.pi + 1e-6
+            lo[wide] = np.maximum(lo[wide], np.minimum(start, goal)[wide] - self.window)
+            hi[wide] = np.minimum(hi[wide], np.maximum(start, goal)[wide] + self.window)
+        if box is not None:
+            lo = np.maximum(lo, np.minimum(start, goal) - box)
+            hi = np.minimum(hi, np.maximum(start, goal) + box)
         return lo, hi
 
     def _valid(self, x: np.ndarray) -> bool:
@@ -160,9 +181,17 @@ class JointSpacePlanner:
         return self.checks + (self.work() if self.work is not None else 0)
 
     def plan(
-        self, start: np.ndarray, goal: np.ndarray, timeout: float = 1.0, try_straight: bool = True
+        self,
+        start: np.ndarray,
+        goal: np.ndarray,
+        timeout: float = 1.0,
+        try_straight: bool = True,
+        box: float | None = None,
     ) -> PlannerResult:
-        """A simplified collision-free polyline from start to goal (inclusive), or the reason there is none."""
+        """A simplified collision-free polyline from start to goal (inclusive), or the reason there is none.
+
+        `box` (see `bounds`) confines the search near the straight line between them.
+        """
         t0 = time.perf_counter()
         c0 = time.thread_time()
         self.checks = 0
@@ -180,7 +209,7 @@ class JointSpacePlanner:
         # CPU time only caps a pathological case; other processes' load does not count.
         budget = work0 + int(timeout * CHECKS_PER_SECOND)
         cpu_cap = c0 + 4 * timeout
-        si = self._space_information(start, goal)
+        si = self._space_information(start, goal, box)
         if self.motion_probe_q is None:
             raw, status = self._rrt(si, start, goal, budget, cpu_cap)
             path = None if raw is None else self._simplified(si, raw)
@@ -221,11 +250,11 @@ class JointSpacePlanner:
             out.extend(detour[1:])
         return np.array(out)
 
-    def _space_information(self, start: np.ndarray, goal: np.ndarray) -> ob.SpaceInformation:
-        """OMPL's space: the sampling bounds, the validity callback, edges to `motion_valid`."""
+    def _space_information(self, start: np.ndarray, goal: np.ndarray, box: float | None = None) -> ob.SpaceInformation:
+        """OMPL's space: the sampling bounds (see `bounds`), the validity callback, edges to `motion_valid`."""
         space = ob.RealVectorStateSpace(self.dim)
         bounds = ob.RealVectorBounds(self.dim)
-        lo, hi = self.bounds(start, goal)
+        lo, hi = self.bounds(start, goal, box)
         for i in range(self.dim):
             bounds.setLow(i, float(lo[i]))
             bounds.setHigh(i, float(hi[i]))
@@ -300,6 +329,13 @@ def simplify(ps: og.PathSimplifier, path: og.PathGeometric, rounds: int = 5) -> 
     for _ in range(rounds):
         if not ps.partialShortcutPath(path):
             break
+    # Shortcuts between points on segments leave a corner at each end of every shortcut: drop the
+    # vertices that a straight valid edge can skip, and merge near-duplicates, so the timed path
+    # has few corners (each one slows the arm).
+    ps.collapseCloseVertices(path)
+    for _ in range(rounds):
+        if not ps.reduceVertices(path):
+            break
 
 
 def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = math.radians(1.0)) -> np.ndarray:
@@ -332,6 +368,24 @@ def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = ma
     return np.array(out)
 
 
+def search_near_first(
+    planner: JointSpacePlanner, start: np.ndarray, goal: np.ndarray, s: PlannerSettings
+) -> PlannerResult:
+    """Plan within `s.sampling_box` of the start-goal span first, then (if that finds nothing) anywhere.
+
+    RRTConnect samples the whole box it is given and the simplifier keeps much of the detour it
+    first finds: a path found near the straight line is short in every coordinate, and in the
+    upright chart it is short for the wrist too (a wide sweep of q1-q3 drags the wrist along).
+    The confined search gets half the work budget.
+    """
+    if s.sampling_box is not None:
+        result = planner.plan(start, goal, s.connect_timeout / 2, box=s.sampling_box)
+        if result.path is not None:
+            return result
+        return planner.plan(start, goal, s.connect_timeout, try_straight=False)
+    return planner.plan(start, goal, s.connect_timeout)
+
+
 class JointConnector(Connector):
     """Connect two states; with a container in the hand, plan in the upright chart so it never tilts."""
 
@@ -358,7 +412,7 @@ class JointConnector(Connector):
             )
             result = None
             for _ in range(s.connect_attempts):
-                result = planner.plan(a.q, b.q, s.connect_timeout)
+                result = search_near_first(planner, a.q, b.q, s)
                 if result.path is not None:
                     break
             if result.path is None:
@@ -369,11 +423,12 @@ class JointConnector(Connector):
                     checks=result.checks,
                 )
             piece = PathPiece(self.name, "connect", result.path, dense=False, scene=a.scene)
-            if len(result.path) > 2:
+            for radius in BLEND_RADII if len(result.path) > 2 else ():
                 # Corners blended so the timing need not stop there, kept only if proven free too.
-                smooth = blend_corners(result.path)
+                smooth = blend_corners(result.path, radius=radius)
                 if world.certify(smooth).ok:
                     piece = PathPiece(self.name, "connect", smooth, dense=True, scene=a.scene)
+                    break
         return Solution([piece], PlanState(piece.end, a.scene), cost=piece.length)
 
     @staticmethod
@@ -386,8 +441,8 @@ class JointConnector(Connector):
         the blended path is kept only if every decoded point is valid and the whole decoded polyline
         is certified (else the plain polyline, whose edges were certified while planning).
         """
-        if len(chart_path) > 2:
-            smooth = blend_corners(chart_path, radius=0.2, resolution=step)
+        for radius in BLEND_RADII if len(chart_path) > 2 else ():
+            smooth = blend_corners(chart_path, radius=radius, resolution=step)
             decoded, ok = checker.chart_decode(np.ascontiguousarray(smooth), q_ref)
             if all(ok) and world.certify(np.ascontiguousarray(decoded)).ok:
                 return decoded, ok
@@ -402,74 +457,87 @@ class JointConnector(Connector):
                 "keeping the container upright, the goal's wrist branch is unreachable (q5 = 0 lies between)",
                 stage=self.name,
             )
-        chart = UprightChart(ctx.ik, a.scene.held.tcp_to_object, math.copysign(1.0, a.q[4]))
-        xa, xb = chart.encode(a.q), chart.encode(b.q)
-        xb[3] = xa[3] + (xb[3] - xa[3] + math.pi) % (2 * math.pi) - math.pi
+        branch = math.copysign(1.0, a.q[4])
+        # Clear of the wrist singularity first (short in joint time as well as in the chart), then,
+        # if that finds nothing, as close to it as the decode allows.
+        clear = s.wrist_clearance
+        clearances = [clear, 0.0] if clear > 0 and min(abs(a.q[4]), abs(b.q[4])) >= clear else [0.0]
         world = ctx.world(a.scene)
-        checker = chart.attach(world.checker)
         step = s.connect_resolution / 2
-
-        def valid(x: np.ndarray) -> bool:
-            world.checks += 1
-            return checker.chart_valid(x)
-
-        def motion(x0: np.ndarray, x1: np.ndarray) -> bool:
-            # The chart edge decoded every half degree and the joint polyline through it proven free.
-            world.checks += 1
-            return checker.chart_motion_valid(x0, x1, step)
-
-        def probe(x0: np.ndarray, x1: np.ndarray, clearance: float) -> bool:
-            world.checks += 1
-            return checker.chart_motion_probe(x0, x1, step, clearance)
-
         robot = ctx.robot
         last = "no upright collision-free path"
         fallback: PathPiece | None = None
-        # The yaw is an angle: the goal's yaw and yaw +- 2 pi reach the same pose with the wrist
-        # wound differently; try the nearest first.
-        for turn in (0.0, 2 * math.pi, -2 * math.pi):
-            goal = xb.copy()
-            goal[3] += turn
-            lo = np.concatenate([robot.lower[:3], [min(xa[3], goal[3]) - math.pi / 2]])
-            hi = np.concatenate([robot.upper[:3], [max(xa[3], goal[3]) + math.pi / 2]])
-            planner = JointSpacePlanner(
-                valid,
-                lo,
-                hi,
-                resolution=step,
-                motion_valid=motion,
-                work=lambda: checker.evaluations,
-                motion_probe=probe,
-            )
-            result = planner.plan(xa, goal, s.connect_timeout)
-            if result.path is None:
-                last = f"no upright collision-free path ({result.status})"
-                continue
-            decoded, ok = self._decoded(checker, world, result.path, a.q, step)
-            if all(ok):
-                qs = list(decoded)
-                qs[0] = a.q.copy()
-                # The goal may be reached with a multi-turn joint one revolution away from b.q:
-                # the same pose; the serial container shifts the rest of the plan to match.
-                turns = np.round((qs[-1] - b.q) / (2 * math.pi))
-                if float(np.max(np.abs(qs[-1] - b.q - 2 * math.pi * turns))) > 1e-3:
-                    last = "upright path does not reach the goal"
-                    continue
-                qs[-1] = b.q + 2 * math.pi * turns
-                wps = np.array(qs)
-                if robot.within_limits(wps.max(axis=0)) and robot.within_limits(wps.min(axis=0)):
+        found: list[PathPiece] = []
+        for q5_min in clearances:
+            chart = UprightChart(ctx.ik, a.scene.held.tcp_to_object, branch, q5_min)
+            xa, xb = chart.encode(a.q), chart.encode(b.q)
+            xb[3] = xa[3] + (xb[3] - xa[3] + math.pi) % (2 * math.pi) - math.pi
+            checker = chart.attach(world.checker)
+
+            def valid(x: np.ndarray, checker: object = checker) -> bool:
+                world.checks += 1
+                return checker.chart_valid(x)
+
+            def motion(x0: np.ndarray, x1: np.ndarray, checker: object = checker) -> bool:
+                # The chart edge decoded every half degree and the joint polyline through it proven free.
+                world.checks += 1
+                return checker.chart_motion_valid(x0, x1, step)
+
+            def probe(x0: np.ndarray, x1: np.ndarray, clearance: float, checker: object = checker) -> bool:
+                world.checks += 1
+                return checker.chart_motion_probe(x0, x1, step, clearance)
+
+            # The yaw is an angle: the goal's yaw and yaw +- 2 pi reach the same pose with the wrist
+            # wound differently; try the nearest first, and search it more than once: the chart's
+            # shortest path is not the arm's quickest (the wrist joints are not chart coordinates).
+            for turn in (0.0, 2 * math.pi, -2 * math.pi):
+                goal = xb.copy()
+                goal[3] += turn
+                lo = np.concatenate([robot.lower[:3], [min(xa[3], goal[3]) - math.pi / 2]])
+                hi = np.concatenate([robot.upper[:3], [max(xa[3], goal[3]) + math.pi / 2]])
+                planner = JointSpacePlanner(
+                    valid,
+                    lo,
+                    hi,
+                    resolution=step,
+                    motion_valid=motion,
+                    work=lambda c=checker: c.evaluations,
+                    motion_probe=probe,
+                )
+                for _ in range(s.upright_paths if turn == 0.0 else 1):
+                    result = search_near_first(planner, xa, goal, s)
+                    if result.path is None:
+                        last = f"no upright collision-free path ({result.status})"
+                        continue
+                    decoded, ok = self._decoded(checker, world, result.path, a.q, step)
+                    if not all(ok):
+                        last = "upright path leaves the wrist's range"
+                        continue
+                    qs = list(decoded)
+                    qs[0] = a.q.copy()
+                    # The goal may be reached with a multi-turn joint one revolution away from b.q:
+                    # the same pose; the serial container shifts the rest of the plan to match.
+                    turns = np.round((qs[-1] - b.q) / (2 * math.pi))
+                    if float(np.max(np.abs(qs[-1] - b.q - 2 * math.pi * turns))) > 1e-3:
+                        last = "upright path does not reach the goal"
+                        continue
+                    qs[-1] = b.q + 2 * math.pi * turns
+                    wps = np.array(qs)
+                    if not (robot.within_limits(wps.max(axis=0)) and robot.within_limits(wps.min(axis=0))):
+                        last = "upright path crosses a wrist joint limit"
+                        continue
                     piece = PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
-                    if not np.any(turns):
-                        return piece
-                    # Ending a revolution away costs a whole extra turn of the wrist: keep it only
-                    # if no other winding of the yaw reaches the goal itself.
+                    if result.straight_line or not np.any(turns):
+                        found.append(piece)
+                        if result.straight_line:
+                            break  # nothing is quicker than the straight chart edge's own decode
+                        continue
+                    # Ending a revolution away from b.q (IK's winding nearest the start) costs a whole
+                    # extra turn of the wrist: keep it only if no other winding reaches the goal itself.
                     if fallback is None or piece.length < fallback.length:
                         fallback = piece
-                    continue
-                last = "upright path crosses a wrist joint limit"
-                continue
-            else:
-                last = "upright path leaves the wrist's range"
+                if found:
+                    return min(found, key=lambda p: duration_of(p, ctx.timing)) if len(found) > 1 else found[0]
         if fallback is not None:
             return fallback
         raise fail(FailureCode.PlanningFailed, last, stage=self.name)

@@ -41,17 +41,25 @@ class UprightChart:
 
     dim = 4
 
-    def __init__(self, ik: IKSolver, tcp_to_object: pin.SE3, branch: float) -> None:
+    def __init__(self, ik: IKSolver, tcp_to_object: pin.SE3, branch: float, q5_min: float = 0.0) -> None:
         self.ik = ik
         self.robot = ik.robot
         self.r_tcp_obj = tcp_to_object.rotation.copy()
         self.branch = 1.0 if branch >= 0 else -1.0
         self.q5_limit = float(self.robot.upper[4])
+        # Near q5 = 0 the wrist is singular: a small step of the chart turns q4 and q6 fast and far
+        # (a path short in the chart is long in joint time there), so the chart can keep clear of it.
+        self.q5_min = float(q5_min)
 
     def attach(self, checker: Checker) -> Checker:
         """The compiled checker set up to decode and check this chart (wrist solved in compiled code)."""
         checker.set_chart(
-            3, np.ascontiguousarray(self.ik.A), np.ascontiguousarray(self.r_tcp_obj), self.branch, self.q5_limit
+            3,
+            np.ascontiguousarray(self.ik.A),
+            np.ascontiguousarray(self.r_tcp_obj),
+            self.branch,
+            self.q5_limit,
+            self.q5_min,
         )
         return checker
 
@@ -62,11 +70,11 @@ class UprightChart:
         return np.array([q[0], q[1], q[2], math.atan2(r[1, 0], r[0, 0])])
 
     def decode(self, x: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray | None:
-        """Configuration for chart coordinates; None if the wrist would leave its limits or branch."""
+        """Configuration for chart coordinates; None if the wrist would leave its limits, branch or clearance."""
         yaw = x[3]
         rz = np.array([[math.cos(yaw), -math.sin(yaw), 0.0], [math.sin(yaw), math.cos(yaw), 0.0], [0.0, 0.0, 1.0]])
         q4, q5, q6 = self.ik.wrist(x[:3], rz @ self.r_tcp_obj.T, self.branch)
-        if abs(q5) > self.q5_limit or abs(math.sin(q5)) < 1e-3:
+        if abs(q5) > self.q5_limit or abs(q5) < self.q5_min or abs(math.sin(q5)) < 1e-3:
             return None
         q = np.array([x[0], x[1], x[2], q4, q5, q6])
         if reference is not None:

@@ -14,6 +14,7 @@ import pinocchio as pin
 from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.path import PlanState
+from bt_pour.motion.timing import TimingLimits
 from bt_pour.robot.ik import IKSolver
 from bt_pour.robot.model import RobotModel
 from bt_pour.scene.collision import CollisionWorld
@@ -31,6 +32,10 @@ class PlannerSettings:
     connect_timeout: float = 0.5  # s per RRTConnect query
     connect_attempts: int = 2
     tilt_bound: float = np.radians(12.0)  # held container tilt allowed outside pour stages
+    wrist_clearance: float = np.radians(20.0)  # |q5| the upright chart keeps first (wrist singularity at 0)
+    upright_paths: int = 2  # upright chart paths searched per connection; the quickest for the arm is kept
+    # rad: connections search within this of their start-goal span first (None: the joint limits only)
+    sampling_box: float | None = 0.3
     approach_distance: float = 0.08
     lift_height: float = 0.10
     retreat_distance: float = 0.08
@@ -108,6 +113,8 @@ class PlanContext:
         self._stages: list[Any] = []
         self._worlds: dict[tuple[str, int], CollisionWorld] = {}
         self.deadline: float | None = None  # on this thread's CPU clock (time.thread_time)
+        # The limits the plan will be timed with (the planner's), so stages can rank paths by duration.
+        self.timing: TimingLimits = TimingLimits.for_robot(robot.velocity_limit)
 
     def world(self, scene: PlanningScene) -> CollisionWorld:
         """The collision world of a scene revision (built once, then cached)."""

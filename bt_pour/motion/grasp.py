@@ -115,17 +115,25 @@ class GraspGenerator(Generator):
         any_ik = False
         poses = [(c + ctx.jitter(), p, lbl) for c, p, lbl in self.poses(start, start.scene.table_height)]
         poses.sort(key=lambda t: t[0])
+        # A side grasp and its twin (the hand turned half a turn about the approach, fingers swapped)
+        # hold the object alike, but one may need half a turn less of joint 6 to reach: the two are
+        # tried together, the one the arm reaches sooner first.
+        twins: dict[str, list[tuple[float, pin.SE3, str]]] = {}
         for cost, pose, label in poses:
-            solutions = ctx.solve_ik(pose, start, self.solutions_per_pose, stats)
-            if not solutions:
+            twins.setdefault(label.removesuffix(", x up").removesuffix(", x down"), []).append((cost, pose, label))
+        vmax = ctx.robot.velocity_limit
+        for group in twins.values():
+            found = []
+            for cost, pose, label in group:
+                for k, q in enumerate(ctx.solve_ik(pose, start, self.solutions_per_pose, stats)):
+                    reach = float(np.max(np.abs(q - start.q) / vmax))
+                    found.append((reach, cost, q, f"{label}, IK solution {k + 1}"))
+            if not found:
                 continue
             any_ik = True
-            for k, q in enumerate(solutions):
-                yield Candidate(
-                    PlanState(q, start.scene),
-                    cost + 0.1 * float(np.linalg.norm(q - start.q)),
-                    f"{label}, IK solution {k + 1}",
-                )
+            found.sort(key=lambda t: t[0])
+            for _, cost, q, label in found:
+                yield Candidate(PlanState(q, start.scene), cost + 0.1 * float(np.linalg.norm(q - start.q)), label)
         if not any_ik:
             obj = start.scene.get(self.object_id)
             raise ctx.unreachable(self.name, f"grasp of {self.object_id}", stats, obj.pose.translation)

@@ -18,6 +18,8 @@ from bt_pour.robot.urdf import (
     default_urdf_path,
 )
 
+_TURNS = 2 * np.pi * np.arange(-2, 3)[None, :]
+
 
 @dataclass
 class RobotModel:
@@ -30,6 +32,10 @@ class RobotModel:
     tcp_frame: int
     flange_frame: int
     finger_geoms: dict[str, int] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self._lower = self.model.lowerPositionLimit.copy()
+        self._upper = self.model.upperPositionLimit.copy()
 
     @property
     def nq(self) -> int:
@@ -98,22 +104,20 @@ class RobotModel:
     def wrap_to_limits(self, q: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray | None:
         """Shift joints by multiples of 2*pi into their limits; None if impossible.
 
-        Joints that turn more than a full revolution get the representative in [-pi, pi] when it
-        is within limits (the middle of their range leaves the most room to turn either way),
-        otherwise the one nearest the reference.
+        Joints that turn more than a full revolution get the representative within limits nearest
+        the reference (the configuration the arm moves from): the same pose reached with the least
+        turning; a tie goes to the one nearer the middle of the range. Without a reference, the one
+        nearest zero.
         """
-        ref = np.zeros(self.nq) if reference is None else reference
-        out = np.array(q, dtype=float)
-        lo, hi = self.model.lowerPositionLimit, self.model.upperPositionLimit
-        for i in range(self.nq):
-            base = (out[i] + np.pi) % (2 * np.pi) - np.pi
-            options = [base + k * 2 * np.pi for k in (-2, -1, 0, 1, 2)]
-            options = [v for v in options if lo[i] - 1e-9 <= v <= hi[i] + 1e-9]
-            if not options:
-                return None
-            central = [v for v in options if abs(v) <= np.pi + 1e-9]
-            out[i] = min(central or options, key=lambda v: abs(v - ref[i]))
-        return out
+        ref = np.zeros(self.nq) if reference is None else np.asarray(reference, dtype=float)
+        base = (np.asarray(q, dtype=float) + np.pi) % (2 * np.pi) - np.pi
+        options = base[:, None] + _TURNS  # each joint's value and its neighbours two turns either way
+        inside = (options >= self._lower[:, None] - 1e-9) & (options <= self._upper[:, None] + 1e-9)
+        if not inside.any(axis=1).all():
+            return None
+        # Nearest the reference; a tie (within a nanoradian) goes to the more central one.
+        score = np.where(inside, np.round(np.abs(options - ref[:, None]), 9) + 1e-12 * np.abs(options), np.inf)
+        return options[np.arange(len(base)), np.argmin(score, axis=1)]
 
 
 def _finger_geometry_ids(model: pin.Model, geom: pin.GeometryModel) -> dict[str, int]:
