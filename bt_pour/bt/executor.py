@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import threading
+from contextlib import ExitStack
 from typing import Any, Protocol
 
 from bt_pour.cancel import CancelToken
@@ -42,9 +43,9 @@ class InProcessExecutor:
     """Tool calls straight into a ToolRuntime (same validation, audit and verification as MCP).
 
     After `stop()` the executor refuses every further call of its run, so a stop that lands
-    between two leaves is not followed by the next motion. Each call carries its own cancel token,
-    made and registered before the call starts (under the lock `stop` takes), so a stop that lands
-    as a leaf's call begins cancels that call too: it never waits for the runtime to register it.
+    between two leaves is not followed by the next motion. Each call's cancel token is held by the
+    runtime (`ToolRuntime.receiving`) from before the call starts, taken under the lock `stop` takes,
+    so a stop that lands as a leaf's call begins cancels that call too.
     """
 
     def __init__(self, runtime: ToolRuntime, session: str = "bt") -> None:
@@ -52,34 +53,28 @@ class InProcessExecutor:
         self.session = session
         self.calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
         self._lock = threading.Lock()
-        self._active: set[CancelToken] = set()
         self.stopped = threading.Event()
 
     def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
         """Run one call through the runtime (refused once the run was stopped)."""
         token = CancelToken()
-        with self._lock:
-            refused = self.stopped.is_set()
-            if not refused:
-                self._active.add(token)
-        if refused:
-            res = refused_after_stop(name)
-        else:
-            try:
+        with ExitStack() as held:
+            with self._lock:
+                refused = self.stopped.is_set()
+                if not refused:
+                    held.enter_context(self.runtime.receiving(token))
+            if refused:
+                res = refused_after_stop(name)
+            else:
                 res = self.runtime.call(name, arguments, session=self.session, cancel=token)
-            finally:
-                with self._lock:
-                    self._active.discard(token)
         with self._lock:
             self.calls.append((name, arguments, res))
         return res
 
     def stop(self) -> None:
-        """Stop through the runtime (always accepted), cancel the calls under way and refuse further ones."""
+        """Refuse further calls and stop through the runtime (always accepted; it cancels the calls under way)."""
         with self._lock:
             self.stopped.set()
-            for token in self._active:
-                token.cancel()
         self.runtime.call("stop", {}, session=self.session)
 
     def known_ids(self) -> set[str]:
@@ -125,13 +120,18 @@ class McpExecutor:
 
     def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
         """One tool call over MCP; the structured result (refused once the run was stopped)."""
-        if self.stopped.is_set():
+        # The check and the request's start are one step under the lock `stop` takes, so a call
+        # either is refused or reaches the server ahead of the stop (which then cancels it there).
+        with self._lock:
+            refused = self.stopped.is_set()
+            pending = None if refused else self.portal.start_task_soon(self.session.call_tool, name, arguments)
+        if pending is None:
             out = refused_after_stop(name)
             with self._lock:
                 self.calls.append((name, arguments, out))
             return out
         try:
-            res = self.portal.call(self.session.call_tool, name, arguments)
+            res = pending.result()
             out = dict(
                 res.structured_content
                 or {
@@ -154,8 +154,10 @@ class McpExecutor:
 
     def stop(self) -> None:
         """Stop over MCP (always accepted by the server) and refuse further calls."""
-        self.stopped.set()
-        self.portal.call(self.session.call_tool, "stop", {})
+        with self._lock:
+            self.stopped.set()
+            pending = self.portal.start_task_soon(self.session.call_tool, "stop", {})
+        pending.result()
 
     def _scene(self) -> dict[str, Any]:
         res = self.portal.call(self.session.call_tool, "get_scene", {})

@@ -17,7 +17,8 @@ import time
 import traceback
 import uuid
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -100,6 +101,10 @@ class ToolRuntime:
         self.tickets: dict[str, PlanTicket] = {}
         self._busy = threading.Lock()
         self._current: CancelToken | None = None  # the token of the actuating call in progress
+        # Tokens of calls received but maybe not started yet (their worker still to run): a stop
+        # cancels these too, so a call that arrived before the stop never moves after it.
+        self._received: set[CancelToken] = set()
+        self._received_lock = threading.Lock()
         self._attempts: dict[str, int] = {}
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
         # What the bound backend ran, in order, and each motion call's stage report: bounded histories.
@@ -265,10 +270,24 @@ class ToolRuntime:
             raise fail(FailureCode.ExecutionFailed, f"no built-in handler {m.handler!r}", stage="runtime")
         return {"ok": True, "tool": m.name, "data": data}
 
+    @contextmanager
+    def receiving(self, token: CancelToken) -> Iterator[None]:
+        """Hold a call's cancel token from its arrival to its end (a caller enters this before handing the
+        call to a worker): a stop in between cancels it, even before the call has begun."""
+        with self._received_lock:
+            self._received.add(token)
+        try:
+            yield
+        finally:
+            with self._received_lock:
+                self._received.discard(token)
+
     def _stop(self) -> dict[str, Any]:
-        token = self._current
-        if token is not None:
-            token.cancel()
+        with self._received_lock:
+            tokens = [*self._received, self._current]
+        for token in tokens:
+            if token is not None:
+                token.cancel()
         self.backend.stop()
         return {
             "ok": True,

@@ -30,7 +30,7 @@ import threading
 import time
 import uuid
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from typing import Any
 
 import anyio
@@ -226,7 +226,9 @@ def build_server(
                     gate.leave()
 
         try:
-            result = await anyio.to_thread.run_sync(work, abandon_on_cancel=True, limiter=limiter(kind))
+            # Held from here, before the worker starts: a stop that arrives first still cancels this call.
+            with runtime.receiving(token) if kind == "act" else nullcontext():
+                result = await anyio.to_thread.run_sync(work, abandon_on_cancel=True, limiter=limiter(kind))
         except anyio.get_cancelled_exc_class():
             # The client cancelled: stop planning and the arm now; the worker then returns Cancelled
             # and writes its audit record.
