@@ -296,12 +296,14 @@ class Checker {
     fk(x.data());
     const size_t np = pairs_.size();
     k = std::min(k, np);
+    if (k == 0) return nb::make_tuple(owned(std::vector<int64_t>{}, {0}), owned(std::vector<double>{}, {0}));
     std::vector<std::pair<double, int>> cheap(np);
     for (size_t p = 0; p < np; ++p) cheap[p] = {std::max(ball_lb(pairs_[p]), sphere_lb(pairs_[p])), static_cast<int>(p)};
     std::sort(cheap.begin(), cheap.end());
     std::vector<std::pair<double, int>> best;  // (distance, pair), sorted, at most k
     for (const auto& [lb, p] : cheap) {
-      if (best.size() == k && k > 0 && lb > best.back().first) break;
+      // GJK's bound may sit a little under the true distance (its stopping tolerance): a margin.
+      if (best.size() == k && lb > best.back().first + 1e-6) break;
       const double d = exact_lb(pairs_[p]);
       best.insert(std::upper_bound(best.begin(), best.end(), std::make_pair(d, p)), {d, p});
       if (best.size() > k) best.pop_back();

@@ -96,6 +96,7 @@ def run(args: argparse.Namespace) -> int:
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
+        STOP_REQUESTED.clear()  # a later run in this process starts afresh
         log.close()
     records = [r for r in read_trials(log_path) if (r["task"], r["condition"], r["seed"]) in set(keys)]
     safety = None if args.no_safety else _safety(tasks, conditions, options, out)

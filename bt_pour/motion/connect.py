@@ -111,6 +111,7 @@ class JointSpacePlanner:
         work: Callable[[], int] | None = None,
         motion_probe: Callable[[np.ndarray, np.ndarray, float], bool] | None = None,
         shortcut_clearance: float = 0.01,
+        pieces_proven: bool = True,
     ) -> None:
         self.is_valid_q = is_valid
         self.motion_valid_q = motion_valid
@@ -120,6 +121,10 @@ class JointSpacePlanner:
         # cuts past, and one the probes pass by less would often collide between them.
         self.shortcut_clearance = shortcut_clearance
         self.clearance = 0.0
+        # Whether a piece of a proven edge is proven too: true of a straight joint-space edge, not of
+        # a chart edge (its joint polyline is decoded from its own start), so a simplified chart path,
+        # whose shortcuts split edges, is proven again edge by edge before it is returned.
+        self.pieces_proven = pieces_proven
         self.repairs = 0  # lazy answers that could not be proven as they were
         self.work = work
         self.lower = np.asarray(lower, dtype=float)
@@ -212,7 +217,7 @@ class JointSpacePlanner:
         si = self._space_information(start, goal, box)
         if self.motion_probe_q is None:
             raw, status = self._rrt(si, start, goal, budget, cpu_cap)
-            path = None if raw is None else self._simplified(si, raw)
+            path = None if raw is None else self._finished(self._simplified(si, raw), raw)
             return self._result(path, status, t0, c0, work0)
         self.lazy = True
         try:
@@ -230,11 +235,17 @@ class JointSpacePlanner:
         if proven is None:
             raw, status = self._rrt(si, start, goal, budget, cpu_cap)
             proven = raw
-        path = None if proven is None else self._simplified(si, proven)
+        path = None if proven is None else self._finished(self._simplified(si, proven), proven)
         return self._result(path, status, t0, c0, work0)
 
     def _all_proven(self, path: np.ndarray) -> bool:
         return all(self.motion_valid(a, b) for a, b in zip(path[:-1], path[1:], strict=True))
+
+    def _finished(self, simplified: np.ndarray, proven: np.ndarray) -> np.ndarray:
+        """The simplified path if it is proven as it stands, else the proven path it came from."""
+        if self.pieces_proven or self._all_proven(simplified):
+            return simplified
+        return proven
 
     def _proven(self, si: ob.SpaceInformation, path: np.ndarray, budget: int, cpu_cap: float) -> np.ndarray | None:
         """The path with every edge proven: one that cannot be is replaced by a proven search between
@@ -503,6 +514,7 @@ class JointConnector(Connector):
                     motion_valid=motion,
                     work=lambda c=checker: c.evaluations,
                     motion_probe=probe,
+                    pieces_proven=False,
                 )
                 for _ in range(s.upright_paths if turn == 0.0 else 1):
                     result = search_near_first(planner, xa, goal, s)
@@ -527,7 +539,7 @@ class JointConnector(Connector):
                         last = "upright path crosses a wrist joint limit"
                         continue
                     piece = PathPiece(self.name, "connect", wps, dense=True, scene=a.scene)
-                    if result.straight_line or not np.any(turns):
+                    if not np.any(turns):
                         found.append(piece)
                         if result.straight_line:
                             break  # nothing is quicker than the straight chart edge's own decode

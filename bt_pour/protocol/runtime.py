@@ -282,6 +282,12 @@ class ToolRuntime:
             with self._received_lock:
                 self._received.discard(token)
 
+    def withdraw(self, token: CancelToken, reason: str) -> None:
+        """One call's caller went away: cancel that call only, and stop the arm if it is the call moving it."""
+        token.cancel(reason)
+        if self._current is token:
+            self.backend.stop()
+
     def _stop(self) -> dict[str, Any]:
         with self._received_lock:
             tokens = [*self._received, self._current]

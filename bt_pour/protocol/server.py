@@ -230,10 +230,9 @@ def build_server(
             with runtime.receiving(token) if kind == "act" else nullcontext():
                 result = await anyio.to_thread.run_sync(work, abandon_on_cancel=True, limiter=limiter(kind))
         except anyio.get_cancelled_exc_class():
-            # The client cancelled: stop planning and the arm now; the worker then returns Cancelled
-            # and writes its audit record.
-            token.cancel("cancelled by the client")
-            runtime.call("stop", {}, session=session)
+            # The client cancelled: stop this call's planning, and the arm if this call moves it (other
+            # clients' calls are theirs); the worker then returns Cancelled and writes its audit record.
+            runtime.withdraw(token, "cancelled by the client")
             raise
         text = json.dumps(result, default=str)
         return types.CallToolResult(
