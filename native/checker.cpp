@@ -474,19 +474,8 @@ class Checker {
     }
     // Probes first, as for joint-space edges: rows about `probe_` apart, in bisection order.
     if (probe_ > 0) {
-      const int every = std::max(1, static_cast<int>(std::round(probe_ / step)));
-      const int m = n / every;
-      if (m >= 2) {
-        std::vector<char> seen(m + 1, 0);
-        int left = m - 1;
-        for (int level = 2; left > 0; level *= 2)
-          for (int k = 1; k < level && left > 0; k += 2) {
-            const int i = std::min(m - 1, std::max(1, (k * m + level / 2) / level));
-            if (seen[i]) continue;
-            seen[i] = 1, --left;
-            if (!valid_at(&Q[static_cast<size_t>(i) * every * na_])) return false;
-          }
-      }
+      const size_t every = std::max(1, static_cast<int>(std::round(probe_ / step)));
+      if (!in_bisection_order(n / every, [&](size_t i) { return valid_at(&Q[i * every * na_]); })) return false;
     }
     if (!certified) return valid_at(&Q[0]) && valid_at(&Q[static_cast<size_t>(n) * na_]);
     return certify_rows(Q.data(), n + 1, nullptr).ok;
@@ -600,19 +589,27 @@ class Checker {
     double span = 0;
     for (size_t j = 0; j < na_; ++j) span = std::max(span, std::fabs(b[j] - a[j]));
     const size_t n = static_cast<size_t>(std::ceil(span / probe_));
-    if (n < 2) return true;
     std::vector<double> x(na_);
+    return in_bisection_order(n, [&](size_t i) {
+      const double f = static_cast<double>(i) / static_cast<double>(n);
+      for (size_t j = 0; j < na_; ++j) x[j] = a[j] + f * (b[j] - a[j]);
+      return valid_at(x.data());
+    });
+  }
+
+  // Visit the interior points 1 .. n-1 of n equal steps in bisection order (1/2, 1/4, 3/4, 1/8, ...),
+  // each once, until `visit` returns false: a collision along an edge is met in a few probes.
+  template <class Visit>
+  static bool in_bisection_order(size_t n, Visit&& visit) {
+    if (n < 2) return true;
     std::vector<char> seen(n + 1, 0);
     size_t left = n - 1;
-    // Interior points in bisection order (1/2, 1/4, 3/4, 1/8, ...), each once.
     for (size_t level = 2; left > 0; level *= 2)
       for (size_t k = 1; k < level && left > 0; k += 2) {
         const size_t i = std::min(n - 1, std::max<size_t>(1, (k * n + level / 2) / level));
         if (seen[i]) continue;
         seen[i] = 1, --left;
-        const double f = static_cast<double>(i) / static_cast<double>(n);
-        for (size_t j = 0; j < na_; ++j) x[j] = a[j] + f * (b[j] - a[j]);
-        if (!valid_at(x.data())) return false;
+        if (!visit(i)) return false;
       }
     return true;
   }

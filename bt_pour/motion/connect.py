@@ -380,7 +380,7 @@ def blend_corners(path: np.ndarray, radius: float = 0.25, resolution: float = ma
 
 
 def search_near_first(
-    planner: JointSpacePlanner, start: np.ndarray, goal: np.ndarray, s: PlannerSettings
+    planner: JointSpacePlanner, start: np.ndarray, goal: np.ndarray, s: PlannerSettings, try_straight: bool = True
 ) -> PlannerResult:
     """Plan within `s.sampling_box` of the start-goal span first, then (if that finds nothing) anywhere.
 
@@ -390,11 +390,11 @@ def search_near_first(
     The confined search gets half the work budget.
     """
     if s.sampling_box is not None:
-        result = planner.plan(start, goal, s.connect_timeout / 2, box=s.sampling_box)
+        result = planner.plan(start, goal, s.connect_timeout / 2, try_straight, box=s.sampling_box)
         if result.path is not None:
             return result
         return planner.plan(start, goal, s.connect_timeout, try_straight=False)
-    return planner.plan(start, goal, s.connect_timeout)
+    return planner.plan(start, goal, s.connect_timeout, try_straight)
 
 
 class JointConnector(Connector):
@@ -516,8 +516,9 @@ class JointConnector(Connector):
                     motion_probe=probe,
                     pieces_proven=False,
                 )
-                for _ in range(s.upright_paths if turn == 0.0 else 1):
-                    result = search_near_first(planner, xa, goal, s)
+                for k in range(s.upright_paths if turn == 0.0 else 1):
+                    # The straight chart edge once: a second try would refuse it again.
+                    result = search_near_first(planner, xa, goal, s, try_straight=k == 0)
                     if result.path is None:
                         last = f"no upright collision-free path ({result.status})"
                         continue

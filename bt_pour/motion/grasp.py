@@ -68,8 +68,9 @@ class GraspGenerator(Generator):
         self.offsets = [math.radians(a) for a in approach_offsets_deg]
         self.solutions_per_pose = solutions_per_pose
 
-    def poses(self, state: PlanState, table_z: float) -> list[tuple[float, pin.SE3, str]]:
-        """Candidate TCP poses with their heuristic cost and label, best first."""
+    def poses(self, state: PlanState, table_z: float) -> list[tuple[float, pin.SE3, str, str]]:
+        """Candidate TCP poses with their heuristic cost, label and twin key (a side grasp and its twin,
+        the hand turned half a turn about the approach, share one), best first."""
         obj = state.scene.get(self.object_id)
         h = obj.spec.proxy_height
         base = obj.pose.translation
@@ -92,18 +93,20 @@ class GraspGenerator(Generator):
                         # Pitched grasps swing the hand through a wide arc when pouring: last resort for containers.
                         pitch_cost = (4.0 if obj.spec.is_container else 0.8) * pitch
                         cost = abs(off) + 2.0 * abs(frac - 0.65) + pitch_cost + (0.05 if x_up else 0.0)
-                        label = (
+                        key = (
                             f"side grasp at {zg:.3f} m, approach {math.degrees(off):+.0f} deg, "
-                            f"pitch {math.degrees(pitch):.0f} deg, {'x up' if x_up else 'x down'}"
+                            f"pitch {math.degrees(pitch):.0f} deg"
                         )
-                        out.append((cost, pin.SE3(grasp_frame(d, x_up), centre), label))
+                        label = f"{key}, {'x up' if x_up else 'x down'}"
+                        out.append((cost, pin.SE3(grasp_frame(d, x_up), centre), label, key))
             if not obj.spec.is_container:
                 for yaw in (0, 45, 90, 135):
                     d = rotate_z(radial, math.radians(yaw))
                     rot = grasp_frame(-UP, False)
                     rz = pin.rpy.rpyToMatrix(0.0, 0.0, math.atan2(d[1], d[0]))
                     cost = 0.5 + 2.0 * abs(frac - 0.5) + 0.01 * yaw
-                    out.append((cost, pin.SE3(rz @ rot, centre), f"top grasp at {zg:.3f} m, yaw {yaw} deg"))
+                    label = f"top grasp at {zg:.3f} m, yaw {yaw} deg"
+                    out.append((cost, pin.SE3(rz @ rot, centre), label, label))
         out.sort(key=lambda t: t[0])
         return out
 
@@ -113,14 +116,14 @@ class GraspGenerator(Generator):
             raise fail(FailureCode.UnknownObject, f"no object {self.object_id!r} in the scene", stage=self.name)
         stats: dict[str, int] = {}
         any_ik = False
-        poses = [(c + ctx.jitter(), p, lbl) for c, p, lbl in self.poses(start, start.scene.table_height)]
+        poses = [(c + ctx.jitter(), p, lbl, key) for c, p, lbl, key in self.poses(start, start.scene.table_height)]
         poses.sort(key=lambda t: t[0])
         # A side grasp and its twin (the hand turned half a turn about the approach, fingers swapped)
         # hold the object alike, but one may need half a turn less of joint 6 to reach: the two are
         # tried together, the one the arm reaches sooner first.
         twins: dict[str, list[tuple[float, pin.SE3, str]]] = {}
-        for cost, pose, label in poses:
-            twins.setdefault(label.removesuffix(", x up").removesuffix(", x down"), []).append((cost, pose, label))
+        for cost, pose, label, key in poses:
+            twins.setdefault(key, []).append((cost, pose, label))
         vmax = ctx.robot.velocity_limit
         for group in twins.values():
             found = []

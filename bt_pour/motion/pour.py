@@ -275,7 +275,7 @@ def pour_plan(
         spill = math.radians(65.0)  # pieces lying in the cup start to slide out past their friction angle
     else:
         spill = math.radians(45.0)
-    fast = max(0.0, spill - prof.spill_margin)
+    fast = _fast_tilt(spill, prof)
     max_tilt = tilt if tilt is not None else prof.max_tilt
     fast = min(fast, max_tilt)
     if prof.design_flow is not None:
@@ -347,7 +347,7 @@ def _lowered(plan: PourPlan, source: SceneObject, target: SceneObject, hand: pin
     best = insets[np.argmin(need + CENTRE_WEIGHT * np.abs(insets)[None, :], axis=1)]
     # The material's own fast tilt, not a smaller asked-for tilt: the pose generator and the pour stage may be
     # asked for different tilts and must agree on where the upright lip is.
-    first = min(180, round(math.degrees(max(0.0, plan.spill_angle - plan.profile.spill_margin))))
+    first = min(180, round(math.degrees(_fast_tilt(plan.spill_angle, plan.profile))))
     # Upright, the source's centre stays on its own side of the target's axis (that line is the pour direction).
     own_side = WALL + 0.005 - source.footprint_radius
     best[:first] = max(float(best[first]), own_side)
@@ -419,6 +419,11 @@ def transport_tilt_bound(source: SceneObject, cap: float = math.radians(12.0)) -
     h_s = max(1e-3, source.proxy_height - BOTTOM)
     spill = flow.spill_angle(r_s, h_s, source.fill * math.pi * r_s * r_s * h_s) + prof.repose
     return min(cap, max(math.radians(2.0), spill - prof.spill_margin))
+
+
+def _fast_tilt(spill: float, prof: PourProfile) -> float:
+    """Where the material's fast tilt ends (rad): `spill_margin` below its spill angle."""
+    return max(0.0, spill - prof.spill_margin)
 
 
 def up_cross(v: np.ndarray) -> np.ndarray:

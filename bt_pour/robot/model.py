@@ -106,8 +106,8 @@ class RobotModel:
 
         Joints that turn more than a full revolution get the representative within limits nearest
         the reference (the configuration the arm moves from): the same pose reached with the least
-        turning; a tie goes to the one nearer the middle of the range. Without a reference, the one
-        nearest zero.
+        turning; a tie goes to the one nearer zero (the middle of a range symmetric about it, as the
+        UF850's are). Without a reference, the one nearest zero.
         """
         ref = np.zeros(self.nq) if reference is None else np.asarray(reference, dtype=float)
         base = (np.asarray(q, dtype=float) + np.pi) % (2 * np.pi) - np.pi
@@ -115,7 +115,7 @@ class RobotModel:
         inside = (options >= self._lower[:, None] - 1e-9) & (options <= self._upper[:, None] + 1e-9)
         if not inside.any(axis=1).all():
             return None
-        # Nearest the reference; a tie (within a nanoradian) goes to the more central one.
+        # Nearest the reference; a tie (within a nanoradian) goes to the one nearer zero.
         score = np.where(inside, np.round(np.abs(options - ref[:, None]), 9) + 1e-12 * np.abs(options), np.inf)
         return options[np.arange(len(base)), np.argmin(score, axis=1)]
 

@@ -68,18 +68,38 @@ def _joint(model: pin.Model, i: int) -> tuple[int, np.ndarray]:
     return _joints(model)[i]
 
 
-_JOINTS: dict[int, tuple[pin.Model, list[tuple[int, np.ndarray]]]] = {}
+Joints = list[tuple[int, np.ndarray]]  # per joint: (kind 0 revolute / 1 prismatic, unit axis)
+Chains = list[list[tuple[int, int, float]]]  # per joint: its chain to the world, see `_model_tables`
+_TABLES: dict[int, tuple[pin.Model, Joints, Chains]] = {}
 
 
-def _joints(model: pin.Model) -> list[tuple[int, np.ndarray]]:
-    """Every joint's (kind, axis), cached by model: collision worlds are built per scene revision."""
-    hit = _JOINTS.get(id(model))
+def _joints(model: pin.Model) -> Joints:
+    """Every joint's (kind, axis), read once per model."""
+    return _model_tables(model)[0]
+
+
+def _chains(model: pin.Model) -> Chains:
+    """Per joint, its chain to the world as (kind, configuration index, the lever it adds above it)."""
+    return _model_tables(model)[1]
+
+
+def _model_tables(model: pin.Model) -> tuple[Joints, Chains]:
+    """The joint and chain tables of a model, built once: collision worlds are built per scene revision."""
+    hit = _TABLES.get(id(model))
     if hit is None or hit[0] is not model:
-        hit = _JOINTS[id(model)] = (
-            model,
-            [(0, np.zeros(3))] + [_read_joint(model, i) for i in range(1, model.njoints)],
-        )
-    return hit[1]
+        joints: Joints = [(0, np.zeros(3))] + [_read_joint(model, i) for i in range(1, model.njoints)]
+        step = [0.0] * model.njoints  # a joint's offset from its parent, plus a prismatic joint's largest travel
+        for i in range(1, model.njoints):
+            q = model.idx_qs[i]
+            reach = 0.0
+            if joints[i][0] == 1:
+                reach = max(abs(model.lowerPositionLimit[q]), abs(model.upperPositionLimit[q]))
+            step[i] = math.hypot(*model.jointPlacements[i].translation) + reach
+        chains: Chains = [[]]
+        for i in range(1, model.njoints):
+            chains.append([(joints[i][0], model.idx_qs[i], step[i]), *chains[model.parents[i]]])
+        hit = _TABLES[id(model)] = (model, joints, chains)
+    return hit[1], hit[2]
 
 
 def _read_joint(model: pin.Model, i: int) -> tuple[int, np.ndarray]:
@@ -114,28 +134,6 @@ def sweep_bounds(
                 out[g, col[q]] = 1.0 if kind == 1 else lever
             lever += step
     return out
-
-
-_CHAINS: dict[int, tuple[pin.Model, list[list[tuple[int, int, float]]]]] = {}
-
-
-def _chains(model: pin.Model) -> list[list[tuple[int, int, float]]]:
-    """Per joint, its chain to the world as (kind, configuration index, the lever it adds above it), cached by model."""
-    hit = _CHAINS.get(id(model))
-    if hit is None or hit[0] is not model:
-        joints = _joints(model)
-        step = [0.0] * model.njoints  # a joint's offset from its parent, plus a prismatic joint's largest travel
-        for i in range(1, model.njoints):
-            q = model.idx_qs[i]
-            reach = 0.0
-            if joints[i][0] == 1:
-                reach = max(abs(model.lowerPositionLimit[q]), abs(model.upperPositionLimit[q]))
-            step[i] = math.hypot(*model.jointPlacements[i].translation) + reach
-        chains: list[list[tuple[int, int, float]]] = [[]]
-        for i in range(1, model.njoints):
-            chains.append([(joints[i][0], model.idx_qs[i], step[i]), *chains[model.parents[i]]])
-        hit = _CHAINS[id(model)] = (model, chains)
-    return hit[1]
 
 
 def native_checker(

@@ -9,6 +9,7 @@ the certificate relied on, is a disagreement and the trajectory is not signed.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import coal
@@ -88,12 +89,13 @@ class FclCrossCheck:
             )
         return out
 
-    def disagreements(self, q: np.ndarray, pairs: list[int], bounds: np.ndarray) -> list[Disagreement]:
-        """Pairs FCL finds in contact (within margin) or closer than the certified bound at q."""
+    def disagreements(self, q: np.ndarray, pairs: list[int], bounds: Sequence[float]) -> list[Disagreement]:
+        """Pairs FCL finds in contact (within margin) or closer than the certified bound at q (`bounds[i]`
+        is the compiled checker's for `pairs[i]`)."""
         out = []
         margins = [self.world.margins[k] for k in pairs]
-        for k, d, m in zip(pairs, self.distances(q, pairs), margins, strict=True):
-            bound = float(bounds[k])
+        for k, d, m, b in zip(pairs, self.distances(q, pairs), margins, bounds, strict=True):
+            bound = float(b)
             if d <= m or bound > d + DISTANCE_TOLERANCE:
                 out.append(Disagreement(k, [round(float(v), 6) for v in q], round(d, 6), round(bound, 6)))
         return out

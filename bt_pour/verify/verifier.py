@@ -354,9 +354,7 @@ class Verifier:
         for u in chosen:
             qu = _at(q, u)
             near, nearest = world.checker.closest_pairs(np.ascontiguousarray(qu), self.settings.cross_check_pairs)
-            bounds = np.full(world.checker.pair_count, np.inf)
-            bounds[near] = nearest
-            out.extend(twin.disagreements(qu, [int(p) for p in near], bounds))
+            out.extend(twin.disagreements(qu, [int(p) for p in near], nearest))
         return out, len(chosen)
 
     def sampled_collisions(self, traj: Trajectory, scene: PlanningScene, step: float) -> list[tuple[float, list]]:
