@@ -144,3 +144,24 @@ def test_a_probe_asks_its_clearance_of_every_pair(arm):
     assert arm.motion_probe(q, q, 0.5 * d)
     assert not arm.motion_probe(q, q, 1.5 * d)
     assert arm.is_valid(q)  # the clearance held only for that call
+
+
+def test_a_search_stops_on_its_work_budget_not_on_the_clock():
+    """A loaded machine (here: every check sleeps) gets the same search, not a shorter one."""
+    import time as _time
+
+    from bt_pour.motion.connect import CHECKS_PER_SECOND, JointSpacePlanner
+
+    work = {"n": 0}
+
+    def valid(q):  # inside a closed ring: the goal outside cannot be reached
+        work["n"] += 100
+        _time.sleep(0.001)
+        return not (0.9 < float(np.hypot(*q)) < 1.1)
+
+    timeout = 0.1
+    planner = JointSpacePlanner(valid, np.array([-3.0, -3.0]), np.array([3.0, 3.0]), work=lambda: work["n"])
+    res = planner.plan(np.array([0.0, 0.0]), np.array([2.0, 0.0]), timeout=timeout)
+    assert res.path is None
+    assert res.work >= timeout * CHECKS_PER_SECOND  # it spent its whole budget of work
+    assert res.time_s > timeout  # though that took longer than the nominal timeout on the wall clock
