@@ -140,6 +140,29 @@ def _calibrated_camera(desc: SceneDescription) -> Any:
     return _CAMERAS[key]
 
 
+@dataclass(frozen=True)
+class Clearance:
+    """A trajectory's clearance profile: the smallest distance to anything at each verified sample time."""
+
+    t: list[float]
+    m: list[float]
+    min_at: dict[str, Any] | None = (
+        None  # the pair of bodies and the time of the smallest clearance, as the verifier names it
+    )
+
+    @property
+    def min_m(self) -> float | None:
+        """The smallest clearance in metres (None for an empty profile)."""
+        return round(min(self.m), 4) if self.m else None
+
+    def summary(self) -> dict[str, Any]:
+        """The smallest clearance and where it is, as reports and `plan --json` print it."""
+        out: dict[str, Any] = {"min_clearance_m": self.min_m}
+        if self.min_at:
+            out["min_clearance_at"] = self.min_at
+        return out
+
+
 class Engine:
     """bt_pour as a Python object: resolve, plan, run and stop tasks on one scene and one backend."""
 
@@ -765,6 +788,13 @@ class Engine:
         return result
 
     # -- perception -------------------------------------------------------------------------------
+    def offer_camera(self, weights: str | None = None) -> None:
+        """Give the `perceive` tool a camera: the simulated D435i looking at the shipped scene a call names, each
+        scene's camera calibrated once (what `bt-pour serve --perception` offers its clients)."""
+        from bt_pour.perception.pipeline import simulated_camera
+
+        self.runtime.perception = simulated_camera(weights=weights)
+
     def perceive(
         self,
         detector: str = "color",
@@ -931,6 +961,17 @@ class Engine:
     def executed_trajectory(self) -> Any:
         """Everything the backend executed so far, as one trajectory (for viewers and reports)."""
         return self.runtime.executed_trajectory()
+
+    def clearance(self, trajectory: Any, scene: PlanningScene | None = None) -> Clearance:
+        """How far a trajectory stays from everything, sample by sample (the verifier's clearance profile, the
+        one reports and `plan --json` show), against `scene` (default: this engine's planning scene)."""
+        from bt_pour.verify.verifier import Verifier, VerifierSettings
+
+        rt = self.runtime
+        rep = Verifier(rt.robot, rt.planner.limits, VerifierSettings(clearance=True)).check(
+            trajectory, scene if scene is not None else self.scene
+        )
+        return Clearance(list(rep.clearance_t), list(rep.clearance_m), rep.clearance_min_at)
 
     def close(self) -> None:
         """Stop anything still running and close the audit log."""

@@ -25,6 +25,15 @@ def state_dir() -> Path:
     return Path(state) / "bt_pour"
 
 
+def audit_dir() -> Path:
+    """The per-user folder runs write their audit logs to: $BT_POUR_AUDIT_DIR, else $XDG_STATE_HOME/bt_pour/audit
+    (default ~/.local/state/bt_pour/audit)."""
+    explicit = os.environ.get("BT_POUR_AUDIT_DIR")
+    if explicit:
+        return Path(explicit)
+    return state_dir() / "audit"
+
+
 def check_output_path(path: str | Path, what: str = "output") -> Path:
     """The path resolved, if a regular file can be written there; OutputPathError otherwise (nothing written)."""
     p = Path(path).expanduser()

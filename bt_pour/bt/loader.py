@@ -36,7 +36,7 @@ from bt_pour.bt.clarify import ClarificationAgent, ClarificationLeaf
 from bt_pour.bt.decorators import TransientRetry, around_safe_pose, retried
 from bt_pour.bt.executor import ToolExecutor
 from bt_pour.failures import FailureError
-from bt_pour.protocol.manifest import SkillManifest
+from bt_pour.protocol.manifest import SkillManifest, load_manifests
 from bt_pour.protocol.validation import Validator
 from bt_pour.resources import data_dir
 from bt_pour.yamlfile import StrictLoader, YamlFileError, strict_mapping
@@ -165,6 +165,11 @@ class TreeLoader:
         self._errors: list[TreeError] = []
         self._nodes = 0  # built so far for the tree being loaded (includes expanded)
         self._bytes = 0  # tree file bytes read for it
+
+    @classmethod
+    def for_shipped_skills(cls) -> TreeLoader:
+        """A loader that checks and builds tree files against the shipped skill manifests, with nothing to call."""
+        return cls(load_manifests(), executor=None)
 
     # -- files ------------------------------------------------------------------------------------
     def read(self, path: str | Path, stack: tuple[Path, ...] = ()) -> dict:

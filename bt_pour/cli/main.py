@@ -159,7 +159,7 @@ def _main(argv: list[str]) -> int:
 
 def _crash_log(detail: str) -> str:
     """Keep the traceback of an internal error where a maintainer can find it."""
-    from bt_pour.protocol.audit import audit_dir
+    from bt_pour.outputs import audit_dir
 
     try:
         d = audit_dir()

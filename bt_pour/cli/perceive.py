@@ -11,8 +11,6 @@ import sys
 from typing import Any
 
 from bt_pour.cli.output import print_json
-from bt_pour.failures import Failure, FailureCode
-from bt_pour.scene.description import SceneError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -40,61 +38,22 @@ def add_perception_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--camera-file", help="camera file (default: the scene's, else the packaged D435i)")
 
 
-def _failure_doc(f: Failure) -> dict[str, Any]:
-    return {"ok": False, "failure": f.model_dump(mode="json")}
-
-
-def _perceive(args: argparse.Namespace, world: Any) -> Any:
-    """Run the pipeline on a loaded world scene; a Failure or a PerceptionResult."""
-    from bt_pour.perception.camera import CameraFileError, load_camera_file
-    from bt_pour.perception.pipeline import perceive_scene
-
-    camera = None
-    if args.camera_file:
-        try:
-            camera = load_camera_file(args.camera_file)
-        except CameraFileError as exc:
-            return exc.as_failure().failure
-    return perceive_scene(
-        world, camera, args.detector, args.weights, seed=getattr(args, "seed", 0), scene_file=world.source
-    )
-
-
-def _load_world(path: str) -> Any:
-    from bt_pour.scene.names import scene_path
-    from bt_pour.scene.planning_scene import PlanningScene
-
-    try:
-        return PlanningScene.load(scene_path(path))
-    except SceneError as exc:
-        return Failure(code=FailureCode.InvalidScene, field=f"{exc.file}: {exc.field}", message=str(exc))
-
-
 def run_perceive(args: argparse.Namespace) -> int:
     """Perceive and report; exit 0 when every step succeeded, 1 with the structured failure."""
-    from bt_pour.perception.pipeline import evaluate
+    from bt_pour.sensing import perceive_scene_file
 
-    world = _load_world(args.scene)
-    result = world if isinstance(world, Failure) else _perceive(args, world)
-    if isinstance(result, Failure):
-        doc = _failure_doc(result)
-        if args.json:
-            print_json(doc)
-        else:
-            where = result.stage or result.field
-            print(f"failed: {result.code.value}" + (f" at {where}" if where else "") + f": {result.message}")
-        return 1
-    errors = evaluate(result, world)
-    doc: dict[str, Any] = {"ok": True, "scene": args.scene, **result.as_dict(), "errors_vs_ground_truth": errors}
-    if args.image_out:
-        from bt_pour.perception.draw import write_overlay
-
-        doc["image"] = write_overlay(result, args.image_out, errors)
+    doc = perceive_scene_file(
+        args.scene, args.detector, args.weights, args.camera_file, seed=args.seed, image_out=args.image_out
+    )
     if args.json:
         print_json(doc)
-        return 0
-    _print(doc)
-    return 0
+    elif not doc["ok"]:
+        f = doc["failure"]
+        where = f.get("stage") or f.get("field")
+        print(f"failed: {f['code']}" + (f" at {where}" if where else "") + f": {f['message']}")
+    else:
+        _print(doc)
+    return 0 if doc["ok"] else 1
 
 
 def _print(doc: dict[str, Any]) -> None:

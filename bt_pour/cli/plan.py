@@ -62,7 +62,10 @@ def run(args: argparse.Namespace) -> int:
     outcome = engine.plan(task, safe_pose=not args.no_safe_pose)
     doc = outcome.as_dict()
     if outcome.ok:
-        doc["verification"] = {**(doc.get("verification") or {}), **clearance_summary(engine, outcome)}
+        doc["verification"] = {
+            **(doc.get("verification") or {}),
+            **engine.clearance(outcome.verified.trajectory).summary(),
+        }
     doc["steps"] = [{"tool": t, "arguments": a} for t, a in engine.steps(task, safe_pose=not args.no_safe_pose)]
     robot = engine.runtime.robot
     if outcome.ok and args.trajectory_out:
@@ -96,24 +99,6 @@ def run(args: argparse.Namespace) -> int:
         else:
             print(f"\nfailed: {outcome.failure}")
     return 0 if outcome.ok else 1
-
-
-def clearance_summary(engine: Any, outcome: Any) -> dict[str, Any]:
-    """The verified plan's smallest clearance and where it is (the verifier's clearance profile, as reports use).
-
-    Planning pads the robot and the held object against the world by 4 mm; a robot's own links and the held
-    object against the table it stands on are held to non-collision only, so the minimum is often one of those.
-    """
-    from bt_pour.verify.verifier import Verifier, VerifierSettings
-
-    rt = engine.runtime
-    rep = Verifier(rt.robot, rt.planner.limits, VerifierSettings(clearance=True)).check(
-        outcome.verified.trajectory, engine.scene
-    )
-    out: dict[str, Any] = {"min_clearance_m": round(min(rep.clearance_m), 4) if rep.clearance_m else None}
-    if rep.clearance_min_at:
-        out["min_clearance_at"] = rep.clearance_min_at
-    return out
 
 
 def _failed(args: argparse.Namespace, doc: dict[str, Any]) -> int:

@@ -29,21 +29,18 @@ def run(args: argparse.Namespace) -> int:
         args.json = False
         return _failed(args, built)
     engine, task = built
-    from bt_pour.verify.verifier import Verifier, VerifierSettings
     from bt_pour.viz.report import write_report
 
     outcome = engine.plan(task, safe_pose=not args.no_safe_pose)
     planner = engine.runtime.planner
     traj = outcome.verified.trajectory if outcome.ok else None
     clearance = None
-    if traj is not None:
-        rep = Verifier(engine.runtime.robot, planner.limits, VerifierSettings(clearance=True)).check(traj, engine.scene)
-        clearance = (rep.clearance_t, rep.clearance_m)
     doc = outcome.as_dict()
-    if clearance:
-        doc.setdefault("verification", {})["min_clearance_m"] = round(min(clearance[1]), 4)
-        if rep.clearance_min_at:
-            doc["verification"]["min_clearance_at"] = rep.clearance_min_at
+    if traj is not None:
+        profile = engine.clearance(traj)
+        clearance = (profile.t, profile.m)
+        if profile.m:
+            doc.setdefault("verification", {}).update(profile.summary())
     title = f"{engine.scene.description.name}: {' + '.join(args.source)} -> {args.target}"
     out = write_report(Path(args.out), title, doc, traj, clearance, planner.limits.velocity)
     print(f"report: {out}")

@@ -326,7 +326,6 @@ def _printer(event: Any) -> None:
 
 def _run_report(path: str, engine: Any, scene: Any, doc: dict[str, Any], tree: dict[str, Any] | None = None) -> Path:
     """A report of the executed motion: the stages of every call, its real velocities and the verdict of what ran."""
-    from bt_pour.verify.verifier import Verifier, VerifierSettings
     from bt_pour.viz.report import write_report
 
     rt = engine.runtime
@@ -339,11 +338,9 @@ def _run_report(path: str, engine: Any, scene: Any, doc: dict[str, Any], tree: d
         "executed_motions": len(verdicts),
     }
     if traj is not None:
-        rep = Verifier(rt.robot, rt.planner.limits, VerifierSettings(clearance=True)).check(traj, scene)
-        clearance = (rep.clearance_t, rep.clearance_m)
-        verdict["min_clearance_m"] = round(min(rep.clearance_m), 4) if rep.clearance_m else None
-        if rep.clearance_min_at:
-            verdict["min_clearance_at"] = rep.clearance_min_at
+        profile = engine.clearance(traj, scene)
+        clearance = (profile.t, profile.m)
+        verdict.update(profile.summary())
         verdict["collision_checks"] = sum(v["collision_checks"] for v in verdicts)
         verdict["min_manipulability"] = min((v["min_manipulability"] or 1.0) for v in verdicts)
         verdict["max_tilt_outside_pour_deg"] = max(v["max_tilt_outside_pour_deg"] for v in verdicts)
@@ -432,9 +429,8 @@ def add_trees_parser(sub: argparse._SubParsersAction) -> None:
 
 def _loader() -> Any:
     from bt_pour.bt.loader import TreeLoader
-    from bt_pour.protocol.manifest import load_manifests
 
-    return TreeLoader(load_manifests(), executor=None)
+    return TreeLoader.for_shipped_skills()
 
 
 def run_validate(args: argparse.Namespace) -> int:

@@ -140,9 +140,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"cannot serve: {exc.failure.message}", file=sys.stderr)
         return 1
     if args.perception:
-        from bt_pour.perception.pipeline import simulated_camera
-
-        engine.runtime.perception = simulated_camera(weights=args.weights)
+        engine.offer_camera(weights=args.weights)
     session_name = f"{args.transport}{'-ro' if args.read_only else ''}"
     server = build_server(
         engine.runtime,

@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from bt_pour.failures import FailureCode, fail
-from bt_pour.outputs import AppendOnlyLog, OutputPathError, check_output_path, state_dir
+from bt_pour.outputs import AppendOnlyLog, OutputPathError, audit_dir, check_output_path
 
 # The connection a call came from (an MCP connection id, set by the server per request; "local" in process).
 connection_id: contextvars.ContextVar[str] = contextvars.ContextVar("bt_pour_connection", default="local")
@@ -47,15 +47,6 @@ AUDIT_RATE_BYTES_S = 128 * 1024  # and sustained (a pick's record is ~10 kB)
 GLOBAL_BURST_BYTES = 32 * 1024 * 1024  # all outside clients together
 GLOBAL_RATE_BYTES_S = 1024 * 1024
 MAX_CLIENTS_TRACKED = 4096  # budgets kept (the oldest idle one is forgotten first)
-
-
-def audit_dir() -> Path:
-    """The per-user folder runs write their audit logs to: $BT_POUR_AUDIT_DIR, else $XDG_STATE_HOME/bt_pour/audit
-    (default ~/.local/state/bt_pour/audit)."""
-    explicit = os.environ.get("BT_POUR_AUDIT_DIR")
-    if explicit:
-        return Path(explicit)
-    return state_dir() / "audit"
 
 
 def default_audit_path(kind: str = "run") -> Path:

@@ -282,3 +282,21 @@ def test_the_stage_report_keeps_each_stage_in_execution_order():
     place = [n for n in names if n.startswith("place original spot") and "/" not in n]
     assert place == ["place original spot", "place original spot (2)"]  # one line per source, not merged
     assert names.index("pick cup_A") < names.index("place original spot") < names.index("pick cup_C")
+
+
+def test_the_clearance_profile_is_the_one_plan_json_prints(capsys):
+    """Engine.clearance is the verifier's profile of a plan; `plan --json` prints its minimum and where it is."""
+    e = Engine(SCENES / "t1.yaml", audit_log=False)
+    outcome = e.plan(e.task("cup_A", "cup_B"))
+    assert outcome.ok, outcome.failure
+    profile = e.clearance(outcome.verified.trajectory)
+    assert len(profile.t) == len(profile.m) > 10
+    assert profile.min_m == round(min(profile.m), 4) and profile.min_m >= 0.0
+    assert profile.min_at and profile.t[0] <= profile.min_at["t"] <= profile.t[-1] + 1e-6
+    code, out, _err = cli(
+        capsys, "plan", "--scene", str(SCENES / "t1.yaml"), "--source", "cup_A", "--target", "cup_B", "--json"
+    )
+    assert code == 0
+    doc = json.loads(out)
+    assert doc["verification"]["min_clearance_m"] == profile.min_m
+    assert doc["verification"]["min_clearance_at"] == profile.min_at

@@ -261,6 +261,19 @@ def test_setup_scene_from_the_simulated_camera_through_the_runtime():
     assert again["ok"] and again["data"]["perception"]["calibration"]["in_simulation"]
 
 
+def test_the_engine_offers_its_camera_to_the_perceive_tools():
+    """`bt-pour serve --perception` goes through Engine.offer_camera: setup_scene from the camera then works."""
+    from bt_pour.engine import Engine
+
+    with Engine(scene="default", audit_log=False) as engine:
+        refused = engine.runtime.call("setup_scene", {"scene": "t1", "source": "camera", "detector": "oracle"})
+        assert not refused["ok"]  # no camera offered yet
+        engine.offer_camera()
+        res = engine.runtime.call("setup_scene", {"scene": "t1", "source": "camera", "detector": "oracle"})
+        assert res["ok"], res
+        assert len(engine.scene.objects) == len(load("t1").objects)
+
+
 def test_calibrate_writes_to_the_state_folder_not_where_it_runs(tmp_path):
     """Without --out the camera file goes to $XDG_STATE_HOME/bt_pour/camera.yaml; the folder it runs in stays empty."""
     import os

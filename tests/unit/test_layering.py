@@ -25,6 +25,7 @@ ORDER = [
     "fsm",
     "semantic",
     "engine",
+    "sensing",  # the camera on its own (perceive, calibrate), wired as the engine wires a run
     "viz",
     "eval",
     "cli",
@@ -56,4 +57,26 @@ def test_no_module_imports_a_later_layer():
                 dep = _layer(name)
                 if dep is not None and ORDER.index(dep) > ORDER.index(own):
                     bad.append(f"{rel} imports {name}")
+    assert not bad, bad
+
+
+FRONTS = {"serve": {"protocol"}, "audit": {"protocol"}}  # the commands that front a package, and which
+
+
+def test_the_cli_parses_and_prints_the_engine_wires():
+    """A CLI command reaches protocol, verify and perception only through the Engine (or `bt_pour.sensing`);
+    only `serve` and `audit` front the protocol package itself."""
+    bad = []
+    for path in sorted((PKG / "cli").glob("*.py")):
+        allowed = FRONTS.get(path.stem, set())
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = []
+            if isinstance(node, ast.ImportFrom) and node.module:
+                names = [node.module]
+            elif isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            for name in names:
+                layer = _layer(name)
+                if layer in {"protocol", "verify", "perception"} and layer not in allowed:
+                    bad.append(f"cli/{path.name} imports {name}")
     assert not bad, bad
