@@ -232,7 +232,7 @@ def _check_pour_bounds(m: SkillManifest) -> None:
             )
 
 
-def pour_limits(registry: dict[str, SkillManifest]) -> dict[str, float]:
+def pour_limits(registry: dict[str, SkillManifest]) -> dict[str, Any]:
     """The verifier's pour bounds: the ceiling, narrowed to the loosest maximum the pour manifests allow.
 
     Every pour manifest's bounds are within the ceiling (refused at load otherwise); a quantity a manifest

@@ -456,6 +456,7 @@ class ToolRuntime:
         outcome = self.planner.verify_planned(planned, self.scene) if planned is not None else None
         if outcome is None or not outcome.ok:
             self.planner_entries += 1
+            assert m.template is not None  # only a skill with a motion template plans
             outcome = self.planner.plan(
                 m.template,
                 args,
@@ -474,6 +475,7 @@ class ToolRuntime:
         record["planning_time_s"] = round(outcome.planning_time_s, 4)
         record["planner_recovery"] = outcome.recovery
         if not outcome.ok:
+            assert outcome.failure is not None  # a plan that failed says why
             self._failed_call(m.name, outcome.failure, dry_run)
             return {
                 "ok": False,
@@ -485,6 +487,7 @@ class ToolRuntime:
                 **({"reobserved": look} if look is not None else {}),
             }
         vt = outcome.verified
+        assert vt is not None  # a plan that succeeded is verified
         record["trajectory_sha256"] = vt.digest
         summary = self._summary(outcome)
         base = {
@@ -558,6 +561,7 @@ class ToolRuntime:
     def _look_first(self, record: dict[str, Any]) -> dict[str, Any]:
         """A skill's look before it acts: what moved beyond a look's own noise, or appeared, enters the belief (a
         new revision: plans of the old belief are stale); a look with no news changes nothing."""
+        assert self.observe is not None  # called only where a camera is installed
         seen = self.observe()
         if isinstance(seen, Failure):
             look: dict[str, Any] = {"by": "camera", "failure": seen.model_dump(mode="json"), "note": "belief kept"}
@@ -651,6 +655,7 @@ class ToolRuntime:
             sim = KinematicBackend(q0=self.backend.joint_state())
             res = sim.run(vt, self.scene.copy(), cancel=cancel)
             if not res.ok:
+                assert res.failure is not None  # a run that did not end well says why
                 return {"ok": False, "executed": False, "failure": res.failure.model_dump(mode="json")}
         try:
             self._enter("execute", cancel)
@@ -671,7 +676,7 @@ class ToolRuntime:
             out["feedback"] = res.feedback.as_dict()
             self.feedback.append({"tool": tool, **out["feedback"]})
             m = self.registry.get(tool)
-            checked = check_skill_outcome(m.template if m else tool, res.feedback, self.scene, self.checks)
+            checked = check_skill_outcome((m.template if m else None) or tool, res.feedback, self.scene, self.checks)
             failure = failure or checked
         if failure is not None:
             out["ok"] = False
@@ -693,14 +698,15 @@ class ToolRuntime:
         spec = self.scene.objects[held.object_id].spec
         out: dict[str, Any] = {}
         gap = fb.finger_gap_m
-        if gap is not None and spec.is_cylinder and abs(gap / 2 - float(spec.radius)) > RADIUS_NEWS_M:
+        if gap is not None and spec.radius is not None and abs(gap / 2 - float(spec.radius)) > RADIUS_NEWS_M:
             # The fingers rest on the cup's sides: their gap is its diameter, to the pads' squeeze.
             out["radius"] = {"believed": round(float(spec.radius), 4), "measured": round(gap / 2, 4)}
             spec = spec.model_copy(update={"radius": round(gap / 2, 5), "size_uncertainty": RADIUS_NEWS_M})
             self.scene.objects[held.object_id].spec = spec
             self.scene.set_gripper(self.scene.gripper_opening)  # a new revision: the belief changed
-        if fb.payload_kg is not None and spec.is_cylinder and spec.material not in (None, "none"):
-            est = estimate_fill(fb.payload_kg, float(spec.radius), float(spec.height), spec.material)
+        r, h = spec.radius, spec.height
+        if fb.payload_kg is not None and r is not None and h is not None and spec.material not in (None, "none"):
+            est = estimate_fill(fb.payload_kg, float(r), float(h), spec.material)
             if est is not None and abs(est[0] - spec.fill) > est[1]:  # the belief is off by more than the estimate
                 fill, spread = est
                 out["fill"] = {"believed": round(spec.fill, 3), "measured": round(fill, 3), "within": round(spread, 3),
@@ -716,7 +722,9 @@ class ToolRuntime:
             if moved > SLIP_M or tilt > SLIP_RAD:
                 out["grasp"] = {"slipped_mm": round(1000 * moved, 1), "tilted_deg": round(float(np.degrees(tilt)), 2)}
                 swing = _swing(axis) if spec.is_cylinder else d.rotation
-                self.scene.held.tcp_to_object = held.tcp_to_object * pin.SE3(swing, d.translation)
+                attached = self.scene.held
+                assert attached is not None  # the hand still holds what it measured
+                attached.tcp_to_object = held.tcp_to_object * pin.SE3(swing, d.translation)
                 self.scene.set_gripper(self.scene.gripper_opening)  # a new revision: plans of the old grasp are stale
         return out
 
