@@ -40,6 +40,17 @@ def _layer(module: str) -> str | None:
     return parts[1] if parts[1] in ORDER else None  # bt_pour/planner.py is the layer "planner"
 
 
+def _imports(path) -> list[str]:
+    """Every module a file imports, at any depth (a function's lazy imports count)."""
+    names: list[str] = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            names.append(node.module)
+        elif isinstance(node, ast.Import):
+            names.extend(a.name for a in node.names)
+    return names
+
+
 def test_no_module_imports_a_later_layer():
     bad = []
     for path in PKG.rglob("*.py"):
@@ -47,16 +58,10 @@ def test_no_module_imports_a_later_layer():
         own = _layer(".".join(rel.parts))
         if own is None:
             continue
-        for node in ast.walk(ast.parse(path.read_text())):
-            names = []
-            if isinstance(node, ast.ImportFrom) and node.module:
-                names = [node.module]
-            elif isinstance(node, ast.Import):
-                names = [a.name for a in node.names]
-            for name in names:
-                dep = _layer(name)
-                if dep is not None and ORDER.index(dep) > ORDER.index(own):
-                    bad.append(f"{rel} imports {name}")
+        for name in _imports(path):
+            dep = _layer(name)
+            if dep is not None and ORDER.index(dep) > ORDER.index(own):
+                bad.append(f"{rel} imports {name}")
     assert not bad, bad
 
 
@@ -69,14 +74,8 @@ def test_the_cli_parses_and_prints_the_engine_wires():
     bad = []
     for path in sorted((PKG / "cli").glob("*.py")):
         allowed = FRONTS.get(path.stem, set())
-        for node in ast.walk(ast.parse(path.read_text())):
-            names = []
-            if isinstance(node, ast.ImportFrom) and node.module:
-                names = [node.module]
-            elif isinstance(node, ast.Import):
-                names = [a.name for a in node.names]
-            for name in names:
-                layer = _layer(name)
-                if layer in {"protocol", "verify", "perception"} and layer not in allowed:
-                    bad.append(f"cli/{path.name} imports {name}")
+        for name in _imports(path):
+            layer = _layer(name)
+            if layer in {"protocol", "verify", "perception"} and layer not in allowed:
+                bad.append(f"cli/{path.name} imports {name}")
     assert not bad, bad
