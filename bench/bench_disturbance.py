@@ -42,7 +42,10 @@ def main() -> None:
     ok: dict[str, int] = {d: 0 for d in dists}
     looks: dict[str, list[int]] = {d: [] for d in dists}
 
+    codes: set[str] = set()
+
     def take(rec: dict) -> None:
+        codes.add(str((rec.get("stamp") or {}).get("code", stamp(TrialOptions())["code"])))
         d = rec.get("disturbance", "none")
         cpu[d].append(float(rec["cpu_s"]))
         ok[d] += bool(rec["success"])
@@ -72,7 +75,7 @@ def main() -> None:
         "# What a disturbed world costs",
         "",
         f"Machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python "
-        f"{platform.python_version()}; {time.strftime('%Y-%m-%d')}; code {stamp(TrialOptions())['code']}.",
+        f"{platform.python_version()}; {time.strftime('%Y-%m-%d')}; trials made by code {', '.join(sorted(codes))}.",
         f"Tasks {', '.join(tasks)}, seeds 0-{args.seeds - 1}, condition ours, planner exhaustive, MuJoCo reduced-order "
         f"material, colour detector; CPU seconds per trial (the trial's own process time), {source}.",
         "",
