@@ -37,7 +37,7 @@ def perceive_scene_file(
     try:
         world = PlanningScene.load(scene_path(scene))
     except SceneError as exc:
-        return _failed(Failure(code=FailureCode.InvalidScene, field=f"{exc.file}: {exc.field}", message=str(exc)))
+        return _failed(Failure(code=FailureCode.InvalidScene, field=f"{exc.file}: {exc.field}", message=exc.expected))
     try:
         camera = load_camera_file(camera_file) if camera_file else None
     except CameraFileError as exc:

@@ -220,3 +220,30 @@ def test_run_via_mcp_ends_without_the_bindings_shutdown_noise(tmp_path):
     r = run_cli("run", POUR, "--via-mcp", "--quiet", *_log(tmp_path))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "nanobind" not in r.stderr and "leaked" not in r.stderr  # the server's stderr is ours too
+
+
+def test_a_reader_that_goes_away_is_no_internal_error(tmp_path):
+    """`bt-pour trees show ... | head -1`: the pipe closes under the writer; the command stops quietly (141)."""
+    r_fd, w_fd = os.pipe()
+    os.close(r_fd)  # the reader is gone before the first line
+    env = {**os.environ, "BT_POUR_AUDIT_DIR": str(tmp_path)}
+    p = subprocess.run(
+        [sys.executable, "-m", "bt_pour.cli.main", "trees", "show", "trees/pour.yaml"],
+        cwd=ROOT,
+        stdout=w_fd,
+        stderr=subprocess.PIPE,
+        stdin=subprocess.DEVNULL,
+        text=True,
+        env=env,
+        timeout=120,
+    )
+    os.close(w_fd)
+    assert p.returncode == 141, p.stderr
+    assert "Traceback" not in p.stderr and "internal error" not in p.stderr, p.stderr
+    assert not (tmp_path / "internal-errors.log").exists()
+
+
+def test_perceive_names_a_missing_scene_once():
+    r = run_inproc("perceive", "--scene", "nope")
+    assert r.returncode == 1
+    assert r.stdout.count("no such file or scene") == 1 and r.stdout.count("nope") == 1, r.stdout
