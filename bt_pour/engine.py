@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import logging
 import math
 import tempfile
 import threading
@@ -53,6 +54,8 @@ from bt_pour.semantic.resolution import AskUser, Resolution, resolve_task
 from bt_pour.semantic.resolvers import make_resolver
 from bt_pour.semantic.sequencer import run_sequence
 from bt_pour.semantic.tool import install as install_resolve_instruction
+
+_log = logging.getLogger(__name__)
 
 Listener = Callable[["EngineEvent"], None]
 # tree: the canonical behaviour tree; no_task_graph: a language model sequences its own calls; flat_sequence: the
@@ -299,14 +302,21 @@ class Engine:
         return self.runtime.scene
 
     def subscribe(self, listener: Listener) -> Callable[[], None]:
-        """Receive every event; returns a function that unsubscribes."""
+        """Receive every event; returns a function that unsubscribes. A listener that raises is unsubscribed (with a
+        warning in the log): a viewer or a printer that fails never changes or halts a run."""
         self._listeners.append(listener)
         return lambda: self._listeners.remove(listener) if listener in self._listeners else None
 
     def _emit(self, kind: str, **data: Any) -> None:
         event = EngineEvent(kind, data)
         for fn in list(self._listeners):
-            fn(event)
+            try:
+                fn(event)
+            except Exception as exc:  # noqa: BLE001 - an observer never changes a run (nor stops it halfway)
+                _log.warning("event listener %r failed on %s (%s: %s); it is unsubscribed", fn, kind,
+                             type(exc).__name__, exc)  # fmt: skip
+                if fn in self._listeners:
+                    self._listeners.remove(fn)
 
     # -- tasks ------------------------------------------------------------------------------------
     def task(

@@ -300,3 +300,21 @@ def test_the_clearance_profile_is_the_one_plan_json_prints(capsys):
     doc = json.loads(out)
     assert doc["verification"]["min_clearance_m"] == profile.min_m
     assert doc["verification"]["min_clearance_at"] == profile.min_at
+
+
+def test_a_listener_that_fails_neither_changes_nor_halts_the_run():
+    """A printer whose pipe closed mid-run is unsubscribed; the run goes on to the same end as without it."""
+    seen: list[str] = []
+
+    def broken(event) -> None:
+        seen.append(event.kind)
+        raise BrokenPipeError("the reader went away")
+
+    e = Engine(SCENES / "t1.yaml", audit_log=False)
+    e.subscribe(broken)
+    result = e.run(e.task("cup_A", "cup_B"))
+    assert result.ok, result.failure
+    assert len(seen) == 1  # called once, then unsubscribed
+    assert [c["tool"] for c in result.tool_calls] == [
+        "pick", "go_to_safe_pose", "move_to_pour", "pour", "go_to_safe_pose", "place"
+    ]  # fmt: skip
