@@ -67,6 +67,7 @@ nav:
           - Planner speed: history/planner-speed.md
           - Security hardening: history/security.md
           - Test suite speed: history/test-suite.md
+          - Issues 22-27: history/issues-22-27.md
   - API reference:
       - reference/index.md
       - Engine: reference/engine.md
