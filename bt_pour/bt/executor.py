@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import threading
+from collections.abc import Iterable
 from contextlib import ExitStack
+from dataclasses import dataclass
 from typing import Any, Protocol
 
 from bt_pour.cancel import CancelToken
@@ -24,6 +26,32 @@ class ToolExecutor(Protocol):
 
     def held(self) -> str | None:
         """The id of the held object, if any."""
+
+
+Call = tuple[str, dict[str, Any], dict[str, Any]]  # one entry of an executor's call log: name, arguments, result
+
+
+@dataclass(frozen=True)
+class CallLog:
+    """What a run called, in order, as every engine (tree, state machine, sequencer) reports it: each call's tool,
+    arguments and whether it succeeded (the failure's code if not), and the planning and execution time summed."""
+
+    tool_calls: list[dict[str, Any]]
+    planning_time_s: float
+    execution_time_s: float
+
+    @classmethod
+    def of(cls, calls: Iterable[Call]) -> CallLog:
+        """The log of an executor's `calls` (an executor without one called nothing)."""
+        entries, plan_t, exec_t = [], 0.0, 0.0
+        for name, args, res in calls:
+            entries.append(
+                {"tool": name, "arguments": args, "ok": res.get("ok"),
+                 **({"failure": res["failure"]["code"]} if not res.get("ok") else {})}
+            )  # fmt: skip
+            plan_t += res.get("planning_time_s", 0.0) or 0.0
+            exec_t += res.get("execution_time_s", 0.0) or 0.0
+        return cls(entries, plan_t, exec_t)
 
 
 def refused_after_stop(name: str) -> dict[str, Any]:
@@ -51,7 +79,7 @@ class InProcessExecutor:
     def __init__(self, runtime: ToolRuntime, session: str = "bt") -> None:
         self.runtime = runtime
         self.session = session
-        self.calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
+        self.calls: list[Call] = []
         self._lock = threading.Lock()
         self.stopped = threading.Event()
 
@@ -100,7 +128,7 @@ class McpExecutor:
         from mcp.client.session import ClientSession
         from mcp.client.stdio import StdioServerParameters, stdio_client
 
-        self.calls: list[tuple[str, dict[str, Any], dict[str, Any]]] = []
+        self.calls: list[Call] = []
         self._stack: list[Any] = []
         portal_cm = anyio.from_thread.start_blocking_portal()
         self.portal = portal_cm.__enter__()

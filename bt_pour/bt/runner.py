@@ -18,7 +18,7 @@ from py_trees.common import Status
 from bt_pour.bt.behaviours import SkillCall
 from bt_pour.bt.blackboard import FAILURE_KEY, SLOT_TYPES, reader, slot_key
 from bt_pour.bt.decorators import TransientRetry
-from bt_pour.bt.executor import ToolExecutor
+from bt_pour.bt.executor import CallLog, ToolExecutor
 from bt_pour.bt.loader import LoadedTree
 
 
@@ -234,27 +234,15 @@ class TreeRun:
         if status == Status.FAILURE and failure is None:
             failure = _last_failure(self.tree)
         self._report_snapshot(force=True)  # the final state, also after a stop
-        calls = []
-        plan_t = exec_t = 0.0
-        for name, args, res in getattr(self.executor, "calls", []):
-            calls.append(
-                {
-                    "tool": name,
-                    "arguments": args,
-                    "ok": res.get("ok"),
-                    **({"failure": res["failure"]["code"]} if not res.get("ok") else {}),
-                }
-            )
-            plan_t += res.get("planning_time_s", 0.0) or 0.0
-            exec_t += res.get("execution_time_s", 0.0) or 0.0
+        log = CallLog.of(getattr(self.executor, "calls", []))
         return RunSummary(
             ok=status == Status.SUCCESS,
             status=status.value,
             failure=failure,
-            tool_calls=calls,
+            tool_calls=log.tool_calls,
             retries_used=sum(r.retries_used for r in self.tree.retries),
-            planning_time_s=plan_t,
-            execution_time_s=exec_t,
+            planning_time_s=log.planning_time_s,
+            execution_time_s=log.execution_time_s,
             wall_time_s=time.perf_counter() - self._t0,
             ticks=self.ticks,
         )

@@ -39,6 +39,7 @@ from typing import Any
 
 from transitions import Machine
 
+from bt_pour.bt.executor import CallLog
 from bt_pour.bt.loader import _LINE, TreeError, read_yaml
 from bt_pour.failures import FailureError
 from bt_pour.protocol.manifest import SkillManifest
@@ -347,13 +348,8 @@ class FsmRun:
             visited.append(self.state)
         else:
             self.failure = {"code": "Cancelled", "stage": "fsm", "message": f"no terminal state in {max_steps} steps"}
-        calls, plan_t, exec_t = [], 0.0, 0.0
-        for name, args, res in getattr(self.executor, "calls", []):
-            calls.append({"tool": name, "arguments": args, "ok": res.get("ok"),
-                          **({"failure": res["failure"]["code"]} if not res.get("ok") else {})})  # fmt: skip
-            plan_t += res.get("planning_time_s", 0.0) or 0.0
-            exec_t += res.get("execution_time_s", 0.0) or 0.0
+        log = CallLog.of(getattr(self.executor, "calls", []))
         ok = self.state == "done"
         failure = None if ok else (self.failure or {"code": "ExecutionFailed", "stage": "fsm", "message": "failed"})
-        return FsmResult(ok, self.state, failure, self.bindings, visited, calls, plan_t, exec_t,
-                         time.perf_counter() - t0)  # fmt: skip
+        return FsmResult(ok, self.state, failure, self.bindings, visited, log.tool_calls, log.planning_time_s,
+                         log.execution_time_s, time.perf_counter() - t0)  # fmt: skip

@@ -12,6 +12,8 @@ from __future__ import annotations
 import time
 from typing import Any
 
+from bt_pour.bt.executor import CallLog
+
 LABEL = "flat sequence (the canonical tree's calls replayed in order without the tree; no language model)"
 
 
@@ -28,17 +30,14 @@ def run_sequence(steps: list[tuple[str, dict[str, Any]]], executor: Any) -> dict
 
 def call_summary(ok: bool, executor: Any, t0: float, failure: dict | None, sequencer: str = LABEL) -> dict[str, Any]:
     """The run's summary from the executor's record of calls: what was called, how it went, the times."""
-    calls = [
-        {"tool": n, "arguments": a, "ok": r.get("ok"), **({"failure": r["failure"]["code"]} if not r.get("ok") else {})}
-        for n, a, r in executor.calls
-    ]
+    log = CallLog.of(executor.calls)
     return {
         "ok": ok,
         "sequencer": sequencer,
         "failure": failure,
-        "tool_calls": calls,
+        "tool_calls": log.tool_calls,
         "retries_used": int(getattr(executor, "retries_used", 0)),
-        "planning_time_s": round(sum(r.get("planning_time_s", 0) or 0 for _, _, r in executor.calls), 4),
-        "execution_time_s": round(sum(r.get("execution_time_s", 0) or 0 for _, _, r in executor.calls), 4),
+        "planning_time_s": round(log.planning_time_s, 4),
+        "execution_time_s": round(log.execution_time_s, 4),
         "wall_time_s": round(time.perf_counter() - t0, 3),
     }

@@ -340,3 +340,20 @@ def test_trees_show_every_move_the_robot_makes():
     t = TreeLoader(ToolRuntime(load("t1")).registry).load(ROOT / "trees" / "pour.yaml")
     text = py_trees.display.unicode_tree(t.root)
     assert text.count("go_to_safe_pose") == sum(1 for n in t.leaves if n.skill == "go_to_safe_pose") >= 4
+
+
+def test_one_call_log_for_every_engine():
+    """Tree, state machine and sequencer report a run's calls through one CallLog: tools, outcomes, times."""
+    from bt_pour.bt.executor import CallLog
+
+    calls = [
+        ("pick", {"object": "cup_A"}, {"ok": True, "planning_time_s": 0.25, "execution_time_s": 1.5}),
+        ("pour", {"target": "cup_B"}, {"ok": False, "failure": {"code": "Spilled"}, "planning_time_s": None}),
+    ]
+    log = CallLog.of(calls)
+    assert log.tool_calls == [
+        {"tool": "pick", "arguments": {"object": "cup_A"}, "ok": True},
+        {"tool": "pour", "arguments": {"target": "cup_B"}, "ok": False, "failure": "Spilled"},
+    ]
+    assert (log.planning_time_s, log.execution_time_s) == (0.25, 1.5)
+    assert CallLog.of([]) == CallLog([], 0.0, 0.0)
