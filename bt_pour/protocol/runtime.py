@@ -25,16 +25,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pinocchio as pin
 
 from bt_pour.backends.base import START_TOLERANCE, Backend
 from bt_pour.backends.kinematic import KinematicBackend
 from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
-from bt_pour.materials import estimate_fill
 from bt_pour.motion.context import FaultInjector
 from bt_pour.planner import MotionPlanner, PlannedStep
 from bt_pour.protocol.audit import AuditLog, audit_arguments, bounded
+from bt_pour.protocol.hand import believe_the_hand
 from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
 from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
 from bt_pour.protocol.validation import Validator
@@ -57,10 +56,6 @@ HISTORY = 256  # executed motions and stage reports kept for viewers and reports
 # A look before acting takes an object as moved beyond 8 mm: two looks at a still object differ by up to ~6 mm
 # (p95 position error 3-4 mm a look, bench/results_perception_trials_after.md), a grasp tolerates ~8 mm.
 LOOK_NEWS_M = 0.008
-# A held object's pose in the hand is believed from the hand once it slipped 3 mm or turned 2 deg (a pour's lip
-# moves ~4 mm); a fill once the load says it is off by more than the load can tell (bt_pour.materials).
-SLIP_M, SLIP_RAD = 0.003, float(np.radians(2.0))
-RADIUS_NEWS_M = 0.002  # the finger gap reads a held cup's width within ~2 mm (the pads rest on its outermost points)
 MAX_TICKETS = 32  # plan tickets held at once (each holds a whole verified trajectory); the oldest goes first
 Confirm = Callable[[str, dict[str, Any]], bool]
 AskUser = Callable[[str, list[str]], str | None]
@@ -683,49 +678,9 @@ class ToolRuntime:
             out["failure"] = failure.model_dump(mode="json")
             if failure.code == FailureCode.GraspFailed:
                 self._forget_failed_grasp(failure)
-        elif res.feedback is not None and (felt := self._believe_the_hand(res.feedback)):
+        elif res.feedback is not None and (felt := believe_the_hand(self.scene, res.feedback)):
             out["belief_updated"] = felt
             record["belief_updated"] = felt
-        return out
-
-    def _believe_the_hand(self, fb: Any) -> dict[str, Any]:
-        """What the hand measured, taken into the belief: a held cup's fill from the load it carries (the scene
-        file's fill may be wrong; the camera cannot see it), and its pose in the hand if it slipped. The next
-        plan is made on that (a pour's spill angle and lip follow the fill and the grasp)."""
-        held = self.scene.held
-        if held is None:
-            return {}
-        spec = self.scene.objects[held.object_id].spec
-        out: dict[str, Any] = {}
-        gap = fb.finger_gap_m
-        if gap is not None and spec.radius is not None and abs(gap / 2 - float(spec.radius)) > RADIUS_NEWS_M:
-            # The fingers rest on the cup's sides: their gap is its diameter, to the pads' squeeze.
-            out["radius"] = {"believed": round(float(spec.radius), 4), "measured": round(gap / 2, 4)}
-            spec = spec.model_copy(update={"radius": round(gap / 2, 5), "size_uncertainty": RADIUS_NEWS_M})
-            self.scene.objects[held.object_id].spec = spec
-            self.scene.set_gripper(self.scene.gripper_opening)  # a new revision: the belief changed
-        r, h = spec.radius, spec.height
-        if fb.payload_kg is not None and r is not None and h is not None and spec.material not in (None, "none"):
-            est = estimate_fill(fb.payload_kg, float(r), float(h), spec.material)
-            if est is not None and abs(est[0] - spec.fill) > est[1]:  # the belief is off by more than the estimate
-                fill, spread = est
-                out["fill"] = {"believed": round(spec.fill, 3), "measured": round(fill, 3), "within": round(spread, 3),
-                               "payload_kg": fb.payload_kg}  # fmt: skip
-                self.scene.set_fill(held.object_id, fill)
-        if fb.held_in_tcp is not None:
-            felt = pin.SE3(pin.exp3(np.asarray(fb.held_in_tcp[3:], float)), np.asarray(fb.held_in_tcp[:3], float))
-            d = held.tcp_to_object.actInv(felt)
-            # A round vessel turned about its own axis is the same vessel: only its axis' tilt and its shift count.
-            axis = d.rotation[:, 2]
-            tilt = float(np.arccos(np.clip(axis[2], -1.0, 1.0)))
-            moved = float(np.linalg.norm(d.translation))
-            if moved > SLIP_M or tilt > SLIP_RAD:
-                out["grasp"] = {"slipped_mm": round(1000 * moved, 1), "tilted_deg": round(float(np.degrees(tilt)), 2)}
-                swing = _swing(axis) if spec.is_cylinder else d.rotation
-                attached = self.scene.held
-                assert attached is not None  # the hand still holds what it measured
-                attached.tcp_to_object = held.tcp_to_object * pin.SE3(swing, d.translation)
-                self.scene.set_gripper(self.scene.gripper_opening)  # a new revision: plans of the old grasp are stale
         return out
 
     def _forget_failed_grasp(self, failure: Failure) -> None:
@@ -802,16 +757,6 @@ class ToolRuntime:
         return Trajectory(
             first.joint_names, first.dt, np.concatenate(t), np.vstack(q), np.vstack(qd), np.vstack(qdd), segs
         )
-
-
-def _swing(axis: np.ndarray) -> np.ndarray:
-    """The smallest rotation taking z to `axis` (a tilt with no turn about z)."""
-    z = np.array([0.0, 0.0, 1.0])
-    v = np.cross(z, axis)
-    s, c = float(np.linalg.norm(v)), float(np.dot(z, axis))
-    if s < 1e-9:
-        return np.eye(3)
-    return pin.exp3(v / s * float(np.arctan2(s, c)))
 
 
 def validate_perceived_scene(description: Any, origin: str) -> SceneDescription:
