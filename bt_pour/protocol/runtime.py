@@ -20,7 +20,6 @@ import uuid
 from collections import deque
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -36,6 +35,7 @@ from bt_pour.protocol.audit import AuditLog, audit_arguments, bounded
 from bt_pour.protocol.hand import believe_the_hand
 from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
 from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
+from bt_pour.protocol.tickets import PlanTickets
 from bt_pour.protocol.validation import Validator
 from bt_pour.resources import builtin_scene
 from bt_pour.robot.model import RobotModel, default_robot
@@ -56,21 +56,8 @@ HISTORY = 256  # executed motions and stage reports kept for viewers and reports
 # A look before acting takes an object as moved beyond 8 mm: two looks at a still object differ by up to ~6 mm
 # (p95 position error 3-4 mm a look, bench/results_perception_trials_after.md), a grasp tolerates ~8 mm.
 LOOK_NEWS_M = 0.008
-MAX_TICKETS = 32  # plan tickets held at once (each holds a whole verified trajectory); the oldest goes first
 Confirm = Callable[[str, dict[str, Any]], bool]
 AskUser = Callable[[str, list[str]], str | None]
-
-
-@dataclass
-class PlanTicket:
-    """A verified plan waiting for execute_plan."""
-
-    plan_id: str
-    tool: str
-    verified: VerifiedTrajectory
-    summary: dict[str, Any]
-    expires: float
-    session: str = "local"  # only the session that made the plan may execute it
 
 
 class ToolRuntime:
@@ -106,7 +93,7 @@ class ToolRuntime:
         self.ticket_ttl_s = ticket_ttl_s
         self.faults = faults
         self.seed = seed  # base seed; each further call of a tool plans with the next one
-        self.tickets: dict[str, PlanTicket] = {}
+        self.tickets = PlanTickets()
         self._busy = threading.Lock()
         self._current: CancelToken | None = None  # the token of the actuating call in progress
         # Tokens of calls received but maybe not started yet (their worker still to run): a stop
@@ -496,10 +483,7 @@ class ToolRuntime:
         if look is not None:
             base["reobserved"] = look
         if dry_run:
-            ticket = PlanTicket(
-                uuid.uuid4().hex[:16], m.name, vt, summary, time.time() + self.ticket_ttl_s, record["session"]
-            )
-            self._keep_ticket(ticket)
+            ticket = self.tickets.issue(m.name, vt, summary, self.ticket_ttl_s, record["session"])
             return {"ok": True, **base, "executed": False, "plan_id": ticket.plan_id}
         done = self._execute(m.name, vt, summary, progress, cancel, record)
         if not done["ok"]:
@@ -572,46 +556,10 @@ class ToolRuntime:
         record["looked_first"] = look
         return look
 
-    def _keep_ticket(self, ticket: PlanTicket) -> None:
-        """Hold a new ticket: expired ones are swept first, and past MAX_TICKETS the oldest is dropped."""
-        now = time.time()
-        for pid in [p for p, t in self.tickets.items() if t.expires < now]:
-            del self.tickets[pid]
-        while len(self.tickets) >= MAX_TICKETS:
-            del self.tickets[min(self.tickets, key=lambda p: self.tickets[p].expires)]
-        self.tickets[ticket.plan_id] = ticket
-
     def _execute_ticket(
         self, plan_id: str, progress: Progress | None, record: dict[str, Any], cancel: CancelToken
     ) -> dict[str, Any]:
-        ticket = self.tickets.get(plan_id)
-        if ticket is not None and ticket.session != record["session"]:
-            ticket = None  # another session's plan: refused as if unknown (its existence is not told)
-        if ticket is None:
-            raise fail(
-                FailureCode.PreconditionFailed,
-                f"no plan {plan_id!r} (unknown, already executed, or the scene was reset)",
-                stage="plan ticket",
-                field="/plan_id",
-            )
-        if time.time() > ticket.expires:
-            del self.tickets[plan_id]
-            raise fail(
-                FailureCode.PreconditionFailed,
-                f"plan {plan_id} expired; plan again",
-                stage="plan ticket",
-                field="/plan_id",
-            )
-        if ticket.verified.revision != self.scene.revision:
-            raise fail(
-                FailureCode.PreconditionFailed,
-                f"the scene changed since plan {plan_id} was made; plan again",
-                stage="plan ticket",
-                field="/plan_id",
-                planned_revision=str(ticket.verified.revision),
-                current_revision=str(self.scene.revision),
-            )
-        del self.tickets[plan_id]
+        ticket = self.tickets.take(plan_id, record["session"], self.scene.revision)
         record["trajectory_sha256"] = ticket.verified.digest
         return {
             "tool": "execute_plan",

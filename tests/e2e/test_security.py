@@ -30,8 +30,9 @@ from bt_pour.failures import FailureError
 from bt_pour.protocol.audit import AuditLog, read_log
 from bt_pour.protocol.contracts import DECISION_SCHEMA, input_schema
 from bt_pour.protocol.manifest import ManifestError, default_skill_dirs, load_manifests
-from bt_pour.protocol.runtime import MAX_TICKETS, ToolRuntime
+from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.server import MAX_REQUEST_BODY, build_server
+from bt_pour.protocol.tickets import MAX_TICKETS
 from bt_pour.resources import data_file
 from bt_pour.scene.description import MAX_OBJECTS, SceneError, load_scene_file
 from bt_pour.verify.verifier import Verifier
