@@ -50,19 +50,6 @@ from tests.helpers import (
 )
 
 
-@pytest.fixture
-def served(tmp_path):
-    servers: list[Served] = []
-
-    def start(*extra: str, host: str = "127.0.0.1") -> Served:
-        servers.append(Served(*extra, host=host, tmp=tmp_path))
-        return servers[-1]
-
-    yield start
-    for s in servers:
-        s.stop()
-
-
 @pytest.fixture(scope="module")
 def plain(tmp_path_factory):
     """One plain loopback server for the tests that need nothing else (starting one costs seconds)."""

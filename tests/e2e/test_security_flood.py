@@ -13,6 +13,8 @@ import statistics
 import subprocess
 import sys
 import time
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
 
 import anyio
 import httpx2
@@ -23,27 +25,36 @@ from mcp.client.streamable_http import streamable_http_client
 from bt_pour.protocol.admission import MAX_CONNECTIONS, MAX_STREAMS_PER_CLIENT
 from bt_pour.protocol.audit import read_log
 from bt_pour.protocol.server import MAX_REQUEST_BODY
-from tests.helpers import INIT, MCP_HEADERS, ROOT, Served, serve_args
+from tests.helpers import INIT, MCP_HEADERS, ROOT, serve_args
 
 QUESTION = "pour it"  # on t1: "Which cup should I pour into ...?"
-
-
-@pytest.fixture
-def served(tmp_path):
-    servers: list[Served] = []
-
-    def start(*extra: str, host: str = "127.0.0.1") -> Served:
-        servers.append(Served(*extra, host=host, tmp=tmp_path))
-        return servers[-1]
-
-    yield start
-    for s in servers:
-        s.stop()
 
 
 def _client(url: str, token: str | None = None, timeout: float = 120) -> httpx2.AsyncClient:
     headers = {"Authorization": f"Bearer {token}"} if token else {}
     return httpx2.AsyncClient(headers=headers, timeout=timeout)
+
+
+@asynccontextmanager
+async def _asked_and_bystander(url: str) -> AsyncIterator[tuple[ClientSession, ClientSession, anyio.Event]]:
+    """Two MCP sessions: X, whose user is asked (elicitation) and never answers, and Y, which declared nothing.
+    Yields (x, y, asked); `asked` is set once the server has put a question to X's user."""
+    asked = anyio.Event()
+
+    async def never_answers(ctx, params):
+        asked.set()
+        await anyio.sleep_forever()  # the user who never answers: only the server's timeout or a stop ends it
+
+    async with _client(url) as ca, _client(url) as cb:
+        async with (
+            streamable_http_client(url, http_client=ca) as (ra, wa),
+            ClientSession(ra, wa, elicitation_callback=never_answers) as x,
+            streamable_http_client(url, http_client=cb) as (rb, wb),
+            ClientSession(rb, wb) as y,
+        ):
+            await x.initialize()
+            await y.initialize()
+            yield x, y, asked
 
 
 def _open_session(url: str, token: str | None = None) -> str:
@@ -69,43 +80,29 @@ def test_an_unanswered_question_blocks_only_the_session_that_asked(served, mode)
     srv = served(*(["--answer-timeout", "20"] + ([mode] if mode else [])))
 
     async def go():
-        asked = anyio.Event()
         out: dict = {"y": []}
+        async with _asked_and_bystander(srv.url) as (x, y, asked):
 
-        async def never_answers(ctx, params):
-            asked.set()
-            await anyio.sleep(3600)
+            async def ask_x():
+                out["x"] = (await x.call_tool("resolve_instruction", {"instruction": QUESTION})).structured_content
+                out["x_done"] = time.monotonic()
 
-        async with _client(srv.url) as ca, _client(srv.url) as cb:
-            async with (
-                streamable_http_client(srv.url, http_client=ca) as (ra, wa),
-                ClientSession(ra, wa, elicitation_callback=never_answers) as x,
-                streamable_http_client(srv.url, http_client=cb) as (rb, wb),
-                ClientSession(rb, wb) as y,
-            ):
-                await x.initialize()
-                await y.initialize()
-
-                async def ask_x():
-                    out["x"] = (await x.call_tool("resolve_instruction", {"instruction": QUESTION})).structured_content
-                    out["x_done"] = time.monotonic()
-
-                async with anyio.create_task_group() as tg:
-                    tg.start_soon(ask_x)
-                    with anyio.fail_after(60):
-                        await asked.wait()
-                    t0 = time.monotonic()
-                    for name, args in (
-                        ("get_scene", {}),
-                        ("find_objects", {"object_class": "cup"}),
-                        ("resolve_instruction", {"instruction": QUESTION}),
-                        ("resolve_instruction", {"instruction": "pour cup_A into cup_B"}),
-                    ):
-                        with anyio.fail_after(60):  # a hang guard: the old server held these 600 s
-                            res = (await y.call_tool(name, args)).structured_content
-                        out["y"].append((name, res, time.monotonic() - t0))
-                    out["y_done"] = time.monotonic()
-                    out["x_pending"] = "x" not in out
+            async with anyio.create_task_group() as tg:
+                tg.start_soon(ask_x)
+                with anyio.fail_after(60):
+                    await asked.wait()
+                t0 = time.monotonic()
+                for name, args in (
+                    ("get_scene", {}),
+                    ("find_objects", {"object_class": "cup"}),
+                    ("resolve_instruction", {"instruction": QUESTION}),
+                    ("resolve_instruction", {"instruction": "pour cup_A into cup_B"}),
+                ):
+                    with anyio.fail_after(60):  # a hang guard: the old server held these 600 s
+                        res = (await y.call_tool(name, args)).structured_content
+                    out["y"].append((name, res, time.monotonic() - t0))
+                out["y_done"] = time.monotonic()
+                out["x_pending"] = "x" not in out
         return out
 
     out = anyio.run(go)
@@ -147,35 +144,22 @@ def test_a_stop_releases_a_pending_confirmation(served):
     srv = served("--confirm", "--answer-timeout", "300")
 
     async def go():
-        asked = anyio.Event()
         out: dict = {}
+        picked = anyio.Event()
+        async with _asked_and_bystander(srv.url) as (x, y, asked):
 
-        async def never_answers(ctx, params):
-            asked.set()
-            await anyio.sleep(3600)
+            async def pick():
+                out["pick"] = (await x.call_tool("pick", {"object": "cup_A"})).structured_content
+                picked.set()
 
-        async with _client(srv.url) as ca, _client(srv.url) as cb:
-            async with (
-                streamable_http_client(srv.url, http_client=ca) as (ra, wa),
-                ClientSession(ra, wa, elicitation_callback=never_answers) as x,
-                streamable_http_client(srv.url, http_client=cb) as (rb, wb),
-                ClientSession(rb, wb) as y,
-            ):
-                await x.initialize()
-                await y.initialize()
-
-                async def pick():
-                    out["pick"] = (await x.call_tool("pick", {"object": "cup_A"})).structured_content
-
-                async with anyio.create_task_group() as tg:
-                    tg.start_soon(pick)
-                    with anyio.fail_after(120):
-                        await asked.wait()  # planned, verified, waiting for X's user
-                    out["stop"] = (await y.call_tool("stop", {})).structured_content
-                    with anyio.fail_after(60):  # a hang guard: the old server held the lock until X answered
-                        while "pick" not in out:
-                            await anyio.sleep(0.02)
-                out["next"] = (await y.call_tool("pick", {"object": "cup_A"})).structured_content
+            async with anyio.create_task_group() as tg:
+                tg.start_soon(pick)
+                with anyio.fail_after(120):
+                    await asked.wait()  # planned, verified, waiting for X's user
+                out["stop"] = (await y.call_tool("stop", {})).structured_content
+                with anyio.fail_after(60):  # a hang guard: the old server held the lock until X answered
+                    await picked.wait()
+            out["next"] = (await y.call_tool("pick", {"object": "cup_A"})).structured_content
         return out
 
     out = anyio.run(go)
