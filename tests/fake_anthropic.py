@@ -2,12 +2,9 @@
 
 from __future__ import annotations
 
-import json
-import threading
-import time
-from collections.abc import Callable
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
+
+from tests.fake_api import ScriptedAPI
 
 
 def tool_use(name: str, args: Any, stop: str = "tool_use", uid: str = "toolu_1") -> dict[str, Any]:
@@ -38,57 +35,8 @@ def text_reply(text: str, stop: str = "end_turn") -> dict[str, Any]:
     }
 
 
-class FakeMessagesAPI:
-    """Serves scripted replies in order: a dict (200 JSON), ("status", code) or ("delay", seconds, reply); or, with
-    `route`, the reply route(request body) chooses (replaying recorded answers by instruction)."""
+class FakeMessagesAPI(ScriptedAPI):
+    """A Messages API server that serves scripted replies (`ScriptedAPI`; a route may replay recorded answers by
+    instruction), with Anthropic's error shape."""
 
-    def __init__(self, script: list[Any] | None = None, route: Callable[[dict[str, Any]], Any] | None = None) -> None:
-        self.script = list(script or [])
-        self.route = route
-        self.requests: list[dict[str, Any]] = []
-        outer = self
-
-        class Handler(BaseHTTPRequestHandler):
-            def log_message(self, *args: Any) -> None:
-                pass
-
-            def do_POST(self) -> None:  # noqa: N802 - http.server's naming
-                body = json.loads(self.rfile.read(int(self.headers.get("content-length", 0))) or b"{}")
-                headers = {k.lower(): v for k, v in self.headers.items()}
-                outer.requests.append({"path": self.path, "body": body, "headers": headers})
-                if outer.route is not None:
-                    item = outer.route(body)
-                else:
-                    item = outer.script.pop(0) if outer.script else ("status", 500)
-                if isinstance(item, tuple) and item[0] == "delay":
-                    time.sleep(item[1])
-                    item = item[2]
-                if isinstance(item, tuple) and item[0] == "status":
-                    payload = json.dumps({"type": "error", "error": {"type": "api_error", "message": "boom"}})
-                    self.send_response(item[1])
-                    self.send_header("content-type", "application/json")
-                    self.end_headers()
-                    self.wfile.write(payload.encode())
-                    return
-                data = json.dumps(item).encode()
-                try:
-                    self.send_response(200)
-                    self.send_header("content-type", "application/json")
-                    self.send_header("content-length", str(len(data)))
-                    self.end_headers()
-                    self.wfile.write(data)
-                except (BrokenPipeError, ConnectionResetError):
-                    pass  # the client gave up (the timeout test)
-
-        self.server = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self.url = f"http://127.0.0.1:{self.server.server_address[1]}"
-        # A short poll: shutdown() waits up to one poll interval (0.5 s by default) in every test that uses the fake.
-        self.thread = threading.Thread(target=self.server.serve_forever, kwargs={"poll_interval": 0.02}, daemon=True)
-
-    def __enter__(self) -> FakeMessagesAPI:
-        self.thread.start()
-        return self
-
-    def __exit__(self, *exc: Any) -> None:
-        self.server.shutdown()
-        self.server.server_close()
+    error_body = {"type": "error", "error": {"type": "api_error", "message": "boom"}}
