@@ -23,21 +23,9 @@ from bt_pour.protocol import manifest as manifest_module
 from bt_pour.protocol.manifest import ManifestError, default_skill_dirs, load_manifests, pour_limits
 from bt_pour.protocol.runtime import ToolRuntime, validate_perceived_scene
 from bt_pour.scene.description import SceneError, load_scene_file
-from tests.helpers import ROOT, load
+from tests.helpers import ROOT, load, run_cli
 
 CUP = "{id: a, class: cup, position: [0.4, 0, %s], radius: 0.03, height: 0.1}"
-
-
-def _cli(*args: str, timeout: float = 300) -> subprocess.CompletedProcess:
-    """`bt-pour ARGS` in a new process; a hang is a TimeoutExpired (the old code hung on a FIFO)."""
-    return subprocess.run(
-        [sys.executable, "-m", "bt_pour.cli.main", *args],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        stdin=subprocess.DEVNULL,
-    )
 
 
 # -- 12: camera files ----------------------------------------------------------------------------------------------
@@ -59,7 +47,7 @@ def test_a_camera_file_that_is_no_file_is_a_structured_error_not_a_hang(tmp_path
     else:
         path = Path("/dev/zero")
     scene = _scene_with_camera(tmp_path, f"{{file: {path}}}")
-    r = _cli("calibrate", "--scene", str(scene), "--out", str(tmp_path / "c.yaml"), "--json", timeout=120)
+    r = run_cli("calibrate", "--scene", str(scene), "--out", str(tmp_path / "c.yaml"), "--json", timeout=120)
     doc = json.loads(r.stdout)
     assert r.returncode == 1 and "Traceback" not in r.stdout + r.stderr
     assert doc["failure"]["code"] == "SchemaInvalid" and str(path) in doc["failure"]["message"]
@@ -75,7 +63,7 @@ def test_a_camera_at_1e300_m_is_a_structured_error(tmp_path):
     with pytest.raises(SceneError) as exc:
         load_scene_file(scene)
     assert exc.value.field == "camera.position[0]"
-    r = _cli("calibrate", "--scene", str(scene), "--out", str(tmp_path / "c.yaml"), "--json")
+    r = run_cli("calibrate", "--scene", str(scene), "--out", str(tmp_path / "c.yaml"), "--json")
     f = json.loads(r.stdout)["failure"]
     assert r.returncode == 1 and "Traceback" not in r.stdout + r.stderr and "camera.position" in f["field"]
     text = (ROOT / "bt_pour" / "perception" / "data" / "d435i.yaml").read_text()
@@ -188,7 +176,7 @@ def test_tree_includes_are_bounded_in_expanded_size(tmp_path):
     print(f"K = 32 refused after {cpu:.2f} s CPU")
     assert f"more than {loader_module.MAX_TREE_NODES} nodes" in str(exc.value) and len(exc.value.errors) == 1
     assert str(tmp_path / "t0.yaml") in str(exc.value)
-    r = _cli("trees", "validate", str(tmp_path / "t0.yaml"), timeout=120)
+    r = run_cli("trees", "validate", str(tmp_path / "t0.yaml"), timeout=120)
     assert r.returncode == 1 and "nodes" in r.stdout + r.stderr and "Traceback" not in r.stdout + r.stderr
 
 
