@@ -13,10 +13,9 @@ from dataclasses import dataclass
 from typing import Any
 
 from bt_pour.bt.behaviours import SkillCall
+from bt_pour.bt.decorators import SAFE_POSE
 from bt_pour.bt.loader import LoadedTree
 from bt_pour.failures import TRANSIENT
-
-SAFE_POSE = "go_to_safe_pose"
 
 
 @dataclass(frozen=True)

@@ -12,13 +12,14 @@ import os
 from typing import Any
 
 from bt_pour.cli.output import print_json
+from bt_pour.semantic.resolvers import RESOLVERS
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("eval-resolver", help="score a resolver on an instruction corpus (per-category accuracy)")
     p.add_argument("--corpus", default=None, help="corpus folder (default: the shipped agent/corpus)")
-    p.add_argument("--resolver", choices=["offline", "claude", "openai", "local"], default="offline")
+    p.add_argument("--resolver", choices=RESOLVERS, default="offline")
     p.add_argument("--model", default=None, help="the model (claude, openai: its name; local: the GGUF file)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run)

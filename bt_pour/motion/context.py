@@ -147,6 +147,17 @@ class FaultInjector:
                 raise fail(FailureCode.PlanningFailed, "injected transient fault", stage=stage, injected=True)
 
 
+def count_blocker(named: dict[str, int], body_a: str, body_b: str) -> None:
+    """Count one contact of a pair of bodies into `named` (pair "a / b" -> contacts), as failures report them."""
+    pair = f"{body_a} / {body_b}"
+    named[pair] = named.get(pair, 0) + 1
+
+
+def top_blockers(named: dict[str, int], k: int = 3) -> str:
+    """The `k` pairs counted most often, most first, as a failure message names them."""
+    return ", ".join(pair for pair, _ in sorted(named.items(), key=lambda kv: -kv[1])[:k])
+
+
 class PlanContext:
     """Shared planning context for one query; owns the IK solver, collision worlds and the stage report."""
 
@@ -217,8 +228,7 @@ class PlanContext:
                     if n & (n - 1) == 0:  # the 1st, 2nd, 4th, 8th ... rejection: a few contact queries, spread out
                         named = stats.setdefault("blocked_by", {})
                         for c in world.contacts(q):
-                            pair = f"{c.body_a} / {c.body_b}"
-                            named[pair] = named.get(pair, 0) + 1
+                            count_blocker(named, c.body_a, c.body_b)
                 return False
             if robot.manipulability(q, data) < mu:
                 if stats is not None:
@@ -249,7 +259,7 @@ class PlanContext:
         xyz = [round(float(v), 4) for v in target_xyz]
         if stats.get("reachable", 0):
             blockers = sorted(stats.get("blocked_by", {}).items(), key=lambda kv: -kv[1])
-            said = f": {', '.join(pair for pair, _ in blockers[:3])} collide" if blockers else ""
+            said = f": {top_blockers(dict(blockers))} collide" if blockers else ""
             return fail(
                 FailureCode.PlanningFailed,
                 f"every reachable {what} is in collision{said}",

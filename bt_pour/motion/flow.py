@@ -177,17 +177,13 @@ class TiltSchedule:
     """The fastest tilt whose outflow the stream carries into the target, as the flow model predicts it.
 
     On a grid of tilts from the start of the flow-limited tilt to its end: when the tilt may reach each
-    (s from the start), the volume left in the source and the head over the lip there. `stop_s` is
-    how long the last tilt must be held until the model's outflow has fallen to the stop rate, and
-    `left` the volume still in the source then.
+    (s from the start). `stop_s` is how long the last tilt must be held until the model's outflow has fallen
+    to the stop rate.
     """
 
     tilt: np.ndarray
     time: np.ndarray
-    volume: np.ndarray
-    head: np.ndarray
     stop_s: float
-    left: float
 
     def time_at(self, tilts: np.ndarray) -> np.ndarray:
         """The schedule's time (s) at tilts: a tilt that never runs ahead of it keeps the stream inside."""
@@ -226,9 +222,7 @@ def tilt_schedule(
     n = len(tilts)
     steps = np.diff(tilts) / max_rate
     span = np.zeros((len(onset_lags), n))  # s each model spends reaching each grid tilt
-    vol = np.zeros((len(onset_lags), n))
-    head = np.zeros((len(onset_lags), n))
-    stop_s, left = 0.0, 0.0
+    stop_s = 0.0
     for m, lag in enumerate(onset_lags):
         eff = tilts - repose - lag
         cap = capacities(radius, depth, eff)
@@ -241,7 +235,7 @@ def tilt_schedule(
         # MIN_HEAD is always allowed, the slowest pour the model has.
         e_lim = (np.maximum(head_limit, MIN_HEAD) * area).tolist()
         caps, a2k, steps_l = cap.tolist(), a2k_all.tolist(), steps.tolist()
-        spans, vols, excess = [0.0] * n, [0.0] * n, [0.0] * n
+        spans = [0.0] * n
         v = volume
         for k in range(n):
             step = steps_l[k - 1] if k else 0.0
@@ -255,16 +249,14 @@ def tilt_schedule(
                         step = dwell
                     e = e / (1.0 + e * step / a2k[k])
                 v = caps[k] + e
-            spans[k], vols[k], excess[k] = step, v, e
-        span[m], vol[m] = spans, vols
-        head[m] = np.maximum(np.asarray(excess), 0.0) / area
+            spans[k] = step
+        span[m] = spans
         e = v - caps[-1]
         stop = 0.0
         if e > 0.0 and not dump[-1]:
             e_stop = stop_head * area[-1]
             if e > e_stop:
                 stop, e = a2k[-1] * (1.0 / e_stop - 1.0 / e), e_stop
-        if stop >= stop_s:
-            stop_s, left = stop, (cap[-1] + e if e > 0.0 else v)
+        stop_s = max(stop_s, stop)
     time = np.cumsum(span.max(axis=0))
-    return TiltSchedule(tilts, time, vol.max(axis=0), head.max(axis=0), stop_s, left)
+    return TiltSchedule(tilts, time, stop_s)

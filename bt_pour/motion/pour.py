@@ -25,7 +25,7 @@ from bt_pour.failures import FailureCode, FailureError, fail
 from bt_pour.materials import TRANSPORT_TILT_MAX
 from bt_pour.motion import flow
 from bt_pour.motion.cartesian import PATH_COLLIDES, follow_poses
-from bt_pour.motion.context import PlanContext
+from bt_pour.motion.context import PlanContext, count_blocker, top_blockers
 from bt_pour.motion.path import PathPiece, PlanState, PourEvent, Solution
 from bt_pour.motion.pour_profiles import PROFILES, PourProfile
 from bt_pour.motion.stages import Candidate, Generator, Propagator
@@ -113,11 +113,6 @@ class PourPlan:
             if x >= reach and abs(lat) <= beside:
                 need = max(need, -z + BODY_MARGIN)
         return min(self.lip_high, max(self.lip_low, need))
-
-    def poured_volume(self, tilt: float) -> float:
-        """Volume (m^3) that has left the source by a tilt, quasi-statically."""
-        v0 = self.source_volume
-        return max(0.0, v0 - flow.capacity(self.source_radius, self.source_depth, tilt - self.profile.repose))
 
     def as_dict(self) -> dict[str, float | str]:
         """Plain-data form for reports."""
@@ -594,9 +589,9 @@ class PourPoseGenerator(Generator):
                 lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
         if any_ik and not yielded:
             reason = max(lookahead_failures, key=lookahead_failures.get)
-            named = sorted(blockers.items(), key=lambda kv: -kv[1])
+            named = dict(sorted(blockers.items(), key=lambda kv: -kv[1]))
             if named:
-                reason += ": " + ", ".join(pair for pair, _ in named[:3])
+                reason += ": " + top_blockers(named)
             raise fail(
                 FailureCode.TargetUnreachable,
                 f"no pour pose over {self.target_id} can tilt to {math.degrees(plan.max_tilt):.0f} deg ({reason})",
@@ -617,8 +612,7 @@ class PourPoseGenerator(Generator):
             pour_path(ctx, state, pour_frame(ctx, state, self.target_id), plan, 0.0, plan.max_tilt, self.name)
         except FailureError as exc:
             for c in exc.failure.evidence.get("contacts", ()):
-                pair = f"{c['body_a']} / {c['body_b']}"
-                blockers[pair] = blockers.get(pair, 0) + 1
+                count_blocker(blockers, c["body_a"], c["body_b"])
             return exc.failure.message
         return None
 
@@ -687,7 +681,7 @@ def pour_path(
     angle: float,
     stage: str,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Waypoints from one tilt to another along the pour path; the tilt and poured-volume profiles."""
+    """Waypoints from one tilt to another along the pour path, and the tilt profile."""
     t_inv = state.scene.held.tcp_to_object.inverse()
     dz = abs(plan.lip_height(angle) - plan.lip_height(from_angle)) + abs(
         plan.inset_at(angle) - plan.inset_at(from_angle)
@@ -699,7 +693,7 @@ def pour_path(
     poses = [pour_pose(frame, plan, th) * t_inv for th in angles]
     wps = follow_poses(ctx, state.scene, state.q, poses, stage, tilt_allowed=True)
     prof = np.concatenate([[from_angle], angles])
-    return wps, prof, np.array([plan.poured_volume(th) for th in prof])
+    return wps, prof
 
 
 class StagedPour(Propagator):
@@ -771,7 +765,7 @@ class StagedPour(Propagator):
         for k, (a0, a1) in enumerate(zip(marks[:-1], marks[1:], strict=True)):
             fast = k == 0 and plan.fast_tilt > 1e-3
             label = f"{self.name} / {'tilt to the spill angle' if fast else f'flow-limited tilt {k}'}"
-            wps, prof, _ = pour_path(ctx, PlanState(q, scene), frame, plan, a0, a1, label)
+            wps, prof = pour_path(ctx, PlanState(q, scene), frame, plan, a0, a1, label)
             limits = [(prof, self.max_rate, "tilt_rate_rad_s")]
             if not fast and schedule is not None:
                 # The tilt never runs ahead of the schedule's clock: |d schedule_time / dt| <= 1.

@@ -48,9 +48,6 @@ class Conversation(Protocol):
     def answer(self, results: list[tuple[ToolCall, str, bool]]) -> None:
         """Send the results of the turn's calls back: (call, result text, is_error) each."""
 
-    def transcript(self) -> Any:
-        """The conversation so far (for the audit's prompt hash)."""
-
 
 class ChatModel(Protocol):
     """A model that can hold a tool-using conversation."""

@@ -74,7 +74,3 @@ class ClaudeConversation:
             {"role": "assistant", "content": [b.model_dump() for b in self._last.content]},
             {"role": "user", "content": blocks},
         ]
-
-    def transcript(self) -> list:
-        """The messages so far."""
-        return self.messages

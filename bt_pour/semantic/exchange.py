@@ -82,7 +82,7 @@ def answer_record(
         "exchange": "answer",
         "prompt_sha256": prompt_sha256,
         "tools_offered": [t["name"] for t in tools],
-        "tool_calls": [{"id": c.id, "name": c.name, "input": c.arguments} for c in turn.calls],
+        "tool_calls": answer_of(turn)["calls"],
         "text": turn.text,
         "stop_reason": turn.stop_reason,
         "tokens": turn.usage,

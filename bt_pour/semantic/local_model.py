@@ -173,7 +173,3 @@ class LocalConversation:
         """The turn's results, as the next user message (the chat templates of small models have no tool role)."""
         text = "\n".join(f"Result of {c.name}{' (error)' if err else ''}: {r}" for c, r, err in results)
         self.messages.append({"role": "user", "content": text})
-
-    def transcript(self) -> list[dict[str, str]]:
-        """The messages so far."""
-        return self.messages

@@ -157,10 +157,6 @@ class OpenAIConversation:
             content = f"error: {text}" if err else text
             self.messages.append({"role": "tool", "tool_call_id": call.id, "content": content})
 
-    def transcript(self) -> list[dict[str, Any]]:
-        """The messages so far."""
-        return self.messages
-
 
 def _optional(schema: dict[str, Any]) -> set[str]:
     return set(schema.get("properties", {})) - set(schema.get("required", []))

@@ -125,7 +125,3 @@ class ReplayConversation:
     def answer(self, results: list[tuple[ToolCall, str, bool]]) -> None:
         """The results, into the transcript the next prompt hash is taken over."""
         self.neutral.add_results(results)
-
-    def transcript(self) -> list[dict[str, Any]]:
-        """The conversation so far (neutral form)."""
-        return self.neutral.steps
