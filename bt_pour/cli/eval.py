@@ -207,7 +207,16 @@ def _run_trials(
     log = TrialLog(log_path)
     done = {k for k in log.done()}
     already = sum((*k, *o.variant()) in done for o in runs for k in keys)
-    progress = Progress(len(keys) * len(runs), already)
+    total = len(keys) * len(runs)
+    where = f"Ray ({args.ray})" if args.ray else f"{args.workers} worker process{'es' if args.workers > 1 else ''}"
+    print(
+        f"{total} trials: {len(tasks)} tasks x {len(conditions)} conditions x {trials} seeds x {len(profiles)} planner "
+        f"profile(s) x {len(disturbances)} disturbance(s), on {where}"
+        + ("" if args.ray or args.workers > 1 else "; --workers N runs N at once")
+        + ("; --quick runs 40" if total > 100 and not args.quick else ""),
+        flush=True,
+    )
+    progress = Progress(total, already)
     t0 = time.perf_counter()
     # Ctrl-C and a kill stop the whole run, not only the trial they land in (Ray keeps its own handlers).
     stops = () if args.ray is not None else (signal.SIGINT, signal.SIGTERM)

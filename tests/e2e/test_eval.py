@@ -92,6 +92,9 @@ def test_a_killed_run_resumes_without_repeating_or_losing_a_trial(tmp_path, caps
     assert 3 <= len(before) < 8
     code, out_text, err_text = cli(capsys, *args[3:], "--resume")  # the resume needs no process of its own
     assert code == 0, out_text + err_text
+    # The run says its size before it starts (a bare `bt-pour eval` is 1,200 trials on one worker).
+    assert "8 trials: 2 tasks x 2 conditions x 2 seeds x 1 planner profile(s) x 1 disturbance(s)" in out_text
+    assert "on 1 worker process; --workers N runs N at once" in out_text
     lines = [json.loads(x) for x in log.read_text().splitlines() if x.strip()]
     keys = Counter((x["task"], x["condition"], x["seed"]) for x in lines)
     assert len(keys) == 8 and set(keys.values()) == {1}  # every trial once: none repeated, none lost
