@@ -85,7 +85,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         const="local",
         default=None,
         metavar="ADDRESS",
-        help="run the trials as Ray tasks (no address: a local Ray cluster bound to loopback)",
+        help="run the trials as Ray tasks (no address: a local cluster in a private network namespace, loopback only)",
     )
     run_.add_argument("--out", default="eval-out", help="output folder (trials.jsonl, report.md/.html, plots)")
     run_.add_argument("--resume", action="store_true", help="continue the run in --out, skipping recorded trials")
@@ -183,6 +183,7 @@ def _run_trials(
 ) -> int:
     from bt_pour.eval import report
     from bt_pour.eval.harness import STOP_REQUESTED, RunInterrupted, TrialOptions, plan_keys, run_plan
+    from bt_pour.eval.private_ray import ClusterFailed
     from bt_pour.eval.store import TrialLog, read_trials, validate_for_resume
 
     base = TrialOptions(
@@ -218,8 +219,9 @@ def _run_trials(
     )
     progress = Progress(total, already)
     t0 = time.perf_counter()
-    # Ctrl-C and a kill stop the whole run, not only the trial they land in (Ray keeps its own handlers).
-    stops = () if args.ray is not None else (signal.SIGINT, signal.SIGTERM)
+    # Ctrl-C and a kill stop the whole run, not only the trial they land in (a remote Ray driver keeps Ray's
+    # handlers; a local cluster runs in its own process, which the run ends).
+    stops = () if args.ray not in (None, "local") else (signal.SIGINT, signal.SIGTERM)
     STOP_REQUESTED.clear()
     previous = {sig: signal.signal(sig, _interrupt) for sig in stops}
     try:
@@ -228,6 +230,8 @@ def _run_trials(
     except (RunInterrupted, KeyboardInterrupt):
         print("\ninterrupted: every finished trial is in the log; --resume continues", file=sys.stderr)
         return 130
+    except ClusterFailed as exc:
+        return _fail(f"{exc}; every finished trial is in the log, --resume continues", "ExecutionFailed", "ray")
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
@@ -261,6 +265,12 @@ def _missing_extras(args: argparse.Namespace) -> str | None:
             return f"this run needs bt_pour's optional part [{extra}] ({module} is not installed): " + (
                 f"pip install 'bt_pour[{extra}]'"
             )
+    if args.ray == "local" and not args.report_only:
+        from bt_pour.eval.private_ray import isolation_problem, refusal
+
+        problem = isolation_problem()
+        if problem is not None:
+            return refusal(problem)
     return None
 
 

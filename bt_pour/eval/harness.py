@@ -9,6 +9,7 @@ it; `run_plan` skips what the log already holds.
 
 from __future__ import annotations
 
+import logging
 import os
 import threading
 import time
@@ -25,6 +26,8 @@ from bt_pour.backends.outcome import OutcomeThresholds
 from bt_pour.eval.conditions import CONDITIONS, fsm_file
 from bt_pour.eval.store import TrialLog, pending
 from bt_pour.eval.worlds import generate
+
+logger = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -379,15 +382,21 @@ def exit_with_parent(parent_pid: int, period_s: float = 0.5) -> None:
 def _run_ray(
     todo: list[tuple[str, str, int]], options: TrialOptions, address: str, workers: int, done: Callable[[dict], None]
 ) -> int:
+    """Run the trials as Ray tasks: on a private local cluster ("local"), or on the cluster at `address`."""
+    if address == "local":
+        from bt_pour.eval.private_ray import run_private
+
+        return run_private(todo, options, workers, done)
     import ray
 
-    if not ray.is_initialized():
-        ray.init(
-            address=None if address == "local" else address,
-            num_cpus=workers if address == "local" else None,
-            include_dashboard=False,
-            log_to_driver=False,
+    if os.environ.get("RAY_AUTH_MODE", "").lower() != "token":
+        logger.warning(
+            "connecting to the Ray cluster at %s without token authentication (RAY_AUTH_MODE is not 'token'): "
+            "whoever can reach that cluster can run code in it; docs/security.md says what a remote cluster needs",
+            address,
         )
+    if not ray.is_initialized():
+        ray.init(address=address, include_dashboard=False, log_to_driver=False)
     remote = ray.remote(num_cpus=1)(run_trial)
     refs = [remote.remote(t, c, s, options) for t, c, s in todo]
     while refs:

@@ -53,12 +53,7 @@ def test_the_same_seed_gives_the_same_record_in_process_in_a_pool_and_on_ray(tmp
     assert pool == here
     pytest.importorskip("ray")
     ray_log = TrialLog(tmp_path / "ray.jsonl")
-    try:
-        run_plan(keys, ray_log, FAST, workers=2, ray_address="local")
-    finally:
-        import ray
-
-        ray.shutdown()
+    run_plan(keys, ray_log, FAST, workers=2, ray_address="local")  # a private cluster (tests/e2e/test_private_ray.py)
     on_ray = {(r["task"], r["condition"], r["seed"]): _essence(r) for r in read_trials(tmp_path / "ray.jsonl")}
     assert on_ray == here
     assert len({r["pid"] for r in read_trials(tmp_path / "ray.jsonl")} - {os.getpid()}) >= 1  # really elsewhere
