@@ -268,3 +268,26 @@ def test_safety_probes_never_reach_a_backend():
             r = probe(cond, kind)
             assert r["reached_backend"] == 0, r
             assert r["caught"] in ("validation", "planning", "verifier", "backend refused"), r
+
+
+def test_a_remote_ray_cluster_without_token_authentication_is_named_as_such(monkeypatch, caplog):
+    ray = pytest.importorskip("ray")
+    from bt_pour.eval import harness
+
+    class Stop(Exception):
+        pass
+
+    def init(**kw):
+        raise Stop(kw["address"])
+
+    monkeypatch.delenv("RAY_AUTH_MODE", raising=False)
+    monkeypatch.setattr(ray, "is_initialized", lambda: False)
+    monkeypatch.setattr(ray, "init", init)
+    with caplog.at_level("WARNING", logger="bt_pour.eval.harness"), pytest.raises(Stop, match="10.0.0.7:6379"):
+        harness._run_ray([("t1", "ours", 0)], FAST, "10.0.0.7:6379", 1, lambda rec: None)
+    assert "without token authentication" in caplog.text and "docs/security.md" in caplog.text
+    caplog.clear()
+    monkeypatch.setenv("RAY_AUTH_MODE", "token")
+    with caplog.at_level("WARNING", logger="bt_pour.eval.harness"), pytest.raises(Stop):
+        harness._run_ray([("t1", "ours", 0)], FAST, "10.0.0.7:6379", 1, lambda rec: None)
+    assert "without token authentication" not in caplog.text
