@@ -228,6 +228,10 @@ class Backend(ABC):
         """The world as it stands now, for a camera to look at (a simulating backend), else None."""
         return None
 
+    def labels(self) -> dict[str, str]:
+        """What a result measured by this backend must say about how far to trust the measurement (none here)."""
+        return {}
+
     def bind_scene(self, scene: PlanningScene) -> None:
         """A new scene was set up (setup_scene): backends that simulate a world rebuild it here."""
         return None

@@ -10,9 +10,9 @@ import numpy as np
 
 from bt_pour.backends.base import Backend, ExecutionResult, Feedback, GraspCheck, PourMeasure, ReleaseCheck
 from bt_pour.cancel import CancelToken
+from bt_pour.materials import MATERIAL_KINDS
 from bt_pour.motion.path import GripperEvent, PourEvent
 from bt_pour.robot.spec import SAFE_Q, default_spec
-from bt_pour.scene.description import MATERIAL_KINDS
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.verify.verifier import VerifiedTrajectory
 

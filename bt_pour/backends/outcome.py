@@ -230,7 +230,7 @@ def planned_world(
     """The trivial truth of a backend that cannot see the world: what the planning scene booked."""
     import math
 
-    from bt_pour.scene.description import MATERIAL_KINDS
+    from bt_pour.materials import MATERIAL_KINDS
 
     world = WorldState(measured_by)
     for src, tgt in pours:

@@ -165,7 +165,7 @@ def _run(trial: Any, cond: Any, seed: int, options: TrialOptions) -> dict[str, A
         "planning_time_s": round(result.planning_time_s, 4),
         "execution_time_s": round(result.execution_time_s, 4),
         "motion_duration_s": round(result.motion_duration_s, 3),
-        "labels": result.labels,
+        "labels": {**result.labels, **engine.backend.labels()},
         "resolution": result.resolution,
         "perception": perceived,
         **({"world_events": happened} if trial.disturbance else {}),

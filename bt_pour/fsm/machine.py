@@ -42,9 +42,9 @@ from transitions import Machine
 from bt_pour.bt.executor import CallLog
 from bt_pour.bt.loader import _LINE, TreeError, read_yaml
 from bt_pour.failures import FailureError
+from bt_pour.materials import MATERIAL_KINDS
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.protocol.validation import Validator
-from bt_pour.scene.description import MATERIAL_KINDS
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import find
 

@@ -1,9 +1,11 @@
-"""Quasi-static pouring from an open cylinder: capacity at a tilt, spill angle, weir outflow, jet range.
+"""Quasi-static pouring from an open cylinder: the planner's outflow relations (weir, exit speed, jet range, schedule).
 
-The planner uses these to shape a pour (where the lip goes, how fast to tilt); the physics
-backend's reduced-order material model uses the same relations to move material. All angles are
-tilts from upright (rad); a granular bulk behaves as a liquid whose surface stands at its angle of
-repose, i.e. as a liquid in a cylinder tilted by (tilt - repose).
+The planner uses these to shape a pour (where the lip goes, how fast to tilt). The cylinder's geometry (capacity
+at a tilt, spill angle) is neutral and lives in bt_pour.materials. The physics backend's reduced-order material
+model moves material with these same outflow relations, so it is no independent judge of them: the particle model
+is (bt_pour.backends.mujoco.materials says so in every result it measures). All angles are tilts from upright
+(rad); a granular bulk behaves as a liquid whose surface stands at its angle of repose, i.e. as a liquid in a
+cylinder tilted by (tilt - repose).
 """
 
 from __future__ import annotations
@@ -15,25 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 G = 9.81
-_U = np.linspace(-1.0, 1.0, 401)  # quadrature nodes across the cylinder's diameter
 # Across the wetted lip the weir's flux goes as (1 - u^2)^1.5 (u: the fraction of the half-width from its middle):
 # |u| <= 0.83 carries 98 % of it, |u| <= 0.75 95 %, |u| <= 0.88 99 %.
 STREAM_CORE = 0.83
 MIN_HEAD = 5e-4  # m: the least head a tilt schedule allows, whatever the opening
-
-
-def capacity(radius: float, depth: float, tilt: float) -> float:
-    """Volume (m^3) an open cylinder (inner radius, depth floor-to-rim) holds at a tilt before it overflows."""
-    if tilt <= 0.0:
-        return math.pi * radius * radius * depth
-    if tilt >= math.pi / 2:
-        return 0.0
-    t = math.tan(tilt)
-    if depth >= 2 * radius * t:  # the level surface through the lip does not reach the floor
-        return math.pi * radius * radius * (depth - radius * t)
-    x = radius * _U
-    z = np.clip(depth - (radius - x) * t, 0.0, None)  # column height over the floor at x (lip at x = +radius)
-    return float(np.trapezoid(z * 2.0 * np.sqrt(np.clip(radius * radius - x * x, 0.0, None)), x))
 
 
 def surface_area(radius: float, depth: float, tilt: float) -> float:
@@ -44,22 +31,6 @@ def surface_area(radius: float, depth: float, tilt: float) -> float:
     a = math.acos(max(-1.0, min(1.0, x0 / radius)))
     segment = radius * radius * (a - math.sin(a) * math.cos(a))  # circle area with x >= x0
     return segment / math.cos(tilt)
-
-
-def spill_angle(radius: float, depth: float, volume: float) -> float:
-    """The tilt (rad) at which `volume` just reaches the lip (0 if it is already full, pi/2 if empty)."""
-    if volume <= 0.0:
-        return math.pi / 2
-    if volume >= capacity(radius, depth, 0.0):
-        return 0.0
-    lo, hi = 0.0, math.pi / 2
-    for _ in range(50):
-        mid = 0.5 * (lo + hi)
-        if capacity(radius, depth, mid) > volume:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
 
 
 def weir_flow(radius: float, tilt: float, head: float, discharge_coefficient: float) -> float:

@@ -22,7 +22,7 @@ import numpy as np
 import pinocchio as pin
 
 from bt_pour.failures import FailureCode, FailureError, fail
-from bt_pour.materials import TRANSPORT_TILT_MAX
+from bt_pour.materials import BOTTOM_M, MATERIAL_KINDS, WALL_M, spill_angle
 from bt_pour.motion import flow
 from bt_pour.motion.cartesian import PATH_COLLIDES, follow_poses
 from bt_pour.motion.context import PlanContext, count_blocker, top_blockers
@@ -32,11 +32,10 @@ from bt_pour.motion.stages import Candidate, Generator, Propagator
 from bt_pour.robot.spec import load_spec
 from bt_pour.robot.urdf import FINGER_DEPTH, FINGER_THICKNESS, GRIPPER_BODY, Proxy, finger_proxy
 from bt_pour.scene.collision import VESSEL_BOTTOM, is_open_vessel, vessel_inner_radius
-from bt_pour.scene.description import MATERIAL_KINDS, SceneObject
+from bt_pour.scene.description import SceneObject
 
 UP = np.array([0.0, 0.0, 1.0])
-WALL = 0.003  # the planner's estimate of a vessel's wall thickness (m)
-BOTTOM = 0.005  # and of its bottom
+WALL, BOTTOM = WALL_M, BOTTOM_M  # the planner's estimate of a vessel's wall and bottom (m): the catalogue cup's
 
 
 BODY_MARGIN = 0.012  # the source's body (and, when the plan clears the hand, the palm) stays this far above the rim
@@ -240,7 +239,7 @@ def pour_plan(
     r_t = target.footprint_radius
     volume = source.fill * math.pi * r_s * r_s * h_s if kind in ("liquid", "granular") else 0.0
     if kind in ("liquid", "granular") and volume > 0:
-        spill = flow.spill_angle(r_s, h_s, volume) + prof.repose
+        spill = spill_angle(r_s, h_s, volume) + prof.repose
     elif kind == "discrete":
         spill = math.radians(65.0)  # pieces lying in the cup start to slide out past their friction angle
     else:
@@ -431,18 +430,6 @@ def flow_schedule(plan: PourPlan, max_rate: float) -> flow.TiltSchedule | None:
         tuple(np.linspace(0.0, prof.onset_spread, int(round(prof.onset_spread / ONSET_STEP)) + 1)),
         avalanche=plan.kind == "granular",
     )
-
-
-def transport_tilt_bound(source: SceneObject, cap: float = TRANSPORT_TILT_MAX) -> float:
-    """Largest tilt a held container may have outside a pour: min(cap, spill angle - margin)."""
-    kind = MATERIAL_KINDS.get(source.material or "none", "none")
-    if kind not in ("liquid", "granular") or source.fill <= 0:
-        return cap
-    prof = PROFILES[kind]
-    r_s = max(1e-3, source.footprint_radius - WALL)
-    h_s = max(1e-3, source.proxy_height - BOTTOM)
-    spill = flow.spill_angle(r_s, h_s, source.fill * math.pi * r_s * r_s * h_s) + prof.repose
-    return min(cap, max(math.radians(2.0), spill - prof.spill_margin))
 
 
 def _fast_tilt(spill: float, prof: PourProfile) -> float:

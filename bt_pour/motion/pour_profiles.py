@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from bt_pour.materials import REPOSE, SPILL_MARGIN
+
 
 @dataclass(frozen=True, kw_only=True)
 class PourProfile:
@@ -23,7 +25,7 @@ class PourProfile:
     velocity_coefficient: float  # exit speed = Cv sqrt(2 g h)
     discharge_coefficient: float  # weir Cd
     edge_margin: float  # the stream stays this far inside the target's inner wall (m)
-    spill_margin: float = math.radians(5.0)  # the fast tilt stops this far below the spill angle
+    spill_margin: float = SPILL_MARGIN  # the fast tilt stops this far below the spill angle
     # Lip above the floor of an open target when the source is lowered into it (None: never lowered).
     lowered_lip: float | None = None
     # The flow counts as stopped once the head over the lip has fallen to `stop_head` (m); the hold lasts until
@@ -52,7 +54,7 @@ PROFILES: dict[str, PourProfile] = {
         slow_rate=math.radians(10),
         max_tilt=math.radians(110),
         hold_s=1.5,
-        repose=0.0,
+        repose=REPOSE["liquid"],
         velocity_coefficient=0.9,
         discharge_coefficient=0.62,
         edge_margin=0.008,
@@ -69,7 +71,7 @@ PROFILES: dict[str, PourProfile] = {
         slow_rate=math.radians(30),
         max_tilt=math.radians(130),
         hold_s=2.5,
-        repose=math.radians(32),
+        repose=REPOSE["granular"],
         velocity_coefficient=0.6,
         discharge_coefficient=0.35,
         edge_margin=0.008,

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, ValidationError, model_validator
 
+from bt_pour.materials import MATERIAL_KINDS
 from bt_pour.robot.spec import default_spec
 from bt_pour.scene.footprint import Footprint, overlap
 from bt_pour.yamlfile import YamlFileError, read_yaml
@@ -33,11 +34,8 @@ Extent = Annotated[float, Field(gt=0, le=2)]  # m, one side of a box proxy
 Material = Literal[
     "water", "juice", "milk", "coffee", "tea", "coffee_beans", "rice", "sugar", "lentils", "eggs", "candy", "none"
 ]
-MATERIAL_KINDS: dict[str, str] = {
-    "water": "liquid", "juice": "liquid", "milk": "liquid", "coffee": "liquid", "tea": "liquid",
-    "coffee_beans": "granular", "rice": "granular", "sugar": "granular", "lentils": "granular",
-    "eggs": "discrete", "candy": "discrete", "none": "none",
-}  # fmt: skip
+if set(get_args(Material)) != set(MATERIAL_KINDS):  # the schema's contents are the kinds' contents, checked here
+    raise ImportError(f"scene Material {sorted(get_args(Material))} differs from materials.MATERIAL_KINDS")
 
 
 class SceneError(ValueError):

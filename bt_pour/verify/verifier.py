@@ -21,8 +21,7 @@ from typing import Any
 import numpy as np
 
 from bt_pour.failures import Failure, FailureCode, FailureError
-from bt_pour.materials import TRANSPORT_TILT_MAX
-from bt_pour.motion.pour import transport_tilt_bound
+from bt_pour.materials import TRANSPORT_TILT_MAX, transport_tilt_bound
 from bt_pour.motion.timing import TimingLimits
 from bt_pour.motion.trajectory import Trajectory
 from bt_pour.robot.model import RobotModel
@@ -253,7 +252,12 @@ class Verifier:
             checker = world.checker
             container = live.held is not None and live.objects[live.held.object_id].spec.is_container
             # A filled container may tilt only to its spill angle minus a margin (and never past the cap).
-            bound = transport_tilt_bound(live.objects[live.held.object_id].spec, s.tilt_bound) if container else 0.0
+            held = live.objects[live.held.object_id].spec if container else None
+            bound = (
+                transport_tilt_bound(held.material, held.fill, held.footprint_radius, held.proxy_height, s.tilt_bound)
+                if held is not None
+                else 0.0
+            )
             if container:
                 poses = checker.frame_poses(q, tcp_joint, tcp_local)
                 r_obj = live.held.tcp_to_object.rotation

@@ -36,6 +36,8 @@ def test_a_trial_in_physics_with_perception_is_measured_in_the_world():
     assert rec["outcome"]["pours"][0]["in_target"] >= 0.8
     assert rec["perception"]["detector"] == "color" and rec["perception"]["inventory"]["matched"]
     assert "stands in for a language model" in rec["labels"]["resolver"]
+    assert rec["labels"]["judge"].startswith("reduced-order material: it moves material with the planner's own")
+    assert "the particle model (--material-model particles) is the independent check" in rec["labels"]["judge"]
 
 
 @pytest.fixture(scope="module")

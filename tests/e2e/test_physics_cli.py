@@ -23,7 +23,11 @@ def test_run_with_the_physics_backend_prints_the_outcome_block_and_thresholds(tm
         "--backend", "mujoco", "--quiet", "--min-transfer", "0.9", "--audit-log", str(tmp_path / "a.jsonl"),
     )  # fmt: skip
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "outcome: success (measured by MuJoCo simulation (reduced-order material))" in r.stdout
+    # The judge says how far it goes: the reduced model shares the planner's outflow relations.
+    assert (
+        "outcome: success (measured by MuJoCo simulation (reduced-order material: it moves material with the "
+        "planner's own outflow relations" in r.stdout
+    )
     assert "% in target (>= 90 %)" in r.stdout
     assert "thresholds: --min-transfer 0.9 --max-source-tilt 10 --max-source-offset 0.03" in r.stdout
 

@@ -79,3 +79,34 @@ def test_the_cli_parses_and_prints_the_engine_wires():
             if layer in {"protocol", "verify", "perception"} and layer not in allowed:
                 bad.append(f"cli/{path.name} imports {name}")
     assert not bad, bad
+
+
+PLANNERS_POUR = {"bt_pour.motion.pour", "bt_pour.motion.flow", "bt_pour.motion.pour_profiles"}
+
+
+def _imported_modules(path) -> set[str]:
+    """Modules a file imports, `from a import b` counted as a.b too (b may be a module)."""
+    names: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            names.add(node.module)
+            names.update(f"{node.module}.{a.name}" for a in node.names)
+        elif isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+    return names
+
+
+def test_the_judges_take_material_facts_from_the_neutral_module_not_the_planners_pour():
+    """The verifier never imports the planner's pour code; in the simulation only the reduced-order material
+    does (its outflow relations), and every result it measures says so (the particle model is the independent
+    check)."""
+    bad = []
+    for folder in ("verify", "backends"):
+        for path in sorted((PKG / folder).rglob("*.py")):
+            used = _imported_modules(path) & PLANNERS_POUR
+            rel = path.relative_to(PKG).as_posix()
+            if used and not (rel == "backends/mujoco/materials.py" and used == {"bt_pour.motion.flow"}):
+                bad.append(f"{rel} imports {sorted(used)}")
+    assert not bad, bad
+    text = (PKG / "backends" / "mujoco" / "materials.py").read_text()
+    assert "the particle model (--material-model particles) is the independent" in text

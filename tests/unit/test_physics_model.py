@@ -93,14 +93,15 @@ def test_cameras_and_a_textured_plane_are_part_of_the_built_world(tmp_path):
 
 
 def test_pour_flow_relations():
+    from bt_pour.materials import capacity, spill_angle
     from bt_pour.motion import flow
 
     r, h = 0.032, 0.095
-    assert flow.capacity(r, h, 0.0) == pytest.approx(np.pi * r * r * h)
-    caps = [flow.capacity(r, h, np.radians(d)) for d in range(0, 95, 5)]
+    assert capacity(r, h, 0.0) == pytest.approx(np.pi * r * r * h)
+    caps = [capacity(r, h, np.radians(d)) for d in range(0, 95, 5)]
     assert all(a >= b for a, b in zip(caps, caps[1:], strict=False)) and caps[-1] == 0.0
     v = 0.6 * np.pi * r * r * h
-    assert flow.capacity(r, h, flow.spill_angle(r, h, v)) == pytest.approx(v, rel=1e-4)
+    assert capacity(r, h, spill_angle(r, h, v)) == pytest.approx(v, rel=1e-4)
     # The weir passes four times the flow at twice the head; the inverse gives the head back.
     q1, q2 = flow.weir_flow(r, 1.0, 0.005, 0.62), flow.weir_flow(r, 1.0, 0.010, 0.62)
     assert q2 == pytest.approx(4 * q1)

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import bt_pour.motion.pour as pour
+from bt_pour.materials import capacity, spill_angle
 from bt_pour.motion import flow
 from bt_pour.motion.constraints import tilt_of
 from bt_pour.motion.pour import flow_schedule, pour_plan
@@ -32,7 +33,7 @@ def _replay(volume, lag, times, tilts, dt=1e-3, hold_s=0.0):
     v, heads = volume, []
     for t in np.arange(0.0, t_end, dt):
         th = float(np.interp(t, times, tilts)) - lag
-        excess = v - flow.capacity(R, DEPTH, th)
+        excess = v - capacity(R, DEPTH, th)
         if excess <= 0.0:
             heads.append(0.0)
             continue
@@ -44,7 +45,7 @@ def _replay(volume, lag, times, tilts, dt=1e-3, hold_s=0.0):
 
 def _t1_schedule():
     volume = 0.6 * math.pi * R * R * DEPTH
-    start = flow.spill_angle(R, DEPTH, volume) - WATER.spill_margin
+    start = spill_angle(R, DEPTH, volume) - WATER.spill_margin
     tilts = np.linspace(start, WATER.max_tilt, 111)
     limit = flow.stream_head_limit(R, tilts, 0.03, 0.024, 0.032, WATER.velocity_coefficient, WATER.edge_margin)
     lags = (0.0, math.radians(5.0), math.radians(10.0))
@@ -59,7 +60,7 @@ def test_the_vectorised_flow_relations_equal_the_scalar_ones():
     full = math.pi * R * R * DEPTH
     caps = flow.capacities(R, DEPTH, tilts)
     # The closed-form wedge against the scalar quadrature (401 nodes): within the quadrature's own error.
-    assert np.max(np.abs(caps - [flow.capacity(R, DEPTH, t) for t in tilts])) < 2e-4 * full
+    assert np.max(np.abs(caps - [capacity(R, DEPTH, t) for t in tilts])) < 2e-4 * full
     assert np.allclose(flow.surface_areas(R, DEPTH, tilts), [flow.surface_area(R, DEPTH, t) for t in tilts])
     assert np.allclose(flow.weir_unit(R, tilts, 0.62), [flow.weir_flow(R, t, 1.0, 0.62) for t in tilts])
 

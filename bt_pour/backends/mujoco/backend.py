@@ -26,7 +26,7 @@ from bt_pour.backends.base import (
     GraspCheck,
     ReleaseCheck,
 )
-from bt_pour.backends.mujoco.materials import MaterialModel, make_material_model
+from bt_pour.backends.mujoco.materials import MaterialModel, make_material_model, material_model_class
 from bt_pour.backends.mujoco.model import physics_settings
 from bt_pour.backends.mujoco.sim import Simulation
 from bt_pour.backends.outcome import SourceState, WorldState, planned_world
@@ -288,6 +288,11 @@ class MujocoBackend(Backend):
         self.sim_s += sim.t - sim_t0
         return ExecutionResult(True, traj.duration, sim.arm_state(), feedback=fb)
 
+    def labels(self) -> dict[str, str]:
+        """Which material model judged the pours, and whether it is independent of the planner's flow model."""
+        model = material_model_class(self.material_name)
+        return {"judge": f"{model.name} material: {model.judge}"}
+
     def measure_world(
         self,
         scene: PlanningScene,
@@ -296,7 +301,8 @@ class MujocoBackend(Backend):
         places: list[tuple[str, str]],
     ) -> WorldState:
         """The trial's end state as simulated: material by where it is, sources by where they stand."""
-        world = WorldState(f"MuJoCo simulation ({self.material.name if self.material else 'no'} material)")
+        mat = self.material
+        world = WorldState(f"MuJoCo simulation ({mat.name} material: {mat.judge})" if mat else "MuJoCo simulation (no material model)")
         sim = self.sim
         if sim is None:
             return planned_world(scene, start_scene, pours, places, "nothing simulated yet")

@@ -24,8 +24,9 @@ import numpy as np
 from bt_pour.backends.base import PourMeasure
 from bt_pour.backends.mujoco.model import inner_height, inner_radius, inner_volume
 from bt_pour.backends.mujoco.sim import Simulation
+from bt_pour.materials import MATERIAL_KINDS, capacity
 from bt_pour.motion import flow
-from bt_pour.scene.description import MATERIAL_KINDS, SceneObject
+from bt_pour.scene.description import SceneObject
 
 SPILLED = "spilled"
 
@@ -54,6 +55,7 @@ class MaterialModel:
     """Where material is, as the simulation moves its containers."""
 
     name = "material"
+    judge = "no material model"  # what a pour it measures is worth as a check of the planner's pour
 
     def __init__(self, settings: dict[str, Any], seed: int = 0) -> None:
         self.s = settings
@@ -234,6 +236,10 @@ class ReducedOrderMaterial(MaterialModel):
     """Quasi-static outflow from C(tilt), weir rate, Torricelli exit speed and a ballistic jet."""
 
     name = "reduced-order"
+    judge = (
+        "it moves material with the planner's own outflow relations (bt_pour.motion.flow), so it cannot catch an "
+        "error in them; the particle model (--material-model particles) is the independent check"
+    )
     LANES = np.array([-0.8, -0.4, 0.0, 0.4, 0.8])  # across the wetted lip, as fractions of its half-width
 
     def __init__(self, settings: dict[str, Any], seed: int = 0) -> None:
@@ -262,7 +268,7 @@ class ReducedOrderMaterial(MaterialModel):
             tilt = math.acos(max(-1.0, min(1.0, float(axis[2]))))
             eff = tilt - math.radians(float(p["repose_deg"]))
             volume = v.mass / rho
-            excess = volume - flow.capacity(v.radius, v.depth, eff)
+            excess = volume - capacity(v.radius, v.depth, eff)
             if excess <= 1e-9:
                 continue
             head = min(excess / flow.surface_area(v.radius, v.depth, eff), 2 * v.radius)
@@ -335,6 +341,7 @@ class ParticleMaterial(MaterialModel):
     """MuJoCo spheres spawned in the source when its pour starts; they flow by themselves."""
 
     name = "particles"
+    judge = "MuJoCo contact dynamics of spheres, independent of the planner's flow model"
 
     def __init__(self, settings: dict[str, Any], seed: int = 0) -> None:
         super().__init__(settings, seed)
@@ -435,8 +442,16 @@ class ParticleMaterial(MaterialModel):
 
 def make_material_model(name: str, settings: dict[str, Any], seed: int = 0) -> MaterialModel:
     """The material model by name: reduced (default) or particles."""
-    if name in ("reduced", "reduced-order"):
-        return ReducedOrderMaterial(settings, seed)
-    if name == "particles":
-        return ParticleMaterial(settings, seed)
-    raise ValueError(f"unknown material model {name!r} (known: reduced, particles)")
+    return material_model_class(name)(settings, seed)
+
+
+def material_model_class(name: str) -> type[MaterialModel]:
+    """The material model's class by name (what it is and how far its measurements go, before one is built)."""
+    models: dict[str, type[MaterialModel]] = {
+        "reduced": ReducedOrderMaterial,
+        "reduced-order": ReducedOrderMaterial,
+        "particles": ParticleMaterial,
+    }
+    if name not in models:
+        raise ValueError(f"unknown material model {name!r} (known: reduced, particles)")
+    return models[name]

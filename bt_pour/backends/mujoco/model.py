@@ -37,10 +37,11 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
+from bt_pour.materials import MATERIAL_KINDS
 from bt_pour.resources import package_file
 from bt_pour.robot.spec import RobotSpec, load_spec
 from bt_pour.robot.urdf import FINGER_DEPTH, FINGER_THICKNESS, FINGER_Z, GRIPPER_BODY, GRIPPER_LINK, link_proxies
-from bt_pour.scene.description import MATERIAL_KINDS, SceneDescription, SceneObject
+from bt_pour.scene.description import SceneDescription, SceneObject
 from bt_pour.scene.planning_scene import PlanningScene
 
 # Collision bits: scene (table, objects) touches everything; the arm and the fingers touch only the
