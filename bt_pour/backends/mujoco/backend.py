@@ -302,7 +302,8 @@ class MujocoBackend(Backend):
     ) -> WorldState:
         """The trial's end state as simulated: material by where it is, sources by where they stand."""
         mat = self.material
-        world = WorldState(f"MuJoCo simulation ({mat.name} material: {mat.judge})" if mat else "MuJoCo simulation (no material model)")
+        judged = f"{mat.name} material: {mat.judge}" if mat else "no material model"
+        world = WorldState(f"MuJoCo simulation ({judged})")
         sim = self.sim
         if sim is None:
             return planned_world(scene, start_scene, pours, places, "nothing simulated yet")
