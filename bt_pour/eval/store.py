@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import json
-import os
 import threading
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
+
+from bt_pour.outputs import AppendOnlyLog
 
 TrialKey = tuple[str, str, int, str, str]  # (task family, condition, seed, planner profile, disturbance)
 
@@ -24,23 +25,13 @@ def key_of(record: dict[str, Any]) -> TrialKey:
 
 
 class TrialLog:
-    """Append-only JSONL of trial records; a torn last line (a kill mid-write) is ignored and rewritten."""
+    """Append-only JSONL of trial records, each written whole or not at all (`outputs.AppendOnlyLog`: a torn last
+    line from a kill or a full disk is cut off when the log is opened, a short write is undone)."""
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
         self._lock = threading.Lock()
-        self._repair()
-        self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
-
-    def _repair(self) -> None:
-        """Drop a torn last line so the next record starts on a line of its own."""
-        if not self.path.exists():
-            return
-        data = self.path.read_bytes()
-        if data and not data.endswith(b"\n"):
-            keep = data[: data.rfind(b"\n") + 1]
-            self.path.write_bytes(keep)
+        self._log = AppendOnlyLog(self.path, mode=0o644)  # results are for sharing, unlike the audit trail
 
     def records(self) -> list[dict[str, Any]]:
         """Every complete record, in the order written."""
@@ -51,18 +42,15 @@ class TrialLog:
         return {key_of(r) for r in self.records()}
 
     def append(self, record: dict[str, Any]) -> None:
-        """Write one record as one line with one write(), then fsync."""
+        """Write one record as one line, whole, then fsync."""
         line = (json.dumps(record, sort_keys=True, default=str) + "\n").encode()
         with self._lock:
-            os.write(self._fd, line)
-            os.fsync(self._fd)
+            self._log.append(line)
 
     def close(self) -> None:
         """Close the file."""
         with self._lock:
-            if self._fd >= 0:
-                os.close(self._fd)
-                self._fd = -1
+            self._log.close()
 
 
 def read_trials(path: str | Path) -> list[dict[str, Any]]:
