@@ -34,6 +34,7 @@ from bt_pour.backends.mujoco.sim import Simulation
 from bt_pour.backends.outcome import measure_world, trial_outcome
 from bt_pour.motion.pour import _smooth_lip_table, pour_plan, tilted
 from bt_pour.protocol.runtime import ToolRuntime
+from bt_pour.resources import SHIPPED_POURS
 from bt_pour.robot.spec import SAFE_Q
 from bt_pour.scene.description import parse_scene
 from bt_pour.scene.planning_scene import PlanningScene
@@ -139,19 +140,6 @@ def bench_trials(runs: int) -> list[str]:
         f"{s['materials']['particles']['liquid']['max_count']}."
     )
     return lines
-
-
-SHIPPED_POURS = [
-    ("default", "cup_water", "cup_red"),
-    ("t1", "cup_A", "cup_B"),
-    ("t2", "cup_A", "bowl_T"),
-    ("t2", "cup_C", "bowl_T"),
-    ("t2", "cup_D", "bowl_T"),
-    ("t3", "cup_water", "cup_target"),
-    ("t3", "cup_beans", "bowl_big"),
-    ("t3", "mug_eggs", "bowl_big"),
-    ("t4", "cup_A", "cup_B"),
-]
 
 
 def bench_scenes(models: tuple[str, ...], seeds: int = 1) -> list[str]:

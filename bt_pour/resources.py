@@ -65,3 +65,18 @@ def builtin_scene(name: str) -> Path:
 def builtin_scenes() -> list[str]:
     """Names of the shipped scenes."""
     return sorted(p.stem for p in data_dir("scenes").glob("*.yaml"))
+
+
+# Every pour the shipped scenes are made for, as (scene, source, target): the physics tests and benchmarks pour
+# each one in both material models (T2 pours three cups into one bowl).
+SHIPPED_POURS: tuple[tuple[str, str, str], ...] = (
+    ("default", "cup_water", "cup_red"),
+    ("t1", "cup_A", "cup_B"),
+    ("t2", "cup_A", "bowl_T"),
+    ("t2", "cup_C", "bowl_T"),
+    ("t2", "cup_D", "bowl_T"),
+    ("t3", "cup_water", "cup_target"),
+    ("t3", "cup_beans", "bowl_big"),
+    ("t3", "mug_eggs", "bowl_big"),
+    ("t4", "cup_A", "cup_B"),
+)

@@ -15,6 +15,7 @@ mujoco = pytest.importorskip("mujoco", reason="the [physics] extra (mujoco) is n
 from bt_pour.backends.mujoco.backend import MujocoBackend  # noqa: E402
 from bt_pour.backends.outcome import OutcomeThresholds, measure_world, trial_outcome  # noqa: E402
 from bt_pour.protocol.runtime import ToolRuntime  # noqa: E402
+from bt_pour.resources import SHIPPED_POURS  # noqa: E402
 from tests.helpers import load  # noqa: E402
 
 T1_DEFAULT = [
@@ -184,22 +185,9 @@ def test_outcome_thresholds_are_flags_printed_with_the_result():
     assert math.isclose(OutcomeThresholds().min_fraction, 0.8)
 
 
-SHIPPED = [
-    ("default", "cup_water", "cup_red"),
-    ("t1", "cup_A", "cup_B"),
-    ("t2", "cup_A", "bowl_T"),
-    ("t2", "cup_C", "bowl_T"),
-    ("t2", "cup_D", "bowl_T"),
-    ("t3", "cup_water", "cup_target"),
-    ("t3", "cup_beans", "bowl_big"),
-    ("t3", "mug_eggs", "bowl_big"),
-    ("t4", "cup_A", "cup_B"),
-]
-
-
 @pytest.mark.long
 @pytest.mark.parametrize("material", ["reduced", "particles"])
-@pytest.mark.parametrize(("scene", "source", "target"), SHIPPED)
+@pytest.mark.parametrize(("scene", "source", "target"), SHIPPED_POURS)
 def test_every_shipped_pour_lands_95_percent_and_breaks_no_egg(scene, source, target, material):
     rt, be, start = _runtime(scene, material=material)
     calls = [("pick", {"object": source}), ("move_to_pour", {"target": target}), ("pour", {"target": target})]
