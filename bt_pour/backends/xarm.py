@@ -188,8 +188,7 @@ class XArmBackend(Backend):
     def set_gripper(self, width: float) -> None:
         """Drive the gripper to a finger gap (m)."""
         api = self._require()
-        pos = float(np.clip(width / self.max_opening, 0.0, 1.0) * GRIPPER_OPEN_POS)
-        code = api.set_gripper_position(pos, wait=True)
+        code = api.set_gripper_position(self._to_sdk(float(np.clip(width, 0.0, self.max_opening))), wait=True)
         if code != 0:
             raise fail(
                 FailureCode.ExecutionFailed,
@@ -211,11 +210,15 @@ class XArmBackend(Backend):
             return None
         return float(pos) / GRIPPER_OPEN_POS * self.max_opening
 
+    def _to_sdk(self, gap: float) -> float:
+        """A finger gap (m) in the SDK's gripper units (0 closed, GRIPPER_OPEN_POS at max_opening)."""
+        return gap / self.max_opening * GRIPPER_OPEN_POS
+
     def _grasp_check(self, ev: GripperEvent, t: float) -> GraspCheck:
         """After closing: the fingers stalled on the object, well before the squeeze they were commanded to."""
         gap = self.gripper_gap()
         held = gap is None or (max(CLOSED_GAP, ev.width - CLOSE_MARGIN / 2) < gap < ev.width + 0.01)
-        sdk_position = None if gap is None else round(gap / self.max_opening * GRIPPER_OPEN_POS, 1)
+        sdk_position = None if gap is None else round(self._to_sdk(gap), 1)
         evidence = {"sdk_gripper_position": sdk_position}
         if gap is None:
             evidence["note"] = "gripper position unreadable: held assumed from the command"
