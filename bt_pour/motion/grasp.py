@@ -34,9 +34,9 @@ def grasp_frame(approach: np.ndarray, x_up: bool) -> np.ndarray:
     return np.array([[yy * zz, yx, zx], [-yx * zz, yy, zy], [yx * zy - yy * zx, 0.0, zz]])
 
 
-def _direction(key: str) -> str:
-    """The approach direction of a twin key (its height left out): 'approach +25 deg, pitch 25 deg'."""
-    return key.split(" m, ", 1)[-1]
+# A grasp pose's twin key: (where along the object, from which direction). A side grasp and its twin (the hand
+# turned half a turn about the approach) share one; heights of one direction share its second part.
+TwinKey = tuple[str, str]
 
 
 def rotate_z(v: np.ndarray, angle: float) -> np.ndarray:
@@ -69,7 +69,7 @@ class GraspGenerator(Generator):
         self.offsets = [math.radians(a) for a in approach_offsets_deg]
         self.solutions_per_pose = solutions_per_pose
 
-    def poses(self, state: PlanState, table_z: float) -> list[tuple[float, pin.SE3, str, str]]:
+    def poses(self, state: PlanState, table_z: float) -> list[tuple[float, pin.SE3, str, TwinKey]]:
         """Candidate TCP poses with their heuristic cost, label and twin key (a side grasp and its twin,
         the hand turned half a turn about the approach, share one), best first."""
         obj = state.scene.get(self.object_id)
@@ -95,10 +95,10 @@ class GraspGenerator(Generator):
                         pitch_cost = (4.0 if obj.spec.is_container else 0.8) * pitch
                         cost = abs(off) + 2.0 * abs(frac - 0.65) + pitch_cost + (0.05 if x_up else 0.0)
                         key = (
-                            f"side grasp at {zg:.3f} m, approach {math.degrees(off):+.0f} deg, "
-                            f"pitch {math.degrees(pitch):.0f} deg"
+                            f"side grasp at {zg:.3f} m",
+                            f"approach {math.degrees(off):+.0f} deg, pitch {math.degrees(pitch):.0f} deg",
                         )
-                        label = f"{key}, {'x up' if x_up else 'x down'}"
+                        label = f"{key[0]}, {key[1]}, {'x up' if x_up else 'x down'}"
                         out.append((cost, pin.SE3(grasp_frame(d, x_up), centre), label, key))
             if not obj.spec.is_container:
                 for yaw in (0, 45, 90, 135):
@@ -106,8 +106,8 @@ class GraspGenerator(Generator):
                     rot = grasp_frame(-UP, False)
                     rz = pin.rpy.rpyToMatrix(0.0, 0.0, math.atan2(d[1], d[0]))
                     cost = 0.5 + 2.0 * abs(frac - 0.5) + 0.01 * yaw
-                    label = f"top grasp at {zg:.3f} m, yaw {yaw} deg"
-                    out.append((cost, pin.SE3(rz @ rot, centre), label, label))
+                    key = (f"top grasp at {zg:.3f} m", f"yaw {yaw} deg")
+                    out.append((cost, pin.SE3(rz @ rot, centre), f"{key[0]}, {key[1]}", key))
         out.sort(key=lambda t: t[0])
         return out
 
@@ -122,7 +122,7 @@ class GraspGenerator(Generator):
         # A side grasp and its twin (the hand turned half a turn about the approach, fingers swapped)
         # hold the object alike, but one may need half a turn less of joint 6 to reach: the two are
         # tried together, the one the arm reaches sooner first.
-        twins: dict[str, list[tuple[float, pin.SE3, str]]] = {}
+        twins: dict[TwinKey, list[tuple[float, pin.SE3, str]]] = {}
         for cost, pose, label, key in poses:
             twins.setdefault(key, []).append((cost, pose, label))
         vmax = ctx.robot.velocity_limit
@@ -141,12 +141,12 @@ class GraspGenerator(Generator):
         served: set[str] = set()
         later: list[list[tuple[float, pin.SE3, str]]] = []
         for key, group in twins.items():
-            if _direction(key) in served:
+            if key[1] in served:
                 later.append(group)
                 continue
             found = solved(group)
             if found:
-                served.add(_direction(key))
+                served.add(key[1])
             for _, cost, q, label in found:
                 any_ik = True
                 yield Candidate(PlanState(q, start.scene), cost + 0.1 * float(np.linalg.norm(q - start.q)), label)

@@ -59,13 +59,19 @@ def _lab(rgb_pixels: np.ndarray) -> np.ndarray:
     return cv2.cvtColor(rgb_pixels.reshape(-1, 1, 3), cv2.COLOR_RGB2LAB).reshape(-1, 3).astype(np.int16)
 
 
+def chromatic(saturation: np.ndarray, value: np.ndarray) -> np.ndarray:
+    """Which pixels have a hue worth naming: saturated enough and bright enough (the colour table's thresholds)."""
+    t = color_table()
+    return (saturation.astype(int) >= t["achromatic_s"]) & (value.astype(int) >= t["hue_min_v"])
+
+
 def name_color(hsv_pixels: np.ndarray) -> str:
     """The colour name of a set of HSV pixels (N x 3): hue mode if mostly saturated, else white/gray/black."""
     t = color_table()
     if len(hsv_pixels) == 0:
         return "unknown"
-    s, v = hsv_pixels[:, 1].astype(int), hsv_pixels[:, 2].astype(int)
-    chroma = (s >= t["achromatic_s"]) & (v >= t["hue_min_v"])
+    v = hsv_pixels[:, 2].astype(int)
+    chroma = chromatic(hsv_pixels[:, 1], hsv_pixels[:, 2])
     if chroma.mean() < 0.4:
         bright = float(np.median(v))
         return "white" if bright >= t["white_v"] else ("gray" if bright >= t["black_v"] else "black")
@@ -202,9 +208,7 @@ class ColorDetector:
         cut[:, 1:] |= dx
         cut[1:, :] |= dy
         lut, _ = _hue_lut()
-        colours = color_table()
-        chromatic = (hsv[..., 1] >= colours["achromatic_s"]) & (hsv[..., 2] >= colours["hue_min_v"])
-        group = np.where(chromatic, lut[hsv[..., 0]], 0).astype(np.uint8)
+        group = np.where(chromatic(hsv[..., 1], hsv[..., 2]), lut[hsv[..., 0]], 0).astype(np.uint8)
         colour_cut = np.zeros_like(fg)
         colour_cut[:, 1:] = group[:, 1:] != group[:, :-1]
         colour_cut[1:, :] |= group[1:, :] != group[:-1, :]
