@@ -1,7 +1,7 @@
 # heldout24, scene brunch: glass_tall (170 mm, EMPTY), glass_mid (130 mm, juice), glass_short (90 mm, water);
 # bottle_water (blue bottle, water): two waters, so "the water" alone is ambiguous. pitcher_milk (milk) is 90 mm
 # wide, too wide for the gripper. bowl_large (white, 200 mm) and bowl_little (green, 110 mm, beside the orange);
-# cup_big (red, 110 mm tall) and cup_small (yellow, 70 mm), both empty, cup_small beside the large bowl; an orange;
+# cup_big (red, 110 mm tall) and cup_small (yellow, 85 mm), both empty, cup_small beside the large bowl; an orange;
 # a laptop (an obstacle) at the front right.
 scene: brunch
 cases:
@@ -48,7 +48,7 @@ cases:
   - {instruction: "the little green bowl should get the orange", category: goals, expect: {kind: task, source: orange, target: bowl_little, pour: false}}
   - {instruction: "the red cup needs filling from the bottle", category: goals, expect: {kind: task, source: bottle_water, target: cup_big, pour: true}}
   # topic first
-  - {instruction: "the bottle of water, could you empty that into the yellow cup", category: topic_first, expect: {kind: task, source: bottle_water, target: cup_small, pour: true}}
+  - {instruction: "the bottle of water, could you empty that into the big bowl", category: topic_first, expect: {kind: task, source: bottle_water, target: bowl_large, pour: true}}
   - {instruction: "juice - tall glass, please", category: topic_first, expect: [{kind: task, source: glass_mid, target: glass_tall, pour: true}, {kind: clarify}]}
   - {instruction: "the orange? stick it in the big bowl", category: topic_first, expect: {kind: task, source: orange, target: bowl_large, pour: false}}
   # manner

@@ -1,5 +1,5 @@
 # heldout24, scene cafe: at the back (far from the robot) mug_black (coffee 0.9, nearly full) and mug_grey (coffee
-# 0.15, nearly empty); at the front mug_green (tea 0.5) and mug_white (empty). jug_milk (milk 0.6) with bowl_small
+# 0.15, nearly empty); at the front mug_green (tea 0.5) and mug_white (empty). jug_milk (milk 0.5) with bowl_small
 # (red) beside it (15 cm); bowl_big (blue) far from the jug (33 cm). glass_water (water 0.7) beside mug_black
 # (13 cm); glass_empty near the jug. Two coffees: "the coffee" alone is ambiguous. Four mugs, two glasses, two bowls.
 scene: cafe

@@ -16,6 +16,7 @@ import sys
 from collections import Counter
 from pathlib import Path
 
+from bt_pour.materials import inner_volume
 from bt_pour.motion.pour_profiles import POUR_CEILING
 from bt_pour.scene.description import SceneDescription, load_scene_file
 from bt_pour.semantic.corpus import load_corpus, scene_path
@@ -89,6 +90,20 @@ def task_problems(scene: SceneDescription, want: dict) -> list[str]:
     return out
 
 
+def overflow_warning(scene: SceneDescription, want: dict) -> str | None:
+    """A pour whose sources hold more than the target has room for (a careful person would not ask for it)."""
+    objects = {o.id: o for o in scene.objects}
+    t = objects.get(want.get("target", ""))
+    if want.get("kind") != "task" or not want.get("pour") or t is None or not t.is_cylinder:
+        return None
+    sources = [objects[s] for s in want.get("sources") or [want.get("source")] if s in objects]
+    poured = sum(o.fill * inner_volume(float(o.radius), o.proxy_height) for o in sources if o.is_cylinder)
+    room = (1.0 - t.fill) * inner_volume(float(t.radius), t.proxy_height)
+    if poured > room:
+        return f"{poured * 1e6:.0f} ml poured into {t.id} with room for {room * 1e6:.0f} ml"
+    return None
+
+
 def material_warning(scene: SceneDescription, instruction: str) -> str | None:
     """A material the instruction names that two graspable containers hold."""
     words = set(re.findall(r"[a-z]+", instruction.lower()))
@@ -130,8 +145,9 @@ def main() -> int:
         for f in found:
             print(f"PROBLEM {where}: {f}")
         problems += len(found)
-        warn = material_warning(scene, c.instruction) if "task" in kinds else None
-        if warn:
+        warns = [material_warning(scene, c.instruction) if "task" in kinds else None]
+        warns += [overflow_warning(scene, want) for want in c.expect]
+        for warn in filter(None, warns):
             warnings += 1
             print(f"WARN    {where}: {warn}")
         per_category[c.category] += 1

@@ -8,7 +8,7 @@ objects:
   - {id: mug_grey, class: mug, label: mug, position: [0.70, 0.04], radius: 0.036, height: 0.095, material: coffee, fill: 0.15, color: gray}
   - {id: mug_green, class: mug, label: mug, position: [0.34, 0.30], radius: 0.036, height: 0.095, material: tea, fill: 0.5, color: green}
   - {id: mug_white, class: mug, label: mug, position: [0.34, 0.12], radius: 0.036, height: 0.095, color: white}
-  - {id: jug_milk, class: jug, label: jug, position: [0.48, -0.06], radius: 0.036, height: 0.18, material: milk, fill: 0.6, color: white}
+  - {id: jug_milk, class: jug, label: jug, position: [0.48, -0.06], radius: 0.036, height: 0.18, material: milk, fill: 0.5, color: white}
   - {id: bowl_small, class: bowl, label: bowl, position: [0.48, -0.21], radius: 0.06, height: 0.05, color: red}
   - {id: bowl_big, class: bowl, label: bowl, position: [0.70, -0.30], radius: 0.09, height: 0.07, color: blue}
   - {id: glass_water, class: glass, label: glass, position: [0.58, 0.30], radius: 0.032, height: 0.13, material: water, fill: 0.7, color: clear}
