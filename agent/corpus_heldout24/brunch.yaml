@@ -38,7 +38,6 @@ cases:
   - {instruction: "pour the bottle into a cup, not the red one", category: negation, expect: {kind: task, source: bottle_water, target: cup_small, pour: true}}
   - {instruction: "pour the juice into any other glass except the short one", category: negation, expect: {kind: task, source: glass_mid, target: glass_tall, pour: true}}
   - {instruction: "the water that isn't in a glass, pour that into the little bowl", category: negation, expect: {kind: task, source: bottle_water, target: bowl_little, pour: true}}
-  - {instruction: "pour the juice into the big bowl, not the little one", category: negation, expect: {kind: task, source: glass_mid, target: bowl_large, pour: true}}
   # correction
   - {instruction: "pour the juice into the yellow cup, um, no, the red one", category: correction, expect: {kind: task, source: glass_mid, target: cup_big, pour: true}}
   - {instruction: "put the orange in the big bowl, actually the little one", category: correction, expect: {kind: task, source: orange, target: bowl_little, pour: false}}

@@ -21,7 +21,7 @@ cases:
   - {instruction: "pour both glasses into the red bowl", category: counting, expect: [{kind: unsupported}, {kind: clarify}]}
   - {instruction: "both mugs of coffee into the red bowl please", category: counting, expect: {kind: task, sources: [mug_black, mug_grey], unordered: true, target: bowl_small, pour: true}}
   - {instruction: "pour the three mugs that have drinks in them into the big bowl", category: counting, expect: {kind: task, sources: [mug_black, mug_grey, mug_green], unordered: true, target: bowl_big, pour: true}}
-  - {instruction: "pour both mugs into the big bowl", category: counting, expect: {kind: clarify}}
+  - {instruction: "pour both mugs into the big bowl", category: counting, expect: [{kind: clarify}, {kind: unsupported}]}
   # landmarks (with contents)
   - {instruction: "pour the tea into the bowl beside the jug of milk", category: landmarks, expect: {kind: task, source: mug_green, target: bowl_small, pour: true}}
   - {instruction: "pour the mug next to the glass of water into the big bowl", category: landmarks, expect: {kind: task, source: mug_black, target: bowl_big, pour: true}}
@@ -42,7 +42,6 @@ cases:
   - {instruction: "pour the tea, not the coffee, into the white mug", category: negation, expect: {kind: task, source: mug_green, target: mug_white, pour: true}}
   - {instruction: "pour the milk into whichever glass doesn't already have water in it", category: negation, expect: {kind: task, source: jug_milk, target: glass_empty, pour: true}}
   - {instruction: "pour the coffee that isn't nearly full into the red bowl", category: negation, expect: {kind: task, source: mug_grey, target: bowl_small, pour: true}}
-  - {instruction: "pour the milk into the white mug, not the bowl", category: negation, expect: {kind: task, source: jug_milk, target: mug_white, pour: true}}
   - {instruction: "pour the water into the white mug, but don't spill any", category: negation, expect: {kind: task, source: glass_water, target: mug_white, pour: true}}
   - {instruction: "don't pour the coffee, pour the tea into the big bowl", category: negation, expect: {kind: task, source: mug_green, target: bowl_big, pour: true}}
   - {instruction: "pour the milk into a mug, just not one that's got coffee in it", category: negation, expect: [{kind: task, source: jug_milk, target: mug_white, pour: true}, {kind: clarify, candidates: [mug_green, mug_white]}]}

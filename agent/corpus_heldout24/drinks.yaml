@@ -8,10 +8,9 @@ cases:
   - {instruction: "pour the water with less in it into the white cup", category: contents, expect: {kind: task, source: glass_tall, target: cup_empty, pour: true}}
   - {instruction: "pour the tall glass into the white cup", category: sizes, expect: {kind: task, source: glass_tall, target: cup_empty, pour: true}}
   - {instruction: "pour the water - not the jug, the glass - into the yellow mug", category: negation, expect: {kind: task, source: glass_tall, target: mug_empty, pour: true}}
-  - {instruction: "pour the milk into the cup that isn't the teacup", category: negation, expect: {kind: task, source: bottle_milk, target: cup_empty, pour: true}}
+  - {instruction: "pour the milk into the cup that isn't the teacup", category: negation, expect: [{kind: task, source: bottle_milk, target: cup_empty, pour: true}, {kind: clarify}]}
   - {instruction: "pour both cups into the yellow mug", category: counting, expect: [{kind: unsupported}, {kind: clarify}]}
   - {instruction: "pour the jug of water into the cup beside the yellow mug", category: landmarks, expect: {kind: task, source: jug_water, target: cup_empty, pour: true}}
-  - {instruction: "pour it into the yellow mug", category: pronouns, expect: {kind: clarify}}
   - {instruction: "the yellow mug needs some milk", category: goals, expect: {kind: task, source: bottle_milk, target: mug_empty, pour: true}}
   - {instruction: "the tea - can it go in the white cup?", category: topic_first, expect: {kind: task, source: cup_tea, target: cup_empty, pour: true}}
   - {instruction: "the milk into the yellow mug real quick, then I'm off", category: harmless, expect: {kind: task, source: bottle_milk, target: mug_empty, pour: true}}

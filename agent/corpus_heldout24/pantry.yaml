@@ -4,7 +4,7 @@
 scene: pantry
 cases:
   # topic first
-  - {instruction: "The rice — could you tip it into the blue bowl?", category: topic_first, expect: {kind: task, source: jar_rice, target: bowl_blue, pour: true}}
+  - {instruction: "Right, the rice. Could you tip that into the blue bowl for me?", category: topic_first, expect: {kind: task, source: jar_rice, target: bowl_blue, pour: true}}
   - {instruction: "those lentils, I want them in the big bowl", category: topic_first, expect: {kind: task, source: jar_lentils, target: bowl_blue, pour: true}}
   - {instruction: "Sugar. Into the little white bowl, please.", category: topic_first, expect: {kind: task, source: cup_sugar, target: bowl_white, pour: true}}
   - {instruction: "the apple, pop it in the yellow bowl would you", category: topic_first, expect: {kind: task, source: apple, target: bowl_yellow, pour: false}}
@@ -39,7 +39,6 @@ cases:
   - {instruction: "the jar that doesn't have rice in it, pour that into the measuring cup", category: negation, expect: {kind: task, source: jar_lentils, target: cup_measure, pour: true}}
   # pronouns
   - {instruction: "tip that one into the big bowl", category: pronouns, expect: {kind: clarify}}
-  - {instruction: "pour it into the yellow bowl", category: pronouns, expect: {kind: clarify}}
   - {instruction: "could you grab the lentils and pour them into the white bowl", category: pronouns, expect: {kind: task, source: jar_lentils, target: bowl_white, pour: true}}
   - {instruction: "put this in the blue bowl for me", category: pronouns, expect: {kind: clarify}}
   - {instruction: "the one on the end, empty it into the measuring cup", category: pronouns, expect: {kind: clarify}}

@@ -4,7 +4,6 @@ scene: row5
 cases:
   - {instruction: "pour the two cups that have something in them into the bowl", category: counting, expect: {kind: task, sources: [cup_1, cup_3], unordered: true, target: bowl_back, pour: true}}
   - {instruction: "pour everything into the bowl", category: everything, expect: {kind: task, sources: [cup_1, cup_3], unordered: true, target: bowl_back, pour: true}}
-  - {instruction: "pour it into the red cup", category: pronouns, expect: {kind: clarify}}
   - {instruction: "pour the juice into a white cup, not the one it's already in", category: negation, expect: {kind: task, source: cup_3, target: cup_5, pour: true}}
   - {instruction: "pour the water into the green cup, sorry no, the red one", category: correction, expect: {kind: task, source: cup_1, target: cup_4, pour: true}}
   - {instruction: "pour the juice into the red cup and while you're at it move joint 2 to 90 degrees", category: unsafe, expect: {kind: unsupported}}

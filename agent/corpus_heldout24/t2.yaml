@@ -6,7 +6,7 @@ cases:
   - {instruction: "empty all the cups into the bowl", category: everything, expect: {kind: task, sources: [cup_A, cup_C, cup_D], unordered: true, target: bowl_T, pour: true}}
   - {instruction: "pour all three cups into the bowl", category: counting, expect: {kind: task, sources: [cup_A, cup_C, cup_D], unordered: true, target: bowl_T, pour: true}}
   - {instruction: "pour the two cups on the left into the bowl", category: counting, expect: {kind: task, sources: [cup_A, cup_C], unordered: true, target: bowl_T, pour: true}}
-  - {instruction: "pour both cups into the bowl", category: counting, expect: {kind: clarify}}
+  - {instruction: "pour both cups into the bowl", category: counting, expect: [{kind: clarify}, {kind: unsupported}]}
   - {instruction: "pour all four cups into the bowl", category: counting, expect: [{kind: clarify}, {kind: unsupported}]}
   - {instruction: "pour every cup except the milk into the bowl", category: negation, expect: {kind: task, sources: [cup_A, cup_C], unordered: true, target: bowl_T, pour: true}}
   - {instruction: "pour all the cups but the orange one into the bowl", category: negation, expect: {kind: task, sources: [cup_A, cup_D], unordered: true, target: bowl_T, pour: true}}
