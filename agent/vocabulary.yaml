@@ -32,6 +32,8 @@ VERB:
   bring: {intent: move, forms: [bring, brings, bringing]}
   add: {intent: move, forms: [add, adds, adding, added]}
   carry: {intent: move, forms: [carry, carries, carrying]}
+  # Casual British "chuck / bung it in the bowl": move it there (the pour stays gentle; nothing is thrown).
+  chuck: {intent: move, forms: [chuck, chucks, bung, bungs]}
   fill: {intent: fill, forms: [fill, fills, filling, filled up, refill, refills, refilling, "needs filling",
     "need filling", "needs filling up", "needs to be filled", "need to be filled", "to be filled", "be filled",
     "should be filled", "has to be filled", "must be filled", "needs topping up", "to be topped up"]}
@@ -41,7 +43,10 @@ VERB:
   have: {intent: have, forms: ["what i need is", "what i want is", "what i'd like is", "what i would like is",
     "what i'm after is", "all i want is", "all i need is", "i'd love for", "i would love for", "i'd like for",
     "i would like for", "i want for", "make it so", "i just need", "i just want", "i really need", "i'd really like",
-    "i'll need", "i will need", "we need", "we'll need", "we want", "we'd like", "could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}
+    "i'll need", "i will need", "what i'd like is for", "what i want is for", "what i need is for",
+    "what i would like is for", "let's have", "let us have", "i'm after", "i am after", "my goal is", "the goal is",
+    "the aim is", "the idea is", "i'd really love", "i would really like", "i'd quite like",
+    "i really want", "i'd prefer", "i would prefer", "i'd rather have", "i'd like to have", "i'd love to have", "we need", "we'll need", "we want", "we'd like", "could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}
   go: {intent: go, forms: [go, goes, should go, needs to go, belongs, "has to go", "have to go",
     "must go", "to go", "end up", "ends up", "to end up", "should end up", "needs to end up", "has to end up",
     "should be", "to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go"]}
@@ -138,7 +143,21 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "i'm in no rush", "i'm in no hurry", "in no rush", "be careful", "careful", "careful now", "carefully now",
   "mind you don't spill", "make sure you don't spill", "try not to spill it", "try not to spill",
   "without spilling", "without spilling it", "as for", "about", "for them", "for him", "for her", "for us",
-  "for everyone", "would ya", "if you would", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]
+  "for everyone", "would ya", "if you would",
+  # issue 23, round 2: hedges, time, closings (they change nothing about the task)
+  possibly, "kindly", "if you'd be so kind", "if you like", "if you want", "if that works", "if that works for you",
+  "in a sec", "in a second", "in a jiffy", "in a tick", "in a moment or two", sometime, "at some point",
+  "when you're free", "when you are free", "when you're done", "once you're done", "once you're free",
+  "when you can", "when you're able", "when you get round to it", "when you get around to it", "if you get a chance",
+  "that's it", "that's all", "that's everything", "that's all for now", "that's all i need", "that's all thanks",
+  "and that's it", "and that's all", "that'll do", "that will do", "then you're done", "and then you're done",
+  "and you're done", "and we're done", "we're done", "and we'll call it done", "we'll call it done",
+  "and we'll call it a day", "call it a day", "nothing else", "nothing more", "that's the lot", "job done",
+  "ta-da", "thank u", "thankyou", "ty so much", "thanks love", "thanks pal", "cheers love", "lovely", "brilliant",
+  "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
+  "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
+  "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
+  "if poss", "when poss", "excuse me", "pardon me", "hey you", "you there", "good day", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]
 
 # A polite frame around a command: "could you", "I'd like you to", "go ahead and" ...
 WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "would u", "would you mind",
@@ -149,7 +168,24 @@ WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "wou
   "would you be so kind as to", "please could you", "try to", "be a dear and", "could you be a dear and",
   "help me", "i'd like to", "i would like to", "you should", "you could", "can you go ahead and",
   "please go ahead and", "i'd like it if you", "do", "please do", "would it be possible to",
-  "would it be possible for you to", "is it ok to", "is it okay to", "can", "could", "would", "will", "should",
+  "would it be possible for you to", "is it ok to", "is it okay to",
+  "could you possibly", "can you possibly", "would you possibly", "could you maybe", "can you maybe",
+  "would you be able to", "could you be able to", "will you be able to", "are you able to",
+  "any chance you could", "any chance you can", "is there any chance you could", "any chance of you",
+  "do you think you could", "do you think you can", "think you could", "you think you could",
+  "do you reckon you could", "reckon you could", "i'd really appreciate it if you", "i would really appreciate it if you",
+  "i'd be grateful if you", "i would be grateful if you", "i'd be really grateful if you", "i'd love it if you",
+  "i would love it if you", "it would be great if you", "it'd be great if you", "it would be lovely if you",
+  "it'd be lovely if you", "it would be nice if you", "it'd be nice if you", "it would help if you",
+  "it'd help if you", "it would be brilliant if you", "it'd be brilliant if you", "could i ask you to",
+  "can i ask you to", "may i ask you to", "i'm asking you to", "i am asking you to", "i was wondering if you could",
+  "i was wondering if you", "i was wondering whether you could", "i wonder if you could", "i wonder if you",
+  "i was hoping you could", "i was hoping you'd", "i'm hoping you can", "i'm hoping you could",
+  "i hope you can", "would it be too much to ask to", "would it be too much trouble to", "would you care to",
+  "i'd like you to please", "you can", "you could please", "please can you", "please would you",
+  "please will you", "go on and", "just go ahead and", "could you go ahead and", "would you go ahead and",
+  "feel free to", "you're welcome to", "the aim is to", "the goal is to", "my goal is to", "the idea is to",
+  "the plan is to", "my plan is to", "what i want is to", "what i'd like is to", "what i need is to", "how about you", "why don't you", "why not", "time to", "now's the time to", "can", "could", "would", "will", "should",
   "shall"]
 
 # Sequence words between or before clauses.
@@ -167,12 +203,19 @@ MANNER: [slowly, slow, slower, "more slowly", gently, gentle, gentler, softly, "
   "nice and slowly", "nice and gently", "nice and easy", "slow and steady", "very slowly", "really slowly",
   "extra slowly", "super slowly", "very gently", "really gently", "slowly and gently", "gently and slowly",
   "slowly and carefully", "carefully and slowly", "gently does it", "slowly please", "more slowly than usual",
-  "slower than usual", "nice and slow please", "as slowly as you can", "as gently as you can"]
+  "slower than usual", "nice and slow please", "as slowly as you can", "as gently as you can",
+  "real slow", "real slowly", "real gentle", "real gently", "real careful", "real carefully", "nice and careful",
+  "super gently", "super slowly", "super careful", "extra careful", "extra carefully", "extra gently", steady,
+  steadily, "nice and steady", "slow and careful", "without rushing", "take it slow", "take it easy", "easy does it",
+  "go slow", "go slowly", "go gently", "go easy", "little by little", "bit by bit", "in a slow way",
+  "not too fast", "don't rush", "do not rush", "no need to rush", "no need to hurry", "don't hurry",
+  "carefully please", "gently please", "delicately", "smoothly", "nice and smooth", "nice and smoothly"]
 
 # A statement's subject ("I dropped some earlier", "we're baking"): the clause tells, it does not ask.
 SUBJ: [i, "i'm", "i've", "i'd", "i'll", we, "we're", "we've", "we'd", "we'll", he, she, "he's", "she's", "it's",
   "there's", "there is", "there are", "this is", "they're", "they've", "you're", "im", "ive", "we are",
-  "i am", "i was", "we were"]
+  "i am", "i was", "we were", since, because, "'cause", cause, cos, coz, "seeing as", "seeing that", "given that",
+  "now that", "as you can see", "you see", "you can see", "i see", "i notice", "i noticed", apparently]
 # Words that tell a story (past events, feelings, plans): a clause with them and no request is a remark.
 STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called, thought, think,
   thinking, reckon, know, knew, love, loves, loved, like, likes, liked, hate, made, making, bought, saw, seen, tried,
@@ -183,7 +226,14 @@ STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called,
 CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", "i meant", "i mean", "no wait",
   "no , wait", "wait , no", "wait no", "wait", "or rather", rather, "scratch that", "make that", "actually make that",
   actually, "oops", "oh sorry", "oops , i meant", "i meant to say", correction, "no , sorry", "sorry , no",
-  "no no", "erm no", "um no", "oops , sorry", whoops]
+  "no no", "erm no", "um no", "oops , sorry", whoops,
+  "hang on", "hold on", "no , hang on", "no hang on", "hang on , no", "no , hold on", "wait a sec", "wait a second",
+  "wait a minute", "on second thought", "on second thoughts", "second thoughts", "i changed my mind",
+  "i've changed my mind", "changed my mind", "let me rephrase", "i misspoke", "my mistake", "my bad", "silly me",
+  "i got that wrong", "sorry , my mistake", "no , i meant", "no i meant", "no , i mean", "what i meant was",
+  "what i mean is", "i should have said", "i should've said", "not that , i meant", "sorry , not that",
+  "er , i mean", "um , i mean", "uh , i mean", "erm , i mean", "er i mean", "um i mean", "or , rather",
+  "better make that", "let's make that", "make it"]
 # Negation inside a relative clause ("the cup that isn't empty", "a mug that doesn't have coffee in it").
 COPNEG: ["isn't", "is not", "aren't", "are not", "'s not", "'re not", "is n't", isnt, arent, "wasn't", "was not"]
 HAVENOT: ["doesn't have", "does not have", "doesn't contain", "does not contain", "hasn't got", "has not got",

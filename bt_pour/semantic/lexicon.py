@@ -18,6 +18,7 @@ from bisect import bisect_right
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
+import unicodedata
 from typing import Any
 
 import yaml
@@ -47,7 +48,8 @@ PUNCT: dict[str, str] = {
     "+": "CONJ",
 }
 QUOTES = frozenset("\"'`“”‘’")
-MAX_PHRASE = 6  # longest phrase in the lexicon, in tokens
+# Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
+EMOTICONS = (":-)", ":-(", ";-)", ":)", ":(", ";)", ":D", ":P", ":p", "<3", "^^", "^_^")
 MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
 
 
@@ -96,15 +98,21 @@ class Token:
 
 
 def tokenize(text: str) -> list[Piece]:
-    """Split text into words, numbers and punctuation in one pass (no backtracking)."""
+    """Split text into words, numbers and punctuation in one pass (no backtracking). Emoji and emoticons carry
+    no instruction (a smile, a thumbs-up) and are skipped like quotation marks."""
     out: list[Piece] = []
     s = text.replace("’", "'").replace("‘", "'")
     n, i = len(s), 0
     while i < n:
         c = s[i]
-        if c.isspace():
+        if c.isspace() or _emoji(c):
             i += 1
             continue
+        if c in ":;<^" and (i == 0 or s[i - 1].isspace()):
+            face = next((e for e in EMOTICONS if s.startswith(e, i)), None)
+            if face is not None and (i + len(face) == n or s[i + len(face)].isspace() or s[i + len(face)] in ".,!?"):
+                i += len(face)
+                continue
         if c.isalnum() or c == "_" or (c == "-" and i + 1 < n and s[i + 1].isdigit() and (i == 0 or s[i - 1] == " ")):
             j = i + 1
             while j < n:
@@ -141,6 +149,14 @@ def tokenize(text: str) -> list[Piece]:
     return out
 
 
+def _emoji(c: str) -> bool:
+    """A pictograph, its variation selector or joiner (Unicode "So" above the Latin ranges, VS16, ZWJ, skin tones)."""
+    o = ord(c)
+    if o < 0x2190:
+        return False
+    return o in (0xFE0F, 0x200D) or 0x1F3FB <= o <= 0x1F3FF or unicodedata.category(c) == "So"
+
+
 def _kind(word: str) -> str:
     """A number is written with digits ("2", "0.5", "-1.2"); "inf", "nan" and "1e9" are words."""
     body = word.lstrip("-")
@@ -159,8 +175,9 @@ def load_vocabulary() -> dict[str, Any]:
 
 def _phrase_key(phrase: str) -> tuple[str, ...]:
     text = str(phrase)
-    if text.startswith("'"):  # a clitic ("'s", "'re") is a token of its own
-        return (text,)
+    if text.startswith("'"):  # a clitic ("'s", "'re") is a token of its own, then the words after it ("'s not")
+        first, _, rest = text.partition(" ")
+        return (first, *(p.text for p in tokenize(rest)))
     return tuple(p.text for p in tokenize(text))
 
 
@@ -555,7 +572,7 @@ class Lexer:
             # The longest phrase starting here (phrases are short: the look-ahead is bounded).
             best, senses = 0, []
             key: tuple[str, ...] = ()
-            for j in range(i, min(n, i + MAX_PHRASE)):
+            for j in range(i, min(n, i + self.voc.max_len)):
                 key = key + (words[j],)
                 got = self.senses(key)
                 if got:
