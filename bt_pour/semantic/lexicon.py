@@ -781,6 +781,7 @@ def _discourse(toks: list[Token]) -> None:
     first: "the white cup has the water")."""
     n = len(toks)
     started = False  # a verb or an object has been said
+    told = False  # the clause began with a subject
     for k, t in enumerate(toks):
         if t.unknown:
             prev = next((toks[j] for j in range(k - 1, -1, -1) if not toks[j].unknown or toks[j].has("UNK_MOD")), None)
@@ -801,8 +802,8 @@ def _discourse(toks: list[Token]) -> None:
             and nxt.has("COMMA", "PERIOD", "DASH")
         ):
             t.senses = [("POLITE", word)]  # "right, pour the tea ...": a discourse word, not a side
-        elif word == "so" and started and k > 0 and not toks[k - 1].has(*SEPS) and nxt is not None:
-            t.senses = [("CSEP", "so")]  # "I'm baking later so I'll need ...": a new clause
+        elif word == "so" and (started or told) and k > 0 and not toks[k - 1].has(*SEPS) and nxt is not None:
+            t.senses = [("CSEP", "so")]  # "I'm baking later so I'll need ...", "I'm making porridge so pour ..."
         elif word in APOLOGY and not t.has("CORRECT"):
             after_sep = k > 0 and toks[k - 1].has(*SEPS)
             opens = nxt is None or nxt.has(*SEPS, *NP_START, "GOAL", "SRC", "CORRECT", "NEG")
@@ -814,6 +815,10 @@ def _discourse(toks: list[Token]) -> None:
             t.senses = [("POLITE", t.text.lower())]  # nothing to correct yet ("actually, could you ...")
         if t.has(*CONTENT) and not t.has("CORRECT"):
             started = True
+        if t.has(*SEPS, "CSEP"):
+            told = False
+        elif t.has("SUBJ") and (k == 0 or toks[k - 1].has(*SEPS, "CSEP", "POLITE")):
+            told = True  # the clause is a statement so far ("I'm making porridge")
     # "the white cup has the water": in a clause with no verb, "has" after its subject is the receiving verb
     start = 0
     for k in range(n + 1):
@@ -899,7 +904,8 @@ def _links(toks: list[Token]) -> list[Token]:
             k += 1
         verb_next = k < n and toks[k].has("VERB") and not toks[k].has("NOUN")
         neg_verb = k + 1 < n and toks[k].has("NEG") and toks[k + 1].has("VERB", "WRAP")
-        return (j, ("CSEP", "then")) if verb_next or neg_verb else None
+        subject_next = k < n and toks[k].has("SUBJ")  # "..., and we'll call it done": a clause with a subject
+        return (j, ("CSEP", "then")) if verb_next or neg_verb or subject_next else None
 
     return _merge_runs(toks, rule)
 

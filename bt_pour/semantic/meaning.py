@@ -608,6 +608,8 @@ def _antecedents(commands: list[Command]) -> dict[int, Mention]:
                 continue  # its own phrase ("the cup next to it" cannot mean that cup)
             if direct and pci == ci and prev is ptop:
                 continue  # another argument of the same verb ("pour the water into it")
+            if direct and pci != ci and prev is not ptop:
+                prev = ptop  # "that bottle of juice, pour it ...": a verb's "it" is the whole phrase, not the juice
             out[id(m)] = out.get(id(prev), prev) if prev.pronoun else prev
             break
     return out

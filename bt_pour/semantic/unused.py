@@ -12,6 +12,8 @@ words are set aside, each with its reason, and reported with the decision:
 * **Unseen properties**: an unknown word before a noun ("the chipped cup") describes the object by something the
   scene does not record; the phrase is resolved without it, so it can only narrow, never pick another object.
 * **Manner**: "slowly", "gently" ask for what the robot always does (a pour within its verified limits).
+* **Purposes**: a closing "for my cereal", "for breakfast", "for the kids" says why or for whom; it names nothing
+  in the scene and no quantity, so it is a remark too.
 
 Everything else the lexicon does not know stays unknown and is decided by where it stands (meaning.py): before
 an object it may be a verb (refused), after the verb's arguments it may change how the arm moves (asked).
@@ -31,6 +33,8 @@ ROLES = ("VERB", "GOAL", "SRC", "WITH", "WITHOUT", "AMOUNT")
 LEAD = ("POLITE", "ADV", "SEQ", "CONJ", "ANSWER", "COMMA")
 NP_WORDS = ("DET", "POSSP", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "PRON", "UNK_MOD", "UNK_WORD", "QUANT", "OF")
 REQUEST_INTENTS = ("have", "go", "receive")
+PURPOSE_WORDS = ("DET", "POSSP", "UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "POLITE", "CONJ", "ME")
+NAMING = ("NOUN", "IDENT", "COLOR", "SIZE", "FILL", "SIDE", "SUPERL", "ORD", "NUM", "QUANT", "PRON", "VERB", "NEG")
 REMARK_WHY = "a remark: it asks for no action, names no object for the task and sets no limit"
 MANNER_WHY = "the robot always pours gently, within its verified speed and tilt limits; nothing changes"
 
@@ -55,6 +59,10 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
             if part and _is_remark(part, intents):
                 out.append((part[0].start, part[-1].end))
+            elif part:
+                f = _purpose(part)
+                if f is not None:
+                    out.append((part[f].start, part[-1].end))
             part = []
         else:
             part.append(t)
@@ -90,6 +98,24 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
                 return False  # "the bottle should go into the bowl", "today pour the water": they ask
         told = told or t.has("SUBJ", "STORY", "COP")
     return True
+
+
+def _purpose(part: list[Token]) -> int | None:
+    """Where a closing "for my cereal" / "for breakfast" / "for the kids" starts: a purpose or a beneficiary after
+    the request that names nothing in the scene (no object word, id, colour, size or place; no number, so never "for
+    5 seconds") cannot change the action, the objects or a limit."""
+    for f, t in enumerate(part):
+        if not (t.has("FOR") and t.senses[0][0] == "FOR") or f == 0:
+            continue
+        before, rest = part[:f], part[f + 1 :]
+        if not rest or not any(x.has(*ROLES, "NOUN", "IDENT", "MATERIAL") for x in before):
+            return None
+        if all(x.has(*PURPOSE_WORDS) and not x.has(*ASKS, *NAMING) for x in rest) and any(
+            x.has("UNK_WORD", "UNK_MOD", "MATERIAL", "ADV") for x in rest
+        ):
+            return f
+        return None
+    return None
 
 
 def _says_what_it_is(body: list[Token]) -> bool:
