@@ -43,7 +43,7 @@ VERB:
   have: {intent: have, forms: ["what i need is", "what i want is", "what i'd like is", "what i would like is",
     "what i'm after is", "all i want is", "all i need is", "i'd love for", "i would love for", "i'd like for",
     "i would like for", "i want for", "make it so", "i just need", "i just want", "i really need", "i'd really like",
-    "i'll need", "i will need", "what i'd like is for", "what i want is for", "what i need is for",
+    "i'll need", "i will need", "make it so that", "make sure that", "make sure", "what i'd like is for", "what i want is for", "what i need is for",
     "what i would like is for", "let's have", "let us have", "i'm after", "i am after", "my goal is", "the goal is",
     "the aim is", "the idea is", "i'd really love", "i would really like", "i'd quite like",
     "i really want", "i'd prefer", "i would prefer", "i'd rather have", "i'd like to have", "i'd love to have", "we need", "we'll need", "we want", "we'd like", "could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}

@@ -712,7 +712,9 @@ class Lexer:
         if len(cats) < 2:
             return
         if "COLOR" in cats and "NOUN" in cats:
-            noun_here = any(c == "NOUN" and str(v).startswith(("label", "stem")) for c, v in t.senses)
+            noun_here = any(c == "NOUN" and str(v).startswith(("label", "stem")) for c, v in t.senses) or (
+                t.text.lower() in self.scene.ids  # "the orange" where an object is called orange
+            )
             _front(t, "COLOR" if nominal_next or not noun_here else "NOUN")
         if "NUM" in cats and "NOUN" in cats:
             _front(t, "NUM" if nominal_next else "NOUN")
@@ -824,7 +826,8 @@ def _discourse(toks: list[Token]) -> None:
     for k in range(n + 1):
         if k == n or toks[k].has(*SEPS, "CSEP"):
             clause = toks[start:k]
-            if not any(x.senses and x.senses[0][0] == "VERB" for x in clause):
+            # a wish's verb gives way to it ("make it so the white cup has the water"): meaning.py joins them
+            if not any(x.senses and x.senses[0][0] == "VERB" and x.senses[0][1] != "have" for x in clause):
                 for j, x in enumerate(clause):
                     if (
                         x.has("HAVE")
@@ -888,7 +891,7 @@ def _links(toks: list[Token]) -> list[Token]:
 
     def rule(toks: list[Token], i: int, anything_before: bool) -> tuple[int, Sense] | None:
         t = toks[i]
-        if t.has("WITH", "HAVE", "HAVENOT"):
+        if t.has("WITH", "HAVE", "HAVENOT") and not (t.senses and t.senses[0][0] == "VERB"):
             state["content"] = True
         elif t.has("VERB", "GOAL", "SRC", "COMMA", "PERIOD", "SEMI", "CONJ"):
             was, state["content"] = state["content"], False

@@ -46,6 +46,7 @@ class Command:
     negated: bool = False  # "don't pour the beans"
     corrects: bool = False  # the clause came after "sorry, I meant"
     last_role: str = "source"  # the role of its last argument (an exclusion or a contrast after it takes it)
+    verb_start: int = -1  # where the verb stands in the text
 
 
 @dataclass
@@ -233,6 +234,8 @@ def _command(
     lemma = str(verb.value) if verb else ""
     intent = vocabulary().verb_intent.get(lemma) if verb else None
     cmd = Command(intent, verb.token.text if verb else "", lemma=lemma, corrects=corrects)
+    if verb is not None and verb.token is not None:
+        cmd.verb_start = verb.token.start
     groups: list[list[Mention]] = []
     pre: list[Mention] = []
     linked = False
@@ -346,6 +349,10 @@ def _command(
         last_kind = k
         contrast = excluded_role if k == "exclude" else None
     cmd.last_role = last_role
+    for g in groups:  # "both the milk and the juice": "both" counts the list, not the milk
+        first = g[0]
+        if len(g) == 2 and first.quant == "both" and not first.plural and first.described_beyond_quantity:
+            first.quant = None
     if negated and seen_verb:
         cmd.negated = True
     elif negated and not cmd.top:
@@ -449,7 +456,15 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
     if intent in ("go",):
         cmd.themes = pre + [m for g in groups for m in g]
         cmd.intent = "move"
-        return cmd
+        before = [g for p, g in cmd.goals if p in ("in", "inside") and g.end <= cmd.verb_start]
+        if before and len(before) < len(cmd.goals) and len(cmd.themes) == 1 and not cmd.sources:
+            # "the water in the blue cup goes in the bowl": "in" before the verb says where the theme is
+            cmd.goals = [(p, g) for p, g in cmd.goals if not any(g is b for b in before)]
+            cmd.sources = before
+        if not cmd.sources or not cmd.themes:
+            return cmd
+        # "I'd like the water from the blue cup to end up in the bowl": the theme is what the source holds (below)
+        groups, pre = [cmd.themes], []
     if pre:
         return f"I could not follow '{pre[0].text}' before the verb '{cmd.verb}'"
     if cmd.withs:

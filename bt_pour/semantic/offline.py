@@ -477,8 +477,8 @@ class Decider:
             if found.objs and not found.tied:  # "the fullest glass": the one it names, not every glass
                 found = self.refs.graded(self.actual(m), found.objs)
             if found.objs and all(o.container and not o.empty for o in found.objs):
-                if intent == "elliptic":
-                    return True
+                if intent == "elliptic" or _by_contents(self.actual(m)):
+                    return True  # "the jar with more in it goes into the bowl": named by what it holds, poured
                 what = self.actual(m).text
                 return ClarifyDecision(
                     f"Should I pour {what} out, or put {what} itself there (say 'pour' or 'put')?",
@@ -730,6 +730,11 @@ class Decider:
     def noun(self, m: Mention) -> str:
         """The plural head noun of a phrase, for a reason."""
         return m.heads[-1][2] if m.heads else "containers"
+
+
+def _by_contents(m: Mention) -> bool:
+    """A container named by what it holds ("the cup with milk", "the one that has juice", "the fuller jar")."""
+    return bool(m.content) or any(state != "empty" or degree != "pos" for state, degree in m.fills)
 
 
 def _everything(m: Mention) -> bool:
