@@ -626,6 +626,12 @@ class Lexer:
                 out.append(Token([("QTY", (num, nxt.value("UNIT")))], f"{t.text} {nxt.text}", t.start, nxt.end))
                 i += 2
                 continue
+            # "the bowl, that's where the milk goes" / "the bowl is where the milk goes": the milk goes into that.
+            cleft = _cleft(toks, i)
+            if cleft:
+                out.extend(cleft)
+                i += 3 if toks[i].text.lower() in ("that", "this") else 2  # "this is" is one token: 2
+                continue
             # An x/y/z coordinate with a number is a pose.
             if t.text.lower() in ("x", "y", "z") and nxt is not None and nxt.has("NUMBER"):
                 out.append(Token([("CONTROL", "pose")], f"{t.text} {nxt.text}", t.start, nxt.end))
@@ -644,7 +650,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _cautions(out)
+        out = _hesitations(_cautions(out))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -866,6 +872,61 @@ def _cautions(toks: list[Token]) -> list[Token]:
         return (j + 1 if j < len(toks) and toks[j].has("PRON") else j), ("POLITE", "caution")
 
     return _merge_runs(toks, rule)
+
+
+HESITATION = ("um", "uh", "er", "erm", "em", "hmm", "hm", "ah", "uhh", "umm", "let me think", "let me see", "you know")
+
+
+def _hesitations(toks: list[Token]) -> list[Token]:
+    """ "the... white cup", "the, um, white cup": a pause inside a noun phrase (after a determiner or a describing
+    word, before what it describes) is no boundary; it is dropped. A bare comma is kept: "the big, white bowl" is
+    read as it is written."""
+    out: list[Token] = []
+    n, i = len(toks), 0
+    while i < n:
+        t = toks[i]
+        out.append(t)
+        i += 1
+        if not (t.senses and t.senses[0][0] in ("DET", "POSSP", "COLOR", "SIZE", "FILL", "QUANT", "ORD", "NUM")):
+            continue
+        j, paused = i, False
+        while j < n and j - i < 5 and (toks[j].has("COMMA", "DASH") or _pause(toks[j])):
+            paused = paused or _pause(toks[j])
+            j += 1
+        if paused and j < n and toks[j].has("NOUN", "COLOR", "SIZE", "FILL", "MATERIAL", "IDENT"):
+            i = j
+    return out
+
+
+def _cleft(toks: list[Token], i: int) -> list[Token]:
+    """ "that's where" / "this is where" (a pronoun for the phrase before it), or "is where" after a noun phrase (a
+    new clause about it): read as "into that", so "the milk goes" after it says what goes there."""
+    words = [t.text.lower() for t in toks[i : i + 3]]
+    that = toks[i]
+    if len(words) >= 2 and words[0] in ("this is", "that is") and words[1] == "where":
+        words = ["that", "is", "where"]
+        toks = [toks[i], toks[i], toks[i + 1]]
+        i = 0
+    if len(words) == 3 and words[0] in ("that", "this") and words[1] in ("'s", "is") and words[2] == "where":
+        where = toks[i + 2]
+        return [
+            Token([("CSEP", "that")], "", that.start, that.start),
+            Token([("GOAL", "into")], where.text, where.start, where.end),
+            Token([("PRON", "that")], that.text, that.start, that.end),
+        ]
+    if len(words) >= 2 and words[0] in ("'s", "is") and words[1] == "where" and i > 0 and toks[i - 1].has(*NOMINAL):
+        cop, where = toks[i], toks[i + 1]
+        return [
+            Token([("CSEP", "is")], cop.text, cop.start, cop.end),
+            Token([("GOAL", "into")], where.text, where.start, where.end),
+            Token([("PRON", "that")], cop.text, cop.start, cop.end),
+        ]
+    return []
+
+
+def _pause(t: Token) -> bool:
+    """A hesitation mark or word ("...", "um", "er")."""
+    return t.text == "..." or t.text == "…" or t.text.lower() in HESITATION
 
 
 def _joined(run: list[Token], sense: Sense) -> Token:
