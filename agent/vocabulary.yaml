@@ -125,7 +125,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   okey, "okay so", "ok so", basically, honestly, seriously, really, maybe, perhaps, anyway, anyways, "oh and",
   "right so", "alright so", "and so", "so yeah", "you know what", "you know", "let me think", "let me see",
   "here's the thing", "here's the plan", "the plan is", "here's what i want", "as i was saying", "as i was saying before",
-  "before i forget", "never mind", "never mind that", "nevermind", "whatever", "i think", "i reckon", "i guess",
+  "before i forget", "never mind that", "whatever", "i think", "i reckon", "i guess",
   "i suppose", "i mean it", "pretty please", "and thank you", "please and thank you", "thank you kindly",
   "thanks a bunch", "thanks a million", "thanks heaps", "thanks so much", "thank you so much", "much obliged",
   "ta muchly", "sorry to bother you", "sorry to be a pain", "if it's not too much trouble", "if that's ok",
@@ -153,7 +153,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "and that's it", "and that's all", "that'll do", "that will do", "then you're done", "and then you're done",
   "and you're done", "and we're done", "we're done", "and we'll call it done", "we'll call it done",
   "and we'll call it a day", "call it a day", "nothing else", "nothing more", "that's the lot", "job done",
-  "ta-da", "thank u", "thankyou", "ty so much", "thanks love", "thanks pal", "cheers love", "lovely", "brilliant",
+  "ta-da", "xx", "xxx", lol, haha, hehe, lmao, "pretty please with sugar on top", "with sugar on top", "thank u", "thankyou", "ty so much", "thanks love", "thanks pal", "cheers love", "lovely", "brilliant",
   "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
   "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
   "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
@@ -222,6 +222,14 @@ STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called,
   trying, feel, felt, baking, cooking, coming, doing, did, happened, spilled, spilt, dropped, finished, started,
   arrived, arrive, arrives, visiting, tidying, wondering, meaning, looking, seeing, hoping, planning, getting,
   having, went cold, gone cold, "long story", "long day"]
+# Calling it off: after the task began and with nothing after it ("pour the milk into the bowl... never mind") the
+# instruction is withdrawn, and nothing is done; before the task ("never mind, pour the juice") it is courtesy, and
+# with a new request after it ("..., never mind, the juice") it corrects.
+CANCEL: ["never mind", nevermind, "don't bother", "do not bother", "dont bother", "cancel", "cancel that",
+  "cancel it", "scrap that", "leave it", "leave it for now", "not now",
+  "don't worry about it", "don't worry", "or not", "actually don't", "actually , don't", "on second thought , don't",
+  "maybe not", "maybe later", "nah", "no need", "forget about it", "don't do it", "do not do it",
+  "don't do that", "hold off", "hold that thought", "let's not", "let's leave it", "stop that", "abort"]
 # Self-correction: what follows replaces what it corrects ("into the left cup, sorry, I meant the right one").
 CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", "i meant", "i mean", "no wait",
   "no , wait", "wait , no", "wait no", "wait", "or rather", rather, "scratch that", "make that", "actually make that",
@@ -363,7 +371,7 @@ RELPRON: [that, which, who]
 COP: [is, are, "'s", was, "'re", "is currently", "are currently", "currently", "seems", "looks"]
 HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "is holding", "is filled with", "is full of"]
 PARTICLE: [up, out, down, "off", over, back, away, aside]
-AT: [at]
+AT: [at, "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
 FOR: [for]
 BY: [by]
 

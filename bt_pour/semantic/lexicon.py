@@ -46,6 +46,11 @@ PUNCT: dict[str, str] = {
     "→": "GOAL",
     "&": "CONJ",
     "+": "CONJ",
+    # an aside in brackets is set off like one between dashes: "(thanks)", "[please]"
+    "(": "DASH",
+    ")": "DASH",
+    "[": "DASH",
+    "]": "DASH",
 }
 QUOTES = frozenset("\"'`“”‘’")
 # Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
@@ -207,6 +212,7 @@ class Vocabulary:
             "SUBJ",
             "STORY",
             "CORRECT",
+            "CANCEL",
             "COPNEG",
             "HAVENOT",
             "WH",
@@ -790,6 +796,9 @@ def _discourse(toks: list[Token]) -> None:
     n = len(toks)
     started = False  # a verb or an object has been said
     told = False  # the clause began with a subject
+    asks_after = [False] * (n + 1)  # something to act on comes after position k (one pass from the end)
+    for k in range(n - 1, -1, -1):
+        asks_after[k] = asks_after[k + 1] or toks[k].has(*CONTENT, "GOAL", "SRC")
     for k, t in enumerate(toks):
         if t.unknown:
             prev = next((toks[j] for j in range(k - 1, -1, -1) if not toks[j].unknown or toks[j].has("UNK_MOD")), None)
@@ -821,6 +830,11 @@ def _discourse(toks: list[Token]) -> None:
                 t.senses = [("POLITE", word)]
         elif t.has("CORRECT") and not started:
             t.senses = [("POLITE", t.text.lower())]  # nothing to correct yet ("actually, could you ...")
+        elif t.has("CANCEL"):
+            if not started:
+                t.senses = [("POLITE", t.text.lower())]  # "never mind, pour the juice ..."
+            elif asks_after[k + 1]:
+                t.senses = [("CORRECT", t.text.lower())]  # "pour the milk, never mind, the juice"
         if t.has(*CONTENT) and not t.has("CORRECT"):
             started = True
         if t.has(*SEPS, "CSEP"):

@@ -58,6 +58,9 @@ QUANTITY_CONTROL = {
     "joint_angle": "joints",
 }
 TASKS = "I can pour from one container into another, or put an object into a container"
+# Words a correction can take up: an object, contents, a description, a place, a verb.
+ARGUMENT_WORDS = ("NOUN", "MATERIAL", "IDENT", "PRON", "VERB", "COLOR", "SIZE", "FILL", "SIDE", "ORD", "SUPERL", "GOAL",
+                  "SRC", "QUANT", "QUANT_NP", "NUM_NP", "OTHER", "REL", "LOC")
 
 
 @dataclass
@@ -332,7 +335,20 @@ class OfflineResolver:
         for t in tokens:
             if t.senses and t.senses[0][0] == "NONTASK":
                 return f"'{t.text}' is not something this robot does; {TASKS}"
-        return None
+            if t.senses and t.senses[0][0] == "CANCEL":
+                return f"you called it off ('{t.text}'), so there is nothing to do"
+        return self._broken_off(tokens)
+
+    def _broken_off(self, tokens: list[Token]) -> str | None:
+        """ "pour the milk into the bowl, no wait": a correction with nothing after it to take; do not guess."""
+        last = next((k for k in range(len(tokens) - 1, -1, -1) if tokens[k].cats[:1] == ["CORRECT"]), None)
+        if last is None or tokens[last].text.lower() in ("sorry", "oops", "whoops", "oh sorry", "oops , sorry"):
+            return None
+        if any(t.has(*ARGUMENT_WORDS) for t in tokens[last + 1 :]):
+            return None
+        if last > 0 and tokens[last - 1].has(*ARGUMENT_WORDS):
+            return None  # "the milk I mean": the marker follows what it corrects
+        return f"the instruction breaks off after '{tokens[last].text}': say the whole task again, as you want it"
 
     def _parse_refusal(self, tokens: list[Token], err: ParseError, instruction: str) -> Unsupported:
         if err.index < len(tokens) and tokens[err.index].unknown:

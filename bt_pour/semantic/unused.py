@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from bt_pour.semantic.lexicon import SEPS, Token
 
 # Tokens that may ask for something: never part of a remark.
-ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK")
+ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK", "CANCEL")
 # Tokens that name a role or an action unless the part is a statement ("I dropped it into the sink earlier").
 ROLES = ("VERB", "GOAL", "SRC", "WITH", "WITHOUT", "AMOUNT")
 LEAD = ("POLITE", "ADV", "SEQ", "CONJ", "ANSWER", "COMMA")
@@ -77,8 +77,8 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         lead = body.pop(0)
     if not body:
         return False
-    if any(t.has(*ASKS) for t in body):
-        return False
+    if any(t.has(*ASKS) for t in body) or body[0].has("NEG"):
+        return False  # a part that opens with a negation asks not to ("don't bother"); "my flatmate never ..." tells
     first = body[0]
     unknown = any(t.has("UNK_WORD") for t in body)
     if first.has("UNK_WORD") and (
