@@ -320,6 +320,7 @@ def _command(
             and not _material_only(m)
             and not _goal_follows(items, it)
         ):
+            _inherit(m, cmd.goals[-1][1])  # "into the blue bowl, the small one": one of the bowls
             cmd.goals.append(("and", m))  # "into the cup and the bowl": a second goal
             last_role = "target"
         elif k == "bare":

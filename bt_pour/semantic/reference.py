@@ -35,6 +35,9 @@ SIZE_MARGIN = 0.15  # relative: a bigger object must be this much bigger
 FILL_MARGIN = 0.08  # fraction of the container: fuller by this much
 NEARLY_FULL = 0.65  # fraction: "nearly full" holds at least this much
 NEARLY_EMPTY = 0.35  # fraction: "nearly empty" holds something, and at most this much
+# British and American words for one kind of vessel: a jug is a pitcher. Said only where no object is the word's own
+# class, so a scene with both tells them apart.
+CLASS_SYNONYMS = {"jug": ("pitcher",), "pitcher": ("jug",)}
 BETWEEN_WIDTH = 0.35  # an object is between two others if this close to the line joining them (x their distance)
 
 
@@ -294,7 +297,7 @@ class References:
             # The class word names its class, and anything whose id or description says it ("tall_box", a
             # "tall cereal box" obstacle); an object labelled otherwise ("jar" on a cup proxy) only if nothing else.
             strong = [o for o in objs if self.class_word(o, name)]
-            keep = strong or [o for o in objs if o.cls == name]
+            keep = strong or [o for o in objs if o.cls == name] or self.synonyms(objs, name)
         elif kind == "label":
             keep = [o for o in objs if o.label == name or (o.label and _singular(w) == o.label)]
         elif kind == "stem":
@@ -314,6 +317,13 @@ class References:
             return [], f"there is no {noun} in the scene{self.listing(self.objs)}"
         return keep, None
 
+    def synonyms(self, objs: list[Obj], name: str) -> list[Obj]:
+        """Objects of a class that is another word for this one ("jug" for a pitcher), when no object in the scene
+        is of the class itself."""
+        if any(o.cls == name or self.class_word(o, name) for o in self.objs):
+            return []
+        return [o for o in objs if any(self.class_word(o, other) for other in CLASS_SYNONYMS.get(name, ()))]
+
     def class_word(self, o: Obj, name: str) -> bool:
         """Whether a class word plainly names an object (not only through its collision proxy)."""
         if name in o.stems or name in o.nouns:
@@ -328,7 +338,15 @@ class References:
             return True
         if len(parts) == 1:
             return sing[0] in o.stems or sing[0] in o.words or (o.label is not None and sing[0] in o.label.split())
-        return all(p in o.words or p in o.stems for p in sing)
+        if all(p in o.words or p in o.stems for p in sing):
+            return True
+        # "the milk jug", "the water glass": a vessel word named by what it is or holds
+        head, mods = sing[-1], sing[:-1]
+        vessel = self.class_word(o, head) or (
+            any(self.class_word(o, other) for other in CLASS_SYNONYMS.get(head, ()))
+            and not any(self.class_word(x, head) for x in self.objs)
+        )
+        return vessel and all(self.noun_modifier(o, "word", "", p) for p in mods)
 
     def noun_modifier(self, o: Obj, kind: str, name: str, word: str) -> bool:
         """A noun before the head noun ("glass jar", "tea box"): something the object is, holds or is called."""
