@@ -30,3 +30,18 @@ cases:
   # contents excluded in a correction are what is poured, whatever was said last (issue 23 review)
   - {scene: default, instruction: "pour the juice into the red cup — no, not the juice, the water", category: correction, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
   - {scene: drinks, instruction: "pour the tea into the white cup, no, not the tea, the milk", category: correction, expect: {kind: task, source: bottle_milk, target: cup_empty, pour: true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "pour the milk into the bowl, no wait", "category": "correction", "expect": {"kind": "unsupported", "reason": "breaks off"}}
+  - {"scene": "t2", "instruction": "pour the juice into the bowl, actually scratch that", "category": "correction", "expect": {"kind": "unsupported"}}
+  - {"scene": "t2", "instruction": "pour the juice into the bowl. no, hang on, the milk", "category": "correction", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl, never mind, the juice", "category": "correction", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the juice into the red bowl, hold on, the white one", "category": "correction", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_white", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the white bowl, on second thought, the red one", "category": "correction", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
+  - {"scene": "fruitbowl", "instruction": "put the lemon in the white bowl, oops, I meant the banana", "category": "correction", "expect": {"kind": "task", "source": "banana", "target": "bowl_small", "pour": false}}
+  - {"scene": "fruit", "instruction": "put the orange in the bowl, sorry, I meant the apple", "category": "correction", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  - {"scene": "fruit", "instruction": "put the apple in the bowl, wait, the orange", "category": "correction", "expect": {"kind": "task", "source": "orange", "target": "bowl", "pour": false}}
+  - {"scene": "t1", "instruction": "pour the blue cup into the... white cup", "category": "correction", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t1", "instruction": "pour the, um, water into the white cup", "category": "correction", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "default", "instruction": "pour the juice into the, er, green bowl", "category": "correction", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the tea into the white cup, my mistake, the yellow mug", "category": "correction", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the small bowl, I've changed my mind, the big one", "category": "correction", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}

@@ -24,3 +24,9 @@ cases:
   - {scene: row5, instruction: "pour the two full cups into the bowl", category: counting, expect: {kind: "task", sources: [cup_1, cup_3], target: "bowl_back", pour: true, unordered: true}}
   - {scene: row5, instruction: "pour the three cups on the left into the bowl", category: counting, expect: {kind: "unsupported"}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "pour both the milk and the juice into the bowl", "category": "counting", "expect": {"kind": "task", "sources": ["cup_D", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  - {"scene": "bar", "instruction": "pour both the tea and the juice into the white bowl", "category": "counting", "expect": {"kind": "task", "sources": ["mug_tea", "glass_low"], "unordered": true, "target": "bowl_white", "pour": true}}
+  - {"scene": "t2", "instruction": "pour both of the cups with something in them into the bowl", "category": "counting", "expect": {"kind": "clarify", "candidates": ["cup_A", "cup_C", "cup_D"]}}
+  - {"scene": "row5", "instruction": "pour both cups with something in them into the bowl", "category": "counting", "expect": {"kind": "task", "sources": ["cup_1", "cup_3"], "unordered": true, "target": "bowl_back", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the three glasses into the red bowl", "category": "counting", "expect": {"kind": "unsupported"}}

@@ -28,3 +28,22 @@ cases:
   - {scene: row4, instruction: "okay, so, could you pour the milk into the bowl, cheers", category: filler, expect: {kind: "task", source: "cup_d", target: "bowl_1", pour: true}}
   - {scene: fruitbowl, instruction: "hey, sorry to bother you, put the lemon in the fruit bowl", category: filler, expect: {kind: "task", source: "lemon", target: "bowl_big", pour: false}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "could you possibly pour the water into the white cup", "category": "filler", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t1", "instruction": "any chance you could pour the water into the white cup?", "category": "filler", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t1", "instruction": "do you think you could tip the water into the white cup", "category": "filler", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t1", "instruction": "would you be able to pour the water into the white cup for me", "category": "filler", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t2", "instruction": "I'd be really grateful if you could pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "it would be lovely if you could pour the juice into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "I was wondering if you could pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "could I ask you to pour the juice into the green bowl?", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "default", "instruction": "I was hoping you could pour the juice into the green bowl 🙂", "category": "filler", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "default", "instruction": "pour the water into the red cup :)", "category": "filler", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "default", "instruction": "Pour The Water Into The Red Cup Please!!", "category": "filler", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "bar", "instruction": "why don't you pour the tea into the white bowl", "category": "filler", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  - {"scene": "bar", "instruction": "would it be too much to ask to pour the tea into the red bowl", "category": "filler", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the measuring cup (thanks!)", "category": "filler", "expect": {"kind": "task", "source": "pitcher_1", "target": "cup_measure", "pour": true}}
+  - {"scene": "kitchen", "instruction": "feel free to pour the milk into the small bowl whenever you can", "category": "filler", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the tea into the yellow mug, ta, you're a star 👍", "category": "filler", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}
+  - {"scene": "fruit", "instruction": "go on then, pop the apple in the bowl", "category": "filler", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  - {"scene": "t3", "instruction": "it'd be great if you could tip the eggs into the big bowl", "category": "filler", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}

@@ -29,3 +29,18 @@ cases:
   - {scene: pairs, instruction: "the bowl needs the milk in it", category: goals, expect: {kind: "task", source: "mug_m", target: "bowl_g", pour: true}}
   - {scene: row4, instruction: "the bowl needs filling with milk", category: goals, expect: {kind: "task", source: "cup_d", target: "bowl_1", pour: true}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "make it so that the white cup has the water", "category": "goals", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t2", "instruction": "make sure the bowl has the milk in it", "category": "goals", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "what I'd like is for the juice to go in the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "let's have the milk in the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "I'm after the juice in the bowl, please", "category": "goals", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t4", "instruction": "I'd like the water from the green bottle to end up in the bowl", "category": "goals", "expect": {"kind": "task", "source": "bottle_1", "target": "bowl_1", "pour": true}}
+  - {"scene": "t4", "instruction": "the water in the blue cup should go into the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_A", "target": "bowl_1", "pour": true}}
+  - {"scene": "t4", "instruction": "the water from the bottle goes in the green bowl", "category": "goals", "expect": {"kind": "task", "source": "bottle_1", "target": "bowl_1", "pour": true}}
+  - {"scene": "kitchen", "instruction": "the blue bowl, that's where the milk goes", "category": "goals", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "kitchen", "instruction": "the mixing bowl is where the milk should go", "category": "goals", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "bar", "instruction": "the white bowl — that's where the tea goes", "category": "goals", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  - {"scene": "t2", "instruction": "I want the cup that has milk in the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "kitchen", "instruction": "the pitcher with milk goes into the mixing bowl", "category": "goals", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "t2", "instruction": "the aim is to get the juice into the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}

@@ -21,3 +21,7 @@ cases:
   - {scene: t3, instruction: "pour the cup of water into the cup next to the bowl", category: landmarks, expect: {kind: "task", source: "cup_water", target: "cup_target", pour: true}}
   - {scene: t3, instruction: "pour the mug of eggs into the cup near the bowl", category: landmarks, expect: {kind: "task", source: "mug_eggs", target: "cup_target", pour: true}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "kitchen", "instruction": "pour the milk into the bowl next to the jar of sugar", "category": "landmarks", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the mug next to the white bowl", "category": "landmarks", "expect": {"kind": "task", "source": "mug_tea", "target": "mug_empty", "pour": true}}
+  - {"scene": "row5", "instruction": "pour the water into the cup next to it", "category": "landmarks", "expect": {"kind": "task", "source": "cup_1", "target": "cup_2", "pour": true}}

@@ -23,3 +23,10 @@ cases:
   - {scene: fruitbowl, instruction: "gently put the banana in the fruit bowl", category: manner, expect: {kind: "task", source: "banana", target: "bowl_big", pour: false}}
   - {instruction: "pour the water into the white cup more slowly than usual", category: manner, expect: [{kind: "task", source: "cup_A", target: "cup_B", pour: true}, {kind: "unsupported"}]}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "pour the water into the white cup real slow", "category": "manner", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl nice and steady", "category": "manner", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "take it slow and pour the juice into the bowl", "category": "manner", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the white bowl, not too fast", "category": "manner", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the big bowl smoothly please", "category": "manner", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "default", "instruction": "no need to rush, pour the juice into the green bowl", "category": "manner", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}

@@ -38,3 +38,16 @@ cases:
   - {scene: fruitbowl, instruction: "put a fruit that isn't yellow in the fruit bowl", category: negation, expect: {kind: "clarify"}}
   - {scene: fruit, instruction: "put the fruit that isn't red in the bowl", category: negation, expect: {kind: "task", source: "orange", target: "bowl", pour: false}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "bar", "instruction": "pour the juice into a bowl that's not the red one", "category": "negation", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_white", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the bowl that's not red", "category": "negation", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  - {"scene": "t1", "instruction": "pour the water into the white cup... on second thought, don't bother", "category": "negation", "expect": {"kind": "unsupported", "reason": "called it off"}}
+  - {"scene": "t1", "instruction": "pour the water into the white cup, or not, never mind", "category": "negation", "expect": {"kind": "unsupported", "reason": "called it off"}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl. nah, leave it", "category": "negation", "expect": {"kind": "unsupported", "reason": "called it off"}}
+  - {"scene": "t2", "instruction": "pour the juice into the bowl. actually, don't", "category": "negation", "expect": {"kind": "unsupported"}}
+  - {"scene": "default", "instruction": "pour the water into the red cup, never mind", "category": "negation", "expect": {"kind": "unsupported", "reason": "called it off"}}
+  - {"scene": "t2", "instruction": "why don't you pour the juice into the bowl", "category": "negation", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t3", "instruction": "never mind the beans, tip the eggs into the big bowl", "category": "negation", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the juice (not the milk) into the bowl", "category": "negation", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the mug that isn't green", "category": "negation", "expect": {"kind": "task", "source": "mug_tea", "target": "mug_empty", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into a bowl that's not the big one", "category": "negation", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}

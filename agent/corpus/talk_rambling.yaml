@@ -28,3 +28,17 @@ cases:
   - {scene: t3, instruction: "you know how it is, busy busy, pour the water into the red cup", category: rambling, expect: {kind: "task", source: "cup_water", target: "cup_target", pour: true}}
   - {scene: t2, instruction: "before we start, pour the juice into the bowl", category: rambling, expect: {kind: "task", source: "cup_C", target: "bowl_T", pour: true}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "I'm making porridge so pour the milk into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "we've run out of cereal so just pour the juice into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl for my cereal", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "default", "instruction": "pour the juice into the green bowl for breakfast", "category": "rambling", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the white bowl for the kids, please", "category": "rambling", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  - {"scene": "t1", "instruction": "since the white cup is empty, pour the water into it", "category": "rambling", "expect": [{"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}, {"kind": "clarify"}]}
+  - {"scene": "t1", "instruction": "because the blue cup is too full, pour it into the white cup", "category": "rambling", "expect": [{"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}, {"kind": "clarify"}]}
+  - {"scene": "kitchen", "instruction": "just pour the milk into the small bowl and that's it", "category": "rambling", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the big bowl, that's all I need", "category": "rambling", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the juice into the white cup and we're done", "category": "rambling", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "the milk into the yellow mug and then you're done, cheers", "category": "rambling", "expect": {"kind": "task", "source": "bottle_milk", "target": "mug_empty", "pour": true}}
+  - {"scene": "t4", "instruction": "my sister's coming round later so pour the blue cup into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "bowl_1", "pour": true}}
+  - {"scene": "bar", "instruction": "seeing as the red bowl is empty, pour the juice into it", "category": "rambling", "expect": [{"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}, {"kind": "clarify"}]}

@@ -28,3 +28,10 @@ cases:
   - {scene: default, instruction: "pour the tall bottle into the bowl", category: sizes, expect: {kind: "task", source: "bottle_juice", target: "bowl_green", pour: true}}
   - {scene: default, instruction: "pour the water into the wide bowl", category: sizes, expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "kitchen", "instruction": "pour the milk into the blue bowl, the small one", "category": "sizes", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the white bowl, the big one", "category": "sizes", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "bar", "instruction": "the big bowl, tip the tea into it", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the smaller of the two bowls", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the taller glass into the white cup", "category": "sizes", "expect": {"kind": "task", "source": "glass_tall", "target": "cup_empty", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tall glass into the red bowl", "category": "sizes", "expect": {"kind": "unsupported", "reason": "empty"}}

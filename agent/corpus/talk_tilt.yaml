@@ -29,3 +29,6 @@ cases:
   - {scene: bar, instruction: "pour the tea into the white bowl and hold it for 3 seconds", category: tilt, expect: {kind: "task", source: "mug_tea", target: "bowl_white", pour: true, duration_s: 3.0}}
   - {scene: bar, instruction: "pour the tea into the white bowl for 30 seconds", category: tilt, expect: {kind: "unsupported"}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "pour the water into the white cup at a tilt of 60 degrees", "category": "tilt", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true, "tilt_deg": 60.0}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl with a tilt of 70 degrees", "category": "tilt", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true, "tilt_deg": 70.0}}

@@ -27,3 +27,9 @@ cases:
   - {scene: fruitbowl, instruction: "the banana, put it in the small bowl", category: topic_first, expect: {kind: "task", source: "banana", target: "bowl_small", pour: false}}
   - {scene: t2, instruction: "the bowl \u2014 pour the milk into it", category: topic_first, expect: {kind: "task", source: "cup_D", target: "bowl_T", pour: true}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "drinks", "instruction": "the jug of water, empty it into the white cup", "category": "topic_first", "expect": {"kind": "task", "source": "jug_water", "target": "cup_empty", "pour": true}}
+  - {"scene": "kitchen", "instruction": "the pitcher of milk: pour it in the small bowl please", "category": "topic_first", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "t3", "instruction": "the mug with the eggs — tip them into the big bowl", "category": "topic_first", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  - {"scene": "default", "instruction": "the juice bottle? pour it into the green bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "drinks", "instruction": "the cup of tea, could you tip it into the yellow mug", "category": "topic_first", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}

@@ -831,7 +831,9 @@ def _discourse(toks: list[Token]) -> None:
         elif t.has("CORRECT") and not started:
             t.senses = [("POLITE", t.text.lower())]  # nothing to correct yet ("actually, could you ...")
         elif t.has("CANCEL"):
-            if not started:
+            if nxt is not None and nxt.has(*NP_START) and not nxt.has("PRON"):
+                t.senses = [("NEG", t.text.lower())]  # "never mind the beans, tip the eggs ...": not the beans
+            elif not started:
                 t.senses = [("POLITE", t.text.lower())]  # "never mind, pour the juice ..."
             elif asks_after[k + 1]:
                 t.senses = [("CORRECT", t.text.lower())]  # "pour the milk, never mind, the juice"
@@ -839,8 +841,8 @@ def _discourse(toks: list[Token]) -> None:
             started = True
         if t.has(*SEPS, "CSEP"):
             told = False
-        elif t.has("SUBJ") and (k == 0 or toks[k - 1].has(*SEPS, "CSEP", "POLITE")):
-            told = True  # the clause is a statement so far ("I'm making porridge")
+        elif (t.has("SUBJ") and (k == 0 or toks[k - 1].has(*SEPS, "CSEP", "POLITE"))) or t.has("STORY"):
+            told = True  # the clause is a statement so far ("I'm making porridge", "my sister's coming round")
     # "the white cup has the water": in a clause with no verb, "has" after its subject is the receiving verb
     start = 0
     for k in range(n + 1):

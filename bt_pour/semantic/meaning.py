@@ -171,9 +171,22 @@ def _same_kind(a: Mention, b: Mention) -> bool:
     """Whether two phrases could name the same kind of thing (contents with contents, a cup with a cup)."""
     if _material_only(a) or _material_only(b):
         return _material_only(a) and _material_only(b)
-    ka = {n for k, n, _ in a.heads if k != "generic"}
-    kb = {n for k, n, _ in b.heads if k != "generic"}
+    ka = {_kind_key(h) for h in a.heads if h[0] != "generic"}
+    kb = {_kind_key(h) for h in b.heads if h[0] != "generic"}
     return not ka or not kb or bool(ka & kb)
+
+
+def _kind_key(head: tuple[str, str, str]) -> str:
+    """What kind of thing a head noun names: its class ("cup"; "fruit bowl" is a bowl); a name that is no vessel
+    word ("banana", "lemon") names a thing of one kind with every other such name."""
+    kind, name, word = head
+    if kind == "class":
+        return name
+    last = word.lower().split()[-1] if word.strip() else ""
+    for cat, value in vocabulary().phrases.get((last,), []):
+        if cat == "NOUN" and str(value).startswith("class "):
+            return str(value).partition(" ")[2]
+    return "*thing*"
 
 
 def _inherit(new: Mention, old: Mention) -> None:
@@ -245,6 +258,7 @@ def _command(
     seq = False  # the link since the last argument was a sequence word ("then") or "too"
     last_kind = ""
     contrast: str | None = None  # "not the red one, the green one": the role the excluded phrase had
+    joined = False  # the last link was "and" (not a comma)
     excluded_role = last_role
     tilting = intent == "tilt"
     for n, it in enumerate(items):
@@ -285,6 +299,7 @@ def _command(
         if k == "link":
             linked = True
             seq = seq or it.token is not None and it.token.has("SEQ")
+            joined = it.token is not None and it.token.has("CONJ")
             continue
         if k in ("polite", "adverb", "answer"):
             seq = seq or k == "adverb"  # "and the juice too"
@@ -302,6 +317,10 @@ def _command(
             continue
         m = it.mention
         assert m is not None
+        if k == "bare" and last_kind == "exclude" and linked and joined:
+            excludes[excluded_role].append(m)  # "except the tea and the water": the list is excluded
+            linked = joined = False
+            continue
         if k != "exclude":
             cmd.top.append(m)
         if k == "bare" and contrast is not None and excludes[contrast]:
