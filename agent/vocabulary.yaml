@@ -43,7 +43,8 @@ VERB:
   have: {intent: have, forms: ["what i need is", "what i want is", "what i'd like is", "what i would like is",
     "what i'm after is", "all i want is", "all i need is", "i'd love for", "i would love for", "i'd like for",
     "i would like for", "i want for", "make it so", "i just need", "i just want", "i really need", "i'd really like",
-    "i'll need", "i will need", "make it so that", "make sure that", "make sure", "what i'd like is for", "what i want is for", "what i need is for",
+    "i'll need", "i will need", "make it so that", "make sure that", "make sure", "can we have", "could we have", "can we get",
+    "could we get", "may we have", "what i'd like is for", "what i want is for", "what i need is for",
     "what i would like is for", "let's have", "let us have", "i'm after", "i am after", "my goal is", "the goal is",
     "the aim is", "the idea is", "i'd really love", "i would really like", "i'd quite like",
     "i really want", "i'd prefer", "i would prefer", "i'd rather have", "i'd like to have", "i'd love to have", "we need", "we'll need", "we want", "we'd like", "could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}
@@ -184,7 +185,12 @@ WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "wou
   "i hope you can", "would it be too much to ask to", "would it be too much trouble to", "would you care to",
   "i'd like you to please", "you can", "you could please", "please can you", "please would you",
   "please will you", "go on and", "just go ahead and", "could you go ahead and", "would you go ahead and",
-  "feel free to", "you're welcome to", "the aim is to", "the goal is to", "my goal is to", "the idea is to",
+  "feel free to", "you're welcome to", "you need to", "you have to", "you've got to", "you've gotta", "you gotta",
+  "you must", "you'll", "you will", "you're going to", "you are going to", "you ought to", "you'd better",
+  "you better", "can we", "could we", "shall we", "should we", "let's just", "how about", "what about", try,
+  "try and", "what i need you to do is", "what i want you to do is", "what i'd like you to do is",
+  "what i would like you to do is", "all i need you to do is", "all i want you to do is", "all i'm asking is that you",
+  "all i ask is that you", "i'm asking that you", "i need you to please", "i want you to please", "so the plan is", "the aim is to", "the goal is to", "my goal is to", "the idea is to",
   "the plan is to", "my plan is to", "what i want is to", "what i'd like is to", "what i need is to", "how about you", "why don't you", "why not", "time to", "now's the time to", "can", "could", "would", "will", "should",
   "shall"]
 

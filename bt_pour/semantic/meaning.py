@@ -114,6 +114,11 @@ def _corrected(commands: list[Command]) -> list[Command]:
     phrase naming the target's kind the target, otherwise the last phrase said)."""
     out: list[Command] = []
     for c in commands:
+        if out and _apposition(c, out[-1]):
+            _inherit(c.themes[0], out[-1].goals[-1][1])  # "into the white cup — the empty one": one of the cups
+            out[-1].goals.append(("and", c.themes[0]))
+            out[-1].top.append(c.themes[0])
+            continue
         if not c.corrects or not out:
             out.append(c)
             continue
@@ -149,6 +154,16 @@ def _corrected(commands: list[Command]) -> list[Command]:
                 prev.themes.append(t)
         prev.top = [*prev.themes, *(m for _, m in prev.goals)]
     return out
+
+
+def _apposition(c: Command, prev: Command) -> bool:
+    """ "pour the water into the white cup — the empty one": a clause that is only "the ... one" after a clause
+    that ended on where to pour says more about that place (the target must be both)."""
+    if c.corrects or c.negated or c.intent is not None or c.goals or c.sources or len(c.themes) != 1:
+        return False
+    m = c.themes[0]
+    one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() == "one"
+    return one and not (m.pronoun or m.ids or m.quant) and bool(prev.goals) and prev.last_role == "target"
 
 
 def _likeness(a: Mention, b: Mention) -> int:
@@ -212,7 +227,7 @@ def _topics(commands: list[Command], antecedents: dict[int, Mention]) -> list[Co
 def _causative(first: Item, second: Item) -> bool:
     """ "have / get / want X poured into Y": the wish's verb gives way to the participle that says what to do."""
     intents = vocabulary().verb_intent
-    participle = second.token is not None and second.token.text.lower().endswith(("ed", "put", "set"))
+    participle = second.token is not None and second.token.text.lower().split()[0].endswith(("ed", "put", "set"))
     return intents.get(str(first.value)) in ("have", "take") and participle
 
 

@@ -31,7 +31,7 @@ from bt_pour.semantic.lexicon import vocabulary as shipped_vocabulary
 from bt_pour.semantic.meaning import Request, interpret, mentions_in_order
 from bt_pour.semantic.parse import Mention, ParseError, parse
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects, role_problem
-from bt_pour.semantic.unused import MANNER_WHY, REMARK_WHY, Unused, remarks
+from bt_pour.semantic.unused import MANNER_WHY, REMARK_WHY, Unused, remark_subjects, remarks
 
 if TYPE_CHECKING:
     from bt_pour.scene.planning_scene import PlanningScene
@@ -281,6 +281,8 @@ class OfflineResolver:
         request = interpret(clauses)
         if isinstance(request, str):
             return Unsupported(request)
+        if spans:
+            _remark_antecedents(request, tokens, spans, instruction)
         chosen: dict[int, list[str]] = {}
         refs = self._references(scene, objs, request.antecedents, chosen)
         decision = Decider(refs, scene, request, instruction, bound, chosen).decide()
@@ -746,6 +748,27 @@ class Decider:
     def noun(self, m: Mention) -> str:
         """The plural head noun of a phrase, for a reason."""
         return m.heads[-1][2] if m.heads else "containers"
+
+
+def _remark_antecedents(req: Request, tokens: list[Token], spans: list[tuple[int, int]], text: str) -> None:
+    """A pronoun the request left without an antecedent refers to the phrase the latest remark before it is about
+    ("the white cup is empty, pour the water into it"): the text names it; the roles are checked as for any phrase."""
+    unbound = [
+        m for m in (*req.sources, *req.targets) if m.pronoun in ("it", "this", "that") and id(m) not in req.antecedents
+    ]
+    if not unbound:
+        return
+    subjects = []
+    for np in remark_subjects(tokens, spans):
+        clauses = parse(np, text)
+        if isinstance(clauses, list) and len(clauses) == 1 and len(clauses[0]) == 1 and clauses[0][0].kind == "bare":
+            m = clauses[0][0].mention
+            if m is not None and not m.pronoun and not m.plural and not m.quant:
+                subjects.append(m)
+    for p in unbound:
+        before = [m for m in subjects if m.end <= p.start]
+        if before:
+            req.antecedents[id(p)] = before[-1]
 
 
 def _by_contents(m: Mention) -> bool:

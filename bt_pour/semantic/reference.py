@@ -38,6 +38,8 @@ NEARLY_EMPTY = 0.35  # fraction: "nearly empty" holds something, and at most thi
 # British and American words for one kind of vessel: a jug is a pitcher. Said only where no object is the word's own
 # class, so a scene with both tells them apart.
 CLASS_SYNONYMS = {"jug": ("pitcher",), "pitcher": ("jug",)}
+# Contents the scene model records: a word before a vessel word that is one of these says what it holds.
+MATERIAL_WORDS = frozenset({"water", "juice", "milk", "coffee", "tea", "bean", "rice", "sugar", "lentil", "egg", "candy"})
 BETWEEN_WIDTH = 0.35  # an object is between two others if this close to the line joining them (x their distance)
 
 
@@ -311,7 +313,7 @@ class References:
         elif kind == "surface":
             return [], f"I can only pour or put things into a container, not onto the {w}"
         else:  # an open-vocabulary word: a label, an id stem or a description word
-            keep = [o for o in objs if self.open_word(o, w)]
+            keep = [o for o in objs if self.open_word(o, w)] or self.unseen_use(objs, w)
         if not keep:
             noun = " ".join(x for x in (_singular(w),) if x)
             return [], f"there is no {noun} in the scene{self.listing(self.objs)}"
@@ -342,11 +344,23 @@ class References:
             return True
         # "the milk jug", "the water glass": a vessel word named by what it is or holds
         head, mods = sing[-1], sing[:-1]
-        vessel = self.class_word(o, head) or (
+        return self.vessel(o, head) and all(self.noun_modifier(o, "word", "", p) for p in mods)
+
+    def vessel(self, o: Obj, head: str) -> bool:
+        """Whether a vessel word ("jug", "bowl") names an object: its class, or another word for it."""
+        return self.class_word(o, head) or (
             any(self.class_word(o, other) for other in CLASS_SYNONYMS.get(head, ()))
             and not any(self.class_word(x, head) for x in self.objs)
         )
-        return vessel and all(self.noun_modifier(o, "word", "", p) for p in mods)
+
+    def unseen_use(self, objs: list[Obj], w: str) -> list[Obj]:
+        """ "the fruit bowl" where no bowl is called that: a word before a vessel word that says what it is for
+        (not contents the scene records: "the milk jug" is no water jug) is a property the scene does not have;
+        the vessel word alone names the objects (it can only narrow, as an unseen property does)."""
+        sing = [_singular(p) for p in w.split()]
+        if len(sing) < 2 or any(p in MATERIAL_WORDS for p in sing[:-1]):
+            return []
+        return [o for o in objs if self.vessel(o, sing[-1])]
 
     def noun_modifier(self, o: Obj, kind: str, name: str, word: str) -> bool:
         """A noun before the head noun ("glass jar", "tea box"): something the object is, holds or is called."""

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from bt_pour.semantic.lexicon import SEPS, Token
+from bt_pour.semantic.lexicon import SEPS, Token, within
 
 # Tokens that may ask for something: never part of a remark.
 ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK", "CANCEL")
@@ -116,6 +116,37 @@ def _purpose(part: list[Token]) -> int | None:
             return f
         return None
     return None
+
+
+def remark_subjects(tokens: list[Token], spans: list[tuple[int, int]]) -> list[list[Token]]:
+    """The noun phrase each remark is about ("the white cup" of "the white cup is empty", "a blue cup with water"
+    of "there's a blue cup with water"), as tokens, in the order written: a later pronoun with nothing else to
+    refer to may refer to it ("the white cup is empty, pour the water into it")."""
+    out: list[list[Token]] = []
+    in_remark = within(spans)
+    part: list[Token] = []
+    for t in [*tokens, None]:
+        if t is None or not in_remark(t.start) or t.has(*SEPS, "CSEP"):
+            np = _subject(part)
+            if np:
+                out.append(np)
+            part = []
+        else:
+            part.append(t)
+    return out
+
+
+def _subject(part: list[Token]) -> list[Token]:
+    """The phrase a remark opens with, after its lead words and a subject such as "there's" or "since"."""
+    k = 0
+    while k < len(part) and part[k].senses and part[k].senses[0][0] in (*LEAD, "SUBJ"):
+        k += 1
+    np: list[Token] = []
+    for t in part[k:]:
+        if t.unknown or t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG") or t.cats[:1] == ["HAVE"]:
+            break
+        np.append(t)
+    return np
 
 
 def _says_what_it_is(body: list[Token]) -> bool:
