@@ -14,11 +14,11 @@ word close to several ids is kept as an unknown id with those ids as the ones it
 
 from __future__ import annotations
 
+import unicodedata
 from bisect import bisect_right
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
-import unicodedata
 from typing import Any
 
 import yaml

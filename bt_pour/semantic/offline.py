@@ -59,8 +59,27 @@ QUANTITY_CONTROL = {
 }
 TASKS = "I can pour from one container into another, or put an object into a container"
 # Words a correction can take up: an object, contents, a description, a place, a verb.
-ARGUMENT_WORDS = ("NOUN", "MATERIAL", "IDENT", "PRON", "VERB", "COLOR", "SIZE", "FILL", "SIDE", "ORD", "SUPERL", "GOAL",
-                  "SRC", "QUANT", "QUANT_NP", "NUM_NP", "OTHER", "REL", "LOC")
+ARGUMENT_WORDS = (
+    "NOUN",
+    "MATERIAL",
+    "IDENT",
+    "PRON",
+    "VERB",
+    "COLOR",
+    "SIZE",
+    "FILL",
+    "SIDE",
+    "ORD",
+    "SUPERL",
+    "GOAL",
+    "SRC",
+    "QUANT",
+    "QUANT_NP",
+    "NUM_NP",
+    "OTHER",
+    "REL",
+    "LOC",
+)
 
 
 @dataclass

@@ -39,7 +39,9 @@ NEARLY_EMPTY = 0.35  # fraction: "nearly empty" holds something, and at most thi
 # class, so a scene with both tells them apart.
 CLASS_SYNONYMS = {"jug": ("pitcher",), "pitcher": ("jug",)}
 # Contents the scene model records: a word before a vessel word that is one of these says what it holds.
-MATERIAL_WORDS = frozenset({"water", "juice", "milk", "coffee", "tea", "bean", "rice", "sugar", "lentil", "egg", "candy"})
+MATERIAL_WORDS = frozenset(
+    {"water", "juice", "milk", "coffee", "tea", "bean", "rice", "sugar", "lentil", "egg", "candy"}
+)
 BETWEEN_WIDTH = 0.35  # an object is between two others if this close to the line joining them (x their distance)
 
 
