@@ -112,7 +112,8 @@ WH: [what, "what's", whats, which, where, "where's", why, who, how, "is there", 
   "is it", "are they", "can you see", "tell me", "show me"]
 
 NEG: [not, "don't", dont, "do not", never, "no", "do n't", "doesn't", "won't", "shouldn't", "i don't want",
-  "i do not want", "i don't need", "don't use", "do not use", "not using", "without using", "leave out"]
+  "i do not want", "i don't need", "don't use", "do not use", "not using", "without using", "leave out", leave,
+  "but leave", "leave aside", "skip over"]
 
 # Courtesy, addressing and hedges: accounted for, and they change nothing.
 POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", thx, ty, cheers, ta,
@@ -266,7 +267,8 @@ PRON: [it, them, they, this, that, these, those, "this one", "that one", "these 
 YOU: [you, yourself]
 ME: [me, myself, us]
 QUANT:
-  all: [all, "all of", "all of the", everything, "all the"]
+  all: [all, "all of", "all of the", everything, "all the", "the rest", "all the rest", "the rest of them",
+    "the rest of it", "everything else", "all the others"]
   both: [both, "both of"]
   each: [each, "each of", every, "every one of", "each one of"]
   any: [either, "either of", any, "any of", "one of"]
@@ -369,7 +371,8 @@ EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", exc
 
 GOAL: [into, in, to, onto, "on to", "in to", inside, "on top of", over, toward, towards, "over to", "on", "->", "→",
   "inside of", "over into", "down into"]
-SRC: [from, "out of", "from inside"]
+SRC: [from, "out of", "from inside", "whatever's in", "whatever is in", "what's in", "what is in", "the contents of",
+  "all that's in"]
 WITH: [with, "filled with", "full of", containing, holding, "with some", "with the"]
 WITHOUT: [without, "with no"]
 OF: [of]

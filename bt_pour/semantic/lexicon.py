@@ -830,6 +830,8 @@ def _discourse(toks: list[Token]) -> None:
                 t.senses = [("POLITE", word)]
         elif t.has("CORRECT") and not started:
             t.senses = [("POLITE", t.text.lower())]  # nothing to correct yet ("actually, could you ...")
+        elif t.has("SRC") and word.startswith("what") and (k == 0 or toks[k - 1].has(*SEPS)):
+            t.senses = [("WH", "what")]  # "what's in the blue cup?" asks; "pour what's in the blue cup ..." pours
         elif t.has("CANCEL"):
             if nxt is not None and nxt.has(*NP_START) and not nxt.has("PRON"):
                 t.senses = [("NEG", t.text.lower())]  # "never mind the beans, tip the eggs ...": not the beans
