@@ -50,7 +50,9 @@ VERB:
     "i really want", "i'd prefer", "i would prefer", "i'd rather have", "i'd like to have", "i'd love to have", "we need", "we'll need", "we want", "we'd like", "could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}
   go: {intent: go, forms: [go, goes, should go, needs to go, belongs, "has to go", "have to go",
     "must go", "to go", "end up", "ends up", "to end up", "should end up", "needs to end up", "has to end up",
-    "should be", "to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go"]}
+    "should be", "to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go",
+    "need to go", "need to end up", "need to be", "should all go", "all go", "want to go", "wants to go",
+    "is going", "are going", "is to go", "are to go", "ought to go", "has got to go", "have got to go"]}
   # The container first: "the bowl needs the milk", "the red cup should have the water in it".
   receive: {intent: receive, forms: [needs, need, wants, "should get", "should have", "has to have",
     "needs to have", "to have", "should end up with", "to end up with", "needs to end up with", "must have",
@@ -145,7 +147,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "i'm in no rush", "i'm in no hurry", "in no rush", "be careful", "careful", "careful now", "carefully now",
   "mind you don't spill", "make sure you don't spill", "try not to spill it", "try not to spill",
   "without spilling", "without spilling it", "as for", "about", "for them", "for him", "for her", "for us",
-  "for everyone", "would ya", "if you would",
+  "for everyone", "would ya", "if you would", "where it is", "where they are", "as it is", "as they are", "alone",
   # issue 23, round 2: hedges, time, closings (they change nothing about the task)
   possibly, "kindly", "if you'd be so kind", "if you like", "if you want", "if that works", "if that works for you",
   "in a sec", "in a second", "in a jiffy", "in a tick", "in a moment or two", sometime, "at some point",

@@ -77,7 +77,10 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         lead = body.pop(0)
     if not body:
         return False
-    if any(t.has(*ASKS) for t in body) or body[0].has("NEG"):
+    told_by = body[0].has("SUBJ", "PRON") and len(body) > 1  # "they break", "it spills": what the thing does
+    if any(t.has(*ASKS) and not (told_by and k > 0 and t.has("NONTASK")) for k, t in enumerate(body)):
+        return False
+    if body[0].has("NEG"):
         return False  # a part that opens with a negation asks not to ("don't bother"); "my flatmate never ..." tells
     first = body[0]
     unknown = any(t.has("UNK_WORD") for t in body)
@@ -86,7 +89,12 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         or (len(body) > 1 and body[1].has("DET", "PRON", "POSSP", "NOUN", "IDENT", "MATERIAL", "COLOR"))
     ):
         return False  # "then zap the cup", "and frobnicate it": an unknown word where a verb would be
-    statement = first.has("SUBJ") or any(t.has("STORY") for t in body) or _says_what_it_is(body)
+    statement = (
+        first.has("SUBJ")
+        or any(t.has("STORY") for t in body)
+        or _says_what_it_is(body)
+        or (first.has("PRON") and len(body) > 1 and body[1].has("NONTASK"))
+    )
     if not (statement or unknown):
         return False
     told = False  # a subject, a story word or "is" came first: a verb after it tells what happened
