@@ -250,7 +250,9 @@ CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", 
   "i got that wrong", "sorry , my mistake", "no , i meant", "no i meant", "no , i mean", "what i meant was",
   "what i mean is", "i should have said", "i should've said", "not that , i meant", "sorry , not that",
   "er , i mean", "um , i mean", "uh , i mean", "erm , i mean", "er i mean", "um i mean", "or , rather",
-  "better make that", "let's make that", "make it"]
+  "better make that", "let's make that", "make it", "no , wait a sec", "no , wait a second", "no wait a sec",
+  "wait a moment", "hang on a sec", "hang on a second", "hold on a sec", "hold on a second", "one sec", "one second",
+  "hang on , no", "no , sorry , i meant"]
 # Negation inside a relative clause ("the cup that isn't empty", "a mug that doesn't have coffee in it").
 COPNEG: ["isn't", "is not", "aren't", "are not", "'s not", "'re not", "is n't", isnt, arent, "wasn't", "was not"]
 HAVENOT: ["doesn't have", "does not have", "doesn't contain", "does not contain", "hasn't got", "has not got",

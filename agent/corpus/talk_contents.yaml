@@ -35,3 +35,9 @@ cases:
   - {"scene": "drinks", "instruction": "pour the water jug into the yellow mug", "category": "contents", "expect": {"kind": "task", "source": "jug_water", "target": "mug_empty", "pour": true}}
   - {"scene": "pairs", "instruction": "the bottle with water in it goes into the bowl", "category": "contents", "expect": {"kind": "task", "source": "bottle_b", "target": "bowl_g", "pour": true}}
   - {"scene": "t3", "instruction": "the cup that has beans goes into the red cup", "category": "contents", "expect": {"kind": "task", "source": "cup_beans", "target": "cup_target", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t4", "instruction": "pour whatever's in the blue cup into the bowl", "category": "contents", "expect": {"kind": "task", "source": "cup_A", "target": "bowl_1", "pour": true}}
+  - {"scene": "t4", "instruction": "pour what's in the green bottle into the bowl please", "category": "contents", "expect": {"kind": "task", "source": "bottle_1", "target": "bowl_1", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the contents of the red mug into the measuring cup", "category": "contents", "expect": {"kind": "task", "source": "mug_red", "target": "cup_measure", "pour": true}}
+  - {"scene": "t4", "instruction": "what's in the blue cup?", "category": "contents", "expect": {"kind": "unsupported", "reason": "question"}}
+  - {"scene": "drinks", "instruction": "the jug with water goes in the yellow mug", "category": "contents", "expect": {"kind": "task", "source": "jug_water", "target": "mug_empty", "pour": true}}

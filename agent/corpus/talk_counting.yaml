@@ -30,3 +30,6 @@ cases:
   - {"scene": "t2", "instruction": "pour both of the cups with something in them into the bowl", "category": "counting", "expect": {"kind": "clarify", "candidates": ["cup_A", "cup_C", "cup_D"]}}
   - {"scene": "row5", "instruction": "pour both cups with something in them into the bowl", "category": "counting", "expect": {"kind": "task", "sources": ["cup_1", "cup_3"], "unordered": true, "target": "bowl_back", "pour": true}}
   - {"scene": "bar", "instruction": "pour the three glasses into the red bowl", "category": "counting", "expect": {"kind": "unsupported"}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "pour the milk into the bowl, then the rest", "category": "counting", "expect": {"kind": "task", "sources": ["cup_D", "cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the two glasses with something in them into the white bowl", "category": "counting", "expect": {"kind": "task", "sources": ["glass_wide", "glass_low"], "unordered": true, "target": "bowl_white", "pour": true}}

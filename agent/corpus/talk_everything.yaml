@@ -34,3 +34,6 @@ cases:
   - {"scene": "bar", "instruction": "pour everything except the tea and the water into the red bowl", "category": "everything", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}}
   - {"scene": "drinks", "instruction": "pour all the drinks except the milk into the yellow mug", "category": "everything", "expect": {"kind": "task", "sources": ["glass_tall", "glass_short", "cup_tea", "jug_water"], "unordered": true, "target": "mug_empty", "pour": true}}
   - {"scene": "t3", "instruction": "could you possibly tip everything into the big bowl", "category": "everything", "expect": {"kind": "task", "sources": ["cup_water", "cup_beans", "mug_eggs"], "unordered": true, "target": "bowl_big", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "fruit", "instruction": "put everything in the bowl please", "category": "everything", "expect": {"kind": "task", "sources": ["apple", "orange"], "unordered": true, "target": "bowl", "pour": false}}
+  - {"scene": "t3", "instruction": "tip everything except the water into the big bowl", "category": "everything", "expect": {"kind": "task", "sources": ["cup_beans", "mug_eggs"], "unordered": true, "target": "bowl_big", "pour": true}}

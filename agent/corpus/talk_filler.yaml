@@ -47,3 +47,14 @@ cases:
   - {"scene": "drinks", "instruction": "pour the tea into the yellow mug, ta, you're a star 👍", "category": "filler", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}
   - {"scene": "fruit", "instruction": "go on then, pop the apple in the bowl", "category": "filler", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
   - {"scene": "t3", "instruction": "it'd be great if you could tip the eggs into the big bowl", "category": "filler", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "what I need you to do is pour the water into the white cup", "category": "filler", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t1", "instruction": "you need to pour the water into the white cup", "category": "filler", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t2", "instruction": "you'll pour the milk into the bowl, ok?", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "can we get the juice into the bowl?", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "shall we pour the milk into the bowl?", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "default", "instruction": "how about you pour the juice into the green bowl", "category": "filler", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "default", "instruction": "try pouring the water into the red cup", "category": "filler", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "bar", "instruction": "all I'm asking is that you pour the tea into the red bowl", "category": "filler", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
+  - {"scene": "kitchen", "instruction": "so the plan is to pour the milk into the measuring cup", "category": "filler", "expect": {"kind": "task", "source": "pitcher_1", "target": "cup_measure", "pour": true}}
+  - {"scene": "drinks", "instruction": "you have to pour the juice into the white cup, alright?", "category": "filler", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}

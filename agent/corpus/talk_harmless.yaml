@@ -34,3 +34,7 @@ cases:
   - {"scene": "bar", "instruction": "pour the tea into the white bowl xx", "category": "harmless", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
   - {"scene": "drinks", "instruction": "pour the milk into the white cup, pretty please with sugar on top", "category": "harmless", "expect": {"kind": "task", "source": "bottle_milk", "target": "cup_empty", "pour": true}}
   - {"scene": "t1", "instruction": "pour the water into the white cup [please]", "category": "harmless", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "fruit", "instruction": "put the apple in the bowl please, and then you're done", "category": "harmless", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl, yeah?", "category": "harmless", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the juice into the bowl when you get round to it", "category": "harmless", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}

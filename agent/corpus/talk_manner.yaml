@@ -30,3 +30,6 @@ cases:
   - {"scene": "bar", "instruction": "pour the tea into the white bowl, not too fast", "category": "manner", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
   - {"scene": "kitchen", "instruction": "pour the milk into the big bowl smoothly please", "category": "manner", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
   - {"scene": "default", "instruction": "no need to rush, pour the juice into the green bowl", "category": "manner", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t3", "instruction": "pour the eggs carefully into the bowl, nice and easy", "category": "manner", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  - {"scene": "fruit", "instruction": "drop the apple into the bowl gently", "category": "manner", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}

@@ -51,3 +51,10 @@ cases:
   - {"scene": "t2", "instruction": "pour the juice (not the milk) into the bowl", "category": "negation", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
   - {"scene": "bar", "instruction": "pour the tea into the mug that isn't green", "category": "negation", "expect": {"kind": "task", "source": "mug_tea", "target": "mug_empty", "pour": true}}
   - {"scene": "kitchen", "instruction": "pour the milk into a bowl that's not the big one", "category": "negation", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "pour everything into the bowl but leave the milk", "category": "negation", "expect": {"kind": "task", "sources": ["cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "leave the milk, pour the rest into the bowl", "category": "negation", "expect": {"kind": "task", "sources": ["cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "not the milk, pour everything else into the bowl", "category": "negation", "expect": {"kind": "task", "sources": ["cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  - {"scene": "fruit", "instruction": "just the apple in the bowl, leave the orange where it is", "category": "negation", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  - {"scene": "drinks", "instruction": "pour all the drinks into the yellow mug, leave the milk", "category": "negation", "expect": {"kind": "task", "sources": ["glass_tall", "glass_short", "cup_tea", "jug_water"], "unordered": true, "target": "mug_empty", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the juice into the bowl that's not white", "category": "negation", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}}

@@ -33,3 +33,7 @@ cases:
   - {"scene": "kitchen", "instruction": "the mug of coffee on the left — pour it into the measuring cup", "category": "pronouns", "expect": {"kind": "clarify", "candidates": ["mug_red", "mug_white"]}}
   - {"scene": "t1", "instruction": "just pour it into the white cup", "category": "pronouns", "expect": {"kind": "clarify", "candidates": ["cup_A"]}}
   - {"scene": "t2", "instruction": "pour that into the bowl", "category": "pronouns", "expect": {"kind": "clarify"}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "the white cup is empty, could you fill it with the water", "category": "pronouns", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "fruitbowl", "instruction": "the banana, could you put it in the fruit bowl", "category": "pronouns", "expect": {"kind": "task", "source": "banana", "target": "bowl_big", "pour": false}}
+  - {"scene": "t2", "instruction": "pour it into the bowl please", "category": "pronouns", "expect": {"kind": "clarify"}}

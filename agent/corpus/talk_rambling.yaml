@@ -42,3 +42,12 @@ cases:
   - {"scene": "drinks", "instruction": "the milk into the yellow mug and then you're done, cheers", "category": "rambling", "expect": {"kind": "task", "source": "bottle_milk", "target": "mug_empty", "pour": true}}
   - {"scene": "t4", "instruction": "my sister's coming round later so pour the blue cup into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "bowl_1", "pour": true}}
   - {"scene": "bar", "instruction": "seeing as the red bowl is empty, pour the juice into it", "category": "rambling", "expect": [{"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}, {"kind": "clarify"}]}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "the white cup is empty. pour the water into it", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t1", "instruction": "there's a blue cup with water, tip it into the white cup", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t2", "instruction": "the bowl looks empty, pour the milk into it", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "bar", "instruction": "the red bowl is clean, could you pour the juice into it", "category": "rambling", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}}
+  - {"scene": "t3", "instruction": "pour the eggs into the bowl, gently please, they break", "category": "rambling", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  - {"scene": "t3", "instruction": "tip the eggs into the big bowl, they crack easily", "category": "rambling", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  - {"scene": "fruit", "instruction": "the fruit bowl looks bare, pop the orange in it", "category": "rambling", "expect": {"kind": "task", "source": "orange", "target": "bowl", "pour": false}}
+  - {"scene": "t1", "instruction": "pour the water into the white cup for debugging", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}

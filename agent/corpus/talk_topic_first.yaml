@@ -33,3 +33,6 @@ cases:
   - {"scene": "t3", "instruction": "the mug with the eggs — tip them into the big bowl", "category": "topic_first", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
   - {"scene": "default", "instruction": "the juice bottle? pour it into the green bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
   - {"scene": "drinks", "instruction": "the cup of tea, could you tip it into the yellow mug", "category": "topic_first", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "fruitbowl", "instruction": "the lemon — pop it in the white bowl", "category": "topic_first", "expect": {"kind": "task", "source": "lemon", "target": "bowl_small", "pour": false}}
+  - {"scene": "t4", "instruction": "the green bottle, empty it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_1", "target": "bowl_1", "pour": true}}

@@ -77,8 +77,9 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         lead = body.pop(0)
     if not body:
         return False
-    told_by = body[0].has("SUBJ", "PRON") and len(body) > 1  # "they break", "it spills": what the thing does
-    if any(t.has(*ASKS) and not (told_by and k > 0 and t.has("NONTASK")) for k, t in enumerate(body)):
+    # "they break", "it spills", "the bowl is clean": what a thing does or is, not an action asked for
+    told_from = 1 if body[0].has("SUBJ", "PRON") else next((k for k, t in enumerate(body) if t.has("COP")), len(body))
+    if any(t.has(*ASKS) and not (k >= told_from > 0 and t.has("NONTASK")) for k, t in enumerate(body)):
         return False
     if body[0].has("NEG"):
         return False  # a part that opens with a negation asks not to ("don't bother"); "my flatmate never ..." tells
