@@ -43,7 +43,7 @@ VERB:
   have: {intent: have, forms: ["what i need is", "what i want is", "what i'd like is", "what i would like is",
     "what i'm after is", "all i want is", "all i need is", "i'd love for", "i would love for", "i'd like for",
     "i would like for", "i want for", "make it so", "i just need", "i just want", "i really need", "i'd really like",
-    "i'll need", "i will need", "make it so that", "make sure that", "make sure", "can we have", "could we have", "can we get",
+    "i'll need", "i will need", "make it so that", "make sure that", "make sure", "i fancy", "i'd fancy", "i would fancy", "can we have", "could we have", "can we get",
     "could we get", "may we have", "what i'd like is for", "what i want is for", "what i need is for",
     "what i would like is for", "let's have", "let us have", "i'm after", "i am after", "my goal is", "the goal is",
     "the aim is", "the idea is", "i'd really love", "i would really like", "i'd quite like",
@@ -56,7 +56,7 @@ VERB:
   # The container first: "the bowl needs the milk", "the red cup should have the water in it".
   receive: {intent: receive, forms: [needs, need, wants, "should get", "should have", "has to have",
     "needs to have", "to have", "should end up with", "to end up with", "needs to end up with", "must have",
-    "could have", "can have", "gets"]}
+    "could have", "can have", "gets", "could do with", "could use", "would do with"]}
   tilt: {intent: tilt, forms: [tilt, tilts, tilting, tilted]}
 
 # Actions this robot does not do. Refused by meaning: the reason names the verb.
@@ -147,7 +147,16 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "i'm in no rush", "i'm in no hurry", "in no rush", "be careful", "careful", "careful now", "carefully now",
   "mind you don't spill", "make sure you don't spill", "try not to spill it", "try not to spill",
   "without spilling", "without spilling it", "as for", "about", "for them", "for him", "for her", "for us",
-  "for everyone", "would ya", "if you would", "where it is", "where they are", "as it is", "as they are", "alone",
+  "for everyone", "would ya", "could ya", "can ya", "will ya", oi, "oi robot", "if that's alright with you",
+  "if that's ok with you", "if that's okay with you", "if that's not too much trouble", "if it's no trouble",
+  "if it isn't too much trouble", "there's a good robot", "good robot", "there's a love", "there's a dear",
+  "there you go", "that would be great", "that would be super", "that would be lovely", "that would be brilliant",
+  "that would be perfect", "that would be amazing", "that would be awesome", "that would be nice", "that'd be great",
+  "that'd be lovely", "that'd be super", "that'd be brilliant", "that'd be perfect", "that'd be amazing",
+  "that'd be awesome", "that'd be nice", "yes please", "much love", "bless you", "you're a lifesaver", lifesaver,
+  "go ahead", "go for it", "for now", "to finish", "to begin", "to begin with", "first things first",
+  "before anything else", "for starters", "to start with", "i know you're busy but", "i know you're busy",
+  "i hate to ask but", "i hate to ask", "sorry to ask", "if you would be so kind", "robot :", "robot !", "where it is", "where they are", "as it is", "as they are", "alone",
   # issue 23, round 2: hedges, time, closings (they change nothing about the task)
   possibly, "kindly", "if you'd be so kind", "if you like", "if you want", "if that works", "if that works for you",
   "in a sec", "in a second", "in a jiffy", "in a tick", "in a moment or two", sometime, "at some point",
@@ -188,7 +197,11 @@ WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "wou
   "i hope you can", "would it be too much to ask to", "would it be too much trouble to", "would you care to",
   "i'd like you to please", "you can", "you could please", "please can you", "please would you",
   "please will you", "go on and", "just go ahead and", "could you go ahead and", "would you go ahead and",
-  "feel free to", "you're welcome to", "you need to", "you have to", "you've got to", "you've gotta", "you gotta",
+  "feel free to", "you're welcome to", "i don't suppose you could", "i don't suppose you can",
+  "you wouldn't mind", "you couldn't", "i'd love for you to", "i would love for you to", "i'd like for you to",
+  "it'd be amazing if you", "it would be amazing if you", "it'd be a great help if you",
+  "it would be a great help if you", "it'd be a big help if you", "it would be a big help if you",
+  "you'd make my day if you", "if you could", "if you could just", "if you can", "fancy", "do you fancy", "you need to", "you have to", "you've got to", "you've gotta", "you gotta",
   "you must", "you'll", "you will", "you're going to", "you are going to", "you ought to", "you'd better",
   "you better", "can we", "could we", "shall we", "should we", "let's just", "how about", "what about", try,
   "try and", "what i need you to do is", "what i want you to do is", "what i'd like you to do is",
