@@ -317,33 +317,35 @@ COLOR:
 
 # Size words: dimension (size = footprint and height, height, width), direction (+ bigger, - smaller) and degree.
 SIZE:
-  "size + pos": [big, large, huge, giant, larger-sized]
-  "size - pos": [small, little, tiny, mini]
+  "size + pos": [big, large, huge, giant, larger-sized, massive, enormous, jumbo]
+  "size - pos": [small, little, tiny, mini, wee, teeny, "teeny tiny", "itty bitty"]
   "height + pos": [tall, high]
   "height - pos": [short, low]
-  "width + pos": [wide, broad, fat]
-  "width - pos": [narrow, thin, slim]
+  "width + pos": [wide, broad, fat, chunky]
+  "width - pos": [narrow, thin, slim, skinny, slender]
   "size + comp": [bigger, larger]
   "size - comp": [smaller, littler]
   "height + comp": [taller, higher]
   "height - comp": [shorter, lower]
-  "width + comp": [wider, broader]
-  "width - comp": [narrower, thinner]
+  "width + comp": [wider, broader, fatter]
+  "width - comp": [narrower, thinner, slimmer, skinnier]
   "size + sup": [biggest, largest]
   "size - sup": [smallest, littlest, tiniest]
   "height + sup": [tallest, highest]
   "height - sup": [shortest, lowest]
-  "width + sup": [widest]
-  "width - sup": [narrowest]
+  "width + sup": [widest, broadest, fattest]
+  "width - sup": [narrowest, thinnest, slimmest, skinniest]
 
 FILL:
   "empty pos": [empty, "with nothing in it", "with nothing in", unfilled]
   "full pos": [full, filled, "not empty"]
   "half pos": [half-full, "half full", half-empty, "half empty", "half filled", half-filled, "partly full",
     "partially full"]
-  "nearly_full pos": ["nearly full", "almost full", "pretty full", "quite full", "full to the brim", brimming,
+  "nearly_full pos": ["nearly full", "almost full", "with lots in it", "with loads in it", "with plenty in it", "pretty full", "quite full", "full to the brim", brimming,
     "filled to the top", "nearly filled", "almost filled"]
-  "nearly_empty pos": ["nearly empty", "almost empty", "practically empty", "pretty much empty", "nearly finished",
+  "nearly_empty pos": ["nearly empty", "almost empty", "with hardly anything in it", "hardly anything in it",
+    "with barely anything in it", "barely anything in it", "with very little in it", "with not much in it",
+    "not much in it", "with only a little in it", "practically empty", "pretty much empty", "nearly finished",
     "almost finished", "running low", "almost out", "nearly out"]
   "full comp": [fuller, "more in it", "more in", "the most in it", "more"]
   "full sup": [fullest, "most full", "the most", "most"]

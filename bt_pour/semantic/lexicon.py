@@ -638,6 +638,13 @@ class Lexer:
                 out.extend(cleft)
                 i += 3 if toks[i].text.lower() in ("that", "this") else 2  # "this is" is one token: 2
                 continue
+            # "the glass with nothing in it": a fill state said after the noun is a relative clause about it.
+            if t.has("FILL") and t.text.lower().startswith("with ") and out and out[-1].has("NOUN", "IDENT"):
+                out.append(Token([("RELPRON", "that")], "", t.start, t.start))
+                out.append(Token([("COP", "is")], "", t.start, t.start))
+                out.append(Token([("FILL", t.value("FILL"))], t.text, t.start, t.end))
+                i += 1
+                continue
             # An x/y/z coordinate with a number is a pose.
             if t.text.lower() in ("x", "y", "z") and nxt is not None and nxt.has("NUMBER"):
                 out.append(Token([("CONTROL", "pose")], f"{t.text} {nxt.text}", t.start, nxt.end))
