@@ -41,3 +41,8 @@ cases:
   - {"scene": "kitchen", "instruction": "pour the contents of the red mug into the measuring cup", "category": "contents", "expect": {"kind": "task", "source": "mug_red", "target": "cup_measure", "pour": true}}
   - {"scene": "t4", "instruction": "what's in the blue cup?", "category": "contents", "expect": {"kind": "unsupported", "reason": "question"}}
   - {"scene": "drinks", "instruction": "the jug with water goes in the yellow mug", "category": "contents", "expect": {"kind": "task", "source": "jug_water", "target": "mug_empty", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "bar", "instruction": "pour the tea into the glass with nothing in it", "category": "contents", "expect": {"kind": "task", "source": "mug_tea", "target": "glass_high", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the glass with hardly anything in it into the red bowl", "category": "contents", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}}
+  - {"scene": "bar", "instruction": "tip the glass with lots in it into the white bowl", "category": "contents", "expect": {"kind": "task", "source": "glass_wide", "target": "bowl_white", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the mug with not much in it into the small bowl", "category": "contents", "expect": {"kind": "unsupported", "reason": "nearly empty"}}

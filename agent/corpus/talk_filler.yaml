@@ -58,3 +58,14 @@ cases:
   - {"scene": "bar", "instruction": "all I'm asking is that you pour the tea into the red bowl", "category": "filler", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
   - {"scene": "kitchen", "instruction": "so the plan is to pour the milk into the measuring cup", "category": "filler", "expect": {"kind": "task", "source": "pitcher_1", "target": "cup_measure", "pour": true}}
   - {"scene": "drinks", "instruction": "you have to pour the juice into the white cup, alright?", "category": "filler", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "default", "instruction": "hiya! could ya pour the water in the red cup pls", "category": "filler", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "default", "instruction": "Robot: pour the water into the red cup.", "category": "filler", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "default", "instruction": "pour the water into the red cup, if that's alright with you", "category": "filler", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "default", "instruction": "I don't suppose you could pour the juice into the green bowl?", "category": "filler", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "default", "instruction": "you couldn't pour the juice into the green bowl, could you?", "category": "filler", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "t2", "instruction": "I'd love for you to pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "if you could pour the juice into the bowl that would be great", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "go ahead, pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "for now, just pour the juice into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "bar", "instruction": "fancy pouring the tea into the white bowl?", "category": "filler", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}

@@ -51,3 +51,6 @@ cases:
   - {"scene": "t1", "instruction": "can we have the water in the white cup?", "category": "goals", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "fruit", "instruction": "I'd like the orange in the bowl, ta", "category": "goals", "expect": {"kind": "task", "source": "orange", "target": "bowl", "pour": false}}
   - {"scene": "fruitbowl", "instruction": "the lemon ought to go in the fruit bowl", "category": "goals", "expect": {"kind": "task", "source": "lemon", "target": "bowl_big", "pour": false}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "default", "instruction": "the green bowl could do with some juice", "category": "goals", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "t2", "instruction": "I fancy the juice in the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}

@@ -38,3 +38,7 @@ cases:
   - {"scene": "fruit", "instruction": "put the apple in the bowl please, and then you're done", "category": "harmless", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
   - {"scene": "t2", "instruction": "pour the milk into the bowl, yeah?", "category": "harmless", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "pour the juice into the bowl when you get round to it", "category": "harmless", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "default", "instruction": "pour the juice into the green bowl, that would be super", "category": "harmless", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "default", "instruction": "pour the water into the red cup, there's a good robot", "category": "harmless", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the big bowl, you're a lifesaver", "category": "harmless", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}

@@ -39,3 +39,7 @@ cases:
   - {"scene": "fruitbowl", "instruction": "put the apple in the smaller bowl", "category": "sizes", "expect": {"kind": "task", "source": "apple", "target": "bowl_small", "pour": false}}
   - {"scene": "kitchen", "instruction": "pour the milk into the larger bowl", "category": "sizes", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
   - {"scene": "drinks", "instruction": "pour the shorter glass into the yellow mug", "category": "sizes", "expect": {"kind": "task", "source": "glass_short", "target": "mug_empty", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "bar", "instruction": "pour the fattest glass into the red bowl", "category": "sizes", "expect": {"kind": "clarify", "candidates": ["glass_wide", "glass_low"]}}
+  - {"scene": "bar", "instruction": "pour the tea into the wee glass", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "glass_low", "pour": true}}
+  - {"scene": "fruitbowl", "instruction": "put the apple in the massive bowl", "category": "sizes", "expect": {"kind": "task", "source": "apple", "target": "bowl_big", "pour": false}}
