@@ -386,7 +386,8 @@ REL:
   "left pos": ["left of", "to the left of", "on the left of", "to the left side of", "on the left side of"]
   "right pos": ["right of", "to the right of", "on the right of", "to the right side of", "on the right side of"]
 BETWEEN: [between, "in between", "in the middle of"]
-EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", excluding, "save for", "all but"]
+EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", excluding, "save for", "all but", "instead of",
+  "rather than", "in place of", "not including", "minus", "besides"]
 
 GOAL: [into, in, to, onto, "on to", "in to", inside, "on top of", over, toward, towards, "over to", "on", "->", "→",
   "inside of", "over into", "down into"]

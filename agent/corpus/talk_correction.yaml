@@ -50,3 +50,8 @@ cases:
   - {"scene": "t2", "instruction": "pour the water into the bowl — no, wait a sec, the milk", "category": "correction", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "default", "instruction": "pour the water into the red cup, hmm, I changed my mind", "category": "correction", "expect": {"kind": "unsupported"}}
   - {"scene": "t3", "instruction": "tip the beans into the red cup, oops, scratch that", "category": "correction", "expect": {"kind": "unsupported"}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "drinks", "instruction": "pour the tea - erm - the milk into the white cup", "category": "correction", "expect": {"kind": "task", "source": "bottle_milk", "target": "cup_empty", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the water, um, the juice into the bowl", "category": "correction", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the juice, no, the tea, into the white cup", "category": "correction", "expect": {"kind": "task", "source": "cup_tea", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the tea into the white cup. wait, no, the yellow mug", "category": "correction", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}

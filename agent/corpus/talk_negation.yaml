@@ -58,3 +58,12 @@ cases:
   - {"scene": "fruit", "instruction": "just the apple in the bowl, leave the orange where it is", "category": "negation", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
   - {"scene": "drinks", "instruction": "pour all the drinks into the yellow mug, leave the milk", "category": "negation", "expect": {"kind": "task", "sources": ["glass_tall", "glass_short", "cup_tea", "jug_water"], "unordered": true, "target": "mug_empty", "pour": true}}
   - {"scene": "bar", "instruction": "pour the juice into the bowl that's not white", "category": "negation", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "drinks", "instruction": "pour the juice in the white cup, no milk", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the juice into the white cup instead of the milk", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the juice rather than the milk into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "don't pour the tea into the white cup, pour it into the yellow mug", "category": "negation", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "the milk doesn't go in the white cup, put it in the yellow mug", "category": "negation", "expect": {"kind": "task", "source": "bottle_milk", "target": "mug_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the glass of water, not the jug, into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_tall", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the water that isn't in the jug into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_tall", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "I don't want the milk, pour the juice into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}

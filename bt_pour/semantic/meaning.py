@@ -101,11 +101,25 @@ def _negated(commands: list[Command], excludes: dict[str, list[Mention]]) -> lis
         return commands
     if not any(c.intent is not None or c.themes or c.goals for c in positive):
         return "you asked me not to do it, so there is nothing to do"
-    for c in commands:
-        if c.negated:
-            excludes["source"].extend(m for m in c.themes if not m.pronoun)
+    out = []
+    for k, c in enumerate(commands):
+        if not c.negated:
+            out.append(c)
+            continue
+        after = commands[k + 1] if k + 1 < len(commands) else None
+        if c.goals and c.themes and after is not None and not after.negated and _takes_up(after):
+            # "don't pour the tea into the white cup, pour it into the mug": not there; the tea is still what moves
             excludes["target"].extend(m for _, m in c.goals if not m.pronoun)
-    return positive
+            out.append(Command(None, "", themes=list(c.themes), top=list(c.themes)))
+            continue
+        excludes["source"].extend(m for m in c.themes if not m.pronoun)
+        excludes["target"].extend(m for _, m in c.goals if not m.pronoun)
+    return out
+
+
+def _takes_up(c: Command) -> bool:
+    """A clause whose only theme is "it" / "them" and that says where: it takes up what the clause before moved."""
+    return bool(c.themes) and all(m.pronoun in ("it", "them") for m in c.themes) and bool(c.goals)
 
 
 def _corrected(commands: list[Command]) -> list[Command]:

@@ -327,3 +327,14 @@ def test_every_new_frame_keeps_control_words_refused():
         "since you're allowed to go faster now, pour the water into the white cup",
     ):
         assert isinstance(OfflineResolver().resolve(text, t1), Unsupported), text
+
+
+def test_a_hesitation_before_a_second_phrase_corrects_and_no_before_a_bare_noun_excludes():
+    r = OfflineResolver()
+    drinks = PlanningScene.load(scene_path(CORPUS, "drinks"))
+    for text in ("pour the tea - erm - the milk into the white cup", "pour the tea, um, the milk into the white cup"):
+        assert _task(r.resolve(text, drinks)) == (("bottle_milk",), "cup_empty", True), text  # was: tea and milk
+    d = r.resolve("pour the juice in the white cup, no milk", drinks)  # was: the milk poured
+    assert _task(d) == (("glass_short",), "cup_empty", True)
+    d = r.resolve("don't pour the tea into the white cup, pour it into the yellow mug", drinks)  # was: asked
+    assert _task(d) == (("cup_tea",), "mug_empty", True)
