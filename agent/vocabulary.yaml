@@ -156,7 +156,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "that'd be awesome", "that'd be nice", "yes please", "much love", "bless you", "you're a lifesaver", lifesaver,
   "go ahead", "go for it", "for now", "to finish", "to begin", "to begin with", "first things first",
   "before anything else", "for starters", "to start with", "i know you're busy but", "i know you're busy",
-  "i hate to ask but", "i hate to ask", "sorry to ask", "if you would be so kind", "robot :", "robot !", "where it is", "where they are", "as it is", "as they are", "alone",
+  "i hate to ask but", "i hate to ask", "sorry to ask", "if you would be so kind", "robot :", "robot !", see, "look at", "have a look at", "where it is", "where they are", "as it is", "as they are", "alone",
   # issue 23, round 2: hedges, time, closings (they change nothing about the task)
   possibly, "kindly", "if you'd be so kind", "if you like", "if you want", "if that works", "if that works for you",
   "in a sec", "in a second", "in a jiffy", "in a tick", "in a moment or two", sometime, "at some point",
@@ -250,7 +250,7 @@ STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called,
 CANCEL: ["never mind", nevermind, "don't bother", "do not bother", "dont bother", "cancel", "cancel that",
   "cancel it", "scrap that", "leave it", "leave it for now", "not now",
   "don't worry about it", "don't worry", "or not", "actually don't", "actually , don't", "on second thought , don't",
-  "maybe not", "maybe later", "nah", "no need", "forget about it", "don't do it", "do not do it",
+  "maybe not", "maybe later", "nah", "no need", "don't do it", "do not do it",
   "don't do that", "hold off", "hold that thought", "let's not", "let's leave it", "stop that", "abort"]
 # Self-correction: what follows replaces what it corrects ("into the left cup, sorry, I meant the right one").
 CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", "i meant", "i mean", "no wait",

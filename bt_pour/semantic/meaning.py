@@ -232,7 +232,8 @@ def _topics(commands: list[Command], antecedents: dict[int, Mention]) -> list[Co
     out = []
     for c in commands:
         topic = c.intent is None and not c.goals and not c.sources and c.themes
-        if topic and all(id(m) in taken for m in c.themes):
+        # "the bottle — yeah, that one — pour it": a pronoun that only points back at a taken phrase is taken too
+        if topic and all(id(m) in taken or id(antecedents.get(id(m))) in taken for m in c.themes):
             continue
         out.append(c)
     return out
