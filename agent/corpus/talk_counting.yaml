@@ -33,3 +33,6 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "t2", "instruction": "pour the milk into the bowl, then the rest", "category": "counting", "expect": {"kind": "task", "sources": ["cup_D", "cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
   - {"scene": "bar", "instruction": "pour the two glasses with something in them into the white bowl", "category": "counting", "expect": {"kind": "task", "sources": ["glass_wide", "glass_low"], "unordered": true, "target": "bowl_white", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "pairs", "instruction": "the water and the milk both go in the bowl", "category": "counting", "expect": {"kind": "task", "sources": ["bottle_b", "mug_m"], "unordered": true, "target": "bowl_g", "pour": true}}
+  - {"scene": "pairs", "instruction": "pour the two drinks into the bowl", "category": "counting", "expect": {"kind": "task", "sources": ["bottle_b", "mug_m"], "unordered": true, "target": "bowl_g", "pour": true}}

@@ -37,3 +37,6 @@ cases:
   - {"scene": "t1", "instruction": "the white cup is empty, could you fill it with the water", "category": "pronouns", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "fruitbowl", "instruction": "the banana, could you put it in the fruit bowl", "category": "pronouns", "expect": {"kind": "task", "source": "banana", "target": "bowl_big", "pour": false}}
   - {"scene": "t2", "instruction": "pour it into the bowl please", "category": "pronouns", "expect": {"kind": "clarify"}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "pairs", "instruction": "you see that bottle? pour it into the bowl", "category": "pronouns", "expect": {"kind": "task", "source": "bottle_b", "target": "bowl_g", "pour": true}}
+  - {"scene": "pairs", "instruction": "the mug with the milk, yeah, tip that into the bowl", "category": "pronouns", "expect": {"kind": "task", "source": "mug_m", "target": "bowl_g", "pour": true}}

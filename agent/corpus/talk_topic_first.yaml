@@ -36,3 +36,8 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "fruitbowl", "instruction": "the lemon — pop it in the white bowl", "category": "topic_first", "expect": {"kind": "task", "source": "lemon", "target": "bowl_small", "pour": false}}
   - {"scene": "t4", "instruction": "the green bottle, empty it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_1", "target": "bowl_1", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "pairs", "instruction": "the bottle — yeah that one — pour it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_b", "target": "bowl_g", "pour": true}}
+  - {"scene": "pairs", "instruction": "see the bottle? pour it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_b", "target": "bowl_g", "pour": true}}
+  - {"scene": "pairs", "instruction": "look at the red mug, tip it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "mug_m", "target": "bowl_g", "pour": true}}
+  - {"scene": "pairs", "instruction": "the blue bottle... pour it into the green bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_b", "target": "bowl_g", "pour": true}}
