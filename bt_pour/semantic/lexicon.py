@@ -830,8 +830,13 @@ def _discourse(toks: list[Token]) -> None:
             t.senses = [("CSEP", "so")]  # "I'm baking later so I'll need ...", "I'm making porridge so pour ..."
         elif word == "no" and nxt is not None and nxt.has("MATERIAL", "NOUN") and not nxt.has("DET", "PRON"):
             t.senses = [("NEG", word)]  # "..., no milk": without it (a correction has its determiner: "no, the milk")
-        elif word in HESITATION and started and k > 0 and toks[k - 1].has(*SEPS) and nxt is not None and (
-            nxt.has(*NP_START) or (nxt.has(*SEPS) and k + 2 < n and toks[k + 2].has(*NP_START))
+        elif (
+            word in HESITATION
+            and started
+            and k > 0
+            and toks[k - 1].has(*SEPS)
+            and nxt is not None
+            and (nxt.has(*NP_START) or (nxt.has(*SEPS) and k + 2 < n and toks[k + 2].has(*NP_START)))
         ):
             t.senses = [("CORRECT", word)]  # "pour the tea, um, the milk ...": the second phrase replaces the first
         elif word in APOLOGY and not t.has("CORRECT"):
