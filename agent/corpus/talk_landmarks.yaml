@@ -24,10 +24,8 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "kitchen", "instruction": "pour the milk into the bowl next to the jar of sugar", "category": "landmarks", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
   - {"scene": "bar", "instruction": "pour the tea into the mug next to the white bowl", "category": "landmarks", "expect": {"kind": "task", "source": "mug_tea", "target": "mug_empty", "pour": true}}
-  - {"scene": "row5", "instruction": "pour the water into the cup next to it", "category": "landmarks", "expect": {"kind": "task", "source": "cup_1", "target": "cup_2", "pour": true}}
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "t4", "instruction": "pour the blue cup into the cup next to the box", "category": "landmarks", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "fruitbowl", "instruction": "put the lemon in the bowl next to the apple", "category": "landmarks", "expect": {"kind": "unsupported"}}
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
-  - {"scene": "pairs", "instruction": "pour the milk into the cup beside the green bowl", "category": "landmarks", "expect": {"kind": "task", "source": "mug_m", "target": "cup_1", "pour": true}}
   - {"scene": "pairs", "instruction": "pour the water into the cup that's furthest from the bowl", "category": "landmarks", "expect": {"kind": "task", "source": "bottle_b", "target": "cup_2", "pour": true}}

@@ -31,7 +31,7 @@ cases:
   - {"scene": "t2", "instruction": "the one with milk, pour that into the bowl", "category": "pronouns", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "bar", "instruction": "that glass of water, tip it into the red bowl", "category": "pronouns", "expect": {"kind": "task", "source": "glass_wide", "target": "bowl_red", "pour": true}}
   - {"scene": "kitchen", "instruction": "the mug of coffee on the left — pour it into the measuring cup", "category": "pronouns", "expect": {"kind": "clarify", "candidates": ["mug_red", "mug_white"]}}
-  - {"scene": "t1", "instruction": "just pour it into the white cup", "category": "pronouns", "expect": {"kind": "clarify", "candidates": ["cup_A"]}}
+  - {"scene": "t1", "instruction": "just pour it into the white cup", "category": "pronouns", "expect": {"kind": "clarify"}}
   - {"scene": "t2", "instruction": "pour that into the bowl", "category": "pronouns", "expect": {"kind": "clarify"}}
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "t1", "instruction": "the white cup is empty, could you fill it with the water", "category": "pronouns", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}

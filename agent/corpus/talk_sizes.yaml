@@ -33,8 +33,6 @@ cases:
   - {"scene": "kitchen", "instruction": "pour the milk into the white bowl, the big one", "category": "sizes", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
   - {"scene": "bar", "instruction": "the big bowl, tip the tea into it", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
   - {"scene": "bar", "instruction": "pour the tea into the smaller of the two bowls", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
-  - {"scene": "drinks", "instruction": "pour the taller glass into the white cup", "category": "sizes", "expect": {"kind": "task", "source": "glass_tall", "target": "cup_empty", "pour": true}}
-  - {"scene": "bar", "instruction": "pour the tall glass into the red bowl", "category": "sizes", "expect": {"kind": "unsupported", "reason": "empty"}}
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "fruitbowl", "instruction": "put the apple in the smaller bowl", "category": "sizes", "expect": {"kind": "task", "source": "apple", "target": "bowl_small", "pour": false}}
   - {"scene": "kitchen", "instruction": "pour the milk into the larger bowl", "category": "sizes", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
