@@ -156,7 +156,10 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "that'd be awesome", "that'd be nice", "yes please", "much love", "bless you", "you're a lifesaver", lifesaver,
   "go ahead", "go for it", "for now", "to finish", "to begin", "to begin with", "first things first",
   "before anything else", "for starters", "to start with", "i know you're busy but", "i know you're busy",
-  "i hate to ask but", "i hate to ask", "sorry to ask", "if you would be so kind", "robot :", "robot !", see, "look at", "have a look at", "where it is", "where they are", "as it is", "as they are", "alone",
+  "i hate to ask but", "i hate to ask", "sorry to ask", "if you would be so kind", "robot :", "robot !", "one more thing", "one last thing", "last thing",
+  "the last thing", "final thing", "another thing", "oh one more thing", "and one more thing", "first thing",
+  "last but not least", "when that's done", "after that's done", "when you're done with that",
+  "after you're done with that", "after you've done that", "once you've done that", "when you've done that", see, "look at", "have a look at", "where it is", "where they are", "as it is", "as they are", "alone",
   # issue 23, round 2: hedges, time, closings (they change nothing about the task)
   possibly, "kindly", "if you'd be so kind", "if you like", "if you want", "if that works", "if that works for you",
   "in a sec", "in a second", "in a jiffy", "in a tick", "in a moment or two", sometime, "at some point",

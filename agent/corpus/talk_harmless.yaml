@@ -42,3 +42,6 @@ cases:
   - {"scene": "default", "instruction": "pour the juice into the green bowl, that would be super", "category": "harmless", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
   - {"scene": "default", "instruction": "pour the water into the red cup, there's a good robot", "category": "harmless", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
   - {"scene": "kitchen", "instruction": "pour the milk into the big bowl, you're a lifesaver", "category": "harmless", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "kitchen", "instruction": "when that's done, pour the milk into the small bowl", "category": "harmless", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the small bowl, then we're good", "category": "harmless", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}

@@ -40,3 +40,6 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "pairs", "instruction": "you see that bottle? pour it into the bowl", "category": "pronouns", "expect": {"kind": "task", "source": "bottle_b", "target": "bowl_g", "pour": true}}
   - {"scene": "pairs", "instruction": "the mug with the milk, yeah, tip that into the bowl", "category": "pronouns", "expect": {"kind": "task", "source": "mug_m", "target": "bowl_g", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "kitchen", "instruction": "I can't reach the milk, could you pour it into the blue bowl", "category": "pronouns", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "kitchen", "instruction": "I can't lift the pitcher, pour it into the big bowl for me", "category": "pronouns", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}

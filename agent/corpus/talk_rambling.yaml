@@ -51,3 +51,10 @@ cases:
   - {"scene": "t3", "instruction": "tip the eggs into the big bowl, they crack easily", "category": "rambling", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
   - {"scene": "fruit", "instruction": "the fruit bowl looks bare, pop the orange in it", "category": "rambling", "expect": {"kind": "task", "source": "orange", "target": "bowl", "pour": false}}
   - {"scene": "t1", "instruction": "pour the water into the white cup for debugging", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "kitchen", "instruction": "one more thing: the milk into the small bowl", "category": "rambling", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "t2", "instruction": "another thing, the juice into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "kitchen", "instruction": "last thing, pour the milk into the mixing bowl", "category": "rambling", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "kitchen", "instruction": "my back hurts so could you pour the milk into the blue bowl", "category": "rambling", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "kitchen", "instruction": "I'll need the milk in the big bowl for the cake", "category": "rambling", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "fruit", "instruction": "put the apple in the bowl for the pie", "category": "rambling", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}

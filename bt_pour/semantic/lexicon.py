@@ -826,7 +826,13 @@ def _discourse(toks: list[Token]) -> None:
             and nxt.has("COMMA", "PERIOD", "DASH")
         ):
             t.senses = [("POLITE", word)]  # "right, pour the tea ...": a discourse word, not a side
-        elif word == "so" and (started or told) and k > 0 and not toks[k - 1].has(*SEPS) and nxt is not None:
+        elif (
+            word == "so"
+            and (started or told or nxt is not None and nxt.has("WRAP") and not nxt.has("NOUN"))
+            and k > 0
+            and not toks[k - 1].has(*SEPS)
+            and nxt is not None
+        ):
             t.senses = [("CSEP", "so")]  # "I'm baking later so I'll need ...", "I'm making porridge so pour ..."
         elif word == "no" and nxt is not None and nxt.has("MATERIAL", "NOUN") and not nxt.has("DET", "PRON"):
             t.senses = [("NEG", word)]  # "..., no milk": without it (a correction has its determiner: "no, the milk")

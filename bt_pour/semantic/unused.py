@@ -34,7 +34,7 @@ LEAD = ("POLITE", "ADV", "SEQ", "CONJ", "ANSWER", "COMMA")
 NP_WORDS = ("DET", "POSSP", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "PRON", "UNK_MOD", "UNK_WORD", "QUANT", "OF")
 REQUEST_INTENTS = ("have", "go", "receive")
 PURPOSE_WORDS = ("DET", "POSSP", "UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "POLITE", "CONJ", "ME")
-NAMING = ("NOUN", "IDENT", "COLOR", "SIZE", "FILL", "SIDE", "SUPERL", "ORD", "NUM", "QUANT", "PRON", "VERB", "NEG")
+NAMING = ("IDENT", "COLOR", "SIZE", "FILL", "SIDE", "SUPERL", "ORD", "NUM", "QUANT", "PRON", "VERB", "NEG")
 REMARK_WHY = "a remark: it asks for no action, names no object for the task and sets no limit"
 MANNER_WHY = "the robot always pours gently, within its verified speed and tilt limits; nothing changes"
 
@@ -119,8 +119,8 @@ def _purpose(part: list[Token]) -> int | None:
         before, rest = part[:f], part[f + 1 :]
         if not rest or not any(x.has(*ROLES, "NOUN", "IDENT", "MATERIAL") for x in before):
             return None
-        if all(x.has(*PURPOSE_WORDS) and not x.has(*ASKS, *NAMING) for x in rest) and any(
-            x.has("UNK_WORD", "UNK_MOD", "MATERIAL", "ADV") for x in rest
+        if all((x.has(*PURPOSE_WORDS) or _unseen_noun(x)) and not x.has(*ASKS, *NAMING) for x in rest) and any(
+            x.has("UNK_WORD", "UNK_MOD", "MATERIAL", "ADV") or _unseen_noun(x) for x in rest
         ):
             return f
         return None
@@ -147,15 +147,27 @@ def remark_subjects(tokens: list[Token], spans: list[tuple[int, int]]) -> list[l
 
 def _subject(part: list[Token]) -> list[Token]:
     """The phrase a remark opens with, after its lead words and a subject such as "there's" or "since"."""
-    k = 0
+    k, subject = 0, False
     while k < len(part) and part[k].senses and part[k].senses[0][0] in (*LEAD, "SUBJ"):
+        subject = subject or part[k].has("SUBJ")
         k += 1
+    if subject:  # "I can't reach the milk": a statement about oneself is about its object
+        while k < len(part) and not part[k].has("DET", "POSSP", "NOUN", "MATERIAL", "IDENT", "COLOR"):
+            if part[k].has("COP", "GOAL", "SRC", "NEG"):
+                return []
+            k += 1
     np: list[Token] = []
     for t in part[k:]:
         if t.unknown or t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG") or t.cats[:1] == ["HAVE"]:
             break
         np.append(t)
     return np
+
+
+def _unseen_noun(t: Token) -> bool:
+    """A noun the scene has no object for ("the cake", "my cereal"): the lexicon knows it as a word, the scene gave it
+    no label, id stem, description or class."""
+    return bool(t.senses) and all(c == "NOUN" and v == "word" for c, v in t.senses)
 
 
 def _says_what_it_is(body: list[Token]) -> bool:

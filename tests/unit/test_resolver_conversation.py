@@ -338,3 +338,15 @@ def test_a_hesitation_before_a_second_phrase_corrects_and_no_before_a_bare_noun_
     assert _task(d) == (("glass_short",), "cup_empty", True)
     d = r.resolve("don't pour the tea into the white cup, pour it into the yellow mug", drinks)  # was: asked
     assert _task(d) == (("cup_tea",), "mug_empty", True)
+
+
+def test_discourse_phrases_with_thing_are_no_source_and_remarks_about_oneself_give_their_object():
+    r = OfflineResolver()
+    kitchen = PlanningScene.load(scene_path(CORPUS, "kitchen"))
+    d = r.resolve("one more thing: the milk into the small bowl", kitchen)  # was: the fuller mug poured as well
+    assert _task(d) == (("pitcher_1",), "bowl_small", True)
+    d = r.resolve("I can't reach the milk, could you pour it into the blue bowl", kitchen)  # was: asked
+    assert _task(d) == (("pitcher_1",), "bowl_small", True)
+    d = r.resolve("I'll need the milk in the big bowl for the cake", kitchen)  # a purpose that names no object
+    assert _task(d) == (("pitcher_1",), "bowl_big", True)
+    assert isinstance(r.resolve("pour the milk into the big bowl for the mug", kitchen), Unsupported)  # names one
