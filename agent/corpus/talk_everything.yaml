@@ -37,3 +37,8 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "fruit", "instruction": "put everything in the bowl please", "category": "everything", "expect": {"kind": "task", "sources": ["apple", "orange"], "unordered": true, "target": "bowl", "pour": false}}
   - {"scene": "t3", "instruction": "tip everything except the water into the big bowl", "category": "everything", "expect": {"kind": "task", "sources": ["cup_beans", "mug_eggs"], "unordered": true, "target": "bowl_big", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "bar", "instruction": "everything into the white bowl", "category": "everything", "expect": {"kind": "task", "sources": ["glass_wide", "glass_low", "pitcher_water", "mug_tea"], "unordered": true, "target": "bowl_white", "pour": true}}
+  - {"scene": "t3", "instruction": "everything into the bowl please", "category": "everything", "expect": {"kind": "task", "sources": ["cup_water", "cup_beans", "mug_eggs"], "unordered": true, "target": "bowl_big", "pour": true}}
+  - {"scene": "t3", "instruction": "everything except the red cup into the bowl", "category": "everything", "expect": {"kind": "task", "sources": ["cup_water", "cup_beans", "mug_eggs"], "unordered": true, "target": "bowl_big", "pour": true}}
+  - {"scene": "fruit", "instruction": "everything into the bowl", "category": "everything", "expect": {"kind": "task", "sources": ["apple", "orange"], "unordered": true, "target": "bowl", "pour": false}}

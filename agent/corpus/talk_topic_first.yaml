@@ -41,3 +41,7 @@ cases:
   - {"scene": "pairs", "instruction": "see the bottle? pour it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_b", "target": "bowl_g", "pour": true}}
   - {"scene": "pairs", "instruction": "look at the red mug, tip it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "mug_m", "target": "bowl_g", "pour": true}}
   - {"scene": "pairs", "instruction": "the blue bottle... pour it into the green bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_b", "target": "bowl_g", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t3", "instruction": "the eggs — put 'em in the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  - {"scene": "fruitbowl", "instruction": "the lemon and the banana, pop 'em in the fruit bowl", "category": "topic_first", "expect": {"kind": "task", "sources": ["lemon", "banana"], "unordered": true, "target": "bowl_big", "pour": false}}
+  - {"scene": "t2", "instruction": "the milk and the juice — pour them into the bowl", "category": "topic_first", "expect": {"kind": "task", "sources": ["cup_D", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}

@@ -138,6 +138,10 @@ def tokenize(text: str) -> list[Piece]:
             i = j
             continue
         if c in QUOTES:
+            if c == "'" and s[i + 1 : i + 3].lower() == "em" and (i + 3 == n or not s[i + 3].isalnum()):
+                out.append(Piece("them", s[i : i + 3], i, i + 3, "word"))  # "put 'em in the bowl"
+                i += 3
+                continue
             i += 1  # quotation marks carry no meaning here
             continue
         two = s[i : i + 2]
@@ -916,7 +920,7 @@ def _cautions(toks: list[Token]) -> list[Token]:
     return _merge_runs(toks, rule)
 
 
-HESITATION = ("um", "uh", "er", "erm", "em", "hmm", "hm", "ah", "uhh", "umm", "let me think", "let me see", "you know")
+HESITATION = ("um", "uh", "er", "erm", "hmm", "hm", "ah", "uhh", "umm", "let me think", "let me see", "you know")
 
 
 def _hesitations(toks: list[Token]) -> list[Token]:

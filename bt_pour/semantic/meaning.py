@@ -228,6 +228,14 @@ def _inherit(new: Mention, old: Mention) -> None:
 def _topics(commands: list[Command], antecedents: dict[int, Mention]) -> list[Command]:
     """ "the rice — tip it into the bowl": a clause of phrases only, taken up by a later pronoun, is that pronoun's
     antecedent and not a second thing to pour."""
+    for k, c in enumerate(commands):  # "the lemon and the banana, pop 'em in the bowl": "them" is the whole list
+        if c.intent is None and not c.goals and not c.sources and len(c.themes) > 1:
+            for later in commands[k + 1 :]:
+                for j, m in enumerate(later.themes):
+                    if m.pronoun == "them" and antecedents.get(id(m)) is c.themes[-1]:
+                        later.themes[j : j + 1] = list(c.themes)
+                        for t in c.themes:
+                            antecedents.setdefault(id(t), t)
     taken = {id(m) for m in antecedents.values()}
     out = []
     for c in commands:

@@ -511,6 +511,9 @@ class Decider:
             return True
         for m in self.req.sources:
             found = self.refs.resolve(self.actual(m))
+            if _everything(self.actual(m)) and found.objs:
+                # "everything into the bowl": what holds something is poured (a fruit beside it is not the point)
+                return any(o.container and not o.empty for o in found.objs)
             if found.objs and not found.tied:  # "the fullest glass": the one it names, not every glass
                 found = self.refs.graded(self.actual(m), found.objs)
             if found.objs and all(o.container and not o.empty for o in found.objs):

@@ -350,3 +350,12 @@ def test_discourse_phrases_with_thing_are_no_source_and_remarks_about_oneself_gi
     d = r.resolve("I'll need the milk in the big bowl for the cake", kitchen)  # a purpose that names no object
     assert _task(d) == (("pitcher_1",), "bowl_big", True)
     assert isinstance(r.resolve("pour the milk into the big bowl for the mug", kitchen), Unsupported)  # names one
+
+
+def test_everything_without_a_verb_pours_what_holds_something():
+    r = OfflineResolver()
+    d = r.resolve("everything into the white bowl", _bar())  # was: the lemon put in the bowl, the drinks left
+    assert _task(d)[1:] == ("bowl_white", True)
+    assert sorted(d.task.sources) == ["glass_low", "glass_wide", "mug_tea", "pitcher_water"]
+    assert _task(r.resolve("everything into the bowl", load("fruit")))[2] is False  # only fruit: put
+    assert _task(r.resolve("the eggs — put 'em in the bowl", load("t3"))) == (("mug_eggs",), "bowl_big", True)
