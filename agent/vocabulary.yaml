@@ -453,5 +453,7 @@ MATERIAL:
   other: [lemonade, wine, beer, soda, coke, cola, oil, vinegar, soup, sauce, honey, flour, salt, pepper, cream,
     yogurt, yoghurt, syrup, acid, alcohol, vodka, whiskey, whisky, broth, smoothie, cocoa, "hot chocolate", pasta,
     oats, nuts, seeds, sand, paint, ink, gasoline, petrol, bleach, soap, ice, cereal, granola, sprinkles, salsa]
-  any: [liquid, liquids, drink, drinks, contents, content, "what's in it", "whatever is in it", "stuff in it",
+  # a drink is a liquid (not the rice); "contents", "something" are whatever is in it
+  liquid: [liquid, liquids, drink, drinks, beverage, beverages, "something to drink"]
+  any: [contents, content, "what's in it", "whatever is in it", "stuff in it",
     something, anything, "something in it", "something in them", "anything in it"]

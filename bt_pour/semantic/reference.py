@@ -19,6 +19,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from bt_pour.materials import MATERIAL_KINDS
 from bt_pour.scene.description import GRASP_MAX_WIDTH, MOVABLE_CLASSES
 from bt_pour.scene.summary import SIDE_BAND
 from bt_pour.semantic.lexicon import color_name
@@ -643,6 +644,8 @@ class References:
         what = "; ".join(f"{o.id} holds {o.material.replace('_', ' ')}" for o in held[:6])  # type: ignore[union-attr]
         if mat == "any":
             return f"none of those holds anything{self.listing(objs)}"
+        if mat == "liquid":
+            return f"none of those holds a drink{self.listing(objs)}"
         where = "" if len(objs) == len(self.objs) else " in any of the objects that fit"
         return f"there is no {word.lower()}{where} in the scene" + (f" ({what})" if what else " (everything is empty)")
 
@@ -650,6 +653,8 @@ class References:
 def _holds(o: Obj, mat: str) -> bool:
     if mat == "any":
         return not o.empty
+    if mat == "liquid":  # "the drinks": what holds a liquid, not the rice or the eggs
+        return not o.empty and MATERIAL_KINDS.get(o.material or "none") == "liquid"
     if mat == "other":
         return False
     return o.material == mat

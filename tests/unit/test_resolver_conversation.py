@@ -359,3 +359,9 @@ def test_everything_without_a_verb_pours_what_holds_something():
     assert sorted(d.task.sources) == ["glass_low", "glass_wide", "mug_tea", "pitcher_water"]
     assert _task(r.resolve("everything into the bowl", load("fruit")))[2] is False  # only fruit: put
     assert _task(r.resolve("the eggs — put 'em in the bowl", load("t3"))) == (("mug_eggs",), "bowl_big", True)
+
+
+def test_the_drinks_are_what_holds_a_liquid():
+    counter = PlanningScene.load(scene_path(CORPUS, "counter"))
+    d = OfflineResolver().resolve("pour all the drinks into the big bowl", counter)  # was: the jar of rice too
+    assert sorted(_task(d)[0]) == ["carafe_1", "teapot_1", "tumbler_1"]
