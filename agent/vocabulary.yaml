@@ -169,7 +169,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "and that's it", "and that's all", "that'll do", "that will do", "then you're done", "and then you're done",
   "and you're done", "and we're done", "we're done", "and we'll call it done", "we'll call it done",
   "and we'll call it a day", "call it a day", "nothing else", "nothing more", "that's the lot", "job done",
-  "ta-da", "xx", "xxx", lol, haha, hehe, lmao, "pretty please with sugar on top", "with sugar on top", "thank u", "thankyou", "ty so much", "thanks love", "thanks pal", "cheers love", "lovely", "brilliant",
+  "ta-da", "thx u", "ty u", tysm, tyvm, "thanks u", "xx", "xxx", lol, haha, hehe, lmao, "pretty please with sugar on top", "with sugar on top", "thank u", "thankyou", "ty so much", "thanks love", "thanks pal", "cheers love", "lovely", "brilliant",
   "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
   "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
   "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",

@@ -42,6 +42,8 @@ PUNCT: dict[str, str] = {
     "—": "DASH",
     "–": "DASH",
     "...": "PERIOD",
+    "…": "PERIOD",
+    "//": "SEMI",
     "->": "GOAL",
     "→": "GOAL",
     "&": "CONJ",
@@ -52,7 +54,7 @@ PUNCT: dict[str, str] = {
     "[": "DASH",
     "]": "DASH",
 }
-QUOTES = frozenset("\"'`“”‘’")
+QUOTES = frozenset("\"'`“”‘’«»„‚*~")  # quotation marks and *emphasis* carry no meaning
 # Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
 EMOTICONS = (":-)", ":-(", ";-)", ":)", ":(", ";)", ":D", ":P", ":p", "<3", "^^", "^_^")
 MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
@@ -149,7 +151,7 @@ def tokenize(text: str) -> list[Piece]:
         if three == "...":
             out.append(Piece("...", three, i, i + 3, "punct"))
             i += 3
-        elif two in ("--", "->"):
+        elif two in ("--", "->", "//"):
             out.append(Piece(two, two, i, i + 2, "punct"))
             i += 2
         else:
