@@ -69,3 +69,8 @@ cases:
   - {"scene": "t2", "instruction": "go ahead, pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "for now, just pour the juice into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
   - {"scene": "bar", "instruction": "fancy pouring the tea into the white bowl?", "category": "filler", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "can you do me a favour? pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "are you ready? pour the juice into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "what you need to do is pour the juice into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "1. pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}

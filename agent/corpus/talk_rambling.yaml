@@ -58,3 +58,7 @@ cases:
   - {"scene": "kitchen", "instruction": "my back hurts so could you pour the milk into the blue bowl", "category": "rambling", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
   - {"scene": "kitchen", "instruction": "I'll need the milk in the big bowl for the cake", "category": "rambling", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
   - {"scene": "fruit", "instruction": "put the apple in the bowl for the pie", "category": "rambling", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "is the bowl empty? pour the milk into it", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "here's what I need: the milk in the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "is the bowl empty?", "category": "questions", "expect": {"kind": "unsupported", "reason": "question"}}

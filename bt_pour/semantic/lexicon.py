@@ -813,6 +813,8 @@ def _discourse(toks: list[Token]) -> None:
     for k in range(n - 1, -1, -1):
         asks_after[k] = asks_after[k + 1] or toks[k].has(*CONTENT, "GOAL", "SRC")
     for k, t in enumerate(toks):
+        if k == 0 and t.has("NUMBER") and n > 1 and toks[1].text in (".", ")", ":"):
+            t.senses = [("POLITE", "list number")]  # "1. pour the milk ...": a numbered list, not a quantity
         if t.unknown:
             prev = next((toks[j] for j in range(k - 1, -1, -1) if not toks[j].unknown or toks[j].has("UNK_MOD")), None)
             nxt = next((toks[j] for j in range(k + 1, n) if not toks[j].unknown), None)

@@ -26,7 +26,7 @@ from pydantic import ValidationError
 from bt_pour.bt.task import TaskState
 from bt_pour.scene.summary import Viewpoint
 from bt_pour.semantic.decisions import ClarifyDecision, Decision, TaskDecision, Unsupported
-from bt_pour.semantic.lexicon import Lexer, Token, Vocabulary, scene_words, tokenize, within
+from bt_pour.semantic.lexicon import SEPS, Lexer, Token, Vocabulary, scene_words, tokenize, within
 from bt_pour.semantic.lexicon import vocabulary as shipped_vocabulary
 from bt_pour.semantic.meaning import Request, interpret, mentions_in_order
 from bt_pour.semantic.parse import Mention, ParseError, parse
@@ -293,6 +293,9 @@ class OfflineResolver:
         refusal = self._meaning_refusal(kept)
         if refusal:
             return Unsupported(refusal)
+        if all(t.has(*SEPS) for t in kept) and instruction.rstrip().endswith("?"):
+            # "is the bowl empty?": all of it asks about the scene
+            return Unsupported(f"that is a question, not a task; {TASKS}")
         self.tokens_processed += len(kept)
         clauses = parse(kept, instruction)
         if isinstance(clauses, ParseError):

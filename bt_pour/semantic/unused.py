@@ -95,6 +95,7 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         or any(t.has("STORY") for t in body)
         or _says_what_it_is(body)
         or (first.has("PRON") and len(body) > 1 and body[1].has("NONTASK"))
+        or (first.has("COP") and not first.has("VERB") and len(body) > 1 and body[1].has(*NP_WORDS))  # "is it empty?"
     )
     if not (statement or unknown):
         return False
@@ -148,7 +149,14 @@ def remark_subjects(tokens: list[Token], spans: list[tuple[int, int]]) -> list[l
 def _subject(part: list[Token]) -> list[Token]:
     """The phrase a remark opens with, after its lead words and a subject such as "there's" or "since"."""
     k, subject = 0, False
-    while k < len(part) and part[k].senses and part[k].senses[0][0] in (*LEAD, "SUBJ"):
+    while (
+        k < len(part)
+        and part[k].senses
+        and (
+            part[k].senses[0][0] in (*LEAD, "SUBJ")
+            or (part[k].senses[0][0] == "COP" and k == 0)  # "is the bowl empty?"
+        )
+    ):
         subject = subject or part[k].has("SUBJ")
         k += 1
     if subject:  # "I can't reach the milk": a statement about oneself is about its object
