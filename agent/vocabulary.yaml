@@ -169,7 +169,10 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "and that's it", "and that's all", "that'll do", "that will do", "then you're done", "and then you're done",
   "and you're done", "and we're done", "we're done", "and we'll call it done", "we'll call it done",
   "and we'll call it a day", "call it a day", "nothing else", "nothing more", "that's the lot", "job done",
-  "ta-da", "is that ok", "is that okay", "is that alright", "is that all right", "is that fine", "can you do that",
+  "ta-da", "careful not to spill", "be careful not to spill", "try not to spill any", "don't spill a drop",
+  "don't spill any", "without spilling any", "without spilling a drop", "without overflowing", "without overfilling",
+  "don't overfill it", "don't overfill", "watch out for spills", "don't knock anything over", "don't knock it over",
+  "without knocking anything over", "in one go", "like a pro", "every last drop", "is that ok", "is that okay", "is that alright", "is that all right", "is that fine", "can you do that",
   "could you do that", "can you manage that", "would that be ok", "would that be okay", "would that be alright",
   "would that be possible", "does that make sense", "got it", "understood", "any questions", "sound good",
   "sounds good", "ok with you", "are you ready", "you ready", "ready", "are you there", "can you do me a favour",
@@ -241,7 +244,8 @@ MANNER: [slowly, slow, slower, "more slowly", gently, gentle, gentler, softly, "
   steadily, "nice and steady", "slow and careful", "without rushing", "take it slow", "take it easy", "easy does it",
   "go slow", "go slowly", "go gently", "go easy", "little by little", "bit by bit", "in a slow way",
   "not too fast", "don't rush", "do not rush", "no need to rush", "no need to hurry", "don't hurry",
-  "carefully please", "gently please", "delicately", "smoothly", "nice and smooth", "nice and smoothly"]
+  "carefully please", "gently please", "delicately", "smoothly", "nice and smooth", "nice and smoothly", neatly, nicely,
+  properly, cleanly, precisely, "with precision", "in one smooth motion", "in one smooth movement", smooth]
 
 # A statement's subject ("I dropped some earlier", "we're baking"): the clause tells, it does not ask.
 SUBJ: [i, "i'm", "i've", "i'd", "i'll", we, "we're", "we've", "we'd", "we'll", he, she, "he's", "she's", "it's",
@@ -410,8 +414,8 @@ RELPRON: [that, which, who]
 COP: [is, are, "'s", was, "'re", "is currently", "are currently", "currently", "seems", "looks"]
 HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "is holding", "is filled with", "is full of"]
 PARTICLE: [up, out, down, "off", over, back, away, aside]
-AT: [at, "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
-FOR: [for]
+AT: [at, "at about", "at around", "at roughly", "at approximately", "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
+FOR: [for, "for about", "for around", "for roughly", "for approximately", "for maybe"]
 BY: [by]
 
 # Nouns. Closed classes (the scene's proxy classes), generic words, the robot, surfaces, and open-vocabulary

@@ -33,3 +33,6 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "t3", "instruction": "pour the eggs carefully into the bowl, nice and easy", "category": "manner", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
   - {"scene": "fruit", "instruction": "drop the apple into the bowl gently", "category": "manner", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "pour the water into the white cup neatly", "category": "manner", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the juice into the bowl nicely, like a pro", "category": "manner", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}

@@ -62,3 +62,5 @@ cases:
   - {"scene": "t2", "instruction": "is the bowl empty? pour the milk into it", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "here's what I need: the milk in the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "is the bowl empty?", "category": "questions", "expect": {"kind": "unsupported", "reason": "question"}}
+  - {"scene": "t1", "instruction": "pour the water into the white cup, avoid the other cup", "category": "honest_reasons", "expect": {"kind": "unsupported", "reason": "avoid"}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl, skipping the other cups", "category": "honest_reasons", "expect": {"kind": "unsupported", "reason": "skipping"}}

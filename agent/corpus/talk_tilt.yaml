@@ -32,3 +32,7 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "t1", "instruction": "pour the water into the white cup at a tilt of 60 degrees", "category": "tilt", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true, "tilt_deg": 60.0}}
   - {"scene": "t2", "instruction": "pour the milk into the bowl with a tilt of 70 degrees", "category": "tilt", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true, "tilt_deg": 70.0}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "pour the water into the white cup for about 3 seconds", "category": "tilt", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true, "duration_s": 3.0}}
+  - {"scene": "t1", "instruction": "pour the water into the white cup at about 60 degrees", "category": "tilt", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true, "tilt_deg": 60.0}}
+  - {"scene": "t1", "instruction": "pour the water into the white cup, 45 degrees should do", "category": "tilt", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true, "tilt_deg": 45.0}}

@@ -250,7 +250,7 @@ class Vocabulary:
             "BY",
         ):
             for w in doc[cat]:
-                self._add(w, cat, _phrase_key(w)[0] if cat in ("NONTASK", "WH") else str(w))
+                self._add(w, cat, _phrase_key(w)[0] if cat in ("NONTASK", "WH", "FOR", "AT") else str(w))
         for cat in (
             "POSSP",
             "QUANT",

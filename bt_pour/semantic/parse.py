@@ -185,7 +185,7 @@ class Builder:
             return Item("goal_same", t, value=t.text.lower())
         if data == "quantity":
             qty = self.tok(kids[-1])
-            prep = self.tok(kids[0]).text.lower() if len(kids) == 2 else None
+            prep = self.tok(kids[0]).text.lower().split()[0] if len(kids) == 2 else None  # "for about": "for"
             return Item("quantity", qty, value=(prep, qty.value("QTY")))
         head = self.tok(kids[0])
         body = kids[1]

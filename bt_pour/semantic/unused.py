@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from bt_pour.semantic.lexicon import SEPS, Token, within
+from bt_pour.semantic.lexicon import NP_START, SEPS, Token, within
 
 # Tokens that may ask for something: never part of a remark.
 ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK", "CANCEL")
@@ -86,8 +86,7 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
     first = body[0]
     unknown = any(t.has("UNK_WORD") for t in body)
     if first.has("UNK_WORD") and (
-        (lead is not None and lead.has("SEQ", "CONJ"))
-        or (len(body) > 1 and body[1].has("DET", "PRON", "POSSP", "NOUN", "IDENT", "MATERIAL", "COLOR"))
+        (lead is not None and lead.has("SEQ", "CONJ")) or (len(body) > 1 and body[1].has(*NP_START))
     ):
         return False  # "then zap the cup", "and frobnicate it": an unknown word where a verb would be
     statement = (

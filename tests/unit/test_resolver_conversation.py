@@ -365,3 +365,13 @@ def test_the_drinks_are_what_holds_a_liquid():
     counter = PlanningScene.load(scene_path(CORPUS, "counter"))
     d = OfflineResolver().resolve("pour all the drinks into the big bowl", counter)  # was: the jar of rice too
     assert sorted(_task(d)[0]) == ["carafe_1", "teapot_1", "tumbler_1"]
+
+
+def test_an_unknown_verb_before_any_noun_phrase_refuses_and_approximate_limits_are_honoured():
+    r, t1 = OfflineResolver(), load("t1")
+    d = r.resolve("pour the water into the white cup, avoid the other cup", t1)  # was: a task ("avoid ..." a remark)
+    assert isinstance(d, Unsupported) and "avoid" in d.reason
+    d = r.resolve("pour the water into the white cup for about 3 seconds", t1)  # was: refused
+    assert isinstance(d, TaskDecision) and d.task.duration_s == 3.0
+    d = r.resolve("pour the water into the white cup at about 60 degrees", t1)
+    assert isinstance(d, TaskDecision) and d.task.tilt_deg == 60.0
