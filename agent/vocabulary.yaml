@@ -12,7 +12,7 @@ VERB:
   # Passive forms: the phrase before the verb is what is moved ("the milk needs to be poured into the bowl").
   poured: {intent: pour, passive: true, forms: ["needs to be poured", "need to be poured", "to be poured",
     "be poured", "should be poured", "has to be poured", "needs pouring", "need pouring", "must be poured",
-    "needs to be tipped", "to be tipped", "should be tipped", "needs emptying", "to be emptied", "needs to be emptied",
+    "needs to be tipped", "to be tipped", "be tipped", "be emptied", "be transferred", "be decanted", "be added", "should be tipped", "needs emptying", "to be emptied", "needs to be emptied",
     "should be emptied", "needs to be transferred", "to be transferred"]}
   putin: {intent: place, passive: true, forms: ["needs to be put", "need to be put", "to be put", "be put",
     "should be put", "has to be put", "needs putting", "should be placed", "needs to be placed", "to be placed"]}
@@ -209,7 +209,7 @@ WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "wou
   "i hope you can", "would it be too much to ask to", "would it be too much trouble to", "would you care to",
   "i'd like you to please", "you can", "you could please", "please can you", "please would you",
   "please will you", "go on and", "just go ahead and", "could you go ahead and", "would you go ahead and",
-  "feel free to", "you're welcome to", "what you need to do is", "what you have to do is", "what you should do is",
+  "feel free to", "you're welcome to", let, "what you need to do is", "what you have to do is", "what you should do is",
   "all you need to do is", "all you have to do is", "i don't suppose you could", "i don't suppose you can",
   "you wouldn't mind", "you couldn't", "i'd love for you to", "i would love for you to", "i'd like for you to",
   "it'd be amazing if you", "it would be amazing if you", "it'd be a great help if you",
@@ -405,9 +405,10 @@ EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", exc
 
 GOAL: [into, in, to, onto, "on to", "in to", inside, "on top of", over, toward, towards, "over to", "on", "->", "→",
   "inside of", "over into", "down into"]
-SRC: [from, "out of", "from inside", "whatever's in", "whatever is in", "what's in", "what is in", "the contents of",
+SRC: [from, "out of", "from inside", "with what's in", "with whatever's in", "with whatever is in",
+  "with the contents of", "with what is in", "whatever's in", "whatever is in", "what's in", "what is in", "the contents of",
   "all that's in"]
-WITH: [with, "filled with", "full of", containing, holding, "with some", "with the"]
+WITH: [with, using, "by using", "filled with", "full of", containing, holding, "with some", "with the"]
 WITHOUT: [without, "with no"]
 OF: [of]
 RELPRON: [that, which, who]

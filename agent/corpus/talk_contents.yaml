@@ -46,3 +46,6 @@ cases:
   - {"scene": "bar", "instruction": "pour the glass with hardly anything in it into the red bowl", "category": "contents", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}}
   - {"scene": "bar", "instruction": "tip the glass with lots in it into the white bowl", "category": "contents", "expect": {"kind": "task", "source": "glass_wide", "target": "bowl_white", "pour": true}}
   - {"scene": "kitchen", "instruction": "pour the mug with not much in it into the small bowl", "category": "contents", "expect": {"kind": "unsupported", "reason": "nearly empty"}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "fill the bowl with what's in the white cup", "category": "contents", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "fill the bowl using the juice", "category": "contents", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}

@@ -54,3 +54,8 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "default", "instruction": "the green bowl could do with some juice", "category": "goals", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
   - {"scene": "t2", "instruction": "I fancy the juice in the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "pour me the juice into the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "get me the milk in the bowl, please", "category": "goals", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "can the juice be tipped into the bowl please", "category": "goals", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "let the milk go into the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}

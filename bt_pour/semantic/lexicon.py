@@ -862,6 +862,15 @@ def _discourse(toks: list[Token]) -> None:
                 t.senses = [("POLITE", word)]
         elif t.has("CORRECT") and not started:
             t.senses = [("POLITE", t.text.lower())]  # nothing to correct yet ("actually, could you ...")
+        elif (
+            t.has("ME")
+            and k > 0
+            and toks[k - 1].cats[:1] == ["VERB"]
+            and toks[k - 1].senses[0][1] != "give"
+            and nxt is not None
+            and nxt.has(*NP_START)
+        ):
+            t.senses = [("POLITE", "for me")]  # "pour me the juice into the bowl": for me (giving is another verb)
         elif t.has("SRC") and word.startswith("what") and (k == 0 or toks[k - 1].has(*SEPS)):
             t.senses = [("WH", "what")]  # "what's in the blue cup?" asks; "pour what's in the blue cup ..." pours
         elif t.has("CANCEL"):
