@@ -291,7 +291,7 @@ ADV: [yesterday, today, tonight, earlier, later, before, tomorrow, "hours ago", 
   "in turn", "in order", "each in turn", "in that order", "in this order", together, "for me too", "please too",
   "in sequence", sequentially, "one at a time"]
 
-DET: [the, a, an, some, our, his, her, their, its, this, that, these, those]
+DET: [the, a, an, some, our, his, her, their, its, this, that, these, those, "the very"]
 POSSP: {me: [my], you: [your]}
 PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same",
   "it all", "all of it", "them all", "all of them", "the lot"]

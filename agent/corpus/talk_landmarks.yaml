@@ -29,3 +29,7 @@ cases:
   - {"scene": "fruitbowl", "instruction": "put the lemon in the bowl next to the apple", "category": "landmarks", "expect": {"kind": "unsupported"}}
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "pairs", "instruction": "pour the water into the cup that's furthest from the bowl", "category": "landmarks", "expect": {"kind": "task", "source": "bottle_b", "target": "cup_2", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t4", "instruction": "pour the blue cup into the white cup that's right in front of you", "category": "landmarks", "expect": {"kind": "task", "source": "cup_A", "target": "cup_C", "pour": true}}
+  - {"scene": "t4", "instruction": "pour the blue cup into the white cup in front of me", "category": "landmarks", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t4", "instruction": "pour the blue cup into the cup behind you", "category": "landmarks", "expect": {"kind": "unsupported", "reason": "behind"}}

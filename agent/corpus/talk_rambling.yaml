@@ -64,3 +64,5 @@ cases:
   - {"scene": "t2", "instruction": "is the bowl empty?", "category": "questions", "expect": {"kind": "unsupported", "reason": "question"}}
   - {"scene": "t1", "instruction": "pour the water into the white cup, avoid the other cup", "category": "honest_reasons", "expect": {"kind": "unsupported", "reason": "avoid"}}
   - {"scene": "t2", "instruction": "pour the milk into the bowl, skipping the other cups", "category": "honest_reasons", "expect": {"kind": "unsupported", "reason": "skipping"}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t1", "instruction": "theres water in the blue cup, pour it into the white cup", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}

@@ -41,3 +41,6 @@ cases:
   - {"scene": "bar", "instruction": "pour the fattest glass into the red bowl", "category": "sizes", "expect": {"kind": "clarify", "candidates": ["glass_wide", "glass_low"]}}
   - {"scene": "bar", "instruction": "pour the tea into the wee glass", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "glass_low", "pour": true}}
   - {"scene": "fruitbowl", "instruction": "put the apple in the massive bowl", "category": "sizes", "expect": {"kind": "task", "source": "apple", "target": "bowl_big", "pour": false}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t4", "instruction": "pour the blue cup into the white cup thats closest", "category": "sizes", "expect": {"kind": "task", "source": "cup_A", "target": "cup_C", "pour": true}}
+  - {"scene": "t4", "instruction": "pour the blue cup into the white cup at the very back", "category": "sizes", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}

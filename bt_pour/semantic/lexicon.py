@@ -54,6 +54,7 @@ PUNCT: dict[str, str] = {
     "[": "DASH",
     "]": "DASH",
 }
+CLITIC_UNWRITTEN = frozenset({"thats", "theres", "heres", "wheres", "whats"})  # "'s" written without its apostrophe
 QUOTES = frozenset("\"'`“”‘’«»„‚*~")  # quotation marks and *emphasis* carry no meaning
 # Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
 EMOTICONS = (":-)", ":-(", ";-)", ":)", ":(", ";)", ":D", ":P", ":p", "<3", "^^", "^_^")
@@ -132,6 +133,11 @@ def tokenize(text: str) -> list[Piece]:
                     break
             word = s[i:j]
             low = word.lower()
+            if low in CLITIC_UNWRITTEN:  # "thats", "theres": the apostrophe left out
+                out.append(Piece(low[:-1], word[:-1], i, j - 1, "word"))
+                out.append(Piece("'s", word[-1:], j - 1, j, "word"))
+                i = j
+                continue
             if low.endswith("'s") and len(low) > 2:  # possessive or "that's": the 's is its own token
                 out.append(Piece(low[:-2], word[:-2], i, j - 2, _kind(low[:-2])))
                 out.append(Piece("'s", word[-2:], j - 2, j, "word"))

@@ -517,7 +517,12 @@ class References:
         point = self.point(lm)
         if point is not None:  # the robot or the user
             frame = "robot" if point == (0.0, 0.0) else "user"
-            sign = -1 if rel.kind == "near" else 1
+            if rel.kind in ("left", "right"):  # "to the left of you": on your left
+                return self.by_side(objs, rel.kind, frame, m)
+            if rel.kind == "behind":
+                who = "you" if frame == "robot" else "me"
+                return Found([], f"nothing on the table is behind {who}; say which one by where it stands")
+            sign = -1 if rel.kind in ("near", "front") else 1  # "right in front of you" is the nearest to you
             return self.extreme(objs, lambda o: sign * self.nearness(o, frame))
         marks = self.landmark(lm)
         if not marks.objs:

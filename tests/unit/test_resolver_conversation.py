@@ -375,3 +375,12 @@ def test_an_unknown_verb_before_any_noun_phrase_refuses_and_approximate_limits_a
     assert isinstance(d, TaskDecision) and d.task.duration_s == 3.0
     d = r.resolve("pour the water into the white cup at about 60 degrees", t1)
     assert isinstance(d, TaskDecision) and d.task.tilt_deg == 60.0
+
+
+def test_in_front_of_you_or_me_is_the_nearest_to_you_or_me():
+    r, t4 = OfflineResolver(), load("t4")
+    d = r.resolve("pour the blue cup into the white cup that's right in front of you", t4)  # was: cup_B, the farthest
+    assert _task(d) == (("cup_A",), "cup_C", True)
+    d = r.resolve("pour the blue cup into the white cup in front of me", t4)  # was: cup_C, the farthest from me
+    assert _task(d) == (("cup_A",), "cup_B", True)
+    assert _task(r.resolve("pour the blue cup into the white cup thats closest", t4)) == (("cup_A",), "cup_C", True)
