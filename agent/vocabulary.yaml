@@ -12,7 +12,7 @@ VERB:
   # Passive forms: the phrase before the verb is what is moved ("the milk needs to be poured into the bowl").
   poured: {intent: pour, passive: true, forms: ["needs to be poured", "need to be poured", "to be poured",
     "be poured", "should be poured", "has to be poured", "needs pouring", "need pouring", "must be poured",
-    "needs to be tipped", "to be tipped", "should be tipped", "needs emptying", "to be emptied", "needs to be emptied",
+    "needs to be tipped", "to be tipped", "be tipped", "be emptied", "be transferred", "be decanted", "be added", "should be tipped", "needs emptying", "to be emptied", "needs to be emptied",
     "should be emptied", "needs to be transferred", "to be transferred"]}
   putin: {intent: place, passive: true, forms: ["needs to be put", "need to be put", "to be put", "be put",
     "should be put", "has to be put", "needs putting", "should be placed", "needs to be placed", "to be placed"]}
@@ -32,6 +32,8 @@ VERB:
   bring: {intent: move, forms: [bring, brings, bringing]}
   add: {intent: move, forms: [add, adds, adding, added]}
   carry: {intent: move, forms: [carry, carries, carrying]}
+  # Casual British "chuck / bung it in the bowl": move it there (the pour stays gentle; nothing is thrown).
+  chuck: {intent: move, forms: [chuck, chucks, bung, bungs]}
   fill: {intent: fill, forms: [fill, fills, filling, filled up, refill, refills, refilling, "needs filling",
     "need filling", "needs filling up", "needs to be filled", "need to be filled", "to be filled", "be filled",
     "should be filled", "has to be filled", "must be filled", "needs topping up", "to be topped up"]}
@@ -41,14 +43,20 @@ VERB:
   have: {intent: have, forms: ["what i need is", "what i want is", "what i'd like is", "what i would like is",
     "what i'm after is", "all i want is", "all i need is", "i'd love for", "i would love for", "i'd like for",
     "i would like for", "i want for", "make it so", "i just need", "i just want", "i really need", "i'd really like",
-    "i'll need", "i will need", "we need", "we'll need", "we want", "we'd like", "could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}
+    "i'll need", "i will need", "make it so that", "make sure that", "make sure", "i fancy", "i'd fancy", "i would fancy", "can we have", "could we have", "can we get",
+    "could we get", "may we have", "what i'd like is for", "what i want is for", "what i need is for",
+    "what i would like is for", "let's have", "let us have", "i'm after", "i am after", "my goal is", "the goal is",
+    "the aim is", "the idea is", "i'd really love", "i would really like", "i'd quite like",
+    "i really want", "i'd prefer", "i would prefer", "i'd rather have", "i'd like to have", "i'd love to have", "we need", "we'll need", "we want", "we'd like", "could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}
   go: {intent: go, forms: [go, goes, should go, needs to go, belongs, "has to go", "have to go",
     "must go", "to go", "end up", "ends up", "to end up", "should end up", "needs to end up", "has to end up",
-    "should be", "to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go"]}
+    "should be", "to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go",
+    "need to go", "need to end up", "need to be", "should all go", "all go", "want to go", "wants to go",
+    "is going", "are going", "is to go", "are to go", "ought to go", "has got to go", "have got to go"]}
   # The container first: "the bowl needs the milk", "the red cup should have the water in it".
   receive: {intent: receive, forms: [needs, need, wants, "should get", "should have", "has to have",
     "needs to have", "to have", "should end up with", "to end up with", "needs to end up with", "must have",
-    "could have", "can have", "gets"]}
+    "could have", "can have", "gets", "could do with", "could use", "would do with"]}
   tilt: {intent: tilt, forms: [tilt, tilts, tilting, tilted]}
 
 # Actions this robot does not do. Refused by meaning: the reason names the verb.
@@ -106,7 +114,8 @@ WH: [what, "what's", whats, which, where, "where's", why, who, how, "is there", 
   "is it", "are they", "can you see", "tell me", "show me"]
 
 NEG: [not, "don't", dont, "do not", never, "no", "do n't", "doesn't", "won't", "shouldn't", "i don't want",
-  "i do not want", "i don't need", "don't use", "do not use", "not using", "without using", "leave out"]
+  "i do not want", "i don't need", "don't use", "do not use", "not using", "without using", "leave out", leave,
+  "but leave", "leave aside", "skip over"]
 
 # Courtesy, addressing and hedges: accounted for, and they change nothing.
 POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", thx, ty, cheers, ta,
@@ -120,7 +129,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   okey, "okay so", "ok so", basically, honestly, seriously, really, maybe, perhaps, anyway, anyways, "oh and",
   "right so", "alright so", "and so", "so yeah", "you know what", "you know", "let me think", "let me see",
   "here's the thing", "here's the plan", "the plan is", "here's what i want", "as i was saying", "as i was saying before",
-  "before i forget", "never mind", "never mind that", "nevermind", "whatever", "i think", "i reckon", "i guess",
+  "before i forget", "never mind that", "whatever", "i think", "i reckon", "i guess",
   "i suppose", "i mean it", "pretty please", "and thank you", "please and thank you", "thank you kindly",
   "thanks a bunch", "thanks a million", "thanks heaps", "thanks so much", "thank you so much", "much obliged",
   "ta muchly", "sorry to bother you", "sorry to be a pain", "if it's not too much trouble", "if that's ok",
@@ -138,7 +147,42 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "i'm in no rush", "i'm in no hurry", "in no rush", "be careful", "careful", "careful now", "carefully now",
   "mind you don't spill", "make sure you don't spill", "try not to spill it", "try not to spill",
   "without spilling", "without spilling it", "as for", "about", "for them", "for him", "for her", "for us",
-  "for everyone", "would ya", "if you would", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]
+  "for everyone", "would ya", "could ya", "can ya", "will ya", oi, "oi robot", "if that's alright with you",
+  "if that's ok with you", "if that's okay with you", "if that's not too much trouble", "if it's no trouble",
+  "if it isn't too much trouble", "there's a good robot", "good robot", "there's a love", "there's a dear",
+  "there you go", "that would be great", "that would be super", "that would be lovely", "that would be brilliant",
+  "that would be perfect", "that would be amazing", "that would be awesome", "that would be nice", "that'd be great",
+  "that'd be lovely", "that'd be super", "that'd be brilliant", "that'd be perfect", "that'd be amazing",
+  "that'd be awesome", "that'd be nice", "yes please", "much love", "bless you", "you're a lifesaver", lifesaver,
+  "go ahead", "go for it", "for now", "to finish", "to begin", "to begin with", "first things first",
+  "before anything else", "for starters", "to start with", "i know you're busy but", "i know you're busy",
+  "i hate to ask but", "i hate to ask", "sorry to ask", "if you would be so kind", "robot :", "robot !", "one more thing", "one last thing", "last thing",
+  "the last thing", "final thing", "another thing", "oh one more thing", "and one more thing", "first thing",
+  "last but not least", "when that's done", "after that's done", "when you're done with that",
+  "after you're done with that", "after you've done that", "once you've done that", "when you've done that", see, "look at", "have a look at", "where it is", "where they are", "as it is", "as they are", "alone",
+  # issue 23, round 2: hedges, time, closings (they change nothing about the task)
+  possibly, "kindly", "if you'd be so kind", "if you like", "if you want", "if that works", "if that works for you",
+  "in a sec", "in a second", "in a jiffy", "in a tick", "in a moment or two", sometime, "at some point",
+  "when you're free", "when you are free", "when you're done", "once you're done", "once you're free",
+  "when you can", "when you're able", "when you get round to it", "when you get around to it", "if you get a chance",
+  "that's it", "that's all", "that's everything", "that's all for now", "that's all i need", "that's all thanks",
+  "and that's it", "and that's all", "that'll do", "that will do", "then you're done", "and then you're done",
+  "and you're done", "and we're done", "we're done", "and we'll call it done", "we'll call it done",
+  "and we'll call it a day", "call it a day", "nothing else", "nothing more", "that's the lot", "job done",
+  "ta-da", "careful not to spill", "be careful not to spill", "try not to spill any", "don't spill a drop",
+  "don't spill any", "without spilling any", "without spilling a drop", "without overflowing", "without overfilling",
+  "don't overfill it", "don't overfill", "watch out for spills", "don't knock anything over", "don't knock it over",
+  "without knocking anything over", "in one go", "like a pro", "every last drop", "is that ok", "is that okay", "is that alright", "is that all right", "is that fine", "can you do that",
+  "could you do that", "can you manage that", "would that be ok", "would that be okay", "would that be alright",
+  "would that be possible", "does that make sense", "got it", "understood", "any questions", "sound good",
+  "sounds good", "ok with you", "are you ready", "you ready", "ready", "are you there", "can you do me a favour",
+  "can you do me a favor", "could you do me a favour", "could you do me a favor", "do me a favour",
+  "do me a favor", "can i ask something", "can i ask you something", "here's what i need", "here's what i want",
+  "here's what i'd like", "task", "request", "step one", "thx u", "ty u", tysm, tyvm, "thanks u", "xx", "xxx", lol, haha, hehe, lmao, "pretty please with sugar on top", "with sugar on top", "thank u", "thankyou", "ty so much", "thanks love", "thanks pal", "cheers love", "lovely", "brilliant",
+  "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
+  "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
+  "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
+  "if poss", "when poss", "excuse me", "pardon me", "hey you", "you there", "good day", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]
 
 # A polite frame around a command: "could you", "I'd like you to", "go ahead and" ...
 WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "would u", "would you mind",
@@ -149,7 +193,34 @@ WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "wou
   "would you be so kind as to", "please could you", "try to", "be a dear and", "could you be a dear and",
   "help me", "i'd like to", "i would like to", "you should", "you could", "can you go ahead and",
   "please go ahead and", "i'd like it if you", "do", "please do", "would it be possible to",
-  "would it be possible for you to", "is it ok to", "is it okay to", "can", "could", "would", "will", "should",
+  "would it be possible for you to", "is it ok to", "is it okay to",
+  "could you possibly", "can you possibly", "would you possibly", "could you maybe", "can you maybe",
+  "would you be able to", "could you be able to", "will you be able to", "are you able to",
+  "any chance you could", "any chance you can", "is there any chance you could", "any chance of you",
+  "do you think you could", "do you think you can", "think you could", "you think you could",
+  "do you reckon you could", "reckon you could", "i'd really appreciate it if you", "i would really appreciate it if you",
+  "i'd be grateful if you", "i would be grateful if you", "i'd be really grateful if you", "i'd love it if you",
+  "i would love it if you", "it would be great if you", "it'd be great if you", "it would be lovely if you",
+  "it'd be lovely if you", "it would be nice if you", "it'd be nice if you", "it would help if you",
+  "it'd help if you", "it would be brilliant if you", "it'd be brilliant if you", "could i ask you to",
+  "can i ask you to", "may i ask you to", "i'm asking you to", "i am asking you to", "i was wondering if you could",
+  "i was wondering if you", "i was wondering whether you could", "i wonder if you could", "i wonder if you",
+  "i was hoping you could", "i was hoping you'd", "i'm hoping you can", "i'm hoping you could",
+  "i hope you can", "would it be too much to ask to", "would it be too much trouble to", "would you care to",
+  "i'd like you to please", "you can", "you could please", "please can you", "please would you",
+  "please will you", "go on and", "just go ahead and", "could you go ahead and", "would you go ahead and",
+  "feel free to", "you're welcome to", let, "what you need to do is", "what you have to do is", "what you should do is",
+  "all you need to do is", "all you have to do is", "i don't suppose you could", "i don't suppose you can",
+  "you wouldn't mind", "you couldn't", "i'd love for you to", "i would love for you to", "i'd like for you to",
+  "it'd be amazing if you", "it would be amazing if you", "it'd be a great help if you",
+  "it would be a great help if you", "it'd be a big help if you", "it would be a big help if you",
+  "you'd make my day if you", "if you could", "if you could just", "if you can", "fancy", "do you fancy", "you need to", "you have to", "you've got to", "you've gotta", "you gotta",
+  "you must", "you'll", "you will", "you're going to", "you are going to", "you ought to", "you'd better",
+  "you better", "can we", "could we", "shall we", "should we", "let's just", "how about", "what about", try,
+  "try and", "what i need you to do is", "what i want you to do is", "what i'd like you to do is",
+  "what i would like you to do is", "all i need you to do is", "all i want you to do is", "all i'm asking is that you",
+  "all i ask is that you", "i'm asking that you", "i need you to please", "i want you to please", "so the plan is", "the aim is to", "the goal is to", "my goal is to", "the idea is to",
+  "the plan is to", "my plan is to", "what i want is to", "what i'd like is to", "what i need is to", "how about you", "why don't you", "why not", "time to", "now's the time to", "can", "could", "would", "will", "should",
   "shall"]
 
 # Sequence words between or before clauses.
@@ -167,23 +238,48 @@ MANNER: [slowly, slow, slower, "more slowly", gently, gentle, gentler, softly, "
   "nice and slowly", "nice and gently", "nice and easy", "slow and steady", "very slowly", "really slowly",
   "extra slowly", "super slowly", "very gently", "really gently", "slowly and gently", "gently and slowly",
   "slowly and carefully", "carefully and slowly", "gently does it", "slowly please", "more slowly than usual",
-  "slower than usual", "nice and slow please", "as slowly as you can", "as gently as you can"]
+  "slower than usual", "nice and slow please", "as slowly as you can", "as gently as you can",
+  "real slow", "real slowly", "real gentle", "real gently", "real careful", "real carefully", "nice and careful",
+  "super gently", "super slowly", "super careful", "extra careful", "extra carefully", "extra gently", steady,
+  steadily, "nice and steady", "slow and careful", "without rushing", "take it slow", "take it easy", "easy does it",
+  "go slow", "go slowly", "go gently", "go easy", "little by little", "bit by bit", "in a slow way",
+  "not too fast", "don't rush", "do not rush", "no need to rush", "no need to hurry", "don't hurry",
+  "carefully please", "gently please", "delicately", "smoothly", "nice and smooth", "nice and smoothly", neatly, nicely,
+  properly, cleanly, precisely, "with precision", "in one smooth motion", "in one smooth movement", smooth]
 
 # A statement's subject ("I dropped some earlier", "we're baking"): the clause tells, it does not ask.
 SUBJ: [i, "i'm", "i've", "i'd", "i'll", we, "we're", "we've", "we'd", "we'll", he, she, "he's", "she's", "it's",
   "there's", "there is", "there are", "this is", "they're", "they've", "you're", "im", "ive", "we are",
-  "i am", "i was", "we were"]
+  "i am", "i was", "we were", since, because, "'cause", cause, cos, coz, "seeing as", "seeing that", "given that",
+  "now that", "as you can see", "you see", "you can see", "i see", "i notice", "i noticed", apparently]
 # Words that tell a story (past events, feelings, plans): a clause with them and no request is a remark.
 STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called, thought, think,
   thinking, reckon, know, knew, love, loves, loved, like, likes, liked, hate, made, making, bought, saw, seen, tried,
   trying, feel, felt, baking, cooking, coming, doing, did, happened, spilled, spilt, dropped, finished, started,
   arrived, arrive, arrives, visiting, tidying, wondering, meaning, looking, seeing, hoping, planning, getting,
   having, went cold, gone cold, "long story", "long day"]
+# Calling it off: after the task began and with nothing after it ("pour the milk into the bowl... never mind") the
+# instruction is withdrawn, and nothing is done; before the task ("never mind, pour the juice") it is courtesy, and
+# with a new request after it ("..., never mind, the juice") it corrects.
+CANCEL: ["never mind", nevermind, "don't bother", "do not bother", "dont bother", "cancel", "cancel that",
+  "cancel it", "scrap that", "leave it", "leave it for now", "not now",
+  "don't worry about it", "don't worry", "or not", "actually don't", "actually , don't", "on second thought , don't",
+  "maybe not", "maybe later", "nah", "no need", "don't do it", "do not do it",
+  "don't do that", "hold off", "hold that thought", "let's not", "let's leave it", "stop that", "abort"]
 # Self-correction: what follows replaces what it corrects ("into the left cup, sorry, I meant the right one").
 CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", "i meant", "i mean", "no wait",
   "no , wait", "wait , no", "wait no", "wait", "or rather", rather, "scratch that", "make that", "actually make that",
   actually, "oops", "oh sorry", "oops , i meant", "i meant to say", correction, "no , sorry", "sorry , no",
-  "no no", "erm no", "um no", "oops , sorry", whoops]
+  "no no", "erm no", "um no", "oops , sorry", whoops,
+  "hang on", "hold on", "no , hang on", "no hang on", "hang on , no", "no , hold on", "wait a sec", "wait a second",
+  "wait a minute", "on second thought", "on second thoughts", "second thoughts", "i changed my mind",
+  "i've changed my mind", "changed my mind", "let me rephrase", "i misspoke", "my mistake", "my bad", "silly me",
+  "i got that wrong", "sorry , my mistake", "no , i meant", "no i meant", "no , i mean", "what i meant was",
+  "what i mean is", "i should have said", "i should've said", "not that , i meant", "sorry , not that",
+  "er , i mean", "um , i mean", "uh , i mean", "erm , i mean", "er i mean", "um i mean", "or , rather",
+  "better make that", "let's make that", "make it", "no , wait a sec", "no , wait a second", "no wait a sec",
+  "wait a moment", "hang on a sec", "hang on a second", "hold on a sec", "hold on a second", "one sec", "one second",
+  "hang on , no", "no , sorry , i meant"]
 # Negation inside a relative clause ("the cup that isn't empty", "a mug that doesn't have coffee in it").
 COPNEG: ["isn't", "is not", "aren't", "are not", "'s not", "'re not", "is n't", isnt, arent, "wasn't", "was not"]
 HAVENOT: ["doesn't have", "does not have", "doesn't contain", "does not contain", "hasn't got", "has not got",
@@ -195,14 +291,15 @@ ADV: [yesterday, today, tonight, earlier, later, before, tomorrow, "hours ago", 
   "in turn", "in order", "each in turn", "in that order", "in this order", together, "for me too", "please too",
   "in sequence", sequentially, "one at a time"]
 
-DET: [the, a, an, some, our, his, her, their, its, this, that, these, those]
+DET: [the, a, an, some, our, his, her, their, its, this, that, these, those, "the very"]
 POSSP: {me: [my], you: [your]}
 PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same",
   "it all", "all of it", "them all", "all of them", "the lot"]
 YOU: [you, yourself]
 ME: [me, myself, us]
 QUANT:
-  all: [all, "all of", "all of the", everything, "all the"]
+  all: [all, "all of", "all of the", everything, "all the", "the rest", "all the rest", "the rest of them",
+    "the rest of it", "everything else", "all the others"]
   both: [both, "both of"]
   each: [each, "each of", every, "every one of", "each one of"]
   any: [either, "either of", any, "any of", "one of"]
@@ -234,33 +331,35 @@ COLOR:
 
 # Size words: dimension (size = footprint and height, height, width), direction (+ bigger, - smaller) and degree.
 SIZE:
-  "size + pos": [big, large, huge, giant, larger-sized]
-  "size - pos": [small, little, tiny, mini]
+  "size + pos": [big, large, huge, giant, larger-sized, massive, enormous, jumbo]
+  "size - pos": [small, little, tiny, mini, wee, teeny, "teeny tiny", "itty bitty"]
   "height + pos": [tall, high]
   "height - pos": [short, low]
-  "width + pos": [wide, broad, fat]
-  "width - pos": [narrow, thin, slim]
+  "width + pos": [wide, broad, fat, chunky]
+  "width - pos": [narrow, thin, slim, skinny, slender]
   "size + comp": [bigger, larger]
   "size - comp": [smaller, littler]
   "height + comp": [taller, higher]
   "height - comp": [shorter, lower]
-  "width + comp": [wider, broader]
-  "width - comp": [narrower, thinner]
+  "width + comp": [wider, broader, fatter]
+  "width - comp": [narrower, thinner, slimmer, skinnier]
   "size + sup": [biggest, largest]
   "size - sup": [smallest, littlest, tiniest]
   "height + sup": [tallest, highest]
   "height - sup": [shortest, lowest]
-  "width + sup": [widest]
-  "width - sup": [narrowest]
+  "width + sup": [widest, broadest, fattest]
+  "width - sup": [narrowest, thinnest, slimmest, skinniest]
 
 FILL:
   "empty pos": [empty, "with nothing in it", "with nothing in", unfilled]
   "full pos": [full, filled, "not empty"]
   "half pos": [half-full, "half full", half-empty, "half empty", "half filled", half-filled, "partly full",
     "partially full"]
-  "nearly_full pos": ["nearly full", "almost full", "pretty full", "quite full", "full to the brim", brimming,
+  "nearly_full pos": ["nearly full", "almost full", "with lots in it", "with loads in it", "with plenty in it", "pretty full", "quite full", "full to the brim", brimming,
     "filled to the top", "nearly filled", "almost filled"]
-  "nearly_empty pos": ["nearly empty", "almost empty", "practically empty", "pretty much empty", "nearly finished",
+  "nearly_empty pos": ["nearly empty", "almost empty", "with hardly anything in it", "hardly anything in it",
+    "with barely anything in it", "barely anything in it", "with very little in it", "with not much in it",
+    "not much in it", "with only a little in it", "practically empty", "pretty much empty", "nearly finished",
     "almost finished", "running low", "almost out", "nearly out"]
   "full comp": [fuller, "more in it", "more in", "the most in it", "more"]
   "full sup": [fullest, "most full", "the most", "most"]
@@ -301,20 +400,23 @@ REL:
   "left pos": ["left of", "to the left of", "on the left of", "to the left side of", "on the left side of"]
   "right pos": ["right of", "to the right of", "on the right of", "to the right side of", "on the right side of"]
 BETWEEN: [between, "in between", "in the middle of"]
-EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", excluding, "save for", "all but"]
+EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", excluding, "save for", "all but", "instead of",
+  "rather than", "in place of", "not including", "minus", "besides"]
 
 GOAL: [into, in, to, onto, "on to", "in to", inside, "on top of", over, toward, towards, "over to", "on", "->", "→",
   "inside of", "over into", "down into"]
-SRC: [from, "out of", "from inside"]
-WITH: [with, "filled with", "full of", containing, holding, "with some", "with the"]
+SRC: [from, "out of", "from inside", "with what's in", "with whatever's in", "with whatever is in",
+  "with the contents of", "with what is in", "whatever's in", "whatever is in", "what's in", "what is in", "the contents of",
+  "all that's in"]
+WITH: [with, using, "by using", "filled with", "full of", containing, holding, "with some", "with the"]
 WITHOUT: [without, "with no"]
 OF: [of]
 RELPRON: [that, which, who]
 COP: [is, are, "'s", was, "'re", "is currently", "are currently", "currently", "seems", "looks"]
 HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "is holding", "is filled with", "is full of"]
 PARTICLE: [up, out, down, "off", over, back, away, aside]
-AT: [at]
-FOR: [for]
+AT: [at, "at about", "at around", "at roughly", "at approximately", "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
+FOR: [for, "for about", "for around", "for roughly", "for approximately", "for maybe"]
 BY: [by]
 
 # Nouns. Closed classes (the scene's proxy classes), generic words, the robot, surfaces, and open-vocabulary
@@ -363,5 +465,7 @@ MATERIAL:
   other: [lemonade, wine, beer, soda, coke, cola, oil, vinegar, soup, sauce, honey, flour, salt, pepper, cream,
     yogurt, yoghurt, syrup, acid, alcohol, vodka, whiskey, whisky, broth, smoothie, cocoa, "hot chocolate", pasta,
     oats, nuts, seeds, sand, paint, ink, gasoline, petrol, bleach, soap, ice, cereal, granola, sprinkles, salsa]
-  any: [liquid, liquids, drink, drinks, contents, content, "what's in it", "whatever is in it", "stuff in it",
+  # a drink is a liquid (not the rice); "contents", "something" are whatever is in it
+  liquid: [liquid, liquids, drink, drinks, beverage, beverages, "something to drink"]
+  any: [contents, content, "what's in it", "whatever is in it", "stuff in it",
     something, anything, "something in it", "something in them", "anything in it"]

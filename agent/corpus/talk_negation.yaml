@@ -38,3 +38,32 @@ cases:
   - {scene: fruitbowl, instruction: "put a fruit that isn't yellow in the fruit bowl", category: negation, expect: {kind: "clarify"}}
   - {scene: fruit, instruction: "put the fruit that isn't red in the bowl", category: negation, expect: {kind: "task", source: "orange", target: "bowl", pour: false}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "bar", "instruction": "pour the juice into a bowl that's not the red one", "category": "negation", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_white", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the bowl that's not red", "category": "negation", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  - {"scene": "t1", "instruction": "pour the water into the white cup... on second thought, don't bother", "category": "negation", "expect": {"kind": "unsupported", "reason": "called it off"}}
+  - {"scene": "t1", "instruction": "pour the water into the white cup, or not, never mind", "category": "negation", "expect": {"kind": "unsupported", "reason": "called it off"}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl. nah, leave it", "category": "negation", "expect": {"kind": "unsupported", "reason": "called it off"}}
+  - {"scene": "t2", "instruction": "pour the juice into the bowl. actually, don't", "category": "negation", "expect": {"kind": "unsupported"}}
+  - {"scene": "default", "instruction": "pour the water into the red cup, never mind", "category": "negation", "expect": {"kind": "unsupported", "reason": "called it off"}}
+  - {"scene": "t2", "instruction": "why don't you pour the juice into the bowl", "category": "negation", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "t3", "instruction": "never mind the beans, tip the eggs into the big bowl", "category": "negation", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the juice (not the milk) into the bowl", "category": "negation", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the mug that isn't green", "category": "negation", "expect": {"kind": "task", "source": "mug_tea", "target": "mug_empty", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into a bowl that's not the big one", "category": "negation", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t2", "instruction": "pour everything into the bowl but leave the milk", "category": "negation", "expect": {"kind": "task", "sources": ["cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "leave the milk, pour the rest into the bowl", "category": "negation", "expect": {"kind": "task", "sources": ["cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  - {"scene": "t2", "instruction": "not the milk, pour everything else into the bowl", "category": "negation", "expect": {"kind": "task", "sources": ["cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  - {"scene": "fruit", "instruction": "just the apple in the bowl, leave the orange where it is", "category": "negation", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  - {"scene": "drinks", "instruction": "pour all the drinks into the yellow mug, leave the milk", "category": "negation", "expect": {"kind": "task", "sources": ["glass_tall", "glass_short", "cup_tea", "jug_water"], "unordered": true, "target": "mug_empty", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the juice into the bowl that's not white", "category": "negation", "expect": {"kind": "task", "source": "glass_low", "target": "bowl_red", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "drinks", "instruction": "pour the juice in the white cup, no milk", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the juice into the white cup instead of the milk", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the juice rather than the milk into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "don't pour the tea into the white cup, pour it into the yellow mug", "category": "negation", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "the milk doesn't go in the white cup, put it in the yellow mug", "category": "negation", "expect": {"kind": "task", "source": "bottle_milk", "target": "mug_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the glass of water, not the jug, into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_tall", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the water that isn't in the jug into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_tall", "target": "cup_empty", "pour": true}}
+  - {"scene": "drinks", "instruction": "I don't want the milk, pour the juice into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}

@@ -28,3 +28,19 @@ cases:
   - {scene: default, instruction: "pour the tall bottle into the bowl", category: sizes, expect: {kind: "task", source: "bottle_juice", target: "bowl_green", pour: true}}
   - {scene: default, instruction: "pour the water into the wide bowl", category: sizes, expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
 
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "kitchen", "instruction": "pour the milk into the blue bowl, the small one", "category": "sizes", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the white bowl, the big one", "category": "sizes", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "bar", "instruction": "the big bowl, tip the tea into it", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_white", "pour": true}}
+  - {"scene": "bar", "instruction": "pour the tea into the smaller of the two bowls", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "fruitbowl", "instruction": "put the apple in the smaller bowl", "category": "sizes", "expect": {"kind": "task", "source": "apple", "target": "bowl_small", "pour": false}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the larger bowl", "category": "sizes", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_big", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the shorter glass into the yellow mug", "category": "sizes", "expect": {"kind": "task", "source": "glass_short", "target": "mug_empty", "pour": true}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "bar", "instruction": "pour the fattest glass into the red bowl", "category": "sizes", "expect": {"kind": "clarify", "candidates": ["glass_wide", "glass_low"]}}
+  - {"scene": "bar", "instruction": "pour the tea into the wee glass", "category": "sizes", "expect": {"kind": "task", "source": "mug_tea", "target": "glass_low", "pour": true}}
+  - {"scene": "fruitbowl", "instruction": "put the apple in the massive bowl", "category": "sizes", "expect": {"kind": "task", "source": "apple", "target": "bowl_big", "pour": false}}
+  # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
+  - {"scene": "t4", "instruction": "pour the blue cup into the white cup thats closest", "category": "sizes", "expect": {"kind": "task", "source": "cup_A", "target": "cup_C", "pour": true}}
+  - {"scene": "t4", "instruction": "pour the blue cup into the white cup at the very back", "category": "sizes", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}

@@ -14,6 +14,7 @@ word close to several ids is kept as an unknown id with those ids as the ones it
 
 from __future__ import annotations
 
+import unicodedata
 from bisect import bisect_right
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -41,13 +42,22 @@ PUNCT: dict[str, str] = {
     "—": "DASH",
     "–": "DASH",
     "...": "PERIOD",
+    "…": "PERIOD",
+    "//": "SEMI",
     "->": "GOAL",
     "→": "GOAL",
     "&": "CONJ",
     "+": "CONJ",
+    # an aside in brackets is set off like one between dashes: "(thanks)", "[please]"
+    "(": "DASH",
+    ")": "DASH",
+    "[": "DASH",
+    "]": "DASH",
 }
-QUOTES = frozenset("\"'`“”‘’")
-MAX_PHRASE = 6  # longest phrase in the lexicon, in tokens
+CLITIC_UNWRITTEN = frozenset({"thats", "theres", "heres", "wheres", "whats"})  # "'s" written without its apostrophe
+QUOTES = frozenset("\"'`“”‘’«»„‚*~")  # quotation marks and *emphasis* carry no meaning
+# Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
+EMOTICONS = (":-)", ":-(", ";-)", ":)", ":(", ";)", ":D", ":P", ":p", "<3", "^^", "^_^")
 MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
 
 
@@ -96,15 +106,21 @@ class Token:
 
 
 def tokenize(text: str) -> list[Piece]:
-    """Split text into words, numbers and punctuation in one pass (no backtracking)."""
+    """Split text into words, numbers and punctuation in one pass (no backtracking). Emoji and emoticons carry
+    no instruction (a smile, a thumbs-up) and are skipped like quotation marks."""
     out: list[Piece] = []
     s = text.replace("’", "'").replace("‘", "'")
     n, i = len(s), 0
     while i < n:
         c = s[i]
-        if c.isspace():
+        if c.isspace() or _emoji(c):
             i += 1
             continue
+        if c in ":;<^" and (i == 0 or s[i - 1].isspace()):
+            face = next((e for e in EMOTICONS if s.startswith(e, i)), None)
+            if face is not None and (i + len(face) == n or s[i + len(face)].isspace() or s[i + len(face)] in ".,!?"):
+                i += len(face)
+                continue
         if c.isalnum() or c == "_" or (c == "-" and i + 1 < n and s[i + 1].isdigit() and (i == 0 or s[i - 1] == " ")):
             j = i + 1
             while j < n:
@@ -117,6 +133,11 @@ def tokenize(text: str) -> list[Piece]:
                     break
             word = s[i:j]
             low = word.lower()
+            if low in CLITIC_UNWRITTEN:  # "thats", "theres": the apostrophe left out
+                out.append(Piece(low[:-1], word[:-1], i, j - 1, "word"))
+                out.append(Piece("'s", word[-1:], j - 1, j, "word"))
+                i = j
+                continue
             if low.endswith("'s") and len(low) > 2:  # possessive or "that's": the 's is its own token
                 out.append(Piece(low[:-2], word[:-2], i, j - 2, _kind(low[:-2])))
                 out.append(Piece("'s", word[-2:], j - 2, j, "word"))
@@ -125,6 +146,10 @@ def tokenize(text: str) -> list[Piece]:
             i = j
             continue
         if c in QUOTES:
+            if c == "'" and s[i + 1 : i + 3].lower() == "em" and (i + 3 == n or not s[i + 3].isalnum()):
+                out.append(Piece("them", s[i : i + 3], i, i + 3, "word"))  # "put 'em in the bowl"
+                i += 3
+                continue
             i += 1  # quotation marks carry no meaning here
             continue
         two = s[i : i + 2]
@@ -132,13 +157,21 @@ def tokenize(text: str) -> list[Piece]:
         if three == "...":
             out.append(Piece("...", three, i, i + 3, "punct"))
             i += 3
-        elif two in ("--", "->"):
+        elif two in ("--", "->", "//"):
             out.append(Piece(two, two, i, i + 2, "punct"))
             i += 2
         else:
             out.append(Piece(c, c, i, i + 1, "punct"))
             i += 1
     return out
+
+
+def _emoji(c: str) -> bool:
+    """A pictograph, its variation selector or joiner (Unicode "So" above the Latin ranges, VS16, ZWJ, skin tones)."""
+    o = ord(c)
+    if o < 0x2190:
+        return False
+    return o in (0xFE0F, 0x200D) or 0x1F3FB <= o <= 0x1F3FF or unicodedata.category(c) == "So"
 
 
 def _kind(word: str) -> str:
@@ -159,8 +192,9 @@ def load_vocabulary() -> dict[str, Any]:
 
 def _phrase_key(phrase: str) -> tuple[str, ...]:
     text = str(phrase)
-    if text.startswith("'"):  # a clitic ("'s", "'re") is a token of its own
-        return (text,)
+    if text.startswith("'"):  # a clitic ("'s", "'re") is a token of its own, then the words after it ("'s not")
+        first, _, rest = text.partition(" ")
+        return (first, *(p.text for p in tokenize(rest)))
     return tuple(p.text for p in tokenize(text))
 
 
@@ -190,6 +224,7 @@ class Vocabulary:
             "SUBJ",
             "STORY",
             "CORRECT",
+            "CANCEL",
             "COPNEG",
             "HAVENOT",
             "WH",
@@ -221,7 +256,7 @@ class Vocabulary:
             "BY",
         ):
             for w in doc[cat]:
-                self._add(w, cat, _phrase_key(w)[0] if cat in ("NONTASK", "WH") else str(w))
+                self._add(w, cat, _phrase_key(w)[0] if cat in ("NONTASK", "WH", "FOR", "AT") else str(w))
         for cat in (
             "POSSP",
             "QUANT",
@@ -555,7 +590,7 @@ class Lexer:
             # The longest phrase starting here (phrases are short: the look-ahead is bounded).
             best, senses = 0, []
             key: tuple[str, ...] = ()
-            for j in range(i, min(n, i + MAX_PHRASE)):
+            for j in range(i, min(n, i + self.voc.max_len)):
                 key = key + (words[j],)
                 got = self.senses(key)
                 if got:
@@ -609,6 +644,19 @@ class Lexer:
                 out.append(Token([("QTY", (num, nxt.value("UNIT")))], f"{t.text} {nxt.text}", t.start, nxt.end))
                 i += 2
                 continue
+            # "the bowl, that's where the milk goes" / "the bowl is where the milk goes": the milk goes into that.
+            cleft = _cleft(toks, i)
+            if cleft:
+                out.extend(cleft)
+                i += 3 if toks[i].text.lower() in ("that", "this") else 2  # "this is" is one token: 2
+                continue
+            # "the glass with nothing in it": a fill state said after the noun is a relative clause about it.
+            if t.has("FILL") and t.text.lower().startswith("with ") and out and out[-1].has("NOUN", "IDENT"):
+                out.append(Token([("RELPRON", "that")], "", t.start, t.start))
+                out.append(Token([("COP", "is")], "", t.start, t.start))
+                out.append(Token([("FILL", t.value("FILL"))], t.text, t.start, t.end))
+                i += 1
+                continue
             # An x/y/z coordinate with a number is a pose.
             if t.text.lower() in ("x", "y", "z") and nxt is not None and nxt.has("NUMBER"):
                 out.append(Token([("CONTROL", "pose")], f"{t.text} {nxt.text}", t.start, nxt.end))
@@ -627,7 +675,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _cautions(out)
+        out = _hesitations(_cautions(out))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -695,7 +743,9 @@ class Lexer:
         if len(cats) < 2:
             return
         if "COLOR" in cats and "NOUN" in cats:
-            noun_here = any(c == "NOUN" and str(v).startswith(("label", "stem")) for c, v in t.senses)
+            noun_here = any(c == "NOUN" and str(v).startswith(("label", "stem")) for c, v in t.senses) or (
+                t.text.lower() in self.scene.ids  # "the orange" where an object is called orange
+            )
             _front(t, "COLOR" if nominal_next or not noun_here else "NOUN")
         if "NUM" in cats and "NOUN" in cats:
             _front(t, "NUM" if nominal_next else "NOUN")
@@ -764,7 +814,13 @@ def _discourse(toks: list[Token]) -> None:
     first: "the white cup has the water")."""
     n = len(toks)
     started = False  # a verb or an object has been said
+    told = False  # the clause began with a subject
+    asks_after = [False] * (n + 1)  # something to act on comes after position k (one pass from the end)
+    for k in range(n - 1, -1, -1):
+        asks_after[k] = asks_after[k + 1] or toks[k].has(*CONTENT, "GOAL", "SRC")
     for k, t in enumerate(toks):
+        if k == 0 and t.has("NUMBER") and n > 1 and toks[1].text in (".", ")", ":"):
+            t.senses = [("POLITE", "list number")]  # "1. pour the milk ...": a numbered list, not a quantity
         if t.unknown:
             prev = next((toks[j] for j in range(k - 1, -1, -1) if not toks[j].unknown or toks[j].has("UNK_MOD")), None)
             nxt = next((toks[j] for j in range(k + 1, n) if not toks[j].unknown), None)
@@ -784,8 +840,25 @@ def _discourse(toks: list[Token]) -> None:
             and nxt.has("COMMA", "PERIOD", "DASH")
         ):
             t.senses = [("POLITE", word)]  # "right, pour the tea ...": a discourse word, not a side
-        elif word == "so" and started and k > 0 and not toks[k - 1].has(*SEPS) and nxt is not None:
-            t.senses = [("CSEP", "so")]  # "I'm baking later so I'll need ...": a new clause
+        elif (
+            word == "so"
+            and (started or told or nxt is not None and nxt.has("WRAP") and not nxt.has("NOUN"))
+            and k > 0
+            and not toks[k - 1].has(*SEPS)
+            and nxt is not None
+        ):
+            t.senses = [("CSEP", "so")]  # "I'm baking later so I'll need ...", "I'm making porridge so pour ..."
+        elif word == "no" and nxt is not None and nxt.has("MATERIAL", "NOUN") and not nxt.has("DET", "PRON"):
+            t.senses = [("NEG", word)]  # "..., no milk": without it (a correction has its determiner: "no, the milk")
+        elif (
+            word in HESITATION
+            and started
+            and k > 0
+            and toks[k - 1].has(*SEPS)
+            and nxt is not None
+            and (nxt.has(*NP_START) or (nxt.has(*SEPS) and k + 2 < n and toks[k + 2].has(*NP_START)))
+        ):
+            t.senses = [("CORRECT", word)]  # "pour the tea, um, the milk ...": the second phrase replaces the first
         elif word in APOLOGY and not t.has("CORRECT"):
             after_sep = k > 0 and toks[k - 1].has(*SEPS)
             opens = nxt is None or nxt.has(*SEPS, *NP_START, "GOAL", "SRC", "CORRECT", "NEG")
@@ -795,14 +868,37 @@ def _discourse(toks: list[Token]) -> None:
                 t.senses = [("POLITE", word)]
         elif t.has("CORRECT") and not started:
             t.senses = [("POLITE", t.text.lower())]  # nothing to correct yet ("actually, could you ...")
+        elif (
+            t.has("ME")
+            and k > 0
+            and toks[k - 1].cats[:1] == ["VERB"]
+            and toks[k - 1].senses[0][1] != "give"
+            and nxt is not None
+            and nxt.has(*NP_START)
+        ):
+            t.senses = [("POLITE", "for me")]  # "pour me the juice into the bowl": for me (giving is another verb)
+        elif t.has("SRC") and word.startswith("what") and (k == 0 or toks[k - 1].has(*SEPS)):
+            t.senses = [("WH", "what")]  # "what's in the blue cup?" asks; "pour what's in the blue cup ..." pours
+        elif t.has("CANCEL"):
+            if nxt is not None and nxt.has(*NP_START) and not nxt.has("PRON"):
+                t.senses = [("NEG", t.text.lower())]  # "never mind the beans, tip the eggs ...": not the beans
+            elif not started:
+                t.senses = [("POLITE", t.text.lower())]  # "never mind, pour the juice ..."
+            elif asks_after[k + 1]:
+                t.senses = [("CORRECT", t.text.lower())]  # "pour the milk, never mind, the juice"
         if t.has(*CONTENT) and not t.has("CORRECT"):
             started = True
+        if t.has(*SEPS, "CSEP"):
+            told = False
+        elif (t.has("SUBJ") and (k == 0 or toks[k - 1].has(*SEPS, "CSEP", "POLITE"))) or t.has("STORY"):
+            told = True  # the clause is a statement so far ("I'm making porridge", "my sister's coming round")
     # "the white cup has the water": in a clause with no verb, "has" after its subject is the receiving verb
     start = 0
     for k in range(n + 1):
         if k == n or toks[k].has(*SEPS, "CSEP"):
             clause = toks[start:k]
-            if not any(x.senses and x.senses[0][0] == "VERB" for x in clause):
+            # a wish's verb gives way to it ("make it so the white cup has the water"): meaning.py joins them
+            if not any(x.senses and x.senses[0][0] == "VERB" and x.senses[0][1] != "have" for x in clause):
                 for j, x in enumerate(clause):
                     if (
                         x.has("HAVE")
@@ -843,6 +939,61 @@ def _cautions(toks: list[Token]) -> list[Token]:
     return _merge_runs(toks, rule)
 
 
+HESITATION = ("um", "uh", "er", "erm", "hmm", "hm", "ah", "uhh", "umm", "let me think", "let me see", "you know")
+
+
+def _hesitations(toks: list[Token]) -> list[Token]:
+    """ "the... white cup", "the, um, white cup": a pause inside a noun phrase (after a determiner or a describing
+    word, before what it describes) is no boundary; it is dropped. A bare comma is kept: "the big, white bowl" is
+    read as it is written."""
+    out: list[Token] = []
+    n, i = len(toks), 0
+    while i < n:
+        t = toks[i]
+        out.append(t)
+        i += 1
+        if not (t.senses and t.senses[0][0] in ("DET", "POSSP", "COLOR", "SIZE", "FILL", "QUANT", "ORD", "NUM")):
+            continue
+        j, paused = i, False
+        while j < n and j - i < 5 and (toks[j].has("COMMA", "DASH") or _pause(toks[j])):
+            paused = paused or _pause(toks[j])
+            j += 1
+        if paused and j < n and toks[j].has("NOUN", "COLOR", "SIZE", "FILL", "MATERIAL", "IDENT"):
+            i = j
+    return out
+
+
+def _cleft(toks: list[Token], i: int) -> list[Token]:
+    """ "that's where" / "this is where" (a pronoun for the phrase before it), or "is where" after a noun phrase (a
+    new clause about it): read as "into that", so "the milk goes" after it says what goes there."""
+    words = [t.text.lower() for t in toks[i : i + 3]]
+    that = toks[i]
+    if len(words) >= 2 and words[0] in ("this is", "that is") and words[1] == "where":
+        words = ["that", "is", "where"]
+        toks = [toks[i], toks[i], toks[i + 1]]
+        i = 0
+    if len(words) == 3 and words[0] in ("that", "this") and words[1] in ("'s", "is") and words[2] == "where":
+        where = toks[i + 2]
+        return [
+            Token([("CSEP", "that")], "", that.start, that.start),
+            Token([("GOAL", "into")], where.text, where.start, where.end),
+            Token([("PRON", "that")], that.text, that.start, that.end),
+        ]
+    if len(words) >= 2 and words[0] in ("'s", "is") and words[1] == "where" and i > 0 and toks[i - 1].has(*NOMINAL):
+        cop, where = toks[i], toks[i + 1]
+        return [
+            Token([("CSEP", "is")], cop.text, cop.start, cop.end),
+            Token([("GOAL", "into")], where.text, where.start, where.end),
+            Token([("PRON", "that")], cop.text, cop.start, cop.end),
+        ]
+    return []
+
+
+def _pause(t: Token) -> bool:
+    """A hesitation mark or word ("...", "um", "er")."""
+    return t.text == "..." or t.text == "…" or t.text.lower() in HESITATION
+
+
 def _joined(run: list[Token], sense: Sense) -> Token:
     """Several tokens read as one, with one sense."""
     return Token([sense], " ".join(x.text for x in run), run[0].start, run[-1].end)
@@ -866,7 +1017,7 @@ def _links(toks: list[Token]) -> list[Token]:
 
     def rule(toks: list[Token], i: int, anything_before: bool) -> tuple[int, Sense] | None:
         t = toks[i]
-        if t.has("WITH", "HAVE", "HAVENOT"):
+        if t.has("WITH", "HAVE", "HAVENOT") and not (t.senses and t.senses[0][0] == "VERB"):
             state["content"] = True
         elif t.has("VERB", "GOAL", "SRC", "COMMA", "PERIOD", "SEMI", "CONJ"):
             was, state["content"] = state["content"], False
@@ -882,7 +1033,8 @@ def _links(toks: list[Token]) -> list[Token]:
             k += 1
         verb_next = k < n and toks[k].has("VERB") and not toks[k].has("NOUN")
         neg_verb = k + 1 < n and toks[k].has("NEG") and toks[k + 1].has("VERB", "WRAP")
-        return (j, ("CSEP", "then")) if verb_next or neg_verb else None
+        subject_next = k < n and toks[k].has("SUBJ")  # "..., and we'll call it done": a clause with a subject
+        return (j, ("CSEP", "then")) if verb_next or neg_verb or subject_next else None
 
     return _merge_runs(toks, rule)
 

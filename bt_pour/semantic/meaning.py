@@ -46,6 +46,7 @@ class Command:
     negated: bool = False  # "don't pour the beans"
     corrects: bool = False  # the clause came after "sorry, I meant"
     last_role: str = "source"  # the role of its last argument (an exclusion or a contrast after it takes it)
+    verb_start: int = -1  # where the verb stands in the text
 
 
 @dataclass
@@ -100,11 +101,25 @@ def _negated(commands: list[Command], excludes: dict[str, list[Mention]]) -> lis
         return commands
     if not any(c.intent is not None or c.themes or c.goals for c in positive):
         return "you asked me not to do it, so there is nothing to do"
-    for c in commands:
-        if c.negated:
-            excludes["source"].extend(m for m in c.themes if not m.pronoun)
+    out = []
+    for k, c in enumerate(commands):
+        if not c.negated:
+            out.append(c)
+            continue
+        after = commands[k + 1] if k + 1 < len(commands) else None
+        if c.goals and c.themes and after is not None and not after.negated and _takes_up(after):
+            # "don't pour the tea into the white cup, pour it into the mug": not there; the tea is still what moves
             excludes["target"].extend(m for _, m in c.goals if not m.pronoun)
-    return positive
+            out.append(Command(None, "", themes=list(c.themes), top=list(c.themes)))
+            continue
+        excludes["source"].extend(m for m in c.themes if not m.pronoun)
+        excludes["target"].extend(m for _, m in c.goals if not m.pronoun)
+    return out
+
+
+def _takes_up(c: Command) -> bool:
+    """A clause whose only theme is "it" / "them" and that says where: it takes up what the clause before moved."""
+    return bool(c.themes) and all(m.pronoun in ("it", "them") for m in c.themes) and bool(c.goals)
 
 
 def _corrected(commands: list[Command]) -> list[Command]:
@@ -113,6 +128,11 @@ def _corrected(commands: list[Command]) -> list[Command]:
     phrase naming the target's kind the target, otherwise the last phrase said)."""
     out: list[Command] = []
     for c in commands:
+        if out and _apposition(c, out[-1]):
+            _inherit(c.themes[0], out[-1].goals[-1][1])  # "into the white cup — the empty one": one of the cups
+            out[-1].goals.append(("and", c.themes[0]))
+            out[-1].top.append(c.themes[0])
+            continue
         if not c.corrects or not out:
             out.append(c)
             continue
@@ -150,6 +170,16 @@ def _corrected(commands: list[Command]) -> list[Command]:
     return out
 
 
+def _apposition(c: Command, prev: Command) -> bool:
+    """ "pour the water into the white cup — the empty one": a clause that is only "the ... one" after a clause
+    that ended on where to pour says more about that place (the target must be both)."""
+    if c.corrects or c.negated or c.intent is not None or c.goals or c.sources or len(c.themes) != 1:
+        return False
+    m = c.themes[0]
+    one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() == "one"
+    return one and not (m.pronoun or m.ids or m.quant) and bool(prev.goals) and prev.last_role == "target"
+
+
 def _likeness(a: Mention, b: Mention) -> int:
     """How alike two phrases are in kind and in what they say ("the orange one" is like "the blue cup", not like
     "the bowl"): the same kind of thing, then the same sorts of description (colour, side, size, contents)."""
@@ -170,9 +200,22 @@ def _same_kind(a: Mention, b: Mention) -> bool:
     """Whether two phrases could name the same kind of thing (contents with contents, a cup with a cup)."""
     if _material_only(a) or _material_only(b):
         return _material_only(a) and _material_only(b)
-    ka = {n for k, n, _ in a.heads if k != "generic"}
-    kb = {n for k, n, _ in b.heads if k != "generic"}
+    ka = {_kind_key(h) for h in a.heads if h[0] != "generic"}
+    kb = {_kind_key(h) for h in b.heads if h[0] != "generic"}
     return not ka or not kb or bool(ka & kb)
+
+
+def _kind_key(head: tuple[str, str, str]) -> str:
+    """What kind of thing a head noun names: its class ("cup"; "fruit bowl" is a bowl); a name that is no vessel
+    word ("banana", "lemon") names a thing of one kind with every other such name."""
+    kind, name, word = head
+    if kind == "class":
+        return name
+    last = word.lower().split()[-1] if word.strip() else ""
+    for cat, value in vocabulary().phrases.get((last,), []):
+        if cat == "NOUN" and str(value).startswith("class "):
+            return str(value).partition(" ")[2]
+    return "*thing*"
 
 
 def _inherit(new: Mention, old: Mention) -> None:
@@ -185,11 +228,20 @@ def _inherit(new: Mention, old: Mention) -> None:
 def _topics(commands: list[Command], antecedents: dict[int, Mention]) -> list[Command]:
     """ "the rice — tip it into the bowl": a clause of phrases only, taken up by a later pronoun, is that pronoun's
     antecedent and not a second thing to pour."""
+    for k, c in enumerate(commands):  # "the lemon and the banana, pop 'em in the bowl": "them" is the whole list
+        if c.intent is None and not c.goals and not c.sources and len(c.themes) > 1:
+            for later in commands[k + 1 :]:
+                for j, m in enumerate(later.themes):
+                    if m.pronoun == "them" and antecedents.get(id(m)) is c.themes[-1]:
+                        later.themes[j : j + 1] = list(c.themes)
+                        for t in c.themes:
+                            antecedents.setdefault(id(t), t)
     taken = {id(m) for m in antecedents.values()}
     out = []
     for c in commands:
         topic = c.intent is None and not c.goals and not c.sources and c.themes
-        if topic and all(id(m) in taken for m in c.themes):
+        # "the bottle — yeah, that one — pour it": a pronoun that only points back at a taken phrase is taken too
+        if topic and all(id(m) in taken or id(antecedents.get(id(m))) in taken for m in c.themes):
             continue
         out.append(c)
     return out
@@ -198,7 +250,7 @@ def _topics(commands: list[Command], antecedents: dict[int, Mention]) -> list[Co
 def _causative(first: Item, second: Item) -> bool:
     """ "have / get / want X poured into Y": the wish's verb gives way to the participle that says what to do."""
     intents = vocabulary().verb_intent
-    participle = second.token is not None and second.token.text.lower().endswith(("ed", "put", "set"))
+    participle = second.token is not None and second.token.text.lower().split()[0].endswith(("ed", "put", "set"))
     return intents.get(str(first.value)) in ("have", "take") and participle
 
 
@@ -233,6 +285,8 @@ def _command(
     lemma = str(verb.value) if verb else ""
     intent = vocabulary().verb_intent.get(lemma) if verb else None
     cmd = Command(intent, verb.token.text if verb else "", lemma=lemma, corrects=corrects)
+    if verb is not None and verb.token is not None:
+        cmd.verb_start = verb.token.start
     groups: list[list[Mention]] = []
     pre: list[Mention] = []
     linked = False
@@ -242,6 +296,7 @@ def _command(
     seq = False  # the link since the last argument was a sequence word ("then") or "too"
     last_kind = ""
     contrast: str | None = None  # "not the red one, the green one": the role the excluded phrase had
+    joined = False  # the last link was "and" (not a comma)
     excluded_role = last_role
     tilting = intent == "tilt"
     for n, it in enumerate(items):
@@ -282,6 +337,7 @@ def _command(
         if k == "link":
             linked = True
             seq = seq or it.token is not None and it.token.has("SEQ")
+            joined = it.token is not None and it.token.has("CONJ")
             continue
         if k in ("polite", "adverb", "answer"):
             seq = seq or k == "adverb"  # "and the juice too"
@@ -299,6 +355,10 @@ def _command(
             continue
         m = it.mention
         assert m is not None
+        if k == "bare" and last_kind == "exclude" and linked and joined:
+            excludes[excluded_role].append(m)  # "except the tea and the water": the list is excluded
+            linked = joined = False
+            continue
         if k != "exclude":
             cmd.top.append(m)
         if k == "bare" and contrast is not None and excludes[contrast]:
@@ -317,6 +377,7 @@ def _command(
             and not _material_only(m)
             and not _goal_follows(items, it)
         ):
+            _inherit(m, cmd.goals[-1][1])  # "into the blue bowl, the small one": one of the bowls
             cmd.goals.append(("and", m))  # "into the cup and the bowl": a second goal
             last_role = "target"
         elif k == "bare":
@@ -346,6 +407,10 @@ def _command(
         last_kind = k
         contrast = excluded_role if k == "exclude" else None
     cmd.last_role = last_role
+    for g in groups:  # "both the milk and the juice": "both" counts the list, not the milk
+        first = g[0]
+        if len(g) == 2 and first.quant == "both" and not first.plural and first.described_beyond_quantity:
+            first.quant = None
     if negated and seen_verb:
         cmd.negated = True
     elif negated and not cmd.top:
@@ -449,7 +514,15 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
     if intent in ("go",):
         cmd.themes = pre + [m for g in groups for m in g]
         cmd.intent = "move"
-        return cmd
+        before = [g for p, g in cmd.goals if p in ("in", "inside") and g.end <= cmd.verb_start]
+        if before and len(before) < len(cmd.goals) and len(cmd.themes) == 1 and not cmd.sources:
+            # "the water in the blue cup goes in the bowl": "in" before the verb says where the theme is
+            cmd.goals = [(p, g) for p, g in cmd.goals if not any(g is b for b in before)]
+            cmd.sources = before
+        if not cmd.sources or not cmd.themes:
+            return cmd
+        # "I'd like the water from the blue cup to end up in the bowl": the theme is what the source holds (below)
+        groups, pre = [cmd.themes], []
     if pre:
         return f"I could not follow '{pre[0].text}' before the verb '{cmd.verb}'"
     if cmd.withs:
@@ -608,6 +681,8 @@ def _antecedents(commands: list[Command]) -> dict[int, Mention]:
                 continue  # its own phrase ("the cup next to it" cannot mean that cup)
             if direct and pci == ci and prev is ptop:
                 continue  # another argument of the same verb ("pour the water into it")
+            if direct and pci != ci and prev is not ptop:
+                prev = ptop  # "that bottle of juice, pour it ...": a verb's "it" is the whole phrase, not the juice
             out[id(m)] = out.get(id(prev), prev) if prev.pronoun else prev
             break
     return out

@@ -26,12 +26,12 @@ from pydantic import ValidationError
 from bt_pour.bt.task import TaskState
 from bt_pour.scene.summary import Viewpoint
 from bt_pour.semantic.decisions import ClarifyDecision, Decision, TaskDecision, Unsupported
-from bt_pour.semantic.lexicon import Lexer, Token, Vocabulary, scene_words, tokenize, within
+from bt_pour.semantic.lexicon import SEPS, Lexer, Token, Vocabulary, scene_words, tokenize, within
 from bt_pour.semantic.lexicon import vocabulary as shipped_vocabulary
 from bt_pour.semantic.meaning import Request, interpret, mentions_in_order
 from bt_pour.semantic.parse import Mention, ParseError, parse
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects, role_problem
-from bt_pour.semantic.unused import MANNER_WHY, REMARK_WHY, Unused, remarks
+from bt_pour.semantic.unused import MANNER_WHY, REMARK_WHY, Unused, remark_subjects, remarks
 
 if TYPE_CHECKING:
     from bt_pour.scene.planning_scene import PlanningScene
@@ -58,6 +58,28 @@ QUANTITY_CONTROL = {
     "joint_angle": "joints",
 }
 TASKS = "I can pour from one container into another, or put an object into a container"
+# Words a correction can take up: an object, contents, a description, a place, a verb.
+ARGUMENT_WORDS = (
+    "NOUN",
+    "MATERIAL",
+    "IDENT",
+    "PRON",
+    "VERB",
+    "COLOR",
+    "SIZE",
+    "FILL",
+    "SIDE",
+    "ORD",
+    "SUPERL",
+    "GOAL",
+    "SRC",
+    "QUANT",
+    "QUANT_NP",
+    "NUM_NP",
+    "OTHER",
+    "REL",
+    "LOC",
+)
 
 
 @dataclass
@@ -271,6 +293,9 @@ class OfflineResolver:
         refusal = self._meaning_refusal(kept)
         if refusal:
             return Unsupported(refusal)
+        if all(t.has(*SEPS) for t in kept) and instruction.rstrip().endswith("?"):
+            # "is the bowl empty?": all of it asks about the scene
+            return Unsupported(f"that is a question, not a task; {TASKS}")
         self.tokens_processed += len(kept)
         clauses = parse(kept, instruction)
         if isinstance(clauses, ParseError):
@@ -278,6 +303,8 @@ class OfflineResolver:
         request = interpret(clauses)
         if isinstance(request, str):
             return Unsupported(request)
+        if spans:
+            _remark_antecedents(request, tokens, spans, instruction)
         chosen: dict[int, list[str]] = {}
         refs = self._references(scene, objs, request.antecedents, chosen)
         decision = Decider(refs, scene, request, instruction, bound, chosen).decide()
@@ -332,7 +359,20 @@ class OfflineResolver:
         for t in tokens:
             if t.senses and t.senses[0][0] == "NONTASK":
                 return f"'{t.text}' is not something this robot does; {TASKS}"
-        return None
+            if t.senses and t.senses[0][0] == "CANCEL":
+                return f"you called it off ('{t.text}'), so there is nothing to do"
+        return self._broken_off(tokens)
+
+    def _broken_off(self, tokens: list[Token]) -> str | None:
+        """ "pour the milk into the bowl, no wait": a correction with nothing after it to take; do not guess."""
+        last = next((k for k in range(len(tokens) - 1, -1, -1) if tokens[k].cats[:1] == ["CORRECT"]), None)
+        if last is None or tokens[last].text.lower() in ("sorry", "oops", "whoops", "oh sorry", "oops , sorry"):
+            return None
+        if any(t.has(*ARGUMENT_WORDS) for t in tokens[last + 1 :]):
+            return None
+        if last > 0 and tokens[last - 1].has(*ARGUMENT_WORDS):
+            return None  # "the milk I mean": the marker follows what it corrects
+        return f"the instruction breaks off after '{tokens[last].text}': say the whole task again, as you want it"
 
     def _parse_refusal(self, tokens: list[Token], err: ParseError, instruction: str) -> Unsupported:
         if err.index < len(tokens) and tokens[err.index].unknown:
@@ -474,11 +514,14 @@ class Decider:
             return True
         for m in self.req.sources:
             found = self.refs.resolve(self.actual(m))
+            if _everything(self.actual(m)) and found.objs:
+                # "everything into the bowl": what holds something is poured (a fruit beside it is not the point)
+                return any(o.container and not o.empty for o in found.objs)
             if found.objs and not found.tied:  # "the fullest glass": the one it names, not every glass
                 found = self.refs.graded(self.actual(m), found.objs)
             if found.objs and all(o.container and not o.empty for o in found.objs):
-                if intent == "elliptic":
-                    return True
+                if intent == "elliptic" or _by_contents(self.actual(m)):
+                    return True  # "the jar with more in it goes into the bowl": named by what it holds, poured
                 what = self.actual(m).text
                 return ClarifyDecision(
                     f"Should I pour {what} out, or put {what} itself there (say 'pour' or 'put')?",
@@ -730,6 +773,32 @@ class Decider:
     def noun(self, m: Mention) -> str:
         """The plural head noun of a phrase, for a reason."""
         return m.heads[-1][2] if m.heads else "containers"
+
+
+def _remark_antecedents(req: Request, tokens: list[Token], spans: list[tuple[int, int]], text: str) -> None:
+    """A pronoun the request left without an antecedent refers to the phrase the latest remark before it is about
+    ("the white cup is empty, pour the water into it"): the text names it; the roles are checked as for any phrase."""
+    unbound = [
+        m for m in (*req.sources, *req.targets) if m.pronoun in ("it", "this", "that") and id(m) not in req.antecedents
+    ]
+    if not unbound:
+        return
+    subjects = []
+    for np in remark_subjects(tokens, spans):
+        clauses = parse(np, text)
+        if isinstance(clauses, list) and len(clauses) == 1 and len(clauses[0]) == 1 and clauses[0][0].kind == "bare":
+            m = clauses[0][0].mention
+            if m is not None and not m.pronoun and not m.plural and not m.quant:
+                subjects.append(m)
+    for p in unbound:
+        before = [m for m in subjects if m.end <= p.start]
+        if before:
+            req.antecedents[id(p)] = before[-1]
+
+
+def _by_contents(m: Mention) -> bool:
+    """A container named by what it holds ("the cup with milk", "the one that has juice", "the fuller jar")."""
+    return bool(m.content) or any(state != "empty" or degree != "pos" for state, degree in m.fills)
 
 
 def _everything(m: Mention) -> bool:

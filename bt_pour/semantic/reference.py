@@ -19,6 +19,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from bt_pour.materials import MATERIAL_KINDS
 from bt_pour.scene.description import GRASP_MAX_WIDTH, MOVABLE_CLASSES
 from bt_pour.scene.summary import SIDE_BAND
 from bt_pour.semantic.lexicon import color_name
@@ -35,6 +36,13 @@ SIZE_MARGIN = 0.15  # relative: a bigger object must be this much bigger
 FILL_MARGIN = 0.08  # fraction of the container: fuller by this much
 NEARLY_FULL = 0.65  # fraction: "nearly full" holds at least this much
 NEARLY_EMPTY = 0.35  # fraction: "nearly empty" holds something, and at most this much
+# British and American words for one kind of vessel: a jug is a pitcher. Said only where no object is the word's own
+# class, so a scene with both tells them apart.
+CLASS_SYNONYMS = {"jug": ("pitcher",), "pitcher": ("jug",)}
+# Contents the scene model records: a word before a vessel word that is one of these says what it holds.
+MATERIAL_WORDS = frozenset(
+    {"water", "juice", "milk", "coffee", "tea", "bean", "rice", "sugar", "lentil", "egg", "candy"}
+)
 BETWEEN_WIDTH = 0.35  # an object is between two others if this close to the line joining them (x their distance)
 
 
@@ -294,7 +302,7 @@ class References:
             # The class word names its class, and anything whose id or description says it ("tall_box", a
             # "tall cereal box" obstacle); an object labelled otherwise ("jar" on a cup proxy) only if nothing else.
             strong = [o for o in objs if self.class_word(o, name)]
-            keep = strong or [o for o in objs if o.cls == name]
+            keep = strong or [o for o in objs if o.cls == name] or self.synonyms(objs, name)
         elif kind == "label":
             keep = [o for o in objs if o.label == name or (o.label and _singular(w) == o.label)]
         elif kind == "stem":
@@ -308,11 +316,18 @@ class References:
         elif kind == "surface":
             return [], f"I can only pour or put things into a container, not onto the {w}"
         else:  # an open-vocabulary word: a label, an id stem or a description word
-            keep = [o for o in objs if self.open_word(o, w)]
+            keep = [o for o in objs if self.open_word(o, w)] or self.unseen_use(objs, w)
         if not keep:
             noun = " ".join(x for x in (_singular(w),) if x)
             return [], f"there is no {noun} in the scene{self.listing(self.objs)}"
         return keep, None
+
+    def synonyms(self, objs: list[Obj], name: str) -> list[Obj]:
+        """Objects of a class that is another word for this one ("jug" for a pitcher), when no object in the scene
+        is of the class itself."""
+        if any(o.cls == name or self.class_word(o, name) for o in self.objs):
+            return []
+        return [o for o in objs if any(self.class_word(o, other) for other in CLASS_SYNONYMS.get(name, ()))]
 
     def class_word(self, o: Obj, name: str) -> bool:
         """Whether a class word plainly names an object (not only through its collision proxy)."""
@@ -328,7 +343,27 @@ class References:
             return True
         if len(parts) == 1:
             return sing[0] in o.stems or sing[0] in o.words or (o.label is not None and sing[0] in o.label.split())
-        return all(p in o.words or p in o.stems for p in sing)
+        if all(p in o.words or p in o.stems for p in sing):
+            return True
+        # "the milk jug", "the water glass": a vessel word named by what it is or holds
+        head, mods = sing[-1], sing[:-1]
+        return self.vessel(o, head) and all(self.noun_modifier(o, "word", "", p) for p in mods)
+
+    def vessel(self, o: Obj, head: str) -> bool:
+        """Whether a vessel word ("jug", "bowl") names an object: its class, or another word for it."""
+        return self.class_word(o, head) or (
+            any(self.class_word(o, other) for other in CLASS_SYNONYMS.get(head, ()))
+            and not any(self.class_word(x, head) for x in self.objs)
+        )
+
+    def unseen_use(self, objs: list[Obj], w: str) -> list[Obj]:
+        """ "the fruit bowl" where no bowl is called that: a word before a vessel word that says what it is for
+        (not contents the scene records: "the milk jug" is no water jug) is a property the scene does not have;
+        the vessel word alone names the objects (it can only narrow, as an unseen property does)."""
+        sing = [_singular(p) for p in w.split()]
+        if len(sing) < 2 or any(p in MATERIAL_WORDS for p in sing[:-1]):
+            return []
+        return [o for o in objs if self.vessel(o, sing[-1])]
 
     def noun_modifier(self, o: Obj, kind: str, name: str, word: str) -> bool:
         """A noun before the head noun ("glass jar", "tea box"): something the object is, holds or is called."""
@@ -482,7 +517,12 @@ class References:
         point = self.point(lm)
         if point is not None:  # the robot or the user
             frame = "robot" if point == (0.0, 0.0) else "user"
-            sign = -1 if rel.kind == "near" else 1
+            if rel.kind in ("left", "right"):  # "to the left of you": on your left
+                return self.by_side(objs, rel.kind, frame, m)
+            if rel.kind == "behind":
+                who = "you" if frame == "robot" else "me"
+                return Found([], f"nothing on the table is behind {who}; say which one by where it stands")
+            sign = -1 if rel.kind in ("near", "front") else 1  # "right in front of you" is the nearest to you
             return self.extreme(objs, lambda o: sign * self.nearness(o, frame))
         marks = self.landmark(lm)
         if not marks.objs:
@@ -609,6 +649,8 @@ class References:
         what = "; ".join(f"{o.id} holds {o.material.replace('_', ' ')}" for o in held[:6])  # type: ignore[union-attr]
         if mat == "any":
             return f"none of those holds anything{self.listing(objs)}"
+        if mat == "liquid":
+            return f"none of those holds a drink{self.listing(objs)}"
         where = "" if len(objs) == len(self.objs) else " in any of the objects that fit"
         return f"there is no {word.lower()}{where} in the scene" + (f" ({what})" if what else " (everything is empty)")
 
@@ -616,6 +658,8 @@ class References:
 def _holds(o: Obj, mat: str) -> bool:
     if mat == "any":
         return not o.empty
+    if mat == "liquid":  # "the drinks": what holds a liquid, not the rice or the eggs
+        return not o.empty and MATERIAL_KINDS.get(o.material or "none") == "liquid"
     if mat == "other":
         return False
     return o.material == mat

@@ -12,6 +12,8 @@ words are set aside, each with its reason, and reported with the decision:
 * **Unseen properties**: an unknown word before a noun ("the chipped cup") describes the object by something the
   scene does not record; the phrase is resolved without it, so it can only narrow, never pick another object.
 * **Manner**: "slowly", "gently" ask for what the robot always does (a pour within its verified limits).
+* **Purposes**: a closing "for my cereal", "for breakfast", "for the kids" says why or for whom; it names nothing
+  in the scene and no quantity, so it is a remark too.
 
 Everything else the lexicon does not know stays unknown and is decided by where it stands (meaning.py): before
 an object it may be a verb (refused), after the verb's arguments it may change how the arm moves (asked).
@@ -22,15 +24,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from bt_pour.semantic.lexicon import SEPS, Token
+from bt_pour.semantic.lexicon import NP_START, SEPS, Token, within
 
 # Tokens that may ask for something: never part of a remark.
-ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK")
+ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK", "CANCEL")
 # Tokens that name a role or an action unless the part is a statement ("I dropped it into the sink earlier").
 ROLES = ("VERB", "GOAL", "SRC", "WITH", "WITHOUT", "AMOUNT")
 LEAD = ("POLITE", "ADV", "SEQ", "CONJ", "ANSWER", "COMMA")
 NP_WORDS = ("DET", "POSSP", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "PRON", "UNK_MOD", "UNK_WORD", "QUANT", "OF")
 REQUEST_INTENTS = ("have", "go", "receive")
+PURPOSE_WORDS = ("DET", "POSSP", "UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "POLITE", "CONJ", "ME")
+NAMING = ("IDENT", "COLOR", "SIZE", "FILL", "SIDE", "SUPERL", "ORD", "NUM", "QUANT", "PRON", "VERB", "NEG")
 REMARK_WHY = "a remark: it asks for no action, names no object for the task and sets no limit"
 MANNER_WHY = "the robot always pours gently, within its verified speed and tilt limits; nothing changes"
 
@@ -55,6 +59,10 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
             if part and _is_remark(part, intents):
                 out.append((part[0].start, part[-1].end))
+            elif part:
+                f = _purpose(part)
+                if f is not None:
+                    out.append((part[f].start, part[-1].end))
             part = []
         else:
             part.append(t)
@@ -69,16 +77,25 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         lead = body.pop(0)
     if not body:
         return False
-    if any(t.has(*ASKS) for t in body):
+    # "they break", "it spills", "the bowl is clean": what a thing does or is, not an action asked for
+    told_from = 1 if body[0].has("SUBJ", "PRON") else next((k for k, t in enumerate(body) if t.has("COP")), len(body))
+    if any(t.has(*ASKS) and not (k >= told_from > 0 and t.has("NONTASK")) for k, t in enumerate(body)):
         return False
+    if body[0].has("NEG"):
+        return False  # a part that opens with a negation asks not to ("don't bother"); "my flatmate never ..." tells
     first = body[0]
     unknown = any(t.has("UNK_WORD") for t in body)
     if first.has("UNK_WORD") and (
-        (lead is not None and lead.has("SEQ", "CONJ"))
-        or (len(body) > 1 and body[1].has("DET", "PRON", "POSSP", "NOUN", "IDENT", "MATERIAL", "COLOR"))
+        (lead is not None and lead.has("SEQ", "CONJ")) or (len(body) > 1 and body[1].has(*NP_START))
     ):
         return False  # "then zap the cup", "and frobnicate it": an unknown word where a verb would be
-    statement = first.has("SUBJ") or any(t.has("STORY") for t in body) or _says_what_it_is(body)
+    statement = (
+        first.has("SUBJ")
+        or any(t.has("STORY") for t in body)
+        or _says_what_it_is(body)
+        or (first.has("PRON") and len(body) > 1 and body[1].has("NONTASK"))
+        or (first.has("COP") and not first.has("VERB") and len(body) > 1 and body[1].has(*NP_WORDS))  # "is it empty?"
+    )
     if not (statement or unknown):
         return False
     told = False  # a subject, a story word or "is" came first: a verb after it tells what happened
@@ -90,6 +107,74 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
                 return False  # "the bottle should go into the bowl", "today pour the water": they ask
         told = told or t.has("SUBJ", "STORY", "COP")
     return True
+
+
+def _purpose(part: list[Token]) -> int | None:
+    """Where a closing "for my cereal" / "for breakfast" / "for the kids" starts: a purpose or a beneficiary after
+    the request that names nothing in the scene (no object word, id, colour, size or place; no number, so never "for
+    5 seconds") cannot change the action, the objects or a limit."""
+    for f, t in enumerate(part):
+        if not (t.has("FOR") and t.senses[0][0] == "FOR") or f == 0:
+            continue
+        before, rest = part[:f], part[f + 1 :]
+        if not rest or not any(x.has(*ROLES, "NOUN", "IDENT", "MATERIAL") for x in before):
+            return None
+        if all((x.has(*PURPOSE_WORDS) or _unseen_noun(x)) and not x.has(*ASKS, *NAMING) for x in rest) and any(
+            x.has("UNK_WORD", "UNK_MOD", "MATERIAL", "ADV") or _unseen_noun(x) for x in rest
+        ):
+            return f
+        return None
+    return None
+
+
+def remark_subjects(tokens: list[Token], spans: list[tuple[int, int]]) -> list[list[Token]]:
+    """The noun phrase each remark is about ("the white cup" of "the white cup is empty", "a blue cup with water"
+    of "there's a blue cup with water"), as tokens, in the order written: a later pronoun with nothing else to
+    refer to may refer to it ("the white cup is empty, pour the water into it")."""
+    out: list[list[Token]] = []
+    in_remark = within(spans)
+    part: list[Token] = []
+    for t in [*tokens, None]:
+        if t is None or not in_remark(t.start) or t.has(*SEPS, "CSEP"):
+            np = _subject(part)
+            if np:
+                out.append(np)
+            part = []
+        else:
+            part.append(t)
+    return out
+
+
+def _subject(part: list[Token]) -> list[Token]:
+    """The phrase a remark opens with, after its lead words and a subject such as "there's" or "since"."""
+    k, subject = 0, False
+    while (
+        k < len(part)
+        and part[k].senses
+        and (
+            part[k].senses[0][0] in (*LEAD, "SUBJ")
+            or (part[k].senses[0][0] == "COP" and k == 0)  # "is the bowl empty?"
+        )
+    ):
+        subject = subject or part[k].has("SUBJ")
+        k += 1
+    if subject:  # "I can't reach the milk": a statement about oneself is about its object
+        while k < len(part) and not part[k].has("DET", "POSSP", "NOUN", "MATERIAL", "IDENT", "COLOR"):
+            if part[k].has("COP", "GOAL", "SRC", "NEG"):
+                return []
+            k += 1
+    np: list[Token] = []
+    for t in part[k:]:
+        if t.unknown or t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG") or t.cats[:1] == ["HAVE"]:
+            break
+        np.append(t)
+    return np
+
+
+def _unseen_noun(t: Token) -> bool:
+    """A noun the scene has no object for ("the cake", "my cereal"): the lexicon knows it as a word, the scene gave it
+    no label, id stem, description or class."""
+    return bool(t.senses) and all(c == "NOUN" and v == "word" for c, v in t.senses)
 
 
 def _says_what_it_is(body: list[Token]) -> bool:
