@@ -67,3 +67,10 @@ cases:
   - {"scene": "drinks", "instruction": "pour the glass of water, not the jug, into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_tall", "target": "cup_empty", "pour": true}}
   - {"scene": "drinks", "instruction": "pour the water that isn't in the jug into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_tall", "target": "cup_empty", "pour": true}}
   - {"scene": "drinks", "instruction": "I don't want the milk, pour the juice into the white cup", "category": "negation", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  # A contrast that says which of the earlier phrase's objects is meant narrows it; it is no second source (the
+  # held-out24 scoring found two glasses poured for "the water ... the glass, not the bottle")
+  - {scene: drinks, instruction: "pour the water, not the jug, the glass, into the yellow mug", category: negation, expect: {kind: task, source: glass_tall, target: mug_empty, pour: true}}
+  - {scene: drinks, instruction: "empty the water into the white cup - the glass, not the jug", category: negation, expect: {kind: task, source: glass_tall, target: cup_empty, pour: true}}
+  - {scene: drinks, instruction: "the water (not the jug, the glass one) goes in the yellow mug", category: negation, expect: [{kind: task, source: glass_tall, target: mug_empty, pour: true}, {kind: clarify}]}
+  - {scene: drinks, instruction: "pour the juice into the white cup, just the glass, not the jug", category: negation, expect: [{kind: task, source: glass_short, target: cup_empty, pour: true}, {kind: clarify}, {kind: unsupported}]}
+  - {scene: drinks, instruction: "pour the water into the yellow mug, the glass not the jug", category: negation, expect: [{kind: task, source: glass_tall, target: mug_empty, pour: true}, {kind: clarify}]}

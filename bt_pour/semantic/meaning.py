@@ -45,6 +45,10 @@ class Command:
     lemma: str = ""  # the verb's lemma in the lexicon
     negated: bool = False  # "don't pour the beans"
     corrects: bool = False  # the clause came after "sorry, I meant"
+    # "- not the jug, the glass -": the clause's phrase after the contrast says which of the earlier clause's
+    # objects is meant (it narrows that phrase; it is no second thing to pour)
+    narrows: Mention | None = None
+    narrows_past: Mention | None = None  # the excluded phrase ("the jug"): when it is like the earlier phrase, replace
     last_role: str = "source"  # the role of its last argument (an exclusion or a contrast after it takes it)
     verb_start: int = -1  # where the verb stands in the text
 
@@ -128,6 +132,20 @@ def _corrected(commands: list[Command]) -> list[Command]:
     phrase naming the target's kind the target, otherwise the last phrase said)."""
     out: list[Command] = []
     for c in commands:
+        if (
+            out
+            and c.narrows is not None
+            and c.themes == [c.narrows]
+            and not c.goals
+            and out[-1].themes
+            and not (c.narrows_past is not None and _same_kind(c.narrows_past, out[-1].themes[-1]))
+        ):
+            prev = out[-1]
+            old = prev.themes[-1]
+            _narrow(c.narrows, old)
+            prev.themes[-1] = c.narrows
+            prev.top = [c.narrows if x is old else x for x in prev.top]
+            continue
         if out and _apposition(c, out[-1]):
             _inherit(c.themes[0], out[-1].goals[-1][1])  # "into the white cup — the empty one": one of the cups
             out[-1].goals.append(("and", c.themes[0]))
@@ -225,6 +243,16 @@ def _inherit(new: Mention, old: Mention) -> None:
         new.heads, new.head_senses = list(old.heads), list(old.head_senses)
 
 
+def _narrow(new: Mention, old: Mention) -> None:
+    """ "the water - not the jug, the glass": the glass is the one of "the water" that is meant, so it keeps what the
+    earlier phrase said (its contents, colours, sides) and adds what it says itself."""
+    _inherit(new, old)
+    new.materials = [*old.materials, *(x for x in new.materials if x not in old.materials)]
+    new.colors = [*old.colors, *(x for x in new.colors if x not in old.colors)]
+    new.sides = [*old.sides, *(x for x in new.sides if x not in old.sides)]
+    new.content = [*old.content, *new.content]
+
+
 def _topics(commands: list[Command], antecedents: dict[int, Mention]) -> list[Command]:
     """ "the rice — tip it into the bowl": a clause of phrases only, taken up by a later pronoun, is that pronoun's
     antecedent and not a second thing to pour."""
@@ -299,6 +327,7 @@ def _command(
     joined = False  # the last link was "and" (not a comma)
     excluded_role = last_role
     tilting = intent == "tilt"
+    excluded_here: Mention | None = None
     for n, it in enumerate(items):
         k = it.kind
         if k == "manner":
@@ -380,6 +409,24 @@ def _command(
             _inherit(m, cmd.goals[-1][1])  # "into the blue bowl, the small one": one of the bowls
             cmd.goals.append(("and", m))  # "into the cup and the bowl": a second goal
             last_role = "target"
+        elif k == "bare" and contrast == "source" and last_kind == "exclude" and not groups and verb is None:
+            cmd.narrows, cmd.narrows_past = m, excludes[contrast][-1]
+            groups.append([m])
+            last_role = "source"
+        elif (
+            k == "bare"
+            and contrast == "source"
+            and last_kind == "exclude"
+            and groups
+            and not _same_kind(excludes[contrast][-1], groups[-1][-1])
+        ):
+            # "the water - not the jug, the glass -": after a contrast the phrase says which of the earlier
+            # phrase's objects is meant. It narrows that phrase; it is no second thing to pour.
+            old = groups[-1][-1]
+            _narrow(m, old)
+            groups[-1][-1] = m
+            cmd.top = [x for x in cmd.top if x is not old]
+            last_role = "source"
         elif k == "bare":
             if groups and linked:
                 groups[-1].append(m)
@@ -402,11 +449,16 @@ def _command(
                 role = "source"  # "pour the cups into the bowl, but not the white one": one of the cups
             excludes[role].append(m)
             excluded_role = role
+            excluded_here = m
         linked = False
         seq = False
         last_kind = k
         contrast = excluded_role if k == "exclude" else None
     cmd.last_role = last_role
+    also = any(it.kind == "adverb" for it in items)  # "the juice too": a second thing to pour
+    if verb is None and excluded_here and not cmd.goals and not also and [len(g) for g in groups] == [1]:
+        if cmd.narrows is None:  # "..., the glass, not the jug": which of them is meant
+            cmd.narrows, cmd.narrows_past = groups[0][0], excluded_here
     for g in groups:  # "both the milk and the juice": "both" counts the list, not the milk
         first = g[0]
         if len(g) == 2 and first.quant == "both" and not first.plural and first.described_beyond_quantity:
