@@ -203,14 +203,21 @@ def _sensor(trial: Any) -> tuple[Any, Any]:
     cal = values.get("calibration")
     if not cal:
         return None, conditions
+    from bt_pour.failures import FailureError
     from bt_pour.perception.pipeline import calibrated_camera_for
     from bt_pour.scene.description import parse_scene
 
     key = tuple(sorted((k, v) for k, v in cal.items()))
-    if key not in _CALIBRATED:  # one recalibration per block of trials (and per process)
+    if key not in _CALIBRATED:  # one recalibration per block of trials (and per process), failed or not
         desc = parse_scene(trial.scene, "calibration")
-        _CALIBRATED[key] = calibrated_camera_for(desc, seed=int(cal["block"]), degraded=cal)
-    return _CALIBRATED[key], conditions
+        try:
+            _CALIBRATED[key] = calibrated_camera_for(desc, seed=int(cal["block"]), degraded=cal)
+        except FailureError as exc:  # the same views fail the same way for every trial of the block
+            _CALIBRATED[key] = exc
+    got = _CALIBRATED[key]
+    if isinstance(got, FailureError):
+        raise got
+    return got, conditions
 
 
 def _world_events(engine: Any, trial: Any, happened: dict[str, Any]) -> None:

@@ -198,3 +198,27 @@ def test_a_degraded_recalibration_makes_its_own_error_through_the_pipeline():
     e_rough = rough.calibration["error_vs_truth"]["translation_mm"]
     assert rough.calibration["degraded"]["views"] == 3 and len(rough.calibration["per_view_rms_px"]) == 3
     assert e_rough > e_lab  # fewer, blurred, noisier views: a larger error, made by the pipeline, not drawn
+
+
+def test_a_failed_recalibration_is_tried_once_per_block_and_fails_every_trial_of_it(monkeypatch):
+    """The same degraded views fail the same way: the block's trials all fail, and the pipeline runs once."""
+    from bt_pour.eval import harness
+    from bt_pour.failures import FailureCode, FailureError, fail
+    from bt_pour.perception import pipeline
+
+    calls = []
+
+    def calibrate(desc, seed, degraded):
+        calls.append(seed)
+        raise fail(FailureCode.PreconditionFailed, "too few ChArUco corners", stage="calibration")
+
+    monkeypatch.setattr(pipeline, "calibrated_camera_for", calibrate)
+    monkeypatch.setattr(harness, "_CALIBRATED", {})
+    trials = [t for t in (generate("t1", s, disturbance="realistic") for s in range(12)) if t.disturbance]
+    block = [t for t in trials if (t.disturbance["values"].get("calibration") or {}).get("block") is not None]
+    same = [t for t in block if t.disturbance["values"]["calibration"] == block[0].disturbance["values"]["calibration"]]
+    assert len(same) >= 2, "the test needs two trials of one calibration block"
+    for t in same:
+        with pytest.raises(FailureError, match="too few ChArUco corners"):
+            harness._sensor(t)
+    assert len(calls) == 1
