@@ -803,7 +803,7 @@ class Engine:
         scene's camera calibrated once (what `bt-pour serve --perception` offers its clients)."""
         from bt_pour.perception.pipeline import simulated_camera
 
-        self.runtime.perception = simulated_camera(weights=weights)
+        self.runtime.bind(perception=simulated_camera(weights=weights))
 
     def perceive(
         self,
@@ -860,7 +860,7 @@ class Engine:
         self._emit("perceived", **{k: report[k] for k in ("detector", "objects", "inventory")})
         self._looks = 0
         # A retry, and a skill that looks before it acts, looks again with this camera in these conditions.
-        self.runtime.observe = lambda: self._look(detector, weights, camera, conditions)
+        self.runtime.bind(observe=lambda: self._look(detector, weights, camera, conditions))
         return report
 
     def _look(self, detector: str, weights: str | None, camera: Any, conditions: Any) -> Any:

@@ -33,6 +33,7 @@ from bt_pour.motion.context import FaultInjector
 from bt_pour.planner import MotionPlanner, PlannedStep
 from bt_pour.protocol.audit import AuditLog, audit_arguments, bounded
 from bt_pour.protocol.hand import believe_the_hand
+from bt_pour.protocol.hooks import AskUser, Confirm, RuntimeHooks
 from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
 from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
 from bt_pour.protocol.tickets import PlanTickets
@@ -47,17 +48,12 @@ from bt_pour.verify.verifier import VerifiedTrajectory
 
 log = logging.getLogger(__name__)
 Progress = Callable[[float, float | None, str], None]
-# A fresh look at the world: the scene the camera sees now (named like the live scene) and a report of the look,
-# or the Failure of that look. Installed by whoever owns the camera (the Engine's perception).
-Observe = Callable[[], "tuple[SceneDescription, dict[str, Any]] | Failure"]
 # The phases of an actuating call, in order; a stop is honoured at the start of each (see _enter).
 PHASES = ("validate", "plan", "verify", "confirm", "preflight", "execute")
 HISTORY = 256  # executed motions and stage reports kept for viewers and reports
 # A look before acting takes an object as moved beyond 8 mm: two looks at a still object differ by up to ~6 mm
 # (p95 position error 3-4 mm a look, bench/results_perception_trials_after.md), a grasp tolerates ~8 mm.
 LOOK_NEWS_M = 0.008
-Confirm = Callable[[str, dict[str, Any]], bool]
-AskUser = Callable[[str, list[str]], str | None]
 
 
 class ToolRuntime:
@@ -73,7 +69,7 @@ class ToolRuntime:
         planner: MotionPlanner | None = None,
         audit: AuditLog | None = None,
         preflight: bool = False,
-        confirm: Confirm | None = None,
+        hooks: RuntimeHooks | None = None,
         ticket_ttl_s: float = 300.0,
         faults: FaultInjector | None = None,
         seed: int = 0,
@@ -89,7 +85,8 @@ class ToolRuntime:
         verifier.settings = dataclasses.replace(verifier.settings, **pour_limits(self.registry))
         self.audit = audit
         self.preflight = preflight
-        self.confirm = confirm
+        # What the layers above provide (the person, the camera, a phase listener, built-in handlers): one object.
+        self.hooks = hooks or RuntimeHooks()
         self.ticket_ttl_s = ticket_ttl_s
         self.faults = faults
         self.seed = seed  # base seed; each further call of a tool plans with the next one
@@ -106,25 +103,23 @@ class ToolRuntime:
         self.executed: deque[VerifiedTrajectory] = deque(maxlen=HISTORY)
         self.motion_duration_s = 0.0  # seconds of motion the bound backend has executed, in all
         self.report_calls: deque[tuple[str, dict[str, Any], dict[str, Any]]] = deque(maxlen=HISTORY)
-        # Built-in handlers a higher layer provides (e.g. the semantic layer's resolve_instruction),
-        # called with (runtime, arguments, ask_user); the protocol layer does not import them.
-        self.handlers: dict[str, Callable[..., dict[str, Any]]] = {}
-        self.ask_user: AskUser | None = None
-        self._hooks = threading.local()  # per-call confirm / ask_user (see call())
-        # A retry takes a fresh look first: after a transient failure of a tool, the next call of that tool
-        # re-observes the scene through this hook (perception: a new frame, detector, lifting) and re-plans on
-        # what it saw. Without a camera the retry re-plans on the same belief (and the record says so).
-        self.observe: Observe | None = None
         self.checks = SkillChecks()
         self._retry_of: str | None = None  # the tool whose last call failed transiently (its next call is a retry)
         self.ahead: list[PlannedStep] = []  # a task's plan made ahead, cut at each skill (plan_ahead)
         self.feedback: deque[dict[str, Any]] = deque(maxlen=HISTORY)  # each execution's measured feedback, in order
-        # The camera, installed by a higher layer (the CLI or Engine, from bt_pour.perception): called with
-        # (scene name, detector) for `setup_scene {source: camera}`, it returns an object with
-        # `.description` (the perceived SceneDescription) and `.as_dict()`, or a Failure.
-        self.perception: Callable[[str, str], Any] | None = None
-        self.phase_hook: Callable[[str], None] | None = None  # told as each phase of an actuating call begins
         self.backend.bind_scene(self.scene)  # a simulating backend builds its world from the scene it starts on
+
+    def bind(self, **hooks: Any) -> None:
+        """Give the runtime what a higher layer provides once it has it (fields of RuntimeHooks, by name)."""
+        for name, value in hooks.items():
+            if name not in RuntimeHooks.__dataclass_fields__ or name.startswith("_"):
+                raise TypeError(f"no runtime hook {name!r}")
+            setattr(self.hooks, name, value)
+
+    @property
+    def handlers(self) -> dict[str, Any]:
+        """Built-in read-only handlers a higher layer installs by name (RuntimeHooks.handlers)."""
+        return self.hooks.handlers
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -160,10 +155,9 @@ class ToolRuntime:
             "tool": bounded(name if isinstance(name, str) else repr(name)),
             "arguments": audit_arguments(arguments),
         }
-        outer = getattr(self._hooks, "value", (None, None))
-        self._hooks.value = (confirm or outer[0], ask_user or outer[1])
         try:
-            result = self._call(name, arguments, read_only, progress, record, cancel)
+            with self.hooks.for_call(confirm, ask_user):
+                result = self._call(name, arguments, read_only, progress, record, cancel)
         except FailureError as exc:
             result = self._failed(name, exc.failure)
         except Exception as exc:  # noqa: BLE001 - last line: a bug becomes a structured failure, not a traceback
@@ -192,7 +186,6 @@ class ToolRuntime:
             record["failure"] = result["failure"]
         record["duration_s"] = round(time.perf_counter() - t0, 4)
         self._append_outcome(record, result)
-        self._hooks.value = outer
         return result
 
     def _over_audit_budget(self, name: Any) -> dict[str, Any] | None:
@@ -217,11 +210,6 @@ class ToolRuntime:
         result["scene_revision"] = str(self.scene.revision)
         return result
 
-    def _current_hooks(self) -> tuple[Confirm | None, AskUser | None]:
-        """This call's confirm and ask_user, else the runtime's."""
-        confirm, ask = getattr(self._hooks, "value", (None, None))
-        return confirm or self.confirm, ask or self.ask_user
-
     def _failed(self, name: Any, failure: Failure) -> dict[str, Any]:
         return {
             "ok": False,
@@ -231,8 +219,8 @@ class ToolRuntime:
 
     def _enter(self, phase: str, cancel: CancelToken) -> None:
         """Start a phase of an actuating call: tell the hook, then honour a stop that arrived before it."""
-        if self.phase_hook is not None:
-            self.phase_hook(phase)
+        if self.hooks.phase is not None:
+            self.hooks.phase(phase)
         cancel.check(phase)
 
     def _call(
@@ -286,8 +274,8 @@ class ToolRuntime:
             data["joint_state"] = [round(float(v), 5) for v in self.backend.joint_state()]
         elif m.handler == "find_objects":
             data = {"matches": find(self.scene, **args)}
-        elif m.handler in self.handlers:
-            data = self.handlers[m.handler](self, args, self._current_hooks()[1])
+        elif m.handler in self.hooks.handlers:
+            data = self.hooks.handlers[m.handler](self, args, self.hooks.person()[1])
         else:
             raise fail(FailureCode.ExecutionFailed, f"no built-in handler {m.handler!r}", stage="runtime")
         return {"ok": True, "tool": m.name, "data": data}
@@ -331,14 +319,14 @@ class ToolRuntime:
         return {"ok": True, "tool": "setup_scene", "data": scene_facts(self.scene)}
 
     def _setup_from_camera(self, name: str, detector: str, record: dict[str, Any]) -> dict[str, Any]:
-        if self.perception is None:
+        if self.hooks.perception is None:
             raise fail(
                 FailureCode.PreconditionFailed,
                 "no camera is bound to this runtime (start it with perception)",
                 stage="precondition",
                 field="/source",
             )
-        result = self.perception(name, detector)
+        result = self.hooks.perception(name, detector)
         if isinstance(result, Failure):
             raise FailureError(result)
         return self._inject(result.description, f"camera:{name}", result.as_dict(), record)
@@ -429,7 +417,7 @@ class ToolRuntime:
         seed = self.seed + attempt
         retry = self._retry_of == m.name and not dry_run
         look = self._reobserve(record) if retry else None
-        if look is None and m.observe_first and self.observe is not None and not dry_run:
+        if look is None and m.observe_first and self.hooks.observe is not None and not dry_run:
             look = self._look_first(record)
         self._enter("plan", cancel)
         if progress:
@@ -524,10 +512,10 @@ class ToolRuntime:
 
     def _reobserve(self, record: dict[str, Any]) -> dict[str, Any]:
         """A retry's fresh look: the scene as the camera sees it now, applied to the belief (the held object kept)."""
-        if self.observe is None:
+        if self.hooks.observe is None:
             look: dict[str, Any] = {"by": None, "note": "no camera: the retry re-plans on the same belief"}
         else:
-            seen = self.observe()
+            seen = self.hooks.observe()
             if isinstance(seen, Failure):
                 look = {"by": "camera", "failure": seen.model_dump(mode="json"), "note": "the belief is kept"}
             else:
@@ -540,8 +528,8 @@ class ToolRuntime:
     def _look_first(self, record: dict[str, Any]) -> dict[str, Any]:
         """A skill's look before it acts: what moved beyond a look's own noise, or appeared, enters the belief (a
         new revision: plans of the old belief are stale); a look with no news changes nothing."""
-        assert self.observe is not None  # called only where a camera is installed
-        seen = self.observe()
+        assert self.hooks.observe is not None  # called only where a camera is installed
+        seen = self.hooks.observe()
         if isinstance(seen, Failure):
             look: dict[str, Any] = {"by": "camera", "failure": seen.model_dump(mode="json"), "note": "belief kept"}
         else:
@@ -581,7 +569,7 @@ class ToolRuntime:
             self._enter("confirm", cancel)
         except FailureError as exc:
             return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
-        confirm = self._current_hooks()[0]
+        confirm = self.hooks.person()[0]
         if confirm is not None and not confirm(tool, summary):
             return {
                 "ok": False,

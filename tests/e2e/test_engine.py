@@ -60,7 +60,7 @@ def test_a_stop_at_any_phase_moves_nothing(phase):
         if p == phase:
             rt.call("stop", {})  # the stop lands exactly as this phase begins
 
-    rt.phase_hook = hook
+    rt.bind(phase=hook)
     res = rt.call("pick", {"object": "cup_A"})
     assert not res["ok"] and res["failure"]["code"] == "Cancelled", res
     assert res["failure"]["stage"] == phase
@@ -68,7 +68,7 @@ def test_a_stop_at_any_phase_moves_nothing(phase):
     assert rt.scene.held is None
     assert seen[-1] == phase  # no later phase ran
     # The stop belonged to that call: the next call runs normally.
-    rt.phase_hook = None
+    rt.bind(phase=None)
     assert rt.call("pick", {"object": "cup_A"})["ok"]
 
 

@@ -251,7 +251,7 @@ def test_setup_scene_from_the_simulated_camera_through_the_runtime():
     from bt_pour.protocol.runtime import ToolRuntime
 
     rt = ToolRuntime(load("default"))
-    rt.perception = simulated_camera()
+    rt.bind(perception=simulated_camera())
     before = rt.scene.revision
     res = rt.call("setup_scene", {"scene": "t1", "source": "camera", "detector": "oracle"})
     assert res["ok"], res

@@ -96,7 +96,7 @@ def test_a_grasp_on_an_object_displaced_3_cm_yields_grasp_failed_with_evidence()
     d = 0.03 * radial / np.linalg.norm(radial)
     be.displace("cup_A", float(d[0]), float(d[1]))  # 3 cm further from the robot than the scene says
     observed = []
-    rt.observe = lambda: observed.append(rt.scene.revision) or (rt.scene.description, {"detector": "test stand-in"})
+    rt.bind(observe=lambda: observed.append(rt.scene.revision) or (rt.scene.description, {"detector": "test stand-in"}))
     res = rt.call("pick", {"object": "cup_A"})
     assert res["ok"] is False
     f = res["failure"]

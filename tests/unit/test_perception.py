@@ -343,7 +343,7 @@ def test_setup_scene_from_camera_over_the_tool_interface():
         def as_dict(self):
             return {"detector": "color", "oracle": False, "objects": []}
 
-    rt.perception = lambda name, det: Report()
+    rt.bind(perception=lambda name, det: Report())
     ok = rt.call("setup_scene", {"scene": "default", "source": "camera"})
     assert ok["ok"] and ok["data"]["perception"]["detector"] == "color"
     assert set(rt.scene.objects) == {"cup_blue", "cup_red"}

@@ -16,6 +16,7 @@ from pydantic import ValidationError
 from bt_pour.backends.kinematic import KinematicBackend
 from bt_pour.protocol.audit import AuditLog, read_log
 from bt_pour.protocol.contracts import DRAFT, arguments_model, input_schema, output_schema
+from bt_pour.protocol.hooks import RuntimeHooks
 from bt_pour.protocol.manifest import default_skill_dirs, load_manifests
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.validation import Validator
@@ -230,7 +231,7 @@ def test_preflight_runs_on_the_kinematic_backend_first():
 
 
 def test_confirmation_declined_moves_nothing():
-    rt = runtime(confirm=lambda tool, summary: False)
+    rt = runtime(hooks=RuntimeHooks(confirm=lambda tool, summary: False))
     before = rt.backend.joint_state()
     res = rt.call("pick", {"object": "cup_A"})
     assert res["failure"]["code"] == "Cancelled" and res["executed"] is False
