@@ -16,7 +16,6 @@ import math
 import threading
 import time
 import traceback
-import uuid
 from collections import deque
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -31,12 +30,13 @@ from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.context import FaultInjector
 from bt_pour.planner import MotionPlanner, PlannedStep
-from bt_pour.protocol.audit import AuditLog, audit_arguments, bounded
+from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.hand import believe_the_hand
 from bt_pour.protocol.hooks import AskUser, Confirm, RuntimeHooks
 from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
 from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
 from bt_pour.protocol.tickets import PlanTickets
+from bt_pour.protocol.trail import AuditTrail
 from bt_pour.protocol.validation import Validator
 from bt_pour.resources import builtin_scene
 from bt_pour.robot.model import RobotModel, default_robot
@@ -84,6 +84,7 @@ class ToolRuntime:
         verifier = self.planner.verifier
         verifier.settings = dataclasses.replace(verifier.settings, **pour_limits(self.registry))
         self.audit = audit
+        self.trail = AuditTrail(audit)  # each call's record: opened, its intent before motion, its outcome
         self.preflight = preflight
         # What the layers above provide (the person, the camera, a phase listener, built-in handlers): one object.
         self.hooks = hooks or RuntimeHooks()
@@ -148,13 +149,7 @@ class ToolRuntime:
         refused = self._over_audit_budget(name)
         if refused is not None:
             return refused
-        record: dict[str, Any] = {
-            "type": "call",
-            "session": bounded(session),
-            "call_id": uuid.uuid4().hex[:12],
-            "tool": bounded(name if isinstance(name, str) else repr(name)),
-            "arguments": audit_arguments(arguments),
-        }
+        record = self.trail.open(session, name, arguments)
         try:
             with self.hooks.for_call(confirm, ask_user):
                 result = self._call(name, arguments, read_only, progress, record, cancel)
@@ -173,32 +168,17 @@ class ToolRuntime:
                 ),
             )
         result["scene_revision"] = str(self.scene.revision)
-        record.setdefault(
-            "validation",
-            "ok"
-            if result["ok"]
-            or "failure" not in result
-            or result["failure"]["stage"] not in ("schema", "range", "reference", "precondition")
-            else result["failure"],
-        )
-        record["result"] = "ok" if result["ok"] else result["failure"]["code"]
-        if not result["ok"]:
-            record["failure"] = result["failure"]
-        record["duration_s"] = round(time.perf_counter() - t0, 4)
-        self._append_outcome(record, result)
+        self.trail.close(record, result, t0)
         return result
 
     def _over_audit_budget(self, name: Any) -> dict[str, Any] | None:
         """Refuse a call (not `stop`) whose client has spent its audit budget; counted, not logged one by one."""
-        if self.audit is None:
-            return None
         m = self.registry.get(name) if isinstance(name, str) else None
         if m is not None and m.kind == "stop":
             return None
-        wait = self.audit.over_budget()
-        if not wait:
+        wait = self.trail.over_budget(name)
+        if wait is None:
             return None
-        self.audit.refused(name if isinstance(name, str) and len(name) <= 64 else "(other)")
         result = self._failed(
             name,
             Failure(
@@ -344,11 +324,7 @@ class ToolRuntime:
         t0 = time.perf_counter()
         objs = description.objects if isinstance(description, SceneDescription) else description.get("objects", [])
         ids = [o.id if hasattr(o, "id") else (o.get("id") if isinstance(o, dict) else None) for o in objs]
-        record: dict[str, Any] = {
-            "session": session,
-            "tool": "setup_scene",
-            "arguments": {"source": "camera", "origin": origin, "objects": ids},
-        }
+        record = self.trail.open(session, "setup_scene", {"source": "camera", "origin": origin, "objects": ids})
         if not self._busy.acquire(blocking=False):
             result = self._failed(
                 "setup_scene",
@@ -362,21 +338,8 @@ class ToolRuntime:
             finally:
                 self._busy.release()
         result["scene_revision"] = str(self.scene.revision)
-        record["validation"] = "ok" if result["ok"] else result["failure"]
-        record["result"] = "ok" if result["ok"] else result["failure"]["code"]
-        record["duration_s"] = round(time.perf_counter() - t0, 4)
-        self._append_outcome(record, result)
+        self.trail.close(record, result, t0)
         return result
-
-    def _append_outcome(self, record: dict[str, Any], result: dict[str, Any]) -> None:
-        """Write a finished call's record; a log that cannot take it is said in the result, never raised."""
-        if self.audit is None:
-            return
-        try:
-            self.audit.append(record)
-        except OSError as exc:  # the call is over (and any motion with it): say so, do not raise
-            log.error("audit log %s: %s", self.audit.path, exc)
-            result["audit_error"] = f"the audit log {self.audit.path} could not record this call ({exc})"
 
     def _inject(
         self, description: Any, origin: str, report: dict[str, Any] | None, record: dict[str, Any]
@@ -592,7 +555,7 @@ class ToolRuntime:
             self._enter("execute", cancel)
         except FailureError as exc:
             return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
-        refused = self._record_intent(tool, vt, record)
+        refused = self.trail.intent(record, tool, vt)
         if refused is not None:
             return {"ok": False, "executed": False, "failure": refused.model_dump(mode="json")}
         t0 = time.perf_counter()
@@ -625,33 +588,6 @@ class ToolRuntime:
         if held is not None and held.object_id == failure.evidence.get("object"):
             gap = failure.evidence.get("finger_gap_m")
             self.scene.detach(held.picked_from or self.scene.objects[held.object_id].pose, opening=gap)
-
-    def _record_intent(self, tool: str, vt: VerifiedTrajectory, record: dict[str, Any]) -> Failure | None:
-        """Put on disk what is about to move, before it moves; the failure (nothing moves) if that cannot be done."""
-        if self.audit is None:
-            return None
-        intent = {
-            "type": "intent",
-            "session": record["session"],
-            "call_id": record["call_id"],
-            "tool": tool,
-            "result": "moving",
-            "trajectory_sha256": vt.digest,
-            "scene_revision": str(vt.revision),
-            "motion_s": round(vt.trajectory.duration, 3),
-        }
-        try:
-            self.audit.append(intent, verify=True)  # read back: the arm moves only with a readable intent on disk
-        except OSError as exc:
-            log.error("audit log %s: %s; refusing to move", self.audit.path, exc)
-            return Failure(
-                code=FailureCode.ExecutionFailed,
-                stage="audit",
-                field="audit_log",
-                message=f"cannot write the audit log {self.audit.path} ({exc}); nothing moved",
-            )
-        record["intent"] = True
-        return None
 
     @staticmethod
     def _summary(outcome: Any) -> dict[str, Any]:
