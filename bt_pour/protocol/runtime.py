@@ -34,6 +34,12 @@ from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.hand import believe_the_hand
 from bt_pour.protocol.hooks import AskUser, Confirm, RuntimeHooks
 from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
+from bt_pour.protocol.perceived import (
+    from_camera,
+    look_first,
+    perceived_scene,
+    retry_look,
+)
 from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
 from bt_pour.protocol.tickets import PlanTickets
 from bt_pour.protocol.trail import AuditTrail
@@ -41,7 +47,7 @@ from bt_pour.protocol.validation import Validator
 from bt_pour.resources import builtin_scene
 from bt_pour.robot.model import RobotModel, default_robot
 from bt_pour.robot.spec import SAFE_Q
-from bt_pour.scene.description import SceneDescription, SceneError, parse_scene
+from bt_pour.scene.description import SceneDescription
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import find, scene_facts
 from bt_pour.verify.verifier import VerifiedTrajectory
@@ -51,9 +57,6 @@ Progress = Callable[[float, float | None, str], None]
 # The phases of an actuating call, in order; a stop is honoured at the start of each (see _enter).
 PHASES = ("validate", "plan", "verify", "confirm", "preflight", "execute")
 HISTORY = 256  # executed motions and stage reports kept for viewers and reports
-# A look before acting takes an object as moved beyond 8 mm: two looks at a still object differ by up to ~6 mm
-# (p95 position error 3-4 mm a look, bench/results_perception_trials_after.md), a grasp tolerates ~8 mm.
-LOOK_NEWS_M = 0.008
 
 
 class ToolRuntime:
@@ -299,16 +302,7 @@ class ToolRuntime:
         return {"ok": True, "tool": "setup_scene", "data": scene_facts(self.scene)}
 
     def _setup_from_camera(self, name: str, detector: str, record: dict[str, Any]) -> dict[str, Any]:
-        if self.hooks.perception is None:
-            raise fail(
-                FailureCode.PreconditionFailed,
-                "no camera is bound to this runtime (start it with perception)",
-                stage="precondition",
-                field="/source",
-            )
-        result = self.hooks.perception(name, detector)
-        if isinstance(result, Failure):
-            raise FailureError(result)
+        result = from_camera(self.hooks.perception, name, detector)
         return self._inject(result.description, f"camera:{name}", result.as_dict(), record)
 
     def setup_perceived(
@@ -345,15 +339,7 @@ class ToolRuntime:
         self, description: Any, origin: str, report: dict[str, Any] | None, record: dict[str, Any]
     ) -> dict[str, Any]:
         """Validate a perceived scene (schema, range, reference) and make it the live scene; all or nothing."""
-        desc = validate_perceived_scene(description, origin)
-        if self.scene.held is not None:
-            raise fail(
-                FailureCode.PreconditionFailed,
-                f"the gripper holds {self.scene.held.object_id}; re-grounding the scene needs an empty gripper",
-                stage="precondition",
-                field="gripper",
-            )
-        self.scene = PlanningScene.from_description(desc, origin)
+        self.scene = perceived_scene(description, origin, self.scene)
         self.backend.reset(SAFE_Q)
         self.tickets.clear()
         if report is not None:
@@ -474,36 +460,19 @@ class ToolRuntime:
             self._retry_of = tool if failure.transient else None
 
     def _reobserve(self, record: dict[str, Any]) -> dict[str, Any]:
-        """A retry's fresh look: the scene as the camera sees it now, applied to the belief (the held object kept)."""
-        if self.hooks.observe is None:
-            look: dict[str, Any] = {"by": None, "note": "no camera: the retry re-plans on the same belief"}
-        else:
-            seen = self.hooks.observe()
-            if isinstance(seen, Failure):
-                look = {"by": "camera", "failure": seen.model_dump(mode="json"), "note": "the belief is kept"}
-            else:
-                desc, report = seen
-                look = {"by": report.get("detector", "camera"), **self.scene.apply_observation(desc)}
-                self.tickets.clear()  # plans of the old belief may not run on the new one
+        """A retry's fresh look, applied to the belief (perceived.retry_look); plans of the old belief are dropped."""
+        look, replaced = retry_look(self.hooks.observe, self.scene)
+        if replaced:
+            self.tickets.clear()  # plans of the old belief may not run on the new one
         record["reobserved"] = look
         return look
 
     def _look_first(self, record: dict[str, Any]) -> dict[str, Any]:
-        """A skill's look before it acts: what moved beyond a look's own noise, or appeared, enters the belief (a
-        new revision: plans of the old belief are stale); a look with no news changes nothing."""
+        """A skill's look before it acts (perceived.look_first); news makes the plans of the old belief stale."""
         assert self.hooks.observe is not None  # called only where a camera is installed
-        seen = self.hooks.observe()
-        if isinstance(seen, Failure):
-            look: dict[str, Any] = {"by": "camera", "failure": seen.model_dump(mode="json"), "note": "belief kept"}
-        else:
-            desc, report = seen
-            look = {
-                "by": report.get("detector", "camera"),
-                "before": True,
-                **self.scene.apply_observation(desc, LOOK_NEWS_M),
-            }
-            if not look.get("no_news"):
-                self.tickets.clear()
+        look, changed = look_first(self.hooks.observe, self.scene)
+        if changed:
+            self.tickets.clear()
         record["looked_first"] = look
         return look
 
@@ -629,28 +598,3 @@ class ToolRuntime:
         return Trajectory(
             first.joint_names, first.dt, np.concatenate(t), np.vstack(q), np.vstack(qd), np.vstack(qdd), segs
         )
-
-
-def validate_perceived_scene(description: Any, origin: str) -> SceneDescription:
-    """A perceived scene checked in the three stages (schema and range by the scene model, then references:
-    unique ids and every object on the table); raises FailureError naming the field."""
-    try:
-        data = description.model_dump(by_alias=True) if isinstance(description, SceneDescription) else description
-        desc = parse_scene(data, origin)
-    except SceneError as exc:
-        out = ("off the table", "less than", "the table top")
-        code = FailureCode.OutOfRange if any(w in exc.expected for w in out) else None
-        raise fail(
-            code or FailureCode.InvalidScene, str(exc), stage="range" if code else "schema", field=exc.field
-        ) from None
-    t = desc.table
-    for i, o in enumerate(desc.objects):
-        x, y = o.position[0], o.position[1]
-        if abs(x - t.center[0]) > t.size[0] / 2 or abs(y - t.center[1]) > t.size[1] / 2:
-            raise fail(
-                FailureCode.OutOfRange,
-                f"{o.id} at ({x:.3f}, {y:.3f}) is off the table",
-                stage="reference",
-                field=f"objects[{i}].position",
-            )
-    return desc

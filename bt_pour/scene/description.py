@@ -39,11 +39,23 @@ if set(get_args(Material)) != set(MATERIAL_KINDS):  # the schema's contents are 
 
 
 class SceneError(ValueError):
-    """A scene file that cannot be used: names the file, the field and what was expected."""
+    """A scene file that cannot be used: names the file, the field and what was expected.
 
-    def __init__(self, file: str, field: str, expected: str) -> None:
-        self.file, self.field, self.expected = file, field, expected
+    `out_of_range` says a value was well formed but beyond its bound (a number above its maximum, an object off
+    the table or beside its top): a caller reports that as OutOfRange rather than as a malformed scene.
+    """
+
+    def __init__(self, file: str, field: str, expected: str, out_of_range: bool = False) -> None:
+        self.file, self.field, self.expected, self.out_of_range = file, field, expected, out_of_range
         super().__init__(f"{file}: {field}: {expected}")
+
+
+class OffTable(ValueError):
+    """An object placed beyond the table: off its extent, below its top or too far above it."""
+
+
+# pydantic's error types of a number beyond an upper bound (its own range checks of a field)
+_ABOVE_BOUND = frozenset({"less_than", "less_than_equal"})
 
 
 class Table(BaseModel):
@@ -189,14 +201,14 @@ class SceneDescription(BaseModel):
             sx, sy = self.table.size
             x, y = o.position[0], o.position[1]
             if not (abs(x - tx) <= sx / 2 and abs(y - ty) <= sy / 2):
-                raise ValueError(f"objects[{i}].position: {o.id!r} at ({x}, {y}) is off the table")
+                raise OffTable(f"objects[{i}].position: {o.id!r} at ({x}, {y}) is off the table")
             if len(o.position) == 3 and o.position[2] < self.table.height - BELOW_TABLE_TOLERANCE:
-                raise ValueError(
+                raise OffTable(
                     f"objects[{i}].position: {o.id!r} at z = {o.position[2]} is below the table top "
                     f"(z = {self.table.height})"
                 )
             if len(o.position) == 3 and o.position[2] > self.table.height + MAX_ABOVE_TABLE:
-                raise ValueError(
+                raise OffTable(
                     f"objects[{i}].position: {o.id!r} at z = {o.position[2]:.6g} is more than {MAX_ABOVE_TABLE:g} m "
                     f"above the table top (z = {self.table.height})"
                 )
@@ -236,7 +248,8 @@ def parse_scene(data: object, file: str = "<scene>") -> SceneDescription:
         field = _loc(tuple(err["loc"]))
         if field == "<root>" and ": " in msg and msg.split(": ", 1)[0].startswith("objects"):
             field, msg = msg.split(": ", 1)
-        raise SceneError(file, field, msg) from None
+        beyond = err["type"] in _ABOVE_BOUND or isinstance((err.get("ctx") or {}).get("error"), OffTable)
+        raise SceneError(file, field, msg, out_of_range=beyond) from None
 
 
 def load_scene_file(path: str | Path) -> SceneDescription:

@@ -21,7 +21,8 @@ from bt_pour.failures import FailureError
 from bt_pour.perception.camera import CameraFileError, load_camera_file
 from bt_pour.protocol import manifest as manifest_module
 from bt_pour.protocol.manifest import ManifestError, default_skill_dirs, load_manifests, pour_limits
-from bt_pour.protocol.runtime import ToolRuntime, validate_perceived_scene
+from bt_pour.protocol.perceived import validate_perceived_scene
+from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.scene.description import SceneError, load_scene_file
 from tests.helpers import ROOT, load, run_cli
 

@@ -8,7 +8,7 @@ import pytest
 
 from bt_pour.robot.spec import SAFE_Q, default_spec
 from bt_pour.scene.collision import CollisionWorld
-from bt_pour.scene.description import SceneError, load_scene_file
+from bt_pour.scene.description import SceneError, load_scene_file, parse_scene
 from tests.helpers import SCENES, load
 
 SHIPPED = ["t1", "t2", "t3", "t4", "fruit", "default"]
@@ -200,3 +200,28 @@ def test_a_certified_edge_is_free_when_sampled_densely(robot):
         else:
             refuted += 1
     assert proven > 0
+
+
+@pytest.mark.parametrize(
+    ("obj", "beyond"),
+    [
+        ({"position": [5.0, 0.0]}, True),  # off the table's extent
+        ({"position": [0.4, 0.0, -0.5]}, True),  # below the table top
+        ({"position": [0.4, 0.0], "radius": 9.0}, True),  # a number above its maximum
+        ({"position": [0.4, 0.0], "radius": -1.0}, False),  # malformed (a size below zero), not beyond a bound
+        ({"position": [0.4, 0.0], "colour": "red"}, False),  # an unknown field
+    ],
+)
+def test_a_scene_error_says_by_its_type_whether_a_value_is_out_of_range(obj, beyond):
+    """Range errors are told by the error's type (pydantic's bound checks, OffTable), not by matching its text."""
+    from bt_pour.failures import FailureCode, FailureError
+    from bt_pour.protocol.perceived import validate_perceived_scene
+
+    data = {"name": "s", "objects": [{"id": "a", "class": "cup", "radius": 0.03, "height": 0.1, **obj}]}
+    with pytest.raises(SceneError) as exc:
+        parse_scene(data, "s.yaml")
+    assert exc.value.out_of_range is beyond, exc.value
+    with pytest.raises(FailureError) as perceived:
+        validate_perceived_scene(data, "camera")
+    want = FailureCode.OutOfRange if beyond else FailureCode.InvalidScene
+    assert perceived.value.failure.code == want and perceived.value.failure.stage == ("range" if beyond else "schema")
