@@ -476,8 +476,8 @@ class Engine:
         `OutcomeFailed` naming the broken rules.
         """
         t0 = time.perf_counter()
-        self._motion_before = self.runtime.motion_duration_s
-        self._judging = (goals, thresholds, self.scene.copy(), len(self.runtime.feedback))
+        self._motion_before = self.runtime.history.motion_duration_s
+        self._judging = (goals, thresholds, self.scene.copy(), len(self.runtime.history.feedback))
         self._tally = {"recovery": {}, "reobserved": []}
         if mode not in MODES:
             raise ValueError(f"unknown mode {mode!r} (known: {', '.join(MODES)})")
@@ -697,7 +697,7 @@ class Engine:
             return None
         outcome = self.plan(task, tree, safe_pose)
         self._ahead_s = outcome.planning_time_s
-        self.runtime.report_calls.append(
+        self.runtime.history.report_calls.append(
             ("task (planned ahead)", {}, {"stages": outcome.stages, "choices": outcome.choices})
         )
         if outcome.ok:
@@ -766,7 +766,7 @@ class Engine:
         result.run_ok = result.ok
         if not result.tool_calls or result.via == "mcp" or not goals:
             return  # nothing ran here (or the backend lives in the server): there is no world of ours to measure
-        feedback = list(self.runtime.feedback)[fb0:]
+        feedback = list(self.runtime.history.feedback)[fb0:]
         world = measure_world(self.backend, self.scene, start, list(goals.pours), list(goals.places), feedback)
         out = trial_outcome(world, thresholds, goals)
         result.outcome = out.as_dict()
@@ -787,7 +787,7 @@ class Engine:
         self.runtime.plan_ahead([])
         result.planner_recovery = dict(self._tally["recovery"])
         result.reobserved = list(self._tally["reobserved"])
-        result.motion_duration_s = rt.motion_duration_s - self._motion_before
+        result.motion_duration_s = rt.history.motion_duration_s - self._motion_before
         result.holding = rt.scene.held.object_id if rt.scene.held else None
         result.audit_log = str(self.audit_path) if self.audit_path else None
         result.wall_time_s = time.perf_counter() - t0

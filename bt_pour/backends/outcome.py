@@ -212,7 +212,7 @@ def measure_world(
 ) -> WorldState:
     """The backend's own measurement if it has one (physics), else the planned state of the scene.
 
-    `feedback` is what the backend measured after each execution, in order (`ToolRuntime.feedback`):
+    `feedback` is what the backend measured after each execution, in order (`ToolRuntime.history.feedback`):
     the order in which material reached a target is read from it.
     """
     own = getattr(backend, "measure_world", None)

@@ -330,9 +330,9 @@ def _run_report(path: str, engine: Any, scene: Any, doc: dict[str, Any], tree: d
 
     rt = engine.runtime
     traj = engine.executed_trajectory()
-    stages = [s for _n, _a, res in rt.report_calls for s in res.get("stages", [])]
+    stages = [s for _n, _a, res in rt.history.report_calls for s in res.get("stages", [])]
     clearance = None
-    verdicts = [vt.report.as_dict() for vt in rt.executed]
+    verdicts = [vt.report.as_dict() for vt in rt.history.executed]
     verdict: dict[str, Any] = {
         "ok": bool(verdicts) and all(v["ok"] for v in verdicts),
         "executed_motions": len(verdicts),
@@ -350,7 +350,7 @@ def _run_report(path: str, engine: Any, scene: Any, doc: dict[str, Any], tree: d
         "failure": doc.get("failure"),
         "stages": stages,
         "planning_time_s": doc.get("planning_time_s", 0.0),
-        "choices": [f"{n}: {c}" for n, _a, res in rt.report_calls for c in res.get("choices", [])],
+        "choices": [f"{n}: {c}" for n, _a, res in rt.history.report_calls for c in res.get("choices", [])],
         "trajectory": traj.summary() if traj is not None else {},
         "verification": verdict,
         "tree": tree,

@@ -71,6 +71,29 @@ class Trajectory:
         }
 
 
+def join(parts: list[Trajectory]) -> Trajectory:
+    """Consecutive trajectories as one continuous trajectory (real velocities, joined segments, times running on).
+
+    Each part starts where the one before it ended (a backend checks that before it runs it), so the first sample
+    of every later part is the last of the one before and is dropped.
+    """
+    first = parts[0]
+    t, q, qd, qdd = [first.t], [first.q], [first.qd], [first.qdd]
+    segs = list(first.segments)
+    offset, t_end = len(first.t) - 1, float(first.t[-1])
+    for tr in parts[1:]:
+        t.append(tr.t[1:] + t_end)
+        q.append(tr.q[1:])
+        qd.append(tr.qd[1:])
+        qdd.append(tr.qdd[1:])
+        segs += [
+            TimedSegment(s.stage, s.kind, s.i0 + offset, s.i1 + offset, s.tilt_allowed, s.event) for s in tr.segments
+        ]
+        offset += len(tr.t) - 1
+        t_end += float(tr.t[-1])
+    return Trajectory(first.joint_names, first.dt, np.concatenate(t), np.vstack(q), np.vstack(qd), np.vstack(qdd), segs)
+
+
 def _event_key(ev: GripperEvent | PourEvent | None) -> str:
     if ev is None:
         return "-"

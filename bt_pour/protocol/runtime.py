@@ -16,7 +16,6 @@ import math
 import threading
 import time
 import traceback
-from collections import deque
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -29,9 +28,11 @@ from bt_pour.backends.kinematic import KinematicBackend
 from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.context import FaultInjector
+from bt_pour.motion.trajectory import Trajectory
 from bt_pour.planner import MotionPlanner, PlannedStep
 from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.hand import believe_the_hand
+from bt_pour.protocol.history import History
 from bt_pour.protocol.hooks import AskUser, Confirm, RuntimeHooks
 from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
 from bt_pour.protocol.perceived import (
@@ -56,7 +57,6 @@ log = logging.getLogger(__name__)
 Progress = Callable[[float, float | None, str], None]
 # The phases of an actuating call, in order; a stop is honoured at the start of each (see _enter).
 PHASES = ("validate", "plan", "verify", "confirm", "preflight", "execute")
-HISTORY = 256  # executed motions and stage reports kept for viewers and reports
 
 
 class ToolRuntime:
@@ -103,14 +103,11 @@ class ToolRuntime:
         self._received_lock = threading.Lock()
         self._attempts: dict[str, int] = {}
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
-        # What the bound backend ran, in order, and each motion call's stage report: bounded histories.
-        self.executed: deque[VerifiedTrajectory] = deque(maxlen=HISTORY)
-        self.motion_duration_s = 0.0  # seconds of motion the bound backend has executed, in all
-        self.report_calls: deque[tuple[str, dict[str, Any], dict[str, Any]]] = deque(maxlen=HISTORY)
+        # What the bound backend ran, each motion call's stage report and measured feedback: bounded histories.
+        self.history = History()
         self.checks = SkillChecks()
         self._retry_of: str | None = None  # the tool whose last call failed transiently (its next call is a retry)
         self.ahead: list[PlannedStep] = []  # a task's plan made ahead, cut at each skill (plan_ahead)
-        self.feedback: deque[dict[str, Any]] = deque(maxlen=HISTORY)  # each execution's measured feedback, in order
         self.backend.bind_scene(self.scene)  # a simulating backend builds its world from the scene it starts on
 
     def bind(self, **hooks: Any) -> None:
@@ -390,7 +387,7 @@ class ToolRuntime:
         else:
             record["planned_ahead"] = True
         record["stages"] = outcome.stages
-        self.report_calls.append((m.name, args, {"stages": outcome.stages, "choices": outcome.choices}))
+        self.history.report_calls.append((m.name, args, {"stages": outcome.stages, "choices": outcome.choices}))
         record["planning_time_s"] = round(outcome.planning_time_s, 4)
         record["planner_recovery"] = outcome.recovery
         if not outcome.ok:
@@ -531,13 +528,13 @@ class ToolRuntime:
         cb = (lambda t, total: progress(t, total, f"executing {tool}")) if progress else None
         res = self.backend.run(vt, self.scene, cb, cancel)
         if res.ok:
-            self.executed.append(vt)
-        self.motion_duration_s += res.executed_s
+            self.history.executed.append(vt)
+        self.history.motion_duration_s += res.executed_s
         out: dict[str, Any] = {"ok": res.ok, "executed": res.ok, "execution_time_s": round(time.perf_counter() - t0, 4)}
         failure = res.failure
         if res.feedback is not None:
             out["feedback"] = res.feedback.as_dict()
-            self.feedback.append({"tool": tool, **out["feedback"]})
+            self.history.feedback.append({"tool": tool, **out["feedback"]})
             m = self.registry.get(tool)
             checked = check_skill_outcome((m.template if m else None) or tool, res.feedback, self.scene, self.checks)
             failure = failure or checked
@@ -569,32 +566,6 @@ class ToolRuntime:
             "scene_revision": str(vt.revision),
         }
 
-    def executed_trajectory(self) -> Any:
-        """Everything executed so far as one continuous trajectory (real velocities, joined segments), or None.
-
-        Each executed motion starts where the previous one ended (the backend checks it), so the
-        first sample of every later motion is the last of the one before and is dropped; times run on.
-        """
-        if not self.executed:
-            return None
-        from bt_pour.motion.trajectory import TimedSegment, Trajectory
-
-        parts = [vt.trajectory for vt in self.executed]
-        first = parts[0]
-        t, q, qd, qdd = [first.t], [first.q], [first.qd], [first.qdd]
-        segs = list(first.segments)
-        offset, t_end = len(first.t) - 1, float(first.t[-1])
-        for tr in parts[1:]:
-            t.append(tr.t[1:] + t_end)
-            q.append(tr.q[1:])
-            qd.append(tr.qd[1:])
-            qdd.append(tr.qdd[1:])
-            segs += [
-                TimedSegment(s.stage, s.kind, s.i0 + offset, s.i1 + offset, s.tilt_allowed, s.event)
-                for s in tr.segments
-            ]
-            offset += len(tr.t) - 1
-            t_end += float(tr.t[-1])
-        return Trajectory(
-            first.joint_names, first.dt, np.concatenate(t), np.vstack(q), np.vstack(qd), np.vstack(qdd), segs
-        )
+    def executed_trajectory(self) -> Trajectory | None:
+        """Everything executed so far as one continuous trajectory (real velocities, joined segments), or None."""
+        return self.history.trajectory()

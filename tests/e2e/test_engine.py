@@ -64,7 +64,7 @@ def test_a_stop_at_any_phase_moves_nothing(phase):
     res = rt.call("pick", {"object": "cup_A"})
     assert not res["ok"] and res["failure"]["code"] == "Cancelled", res
     assert res["failure"]["stage"] == phase
-    assert np.array_equal(backend.joint_state(), q0) and not backend.executed and not rt.executed
+    assert np.array_equal(backend.joint_state(), q0) and not backend.executed and not rt.history.executed
     assert rt.scene.held is None
     assert seen[-1] == phase  # no later phase ran
     # The stop belonged to that call: the next call runs normally.

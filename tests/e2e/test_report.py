@@ -92,5 +92,5 @@ def test_the_executed_trajectory_is_continuous_with_real_velocities():
     assert np.all(np.diff(traj.t) > 0)
     assert all(b.i0 == a.i1 for a, b in zip(traj.segments[:-1], traj.segments[1:], strict=True))
     assert np.abs(traj.qd).max() > 0.1  # the arm really moves, at the speeds it was timed with
-    rep = e.runtime.planner.verifier.check(traj, e.runtime.executed[0].start_scene)
+    rep = e.runtime.planner.verifier.check(traj, e.runtime.history.executed[0].start_scene)
     assert rep.ok, rep.failures

@@ -215,7 +215,7 @@ def test_nothing_moves_when_the_intent_record_cannot_be_written(tmp_path):
     f = res["failure"]
     assert f["code"] == "ExecutionFailed" and f["stage"] == "audit" and str(log.path) in f["message"]
     assert res["executed"] is False and "nothing moved" in f["message"]
-    assert np.allclose(rt.backend.joint_state(), q0) and rt.scene.held is None and not rt.executed
+    assert np.allclose(rt.backend.joint_state(), q0) and rt.scene.held is None and not rt.history.executed
     assert "audit_error" in res  # and the outcome record's loss is said too
 
 
@@ -385,7 +385,7 @@ def test_plan_tickets_expire_and_are_capped():
         t.expires = 0.0
     assert rt.call("go_to_safe_pose", {"dry_run": True})["ok"]
     assert len(rt.tickets) == 1
-    assert rt.executed.maxlen and rt.report_calls.maxlen  # histories are bounded too
+    assert rt.history.executed.maxlen and rt.history.report_calls.maxlen  # histories are bounded too
 
 
 def test_slow_clients_are_disconnected(plain):
@@ -657,7 +657,7 @@ def test_injection_instructions_give_only_typed_decisions():
         jsonschema.validate(d, DECISION_SCHEMA)
         assert d["kind"] != "task" or {d.get("source"), d["target"]} <= set(rt.scene.objects), (text, d)
         n += 1
-    assert n == len(phrases) * len(PAYLOADS) * 2 and rt.planner_entries == 0 and not rt.executed
+    assert n == len(phrases) * len(PAYLOADS) * 2 and rt.planner_entries == 0 and not rt.history.executed
 
 
 def test_a_read_only_session_refuses_every_route_that_acts():
