@@ -13,7 +13,6 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
-import threading
 import time
 import traceback
 from collections.abc import Callable, Iterator
@@ -34,6 +33,7 @@ from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.hand import believe_the_hand
 from bt_pour.protocol.history import History
 from bt_pour.protocol.hooks import AskUser, Confirm, RuntimeHooks
+from bt_pour.protocol.inflight import CallsInFlight
 from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
 from bt_pour.protocol.perceived import (
     from_camera,
@@ -95,12 +95,7 @@ class ToolRuntime:
         self.faults = faults
         self.seed = seed  # base seed; each further call of a tool plans with the next one
         self.tickets = PlanTickets()
-        self._busy = threading.Lock()
-        self._current: CancelToken | None = None  # the token of the actuating call in progress
-        # Tokens of calls received but maybe not started yet (their worker still to run): a stop
-        # cancels these too, so a call that arrived before the stop never moves after it.
-        self._received: set[CancelToken] = set()
-        self._received_lock = threading.Lock()
+        self.inflight = CallsInFlight()  # the actuating call holding the arm, the calls received: what a stop cancels
         self._attempts: dict[str, int] = {}
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
         # What the bound backend ran, each motion call's stage report and measured feedback: bounded histories.
@@ -227,9 +222,9 @@ class ToolRuntime:
         if m is not None and m.read_only:
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
             return self._read_only(call.manifest, call.arguments)
-        if not self._busy.acquire(blocking=False):
+        token = cancel if cancel is not None else CancelToken()
+        if not self.inflight.hold(token):
             raise fail(FailureCode.Busy, "another actuating call is running; try again when it ends", stage="runtime")
-        token = self._current = cancel if cancel is not None else CancelToken()
         try:
             self._enter("validate", token)
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
@@ -244,8 +239,7 @@ class ToolRuntime:
                 return self._execute_ticket(call.arguments["plan_id"], progress, record, token)
             return self._actuate(m, call.arguments, call.dry_run, progress, record, token)
         finally:
-            self._current = None
-            self._busy.release()
+            self.inflight.release()
 
     # -- handlers ---------------------------------------------------------------------------------
     def _read_only(self, m: SkillManifest, args: dict[str, Any]) -> dict[str, Any]:
@@ -264,26 +258,17 @@ class ToolRuntime:
     def receiving(self, token: CancelToken) -> Iterator[None]:
         """Hold a call's cancel token from its arrival to its end (a caller enters this before handing the
         call to a worker): a stop in between cancels it, even before the call has begun."""
-        with self._received_lock:
-            self._received.add(token)
-        try:
+        with self.inflight.receiving(token):
             yield
-        finally:
-            with self._received_lock:
-                self._received.discard(token)
 
     def withdraw(self, token: CancelToken, reason: str) -> None:
         """One call's caller went away: cancel that call only, and stop the arm if it is the call moving it."""
         token.cancel(reason)
-        if self._current is token:
+        if self.inflight.current is token:
             self.backend.stop()
 
     def _stop(self) -> dict[str, Any]:
-        with self._received_lock:
-            tokens = [*self._received, self._current]
-        for token in tokens:
-            if token is not None:
-                token.cancel()
+        self.inflight.cancel_all()
         self.backend.stop()
         return {
             "ok": True,
@@ -316,7 +301,7 @@ class ToolRuntime:
         objs = description.objects if isinstance(description, SceneDescription) else description.get("objects", [])
         ids = [o.id if hasattr(o, "id") else (o.get("id") if isinstance(o, dict) else None) for o in objs]
         record = self.trail.open(session, "setup_scene", {"source": "camera", "origin": origin, "objects": ids})
-        if not self._busy.acquire(blocking=False):
+        if not self.inflight.hold():
             result = self._failed(
                 "setup_scene",
                 Failure(code=FailureCode.Busy, stage="runtime", message="another actuating call is running"),
@@ -327,7 +312,7 @@ class ToolRuntime:
             except FailureError as exc:
                 result = self._failed("setup_scene", exc.failure)
             finally:
-                self._busy.release()
+                self.inflight.release()
         result["scene_revision"] = str(self.scene.revision)
         self.trail.close(record, result, t0)
         return result
