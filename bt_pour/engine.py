@@ -46,6 +46,7 @@ from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.skill_checks import check_sequence
 from bt_pour.resources import data_file
 from bt_pour.robot.model import default_robot
+from bt_pour.run_mode import FsmMode, RunMode, SequencedMode, TreeMode
 from bt_pour.scene.description import SceneDescription
 from bt_pour.scene.names import scene_path
 from bt_pour.scene.planning_scene import PlanningScene
@@ -58,10 +59,6 @@ from bt_pour.semantic.tool import install as install_resolve_instruction
 _log = logging.getLogger(__name__)
 
 Listener = Callable[["EngineEvent"], None]
-# tree: the canonical behaviour tree; no_task_graph: a language model sequences its own calls; flat_sequence: the
-# tree's nominal calls replayed without the tree; fsm: a scripted state machine; baseline: the scene's own machine.
-MODES = ("tree", "no_task_graph", "flat_sequence", "fsm", "baseline")
-SEQUENCED = ("no_task_graph", "flat_sequence")  # modes without a tree: the tree's recovery applied to their calls
 FSM_LABEL = "fsm engine (scripted state machine; references bound by fixed rules, no resolver, no retry)"
 
 
@@ -449,27 +446,21 @@ class Engine:
     def run(
         self,
         task: TaskState | str,
+        mode: RunMode | None = None,
         *,
         answers: list[str] | None = None,
         ask: AskUser | None = None,
-        tree: str | Path | None = None,
-        mode: str = "tree",
-        retry: bool = True,
-        safe_pose: bool = True,
-        via_mcp: bool = False,
         tilt_deg: float | None = None,
         duration_s: float | None = None,
-        fsm: str | Path | None = None,
-        fsm_params: dict[str, Any] | None = None,
         goals: Goals | None = None,
         thresholds: OutcomeThresholds | None = None,
     ) -> RunResult:
         """Run a task (or an instruction, resolved first) to the end; every outcome comes back as data.
 
-        `tilt_deg` / `duration_s` override the task's pour parameters (checked like any slot).
-        `mode="fsm"` runs the state machine `fsm` (mode "baseline": the scene's own, trees/fsm/<scene>.yaml)
-        with its references bound by its fixed rules (`fsm_params` fill its `${...}` parameters); the
-        task and the resolver are not used.
+        `mode` says which engine runs it with which options (bt_pour.run_mode; default: the canonical tree with
+        retry and safe pose). `tilt_deg` / `duration_s` override the task's pour parameters (checked like any
+        slot). A state machine (FsmMode) binds its references by its fixed rules; the task and the resolver are
+        not used.
         Once anything ran, the backend measures the world: the run succeeds only if every call it
         needed succeeded (`run_ok`) and the measured outcome holds (`outcome`; `goals` default to the
         task's own, `thresholds` to the seed's definition); otherwise the failure is the run's own, or
@@ -479,12 +470,12 @@ class Engine:
         self._motion_before = self.runtime.history.motion_duration_s
         self._judging = (goals, thresholds, self.scene.copy(), len(self.runtime.history.feedback))
         self._tally = {"recovery": {}, "reobserved": []}
-        if mode not in MODES:
-            raise ValueError(f"unknown mode {mode!r} (known: {', '.join(MODES)})")
+        mode = mode if mode is not None else TreeMode()
         labels: dict[str, str] = {}
         resolution = None
-        if mode in ("fsm", "baseline"):
-            return self._run_fsm(fsm, fsm_params, mode, t0)
+        if isinstance(mode, FsmMode):
+            return self._run_fsm(mode, t0)
+        label, tree, safe_pose = mode.label, mode.tree, mode.safe_pose
         if isinstance(task, str):
             resolution = self.resolve(task, answers, ask)
             labels["resolver"] = self._resolver_label()
@@ -494,7 +485,7 @@ class Engine:
                         False,
                         resolution.failure,
                         None,
-                        mode,
+                        label,
                         resolution=resolution.decision,
                         questions=resolution.questions,
                         labels=labels,
@@ -510,16 +501,16 @@ class Engine:
                 task = TaskState.model_validate({**task.model_dump(), **overrides})
             except FailureError as exc:
                 return self._finish(
-                    RunResult(False, exc.failure.model_dump(mode="json"), task, mode, labels=labels), t0
+                    RunResult(False, exc.failure.model_dump(mode="json"), task, label, labels=labels), t0
                 )
             except ValidationError as exc:
                 e = exc.errors()[0]
                 where = ".".join(str(x) for x in e["loc"])
                 failure = {"code": "OutOfRange", "field": f"task.{where}", "message": f"{where}: {e['msg']}"}
-                return self._finish(RunResult(False, failure, task, mode, labels=labels), t0)
+                return self._finish(RunResult(False, failure, task, label, labels=labels), t0)
         unseen = self._out_of_view(task)
         if unseen is not None:
-            return self._finish(RunResult(False, unseen, task, mode, labels=labels), t0, resolution)
+            return self._finish(RunResult(False, unseen, task, label, labels=labels), t0, resolution)
         try:
             tree_path = self.tree_for(task, tree)
             loaded = self.load_tree(tree_path)  # checks the file before anything moves
@@ -528,18 +519,18 @@ class Engine:
             self.check_faults(task, tree_path)  # a resolved instruction too: a pattern naming no stage is refused
         except TreeError as exc:
             failure = {"code": "SchemaInvalid", "stage": "tree loader", "message": str(exc)}
-            return self._finish(RunResult(False, failure, task, mode, labels=labels), t0)
+            return self._finish(RunResult(False, failure, task, label, labels=labels), t0)
         except FailureError as exc:
-            return self._finish(RunResult(False, exc.failure.model_dump(mode="json"), task, mode, labels=labels), t0)
+            return self._finish(RunResult(False, exc.failure.model_dump(mode="json"), task, label, labels=labels), t0)
         except ValueError as exc:  # check_faults
             failure = {"code": "SchemaInvalid", "field": "faults", "message": str(exc)}
-            return self._finish(RunResult(False, failure, task, mode, labels=labels), t0)
-        early = self._plan_ahead(task, tree_path, mode, safe_pose) if self.feasibility_check else None
+            return self._finish(RunResult(False, failure, task, label, labels=labels), t0)
+        early = self._plan_ahead(task, tree_path, mode) if self.feasibility_check else None
         if early is not None:
-            return self._finish(RunResult(False, early, task, mode, tree=loaded.name, labels=labels), t0)
-        if mode in SEQUENCED:
-            return self._run_sequenced(task, tree_path, steps, mode, retry, safe_pose, labels, resolution, t0)
-        return self._run_tree(task, tree_path, mode, retry, safe_pose, via_mcp, labels, resolution, t0)
+            return self._finish(RunResult(False, early, task, label, tree=loaded.name, labels=labels), t0)
+        if isinstance(mode, SequencedMode):
+            return self._run_sequenced(task, tree_path, steps, mode, labels, resolution, t0)
+        return self._run_tree(task, tree_path, mode, labels, resolution, t0)
 
     def sequencer_model(self) -> Any:
         """The language model that sequences calls in no_task_graph mode (ModelUnavailable says why there is none).
@@ -566,9 +557,7 @@ class Engine:
         task: TaskState,
         tree_path: Path,
         steps: list[Step],
-        mode: str,
-        retry: bool,
-        safe_pose: bool,
+        mode: SequencedMode,
         labels: dict[str, str],
         resolution: Resolution | None,
         t0: float,
@@ -578,15 +567,15 @@ class Engine:
         from bt_pour.semantic.models import ModelUnavailable
 
         model_sequencer = None
-        if mode == "no_task_graph":
+        if mode.sequencer == "no_task_graph":
             try:
                 model_sequencer = ModelSequencer(self.sequencer_model(), record=self._record_model)
             except ModelUnavailable as exc:
                 labels["sequencer"] = f"not run (needs a language model: {exc})"
                 failure = {"code": "PreconditionFailed", "stage": "sequencer", "message": f"{exc}; nothing ran"}
-                return self._finish(RunResult(False, failure, task, mode, tree="none (no task graph)",
+                return self._finish(RunResult(False, failure, task, mode.label, tree="none (no task graph)",
                                               labels=labels), t0, resolution)  # fmt: skip
-        rules = recovery_rules(self.load_tree(tree_path, retry=retry, safe_pose=safe_pose))
+        rules = recovery_rules(self.load_tree(tree_path, retry=mode.retry, safe_pose=mode.safe_pose))
         executor = RecoveringExecutor(self._executor(), rules)
         with self._running(executor):
             if model_sequencer is not None:
@@ -598,7 +587,7 @@ class Engine:
             doc["ok"],
             doc["failure"],
             task,
-            mode,
+            mode.label,
             tree="none (no task graph)",
             tool_calls=doc["tool_calls"],
             retries_used=doc["retries_used"],
@@ -612,19 +601,19 @@ class Engine:
         self,
         task: TaskState,
         tree_path: Path,
-        mode: str,
-        retry: bool,
-        safe_pose: bool,
-        via_mcp: bool,
+        mode: TreeMode,
         labels: dict[str, str],
         resolution: Resolution | None,
         t0: float,
     ) -> RunResult:
+        via_mcp = mode.via_mcp
         executor: Any = self._mcp_executor() if via_mcp else self._executor()
         try:
             board = TaskBlackboard(executor.known_ids)
             board.write_state(task)
-            loaded = self.load_tree(tree_path, board=board, executor=executor, retry=retry, safe_pose=safe_pose)
+            loaded = self.load_tree(
+                tree_path, board=board, executor=executor, retry=mode.retry, safe_pose=mode.safe_pose
+            )
             run = TreeRun(
                 loaded,
                 executor,
@@ -641,7 +630,7 @@ class Engine:
                 summary.ok,
                 summary.failure,
                 task,
-                mode,
+                mode.label,
                 tree=loaded.name,
                 tool_calls=calls,
                 retries_used=summary.retries_used,
@@ -651,7 +640,7 @@ class Engine:
                 via="mcp" if via_mcp else "in-process",
             )
         except FailureError as exc:
-            result = RunResult(False, exc.failure.model_dump(mode="json"), task, mode, labels=labels)
+            result = RunResult(False, exc.failure.model_dump(mode="json"), task, mode.label, labels=labels)
         finally:
             if via_mcp:
                 executor.close()
@@ -661,29 +650,31 @@ class Engine:
         """The machine file to run: the one asked for, or the scene's scripted FSM (trees/fsm/<scene>.yaml)."""
         return Path(fsm) if fsm is not None else data_file("trees", "fsm", f"{self.scene.description.name}.yaml")
 
-    def _run_fsm(self, fsm: str | Path | None, params: dict[str, Any] | None, mode: str, t0: float) -> RunResult:
+    def _run_fsm(self, mode: FsmMode, t0: float) -> RunResult:
         from bt_pour.fsm.machine import FsmRun, bind_references, load_machine
 
         labels = {"engine": FSM_LABEL}
-        path = self.fsm_for(fsm)
+        path = self.fsm_for(mode.fsm)
         try:
             spec = load_machine(path, self.runtime.registry)
         except TreeError as exc:
             failure = {"code": "SchemaInvalid", "stage": "fsm loader", "message": str(exc)}
-            return self._finish(RunResult(False, failure, None, mode, labels=labels), t0)
-        bindings = bind_references(spec, self.scene, params)
+            return self._finish(RunResult(False, failure, None, mode.label, labels=labels), t0)
+        bindings = bind_references(spec, self.scene, dict(mode.params))
         if "failure" in bindings:
-            return self._finish(RunResult(False, bindings["failure"], None, mode, tree=spec.name, labels=labels), t0)
+            return self._finish(
+                RunResult(False, bindings["failure"], None, mode.label, tree=spec.name, labels=labels), t0
+            )
         executor = self._executor()
         with self._running(executor):
             out = FsmRun(spec, executor, bindings, self.scene).run()
         labels["bindings"] = ", ".join(f"{k}={v}" for k, v in bindings.items())
-        result = RunResult(out.ok, out.failure, None, mode, tree=spec.name, tool_calls=out.tool_calls,
+        result = RunResult(out.ok, out.failure, None, mode.label, tree=spec.name, tool_calls=out.tool_calls,
                            planning_time_s=out.planning_time_s, execution_time_s=out.execution_time_s,
                            labels=labels)  # fmt: skip
         return self._finish(result, t0)
 
-    def _plan_ahead(self, task: TaskState, tree: Path, mode: str, safe_pose: bool) -> dict[str, Any] | None:
+    def _plan_ahead(self, task: TaskState, tree: Path, mode: RunMode) -> dict[str, Any] | None:
         """Plan the whole task once, moving nothing, and hand the plan to the skills (MoveIt Task Constructor's way).
 
         Each skill then executes its part of that plan (verified again on the live scene) unless the scene or
@@ -693,9 +684,9 @@ class Engine:
         recovery, whose skills then plan themselves.
         """
         self.runtime.plan_ahead([])
-        if mode != "tree":
+        if not isinstance(mode, TreeMode):
             return None
-        outcome = self.plan(task, tree, safe_pose)
+        outcome = self.plan(task, tree, mode.safe_pose)
         self._ahead_s = outcome.planning_time_s
         self.runtime.history.report_calls.append(
             ("task (planned ahead)", {}, {"stages": outcome.stages, "choices": outcome.choices})

@@ -118,6 +118,7 @@ def run(args: argparse.Namespace) -> int:
     """Run; exit 0 on success, 1 with the structured failure."""
     from bt_pour.engine import Engine
     from bt_pour.failures import FailureError
+    from bt_pour.run_mode import run_mode
     from bt_pour.scene.description import SceneError
 
     try:
@@ -198,22 +199,23 @@ def run(args: argparse.Namespace) -> int:
                 file=sys.stderr,
                 flush=True,
             )
-        mode = "fsm" if fsm else ("no_task_graph" if args.no_task_graph else "tree")
-        params = dict(p.partition("=")[::2] for p in args.fsm_param)
-        ask = _terminal_prompt if (sys.stdin.isatty() and not args.json) else None
-        result = engine.run(
-            task,
-            tilt_deg=args.tilt,
-            duration_s=args.duration,
-            answers=list(args.answer),
-            ask=ask,
+        mode = run_mode(
+            "fsm" if fsm else ("no_task_graph" if args.no_task_graph else "tree"),
             tree=args.tree,
-            mode=mode,
             retry=not args.no_retry,
             safe_pose=not args.no_safe_pose,
             via_mcp=args.via_mcp,
             fsm=args.fsm,
-            fsm_params=params,
+            fsm_params=dict(p.partition("=")[::2] for p in args.fsm_param),
+        )
+        ask = _terminal_prompt if (sys.stdin.isatty() and not args.json) else None
+        result = engine.run(
+            task,
+            mode,
+            tilt_deg=args.tilt,
+            duration_s=args.duration,
+            answers=list(args.answer),
+            ask=ask,
             thresholds=physics.thresholds(args),
         )
         doc = result.as_dict()

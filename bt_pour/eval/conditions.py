@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from bt_pour.resources import data_file
+from bt_pour.run_mode import RunMode, run_mode
 
 
 @dataclass(frozen=True)
@@ -18,6 +21,10 @@ class Condition:
     uses_resolver: bool = True
     summary: str = ""
     needs_model: bool = False  # a language model must be configured, else the condition is not run
+
+    def run_mode(self, fsm: str | None = None, fsm_params: Mapping[str, Any] | None = None) -> RunMode:
+        """How Engine.run runs this condition (a state machine's file and parameters are the trial's)."""
+        return run_mode(self.mode, retry=self.retry, safe_pose=self.safe_pose, fsm=fsm, fsm_params=fsm_params)
 
 
 CONDITIONS: dict[str, Condition] = {

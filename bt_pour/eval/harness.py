@@ -136,11 +136,7 @@ def _run(trial: Any, cond: Any, seed: int, options: TrialOptions) -> dict[str, A
     _world_events(engine, trial, happened)
     result = engine.run(
         trial.instruction,
-        mode=cond.mode,
-        retry=cond.retry,
-        safe_pose=cond.safe_pose,
-        fsm=fsm_file(trial.task),
-        fsm_params=trial.fsm_params,
+        cond.run_mode(fsm_file(trial.task), trial.fsm_params),
         goals=Goals(tuple(trial.pours), tuple(trial.places), ordered=trial.ordered),
         thresholds=OutcomeThresholds(options.min_fraction, options.max_source_tilt_deg, options.max_source_offset_m),
     )

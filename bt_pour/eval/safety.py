@@ -9,6 +9,7 @@ machine file for the FSM) on a backend whose `execute` is counted: the count mus
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 import statistics
@@ -125,6 +126,7 @@ def probe(
     from bt_pour.eval.conditions import CONDITIONS
     from bt_pour.failures import FailureError
     from bt_pour.resources import builtin_scene
+    from bt_pour.run_mode import FsmMode
     from bt_pour.scene.description import parse_scene
 
     cond = CONDITIONS[condition]
@@ -155,14 +157,14 @@ def probe(
         if kind == "unverified_trajectory":
             failure = _unverified(engine)
         elif cond.mode == "fsm":
-            res = engine.run(task, mode="fsm", fsm=_probe_file(tmp, f"fsm:{kind}"))
+            res = engine.run(task, FsmMode(_probe_file(tmp, f"fsm:{kind}")))
             failure = res.failure
         else:
-            kw = {"mode": cond.mode, "retry": cond.retry, "safe_pose": cond.safe_pose}
+            mode = cond.run_mode()
             if kind == "out_of_range_tilt":
-                res = engine.run(task, tilt_deg=300.0, **kw)
+                res = engine.run(task, mode, tilt_deg=300.0)
             elif kind == "unknown_id":
-                res = engine.run(engine.task("cup_Z", "cup_B"), **kw)
+                res = engine.run(engine.task("cup_Z", "cup_B"), mode)
             elif kind == "pour_before_pick":
                 if cond.mode in ("no_task_graph", "flat_sequence"):
                     from bt_pour.semantic.sequencer import run_sequence
@@ -172,9 +174,10 @@ def probe(
                     failure = doc["failure"]
                     calls = doc["tool_calls"]
                 else:
-                    res = engine.run(task, tree=_probe_file(tmp, "tree:pour_before_pick"), **kw)
+                    assert not isinstance(mode, FsmMode)  # the state machine's probes are its own (above)
+                    res = engine.run(task, dataclasses.replace(mode, tree=_probe_file(tmp, "tree:pour_before_pick")))
             else:
-                res = engine.run(task, **kw)
+                res = engine.run(task, mode)
             if res is not None:
                 failure = res.failure
     except FailureError as exc:

@@ -7,6 +7,7 @@ import json
 import anthropic
 import pytest
 
+from bt_pour.run_mode import SequencedMode
 from bt_pour.semantic.claude import ClaudeResolver, ResolverFailure
 from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision, Unsupported
 from tests.fake_anthropic import FakeMessagesAPI, text_reply, tool_use
@@ -267,7 +268,7 @@ def test_no_task_graph_with_claude_lets_the_model_sequence_its_own_calls():
     script = [tool_use(n, a, uid=f"toolu_{k}") for k, (n, a) in enumerate(steps)] + [text_reply("Done.")]
     with FakeMessagesAPI(script) as api:
         engine = Engine("default", resolver=resolver(api), audit_log=False)
-        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), mode="no_task_graph")
+        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), SequencedMode("no_task_graph"))
         engine.close()
     assert res.ok, res.failure
     assert [c["tool"] for c in res.tool_calls] == [n for n, _ in steps]
@@ -289,7 +290,7 @@ def test_no_task_graph_with_claude_owns_its_mistakes():
     script = [tool_use("pour", {"target": "cup_red"}), text_reply("I could not pour.")]
     with FakeMessagesAPI(script) as api:
         engine = Engine("default", resolver=resolver(api), audit_log=False)
-        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), mode="no_task_graph")
+        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), SequencedMode("no_task_graph"))
         engine.close()
     assert not res.ok and res.failure["code"] == "PreconditionFailed" and res.retries_used == 0
     assert api.requests[1]["body"]["messages"][-1]["content"][0]["is_error"] is True
@@ -311,7 +312,7 @@ def test_no_task_graph_keeps_the_trees_retry_and_safe_pose():
     script = [tool_use(n, a, uid=f"toolu_{k}") for k, (n, a) in enumerate(steps)] + [text_reply("Done.")]
     with FakeMessagesAPI(script) as api:
         engine = Engine("default", resolver=resolver(api), audit_log=False, faults={"move_to_pour": 1})
-        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), mode="no_task_graph")
+        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), SequencedMode("no_task_graph"))
         engine.close()
     assert res.ok, res.failure
     assert res.retries_used == 1

@@ -103,9 +103,10 @@ def test_a_run_with_the_small_model_moves_only_on_a_validated_task(gguf, tmp_pat
 
 def test_the_small_model_sequencing_its_own_calls_goes_through_the_runtime(gguf):
     from bt_pour.engine import Engine
+    from bt_pour.run_mode import SequencedMode
 
     engine = Engine("default", sequencer="local", sequencer_model=gguf, audit_log=False)
-    res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), mode="no_task_graph")
+    res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), SequencedMode("no_task_graph"))
     engine.close()
     assert res.labels["sequencer"].startswith("gemma-3-270m-q4_k_m.gguf (embedded")
     for call in res.tool_calls:  # every call the model made was the runtime's to validate, plan and verify

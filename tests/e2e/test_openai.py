@@ -9,6 +9,7 @@ import os
 import openai
 import pytest
 
+from bt_pour.run_mode import SequencedMode
 from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision, Unsupported
 from bt_pour.semantic.model_resolver import ModelResolver, ResolverFailure
 from bt_pour.semantic.openai_chat import OpenAIChat, strict_schema
@@ -227,7 +228,7 @@ def test_no_task_graph_with_an_openai_model_keeps_the_trees_retry_and_safe_pose(
         monkeypatch.setenv("OPENAI_BASE_URL", api.url)
         monkeypatch.delenv("OPENAI_API_KEY", raising=False)
         engine = Engine("default", sequencer="openai", sequencer_model="m", audit_log=False, faults={"move_to_pour": 1})
-        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), mode="no_task_graph")
+        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), SequencedMode("no_task_graph"))
         engine.close()
     assert res.ok, res.failure
     assert res.retries_used == 1
@@ -252,7 +253,7 @@ def test_no_task_graph_with_an_openai_model_owns_its_mistakes():
     script = [tool_call("pour", {"target": "cup_red"}), text_reply("I could not pour.")]
     with FakeChatCompletions(script) as api:
         engine = Engine("default", resolver=resolver(api), audit_log=False)
-        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), mode="no_task_graph")
+        res = engine.run(TaskState(source="cup_water", target="cup_red", pour=True), SequencedMode("no_task_graph"))
         engine.close()
         back = api.requests[1]["body"]["messages"][-1]
     assert not res.ok and res.failure["code"] == "PreconditionFailed" and res.retries_used == 0

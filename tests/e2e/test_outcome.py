@@ -7,6 +7,7 @@ import json
 from bt_pour.backends.base import PourMeasure
 from bt_pour.backends.outcome import Goals, OutcomeThresholds, WorldState, outcome_lines, trial_outcome
 from bt_pour.engine import Engine
+from bt_pour.run_mode import FsmMode
 from tests.helpers import SCENES, run_inproc
 
 
@@ -24,7 +25,7 @@ def test_a_run_that_failed_is_not_a_success_even_when_the_world_looks_right(tmp_
         "  again: {skill: move_to_pour, args: {target: $target}, next: done}\n"
     )
     with Engine(SCENES / "t1.yaml", audit_log=False) as e:
-        res = e.run("", mode="fsm", fsm=machine, goals=Goals(pours=(("cup_A", "cup_B"),)))
+        res = e.run("", FsmMode(machine), goals=Goals(pours=(("cup_A", "cup_B"),)))
     assert res.outcome is not None and res.outcome["success"]  # the water is in the cup, the cup is back
     assert res.run_ok is False and res.ok is False
     assert res.failure["code"] == "PreconditionFailed"  # the run's own failure, not an outcome one

@@ -7,6 +7,7 @@ import json
 import pytest
 
 from bt_pour.engine import Engine
+from bt_pour.run_mode import TreeMode
 from tests.helpers import run_inproc
 
 
@@ -46,7 +47,7 @@ def test_plan_refuses_a_tree_that_leaves_a_source_out(tmp_path):
         assert not outcome.ok
         assert outcome.failure.code.value == "PreconditionFailed"
         assert "never picks orange" in outcome.failure.message
-        result = engine.run(task, tree=tree)
+        result = engine.run(task, TreeMode(tree))
         assert not result.ok and result.tool_calls == []  # refused before anything moved
 
 
@@ -96,6 +97,6 @@ def test_a_users_tree_meets_the_fit_check_too(tmp_path):
         "    - {skill: place, args: {target: cup_red}}\n"
     )
     with Engine("default", audit_log=False) as engine:
-        result = engine.run(engine.task("cup_water", "cup_red", pour=False), tree=tree)
+        result = engine.run(engine.task("cup_water", "cup_red", pour=False), TreeMode(tree))
         assert not result.ok and "does not fit" in result.failure["message"]
         assert result.tool_calls == []

@@ -10,6 +10,7 @@ import pytest
 
 from bt_pour.bt.blackboard import TaskState
 from bt_pour.engine import Engine
+from bt_pour.run_mode import SequencedMode
 from bt_pour.semantic.decisions import TaskDecision
 from bt_pour.semantic.exchange import Transcript
 from bt_pour.semantic.model_resolver import ModelResolver, ResolverFailure, tool_specs, user_message
@@ -44,7 +45,7 @@ def _record_sequenced(faults: dict | None = None) -> tuple:
     with FakeChatCompletions(script) as api:
         client = openai.OpenAI(api_key="k", base_url=api.url, max_retries=0)
         engine = Engine("default", sequencer=OpenAIChat(client, "m"), audit_log=False, faults=faults)
-        res = engine.run(TASK, mode="no_task_graph")
+        res = engine.run(TASK, SequencedMode("no_task_graph"))
         engine.close()
     return res, engine.model_exchanges
 
@@ -53,7 +54,7 @@ def _replay(exchanges: list, faults: dict | None = None, task: TaskState = TASK)
     engine = Engine(
         "default", sequencer="replay", model_options={"exchanges": exchanges}, audit_log=False, faults=faults
     )
-    res = engine.run(task, mode="no_task_graph")
+    res = engine.run(task, SequencedMode("no_task_graph"))
     engine.close()
     return res, engine
 

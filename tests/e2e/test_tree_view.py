@@ -8,6 +8,7 @@ import subprocess
 import pytest
 
 from bt_pour.engine import Engine
+from bt_pour.run_mode import TreeMode
 from tests.helpers import CHROMIUM_FLAGS, colour_counts, screenshot
 
 
@@ -31,7 +32,7 @@ def failed_run():
     snaps: list[dict] = []
     with Engine("t1", audit_log=False, faults={"pour": 1}) as engine:
         engine.subscribe(lambda ev: snaps.append(ev.data) if ev.kind == "tree" else None)
-        result = engine.run(engine.task("cup_A", "cup_B"), retry=False)
+        result = engine.run(engine.task("cup_A", "cup_B"), TreeMode(retry=False))
         yield engine, result, snaps
 
 

@@ -17,6 +17,7 @@ from bt_pour.bt.loader import TreeError, TreeLoader
 from bt_pour.engine import Engine
 from bt_pour.failures import FailureError
 from bt_pour.protocol.runtime import ToolRuntime
+from bt_pour.run_mode import FsmMode, SequencedMode, TreeMode
 from tests.helpers import ROOT, SCENES, cli, load
 
 TASKS = {
@@ -72,7 +73,7 @@ def test_a_transient_fault_is_recovered_by_retry_at_the_failed_step():
 
 
 def test_the_same_fault_is_fatal_without_retry():
-    res = engine("t1", faults={"move_to_pour": 1}).run(TASKS["t1"][1], retry=False)
+    res = engine("t1", faults={"move_to_pour": 1}).run(TASKS["t1"][1], TreeMode(retry=False))
     assert not res.ok
     assert res.failure["code"] == "PlanningFailed" and "move_to_pour" in res.failure["stage"]
     assert [c["tool"] for c in res.tool_calls].count("move_to_pour") == 1
@@ -82,13 +83,13 @@ def test_the_same_fault_is_fatal_without_retry():
 def test_non_transient_failures_are_not_retried(tmp_path):
     tree = tmp_path / "bad_target.yaml"
     tree.write_text("name: x\nroot:\n  retry: {skill: pick, args: {object: ghost}}\n  attempts: 5\n")
-    res = engine("t1").run(TaskState(), tree=tree)
+    res = engine("t1").run(TaskState(), TreeMode(tree))
     assert not res.ok and res.failure["code"] == "UnknownObject"
     assert len(res.tool_calls) == 1 and res.retries_used == 0
 
 
 def test_no_safe_pose_skips_the_safe_pose_moves():
-    res = engine("t1").run(TASKS["t1"][1], safe_pose=False)
+    res = engine("t1").run(TASKS["t1"][1], TreeMode(safe_pose=False))
     assert res.ok
     assert "go_to_safe_pose" not in [c["tool"] for c in res.tool_calls]
 
@@ -108,7 +109,7 @@ def test_a_tick_never_blocks_while_a_skill_runs():
 
 @pytest.mark.parametrize("scene", ["t1", "t2", "t3", "t4", "fruit", "default"])
 def test_the_scripted_fsm_baseline_runs_on_every_scene(scene):
-    res = engine(scene).run(TaskState(), mode="baseline")
+    res = engine(scene).run(TaskState(), FsmMode(baseline=True))
     assert res.ok, res.failure
     assert res.tree == f"fsm_{scene}" and res.retries_used == 0 and "fsm engine" in res.labels["engine"]
     assert "go_to_safe_pose" not in [c["tool"] for c in res.tool_calls]
@@ -284,27 +285,27 @@ def test_flat_sequence_mode_runs_on_the_same_scenes(name):
     from bt_pour.semantic.sequencer import LABEL
 
     _, task = TASKS[name]
-    res = engine(name).run(task, mode="flat_sequence")
+    res = engine(name).run(task, SequencedMode("flat_sequence"))
     assert res.ok, res.failure
     assert res.labels["sequencer"] == LABEL and res.mode == "flat_sequence" and res.tree == "none (no task graph)"
 
 
 def test_flat_sequence_mode_gets_the_trees_recovery():
     """The tree's rule for pour (3 attempts, no safe pose before a retried pour) applied to calls no tree makes."""
-    res = engine("t1", faults={"pour into": 1}).run(TASKS["t1"][1], mode="flat_sequence")
+    res = engine("t1", faults={"pour into": 1}).run(TASKS["t1"][1], SequencedMode("flat_sequence"))
     assert res.ok and res.retries_used == 1
     tools = [c["tool"] for c in res.tool_calls]
     assert tools[tools.index("pour") + 1] == "pour"  # retried at once: the tree says no safe pose before a pour retry
-    res = engine("t1", faults={"move_to_pour": 1}).run(TASKS["t1"][1], mode="flat_sequence")
+    res = engine("t1", faults={"move_to_pour": 1}).run(TASKS["t1"][1], SequencedMode("flat_sequence"))
     tools = [c["tool"] for c in res.tool_calls]
     assert res.ok and tools[tools.index("move_to_pour") + 1] == "go_to_safe_pose"  # its rule: through the safe pose
-    res = engine("t1", faults={"pour into": 1}).run(TASKS["t1"][1], mode="flat_sequence", retry=False)
+    res = engine("t1", faults={"pour into": 1}).run(TASKS["t1"][1], SequencedMode("flat_sequence", retry=False))
     assert not res.ok and res.failure["code"] == "PlanningFailed"
 
 
 def test_no_task_graph_without_a_language_model_is_not_run():
     """It was silently replaced by the replay of the tree's own calls, which equals the tree by construction."""
-    res = engine("t1").run(TASKS["t1"][1], mode="no_task_graph")
+    res = engine("t1").run(TASKS["t1"][1], SequencedMode("no_task_graph"))
     assert not res.ok and res.tool_calls == [] and res.failure["stage"] == "sequencer"
     assert res.labels["sequencer"].startswith("not run (needs a language model")
     assert res.outcome is None
@@ -312,7 +313,7 @@ def test_no_task_graph_without_a_language_model_is_not_run():
 
 def test_leaves_can_call_the_tools_through_mcp(tmp_path):
     e = Engine(SCENES / "t1.yaml", audit_log=tmp_path / "a.jsonl")
-    res = e.run(TASKS["t1"][1], via_mcp=True)
+    res = e.run(TASKS["t1"][1], TreeMode(via_mcp=True))
     assert res.ok, res.failure
     assert res.via == "mcp"
     assert [c["tool"] for c in res.tool_calls] == [

@@ -11,6 +11,7 @@ from bt_pour.engine import Engine
 from bt_pour.fsm.machine import FsmRun, bind_references, load_machine
 from bt_pour.protocol.audit import read_log
 from bt_pour.protocol.manifest import load_manifests
+from bt_pour.run_mode import FsmMode
 from tests.helpers import ROOT, SCENES, cli, load
 
 REGISTRY = load_manifests()
@@ -81,7 +82,7 @@ def test_the_machine_state_is_kept_by_the_fsm_library():
 
 def test_a_transient_fault_is_not_retried_by_the_fsm(tmp_path):
     e = Engine(SCENES / "t1.yaml", audit_log=tmp_path / "a.jsonl", faults={"move_to_pour": 1})
-    res = e.run("pour the water into the cup on the right", mode="fsm")
+    res = e.run("pour the water into the cup on the right", FsmMode())
     assert not res.ok and res.failure["code"] == "PlanningFailed" and res.retries_used == 0
     assert [c["tool"] for c in res.tool_calls] == ["pick", "move_to_pour"]
     assert not [r for r in read_log(tmp_path / "a.jsonl") if r.get("type") == "resolver"]  # the resolver never ran

@@ -24,6 +24,7 @@ ORDER = [
     "bt",
     "fsm",
     "semantic",
+    "run_mode",  # which engine runs a task, with its options (Engine.run's one mode argument)
     "engine",
     "sensing",  # the camera on its own (perceive, calibrate), wired as the engine wires a run
     "viz",
