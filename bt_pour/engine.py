@@ -506,7 +506,9 @@ class Engine:
             except ValidationError as exc:
                 e = exc.errors()[0]
                 where = ".".join(str(x) for x in e["loc"])
-                failure = {"code": "OutOfRange", "field": f"task.{where}", "message": f"{where}: {e['msg']}"}
+                failure = Failure(
+                    code=FailureCode.OutOfRange, field=f"task.{where}", message=f"{where}: {e['msg']}"
+                ).document()
                 return self._finish(RunResult(False, failure, task, label, labels=labels), t0)
         unseen = self._out_of_view(task)
         if unseen is not None:
@@ -518,12 +520,12 @@ class Engine:
             self._check_steps(task, steps, tree)
             self.check_faults(task, tree_path)  # a resolved instruction too: a pattern naming no stage is refused
         except TreeError as exc:
-            failure = {"code": "SchemaInvalid", "stage": "tree loader", "message": str(exc)}
+            failure = Failure(code=FailureCode.SchemaInvalid, stage="tree loader", message=str(exc)).document()
             return self._finish(RunResult(False, failure, task, label, labels=labels), t0)
         except FailureError as exc:
             return self._finish(RunResult(False, exc.failure.model_dump(mode="json"), task, label, labels=labels), t0)
         except ValueError as exc:  # check_faults
-            failure = {"code": "SchemaInvalid", "field": "faults", "message": str(exc)}
+            failure = Failure(code=FailureCode.SchemaInvalid, field="faults", message=str(exc)).document()
             return self._finish(RunResult(False, failure, task, label, labels=labels), t0)
         early = self._plan_ahead(task, tree_path, mode) if self.feasibility_check else None
         if early is not None:
@@ -572,7 +574,9 @@ class Engine:
                 model_sequencer = ModelSequencer(self.sequencer_model(), record=self._record_model)
             except ModelUnavailable as exc:
                 labels["sequencer"] = f"not run (needs a language model: {exc})"
-                failure = {"code": "PreconditionFailed", "stage": "sequencer", "message": f"{exc}; nothing ran"}
+                failure = Failure(
+                    code=FailureCode.PreconditionFailed, stage="sequencer", message=f"{exc}; nothing ran"
+                ).document()
                 return self._finish(RunResult(False, failure, task, mode.label, tree="none (no task graph)",
                                               labels=labels), t0, resolution)  # fmt: skip
         rules = recovery_rules(self.load_tree(tree_path, retry=mode.retry, safe_pose=mode.safe_pose))
@@ -658,7 +662,7 @@ class Engine:
         try:
             spec = load_machine(path, self.runtime.registry)
         except TreeError as exc:
-            failure = {"code": "SchemaInvalid", "stage": "fsm loader", "message": str(exc)}
+            failure = Failure(code=FailureCode.SchemaInvalid, stage="fsm loader", message=str(exc)).document()
             return self._finish(RunResult(False, failure, None, mode.label, labels=labels), t0)
         bindings = bind_references(spec, self.scene, dict(mode.params))
         if "failure" in bindings:
@@ -938,13 +942,13 @@ class Engine:
             frac, sides = self._seen[oid]
             if frac is None or frac < MIN_VISIBLE:
                 seen = "an unknown share" if frac is None else f"{100 * frac:.0f} %"
-                return {
-                    "code": "PerceptionFailed",
-                    "stage": "perception",
-                    "field": oid,
-                    "message": f"{oid} stands at the camera's {'/'.join(sides)} image border ({seen} of it in view): "
+                return Failure(
+                    code=FailureCode.PerceptionFailed,
+                    stage="perception",
+                    field=oid,
+                    message=f"{oid} stands at the camera's {'/'.join(sides)} image border ({seen} of it in view): "
                     "its pose cannot be trusted for a motion; move it into the camera's view and run again",
-                }
+                ).document()
         return None
 
     # -- control ----------------------------------------------------------------------------------

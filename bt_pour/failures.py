@@ -50,6 +50,12 @@ class Failure(BaseModel):
         """Whether a retry (new seed, next candidate) may succeed."""
         return self.code in TRANSIENT
 
+    def document(self) -> dict[str, Any]:
+        """This failure as JSON with only the fields it was made with: how a failure a run finds itself (before or
+        around a tool call) has always been written, with no empty `field` or `evidence`. A tool's failure is written
+        whole (`model_dump(mode="json")`)."""
+        return self.model_dump(mode="json", exclude_unset=True)
+
     def __str__(self) -> str:
         where = self.stage or self.field
         return f"{self.code.value}" + (f" at {where}" if where else "") + f": {self.message}"

@@ -12,7 +12,7 @@ from py_trees.ports import NoDataAvailable, PortInformation, PortsMixin
 
 from bt_pour.bt.blackboard import FAILURE_KEY, NAMESPACE, reader, slot_key
 from bt_pour.bt.executor import ToolExecutor
-from bt_pour.failures import TRANSIENT, FailureCode
+from bt_pour.failures import TRANSIENT, Failure, FailureCode
 from bt_pour.protocol.manifest import SkillManifest
 
 _PORT_TYPES: dict[str, Any] = {"object_id": str, "number": float, "integer": int, "boolean": bool, "string": str}
@@ -79,7 +79,10 @@ class SkillCall(PortsMixin, py_trees.behaviour.Behaviour):
         """RUNNING until the call returns."""
         if self._thread is not None and self._thread.is_alive():
             return Status.RUNNING
-        res = self.result or {"ok": False, "failure": {"code": "ExecutionFailed", "message": "no result"}}
+        res = self.result or {
+            "ok": False,
+            "failure": Failure(code=FailureCode.ExecutionFailed, message="no result").document(),
+        }
         if res.get("ok"):
             self.feedback_message = f"{self.skill}: ok"
             return Status.SUCCESS

@@ -9,7 +9,7 @@ import py_trees
 from py_trees.common import Status
 
 from bt_pour.bt.blackboard import FAILURE_KEY, TaskBlackboard, TaskState, reader
-from bt_pour.failures import FailureError
+from bt_pour.failures import Failure, FailureCode, FailureError
 
 
 class ClarificationAgent(Protocol):
@@ -56,6 +56,8 @@ class ClarificationLeaf(py_trees.behaviour.Behaviour):
                 self.feedback_message = f"settled: source {out.source}, target {out.target}"
                 return Status.SUCCESS
         if self.failures is not None:
-            self.failures.set(self.failure_key, out or {"code": "Ambiguous", "message": "no answer"})
+            self.failures.set(
+                self.failure_key, out or Failure(code=FailureCode.Ambiguous, message="no answer").document()
+            )
         self.feedback_message = (out or {}).get("message", "unresolved")
         return Status.FAILURE

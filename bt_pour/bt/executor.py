@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 from bt_pour.cancel import CancelToken
+from bt_pour.failures import Failure, FailureCode
 from bt_pour.protocol.runtime import ToolRuntime
 
 
@@ -59,11 +60,11 @@ def refused_after_stop(name: str) -> dict[str, Any]:
     return {
         "ok": False,
         "tool": name,
-        "failure": {
-            "code": "Cancelled",
-            "stage": "executor",
-            "message": f"{name} not started: the run was stopped; nothing more moves",
-        },
+        "failure": Failure(
+            code=FailureCode.Cancelled,
+            stage="executor",
+            message=f"{name} not started: the run was stopped; nothing more moves",
+        ).document(),
     }
 
 
@@ -164,17 +165,17 @@ class McpExecutor:
                 res.structured_content
                 or {
                     "ok": False,
-                    "failure": {"code": "ExecutionFailed", "stage": "mcp", "message": "no structured result"},
+                    "failure": Failure(
+                        code=FailureCode.ExecutionFailed, stage="mcp", message="no structured result"
+                    ).document(),
                 }
             )
         except Exception as exc:  # noqa: BLE001 - a broken session is a structured failure, not a traceback
             out = {
                 "ok": False,
-                "failure": {
-                    "code": "ExecutionFailed",
-                    "stage": "mcp",
-                    "message": f"MCP call failed ({type(exc).__name__})",
-                },
+                "failure": Failure(
+                    code=FailureCode.ExecutionFailed, stage="mcp", message=f"MCP call failed ({type(exc).__name__})"
+                ).document(),
             }
         with self._lock:
             self.calls.append((name, arguments, out))

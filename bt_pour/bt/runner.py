@@ -20,6 +20,7 @@ from bt_pour.bt.blackboard import FAILURE_KEY, SLOT_TYPES, reader, slot_key
 from bt_pour.bt.decorators import TransientRetry
 from bt_pour.bt.executor import CallLog, ToolExecutor
 from bt_pour.bt.loader import LoadedTree
+from bt_pour.failures import Failure, FailureCode
 
 
 @dataclass
@@ -227,7 +228,9 @@ class TreeRun:
             self.executor.stop()
             root.stop(Status.INVALID)
             why = self._why or "the run ended while a step was running"
-            failure = {"code": "Cancelled", "stage": "runner", "message": f"{why}; the arm was stopped"}
+            failure = Failure(
+                code=FailureCode.Cancelled, stage="runner", message=f"{why}; the arm was stopped"
+            ).document()
             status = Status.FAILURE
         else:
             status = root.status

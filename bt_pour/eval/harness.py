@@ -26,6 +26,7 @@ from bt_pour.backends.outcome import OutcomeThresholds
 from bt_pour.eval.conditions import CONDITIONS, fsm_file
 from bt_pour.eval.store import TrialLog, pending
 from bt_pour.eval.worlds import generate
+from bt_pour.failures import Failure, FailureCode
 
 logger = logging.getLogger(__name__)
 
@@ -79,7 +80,9 @@ def run_trial(task: str, condition: str, seed: int, options: TrialOptions) -> di
     except Exception as exc:  # noqa: BLE001 - a broken trial is data, the run goes on
         body = {
             "success": False,
-            "failure": {"code": "InternalError", "stage": "harness", "message": f"{type(exc).__name__}: {exc}"},
+            "failure": Failure(
+                code=FailureCode.InternalError, stage="harness", message=f"{type(exc).__name__}: {exc}"
+            ).document(),
             "traceback": traceback.format_exc()[-4000:],
         }
     body["wall_s"] = round(time.perf_counter() - t0, 3)
@@ -106,7 +109,8 @@ def _run(trial: Any, cond: Any, seed: int, options: TrialOptions) -> dict[str, A
         replayed = replayed_models(options.replay_llm, key)
         if replayed is None:
             why = f"--replay-llm {options.replay_llm}: the recording holds no trial {'/'.join(map(str, key))}"
-            return {"success": False, "failure": {"code": "PreconditionFailed", "stage": "replay", "message": why}}
+            failure = Failure(code=FailureCode.PreconditionFailed, stage="replay", message=why)
+            return {"success": False, "failure": failure.document()}
         models = replayed
     engine = Engine(
         parse_scene(trial.scene, f"trial {trial.task} seed {seed}"),

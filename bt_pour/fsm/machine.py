@@ -41,7 +41,7 @@ from transitions import Machine
 
 from bt_pour.bt.executor import CallLog
 from bt_pour.bt.loader import _LINE, TreeError, read_yaml
-from bt_pour.failures import FailureError
+from bt_pour.failures import Failure, FailureCode, FailureError
 from bt_pour.materials import MATERIAL_KINDS
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.protocol.validation import Validator
@@ -54,6 +54,8 @@ SELECT = ("first", "nearest", "farthest", "leftmost", "rightmost")
 RULE_KEYS = {*FILTERS, "select", "all", "id", "optional"}
 STATE_KEYS = {"skill", "args", "next", "on_failure", "skip_to", "by_material"}
 MATERIAL_CLASSES = ("liquid", "granular", "discrete")
+# A machine that ended in a state other than `done` without a failure of its own
+_FSM_FAILED = Failure(code=FailureCode.ExecutionFailed, stage="fsm", message="failed")
 
 
 @dataclass
@@ -269,11 +271,11 @@ def bind_references(
             continue
         if not ids:
             return {
-                "failure": {
-                    "code": "UnknownObject",
-                    "stage": f"fsm bind {ref}",
-                    "message": f"no object in the scene fits the rule for {ref} ({filled})",
-                }
+                "failure": Failure(
+                    code=FailureCode.UnknownObject,
+                    stage=f"fsm bind {ref}",
+                    message=f"no object in the scene fits the rule for {ref} ({filled})",
+                ).document()
             }
         out[ref] = ids if filled.get("all") else ids[0]
         taken.update(ids if filled.get("all") else ids[:1])
@@ -347,9 +349,11 @@ class FsmRun:
                 self.fail()
             visited.append(self.state)
         else:
-            self.failure = {"code": "Cancelled", "stage": "fsm", "message": f"no terminal state in {max_steps} steps"}
+            self.failure = Failure(
+                code=FailureCode.Cancelled, stage="fsm", message=f"no terminal state in {max_steps} steps"
+            ).document()
         log = CallLog.of(getattr(self.executor, "calls", []))
         ok = self.state == "done"
-        failure = None if ok else (self.failure or {"code": "ExecutionFailed", "stage": "fsm", "message": "failed"})
+        failure = None if ok else (self.failure or _FSM_FAILED.document())
         return FsmResult(ok, self.state, failure, self.bindings, visited, log.tool_calls, log.planning_time_s,
                          log.execution_time_s, time.perf_counter() - t0)  # fmt: skip
