@@ -103,7 +103,10 @@ class Validator:
                 path, msg = f"/{shown(extra[0], 64)[1:-1]}", f"unexpected field {shown(extra[0], 64)} (allowed: "
                 msg += ", ".join(validator.schema["properties"]) + ")"
             elif e.validator == "required":
-                missing = e.message.split("'")[1] if "'" in e.message else "?"
+                # One error per missing field, sorted by message ("'name' is a required property"): the first
+                # is the missing field whose repr sorts first.
+                absent = [p for p in e.validator_value if isinstance(e.instance, dict) and p not in e.instance]
+                missing = min(absent, key=repr, default="?")
                 path, msg = f"/{missing}", f"required field {missing!r} is missing"
             elif e.validator == "maxLength":
                 msg = f"{len(e.instance)} characters; at most {e.validator_value} are accepted"

@@ -365,3 +365,10 @@ def test_audit_show_and_replay(tmp_path):
     # On another scene the same calls come out differently, and replay says so.
     r = run_inproc("audit", "replay", str(log), "--scene", "scenes/fruit.yaml", "--json", timeout=300)
     assert r.returncode == 1 and json.loads(r.stdout)[0]["replayed"] == "UnknownObject"
+
+
+def test_a_missing_required_field_is_named_from_the_schema_error_not_its_text():
+    rt = runtime()
+    res = rt.call("pour", {})
+    assert res["failure"]["code"] == "SchemaInvalid" and res["failure"]["stage"] == "schema", res
+    assert res["failure"]["field"] == "/target" and res["failure"]["message"] == "required field 'target' is missing"
