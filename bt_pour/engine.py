@@ -32,7 +32,7 @@ from pydantic import ValidationError
 from bt_pour.backends import Backend, make_backend
 from bt_pour.backends.outcome import Goals, OutcomeThresholds, measure_world, trial_outcome
 from bt_pour.bt.blackboard import TaskBlackboard, TaskState
-from bt_pour.bt.executor import InProcessExecutor
+from bt_pour.bt.executor import CallLog, InProcessExecutor
 from bt_pour.bt.loader import BuildOptions, LoadedTree, TreeError, TreeLoader
 from bt_pour.bt.recovery import RecoveringExecutor, recovery_rules
 from bt_pour.bt.runner import TreeRun
@@ -98,6 +98,15 @@ class RunResult:
     outcome: dict[str, Any] | None = None  # the measured world (`TrialOutcome.as_dict()`); None if nothing ran
     planner_recovery: dict[str, int] = field(default_factory=dict)  # recovery used inside the planner, all calls
     reobserved: list[dict[str, Any]] = field(default_factory=list)  # what each retry's fresh look changed
+
+    def calls_from(self, log: CallLog) -> RunResult:
+        """The run's calls and their planning and execution time, from its executor's one call log."""
+        self.tool_calls, self.planning_time_s, self.execution_time_s = (
+            log.tool_calls,
+            log.planning_time_s,
+            log.execution_time_s,
+        )
+        return self
 
     def as_dict(self) -> dict[str, Any]:
         """Plain data (the `bt-pour run --json` document)."""
@@ -593,12 +602,9 @@ class Engine:
             task,
             mode.label,
             tree="none (no task graph)",
-            tool_calls=doc["tool_calls"],
             retries_used=doc["retries_used"],
-            planning_time_s=doc["planning_time_s"],
-            execution_time_s=doc["execution_time_s"],
             labels=labels,
-        )
+        ).calls_from(CallLog.of(executor.calls))
         return self._finish(result, t0, resolution)
 
     def _run_tree(
@@ -629,20 +635,16 @@ class Engine:
             with self._running(run):
                 summary = run.run()
             board.clear()
-            calls = summary.tool_calls
             result = RunResult(
                 summary.ok,
                 summary.failure,
                 task,
                 mode.label,
                 tree=loaded.name,
-                tool_calls=calls,
                 retries_used=summary.retries_used,
-                planning_time_s=summary.planning_time_s,
-                execution_time_s=summary.execution_time_s,
                 labels=labels,
                 via="mcp" if via_mcp else "in-process",
-            )
+            ).calls_from(CallLog.of(executor.calls))
         except FailureError as exc:
             result = RunResult(False, exc.failure.model_dump(mode="json"), task, mode.label, labels=labels)
         finally:
@@ -673,9 +675,8 @@ class Engine:
         with self._running(executor):
             out = FsmRun(spec, executor, bindings, self.scene).run()
         labels["bindings"] = ", ".join(f"{k}={v}" for k, v in bindings.items())
-        result = RunResult(out.ok, out.failure, None, mode.label, tree=spec.name, tool_calls=out.tool_calls,
-                           planning_time_s=out.planning_time_s, execution_time_s=out.execution_time_s,
-                           labels=labels)  # fmt: skip
+        result = RunResult(out.ok, out.failure, None, mode.label, tree=spec.name, labels=labels)
+        result.calls_from(CallLog.of(executor.calls))
         return self._finish(result, t0)
 
     def _plan_ahead(self, task: TaskState, tree: Path, mode: RunMode) -> dict[str, Any] | None:
