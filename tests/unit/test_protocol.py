@@ -372,3 +372,29 @@ def test_a_missing_required_field_is_named_from_the_schema_error_not_its_text():
     res = rt.call("pour", {})
     assert res["failure"]["code"] == "SchemaInvalid" and res["failure"]["stage"] == "schema", res
     assert res["failure"]["field"] == "/target" and res["failure"]["message"] == "required field 'target' is missing"
+
+
+def test_the_runtime_hooks_are_one_typed_object_bound_by_name():
+    """A higher layer gives the runtime its providers through RuntimeHooks; a misspelt hook is refused, not set
+    as an unused attribute."""
+    rt = runtime()
+    seen = []
+    rt.bind(phase=seen.append)
+    assert rt.call("pick", {"object": "cup_A"})["ok"] and seen[:2] == ["validate", "plan"]
+    with pytest.raises(TypeError, match="no runtime hook 'observer'"):
+        rt.bind(observer=lambda: None)
+    with pytest.raises(TypeError):
+        rt.bind(_call=None)
+
+
+def test_a_perceived_scene_is_audited_like_every_call(tmp_path):
+    """setup_perceived goes through the one audit trail: its record has the fields of every call record."""
+    rt = ToolRuntime(load("t1"), KinematicBackend(), audit=AuditLog(tmp_path / "audit.jsonl"))
+    assert rt.call("get_scene", {})["ok"]
+    res = rt.setup_perceived(rt.scene.description, "camera:test")
+    assert res["ok"], res
+    calls = [r for r in read_log(tmp_path / "audit.jsonl") if r.get("tool") in ("get_scene", "setup_scene")]
+    assert [r["tool"] for r in calls] == ["get_scene", "setup_scene"]
+    core = {"type", "session", "call_id", "tool", "arguments", "validation", "result", "duration_s"}
+    assert all(core <= set(r) for r in calls), calls
+    assert calls[1]["type"] == "call" and calls[1]["arguments"]["source"] == "camera"
