@@ -106,10 +106,13 @@ class ToolRuntime:
         self.backend.bind_scene(self.scene)  # a simulating backend builds its world from the scene it starts on
 
     def bind(self, **hooks: Any) -> None:
-        """Give the runtime what a higher layer provides once it has it (fields of RuntimeHooks, by name)."""
+        """Give the runtime what a higher layer provides once it has it (fields of RuntimeHooks, by name); an
+        unknown name is refused before any hook is set."""
+        known = [n for n in RuntimeHooks.__dataclass_fields__ if not n.startswith("_")]
+        unknown = [n for n in hooks if n not in known]
+        if unknown:
+            raise TypeError(f"no runtime hook {unknown[0]!r} (known: {', '.join(known)})")
         for name, value in hooks.items():
-            if name not in RuntimeHooks.__dataclass_fields__ or name.startswith("_"):
-                raise TypeError(f"no runtime hook {name!r}")
             setattr(self.hooks, name, value)
 
     @property
