@@ -41,6 +41,7 @@ from bt_pour.protocol.perceived import (
     perceived_scene,
     retry_look,
 )
+from bt_pour.protocol.results import Execution, Plan, ToolResult
 from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
 from bt_pour.protocol.tickets import PlanTickets
 from bt_pour.protocol.trail import AuditTrail
@@ -165,9 +166,10 @@ class ToolRuntime:
                     message=f"internal error ({type(exc).__name__}: {str(exc)[:200]}); traceback in the audit log",
                 ),
             )
-        result["scene_revision"] = str(self.scene.revision)
-        self.trail.close(record, result, t0)
-        return result
+        doc = result.wire()
+        doc["scene_revision"] = str(self.scene.revision)
+        self.trail.close(record, doc, t0)
+        return doc
 
     def _over_audit_budget(self, name: Any) -> dict[str, Any] | None:
         """Refuse a call (not `stop`) whose client has spent its audit budget; counted, not logged one by one."""
@@ -184,16 +186,13 @@ class ToolRuntime:
                 stage="audit",
                 message=f"this client's calls have written their audit budget; try again in {math.ceil(wait)} s",
             ),
-        )
+        ).wire()
         result["scene_revision"] = str(self.scene.revision)
         return result
 
-    def _failed(self, name: Any, failure: Failure) -> dict[str, Any]:
-        return {
-            "ok": False,
-            "tool": name if isinstance(name, str) and name in self.registry else str(name)[:64],
-            "failure": failure.model_dump(mode="json"),
-        }
+    def _failed(self, name: Any, failure: Failure) -> ToolResult:
+        """A call that failed before it planned (the tool named as asked, cut if it is no tool of ours)."""
+        return ToolResult(name if isinstance(name, str) and name in self.registry else str(name)[:64], failure)
 
     def _enter(self, phase: str, cancel: CancelToken) -> None:
         """Start a phase of an actuating call: tell the hook, then honour a stop that arrived before it."""
@@ -209,7 +208,7 @@ class ToolRuntime:
         progress: Progress | None,
         record: dict[str, Any],
         cancel: CancelToken | None = None,
-    ) -> dict[str, Any]:
+    ) -> ToolResult:
         m = self.registry.get(name) if isinstance(name, str) else None
         if m is not None and m.kind == "stop":
             # Validated like any tool (junk arguments are refused), but never waits for a lock.
@@ -245,7 +244,7 @@ class ToolRuntime:
             self.inflight.release()
 
     # -- handlers ---------------------------------------------------------------------------------
-    def _read_only(self, m: SkillManifest, args: dict[str, Any]) -> dict[str, Any]:
+    def _read_only(self, m: SkillManifest, args: dict[str, Any]) -> ToolResult:
         if m.handler == "get_scene":
             data = scene_facts(self.scene)
             data["joint_state"] = [round(float(v), 5) for v in self.backend.joint_state()]
@@ -255,7 +254,7 @@ class ToolRuntime:
             data = self.hooks.handlers[m.handler](self, args, self.hooks.person()[1])
         else:
             raise fail(FailureCode.ExecutionFailed, f"no built-in handler {m.handler!r}", stage="runtime")
-        return {"ok": True, "tool": m.name, "data": data}
+        return ToolResult(m.name, data=data)
 
     @contextmanager
     def receiving(self, token: CancelToken) -> Iterator[None]:
@@ -270,23 +269,19 @@ class ToolRuntime:
         if self.inflight.current is token:
             self.backend.stop()
 
-    def _stop(self) -> dict[str, Any]:
+    def _stop(self) -> ToolResult:
         self.inflight.cancel_all()
         self.backend.stop()
-        return {
-            "ok": True,
-            "tool": "stop",
-            "data": {"stopped": True, "joint_state": self.backend.joint_state().round(5).tolist()},
-        }
+        return ToolResult("stop", data={"stopped": True, "joint_state": self.backend.joint_state().round(5).tolist()})
 
-    def _setup_scene(self, name: str) -> dict[str, Any]:
+    def _setup_scene(self, name: str) -> ToolResult:
         self.scene = PlanningScene.load(builtin_scene(name))
         self.backend.reset(SAFE_Q)
         self.backend.bind_scene(self.scene)
         self.tickets.clear()
-        return {"ok": True, "tool": "setup_scene", "data": scene_facts(self.scene)}
+        return ToolResult("setup_scene", data=scene_facts(self.scene))
 
-    def _setup_from_camera(self, name: str, detector: str, record: dict[str, Any]) -> dict[str, Any]:
+    def _setup_from_camera(self, name: str, detector: str, record: dict[str, Any]) -> ToolResult:
         result = from_camera(self.hooks.perception, name, detector)
         return self._inject(result.description, f"camera:{name}", result.as_dict(), record)
 
@@ -316,13 +311,14 @@ class ToolRuntime:
                 result = self._failed("setup_scene", exc.failure)
             finally:
                 self.inflight.release()
-        result["scene_revision"] = str(self.scene.revision)
-        self.trail.close(record, result, t0)
-        return result
+        doc = result.wire()
+        doc["scene_revision"] = str(self.scene.revision)
+        self.trail.close(record, doc, t0)
+        return doc
 
     def _inject(
         self, description: Any, origin: str, report: dict[str, Any] | None, record: dict[str, Any]
-    ) -> dict[str, Any]:
+    ) -> ToolResult:
         """Validate a perceived scene (schema, range, reference) and make it the live scene; all or nothing."""
         self.scene = perceived_scene(description, origin, self.scene)
         self.backend.reset(SAFE_Q)
@@ -332,7 +328,7 @@ class ToolRuntime:
         data = scene_facts(self.scene)
         if report is not None:
             data["perception"] = report
-        return {"ok": True, "tool": "setup_scene", "data": data}
+        return ToolResult("setup_scene", data=data)
 
     def _actuate(
         self,
@@ -342,7 +338,7 @@ class ToolRuntime:
         progress: Progress | None,
         record: dict[str, Any],
         cancel: CancelToken,
-    ) -> dict[str, Any]:
+    ) -> ToolResult:
         fault = self.backend.fault()
         if fault is not None:  # e.g. a simulation that blew up: nothing is planned on a state that cannot be trusted
             raise FailureError(fault)
@@ -381,38 +377,23 @@ class ToolRuntime:
         if not outcome.ok:
             assert outcome.failure is not None  # a plan that failed says why
             self._failed_call(m.name, outcome.failure, dry_run)
-            return {
-                "ok": False,
-                "tool": m.name,
-                "failure": outcome.failure.model_dump(mode="json"),
-                "stages": outcome.stages,
-                "planning_time_s": outcome.planning_time_s,
-                "planner_recovery": outcome.recovery,
-                **({"reobserved": look} if look is not None else {}),
-            }
+            plan = Plan(outcome.stages, outcome.planning_time_s, outcome.recovery, reobserved=look)
+            return ToolResult(m.name, outcome.failure, plan=plan)
         vt = outcome.verified
         assert vt is not None  # a plan that succeeded is verified
         record["trajectory_sha256"] = vt.digest
         summary = self._summary(outcome)
-        base = {
-            "tool": m.name,
-            "stages": outcome.stages,
-            "planning_time_s": round(outcome.planning_time_s, 4),
-            "planner_recovery": outcome.recovery,
-            "summary": summary,
-            "trajectory_sha256": vt.digest,
-        }
-        if look is not None:
-            base["reobserved"] = look
+        plan = Plan(outcome.stages, outcome.planning_time_s, outcome.recovery, summary, vt.digest, look)
         if dry_run:
             ticket = self.tickets.issue(m.name, vt, summary, self.ticket_ttl_s, record["session"])
-            return {"ok": True, **base, "executed": False, "plan_id": ticket.plan_id}
+            return ToolResult(m.name, plan=plan, plan_id=ticket.plan_id)
         done = self._execute(m.name, vt, summary, progress, cancel, record)
-        if not done["ok"]:
-            self._failed_call(m.name, Failure.model_validate(done["failure"]), dry_run)
+        if not done.ok:
+            assert done.failure is not None  # a call that did not succeed says why
+            self._failed_call(m.name, done.failure, dry_run)
         elif self._retry_of == m.name:
             self._retry_of = None
-        return {**base, **done}
+        return ToolResult(m.name, plan=plan, execution=done)
 
     def plan_ahead(self, steps: list[PlannedStep]) -> None:
         """Hold a task's plan, cut at each skill: a skill called where its step starts executes that step (verified
@@ -463,15 +444,11 @@ class ToolRuntime:
 
     def _execute_ticket(
         self, plan_id: str, progress: Progress | None, record: dict[str, Any], cancel: CancelToken
-    ) -> dict[str, Any]:
+    ) -> ToolResult:
         ticket = self.tickets.take(plan_id, record["session"], self.scene.revision)
         record["trajectory_sha256"] = ticket.verified.digest
-        return {
-            "tool": "execute_plan",
-            "plan_id": plan_id,
-            "summary": ticket.summary,
-            **self._execute(ticket.tool, ticket.verified, ticket.summary, progress, cancel, record),
-        }
+        done = self._execute(ticket.tool, ticket.verified, ticket.summary, progress, cancel, record)
+        return ToolResult("execute_plan", execution=done, plan_id=plan_id, summary=ticket.summary)
 
     def _execute(
         self,
@@ -481,58 +458,53 @@ class ToolRuntime:
         progress: Progress | None,
         cancel: CancelToken,
         record: dict[str, Any],
-    ) -> dict[str, Any]:
+    ) -> Execution:
         try:
             self._enter("confirm", cancel)
         except FailureError as exc:
-            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
+            return Execution.refused(exc.failure)
         confirm = self.hooks.person()[0]
         if confirm is not None and not confirm(tool, summary):
-            return {
-                "ok": False,
-                "executed": False,
-                "failure": Failure(
-                    code=FailureCode.Cancelled, stage="confirmation", message="the user declined; nothing moved"
-                ).model_dump(mode="json"),
-            }
+            return Execution.refused(
+                Failure(code=FailureCode.Cancelled, stage="confirmation", message="the user declined; nothing moved")
+            )
         try:
             self._enter("preflight", cancel)
         except FailureError as exc:
-            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
+            return Execution.refused(exc.failure)
         if self.preflight:
             sim = KinematicBackend(q0=self.backend.joint_state())
             res = sim.run(vt, self.scene.copy(), cancel=cancel)
             if not res.ok:
                 assert res.failure is not None  # a run that did not end well says why
-                return {"ok": False, "executed": False, "failure": res.failure.model_dump(mode="json")}
+                return Execution.refused(res.failure)
         try:
             self._enter("execute", cancel)
         except FailureError as exc:
-            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
+            return Execution.refused(exc.failure)
         refused = self.trail.intent(record, tool, vt)
         if refused is not None:
-            return {"ok": False, "executed": False, "failure": refused.model_dump(mode="json")}
+            return Execution.refused(refused)
         t0 = time.perf_counter()
         cb = (lambda t, total: progress(t, total, f"executing {tool}")) if progress else None
         res = self.backend.run(vt, self.scene, cb, cancel)
         if res.ok:
             self.history.executed.append(vt)
         self.history.motion_duration_s += res.executed_s
-        out: dict[str, Any] = {"ok": res.ok, "executed": res.ok, "execution_time_s": round(time.perf_counter() - t0, 4)}
+        out = Execution(res.ok, res.ok, execution_time_s=round(time.perf_counter() - t0, 4))
         failure = res.failure
         if res.feedback is not None:
-            out["feedback"] = res.feedback.as_dict()
-            self.history.feedback.append({"tool": tool, **out["feedback"]})
+            out.feedback = res.feedback.as_dict()
+            self.history.feedback.append({"tool": tool, **out.feedback})
             m = self.registry.get(tool)
             checked = check_skill_outcome((m.template if m else None) or tool, res.feedback, self.scene, self.checks)
             failure = failure or checked
         if failure is not None:
-            out["ok"] = False
-            out["failure"] = failure.model_dump(mode="json")
+            out.ok, out.failure = False, failure
             if failure.code == FailureCode.GraspFailed:
                 self._forget_failed_grasp(failure)
         elif res.feedback is not None and (felt := believe_the_hand(self.scene, res.feedback)):
-            out["belief_updated"] = felt
+            out.belief_updated = felt
             record["belief_updated"] = felt
         return out
 

@@ -20,6 +20,7 @@ from bt_pour.protocol.hooks import RuntimeHooks
 from bt_pour.protocol.manifest import default_skill_dirs, load_manifests
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.validation import Validator
+from bt_pour.scene.planning_scene import PlanningScene
 from tests.helpers import load, run_inproc, runtime
 
 NAMES = {
@@ -398,3 +399,37 @@ def test_a_perceived_scene_is_audited_like_every_call(tmp_path):
     core = {"type", "session", "call_id", "tool", "arguments", "validation", "result", "duration_s"}
     assert all(core <= set(r) for r in calls), calls
     assert calls[1]["type"] == "call" and calls[1]["arguments"]["source"] == "camera"
+
+
+def test_a_results_json_shape_is_what_clients_know(tmp_path):
+    """ToolResult is typed inside the runtime; `call` returns its wire document, whose keys (and their order) are the
+    ones MCP clients, audit readers and trial records have always had, for every kind of result."""
+    from bt_pour.protocol.hooks import RuntimeHooks
+
+    f = ["code", "stage", "field", "message", "evidence"]
+    rt = runtime()
+    shapes = {"read": (rt.call("get_scene", {}), ["ok", "tool", "data"])}
+    shapes["refused"] = (rt.call("pick", {"object": "nope"}), ["ok", "tool", "failure"])
+    dry = rt.call("pick", {"object": "cup_A", "dry_run": True})
+    plan = ["stages", "planning_time_s", "planner_recovery", "summary", "trajectory_sha256"]
+    shapes["dry run"] = (dry, ["ok", "tool", *plan, "executed", "plan_id"])
+    ran = ["ok", "executed", "execution_time_s", "feedback"]
+    shapes["ticket"] = (rt.call("execute_plan", {"plan_id": dry["plan_id"]}), ["tool", "plan_id", "summary", *ran])
+    no = runtime(hooks=RuntimeHooks(confirm=lambda tool, summary: False)).call("pick", {"object": "cup_A"})
+    shapes["declined"] = (no, ["tool", *plan, "ok", "executed", "failure"])
+    shapes["ran"] = (runtime().call("pick", {"object": "cup_A"}), ["tool", *plan, *ran])
+    shapes["stop"] = (rt.call("stop", {}), ["ok", "tool", "data"])
+    scene = tmp_path / "far.yaml"
+    scene.write_text(
+        "name: far\nobjects:\n"
+        "  - {id: cup_A, class: cup, position: [0.40, 0.15], radius: 0.035, height: 0.10, material: water, fill: 0.5}\n"
+        "  - {id: cup_far, class: cup, position: [0.98, -0.70], radius: 0.035, height: 0.10}\n"
+    )
+    far = ToolRuntime(PlanningScene.load(scene), KinematicBackend())
+    assert far.call("pick", {"object": "cup_A"})["ok"]
+    unreached = far.call("move_to_pour", {"target": "cup_far"})
+    shapes["plan failed"] = (unreached, ["ok", "tool", "failure", "stages", "planning_time_s", "planner_recovery"])
+    for kind, (doc, keys) in shapes.items():
+        assert list(doc) == [*keys, "scene_revision"], (kind, list(doc))
+        assert "failure" not in doc or list(doc["failure"]) == f, (kind, doc["failure"])
+    assert unreached["failure"]["code"] == "TargetUnreachable" and no["failure"]["code"] == "Cancelled"
