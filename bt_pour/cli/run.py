@@ -118,6 +118,7 @@ def run(args: argparse.Namespace) -> int:
     """Run; exit 0 on success, 1 with the structured failure."""
     from bt_pour.engine import Engine
     from bt_pour.failures import FailureError
+    from bt_pour.run_mode import run_mode
     from bt_pour.scene.description import SceneError
 
     try:
@@ -198,22 +199,23 @@ def run(args: argparse.Namespace) -> int:
                 file=sys.stderr,
                 flush=True,
             )
-        mode = "fsm" if fsm else ("no_task_graph" if args.no_task_graph else "tree")
-        params = dict(p.partition("=")[::2] for p in args.fsm_param)
-        ask = _terminal_prompt if (sys.stdin.isatty() and not args.json) else None
-        result = engine.run(
-            task,
-            tilt_deg=args.tilt,
-            duration_s=args.duration,
-            answers=list(args.answer),
-            ask=ask,
+        mode = run_mode(
+            "fsm" if fsm else ("no_task_graph" if args.no_task_graph else "tree"),
             tree=args.tree,
-            mode=mode,
             retry=not args.no_retry,
             safe_pose=not args.no_safe_pose,
             via_mcp=args.via_mcp,
             fsm=args.fsm,
-            fsm_params=params,
+            fsm_params=dict(p.partition("=")[::2] for p in args.fsm_param),
+        )
+        ask = _terminal_prompt if (sys.stdin.isatty() and not args.json) else None
+        result = engine.run(
+            task,
+            mode,
+            tilt_deg=args.tilt,
+            duration_s=args.duration,
+            answers=list(args.answer),
+            ask=ask,
             thresholds=physics.thresholds(args),
         )
         doc = result.as_dict()
@@ -330,9 +332,9 @@ def _run_report(path: str, engine: Any, scene: Any, doc: dict[str, Any], tree: d
 
     rt = engine.runtime
     traj = engine.executed_trajectory()
-    stages = [s for _n, _a, res in rt.report_calls for s in res.get("stages", [])]
+    stages = [s for _n, _a, res in rt.history.report_calls for s in res.get("stages", [])]
     clearance = None
-    verdicts = [vt.report.as_dict() for vt in rt.executed]
+    verdicts = [vt.report.as_dict() for vt in rt.history.executed]
     verdict: dict[str, Any] = {
         "ok": bool(verdicts) and all(v["ok"] for v in verdicts),
         "executed_motions": len(verdicts),
@@ -350,7 +352,7 @@ def _run_report(path: str, engine: Any, scene: Any, doc: dict[str, Any], tree: d
         "failure": doc.get("failure"),
         "stages": stages,
         "planning_time_s": doc.get("planning_time_s", 0.0),
-        "choices": [f"{n}: {c}" for n, _a, res in rt.report_calls for c in res.get("choices", [])],
+        "choices": [f"{n}: {c}" for n, _a, res in rt.history.report_calls for c in res.get("choices", [])],
         "trajectory": traj.summary() if traj is not None else {},
         "verification": verdict,
         "tree": tree,

@@ -13,11 +13,8 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
-import threading
 import time
 import traceback
-import uuid
-from collections import deque
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -30,34 +27,37 @@ from bt_pour.backends.kinematic import KinematicBackend
 from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode, FailureError, fail
 from bt_pour.motion.context import FaultInjector
+from bt_pour.motion.trajectory import Trajectory
 from bt_pour.planner import MotionPlanner, PlannedStep
-from bt_pour.protocol.audit import AuditLog, audit_arguments, bounded
+from bt_pour.protocol.audit import AuditLog
 from bt_pour.protocol.hand import believe_the_hand
+from bt_pour.protocol.history import History
+from bt_pour.protocol.hooks import AskUser, Confirm, RuntimeHooks
+from bt_pour.protocol.inflight import CallsInFlight
 from bt_pour.protocol.manifest import SkillManifest, load_manifests, pour_limits
+from bt_pour.protocol.perceived import (
+    from_camera,
+    look_first,
+    perceived_scene,
+    retry_look,
+)
+from bt_pour.protocol.results import Execution, Plan, ToolResult
 from bt_pour.protocol.skill_checks import SkillChecks, check_skill_outcome
 from bt_pour.protocol.tickets import PlanTickets
+from bt_pour.protocol.trail import AuditTrail
 from bt_pour.protocol.validation import Validator
 from bt_pour.resources import builtin_scene
 from bt_pour.robot.model import RobotModel, default_robot
 from bt_pour.robot.spec import SAFE_Q
-from bt_pour.scene.description import SceneDescription, SceneError, parse_scene
+from bt_pour.scene.description import SceneDescription
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import find, scene_facts
 from bt_pour.verify.verifier import VerifiedTrajectory
 
 log = logging.getLogger(__name__)
 Progress = Callable[[float, float | None, str], None]
-# A fresh look at the world: the scene the camera sees now (named like the live scene) and a report of the look,
-# or the Failure of that look. Installed by whoever owns the camera (the Engine's perception).
-Observe = Callable[[], "tuple[SceneDescription, dict[str, Any]] | Failure"]
 # The phases of an actuating call, in order; a stop is honoured at the start of each (see _enter).
 PHASES = ("validate", "plan", "verify", "confirm", "preflight", "execute")
-HISTORY = 256  # executed motions and stage reports kept for viewers and reports
-# A look before acting takes an object as moved beyond 8 mm: two looks at a still object differ by up to ~6 mm
-# (p95 position error 3-4 mm a look, bench/results_perception_trials_after.md), a grasp tolerates ~8 mm.
-LOOK_NEWS_M = 0.008
-Confirm = Callable[[str, dict[str, Any]], bool]
-AskUser = Callable[[str, list[str]], str | None]
 
 
 class ToolRuntime:
@@ -73,7 +73,7 @@ class ToolRuntime:
         planner: MotionPlanner | None = None,
         audit: AuditLog | None = None,
         preflight: bool = False,
-        confirm: Confirm | None = None,
+        hooks: RuntimeHooks | None = None,
         ticket_ttl_s: float = 300.0,
         faults: FaultInjector | None = None,
         seed: int = 0,
@@ -88,43 +88,38 @@ class ToolRuntime:
         verifier = self.planner.verifier
         verifier.settings = dataclasses.replace(verifier.settings, **pour_limits(self.registry))
         self.audit = audit
+        self.trail = AuditTrail(audit)  # each call's record: opened, its intent before motion, its outcome
         self.preflight = preflight
-        self.confirm = confirm
+        # What the layers above provide (the person, the camera, a phase listener, built-in handlers): one object.
+        self.hooks = hooks or RuntimeHooks()
         self.ticket_ttl_s = ticket_ttl_s
         self.faults = faults
         self.seed = seed  # base seed; each further call of a tool plans with the next one
         self.tickets = PlanTickets()
-        self._busy = threading.Lock()
-        self._current: CancelToken | None = None  # the token of the actuating call in progress
-        # Tokens of calls received but maybe not started yet (their worker still to run): a stop
-        # cancels these too, so a call that arrived before the stop never moves after it.
-        self._received: set[CancelToken] = set()
-        self._received_lock = threading.Lock()
+        self.inflight = CallsInFlight()  # the actuating call holding the arm, the calls received: what a stop cancels
         self._attempts: dict[str, int] = {}
         self.planner_entries = 0  # how many calls reached the planner (for tests and audits)
-        # What the bound backend ran, in order, and each motion call's stage report: bounded histories.
-        self.executed: deque[VerifiedTrajectory] = deque(maxlen=HISTORY)
-        self.motion_duration_s = 0.0  # seconds of motion the bound backend has executed, in all
-        self.report_calls: deque[tuple[str, dict[str, Any], dict[str, Any]]] = deque(maxlen=HISTORY)
-        # Built-in handlers a higher layer provides (e.g. the semantic layer's resolve_instruction),
-        # called with (runtime, arguments, ask_user); the protocol layer does not import them.
-        self.handlers: dict[str, Callable[..., dict[str, Any]]] = {}
-        self.ask_user: AskUser | None = None
-        self._hooks = threading.local()  # per-call confirm / ask_user (see call())
-        # A retry takes a fresh look first: after a transient failure of a tool, the next call of that tool
-        # re-observes the scene through this hook (perception: a new frame, detector, lifting) and re-plans on
-        # what it saw. Without a camera the retry re-plans on the same belief (and the record says so).
-        self.observe: Observe | None = None
+        # What the bound backend ran, each motion call's stage report and measured feedback: bounded histories.
+        self.history = History()
         self.checks = SkillChecks()
         self._retry_of: str | None = None  # the tool whose last call failed transiently (its next call is a retry)
         self.ahead: list[PlannedStep] = []  # a task's plan made ahead, cut at each skill (plan_ahead)
-        self.feedback: deque[dict[str, Any]] = deque(maxlen=HISTORY)  # each execution's measured feedback, in order
-        # The camera, installed by a higher layer (the CLI or Engine, from bt_pour.perception): called with
-        # (scene name, detector) for `setup_scene {source: camera}`, it returns an object with
-        # `.description` (the perceived SceneDescription) and `.as_dict()`, or a Failure.
-        self.perception: Callable[[str, str], Any] | None = None
-        self.phase_hook: Callable[[str], None] | None = None  # told as each phase of an actuating call begins
         self.backend.bind_scene(self.scene)  # a simulating backend builds its world from the scene it starts on
+
+    def bind(self, **hooks: Any) -> None:
+        """Give the runtime what a higher layer provides once it has it (fields of RuntimeHooks, by name); an
+        unknown name is refused before any hook is set."""
+        known = [n for n in RuntimeHooks.__dataclass_fields__ if not n.startswith("_")]
+        unknown = [n for n in hooks if n not in known]
+        if unknown:
+            raise TypeError(f"no runtime hook {unknown[0]!r} (known: {', '.join(known)})")
+        for name, value in hooks.items():
+            setattr(self.hooks, name, value)
+
+    @property
+    def handlers(self) -> dict[str, Any]:
+        """Built-in read-only handlers a higher layer installs by name (RuntimeHooks.handlers)."""
+        return self.hooks.handlers
 
     # -- listing ----------------------------------------------------------------------------------
     def tools(self, read_only: bool = False) -> list[SkillManifest]:
@@ -153,17 +148,10 @@ class ToolRuntime:
         refused = self._over_audit_budget(name)
         if refused is not None:
             return refused
-        record: dict[str, Any] = {
-            "type": "call",
-            "session": bounded(session),
-            "call_id": uuid.uuid4().hex[:12],
-            "tool": bounded(name if isinstance(name, str) else repr(name)),
-            "arguments": audit_arguments(arguments),
-        }
-        outer = getattr(self._hooks, "value", (None, None))
-        self._hooks.value = (confirm or outer[0], ask_user or outer[1])
+        record = self.trail.open(session, name, arguments)
         try:
-            result = self._call(name, arguments, read_only, progress, record, cancel)
+            with self.hooks.for_call(confirm, ask_user):
+                result = self._call(name, arguments, read_only, progress, record, cancel)
         except FailureError as exc:
             result = self._failed(name, exc.failure)
         except Exception as exc:  # noqa: BLE001 - last line: a bug becomes a structured failure, not a traceback
@@ -178,34 +166,19 @@ class ToolRuntime:
                     message=f"internal error ({type(exc).__name__}: {str(exc)[:200]}); traceback in the audit log",
                 ),
             )
-        result["scene_revision"] = str(self.scene.revision)
-        record.setdefault(
-            "validation",
-            "ok"
-            if result["ok"]
-            or "failure" not in result
-            or result["failure"]["stage"] not in ("schema", "range", "reference", "precondition")
-            else result["failure"],
-        )
-        record["result"] = "ok" if result["ok"] else result["failure"]["code"]
-        if not result["ok"]:
-            record["failure"] = result["failure"]
-        record["duration_s"] = round(time.perf_counter() - t0, 4)
-        self._append_outcome(record, result)
-        self._hooks.value = outer
-        return result
+        doc = result.wire()
+        doc["scene_revision"] = str(self.scene.revision)
+        self.trail.close(record, doc, t0)
+        return doc
 
     def _over_audit_budget(self, name: Any) -> dict[str, Any] | None:
         """Refuse a call (not `stop`) whose client has spent its audit budget; counted, not logged one by one."""
-        if self.audit is None:
-            return None
         m = self.registry.get(name) if isinstance(name, str) else None
         if m is not None and m.kind == "stop":
             return None
-        wait = self.audit.over_budget()
-        if not wait:
+        wait = self.trail.over_budget(name)
+        if wait is None:
             return None
-        self.audit.refused(name if isinstance(name, str) and len(name) <= 64 else "(other)")
         result = self._failed(
             name,
             Failure(
@@ -213,26 +186,18 @@ class ToolRuntime:
                 stage="audit",
                 message=f"this client's calls have written their audit budget; try again in {math.ceil(wait)} s",
             ),
-        )
+        ).wire()
         result["scene_revision"] = str(self.scene.revision)
         return result
 
-    def _current_hooks(self) -> tuple[Confirm | None, AskUser | None]:
-        """This call's confirm and ask_user, else the runtime's."""
-        confirm, ask = getattr(self._hooks, "value", (None, None))
-        return confirm or self.confirm, ask or self.ask_user
-
-    def _failed(self, name: Any, failure: Failure) -> dict[str, Any]:
-        return {
-            "ok": False,
-            "tool": name if isinstance(name, str) and name in self.registry else str(name)[:64],
-            "failure": failure.model_dump(mode="json"),
-        }
+    def _failed(self, name: Any, failure: Failure) -> ToolResult:
+        """A call that failed before it planned (the tool named as asked, cut if it is no tool of ours)."""
+        return ToolResult(name if isinstance(name, str) and name in self.registry else str(name)[:64], failure)
 
     def _enter(self, phase: str, cancel: CancelToken) -> None:
         """Start a phase of an actuating call: tell the hook, then honour a stop that arrived before it."""
-        if self.phase_hook is not None:
-            self.phase_hook(phase)
+        if self.hooks.phase is not None:
+            self.hooks.phase(phase)
         cancel.check(phase)
 
     def _call(
@@ -243,7 +208,7 @@ class ToolRuntime:
         progress: Progress | None,
         record: dict[str, Any],
         cancel: CancelToken | None = None,
-    ) -> dict[str, Any]:
+    ) -> ToolResult:
         m = self.registry.get(name) if isinstance(name, str) else None
         if m is not None and m.kind == "stop":
             # Validated like any tool (junk arguments are refused), but never waits for a lock.
@@ -259,9 +224,9 @@ class ToolRuntime:
         if m is not None and m.read_only:
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
             return self._read_only(call.manifest, call.arguments)
-        if not self._busy.acquire(blocking=False):
+        token = cancel if cancel is not None else CancelToken()
+        if not self.inflight.hold(token):
             raise fail(FailureCode.Busy, "another actuating call is running; try again when it ends", stage="runtime")
-        token = self._current = cancel if cancel is not None else CancelToken()
         try:
             self._enter("validate", token)
             call = self.validator.validate(name, arguments, self.scene, self.backend.joint_state())
@@ -276,71 +241,48 @@ class ToolRuntime:
                 return self._execute_ticket(call.arguments["plan_id"], progress, record, token)
             return self._actuate(m, call.arguments, call.dry_run, progress, record, token)
         finally:
-            self._current = None
-            self._busy.release()
+            self.inflight.release()
 
     # -- handlers ---------------------------------------------------------------------------------
-    def _read_only(self, m: SkillManifest, args: dict[str, Any]) -> dict[str, Any]:
+    def _read_only(self, m: SkillManifest, args: dict[str, Any]) -> ToolResult:
         if m.handler == "get_scene":
             data = scene_facts(self.scene)
             data["joint_state"] = [round(float(v), 5) for v in self.backend.joint_state()]
         elif m.handler == "find_objects":
             data = {"matches": find(self.scene, **args)}
-        elif m.handler in self.handlers:
-            data = self.handlers[m.handler](self, args, self._current_hooks()[1])
+        elif m.handler in self.hooks.handlers:
+            data = self.hooks.handlers[m.handler](self, args, self.hooks.person()[1])
         else:
             raise fail(FailureCode.ExecutionFailed, f"no built-in handler {m.handler!r}", stage="runtime")
-        return {"ok": True, "tool": m.name, "data": data}
+        return ToolResult(m.name, data=data)
 
     @contextmanager
     def receiving(self, token: CancelToken) -> Iterator[None]:
         """Hold a call's cancel token from its arrival to its end (a caller enters this before handing the
         call to a worker): a stop in between cancels it, even before the call has begun."""
-        with self._received_lock:
-            self._received.add(token)
-        try:
+        with self.inflight.receiving(token):
             yield
-        finally:
-            with self._received_lock:
-                self._received.discard(token)
 
     def withdraw(self, token: CancelToken, reason: str) -> None:
         """One call's caller went away: cancel that call only, and stop the arm if it is the call moving it."""
         token.cancel(reason)
-        if self._current is token:
+        if self.inflight.current is token:
             self.backend.stop()
 
-    def _stop(self) -> dict[str, Any]:
-        with self._received_lock:
-            tokens = [*self._received, self._current]
-        for token in tokens:
-            if token is not None:
-                token.cancel()
+    def _stop(self) -> ToolResult:
+        self.inflight.cancel_all()
         self.backend.stop()
-        return {
-            "ok": True,
-            "tool": "stop",
-            "data": {"stopped": True, "joint_state": self.backend.joint_state().round(5).tolist()},
-        }
+        return ToolResult("stop", data={"stopped": True, "joint_state": self.backend.joint_state().round(5).tolist()})
 
-    def _setup_scene(self, name: str) -> dict[str, Any]:
+    def _setup_scene(self, name: str) -> ToolResult:
         self.scene = PlanningScene.load(builtin_scene(name))
         self.backend.reset(SAFE_Q)
         self.backend.bind_scene(self.scene)
         self.tickets.clear()
-        return {"ok": True, "tool": "setup_scene", "data": scene_facts(self.scene)}
+        return ToolResult("setup_scene", data=scene_facts(self.scene))
 
-    def _setup_from_camera(self, name: str, detector: str, record: dict[str, Any]) -> dict[str, Any]:
-        if self.perception is None:
-            raise fail(
-                FailureCode.PreconditionFailed,
-                "no camera is bound to this runtime (start it with perception)",
-                stage="precondition",
-                field="/source",
-            )
-        result = self.perception(name, detector)
-        if isinstance(result, Failure):
-            raise FailureError(result)
+    def _setup_from_camera(self, name: str, detector: str, record: dict[str, Any]) -> ToolResult:
+        result = from_camera(self.hooks.perception, name, detector)
         return self._inject(result.description, f"camera:{name}", result.as_dict(), record)
 
     def setup_perceived(
@@ -356,12 +298,8 @@ class ToolRuntime:
         t0 = time.perf_counter()
         objs = description.objects if isinstance(description, SceneDescription) else description.get("objects", [])
         ids = [o.id if hasattr(o, "id") else (o.get("id") if isinstance(o, dict) else None) for o in objs]
-        record: dict[str, Any] = {
-            "session": session,
-            "tool": "setup_scene",
-            "arguments": {"source": "camera", "origin": origin, "objects": ids},
-        }
-        if not self._busy.acquire(blocking=False):
+        record = self.trail.open(session, "setup_scene", {"source": "camera", "origin": origin, "objects": ids})
+        if not self.inflight.hold():
             result = self._failed(
                 "setup_scene",
                 Failure(code=FailureCode.Busy, stage="runtime", message="another actuating call is running"),
@@ -372,37 +310,17 @@ class ToolRuntime:
             except FailureError as exc:
                 result = self._failed("setup_scene", exc.failure)
             finally:
-                self._busy.release()
-        result["scene_revision"] = str(self.scene.revision)
-        record["validation"] = "ok" if result["ok"] else result["failure"]
-        record["result"] = "ok" if result["ok"] else result["failure"]["code"]
-        record["duration_s"] = round(time.perf_counter() - t0, 4)
-        self._append_outcome(record, result)
-        return result
-
-    def _append_outcome(self, record: dict[str, Any], result: dict[str, Any]) -> None:
-        """Write a finished call's record; a log that cannot take it is said in the result, never raised."""
-        if self.audit is None:
-            return
-        try:
-            self.audit.append(record)
-        except OSError as exc:  # the call is over (and any motion with it): say so, do not raise
-            log.error("audit log %s: %s", self.audit.path, exc)
-            result["audit_error"] = f"the audit log {self.audit.path} could not record this call ({exc})"
+                self.inflight.release()
+        doc = result.wire()
+        doc["scene_revision"] = str(self.scene.revision)
+        self.trail.close(record, doc, t0)
+        return doc
 
     def _inject(
         self, description: Any, origin: str, report: dict[str, Any] | None, record: dict[str, Any]
-    ) -> dict[str, Any]:
+    ) -> ToolResult:
         """Validate a perceived scene (schema, range, reference) and make it the live scene; all or nothing."""
-        desc = validate_perceived_scene(description, origin)
-        if self.scene.held is not None:
-            raise fail(
-                FailureCode.PreconditionFailed,
-                f"the gripper holds {self.scene.held.object_id}; re-grounding the scene needs an empty gripper",
-                stage="precondition",
-                field="gripper",
-            )
-        self.scene = PlanningScene.from_description(desc, origin)
+        self.scene = perceived_scene(description, origin, self.scene)
         self.backend.reset(SAFE_Q)
         self.tickets.clear()
         if report is not None:
@@ -410,7 +328,7 @@ class ToolRuntime:
         data = scene_facts(self.scene)
         if report is not None:
             data["perception"] = report
-        return {"ok": True, "tool": "setup_scene", "data": data}
+        return ToolResult("setup_scene", data=data)
 
     def _actuate(
         self,
@@ -420,7 +338,7 @@ class ToolRuntime:
         progress: Progress | None,
         record: dict[str, Any],
         cancel: CancelToken,
-    ) -> dict[str, Any]:
+    ) -> ToolResult:
         fault = self.backend.fault()
         if fault is not None:  # e.g. a simulation that blew up: nothing is planned on a state that cannot be trusted
             raise FailureError(fault)
@@ -429,7 +347,7 @@ class ToolRuntime:
         seed = self.seed + attempt
         retry = self._retry_of == m.name and not dry_run
         look = self._reobserve(record) if retry else None
-        if look is None and m.observe_first and self.observe is not None and not dry_run:
+        if look is None and m.observe_first and self.hooks.observe is not None and not dry_run:
             look = self._look_first(record)
         self._enter("plan", cancel)
         if progress:
@@ -453,44 +371,29 @@ class ToolRuntime:
         else:
             record["planned_ahead"] = True
         record["stages"] = outcome.stages
-        self.report_calls.append((m.name, args, {"stages": outcome.stages, "choices": outcome.choices}))
+        self.history.report_calls.append((m.name, args, {"stages": outcome.stages, "choices": outcome.choices}))
         record["planning_time_s"] = round(outcome.planning_time_s, 4)
         record["planner_recovery"] = outcome.recovery
         if not outcome.ok:
             assert outcome.failure is not None  # a plan that failed says why
             self._failed_call(m.name, outcome.failure, dry_run)
-            return {
-                "ok": False,
-                "tool": m.name,
-                "failure": outcome.failure.model_dump(mode="json"),
-                "stages": outcome.stages,
-                "planning_time_s": outcome.planning_time_s,
-                "planner_recovery": outcome.recovery,
-                **({"reobserved": look} if look is not None else {}),
-            }
+            plan = Plan(outcome.stages, outcome.planning_time_s, outcome.recovery, reobserved=look)
+            return ToolResult(m.name, outcome.failure, plan=plan)
         vt = outcome.verified
         assert vt is not None  # a plan that succeeded is verified
         record["trajectory_sha256"] = vt.digest
         summary = self._summary(outcome)
-        base = {
-            "tool": m.name,
-            "stages": outcome.stages,
-            "planning_time_s": round(outcome.planning_time_s, 4),
-            "planner_recovery": outcome.recovery,
-            "summary": summary,
-            "trajectory_sha256": vt.digest,
-        }
-        if look is not None:
-            base["reobserved"] = look
+        plan = Plan(outcome.stages, outcome.planning_time_s, outcome.recovery, summary, vt.digest, look)
         if dry_run:
             ticket = self.tickets.issue(m.name, vt, summary, self.ticket_ttl_s, record["session"])
-            return {"ok": True, **base, "executed": False, "plan_id": ticket.plan_id}
+            return ToolResult(m.name, plan=plan, plan_id=ticket.plan_id)
         done = self._execute(m.name, vt, summary, progress, cancel, record)
-        if not done["ok"]:
-            self._failed_call(m.name, Failure.model_validate(done["failure"]), dry_run)
+        if not done.ok:
+            assert done.failure is not None  # a call that did not succeed says why
+            self._failed_call(m.name, done.failure, dry_run)
         elif self._retry_of == m.name:
             self._retry_of = None
-        return {**base, **done}
+        return ToolResult(m.name, plan=plan, execution=done)
 
     def plan_ahead(self, steps: list[PlannedStep]) -> None:
         """Hold a task's plan, cut at each skill: a skill called where its step starts executes that step (verified
@@ -523,50 +426,29 @@ class ToolRuntime:
             self._retry_of = tool if failure.transient else None
 
     def _reobserve(self, record: dict[str, Any]) -> dict[str, Any]:
-        """A retry's fresh look: the scene as the camera sees it now, applied to the belief (the held object kept)."""
-        if self.observe is None:
-            look: dict[str, Any] = {"by": None, "note": "no camera: the retry re-plans on the same belief"}
-        else:
-            seen = self.observe()
-            if isinstance(seen, Failure):
-                look = {"by": "camera", "failure": seen.model_dump(mode="json"), "note": "the belief is kept"}
-            else:
-                desc, report = seen
-                look = {"by": report.get("detector", "camera"), **self.scene.apply_observation(desc)}
-                self.tickets.clear()  # plans of the old belief may not run on the new one
+        """A retry's fresh look, applied to the belief (perceived.retry_look); plans of the old belief are dropped."""
+        look, replaced = retry_look(self.hooks.observe, self.scene)
+        if replaced:
+            self.tickets.clear()  # plans of the old belief may not run on the new one
         record["reobserved"] = look
         return look
 
     def _look_first(self, record: dict[str, Any]) -> dict[str, Any]:
-        """A skill's look before it acts: what moved beyond a look's own noise, or appeared, enters the belief (a
-        new revision: plans of the old belief are stale); a look with no news changes nothing."""
-        assert self.observe is not None  # called only where a camera is installed
-        seen = self.observe()
-        if isinstance(seen, Failure):
-            look: dict[str, Any] = {"by": "camera", "failure": seen.model_dump(mode="json"), "note": "belief kept"}
-        else:
-            desc, report = seen
-            look = {
-                "by": report.get("detector", "camera"),
-                "before": True,
-                **self.scene.apply_observation(desc, LOOK_NEWS_M),
-            }
-            if not look.get("no_news"):
-                self.tickets.clear()
+        """A skill's look before it acts (perceived.look_first); news makes the plans of the old belief stale."""
+        assert self.hooks.observe is not None  # called only where a camera is installed
+        look, changed = look_first(self.hooks.observe, self.scene)
+        if changed:
+            self.tickets.clear()
         record["looked_first"] = look
         return look
 
     def _execute_ticket(
         self, plan_id: str, progress: Progress | None, record: dict[str, Any], cancel: CancelToken
-    ) -> dict[str, Any]:
+    ) -> ToolResult:
         ticket = self.tickets.take(plan_id, record["session"], self.scene.revision)
         record["trajectory_sha256"] = ticket.verified.digest
-        return {
-            "tool": "execute_plan",
-            "plan_id": plan_id,
-            "summary": ticket.summary,
-            **self._execute(ticket.tool, ticket.verified, ticket.summary, progress, cancel, record),
-        }
+        done = self._execute(ticket.tool, ticket.verified, ticket.summary, progress, cancel, record)
+        return ToolResult("execute_plan", execution=done, plan_id=plan_id, summary=ticket.summary)
 
     def _execute(
         self,
@@ -576,58 +458,53 @@ class ToolRuntime:
         progress: Progress | None,
         cancel: CancelToken,
         record: dict[str, Any],
-    ) -> dict[str, Any]:
+    ) -> Execution:
         try:
             self._enter("confirm", cancel)
         except FailureError as exc:
-            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
-        confirm = self._current_hooks()[0]
+            return Execution.refused(exc.failure)
+        confirm = self.hooks.person()[0]
         if confirm is not None and not confirm(tool, summary):
-            return {
-                "ok": False,
-                "executed": False,
-                "failure": Failure(
-                    code=FailureCode.Cancelled, stage="confirmation", message="the user declined; nothing moved"
-                ).model_dump(mode="json"),
-            }
+            return Execution.refused(
+                Failure(code=FailureCode.Cancelled, stage="confirmation", message="the user declined; nothing moved")
+            )
         try:
             self._enter("preflight", cancel)
         except FailureError as exc:
-            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
+            return Execution.refused(exc.failure)
         if self.preflight:
             sim = KinematicBackend(q0=self.backend.joint_state())
             res = sim.run(vt, self.scene.copy(), cancel=cancel)
             if not res.ok:
                 assert res.failure is not None  # a run that did not end well says why
-                return {"ok": False, "executed": False, "failure": res.failure.model_dump(mode="json")}
+                return Execution.refused(res.failure)
         try:
             self._enter("execute", cancel)
         except FailureError as exc:
-            return {"ok": False, "executed": False, "failure": exc.failure.model_dump(mode="json")}
-        refused = self._record_intent(tool, vt, record)
+            return Execution.refused(exc.failure)
+        refused = self.trail.intent(record, tool, vt)
         if refused is not None:
-            return {"ok": False, "executed": False, "failure": refused.model_dump(mode="json")}
+            return Execution.refused(refused)
         t0 = time.perf_counter()
         cb = (lambda t, total: progress(t, total, f"executing {tool}")) if progress else None
         res = self.backend.run(vt, self.scene, cb, cancel)
         if res.ok:
-            self.executed.append(vt)
-        self.motion_duration_s += res.executed_s
-        out: dict[str, Any] = {"ok": res.ok, "executed": res.ok, "execution_time_s": round(time.perf_counter() - t0, 4)}
+            self.history.executed.append(vt)
+        self.history.motion_duration_s += res.executed_s
+        out = Execution(res.ok, res.ok, execution_time_s=round(time.perf_counter() - t0, 4))
         failure = res.failure
         if res.feedback is not None:
-            out["feedback"] = res.feedback.as_dict()
-            self.feedback.append({"tool": tool, **out["feedback"]})
+            out.feedback = res.feedback.as_dict()
+            self.history.feedback.append({"tool": tool, **out.feedback})
             m = self.registry.get(tool)
             checked = check_skill_outcome((m.template if m else None) or tool, res.feedback, self.scene, self.checks)
             failure = failure or checked
         if failure is not None:
-            out["ok"] = False
-            out["failure"] = failure.model_dump(mode="json")
+            out.ok, out.failure = False, failure
             if failure.code == FailureCode.GraspFailed:
                 self._forget_failed_grasp(failure)
         elif res.feedback is not None and (felt := believe_the_hand(self.scene, res.feedback)):
-            out["belief_updated"] = felt
+            out.belief_updated = felt
             record["belief_updated"] = felt
         return out
 
@@ -637,33 +514,6 @@ class ToolRuntime:
         if held is not None and held.object_id == failure.evidence.get("object"):
             gap = failure.evidence.get("finger_gap_m")
             self.scene.detach(held.picked_from or self.scene.objects[held.object_id].pose, opening=gap)
-
-    def _record_intent(self, tool: str, vt: VerifiedTrajectory, record: dict[str, Any]) -> Failure | None:
-        """Put on disk what is about to move, before it moves; the failure (nothing moves) if that cannot be done."""
-        if self.audit is None:
-            return None
-        intent = {
-            "type": "intent",
-            "session": record["session"],
-            "call_id": record["call_id"],
-            "tool": tool,
-            "result": "moving",
-            "trajectory_sha256": vt.digest,
-            "scene_revision": str(vt.revision),
-            "motion_s": round(vt.trajectory.duration, 3),
-        }
-        try:
-            self.audit.append(intent, verify=True)  # read back: the arm moves only with a readable intent on disk
-        except OSError as exc:
-            log.error("audit log %s: %s; refusing to move", self.audit.path, exc)
-            return Failure(
-                code=FailureCode.ExecutionFailed,
-                stage="audit",
-                field="audit_log",
-                message=f"cannot write the audit log {self.audit.path} ({exc}); nothing moved",
-            )
-        record["intent"] = True
-        return None
 
     @staticmethod
     def _summary(outcome: Any) -> dict[str, Any]:
@@ -676,57 +526,6 @@ class ToolRuntime:
             "scene_revision": str(vt.revision),
         }
 
-    def executed_trajectory(self) -> Any:
-        """Everything executed so far as one continuous trajectory (real velocities, joined segments), or None.
-
-        Each executed motion starts where the previous one ended (the backend checks it), so the
-        first sample of every later motion is the last of the one before and is dropped; times run on.
-        """
-        if not self.executed:
-            return None
-        from bt_pour.motion.trajectory import TimedSegment, Trajectory
-
-        parts = [vt.trajectory for vt in self.executed]
-        first = parts[0]
-        t, q, qd, qdd = [first.t], [first.q], [first.qd], [first.qdd]
-        segs = list(first.segments)
-        offset, t_end = len(first.t) - 1, float(first.t[-1])
-        for tr in parts[1:]:
-            t.append(tr.t[1:] + t_end)
-            q.append(tr.q[1:])
-            qd.append(tr.qd[1:])
-            qdd.append(tr.qdd[1:])
-            segs += [
-                TimedSegment(s.stage, s.kind, s.i0 + offset, s.i1 + offset, s.tilt_allowed, s.event)
-                for s in tr.segments
-            ]
-            offset += len(tr.t) - 1
-            t_end += float(tr.t[-1])
-        return Trajectory(
-            first.joint_names, first.dt, np.concatenate(t), np.vstack(q), np.vstack(qd), np.vstack(qdd), segs
-        )
-
-
-def validate_perceived_scene(description: Any, origin: str) -> SceneDescription:
-    """A perceived scene checked in the three stages (schema and range by the scene model, then references:
-    unique ids and every object on the table); raises FailureError naming the field."""
-    try:
-        data = description.model_dump(by_alias=True) if isinstance(description, SceneDescription) else description
-        desc = parse_scene(data, origin)
-    except SceneError as exc:
-        out = ("off the table", "less than", "the table top")
-        code = FailureCode.OutOfRange if any(w in exc.expected for w in out) else None
-        raise fail(
-            code or FailureCode.InvalidScene, str(exc), stage="range" if code else "schema", field=exc.field
-        ) from None
-    t = desc.table
-    for i, o in enumerate(desc.objects):
-        x, y = o.position[0], o.position[1]
-        if abs(x - t.center[0]) > t.size[0] / 2 or abs(y - t.center[1]) > t.size[1] / 2:
-            raise fail(
-                FailureCode.OutOfRange,
-                f"{o.id} at ({x:.3f}, {y:.3f}) is off the table",
-                stage="reference",
-                field=f"objects[{i}].position",
-            )
-    return desc
+    def executed_trajectory(self) -> Trajectory | None:
+        """Everything executed so far as one continuous trajectory (real velocities, joined segments), or None."""
+        return self.history.trajectory()

@@ -16,9 +16,11 @@ from pydantic import ValidationError
 from bt_pour.backends.kinematic import KinematicBackend
 from bt_pour.protocol.audit import AuditLog, read_log
 from bt_pour.protocol.contracts import DRAFT, arguments_model, input_schema, output_schema
+from bt_pour.protocol.hooks import RuntimeHooks
 from bt_pour.protocol.manifest import default_skill_dirs, load_manifests
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.validation import Validator
+from bt_pour.scene.planning_scene import PlanningScene
 from tests.helpers import load, run_inproc, runtime
 
 NAMES = {
@@ -230,7 +232,7 @@ def test_preflight_runs_on_the_kinematic_backend_first():
 
 
 def test_confirmation_declined_moves_nothing():
-    rt = runtime(confirm=lambda tool, summary: False)
+    rt = runtime(hooks=RuntimeHooks(confirm=lambda tool, summary: False))
     before = rt.backend.joint_state()
     res = rt.call("pick", {"object": "cup_A"})
     assert res["failure"]["code"] == "Cancelled" and res["executed"] is False
@@ -364,3 +366,70 @@ def test_audit_show_and_replay(tmp_path):
     # On another scene the same calls come out differently, and replay says so.
     r = run_inproc("audit", "replay", str(log), "--scene", "scenes/fruit.yaml", "--json", timeout=300)
     assert r.returncode == 1 and json.loads(r.stdout)[0]["replayed"] == "UnknownObject"
+
+
+def test_a_missing_required_field_is_named_from_the_schema_error_not_its_text():
+    rt = runtime()
+    res = rt.call("pour", {})
+    assert res["failure"]["code"] == "SchemaInvalid" and res["failure"]["stage"] == "schema", res
+    assert res["failure"]["field"] == "/target" and res["failure"]["message"] == "required field 'target' is missing"
+
+
+def test_the_runtime_hooks_are_one_typed_object_bound_by_name():
+    """A higher layer gives the runtime its providers through RuntimeHooks; a misspelt hook is refused, not set
+    as an unused attribute."""
+    rt = runtime()
+    seen = []
+    rt.bind(phase=seen.append)
+    assert rt.call("pick", {"object": "cup_A"})["ok"] and seen[:2] == ["validate", "plan"]
+    with pytest.raises(TypeError, match="no runtime hook 'observer'"):
+        rt.bind(observer=lambda: None)
+    with pytest.raises(TypeError):
+        rt.bind(_call=None)
+
+
+def test_a_perceived_scene_is_audited_like_every_call(tmp_path):
+    """setup_perceived goes through the one audit trail: its record has the fields of every call record."""
+    rt = ToolRuntime(load("t1"), KinematicBackend(), audit=AuditLog(tmp_path / "audit.jsonl"))
+    assert rt.call("get_scene", {})["ok"]
+    res = rt.setup_perceived(rt.scene.description, "camera:test")
+    assert res["ok"], res
+    calls = [r for r in read_log(tmp_path / "audit.jsonl") if r.get("tool") in ("get_scene", "setup_scene")]
+    assert [r["tool"] for r in calls] == ["get_scene", "setup_scene"]
+    core = {"type", "session", "call_id", "tool", "arguments", "validation", "result", "duration_s"}
+    assert all(core <= set(r) for r in calls), calls
+    assert calls[1]["type"] == "call" and calls[1]["arguments"]["source"] == "camera"
+
+
+def test_a_results_json_shape_is_what_clients_know(tmp_path):
+    """ToolResult is typed inside the runtime; `call` returns its wire document, whose keys (and their order) are the
+    ones MCP clients, audit readers and trial records have always had, for every kind of result."""
+    from bt_pour.protocol.hooks import RuntimeHooks
+
+    f = ["code", "stage", "field", "message", "evidence"]
+    rt = runtime()
+    shapes = {"read": (rt.call("get_scene", {}), ["ok", "tool", "data"])}
+    shapes["refused"] = (rt.call("pick", {"object": "nope"}), ["ok", "tool", "failure"])
+    dry = rt.call("pick", {"object": "cup_A", "dry_run": True})
+    plan = ["stages", "planning_time_s", "planner_recovery", "summary", "trajectory_sha256"]
+    shapes["dry run"] = (dry, ["ok", "tool", *plan, "executed", "plan_id"])
+    ran = ["ok", "executed", "execution_time_s", "feedback"]
+    shapes["ticket"] = (rt.call("execute_plan", {"plan_id": dry["plan_id"]}), ["tool", "plan_id", "summary", *ran])
+    no = runtime(hooks=RuntimeHooks(confirm=lambda tool, summary: False)).call("pick", {"object": "cup_A"})
+    shapes["declined"] = (no, ["tool", *plan, "ok", "executed", "failure"])
+    shapes["ran"] = (runtime().call("pick", {"object": "cup_A"}), ["tool", *plan, *ran])
+    shapes["stop"] = (rt.call("stop", {}), ["ok", "tool", "data"])
+    scene = tmp_path / "far.yaml"
+    scene.write_text(
+        "name: far\nobjects:\n"
+        "  - {id: cup_A, class: cup, position: [0.40, 0.15], radius: 0.035, height: 0.10, material: water, fill: 0.5}\n"
+        "  - {id: cup_far, class: cup, position: [0.98, -0.70], radius: 0.035, height: 0.10}\n"
+    )
+    far = ToolRuntime(PlanningScene.load(scene), KinematicBackend())
+    assert far.call("pick", {"object": "cup_A"})["ok"]
+    unreached = far.call("move_to_pour", {"target": "cup_far"})
+    shapes["plan failed"] = (unreached, ["ok", "tool", "failure", "stages", "planning_time_s", "planner_recovery"])
+    for kind, (doc, keys) in shapes.items():
+        assert list(doc) == [*keys, "scene_revision"], (kind, list(doc))
+        assert "failure" not in doc or list(doc["failure"]) == f, (kind, doc["failure"])
+    assert unreached["failure"]["code"] == "TargetUnreachable" and no["failure"]["code"] == "Cancelled"
