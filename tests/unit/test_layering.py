@@ -13,7 +13,7 @@ ORDER = [
     "failures",
     "cancel",
     "robot",
-    "materials",  # what the robot assumes about contents and vessels (the simulation judges with its own model)
+    "materials",  # contents and vessels for everyone (kinds, spill and tilt bounds) and the robot's catalogue
     "scene",
     "motion",
     "verify",
