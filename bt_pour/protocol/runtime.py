@@ -106,6 +106,12 @@ class ToolRuntime:
         self.ahead: list[PlannedStep] = []  # a task's plan made ahead, cut at each skill (plan_ahead)
         self.backend.bind_scene(self.scene)  # a simulating backend builds its world from the scene it starts on
 
+    def __setattr__(self, name: str, value: Any) -> None:
+        """Hooks are bound with `bind`: `runtime.observe = f` would set an attribute nothing reads (refused)."""
+        if name in RuntimeHooks.__dataclass_fields__:
+            raise AttributeError(f"runtime hooks are bound with ToolRuntime.bind({name}=...), not set")
+        super().__setattr__(name, value)
+
     def bind(self, **hooks: Any) -> None:
         """Give the runtime what a higher layer provides once it has it (fields of RuntimeHooks, by name); an
         unknown name is refused before any hook is set."""

@@ -433,3 +433,13 @@ def test_a_results_json_shape_is_what_clients_know(tmp_path):
         assert list(doc) == [*keys, "scene_revision"], (kind, list(doc))
         assert "failure" not in doc or list(doc["failure"]) == f, (kind, doc["failure"])
     assert unreached["failure"]["code"] == "TargetUnreachable" and no["failure"]["code"] == "Cancelled"
+
+
+def test_a_hook_set_as_an_attribute_is_refused_not_silently_ignored():
+    """`rt.observe = f` (the old way) would set an attribute nothing reads: it is refused, and bind() works."""
+    rt = ToolRuntime(load("t1"), KinematicBackend())
+    with pytest.raises(AttributeError, match="bind"):
+        rt.observe = lambda *a: None
+    look = lambda *a: None  # noqa: E731
+    rt.bind(observe=look)
+    assert rt.hooks.observe is look
