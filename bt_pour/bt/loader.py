@@ -21,6 +21,7 @@ small files each including the next K times are K^4 nodes: the same blow-up by o
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -211,13 +212,7 @@ class TreeLoader:
         self._errors = []
         self._nodes = self._bytes = 0
         p = self.resolve(path)
-        try:
-            return self._load(p)
-        except _TreeTooLarge as exc:
-            raise TreeError(exc.file, exc.line, exc.reason) from None
-
-    def _load(self, p: Path) -> LoadedTree:
-        data = self.read(p)
+        data = self.read(p)  # a tree over its bound raises _TreeTooLarge, a TreeError, at once
         tree = LoadedTree(
             str(data.get("name", p.stem)),
             None,
@@ -274,7 +269,7 @@ class TreeLoader:
         return self._builders[kind](node, site)
 
     # -- node kinds (one builder each, as BehaviorTree.CPP's factory registers them) ------------------
-    @property
+    @functools.cached_property
     def _builders(self) -> dict[str, Callable[[dict, _Site], py_trees.behaviour.Behaviour]]:
         return {
             "sequence": self._composite,

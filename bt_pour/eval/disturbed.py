@@ -35,13 +35,10 @@ CLUTTER = [
     {"class": "mug", "radius": 0.038, "height": 0.09},
     {"class": "bowl", "radius": 0.06, "height": 0.06},
 ]
-KINDRED = {
-    "cup": {"cup", "mug", "glass"},
-    "mug": {"cup", "mug", "glass"},
-    "glass": {"cup", "mug", "glass"},
-    "bowl": {"bowl"},
-    "fruit": {"fruit"},
-}
+# Classes a person may call by each other's name ("the cup" for a mug): a distractor of one would be a rival
+# referent for the other. Every other class is kindred only to itself.
+_DRINKING_VESSELS = frozenset({"cup", "mug", "glass"})
+KINDRED: dict[str, frozenset[str]] = {c: _DRINKING_VESSELS for c in _DRINKING_VESSELS}
 NEUTRAL_COLOURS = ("gray", "yellow", "purple", "black", "pink", "green", "brown")
 MAX_GRASP_RADIUS = GRASP_MAX_WIDTH / 2  # m: a vessel stays narrow enough for the gripper to close on it
 LATE_OBSTACLE = {"id": "late_bottle", "class": "obstacle", "size": [0.07, 0.07, 0.22], "color": "gray"}

@@ -211,8 +211,9 @@ def _digest(value: Any, shown: Any) -> dict[str, Any]:
 def audit_arguments(value: Any) -> Any:
     """A call's arguments as the log keeps them: bounded in counts and, after JSON escaping, in bytes."""
     shown = bounded(value)
-    if _json_len(shown) <= MAX_VALUE_BYTES or not isinstance(value, dict):
-        return shown if _json_len(shown) <= MAX_VALUE_BYTES else _digest(value, shown)
+    fits = _json_len(shown) <= MAX_VALUE_BYTES  # the JSON text is measured once: it is the costly part
+    if fits or not isinstance(value, dict):
+        return shown if fits else _digest(value, shown)
     out: dict[str, Any] = {}
     for k, v in list(value.items())[:MAX_ITEMS]:
         key = bounded(str(k))
