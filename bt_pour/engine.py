@@ -905,8 +905,9 @@ class Engine:
         scene = self.scene.copy()
         if scene.held is not None:
             robot = self.runtime.robot
-            tcp = robot.tcp_pose(self.backend.joint_state(), robot.new_data())
-            scene.objects[scene.held.object_id].pose = tcp * scene.held.tcp_to_object
+            held = scene.held_object_pose(robot.tcp_pose(self.backend.joint_state(), robot.new_data()))
+            assert held is not None  # something is held: it has a pose in the hand
+            scene.objects[scene.held.object_id].pose = held
         return scene
 
     def _stated_radius(self, named: PlanningScene | SceneDescription) -> Any:
