@@ -34,7 +34,7 @@ import yaml
 from bt_pour.bt.behaviours import Holding, SkillCall, SlotSet, skill_class
 from bt_pour.bt.blackboard import NAMESPACE, SLOT_TYPES, TaskBlackboard, slot_key
 from bt_pour.bt.clarify import ClarificationAgent, ClarificationLeaf
-from bt_pour.bt.decorators import TransientRetry, around_safe_pose, retried
+from bt_pour.bt.decorators import SAFE_POSE, TransientRetry, around_safe_pose, retried
 from bt_pour.bt.executor import ToolExecutor
 from bt_pour.failures import FailureError
 from bt_pour.protocol.manifest import SkillManifest, load_manifests
@@ -446,6 +446,6 @@ class TreeLoader:
         tree.slots.add(s)
 
     def _safe_leaf(self, tree: LoadedTree) -> SkillCall:
-        leaf = skill_class(self.registry["go_to_safe_pose"])("go_to_safe_pose", self.executor, {}, {}, self.namespace)
+        leaf = skill_class(self.registry[SAFE_POSE])(SAFE_POSE, self.executor, {}, {}, self.namespace)
         tree.leaves.append(leaf)
         return leaf

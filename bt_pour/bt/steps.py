@@ -14,6 +14,7 @@ import py_trees
 
 from bt_pour.bt.behaviours import SkillCall
 from bt_pour.bt.blackboard import TaskState
+from bt_pour.bt.decorators import SAFE_POSE
 from bt_pour.bt.loader import LoadedTree
 
 Step = tuple[str, dict[str, Any]]
@@ -28,7 +29,7 @@ def tree_steps(tree: LoadedTree, task: TaskState, safe_pose: bool = True) -> lis
 
 def _walk(node: py_trees.behaviour.Behaviour, slots: dict[str, Any], out: list[Step], safe_pose: bool) -> None:
     if isinstance(node, SkillCall):
-        if node.skill == "go_to_safe_pose" and not safe_pose:
+        if node.skill == SAFE_POSE and not safe_pose:
             return
         args = dict(node.literals)
         for port, slot in node.slots.items():
