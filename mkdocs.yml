@@ -68,6 +68,7 @@ nav:
           - Security hardening: history/security.md
           - Test suite speed: history/test-suite.md
           - Issues 22-27: history/issues-22-27.md
+          - Issues 23-24, round 2: history/issues-23-24-round-2.md
   - API reference:
       - reference/index.md
       - Engine: reference/engine.md
