@@ -203,7 +203,7 @@ def _sensor(trial: Any) -> tuple[Any, Any]:
     cal = values.get("calibration")
     if not cal:
         return None, conditions
-    from bt_pour.failures import FailureError
+    from bt_pour.failures import Failure, FailureError
     from bt_pour.perception.pipeline import calibrated_camera_for
     from bt_pour.scene.description import parse_scene
 
@@ -213,10 +213,10 @@ def _sensor(trial: Any) -> tuple[Any, Any]:
         try:
             _CALIBRATED[key] = calibrated_camera_for(desc, seed=int(cal["block"]), degraded=cal)
         except FailureError as exc:  # the same views fail the same way for every trial of the block
-            _CALIBRATED[key] = exc
+            _CALIBRATED[key] = exc.failure
     got = _CALIBRATED[key]
-    if isinstance(got, FailureError):
-        raise got
+    if isinstance(got, Failure):
+        raise FailureError(got)  # a fresh error each time: a re-raised one would grow its traceback per trial
     return got, conditions
 
 

@@ -25,6 +25,7 @@ import socket
 import struct
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 from collections.abc import Callable
@@ -88,12 +89,15 @@ def run_private(
     if problem is not None:
         raise ClusterFailed(refusal(problem))
     read_fd, write_fd = os.pipe()
+    # The driver's (and Ray's) log goes to a file, not a pipe nobody reads until the end: a full pipe would stop
+    # the driver mid-run while this side waits for its records.
+    log = tempfile.TemporaryFile()
     cmd = [shutil.which("unshare") or "unshare", *_UNSHARE, "--", sys.executable, "-m", __name__, str(write_fd)]
     driver = subprocess.Popen(
         cmd,
         stdin=subprocess.PIPE,
         stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
+        stderr=log,
         pass_fds=(write_fd,),
         start_new_session=True,  # the parent decides when it ends: a Ctrl-C here ends it through killpg below
         env={**os.environ, "RAY_USAGE_STATS_ENABLED": "0"},
@@ -122,8 +126,10 @@ def run_private(
         code = driver.wait()
     finally:
         _end(driver)  # also after a clean exit: nothing Ray started outlives the run
+    with log:
+        log.seek(max(0, log.seek(0, os.SEEK_END) - 4096))
+        tail = log.read().decode(errors="replace").strip().splitlines()[-5:]
     if received < len(todo):
-        tail = (driver.stderr.read().decode(errors="replace") if driver.stderr else "").strip().splitlines()[-5:]
         raise ClusterFailed(
             f"the private Ray driver ended (exit {code}) after {received} of {len(todo)} trials: " + " | ".join(tail)
         )
