@@ -455,8 +455,13 @@ def _command(
         last_kind = k
         contrast = excluded_role if k == "exclude" else None
     cmd.last_role = last_role
-    also = any(it.kind == "adverb" for it in items)  # "the juice too": a second thing to pour
-    if verb is None and excluded_here and not cmd.goals and not also and [len(g) for g in groups] == [1]:
+    if (
+        verb is None
+        and excluded_here
+        and not cmd.goals
+        and [len(g) for g in groups] == [1]
+        and not any(it.kind == "adverb" for it in items)  # "the juice too": a second thing to pour
+    ):
         if cmd.narrows is None:  # "..., the glass, not the jug": which of them is meant
             cmd.narrows, cmd.narrows_past = groups[0][0], excluded_here
     for g in groups:  # "both the milk and the juice": "both" counts the list, not the milk
