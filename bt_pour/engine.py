@@ -59,6 +59,10 @@ from bt_pour.semantic.tool import install as install_resolve_instruction
 _log = logging.getLogger(__name__)
 
 Listener = Callable[["EngineEvent"], None]
+# Looks the Engine takes before it lets a refusal of a camera's scene stand (a D435i frame is 33 ms at 30 fps; the
+# light and what stands where stay, so more looks of the same view add little): see `_resolve_looking`.
+LOOKS_BEFORE_REFUSING = 2
+FRESH_LOOK_SEEDS = 500  # their frames' noise seeds, apart from the looks a run takes (`_look`: 1, 2, ...)
 FSM_LABEL = "fsm engine (scripted state machine; references bound by fixed rules, no resolver, no retry)"
 
 
@@ -210,6 +214,7 @@ class Engine:
         self._motion_before = 0.0
         self._judging: tuple[Any, ...] = (None, None, None, 0)
         self._looks = 0  # how many times the camera looked since the scene was perceived
+        self._camera: tuple[str, str | None, Any, Any] | None = None  # what `perceive` looked with, for a look again
         self._tally: dict[str, Any] = {"recovery": {}, "reobserved": []}  # of the run under way
         self._ahead_s = 0.0  # planning time of the task's plan made ahead, in the run under way
         self._seen: dict[str, tuple[float | None, list[str]]] = {}  # objects the image border cuts: share in view
@@ -370,6 +375,28 @@ class Engine:
         self._emit("resolved", **res.as_dict())
         return res
 
+    def _resolve_looking(self, text: str, answers: list[str] | None, ask: AskUser | None) -> Resolution:
+        """Resolve; when the resolver refuses a scene the camera made, look again before refusing.
+
+        Nothing has moved yet, so each look replaces the whole belief (an audited setup_scene from a fresh frame
+        with its own noise) and the instruction is resolved on it, up to `LOOKS_BEFORE_REFUSING` looks: one noisy
+        frame that missed or misread an object the person names is no reason to tell them it is not there. A
+        refusal on a scene file's scene, a question and a resolver's own failure are final at once.
+        """
+        resolution = self.resolve(text, answers, ask)
+        for look in range(1, LOOKS_BEFORE_REFUSING + 1):
+            if resolution.ok or self._camera is None or resolution.decision.get("kind") != "unsupported":
+                break
+            why = str(resolution.decision.get("reason", ""))
+            report = self._perceive_from(*self._camera, seed=self.seed * 1000 + FRESH_LOOK_SEEDS + look)
+            entry: dict[str, Any] = {"tool": "resolve", "by": "camera", "look": look, "refused": why}
+            if "failure" in report:  # this look failed: the refusal stands, on the belief it had
+                self._tally["reobserved"].append({**entry, "failure": report["failure"]})
+                break
+            resolution = self.resolve(text, answers, ask)
+            self._tally["reobserved"].append({**entry, "inventory": report["inventory"], "resolved": resolution.ok})
+        return resolution
+
     def load_tree(self, path: str | Path, board: TaskBlackboard | None = None, **options: Any) -> LoadedTree:
         """Load a tree against this engine's skills (TreeError lists every problem in the file)."""
         executor = options.pop("executor", None)
@@ -486,7 +513,7 @@ class Engine:
             return self._run_fsm(mode, t0)
         label, tree, safe_pose = mode.label, mode.tree, mode.safe_pose
         if isinstance(task, str):
-            resolution = self.resolve(task, answers, ask)
+            resolution = self._resolve_looking(task, answers, ask)
             labels["resolver"] = self._resolver_label()
             if not resolution.ok:
                 return self._finish(
@@ -820,8 +847,6 @@ class Engine:
         same camera and conditions, each with its own sensor noise.
         """
         from bt_pour.perception.camera import CameraFileError, load_camera_file
-        from bt_pour.perception.inventory import associate
-        from bt_pour.perception.pipeline import perceive_scene
         from bt_pour.perception.sensor import LAB
 
         world = self.backend.world_scene() or self._inventory
@@ -830,14 +855,23 @@ class Engine:
                 camera = load_camera_file(camera_file) if camera_file else _calibrated_camera(world.description)
         except CameraFileError as exc:
             return {"failure": exc.as_failure().failure.model_dump(mode="json")}
-        conditions = conditions or LAB
+        return self._perceive_from(detector, weights, camera, conditions or LAB, self.seed)
+
+    def _perceive_from(
+        self, detector: str, weights: str | None, camera: Any, conditions: Any, seed: int
+    ) -> dict[str, Any]:
+        """One look named after the inventory, made the planning scene (`perceive`'s work; `seed`: its noise)."""
+        from bt_pour.perception.inventory import associate
+        from bt_pour.perception.pipeline import perceive_scene
+
+        world = self.backend.world_scene() or self._inventory
         result = perceive_scene(
             world,
             camera,
             detector,
             weights,
             q=self.backend.joint_state(),
-            seed=self.seed,
+            seed=seed,
             conditions=conditions,
             known_radius=self._stated_radius(self._inventory),
         )
@@ -855,6 +889,7 @@ class Engine:
         self._seen = _seen_fractions(result, assoc)
         self._emit("perceived", **{k: report[k] for k in ("detector", "objects", "inventory")})
         self._looks = 0
+        self._camera = (detector, weights, camera, conditions)
         # A retry, and a skill that looks before it acts, looks again with this camera in these conditions.
         self.runtime.bind(observe=lambda: self._look(detector, weights, camera, conditions))
         return report

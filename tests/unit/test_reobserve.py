@@ -63,3 +63,45 @@ def test_without_a_camera_the_retry_says_it_replans_on_the_same_belief():
     rt._retry_of = "pick"  # as after a transient failure of pick
     res = rt.call("pick", {"object": "cup_A"})
     assert res["ok"] and res["reobserved"]["by"] is None and "same belief" in res["reobserved"]["note"]
+
+
+def _unseen_cup_run(back_before_run: bool) -> tuple[object, list, object]:
+    """t1 in physics: cup_A is off to the side, out of the camera's view, when the camera looks (the person still
+    has it in hand); it is set down on its spot before the instruction is given, or not."""
+    calls: list = []
+    with Engine(SCENES / "t1.yaml", backend="mujoco", audit_log=False) as e:
+        e.backend.displace("cup_A", 0.0, 0.5)
+        assert "failure" not in e.perceive("color")
+        assert "cup_A" not in e.scene.objects  # the first look did not see it
+        if back_before_run:
+            e.backend.displace("cup_A", 0.0, -0.5)
+        q0 = np.array(e.backend.joint_state())
+        e.subscribe(lambda ev: calls.append(ev.data) if ev.kind == "call" else None)
+        res = e.run("pour the water into the white cup")
+        moved = float(np.abs(np.array(e.backend.joint_state()) - q0).max())
+    return res, calls, moved
+
+
+@pytest.mark.skipif(_NO_EGL is not None, reason=f"needs offscreen rendering: {_NO_EGL}")
+def test_a_refusal_of_what_the_first_look_missed_looks_again_and_runs():
+    res, calls, _ = _unseen_cup_run(back_before_run=True)
+    looks = [e for e in res.reobserved if e["tool"] == "resolve"]
+    assert [(e["look"], e["resolved"]) for e in looks] == [(1, True)], looks
+    assert "no water" in looks[0]["refused"] and "cup_A" in looks[0]["inventory"]["distance_to_inventory_mm"]
+    assert res.task is not None and res.task.source == "cup_A" and res.task.target == "cup_B"
+    assert res.ok, res.failure
+
+
+@pytest.mark.skipif(_NO_EGL is not None, reason=f"needs offscreen rendering: {_NO_EGL}")
+def test_a_refusal_stands_when_every_look_sees_the_same_and_nothing_moves():
+    res, calls, moved = _unseen_cup_run(back_before_run=False)
+    looks = [e for e in res.reobserved if e["tool"] == "resolve"]
+    assert [(e["look"], e["resolved"]) for e in looks] == [(1, False), (2, False)], looks
+    assert res.failure["stage"] == "resolver" and "no water" in res.failure["message"]
+    assert not calls and moved == 0.0  # refused before anything was planned or moved
+
+
+def test_a_refusal_on_the_scene_files_scene_takes_no_look():
+    with Engine(SCENES / "t1.yaml", audit_log=False) as e:
+        res = e.run("pour the milk into the white cup")
+    assert res.failure["stage"] == "resolver" and res.reobserved == []
