@@ -99,6 +99,7 @@ def summarise(records: list[dict[str, Any]]) -> dict[tuple[str, str], dict[str, 
             c["k"] += 1
             c["rescued_by_retry"] += bool(retries or r.get("retries_used"))
             c["rescued_through_safe_pose"] += bool(safe)
+            c["rescued_by_a_look_again"] += bool(looked_again(r))
         else:
             ids = ids_of.setdefault((r["task"], int(r["seed"])), _world_ids(r))
             f = r.get("failure") or {}
@@ -118,6 +119,11 @@ def summarise(records: list[dict[str, Any]]) -> dict[tuple[str, str], dict[str, 
     return dict(groups)
 
 
+def looked_again(record: dict[str, Any]) -> bool:
+    """Whether a refusal of the camera's scene was lifted by a look again before anything was planned."""
+    return any(o.get("tool") == "resolve" and o.get("resolved") for o in record.get("reobserved") or [])
+
+
 def _empty_cell() -> dict[str, Any]:
     return {
         "k": 0,
@@ -129,6 +135,7 @@ def _empty_cell() -> dict[str, Any]:
         "safe_pose_retries": 0,
         "rescued_by_retry": 0,
         "rescued_through_safe_pose": 0,
+        "rescued_by_a_look_again": 0,
         "reobserved": 0,
         "planner": Counter(),
         "planner_trials": 0,
@@ -265,8 +272,8 @@ def paired_rows(cells: dict[str, Any]) -> list[list[str]]:
 
 
 def recovery_rows(cells: dict[str, Any]) -> list[list[str]]:
-    """Per cell, over all its trials: retries, trials rescued by a retry (and through the safe pose), fresh looks,
-    and the recovery spent inside the planner."""
+    """Per cell, over all its trials: retries, trials rescued by a retry (and through the safe pose) or by a look
+    again before a refusal, fresh looks, and the recovery spent inside the planner."""
     rows = []
     for key, c in sorted(cells.items()):
         if c["not_run"] and not c["n"]:
@@ -278,6 +285,7 @@ def recovery_rows(cells: dict[str, Any]) -> list[list[str]]:
                 str(c["n"]),
                 f"{c['retries']} in {c['retried_trials']} trials",
                 f"{c['rescued_by_retry']} ({c['rescued_through_safe_pose']} through the safe pose)",
+                str(c["rescued_by_a_look_again"]),
                 str(c["reobserved"]),
                 f"{c['planner_trials']} trials: {inside}",
             ]
@@ -480,7 +488,15 @@ def sections(
         if paired := paired_rows(cells):
             header = ["pair", "worlds", "both solved", "only ours", "only the other", "exact McNemar p"]
             out.append(("World by world" + tag, header, paired))
-        header = ["cell", "trials", "retries", "rescued by a retry", "fresh looks", "recovery inside the planner"]
+        header = [
+            "cell",
+            "trials",
+            "retries",
+            "rescued by a retry",
+            "rescued by a look again",
+            "fresh looks",
+            "recovery inside the planner",
+        ]
         out.append(("Recovery, over all trials" + tag, header, recovery_rows(cells)))
         causes = cause_rows(cells)
         out.append(("Failure causes per condition" + tag, ["condition", "failures", "outcome rules"], causes))

@@ -55,6 +55,19 @@ def test_retries_and_rescues_count_over_all_trials_and_world_by_world():
     assert "1 x PlanningFailed at place original spot / place poses" in causes["ours"]
 
 
+def test_a_trial_whose_refusal_a_look_again_lifted_counts_as_rescued_by_it():
+    looked = [{"tool": "resolve", "by": "camera", "look": 1, "refused": "there is no eggs in the scene"}]
+    records = [
+        _rec("t3", "ours", 0, True, reobserved=[{**looked[0], "resolved": True}]),
+        _rec("t3", "ours", 1, False, reobserved=[{**looked[0], "resolved": False}], failure={"code": "X"}),
+        _rec("t3", "ours", 2, True, reobserved=[{"tool": "pick", "by": "color", "before": True}]),
+    ]
+    ours = report.summarise(records)[("exhaustive", "none")]["t3/ours"]
+    assert ours["rescued_by_a_look_again"] == 1 and ours["reobserved"] == 3
+    row = report.recovery_rows({"t3/ours": ours})[0]
+    assert row[4] == "1" and row[5] == "3"
+
+
 def test_the_report_refuses_records_of_different_code_unless_asked(tmp_path):
     records = [_rec("t1", "ours", 0, True, code="aaa"), _rec("t1", "ours", 1, True, code="bbb+dirty")]
     with pytest.raises(report.MixedRecords, match="aaa .*bbb"):
