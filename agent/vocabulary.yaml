@@ -282,7 +282,8 @@ CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", 
   "hang on , no", "no , sorry , i meant"]
 # Negation inside a relative clause ("the cup that isn't empty", "a mug that doesn't have coffee in it").
 COPNEG: ["isn't", "is not", "aren't", "are not", "'s not", "'re not", "is n't", isnt, arent, "wasn't", "was not"]
-HAVENOT: ["doesn't have", "does not have", "doesn't contain", "does not contain", "hasn't got", "has not got",
+HAVENOT: ["doesn't have", "does not have", "doesn't already have", "does not already have", "'s not got",
+  "hasn't already got", "'s got no", "'s got nothing", "doesn't contain", "does not contain", "hasn't got", "has not got",
   "has no", "have no", "don't have", "do not have", "doesn't hold", "does not hold", "hasn't", "has nothing",
   "doesn't have anything", "does not have anything", "doesn't contain anything"]
 
@@ -337,6 +338,10 @@ SIZE:
   "height - pos": [short, low]
   "width + pos": [wide, broad, fat, chunky]
   "width - pos": [narrow, thin, slim, skinny, slender]
+  # the one between the biggest and the smallest of an odd row ("the medium-sized bowl"): asked about otherwise
+  "size 0 pos": [medium, medium-sized, "medium sized", middle-sized, "middle sized", mid-sized, "mid sized",
+    "medium size", "middle size", "in-between", "mid-size"]
+  "height 0 pos": ["medium height", "medium-height", "middle height"]
   "size + comp": [bigger, larger]
   "size - comp": [smaller, littler]
   "height + comp": [taller, higher]
@@ -413,7 +418,8 @@ WITHOUT: [without, "with no"]
 OF: [of]
 RELPRON: [that, which, who]
 COP: [is, are, "'s", was, "'re", "is currently", "are currently", "currently", "seems", "looks"]
-HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "is holding", "is filled with", "is full of"]
+HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "'s got", "'ve got", "already has",
+  "already have", "already contains", "has already got", "'s already got", "is holding", "is filled with", "is full of"]
 PARTICLE: [up, out, down, "off", over, back, away, aside]
 AT: [at, "at about", "at around", "at roughly", "at approximately", "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
 FOR: [for, "for about", "for around", "for roughly", "for approximately", "for maybe"]

@@ -58,6 +58,7 @@ CLITIC_UNWRITTEN = frozenset({"thats", "theres", "heres", "wheres", "whats"})  #
 QUOTES = frozenset("\"'`“”‘’«»„‚*~")  # quotation marks and *emphasis* carry no meaning
 # Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
 EMOTICONS = (":-)", ":-(", ";-)", ":)", ":(", ";)", ":D", ":P", ":p", "<3", "^^", "^_^")
+WHICHEVER = frozenset({"whichever", "whichever's"})  # "whichever glass is fuller": the glass that is fuller
 MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
 
 
@@ -635,8 +636,11 @@ class Lexer:
     def _context(self, toks: list[Token], pieces: list[Piece]) -> list[Token]:
         out: list[Token] = []
         n, i = len(toks), 0
+        relative_at: set[int] = set()  # where "whichever N" needs its relative pronoun
         while i < n:
             t = toks[i]
+            if i in relative_at:
+                out.append(Token([("RELPRON", "that")], "", t.start, t.start))
             nxt = toks[i + 1] if i + 1 < n else None
             # A number (or a number word) with a unit is one quantity.
             if t.has("NUMBER", "NUM") and nxt is not None and nxt.has("UNIT"):
@@ -655,6 +659,14 @@ class Lexer:
                 out.append(Token([("RELPRON", "that")], "", t.start, t.start))
                 out.append(Token([("COP", "is")], "", t.start, t.start))
                 out.append(Token([("FILL", t.value("FILL"))], t.text, t.start, t.end))
+                i += 1
+                continue
+            # "whichever glass is fuller", "whichever has the most in it": the one that is (a relative clause).
+            if t.text.lower() in WHICHEVER and not t.senses:
+                head, rel_at = self._whichever(toks, i)
+                out.extend(head)
+                if rel_at is not None:
+                    relative_at.add(rel_at)
                 i += 1
                 continue
             # An x/y/z coordinate with a number is a pose.
@@ -680,6 +692,19 @@ class Lexer:
             self._prefer(out, k)
         _discourse(out)
         return _links(out)
+
+    def _whichever(self, toks: list[Token], i: int) -> tuple[list[Token], int | None]:
+        """ "whichever N ..." is "the N that ...", and "whichever ..." alone is "the one that ...": the relative pronoun
+        goes before the first verb of being or having after the head (a bounded look-ahead)."""
+        t = toks[i]
+        out = [Token([("DET", "the")], t.text, t.start, t.end)]
+        j = i + 1
+        while j < len(toks) and j - i <= 6 and toks[j].has(*DESCRIBES, *NOMINAL) and not toks[j].has("COP", "HAVE"):
+            j += 1
+        if j == i + 1:  # no noun: "the one"
+            out.append(Token(list(self.senses(("one",))), "", t.end, t.end))
+        at = j if j < len(toks) and toks[j].has("COP", "COPNEG", "HAVE", "HAVENOT") else None
+        return out, at
 
     def _prefer(self, toks: list[Token], k: int) -> None:
         """Order a token's senses by its neighbours where the grammar alone cannot tell."""

@@ -9,7 +9,7 @@ cannot place is guessed at. The tree becomes clauses of items whose noun phrases
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -76,7 +76,7 @@ class Mention:
     plural: bool = False
     colors: list[str] = field(default_factory=list)
     materials: list[tuple[str, str]] = field(default_factory=list)  # (material or "other"/"any", word)
-    sizes: list[tuple[str, int, str]] = field(default_factory=list)  # (dimension, +1/-1, pos|comp|sup)
+    sizes: list[tuple[str, int, str]] = field(default_factory=list)  # (dimension, +1/-1/0 the middle, pos|comp|sup)
     fills: list[tuple[str, str]] = field(default_factory=list)  # (empty|full|half, pos|comp|sup)
     sides: list[tuple[str, str | None]] = field(default_factory=list)  # (side, frame: None|robot|user)
     superlatives: list[str] = field(default_factory=list)  # near | far, to the viewer
@@ -306,7 +306,7 @@ class Builder:
                 m.colors.append(str(v))
         elif cat == "SIZE":
             dim, sign, degree = str(v).split()
-            m.sizes.append((dim, 1 if sign == "+" else -1, degree))
+            m.sizes.append((dim, {"+": 1, "-": -1}.get(sign, 0), degree))  # 0: the middle one ("medium-sized")
         elif cat == "FILL":
             state, degree = str(v).split()
             m.fills.append((state, degree))
@@ -354,7 +354,12 @@ class Builder:
         elif data == "inside":  # "the coffee that is in the red mug": the red mug's coffee
             m.possessor = self.landmark(kids[1])
         elif data == "relative_not":
-            m.nots.append(self.negated(kids[2]))
+            neg = self.negated(kids[2])
+            if len(neg.colors) > 1 and " or " in f" {neg.text.lower()} ":
+                # "that isn't blue or yellow": neither colour (an "or" between modifiers is a list, not a property)
+                m.nots.extend(replace(neg, colors=[c]) for c in neg.colors)
+            else:
+                m.nots.append(neg)
         elif data == "lacking":
             m.without.append(self.content(kids[2]))
         elif data == "lacking_all":

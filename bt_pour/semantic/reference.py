@@ -461,8 +461,7 @@ class References:
     def sized(self, m: Mention, objs: list[Obj]) -> Found:
         """Size words, among every object the phrase names (empty ones included): the clear winner, or the tie."""
         for dim, sign, _degree in m.sizes:
-            key = _size_key(dim)
-            found = self.relative_extreme(objs, lambda o, s=sign, k=key: s * k(o))
+            found = self.by_size(objs, dim, sign)
             if found.tied or not found.objs:
                 return found
             objs = found.objs
@@ -484,8 +483,7 @@ class References:
                 return found
             objs = found.objs
         for dim, sign, _degree in m.sizes if sizes else []:
-            key = _size_key(dim)
-            found = self.relative_extreme(objs, lambda o, s=sign, k=key: s * k(o))
+            found = self.by_size(objs, dim, sign)
             if found.tied:
                 return found
             objs = found.objs
@@ -499,6 +497,18 @@ class References:
                 return found
             objs = found.objs
         return Found(objs)
+
+    def by_size(self, objs: list[Obj], dim: str, sign: int) -> Found:
+        """The biggest (+1), the smallest (-1) or the middle-sized (0) by one dimension, if it is clearly so."""
+        key = _size_key(dim)
+        if sign:
+            return self.relative_extreme(objs, lambda o: sign * key(o))
+        ranked = sorted(objs, key=key)
+        if len(ranked) % 2 == 0:  # "the medium-sized bowl" of two or four: no one middle
+            return Found(ranked, tied=True) if ranked else Found([])
+        mid = ranked[len(ranked) // 2]
+        tied = [o for o in ranked if abs(key(o) - key(mid)) < SIZE_MARGIN * abs(key(mid))]
+        return Found(tied, tied=len(tied) > 1)
 
     def relative_extreme(self, objs: list[Obj], score: Callable[[Obj], float]) -> Found:
         """The biggest (or smallest) if it is clearly so (by SIZE_MARGIN of its size)."""
