@@ -266,6 +266,11 @@ CANCEL: ["never mind", nevermind, "don't bother", "do not bother", "dont bother"
   "don't worry about it", "don't worry", "or not", "actually don't", "actually , don't", "on second thought , don't",
   "maybe not", "maybe later", "nah", "no need", "don't do it", "do not do it",
   "don't do that", "hold off", "hold that thought", "let's not", "let's leave it", "stop that", "abort"]
+# "pour the white cup into the blue cup, no, the other way round": the last clause's source and target trade places.
+SWAP: ["the other way round", "the other way around", "other way round", "other way around", "vice versa",
+  "the other way", "the opposite way round", "the opposite way around", "the reverse", "the wrong way round",
+  "the wrong way around", "i got that the wrong way round", "i got it the wrong way round", "reverse that",
+  "backwards", "the other way about"]
 # Self-correction: what follows replaces what it corrects ("into the left cup, sorry, I meant the right one").
 CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", "i meant", "i mean", "no wait",
   "no , wait", "wait , no", "wait no", "wait", "or rather", rather, "scratch that", "make that", "actually make that",

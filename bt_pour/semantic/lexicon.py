@@ -225,6 +225,7 @@ class Vocabulary:
             "SUBJ",
             "STORY",
             "CORRECT",
+            "SWAP",
             "CANCEL",
             "COPNEG",
             "HAVENOT",
@@ -830,6 +831,7 @@ DESCRIBES = ("DET", "POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "FILL", "OT
 NOMINAL = ("NOUN", "MATERIAL", "COLOR", "SIZE", "FILL")
 CONTENT = ("NOUN", "MATERIAL", "IDENT", "PRON", "VERB")
 APOLOGY = ("sorry", "oops", "whoops", "no")
+INTERJECTIONS = ("oh", "ah", "um", "uh", "er", "erm", "ooh", "hmm", "ugh", "argh", "damn", "dammit", "oh dear")
 
 
 def _discourse(toks: list[Token]) -> None:
@@ -885,8 +887,18 @@ def _discourse(toks: list[Token]) -> None:
         ):
             t.senses = [("CORRECT", word)]  # "pour the tea, um, the milk ...": the second phrase replaces the first
         elif word in APOLOGY and not t.has("CORRECT"):
-            after_sep = k > 0 and toks[k - 1].has(*SEPS)
-            opens = nxt is None or nxt.has(*SEPS, *NP_START, "GOAL", "SRC", "CORRECT", "NEG")
+            b = k - 1
+            while b > 0 and b >= k - 2 and toks[b].cats[:1] == ["POLITE"] and toks[b].text.lower() in INTERJECTIONS:
+                b -= 1  # "..., oh no, the orange": an interjection between the boundary and the apology
+            after_sep = b >= 0 and (toks[b].has(*SEPS) or toks[b].cats[:1] == ["CORRECT"])  # "actually no"
+            # "no sorry, the right one", "oh no, sorry, ...": what opens after a run of apologies decides
+            j = k + 1
+            while j < n and j - k <= 3 and (toks[j].text.lower() in APOLOGY or toks[j].has("CORRECT")):
+                j += 1
+            after = toks[j] if j < n else None
+            opens = after is None or after.has(*SEPS, *NP_START, "GOAL", "SRC", "CORRECT", "NEG", "SWAP") or (
+                j > k + 1 and nxt is not None and nxt.has("CORRECT")
+            )
             if started and after_sep and opens:
                 t.senses = [("CORRECT", word)]
             elif word != "no":

@@ -45,6 +45,7 @@ class Command:
     lemma: str = ""  # the verb's lemma in the lexicon
     negated: bool = False  # "don't pour the beans"
     corrects: bool = False  # the clause came after "sorry, I meant"
+    swap: bool = False  # "the other way round": the clause before it with its source and target traded
     # "- not the jug, the glass -": the clause's phrase after the contrast says which of the earlier clause's
     # objects is meant (it narrows that phrase; it is no second thing to pour)
     narrows: Mention | None = None
@@ -87,6 +88,8 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
     if isinstance(got_cmds, str):
         return got_cmds
     commands = _corrected(got_cmds)
+    if any(c.swap for c in commands):
+        return "I could not tell what to turn the other way round: say the whole task again, as you want it"
     if not commands:
         return NO_TASK
     antecedents = _antecedents(commands)
@@ -151,6 +154,8 @@ def _corrected(commands: list[Command]) -> list[Command]:
             out[-1].goals.append(("and", c.themes[0]))
             out[-1].top.append(c.themes[0])
             continue
+        if c.swap and out and _swapped(out[-1], c):
+            continue
         if not c.corrects or not out:
             out.append(c)
             continue
@@ -186,6 +191,19 @@ def _corrected(commands: list[Command]) -> list[Command]:
                 prev.themes.append(t)
         prev.top = [*prev.themes, *(m for _, m in prev.goals)]
     return out
+
+
+def _swapped(prev: Command, c: Command) -> bool:
+    """ "pour the white cup into the blue cup, no, the other way round": the clause before trades its one source
+    and its one target, when the swapping clause names nothing of its own (else it is not understood)."""
+    if c.themes or c.goals or c.sources or c.intent is not None or len(prev.themes) != 1 or len(prev.goals) != 1:
+        return False
+    if prev.sources or any(m.pronoun for m in (prev.themes[0], prev.goals[0][1])):
+        return False
+    theme, (prep, goal) = prev.themes[0], prev.goals[0]
+    prev.themes, prev.goals = [goal], [(prep, theme)]
+    prev.top = [goal, theme]
+    return True
 
 
 def _apposition(c: Command, prev: Command) -> bool:
@@ -363,6 +381,9 @@ def _command(
         if k == "neg":
             negated = True
             continue
+        if k == "swap":
+            cmd.swap = True
+            continue
         if k == "link":
             linked = True
             seq = seq or it.token is not None and it.token.has("SEQ")
@@ -472,6 +493,8 @@ def _command(
         cmd.negated = True
     elif negated and not cmd.top:
         return "you asked me not to do it, so there is nothing to do"
+    if verb is None and not cmd.top and cmd.swap:
+        return cmd  # "..., no, the other way round": it changes the clause before it
     if verb is None and not cmd.top:
         return None if not cmd.particles and not cmd.quantities else _stray(items)
     if participle and pre:  # what the wish was about is what the participle acts on

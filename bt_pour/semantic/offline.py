@@ -60,6 +60,7 @@ QUANTITY_CONTROL = {
 TASKS = "I can pour from one container into another, or put an object into a container"
 # Words a correction can take up: an object, contents, a description, a place, a verb.
 ARGUMENT_WORDS = (
+    "SWAP",
     "NOUN",
     "MATERIAL",
     "IDENT",

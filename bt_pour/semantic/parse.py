@@ -175,7 +175,7 @@ class Builder:
         """One clause item."""
         data = node.data
         kids = node.children
-        if data in ("verb", "neg", "particle", "adverb", "polite", "answer", "link", "manner", "unknown"):
+        if data in ("verb", "neg", "particle", "adverb", "polite", "answer", "link", "manner", "unknown", "swap"):
             t = self.tok(kids[0])
             return Item(data, t, value=t.value(t.chosen))
         if data == "bare":

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from bt_pour.semantic.lexicon import NP_START, SEPS, Token, within
 
 # Tokens that may ask for something: never part of a remark.
-ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK", "CANCEL")
+ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK", "CANCEL", "SWAP")
 # Tokens that name a role or an action unless the part is a statement ("I dropped it into the sink earlier").
 ROLES = ("VERB", "GOAL", "SRC", "WITH", "WITHOUT", "AMOUNT")
 LEAD = ("POLITE", "ADV", "SEQ", "CONJ", "ANSWER", "COMMA")
