@@ -182,14 +182,18 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
   "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
   "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
-  "if poss", "when poss", "excuse me", "pardon me", "hey you", "you there", "good day", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]
+  "if poss", "when poss", "by the way", btw, "no rush at all", "no hurry at all", "there's no rush at all",
+  "not in any rush", "no worries", "no worries if it takes a while", "if it takes a while", "if it takes a bit",
+  "if it takes a minute", "if it takes time", "take your time about it", "take your time with it",
+  "take your time over it", "take all the time you need", "like ,", "excuse me", "pardon me", "hey you", "you there", "good day", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]
 
 # A polite frame around a command: "could you", "I'd like you to", "go ahead and" ...
 WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "would u", "would you mind",
   "would you please", "could you please", "can you please", "will you please", "do you mind", "would you kindly",
   "i'd like you to", "i would like you to", "i want you to", "i need you to", "i'd appreciate it if you",
   "i would appreciate it if you", "go ahead and", "let's", "let us", "lets", "is it possible to",
-  "is it possible for you to", "are you able to", "could you be so kind as to", "be so kind as to",
+  "is it possible for you to", "are you able to", "could you be so kind as to", "be so kind as to", "could i trouble you to", "can i trouble you to",
+  "may i trouble you to", "might i trouble you to", "could i bother you to", "can i bother you to",
   "would you be so kind as to", "please could you", "try to", "be a dear and", "could you be a dear and",
   "help me", "i'd like to", "i would like to", "you should", "you could", "can you go ahead and",
   "please go ahead and", "i'd like it if you", "do", "please do", "would it be possible to",

@@ -688,7 +688,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _hesitations(_cautions(out))
+        out = _hesitations(_cautions(_endearments(out)))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -831,6 +831,7 @@ DESCRIBES = ("DET", "POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "FILL", "OT
 NOMINAL = ("NOUN", "MATERIAL", "COLOR", "SIZE", "FILL")
 CONTENT = ("NOUN", "MATERIAL", "IDENT", "PRON", "VERB")
 APOLOGY = ("sorry", "oops", "whoops", "no")
+SEPS_EARLY = ("COMMA", "PERIOD", "SEMI", "COLON", "QMARK", "EXCL", "DASH")
 INTERJECTIONS = ("oh", "ah", "um", "uh", "er", "erm", "ooh", "hmm", "ugh", "argh", "damn", "dammit", "oh dear")
 
 
@@ -972,6 +973,30 @@ def _cautions(toks: list[Token]) -> list[Token]:
             return None
         j = i + 2
         return (j + 1 if j < len(toks) and toks[j].has("PRON") else j), ("POLITE", "caution")
+
+    return _merge_runs(toks, rule)
+
+
+ENDEARMENT_BARS = ("CONTROL", "NONTASK", "IDENT", "NUMBER", "QTY", "VERB", "NEG", "CANCEL", "CORRECT", *SEPS_EARLY)
+
+
+def _endearments(toks: list[Token]) -> list[Token]:
+    """ "(could you) be an absolute star and pour ...", "be a gem and ...": being asked to be someone kind, then a
+    verb, is courtesy around the verb. At most four words between "be a" and "and", none of which could ask for
+    control, an action, an object or a number (so a control word is never folded into the courtesy)."""
+
+    def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
+        if toks[i].text.lower() != "be" or i + 2 >= len(toks) or toks[i + 1].text.lower() not in ("a", "an"):
+            return None
+        j = i + 2
+        while j < len(toks) and j - i <= 6 and toks[j].text.lower() != "and":
+            bars = ENDEARMENT_BARS if not toks[j].typo else ("CONTROL", "NONTASK")  # "gem" is no typo of "get"
+            if toks[j].has(*bars):
+                return None
+            j += 1
+        if j == i + 2 or j + 1 >= len(toks) or toks[j].text.lower() != "and" or not toks[j + 1].has("VERB"):
+            return None
+        return j + 1, ("POLITE", "courtesy")
 
     return _merge_runs(toks, rule)
 

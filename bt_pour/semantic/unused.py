@@ -96,11 +96,12 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         or (first.has("PRON") and len(body) > 1 and body[1].has("NONTASK"))
         or (first.has("COP") and not first.has("VERB") and len(body) > 1 and body[1].has(*NP_WORDS))  # "is it empty?"
     )
-    if not (statement or unknown):
+    thanks = lead is not None and lead.has("POLITE") and first.has("FOR") and len(body) > 1  # "cheers for earlier"
+    if not (statement or unknown or thanks):
         return False
     told = False  # a subject, a story word or "is" came first: a verb after it tells what happened
     for t in body:
-        if t.has(*ROLES) and not statement:
+        if t.has(*ROLES, *(("NAMING", "IDENT", "NOUN", "MATERIAL") if thanks and not statement else ())) and not statement:
             return False
         if t.senses and t.senses[0][0] == "VERB":
             if intents.get(str(t.senses[0][1])) in REQUEST_INTENTS or not told:
@@ -181,7 +182,8 @@ def _says_what_it_is(body: list[Token]) -> bool:
     """ "the white cup is empty", "it's sunny": a noun phrase, then is / are / looks (not after "that")."""
     for k, t in enumerate(body):
         if t.has("COP") and not t.has("RELPRON"):
-            return k > 0 and all(x.has(*NP_WORDS) and not x.has("RELPRON") for x in body[:k])
-        if t.has("RELPRON") or not t.has(*NP_WORDS):
+            # "that was brilliant": a "that" that opens the part is a pronoun, no relative
+            return k > 0 and all(x.has(*NP_WORDS) and not (x.has("RELPRON") and j) for j, x in enumerate(body[:k]))
+        if (t.has("RELPRON") and k) or not t.has(*NP_WORDS):
             return False
     return False
