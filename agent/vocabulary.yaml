@@ -182,7 +182,8 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
   "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
   "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
-  "if poss", "when poss", "by the way", btw, "no rush at all", "no hurry at all", "there's no rush at all",
+  "if poss", "when poss", "by the way", btw, "over there", "over here", "right there", "just there", "right here",
+  "there on the table", "on the table", "on the counter", "no rush at all", "no hurry at all", "there's no rush at all",
   "not in any rush", "no worries", "no worries if it takes a while", "if it takes a while", "if it takes a bit",
   "if it takes a minute", "if it takes time", "take your time about it", "take your time with it",
   "take your time over it", "take all the time you need", "like ,", "excuse me", "pardon me", "hey you", "you there", "good day", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]

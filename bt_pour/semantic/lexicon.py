@@ -670,6 +670,17 @@ class Lexer:
                     relative_at.add(rel_at)
                 i += 1
                 continue
+            # "pour the water in there": "there" after a goal word is the place named before ("in it").
+            if t.text.lower() in ("there", "here") and not t.senses and out and out[-1].has("GOAL"):
+                out.append(Token([("PRON", "it")], t.text, t.start, t.end))
+                i += 1
+                continue
+            if t.text.lower() == "there" and not t.senses and out and out[-1].has("PRON") and len(out) > 1:
+                # "hold it there for 3 seconds": where it already is; it names no place of its own
+                if out[-2].cats[:1] == ["VERB"]:
+                    out.append(Token([("POLITE", "there")], t.text, t.start, t.end))
+                    i += 1
+                    continue
             # An x/y/z coordinate with a number is a pose.
             if t.text.lower() in ("x", "y", "z") and nxt is not None and nxt.has("NUMBER"):
                 out.append(Token([("CONTROL", "pose")], f"{t.text} {nxt.text}", t.start, nxt.end))
@@ -776,7 +787,7 @@ class Lexer:
         if "NUM" in cats and "NOUN" in cats:
             _front(t, "NUM" if nominal_next else "NOUN")
         if "WRAP" in cats and "NOUN" in cats:  # "can the water go ...?" (a modal) / "the can" (a noun)
-            opening = prev is None or prev.has("COMMA", "POLITE", "PERIOD", "SEMI", "CSEP")
+            opening = prev is None or prev.has("COMMA", "POLITE", "PERIOD", "SEMI", "CSEP", "DASH", "COLON")
             _front(t, "WRAP" if opening and nxt is not None and nxt.has("DET", "PRON", "YOU", "ME") else "NOUN")
         if "VERB" in cats and after_pre:  # "the empty cup", "the second empty cup"
             t.senses.sort(key=lambda s: 1 if s[0] == "VERB" else 0)
