@@ -13,7 +13,8 @@ VERB:
   poured: {intent: pour, passive: true, forms: ["needs to be poured", "need to be poured", "to be poured",
     "be poured", "should be poured", "has to be poured", "needs pouring", "need pouring", "must be poured",
     "needs to be tipped", "to be tipped", "be tipped", "be emptied", "be transferred", "be decanted", "be added", "should be tipped", "needs emptying", "to be emptied", "needs to be emptied",
-    "should be emptied", "needs to be transferred", "to be transferred"]}
+    "should be emptied", "needs to be transferred", "to be transferred", combined, "all combined", "poured together",
+    "combined together"]}
   putin: {intent: place, passive: true, forms: ["needs to be put", "need to be put", "to be put", "be put",
     "should be put", "has to be put", "needs putting", "should be placed", "needs to be placed", "to be placed"]}
   decant: {intent: pour, forms: [decant, decants, decanting, decanted]}
@@ -39,7 +40,8 @@ VERB:
     "should be filled", "has to be filled", "must be filled", "needs topping up", "to be topped up"]}
   top: {intent: fill, forms: [top, tops, topping]}
   give: {intent: give, forms: [give, gives, giving, serve, serves]}
-  take: {intent: take, forms: [take, takes, taking, grab, grabs, grabbing, pick, picks, picking, lift, lifts, lifting, grasp, grasps, grip, hold, holds, raise, get, gets, fetch]}
+  take: {intent: take, forms: [take, takes, taking, grab, grabs, grabbing, pick, picks, picking, lift, lifts, lifting, grasp, grasps, grip, hold, holds, raise, get, gets, fetch,
+    find, finds, locate, "find me"]}
   have: {intent: have, forms: ["what i need is", "what i want is", "what i'd like is", "what i would like is",
     "what i'm after is", "all i want is", "all i need is", "i'd love for", "i would love for", "i'd like for",
     "i would like for", "i want for", "make it so", "i just need", "i just want", "i really need", "i'd really like",
@@ -52,7 +54,8 @@ VERB:
     "must go", "to go", "end up", "ends up", "to end up", "should end up", "needs to end up", "has to end up",
     "should be", "to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go",
     "need to go", "need to end up", "need to be", "should all go", "all go", "want to go", "wants to go",
-    "is going", "are going", "is to go", "are to go", "ought to go", "has got to go", "have got to go"]}
+    "is going", "are going", "is to go", "are to go", "ought to go", "has got to go", "have got to go",
+    sitting, "sat", resting]}
   # The container first: "the bowl needs the milk", "the red cup should have the water in it".
   receive: {intent: receive, forms: [needs, need, wants, "should get", "should have", "has to have",
     "needs to have", "to have", "should end up with", "to end up with", "needs to end up with", "must have",
@@ -182,7 +185,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
   "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
   "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
-  "if poss", "when poss", "by the way", btw, "over there", "over here", "right there", "just there", "right here",
+  "if poss", "when poss", "by the way", btw, though, instead, ideally, "if possible though", preferably, "over there", "over here", "right there", "just there", "right here",
   "there on the table", "on the table", "on the counter", "no rush at all", "no hurry at all", "there's no rush at all",
   "not in any rush", "no worries", "no worries if it takes a while", "if it takes a while", "if it takes a bit",
   "if it takes a minute", "if it takes time", "take your time about it", "take your time with it",
@@ -305,7 +308,8 @@ ADV: [yesterday, today, tonight, earlier, later, before, tomorrow, "hours ago", 
 DET: [the, a, an, some, our, his, her, their, its, this, that, these, those, "the very"]
 POSSP: {me: [my], you: [your]}
 PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same",
-  "it all", "all of it", "them all", "all of them", "the lot"]
+  "it all", "all of it", "them all", "all of them", "the lot", "the whole lot", "the whole lot of them",
+  "the lot of them", "what's left", "whatever's left", "what is left"]
 YOU: [you, yourself]
 ME: [me, myself, us]
 QUANT:
@@ -370,10 +374,13 @@ FILL:
   "full pos": [full, filled, "not empty"]
   "half pos": [half-full, "half full", half-empty, "half empty", "half filled", half-filled, "partly full",
     "partially full"]
-  "nearly_full pos": ["nearly full", "almost full", "with lots in it", "with loads in it", "with plenty in it", "pretty full", "quite full", "full to the brim", brimming,
+  "nearly_full pos": ["nearly full", "almost full", nearly-full, almost-full, "with lots in it", "with loads in it", "with plenty in it", "pretty full", "quite full", "full to the brim", brimming,
     "filled to the top", "nearly filled", "almost filled"]
   "nearly_empty pos": ["nearly empty", "almost empty", "with hardly anything in it", "hardly anything in it",
-    "with barely anything in it", "barely anything in it", "with very little in it", "with not much in it",
+    "with barely anything in it", "barely anything in it", "with very little in it",
+    "with hardly anything left in it", "hardly anything left in it", "with barely anything left in it",
+    "barely anything left in it", "with not much left in it", "not much left in it", "with very little left in it",
+    almost-empty, nearly-empty, "with not much in it",
     "not much in it", "with only a little in it", "practically empty", "pretty much empty", "nearly finished",
     "almost finished", "running low", "almost out", "nearly out"]
   "full comp": [fuller, "more in it", "more in", "the most in it", "more"]
@@ -421,7 +428,8 @@ EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", exc
 GOAL: [into, in, to, onto, "on to", "in to", inside, "on top of", over, toward, towards, "over to", "on", "->", "→",
   "inside of", "over into", "down into"]
 SRC: [from, "out of", "from inside", "with what's in", "with whatever's in", "with whatever is in",
-  "with the contents of", "with what is in", "whatever's in", "whatever is in", "what's in", "what is in", "the contents of",
+  "with the contents of", "with what is in", "whatever's in", "whatever is in", "what's in", "what is in",
+  "what's left in", "what is left in", "whatever's left in", "whatever is left in", "the rest of what's in", "the contents of",
   "all that's in"]
 WITH: [with, using, "by using", "filled with", "full of", containing, holding, "with some", "with the"]
 WITHOUT: [without, "with no"]
@@ -483,5 +491,7 @@ MATERIAL:
     oats, nuts, seeds, sand, paint, ink, gasoline, petrol, bleach, soap, ice, cereal, granola, sprinkles, salsa]
   # a drink is a liquid (not the rice); "contents", "something" are whatever is in it
   liquid: [liquid, liquids, drink, drinks, beverage, beverages, "something to drink"]
+  # the dry stuff: what holds something that is not a liquid (rice, lentils, sugar, beans)
+  solid: ["dry stuff", "dry things", "dry goods", "dry ingredients", "dry food", "dry ones", solids, "the dry stuff"]
   any: [contents, content, "what's in it", "whatever is in it", "stuff in it",
     something, anything, "something in it", "something in them", "anything in it"]

@@ -58,6 +58,8 @@ CLITIC_UNWRITTEN = frozenset({"thats", "theres", "heres", "wheres", "whats"})  #
 QUOTES = frozenset("\"'`“”‘’«»„‚*~")  # quotation marks and *emphasis* carry no meaning
 # Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
 EMOTICONS = (":-)", ":-(", ";-)", ":)", ":(", ";)", ":D", ":P", ":p", "<3", "^^", "^_^")
+# Hedges that may stand inside a phrase without changing it ("should really be in", "needs to definitely go").
+INNER_HEDGES = frozenset({"really", "definitely", "probably", "ideally", "actually", "honestly", "certainly", "just"})
 WHICHEVER = frozenset({"whichever", "whichever's"})  # "whichever glass is fuller": the glass that is fuller
 MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
 
@@ -592,7 +594,17 @@ class Lexer:
             # The longest phrase starting here (phrases are short: the look-ahead is bounded).
             best, senses = 0, []
             key: tuple[str, ...] = ()
-            for j in range(i, min(n, i + self.voc.max_len)):
+            skipped = 0
+            for j in range(i, min(n, i + self.voc.max_len + 2)):
+                if (
+                    key
+                    and words[j] in INNER_HEDGES
+                    and key + (words[j],) not in self._prefixes
+                    and not self.senses(key + (words[j],))
+                    and skipped < 2
+                ):
+                    skipped += 1  # "should really be", "needs to actually go": a hedge inside a phrase
+                    continue
                 key = key + (words[j],)
                 got = self.senses(key)
                 if got:
@@ -789,6 +801,8 @@ class Lexer:
         if "WRAP" in cats and "NOUN" in cats:  # "can the water go ...?" (a modal) / "the can" (a noun)
             opening = prev is None or prev.has("COMMA", "POLITE", "PERIOD", "SEMI", "CSEP", "DASH", "COLON")
             _front(t, "WRAP" if opening and nxt is not None and nxt.has("DET", "PRON", "YOU", "ME") else "NOUN")
+        if "NONTASK" in cats and after_pre and ("MATERIAL" in cats or "NOUN" in cats):
+            t.senses.sort(key=lambda s: 1 if s[0] == "NONTASK" else 0)  # "a drink": a thing, not the act
         if "VERB" in cats and after_pre:  # "the empty cup", "the second empty cup"
             t.senses.sort(key=lambda s: 1 if s[0] == "VERB" else 0)
         if "REL" in cats:  # "the cup nearest the arm" / "the nearest cup"; "the cup near the bowl" / "the near cup"

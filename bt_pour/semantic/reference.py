@@ -661,6 +661,8 @@ class References:
             return f"none of those holds anything{self.listing(objs)}"
         if mat == "liquid":
             return f"none of those holds a drink{self.listing(objs)}"
+        if mat == "solid":
+            return f"none of those holds anything dry{self.listing(objs)}"
         where = "" if len(objs) == len(self.objs) else " in any of the objects that fit"
         return f"there is no {word.lower()}{where} in the scene" + (f" ({what})" if what else " (everything is empty)")
 
@@ -670,6 +672,8 @@ def _holds(o: Obj, mat: str) -> bool:
         return not o.empty
     if mat == "liquid":  # "the drinks": what holds a liquid, not the rice or the eggs
         return not o.empty and MATERIAL_KINDS.get(o.material or "none") == "liquid"
+    if mat == "solid":  # "the dry stuff": what holds something that is not a liquid
+        return not o.empty and MATERIAL_KINDS.get(o.material or "none") in ("granular", "discrete")
     if mat == "other":
         return False
     return o.material == mat
