@@ -77,13 +77,15 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
     unsure: list[Token] = []
     manner: list[str] = []
     last_role = "source"
+    last_goal: Mention | None = None
     for items in [part for c in clauses for part in _split_tilt(c)]:
-        got = _command(items, excludes, last_role, unsure, manner)
+        got = _command(items, excludes, last_role, unsure, manner, last_goal)
         if isinstance(got, str):
             return got
         if got is not None:
             commands.append(got)
             last_role = got.last_role
+            last_goal = got.goals[-1][1] if got.goals else last_goal
     got_cmds = _negated(commands, excludes)
     if isinstance(got_cmds, str):
         return got_cmds
@@ -232,6 +234,13 @@ def _likeness(a: Mention, b: Mention) -> int:
     return sum(said)
 
 
+def _other_kind(a: Mention, b: Mention) -> bool:
+    """Whether a phrase names a thing of another kind than a phrase that names its kind ("the black mug" and "the
+    red bowl"; "the banana" and "the small bowl")."""
+    named = any(h[0] != "generic" for h in a.heads) and any(h[0] != "generic" for h in b.heads)
+    return named and not _material_only(a) and not _material_only(b) and not _same_kind(a, b)
+
+
 def _same_kind(a: Mention, b: Mention) -> bool:
     """Whether two phrases could name the same kind of thing (contents with contents, a cup with a cup)."""
     if _material_only(a) or _material_only(b):
@@ -315,6 +324,7 @@ def _command(
     role_before: str = "source",
     unsure: list[Token] | None = None,
     manner: list[str] | None = None,
+    goal_before: Mention | None = None,
 ) -> Command | Problem | None:
     corrects = bool(items) and items[0].kind == "correct"
     if corrects:
@@ -468,6 +478,9 @@ def _command(
             many = [x for g in groups for x in g if x.plural or x.quant in ("all", "each", "both")]
             if role == "target" and many and cmd.goals and not (cmd.goals[-1][1].plural or cmd.goals[-1][1].quant):
                 role = "source"  # "pour the cups into the bowl, but not the white one": one of the cups
+            goal = cmd.goals[-1][1] if cmd.goals else goal_before
+            if role == "target" and goal is not None and _other_kind(m, goal):
+                role, m.soft = "source", True  # "into the red bowl - not the black mug": no bowl, so a source
             excludes[role].append(m)
             excluded_role = role
             excluded_here = m

@@ -662,7 +662,7 @@ class Decider:
             got = self.pick(self.actual(t), "pour_target" if role == "pour_source" else "place_target", set(), [])
             if isinstance(got, Found) and len(got.objs) == 1:
                 into.add(got.objs[0].id)
-        drop = {i for ex in self.req.excludes.get("source", []) for i in self.excluded(ex, m)}
+        drop = {i for ex in self.req.excludes.get("source", []) if not ex.soft for i in self.excluded(ex, m)}
         if role == "pour_source":
             pool = [o for o in found.objs if o.container and not o.empty]
         else:
@@ -704,8 +704,12 @@ class Decider:
                 return Unsupported(f"{found.reason}; none of the ids it is close to can be used here")
             return Found(ok, found.reason, near=True)
         drop: set[str] = set()
+        fit = {o.id for o in found.objs if role_problem(o, role) is None and o.id not in exclude}
         for ex in excludes:
-            drop |= self.excluded(ex, m)
+            named = self.excluded(ex, m)
+            if ex.soft and not (named & fit and fit - named):
+                continue  # an exclusion of another kind than the target narrows the sources, never empties them
+            drop |= named
         sized: set[str] | None = None
         if m.sizes:  # "the tall glass" is the tallest glass, empty or not (issue 23)
             pool = [o for o in found.objs if o.id not in exclude and o.id not in drop]

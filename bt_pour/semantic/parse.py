@@ -96,6 +96,9 @@ class Mention:
     unseen: list[str] = field(default_factory=list)  # unknown words before the noun: properties I cannot see
     near: dict[str, list[str]] = field(default_factory=dict)  # an unknown id as written -> the ids it is close to
     filled: bool = False  # "the cup filled with water": what it should hold (a wish), or what it holds
+    # an exclusion said after the target that is no thing of the target's kind ("into the bowl - not the black mug"):
+    # it excludes from the sources only where it narrows them (it never leaves no source)
+    soft: bool = False
 
     @property
     def described_beyond_quantity(self) -> bool:
