@@ -478,7 +478,7 @@ def _command(
             many = [x for g in groups for x in g if x.plural or x.quant in ("all", "each", "both")]
             if role == "target" and many and cmd.goals and not (cmd.goals[-1][1].plural or cmd.goals[-1][1].quant):
                 role = "source"  # "pour the cups into the bowl, but not the white one": one of the cups
-            goal = cmd.goals[-1][1] if cmd.goals else goal_before
+            goal = (cmd.goals[-1][1] if cmd.goals[-1][0] != "and" else None) if cmd.goals else goal_before
             if role == "target" and goal is not None and _other_kind(m, goal):
                 role, m.soft = "source", True  # "into the red bowl - not the black mug": no bowl, so a source
             excludes[role].append(m)
