@@ -234,6 +234,11 @@ def _likeness(a: Mention, b: Mention) -> int:
     return sum(said)
 
 
+def _vessel(m: Mention) -> bool:
+    """Whether a phrase names a kind of vessel ("the shortest glass"), not a thing of its own ("the apple")."""
+    return bool(m.heads) and m.heads[-1][0] != "generic" and _kind_key(m.heads[-1]) != "*thing*"
+
+
 def _other_kind(a: Mention, b: Mention) -> bool:
     """Whether a phrase names a thing of another kind than a phrase that names its kind ("the black mug" and "the
     red bowl"; "the banana" and "the small bowl")."""
@@ -465,6 +470,10 @@ def _command(
                 groups.append([m])
             last_role = "source"
         elif k == "goal":
+            said = [x for g in groups for x in g] or pre
+            one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() in ("one", "ones")
+            if one and said and intent != "place" and m.sizes and not m.colors and _vessel(said[-1]):
+                _inherit(m, said[-1])  # "pour the shortest glass into the tallest one": a glass
             cmd.goals.append((str(it.value), m))
             last_role = "target"
         elif k == "source":
