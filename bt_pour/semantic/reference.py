@@ -416,11 +416,27 @@ class References:
             if len(row) >= 2 and len(row) % 2 == 0:
                 return Found(row[len(row) // 2 - 1 : len(row) // 2 + 1], tied=True)
             return Found(row)
-        if side in ("front", "near", "frontmost"):
-            return self.extreme(objs, lambda o: -self.nearness(o, frame))
-        if side in ("back", "far", "backmost"):
-            return self.extreme(objs, lambda o: self.nearness(o, frame))
+        if side in ("front", "near", "frontmost", "back", "far", "backmost"):
+            sign = -1 if side in ("front", "near", "frontmost") else 1
+            if (m.number or 0) > 1 or (m.plural and m.number is None):
+                return self.rank_band(objs, lambda o: sign * self.nearness(o, frame), m.number)
+            return self.extreme(objs, lambda o: sign * self.nearness(o, frame))
         return Found(objs)
+
+    def rank_band(self, objs: list[Obj], score: Callable[[Obj], float], count: int | None) -> Found:
+        """ "the two mugs at the back", "the cups at the front": the `count` objects furthest that way (or, with no
+        count, those before the widest gap), when a clear gap (DIST_MARGIN) parts them from the rest."""
+        ranked = sorted(objs, key=score, reverse=True)
+        if count is not None and count >= len(ranked):
+            return Found(ranked)
+        if count is None:
+            gaps = [(score(ranked[k]) - score(ranked[k + 1]), k + 1) for k in range(len(ranked) - 1)]
+            if not gaps:
+                return Found(ranked)
+            count = max(gaps)[1]
+        if score(ranked[count - 1]) - score(ranked[count]) < DIST_MARGIN:
+            return Found(ranked, tied=True)
+        return Found(ranked[:count])
 
     def by_ordinal(self, objs: list[Obj], m: Mention) -> Found:
         """ "the second from the right": count along the row from one end (from the left by default)."""
