@@ -797,7 +797,14 @@ class Lexer:
             )
             _front(t, "COLOR" if nominal_next or not noun_here else "NOUN")
         if "NUM" in cats and "NOUN" in cats:
-            _front(t, "NUM" if nominal_next else "NOUN")
+            # "the one near the box": a relation word before its landmark describes no noun after "one"
+            rel_next = (
+                nxt is not None
+                and nxt.has("REL")
+                and k + 2 < len(toks)
+                and toks[k + 2].has("DET", "POSSP", "IDENT", "NOUN", "MATERIAL", "PRON", "YOU", "ME")
+            )
+            _front(t, "NUM" if nominal_next and not rel_next else "NOUN")
         if "WRAP" in cats and "NOUN" in cats:  # "can the water go ...?" (a modal) / "the can" (a noun)
             opening = prev is None or prev.has("COMMA", "POLITE", "PERIOD", "SEMI", "CSEP", "DASH", "COLON")
             _front(t, "WRAP" if opening and nxt is not None and nxt.has("DET", "PRON", "YOU", "ME") else "NOUN")

@@ -151,6 +151,12 @@ def _corrected(commands: list[Command]) -> list[Command]:
             prev.themes[-1] = c.narrows
             prev.top = [c.narrows if x is old else x for x in prev.top]
             continue
+        if out and _topic_apposition(c, out[-1]):
+            prev = out[-1]  # "the bottle — the green one — pour it ...": the green bottle
+            _narrow(c.themes[0], prev.themes[0])
+            prev.top = [c.themes[0] if x is prev.themes[0] else x for x in prev.top]
+            prev.themes[0] = c.themes[0]
+            continue
         if out and _apposition(c, out[-1]):
             _inherit(c.themes[0], out[-1].goals[-1][1])  # "into the white cup — the empty one": one of the cups
             out[-1].goals.append(("and", c.themes[0]))
@@ -206,6 +212,18 @@ def _swapped(prev: Command, c: Command) -> bool:
     prev.themes, prev.goals = [goal], [(prep, theme)]
     prev.top = [goal, theme]
     return True
+
+
+def _topic_apposition(c: Command, prev: Command) -> bool:
+    """ "the bottle — the green one — ...": a "the ... one" said right after a topic (a clause that is one phrase and
+    nothing else) says more about that phrase."""
+    if c.corrects or c.negated or c.intent is not None or c.goals or c.sources or len(c.themes) != 1:
+        return False
+    if prev.intent is not None or prev.goals or prev.sources or prev.negated or len(prev.themes) != 1:
+        return False
+    m, old = c.themes[0], prev.themes[0]
+    one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() == "one"
+    return one and not (m.pronoun or m.ids or m.quant or old.pronoun or old.quant) and bool(old.heads)
 
 
 def _apposition(c: Command, prev: Command) -> bool:
