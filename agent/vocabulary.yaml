@@ -265,7 +265,9 @@ STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called,
   thinking, reckon, know, knew, love, loves, loved, like, likes, liked, hate, made, making, bought, saw, seen, tried,
   trying, feel, felt, baking, cooking, coming, doing, did, happened, spilled, spilt, dropped, finished, started,
   arrived, arrive, arrives, visiting, tidying, wondering, meaning, looking, seeing, hoping, planning, getting,
-  having, went cold, gone cold, "long story", "long day"]
+  having, went cold, gone cold, "long story", "long day", "gets back", "get back", "got back", "comes back",
+  "come back", "came back", "gets home", "get home", "gets here", "get here", "wakes up", "wake up", "comes round",
+  "comes over", "used to", always, usually, never, "this morning", grows, grow, keeps, "keep", stuck, told, barely]
 # Calling it off: after the task began and with nothing after it ("pour the milk into the bowl... never mind") the
 # instruction is withdrawn, and nothing is done; before the task ("never mind, pour the juice") it is courtesy, and
 # with a new request after it ("..., never mind, the juice") it corrects.

@@ -888,7 +888,11 @@ def _discourse(toks: list[Token]) -> None:
             t.senses = [("UNK_MOD" if mod else "UNK_WORD", t.text)]
         nxt = toks[k + 1] if k + 1 < n else None
         word = t.text.lower()
-        if word == "but" and t.has("EXCEPT"):
+        if word in SUBORDINATORS and started and k > 0 and _clause_follows(toks, k + 1):
+            # "..., before my partner gets back", "... so I can rinse the cup", "... because it's for my mum": a
+            # subordinate clause with a subject of its own after the request tells why or when (unused.py)
+            t.senses = [("CSEP", "sub")]
+        elif word == "but" and t.has("EXCEPT"):
             prev = toks[k - 1] if k else None
             before_np = nxt is not None and nxt.has(*NP_START) and prev is not None and prev.has(*CONTENT, "QUANT")
             if not before_np:
@@ -979,6 +983,28 @@ def _discourse(toks: list[Token]) -> None:
                         x.senses = [("VERB", "receive"), *x.senses]
                         break
             start = k + 1
+
+
+SUBORDINATORS = frozenset(
+    {"before", "after", "until", "till", "once", "when", "while", "whilst", "because", "since", "cos", "coz", "'cause"}
+)
+PREDICATE = ("STORY", "COP", "VERB", "WRAP", "NEG", "HAVE", "COPNEG", "HAVENOT", "NONTASK")
+
+
+def _clause_follows(toks: list[Token], k: int) -> bool:
+    """Whether a clause with its own subject starts at k: a subject that is not "you" (a pronoun, "I", a phrase or a
+    word the lexicon does not know), then within a few words what it does or is."""
+    if k >= len(toks) or toks[k].has("YOU", *SEPS) or toks[k].text.lower() in ("you", "the robot"):
+        return False
+    if not (toks[k].has("SUBJ", "PRON", "DET", "POSSP") or toks[k].unknown or toks[k].has("UNK_WORD")):
+        return False
+    for j in range(k, min(len(toks), k + 6)):
+        t = toks[j]
+        if t.has(*SEPS):
+            return False
+        if j > k and (t.has(*PREDICATE) or t.has("SUBJ")) or (j == k and t.has("SUBJ")):
+            return True
+    return False
 
 
 def _merge_runs(toks: list[Token], rule: Callable[[list[Token], int, bool], tuple[int, Sense] | None]) -> list[Token]:

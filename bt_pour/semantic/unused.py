@@ -55,21 +55,23 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
     """The character spans of the parts of an instruction that are remarks (tokens as written, nothing repaired)."""
     out: list[tuple[int, int]] = []
     part: list[Token] = []
+    subordinate = False  # the part follows "before", "because", "so": a clause of its own that tells
     for t in [*tokens, None]:
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
-            if part and _is_remark(part, intents):
+            if part and _is_remark(part, intents, subordinate):
                 out.append((part[0].start, part[-1].end))
             elif part:
                 f = _purpose(part)
                 if f is not None:
                     out.append((part[f].start, part[-1].end))
             part = []
+            subordinate = t is not None and t.senses[:1] == [("CSEP", "sub")]
         else:
             part.append(t)
     return out
 
 
-def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
+def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = False) -> bool:
     """Whether one part between separators tells rather than asks."""
     body = list(part)
     lead = None
@@ -77,9 +79,13 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         lead = body.pop(0)
     if not body:
         return False
-    # "they break", "it spills", "the bowl is clean": what a thing does or is, not an action asked for
-    told_from = 1 if body[0].has("SUBJ", "PRON") else next((k for k, t in enumerate(body) if t.has("COP")), len(body))
-    if any(t.has(*ASKS) and not (k >= told_from > 0 and t.has("NONTASK")) for k, t in enumerate(body)):
+    # "they break", "it spills", "the bowl is clean", "I always spill things", "the little one will only drink":
+    # what someone or something does or is, not an action asked for
+    told_from = _told_from(body, subordinate)
+    if any(
+        t.has(*ASKS) and not (k >= told_from > 0 and (t.has("NONTASK") or _modal(t)))
+        for k, t in enumerate(body)
+    ):
         return False
     if body[0].has("NEG"):
         return False  # a part that opens with a negation asks not to ("don't bother"); "my flatmate never ..." tells
@@ -90,7 +96,9 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
     ):
         return False  # "then zap the cup", "and frobnicate it": an unknown word where a verb would be
     statement = (
-        first.has("SUBJ")
+        subordinate
+        or first.has("SUBJ")
+        or (0 < told_from < len(body) and _modal(body[told_from]))
         or any(t.has("STORY") for t in body)
         or _says_what_it_is(body)
         or (first.has("PRON") and len(body) > 1 and body[1].has("NONTASK"))
@@ -99,8 +107,9 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
     thanks = lead is not None and lead.has("POLITE") and first.has("FOR") and len(body) > 1  # "cheers for earlier"
     if not (statement or unknown or thanks):
         return False
-    told = False  # a subject, a story word or "is" came first: a verb after it tells what happened
-    for t in body:
+    told = subordinate  # a subject, a story word or "is" came first: a verb after it tells what happened
+    for k, t in enumerate(body):
+        told = told or k >= told_from > 0
         if t.has(*ROLES, *(("NAMING", "IDENT", "NOUN", "MATERIAL") if thanks and not statement else ())) and not statement:
             return False
         if t.senses and t.senses[0][0] == "VERB":
@@ -108,6 +117,32 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
                 return False  # "the bottle should go into the bowl", "today pour the water": they ask
         told = told or t.has("SUBJ", "STORY", "COP")
     return True
+
+
+MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must", "'ll", "'d"})
+
+
+def _modal(t: Token) -> bool:
+    """A bare modal ("can", "will") after a subject: part of a statement, not a request frame."""
+    return t.has("WRAP") and t.text.lower() in MODALS
+
+
+def _told_from(body: list[Token], subordinate: bool) -> int:
+    """Where a statement's predicate may start (0: the part is no statement): after an opening subject or pronoun,
+    after the first "is", or after a phrase followed by a bare modal ("the little one will only drink ...",
+    "I can barely think"); a subordinate clause tells from its start."""
+    if subordinate:
+        return 1
+    if body[0].has("SUBJ", "PRON") and not body[0].has("YOU"):
+        return 1
+    for k, t in enumerate(body):
+        if t.has("COP"):
+            return k
+        if k > 0 and _modal(t) and body[k - 1].has(*NP_WORDS, "SUBJ") and not body[k - 1].has("YOU"):
+            return k
+        if not t.has(*NP_WORDS, "SUBJ", "ADV", "POLITE"):
+            break
+    return len(body)
 
 
 def _purpose(part: list[Token]) -> int | None:
