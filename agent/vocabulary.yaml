@@ -185,7 +185,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
   "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
   "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
-  "if poss", "when poss", "by the way", btw, though, instead, ideally, "if possible though", preferably, "over there", "over here", "right there", "just there", "right here",
+  "if poss", "when poss", "by the way", btw, "at least", "at the very least", though, instead, ideally, "if possible though", preferably, "over there", "over here", "right there", "just there", "right here",
   "there on the table", "on the table", "on the counter", "no rush at all", "no hurry at all", "there's no rush at all",
   "not in any rush", "no worries", "no worries if it takes a while", "if it takes a while", "if it takes a bit",
   "if it takes a minute", "if it takes time", "take your time about it", "take your time with it",
@@ -259,7 +259,9 @@ MANNER: [slowly, slow, slower, "more slowly", gently, gentle, gentler, softly, "
 SUBJ: [i, "i'm", "i've", "i'd", "i'll", we, "we're", "we've", "we'd", "we'll", he, she, "he's", "she's", "it's",
   "there's", "there is", "there are", "this is", "they're", "they've", "you're", "im", "ive", "we are",
   "i am", "i was", "we were", since, because, "'cause", cause, cos, coz, "seeing as", "seeing that", "given that",
-  "now that", "as you can see", "you see", "you can see", "i see", "i notice", "i noticed", apparently]
+  "now that", someone, somebody, everyone, everybody, nobody, "no one", "my mum", "my mom", "my dad",
+  "my partner", "my flatmate", "my roommate", "my wife", "my husband", "my sister", "my brother", "my friend",
+  "the kids", "my kids", "my son", "my daughter", "my neighbour", "my neighbor", "my boss", "as you can see", "you see", "you can see", "i see", "i notice", "i noticed", apparently]
 # Words that tell a story (past events, feelings, plans): a clause with them and no request is a remark.
 STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called, thought, think,
   thinking, reckon, know, knew, love, loves, loved, like, likes, liked, hate, made, making, bought, saw, seen, tried,
@@ -273,7 +275,8 @@ STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called,
 # with a new request after it ("..., never mind, the juice") it corrects.
 CANCEL: ["never mind", nevermind, "don't bother", "do not bother", "dont bother", "cancel", "cancel that",
   "cancel it", "scrap that", "leave it", "leave it for now", "not now",
-  "don't worry about it", "don't worry", "or not", "actually don't", "actually , don't", "on second thought , don't",
+  "don't worry about it", "don't worry about that", "don't worry about them", "don't worry about those",
+  "don't worry", "or not", "actually don't", "actually , don't", "on second thought , don't",
   "maybe not", "maybe later", "nah", "no need", "don't do it", "do not do it",
   "don't do that", "hold off", "hold that thought", "let's not", "let's leave it", "stop that", "abort"]
 # "pour the white cup into the blue cup, no, the other way round": the last clause's source and target trade places.

@@ -33,7 +33,7 @@ ROLES = ("VERB", "GOAL", "SRC", "WITH", "WITHOUT", "AMOUNT")
 LEAD = ("POLITE", "ADV", "SEQ", "CONJ", "ANSWER", "COMMA")
 NP_WORDS = ("DET", "POSSP", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "PRON", "UNK_MOD", "UNK_WORD", "QUANT", "OF")
 REQUEST_INTENTS = ("have", "go", "receive")
-PURPOSE_WORDS = ("DET", "POSSP", "UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "POLITE", "CONJ", "ME")
+PURPOSE_WORDS = ("DET", "POSSP", "UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "POLITE", "CONJ", "ME", "SUBJ")
 NAMING = ("IDENT", "COLOR", "SIZE", "FILL", "SIDE", "SUPERL", "ORD", "NUM", "QUANT", "PRON", "VERB", "NEG")
 REMARK_WHY = "a remark: it asks for no action, names no object for the task and sets no limit"
 MANNER_WHY = "the robot always pours gently, within its verified speed and tilt limits; nothing changes"
@@ -156,7 +156,7 @@ def _purpose(part: list[Token]) -> int | None:
         if not rest or not any(x.has(*ROLES, "NOUN", "IDENT", "MATERIAL") for x in before):
             return None
         if all((x.has(*PURPOSE_WORDS) or _unseen_noun(x)) and not x.has(*ASKS, *NAMING) for x in rest) and any(
-            x.has("UNK_WORD", "UNK_MOD", "MATERIAL", "ADV") or _unseen_noun(x) for x in rest
+            x.has("UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "SUBJ") or _unseen_noun(x) for x in rest
         ):
             return f
         return None
