@@ -185,7 +185,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
   "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
   "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
-  "if poss", "when poss", "by the way", btw, "at least", "at the very least", though, instead, ideally, "if possible though", preferably, "over there", "over here", "right there", "just there", "right here",
+  "if poss", "when poss", "by the way", btw, "you do it", "you do this", "you do the honours", "you do the honors", "at least", "at the very least", though, instead, ideally, "if possible though", preferably, "over there", "over here", "right there", "just there", "right here",
   "there on the table", "on the table", "on the counter", "no rush at all", "no hurry at all", "there's no rush at all",
   "not in any rush", "no worries", "no worries if it takes a while", "if it takes a while", "if it takes a bit",
   "if it takes a minute", "if it takes time", "take your time about it", "take your time with it",
@@ -269,7 +269,7 @@ STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called,
   arrived, arrive, arrives, visiting, tidying, wondering, meaning, looking, seeing, hoping, planning, getting,
   having, went cold, gone cold, "long story", "long day", "gets back", "get back", "got back", "comes back",
   "come back", "came back", "gets home", "get home", "gets here", "get here", "wakes up", "wake up", "comes round",
-  "comes over", "used to", always, usually, never, "this morning", grows, grow, keeps, "keep", stuck, told, barely]
+  "comes over", "never again", "used to", always, usually, never, "this morning", grows, grow, keeps, "keep", stuck, told, barely]
 # Calling it off: after the task began and with nothing after it ("pour the milk into the bowl... never mind") the
 # instruction is withdrawn, and nothing is done; before the task ("never mind, pour the juice") it is courtesy, and
 # with a new request after it ("..., never mind, the juice") it corrects.

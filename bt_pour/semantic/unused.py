@@ -82,8 +82,12 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
     # "they break", "it spills", "the bowl is clean", "I always spill things", "the little one will only drink":
     # what someone or something does or is, not an action asked for
     told_from = _told_from(body, subordinate)
+    # after "said" / "told me" what is reported is told too ("my mum always said you have to rinse the lentils")
+    reported = next((k for k, t in enumerate(body) if k >= told_from > 0 and t.text.lower() in REPORTING), len(body))
     if any(
-        t.has(*ASKS) and not (k >= told_from > 0 and (t.has("NONTASK") or _modal(t)))
+        t.has(*ASKS)
+        and not (k >= told_from > 0 and (t.has("NONTASK") or _modal(t)))
+        and not (k > reported and t.has("WRAP", "MANNER") and not t.has("CONTROL"))
         for k, t in enumerate(body)
     ):
         return False
@@ -104,6 +108,9 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
         or (first.has("PRON") and len(body) > 1 and body[1].has("NONTASK"))
         or (first.has("COP") and not first.has("VERB") and len(body) > 1 and body[1].has(*NP_WORDS))  # "is it empty?"
     )
+    # "five of us", "the two of them": an aside about people
+    people = any(t.has("ME") for t in body) and all(t.has(*NP_WORDS, "ME", "OF", "NUM_NP") for t in body)
+    statement = statement or people
     thanks = lead is not None and lead.has("POLITE") and first.has("FOR") and len(body) > 1  # "cheers for earlier"
     if not (statement or unknown or thanks):
         return False
@@ -119,7 +126,8 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
     return True
 
 
-MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must", "'ll", "'d"})
+MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must", "'ll", "'d", "do", "did", "does"})
+REPORTING = frozenset({"said", "says", "told", "tells", "reckons", "thinks", "thought", "reckoned", "swears"})
 
 
 def _modal(t: Token) -> bool:
@@ -135,12 +143,18 @@ def _told_from(body: list[Token], subordinate: bool) -> int:
         return 1
     if body[0].has("SUBJ", "PRON") and not body[0].has("YOU"):
         return 1
+    if body[0].text.lower() == "which" and len(body) > 1 and body[1].has("SUBJ", "COP", "STORY", "NEG"):
+        return 1  # "..., which is gross", "..., which I never do": it tells about what came before
     for k, t in enumerate(body):
         if t.has("COP"):
             return k
+        if k > 0 and t.has("SUBJ") and all(x.has("WH", "ADV", "POLITE") for x in body[:k]):
+            return k + 1  # "(you know) how I always spill things"
+        if k > 0 and t.has("STORY") and not t.has("VERB") and body[k - 1].has(*NP_WORDS, "SUBJ"):
+            return k  # "the last barista here used to drink ...", "my flatmate keeps leaving ..."
         if k > 0 and _modal(t) and body[k - 1].has(*NP_WORDS, "SUBJ") and not body[k - 1].has("YOU"):
             return k
-        if not t.has(*NP_WORDS, "SUBJ", "ADV", "POLITE"):
+        if not t.has(*NP_WORDS, "SUBJ", "ADV", "POLITE", "WH"):
             break
     return len(body)
 
@@ -201,6 +215,8 @@ def _subject(part: list[Token]) -> list[Token]:
             k += 1
     np: list[Token] = []
     for t in part[k:]:
+        if t.unknown and not any(x.has("NOUN", "MATERIAL", "IDENT") for x in np):
+            return []  # "the last barista ...": a person the scene does not know, not "the last" object
         if t.unknown or t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG") or t.cats[:1] == ["HAVE"]:
             break
         np.append(t)
