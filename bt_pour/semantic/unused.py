@@ -154,7 +154,7 @@ def _told_from(body: list[Token], subordinate: bool) -> int:
             return k  # "the last barista here used to drink ...", "my flatmate keeps leaving ..."
         if k > 0 and _modal(t) and body[k - 1].has(*NP_WORDS, "SUBJ") and not body[k - 1].has("YOU"):
             return k
-        if not t.has(*NP_WORDS, "SUBJ", "ADV", "POLITE", "WH"):
+        if not t.has(*NP_WORDS, *NP_START, "SUBJ", "ADV", "POLITE", "WH"):
             break
     return len(body)
 
