@@ -305,7 +305,9 @@ HAVENOT: ["doesn't have", "does not have", "doesn't already have", "does not alr
   "has no", "have no", "don't have", "do not have", "doesn't hold", "does not hold", "hasn't", "has nothing",
   "doesn't have anything", "does not have anything", "doesn't contain anything"]
 
-ADV: [yesterday, today, tonight, earlier, later, before, tomorrow, "hours ago", ago, "this morning", "last night",
+ADV: [yesterday, today, tonight, earlier, later, before, tomorrow, "hours ago", ago, "ages ago", "for ages",
+  "in ages", "years ago", "days ago", "weeks ago", "minutes ago", "a while ago", "a moment ago", "last week",
+  "last time", "the other day", "all day", "all morning", "all week", "this morning", "last night",
   "in a moment", "right after", too, also, "as well", again, carefully, "one after the other", "one after another", "one by one",
   "in turn", "in order", "each in turn", "in that order", "in this order", together, "for me too", "please too",
   "in sequence", sequentially, "one at a time"]
