@@ -700,6 +700,8 @@ def _join(
             tilt = got[0]
         if got[1] is not None:
             duration = got[1]
+        if cmd.intent == "tilt" and got[0] is not None and cmd.themes and cmd.goals and not cmd.sources:
+            cmd.intent = "pour"  # "tilt the blue cup to 80 degrees over the white cup": a pour at that tilt
         if cmd.intent == "tilt":
             if got[0] is None:
                 return f"say how far to tilt ('{cmd.verb} 90', '{cmd.verb} it to 90 degrees'), or leave the tilt out"
