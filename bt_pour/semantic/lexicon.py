@@ -784,6 +784,9 @@ class Lexer:
             and k + 2 < len(toks)
             and toks[k + 2].has("COP", "COPNEG", "HAVE", "HAVENOT")
         )
+        if t.text.lower() in ("anything", "whatever") and relative_next and (k == 0 or toks[k - 1].has(*SEPS, "VERB")):
+            t.senses = [("QUANT_NP", "all")]  # "anything that's got something in it goes ...": every one that has
+            cats = t.cats
         if "QUANT" in cats and (not starts or relative_next):  # "everything that isn't water"
             t.senses = [("QUANT_NP", t.value("QUANT"))] + t.senses
         if "NUM" in cats and not starts and (prev is None or not prev.has("NOUN")):
