@@ -429,10 +429,10 @@ class References:
         ranked = sorted(objs, key=score, reverse=True)
         if count is not None and count >= len(ranked):
             return Found(ranked)
-        if count is None:
-            gaps = [(score(ranked[k]) - score(ranked[k + 1]), k + 1) for k in range(len(ranked) - 1)]
+        if count is None:  # a plural: a group of two or more before the widest gap, or a question
+            gaps = [(score(ranked[k]) - score(ranked[k + 1]), k + 1) for k in range(1, len(ranked) - 1)]
             if not gaps:
-                return Found(ranked)
+                return Found(ranked, tied=len(ranked) > 1)
             count = max(gaps)[1]
         if score(ranked[count - 1]) - score(ranked[count]) < DIST_MARGIN:
             return Found(ranked, tied=True)
