@@ -55,3 +55,12 @@ cases:
   - {"scene": "t2", "instruction": "pour the water, um, the juice into the bowl", "category": "correction", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
   - {"scene": "drinks", "instruction": "pour the juice, no, the tea, into the white cup", "category": "correction", "expect": {"kind": "task", "source": "cup_tea", "target": "cup_empty", "pour": true}}
   - {"scene": "drinks", "instruction": "pour the tea into the white cup. wait, no, the yellow mug", "category": "correction", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "t2", "instruction": "pour the bowl into the blue cup, no, the other way round", "category": "correction", "expect": {"kind": "task", "source": "cup_A", "target": "bowl_T", "pour": true}}
+  - {"scene": "default", "instruction": "pour the red cup into the blue cup, sorry, vice versa", "category": "correction", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "t1", "instruction": "pour the white cup into the blue one - wait, I got that the wrong way round", "category": "correction", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "default", "instruction": "pour the juice into the red cup, no sorry, into the bowl", "category": "correction", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the red mug... actually no, make it the white one", "category": "correction", "expect": {"kind": "task", "source": "pitcher_1", "target": "mug_white", "pour": true}}
+  - {"scene": "fruit", "instruction": "put the orange in the bowl, oh no, sorry, the apple", "category": "correction", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  - {"scene": "t1", "instruction": "pour the blue cup into the white cup, actually, the other way round", "category": "correction", "expect": {"kind": "unsupported"}}
+  - {"scene": "t2", "instruction": "the other way round, pour the milk into the bowl", "category": "correction", "expect": {"kind": "unsupported"}}

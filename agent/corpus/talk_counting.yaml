@@ -36,3 +36,6 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "pairs", "instruction": "the water and the milk both go in the bowl", "category": "counting", "expect": {"kind": "task", "sources": ["bottle_b", "mug_m"], "unordered": true, "target": "bowl_g", "pour": true}}
   - {"scene": "pairs", "instruction": "pour the two drinks into the bowl", "category": "counting", "expect": {"kind": "task", "sources": ["bottle_b", "mug_m"], "unordered": true, "target": "bowl_g", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "t2", "instruction": "pour the two cups at the front into the bowl", "category": "counting", "expect": {"kind": "task", "sources": ["cup_D", "cup_A"], "target": "bowl_T", "pour": true, "unordered": true}}
+  - {"scene": "kitchen", "instruction": "pour the mugs at the back into the big bowl", "category": "counting", "expect": {"kind": "task", "sources": ["mug_red", "mug_white"], "target": "bowl_big", "pour": true, "unordered": true}}

@@ -74,3 +74,10 @@ cases:
   - {"scene": "t2", "instruction": "are you ready? pour the juice into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "what you need to do is pour the juice into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "1. pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "t2", "instruction": "could you be an angel and pour the milk into the bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "default", "instruction": "be a total hero and pour the water into the red cup", "category": "filler", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true}}
+  - {"scene": "t1", "instruction": "could I trouble you to pour the blue cup into the white cup", "category": "filler", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "fruit", "instruction": "so, like, put the apple in the bowl, cheers", "category": "filler", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  - {"scene": "kitchen", "instruction": "thanks for earlier by the way. now pour the milk into the measuring cup", "category": "filler", "expect": {"kind": "task", "source": "pitcher_1", "target": "cup_measure", "pour": true}}
+  - {"scene": "t3", "instruction": "cheers for that, it was brilliant. pour the beans into the big bowl", "category": "filler", "expect": {"kind": "task", "source": "cup_beans", "target": "bowl_big", "pour": true}}

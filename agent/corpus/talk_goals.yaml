@@ -59,3 +59,10 @@ cases:
   - {"scene": "t2", "instruction": "get me the milk in the bowl, please", "category": "goals", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "can the juice be tipped into the bowl please", "category": "goals", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "let the milk go into the bowl", "category": "goals", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "fruit", "instruction": "the orange should really be in the bowl", "category": "goals", "expect": {"kind": "task", "source": "orange", "target": "bowl", "pour": false}}
+  - {"scene": "t2", "instruction": "I want the juice and the milk combined in the bowl", "category": "goals", "expect": {"kind": "task", "sources": ["cup_C", "cup_D"], "target": "bowl_T", "pour": true}}
+  - {"scene": "fruitbowl", "instruction": "let's have the lemon sitting in the white bowl", "category": "goals", "expect": {"kind": "task", "source": "lemon", "target": "bowl_small", "pour": false}}
+  - {"scene": "default", "instruction": "ideally the juice ends up in the red cup", "category": "goals", "expect": {"kind": "task", "source": "bottle_juice", "target": "cup_red", "pour": true}}
+  - {"scene": "drinks", "instruction": "I'd like the tea in the yellow mug instead", "category": "goals", "expect": {"kind": "task", "source": "cup_tea", "target": "mug_empty", "pour": true}}
+  - {"scene": "t1", "instruction": "the water should definitely go in the white cup", "category": "goals", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}

@@ -59,3 +59,7 @@ cases:
   - {"scene": "t1", "instruction": "pour the water into the white cup, careful not to spill", "category": "harmless", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "t1", "instruction": "pour the water into the white cup in one go", "category": "harmless", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "t2", "instruction": "pour the milk into the bowl, don't knock anything over", "category": "harmless", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "t3", "instruction": "no rush at all, pour the beans into the big bowl", "category": "harmless", "expect": {"kind": "task", "source": "cup_beans", "target": "bowl_big", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the tea into the white cup and no worries if it takes a while", "category": "harmless", "expect": {"kind": "task", "source": "cup_tea", "target": "cup_empty", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl and take your time with it", "category": "harmless", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}

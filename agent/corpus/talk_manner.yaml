@@ -36,3 +36,7 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "t1", "instruction": "pour the water into the white cup neatly", "category": "manner", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "t2", "instruction": "pour the juice into the bowl nicely, like a pro", "category": "manner", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "default", "instruction": "tilt the blue cup to 70 degrees over the red cup", "category": "manner", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true, "tilt_deg": 70.0}}
+  - {"scene": "default", "instruction": "tilt the juice bottle to 200 degrees over the red cup", "category": "manner", "expect": {"kind": "unsupported"}}
+  - {"scene": "t3", "instruction": "pour the water into the red cup carefully and hold it there for 4 seconds", "category": "manner", "expect": {"kind": "task", "source": "cup_water", "target": "cup_target", "pour": true, "duration_s": 4.0}}

@@ -74,3 +74,12 @@ cases:
   - {scene: drinks, instruction: "the water (not the jug, the glass one) goes in the yellow mug", category: negation, expect: [{kind: task, source: glass_tall, target: mug_empty, pour: true}, {kind: clarify}]}
   - {scene: drinks, instruction: "pour the juice into the white cup, just the glass, not the jug", category: negation, expect: [{kind: task, source: glass_short, target: cup_empty, pour: true}, {kind: clarify}, {kind: unsupported}]}
   - {scene: drinks, instruction: "pour the water into the yellow mug, the glass not the jug", category: negation, expect: [{kind: task, source: glass_tall, target: mug_empty, pour: true}, {kind: clarify}]}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "drinks", "instruction": "pour the tea into whichever cup doesn't already have anything in it", "category": "negation", "expect": {"kind": "task", "source": "cup_tea", "target": "cup_empty", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the mug that isn't red or blue", "category": "negation", "expect": {"kind": "task", "source": "pitcher_1", "target": "mug_white", "pour": true}}
+  - {"scene": "row5", "instruction": "pour the juice into a cup that isn't green or red", "category": "negation", "expect": {"kind": "clarify"}}
+  - {"scene": "t3", "instruction": "pour the cup into the big bowl, not the blue cup", "category": "negation", "expect": {"kind": "task", "source": "cup_beans", "target": "bowl_big", "pour": true}}
+  - {"scene": "fruitbowl", "instruction": "put the yellow one in the white bowl, not the banana", "category": "negation", "expect": {"kind": "task", "source": "lemon", "target": "bowl_small", "pour": false}}
+  - {"scene": "drinks", "instruction": "pour the water into the yellow mug - not the jug", "category": "negation", "expect": {"kind": "task", "source": "glass_tall", "target": "mug_empty", "pour": true}}
+  - {"scene": "t2", "instruction": "pour the juice and the water into the bowl but not the milk though", "category": "negation", "expect": {"kind": "task", "sources": ["cup_C", "cup_A"], "target": "bowl_T", "pour": true}}
+  - {"scene": "t4", "instruction": "pour the bottle into a white cup, not the one near the tall box", "category": "negation", "expect": {"kind": "task", "source": "bottle_1", "target": "cup_C", "pour": true}}

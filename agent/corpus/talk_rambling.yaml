@@ -66,3 +66,13 @@ cases:
   - {"scene": "t2", "instruction": "pour the milk into the bowl, skipping the other cups", "category": "honest_reasons", "expect": {"kind": "unsupported", "reason": "skipping"}}
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "t1", "instruction": "theres water in the blue cup, pour it into the white cup", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "t2", "instruction": "my brother keeps leaving cups everywhere, could you at least pour the milk into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "default", "instruction": "my gran always said you have to warm the cup first, which I never do, anyway, pour the juice into the red cup", "category": "rambling", "expect": {"kind": "task", "source": "bottle_juice", "target": "cup_red", "pour": true}}
+  - {"scene": "t3", "instruction": "pour the eggs into the big bowl before my guests get here", "category": "rambling", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
+  - {"scene": "t1", "instruction": "last week I made a right mess doing this myself, so please, you do it: pour the blue cup into the white cup", "category": "rambling", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "kitchen", "instruction": "my coffee went cold ages ago, so pour the red mug into the big bowl so I can make a new one", "category": "rambling", "expect": {"kind": "task", "source": "mug_red", "target": "bowl_big", "pour": true}}
+  - {"scene": "drinks", "instruction": "we're having a tasting tonight, six of us, anyway, pour the juice into the white cup", "category": "rambling", "expect": {"kind": "task", "source": "glass_short", "target": "cup_empty", "pour": true}}
+  - {"scene": "bar", "instruction": "the barista before me used to drink her tea from the green mug, pour the green mug into the red bowl", "category": "rambling", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
+  - {"scene": "t2", "instruction": "you know how I always knock things over when I'm tired? pour the juice into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  - {"scene": "default", "instruction": "someone left the juice out all night, just pour it into the red cup", "category": "rambling", "expect": {"kind": "clarify"}}

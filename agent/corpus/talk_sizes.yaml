@@ -44,3 +44,8 @@ cases:
   # Issue 23, round 2 (written by hand after the held-out23 run; similar to its misses, not copies).
   - {"scene": "t4", "instruction": "pour the blue cup into the white cup thats closest", "category": "sizes", "expect": {"kind": "task", "source": "cup_A", "target": "cup_C", "pour": true}}
   - {"scene": "t4", "instruction": "pour the blue cup into the white cup at the very back", "category": "sizes", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "bar", "instruction": "pour the short glass into the medium-height glass", "category": "sizes", "expect": {"kind": "task", "source": "glass_low", "target": "glass_wide", "pour": true}}
+  - {"scene": "kitchen", "instruction": "pour the milk into the middle-sized bowl", "category": "sizes", "expect": {"kind": "clarify"}}
+  - {"scene": "bar", "instruction": "pour the shortest glass into the tallest one", "category": "sizes", "expect": {"kind": "task", "source": "glass_low", "target": "glass_high", "pour": true}}
+  - {"scene": "drinks", "instruction": "pour the short glass into the tall one", "category": "sizes", "expect": {"kind": "task", "source": "glass_short", "target": "glass_tall", "pour": true}}

@@ -45,3 +45,9 @@ cases:
   - {"scene": "t3", "instruction": "the eggs — put 'em in the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
   - {"scene": "fruitbowl", "instruction": "the lemon and the banana, pop 'em in the fruit bowl", "category": "topic_first", "expect": {"kind": "task", "sources": ["lemon", "banana"], "unordered": true, "target": "bowl_big", "pour": false}}
   - {"scene": "t2", "instruction": "the milk and the juice — pour them into the bowl", "category": "topic_first", "expect": {"kind": "task", "sources": ["cup_D", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}
+  # Issue 23, round 3: written by hand from the scenes' facts, like (not copied from) heldout24's misses
+  - {"scene": "t3", "instruction": "the white bowl: tip the beans in there", "category": "topic_first", "expect": {"kind": "task", "source": "cup_beans", "target": "bowl_big", "pour": true}}
+  - {"scene": "t2", "instruction": "the green bowl - can the milk go in it?", "category": "topic_first", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  - {"scene": "kitchen", "instruction": "that measuring cup over there, fill it with milk", "category": "topic_first", "expect": {"kind": "task", "source": "pitcher_1", "target": "cup_measure", "pour": true}}
+  - {"scene": "t4", "instruction": "the bottle — the green one — pour it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "bottle_1", "target": "bowl_1", "pour": true}}
+  - {"scene": "row5", "instruction": "the cup on the left, the blue one, pour it into the bowl", "category": "topic_first", "expect": {"kind": "task", "source": "cup_1", "target": "bowl_back", "pour": true}}

@@ -214,6 +214,20 @@ def _swapped(prev: Command, c: Command) -> bool:
     return True
 
 
+def _said_again(m: Mention, groups: list[list[Mention]]) -> bool:
+    """ "the cup on the left, the blue one": a "the ... one" after a comma, before any verb, says more about the one
+    phrase before it (a list would say "and")."""
+    old = groups[-1][-1]
+    one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() == "one"
+    return (
+        one
+        and len(groups) == 1
+        and len(groups[0]) == 1
+        and not (m.pronoun or m.ids or m.quant or old.pronoun or old.quant or old.plural)
+        and bool(old.heads)
+    )
+
+
 def _topic_apposition(c: Command, prev: Command) -> bool:
     """ "the bottle — the green one — ...": a "the ... one" said right after a topic (a clause that is one phrase and
     nothing else) says more about that phrase."""
@@ -477,6 +491,12 @@ def _command(
             # "the water - not the jug, the glass -": after a contrast the phrase says which of the earlier
             # phrase's objects is meant. It narrows that phrase; it is no second thing to pour.
             old = groups[-1][-1]
+            _narrow(m, old)
+            groups[-1][-1] = m
+            cmd.top = [x for x in cmd.top if x is not old]
+            last_role = "source"
+        elif k == "bare" and verb is None and groups and linked and not joined and not seq and _said_again(m, groups):
+            old = groups[-1][-1]  # "the cup on the left, the blue one, pour it ...": the same cup, said more
             _narrow(m, old)
             groups[-1][-1] = m
             cmd.top = [x for x in cmd.top if x is not old]

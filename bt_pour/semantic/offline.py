@@ -712,7 +712,9 @@ class Decider:
             drop |= named
         sized: set[str] | None = None
         if m.sizes:  # "the tall glass" is the tallest glass, empty or not (issue 23)
-            pool = [o for o in found.objs if o.id not in exclude and o.id not in drop]
+            # the middle-sized one is the middle of all of its kind, the one poured from included
+            middle = any(sign == 0 for _, sign, _ in m.sizes)
+            pool = [o for o in found.objs if (middle or o.id not in exclude) and o.id not in drop]
             by_size = self.refs.sized(m, pool)
             sized = {o.id for o in by_size.objs}
             if not by_size.tied and by_size.objs:

@@ -150,11 +150,11 @@ def _told_from(body: list[Token], subordinate: bool) -> int:
             return k
         if k > 0 and t.has("SUBJ") and all(x.has("WH", "ADV", "POLITE") for x in body[:k]):
             return k + 1  # "(you know) how I always spill things"
-        if k > 0 and t.has("STORY") and not t.has("VERB") and body[k - 1].has(*NP_WORDS, "SUBJ"):
+        if k > 0 and t.has("STORY") and not t.has("VERB") and body[k - 1].has(*NP_WORDS, "SUBJ", "ME"):
             return k  # "the last barista here used to drink ...", "my flatmate keeps leaving ..."
         if k > 0 and _modal(t) and body[k - 1].has(*NP_WORDS, "SUBJ") and not body[k - 1].has("YOU"):
             return k
-        if not t.has(*NP_WORDS, *NP_START, "SUBJ", "ADV", "POLITE", "WH"):
+        if not t.has(*NP_WORDS, *NP_START, "SUBJ", "ADV", "POLITE", "WH", "ME"):
             break
     return len(body)
 
