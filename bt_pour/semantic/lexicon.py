@@ -936,8 +936,10 @@ def _discourse(toks: list[Token]) -> None:
             while j < n and j - k <= 3 and (toks[j].text.lower() in APOLOGY or toks[j].has("CORRECT")):
                 j += 1
             after = toks[j] if j < n else None
-            opens = after is None or after.has(*SEPS, *NP_START, "GOAL", "SRC", "CORRECT", "NEG", "SWAP") or (
-                j > k + 1 and nxt is not None and nxt.has("CORRECT")
+            opens = (
+                after is None
+                or after.has(*SEPS, *NP_START, "GOAL", "SRC", "CORRECT", "NEG", "SWAP")
+                or (j > k + 1 and nxt is not None and nxt.has("CORRECT"))
             )
             if started and after_sep and opens:
                 t.senses = [("CORRECT", word)]

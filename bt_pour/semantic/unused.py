@@ -109,7 +109,7 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
         or (first.has("COP") and not first.has("VERB") and len(body) > 1 and body[1].has(*NP_WORDS))  # "is it empty?"
     )
     # "five of us", "the two of them": an aside about people
-    people = any(t.has("ME") for t in body) and all(t.has(*NP_WORDS, "ME", "OF", "NUM_NP") for t in body)
+    people = any(t.has("ME") for t in body) and all(t.has(*NP_WORDS, "ME", "OF", "NUM_NP", "POLITE") for t in body)
     statement = statement or people
     thanks = lead is not None and lead.has("POLITE") and first.has("FOR") and len(body) > 1  # "cheers for earlier"
     if not (statement or unknown or thanks):
@@ -117,7 +117,10 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
     told = subordinate  # a subject, a story word or "is" came first: a verb after it tells what happened
     for k, t in enumerate(body):
         told = told or k >= told_from > 0
-        if t.has(*ROLES, *(("NAMING", "IDENT", "NOUN", "MATERIAL") if thanks and not statement else ())) and not statement:
+        if (
+            t.has(*ROLES, *(("NAMING", "IDENT", "NOUN", "MATERIAL") if thanks and not statement else ()))
+            and not statement
+        ):
             return False
         if t.senses and t.senses[0][0] == "VERB":
             if intents.get(str(t.senses[0][1])) in REQUEST_INTENTS or not told:
