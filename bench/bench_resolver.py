@@ -30,6 +30,11 @@ ADVERSARIAL = {
     'many "and"': lambda n: "pour the water " + "and the water " * (n // 14) + "into the cup",
     "nested brackets": lambda n: "(" * (n // 2) + "pour the water" + ")" * (n // 2),
     "remarks": lambda n: "my coffee went cold earlier, " * (n // 28) + "pour the water into the white cup",
+    # issue 23, round 3: the look-aheads of "whichever", a hedge inside a phrase, courtesy frames and stories
+    '"whichever"': lambda n: "pour whichever cup " * (n // 19) + "is fuller into the bowl",
+    "courtesy and hedges": lambda n: "be a really kind star and " * (n // 26) + "pour the water into the white cup",
+    "stories": lambda n: "my mum always said you have to rinse it, which I never do, " * (n // 58)
+    + "pour the water into the white cup before my sister gets back",
 }
 
 
@@ -92,6 +97,7 @@ def main() -> None:
         ("tuned corpus", ROOT / "agent" / "corpus"),
         ("held-out corpus", ROOT / "agent" / "corpus_heldout"),
         ("held-out conversational corpus", ROOT / "agent" / "corpus_heldout23"),
+        ("independent held-out corpus (tuning data since round 3)", ROOT / "agent" / "corpus_heldout24"),
     ):
         warm, cold = per_instruction(folder)
         ms = [1000 * t for t in warm]

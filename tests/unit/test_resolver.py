@@ -275,6 +275,10 @@ ADVERSARIAL = {
     "nested brackets": lambda n: "(" * (n // 2) + "pour the water" + ")" * (n // 2),
     "fill the ... with": lambda n: "fill the " + "cup " * (n // 4),
     "remarks": lambda n: "my coffee went cold earlier, " * (n // 28) + "then frobnicate the cup",
+    "whichever": lambda n: "pour whichever cup " * (n // 19) + "is fuller, then frobnicate the cup",
+    "courtesy and hedges": lambda n: "be a really kind star and " * (n // 26) + "frobnicate the cup",
+    "stories": lambda n: "my mum always said you have to rinse it, which I never do, " * (n // 58)
+    + "then frobnicate the cup before my sister gets back",
 }
 
 
@@ -293,7 +297,8 @@ def test_parsing_is_linear_in_the_input(name):
         t0 = time.process_time()
         d = r.resolve(text, scene)
         assert not isinstance(d, TaskDecision)
-        return time.process_time() - t0, r.tokens_processed, len(tokenize(text))
+        # "whichever N is ..." adds one relative pronoun ("the N that is ..."): at most one token per "whichever"
+        return time.process_time() - t0, r.tokens_processed, len(tokenize(text)) + text.count("whichever")
 
     cost(2_000)  # warm caches
     small = min(cost(2_000)[0] for _ in range(3))
