@@ -253,7 +253,9 @@ MANNER: [slowly, slow, slower, "more slowly", gently, gentle, gentler, softly, "
   "go slow", "go slowly", "go gently", "go easy", "little by little", "bit by bit", "in a slow way",
   "not too fast", "don't rush", "do not rush", "no need to rush", "no need to hurry", "don't hurry",
   "carefully please", "gently please", "delicately", "smoothly", "nice and smooth", "nice and smoothly", neatly, nicely,
-  properly, cleanly, precisely, "with precision", "in one smooth motion", "in one smooth movement", smooth]
+  properly, cleanly, precisely, "with precision", "in one smooth motion", "in one smooth movement", smooth,
+  "a gentle tilt", "gentle tilt", "just a gentle tilt", "a slow tilt", "a gentle pour", "a slow pour", "a careful pour",
+  "nice gentle pour", "a nice slow pour"]
 
 # A statement's subject ("I dropped some earlier", "we're baking"): the clause tells, it does not ask.
 SUBJ: [i, "i'm", "i've", "i'd", "i'll", we, "we're", "we've", "we'd", "we'll", he, she, "he's", "she's", "it's",
@@ -446,7 +448,7 @@ COP: [is, are, "'s", was, "'re", "is currently", "are currently", "currently", "
 HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "'s got", "'ve got", "already has",
   "already have", "already contains", "has already got", "'s already got", "is holding", "is filled with", "is full of"]
 PARTICLE: [up, out, down, "off", over, back, away, aside]
-AT: [at, "at about", "at around", "at roughly", "at approximately", "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
+AT: [at, say, "let's say", "say about", "say around", "at about", "at around", "at roughly", "at approximately", "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
 FOR: [for, "for about", "for around", "for roughly", "for approximately", "for maybe"]
 BY: [by]
 

@@ -898,7 +898,7 @@ def _discourse(toks: list[Token]) -> None:
         elif word == "but" and t.has("EXCEPT"):
             prev = toks[k - 1] if k else None
             before_np = nxt is not None and nxt.has(*NP_START) and prev is not None and prev.has(*CONTENT, "QUANT")
-            if not before_np:
+            if not before_np or _told_after(toks, k + 1):
                 t.senses = [("CSEP", "but")]
         elif (
             word in ("right", "okay", "ok", "alright", "now", "well", "so")
@@ -990,6 +990,7 @@ def _discourse(toks: list[Token]) -> None:
             start = k + 1
 
 
+BARE_MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must"})
 SUBORDINATORS = frozenset(
     {"before", "after", "until", "till", "once", "when", "while", "whilst", "because", "since", "cos", "coz", "'cause"}
 )
@@ -1008,6 +1009,19 @@ def _clause_follows(toks: list[Token], k: int) -> bool:
         if t.has(*SEPS):
             return False
         if j > k and (t.has(*PREDICATE) or t.has("SUBJ")) or (j == k and t.has("SUBJ")):
+            return True
+    return False
+
+
+def _told_after(toks: list[Token], k: int) -> bool:
+    """ "... juice but the little one will only drink ...": "but" before a phrase that a modal, a story word or a
+    negation follows starts a clause (a verb of ours after it, "everything but the milk goes ...", keeps the
+    exception)."""
+    for j in range(k, min(len(toks), k + 5)):
+        t = toks[j]
+        if t.has(*SEPS, "VERB", "GOAL", "SRC"):
+            return False
+        if j > k and (t.has("STORY", "NEG") or (t.has("WRAP") and t.text.lower() in BARE_MODALS)):
             return True
     return False
 

@@ -106,6 +106,13 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
         or any(t.has("STORY") for t in body)
         or _says_what_it_is(body)
         or (first.has("PRON") and len(body) > 1 and body[1].has("NONTASK"))
+        # "they won't fit in the cup", "it can't go in there": what a thing will or will not do, with no verb of ours
+        or (
+            first.has("PRON")
+            and len(body) > 1
+            and (body[1].has("NEG") or _modal(body[1]))
+            and not any(x.senses and x.senses[0][0] == "VERB" for x in body)
+        )
         or (first.has("COP") and not first.has("VERB") and len(body) > 1 and body[1].has(*NP_WORDS))  # "is it empty?"
     )
     # "five of us", "the two of them": an aside about people
@@ -217,7 +224,10 @@ def _subject(part: list[Token]) -> list[Token]:
                 return []
             k += 1
     np: list[Token] = []
-    for t in part[k:]:
+    rest = part[k:]
+    for j, t in enumerate(rest):
+        if j + 1 < len(rest) and _modal(rest[j + 1]) and not t.has("MATERIAL", "IDENT"):
+            return []  # "the little one will only drink ...": the subject of a modal is a person, not an object
         if t.unknown and not any(x.has("NOUN", "MATERIAL", "IDENT") for x in np):
             return []  # "the last barista ...": a person the scene does not know, not "the last" object
         if t.unknown or t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG") or t.cats[:1] == ["HAVE"]:
