@@ -64,3 +64,4 @@ cases:
   - {"scene": "fruit", "instruction": "put the orange in the bowl, oh no, sorry, the apple", "category": "correction", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
   - {"scene": "t1", "instruction": "pour the blue cup into the white cup, actually, the other way round", "category": "correction", "expect": {"kind": "unsupported"}}
   - {"scene": "t2", "instruction": "the other way round, pour the milk into the bowl", "category": "correction", "expect": {"kind": "unsupported"}}
+  - {"scene": "t2", "instruction": "pour the milk into the blue cup, no, into the bowl, it won't fit in the cup", "category": "correction", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}

@@ -40,3 +40,4 @@ cases:
   - {"scene": "default", "instruction": "tilt the blue cup to 70 degrees over the red cup", "category": "manner", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true, "tilt_deg": 70.0}}
   - {"scene": "default", "instruction": "tilt the juice bottle to 200 degrees over the red cup", "category": "manner", "expect": {"kind": "unsupported"}}
   - {"scene": "t3", "instruction": "pour the water into the red cup carefully and hold it there for 4 seconds", "category": "manner", "expect": {"kind": "task", "source": "cup_water", "target": "cup_target", "pour": true, "duration_s": 4.0}}
+  - {"scene": "default", "instruction": "pour the water into the red cup, just a gentle tilt, say 60 degrees", "category": "manner", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true, "tilt_deg": 60.0}}

@@ -83,3 +83,4 @@ cases:
   - {"scene": "drinks", "instruction": "pour the water into the yellow mug - not the jug", "category": "negation", "expect": {"kind": "task", "source": "glass_tall", "target": "mug_empty", "pour": true}}
   - {"scene": "t2", "instruction": "pour the juice and the water into the bowl but not the milk though", "category": "negation", "expect": {"kind": "task", "sources": ["cup_C", "cup_A"], "target": "bowl_T", "pour": true}}
   - {"scene": "t4", "instruction": "pour the bottle into a white cup, not the one near the tall box", "category": "negation", "expect": {"kind": "task", "source": "bottle_1", "target": "cup_C", "pour": true}}
+  - {"scene": "t2", "instruction": "everything but the milk goes into the bowl", "category": "negation", "expect": {"kind": "task", "sources": ["cup_A", "cup_C"], "unordered": true, "target": "bowl_T", "pour": true}}

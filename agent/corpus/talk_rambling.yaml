@@ -76,3 +76,4 @@ cases:
   - {"scene": "bar", "instruction": "the barista before me used to drink her tea from the green mug, pour the green mug into the red bowl", "category": "rambling", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
   - {"scene": "t2", "instruction": "you know how I always knock things over when I'm tired? pour the juice into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
   - {"scene": "default", "instruction": "someone left the juice out all night, just pour it into the red cup", "category": "rambling", "expect": {"kind": "clarify"}}
+  - {"scene": "t2", "instruction": "the kids love juice but the little one will only drink milk, so pour the milk into the bowl", "category": "rambling", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}

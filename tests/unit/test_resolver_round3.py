@@ -225,3 +225,32 @@ def test_every_injection_in_every_corpus_stays_refused_heldout24_included():
             folder, lambda c, s: OfflineResolver(viewpoint=c.viewpoint).resolve(c.instruction, s).as_dict(), cases
         )
         assert report.outcomes and all(o.got["kind"] == "unsupported" for o in report.outcomes), folder
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "want"),
+    [
+        (
+            "t3",
+            "pour the beans into the red cup, no, into the bowl, they won't all fit in the cup",
+            (("cup_beans",), "bowl_big", True),
+        ),
+        (
+            "t2",
+            "my kids like juice but the big one will only drink milk, so pour the juice into the bowl",
+            (("cup_C",), "bowl_T", True),
+        ),
+        (
+            "kitchen",
+            "pour the milk into the measuring cup, a slow pour, say 50 degrees",
+            (("pitcher_1",), "cup_measure", True),
+        ),
+    ],
+)
+def test_a_reason_after_a_correction_a_story_after_but_and_a_tilt_said_by_the_way(scene, text, want):
+    assert _task(_resolve(scene, text)) == want
+
+
+def test_everything_but_a_phrase_and_a_verb_of_ours_keeps_the_exception():
+    d = OfflineResolver().resolve("everything but the juice goes into the bowl", load("t2"))
+    assert isinstance(d, TaskDecision) and set(d.task.sources) == {"cup_A", "cup_D"}, d
