@@ -59,7 +59,7 @@ QUOTES = frozenset("\"'`“”‘’«»„‚*~")  # quotation marks and *empha
 # Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
 EMOTICONS = (":-)", ":-(", ";-)", ":)", ":(", ";)", ":D", ":P", ":p", "<3", "^^", "^_^")
 # Hedges that may stand inside a phrase without changing it ("should really be in", "needs to definitely go").
-INNER_HEDGES = frozenset({"really", "definitely", "probably", "ideally", "actually", "honestly", "certainly", "just"})
+INNER_HEDGES = frozenset({"really", "definitely", "probably", "ideally", "actually", "honestly", "certainly"})
 WHICHEVER = frozenset({"whichever", "whichever's"})  # "whichever glass is fuller": the glass that is fuller
 MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
 

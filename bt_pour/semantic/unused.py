@@ -130,6 +130,11 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
         ):
             return False
         if t.senses and t.senses[0][0] == "VERB":
+            if subordinate:
+                return False  # "... once it's empty pour the juice in too": a verb of ours may ask for more
+            we = k > 0 and body[k - 1].text.lower() in ("we", "we'll") and not t.has("FILL")
+            if we and not t.text.lower().split()[-1].endswith(("ed", "ing", "en")):
+                return False  # "then we pour the juice in" plans what we do; "we poured it", "I'll tip it" tell
             if intents.get(str(t.senses[0][1])) in REQUEST_INTENTS or not told:
                 return False  # "the bottle should go into the bowl", "today pour the water": they ask
         told = told or t.has("SUBJ", "STORY", "COP")

@@ -254,3 +254,16 @@ def test_a_reason_after_a_correction_a_story_after_but_and_a_tilt_said_by_the_wa
 def test_everything_but_a_phrase_and_a_verb_of_ours_keeps_the_exception():
     d = OfflineResolver().resolve("everything but the juice goes into the bowl", load("t2"))
     assert isinstance(d, TaskDecision) and set(d.task.sources) == {"cup_A", "cup_D"}, d
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "pour the milk into the bowl once it's empty pour the juice in too",  # a guard of the subordinate clauses
+        "pour the milk into the bowl and when it is empty pour the juice into the blue cup",  # a guard too
+        "pour the milk into the bowl, then we pour the juice into the bowl",  # main poured the milk alone
+    ],
+)
+def test_a_later_clause_with_a_verb_of_ours_is_never_set_aside_as_a_remark(text):
+    d = OfflineResolver().resolve(text, load("t2"))
+    assert not (isinstance(d, TaskDecision) and d.task.sources == ["cup_D"]), d
