@@ -33,8 +33,10 @@ ADVERSARIAL = {
     # issue 23, round 3: the look-aheads of "whichever", a hedge inside a phrase, courtesy frames and stories
     '"whichever"': lambda n: "pour whichever cup " * (n // 19) + "is fuller into the bowl",
     "courtesy and hedges": lambda n: "be a really kind star and " * (n // 26) + "pour the water into the white cup",
-    "stories": lambda n: "my mum always said you have to rinse it, which I never do, " * (n // 58)
-    + "pour the water into the white cup before my sister gets back",
+    "stories": lambda n: (
+        "my mum always said you have to rinse it, which I never do, " * (n // 58)
+        + "pour the water into the white cup before my sister gets back"
+    ),
 }
 
 

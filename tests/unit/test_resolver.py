@@ -277,8 +277,10 @@ ADVERSARIAL = {
     "remarks": lambda n: "my coffee went cold earlier, " * (n // 28) + "then frobnicate the cup",
     "whichever": lambda n: "pour whichever cup " * (n // 19) + "is fuller, then frobnicate the cup",
     "courtesy and hedges": lambda n: "be a really kind star and " * (n // 26) + "frobnicate the cup",
-    "stories": lambda n: "my mum always said you have to rinse it, which I never do, " * (n // 58)
-    + "then frobnicate the cup before my sister gets back",
+    "stories": lambda n: (
+        "my mum always said you have to rinse it, which I never do, " * (n // 58)
+        + "then frobnicate the cup before my sister gets back"
+    ),
 }
 
 
