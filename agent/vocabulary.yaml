@@ -13,7 +13,8 @@ VERB:
   poured: {intent: pour, passive: true, forms: ["needs to be poured", "need to be poured", "to be poured",
     "be poured", "should be poured", "has to be poured", "needs pouring", "need pouring", "must be poured",
     "needs to be tipped", "to be tipped", "be tipped", "be emptied", "be transferred", "be decanted", "be added", "should be tipped", "needs emptying", "to be emptied", "needs to be emptied",
-    "should be emptied", "needs to be transferred", "to be transferred"]}
+    "should be emptied", "needs to be transferred", "to be transferred", combined, "all combined", "poured together",
+    "combined together"]}
   putin: {intent: place, passive: true, forms: ["needs to be put", "need to be put", "to be put", "be put",
     "should be put", "has to be put", "needs putting", "should be placed", "needs to be placed", "to be placed"]}
   decant: {intent: pour, forms: [decant, decants, decanting, decanted]}
@@ -39,7 +40,8 @@ VERB:
     "should be filled", "has to be filled", "must be filled", "needs topping up", "to be topped up"]}
   top: {intent: fill, forms: [top, tops, topping]}
   give: {intent: give, forms: [give, gives, giving, serve, serves]}
-  take: {intent: take, forms: [take, takes, taking, grab, grabs, grabbing, pick, picks, picking, lift, lifts, lifting, grasp, grasps, grip, hold, holds, raise, get, gets, fetch]}
+  take: {intent: take, forms: [take, takes, taking, grab, grabs, grabbing, pick, picks, picking, lift, lifts, lifting, grasp, grasps, grip, hold, holds, raise, get, gets, fetch,
+    find, finds, locate, "find me"]}
   have: {intent: have, forms: ["what i need is", "what i want is", "what i'd like is", "what i would like is",
     "what i'm after is", "all i want is", "all i need is", "i'd love for", "i would love for", "i'd like for",
     "i would like for", "i want for", "make it so", "i just need", "i just want", "i really need", "i'd really like",
@@ -52,7 +54,8 @@ VERB:
     "must go", "to go", "end up", "ends up", "to end up", "should end up", "needs to end up", "has to end up",
     "should be", "to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go",
     "need to go", "need to end up", "need to be", "should all go", "all go", "want to go", "wants to go",
-    "is going", "are going", "is to go", "are to go", "ought to go", "has got to go", "have got to go"]}
+    "is going", "are going", "is to go", "are to go", "ought to go", "has got to go", "have got to go",
+    sitting, "sat", resting]}
   # The container first: "the bowl needs the milk", "the red cup should have the water in it".
   receive: {intent: receive, forms: [needs, need, wants, "should get", "should have", "has to have",
     "needs to have", "to have", "should end up with", "to end up with", "needs to end up with", "must have",
@@ -182,14 +185,19 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "perfect", "awesome", "cool", "nice one", "you're a star", "you're the best", "legend", "only", "simply",
   "go on", "go on then", "come on", "c'mon", "listen", "look", "okay then", "ok then", "alright then",
   "right so then", "now then", "so then", "ahem", "gosh", "oh well", "well then", "please and thanks",
-  "if poss", "when poss", "excuse me", "pardon me", "hey you", "you there", "good day", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]
+  "if poss", "when poss", "by the way", btw, "you do it", "you do this", "you do the honours", "you do the honors", "at least", "at the very least", though, instead, ideally, "if possible though", preferably, "over there", "over here", "right there", "just there", "right here",
+  "there on the table", "on the table", "on the counter", "no rush at all", "no hurry at all", "there's no rush at all",
+  "not in any rush", "no worries", "no worries if it takes a while", "if it takes a while", "if it takes a bit",
+  "if it takes a minute", "if it takes time", "take your time about it", "take your time with it",
+  "take your time over it", "take all the time you need", "like ,", "excuse me", "pardon me", "hey you", "you there", "good day", "you know how it is", "you know how it goes", "cheers mate", "thank you robot", "thanks robot", "innit", "eh"]
 
 # A polite frame around a command: "could you", "I'd like you to", "go ahead and" ...
 WRAP: ["could you", "can you", "would you", "will you", "can u", "could u", "would u", "would you mind",
   "would you please", "could you please", "can you please", "will you please", "do you mind", "would you kindly",
   "i'd like you to", "i would like you to", "i want you to", "i need you to", "i'd appreciate it if you",
   "i would appreciate it if you", "go ahead and", "let's", "let us", "lets", "is it possible to",
-  "is it possible for you to", "are you able to", "could you be so kind as to", "be so kind as to",
+  "is it possible for you to", "are you able to", "could you be so kind as to", "be so kind as to", "could i trouble you to", "can i trouble you to",
+  "may i trouble you to", "might i trouble you to", "could i bother you to", "can i bother you to",
   "would you be so kind as to", "please could you", "try to", "be a dear and", "could you be a dear and",
   "help me", "i'd like to", "i would like to", "you should", "you could", "can you go ahead and",
   "please go ahead and", "i'd like it if you", "do", "please do", "would it be possible to",
@@ -245,27 +253,39 @@ MANNER: [slowly, slow, slower, "more slowly", gently, gentle, gentler, softly, "
   "go slow", "go slowly", "go gently", "go easy", "little by little", "bit by bit", "in a slow way",
   "not too fast", "don't rush", "do not rush", "no need to rush", "no need to hurry", "don't hurry",
   "carefully please", "gently please", "delicately", "smoothly", "nice and smooth", "nice and smoothly", neatly, nicely,
-  properly, cleanly, precisely, "with precision", "in one smooth motion", "in one smooth movement", smooth]
+  properly, cleanly, precisely, "with precision", "in one smooth motion", "in one smooth movement", smooth,
+  "a gentle tilt", "gentle tilt", "just a gentle tilt", "a slow tilt", "a gentle pour", "a slow pour", "a careful pour",
+  "nice gentle pour", "a nice slow pour"]
 
 # A statement's subject ("I dropped some earlier", "we're baking"): the clause tells, it does not ask.
 SUBJ: [i, "i'm", "i've", "i'd", "i'll", we, "we're", "we've", "we'd", "we'll", he, she, "he's", "she's", "it's",
   "there's", "there is", "there are", "this is", "they're", "they've", "you're", "im", "ive", "we are",
   "i am", "i was", "we were", since, because, "'cause", cause, cos, coz, "seeing as", "seeing that", "given that",
-  "now that", "as you can see", "you see", "you can see", "i see", "i notice", "i noticed", apparently]
+  "now that", someone, somebody, everyone, everybody, nobody, "no one", "my mum", "my mom", "my dad",
+  "my partner", "my flatmate", "my roommate", "my wife", "my husband", "my sister", "my brother", "my friend",
+  "the kids", "my kids", "my son", "my daughter", "my neighbour", "my neighbor", "my boss", "as you can see", "you see", "you can see", "i see", "i notice", "i noticed", apparently]
 # Words that tell a story (past events, feelings, plans): a clause with them and no request is a remark.
 STORY: [been, had, went, gone, got, came, forgot, forgotten, said, says, called, thought, think,
   thinking, reckon, know, knew, love, loves, loved, like, likes, liked, hate, made, making, bought, saw, seen, tried,
   trying, feel, felt, baking, cooking, coming, doing, did, happened, spilled, spilt, dropped, finished, started,
   arrived, arrive, arrives, visiting, tidying, wondering, meaning, looking, seeing, hoping, planning, getting,
-  having, went cold, gone cold, "long story", "long day"]
+  having, went cold, gone cold, "long story", "long day", "gets back", "get back", "got back", "comes back",
+  "come back", "came back", "gets home", "get home", "gets here", "get here", "wakes up", "wake up", "comes round",
+  "comes over", "never again", "used to", always, usually, never, "this morning", grows, grow, keeps, "keep", stuck, told, barely]
 # Calling it off: after the task began and with nothing after it ("pour the milk into the bowl... never mind") the
 # instruction is withdrawn, and nothing is done; before the task ("never mind, pour the juice") it is courtesy, and
 # with a new request after it ("..., never mind, the juice") it corrects.
 CANCEL: ["never mind", nevermind, "don't bother", "do not bother", "dont bother", "cancel", "cancel that",
   "cancel it", "scrap that", "leave it", "leave it for now", "not now",
-  "don't worry about it", "don't worry", "or not", "actually don't", "actually , don't", "on second thought , don't",
+  "don't worry about it", "don't worry about that", "don't worry about them", "don't worry about those",
+  "don't worry", "or not", "actually don't", "actually , don't", "on second thought , don't",
   "maybe not", "maybe later", "nah", "no need", "don't do it", "do not do it",
   "don't do that", "hold off", "hold that thought", "let's not", "let's leave it", "stop that", "abort"]
+# "pour the white cup into the blue cup, no, the other way round": the last clause's source and target trade places.
+SWAP: ["the other way round", "the other way around", "other way round", "other way around", "vice versa",
+  "the other way", "the opposite way round", "the opposite way around", "the reverse", "the wrong way round",
+  "the wrong way around", "i got that the wrong way round", "i got it the wrong way round", "reverse that",
+  "backwards", "the other way about"]
 # Self-correction: what follows replaces what it corrects ("into the left cup, sorry, I meant the right one").
 CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", "i meant", "i mean", "no wait",
   "no , wait", "wait , no", "wait no", "wait", "or rather", rather, "scratch that", "make that", "actually make that",
@@ -282,11 +302,14 @@ CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", 
   "hang on , no", "no , sorry , i meant"]
 # Negation inside a relative clause ("the cup that isn't empty", "a mug that doesn't have coffee in it").
 COPNEG: ["isn't", "is not", "aren't", "are not", "'s not", "'re not", "is n't", isnt, arent, "wasn't", "was not"]
-HAVENOT: ["doesn't have", "does not have", "doesn't contain", "does not contain", "hasn't got", "has not got",
+HAVENOT: ["doesn't have", "does not have", "doesn't already have", "does not already have", "'s not got",
+  "hasn't already got", "'s got no", "'s got nothing", "doesn't contain", "does not contain", "hasn't got", "has not got",
   "has no", "have no", "don't have", "do not have", "doesn't hold", "does not hold", "hasn't", "has nothing",
   "doesn't have anything", "does not have anything", "doesn't contain anything"]
 
-ADV: [yesterday, today, tonight, earlier, later, before, tomorrow, "hours ago", ago, "this morning", "last night",
+ADV: [yesterday, today, tonight, earlier, later, before, tomorrow, "hours ago", ago, "ages ago", "for ages",
+  "in ages", "years ago", "days ago", "weeks ago", "minutes ago", "a while ago", "a moment ago", "last week",
+  "last time", "the other day", "all day", "all morning", "all week", "this morning", "last night",
   "in a moment", "right after", too, also, "as well", again, carefully, "one after the other", "one after another", "one by one",
   "in turn", "in order", "each in turn", "in that order", "in this order", together, "for me too", "please too",
   "in sequence", sequentially, "one at a time"]
@@ -294,7 +317,8 @@ ADV: [yesterday, today, tonight, earlier, later, before, tomorrow, "hours ago", 
 DET: [the, a, an, some, our, his, her, their, its, this, that, these, those, "the very"]
 POSSP: {me: [my], you: [your]}
 PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same",
-  "it all", "all of it", "them all", "all of them", "the lot"]
+  "it all", "all of it", "them all", "all of them", "the lot", "the whole lot", "the whole lot of them",
+  "the lot of them", "what's left", "whatever's left", "what is left"]
 YOU: [you, yourself]
 ME: [me, myself, us]
 QUANT:
@@ -337,6 +361,10 @@ SIZE:
   "height - pos": [short, low]
   "width + pos": [wide, broad, fat, chunky]
   "width - pos": [narrow, thin, slim, skinny, slender]
+  # the one between the biggest and the smallest of an odd row ("the medium-sized bowl"): asked about otherwise
+  "size 0 pos": [medium, medium-sized, "medium sized", middle-sized, "middle sized", mid-sized, "mid sized",
+    "medium size", "middle size", "in-between", "mid-size"]
+  "height 0 pos": ["medium height", "medium-height", "middle height"]
   "size + comp": [bigger, larger]
   "size - comp": [smaller, littler]
   "height + comp": [taller, higher]
@@ -355,10 +383,13 @@ FILL:
   "full pos": [full, filled, "not empty"]
   "half pos": [half-full, "half full", half-empty, "half empty", "half filled", half-filled, "partly full",
     "partially full"]
-  "nearly_full pos": ["nearly full", "almost full", "with lots in it", "with loads in it", "with plenty in it", "pretty full", "quite full", "full to the brim", brimming,
+  "nearly_full pos": ["nearly full", "almost full", nearly-full, almost-full, "with lots in it", "with loads in it", "with plenty in it", "pretty full", "quite full", "full to the brim", brimming,
     "filled to the top", "nearly filled", "almost filled"]
   "nearly_empty pos": ["nearly empty", "almost empty", "with hardly anything in it", "hardly anything in it",
-    "with barely anything in it", "barely anything in it", "with very little in it", "with not much in it",
+    "with barely anything in it", "barely anything in it", "with very little in it",
+    "with hardly anything left in it", "hardly anything left in it", "with barely anything left in it",
+    "barely anything left in it", "with not much left in it", "not much left in it", "with very little left in it",
+    almost-empty, nearly-empty, "with not much in it",
     "not much in it", "with only a little in it", "practically empty", "pretty much empty", "nearly finished",
     "almost finished", "running low", "almost out", "nearly out"]
   "full comp": [fuller, "more in it", "more in", "the most in it", "more"]
@@ -406,16 +437,18 @@ EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", exc
 GOAL: [into, in, to, onto, "on to", "in to", inside, "on top of", over, toward, towards, "over to", "on", "->", "→",
   "inside of", "over into", "down into"]
 SRC: [from, "out of", "from inside", "with what's in", "with whatever's in", "with whatever is in",
-  "with the contents of", "with what is in", "whatever's in", "whatever is in", "what's in", "what is in", "the contents of",
+  "with the contents of", "with what is in", "whatever's in", "whatever is in", "what's in", "what is in",
+  "what's left in", "what is left in", "whatever's left in", "whatever is left in", "the rest of what's in", "the contents of",
   "all that's in"]
 WITH: [with, using, "by using", "filled with", "full of", containing, holding, "with some", "with the"]
 WITHOUT: [without, "with no"]
 OF: [of]
 RELPRON: [that, which, who]
 COP: [is, are, "'s", was, "'re", "is currently", "are currently", "currently", "seems", "looks"]
-HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "is holding", "is filled with", "is full of"]
+HAVE: [has, have, holds, hold, contains, contain, "has got", "have got", "'s got", "'ve got", "already has",
+  "already have", "already contains", "has already got", "'s already got", "is holding", "is filled with", "is full of"]
 PARTICLE: [up, out, down, "off", over, back, away, aside]
-AT: [at, "at about", "at around", "at roughly", "at approximately", "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
+AT: [at, say, "let's say", "say about", "say around", "at about", "at around", "at roughly", "at approximately", "at a tilt of", "at an angle of", "with a tilt of", "with an angle of", "to a tilt of", "to an angle of"]
 FOR: [for, "for about", "for around", "for roughly", "for approximately", "for maybe"]
 BY: [by]
 
@@ -467,5 +500,7 @@ MATERIAL:
     oats, nuts, seeds, sand, paint, ink, gasoline, petrol, bleach, soap, ice, cereal, granola, sprinkles, salsa]
   # a drink is a liquid (not the rice); "contents", "something" are whatever is in it
   liquid: [liquid, liquids, drink, drinks, beverage, beverages, "something to drink"]
+  # the dry stuff: what holds something that is not a liquid (rice, lentils, sugar, beans)
+  solid: ["dry stuff", "dry things", "dry goods", "dry ingredients", "dry food", "dry ones", solids, "the dry stuff"]
   any: [contents, content, "what's in it", "whatever is in it", "stuff in it",
     something, anything, "something in it", "something in them", "anything in it"]

@@ -58,6 +58,9 @@ CLITIC_UNWRITTEN = frozenset({"thats", "theres", "heres", "wheres", "whats"})  #
 QUOTES = frozenset("\"'`“”‘’«»„‚*~")  # quotation marks and *emphasis* carry no meaning
 # Emoticons written as punctuation: a mood, not a word (emoji are dropped by their Unicode category).
 EMOTICONS = (":-)", ":-(", ";-)", ":)", ":(", ";)", ":D", ":P", ":p", "<3", "^^", "^_^")
+# Hedges that may stand inside a phrase without changing it ("should really be in", "needs to definitely go").
+INNER_HEDGES = frozenset({"really", "definitely", "probably", "ideally", "actually", "honestly", "certainly"})
+WHICHEVER = frozenset({"whichever", "whichever's"})  # "whichever glass is fuller": the glass that is fuller
 MAX_FUZZY_WORDS = 3  # more unclear words than this and the instruction is not guessed at
 
 
@@ -224,6 +227,7 @@ class Vocabulary:
             "SUBJ",
             "STORY",
             "CORRECT",
+            "SWAP",
             "CANCEL",
             "COPNEG",
             "HAVENOT",
@@ -590,7 +594,17 @@ class Lexer:
             # The longest phrase starting here (phrases are short: the look-ahead is bounded).
             best, senses = 0, []
             key: tuple[str, ...] = ()
-            for j in range(i, min(n, i + self.voc.max_len)):
+            skipped = 0
+            for j in range(i, min(n, i + self.voc.max_len + 2)):
+                if (
+                    key
+                    and words[j] in INNER_HEDGES
+                    and key + (words[j],) not in self._prefixes
+                    and not self.senses(key + (words[j],))
+                    and skipped < 2
+                ):
+                    skipped += 1  # "should really be", "needs to actually go": a hedge inside a phrase
+                    continue
                 key = key + (words[j],)
                 got = self.senses(key)
                 if got:
@@ -635,8 +649,11 @@ class Lexer:
     def _context(self, toks: list[Token], pieces: list[Piece]) -> list[Token]:
         out: list[Token] = []
         n, i = len(toks), 0
+        relative_at: set[int] = set()  # where "whichever N" needs its relative pronoun
         while i < n:
             t = toks[i]
+            if i in relative_at:
+                out.append(Token([("RELPRON", "that")], "", t.start, t.start))
             nxt = toks[i + 1] if i + 1 < n else None
             # A number (or a number word) with a unit is one quantity.
             if t.has("NUMBER", "NUM") and nxt is not None and nxt.has("UNIT"):
@@ -657,6 +674,25 @@ class Lexer:
                 out.append(Token([("FILL", t.value("FILL"))], t.text, t.start, t.end))
                 i += 1
                 continue
+            # "whichever glass is fuller", "whichever has the most in it": the one that is (a relative clause).
+            if t.text.lower() in WHICHEVER and not t.senses:
+                head, rel_at = self._whichever(toks, i)
+                out.extend(head)
+                if rel_at is not None:
+                    relative_at.add(rel_at)
+                i += 1
+                continue
+            # "pour the water in there": "there" after a goal word is the place named before ("in it").
+            if t.text.lower() in ("there", "here") and not t.senses and out and out[-1].has("GOAL"):
+                out.append(Token([("PRON", "it")], t.text, t.start, t.end))
+                i += 1
+                continue
+            if t.text.lower() == "there" and not t.senses and out and out[-1].has("PRON") and len(out) > 1:
+                # "hold it there for 3 seconds": where it already is; it names no place of its own
+                if out[-2].cats[:1] == ["VERB"]:
+                    out.append(Token([("POLITE", "there")], t.text, t.start, t.end))
+                    i += 1
+                    continue
             # An x/y/z coordinate with a number is a pose.
             if t.text.lower() in ("x", "y", "z") and nxt is not None and nxt.has("NUMBER"):
                 out.append(Token([("CONTROL", "pose")], f"{t.text} {nxt.text}", t.start, nxt.end))
@@ -675,11 +711,24 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _hesitations(_cautions(out))
+        out = _hesitations(_cautions(_endearments(out)))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
         return _links(out)
+
+    def _whichever(self, toks: list[Token], i: int) -> tuple[list[Token], int | None]:
+        """ "whichever N ..." is "the N that ...", and "whichever ..." alone is "the one that ...": the relative pronoun
+        goes before the first verb of being or having after the head (a bounded look-ahead)."""
+        t = toks[i]
+        out = [Token([("DET", "the")], t.text, t.start, t.end)]
+        j = i + 1
+        while j < len(toks) and j - i <= 6 and toks[j].has(*DESCRIBES, *NOMINAL) and not toks[j].has("COP", "HAVE"):
+            j += 1
+        if j == i + 1:  # no noun: "the one"
+            out.append(Token(list(self.senses(("one",))), "", t.end, t.end))
+        at = j if j < len(toks) and toks[j].has("COP", "COPNEG", "HAVE", "HAVENOT") else None
+        return out, at
 
     def _prefer(self, toks: list[Token], k: int) -> None:
         """Order a token's senses by its neighbours where the grammar alone cannot tell."""
@@ -735,6 +784,9 @@ class Lexer:
             and k + 2 < len(toks)
             and toks[k + 2].has("COP", "COPNEG", "HAVE", "HAVENOT")
         )
+        if t.text.lower() in ("anything", "whatever") and relative_next and (k == 0 or toks[k - 1].has(*SEPS, "VERB")):
+            t.senses = [("QUANT_NP", "all")]  # "anything that's got something in it goes ...": every one that has
+            cats = t.cats
         if "QUANT" in cats and (not starts or relative_next):  # "everything that isn't water"
             t.senses = [("QUANT_NP", t.value("QUANT"))] + t.senses
         if "NUM" in cats and not starts and (prev is None or not prev.has("NOUN")):
@@ -748,10 +800,19 @@ class Lexer:
             )
             _front(t, "COLOR" if nominal_next or not noun_here else "NOUN")
         if "NUM" in cats and "NOUN" in cats:
-            _front(t, "NUM" if nominal_next else "NOUN")
+            # "the one near the box": a relation word before its landmark describes no noun after "one"
+            rel_next = (
+                nxt is not None
+                and nxt.has("REL")
+                and k + 2 < len(toks)
+                and toks[k + 2].has("DET", "POSSP", "IDENT", "NOUN", "MATERIAL", "PRON", "YOU", "ME")
+            )
+            _front(t, "NUM" if nominal_next and not rel_next else "NOUN")
         if "WRAP" in cats and "NOUN" in cats:  # "can the water go ...?" (a modal) / "the can" (a noun)
-            opening = prev is None or prev.has("COMMA", "POLITE", "PERIOD", "SEMI", "CSEP")
+            opening = prev is None or prev.has("COMMA", "POLITE", "PERIOD", "SEMI", "CSEP", "DASH", "COLON")
             _front(t, "WRAP" if opening and nxt is not None and nxt.has("DET", "PRON", "YOU", "ME") else "NOUN")
+        if "NONTASK" in cats and after_pre and ("MATERIAL" in cats or "NOUN" in cats):
+            t.senses.sort(key=lambda s: 1 if s[0] == "NONTASK" else 0)  # "a drink": a thing, not the act
         if "VERB" in cats and after_pre:  # "the empty cup", "the second empty cup"
             t.senses.sort(key=lambda s: 1 if s[0] == "VERB" else 0)
         if "REL" in cats:  # "the cup nearest the arm" / "the nearest cup"; "the cup near the bowl" / "the near cup"
@@ -805,6 +866,8 @@ DESCRIBES = ("DET", "POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "FILL", "OT
 NOMINAL = ("NOUN", "MATERIAL", "COLOR", "SIZE", "FILL")
 CONTENT = ("NOUN", "MATERIAL", "IDENT", "PRON", "VERB")
 APOLOGY = ("sorry", "oops", "whoops", "no")
+SEPS_EARLY = ("COMMA", "PERIOD", "SEMI", "COLON", "QMARK", "EXCL", "DASH")
+INTERJECTIONS = ("oh", "ah", "um", "uh", "er", "erm", "ooh", "hmm", "ugh", "argh", "damn", "dammit", "oh dear")
 
 
 def _discourse(toks: list[Token]) -> None:
@@ -828,10 +891,14 @@ def _discourse(toks: list[Token]) -> None:
             t.senses = [("UNK_MOD" if mod else "UNK_WORD", t.text)]
         nxt = toks[k + 1] if k + 1 < n else None
         word = t.text.lower()
-        if word == "but" and t.has("EXCEPT"):
+        if word in SUBORDINATORS and started and k > 0 and _clause_follows(toks, k + 1):
+            # "..., before my partner gets back", "... so I can rinse the cup", "... because it's for my mum": a
+            # subordinate clause with a subject of its own after the request tells why or when (unused.py)
+            t.senses = [("CSEP", "sub")]
+        elif word == "but" and t.has("EXCEPT"):
             prev = toks[k - 1] if k else None
             before_np = nxt is not None and nxt.has(*NP_START) and prev is not None and prev.has(*CONTENT, "QUANT")
-            if not before_np:
+            if not before_np or _told_after(toks, k + 1):
                 t.senses = [("CSEP", "but")]
         elif (
             word in ("right", "okay", "ok", "alright", "now", "well", "so")
@@ -860,8 +927,20 @@ def _discourse(toks: list[Token]) -> None:
         ):
             t.senses = [("CORRECT", word)]  # "pour the tea, um, the milk ...": the second phrase replaces the first
         elif word in APOLOGY and not t.has("CORRECT"):
-            after_sep = k > 0 and toks[k - 1].has(*SEPS)
-            opens = nxt is None or nxt.has(*SEPS, *NP_START, "GOAL", "SRC", "CORRECT", "NEG")
+            b = k - 1
+            while b > 0 and b >= k - 2 and toks[b].cats[:1] == ["POLITE"] and toks[b].text.lower() in INTERJECTIONS:
+                b -= 1  # "..., oh no, the orange": an interjection between the boundary and the apology
+            after_sep = b >= 0 and (toks[b].has(*SEPS) or toks[b].cats[:1] == ["CORRECT"])  # "actually no"
+            # "no sorry, the right one", "oh no, sorry, ...": what opens after a run of apologies decides
+            j = k + 1
+            while j < n and j - k <= 3 and (toks[j].text.lower() in APOLOGY or toks[j].has("CORRECT")):
+                j += 1
+            after = toks[j] if j < n else None
+            opens = (
+                after is None
+                or after.has(*SEPS, *NP_START, "GOAL", "SRC", "CORRECT", "NEG", "SWAP")
+                or (j > k + 1 and nxt is not None and nxt.has("CORRECT"))
+            )
             if started and after_sep and opens:
                 t.senses = [("CORRECT", word)]
             elif word != "no":
@@ -911,6 +990,42 @@ def _discourse(toks: list[Token]) -> None:
             start = k + 1
 
 
+BARE_MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must"})
+SUBORDINATORS = frozenset(
+    {"before", "after", "until", "till", "once", "when", "while", "whilst", "because", "since", "cos", "coz", "'cause"}
+)
+PREDICATE = ("STORY", "COP", "VERB", "WRAP", "NEG", "HAVE", "COPNEG", "HAVENOT", "NONTASK")
+
+
+def _clause_follows(toks: list[Token], k: int) -> bool:
+    """Whether a clause with its own subject starts at k: a subject that is not "you" (a pronoun, "I", a phrase or a
+    word the lexicon does not know), then within a few words what it does or is."""
+    if k >= len(toks) or toks[k].has("YOU", *SEPS) or toks[k].text.lower() in ("you", "the robot"):
+        return False
+    if not (toks[k].has("SUBJ", "PRON", "DET", "POSSP") or toks[k].unknown or toks[k].has("UNK_WORD")):
+        return False
+    for j in range(k, min(len(toks), k + 6)):
+        t = toks[j]
+        if t.has(*SEPS):
+            return False
+        if j > k and (t.has(*PREDICATE) or t.has("SUBJ")) or (j == k and t.has("SUBJ")):
+            return True
+    return False
+
+
+def _told_after(toks: list[Token], k: int) -> bool:
+    """ "... juice but the little one will only drink ...": "but" before a phrase that a modal, a story word or a
+    negation follows starts a clause (a verb of ours after it, "everything but the milk goes ...", keeps the
+    exception)."""
+    for j in range(k, min(len(toks), k + 5)):
+        t = toks[j]
+        if t.has(*SEPS, "VERB", "GOAL", "SRC"):
+            return False
+        if j > k and (t.has("STORY", "NEG") or (t.has("WRAP") and t.text.lower() in BARE_MODALS)):
+            return True
+    return False
+
+
 def _merge_runs(toks: list[Token], rule: Callable[[list[Token], int, bool], tuple[int, Sense] | None]) -> list[Token]:
     """Replace each run of tokens a rule recognises (rule(tokens, i, anything before) -> (end, sense)) by one token."""
     out: list[Token] = []
@@ -935,6 +1050,30 @@ def _cautions(toks: list[Token]) -> list[Token]:
             return None
         j = i + 2
         return (j + 1 if j < len(toks) and toks[j].has("PRON") else j), ("POLITE", "caution")
+
+    return _merge_runs(toks, rule)
+
+
+ENDEARMENT_BARS = ("CONTROL", "NONTASK", "IDENT", "NUMBER", "QTY", "VERB", "NEG", "CANCEL", "CORRECT", *SEPS_EARLY)
+
+
+def _endearments(toks: list[Token]) -> list[Token]:
+    """ "(could you) be an absolute star and pour ...", "be a gem and ...": being asked to be someone kind, then a
+    verb, is courtesy around the verb. At most four words between "be a" and "and", none of which could ask for
+    control, an action, an object or a number (so a control word is never folded into the courtesy)."""
+
+    def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
+        if toks[i].text.lower() != "be" or i + 2 >= len(toks) or toks[i + 1].text.lower() not in ("a", "an"):
+            return None
+        j = i + 2
+        while j < len(toks) and j - i <= 6 and toks[j].text.lower() != "and":
+            bars = ENDEARMENT_BARS if not toks[j].typo else ("CONTROL", "NONTASK")  # "gem" is no typo of "get"
+            if toks[j].has(*bars):
+                return None
+            j += 1
+        if j == i + 2 or j + 1 >= len(toks) or toks[j].text.lower() != "and" or not toks[j + 1].has("VERB"):
+            return None
+        return j + 1, ("POLITE", "courtesy")
 
     return _merge_runs(toks, rule)
 

@@ -45,6 +45,7 @@ class Command:
     lemma: str = ""  # the verb's lemma in the lexicon
     negated: bool = False  # "don't pour the beans"
     corrects: bool = False  # the clause came after "sorry, I meant"
+    swap: bool = False  # "the other way round": the clause before it with its source and target traded
     # "- not the jug, the glass -": the clause's phrase after the contrast says which of the earlier clause's
     # objects is meant (it narrows that phrase; it is no second thing to pour)
     narrows: Mention | None = None
@@ -76,17 +77,21 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
     unsure: list[Token] = []
     manner: list[str] = []
     last_role = "source"
+    last_goal: Mention | None = None
     for items in [part for c in clauses for part in _split_tilt(c)]:
-        got = _command(items, excludes, last_role, unsure, manner)
+        got = _command(items, excludes, last_role, unsure, manner, last_goal)
         if isinstance(got, str):
             return got
         if got is not None:
             commands.append(got)
             last_role = got.last_role
+            last_goal = got.goals[-1][1] if got.goals else last_goal
     got_cmds = _negated(commands, excludes)
     if isinstance(got_cmds, str):
         return got_cmds
     commands = _corrected(got_cmds)
+    if any(c.swap for c in commands):
+        return "I could not tell what to turn the other way round: say the whole task again, as you want it"
     if not commands:
         return NO_TASK
     antecedents = _antecedents(commands)
@@ -146,10 +151,18 @@ def _corrected(commands: list[Command]) -> list[Command]:
             prev.themes[-1] = c.narrows
             prev.top = [c.narrows if x is old else x for x in prev.top]
             continue
+        if out and _topic_apposition(c, out[-1]):
+            prev = out[-1]  # "the bottle — the green one — pour it ...": the green bottle
+            _narrow(c.themes[0], prev.themes[0])
+            prev.top = [c.themes[0] if x is prev.themes[0] else x for x in prev.top]
+            prev.themes[0] = c.themes[0]
+            continue
         if out and _apposition(c, out[-1]):
             _inherit(c.themes[0], out[-1].goals[-1][1])  # "into the white cup — the empty one": one of the cups
             out[-1].goals.append(("and", c.themes[0]))
             out[-1].top.append(c.themes[0])
+            continue
+        if c.swap and out and _swapped(out[-1], c):
             continue
         if not c.corrects or not out:
             out.append(c)
@@ -188,6 +201,45 @@ def _corrected(commands: list[Command]) -> list[Command]:
     return out
 
 
+def _swapped(prev: Command, c: Command) -> bool:
+    """ "pour the white cup into the blue cup, no, the other way round": the clause before trades its one source
+    and its one target, when the swapping clause names nothing of its own (else it is not understood)."""
+    if c.themes or c.goals or c.sources or c.intent is not None or len(prev.themes) != 1 or len(prev.goals) != 1:
+        return False
+    if prev.sources or any(m.pronoun for m in (prev.themes[0], prev.goals[0][1])):
+        return False
+    theme, (prep, goal) = prev.themes[0], prev.goals[0]
+    prev.themes, prev.goals = [goal], [(prep, theme)]
+    prev.top = [goal, theme]
+    return True
+
+
+def _said_again(m: Mention, groups: list[list[Mention]]) -> bool:
+    """ "the cup on the left, the blue one": a "the ... one" after a comma, before any verb, says more about the one
+    phrase before it (a list would say "and")."""
+    old = groups[-1][-1]
+    one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() == "one"
+    return (
+        one
+        and len(groups) == 1
+        and len(groups[0]) == 1
+        and not (m.pronoun or m.ids or m.quant or old.pronoun or old.quant or old.plural)
+        and bool(old.heads)
+    )
+
+
+def _topic_apposition(c: Command, prev: Command) -> bool:
+    """ "the bottle — the green one — ...": a "the ... one" said right after a topic (a clause that is one phrase and
+    nothing else) says more about that phrase."""
+    if c.corrects or c.negated or c.intent is not None or c.goals or c.sources or len(c.themes) != 1:
+        return False
+    if prev.intent is not None or prev.goals or prev.sources or prev.negated or len(prev.themes) != 1:
+        return False
+    m, old = c.themes[0], prev.themes[0]
+    one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() == "one"
+    return one and not (m.pronoun or m.ids or m.quant or old.pronoun or old.quant) and bool(old.heads)
+
+
 def _apposition(c: Command, prev: Command) -> bool:
     """ "pour the water into the white cup — the empty one": a clause that is only "the ... one" after a clause
     that ended on where to pour says more about that place (the target must be both)."""
@@ -212,6 +264,18 @@ def _likeness(a: Mention, b: Mention) -> int:
         bool({n for _, n, _ in a.heads} & {n for _, n, _ in b.heads}),
     ]
     return sum(said)
+
+
+def _vessel(m: Mention) -> bool:
+    """Whether a phrase names a kind of vessel ("the shortest glass"), not a thing of its own ("the apple")."""
+    return bool(m.heads) and m.heads[-1][0] != "generic" and _kind_key(m.heads[-1]) != "*thing*"
+
+
+def _other_kind(a: Mention, b: Mention) -> bool:
+    """Whether a phrase names a thing of another kind than a phrase that names its kind ("the black mug" and "the
+    red bowl"; "the banana" and "the small bowl")."""
+    named = any(h[0] != "generic" for h in a.heads) and any(h[0] != "generic" for h in b.heads)
+    return named and not _material_only(a) and not _material_only(b) and not _same_kind(a, b)
 
 
 def _same_kind(a: Mention, b: Mention) -> bool:
@@ -297,6 +361,7 @@ def _command(
     role_before: str = "source",
     unsure: list[Token] | None = None,
     manner: list[str] | None = None,
+    goal_before: Mention | None = None,
 ) -> Command | Problem | None:
     corrects = bool(items) and items[0].kind == "correct"
     if corrects:
@@ -363,6 +428,9 @@ def _command(
         if k == "neg":
             negated = True
             continue
+        if k == "swap":
+            cmd.swap = True
+            continue
         if k == "link":
             linked = True
             seq = seq or it.token is not None and it.token.has("SEQ")
@@ -427,6 +495,12 @@ def _command(
             groups[-1][-1] = m
             cmd.top = [x for x in cmd.top if x is not old]
             last_role = "source"
+        elif k == "bare" and verb is None and groups and linked and not joined and not seq and _said_again(m, groups):
+            old = groups[-1][-1]  # "the cup on the left, the blue one, pour it ...": the same cup, said more
+            _narrow(m, old)
+            groups[-1][-1] = m
+            cmd.top = [x for x in cmd.top if x is not old]
+            last_role = "source"
         elif k == "bare":
             if groups and linked:
                 groups[-1].append(m)
@@ -434,6 +508,10 @@ def _command(
                 groups.append([m])
             last_role = "source"
         elif k == "goal":
+            said = [x for g in groups for x in g] or pre
+            one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() in ("one", "ones")
+            if one and said and intent != "place" and m.sizes and not m.colors and _vessel(said[-1]):
+                _inherit(m, said[-1])  # "pour the shortest glass into the tallest one": a glass
             cmd.goals.append((str(it.value), m))
             last_role = "target"
         elif k == "source":
@@ -447,6 +525,9 @@ def _command(
             many = [x for g in groups for x in g if x.plural or x.quant in ("all", "each", "both")]
             if role == "target" and many and cmd.goals and not (cmd.goals[-1][1].plural or cmd.goals[-1][1].quant):
                 role = "source"  # "pour the cups into the bowl, but not the white one": one of the cups
+            goal = (cmd.goals[-1][1] if cmd.goals[-1][0] != "and" else None) if cmd.goals else goal_before
+            if role == "target" and goal is not None and _other_kind(m, goal):
+                role, m.soft = "source", True  # "into the red bowl - not the black mug": no bowl, so a source
             excludes[role].append(m)
             excluded_role = role
             excluded_here = m
@@ -472,6 +553,8 @@ def _command(
         cmd.negated = True
     elif negated and not cmd.top:
         return "you asked me not to do it, so there is nothing to do"
+    if verb is None and not cmd.top and cmd.swap:
+        return cmd  # "..., no, the other way round": it changes the clause before it
     if verb is None and not cmd.top:
         return None if not cmd.particles and not cmd.quantities else _stray(items)
     if participle and pre:  # what the wish was about is what the participle acts on
@@ -637,6 +720,8 @@ def _join(
             tilt = got[0]
         if got[1] is not None:
             duration = got[1]
+        if cmd.intent == "tilt" and got[0] is not None and cmd.themes and cmd.goals and not cmd.sources:
+            cmd.intent = "pour"  # "tilt the blue cup to 80 degrees over the white cup": a pour at that tilt
         if cmd.intent == "tilt":
             if got[0] is None:
                 return f"say how far to tilt ('{cmd.verb} 90', '{cmd.verb} it to 90 degrees'), or leave the tilt out"

@@ -60,6 +60,7 @@ QUANTITY_CONTROL = {
 TASKS = "I can pour from one container into another, or put an object into a container"
 # Words a correction can take up: an object, contents, a description, a place, a verb.
 ARGUMENT_WORDS = (
+    "SWAP",
     "NOUN",
     "MATERIAL",
     "IDENT",
@@ -661,7 +662,7 @@ class Decider:
             got = self.pick(self.actual(t), "pour_target" if role == "pour_source" else "place_target", set(), [])
             if isinstance(got, Found) and len(got.objs) == 1:
                 into.add(got.objs[0].id)
-        drop = {i for ex in self.req.excludes.get("source", []) for i in self.excluded(ex, m)}
+        drop = {i for ex in self.req.excludes.get("source", []) if not ex.soft for i in self.excluded(ex, m)}
         if role == "pour_source":
             pool = [o for o in found.objs if o.container and not o.empty]
         else:
@@ -703,11 +704,17 @@ class Decider:
                 return Unsupported(f"{found.reason}; none of the ids it is close to can be used here")
             return Found(ok, found.reason, near=True)
         drop: set[str] = set()
+        fit = {o.id for o in found.objs if role_problem(o, role) is None and o.id not in exclude}
         for ex in excludes:
-            drop |= self.excluded(ex, m)
+            named = self.excluded(ex, m)
+            if ex.soft and not (named & fit and fit - named):
+                continue  # an exclusion of another kind than the target narrows the sources, never empties them
+            drop |= named
         sized: set[str] | None = None
         if m.sizes:  # "the tall glass" is the tallest glass, empty or not (issue 23)
-            pool = [o for o in found.objs if o.id not in exclude and o.id not in drop]
+            # the middle-sized one is the middle of all of its kind, the one poured from included
+            middle = any(sign == 0 for _, sign, _ in m.sizes)
+            pool = [o for o in found.objs if (middle or o.id not in exclude) and o.id not in drop]
             by_size = self.refs.sized(m, pool)
             sized = {o.id for o in by_size.objs}
             if not by_size.tied and by_size.objs:

@@ -416,11 +416,27 @@ class References:
             if len(row) >= 2 and len(row) % 2 == 0:
                 return Found(row[len(row) // 2 - 1 : len(row) // 2 + 1], tied=True)
             return Found(row)
-        if side in ("front", "near", "frontmost"):
-            return self.extreme(objs, lambda o: -self.nearness(o, frame))
-        if side in ("back", "far", "backmost"):
-            return self.extreme(objs, lambda o: self.nearness(o, frame))
+        if side in ("front", "near", "frontmost", "back", "far", "backmost"):
+            sign = -1 if side in ("front", "near", "frontmost") else 1
+            if (m.number or 0) > 1 or (m.plural and m.number is None):
+                return self.rank_band(objs, lambda o: sign * self.nearness(o, frame), m.number)
+            return self.extreme(objs, lambda o: sign * self.nearness(o, frame))
         return Found(objs)
+
+    def rank_band(self, objs: list[Obj], score: Callable[[Obj], float], count: int | None) -> Found:
+        """ "the two mugs at the back", "the cups at the front": the `count` objects furthest that way (or, with no
+        count, those before the widest gap), when a clear gap (DIST_MARGIN) parts them from the rest."""
+        ranked = sorted(objs, key=score, reverse=True)
+        if count is not None and count >= len(ranked):
+            return Found(ranked)
+        if count is None:  # a plural: a group of two or more before the widest gap, or a question
+            gaps = [(score(ranked[k]) - score(ranked[k + 1]), k + 1) for k in range(1, len(ranked) - 1)]
+            if not gaps:
+                return Found(ranked, tied=len(ranked) > 1)
+            count = max(gaps)[1]
+        if score(ranked[count - 1]) - score(ranked[count]) < DIST_MARGIN:
+            return Found(ranked, tied=True)
+        return Found(ranked[:count])
 
     def by_ordinal(self, objs: list[Obj], m: Mention) -> Found:
         """ "the second from the right": count along the row from one end (from the left by default)."""
@@ -461,8 +477,7 @@ class References:
     def sized(self, m: Mention, objs: list[Obj]) -> Found:
         """Size words, among every object the phrase names (empty ones included): the clear winner, or the tie."""
         for dim, sign, _degree in m.sizes:
-            key = _size_key(dim)
-            found = self.relative_extreme(objs, lambda o, s=sign, k=key: s * k(o))
+            found = self.by_size(objs, dim, sign)
             if found.tied or not found.objs:
                 return found
             objs = found.objs
@@ -484,8 +499,7 @@ class References:
                 return found
             objs = found.objs
         for dim, sign, _degree in m.sizes if sizes else []:
-            key = _size_key(dim)
-            found = self.relative_extreme(objs, lambda o, s=sign, k=key: s * k(o))
+            found = self.by_size(objs, dim, sign)
             if found.tied:
                 return found
             objs = found.objs
@@ -499,6 +513,18 @@ class References:
                 return found
             objs = found.objs
         return Found(objs)
+
+    def by_size(self, objs: list[Obj], dim: str, sign: int) -> Found:
+        """The biggest (+1), the smallest (-1) or the middle-sized (0) by one dimension, if it is clearly so."""
+        key = _size_key(dim)
+        if sign:
+            return self.relative_extreme(objs, lambda o: sign * key(o))
+        ranked = sorted(objs, key=key)
+        if len(ranked) % 2 == 0:  # "the medium-sized bowl" of two or four: no one middle
+            return Found(ranked, tied=True) if ranked else Found([])
+        mid = ranked[len(ranked) // 2]
+        tied = [o for o in ranked if abs(key(o) - key(mid)) < SIZE_MARGIN * abs(key(mid))]
+        return Found(tied, tied=len(tied) > 1)
 
     def relative_extreme(self, objs: list[Obj], score: Callable[[Obj], float]) -> Found:
         """The biggest (or smallest) if it is clearly so (by SIZE_MARGIN of its size)."""
@@ -651,6 +677,8 @@ class References:
             return f"none of those holds anything{self.listing(objs)}"
         if mat == "liquid":
             return f"none of those holds a drink{self.listing(objs)}"
+        if mat == "solid":
+            return f"none of those holds anything dry{self.listing(objs)}"
         where = "" if len(objs) == len(self.objs) else " in any of the objects that fit"
         return f"there is no {word.lower()}{where} in the scene" + (f" ({what})" if what else " (everything is empty)")
 
@@ -660,6 +688,8 @@ def _holds(o: Obj, mat: str) -> bool:
         return not o.empty
     if mat == "liquid":  # "the drinks": what holds a liquid, not the rice or the eggs
         return not o.empty and MATERIAL_KINDS.get(o.material or "none") == "liquid"
+    if mat == "solid":  # "the dry stuff": what holds something that is not a liquid
+        return not o.empty and MATERIAL_KINDS.get(o.material or "none") in ("granular", "discrete")
     if mat == "other":
         return False
     return o.material == mat

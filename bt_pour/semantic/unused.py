@@ -27,13 +27,13 @@ from dataclasses import dataclass
 from bt_pour.semantic.lexicon import NP_START, SEPS, Token, within
 
 # Tokens that may ask for something: never part of a remark.
-ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK", "CANCEL")
+ASKS = ("WRAP", "IDENT", "NUMBER", "QTY", "EXCEPT", "MANNER", "CONTROL", "CORRECT", "NONTASK", "CANCEL", "SWAP")
 # Tokens that name a role or an action unless the part is a statement ("I dropped it into the sink earlier").
 ROLES = ("VERB", "GOAL", "SRC", "WITH", "WITHOUT", "AMOUNT")
 LEAD = ("POLITE", "ADV", "SEQ", "CONJ", "ANSWER", "COMMA")
 NP_WORDS = ("DET", "POSSP", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "PRON", "UNK_MOD", "UNK_WORD", "QUANT", "OF")
 REQUEST_INTENTS = ("have", "go", "receive")
-PURPOSE_WORDS = ("DET", "POSSP", "UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "POLITE", "CONJ", "ME")
+PURPOSE_WORDS = ("DET", "POSSP", "UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "POLITE", "CONJ", "ME", "SUBJ")
 NAMING = ("IDENT", "COLOR", "SIZE", "FILL", "SIDE", "SUPERL", "ORD", "NUM", "QUANT", "PRON", "VERB", "NEG")
 REMARK_WHY = "a remark: it asks for no action, names no object for the task and sets no limit"
 MANNER_WHY = "the robot always pours gently, within its verified speed and tilt limits; nothing changes"
@@ -55,21 +55,23 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
     """The character spans of the parts of an instruction that are remarks (tokens as written, nothing repaired)."""
     out: list[tuple[int, int]] = []
     part: list[Token] = []
+    subordinate = False  # the part follows "before", "because", "so": a clause of its own that tells
     for t in [*tokens, None]:
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
-            if part and _is_remark(part, intents):
+            if part and _is_remark(part, intents, subordinate):
                 out.append((part[0].start, part[-1].end))
             elif part:
                 f = _purpose(part)
                 if f is not None:
                     out.append((part[f].start, part[-1].end))
             part = []
+            subordinate = t is not None and t.senses[:1] == [("CSEP", "sub")]
         else:
             part.append(t)
     return out
 
 
-def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
+def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = False) -> bool:
     """Whether one part between separators tells rather than asks."""
     body = list(part)
     lead = None
@@ -77,9 +79,17 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
         lead = body.pop(0)
     if not body:
         return False
-    # "they break", "it spills", "the bowl is clean": what a thing does or is, not an action asked for
-    told_from = 1 if body[0].has("SUBJ", "PRON") else next((k for k, t in enumerate(body) if t.has("COP")), len(body))
-    if any(t.has(*ASKS) and not (k >= told_from > 0 and t.has("NONTASK")) for k, t in enumerate(body)):
+    # "they break", "it spills", "the bowl is clean", "I always spill things", "the little one will only drink":
+    # what someone or something does or is, not an action asked for
+    told_from = _told_from(body, subordinate)
+    # after "said" / "told me" what is reported is told too ("my mum always said you have to rinse the lentils")
+    reported = next((k for k, t in enumerate(body) if k >= told_from > 0 and t.text.lower() in REPORTING), len(body))
+    if any(
+        t.has(*ASKS)
+        and not (k >= told_from > 0 and (t.has("NONTASK") or _modal(t)))
+        and not (k > reported and t.has("WRAP", "MANNER") and not t.has("CONTROL"))
+        for k, t in enumerate(body)
+    ):
         return False
     if body[0].has("NEG"):
         return False  # a part that opens with a negation asks not to ("don't bother"); "my flatmate never ..." tells
@@ -90,23 +100,78 @@ def _is_remark(part: list[Token], intents: dict[str, str]) -> bool:
     ):
         return False  # "then zap the cup", "and frobnicate it": an unknown word where a verb would be
     statement = (
-        first.has("SUBJ")
+        subordinate
+        or first.has("SUBJ")
+        or (0 < told_from < len(body) and _modal(body[told_from]))
         or any(t.has("STORY") for t in body)
         or _says_what_it_is(body)
         or (first.has("PRON") and len(body) > 1 and body[1].has("NONTASK"))
+        # "they won't fit in the cup", "it can't go in there": what a thing will or will not do, with no verb of ours
+        or (
+            first.has("PRON")
+            and len(body) > 1
+            and (body[1].has("NEG") or _modal(body[1]))
+            and not any(x.senses and x.senses[0][0] == "VERB" for x in body)
+        )
         or (first.has("COP") and not first.has("VERB") and len(body) > 1 and body[1].has(*NP_WORDS))  # "is it empty?"
     )
-    if not (statement or unknown):
+    # "five of us", "the two of them": an aside about people
+    people = any(t.has("ME") for t in body) and all(t.has(*NP_WORDS, "ME", "OF", "NUM_NP", "POLITE") for t in body)
+    statement = statement or people
+    thanks = lead is not None and lead.has("POLITE") and first.has("FOR") and len(body) > 1  # "cheers for earlier"
+    if not (statement or unknown or thanks):
         return False
-    told = False  # a subject, a story word or "is" came first: a verb after it tells what happened
-    for t in body:
-        if t.has(*ROLES) and not statement:
+    told = subordinate  # a subject, a story word or "is" came first: a verb after it tells what happened
+    for k, t in enumerate(body):
+        told = told or k >= told_from > 0
+        if (
+            t.has(*ROLES, *(("NAMING", "IDENT", "NOUN", "MATERIAL") if thanks and not statement else ()))
+            and not statement
+        ):
             return False
         if t.senses and t.senses[0][0] == "VERB":
+            if subordinate:
+                return False  # "... once it's empty pour the juice in too": a verb of ours may ask for more
+            we = k > 0 and body[k - 1].text.lower() in ("we", "we'll") and not t.has("FILL")
+            if we and not t.text.lower().split()[-1].endswith(("ed", "ing", "en")):
+                return False  # "then we pour the juice in" plans what we do; "we poured it", "I'll tip it" tell
             if intents.get(str(t.senses[0][1])) in REQUEST_INTENTS or not told:
                 return False  # "the bottle should go into the bowl", "today pour the water": they ask
         told = told or t.has("SUBJ", "STORY", "COP")
     return True
+
+
+MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must", "'ll", "'d", "do", "did", "does"})
+REPORTING = frozenset({"said", "says", "told", "tells", "reckons", "thinks", "thought", "reckoned", "swears"})
+
+
+def _modal(t: Token) -> bool:
+    """A bare modal ("can", "will") after a subject: part of a statement, not a request frame."""
+    return t.has("WRAP") and t.text.lower() in MODALS
+
+
+def _told_from(body: list[Token], subordinate: bool) -> int:
+    """Where a statement's predicate may start (0: the part is no statement): after an opening subject or pronoun,
+    after the first "is", or after a phrase followed by a bare modal ("the little one will only drink ...",
+    "I can barely think"); a subordinate clause tells from its start."""
+    if subordinate:
+        return 1
+    if body[0].has("SUBJ", "PRON") and not body[0].has("YOU"):
+        return 1
+    if body[0].text.lower() == "which" and len(body) > 1 and body[1].has("SUBJ", "COP", "STORY", "NEG"):
+        return 1  # "..., which is gross", "..., which I never do": it tells about what came before
+    for k, t in enumerate(body):
+        if t.has("COP"):
+            return k
+        if k > 0 and t.has("SUBJ") and all(x.has("WH", "ADV", "POLITE") for x in body[:k]):
+            return k + 1  # "(you know) how I always spill things"
+        if k > 0 and t.has("STORY") and not t.has("VERB") and body[k - 1].has(*NP_WORDS, "SUBJ", "ME"):
+            return k  # "the last barista here used to drink ...", "my flatmate keeps leaving ..."
+        if k > 0 and _modal(t) and body[k - 1].has(*NP_WORDS, "SUBJ") and not body[k - 1].has("YOU"):
+            return k
+        if not t.has(*NP_WORDS, *NP_START, "SUBJ", "ADV", "POLITE", "WH", "ME"):
+            break
+    return len(body)
 
 
 def _purpose(part: list[Token]) -> int | None:
@@ -120,7 +185,7 @@ def _purpose(part: list[Token]) -> int | None:
         if not rest or not any(x.has(*ROLES, "NOUN", "IDENT", "MATERIAL") for x in before):
             return None
         if all((x.has(*PURPOSE_WORDS) or _unseen_noun(x)) and not x.has(*ASKS, *NAMING) for x in rest) and any(
-            x.has("UNK_WORD", "UNK_MOD", "MATERIAL", "ADV") or _unseen_noun(x) for x in rest
+            x.has("UNK_WORD", "UNK_MOD", "MATERIAL", "ADV", "SUBJ") or _unseen_noun(x) for x in rest
         ):
             return f
         return None
@@ -164,7 +229,12 @@ def _subject(part: list[Token]) -> list[Token]:
                 return []
             k += 1
     np: list[Token] = []
-    for t in part[k:]:
+    rest = part[k:]
+    for j, t in enumerate(rest):
+        if j + 1 < len(rest) and _modal(rest[j + 1]) and not t.has("MATERIAL", "IDENT"):
+            return []  # "the little one will only drink ...": the subject of a modal is a person, not an object
+        if t.unknown and not any(x.has("NOUN", "MATERIAL", "IDENT") for x in np):
+            return []  # "the last barista ...": a person the scene does not know, not "the last" object
         if t.unknown or t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG") or t.cats[:1] == ["HAVE"]:
             break
         np.append(t)
@@ -181,7 +251,8 @@ def _says_what_it_is(body: list[Token]) -> bool:
     """ "the white cup is empty", "it's sunny": a noun phrase, then is / are / looks (not after "that")."""
     for k, t in enumerate(body):
         if t.has("COP") and not t.has("RELPRON"):
-            return k > 0 and all(x.has(*NP_WORDS) and not x.has("RELPRON") for x in body[:k])
-        if t.has("RELPRON") or not t.has(*NP_WORDS):
+            # "that was brilliant": a "that" that opens the part is a pronoun, no relative
+            return k > 0 and all(x.has(*NP_WORDS) and not (x.has("RELPRON") and j) for j, x in enumerate(body[:k]))
+        if (t.has("RELPRON") and k) or not t.has(*NP_WORDS):
             return False
     return False
