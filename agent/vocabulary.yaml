@@ -104,6 +104,10 @@ UNIT:
   force: [n, nm, newton, newtons]
   percent: ["%", percent]
   time: [s, sec, secs, second, seconds]
+  # Longer times are the hold too, in their own unit ("hold it for 2 minutes": 120 s, refused: over 10 s); a
+  # closing "for a minute" is then no remark to set aside (it sets a limit), so it is refused, never dropped.
+  time_minutes: [min, mins, minute, minutes]
+  time_hours: [hour, hours, hr, hrs]
   volume: [ml, l, cl, litre, litres, liter, liters, oz, ounce, ounces, "fl oz"]
   weight: [g, kg, gram, grams, kilo, kilos]
 

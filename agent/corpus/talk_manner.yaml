@@ -41,3 +41,10 @@ cases:
   - {"scene": "default", "instruction": "tilt the juice bottle to 200 degrees over the red cup", "category": "manner", "expect": {"kind": "unsupported"}}
   - {"scene": "t3", "instruction": "pour the water into the red cup carefully and hold it there for 4 seconds", "category": "manner", "expect": {"kind": "task", "source": "cup_water", "target": "cup_target", "pour": true, "duration_s": 4.0}}
   - {"scene": "default", "instruction": "pour the water into the red cup, just a gentle tilt, say 60 degrees", "category": "manner", "expect": {"kind": "task", "source": "cup_water", "target": "cup_red", "pour": true, "tilt_deg": 60.0}}
+  # Issue 23, after the heldout25 score: a hold said in minutes or hours is a limit (refused: over 10 s), never a
+  # remark to drop; "a minute" in a courtesy phrase or a story stays harmless.
+  - {"scene": "t1", "instruction": "pour the water into the white cup and hold it there for a minute", "category": "manner", "expect": {"kind": "unsupported", "reason": "a minute"}}
+  - {"scene": "default", "instruction": "pour the juice into the green bowl and hold it over there for 2 minutes", "category": "manner", "expect": {"kind": "unsupported", "reason": "120 s"}}
+  - {"scene": "t2", "instruction": "pour the milk into the bowl and hold it for one hour", "category": "manner", "expect": {"kind": "unsupported", "reason": "3600 s"}}
+  - {"scene": "t1", "instruction": "when you've got a minute, tip the water into the white cup", "category": "manner", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  - {"scene": "t1", "instruction": "I've been on the phone for an hour, so pour the water into the white cup please", "category": "manner", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}

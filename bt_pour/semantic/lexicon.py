@@ -655,10 +655,13 @@ class Lexer:
             if i in relative_at:
                 out.append(Token([("RELPRON", "that")], "", t.start, t.start))
             nxt = toks[i + 1] if i + 1 < n else None
-            # A number (or a number word) with a unit is one quantity.
+            # A number (or a number word) with a unit is one quantity; a time in minutes or hours counts in seconds.
+            # ("for a minute" has no number: it is no quantity, and no remark either, so the parse refuses it.)
             if t.has("NUMBER", "NUM") and nxt is not None and nxt.has("UNIT"):
                 num = t.value("NUMBER") if t.has("NUMBER") else float(t.value("NUM"))
-                out.append(Token([("QTY", (num, nxt.value("UNIT")))], f"{t.text} {nxt.text}", t.start, nxt.end))
+                kind = str(nxt.value("UNIT"))
+                num, kind = num * TIME_SCALE.get(kind, 1.0), "time" if kind in TIME_SCALE else kind
+                out.append(Token([("QTY", (num, kind))], f"{t.text} {nxt.text}", t.start, nxt.end))
                 i += 2
                 continue
             # "the bowl, that's where the milk goes" / "the bowl is where the milk goes": the milk goes into that.
@@ -1100,6 +1103,9 @@ def _hesitations(toks: list[Token]) -> list[Token]:
         if paused and j < n and toks[j].has("NOUN", "COLOR", "SIZE", "FILL", "MATERIAL", "IDENT"):
             i = j
     return out
+
+
+TIME_SCALE = {"time": 1.0, "time_minutes": 60.0, "time_hours": 3600.0}  # seconds per unit of each time kind
 
 
 def _cleft(toks: list[Token], i: int) -> list[Token]:

@@ -267,3 +267,30 @@ def test_everything_but_a_phrase_and_a_verb_of_ours_keeps_the_exception():
 def test_a_later_clause_with_a_verb_of_ours_is_never_set_aside_as_a_remark(text):
     d = OfflineResolver().resolve(text, load("t2"))
     assert not (isinstance(d, TaskDecision) and d.task.sources == ["cup_D"]), d
+
+
+@pytest.mark.parametrize(
+    ("text", "reason"),
+    [
+        ("pour the water into the white cup and hold it for a minute", "a minute"),  # was a remark: the hold dropped
+        ("pour the water into the white cup and hold it there for a whole minute", "a whole minute"),
+        ("pour the water into the white cup and hold it for 2 minutes", "120 s"),
+        ("pour the water into the white cup, hold it for 1 hour", "3600 s"),
+    ],
+)
+def test_a_hold_in_minutes_or_hours_is_a_limit_refused_never_a_remark_dropped(text, reason):
+    d = OfflineResolver().resolve(text, load("t1"))
+    assert isinstance(d, Unsupported) and reason in d.reason, d
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "when you've got a minute, pour the water into the white cup",
+        "I've been on the phone for an hour, so pour the water into the white cup please",
+        "wait a minute, pour the water into the white cup",
+    ],
+)
+def test_a_minute_in_a_courtesy_phrase_or_a_story_changes_nothing(text):
+    d = OfflineResolver().resolve(text, load("t1"))
+    assert _task(d) == (("cup_A",), "cup_B", True) and d.task.duration_s is None
