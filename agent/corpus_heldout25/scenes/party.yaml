@@ -1,6 +1,6 @@
 # Held-out scene (heldout25): a party table. A jug of juice and a green bottle of water on the left, a big bottle
 # of water too wide for the gripper (92 mm > 75 mm), four glasses in two rows (front: the tallest, empty, on the
-# left and a short empty one on the right; back: juice on the left, tea on the right, the shortest), a punch bowl,
+# left and a short empty one on the right; back: juice (30 %) on the left, tea (50 %, fuller) on the right, the shortest), a punch bowl,
 # a small black bowl at the back, a red paper cup (empty) and a white paper cup of sweets, an orange.
 name: party
 description: Party table. Juice jug, two water bottles (one too wide), four glasses in two rows, a punch bowl, a small bowl, two paper cups, an orange.
@@ -10,7 +10,7 @@ objects:
   - {id: bottle_big, class: bottle, label: bottle, position: [0.56, 0.36], radius: 0.046, height: 0.30, material: water, fill: 0.8, color: clear}
   - {id: glass_1, class: glass, label: glass, position: [0.40, 0.06], radius: 0.032, height: 0.14, color: clear}
   - {id: glass_2, class: glass, label: glass, position: [0.40, -0.08], radius: 0.033, height: 0.10, color: clear}
-  - {id: glass_3, class: glass, label: glass, position: [0.62, 0.08], radius: 0.033, height: 0.12, material: juice, fill: 0.4, color: clear}
+  - {id: glass_3, class: glass, label: glass, position: [0.62, 0.08], radius: 0.033, height: 0.12, material: juice, fill: 0.3, color: clear}
   - {id: glass_4, class: glass, label: glass, position: [0.62, -0.08], radius: 0.034, height: 0.09, material: tea, fill: 0.5, color: clear}
   - {id: bowl_punch, class: bowl, label: punch bowl, position: [0.52, -0.28], radius: 0.10, height: 0.09, color: clear}
   - {id: bowl_small, class: bowl, label: bowl, position: [0.74, 0.20], radius: 0.05, height: 0.05, color: black}
