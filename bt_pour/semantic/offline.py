@@ -717,10 +717,15 @@ class Decider:
             pool = [o for o in found.objs if (middle or o.id not in exclude) and o.id not in drop]
             by_size = self.refs.sized(m, pool)
             sized = {o.id for o in by_size.objs}
-            if not by_size.tied and by_size.objs:
-                why = role_problem(by_size.objs[0], role)
-                if why is not None:
-                    return Unsupported(f"{why} ({m.text.strip()} is {by_size.objs[0].id})")
+            unfit = _unfit_winner(m, by_size, role)
+            if unfit is not None:
+                return unfit
+        if m.relations or m.superlatives:
+            # "the jar beside the onion" is the jar nearest the onion, empty or not, as a size word is (issue 23)
+            pool = [o for o in found.objs if o.id not in exclude and o.id not in drop]
+            unfit = _unfit_winner(m, self.refs.graded(m, pool, sizes=False), role)
+            if unfit is not None:
+                return unfit
         checked = check_role(found.objs, role)
         ok = [o for o in checked.ok if o.id not in exclude and o.id not in drop]
         if sized is not None:
@@ -780,6 +785,24 @@ class Decider:
     def noun(self, m: Mention) -> str:
         """The plural head noun of a phrase, for a reason."""
         return m.heads[-1][2] if m.heads else "containers"
+
+
+def _unfit_winner(m: Mention, graded: Found, role: str) -> Unsupported | None:
+    """Why a graded phrase ("the tall glass", "the jar beside the onion") cannot be used when what it picks out among
+    every object of its kind cannot take the role: the clear winner cannot, or in a tie it cannot break only one
+    object can (taking that one would bind it silently; with two or more the question asks). None: nothing against.
+    """
+    if not graded.objs:
+        return None
+    problems = {o.id: role_problem(o, role) for o in graded.objs}
+    if not graded.tied:
+        why = problems[graded.objs[0].id]
+        return None if why is None else Unsupported(f"{why} ({m.text.strip()} is {graded.objs[0].id})")
+    if sum(w is None for w in problems.values()) == 1 and any(problems.values()):  # two or more usable: asked
+        ids = " or ".join(graded.ids)
+        why = next(w for w in problems.values() if w)
+        return Unsupported(f"{m.text.strip()} could be {ids}, too close to tell apart, and {why}: say which one")
+    return None
 
 
 def _remark_antecedents(req: Request, tokens: list[Token], spans: list[tuple[int, int]], text: str) -> None:

@@ -294,3 +294,44 @@ def test_a_hold_in_minutes_or_hours_is_a_limit_refused_never_a_remark_dropped(te
 def test_a_minute_in_a_courtesy_phrase_or_a_story_changes_nothing(text):
     d = OfflineResolver().resolve(text, load("t1"))
     assert _task(d) == (("cup_A",), "cup_B", True) and d.task.duration_s is None
+
+
+def _table(*objects: dict) -> PlanningScene:
+    from bt_pour.scene.description import parse_scene
+
+    doc = {
+        "name": "shelf",
+        "table": {"height": 0.0, "size": [1.3, 1.6], "center": [0.35, 0.0]},
+        "objects": list(objects),
+    }
+    return PlanningScene.from_description(parse_scene(doc, "shelf"))
+
+
+BOWL = {"id": "bowl_w", "class": "bowl", "position": [0.5, -0.25], "radius": 0.09, "height": 0.07, "color": "white"}
+
+
+def test_a_size_tie_that_only_one_object_can_take_is_refused_not_bound_silently():
+    """The tallest glass is empty and the next one, too close in height to tell, holds juice: not the juice."""
+    scene = _table(
+        {"id": "g_empty", "class": "glass", "position": [0.40, 0.10], "radius": 0.032, "height": 0.14},
+        {"id": "g_juice", "class": "glass", "position": [0.60, 0.10], "radius": 0.032, "height": 0.125,
+         "material": "juice", "fill": 0.4},
+        {"id": "g_short", "class": "glass", "position": [0.40, -0.05], "radius": 0.032, "height": 0.08,
+         "material": "water", "fill": 0.5},
+        BOWL,
+    )  # fmt: skip
+    d = OfflineResolver().resolve("pour the tall glass into the white bowl", scene)
+    assert isinstance(d, Unsupported) and "g_empty" in d.reason and "empty" in d.reason, d
+
+
+def test_a_landmark_picks_among_every_object_of_the_kind_empty_ones_included():
+    """The jar beside the lemon is the empty one; the jar with rice further away is not taken in its place."""
+    scene = _table(
+        {"id": "jar_empty", "class": "cup", "label": "jar", "position": [0.55, 0.20], "radius": 0.034, "height": 0.12},
+        {"id": "jar_rice", "class": "cup", "label": "jar", "position": [0.35, 0.30], "radius": 0.034, "height": 0.12,
+         "material": "rice", "fill": 0.6},
+        {"id": "lemon", "class": "fruit", "position": [0.62, 0.12], "radius": 0.03, "height": 0.06, "color": "yellow"},
+        BOWL,
+    )  # fmt: skip
+    d = OfflineResolver().resolve("pour the jar beside the lemon into the white bowl", scene)
+    assert isinstance(d, Unsupported) and "jar_empty" in d.reason, d
