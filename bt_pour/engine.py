@@ -42,6 +42,7 @@ from bt_pour.motion.context import FaultInjector, stage_matches
 from bt_pour.motion.timing import TimingLimits
 from bt_pour.planner import MotionPlanner, PlanOutcome
 from bt_pour.protocol.audit import AuditLog, default_audit_path
+from bt_pour.protocol.results import ToolResult
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.skill_checks import check_sequence
 from bt_pour.resources import data_file
@@ -258,7 +259,7 @@ class Engine:
             from bt_pour.semantic.clarification import ReadOnlySession
 
             session = getattr(self.resolver, "backend", "claude")  # the audit names the model's read-only session
-            self.resolver.read_only_tools = ReadOnlySession(self.runtime, session=session).call
+            self.resolver.read_only_tools = ReadOnlySession(self.runtime, session=session).document
         self._inventory = scene_obj.copy()  # the scene as the file states it: names, contents, nominal poses
         if audit is not None:
             try:
@@ -519,7 +520,7 @@ class Engine:
                 return self._finish(
                     RunResult(
                         False,
-                        resolution.failure,
+                        resolution.failure_document(),
                         None,
                         label,
                         resolution=resolution.decision,
@@ -736,14 +737,15 @@ class Engine:
         ex = InProcessExecutor(self.runtime, session="bt-run")
         inner = ex.call
 
-        def call(name: str, arguments: dict[str, Any]) -> dict[str, Any]:
+        def call(name: str, arguments: dict[str, Any]) -> ToolResult:
             res = inner(name, arguments)
             tally = self._tally["recovery"]
-            for k, v in (res.get("planner_recovery") or {}).items():
+            for k, v in res.planner_recovery.items():
                 tally[k] = tally.get(k, 0) + int(v)
-            if res.get("reobserved") is not None:
-                self._tally["reobserved"].append({"tool": name, **res["reobserved"]})
-            self._emit("call", tool=name, arguments=arguments, result=res)
+            if res.reobserved is not None:
+                self._tally["reobserved"].append({"tool": name, **res.reobserved})
+            if self._listeners:  # an event is plain data for its listeners (viewers, the harness's world events)
+                self._emit("call", tool=name, arguments=arguments, result=res.wire())
             return res
 
         ex.call = call  # type: ignore[method-assign]
@@ -998,7 +1000,7 @@ class Engine:
         elif active is not None:
             active.stop()
         else:
-            self.runtime.call("stop", {}, session="engine")
+            self.runtime.invoke("stop", {}, session="engine")
 
     def executed_trajectory(self) -> Any:
         """Everything the backend executed so far, as one trajectory (for viewers and reports)."""

@@ -36,6 +36,12 @@ TRANSIENT: frozenset[FailureCode] = frozenset(
 )
 
 
+def failure_code(value: object, default: FailureCode = FailureCode.ExecutionFailed) -> FailureCode:
+    """A code given as text (a model adapter's, a replayed record's) as a member of the vocabulary; anything else
+    (none, or a word outside it) is `default`: no failure leaves bt_pour with a code the vocabulary lacks."""
+    return FailureCode(value) if isinstance(value, str) and value in FailureCode.__members__ else default
+
+
 class Failure(BaseModel):
     """A structured failure: code, the stage or field that failed, a readable message and evidence."""
 
@@ -55,6 +61,11 @@ class Failure(BaseModel):
         around a tool call) has always been written, with no empty `field` or `evidence`. A tool's failure is written
         whole (`model_dump(mode="json")`)."""
         return self.model_dump(mode="json", exclude_unset=True)
+
+    def written_whole(self) -> Failure:
+        """This failure with every field set, so that its `document()` is the whole model: how a tool's failure is
+        written (`model_dump(mode="json")`), kept when such a failure is passed on as a Failure."""
+        return Failure.model_validate(self.model_dump())
 
     def __str__(self) -> str:
         where = self.stage or self.field

@@ -12,8 +12,9 @@ from py_trees.ports import NoDataAvailable, PortInformation, PortsMixin
 
 from bt_pour.bt.blackboard import FAILURE_KEY, NAMESPACE, reader, slot_key
 from bt_pour.bt.executor import ToolExecutor
-from bt_pour.failures import TRANSIENT, Failure, FailureCode
+from bt_pour.failures import Failure, FailureCode
 from bt_pour.protocol.manifest import SkillManifest
+from bt_pour.protocol.results import ToolResult
 
 _PORT_TYPES: dict[str, Any] = {"object_id": str, "number": float, "integer": int, "boolean": bool, "string": str}
 _CLASSES: dict[str, type] = {}
@@ -47,8 +48,8 @@ class SkillCall(PortsMixin, py_trees.behaviour.Behaviour):
         self.failure_key = slot_key(FAILURE_KEY, namespace)
         self.failures = reader(f"{name} failures", [self.failure_key], write=True)
         self._thread: threading.Thread | None = None
-        self.result: dict[str, Any] | None = None
-        self.last_failure: dict[str, Any] | None = None
+        self.result: ToolResult | None = None
+        self.last_failure: Failure | None = None
         self.calls = 0
 
     def arguments(self) -> dict[str, Any]:
@@ -79,16 +80,17 @@ class SkillCall(PortsMixin, py_trees.behaviour.Behaviour):
         """RUNNING until the call returns."""
         if self._thread is not None and self._thread.is_alive():
             return Status.RUNNING
-        res = self.result or {
-            "ok": False,
-            "failure": Failure(code=FailureCode.ExecutionFailed, message="no result").document(),
-        }
-        if res.get("ok"):
+        res = self.result or ToolResult.refused(
+            self.skill, Failure(code=FailureCode.ExecutionFailed, message="no result")
+        )
+        if res.ok:
             self.feedback_message = f"{self.skill}: ok"
             return Status.SUCCESS
-        self.last_failure = res.get("failure")
-        self.failures.set(self.failure_key, {"skill": self.skill, **(self.last_failure or {})})
-        self.feedback_message = f"{self.skill}: {self.last_failure.get('code')} {self.last_failure.get('message')}"
+        self.last_failure = res.failure
+        # The blackboard holds plain data (viewers and the run's summary read it): the failure as its result gave it.
+        self.failures.set(self.failure_key, {"skill": self.skill, **(res.failure_document() or {})})
+        code, message = (res.failure.code.value, res.failure.message) if res.failure is not None else (None, None)
+        self.feedback_message = f"{self.skill}: {code} {message}"
         return Status.FAILURE
 
     def terminate(self, new_status: Status) -> None:
@@ -96,11 +98,6 @@ class SkillCall(PortsMixin, py_trees.behaviour.Behaviour):
         if new_status == Status.INVALID and self._thread is not None and self._thread.is_alive():
             self.executor.stop()
             self._thread.join(30)
-
-    @property
-    def transient_failure(self) -> bool:
-        """Whether the last failure may go away on a retry."""
-        return bool(self.last_failure) and FailureCode(self.last_failure["code"]) in TRANSIENT
 
 
 def skill_class(m: SkillManifest) -> type[SkillCall]:

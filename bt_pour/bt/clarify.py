@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import threading
-from typing import Any, Protocol
+from typing import Protocol
 
 import py_trees
 from py_trees.common import Status
@@ -15,8 +15,8 @@ from bt_pour.failures import Failure, FailureCode, FailureError
 class ClarificationAgent(Protocol):
     """Asks until the task is clear (read-only tools and the user only); returns the task or a failure."""
 
-    def run(self, max_questions: int) -> TaskState | dict[str, Any]:
-        """A settled TaskState, or a failure dict (Ambiguous, or a refusal)."""
+    def run(self, max_questions: int) -> TaskState | Failure:
+        """A settled TaskState, or why not (Ambiguous, or a refusal)."""
 
 
 class ClarificationLeaf(py_trees.behaviour.Behaviour):
@@ -28,7 +28,7 @@ class ClarificationLeaf(py_trees.behaviour.Behaviour):
         super().__init__(name=name)
         self.agent, self.board, self.max_questions = agent, board, max_questions
         self._thread: threading.Thread | None = None
-        self._out: TaskState | dict[str, Any] | None = None
+        self._out: TaskState | Failure | None = None
         self.failure_key = board.key(FAILURE_KEY) if board is not None else None
         self.failures = reader(f"{name} failures", [self.failure_key], write=True) if self.failure_key else None
 
@@ -51,13 +51,13 @@ class ClarificationLeaf(py_trees.behaviour.Behaviour):
             try:
                 self.board.write_state(out)
             except FailureError as exc:
-                out = exc.failure.model_dump(mode="json")
+                out = exc.failure.written_whole()
             else:
                 self.feedback_message = f"settled: source {out.source}, target {out.target}"
                 return Status.SUCCESS
-        if self.failures is not None:
+        if self.failures is not None:  # the blackboard holds plain data (viewers and the run's summary read it)
             self.failures.set(
-                self.failure_key, out or Failure(code=FailureCode.Ambiguous, message="no answer").document()
+                self.failure_key, (out or Failure(code=FailureCode.Ambiguous, message="no answer")).document()
             )
-        self.feedback_message = (out or {}).get("message", "unresolved")
+        self.feedback_message = out.message if out is not None else "unresolved"
         return Status.FAILURE

@@ -54,7 +54,8 @@ class TransientRetry(py_trees.decorators.Retry):
         if self.decorated.status != Status.FAILURE:
             return super().update()
         leaf = _failed_leaf(self.decorated)
-        if leaf is None or not leaf.transient_failure:
+        failure = leaf.last_failure if leaf is not None else None
+        if leaf is None or failure is None or not failure.transient:
             self.feedback_message = "giving up (not transient)"
             return Status.FAILURE
         if self.safe_pose_first and leaf.skill == SAFE_POSE:
@@ -63,7 +64,7 @@ class TransientRetry(py_trees.decorators.Retry):
         status = super().update()
         if status == Status.RUNNING:
             self.retries_used += 1
-            self.feedback_message = f"retry {self.failures} of {self.attempts - 1} after {leaf.last_failure['code']}"
+            self.feedback_message = f"retry {self.failures} of {self.attempts - 1} after {failure.code.value}"
         else:
             self.feedback_message = f"giving up ({self.attempts} attempts used)"
         return status

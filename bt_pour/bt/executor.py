@@ -10,13 +10,14 @@ from typing import Any, Protocol
 
 from bt_pour.cancel import CancelToken
 from bt_pour.failures import Failure, FailureCode
+from bt_pour.protocol.results import ToolResult
 from bt_pour.protocol.runtime import ToolRuntime
 
 
 class ToolExecutor(Protocol):
-    """Calls a tool by name and returns its structured result (never raises)."""
+    """Calls a tool by name and returns its typed result (never raises)."""
 
-    def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
+    def call(self, name: str, arguments: dict[str, Any]) -> ToolResult:
         """Run one tool call."""
 
     def stop(self) -> None:
@@ -28,8 +29,12 @@ class ToolExecutor(Protocol):
     def held(self) -> str | None:
         """The id of the held object, if any."""
 
+    @property
+    def calls(self) -> list[Call]:
+        """Every call made through this executor, in order (what its run's CallLog is made of)."""
 
-Call = tuple[str, dict[str, Any], dict[str, Any]]  # one entry of an executor's call log: name, arguments, result
+
+Call = tuple[str, dict[str, Any], ToolResult]  # one entry of an executor's call log: name, arguments, result
 
 
 @dataclass(frozen=True)
@@ -46,26 +51,25 @@ class CallLog:
         """The log of an executor's `calls` (an executor without one called nothing)."""
         entries, plan_t, exec_t = [], 0.0, 0.0
         for name, args, res in calls:
-            entries.append(
-                {"tool": name, "arguments": args, "ok": res.get("ok"),
-                 **({"failure": res["failure"]["code"]} if not res.get("ok") else {})}
-            )  # fmt: skip
-            plan_t += res.get("planning_time_s", 0.0) or 0.0
-            exec_t += res.get("execution_time_s", 0.0) or 0.0
+            entry: dict[str, Any] = {"tool": name, "arguments": args, "ok": res.ok}
+            if res.failure is not None and not res.ok:
+                entry["failure"] = res.failure.code.value
+            entries.append(entry)
+            plan_t += res.planning_time_s
+            exec_t += res.execution_time_s
         return cls(entries, plan_t, exec_t)
 
 
-def refused_after_stop(name: str) -> dict[str, Any]:
+def refused_after_stop(name: str) -> ToolResult:
     """The result of a call asked for after its run was stopped: it never reaches the tools."""
-    return {
-        "ok": False,
-        "tool": name,
-        "failure": Failure(
+    return ToolResult.refused(
+        name,
+        Failure(
             code=FailureCode.Cancelled,
             stage="executor",
             message=f"{name} not started: the run was stopped; nothing more moves",
-        ).document(),
-    }
+        ),
+    )
 
 
 class InProcessExecutor:
@@ -84,7 +88,7 @@ class InProcessExecutor:
         self._lock = threading.Lock()
         self.stopped = threading.Event()
 
-    def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
+    def call(self, name: str, arguments: dict[str, Any]) -> ToolResult:
         """Run one call through the runtime (refused once the run was stopped)."""
         token = CancelToken()
         with ExitStack() as held:
@@ -95,7 +99,7 @@ class InProcessExecutor:
             if refused:
                 res = refused_after_stop(name)
             else:
-                res = self.runtime.call(name, arguments, session=self.session, cancel=token)
+                res = self.runtime.invoke(name, arguments, session=self.session, cancel=token)
         with self._lock:
             self.calls.append((name, arguments, res))
         return res
@@ -104,7 +108,7 @@ class InProcessExecutor:
         """Refuse further calls and stop through the runtime (always accepted; it cancels the calls under way)."""
         with self._lock:
             self.stopped.set()
-        self.runtime.call("stop", {}, session=self.session)
+        self.runtime.invoke("stop", {}, session=self.session)
 
     def known_ids(self) -> set[str]:
         """Ids in the runtime's scene."""
@@ -147,8 +151,9 @@ class McpExecutor:
         self._lock = threading.Lock()
         self.stopped = threading.Event()
 
-    def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
-        """One tool call over MCP; the structured result (refused once the run was stopped)."""
+    def call(self, name: str, arguments: dict[str, Any]) -> ToolResult:
+        """One tool call over MCP; its structured content read back as a ToolResult (refused once the run was
+        stopped; a missing or malformed document, or a broken session, is a structured failure)."""
         # The check and the request's start are one step under the lock `stop` takes, so a call
         # either is refused or reaches the server ahead of the stop (which then cancels it there).
         with self._lock:
@@ -161,22 +166,19 @@ class McpExecutor:
             return out
         try:
             res = pending.result()
-            out = dict(
-                res.structured_content
-                or {
-                    "ok": False,
-                    "failure": Failure(
-                        code=FailureCode.ExecutionFailed, stage="mcp", message="no structured result"
-                    ).document(),
-                }
-            )
+            if res.structured_content:
+                out = ToolResult.from_wire(res.structured_content, name)
+            else:
+                out = ToolResult.refused(
+                    name, Failure(code=FailureCode.ExecutionFailed, stage="mcp", message="no structured result")
+                )
         except Exception as exc:  # noqa: BLE001 - a broken session is a structured failure, not a traceback
-            out = {
-                "ok": False,
-                "failure": Failure(
+            out = ToolResult.refused(
+                name,
+                Failure(
                     code=FailureCode.ExecutionFailed, stage="mcp", message=f"MCP call failed ({type(exc).__name__})"
-                ).document(),
-            }
+                ),
+            )
         with self._lock:
             self.calls.append((name, arguments, out))
         return out

@@ -9,13 +9,15 @@ definition: the tree file; no copy of its rules elsewhere.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
 from bt_pour.bt.behaviours import SkillCall
 from bt_pour.bt.decorators import SAFE_POSE
+from bt_pour.bt.executor import Call, ToolExecutor
 from bt_pour.bt.loader import LoadedTree
-from bt_pour.failures import TRANSIENT
+from bt_pour.protocol.results import ToolResult
 
 
 @dataclass(frozen=True)
@@ -43,35 +45,36 @@ class RecoveringExecutor:
     (`recovery`), so whoever sequences the calls knows retrying again is not the runtime's to do.
     """
 
-    def __init__(self, inner: Any, rules: dict[str, RetryRule]) -> None:
+    def __init__(self, inner: ToolExecutor, rules: dict[str, RetryRule]) -> None:
         self.inner = inner
         self.rules = rules
         self.retries_used = 0
         self.safe_pose_moves = 0
 
     @property
-    def calls(self) -> list[tuple[str, dict[str, Any], dict[str, Any]]]:
+    def calls(self) -> list[Call]:
         """Every call made, the retries and safe-pose moves included, in order."""
         return self.inner.calls
 
-    def call(self, name: str, arguments: dict[str, Any]) -> dict[str, Any]:
+    def call(self, name: str, arguments: dict[str, Any]) -> ToolResult:
         """Make the call; on a transient failure go through the safe pose (if the rule says so) and try again."""
         rule = self.rules.get(name)
         res = self.inner.call(name, arguments)
         attempts, moves = 1, 0
-        while rule is not None and not res.get("ok") and attempts < rule.attempts and _transient(res):
+        while rule is not None and not res.ok and attempts < rule.attempts and _transient(res):
             if rule.safe_pose_first:
                 moves += 1
                 self.safe_pose_moves += 1
                 safe = self.inner.call(SAFE_POSE, {})
-                if not safe.get("ok"):
-                    res = {**safe, "tool": name, "recovery_failed": "the safe pose before the retry failed"}
+                if not safe.ok:
+                    res = dataclasses.replace(safe, tool=name, recovery_failed="the safe pose before the retry failed")
                     break
             self.retries_used += 1
             attempts += 1
             res = self.inner.call(name, arguments)
         if attempts > 1 or moves:
-            res = {**res, "recovery": {"attempts": attempts, "of": rule.attempts if rule else 1, "safe_pose": moves}}
+            recovery = {"attempts": attempts, "of": rule.attempts if rule else 1, "safe_pose": moves}
+            res = dataclasses.replace(res, recovery=recovery)
         return res
 
     def stop(self) -> None:
@@ -82,6 +85,5 @@ class RecoveringExecutor:
         return getattr(self.inner, name)
 
 
-def _transient(res: dict[str, Any]) -> bool:
-    code = (res.get("failure") or {}).get("code")
-    return code in {c.value for c in TRANSIENT}
+def _transient(res: ToolResult) -> bool:
+    return res.failure is not None and res.failure.transient

@@ -39,7 +39,7 @@ from typing import Any
 
 from transitions import Machine
 
-from bt_pour.bt.executor import CallLog
+from bt_pour.bt.executor import CallLog, ToolExecutor
 from bt_pour.bt.loader import _LINE, TreeError, read_yaml
 from bt_pour.failures import Failure, FailureCode, FailureError
 from bt_pour.materials import MATERIAL_KINDS
@@ -305,7 +305,7 @@ class FsmRun:
     """One run of a machine: `transitions` keeps the state and the legal moves; each state calls its skill."""
 
     def __init__(
-        self, spec: FsmSpec, executor: Any, bindings: dict[str, Any], scene: PlanningScene | None = None
+        self, spec: FsmSpec, executor: ToolExecutor, bindings: dict[str, Any], scene: PlanningScene | None = None
     ) -> None:
         self.spec, self.executor, self.bindings = spec, executor, bindings
         self.scene = scene  # the scene the references were bound in (their material classes)
@@ -342,10 +342,10 @@ class FsmRun:
                 visited.append(self.state)
                 continue
             res = self.executor.call(st.skill, self.arguments(st, self.scene))
-            if res.get("ok"):
+            if res.ok:
                 self.succeed()
             else:
-                self.failure = {"skill": st.skill, "fsm_state": st.name, **(res.get("failure") or {})}
+                self.failure = {"skill": st.skill, "fsm_state": st.name, **(res.failure_document() or {})}
                 self.fail()
             visited.append(self.state)
         else:

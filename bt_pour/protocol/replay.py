@@ -49,8 +49,8 @@ def replay(log: str | Path, scene: str | Path | None = None) -> list[dict[str, A
     for i, rec in enumerate(records):
         if not is_tool_call(rec) or rec.get("session") in ("clarify", "claude"):
             continue
-        res = runtime.call(rec.get("tool"), rec.get("arguments"), session="replay")
-        now = "ok" if res["ok"] else res["failure"]["code"]
+        res = runtime.invoke(rec.get("tool"), rec.get("arguments"), session="replay")
+        now = "ok" if res.ok or res.failure is None else res.failure.code.value
         rows.append(
             {
                 "index": i,

@@ -144,6 +144,20 @@ class ToolRuntime:
         ask_user: AskUser | None = None,
         cancel: CancelToken | None = None,
     ) -> dict[str, Any]:
+        """Run one call (see `invoke`); its result as the JSON document MCP clients and the audit know."""
+        return self.invoke(name, arguments, session, read_only, progress, confirm, ask_user, cancel).wire()
+
+    def invoke(
+        self,
+        name: Any,
+        arguments: Any = None,
+        session: str = "local",
+        read_only: bool = False,
+        progress: Progress | None = None,
+        confirm: Confirm | None = None,
+        ask_user: AskUser | None = None,
+        cancel: CancelToken | None = None,
+    ) -> ToolResult:
         """Run one call; always returns a structured result and writes one audit record.
 
         `confirm` and `ask_user` reach the person behind this call (e.g. one MCP client); they
@@ -172,12 +186,11 @@ class ToolRuntime:
                     message=f"internal error ({type(exc).__name__}: {str(exc)[:200]}); traceback in the audit log",
                 ),
             )
-        doc = result.wire()
-        doc["scene_revision"] = str(self.scene.revision)
-        self.trail.close(record, doc, t0)
-        return doc
+        result.scene_revision = str(self.scene.revision)
+        self.trail.close(record, result, t0)
+        return result
 
-    def _over_audit_budget(self, name: Any) -> dict[str, Any] | None:
+    def _over_audit_budget(self, name: Any) -> ToolResult | None:
         """Refuse a call (not `stop`) whose client has spent its audit budget; counted, not logged one by one."""
         m = self.registry.get(name) if isinstance(name, str) else None
         if m is not None and m.kind == "stop":
@@ -192,8 +205,8 @@ class ToolRuntime:
                 stage="audit",
                 message=f"this client's calls have written their audit budget; try again in {math.ceil(wait)} s",
             ),
-        ).wire()
-        result["scene_revision"] = str(self.scene.revision)
+        )
+        result.scene_revision = str(self.scene.revision)
         return result
 
     def _failed(self, name: Any, failure: Failure) -> ToolResult:
@@ -317,10 +330,9 @@ class ToolRuntime:
                 result = self._failed("setup_scene", exc.failure)
             finally:
                 self.inflight.release()
-        doc = result.wire()
-        doc["scene_revision"] = str(self.scene.revision)
-        self.trail.close(record, doc, t0)
-        return doc
+        result.scene_revision = str(self.scene.revision)
+        self.trail.close(record, result, t0)
+        return result.wire()
 
     def _inject(
         self, description: Any, origin: str, report: dict[str, Any] | None, record: dict[str, Any]

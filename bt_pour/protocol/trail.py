@@ -15,6 +15,7 @@ from typing import Any
 
 from bt_pour.failures import Failure, FailureCode
 from bt_pour.protocol.audit import AuditLog, audit_arguments, bounded
+from bt_pour.protocol.results import ToolResult
 from bt_pour.verify.verifier import VerifiedTrajectory
 
 log = logging.getLogger(__name__)
@@ -76,15 +77,15 @@ class AuditTrail:
         record["intent"] = True
         return None
 
-    def close(self, record: dict[str, Any], result: dict[str, Any], started: float) -> None:
+    def close(self, record: dict[str, Any], result: ToolResult, started: float) -> None:
         """Write a finished call's outcome (`validation`, `result`, its failure, `duration_s`) from its result."""
-        failure = result.get("failure")
+        failure = result.failure_document()
+        stage = result.failure.stage if result.failure is not None else None
         record.setdefault(
-            "validation",
-            "ok" if result["ok"] or failure is None or failure["stage"] not in VALIDATION_STAGES else failure,
+            "validation", "ok" if result.ok or failure is None or stage not in VALIDATION_STAGES else failure
         )
-        record["result"] = "ok" if result["ok"] else failure["code"]
-        if not result["ok"]:
+        record["result"] = "ok" if result.ok or result.failure is None else result.failure.code.value
+        if not result.ok:
             record["failure"] = failure
         record["duration_s"] = round(time.perf_counter() - started, 4)
         if self.log is None:
@@ -93,4 +94,4 @@ class AuditTrail:
             self.log.append(record)
         except OSError as exc:  # the call is over (and any motion with it): say so, do not raise
             log.error("audit log %s: %s", self.log.path, exc)
-            result["audit_error"] = f"the audit log {self.log.path} could not record this call ({exc})"
+            result.audit_error = f"the audit log {self.log.path} could not record this call ({exc})"

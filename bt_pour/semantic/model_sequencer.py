@@ -16,6 +16,8 @@ import time
 from collections.abc import Callable
 from typing import Any
 
+from bt_pour.bt.executor import ToolExecutor
+from bt_pour.failures import Failure, FailureCode, failure_code
 from bt_pour.protocol.contracts import input_schema
 from bt_pour.protocol.manifest import SkillManifest
 from bt_pour.resources import data_file
@@ -57,7 +59,7 @@ class ModelSequencer:
         return f"{self.model.label} sequencing its own tool calls (no task graph)"
 
     def run(
-        self, task: dict[str, Any], scene: PlanningScene, registry: dict[str, SkillManifest], executor: Any
+        self, task: dict[str, Any], scene: PlanningScene, registry: dict[str, SkillManifest], executor: ToolExecutor
     ) -> dict[str, Any]:
         """Let the model carry out the task; the same summary as the flat sequence's `run_sequence`."""
         t0 = time.perf_counter()
@@ -68,7 +70,7 @@ class ModelSequencer:
         except ModelError as exc:
             return call_summary(False, executor, t0, _failure(exc.code, exc.message), self.label)
         transcript = Transcript(self.system, tools, user)  # the neutral form the audit hashes (and a replay matches)
-        made, last_failure = 0, None
+        made, last_failure = 0, None  # the last call's failure, as its result's document gives it
         while True:
             asked = transcript.sha256()
             try:
@@ -82,20 +84,23 @@ class ModelSequencer:
             if not turn.calls:
                 # The model says it is done: the run stands or falls with the last call it made.
                 ok = made > 0 and last_failure is None
-                failure = last_failure if made else _failure("ExecutionFailed", "the model made no tool call")
+                failure = last_failure if made else _failure(FailureCode.ExecutionFailed, "the model made no tool call")
                 return call_summary(ok, executor, t0, failure, self.label)
             results: list[tuple[ToolCall, str, bool]] = []
             for call in turn.calls:
                 if made >= self.max_calls:
-                    failure = _failure("ExecutionFailed", f"the model went on past {self.max_calls} tool calls")
+                    failure = _failure(
+                        FailureCode.ExecutionFailed, f"the model went on past {self.max_calls} tool calls"
+                    )
                     return call_summary(False, executor, t0, failure, self.label)
                 if call.arguments is None:
                     results.append((call, f"the arguments of {call.name} are not a JSON object", True))
                     continue
                 res = executor.call(call.name, call.arguments)
                 made += 1
-                last_failure = None if res.get("ok") else res.get("failure")
-                results.append((call, json.dumps(res, default=str)[:RESULT_CHARS], not res.get("ok")))
+                last_failure = None if res.ok else res.failure_document()
+                # The model reads the result as the JSON document an MCP client would get.
+                results.append((call, json.dumps(res.wire(), default=str)[:RESULT_CHARS], not res.ok))
             transcript.add_results(results)
             conv.answer(results)
 
@@ -104,5 +109,6 @@ class ModelSequencer:
             self.record(record)
 
 
-def _failure(code: str, message: str) -> dict[str, Any]:
-    return {"code": code, "stage": "model sequencer", "message": message}
+def _failure(code: FailureCode | str, message: str) -> dict[str, Any]:
+    """The sequencer's own failure document (a model adapter's code outside the vocabulary is ExecutionFailed)."""
+    return Failure(code=failure_code(code), stage="model sequencer", message=message).document()

@@ -17,6 +17,7 @@ from bt_pour.bt.clarify import ClarificationLeaf
 from bt_pour.bt.executor import InProcessExecutor
 from bt_pour.bt.loader import TreeLoader
 from bt_pour.bt.runner import run_tree
+from bt_pour.failures import Failure, FailureCode, failure_code
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.resources import data_file
 from bt_pour.semantic.clarification import ModelClarifier, OfflineClarifier, ReadOnlySession
@@ -32,7 +33,7 @@ class Resolution:
 
     decision: dict[str, Any]
     task: TaskState | None = None
-    failure: dict[str, Any] | None = None
+    failure: Failure | None = None
     questions: list[dict[str, Any]] = field(default_factory=list)
     resolver: str = "offline"
 
@@ -41,11 +42,15 @@ class Resolution:
         """Whether the task is settled."""
         return self.task is not None
 
+    def failure_document(self) -> dict[str, Any] | None:
+        """The failure as JSON (a run's result, the resolver event), or None if the task is settled."""
+        return self.failure.document() if self.failure is not None else None
+
     def as_dict(self) -> dict[str, Any]:
         """Plain data."""
         out: dict[str, Any] = {"decision": self.decision, "questions": self.questions, "resolver": self.resolver}
         if self.failure is not None:
-            out["failure"] = self.failure
+            out["failure"] = self.failure.document()
         return out
 
 
@@ -61,22 +66,24 @@ def resolve_task(
     audit = runtime.audit
     decision = resolver.resolve(text, runtime.scene)
     if not isinstance(decision, TaskDecision | ClarifyDecision | Unsupported):  # a ResolverFailure
-        failure = {"code": decision.code, "stage": f"resolver ({label})", "message": decision.message}
+        failure = Failure(code=failure_code(decision.code), stage=f"resolver ({label})", message=decision.message)
         out = Resolution(uniform(decision.as_dict()), failure=failure, resolver=label)
         _record(audit, text, out)
         return out
     if isinstance(decision, TaskDecision):
         out = Resolution(decision.as_dict(), task=decision.task, resolver=label)
     elif isinstance(decision, Unsupported):
-        failure = {"code": "PreconditionFailed", "stage": "resolver", "message": f"unsupported: {decision.reason}"}
+        failure = Failure(
+            code=FailureCode.PreconditionFailed, stage="resolver", message=f"unsupported: {decision.reason}"
+        )
         out = Resolution(uniform(decision.as_dict()), failure=failure, resolver=label)
     elif ask is None or max_questions <= 0:
-        failure = {
-            "code": "Ambiguous",
-            "stage": "resolver",
-            "message": decision.question,
-            "evidence": {"candidates": decision.candidates},
-        }
+        failure = Failure(
+            code=FailureCode.Ambiguous,
+            stage="resolver",
+            message=decision.question,
+            evidence={"candidates": decision.candidates},
+        )
         out = Resolution(uniform(decision.as_dict()), failure=failure, resolver=label)
     else:
         out = _clarify(resolver, runtime, text, decision, ask, max_questions, label)
@@ -111,14 +118,21 @@ def _clarify(
     board.clear()
     if task is not None:
         return Resolution(TaskDecision(task).as_dict(), task=task, questions=questions, resolver=label)
-    failure = summary.failure or {"code": "Ambiguous", "stage": "clarification", "message": "unresolved"}
-    if failure.get("code") == "Cancelled":  # the wait for an answer ended: nothing was decided
-        decision = {"kind": "failure", "code": "Cancelled", "reason": failure.get("message") or "no answer"}
-    elif failure.get("code") == "Ambiguous":
-        cands = (failure.get("evidence") or {}).get("candidates") or pending.candidates
-        decision = {"kind": "clarify", "question": failure.get("message") or pending.question, "candidates": cands}
+    # The subtree's failure comes back as the plain data its blackboard holds; typed again here, with the fields
+    # it was written with.
+    failure = (
+        Failure.model_validate(summary.failure)
+        if summary.failure is not None
+        else Failure(code=FailureCode.Ambiguous, stage="clarification", message="unresolved")
+    )
+    decision: dict[str, Any]
+    if failure.code == FailureCode.Cancelled:  # the wait for an answer ended: nothing was decided
+        decision = {"kind": "failure", "code": failure.code.value, "reason": failure.message or "no answer"}
+    elif failure.code == FailureCode.Ambiguous:
+        cands = failure.evidence.get("candidates") or pending.candidates
+        decision = {"kind": "clarify", "question": failure.message or pending.question, "candidates": cands}
     else:
-        decision = {"kind": "unsupported", "reason": str(failure.get("message", "")).removeprefix("unsupported: ")}
+        decision = {"kind": "unsupported", "reason": failure.message.removeprefix("unsupported: ")}
     return Resolution(uniform(decision), failure=failure, questions=questions, resolver=label)
 
 
@@ -132,7 +146,7 @@ def _record(audit: Any, text: str, res: Resolution) -> None:
             "tool": "resolve",
             "resolver": res.resolver,
             "arguments": {"instruction": text[:2000]},
-            "result": res.decision.get("kind") if res.ok or res.failure is None else res.failure.get("code"),
+            "result": res.decision.get("kind") if res.ok or res.failure is None else res.failure.code.value,
             "decision": res.decision,
             "questions": res.questions,
         }

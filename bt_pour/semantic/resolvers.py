@@ -6,6 +6,8 @@ import argparse
 from collections.abc import Callable
 from typing import Any
 
+from bt_pour.failures import failure_code
+
 # offline is rules; the others are language models behind the one model resolver loop; also "replay:PATH".
 RESOLVERS = ("offline", "claude", "openai", "local")
 
@@ -71,7 +73,7 @@ def uniform(decision: dict[str, Any]) -> dict[str, Any]:
         return {"kind": kind, "reason": decision.get("reason") or decision.get("message") or "not supported"}
     if kind == "failure":
         reason = decision.get("reason") or decision.get("message") or "the resolver could not decide"
-        return {"kind": kind, "code": str(decision.get("code") or "ExecutionFailed"), "reason": reason}
+        return {"kind": "failure", "code": failure_code(decision.get("code")).value, "reason": reason}
     if kind == "clarify":
         return {
             **decision,

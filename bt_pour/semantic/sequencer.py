@@ -12,23 +12,25 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from bt_pour.bt.executor import CallLog
+from bt_pour.bt.executor import CallLog, ToolExecutor
 
 LABEL = "flat sequence (the canonical tree's calls replayed in order without the tree; no language model)"
 
 
-def run_sequence(steps: list[tuple[str, dict[str, Any]]], executor: Any) -> dict[str, Any]:
+def run_sequence(steps: list[tuple[str, dict[str, Any]]], executor: ToolExecutor) -> dict[str, Any]:
     """Make the calls in order through `executor` (a RecoveringExecutor applies the tree's recovery); stop at the
     first call that still fails."""
     t0 = time.perf_counter()
     for name, args in steps:
         res = executor.call(name, args)
-        if not res.get("ok"):
-            return call_summary(False, executor, t0, res["failure"])
+        if not res.ok:
+            return call_summary(False, executor, t0, res.failure_document())
     return call_summary(True, executor, t0, None)
 
 
-def call_summary(ok: bool, executor: Any, t0: float, failure: dict | None, sequencer: str = LABEL) -> dict[str, Any]:
+def call_summary(
+    ok: bool, executor: ToolExecutor, t0: float, failure: dict[str, Any] | None, sequencer: str = LABEL
+) -> dict[str, Any]:
     """The run's summary from the executor's record of calls: what was called, how it went, the times."""
     log = CallLog.of(executor.calls)
     return {

@@ -25,8 +25,8 @@ def resolve_instruction(
 ) -> dict[str, Any]:
     """The decision as data: a task (slots), or why not (a question left open, or a refusal)."""
     res = resolve_task(make_resolver("offline"), runtime, args["instruction"], ask, max_questions)
-    if res.failure is not None and res.failure.get("code") == "Cancelled":  # the question went unanswered
-        raise fail(FailureCode.Cancelled, res.failure.get("message", "no answer"), stage="clarification")
+    if res.failure is not None and res.failure.code == FailureCode.Cancelled:  # the question went unanswered
+        raise fail(FailureCode.Cancelled, res.failure.message or "no answer", stage="clarification")
     return {"decision": res.decision, "questions": res.questions}
 
 

@@ -157,10 +157,10 @@ def test_the_models_read_only_tools_go_through_a_read_only_session():
     script = [tool_use("get_scene", {}), tool_use("bind_task", {"source": "cup_A", "target": "cup_B"}, uid="t2")]
     with FakeMessagesAPI(script) as api:
         client = anthropic.Anthropic(api_key="k", base_url=api.url, max_retries=0)
-        d = ClaudeResolver(client, read_only_tools=session.call).resolve("pour the water into the cup", load("t1"))
+        d = ClaudeResolver(client, read_only_tools=session.document).resolve("pour the water into the cup", load("t1"))
     assert isinstance(d, TaskDecision)
     assert [c[0] for c in session.calls] == ["get_scene"] and rt.planner_entries == 0
-    assert session.call("pick", {"object": "cup_A"})["ok"] is False
+    assert session.document("pick", {"object": "cup_A"})["ok"] is False and not session.call("pick", {}).ok
 
 
 def test_a_question_keeps_one_conversation_and_the_answer_is_its_tool_result():

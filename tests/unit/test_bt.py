@@ -15,7 +15,7 @@ from bt_pour.bt.blackboard import TaskBlackboard, TaskState
 from bt_pour.bt.executor import InProcessExecutor
 from bt_pour.bt.loader import TreeError, TreeLoader
 from bt_pour.engine import Engine
-from bt_pour.failures import FailureError
+from bt_pour.failures import Failure, FailureCode, FailureError
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.run_mode import FsmMode, SequencedMode, TreeMode
 from tests.helpers import ROOT, SCENES, cli, load
@@ -346,10 +346,13 @@ def test_trees_show_every_move_the_robot_makes():
 def test_one_call_log_for_every_engine():
     """Tree, state machine and sequencer report a run's calls through one CallLog: tools, outcomes, times."""
     from bt_pour.bt.executor import CallLog
+    from bt_pour.protocol.results import Execution, Plan, ToolResult
 
+    picked = ToolResult("pick", plan=Plan([], 0.25, {}, {}), execution=Execution(True, True, execution_time_s=1.5))
+    spilled = Failure(code=FailureCode.Spilled, message="on the table")
     calls = [
-        ("pick", {"object": "cup_A"}, {"ok": True, "planning_time_s": 0.25, "execution_time_s": 1.5}),
-        ("pour", {"target": "cup_B"}, {"ok": False, "failure": {"code": "Spilled"}, "planning_time_s": None}),
+        ("pick", {"object": "cup_A"}, picked),
+        ("pour", {"target": "cup_B"}, ToolResult("pour", execution=Execution(False, True, spilled))),
     ]
     log = CallLog.of(calls)
     assert log.tool_calls == [

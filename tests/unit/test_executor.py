@@ -10,6 +10,7 @@ from bt_pour.bt.blackboard import TaskBlackboard, TaskState
 from bt_pour.bt.executor import InProcessExecutor
 from bt_pour.bt.loader import TreeLoader
 from bt_pour.cancel import CancelToken
+from bt_pour.failures import FailureCode
 from bt_pour.protocol.runtime import ToolRuntime
 from tests.helpers import ROOT, load
 
@@ -24,8 +25,8 @@ def test_a_stop_right_after_the_first_tick_moves_nothing():
         py_trees.trees.BehaviourTree(loaded.root).tick()  # the first leaf's call is starting on its worker
         loaded.root.stop(Status.INVALID)
         result = loaded.leaves[0].result
-        assert result is not None and not result["ok"] and not result.get("executed")
-        assert result["failure"]["code"] == "Cancelled"
+        assert result is not None and not result.ok and (result.execution is None or not result.execution.executed)
+        assert result.failure is not None and result.failure.code == FailureCode.Cancelled
         assert rt.scene.held is None
 
 

@@ -1,11 +1,13 @@
 """Failures are typed inside: every failure code is a member of FailureCode, and a failure document is built by hand
-(a `{"code": ...}` literal) only where bt_pour meets JSON (the MCP server, the command line's output)."""
+(a `{"code": ...}` literal) only where bt_pour meets JSON (the MCP server, the command line's output). A resolver's
+decision document (`{"kind": "failure", "code": ...}`, contracts.DECISION_SCHEMA) is a JSON document of its own
+contract, not a failure."""
 
 from __future__ import annotations
 
 import ast
 
-from bt_pour.failures import Failure, FailureCode
+from bt_pour.failures import Failure, FailureCode, failure_code
 from tests.helpers import ROOT
 
 PKG = ROOT / "bt_pour"
@@ -18,8 +20,6 @@ BOUNDARY = {
 }
 # Not failures: the trial record's code stamp (`{"code": <commit>, ...}`).
 NOT_FAILURES = {"eval/harness.py"}
-# The resolver helper's area (issue 26), not moved in this change: its documents are still built by hand.
-NOT_YET = {"semantic"}
 CODE_CALLS = {"failed_doc", "_fail", "_failure", "_print_failure"}  # helpers that take a code as a string
 
 
@@ -58,15 +58,51 @@ def test_every_failure_code_in_the_package_is_a_member_of_the_enum():
     assert not bad, bad
 
 
-def test_a_failure_document_is_built_by_hand_only_at_the_json_boundary():
-    bad = []
-    for rel, tree in _files():
-        if _where(rel, BOUNDARY | NOT_FAILURES | NOT_YET):
+def _hand_built(tree: ast.AST) -> list[int]:
+    """Lines of the dict literals with a "code" key that are not a resolver decision (`"kind": "failure"`)."""
+    out = []
+    for node in ast.walk(tree):
+        if not isinstance(node, ast.Dict):
             continue
-        for node in ast.walk(tree):
-            if isinstance(node, ast.Dict) and any(isinstance(k, ast.Constant) and k.value == "code" for k in node.keys):
-                bad.append(f"{rel}:{node.lineno}")
+        keys = {k.value: v for k, v in zip(node.keys, node.values, strict=True) if isinstance(k, ast.Constant)}
+        decision = isinstance(keys.get("kind"), ast.Constant) and keys["kind"].value == "failure"
+        if "code" in keys and not decision:
+            out.append(node.lineno)
+    return out
+
+
+def test_a_failure_document_is_built_by_hand_only_at_the_json_boundary():
+    """semantic/ included: the resolution, the clarification and the model sequencer build Failures too."""
+    bad = [
+        f"{rel}:{line}"
+        for rel, tree in _files()
+        if not _where(rel, BOUNDARY | NOT_FAILURES)
+        for line in _hand_built(tree)
+    ]
     assert not bad, f"build a Failure (failures.Failure) instead: {bad}"
+
+
+def test_the_check_finds_a_hand_built_failure_and_passes_a_decision():
+    """The check above can fail: a failure dict is found wherever it is nested; a decision document is not one."""
+    src = (
+        "def f(x):\n"
+        "    return {'ok': False, 'failure': {'code': 'Busy', 'message': 'm'}}\n"
+        "d = {'kind': 'failure', 'code': 'Busy', 'reason': 'r'}\n"
+    )
+    assert _hand_built(ast.parse(src)) == [2]
+    assert all(not _where(rel, BOUNDARY | NOT_FAILURES) for rel in ("semantic/resolution.py", "bt/behaviours.py"))
+
+
+def test_a_code_given_as_text_becomes_a_member_of_the_vocabulary():
+    """A model adapter's or a replayed record's code: a member stays itself; anything else is ExecutionFailed."""
+    assert failure_code("Busy") is FailureCode.Busy and failure_code("ok") is FailureCode.ExecutionFailed
+    assert failure_code(None) is FailureCode.ExecutionFailed and failure_code(3) is FailureCode.ExecutionFailed
+
+
+def test_a_failure_written_whole_keeps_every_field():
+    """A tool's failure passed on as a Failure keeps the whole document it was written with."""
+    f = Failure(code=FailureCode.Cancelled, stage="ask", message="m")
+    assert f.written_whole().document() == f.model_dump(mode="json") and f.document() != f.model_dump(mode="json")
 
 
 def test_a_failure_document_keeps_only_the_fields_it_was_made_with():

@@ -8,9 +8,11 @@ import pytest
 
 from bt_pour.bt.loader import TreeError
 from bt_pour.engine import Engine
+from bt_pour.failures import Failure, FailureCode
 from bt_pour.fsm.machine import FsmRun, bind_references, load_machine
 from bt_pour.protocol.audit import read_log
 from bt_pour.protocol.manifest import load_manifests
+from bt_pour.protocol.results import ToolResult
 from bt_pour.run_mode import FsmMode
 from tests.helpers import ROOT, SCENES, cli, load
 
@@ -69,7 +71,8 @@ def test_the_machine_state_is_kept_by_the_fsm_library():
         calls: list = []
 
         def call(self, name, args):
-            self.calls.append((name, args, {"ok": name != "pour", "failure": {"code": "PlanningFailed"}}))
+            failure = Failure(code=FailureCode.PlanningFailed, message="no plan") if name == "pour" else None
+            self.calls.append((name, args, ToolResult(name, failure)))
             return self.calls[-1][2]
 
     spec = load_machine(ROOT / "trees" / "fsm" / "t1.yaml", REGISTRY)
@@ -105,7 +108,7 @@ def test_an_optional_reference_skips_its_whole_block():
             self.calls = []
 
         def call(self, name, args):
-            self.calls.append((name, args, {"ok": True}))
+            self.calls.append((name, args, ToolResult(name, data={})))
             return self.calls[-1][2]
 
     spec = load_machine(ROOT / "trees" / "fsm" / "t2.yaml", REGISTRY)
@@ -136,7 +139,7 @@ def test_the_pour_follows_the_machines_material_table():
             self.calls = []
 
         def call(self, name, args):
-            self.calls.append((name, args, {"ok": True}))
+            self.calls.append((name, args, ToolResult(name, data={})))
             return self.calls[-1][2]
 
     spec = load_machine(ROOT / "trees" / "fsm" / "t3.yaml", REGISTRY)

@@ -14,10 +14,12 @@ from hypothesis import strategies as st
 from pydantic import ValidationError
 
 from bt_pour.backends.kinematic import KinematicBackend
+from bt_pour.failures import FailureCode
 from bt_pour.protocol.audit import AuditLog, read_log
 from bt_pour.protocol.contracts import DRAFT, arguments_model, input_schema, output_schema
 from bt_pour.protocol.hooks import RuntimeHooks
 from bt_pour.protocol.manifest import default_skill_dirs, load_manifests
+from bt_pour.protocol.results import ToolResult
 from bt_pour.protocol.runtime import ToolRuntime
 from bt_pour.protocol.validation import Validator
 from bt_pour.scene.planning_scene import PlanningScene
@@ -433,6 +435,49 @@ def test_a_results_json_shape_is_what_clients_know(tmp_path):
         assert list(doc) == [*keys, "scene_revision"], (kind, list(doc))
         assert "failure" not in doc or list(doc["failure"]) == f, (kind, doc["failure"])
     assert unreached["failure"]["code"] == "TargetUnreachable" and no["failure"]["code"] == "Cancelled"
+    for kind, (doc, _) in shapes.items():  # an MCP client reads each document back into the same ToolResult
+        back = ToolResult.from_wire(doc, doc["tool"])
+        assert back.wire() == doc and list(back.wire()) == list(doc), kind
+        assert back.ok == doc["ok"] and (back.failure is None) == doc["ok"], kind
+        assert back.failure is None or back.failure.code == FailureCode(doc["failure"]["code"]), kind
+    recovered = {**unreached, "recovery_failed": "the safe pose failed", "recovery": {"attempts": 2, "of": 3}}
+    assert ToolResult.from_wire(recovered, "move_to_pour").wire() == recovered
+
+
+def test_invoke_is_the_typed_call_and_call_its_json_document():
+    """In process a call's result stays typed (`invoke`); `call` is the same call made a JSON document."""
+    rt = runtime()
+    res = rt.invoke("pick", {"object": "cup_A"})
+    assert isinstance(res, ToolResult) and res.ok and res.failure is None and res.execution is not None
+    assert res.scene_revision == str(rt.scene.revision) and res.planning_time_s > 0 and res.execution_time_s > 0
+    bad = rt.invoke("pick", {"object": "nope"})
+    assert not bad.ok and bad.failure is not None and bad.failure.code == FailureCode.UnknownObject
+    doc = rt.call("pick", {"object": "nope"})
+    assert doc == {**bad.wire(), "scene_revision": doc["scene_revision"]}
+
+
+@pytest.mark.parametrize(
+    "doc",
+    [
+        None,
+        ["ok"],
+        {"tool": "pick"},  # no `ok`
+        {"ok": "yes", "tool": "pick", "data": {}},
+        {"ok": False, "tool": "pick"},  # a failure without its failure
+        {"ok": True, "tool": "pick", "failure": {"code": "Busy", "message": "m"}},
+        {"ok": False, "tool": "pick", "failure": {"code": "NoSuchCode", "message": "m"}},
+        {"ok": False, "tool": "pick", "failure": {"code": "Busy"}},  # no message
+        {"ok": True, "tool": "pick", "data": {}, "extra": 1},  # a field no result has
+        {"ok": True, "tool": "pick", "stages": []},  # a plan without its times
+    ],
+)
+def test_a_malformed_result_document_is_refused_as_a_structured_failure(doc):
+    """What an MCP server sends is read back only if it is exactly a result; anything else is a failure that says
+    so (never a KeyError in a leaf, never a code outside the vocabulary)."""
+    res = ToolResult.from_wire(doc, "pick")
+    assert not res.ok and res.failure is not None and res.failure.code == FailureCode.ExecutionFailed
+    assert res.failure.stage == "mcp" and "malformed result for pick" in res.failure.message
+    assert res.wire() == {"ok": False, "tool": "pick", "failure": res.failure.document()}
 
 
 def test_a_hook_set_as_an_attribute_is_refused_not_silently_ignored():

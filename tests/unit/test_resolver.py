@@ -404,7 +404,7 @@ def test_the_clarification_session_cannot_actuate():
 
     rt = ToolRuntime(load("t1"))
     res = ReadOnlySession(rt).call("pick", {"object": "cup_A"})
-    assert res["ok"] is False and "read-only" in res["failure"]["message"] and rt.planner_entries == 0
+    assert not res.ok and res.failure is not None and "read-only" in res.failure.message and rt.planner_entries == 0
 
 
 def test_run_refuses_unsupported_requests(tmp_path):
