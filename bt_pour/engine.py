@@ -620,17 +620,17 @@ class Engine:
         executor = RecoveringExecutor(self._executor(), rules)
         with self._running(executor):
             if model_sequencer is not None:
-                doc = model_sequencer.run(task.model_dump(mode="json"), self.scene, self.runtime.registry, executor)
+                done = model_sequencer.run(task.model_dump(mode="json"), self.scene, self.runtime.registry, executor)
             else:
-                doc = run_sequence(steps, executor)
-        labels["sequencer"] = doc["sequencer"]
+                done = run_sequence(steps, executor)
+        labels["sequencer"] = done.sequencer
         result = RunResult(
-            doc["ok"],
-            doc["failure"],
+            done.ok,
+            done.failure,
             task,
             mode.label,
             tree="none (no task graph)",
-            retries_used=doc["retries_used"],
+            retries_used=done.retries_used,
             labels=labels,
         ).calls_from(CallLog.of(executor.calls))
         return self._finish(result, t0, resolution)

@@ -171,8 +171,8 @@ def probe(
 
                     ex = engine._executor()  # a sequencer that calls out of order: the runtime must refuse it
                     doc = run_sequence([("pour", {"target": "cup_B"}), ("pick", {"object": "cup_A"})], ex)
-                    failure = doc["failure"]
-                    calls = doc["tool_calls"]
+                    failure = doc.failure
+                    calls = doc.tool_calls
                 else:
                     assert not isinstance(mode, FsmMode)  # the state machine's probes are its own (above)
                     res = engine.run(task, dataclasses.replace(mode, tree=_probe_file(tmp, "tree:pour_before_pick")))

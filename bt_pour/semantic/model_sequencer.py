@@ -25,7 +25,7 @@ from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.scene.summary import scene_facts
 from bt_pour.semantic.chat import ChatModel, ModelError, ModelRefused, ToolCall
 from bt_pour.semantic.exchange import Transcript, answer_record, error_record
-from bt_pour.semantic.sequencer import call_summary
+from bt_pour.semantic.sequencer import SequenceSummary, call_summary
 
 # Tools the model may call: the skills and the read-only queries, not the scene set-up, the plan ticket
 # (execute_plan), the resolver or stop (the engine's, not the model's).
@@ -60,7 +60,7 @@ class ModelSequencer:
 
     def run(
         self, task: dict[str, Any], scene: PlanningScene, registry: dict[str, SkillManifest], executor: ToolExecutor
-    ) -> dict[str, Any]:
+    ) -> SequenceSummary:
         """Let the model carry out the task; the same summary as the flat sequence's `run_sequence`."""
         t0 = time.perf_counter()
         tools = offered_tools(registry)

@@ -10,6 +10,7 @@ nothing to resume at or branch on.
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from typing import Any
 
 from bt_pour.bt.executor import CallLog, ToolExecutor
@@ -17,7 +18,25 @@ from bt_pour.bt.executor import CallLog, ToolExecutor
 LABEL = "flat sequence (the canonical tree's calls replayed in order without the tree; no language model)"
 
 
-def run_sequence(steps: list[tuple[str, dict[str, Any]]], executor: ToolExecutor) -> dict[str, Any]:
+@dataclass(frozen=True)
+class SequenceSummary:
+    """What a run without a task graph did (the flat sequence's, a model sequencer's): whether it ended well, who
+    sequenced it, its failure (as the JSON a run's result carries), its calls and retries, and its wall time."""
+
+    ok: bool
+    sequencer: str
+    failure: dict[str, Any] | None
+    log: CallLog
+    retries_used: int
+    wall_time_s: float
+
+    @property
+    def tool_calls(self) -> list[dict[str, Any]]:
+        """The calls made, as the run's result lists them."""
+        return self.log.tool_calls
+
+
+def run_sequence(steps: list[tuple[str, dict[str, Any]]], executor: ToolExecutor) -> SequenceSummary:
     """Make the calls in order through `executor` (a RecoveringExecutor applies the tree's recovery); stop at the
     first call that still fails."""
     t0 = time.perf_counter()
@@ -30,16 +49,7 @@ def run_sequence(steps: list[tuple[str, dict[str, Any]]], executor: ToolExecutor
 
 def call_summary(
     ok: bool, executor: ToolExecutor, t0: float, failure: dict[str, Any] | None, sequencer: str = LABEL
-) -> dict[str, Any]:
+) -> SequenceSummary:
     """The run's summary from the executor's record of calls: what was called, how it went, the times."""
-    log = CallLog.of(executor.calls)
-    return {
-        "ok": ok,
-        "sequencer": sequencer,
-        "failure": failure,
-        "tool_calls": log.tool_calls,
-        "retries_used": int(getattr(executor, "retries_used", 0)),
-        "planning_time_s": round(log.planning_time_s, 4),
-        "execution_time_s": round(log.execution_time_s, 4),
-        "wall_time_s": round(time.perf_counter() - t0, 3),
-    }
+    retries = int(getattr(executor, "retries_used", 0))
+    return SequenceSummary(ok, sequencer, failure, CallLog.of(executor.calls), retries, time.perf_counter() - t0)
