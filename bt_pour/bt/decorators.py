@@ -33,16 +33,26 @@ class TransientRetry(py_trees.decorators.Retry):
     PlanningFailed, TargetUnreachable, VerificationFailed (and GraspFailed) are retried with a new
     seed and the next candidates; SchemaInvalid, UnknownObject, PreconditionFailed, Cancelled and
     the rest fail at once, and so does a failed safe-pose move before a retry. `num_failures` is the
-    number of attempts, as in py_trees. `safe_pose_first`: the child goes through the safe pose before
-    every attempt but the first (see `retried`).
+    number of attempts, as in py_trees. `gate`: the node in the child that goes through the safe pose before
+    every attempt but the first (see `retried`); a failure of its move ends the retry, a failure of any other
+    leaf (the step's own safe-pose moves too) is the step's.
     """
 
     def __init__(
-        self, name: str, child: py_trees.behaviour.Behaviour, attempts: int = 3, safe_pose_first: bool = False
+        self,
+        name: str,
+        child: py_trees.behaviour.Behaviour,
+        attempts: int = 3,
+        gate: py_trees.behaviour.Behaviour | None = None,
     ) -> None:
         super().__init__(name=name, child=child, num_failures=attempts)
-        self.safe_pose_first = safe_pose_first
+        self.gate = gate
         self.retries_used = 0
+
+    @property
+    def safe_pose_first(self) -> bool:
+        """Whether each new attempt goes through the safe pose first."""
+        return self.gate is not None
 
     @property
     def attempts(self) -> int:
@@ -58,7 +68,7 @@ class TransientRetry(py_trees.decorators.Retry):
         if leaf is None or failure is None or not failure.transient:
             self.feedback_message = "giving up (not transient)"
             return Status.FAILURE
-        if self.safe_pose_first and leaf.skill == SAFE_POSE:
+        if self.gate is not None and leaf.parent is self.gate:  # the move before this attempt, not the step's
             self.feedback_message = "safe pose before retry failed"
             return Status.FAILURE
         status = super().update()
@@ -92,7 +102,7 @@ def retried(
     gate = FirstAttempt()
     recovery = py_trees.composites.Selector(name="safe pose before a retry", memory=True, children=[gate, safe_pose()])
     body = py_trees.composites.Sequence(name=f"{step.name} (attempt)", memory=True, children=[recovery, step])
-    r = TransientRetry(name, body, attempts, safe_pose_first=True)
+    r = TransientRetry(name, body, attempts, gate=recovery)
     gate.retry = r
     return r
 

@@ -361,3 +361,37 @@ def test_one_call_log_for_every_engine():
     ]
     assert (log.planning_time_s, log.execution_time_s) == (0.25, 1.5)
     assert CallLog.of([]) == CallLog([], 0.0, 0.0)
+
+
+def test_a_retried_steps_own_safe_pose_move_is_retried_only_the_gates_move_ends_the_retry():
+    """The retry tells the safe-pose move before an attempt (its gate's) from the step's own move by the tree's
+    structure, not by the skill's name: a step that is itself a safe-pose move, failing transiently, is retried
+    (it gave up at once when the name decided)."""
+    from bt_pour.bt.behaviours import skill_class
+    from bt_pour.bt.decorators import SAFE_POSE, retried
+    from bt_pour.protocol.results import ToolResult
+
+    class Flaky:
+        def __init__(self) -> None:
+            self.calls: list[str] = []
+
+        def call(self, name, args):
+            self.calls.append(name)
+            first = len(self.calls) == 1
+            return ToolResult(name, Failure(code=FailureCode.PlanningFailed, message="seed") if first else None)
+
+        def stop(self) -> None:
+            pass
+
+    registry = ToolRuntime(load("t1"), KinematicBackend()).registry
+    ex = Flaky()
+    move = skill_class(registry[SAFE_POSE])
+    r = retried("retry", move("the step's own move", ex, {}, {}), 3, lambda: move(SAFE_POSE, ex, {}, {}))
+    tree = py_trees.trees.BehaviourTree(r)
+    for _ in range(2000):
+        tree.tick()
+        if r.status != Status.RUNNING:
+            break
+        threading.Event().wait(0.001)
+    assert r.status == Status.SUCCESS and r.retries_used == 1, r.feedback_message
+    assert ex.calls == [SAFE_POSE] * 3  # the step, the gate's move before the second attempt, the step again
