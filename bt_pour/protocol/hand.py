@@ -36,8 +36,7 @@ def believe_the_hand(scene: PlanningScene, fb: Any) -> dict[str, Any]:
         # The fingers rest on the cup's sides: their gap is its diameter, to the pads' squeeze.
         out["radius"] = {"believed": round(float(spec.radius), 4), "measured": round(gap / 2, 4)}
         spec = spec.model_copy(update={"radius": round(gap / 2, 5), "size_uncertainty": RADIUS_NEWS_M})
-        scene.objects[held.object_id].spec = spec
-        scene.set_gripper(scene.gripper_opening)  # a new revision: the belief changed
+        scene.set_spec(held.object_id, spec)  # a new revision: the belief changed
     r, h = spec.radius, spec.height
     if fb.payload_kg is not None and r is not None and h is not None and spec.material not in (None, "none"):
         est = estimate_fill(fb.payload_kg, float(r), float(h), spec.material)
@@ -56,10 +55,7 @@ def believe_the_hand(scene: PlanningScene, fb: Any) -> dict[str, Any]:
         if moved > SLIP_M or tilt > SLIP_RAD:
             out["grasp"] = {"slipped_mm": round(1000 * moved, 1), "tilted_deg": round(float(np.degrees(tilt)), 2)}
             swing = _swing(axis) if spec.is_cylinder else d.rotation
-            attached = scene.held
-            assert attached is not None  # the hand still holds what it measured
-            attached.tcp_to_object = held.tcp_to_object * pin.SE3(swing, d.translation)
-            scene.set_gripper(scene.gripper_opening)  # a new revision: plans of the old grasp are stale
+            scene.set_grasp(held.tcp_to_object * pin.SE3(swing, d.translation))
     return out
 
 

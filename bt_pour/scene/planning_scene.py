@@ -144,6 +144,18 @@ class PlanningScene:
         self.gripper_opening = opening
         self._bump()
 
+    def set_spec(self, object_id: str, spec: SceneObject) -> None:
+        """Replace an object's proxy with a measured one (a held cup's width from the finger gap)."""
+        self.objects[object_id].spec = spec
+        self._bump()
+
+    def set_grasp(self, tcp_to_object: pin.SE3) -> None:
+        """The held object's pose in the hand, as the hand measured it (a slip): plans of the old grasp are stale."""
+        if self.held is None:
+            raise ValueError("not holding anything")
+        self.held.tcp_to_object = tcp_to_object.copy()
+        self._bump()
+
     def transfer(self, source: str, target: str, fraction: float = 1.0) -> None:
         """Book material moved from one container to another by a pour."""
         src, dst = self.objects[source].spec, self.objects[target].spec

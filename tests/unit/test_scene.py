@@ -225,3 +225,26 @@ def test_a_scene_error_says_by_its_type_whether_a_value_is_out_of_range(obj, bey
         validate_perceived_scene(data, "camera")
     want = FailureCode.OutOfRange if beyond else FailureCode.InvalidScene
     assert perceived.value.failure.code == want and perceived.value.failure.stage == ("range" if beyond else "schema")
+
+
+def test_what_the_hand_measures_revises_the_held_object_not_the_fingers():
+    """A held cup's measured width and slip are new revisions of the belief made through the scene's own setters
+    (`set_spec`, `set_grasp`), not through the gripper setter meant for an empty hand: the opening stays."""
+    from types import SimpleNamespace
+
+    from bt_pour.protocol.hand import believe_the_hand
+
+    scene = load("t1")
+    spec = scene.objects["cup_A"].spec
+    grip = pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.05]))
+    scene.attach("cup_A", grip, opening=2 * float(spec.radius))
+    opening, rev, key = scene.gripper_opening, scene.revision, scene.state_key()
+    slipped = np.concatenate([grip.translation + [0.006, 0.0, 0.0], pin.log3(grip.rotation)])
+    fb = SimpleNamespace(finger_gap_m=2 * float(spec.radius) + 0.01, payload_kg=None, held_in_tcp=slipped)
+    out = believe_the_hand(scene, fb)
+    assert set(out) == {"radius", "grasp"} and scene.revision != rev and scene.state_key() != key
+    assert scene.gripper_opening == opening and scene.held is not None
+    assert np.allclose(scene.held.tcp_to_object.translation, slipped[:3], atol=1e-9)
+    assert scene.objects["cup_A"].spec.radius == pytest.approx(float(spec.radius) + 0.005)
+    with pytest.raises(ValueError, match="not holding"):
+        load("t1").set_grasp(grip)
