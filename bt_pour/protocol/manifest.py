@@ -74,6 +74,11 @@ class ParameterSpec(BaseModel):
         return self
 
     @property
+    def upper_bound(self) -> float | None:
+        """The highest value this parameter accepts, stated as `maximum` or `exclusive_maximum` (None: unbounded)."""
+        return self.maximum if self.maximum is not None else self.exclusive_maximum
+
+    @property
     def string_bound(self) -> int | None:
         """The longest string this parameter (or each of its items) accepts: stated, from the enum, or the id bound."""
         if self.type == "object_id" or self.items == "object_id":
@@ -222,10 +227,9 @@ def _check_pour_bounds(m: SkillManifest) -> None:
         spec = m.parameters.get(param)
         if spec is None:
             continue  # not exposed: its calls use the material's value, within the ceiling
-        top = spec.maximum if spec.maximum is not None else spec.exclusive_maximum
-        ceiling = POUR_CEILING[param]
-        if top is None or top > ceiling:
-            got = "no maximum" if top is None else f"maximum {top:g}"
+        bound, ceiling = spec.upper_bound, POUR_CEILING[param]
+        if bound is None or bound > ceiling:
+            got = "no maximum" if bound is None else f"maximum {bound:g}"
             raise ValueError(
                 f"parameters.{param}: {got}; the pour's bound is {ceiling:g} (the robot's and the materials'), "
                 "and a manifest may only narrow it"
@@ -241,11 +245,11 @@ def pour_limits(registry: dict[str, SkillManifest]) -> dict[str, Any]:
     out = {key: convert(POUR_CEILING[param]) for param, (key, convert) in _POUR_BOUNDS.items()}
     pours = [m for m in registry.values() if m.template == "pour"]
     for param, (key, convert) in _POUR_BOUNDS.items():
-        tops = []
+        bounds = []
         for m in pours:
             spec = m.parameters.get(param)
-            top = None if spec is None else (spec.maximum if spec.maximum is not None else spec.exclusive_maximum)
-            tops.append(POUR_CEILING[param] if top is None else min(top, POUR_CEILING[param]))
-        if tops:
-            out[key] = convert(max(tops))
+            bound = spec.upper_bound if spec is not None else None
+            bounds.append(POUR_CEILING[param] if bound is None else min(bound, POUR_CEILING[param]))
+        if bounds:
+            out[key] = convert(max(bounds))
     return out
