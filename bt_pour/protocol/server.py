@@ -220,8 +220,13 @@ def client_of(ctx: Any, process_id: str) -> str:
     request = getattr(ctx, "request", None)
     client = getattr(request, "client", None)
     if client is not None and getattr(client, "host", None):
-        return f"http-peer-{client.host}"
+        return peer_client(client.host)
     return process_id
+
+
+def peer_client(host: str) -> str:
+    """The audit-budget id of an HTTP peer's address (a call over the SDK's session and a direct stop alike)."""
+    return f"http-peer-{host}"
 
 
 def connection_of(ctx: Any, process_id: str) -> str:
@@ -233,11 +238,25 @@ def connection_of(ctx: Any, process_id: str) -> str:
     request = getattr(ctx, "request", None)
     headers = getattr(request, "headers", None)
     if headers is not None:
-        sid = headers.get("mcp-session-id")
-        if sid:
-            return "http-" + hashlib.sha256(sid.encode("utf-8", "replace")).hexdigest()[:12]
-        return "http-once-" + uuid.uuid4().hex[:8]
+        return http_connection(headers.get("mcp-session-id"))
     return process_id
+
+
+def http_connection(session_id: str | None) -> str:
+    """The connection id of an HTTP request with this MCP session id (a hash: the id is a capability), or one of
+    its own for a request without one (stateless mode)."""
+    if session_id:
+        return "http-" + hashlib.sha256(session_id.encode("utf-8", "replace")).hexdigest()[:12]
+    return "http-once-" + uuid.uuid4().hex[:8]
+
+
+def tool_result(result: dict[str, Any]) -> types.CallToolResult:
+    """A call's result document as MCP's CallToolResult: the document as structured content and as text."""
+    return types.CallToolResult(
+        content=[types.TextContent(type="text", text=json.dumps(result, default=str))],
+        structuredContent=result,
+        isError=not result["ok"],
+    )
 
 
 def build_server(
@@ -372,10 +391,7 @@ def build_server(
             # clients' calls are theirs); the worker then returns Cancelled and writes its audit record.
             runtime.withdraw(token, "cancelled by the client")
             raise
-        text = json.dumps(result, default=str)
-        return types.CallToolResult(
-            content=[types.TextContent(type="text", text=text)], structuredContent=result, isError=not result["ok"]
-        )
+        return tool_result(result)
 
     return Server(
         SERVER_NAME,
@@ -491,8 +507,8 @@ def http_app(
             # No event store: nothing to resume. The SDK answered a Last-Event-ID with no response at all (500).
             scope = {**scope, "headers": [(k, v) for k, v in scope.get("headers", []) if k.lower() != b"last-event-id"]}
             if conn is not None and (
-                conn.reserved or admission_of(scope).streams(peer) >= MAX_STREAMS_PER_CLIENT
-                or admission_of(scope).streams() >= MAX_STREAMS
+                conn.reserved or conn.admission.streams(peer) >= MAX_STREAMS_PER_CLIENT
+                or conn.admission.streams() >= MAX_STREAMS
             ):  # fmt: skip
                 await refuse(scope, send, 503, "busy", "too many open streams; POST requests are served", close=True)
                 return
@@ -519,7 +535,7 @@ def http_app(
             if conn is not None and conn.reserved:
                 await refuse(scope, send, 503, "busy", "the server is full; this connection may only stop", True)
                 return
-            if conn is not None and admission_of(scope).calls(peer) >= MAX_CALLS_PER_CLIENT:
+            if conn is not None and conn.admission.calls(peer) >= MAX_CALLS_PER_CLIENT:
                 await refuse(scope, send, 503, "busy", f"at most {MAX_CALLS_PER_CLIENT} requests in progress")
                 return
         if conn is None:
@@ -534,11 +550,6 @@ def http_app(
             conn.streaming = False
 
     return guarded
-
-
-def admission_of(scope: dict) -> Admission:
-    """The admission a request's connection belongs to."""
-    return (scope.get("state") or {})[STATE_KEY].admission
 
 
 async def _empty() -> dict[str, Any]:
@@ -588,25 +599,21 @@ def direct_stop(runtime: ToolRuntime, session_name: str = "http") -> StopHandler
     limiter: list[anyio.CapacityLimiter] = []
 
     async def handle(arguments: dict[str, Any], scope: dict) -> dict[str, Any]:
-        headers = dict((k.lower(), v) for k, v in scope.get("headers", []))
-        sid = headers.get(b"mcp-session-id", b"").decode("latin-1")
-        conn = "http-" + hashlib.sha256(sid.encode()).hexdigest()[:12] if sid else "http-once-" + uuid.uuid4().hex[:8]
-        peer = (scope.get("client") or ("?", 0))[0]
+        from starlette.requests import Request
+
+        request = Request(scope)  # the headers and the peer as the SDK's requests read them
+        conn = http_connection(request.headers.get("mcp-session-id"))
+        peer = request.client.host if request.client is not None else "?"
 
         def work() -> dict[str, Any]:
             connection_id.set(conn)
-            client_id.set(f"http-peer-{peer}")
+            client_id.set(peer_client(peer))
             return runtime.call("stop", arguments, session=f"{session_name}:{conn}")
 
         if not limiter:
             limiter.append(anyio.CapacityLimiter(STOP_WORKERS))
         result = await anyio.to_thread.run_sync(work, limiter=limiter[0])
-        tool = types.CallToolResult(
-            content=[types.TextContent(type="text", text=json.dumps(result, default=str))],
-            structuredContent=result,
-            isError=not result["ok"],
-        )
-        return tool.model_dump(by_alias=True, mode="json", exclude_none=True)
+        return tool_result(result).model_dump(by_alias=True, mode="json", exclude_none=True)
 
     return handle
 

@@ -488,3 +488,20 @@ def test_a_hook_set_as_an_attribute_is_refused_not_silently_ignored():
     look = lambda *a: None  # noqa: E731
     rt.bind(observe=look)
     assert rt.hooks.observe is look
+
+
+def test_a_direct_stop_names_its_connection_and_answers_as_a_tool_call_does(tmp_path):
+    """The HTTP guard's own stop derives the connection id and the CallToolResult with the SDK path's helpers: its
+    audit record names the same connection a call on that MCP session names, and its answer is that call's shape."""
+    import anyio
+
+    from bt_pour.protocol.server import direct_stop, http_connection, tool_result
+
+    rt = ToolRuntime(load("t1"), KinematicBackend(), audit=AuditLog(tmp_path / "a.jsonl"))
+    scope = {"type": "http", "headers": [(b"mcp-session-id", b"s\xe9ssion-1")], "client": ("203.0.113.9", 5000)}
+    answer = anyio.run(direct_stop(rt), {}, scope)
+    record = [r for r in read_log(tmp_path / "a.jsonl") if r.get("tool") == "stop"][-1]
+    assert record["connection"] == http_connection("s\xe9ssion-1") and record["session"].endswith(record["connection"])
+    expected = tool_result({**answer["structuredContent"]}).model_dump(by_alias=True, mode="json", exclude_none=True)
+    assert answer == expected and answer["structuredContent"]["ok"] and answer["isError"] is False
+    assert http_connection(None).startswith("http-once-") and http_connection(None) != http_connection(None)
