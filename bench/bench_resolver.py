@@ -100,6 +100,7 @@ def main() -> None:
         ("held-out corpus", ROOT / "agent" / "corpus_heldout"),
         ("held-out conversational corpus", ROOT / "agent" / "corpus_heldout23"),
         ("independent held-out corpus (tuning data since round 3)", ROOT / "agent" / "corpus_heldout24"),
+        ("second independent held-out corpus (scored once, then 3 fixes)", ROOT / "agent" / "corpus_heldout25"),
     ):
         warm, cold = per_instruction(folder)
         ms = [1000 * t for t in warm]
