@@ -893,14 +893,16 @@ class Engine:
         self._looks = 0
         self._camera = (detector, weights, camera, conditions)
         # A retry, and a skill that looks before it acts, looks again with this camera in these conditions.
-        self.runtime.bind(observe=lambda: self._look(detector, weights, camera, conditions))
+        self.runtime.bind(observe=self._look)
         return report
 
-    def _look(self, detector: str, weights: str | None, camera: Any, conditions: Any) -> Any:
+    def _look(self) -> Any:
         """One more look at the world as it is now (a new frame with its own noise), named after the live belief."""
         from bt_pour.perception.inventory import associate
         from bt_pour.perception.pipeline import perceive_scene
 
+        assert self._camera is not None  # bound only once `perceive` has looked
+        detector, weights, camera, conditions = self._camera
         self._looks += 1
         world = self._world_now()
         seed = self.seed * 1000 + self._looks  # every look draws its own sensor noise, the same for the same seed
