@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from bt_pour.motion.cartesian import TCP_SPEED_CAP
 from bt_pour.motion.path import PathPiece
 from bt_pour.motion.timing import TimingLimits, parametrize
 
@@ -127,19 +128,39 @@ def test_a_planned_task_keeps_velocity_acceleration_and_jerk_limits(t1_plan, lim
     assert np.all(_jerk(traj) <= limits.jerk * 1.0001)
 
 
-def test_cartesian_moves_keep_the_tcp_speed_cap_and_tilts_the_tilt_rate(robot, t1_plan):
-    traj = t1_plan
+def _tcp_speeds(robot, traj) -> dict[str, float]:
+    """Each Cartesian segment's fastest TCP speed (m/s)."""
     data = robot.new_data()
-    poses = [robot.tcp_pose(q, data) for q in traj.q]
+    out = {}
     for seg in traj.segments:
         if seg.kind == "cartesian":
-            p = np.array([poses[k].translation for k in range(seg.i0, seg.i1 + 1)])
-            speed = np.linalg.norm(np.diff(p, axis=0), axis=1) / traj.dt
-            assert speed.max() <= 0.1 * 1.03, seg.stage  # the cap is set on the planned path's length
-        if seg.kind == "pour":
-            z = np.array([poses[k].rotation[:, 2] for k in range(seg.i0, seg.i1 + 1)])
-            turn = np.arccos(np.clip(np.sum(z[1:] * z[:-1], axis=1), -1.0, 1.0)) / traj.dt
-            assert turn.max() <= np.radians(60.0) * 1.03, seg.stage
+            p = np.array([robot.tcp_pose(traj.q[k], data).translation for k in range(seg.i0, seg.i1 + 1)])
+            out[seg.stage] = float(np.max(np.linalg.norm(np.diff(p, axis=0), axis=1)) / traj.dt)
+    return out
+
+
+def test_cartesian_moves_reach_the_declared_tcp_speed_cap(robot, t1_plan):
+    # ISO 10218-1's reduced speed, declared once (it was 0.1 m/s: the 10 cm lift never went faster).
+    lift = _tcp_speeds(robot, t1_plan)["pick cup_A / lift"]
+    assert TCP_SPEED_CAP == pytest.approx(0.25)
+    assert lift > 0.8 * TCP_SPEED_CAP
+
+
+def test_cartesian_moves_keep_the_tcp_speed_cap_and_tilts_the_tilt_rate(robot, t1_plan):
+    import pinocchio as pin
+
+    traj = t1_plan
+    data = robot.new_data()
+    rot = [robot.tcp_pose(q, data).rotation for q in traj.q]
+    for stage, speed in _tcp_speeds(robot, traj).items():
+        assert speed <= TCP_SPEED_CAP * 1.03, stage  # the cap is set on the planned path's length
+    for seg in traj.segments:
+        # The way back upright from the emptied cup is bounded by the joint limits only (test_pour_schedule).
+        if seg.kind == "pour" and "return upright" not in seg.stage:
+            # The hand's turn between samples (the tool's z axis lies along the tilt axis: it barely moves).
+            turn = [np.linalg.norm(pin.log3(rot[k].T @ rot[k + 1])) / traj.dt for k in range(seg.i0, seg.i1)]
+            assert max(turn) <= np.radians(60.0) * 1.03, seg.stage
+            assert max(turn) > np.radians(20.0), seg.stage  # it is measured at all
 
 
 def test_the_arm_keeps_moving_between_a_connection_and_its_cartesian_move(t1_plan):
@@ -148,3 +169,20 @@ def test_the_arm_keeps_moving_between_a_connection_and_its_cartesian_move(t1_pla
     seg = traj.segments[names.index("pick cup_A / move to pre-grasp")]
     assert traj.segments[names.index("pick cup_A / approach")].i0 == seg.i1
     assert np.linalg.norm(traj.qd[seg.i1]) > 1e-3
+
+
+def test_a_run_timed_again_comes_from_the_memo_and_a_changed_run_does_not(robot, limits):
+    from bt_pour.motion.timing import time_run_once
+
+    t = np.linspace(0.0, 1.0, 60)[:, None]
+    d1 = np.array([0.6, -0.3, 0.2, 0.4, 0.3, 0.0])
+    pieces = [PathPiece("a", "cartesian", t * d1, rate_limits=[(t[:, 0] * 0.1, 0.25, "tcp_speed_m_s")])]
+    first = time_run_once(pieces, limits)
+    again = time_run_once([PathPiece("a", "cartesian", t * d1, rate_limits=pieces[0].rate_limits)], limits)
+    assert all(a is b for a, b in zip(first, again, strict=True))  # equal content: the same timed samples
+    assert not first[0].flags.writeable
+    slower = [PathPiece("a", "cartesian", t * d1, rate_limits=[(t[:, 0] * 0.1, 0.05, "tcp_speed_m_s")])]
+    other = time_run_once(slower, limits)
+    assert len(other[0]) > len(first[0])  # a tighter cap is a different run, timed afresh
+    traj = parametrize(pieces, robot.joint_names, limits)
+    assert np.allclose(traj.q[1:], first[0]) and traj.q.flags.writeable
