@@ -59,7 +59,7 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
     subordinate = False  # the part follows "before", "because", "so": a clause of its own that tells
     for t in [*tokens, None]:
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
-            if part and _is_remark(part, intents, subordinate):
+            if part and _is_remark(part, intents, subordinate) and not _could_change_the_task(part):
                 # "the mugs? they can wait, ...": the phrase a remark's pronoun takes up is what it tells about
                 topic = before and _opens_with_pronoun(part)
                 out.append((before[0].start if topic else part[0].start, part[-1].end))
@@ -163,6 +163,52 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
                 return False  # "the bottle should go into the bowl", "today pour the water": they ask
         told = told or t.has("SUBJ", "STORY", "COP")
     return True
+
+
+YOU = frozenset({"you", "you're", "youre", "you'll", "you've", "you'd", "ya"})
+# Between a verb and the phrase it acts on: what describes or counts the phrase.
+NP_LEAD = ("DET", "POSSP", "COLOR", "SIZE", "FILL", "QUANT", "QUANT_NP", "ORD", "SIDE", "UNK_MOD")
+# "when you've got a sec", "an hour ago": someone's spare time or time past, no hold
+SPARE = frozenset({"got", "get", "have", "has", "spare", "spared"})
+
+
+def _could_change_the_task(part: list[Token]) -> bool:
+    """Whether a part the rules above read as a remark still holds what could change the task, so it may not be set
+    aside. Unless it tells of someone (a subject other than "you": "my brother keeps leaving cups everywhere",
+    "I've been on the phone for an hour"): a duration ("keep it there a full minute": a hold is a limit), or a verb
+    that is not ours acting on something in the scene ("while you're doing it wave the red mug about", "knock the
+    sugar jar over"): what the robot is asked or expected to do."""
+    body = [t for t in part if not (t.senses and t.senses[0][0] in LEAD)]
+    if not body or _tells_of_someone(body):
+        return False
+    for k, t in enumerate(body):
+        if t.has("UNIT") and str(t.value("UNIT")).startswith("time"):
+            spare = any(x.text.lower() in SPARE for x in body[max(0, k - 3) : k])
+            if not spare and not any(x.text.lower() == "ago" for x in body[k + 1 : k + 2]):
+                return True
+        if not (t.has("NONTASK") or (t.has("UNK_WORD") and _plain_form(t.text.lower()))):
+            continue
+        j = k + 1
+        while j < len(body) and body[j].has(*NP_LEAD):
+            j += 1
+        if j < len(body) and (body[j].has("IDENT", "MATERIAL") or (body[j].has("NOUN") and not _unseen_noun(body[j]))):
+            return True
+    return False
+
+
+def _plain_form(word: str) -> bool:
+    """Whether an unknown word may be a verb in its plain form, as a request gives it ("swing", "wave"), not one that
+    tells ("waved", "broken", "keeps", "leaving")."""
+    return not (word.endswith(("ed", "en", "s")) or (word.endswith("ing") and len(word) > 5))
+
+
+def _tells_of_someone(body: list[Token]) -> bool:
+    """Whether a part opens with a subject other than the robot ("my brother", "I've", "the little one will"): it
+    tells what someone does or did. A part addressed to the robot ("you're doing it ...") or without a subject does
+    not."""
+    if body[0].text.lower() in YOU:
+        return False
+    return body[0].has("SUBJ", "POSSP") or _told_from(body, False) < len(body)
 
 
 MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must", "'ll", "'d", "do", "did", "does"})
