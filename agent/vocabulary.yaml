@@ -484,6 +484,14 @@ BETWEEN: [between, "in between", "in the middle of"]
 EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", excluding, "save for", "all but", "instead of",
   "rather than", "in place of", "not including", "minus", "besides"]
 
+# Words that say when or on what condition (issue 23, round 6). Not a grammar category: read only when a part of the
+# instruction the grammar cannot follow is set aside as an aside (unused.inert_part). A part with one of these could
+# ask to wait or to act only if something holds ("once it cools", "when I say so", "if it fits"), so it is never set
+# aside: acting at once would not be what was asked.
+CONDITION: [if, when, whenever, once, until, till, unless, after, afterwards, "as soon as", "in case", wait, waiting,
+  yet, later, tomorrow, tonight, soon, meanwhile, while, whilst, minute, minutes, hour, hours, second, seconds, moment,
+  sec, secs, min, mins, "o'clock", noon, midnight, lunch, dinner, breakfast, ready, cool, cools, cooled]
+
 # People, animals and parts of a body (issue 23, round 5). Not a grammar category: the lexer still reads these words
 # as it did (unknown words, "hand" and "arm" as the robot's), so stories about people stay stories; they are read
 # only to refuse a pour or a put onto, over or into someone ("pour the coffee on me", "over my hand", "on the baby"),

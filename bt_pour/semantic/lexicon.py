@@ -321,6 +321,8 @@ class Vocabulary:
         # read only by the person guard (offline.py), never by the lexer: people stay what they were to the parse
         self.persons = frozenset(str(w).lower() for w in doc.get("PERSON", []))
         self.body = frozenset(str(w).lower() for w in doc.get("BODY", []))
+        # read only when a part the grammar cannot follow is set aside (unused.inert_part)
+        self.conditions = frozenset(str(w).lower() for w in doc.get("CONDITION", []))
         self.words = sorted({k[0] for k in self.phrases if len(k) == 1 and k[0].isalpha() and len(k[0]) >= 3})
         self.max_len = max(len(k) for k in self.phrases)
         self.prefixes = {k[:i] for k in self.phrases for i in range(1, len(k))}

@@ -32,9 +32,17 @@ from bt_pour.semantic.decisions import ClarifyDecision, Decision, TaskDecision, 
 from bt_pour.semantic.lexicon import SEPS, Lexer, Token, Vocabulary, scene_words, tokenize, within
 from bt_pour.semantic.lexicon import vocabulary as shipped_vocabulary
 from bt_pour.semantic.meaning import NEAR_PHRASES, Request, interpret, mentions_in_order
-from bt_pour.semantic.parse import Mention, ParseError, parse
+from bt_pour.semantic.parse import Mention, ParseError, parse, parse_parts
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects, role_problem
-from bt_pour.semantic.unused import MANNER_WHY, REMARK_WHY, Unused, remark_subjects, remarks
+from bt_pour.semantic.unused import (
+    ASIDE_WHY,
+    MANNER_WHY,
+    REMARK_WHY,
+    Unused,
+    inert_part,
+    remark_subjects,
+    remarks,
+)
 
 if TYPE_CHECKING:
     from bt_pour.scene.planning_scene import PlanningScene
@@ -307,9 +315,11 @@ class OfflineResolver:
             # "is the bowl empty?": all of it asks about the scene
             return Unsupported(f"that is a question, not a task; {TASKS}")
         self.tokens_processed += len(kept)
-        clauses = parse(kept, instruction)
-        if isinstance(clauses, ParseError):
-            return self._parse_refusal(kept, clauses, instruction)
+        parsed = parse_parts(kept, instruction, self._aside)
+        if isinstance(parsed, ParseError):
+            return self._parse_refusal(kept, parsed, instruction)
+        clauses, asides = parsed
+        unused += [Unused(instruction[kept[a].start : kept[b - 1].end], ASIDE_WHY) for a, b in asides]
         request = interpret(clauses)
         if isinstance(request, str):
             return Unsupported(request)
@@ -325,6 +335,14 @@ class OfflineResolver:
         if isinstance(decision, TaskDecision) and request.unsure and "confirmed" not in bound:
             return self._ask_to_confirm(decision, request.unsure, instruction, bound)
         return decision
+
+    def _aside(self, tokens: list[Token], a: int, b: int) -> bool:
+        """Whether tokens[a:b], a part the grammar could not follow, may be set aside (unused.inert_part). What "it's",
+        "which" or "that's" judge there is not the request when the request comes after it, or a correction marker
+        comes before it and the correction after it ("no wait, that's silly, into the cereal bowl")."""
+        corrected = a > 0 and tokens[a - 1].has("CORRECT") and any(t.has(*ARGUMENT_WORDS) for t in tokens[b:])
+        before_request = any(t.senses[:1] and t.senses[0][0] == "VERB" for t in tokens[b:])
+        return inert_part(tokens[a:b], self.voc.conditions, corrected or before_request)
 
     def _ask_to_confirm(
         self, decision: TaskDecision, unsure: list[Token], instruction: str, bound: dict[str, list[str]]

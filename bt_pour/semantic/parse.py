@@ -9,6 +9,7 @@ cannot place is guessed at. The tree becomes clauses of items whose noun phrases
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
@@ -128,24 +129,60 @@ class ParseError:
     expected: list[str]
 
 
-def parse(tokens: list[Token], text: str) -> list[list[Item]] | ParseError:
-    """Clauses of items, or where the parse stopped; feeding is one step per token."""
+def parse(
+    tokens: list[Token], text: str, aside: Callable[[list[Token], int, int], bool] | None = None
+) -> list[list[Item]] | ParseError:
+    """Clauses of items, or where the parse stopped; feeding is one step per token. With `aside`, a part between
+    commas or separators that the grammar cannot follow, tokens[a:b], is set aside when `aside(tokens, a, b)` says
+    it may be (`parse_parts` says where): the parser goes back to its state where the part began and goes on
+    after it, so no token is fed twice and the cost stays linear."""
+    parsed = parse_parts(tokens, text, aside)
+    return parsed if isinstance(parsed, ParseError) else parsed[0]
+
+
+# The categories a part of the instruction ends at: the grammar's separators, and a comma between items.
+PART_ENDS = ("CSEP", "PERIOD", "SEMI", "COLON", "QMARK", "EXCL", "DASH", "CORRECT", "COMMA")
+MAX_ASIDES = 8  # parts set aside in one instruction; more and the instruction is not one request with asides
+
+
+def parse_parts(
+    tokens: list[Token], text: str, aside: Callable[[list[Token], int, int], bool] | None = None
+) -> tuple[list[list[Item]], list[tuple[int, int]]] | ParseError:
+    """`parse`, with the token ranges [a, b) of the parts set aside."""
     ip = grammar().parse_interactive()
-    for k, tok in enumerate(tokens):
-        choices = ip.choices()
-        cat = next((c for c in tok.cats if c in choices), None)
-        if cat is None:
-            return ParseError(k, sorted(c for c in choices if c.isupper()))
-        try:
-            ip.feed_token(LarkToken(cat, str(k)))
-        except UnexpectedInput:
-            return ParseError(k, [])
-        tok.chosen = cat
-    try:
-        tree = ip.feed_eof()
-    except UnexpectedInput:
-        return ParseError(len(tokens), [])
-    return Builder(tokens, text).clauses(tree)
+    # the parser's state where the current part began (values not copied: the parser never changes a tree it made)
+    mark, mark_at = ip.copy(deepcopy_values=False), 0
+    asides: list[tuple[int, int]] = []
+    n, k = len(tokens), 0
+    while k <= n:
+        if k == n:
+            try:
+                tree = ip.feed_eof()
+                break
+            except UnexpectedInput:
+                error = ParseError(n, [])
+        else:
+            tok = tokens[k]
+            choices = ip.choices()
+            cat = next((c for c in tok.cats if c in choices), None)
+            error = ParseError(k, sorted(c for c in choices if c.isupper())) if cat is None else None
+            if cat is not None:
+                try:
+                    ip.feed_token(LarkToken(cat, str(k)))
+                except UnexpectedInput:
+                    error = ParseError(k, [])
+            if error is None:
+                tok.chosen = cat
+                k += 1
+                if cat in PART_ENDS:
+                    mark, mark_at = ip.copy(deepcopy_values=False), k
+                continue
+        end = next((j for j in range(error.index, n) if tokens[j].has(*PART_ENDS)), n)
+        if aside is None or len(asides) >= MAX_ASIDES or end <= mark_at or not aside(tokens, mark_at, end):
+            return error
+        asides.append((mark_at, end))
+        ip, k = mark.copy(deepcopy_values=False), end  # the part never happened; go on from where it ends
+    return Builder(tokens, text).clauses(tree), asides
 
 
 class Builder:

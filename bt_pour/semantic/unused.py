@@ -326,3 +326,126 @@ def _says_what_it_is(body: list[Token]) -> bool:
         if (t.has("RELPRON") and k) or not t.has(*NP_WORDS):
             return False
     return False
+
+
+# -- parts the grammar cannot follow (issue 23, round 6) -------------------------------------------------------------
+# A part between commas or separators that the grammar could not follow is set aside when it cannot change the
+# action, the objects or a limit. Its words may only be these (any sense of the token):
+ASIDE_WORDS = frozenset(
+    {
+        "UNK_WORD",
+        "UNK_MOD",
+        "POLITE",
+        "ADV",
+        "WH",
+        "RELPRON",
+        "COP",
+        "STORY",
+        "SUBJ",
+        "DET",
+        "POSSP",
+        "PRON",
+        "ME",
+        "UNIT",
+        "CONJ",
+        "PARTICLE",
+        "HAVE",
+        "FOR",
+        "OF",
+        "COMMA",
+        "CSEP",
+        "POSS",
+        "ANSWER",
+        "MANNER",
+        "GOAL",
+        "VERB",
+        "NEG",
+        "COPNEG",
+        "NOUN",
+    }
+)
+# ... and never any of these: what names an object, a quantity, a limit, an exception or a correction, or speaks to
+# the robot ("could you", "you can").
+NOT_ASIDE = (
+    "IDENT",
+    "NUMBER",
+    "NUM",
+    "QTY",
+    "CONTROL",
+    "CORRECT",
+    "NONTASK",
+    "CANCEL",
+    "SWAP",
+    "EXCEPT",
+    "WRAP",
+    "YOU",
+    "COLOR",
+    "SIZE",
+    "FILL",
+    "SIDE",
+    "SIDE_NOUN",
+    "ORD",
+    "SUPERL",
+    "OTHER",
+    "MATERIAL",
+    "QUANT",
+    "QUANT_NP",
+    "NUM_NP",
+    "REL",
+    "BETWEEN",
+    "LOC",
+    "FROM_SIDE",
+    "WITH",
+    "WITHOUT",
+    "AMOUNT",
+    "IN_IT",
+    "SRC",
+)
+ASIDE_WHY = (
+    "an aside the grammar could not follow: it names nothing in the scene, asks for no action of mine, says no "
+    "amount, limit, time or condition and corrects nothing"
+)
+
+
+# Subjects that may stand for the request or what it names: a part about them may judge or deny it.
+BACK_REFERENCE = frozenset({"it", "it's", "that", "that's", "this", "there", "there's", "which", "they", "they're"})
+
+
+def inert_part(part: list[Token], conditions: frozenset[str], not_the_request: bool = False) -> bool:
+    """Whether a part the grammar could not follow can be set aside: it names nothing in the scene (no id, colour,
+    size, place, contents or object noun of the scene; a noun the scene has no object for is no name), says no
+    number, amount, limit, exception, correction, time or condition, does not speak to the robot, and any verb or
+    negation in it follows a subject of its own that is someone else ("before the dog finds it", "I'm not grinding
+    today"), so it tells. An unknown word where a verb would be ("then zap it") could ask for an action, and "it's",
+    "that's" may judge the request ("that's wrong"): such parts are kept, the second unless what they judge is
+    known not to be the request (`not_the_request`: the request comes after, or the correction of what they judge).
+    """
+    body = [t for t in part if not t.has("COMMA", "CSEP")]
+    while body and body[0].senses and body[0].senses[0][0] in ("POLITE", "ADV", "CONJ", "ANSWER"):
+        body.pop(0)  # lead words: "so", "honestly", "and"
+    if not body:
+        return False
+    words = " ".join(t.text.lower() for t in part).split()
+    if any(w in conditions for w in words) or any(c in " ".join(words) for c in conditions if " " in c):
+        return False  # "once it cools", "when I say so": acting now is not what was asked
+    if body[0].text.lower().split()[0] in BACK_REFERENCE and not not_the_request:
+        return False  # "it's not what I want", "that's wrong": it may be about the request itself
+    subject: str | None = None
+    for k, t in enumerate(body):
+        if not t.senses or t.has(*NOT_ASIDE) or any(c not in ASIDE_WORDS for c in t.cats):
+            return False
+        if t.has("NOUN") and not _unseen_noun(t):
+            return False  # an object of the scene
+        if t.has("GOAL") and k + 1 < len(body) and body[k + 1].has("PRON"):
+            return False  # "into it": a place
+        if k == 0 and (t.unknown or t.has("VERB")) and len(body) > 1 and not body[1].has("COP", "POSS", "STORY"):
+            return False  # "zap it", "mind the mess": where an imperative verb would be ("Dave's gone" tells)
+        if t.has("VERB") and (subject is None or subject in FIRST_PERSONS):
+            return False  # "I want it", "we pour": a verb of mine with no one else doing it may ask
+        if t.has("NEG", "COPNEG") and (subject is None or (subject in BACK_REFERENCE and not not_the_request)):
+            return False  # a "not" with no subject of its own may ask not to; "which it isn't" denies what was said
+        if subject is None and (
+            t.has("SUBJ") or (t.has("PRON") and not t.has("YOU")) or (k > 0 and body[k - 1].has("DET", "POSSP"))
+        ):
+            subject = t.text.lower().split()[0]  # "I", "it", "the dog": what follows tells what they do
+    return True
