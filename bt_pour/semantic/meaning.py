@@ -107,6 +107,7 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
         return "I could not tell what to turn the other way round: say the whole task again, as you want it"
     if not commands:
         return NO_TASK
+    _located_topics(commands)
     antecedents = _antecedents(commands)
     commands = [_ordered(c) for c in _juxtaposed(_topics(commands, antecedents))]
     req = _join(commands, excludes, antecedents)
@@ -393,6 +394,24 @@ def _narrow(new: Mention, old: Mention) -> None:
     new.colors = [*old.colors, *(x for x in new.colors if x not in old.colors)]
     new.sides = [*old.sides, *(x for x in new.sides if x not in old.sides)]
     new.content = [*old.content, *new.content]
+
+
+def _located_topics(commands: list[Command]) -> None:
+    """ "the water in the green bottle, pour it into the white cup": a clause with no verb of contents "in" a vessel,
+    taken up by a later clause's pronoun, says where the contents are (the vessel that holds them is the topic), not
+    where they go -- as "pour the water in the green bottle into the cup" does inside one clause."""
+    for k, c in enumerate(commands):
+        if c.intent is not None or c.sources or len(c.themes) != 1 or len(c.goals) != 1:
+            continue
+        (prep, holder), what = c.goals[0], c.themes[0]
+        if prep not in ("in", "inside") or not _material_only(what) or not (holder.heads or holder.ids):
+            continue
+        later = commands[k + 1 : k + 3]
+        if not any(m.pronoun for d in later if d.intent is not None for m in d.themes):
+            continue  # "the milk in the bowl, pour the juice into it": the bowl is where both go
+        holder.content.append(what)
+        holder.moves_contents = True
+        c.themes, c.goals, c.top = [holder], [], [holder]
 
 
 def _topics(commands: list[Command], antecedents: dict[int, Mention]) -> list[Command]:

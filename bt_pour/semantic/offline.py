@@ -1015,10 +1015,22 @@ def _remark_antecedents(req: Request, tokens: list[Token], spans: list[tuple[int
     subjects = []
     for np in remark_subjects(tokens, spans):
         clauses = parse(np, text)
-        if isinstance(clauses, list) and len(clauses) == 1 and len(clauses[0]) == 1 and clauses[0][0].kind == "bare":
-            m = clauses[0][0].mention
-            if m is not None and not m.pronoun and not m.quant:
-                subjects.append(m)
+        if not isinstance(clauses, list) or len(clauses) != 1 or clauses[0][0].kind != "bare":
+            continue
+        items = clauses[0]
+        m = items[0].mention
+        if len(items) == 2 and items[1].kind == "goal" and m is not None and m.materials and not m.heads:
+            holder = items[1].mention  # "the coffee in the blue mug ...": the mug that holds the coffee
+            if holder is not None and (holder.heads or holder.ids) and not holder.pronoun:
+                holder.content.append(m)
+                holder.moves_contents = True
+                m = holder
+            else:
+                continue
+        elif len(items) != 1:
+            continue
+        if m is not None and not m.pronoun and not m.quant:
+            subjects.append(m)
     for p in unbound:
         many = p.pronoun in ("them", "these", "those")  # "the sweets ..., tip them": a plural takes a plural
         before = [m for m in subjects if m.end <= p.start and (m.plural or (many and bool(m.materials))) == many]

@@ -303,7 +303,14 @@ def _subject(part: list[Token]) -> list[Token]:
         unseen = t.unknown and j + 1 < len(rest) and rest[j + 1].has("NOUN", "MATERIAL")  # "this massive onion"
         if t.unknown and not unseen and not any(x.has("NOUN", "MATERIAL", "IDENT") for x in np):
             return []  # "the last barista ...": a person the scene does not know, not "the last" object
-        if (t.unknown and not unseen) or t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG"):
+        located = (  # "the coffee in the blue mug has gone cold": contents, and the vessel that holds them
+            t.text.lower() in ("in", "inside")
+            and any(x.has("MATERIAL") for x in np)
+            and not any(x.has("NOUN", "IDENT") for x in np)
+            and j + 1 < len(rest)
+            and rest[j + 1].has("DET", "POSSP", "COLOR", "SIZE", "NOUN", "IDENT")
+        )
+        if (t.unknown and not unseen) or (t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG") and not located):
             break
         if t.cats[:1] == ["HAVE"] or (np and t.cats[:1] in (["ADV"], ["POLITE"])):
             break  # "... this massive onion for no reason": the phrase ends where the story goes on
