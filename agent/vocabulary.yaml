@@ -343,6 +343,9 @@ CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", 
   "hang on , no", "no , sorry , i meant"]
 # Negation inside a relative clause ("the cup that isn't empty", "a mug that doesn't have coffee in it").
 COPNEG: ["isn't", "is not", "aren't", "are not", "'s not", "'re not", "is n't", isnt, arent, "wasn't", "was not"]
+# A second negated property of the same relative clause (issue 23, round 6): "the cup that isn't blue and isn't brown".
+ANDNOT: ["and isn't", "and is not", "and aren't", "and are not", "and 's not", "and 're not", "and is n't", "and isnt",
+  "and arent", "but isn't", "but is not", "but aren't", "but are not", "and also isn't", "and also is not"]
 HAVENOT: ["doesn't have", "does not have", "doesn't already have", "does not already have", "'s not got",
   "hasn't already got", "'s got no", "'s got nothing", "doesn't contain", "does not contain", "hasn't got", "has not got",
   "has no", "have no", "don't have", "do not have", "doesn't hold", "does not hold", "hasn't", "has nothing",

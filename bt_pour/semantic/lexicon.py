@@ -248,6 +248,7 @@ class Vocabulary:
             "SWAP",
             "CANCEL",
             "COPNEG",
+            "ANDNOT",
             "HAVENOT",
             "WH",
             "NEG",

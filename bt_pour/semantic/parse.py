@@ -398,8 +398,8 @@ class Builder:
             m.filled = m.filled or self.tok(kids[0]).text.lower().startswith(("filled", "full"))
         elif data == "inside":  # "the coffee that is in the red mug": the red mug's coffee
             m.possessor = self.landmark(kids[1])
-        elif data == "relative_not":
-            neg = self.negated(kids[2])
+        elif data == "relative_not":  # "that isn't blue", and a second one: "and isn't brown"
+            neg = self.negated(kids[-1])
             if len(neg.colors) > 1 and " or " in f" {neg.text.lower()} ":
                 # "that isn't blue or yellow": neither colour (an "or" between modifiers is a list, not a property)
                 m.nots.extend(replace(neg, colors=[c]) for c in neg.colors)
