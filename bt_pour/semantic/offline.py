@@ -38,10 +38,12 @@ from bt_pour.semantic.unused import (
     ASIDE_WHY,
     MANNER_WHY,
     REMARK_WHY,
+    RESTART_WHY,
     Unused,
     inert_part,
     remark_subjects,
     remarks,
+    restarts,
 )
 
 if TYPE_CHECKING:
@@ -308,6 +310,11 @@ class OfflineResolver:
         in_remark = within(spans)
         kept = [t for t in tokens if not in_remark(t.start)]
         unused = [Unused(instruction[a:b], REMARK_WHY) for a, b in spans]
+        broken = restarts(kept)
+        if broken:
+            unused += [Unused(instruction[kept[a].start : kept[b - 1].end], RESTART_WHY) for a, b in broken]
+            dropped = {j for a, b in broken for j in range(a, b)}
+            kept = [t for j, t in enumerate(kept) if j not in dropped]
         refusal = self._meaning_refusal(kept)
         if refusal:
             return Unsupported(refusal)

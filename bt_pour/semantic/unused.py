@@ -456,3 +456,46 @@ def inert_part(part: list[Token], conditions: frozenset[str], not_the_request: b
         ):
             subject = t.text.lower().split()[0]  # "I", "it", "the dog": what follows tells what they do
     return True
+
+
+# -- a phrase broken off and said again (issue 23, round 6) ---------------------------------------------------------
+HESITATION = frozenset({"uh", "uhh", "um", "umm", "er", "erm", "errm", "hmm", "eh", "ah", "..."})
+RESTART_WHY = "a phrase broken off and said again: only the words said again are read"
+DANGLING = ("DET", "POSSP", "GOAL", "SRC")  # what a phrase broken off ends with ("into the - ")
+
+
+def restarts(tokens: list[Token]) -> list[tuple[int, int]]:
+    """The token ranges [a, b) of phrases broken off and said again: "into the - uh - the black mug" is "into the
+    black mug" ("the - uh -" set aside), and "banana into the - no, lemon into the bowl" corrects "banana" (the
+    broken "into the" set aside; the correction after the marker is read as any correction). Only a determiner or
+    a preposition that nothing follows is set aside, never a word that names something; one pass, bounded looks."""
+    out: list[tuple[int, int]] = []
+    n = len(tokens)
+    for k in range(1, n):
+        t = tokens[k]
+        if not (t.has("DASH") or t.text.lower() in HESITATION) or not _first(tokens[k - 1], DANGLING):
+            continue
+        if out and out[-1][1] > k:
+            continue
+        r = k - 1
+        while r > max(0, k - 3) and _first(tokens[r - 1], DANGLING):
+            r -= 1
+        h = k
+        while h < min(n, k + 5) and (tokens[h].has("DASH", "COMMA") or tokens[h].text.lower() in HESITATION):
+            h += 1
+        if h < n and tokens[h].has("CORRECT"):
+            out.append((r, k))  # "- no, lemon into ...": the correction says it again
+            continue
+        if h >= n or not tokens[h].has(*NP_START, "GOAL", "SRC", "COLOR", "SIZE", "NOUN", "MATERIAL", "IDENT"):
+            continue
+        if _first(tokens[h], ("GOAL", "SRC")):
+            out.append((r, h))  # "into the - er - into the mug": the preposition is said again too
+            continue
+        a = next((j for j in range(r, k) if _first(tokens[j], ("DET", "POSSP"))), k)
+        out.append((a, h))  # "into the - uh - the black mug": the preposition stays, its phrase is said again
+    return out
+
+
+def _first(t: Token, cats: tuple[str, ...]) -> bool:
+    """Whether a token's first sense is one of these categories."""
+    return bool(t.senses) and t.senses[0][0] in cats
