@@ -285,6 +285,8 @@ class Vocabulary:
                 if cat == "POLITE" and str(w).startswith("when you "):  # "if you get a sec", "whenever you can"
                     for like in ("if you ", "whenever you "):
                         self._add(like + str(w)[len("when you ") :], cat, str(w))
+                if cat == "CORRECT" and not str(w).startswith("or "):  # "..., or actually, the bowl" (round 6)
+                    self._add("or " + str(w), cat, str(w))
                 if cat == "POLITE" and str(w).startswith("that would be "):  # "the milk in the cup would be lovely"
                     for like in ("would be ", "that'd be ", "'d be "):
                         self._add(like + str(w)[len("that would be ") :], cat, str(w))

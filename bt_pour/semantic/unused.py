@@ -57,9 +57,13 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
     part: list[Token] = []
     before: list[Token] = []  # the part before this one, when it was a phrase and nothing else
     subordinate = False  # the part follows "before", "because", "so": a clause of its own that tells
+    correcting = False  # the part before this one was a correction marker and nothing else ("actually no")
     for t in [*tokens, None]:
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
-            if part and _is_remark(part, intents, subordinate):
+            why = _preferred(part) if correcting else None
+            if why is not None:
+                out.append((part[why].start, part[-1].end))  # "..., actually no, the bowl's better": the bowl
+            elif part and _is_remark(part, intents, subordinate):
                 # "the mugs? they can wait, ...": the phrase a remark's pronoun takes up is what it tells about
                 topic = before and _opens_with_pronoun(part)
                 out.append((before[0].start if topic else part[0].start, part[-1].end))
@@ -69,11 +73,29 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
                 if f is not None:
                     out.append((part[f].start, part[-1].end))
             before = part if part and all(x.has(*NP_WORDS, *NP_START) and not x.has("PRON") for x in part) else []
+            correcting = any(x.has("CORRECT") for x in part) and not any(
+                x.has(*NAMING, "NOUN", "MATERIAL") for x in part
+            )
             part = []
             subordinate = t is not None and t.senses[:1] == [("CSEP", "sub")]
         else:
             part.append(t)
     return out
+
+
+def _preferred(part: list[Token]) -> int | None:
+    """Where "'s better" / "is fine" / "would be best" starts in a correction that names the object and says why it
+    is preferred ("actually no, the bowl's better"): what it says of the object is a reason, the object is the
+    correction. Only up to three unknown or courtesy words may follow the copula: "the bowl's empty" says more."""
+    k = next((j for j, x in enumerate(part) if x.has("COP")), None)
+    if k is None or k == 0 or not any(x.has("NOUN", "MATERIAL", "IDENT", "COLOR", "SIZE") for x in part[:k]):
+        return None
+    if any(x.has("NEG", "VERB", "GOAL", "SRC", "CORRECT", *ASKS) for x in part[:k]):
+        return None
+    rest = part[k + 1 :]
+    if not rest or len(rest) > 3 or not all(x.unknown or x.has("ADV", "POLITE") for x in rest):
+        return None
+    return k
 
 
 def _opens_with_pronoun(part: list[Token]) -> bool:
