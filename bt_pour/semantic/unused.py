@@ -87,12 +87,19 @@ def _preferred(part: list[Token]) -> int | None:
     """Where "'s better" / "is fine" / "would be best" starts in a correction that names the object and says why it
     is preferred ("actually no, the bowl's better"): what it says of the object is a reason, the object is the
     correction. Only up to three unknown or courtesy words may follow the copula: "the bowl's empty" says more."""
-    k = next((j for j, x in enumerate(part) if x.has("COP")), None)
+    k = next(
+        (
+            j
+            for j, x in enumerate(part)
+            if x.has("COP") or (_modal(x) and j + 1 < len(part) and part[j + 1].text.lower() == "be")
+        ),
+        None,
+    )  # "'s better", "would be better", "'ll be fine"
     if k is None or k == 0 or not any(x.has("NOUN", "MATERIAL", "IDENT", "COLOR", "SIZE") for x in part[:k]):
         return None
     if any(x.has("NEG", "VERB", "GOAL", "SRC", "CORRECT", *ASKS) for x in part[:k]):
         return None
-    rest = part[k + 1 :]
+    rest = part[k + (1 if part[k].has("COP") else 2) :]
     if not rest or len(rest) > 3 or not all(x.unknown or x.has("ADV", "POLITE") for x in rest):
         return None
     return k
