@@ -229,6 +229,9 @@ class Vocabulary:
                 self.verb_passive.add(lemma)
             for form in spec["forms"]:
                 self._add(form, "VERB", lemma)
+                first, _, rest = str(form).partition(" ")
+                if first in ("needs", "need") and rest.endswith("ing"):  # "wants filling", "want emptying" (round 6)
+                    self._add(("wants " if first == "needs" else "want ") + rest, "VERB", lemma)
                 if str(form).startswith("should "):  # "is supposed to end up", "'s meant to have": as "should"
                     for like in doc["SHOULD"]:
                         self._add(f"{like} {str(form)[7:]}", "VERB", lemma)

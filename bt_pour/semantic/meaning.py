@@ -533,6 +533,9 @@ def _command(
         return f"I could not follow the two verbs '{verbs[0].token.text}' and '{verbs[1].token.text}' in one clause"
     verb = verbs[0] if verbs else None
     lemma = str(verb.value) if verb else ""
+    if verb is not None and verb.token is not None and any(it.kind == "bare" for it in items[: items.index(verb)]):
+        # "the big jar gets all the rice": after a phrase of its own, a verb that may be "receive" is that
+        lemma = next((str(v) for c, v in verb.token.senses if c == "VERB" and _intent(v) == "receive"), lemma)
     intent = vocabulary().verb_intent.get(lemma) if verb else None
     cmd = Command(intent, verb.token.text if verb else "", lemma=lemma, corrects=corrects)
     if verb is not None and verb.token is not None:
@@ -755,6 +758,11 @@ def _command(
     return _frame(cmd, pre, groups)
 
 
+def _intent(lemma: object) -> str | None:
+    """The intent of a verb's lemma."""
+    return vocabulary().verb_intent.get(str(lemma))
+
+
 def _wish(first: Item, second: Item) -> bool:
     """ "I want the tea to end up in the mug", "I'd like the bowl to have the rice": the wish gives way to the verb
     that says where things go."""
@@ -804,6 +812,10 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
             cmd.intent = intent = "fill"
     if intent == "fill" and pre and not groups:  # "the bowl needs filling with rice"
         groups, pre = [pre], []
+    if intent == "go" and pre and cmd.withs and not cmd.goals and not groups:
+        # "the empty glass should be full of juice", "the tall glass ends up with the water in it": what it holds
+        # then is what goes into it
+        intent = cmd.intent = "receive"
     if intent == "receive":  # "the bowl needs the milk", "the cup should have the water in it"
         if not pre:
             return f"say which container should get it ('{cmd.verb}' what?)"
