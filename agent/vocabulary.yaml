@@ -136,7 +136,8 @@ NEG: [not, "don't", dont, "do not", never, "no", "do n't", "doesn't", "won't", "
   "stay away from", "keep away from", "hands off"]
 
 # Courtesy, addressing and hedges: accounted for, and they change nothing.
-POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", thx, ty, cheers, ta,
+POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", thx, ty, cheers, ta, "thanks in advance",
+  "cheers in advance", "thank you in advance", "many thanks in advance", "ta in advance",
   "if you can", "if you could", "if possible", "if you don't mind", "if you would", "if you please",
   "when you're ready", "when you are ready", "for me", "ok", okay, alright, "all right", "right now", "right away",
   now, just, hey, hi, hello, "hello there", "hey there", "hey robot", "hi robot", "ok robot", "okay robot",
@@ -369,7 +370,8 @@ DET: [the, a, an, some, our, his, her, their, its, this, that, these, those, "th
 POSSP: {me: [my], you: [your]}
 PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same",
   "it all", "all of it", "them all", "all of them", "the lot", "the whole lot", "the whole lot of them",
-  "the lot of them", "what's left", "whatever's left", "what is left"]
+  "the lot of them", "what's left", "whatever's left", "what is left", "them both", "both of them", "they both",
+  "those two", "these two"]
 YOU: [you, yourself]
 ME: [me, myself, us]
 QUANT:

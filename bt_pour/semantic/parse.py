@@ -479,6 +479,11 @@ PRONOUNS = {
     "that one": "that",
     "them all": "them",
     "all of them": "them",
+    "them both": "them",  # a floating quantifier says how many it refers to, nothing more
+    "both of them": "them",
+    "they both": "them",
+    "those two": "those",
+    "these two": "these",
     "these ones": "these",
     "those ones": "those",
     "they": "them",
