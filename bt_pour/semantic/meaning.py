@@ -88,6 +88,7 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
         if isinstance(got, str):
             return got
         if got is not None:
+            _one_is_theme_kind(got)
             commands.append(got)
             last_role = got.last_role
             last_goal = got.goals[-1][1] if got.goals else last_goal
@@ -364,6 +365,17 @@ def _inherit(new: Mention, old: Mention) -> None:
     generic = _bare_one(new)
     if old.heads and generic and not (new.ids or new.materials or new.pronoun):
         new.heads, new.head_senses = list(old.heads), list(old.head_senses)
+
+
+def _one_is_theme_kind(cmd: Command) -> None:
+    """ "pour the fullest mug into the empty one": a "one" where the pour goes, in the clause that names the vessel
+    it pours from, is a vessel of that kind (a mug), as "one" stands for the noun said before it."""
+    if len(cmd.themes) != 1 or not cmd.goals or not _vessel(cmd.themes[0]):
+        return
+    goal = cmd.goals[0][1]
+    one = bool(goal.heads) and goal.heads[-1][0] == "generic" and goal.heads[-1][2].lower() == "one"
+    if one and len(goal.heads) == 1 and not (goal.ids or goal.materials or goal.pronoun or goal.quant):
+        _inherit_kind(goal, cmd.themes[0])
 
 
 def _bare_one(m: Mention) -> bool:
