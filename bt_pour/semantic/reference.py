@@ -332,6 +332,9 @@ class References:
 
     def class_word(self, o: Obj, name: str) -> bool:
         """Whether a class word plainly names an object (not only through its collision proxy)."""
+        words = o.label.split() if o.label else []
+        if name in words[:-1] and words[-1] != name:
+            return False  # "fruit" of the "fruit bowl" (bowl_fruit) says what the bowl is for; the fruits are fruit
         if name in o.stems or name in o.nouns:
             return True
         return o.cls == name and (o.label is None or o.label.endswith(name))
