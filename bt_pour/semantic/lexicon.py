@@ -920,6 +920,8 @@ class Lexer:
         if "REL" in cats:  # "the cup nearest the arm" / "the nearest cup"; "the cup near the bowl" / "the near cup"
             if after_head:
                 _front(t, "REL")
+            elif prev is not None and prev.has("COP") and nxt is not None and nxt.has(*NP_START, "NOUN", "IDENT"):
+                _front(t, "REL")  # "the bowl that's near the pear": a relation, with its landmark after it
             elif after_pre:
                 t.senses.sort(key=lambda s: 1 if s[0] == "REL" else 0)
             if "BY" in cats and not (nxt is not None and nxt.has("QTY", "NUMBER", "NUM")):
