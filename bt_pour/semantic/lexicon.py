@@ -408,6 +408,18 @@ def scene_words(facts: list[dict[str, Any]], voc: Vocabulary) -> SceneWords:
         for w in _phrase_key(f.get("description") or ""):
             if w.isalpha() and len(w) >= 3 and (w,) not in voc.phrases:
                 add((w,), ("NOUN", "desc " + w))
+    classes = {f["class"] for f in facts}
+    for f in facts:
+        # "the pot" for the teapot, "the cup" for a teacup (round 6): a one-word class or label that ends with a
+        # noun the lexicon knows is a thing of that kind, when no object here is of that kind itself
+        for name, kind in ((f["class"], "class"), (f.get("label") or "", "label")):
+            if " " in name or len(name) < 6:
+                continue
+            for cut in range(3, len(name) - 2):
+                tail = name[cut:]
+                if tail not in classes and any(c == "NOUN" for c, _ in voc.phrases.get((tail,), [])):
+                    add((tail,), ("NOUN", f"{kind} {name}"))
+                    break
     words = sorted({k[0] for k in phrases if len(k) == 1 and k[0].isalpha() and len(k[0]) >= 3})
     spelt: dict[str, list[str]] = {}
     letters: set[str] = set()
