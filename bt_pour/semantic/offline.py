@@ -921,7 +921,8 @@ class Decider:
             problems = [
                 checked.refused[o.id]
                 for o in found.objs
-                if o.id in checked.refused and "empty" not in checked.refused[o.id]
+                # "every fruit except the melon": an excluded one is no problem of the request
+                if o.id in checked.refused and "empty" not in checked.refused[o.id] and o.id not in drop
             ]
             if problems:
                 return Unsupported(problems[0])
