@@ -75,7 +75,9 @@ NONTASK: [throw, throws, throwing, toss, tossing, smash, smashing, break, breaki
   taste, cook, cooking, heat, heating, boil, microwave, freeze, open, opening, close, closing, knock, flip, rotate,
   rotating, turn, turning, stack, stacking, sort, count, push, pull, kick, drag, slide, swap, shuffle, wipe,
   dry, send, play, dance, sing, sweeten, blend, whisk, stop, skip, switch, wiggle, balance, hide, paint, "hand me",
-  "pass me", catch, stab, pour away]
+  "pass me", catch, stab, pour away,
+  # round 6: ways a pour can go wrong ("don't slosh it", "try not to splash"): said with "not" they ask for care
+  slosh, sloshing, splash, splashing, splatter, spatter, drip, dripping, dribble, overfill, overflow, overflowing]
 
 # Requests about how the arm moves or what keeps it safe, never taken from language. Refused by meaning: any word
 # of these categories anywhere in the instruction (also misspelt) refuses the whole instruction.

@@ -1179,10 +1179,16 @@ def _cautions(toks: list[Token]) -> list[Token]:
     """ "don't spill (it)": a caution the robot always keeps; accounted for, and it asks for no action."""
 
     def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
-        nxt = toks[i + 1] if i + 1 < len(toks) else None
-        if not (toks[i].has("NEG") and nxt is not None and nxt.senses and nxt.senses[0][0] == "NONTASK"):
+        k = i + 1 if toks[i].text.lower() in ("try", "careful") and i + 1 < len(toks) else i  # "try not to spill"
+        if not toks[k].has("NEG"):
             return None
-        j = i + 2
+        j = k + 1
+        if j < len(toks) and toks[j].text.lower() == "to":
+            j += 1  # "not to splash"
+        nxt = toks[j] if j < len(toks) else None
+        if nxt is None or not nxt.senses or nxt.senses[0][0] != "NONTASK":
+            return None
+        j += 1
         return (j + 1 if j < len(toks) and toks[j].has("PRON") else j), ("POLITE", "caution")
 
     return _merge_runs(toks, rule)
