@@ -367,6 +367,26 @@ def _inherit(new: Mention, old: Mention) -> None:
         new.heads, new.head_senses = list(old.heads), list(old.head_senses)
 
 
+ABLE = ("you can", "you could", "you're able to", "you are able to", "you can safely", "you manage to")
+
+
+def _able_relative(items: list[Item], verb: Item) -> list[Item]:
+    """ "pour everything you can pick up into the bowl", "all the fruit you can lift": a relative clause of what the
+    robot can take, after a phrase of all or many, says only those that it can take (the others are no reason to
+    refuse); the clause's words are set aside, the phrase keeps the meaning."""
+    k = items.index(verb)
+    if k < 2 or _intent(verb.value) != "take" or items[k - 1].token is None:
+        return items
+    frame, phrase = items[k - 1], items[k - 2].mention
+    if frame.kind != "polite" or frame.token is None or frame.token.text.lower() not in ABLE or phrase is None:
+        return items
+    if not (phrase.quant in ("all", "each", "every") or phrase.plural or (phrase.pronoun is None and phrase.quant)):
+        return items
+    phrase.able_only = True
+    end = k + 1 + (k + 1 < len(items) and items[k + 1].kind == "particle")
+    return items[: k - 1] + items[end:]
+
+
 def _one_is_theme_kind(cmd: Command) -> None:
     """ "pour the fullest mug into the empty one": a "one" where the pour goes, in the clause that names the vessel
     it pours from, is a vessel of that kind (a mug), as "one" stands for the noun said before it."""
@@ -536,6 +556,9 @@ def _command(
     if corrects:
         items = items[1:]
     verbs = [it for it in items if it.kind == "verb"]
+    if len(verbs) == 2:
+        items = _able_relative(items, verbs[1])
+        verbs = [it for it in items if it.kind == "verb"]
     participle = len(verbs) == 2 and _causative(verbs[0], verbs[1])
     causative = participle or (len(verbs) == 2 and _wish(verbs[0], verbs[1]))
     if causative:

@@ -822,6 +822,8 @@ class Decider:
         else:
             pool = [o for o in found.objs if o.movable and not o.container]
         pool = [o for o in pool if o.id not in into and o.id not in drop and o.id not in so_far]
+        if m.able_only:  # "everything you can pick up": what it cannot take is not asked for
+            pool = [o for o in pool if role_problem(o, role) is None]
         problems = [p for o in pool if (p := role_problem(o, role))]
         if problems:
             return Unsupported(problems[0])
@@ -917,7 +919,7 @@ class Decider:
                     return Unsupported(f"{what} is named twice as a source")
                 return Unsupported(f"{what} is what I would pour from, so it cannot also be where it goes")
             return Unsupported(f"no {m.text.strip()} is left once the excluded ones are set aside")
-        if role in ("pour_source", "pick") and (m.plural or m.quant in ("all", "each")):
+        if role in ("pour_source", "pick") and (m.plural or m.quant in ("all", "each")) and not m.able_only:
             problems = [
                 checked.refused[o.id]
                 for o in found.objs

@@ -93,6 +93,7 @@ class Mention:
     partitive: Mention | None = None  # "the smaller of the two cups"
     shade: bool = False
     moves_contents: bool = False  # "the water from the blue cup": the contents are what moves (so: pour)
+    able_only: bool = False  # "everything you can pick up": only those the robot can take (the rest is no reason)
     nots: list[Mention] = field(default_factory=list)  # "that isn't empty", "that's not the small one"
     unseen: list[str] = field(default_factory=list)  # unknown words before the noun: properties I cannot see
     near: dict[str, list[str]] = field(default_factory=dict)  # an unknown id as written -> the ids it is close to
