@@ -380,7 +380,8 @@ def _able_relative(items: list[Item], verb: Item) -> list[Item]:
     frame, phrase = items[k - 1], items[k - 2].mention
     if frame.kind != "polite" or frame.token is None or frame.token.text.lower() not in ABLE or phrase is None:
         return items
-    if not (phrase.quant in ("all", "each", "every") or phrase.plural or (phrase.pronoun is None and phrase.quant)):
+    plural = phrase.plural or (bool(phrase.heads) and phrase.heads[-1][2].lower().endswith("s"))
+    if not (phrase.quant in ("all", "each", "every") or plural or (phrase.pronoun is None and phrase.quant)):
         return items
     phrase.able_only = True
     end = k + 1 + (k + 1 < len(items) and items[k + 1].kind == "particle")
