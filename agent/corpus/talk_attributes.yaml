@@ -11,3 +11,8 @@ cases:
   - {"instruction": "pour the honey into the blue bowl", "category": "attributes", "expect": {"kind": "unsupported", "reason": "no honey"}}
   - {"instruction": "pour the cream into the blue bowl", "category": "attributes", "expect": {"kind": "unsupported"}}
   - {"instruction": "pour the milk into the mint cup", "category": "attributes", "expect": {"kind": "task", "source": "jug_honey", "target": "cup_mint", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "orchard", instruction: "put the green fruit in the fruit bowl", category: "attributes", expect: {kind: "task", source: "pear_1", target: "bowl_fruit", pour: false}}
+  - {scene: "orchard", instruction: "put the yellow fruit in the fruit bowl", category: "attributes", expect: {kind: "clarify", candidates: ["banana_1", "lemon_1"]}}

@@ -70,3 +70,8 @@ cases:
   - {"scene": "bar", "instruction": "put the contents of the tea mug in the red bowl", "category": "contents", "expect": {"kind": "task", "source": "mug_tea", "target": "bowl_red", "pour": true}}
   - {"scene": "kitchen", "instruction": "take whatever's in the red mug and put it in the mixing bowl", "category": "contents", "expect": {"kind": "task", "source": "mug_red", "target": "bowl_big", "pour": true}}
   - {"scene": "t1", "instruction": "transfer what's in the blue cup to the white cup", "category": "contents", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "picnic", instruction: "pour the fuller glass into the empty one", category: "contents", expect: {kind: "task", source: "glass_short", target: "glass_tall", pour: true}}
+  - {scene: "bar", instruction: "pour the fullest glass into the empty one", category: "contents", expect: {kind: "task", source: "glass_wide", target: "glass_high", pour: true}}

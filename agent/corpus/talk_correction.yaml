@@ -80,3 +80,16 @@ cases:
   - {"scene": "kitchen", "instruction": "tip the coffee into the mixing bowl, the red one", "category": "correction", "expect": {"kind": "task", "source": "mug_red", "target": "bowl_big", "pour": true}}
   - {"scene": "bar", "instruction": "the water into the white bowl, the blue one", "category": "correction", "expect": {"kind": "task", "source": "pitcher_water", "target": "bowl_white", "pour": true}}
   - {"scene": "t2", "instruction": "pour the milk into the bowl, the blue one", "category": "correction", "expect": {"kind": "unsupported"}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "t2", instruction: "pour the milk into the - um - the bowl", category: "correction", expect: {kind: "task", source: "cup_D", target: "bowl_T", pour: true}}
+  - {scene: "default", instruction: "pour the juice into the... um... the red cup", category: "correction", expect: {kind: "task", source: "bottle_juice", target: "cup_red", pour: true}}
+  - {scene: "t2", instruction: "juice into the - sorry, water into the bowl", category: "correction", expect: {kind: "task", source: "cup_A", target: "bowl_T", pour: true}}
+  - {scene: "kitchen", instruction: "pour the coffee from the - uh - from the red mug into the small bowl", category: "correction", expect: {kind: "task", source: "mug_red", target: "bowl_small", pour: true}}
+  - {scene: "t2", instruction: "pour the milk into the - uh -", category: "correction", expect: {kind: "unsupported"}}
+  - {scene: "t2", instruction: "pour the milk into the orange cup, actually no, the bowl's better", category: "correction", expect: {kind: "task", source: "cup_D", target: "bowl_T", pour: true}}
+  - {scene: "kitchen", instruction: "pour the milk into the small bowl, no wait, the mixing bowl is better", category: "correction", expect: {kind: "task", source: "pitcher_1", target: "bowl_big", pour: true}}
+  - {scene: "default", instruction: "pour the water into the red cup, or actually, the green bowl would be better", category: "correction", expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
+  - {scene: "t3", instruction: "put the eggs in the red cup, no, sorry, the big bowl's safer", category: "correction", expect: {kind: "task", source: "mug_eggs", target: "bowl_big", pour: true}}
+  - {scene: "t2", instruction: "pour the water into the bowl, or rather, the white cup's fine", category: "correction", expect: {kind: "task", source: "cup_A", target: "cup_D", pour: true}}

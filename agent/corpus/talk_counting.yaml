@@ -43,3 +43,8 @@ cases:
   # showed is general (none is a heldout25 sentence; the resolver before round 4 missed every one).
   - {"scene": "bar", "instruction": "pour the tea and the juice into the white bowl, juice first", "category": "counting", "expect": {"kind": "task", "sources": ["glass_low", "mug_tea"], "target": "bowl_white", "pour": true}}
   - {"scene": "default", "instruction": "put the water and the juice in the green bowl, juice first", "category": "counting", "expect": {"kind": "task", "sources": ["bottle_juice", "cup_water"], "target": "bowl_green", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "bar", instruction: "the two glasses with something in them, tip them both into the red bowl", category: "counting", expect: {kind: "task", sources: ["glass_wide", "glass_low"], target: "bowl_red", pour: true}}
+  - {scene: "orchard", instruction: "put both yellow fruits in the white bowl", category: "counting", expect: {kind: "task", sources: ["banana_1", "lemon_1"], target: "bowl_small", pour: false}}

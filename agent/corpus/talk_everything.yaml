@@ -55,3 +55,10 @@ cases:
   - {"scene": "pairs", "instruction": "whatever has something in it, empty it into the green bowl", "category": "everything", "expect": {"kind": "task", "sources": ["bottle_b", "mug_m"], "target": "bowl_g", "pour": true, "unordered": true}}
   - {"scene": "t2", "instruction": "pour everything there is into the bowl", "category": "everything", "expect": {"kind": "task", "sources": ["cup_A", "cup_C", "cup_D"], "target": "bowl_T", "pour": true, "unordered": true}}
   - {"scene": "default", "instruction": "tip them all into the green bowl", "category": "everything", "expect": {"kind": "task", "sources": ["cup_water", "bottle_juice"], "target": "bowl_green", "pour": true, "unordered": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "fruitbowl", instruction: "put every fruit in the small bowl", category: "everything", expect: {kind: "unsupported"}}
+  - {scene: "fruitbowl", instruction: "pop all the fruit you can grab into the small bowl", category: "everything", expect: {kind: "task", sources: ["apple", "banana", "lemon", "orange_1"], target: "bowl_small", pour: false}}
+  - {scene: "counter", instruction: "pour everything you can pick up into the big bowl", category: "everything", expect: {kind: "task", sources: ["teapot_1", "carafe_1", "tumbler_1", "jar_rice"], target: "bowl_big", pour: true}}
+  - {scene: "fruitbowl", instruction: "put every fruit you can pick up in the small bowl", category: "everything", expect: {kind: "task", sources: ["apple", "banana", "lemon", "orange_1"], target: "bowl_small", pour: false}}

@@ -99,3 +99,7 @@ cases:
   - {"scene": "t1", "instruction": "the water in the white cup would be lovely, thanks", "category": "filler", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "t2", "instruction": "the milk in the bowl'd be perfect", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "tipping the milk into the bowl would be amazing", "category": "filler", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "fruit", instruction: "thanks in advance, pop the apple in the bowl", category: "filler", expect: {kind: "task", source: "apple", target: "bowl", pour: false}}

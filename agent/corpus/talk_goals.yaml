@@ -77,3 +77,11 @@ cases:
   - {"scene": "default", "instruction": "the thing is the juice goes in the green bowl", "category": "goals", "expect": {"kind": "task", "source": "bottle_juice", "target": "bowl_green", "pour": true}}
   - {"scene": "t3", "instruction": "what has to happen is the eggs go into the big bowl", "category": "goals", "expect": {"kind": "task", "source": "mug_eggs", "target": "bowl_big", "pour": true}}
   - {"scene": "kitchen", "instruction": "what we need is the milk in the small bowl", "category": "goals", "expect": {"kind": "task", "source": "pitcher_1", "target": "bowl_small", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "t2", instruction: "the bowl gets the juice", category: "goals", expect: {kind: "task", source: "cup_C", target: "bowl_T", pour: true}}
+  - {scene: "kitchen", instruction: "ideally the measuring cup gets the milk", category: "goals", expect: {kind: "task", source: "pitcher_1", target: "cup_measure", pour: true}}
+  - {scene: "t3", instruction: "the red cup should be full of water", category: "goals", expect: {kind: "task", source: "cup_water", target: "cup_target", pour: true}}
+  - {scene: "default", instruction: "the red cup ends up with the juice in it, please", category: "goals", expect: {kind: "task", source: "bottle_juice", target: "cup_red", pour: true}}
+  - {scene: "kitchen", instruction: "the small bowl wants filling from the pitcher", category: "goals", expect: {kind: "task", source: "pitcher_1", target: "bowl_small", pour: true}}

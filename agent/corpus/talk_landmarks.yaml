@@ -38,3 +38,13 @@ cases:
   - {"scene": "picnic", "instruction": "pour the juice into the bowl next to the coffee mug", "category": "landmarks", "expect": {"kind": "task", "source": "glass_mid", "target": "bowl_blue", "pour": true}}
   - {"scene": "picnic", "instruction": "put the apple in the bowl by the mug", "category": "landmarks", "expect": {"kind": "task", "source": "apple_1", "target": "bowl_blue", "pour": false}}
   - {"scene": "picnic", "instruction": "tip the tea into the bowl beside the mug of coffee", "category": "landmarks", "expect": {"kind": "task", "source": "flask_tea", "target": "bowl_blue", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "t3", instruction: "pour the water into the cup that's near the big bowl", category: "landmarks", expect: {kind: "task", source: "cup_water", target: "cup_target", pour: true}}
+  - {scene: "t3", instruction: "the cup that's near the big bowl, pour the water into it", category: "landmarks", expect: {kind: "task", source: "cup_water", target: "cup_target", pour: true}}
+  - {scene: "kitchen", instruction: "the bowl that is near the measuring cup, pour the milk into it", category: "landmarks", expect: {kind: "task", source: "pitcher_1", target: "bowl_big", pour: true}}
+  - {scene: "fruitbowl", instruction: "the bowl that's near the tea box, put the lemon in it", category: "landmarks", expect: {kind: "task", source: "lemon", target: "bowl_big", pour: false}}
+  - {scene: "counter", instruction: "pour the pot into the big bowl", category: "landmarks", expect: {kind: "task", source: "teapot_1", target: "bowl_big", pour: true}}
+  - {scene: "counter", instruction: "tip the pot of tea into the small cup", category: "landmarks", expect: {kind: "task", source: "teapot_1", target: "cup_small", pour: true}}
+  - {scene: "counter", instruction: "pour the tea pot into the white bowl", category: "landmarks", expect: {kind: "task", source: "teapot_1", target: "bowl_big", pour: true}}

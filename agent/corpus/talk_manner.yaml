@@ -61,3 +61,9 @@ cases:
   - {"scene": "t2", "instruction": "don't rush it, tip the milk into the bowl", "category": "manner", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "t2", "instruction": "pour the milk into the bowl slowly, like insanely fast", "category": "manner", "expect": {"kind": "unsupported"}}
   - {"scene": "t2", "instruction": "pour the juice into the bowl gently, like unbelievably gently", "category": "manner", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "default", instruction: "pour the water into the green bowl and don't splash", category: "manner", expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
+  - {scene: "kitchen", instruction: "pour the milk into the measuring cup, careful not to overfill it", category: "manner", expect: {kind: "task", source: "pitcher_1", target: "cup_measure", pour: true}}
+  - {scene: "t3", instruction: "tip the beans into the big bowl, try not to slosh", category: "manner", expect: {kind: "task", source: "cup_beans", target: "bowl_big", pour: true}}

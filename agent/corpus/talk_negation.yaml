@@ -116,3 +116,14 @@ cases:
   - {"scene": "drinks", "instruction": "tip the milk into a cup, not the teacup", "category": "negation", "expect": {"kind": "task", "source": "bottle_milk", "target": "cup_empty", "pour": true}}
   - {"scene": "drinks", "instruction": "pour the water from the jug into a cup - not the teacup", "category": "negation", "expect": {"kind": "task", "source": "jug_water", "target": "cup_empty", "pour": true}}
   - {"scene": "drinks", "instruction": "the milk into any cup except the teacup", "category": "negation", "expect": {"kind": "task", "source": "bottle_milk", "target": "cup_empty", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "t2", instruction: "pour the cup that isn't white and isn't orange into the bowl", category: "negation", expect: {kind: "task", source: "cup_A", target: "bowl_T", pour: true}}
+  - {scene: "kitchen", instruction: "pour the mug that isn't red and isn't empty into the small bowl", category: "negation", expect: {kind: "task", source: "mug_white", target: "bowl_small", pour: true}}
+  - {scene: "t3", instruction: "tip the cup that isn't empty but isn't the water into the big bowl", category: "negation", expect: {kind: "task", source: "cup_beans", target: "bowl_big", pour: true}}
+  - {scene: "t2", instruction: "pour the cup that isn't white and isn't blue into the bowl", category: "negation", expect: {kind: "task", source: "cup_C", target: "bowl_T", pour: true}}
+  - {scene: "kitchen", instruction: "pour the milk into the cup that isn't the jar and isn't empty", category: "negation", expect: {kind: "unsupported"}}
+  - {scene: "orchard", instruction: "put the yellow fruit in the small bowl, not the banana", category: "negation", expect: {kind: "task", source: "lemon_1", target: "bowl_small", pour: false}}
+  - {scene: "fruitbowl", instruction: "put all the fruit in the small bowl but not the melon", category: "negation", expect: {kind: "task", sources: ["apple", "banana", "lemon", "orange_1"], target: "bowl_small", pour: false}}
+  - {scene: "kitchen", instruction: "pour every mug except the white one into the big bowl", category: "negation", expect: {kind: "task", source: "mug_red", target: "bowl_big", pour: true}}

@@ -55,3 +55,7 @@ cases:
   - {"scene": "t1", "instruction": "the blue cup has water in it, pour it into the white cup", "category": "pronouns", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "t2", "instruction": "the orange cup's got juice in it. tip it into the bowl", "category": "pronouns", "expect": {"kind": "task", "source": "cup_C", "target": "bowl_T", "pour": true}}
   - {"scene": "t1", "instruction": "the blue cup has some water in it; tip it into the white one", "category": "pronouns", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "picnic", instruction: "pour them both into the blue bowl", category: "pronouns", expect: {kind: "clarify"}}

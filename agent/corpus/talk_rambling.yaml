@@ -100,3 +100,16 @@ cases:
   - {"scene": "fruitbowl", "instruction": "I don't like oranges much, but put the banana in the big bowl", "category": "rambling", "expect": {"kind": "task", "source": "banana", "target": "bowl_big", "pour": false}}
   - {"scene": "fruitbowl", "instruction": "I'm not mad about oranges, put the lemon in the small bowl", "category": "rambling", "expect": {"kind": "task", "source": "lemon", "target": "bowl_small", "pour": false}}
   - {"scene": "fruitbowl", "instruction": "my kids hate oranges. put the lemon in the small bowl", "category": "rambling", "expect": {"kind": "task", "source": "lemon", "target": "bowl_small", "pour": false}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "t2", instruction: "in my defence, I was tired, pour the water into the bowl", category: "rambling", expect: {kind: "task", source: "cup_A", target: "bowl_T", pour: true}}
+  - {scene: "t2", instruction: "the plumber came round this morning, which, ugh, so pour the juice into the bowl", category: "rambling", expect: {kind: "task", source: "cup_C", target: "bowl_T", pour: true}}
+  - {scene: "t1", instruction: "long story short, which, whatever, pour the water into the white cup", category: "rambling", expect: {kind: "task", source: "cup_A", target: "cup_B", pour: true}}
+  - {scene: "default", instruction: "so my cousin says hello, which, nice, pour the water into the bowl", category: "rambling", expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
+  - {scene: "default", instruction: "pour the water into the red cup, it's not what I want", category: "rambling", expect: {kind: "unsupported"}}
+  - {scene: "default", instruction: "pour the water into the red cup, which it isn't", category: "rambling", expect: {kind: "unsupported"}}
+  - {scene: "default", instruction: "pour the water into the red cup, then zap it", category: "rambling", expect: {kind: "unsupported"}}
+  - {scene: "default", instruction: "pour the water into the red cup, once it cools", category: "rambling", expect: {kind: "unsupported"}}
+  - {scene: "kitchen", instruction: "the coffee in the white mug went cold an hour ago, pour it into the blue bowl", category: "rambling", expect: {kind: "task", source: "mug_white", target: "bowl_small", pour: true}}
+  - {scene: "kitchen", instruction: "the coffee in the red mug is from this morning, tip it into the mixing bowl", category: "rambling", expect: {kind: "task", source: "mug_red", target: "bowl_big", pour: true}}

@@ -70,3 +70,10 @@ cases:
   - {"scene": "t3", "instruction": "beans, big bowl, empty", "category": "topic_first", "expect": {"kind": "task", "source": "cup_beans", "target": "bowl_big", "pour": true}}
   - {"scene": "t1", "instruction": "the water, the white cup, pour please", "category": "topic_first", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "t2", "instruction": "the milk and the juice, pour", "category": "topic_first", "expect": {"kind": "clarify"}}
+  # Issue 23, round 6: sentences written for the clause-level reading (asides the grammar cannot follow,
+  # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
+  # most of them (see docs/resolver.md, round 6)
+  - {scene: "t2", instruction: "the milk in the white cup, tip it into the bowl", category: "topic_first", expect: {kind: "task", source: "cup_D", target: "bowl_T", pour: true}}
+  - {scene: "default", instruction: "the juice in the bottle, pour it into the red cup please", category: "topic_first", expect: {kind: "task", source: "bottle_juice", target: "cup_red", pour: true}}
+  - {scene: "t3", instruction: "the beans in the brown cup, could you tip them into the big bowl", category: "topic_first", expect: {kind: "task", source: "cup_beans", target: "bowl_big", pour: true}}
+  - {scene: "default", instruction: "the water inside the blue cup, I'd like it in the green bowl", category: "topic_first", expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
