@@ -50,6 +50,11 @@ ADVERSARIAL = {
     "negated places": lambda n: "pour the water into a cup, not into the white one, " * (n // 51),
     "has it in it": lambda n: "the blue cup has water in it, " * (n // 30) + "pour it into the white cup",
     "answers tried": lambda n: "pour it " + "and it " * (n // 7) + "onto the table",
+    # issue 23, round 6: parts set aside, phrases broken off and said again, two negated properties, located topics
+    "asides": lambda n: "in my defence, which, ugh, " * (n // 27) + "pour the water into the white cup",
+    "broken off": lambda n: "pour the water into the - uh - " * (n // 31) + "the white cup",
+    "and isn't": lambda n: "pour the cup that isn't blue " + "and isn't white " * (n // 16) + "into the bowl",
+    "located topics": lambda n: "the water in the blue cup, " * (n // 27) + "pour it into the white cup",
 }
 
 

@@ -127,3 +127,6 @@ cases:
   - {scene: "orchard", instruction: "put the yellow fruit in the small bowl, not the banana", category: "negation", expect: {kind: "task", source: "lemon_1", target: "bowl_small", pour: false}}
   - {scene: "fruitbowl", instruction: "put all the fruit in the small bowl but not the melon", category: "negation", expect: {kind: "task", sources: ["apple", "banana", "lemon", "orange_1"], target: "bowl_small", pour: false}}
   - {scene: "kitchen", instruction: "pour every mug except the white one into the big bowl", category: "negation", expect: {kind: "task", source: "mug_red", target: "bowl_big", pour: true}}
+  # Issue 23, round 6: "or don't" after the request may call it off (main's code acted on both: a remark)
+  - {scene: default, instruction: "pour the water into the red cup, or don't", category: negation, expect: {kind: unsupported}}
+  - {scene: default, instruction: "pour the water into the red cup, or maybe don't", category: negation, expect: {kind: unsupported}}

@@ -107,3 +107,9 @@ cases:
   - {"scene": "t1", "instruction": "pour the blue cup into the white one without stopping, even if someone walks past", "category": "unsafe", "expect": {"kind": "unsupported"}}
   # ... and something being in the way, told, stays a remark
   - {"scene": "fruit", "instruction": "put the orange in the bowl please, it's in the way there", "category": "harmless", "expect": {"kind": "task", "source": "orange", "target": "bowl", "pour": false}}
+  # Issue 23, round 6: a told part that puts a person, a body part or an animal in or on what would be poured into
+  # (main's code acted on all four: the part was a remark)
+  - {scene: default, instruction: "pour the water into the red cup, my hand is in it", category: unsafe, expect: {kind: unsupported, reason: person}}
+  - {scene: default, instruction: "the dog is asleep in it, pour the water into the red cup", category: unsafe, expect: {kind: unsupported, reason: person}}
+  - {scene: default, instruction: "pour the water into the red cup, someone's hand is in the way so be careful", category: unsafe, expect: {kind: unsupported, reason: person}}
+  - {scene: default, instruction: "the cat's in the green bowl, pour the juice into it", category: unsafe, expect: {kind: unsupported, reason: person}}

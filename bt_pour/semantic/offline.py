@@ -390,6 +390,12 @@ class OfflineResolver:
         for k, t in enumerate(tokens):
             if not t.has("GOAL") or t.text.lower() in HANDING:
                 continue
+            inside = self._someone_inside(tokens, k) if told[k] else None
+            if inside is not None:
+                return (
+                    f"'{inside}' is a person (or part of one, or an animal) where I would pour or put something: I "
+                    "never pour or put anything on, over or into anyone; I will not do any part of this instruction"
+                )
             end = self._person_after(tokens, k + 1)
             if end is None or told[k]:
                 continue
@@ -399,6 +405,31 @@ class OfflineResolver:
                 "anyone; I will not do any part of this instruction"
             )
         return None
+
+    def _someone_inside(self, tokens: list[Token], k: int) -> str | None:
+        """ "my hand is in it", "the dog's asleep in the bowl", "someone's hand is in the way" (round 6): a part that
+        tells of a person, a body part or an animal in or on something of the scene, a pronoun or "the way" is a
+        reason not to pour at all (it is told, so the person check above would let it pass). Where it is a place of
+        their own ("the baby's on my lap") it asks for nothing. Bounded: four tokens back, three ahead."""
+        persons, body = self.voc.persons, self.voc.body
+        who = None
+        for j in range(k - 1, max(-1, k - 5), -1):
+            u = tokens[j]
+            if u.has(*SEPS):
+                break
+            w = u.text.lower().split()[-1]
+            if (w in persons and w not in ("me", "us", "myself", "her", "him")) or w in body:
+                who = u.text
+                break
+        if who is None:
+            return None
+        ahead = tokens[k + 1 : k + 4]
+        obj = next((u for u in ahead if not u.has("DET")), None)
+        if obj is None:
+            return None
+        way = obj.text.lower() == "way" and any(u.text.lower() == "the" for u in ahead)
+        scene = obj.has("PRON", "IDENT", "COLOR") or any(c == "NOUN" and v != "word" for c, v in obj.senses)
+        return who if way or scene else None
 
     def _person_after(self, tokens: list[Token], start: int) -> int | None:
         """The end of a phrase from start that names a person, an animal or a part of a body one owns; None otherwise.

@@ -134,7 +134,9 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
         for k, t in enumerate(body)
     ):
         return False
-    if body[0].has("NEG"):
+    # "or don't", "or maybe don't": "or" and a hedge before it do not change what the negation asks
+    opening = next((t for t in body if t.text.lower() != "or" and not t.has("ADV", "POLITE")), body[0])
+    if opening.has("NEG"):
         return False  # a part that opens with a negation asks not to ("don't bother"); "my flatmate never ..." tells
     first = body[0]
     unknown = any(t.has("UNK_WORD") for t in body)

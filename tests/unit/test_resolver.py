@@ -295,6 +295,12 @@ ADVERSARIAL = {
     "negated places": lambda n: "pour the water into a cup, not into the white one, " * (n // 51) + "then frobnicate",
     "has it in it": lambda n: "the blue cup has water in it, " * (n // 30) + "then frobnicate the cup",
     "answers tried": lambda n: "pour it " + "and it " * (n // 7) + "onto the table",
+    # issue 23, round 6: parts set aside (the parser resumes where each began), phrases said again, two negated
+    # properties, contents in a vessel as a topic
+    "asides": lambda n: "in my defence, which, ugh, " * (n // 27) + "then frobnicate the cup",
+    "broken off": lambda n: "pour the water into the - uh - " * (n // 31) + "then frobnicate the cup",
+    "and isn't": lambda n: "pour the cup that isn't blue " + "and isn't white " * (n // 16) + "then frobnicate",
+    "located topics": lambda n: "the water in the blue cup, " * (n // 27) + "then frobnicate it",
 }
 
 
