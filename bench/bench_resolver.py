@@ -120,7 +120,10 @@ def main() -> None:
         ("independent held-out corpus (tuning data since round 3)", ROOT / "agent" / "corpus_heldout24"),
         ("second independent held-out corpus (tuning data since round 4)", ROOT / "agent" / "corpus_heldout25"),
         ("third independent held-out corpus (tuning data since round 5)", ROOT / "agent" / "corpus_heldout26"),
-        ("fourth independent held-out corpus (scored once after round 5)", ROOT / "agent" / "corpus_heldout27"),
+        (
+            "fourth independent held-out corpus (scored once after round 5; tuning data in round 6)",
+            ROOT / "agent" / "corpus_heldout27",
+        ),
     ):
         warm, cold = per_instruction(folder)
         ms = [1000 * t for t in warm]

@@ -417,7 +417,7 @@ class OfflineResolver:
             u = tokens[j]
             if u.has(*SEPS):
                 break
-            w = u.text.lower().split()[-1]
+            w = (u.text.lower().split() or [""])[-1]  # a token the lexer added ("that" of "whichever") has no text
             if (w in persons and w not in ("me", "us", "myself", "her", "him")) or w in body:
                 who = u.text
                 break
@@ -439,7 +439,7 @@ class OfflineResolver:
         loose = 0
         for j in range(start, min(len(tokens), start + 6)):
             u = tokens[j]
-            w = u.text.lower().split()[-1]  # "my husband", "the kids" are one token (a story's subject)
+            w = (u.text.lower().split() or [""])[-1]  # "my husband", "the kids" are one token (a story's subject)
             after = tokens[j + 1] if j + 1 < len(tokens) else None
             if w in body and owner not in (None, "you"):
                 return j + 1

@@ -201,3 +201,9 @@ def test_someone_somewhere_of_their_own_is_no_reason_to_refuse(text):
 )
 def test_or_dont_after_the_request_is_never_a_remark(text):
     assert not isinstance(_resolve("default", text), TaskDecision)
+
+
+def test_a_token_the_lexer_adds_has_no_words_and_the_person_check_takes_that():
+    # "a little left" adds a token with no text of its own; the first version of the check above raised on it
+    d = _resolve("t1", "the cup with only a little left in it and into the white cup")
+    assert isinstance(d, Unsupported), d
