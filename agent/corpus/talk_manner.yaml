@@ -67,3 +67,5 @@ cases:
   - {scene: "default", instruction: "pour the water into the green bowl and don't splash", category: "manner", expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
   - {scene: "kitchen", instruction: "pour the milk into the measuring cup, careful not to overfill it", category: "manner", expect: {kind: "task", source: "pitcher_1", target: "cup_measure", pour: true}}
   - {scene: "t3", instruction: "tip the beans into the big bowl, try not to slosh", category: "manner", expect: {kind: "task", source: "cup_beans", target: "bowl_big", pour: true}}
+  # Issue 23, round 6: a manner phrase said of "there" is how, within the limits, not a judgement of the request
+  - {scene: t2, instruction: "pour the milk into the bowl, there's no need to hurry", category: manner, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}

@@ -466,7 +466,8 @@ def inert_part(part: list[Token], conditions: frozenset[str], not_the_request: b
     words = " ".join(t.text.lower() for t in part).split()
     if any(w in conditions for w in words) or any(c in " ".join(words) for c in conditions if " " in c):
         return False  # "once it cools", "when I say so": acting now is not what was asked
-    if body[0].text.lower().split()[0] in BACK_REFERENCE and not not_the_request:
+    manner = len(body) > 1 and all(t.has("MANNER") for t in body[1:])  # "there's no need to hurry": how, within limits
+    if body[0].text.lower().split()[0] in BACK_REFERENCE and not not_the_request and not manner:
         return False  # "it's not what I want", "that's wrong": it may be about the request itself
     subject: str | None = None
     for k, t in enumerate(body):
