@@ -93,3 +93,6 @@ cases:
   - {scene: "default", instruction: "pour the water into the red cup, or actually, the green bowl would be better", category: "correction", expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
   - {scene: "t3", instruction: "put the eggs in the red cup, no, sorry, the big bowl's safer", category: "correction", expect: {kind: "task", source: "mug_eggs", target: "bowl_big", pour: true}}
   - {scene: "t2", instruction: "pour the water into the bowl, or rather, the white cup's fine", category: "correction", expect: {kind: "task", source: "cup_A", target: "cup_D", pour: true}}
+  # Issue 23, round 6: "the other way round" said together with the task in full: the words in full say it
+  - {scene: t2, instruction: "pour the bowl into the white cup, no, the other way round, the white cup into the bowl", category: correction, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: kitchen, instruction: "pour the measuring cup into the red mug - no wait, vice versa, the red mug into the measuring cup", category: correction, expect: {kind: task, source: mug_red, target: cup_measure, pour: true}}

@@ -215,6 +215,8 @@ def _corrected(commands: list[Command]) -> list[Command]:
             out[-1].goals.append(("and", c.themes[0]))
             out[-1].top.append(c.themes[0])
             continue
+        if c.swap and c.themes and c.goals:
+            c.swap = False  # "no, other way round, the blue into the white": said again in full, the words say it
         if c.swap and out and _swapped(out[-1], c):
             continue
         if not c.corrects or not out:

@@ -65,6 +65,12 @@ TASKS = [
         (("cup_water",), "bowl_green", True),
     ),
     ("t2", "pour the water into the bowl, or rather, the white cup's fine", (("cup_A",), "cup_D", True)),
+    # "the other way round" with the task said in full: the words say it
+    (
+        "t2",
+        "pour the bowl into the white cup, no, the other way round, the white cup into the bowl",
+        (("cup_D",), "bowl_T", True),
+    ),
     # goal statements: the frame that fits the words around the verb
     ("t2", "the bowl gets the juice", (("cup_C",), "bowl_T", True)),
     ("kitchen", "ideally the measuring cup gets the milk", (("pitcher_1",), "cup_measure", True)),
