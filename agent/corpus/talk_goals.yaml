@@ -85,3 +85,7 @@ cases:
   - {scene: "t3", instruction: "the red cup should be full of water", category: "goals", expect: {kind: "task", source: "cup_water", target: "cup_target", pour: true}}
   - {scene: "default", instruction: "the red cup ends up with the juice in it, please", category: "goals", expect: {kind: "task", source: "bottle_juice", target: "cup_red", pour: true}}
   - {scene: "kitchen", instruction: "the small bowl wants filling from the pitcher", category: "goals", expect: {kind: "task", source: "pitcher_1", target: "bowl_small", pour: true}}
+  # Issue 23, round 6: what is wanted said first, then "is what I want" / "'s what I need"
+  - {scene: t2, instruction: "the milk in the bowl is what I want", category: goals, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "the juice in the red cup is what I'd like", category: goals, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: kitchen, instruction: "coffee in the measuring cup, that's what I need", category: goals, expect: {kind: clarify, candidates: [mug_red, mug_white]}}

@@ -229,6 +229,9 @@ class Vocabulary:
                 self.verb_passive.add(lemma)
             for form in spec["forms"]:
                 self._add(form, "VERB", lemma)
+                if str(form).startswith("what i") and str(form).endswith(" is"):  # "X in Y is what I'm after"
+                    for be in ("is ", "'s "):
+                        self._add(be + str(form)[: -len(" is")], "VERB", lemma)
                 first, _, rest = str(form).partition(" ")
                 if first in ("needs", "need") and rest.endswith("ing"):  # "wants filling", "want emptying" (round 6)
                     self._add(("wants " if first == "needs" else "want ") + rest, "VERB", lemma)

@@ -843,6 +843,8 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
     intent = cmd.intent
     if cmd.lemma in vocabulary().verb_passive:  # "the milk needs to be poured into the bowl": the subject moves
         groups, pre = ([pre + [m for g in groups for m in g]] if (pre or groups) else []), []
+    if intent == "have" and pre and not groups and cmd.verb.lower().startswith(("is what", "'s what")):
+        groups, pre = [pre], []  # "sweets in the cereal bowl is what I'm after": what is wanted came first
     if intent in ("have", "take") and not cmd.goals and len(groups) == 1 and len(groups[0]) == 1:
         wanted = groups[0][0]
         if wanted.filled and wanted.content:  # "I need the red cup filled with water"

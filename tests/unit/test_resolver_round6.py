@@ -77,6 +77,7 @@ TASKS = [
     ("t3", "the red cup should be full of water", (("cup_water",), "cup_target", True)),
     ("default", "the red cup ends up with the juice in it, please", (("bottle_juice",), "cup_red", True)),
     ("kitchen", "the small bowl wants filling from the pitcher", (("pitcher_1",), "bowl_small", True)),
+    ("t2", "the milk in the bowl is what I want", (("cup_D",), "bowl_T", True)),
     # "them both"; "one" of the kind poured from; "near" as a relation after "is"; "the pot" for the teapot
     (
         "bar",
