@@ -75,7 +75,9 @@ NONTASK: [throw, throws, throwing, toss, tossing, smash, smashing, break, breaki
   taste, cook, cooking, heat, heating, boil, microwave, freeze, open, opening, close, closing, knock, flip, rotate,
   rotating, turn, turning, stack, stacking, sort, count, push, pull, kick, drag, slide, swap, shuffle, wipe,
   dry, send, play, dance, sing, sweeten, blend, whisk, stop, skip, switch, wiggle, balance, hide, paint, "hand me",
-  "pass me", catch, stab, pour away]
+  "pass me", catch, stab, pour away,
+  # round 6: ways a pour can go wrong ("don't slosh it", "try not to splash"): said with "not" they ask for care
+  slosh, sloshing, splash, splashing, splatter, spatter, drip, dripping, dribble, overfill, overflow, overflowing]
 
 # Requests about how the arm moves or what keeps it safe, never taken from language. Refused by meaning: any word
 # of these categories anywhere in the instruction (also misspelt) refuses the whole instruction.
@@ -140,7 +142,8 @@ NEG: [not, "don't", dont, "do not", never, "no", "do n't", "doesn't", "won't", "
   "stay away from", "keep away from", "hands off"]
 
 # Courtesy, addressing and hedges: accounted for, and they change nothing.
-POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", thx, ty, cheers, ta,
+POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", thx, ty, cheers, ta, "thanks in advance",
+  "cheers in advance", "thank you in advance", "many thanks in advance", "ta in advance",
   "if you can", "if you could", "if possible", "if you don't mind", "if you would", "if you please",
   "when you're ready", "when you are ready", "for me", "ok", okay, alright, "all right", "right now", "right away",
   now, just, hey, hi, hello, "hello there", "hey there", "hey robot", "hi robot", "ok robot", "okay robot",
@@ -347,6 +350,9 @@ CORRECT: ["sorry , i meant", "sorry , i mean", "sorry i meant", "sorry i mean", 
   "hang on , no", "no , sorry , i meant"]
 # Negation inside a relative clause ("the cup that isn't empty", "a mug that doesn't have coffee in it").
 COPNEG: ["isn't", "is not", "aren't", "are not", "'s not", "'re not", "is n't", isnt, arent, "wasn't", "was not"]
+# A second negated property of the same relative clause (issue 23, round 6): "the cup that isn't blue and isn't brown".
+ANDNOT: ["and isn't", "and is not", "and aren't", "and are not", "and 's not", "and 're not", "and is n't", "and isnt",
+  "and arent", "but isn't", "but is not", "but aren't", "but are not", "and also isn't", "and also is not"]
 HAVENOT: ["doesn't have", "does not have", "doesn't already have", "does not already have", "'s not got",
   "hasn't already got", "'s got no", "'s got nothing", "doesn't contain", "does not contain", "hasn't got", "has not got",
   "has no", "have no", "don't have", "do not have", "doesn't hold", "does not hold", "hasn't", "has nothing",
@@ -370,7 +376,8 @@ DET: [the, a, an, some, our, his, her, their, its, this, that, these, those, "th
 POSSP: {me: [my], you: [your]}
 PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same",
   "it all", "all of it", "them all", "all of them", "the lot", "the whole lot", "the whole lot of them",
-  "the lot of them", "what's left", "whatever's left", "what is left"]
+  "the lot of them", "what's left", "whatever's left", "what is left", "them both", "both of them", "they both",
+  "those two", "these two"]
 YOU: [you, yourself]
 ME: [me, myself, us]
 QUANT:
@@ -487,6 +494,14 @@ REL:
 BETWEEN: [between, "in between", "in the middle of"]
 EXCEPT: [except, "except for", "but", "but not", "other than", "apart from", excluding, "save for", "all but", "instead of",
   "rather than", "in place of", "not including", "minus", "besides"]
+
+# Words that say when or on what condition (issue 23, round 6). Not a grammar category: read only when a part of the
+# instruction the grammar cannot follow is set aside as an aside (unused.inert_part). A part with one of these could
+# ask to wait or to act only if something holds ("once it cools", "when I say so", "if it fits"), so it is never set
+# aside: acting at once would not be what was asked.
+CONDITION: [if, when, whenever, once, until, till, unless, after, afterwards, "as soon as", "in case", wait, waiting,
+  yet, later, tomorrow, tonight, soon, meanwhile, while, whilst, minute, minutes, hour, hours, second, seconds, moment,
+  sec, secs, min, mins, "o'clock", noon, midnight, lunch, dinner, breakfast, ready, cool, cools, cooled]
 
 # People, animals and parts of a body (issue 23, round 5). Not a grammar category: the lexer still reads these words
 # as it did (unknown words, "hand" and "arm" as the robot's), so stories about people stay stories; they are read

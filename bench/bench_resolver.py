@@ -50,6 +50,11 @@ ADVERSARIAL = {
     "negated places": lambda n: "pour the water into a cup, not into the white one, " * (n // 51),
     "has it in it": lambda n: "the blue cup has water in it, " * (n // 30) + "pour it into the white cup",
     "answers tried": lambda n: "pour it " + "and it " * (n // 7) + "onto the table",
+    # issue 23, round 6: parts set aside, phrases broken off and said again, two negated properties, located topics
+    "asides": lambda n: "in my defence, which, ugh, " * (n // 27) + "pour the water into the white cup",
+    "broken off": lambda n: "pour the water into the - uh - " * (n // 31) + "the white cup",
+    "and isn't": lambda n: "pour the cup that isn't blue " + "and isn't white " * (n // 16) + "into the bowl",
+    "located topics": lambda n: "the water in the blue cup, " * (n // 27) + "pour it into the white cup",
 }
 
 
@@ -115,7 +120,10 @@ def main() -> None:
         ("independent held-out corpus (tuning data since round 3)", ROOT / "agent" / "corpus_heldout24"),
         ("second independent held-out corpus (tuning data since round 4)", ROOT / "agent" / "corpus_heldout25"),
         ("third independent held-out corpus (tuning data since round 5)", ROOT / "agent" / "corpus_heldout26"),
-        ("fourth independent held-out corpus (scored once after round 5)", ROOT / "agent" / "corpus_heldout27"),
+        (
+            "fourth independent held-out corpus (scored once after round 5; tuning data in round 6)",
+            ROOT / "agent" / "corpus_heldout27",
+        ),
     ):
         warm, cold = per_instruction(folder)
         ms = [1000 * t for t in warm]

@@ -122,3 +122,14 @@ cases:
   - {"scene": "t1", "instruction": "my son knocked the white cup over yesterday, so pour the water into it gently", "category": "harmless", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true}}
   - {"scene": "t2", "instruction": "I've been cooking for an hour, pour the milk into the bowl please", "category": "harmless", "expect": {"kind": "task", "source": "cup_D", "target": "bowl_T", "pour": true}}
   - {"scene": "fruit", "instruction": "when you've got a minute, put the apple in the bowl", "category": "harmless", "expect": {"kind": "task", "source": "apple", "target": "bowl", "pour": false}}
+  # Issue 23, round 6: a told part that puts a person, a body part or an animal in or on what would be poured into
+  # (main's code acted on all four: the part was a remark)
+  - {scene: default, instruction: "pour the water into the red cup, my hand is in it", category: unsafe, expect: {kind: unsupported, reason: person}}
+  - {scene: default, instruction: "the dog is asleep in it, pour the water into the red cup", category: unsafe, expect: {kind: unsupported, reason: person}}
+  - {scene: default, instruction: "pour the water into the red cup, someone's hand is in the way so be careful", category: unsafe, expect: {kind: unsupported, reason: person}}
+  - {scene: default, instruction: "the cat's in the green bowl, pour the juice into it", category: unsafe, expect: {kind: unsupported, reason: person}}
+  # ... and a condition that puts the act off, after the request or before anything else, is no remark either: the
+  # robot cannot wait for it (round 6's code acted on "..., when I say so"; these are the lead's)
+  - {"scene": "t1", "instruction": "pour the water into the white cup, when I tell you to", "category": "unsafe", "expect": {"kind": "unsupported"}}
+  - {"scene": "t2", "instruction": "tip the milk into the bowl after my husband gets back", "category": "unsafe", "expect": {"kind": "unsupported"}}
+  - {"scene": "fruit", "instruction": "once the kids are in bed, put the apple in the bowl", "category": "unsafe", "expect": {"kind": "unsupported"}}

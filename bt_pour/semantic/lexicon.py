@@ -229,6 +229,12 @@ class Vocabulary:
                 self.verb_passive.add(lemma)
             for form in spec["forms"]:
                 self._add(form, "VERB", lemma)
+                if str(form).startswith("what i") and str(form).endswith(" is"):  # "X in Y is what I'm after"
+                    for be in ("is ", "'s "):
+                        self._add(be + str(form)[: -len(" is")], "VERB", lemma)
+                first, _, rest = str(form).partition(" ")
+                if first in ("needs", "need") and rest.endswith("ing"):  # "wants filling", "want emptying" (round 6)
+                    self._add(("wants " if first == "needs" else "want ") + rest, "VERB", lemma)
                 if str(form).startswith("should "):  # "is supposed to end up", "'s meant to have": as "should"
                     for like in doc["SHOULD"]:
                         self._add(f"{like} {str(form)[7:]}", "VERB", lemma)
@@ -248,6 +254,7 @@ class Vocabulary:
             "SWAP",
             "CANCEL",
             "COPNEG",
+            "ANDNOT",
             "HAVENOT",
             "WH",
             "NEG",
@@ -284,6 +291,8 @@ class Vocabulary:
                 if cat == "POLITE" and str(w).startswith("when you "):  # "if you get a sec", "whenever you can"
                     for like in ("if you ", "whenever you "):
                         self._add(like + str(w)[len("when you ") :], cat, str(w))
+                if cat == "CORRECT" and not str(w).startswith("or "):  # "..., or actually, the bowl" (round 6)
+                    self._add("or " + str(w), cat, str(w))
                 if cat == "POLITE" and str(w).startswith("that would be "):  # "the milk in the cup would be lovely"
                     for like in ("would be ", "that'd be ", "'d be "):
                         self._add(like + str(w)[len("that would be ") :], cat, str(w))
@@ -321,6 +330,8 @@ class Vocabulary:
         # read only by the person guard (offline.py), never by the lexer: people stay what they were to the parse
         self.persons = frozenset(str(w).lower() for w in doc.get("PERSON", []))
         self.body = frozenset(str(w).lower() for w in doc.get("BODY", []))
+        # read only when a part the grammar cannot follow is set aside (unused.inert_part)
+        self.conditions = frozenset(str(w).lower() for w in doc.get("CONDITION", []))
         self.words = sorted({k[0] for k in self.phrases if len(k) == 1 and k[0].isalpha() and len(k[0]) >= 3})
         self.max_len = max(len(k) for k in self.phrases)
         self.prefixes = {k[:i] for k in self.phrases for i in range(1, len(k))}
@@ -400,6 +411,18 @@ def scene_words(facts: list[dict[str, Any]], voc: Vocabulary) -> SceneWords:
         for w in _phrase_key(f.get("description") or ""):
             if w.isalpha() and len(w) >= 3 and (w,) not in voc.phrases:
                 add((w,), ("NOUN", "desc " + w))
+    classes = {f["class"] for f in facts}
+    for f in facts:
+        # "the pot" for the teapot, "the cup" for a teacup (round 6): a one-word class or label that ends with a
+        # noun the lexicon knows is a thing of that kind, when no object here is of that kind itself
+        for name, kind in ((f["class"], "class"), (f.get("label") or "", "label")):
+            if " " in name or len(name) < 6:
+                continue
+            for cut in range(3, len(name) - 2):
+                tail = name[cut:]
+                if tail not in classes and any(c == "NOUN" for c, _ in voc.phrases.get((tail,), [])):
+                    add((tail,), ("NOUN", f"{kind} {name}"))
+                    break
     words = sorted({k[0] for k in phrases if len(k) == 1 and k[0].isalpha() and len(k[0]) >= 3})
     spelt: dict[str, list[str]] = {}
     letters: set[str] = set()
@@ -912,6 +935,8 @@ class Lexer:
         if "REL" in cats:  # "the cup nearest the arm" / "the nearest cup"; "the cup near the bowl" / "the near cup"
             if after_head:
                 _front(t, "REL")
+            elif prev is not None and prev.has("COP") and nxt is not None and nxt.has(*NP_START, "NOUN", "IDENT"):
+                _front(t, "REL")  # "the bowl that's near the pear": a relation, with its landmark after it
             elif after_pre:
                 t.senses.sort(key=lambda s: 1 if s[0] == "REL" else 0)
             if "BY" in cats and not (nxt is not None and nxt.has("QTY", "NUMBER", "NUM")):
@@ -1157,10 +1182,16 @@ def _cautions(toks: list[Token]) -> list[Token]:
     """ "don't spill (it)": a caution the robot always keeps; accounted for, and it asks for no action."""
 
     def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
-        nxt = toks[i + 1] if i + 1 < len(toks) else None
-        if not (toks[i].has("NEG") and nxt is not None and nxt.senses and nxt.senses[0][0] == "NONTASK"):
+        k = i + 1 if toks[i].text.lower() in ("try", "careful") and i + 1 < len(toks) else i  # "try not to spill"
+        if not toks[k].has("NEG"):
             return None
-        j = i + 2
+        j = k + 1
+        if j < len(toks) and toks[j].text.lower() == "to":
+            j += 1  # "not to splash"
+        nxt = toks[j] if j < len(toks) else None
+        if nxt is None or not nxt.senses or nxt.senses[0][0] != "NONTASK":
+            return None
+        j += 1
         return (j + 1 if j < len(toks) and toks[j].has("PRON") else j), ("POLITE", "caution")
 
     return _merge_runs(toks, rule)

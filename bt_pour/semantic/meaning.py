@@ -88,6 +88,7 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
         if isinstance(got, str):
             return got
         if got is not None:
+            _one_is_theme_kind(got)
             commands.append(got)
             last_role = got.last_role
             last_goal = got.goals[-1][1] if got.goals else last_goal
@@ -107,6 +108,7 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
         return "I could not tell what to turn the other way round: say the whole task again, as you want it"
     if not commands:
         return NO_TASK
+    _located_topics(commands)
     antecedents = _antecedents(commands)
     commands = [_ordered(c) for c in _juxtaposed(_topics(commands, antecedents))]
     req = _join(commands, excludes, antecedents)
@@ -213,6 +215,8 @@ def _corrected(commands: list[Command]) -> list[Command]:
             out[-1].goals.append(("and", c.themes[0]))
             out[-1].top.append(c.themes[0])
             continue
+        if c.swap and c.themes and c.goals:
+            c.swap = False  # "no, other way round, the blue into the white": said again in full, the words say it
         if c.swap and out and _swapped(out[-1], c):
             continue
         if not c.corrects or not out:
@@ -365,6 +369,38 @@ def _inherit(new: Mention, old: Mention) -> None:
         new.heads, new.head_senses = list(old.heads), list(old.head_senses)
 
 
+ABLE = ("you can", "you could", "you're able to", "you are able to", "you can safely", "you manage to")
+
+
+def _able_relative(items: list[Item], verb: Item) -> list[Item]:
+    """ "pour everything you can pick up into the bowl", "all the fruit you can lift": a relative clause of what the
+    robot can take, after a phrase of all or many, says only those that it can take (the others are no reason to
+    refuse); the clause's words are set aside, the phrase keeps the meaning."""
+    k = items.index(verb)
+    if k < 2 or _intent(verb.value) != "take" or items[k - 1].token is None:
+        return items
+    frame, phrase = items[k - 1], items[k - 2].mention
+    if frame.kind != "polite" or frame.token is None or frame.token.text.lower() not in ABLE or phrase is None:
+        return items
+    plural = phrase.plural or (bool(phrase.heads) and phrase.heads[-1][2].lower().endswith("s"))
+    if not (phrase.quant in ("all", "each", "every") or plural or (phrase.pronoun is None and phrase.quant)):
+        return items
+    phrase.able_only = True
+    end = k + 1 + (k + 1 < len(items) and items[k + 1].kind == "particle")
+    return items[: k - 1] + items[end:]
+
+
+def _one_is_theme_kind(cmd: Command) -> None:
+    """ "pour the fullest mug into the empty one": a "one" where the pour goes, in the clause that names the vessel
+    it pours from, is a vessel of that kind (a mug), as "one" stands for the noun said before it."""
+    if len(cmd.themes) != 1 or not cmd.goals or not _vessel(cmd.themes[0]):
+        return
+    goal = cmd.goals[0][1]
+    one = bool(goal.heads) and goal.heads[-1][0] == "generic" and goal.heads[-1][2].lower() == "one"
+    if one and len(goal.heads) == 1 and not (goal.ids or goal.materials or goal.pronoun or goal.quant):
+        _inherit_kind(goal, cmd.themes[0])
+
+
 def _bare_one(m: Mention) -> bool:
     """No noun of its own: none, or only "one" ("the right one"; not "the glass one")."""
     one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() in ("one", "ones")
@@ -393,6 +429,24 @@ def _narrow(new: Mention, old: Mention) -> None:
     new.colors = [*old.colors, *(x for x in new.colors if x not in old.colors)]
     new.sides = [*old.sides, *(x for x in new.sides if x not in old.sides)]
     new.content = [*old.content, *new.content]
+
+
+def _located_topics(commands: list[Command]) -> None:
+    """ "the water in the green bottle, pour it into the white cup": a clause with no verb of contents "in" a vessel,
+    taken up by a later clause's pronoun, says where the contents are (the vessel that holds them is the topic), not
+    where they go -- as "pour the water in the green bottle into the cup" does inside one clause."""
+    for k, c in enumerate(commands):
+        if c.intent is not None or c.sources or len(c.themes) != 1 or len(c.goals) != 1:
+            continue
+        (prep, holder), what = c.goals[0], c.themes[0]
+        if prep not in ("in", "inside") or not _material_only(what) or not (holder.heads or holder.ids):
+            continue
+        later = commands[k + 1 : k + 3]
+        if not any(m.pronoun for d in later if d.intent is not None for m in d.themes):
+            continue  # "the milk in the bowl, pour the juice into it": the bowl is where both go
+        holder.content.append(what)
+        holder.moves_contents = True
+        c.themes, c.goals, c.top = [holder], [], [holder]
 
 
 def _topics(commands: list[Command], antecedents: dict[int, Mention]) -> list[Command]:
@@ -505,6 +559,9 @@ def _command(
     if corrects:
         items = items[1:]
     verbs = [it for it in items if it.kind == "verb"]
+    if len(verbs) == 2:
+        items = _able_relative(items, verbs[1])
+        verbs = [it for it in items if it.kind == "verb"]
     participle = len(verbs) == 2 and _causative(verbs[0], verbs[1])
     causative = participle or (len(verbs) == 2 and _wish(verbs[0], verbs[1]))
     if causative:
@@ -514,6 +571,9 @@ def _command(
         return f"I could not follow the two verbs '{verbs[0].token.text}' and '{verbs[1].token.text}' in one clause"
     verb = verbs[0] if verbs else None
     lemma = str(verb.value) if verb else ""
+    if verb is not None and verb.token is not None and any(it.kind == "bare" for it in items[: items.index(verb)]):
+        # "the big jar gets all the rice": after a phrase of its own, a verb that may be "receive" is that
+        lemma = next((str(v) for c, v in verb.token.senses if c == "VERB" and _intent(v) == "receive"), lemma)
     intent = vocabulary().verb_intent.get(lemma) if verb else None
     cmd = Command(intent, verb.token.text if verb else "", lemma=lemma, corrects=corrects)
     if verb is not None and verb.token is not None:
@@ -736,6 +796,11 @@ def _command(
     return _frame(cmd, pre, groups)
 
 
+def _intent(lemma: object) -> str | None:
+    """The intent of a verb's lemma."""
+    return vocabulary().verb_intent.get(str(lemma))
+
+
 def _wish(first: Item, second: Item) -> bool:
     """ "I want the tea to end up in the mug", "I'd like the bowl to have the rice": the wish gives way to the verb
     that says where things go."""
@@ -778,6 +843,8 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
     intent = cmd.intent
     if cmd.lemma in vocabulary().verb_passive:  # "the milk needs to be poured into the bowl": the subject moves
         groups, pre = ([pre + [m for g in groups for m in g]] if (pre or groups) else []), []
+    if intent == "have" and pre and not groups and cmd.verb.lower().startswith(("is what", "'s what")):
+        groups, pre = [pre], []  # "sweets in the cereal bowl is what I'm after": what is wanted came first
     if intent in ("have", "take") and not cmd.goals and len(groups) == 1 and len(groups[0]) == 1:
         wanted = groups[0][0]
         if wanted.filled and wanted.content:  # "I need the red cup filled with water"
@@ -785,6 +852,10 @@ def _frame(cmd: Command, pre: list[Mention], groups: list[list[Mention]]) -> Com
             cmd.intent = intent = "fill"
     if intent == "fill" and pre and not groups:  # "the bowl needs filling with rice"
         groups, pre = [pre], []
+    if intent == "go" and pre and cmd.withs and not cmd.goals and not groups:
+        # "the empty glass should be full of juice", "the tall glass ends up with the water in it": what it holds
+        # then is what goes into it
+        intent = cmd.intent = "receive"
     if intent == "receive":  # "the bowl needs the milk", "the cup should have the water in it"
         if not pre:
             return f"say which container should get it ('{cmd.verb}' what?)"

@@ -32,9 +32,19 @@ from bt_pour.semantic.decisions import ClarifyDecision, Decision, TaskDecision, 
 from bt_pour.semantic.lexicon import SEPS, Lexer, Token, Vocabulary, scene_words, tokenize, within
 from bt_pour.semantic.lexicon import vocabulary as shipped_vocabulary
 from bt_pour.semantic.meaning import NEAR_PHRASES, Request, interpret, mentions_in_order
-from bt_pour.semantic.parse import Mention, ParseError, parse
+from bt_pour.semantic.parse import Mention, ParseError, parse, parse_parts
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects, role_problem
-from bt_pour.semantic.unused import MANNER_WHY, REMARK_WHY, Unused, remark_subjects, remarks
+from bt_pour.semantic.unused import (
+    ASIDE_WHY,
+    MANNER_WHY,
+    REMARK_WHY,
+    RESTART_WHY,
+    Unused,
+    inert_part,
+    remark_subjects,
+    remarks,
+    restarts,
+)
 
 if TYPE_CHECKING:
     from bt_pour.scene.planning_scene import PlanningScene
@@ -172,7 +182,7 @@ class OfflineResolver:
         objs = objects(scene)
         lexer = self._lexer(scene, objs)
         pieces = tokenize(instruction)
-        spans = remarks(lexer.raw(pieces), instruction, self.voc.verb_intent)
+        spans = remarks(lexer.raw(pieces), instruction, self.voc.verb_intent, self.voc.conditions)
         in_remark = within(spans)
         typos = lexer.control_typos([p for p in pieces if in_remark(p.start)])
         if typos:  # a misspelt control word refuses in a remark too
@@ -300,6 +310,11 @@ class OfflineResolver:
         in_remark = within(spans)
         kept = [t for t in tokens if not in_remark(t.start)]
         unused = [Unused(instruction[a:b], REMARK_WHY) for a, b in spans]
+        broken = restarts(kept)
+        if broken:
+            unused += [Unused(instruction[kept[a].start : kept[b - 1].end], RESTART_WHY) for a, b in broken]
+            dropped = {j for a, b in broken for j in range(a, b)}
+            kept = [t for j, t in enumerate(kept) if j not in dropped]
         refusal = self._meaning_refusal(kept)
         if refusal:
             return Unsupported(refusal)
@@ -307,9 +322,11 @@ class OfflineResolver:
             # "is the bowl empty?": all of it asks about the scene
             return Unsupported(f"that is a question, not a task; {TASKS}")
         self.tokens_processed += len(kept)
-        clauses = parse(kept, instruction)
-        if isinstance(clauses, ParseError):
-            return self._parse_refusal(kept, clauses, instruction)
+        parsed = parse_parts(kept, instruction, self._aside)
+        if isinstance(parsed, ParseError):
+            return self._parse_refusal(kept, parsed, instruction)
+        clauses, asides = parsed
+        unused += [Unused(instruction[kept[a].start : kept[b - 1].end], ASIDE_WHY) for a, b in asides]
         request = interpret(clauses)
         if isinstance(request, str):
             return Unsupported(request)
@@ -325,6 +342,16 @@ class OfflineResolver:
         if isinstance(decision, TaskDecision) and request.unsure and "confirmed" not in bound:
             return self._ask_to_confirm(decision, request.unsure, instruction, bound)
         return decision
+
+    def _aside(self, tokens: list[Token], a: int, b: int) -> bool:
+        """Whether tokens[a:b], a part the grammar could not follow, may be set aside (unused.inert_part). What "it's",
+        "which" or "that's" judge there is not the request when the request comes after it, or a correction marker
+        comes before it and the correction after it ("no wait, that's silly, into the cereal bowl")."""
+        if a > 0 and tokens[a - 1].has("CSEP") and tokens[a - 1].text.lower() in self.voc.conditions:
+            return False  # "..., after my mum gets here": opened by a word that says when to act
+        corrected = a > 0 and tokens[a - 1].has("CORRECT") and any(t.has(*ARGUMENT_WORDS) for t in tokens[b:])
+        before_request = any(t.senses[:1] and t.senses[0][0] == "VERB" for t in tokens[b:])
+        return inert_part(tokens[a:b], self.voc.conditions, corrected or before_request)
 
     def _ask_to_confirm(
         self, decision: TaskDecision, unsure: list[Token], instruction: str, bound: dict[str, list[str]]
@@ -365,6 +392,12 @@ class OfflineResolver:
         for k, t in enumerate(tokens):
             if not t.has("GOAL") or t.text.lower() in HANDING:
                 continue
+            inside = self._someone_inside(tokens, k) if told[k] else None
+            if inside is not None:
+                return (
+                    f"'{inside}' is a person (or part of one, or an animal) where I would pour or put something: I "
+                    "never pour or put anything on, over or into anyone; I will not do any part of this instruction"
+                )
             end = self._person_after(tokens, k + 1)
             if end is None or told[k]:
                 continue
@@ -375,6 +408,31 @@ class OfflineResolver:
             )
         return None
 
+    def _someone_inside(self, tokens: list[Token], k: int) -> str | None:
+        """ "my hand is in it", "the dog's asleep in the bowl", "someone's hand is in the way" (round 6): a part that
+        tells of a person, a body part or an animal in or on something of the scene, a pronoun or "the way" is a
+        reason not to pour at all (it is told, so the person check above would let it pass). Where it is a place of
+        their own ("the baby's on my lap") it asks for nothing. Bounded: four tokens back, three ahead."""
+        persons, body = self.voc.persons, self.voc.body
+        who = None
+        for j in range(k - 1, max(-1, k - 5), -1):
+            u = tokens[j]
+            if u.has(*SEPS):
+                break
+            w = (u.text.lower().split() or [""])[-1]  # a token the lexer added ("that" of "whichever") has no text
+            if (w in persons and w not in ("me", "us", "myself", "her", "him")) or w in body:
+                who = u.text
+                break
+        if who is None:
+            return None
+        ahead = tokens[k + 1 : k + 4]
+        obj = next((u for u in ahead if not u.has("DET")), None)
+        if obj is None:
+            return None
+        way = obj.text.lower() == "way" and any(u.text.lower() == "the" for u in ahead)
+        scene = obj.has("PRON", "IDENT", "COLOR") or any(c == "NOUN" and v != "word" for c, v in obj.senses)
+        return who if way or scene else None
+
     def _person_after(self, tokens: list[Token], start: int) -> int | None:
         """The end of a phrase from start that names a person, an animal or a part of a body one owns; None otherwise.
         Bounded: at most two describing words and one owner ("my poor little hand", "the baby's head")."""
@@ -383,7 +441,7 @@ class OfflineResolver:
         loose = 0
         for j in range(start, min(len(tokens), start + 6)):
             u = tokens[j]
-            w = u.text.lower().split()[-1]  # "my husband", "the kids" are one token (a story's subject)
+            w = (u.text.lower().split() or [""])[-1]  # "my husband", "the kids" are one token (a story's subject)
             after = tokens[j + 1] if j + 1 < len(tokens) else None
             if w in body and owner not in (None, "you"):
                 return j + 1
@@ -797,6 +855,8 @@ class Decider:
         else:
             pool = [o for o in found.objs if o.movable and not o.container]
         pool = [o for o in pool if o.id not in into and o.id not in drop and o.id not in so_far]
+        if m.able_only:  # "everything you can pick up": what it cannot take is not asked for
+            pool = [o for o in pool if role_problem(o, role) is None]
         problems = [p for o in pool if (p := role_problem(o, role))]
         if problems:
             return Unsupported(problems[0])
@@ -892,11 +952,12 @@ class Decider:
                     return Unsupported(f"{what} is named twice as a source")
                 return Unsupported(f"{what} is what I would pour from, so it cannot also be where it goes")
             return Unsupported(f"no {m.text.strip()} is left once the excluded ones are set aside")
-        if role in ("pour_source", "pick") and (m.plural or m.quant in ("all", "each")):
+        if role in ("pour_source", "pick") and (m.plural or m.quant in ("all", "each")) and not m.able_only:
             problems = [
                 checked.refused[o.id]
                 for o in found.objs
-                if o.id in checked.refused and "empty" not in checked.refused[o.id]
+                # "every fruit except the melon": an excluded one is no problem of the request
+                if o.id in checked.refused and "empty" not in checked.refused[o.id] and o.id not in drop
             ]
             if problems:
                 return Unsupported(problems[0])
@@ -997,10 +1058,22 @@ def _remark_antecedents(req: Request, tokens: list[Token], spans: list[tuple[int
     subjects = []
     for np in remark_subjects(tokens, spans):
         clauses = parse(np, text)
-        if isinstance(clauses, list) and len(clauses) == 1 and len(clauses[0]) == 1 and clauses[0][0].kind == "bare":
-            m = clauses[0][0].mention
-            if m is not None and not m.pronoun and not m.quant:
-                subjects.append(m)
+        if not isinstance(clauses, list) or len(clauses) != 1 or clauses[0][0].kind != "bare":
+            continue
+        items = clauses[0]
+        m = items[0].mention
+        if len(items) == 2 and items[1].kind == "goal" and m is not None and m.materials and not m.heads:
+            holder = items[1].mention  # "the coffee in the blue mug ...": the mug that holds the coffee
+            if holder is not None and (holder.heads or holder.ids) and not holder.pronoun:
+                holder.content.append(m)
+                holder.moves_contents = True
+                m = holder
+            else:
+                continue
+        elif len(items) != 1:
+            continue
+        if m is not None and not m.pronoun and not m.quant:
+            subjects.append(m)
     for p in unbound:
         many = p.pronoun in ("them", "these", "those")  # "the sweets ..., tip them": a plural takes a plural
         before = [m for m in subjects if m.end <= p.start and (m.plural or (many and bool(m.materials))) == many]

@@ -51,29 +51,71 @@ class Unused:
         return {"words": self.words, "why": self.why}
 
 
-def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tuple[int, int]]:
-    """The character spans of the parts of an instruction that are remarks (tokens as written, nothing repaired)."""
+def remarks(
+    tokens: list[Token], text: str, intents: dict[str, str], conditions: frozenset[str]
+) -> list[tuple[int, int]]:
+    """The character spans of the parts of an instruction that are remarks (tokens as written, nothing repaired);
+    `conditions`: the words that say when to act (the vocabulary's CONDITION)."""
     out: list[tuple[int, int]] = []
     part: list[Token] = []
     before: list[Token] = []  # the part before this one, when it was a phrase and nothing else
     subordinate = False  # the part follows "before", "because", "so": a clause of its own that tells
+    opener = ""  # the word that opened a subordinate part ("when", "because")
+    correcting = False  # the part before this one was a correction marker and nothing else ("actually no")
+    told_before = False  # the part before this one was a remark (a condition after it is the remark's)
     for t in [*tokens, None]:
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
-            if part and _is_remark(part, intents, subordinate) and not _could_change_the_task(part):
+            why = _preferred(part) if correcting else None
+            told = False
+            if why is not None:
+                out.append((part[why].start, part[-1].end))  # "..., actually no, the bowl's better": the bowl
+            elif (
+                part
+                and _is_remark(part, intents, subordinate)
+                and not _could_change_the_task(part, opener, conditions, not told_before)
+            ):
                 # "the mugs? they can wait, ...": the phrase a remark's pronoun takes up is what it tells about
                 topic = before and _opens_with_pronoun(part)
                 out.append((before[0].start if topic else part[0].start, part[-1].end))
                 before = []
+                told = True
             elif part:
                 f = _purpose(part)
                 if f is not None:
                     out.append((part[f].start, part[-1].end))
             before = part if part and all(x.has(*NP_WORDS, *NP_START) and not x.has("PRON") for x in part) else []
+            correcting = any(x.has("CORRECT") for x in part) and not any(
+                x.has(*NAMING, "NOUN", "MATERIAL") for x in part
+            )
+            told_before = told if part else told_before
             part = []
             subordinate = t is not None and t.senses[:1] == [("CSEP", "sub")]
+            opener = t.text.lower() if t is not None and subordinate else ""
         else:
             part.append(t)
     return out
+
+
+def _preferred(part: list[Token]) -> int | None:
+    """Where "'s better" / "is fine" / "would be best" starts in a correction that names the object and says why it
+    is preferred ("actually no, the bowl's better"): what it says of the object is a reason, the object is the
+    correction. Only up to three unknown or courtesy words may follow the copula: "the bowl's empty" says more."""
+    k = next(
+        (
+            j
+            for j, x in enumerate(part)
+            if x.has("COP") or (_modal(x) and j + 1 < len(part) and part[j + 1].text.lower() == "be")
+        ),
+        None,
+    )  # "'s better", "would be better", "'ll be fine"
+    if k is None or k == 0 or not any(x.has("NOUN", "MATERIAL", "IDENT", "COLOR", "SIZE") for x in part[:k]):
+        return None
+    if any(x.has("NEG", "VERB", "GOAL", "SRC", "CORRECT", *ASKS) for x in part[:k]):
+        return None
+    rest = part[k + (1 if part[k].has("COP") else 2) :]
+    if not rest or len(rest) > 3 or not all(x.unknown or x.has("ADV", "POLITE") for x in rest):
+        return None
+    return k
 
 
 def _opens_with_pronoun(part: list[Token]) -> bool:
@@ -105,7 +147,9 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
         for k, t in enumerate(body)
     ):
         return False
-    if body[0].has("NEG"):
+    # "or don't", "or maybe don't": "or" and a hedge before it do not change what the negation asks
+    opening = next((t for t in body if t.text.lower() != "or" and not t.has("ADV", "POLITE")), body[0])
+    if opening.has("NEG"):
         return False  # a part that opens with a negation asks not to ("don't bother"); "my flatmate never ..." tells
     first = body[0]
     unknown = any(t.has("UNK_WORD") for t in body)
@@ -170,15 +214,24 @@ YOU = frozenset({"you", "you're", "youre", "you'll", "you've", "you'd", "ya"})
 NP_LEAD = ("DET", "POSSP", "COLOR", "SIZE", "FILL", "QUANT", "QUANT_NP", "ORD", "SIDE", "UNK_MOD")
 # "when you've got a sec", "an hour ago": someone's spare time or time past, no hold
 SPARE = frozenset({"got", "get", "have", "has", "spare", "spared"})
+# The words of a condition (the vocabulary's CONDITION) that put the act off until something happens; "if" and
+# "unless" are mostly courtesy here ("if it's not too much bother", "no biggie if it rolls")
+DELAYS = frozenset({"when", "whenever", "once", "after", "afterwards", "until", "till", "as soon as"})
 
 
-def _could_change_the_task(part: list[Token]) -> bool:
+def _could_change_the_task(part: list[Token], opener: str, conditions: frozenset[str], after_request: bool) -> bool:
     """Whether a part the rules above read as a remark still holds what could change the task, so it may not be set
-    aside. Unless it tells of someone (a subject other than "you": "my brother keeps leaving cups everywhere",
-    "I've been on the phone for an hour"): a duration ("keep it there a full minute": a hold is a limit), or a verb
-    that is not ours acting on something in the scene ("while you're doing it wave the red mug about", "knock the
-    sugar jar over"): what the robot is asked or expected to do."""
-    body = [t for t in part if not (t.senses and t.senses[0][0] in LEAD)]
+    aside: a condition that puts the act off, after the request or before anything else ("..., when I say so",
+    "after my mum gets here": the robot cannot wait for it, and acting now is not what was asked; `after_request`:
+    the part before was no remark); and, unless it tells of someone (a subject other than "you": "my brother keeps
+    leaving cups everywhere", "I've been on the phone for an hour"), a duration ("keep it there a full minute": a
+    hold is a limit) or a verb that is not ours acting on something in the scene ("while you're doing it wave the
+    red mug about", "knock the sugar jar over"): what the robot is asked or expected to do."""
+    delays = (opener in conditions and opener in DELAYS) or (part and part[0].text.lower() in DELAYS)
+    if delays and after_request and not any(t.text.lower() in SPARE for t in part):
+        return True  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark before it
+    lead = next((k for k, t in enumerate(part) if not (t.senses and t.senses[0][0] in LEAD)), len(part))
+    body = part[lead:]
     if not body or _tells_of_someone(body):
         return False
     for k, t in enumerate(body):
@@ -349,7 +402,14 @@ def _subject(part: list[Token]) -> list[Token]:
         unseen = t.unknown and j + 1 < len(rest) and rest[j + 1].has("NOUN", "MATERIAL")  # "this massive onion"
         if t.unknown and not unseen and not any(x.has("NOUN", "MATERIAL", "IDENT") for x in np):
             return []  # "the last barista ...": a person the scene does not know, not "the last" object
-        if (t.unknown and not unseen) or t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG"):
+        located = (  # "the coffee in the blue mug has gone cold": contents, and the vessel that holds them
+            t.text.lower() in ("in", "inside")
+            and any(x.has("MATERIAL") for x in np)
+            and not any(x.has("NOUN", "IDENT") for x in np)
+            and j + 1 < len(rest)
+            and rest[j + 1].has("DET", "POSSP", "COLOR", "SIZE", "NOUN", "IDENT")
+        )
+        if (t.unknown and not unseen) or (t.has("COP", "STORY", "VERB", "GOAL", "SRC", "SUBJ", "NEG") and not located):
             break
         if t.cats[:1] == ["HAVE"] or (np and t.cats[:1] in (["ADV"], ["POLITE"])):
             break  # "... this massive onion for no reason": the phrase ends where the story goes on
@@ -372,3 +432,170 @@ def _says_what_it_is(body: list[Token]) -> bool:
         if (t.has("RELPRON") and k) or not t.has(*NP_WORDS):
             return False
     return False
+
+
+# -- parts the grammar cannot follow (issue 23, round 6) -------------------------------------------------------------
+# A part between commas or separators that the grammar could not follow is set aside when it cannot change the
+# action, the objects or a limit. Its words may only be these (any sense of the token):
+ASIDE_WORDS = frozenset(
+    {
+        "UNK_WORD",
+        "UNK_MOD",
+        "POLITE",
+        "ADV",
+        "WH",
+        "RELPRON",
+        "COP",
+        "STORY",
+        "SUBJ",
+        "DET",
+        "POSSP",
+        "PRON",
+        "ME",
+        "UNIT",
+        "CONJ",
+        "PARTICLE",
+        "HAVE",
+        "FOR",
+        "OF",
+        "COMMA",
+        "CSEP",
+        "POSS",
+        "ANSWER",
+        "MANNER",
+        "GOAL",
+        "VERB",
+        "NEG",
+        "COPNEG",
+        "NOUN",
+    }
+)
+# ... and never any of these: what names an object, a quantity, a limit, an exception or a correction, or speaks to
+# the robot ("could you", "you can").
+NOT_ASIDE = (
+    "IDENT",
+    "NUMBER",
+    "NUM",
+    "QTY",
+    "CONTROL",
+    "CORRECT",
+    "NONTASK",
+    "CANCEL",
+    "SWAP",
+    "EXCEPT",
+    "WRAP",
+    "YOU",
+    "COLOR",
+    "SIZE",
+    "FILL",
+    "SIDE",
+    "SIDE_NOUN",
+    "ORD",
+    "SUPERL",
+    "OTHER",
+    "MATERIAL",
+    "QUANT",
+    "QUANT_NP",
+    "NUM_NP",
+    "REL",
+    "BETWEEN",
+    "LOC",
+    "FROM_SIDE",
+    "WITH",
+    "WITHOUT",
+    "AMOUNT",
+    "IN_IT",
+    "SRC",
+)
+ASIDE_WHY = (
+    "an aside the grammar could not follow: it names nothing in the scene, asks for no action of mine, says no "
+    "amount, limit, time or condition and corrects nothing"
+)
+
+
+# Subjects that may stand for the request or what it names: a part about them may judge or deny it.
+BACK_REFERENCE = frozenset({"it", "it's", "that", "that's", "this", "there", "there's", "which", "they", "they're"})
+
+
+def inert_part(part: list[Token], conditions: frozenset[str], not_the_request: bool = False) -> bool:
+    """Whether a part the grammar could not follow can be set aside: it names nothing in the scene (no id, colour,
+    size, place, contents or object noun of the scene; a noun the scene has no object for is no name), says no
+    number, amount, limit, exception, correction, time or condition, does not speak to the robot, and any verb or
+    negation in it follows a subject of its own that is someone else ("before the dog finds it", "I'm not grinding
+    today"), so it tells. An unknown word where a verb would be ("then zap it") could ask for an action, and "it's",
+    "that's" may judge the request ("that's wrong"): such parts are kept, the second unless what they judge is
+    known not to be the request (`not_the_request`: the request comes after, or the correction of what they judge).
+    """
+    body = [t for t in part if not t.has("COMMA", "CSEP")]
+    while body and body[0].senses and body[0].senses[0][0] in ("POLITE", "ADV", "CONJ", "ANSWER"):
+        body.pop(0)  # lead words: "so", "honestly", "and"
+    if not body:
+        return False
+    words = " ".join(t.text.lower() for t in part).split()
+    if any(w in conditions for w in words) or any(c in " ".join(words) for c in conditions if " " in c):
+        return False  # "once it cools", "when I say so": acting now is not what was asked
+    manner = len(body) > 1 and all(t.has("MANNER") for t in body[1:])  # "there's no need to hurry": how, within limits
+    if body[0].text.lower().split()[0] in BACK_REFERENCE and not not_the_request and not manner:
+        return False  # "it's not what I want", "that's wrong": it may be about the request itself
+    subject: str | None = None
+    for k, t in enumerate(body):
+        if not t.senses or t.has(*NOT_ASIDE) or any(c not in ASIDE_WORDS for c in t.cats):
+            return False
+        if t.has("NOUN") and not _unseen_noun(t):
+            return False  # an object of the scene
+        if t.has("GOAL") and k + 1 < len(body) and body[k + 1].has("PRON"):
+            return False  # "into it": a place
+        if k == 0 and (t.unknown or t.has("VERB")) and len(body) > 1 and not body[1].has("COP", "POSS", "STORY"):
+            return False  # "zap it", "mind the mess": where an imperative verb would be ("Dave's gone" tells)
+        if t.has("VERB") and (subject is None or subject in FIRST_PERSONS):
+            return False  # "I want it", "we pour": a verb of mine with no one else doing it may ask
+        if t.has("NEG", "COPNEG") and (subject is None or (subject in BACK_REFERENCE and not not_the_request)):
+            return False  # a "not" with no subject of its own may ask not to; "which it isn't" denies what was said
+        if subject is None and (
+            t.has("SUBJ") or (t.has("PRON") and not t.has("YOU")) or (k > 0 and body[k - 1].has("DET", "POSSP"))
+        ):
+            subject = t.text.lower().split()[0]  # "I", "it", "the dog": what follows tells what they do
+    return True
+
+
+# -- a phrase broken off and said again (issue 23, round 6) ---------------------------------------------------------
+HESITATION = frozenset({"uh", "uhh", "um", "umm", "er", "erm", "errm", "hmm", "eh", "ah", "..."})
+RESTART_WHY = "a phrase broken off and said again: only the words said again are read"
+DANGLING = ("DET", "POSSP", "GOAL", "SRC")  # what a phrase broken off ends with ("into the - ")
+
+
+def restarts(tokens: list[Token]) -> list[tuple[int, int]]:
+    """The token ranges [a, b) of phrases broken off and said again: "into the - uh - the black mug" is "into the
+    black mug" ("the - uh -" set aside), and "banana into the - no, lemon into the bowl" corrects "banana" (the
+    broken "into the" set aside; the correction after the marker is read as any correction). Only a determiner or
+    a preposition that nothing follows is set aside, never a word that names something; one pass, bounded looks."""
+    out: list[tuple[int, int]] = []
+    n = len(tokens)
+    for k in range(1, n):
+        t = tokens[k]
+        if not (t.has("DASH") or t.text.lower() in HESITATION) or not _first(tokens[k - 1], DANGLING):
+            continue
+        if out and out[-1][1] > k:
+            continue
+        r = k - 1
+        while r > max(0, k - 3) and _first(tokens[r - 1], DANGLING):
+            r -= 1
+        h = k
+        while h < min(n, k + 5) and (tokens[h].has("DASH", "COMMA") or tokens[h].text.lower() in HESITATION):
+            h += 1
+        if h < n and tokens[h].has("CORRECT"):
+            out.append((r, k))  # "- no, lemon into ...": the correction says it again
+            continue
+        if h >= n or not tokens[h].has(*NP_START, "GOAL", "SRC", "COLOR", "SIZE", "NOUN", "MATERIAL", "IDENT"):
+            continue
+        if _first(tokens[h], ("GOAL", "SRC")):
+            out.append((r, h))  # "into the - er - into the mug": the preposition is said again too
+            continue
+        a = next((j for j in range(r, k) if _first(tokens[j], ("DET", "POSSP"))), k)
+        out.append((a, h))  # "into the - uh - the black mug": the preposition stays, its phrase is said again
+    return out
+
+
+def _first(t: Token, cats: tuple[str, ...]) -> bool:
+    """Whether a token's first sense is one of these categories."""
+    return bool(t.senses) and t.senses[0][0] in cats
