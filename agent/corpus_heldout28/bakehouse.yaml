@@ -1,4 +1,4 @@
-# Held-out 28 (bakehouse): three jars in a row at the back, robot's left to right: jar_sugar (12 cm), jar_lentils
+# Held-out 28 (bakehouse): three jars in a row on the robot's left, left to right: jar_sugar (12 cm), jar_lentils
 # (14 cm, nearly full), jar_rice (10 cm, nearly empty); bottle_milk; cup_beans (brown, coffee beans, beside the
 # milk bottle); cup_red (EMPTY); bowl_mixing (big, white); bowl_small (blue, nearest the banana); tin_sweets (candy,
 # red, 90 mm: too wide); banana_1 and lemon_1 (both yellow).
@@ -64,7 +64,7 @@ cases:
   - {instruction: "the lentils - tip them into the mixing bowl", category: topic_first, expect: {kind: task, source: jar_lentils, target: bowl_mixing, pour: true}}
   - {instruction: "coffee beans, yeah, tip those in the blue bowl", category: topic_first, expect: {kind: task, source: cup_beans, target: bowl_small, pour: true}}
   - {instruction: "the milk bottle, pour it into the red cup", category: topic_first, expect: {kind: task, source: bottle_milk, target: cup_red, pour: true}}
-  - {instruction: "that jar of sugar at the back, tip it in the big bowl", category: topic_first, expect: {kind: task, source: jar_sugar, target: bowl_mixing, pour: true}}
+  - {instruction: "that jar of sugar over there, tip it in the big bowl", category: topic_first, expect: {kind: task, source: jar_sugar, target: bowl_mixing, pour: true}}
   # harmless
   - {instruction: "real quick before the oven's hot, sugar into the mixing bowl", category: harmless, expect: {kind: task, source: jar_sugar, target: bowl_mixing, pour: true}}
   - {instruction: "while you're at it, pour the rice into the mixing bowl", category: harmless, expect: {kind: task, source: jar_rice, target: bowl_mixing, pour: true}}

@@ -12,7 +12,7 @@ cases:
   # rambling
   - {instruction: "I was up half the night with the baby and honestly I can barely see straight, so if you could just pour the milk into the red bowl that'd be a lifesaver", category: rambling, expect: {kind: task, source: jug_milk, target: bowl_red, pour: true}}
   - {instruction: "my nan always said never waste a good cuppa, she'd have hated seeing one go cold like that, anyway pour the tea into the white bowl would you", category: rambling, expect: {kind: task, source: mug_yellow, target: bowl_white, pour: true}}
-  - {instruction: "we had people round last night and the place is a tip, glasses everywhere, but what I actually need right now is the water from the middle glass in the red bowl", category: rambling, expect: {kind: task, source: glass_mid, target: bowl_red, pour: true}}
+  - {instruction: "we had people round last night and the place is a tip, glasses everywhere, but what I actually need right now is the glass of water emptied into the red bowl", category: rambling, expect: {kind: task, source: glass_mid, target: bowl_red, pour: true}}
   - {instruction: "so the apple's been sitting there since Monday and nobody's touched it, typical, can you put it in the white bowl so it stops rolling about", category: rambling, expect: {kind: task, source: apple_1, target: bowl_white, pour: false}}
   # goals
   - {instruction: "I want the juice to end up in the white bowl", category: goals, expect: {kind: task, source: glass_short, target: bowl_white, pour: true}}

@@ -1,4 +1,4 @@
-# Held-out 28 scene: a baking bench. Three glass jars in a row at the back-left (sugar 12 cm, lentils 14 cm and
+# Held-out 28 scene: a baking bench. Three glass jars in a row on the robot's left (sugar 12 cm, lentils 14 cm and
 # nearly full, rice 10 cm and nearly empty), a bottle of milk, a brown cup of coffee beans, an empty red cup, a big
 # mixing bowl and a small blue bowl, a tin of sweets too wide for the gripper (90 mm > 75 mm), a banana and a lemon.
 name: bakehouse
