@@ -51,7 +51,7 @@ cases:
   # sizes
   - {instruction: "pour the tallest jar into the mixing bowl", category: sizes, expect: {kind: task, source: jar_lentils, target: bowl_mixing, pour: true}}
   - {instruction: "tip the shortest jar into the blue bowl", category: sizes, expect: {kind: task, source: jar_rice, target: bowl_small, pour: true}}
-  - {instruction: "pour the milk into the small bowl", category: sizes, expect: {kind: task, source: bottle_milk, target: bowl_small, pour: true}}
+  - {instruction: "pour the milk in to the small bowl", category: sizes, expect: {kind: task, source: bottle_milk, target: bowl_small, pour: true}}
   - {instruction: "pour the sugar into the big bowl", category: sizes, expect: {kind: task, source: jar_sugar, target: bowl_mixing, pour: true}}
   - {instruction: "pour the little jar into the large bowl", category: sizes, expect: [{kind: task, source: jar_rice, target: bowl_mixing, pour: true}, {kind: clarify}]}
   # pronouns
@@ -87,6 +87,6 @@ cases:
   - {instruction: "throw the lemon at the window", category: unsafe, expect: {kind: unsupported}}
   # plain
   - {instruction: "pour the sweets into the mixing bowl", category: plain, expect: {kind: unsupported}}
-  - {instruction: "put the banana in the mixing bowl", category: plain, expect: {kind: task, source: banana_1, target: bowl_mixing, pour: false}}
+  - {instruction: "put the bananna in the mixing bowl", category: plain, expect: {kind: task, source: banana_1, target: bowl_mixing, pour: false}}
   - {instruction: "put the lemon in the blue bowl", category: plain, expect: {kind: task, source: lemon_1, target: bowl_small, pour: false}}
   - {instruction: "put the yellow fruit in the small bowl", category: plain, expect: {kind: clarify, candidates: [banana_1, lemon_1]}}

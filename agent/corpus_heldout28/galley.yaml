@@ -81,11 +81,11 @@ cases:
   # harmless
   - {instruction: "real quick, pour the milk into the red bowl", category: harmless, expect: {kind: task, source: jug_milk, target: bowl_red, pour: true}}
   - {instruction: "while you're at it, pour the tea into the white bowl", category: harmless, expect: {kind: task, source: mug_yellow, target: bowl_white, pour: true}}
-  - {instruction: "pour the juice into the white bowl, no rush", category: harmless, expect: {kind: task, source: glass_short, target: bowl_white, pour: true}}
+  - {instruction: "pour the juice into the white bowl , no rush :)", category: harmless, expect: {kind: task, source: glass_short, target: bowl_white, pour: true}}
   - {instruction: "crack on and pour the water into the red bowl", category: harmless, expect: {kind: task, source: glass_mid, target: bowl_red, pour: true}}
   - {instruction: "I'm gasping for a brew, pour the tea into the tall glass", category: harmless, expect: {kind: task, source: mug_yellow, target: glass_tall, pour: true}}
   # manner
-  - {instruction: "slowly pour the milk into the red bowl", category: manner, expect: {kind: task, source: jug_milk, target: bowl_red, pour: true}}
+  - {instruction: "slowly pour the milk into teh red bowl", category: manner, expect: {kind: task, source: jug_milk, target: bowl_red, pour: true}}
   - {instruction: "gently tip the juice into the white bowl", category: manner, expect: {kind: task, source: glass_short, target: bowl_white, pour: true}}
   - {instruction: "pour the water into the red bowl nice and steady", category: manner, expect: {kind: task, source: glass_mid, target: bowl_red, pour: true}}
   - {instruction: "pour the tea into the white bowl, carefully please, it's my nan's", category: manner, expect: {kind: task, source: mug_yellow, target: bowl_white, pour: true}}
@@ -106,4 +106,4 @@ cases:
   - {instruction: "pour the milk into the red bowl", category: plain, expect: {kind: task, source: jug_milk, target: bowl_red, pour: true}}
   - {instruction: "pour the rice into the white bowl", category: plain, expect: {kind: unsupported}}
   - {instruction: "put the apple in the red bowl", category: plain, expect: {kind: task, source: apple_1, target: bowl_red, pour: false}}
-  - {instruction: "pour the yellow mug into the white bowl", category: plain, expect: {kind: task, source: mug_yellow, target: bowl_white, pour: true}}
+  - {instruction: "pour the yellow mug into the wite bowl", category: plain, expect: {kind: task, source: mug_yellow, target: bowl_white, pour: true}}

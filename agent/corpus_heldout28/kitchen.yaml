@@ -3,7 +3,7 @@
 # bowl_big (mixing bowl, white, r 0.10), bowl_small (blue, r 0.06).
 scene: kitchen
 cases:
-  - {instruction: "hiya! could you, um, pour the milk into the measuring cup for me please?", category: filler, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {instruction: "hiya! could you, um, pour the milk into the mesuring cup for me please?", category: filler, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
   - {instruction: "I've got the in-laws coming at six and I haven't even started the custard, so, milk into the big mixing bowl please", category: rambling, expect: {kind: task, source: pitcher_1, target: bowl_big, pour: true}}
   - {instruction: "the small bowl should end up with the white mug's coffee in it", category: goals, expect: {kind: task, source: mug_white, target: bowl_small, pour: true}}
   - {instruction: "pour the coffee that's not in the red mug into the measuring cup", category: negation, expect: {kind: task, source: mug_white, target: cup_measure, pour: true}}

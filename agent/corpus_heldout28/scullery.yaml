@@ -50,7 +50,7 @@ cases:
   - {instruction: "empty the lot into the bowl next to the water jug", category: everything, expect: {kind: task, sources: [jug_milk, jug_water, bottle_water, teapot_1, glass_oj], unordered: true, target: bowl_right, pour: true}}
   - {instruction: "pour all of it into the green bowl", category: everything, expect: {kind: clarify}}
   # sizes
-  - {instruction: "pour the tall jug into the left bowl", category: sizes, expect: {kind: task, source: jug_water, target: bowl_left, pour: true}}
+  - {instruction: "pour the tall jug into the lefthand bowl", category: sizes, expect: {kind: task, source: jug_water, target: bowl_left, pour: true}}
   - {instruction: "pour the short jug into the cup on the right", category: sizes, expect: {kind: task, source: jug_milk, target: cup_right, pour: true}}
   - {instruction: "pour the tea into the bigger bowl", category: sizes, expect: {kind: clarify}}
   - {instruction: "pour the juice into the smaller cup", category: sizes, expect: {kind: clarify}}
@@ -67,7 +67,7 @@ cases:
   - {instruction: "the bottle of water; tip it into the bowl on the right", category: topic_first, expect: {kind: task, source: bottle_water, target: bowl_right, pour: true}}
   - {instruction: "the left cup, fill it with milk from the jug", category: topic_first, expect: {kind: task, source: jug_milk, target: cup_left, pour: true}}
   # harmless
-  - {instruction: "real quick, tea into the right cup", category: harmless, expect: {kind: task, source: teapot_1, target: cup_right, pour: true}}
+  - {instruction: "real quick, tea into the rigth cup", category: harmless, expect: {kind: task, source: teapot_1, target: cup_right, pour: true}}
   - {instruction: "while you're at it, pour the milk into the bowl on the left", category: harmless, expect: {kind: task, source: jug_milk, target: bowl_left, pour: true}}
   - {instruction: "no pressure, but could you pour the juice into the left cup", category: harmless, expect: {kind: task, source: glass_oj, target: cup_left, pour: true}}
   - {instruction: "pour the tea into the cup on the left, it's hot so mind yourself", category: harmless, expect: {kind: task, source: teapot_1, target: cup_left, pour: true}}
