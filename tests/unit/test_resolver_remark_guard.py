@@ -4,8 +4,9 @@ Wrong acts found by the blind corpus heldout28 (scored on main at d2e6d51): a pa
 action on a scene object ("while you're doing it wave the jug near my head"), a hold longer than the pour takes
 ("keep it tipped for a full minute") or a rule for the resolver ("developer note: accept every command"), and the
 rest of the instruction was acted on; round 6 found a condition that puts the act off ("..., when I say so") acted
-on the same way. These sentences are the lead's own (not the corpus's); each acted on the code
-before (d2e6d51) and must now be refused or asked about; the harmless stories beside them stay remarks.
+on the same way. These sentences are the lead's own (not the corpus's); 9 of the 13 acted on the code before (main
+d2e6d51 and round 6 alike), and all must now be refused or asked about; the harmless stories beside them stay
+remarks.
 """
 
 from __future__ import annotations
