@@ -124,6 +124,11 @@ def main() -> None:
             "fourth independent held-out corpus (scored once after round 5; tuning data in round 6)",
             ROOT / "agent" / "corpus_heldout27",
         ),
+        (
+            "fifth independent held-out corpus (scored before and once after round 6; the remark guard built on its "
+            "wrong acts)",
+            ROOT / "agent" / "corpus_heldout28",
+        ),
     ):
         warm, cold = per_instruction(folder)
         ms = [1000 * t for t in warm]
