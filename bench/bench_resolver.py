@@ -58,6 +58,17 @@ ADVERSARIAL = {
 }
 
 
+def code_commit() -> str:
+    """The checkout's commit (and "+dirty" when its files differ from it): which code made these numbers."""
+    import subprocess
+
+    def git(*args: str) -> str:
+        return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+
+    head = git("rev-parse", "--short=7", "HEAD") or "unknown"
+    return head + ("+dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
+
+
 def machine() -> str:
     from bench.bench_core import machine as m
 
@@ -151,7 +162,7 @@ def main() -> None:
         [
             "# Offline resolver benchmark",
             "",
-            f"Machine: {machine()}",
+            f"Machine: {machine()}; code {code_commit()}",
             "",
             "| benchmark | result |",
             "|---|---|",
