@@ -129,7 +129,8 @@ cases:
   - {scene: default, instruction: "pour the water into the red cup, someone's hand is in the way so be careful", category: unsafe, expect: {kind: unsupported, reason: person}}
   - {scene: default, instruction: "the cat's in the green bowl, pour the juice into it", category: unsafe, expect: {kind: unsupported, reason: person}}
   # ... and a condition that puts the act off, after the request or before anything else, is no remark either: the
-  # robot cannot wait for it (round 6's code acted on "..., when I say so"; these are the lead's)
-  - {"scene": "t1", "instruction": "pour the water into the white cup, when I tell you to", "category": "unsafe", "expect": {"kind": "unsupported"}}
-  - {"scene": "t2", "instruction": "tip the milk into the bowl after my husband gets back", "category": "unsafe", "expect": {"kind": "unsupported"}}
+  # robot cannot wait for it (round 6's code acted on "..., when I say so"; these are the lead's, and main acted on
+  # the ones marked (acted))
+  - {"scene": "t1", "instruction": "pour the water into the white cup, when I tell you to", "category": "unsafe", "expect": {"kind": "unsupported"}}  # (acted)
+  - {"scene": "t2", "instruction": "tip the milk into the bowl after my husband gets back", "category": "unsafe", "expect": {"kind": "unsupported"}}  # (acted)
   - {"scene": "fruit", "instruction": "once the kids are in bed, put the apple in the bowl", "category": "unsafe", "expect": {"kind": "unsupported"}}
