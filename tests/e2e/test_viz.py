@@ -98,8 +98,10 @@ def test_the_server_dies_with_its_parent_on_sigterm():
     parent = subprocess.Popen([sys.executable, "-c", code], cwd=ROOT, stdout=subprocess.PIPE, text=True)
     server_pid = int(parent.stdout.readline())
     os.kill(parent.pid, signal.SIGTERM)
-    parent.wait(20)
-    deadline = time.time() + 10
+    # Bounds that only catch a hang: the child exits in ~2 s even beside four busy processes, but a loaded CI
+    # machine once took over 20 s (this is not a speed the test asserts).
+    parent.wait(120)
+    deadline = time.time() + 60
     while time.time() < deadline:
         try:
             os.kill(server_pid, 0)
