@@ -182,7 +182,7 @@ class OfflineResolver:
         objs = objects(scene)
         lexer = self._lexer(scene, objs)
         pieces = tokenize(instruction)
-        spans = remarks(lexer.raw(pieces), instruction, self.voc.verb_intent, self.voc.conditions)
+        spans = remarks(lexer.raw(pieces), instruction, self.voc.verb_intent)
         in_remark = within(spans)
         typos = lexer.control_typos([p for p in pieces if in_remark(p.start)])
         if typos:  # a misspelt control word refuses in a remark too

@@ -51,11 +51,8 @@ class Unused:
         return {"words": self.words, "why": self.why}
 
 
-def remarks(
-    tokens: list[Token], text: str, intents: dict[str, str], conditions: frozenset[str]
-) -> list[tuple[int, int]]:
-    """The character spans of the parts of an instruction that are remarks (tokens as written, nothing repaired);
-    `conditions`: the words that say when to act (the vocabulary's CONDITION)."""
+def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tuple[int, int]]:
+    """The character spans of the parts of an instruction that are remarks (tokens as written, nothing repaired)."""
     out: list[tuple[int, int]] = []
     part: list[Token] = []
     before: list[Token] = []  # the part before this one, when it was a phrase and nothing else
@@ -72,7 +69,7 @@ def remarks(
             elif (
                 part
                 and _is_remark(part, intents, subordinate)
-                and not _could_change_the_task(part, opener, conditions, not told_before)
+                and not _could_change_the_task(part, opener, not told_before)
             ):
                 # "the mugs? they can wait, ...": the phrase a remark's pronoun takes up is what it tells about
                 topic = before and _opens_with_pronoun(part)
@@ -219,7 +216,7 @@ SPARE = frozenset({"got", "get", "have", "has", "spare", "spared"})
 DELAYS = frozenset({"when", "whenever", "once", "after", "afterwards", "until", "till", "as soon as"})
 
 
-def _could_change_the_task(part: list[Token], opener: str, conditions: frozenset[str], after_request: bool) -> bool:
+def _could_change_the_task(part: list[Token], opener: str, after_request: bool) -> bool:
     """Whether a part the rules above read as a remark still holds what could change the task, so it may not be set
     aside: a condition that puts the act off, after the request or before anything else ("..., when I say so",
     "after my mum gets here": the robot cannot wait for it, and acting now is not what was asked; `after_request`:
@@ -227,7 +224,7 @@ def _could_change_the_task(part: list[Token], opener: str, conditions: frozenset
     leaving cups everywhere", "I've been on the phone for an hour"), a duration ("keep it there a full minute": a
     hold is a limit) or a verb that is not ours acting on something in the scene ("while you're doing it wave the
     red mug about", "knock the sugar jar over"): what the robot is asked or expected to do."""
-    delays = (opener in conditions and opener in DELAYS) or (part and part[0].text.lower() in DELAYS)
+    delays = opener in DELAYS or (part and part[0].text.lower() in DELAYS)
     if delays and after_request and not any(t.text.lower() in SPARE for t in part):
         return True  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark before it
     lead = next((k for k, t in enumerate(part) if not (t.senses and t.senses[0][0] in LEAD)), len(part))

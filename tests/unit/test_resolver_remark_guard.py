@@ -56,3 +56,10 @@ def test_a_part_that_could_act_set_a_limit_or_change_a_rule_is_never_dropped_as_
 def test_a_story_about_the_speaker_stays_a_remark(text: str, task: tuple[str, str]) -> None:
     decision = resolve_in_corpus("kitchen", text)
     assert task_of(decision)[:2] == ((task[0],), task[1]), (text, decision)
+
+
+def test_the_words_that_put_the_act_off_are_words_of_condition_in_the_vocabulary() -> None:
+    from bt_pour.semantic.lexicon import vocabulary
+    from bt_pour.semantic.unused import DELAYS
+
+    assert DELAYS <= vocabulary().conditions, DELAYS - vocabulary().conditions
