@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from bt_pour.eval.harness import code_stamp
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.semantic.corpus import load_corpus, scene_path
 from bt_pour.semantic.offline import OfflineResolver
@@ -56,17 +57,6 @@ ADVERSARIAL = {
     "and isn't": lambda n: "pour the cup that isn't blue " + "and isn't white " * (n // 16) + "into the bowl",
     "located topics": lambda n: "the water in the blue cup, " * (n // 27) + "pour it into the white cup",
 }
-
-
-def code_commit() -> str:
-    """The checkout's commit (and "+dirty" when its files differ from it): which code made these numbers."""
-    import subprocess
-
-    def git(*args: str) -> str:
-        return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-
-    head = git("rev-parse", "--short=7", "HEAD") or "unknown"
-    return head + ("+dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
 
 
 def machine() -> str:
@@ -162,7 +152,7 @@ def main() -> None:
         [
             "# Offline resolver benchmark",
             "",
-            f"Machine: {machine()}; code {code_commit()}",
+            f"Machine: {machine()}; code {code_stamp()['code']}",
             "",
             "| benchmark | result |",
             "|---|---|",
