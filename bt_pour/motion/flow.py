@@ -161,112 +161,105 @@ class TiltSchedule:
         return np.interp(tilts, self.tilt, self.time)
 
 
-def tilt_schedule(
-    radius: float,
-    depth: float,
-    volume: float,
-    repose: float,
-    discharge_coefficient: float,
-    tilts: np.ndarray,
-    head_limit: np.ndarray,
-    max_rate: float,
-    stop_head: float,
-    onset_lags: Sequence[float] = (0.0,),
-    avalanche: bool = False,
-) -> TiltSchedule:
-    """Plan the tilt over a grid of tilts: as fast as `max_rate` allows, slower where the head would pass its limit.
+@dataclass(frozen=True)
+class SourceFlow:
+    """How a held source's contents leave it, for the flow model: the open cylinder, what it holds, the bulk's law.
 
-    The source holds `volume`; what exceeds the capacity at a tilt (granular: at tilt - repose) stands
-    over the lip at head h = excess / surface area and leaves at the weir rate Q = k h^2. At a fixed
-    tilt the excess then decays as e(t) = e0 / (1 + k e0 t / A^2), so each grid step is solved in closed
-    form: the tilt arrives (the capacity drops), then the step lasts at least its share of `max_rate`
-    and as long as the head needs to fall back to its limit. `avalanche`: past 90 deg (+ repose) a
-    granular bulk holds nothing and its excess leaves at once. The flow counts as stopped when the head
+    `onset_lags` (rad): the bulk may hold its surface that much steeper than level before it flows (a coarse bulk,
+    surface tension); every relation here is taken for each lag and the slowest kept. `avalanche`: past 90 deg
+    (+ repose) a granular bulk holds nothing and its excess leaves at once. The flow counts as stopped when the head
     at the last tilt has fallen to `stop_head`.
-
-    `onset_lags` (rad): the bulk may hold its surface that much steeper than level before it flows (a
-    coarse bulk, surface tension): the schedule is planned for each lag and, step by step, the slowest
-    kept, so a tilt that never runs ahead of it keeps the head under its limit whichever lag holds (the
-    excess at each tilt only shrinks when the tilt is slower); the hold is the longest of theirs.
     """
-    tilts = np.asarray(tilts, float)
-    n = len(tilts)
-    steps = np.diff(tilts) / max_rate
-    span = np.zeros((len(onset_lags), n))  # s each model spends reaching each grid tilt
-    stop_s = 0.0
-    for m, lag in enumerate(onset_lags):
-        eff = tilts - repose - lag
-        cap = capacities(radius, depth, eff)
-        area = surface_areas(radius, depth, eff)
-        unit = weir_unit(radius, eff, discharge_coefficient)
-        a2k_all = area * area / unit  # e(t) = e0 / (1 + e0 t / a2k)
-        dump = (avalanche & (eff >= math.pi / 2)).tolist()
-        # Plain floats in the loop: numpy scalars cost several times more per operation.
-        # A head limit of zero (an opening that takes no stream from this lip) would ask for an endless dwell:
-        # MIN_HEAD is always allowed, the slowest pour the model has.
-        e_lim = (np.maximum(head_limit, MIN_HEAD) * area).tolist()
-        caps, a2k, steps_l = cap.tolist(), a2k_all.tolist(), steps.tolist()
-        spans = [0.0] * n
-        v = volume
-        for k in range(n):
-            step = steps_l[k - 1] if k else 0.0
-            e = v - caps[k]
-            if e > 0.0:
-                if dump[k]:
-                    e = 0.0
-                else:
-                    dwell = a2k[k] * (1.0 / e_lim[k] - 1.0 / e) if e > e_lim[k] else 0.0
-                    if dwell > step:
-                        step = dwell
-                    e = e / (1.0 + e * step / a2k[k])
-                v = caps[k] + e
-            spans[k] = step
-        span[m] = spans
-        e = v - caps[-1]
-        stop = 0.0
-        if e > 0.0 and not dump[-1]:
-            e_stop = stop_head * area[-1]
+
+    radius: float
+    depth: float
+    volume: float
+    repose: float
+    discharge_coefficient: float
+    stop_head: float
+    onset_lags: Sequence[float] = (0.0,)
+    avalanche: bool = False
+
+    def schedule(self, tilts: np.ndarray, head_limit: np.ndarray, max_rate: float) -> TiltSchedule:
+        """Plan the tilt over a grid of tilts: as fast as `max_rate` allows, slower where the head would pass its limit.
+
+        The source holds `volume`; what exceeds the capacity at a tilt (granular: at tilt - repose) stands
+        over the lip at head h = excess / surface area and leaves at the weir rate Q = k h^2. At a fixed
+        tilt the excess then decays as e(t) = e0 / (1 + k e0 t / A^2), so each grid step is solved in closed
+        form: the tilt arrives (the capacity drops), then the step lasts at least its share of `max_rate`
+        and as long as the head needs to fall back to its limit. Planned for each onset lag and, step by step,
+        the slowest kept, so a tilt that never runs ahead of it keeps the head under its limit whichever lag holds
+        (the excess at each tilt only shrinks when the tilt is slower); the hold is the longest of theirs.
+        """
+        tilts = np.asarray(tilts, float)
+        n = len(tilts)
+        steps = np.diff(tilts) / max_rate
+        span = np.zeros((len(self.onset_lags), n))  # s each model spends reaching each grid tilt
+        stop_s = 0.0
+        for m, lag in enumerate(self.onset_lags):
+            eff = tilts - self.repose - lag
+            cap = capacities(self.radius, self.depth, eff)
+            area = surface_areas(self.radius, self.depth, eff)
+            unit = weir_unit(self.radius, eff, self.discharge_coefficient)
+            a2k_all = area * area / unit  # e(t) = e0 / (1 + e0 t / a2k)
+            dump = (self.avalanche & (eff >= math.pi / 2)).tolist()
+            # Plain floats in the loop: numpy scalars cost several times more per operation.
+            # A head limit of zero (an opening that takes no stream from this lip) would ask for an endless dwell:
+            # MIN_HEAD is always allowed, the slowest pour the model has.
+            e_lim = (np.maximum(head_limit, MIN_HEAD) * area).tolist()
+            caps, a2k, steps_l = cap.tolist(), a2k_all.tolist(), steps.tolist()
+            spans = [0.0] * n
+            v = self.volume
+            for k in range(n):
+                step = steps_l[k - 1] if k else 0.0
+                e = v - caps[k]
+                if e > 0.0:
+                    if dump[k]:
+                        e = 0.0
+                    else:
+                        dwell = a2k[k] * (1.0 / e_lim[k] - 1.0 / e) if e > e_lim[k] else 0.0
+                        if dwell > step:
+                            step = dwell
+                        e = e / (1.0 + e * step / a2k[k])
+                    v = caps[k] + e
+                spans[k] = step
+            span[m] = spans
+            e = v - caps[-1]
+            stop = 0.0
+            if e > 0.0 and not dump[-1]:
+                e_stop = self.stop_head * area[-1]
+                if e > e_stop:
+                    stop, e = a2k[-1] * (1.0 / e_stop - 1.0 / e), e_stop
+            stop_s = max(stop_s, stop)
+        time = np.cumsum(span.max(axis=0))
+        return TiltSchedule(tilts, time, stop_s)
+
+    def hold_after(self, tilts: np.ndarray, dt: float) -> float:
+        """How long (s) the last tilt must be held until the head has fallen to `stop_head`, after the tilt as timed.
+
+        `tilts` (rad) are the timed tilt's samples every `dt` s. The arm follows a schedule from behind (never ahead
+        of it), so at every tilt less stands over the lip than the schedule assumed and more has left when it comes
+        to rest: replayed along the real motion, step by step in `schedule`'s closed form, the hold is what that
+        motion leaves, the longest over the onset lags.
+        """
+        tilts = np.asarray(tilts, float)
+        longest = 0.0
+        for lag in self.onset_lags:
+            eff = tilts - self.repose - lag
+            caps = capacities(self.radius, self.depth, eff).tolist()
+            area = surface_areas(self.radius, self.depth, eff[-1:])
+            a2k = (
+                surface_areas(self.radius, self.depth, eff) ** 2
+                / weir_unit(self.radius, eff, self.discharge_coefficient)
+            ).tolist()
+            if self.avalanche and eff[-1] >= math.pi / 2:
+                continue  # the bulk holds nothing past 90 deg + repose: it has left on arrival
+            v = self.volume
+            for k in range(1, len(caps)):
+                e = v - caps[k]
+                if e > 0.0:
+                    v = caps[k] + e / (1.0 + e * dt / a2k[k])
+            e, e_stop = v - caps[-1], self.stop_head * float(area[0])
             if e > e_stop:
-                stop, e = a2k[-1] * (1.0 / e_stop - 1.0 / e), e_stop
-        stop_s = max(stop_s, stop)
-    time = np.cumsum(span.max(axis=0))
-    return TiltSchedule(tilts, time, stop_s)
-
-
-def hold_after(
-    radius: float,
-    depth: float,
-    volume: float,
-    repose: float,
-    discharge_coefficient: float,
-    tilts: np.ndarray,
-    dt: float,
-    stop_head: float,
-    onset_lags: Sequence[float] = (0.0,),
-    avalanche: bool = False,
-) -> float:
-    """How long (s) the last tilt must be held until the head has fallen to `stop_head`, after the tilt as timed.
-
-    `tilts` (rad) are the timed tilt's samples every `dt` s. The arm follows a schedule from behind (never ahead
-    of it), so at every tilt less stands over the lip than the schedule assumed and more has left when it comes to
-    rest: replayed along the real motion, step by step in `tilt_schedule`'s closed form, the hold is what that
-    motion leaves, the longest over the onset lags.
-    """
-    tilts = np.asarray(tilts, float)
-    longest = 0.0
-    for lag in onset_lags:
-        eff = tilts - repose - lag
-        caps = capacities(radius, depth, eff).tolist()
-        area = surface_areas(radius, depth, eff[-1:])
-        a2k = (surface_areas(radius, depth, eff) ** 2 / weir_unit(radius, eff, discharge_coefficient)).tolist()
-        if avalanche and eff[-1] >= math.pi / 2:
-            continue  # the bulk holds nothing past 90 deg + repose: it has left on arrival
-        v = volume
-        for k in range(1, len(caps)):
-            e = v - caps[k]
-            if e > 0.0:
-                v = caps[k] + e / (1.0 + e * dt / a2k[k])
-        e, e_stop = v - caps[-1], stop_head * float(area[0])
-        if e > e_stop:
-            longest = max(longest, a2k[-1] * (1.0 / e_stop - 1.0 / e))
-    return longest
+                longest = max(longest, a2k[-1] * (1.0 / e_stop - 1.0 / e))
+        return longest

@@ -399,7 +399,7 @@ def flow_schedule(plan: PourPlan, max_rate: float) -> flow.TiltSchedule | None:
     At each tilt (every SCHEDULE_STEP) the stream may stand as high over the lip as still lands inside the
     target's opening from where the lip is then (its height over the rim, its inset: `flow.stream_head_limit`);
     the tilt goes as fast as `max_rate` and that head allow, the excess a quick tilt leaves over the lip
-    included (`flow.tilt_schedule`), for every onset lag up to the profile's `onset_spread`; a granular bulk
+    included (`flow.SourceFlow.schedule`), for every onset lag up to the profile's `onset_spread`; a granular bulk
     past 90 deg + repose holds nothing. The hold ends when the head has fallen to the profile's `stop_head`.
     """
     prof = plan.profile
@@ -419,15 +419,18 @@ def flow_schedule(plan: PourPlan, max_rate: float) -> flow.TiltSchedule | None:
         prof.velocity_coefficient,
         prof.edge_margin,
     )
-    return flow.tilt_schedule(
+    return source_flow(plan).schedule(tilts, limit, max_rate)
+
+
+def source_flow(plan: PourPlan) -> flow.SourceFlow:
+    """The held source's flow as the plan's profile models it, for every onset lag up to its `onset_spread`."""
+    prof = plan.profile
+    return flow.SourceFlow(
         plan.source_radius,
         plan.source_depth,
         plan.source_volume,
         prof.repose,
         prof.discharge_coefficient,
-        tilts,
-        limit,
-        max_rate,
         prof.stop_head,
         _onset_lags(prof),
         avalanche=plan.kind == "granular",
@@ -817,20 +820,8 @@ class StagedPour(Propagator):
         The tilt pieces are timed here as the plan's timing will time them (one rest-to-rest run; a slower retry
         there only leaves less standing over the lip) and the held source's tilt measured at every sample.
         """
-        prof = plan.profile
         traj = parametrize(tilt, ctx.robot.joint_names, ctx.timing)
         obj = scene.held.tcp_to_object
         data = ctx.robot.new_data()
         tilts = np.array([tilt_of((ctx.robot.tcp_pose(q, data) * obj).rotation) for q in traj.q])
-        return flow.hold_after(
-            plan.source_radius,
-            plan.source_depth,
-            plan.source_volume,
-            prof.repose,
-            prof.discharge_coefficient,
-            tilts,
-            traj.dt,
-            prof.stop_head,
-            _onset_lags(prof),
-            avalanche=plan.kind == "granular",
-        )
+        return source_flow(plan).hold_after(tilts, traj.dt)

@@ -1,6 +1,6 @@
 """The pour's tilt as a flow-rate schedule: the flow model's relations, its schedule, and a planned T1 pour on it.
 
-The schedule (bt_pour/motion/flow.py `tilt_schedule`, pour.py `flow_schedule`) is the fastest tilt whose
+The schedule (bt_pour/motion/flow.py `SourceFlow.schedule`, pour.py `flow_schedule`) is the fastest tilt whose
 outflow, the excess a quick tilt leaves standing over the lip included, lands inside the target; the hold
 lasts until the head has fallen to the material's stop head. These tests replay the model's own equations
 at a fine step along the schedule (an independent explicit integration, as the reduced-order world does
@@ -49,9 +49,8 @@ def _t1_schedule():
     tilts = np.linspace(start, WATER.max_tilt, 111)
     limit = flow.stream_head_limit(R, tilts, 0.03, 0.024, 0.032, WATER.velocity_coefficient, WATER.edge_margin)
     lags = (0.0, math.radians(5.0), math.radians(10.0))
-    sched = flow.tilt_schedule(
-        R, DEPTH, volume, 0.0, WATER.discharge_coefficient, tilts, limit, math.radians(60), WATER.stop_head, lags
-    )
+    source = flow.SourceFlow(R, DEPTH, volume, 0.0, WATER.discharge_coefficient, WATER.stop_head, lags)
+    sched = source.schedule(tilts, limit, math.radians(60))
     return volume, tilts, limit, lags, sched
 
 
