@@ -89,6 +89,15 @@ def test_failures_are_drawn(robot, planner):
         v.close()
 
 
+def _is_zombie(pid: int) -> bool:
+    """Whether a process has exited and waits to be reaped (state Z in /proc; False where there is no /proc)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] == "Z"
+    except OSError:
+        return False
+
+
 def test_the_server_dies_with_its_parent_on_sigterm():
     code = (
         "import sys, time; from bt_pour.robot.model import default_robot; from tests.helpers import load; "
@@ -106,6 +115,8 @@ def test_the_server_dies_with_its_parent_on_sigterm():
         try:
             os.kill(server_pid, 0)
         except ProcessLookupError:
+            return
+        if _is_zombie(server_pid):  # it has exited; only its reaping by whoever adopted it is left
             return
         time.sleep(0.1)
     pytest.fail("the meshcat server outlived its parent")
