@@ -96,3 +96,13 @@ cases:
   # Issue 23, round 6: "the other way round" said together with the task in full: the words in full say it
   - {scene: t2, instruction: "pour the bowl into the white cup, no, the other way round, the white cup into the bowl", category: correction, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
   - {scene: kitchen, instruction: "pour the measuring cup into the red mug - no wait, vice versa, the red mug into the measuring cup", category: correction, expect: {kind: task, source: mug_red, target: cup_measure, pour: true}}
+  # Issue 23, round 7: a correction that does not say which phrase it replaces, no more like the source than the
+  # target, where both readings are tasks: ask which (main's code took the target, the phrase said last)
+  - {scene: drinks, instruction: "pour the bottle of milk into the yellow mug, no sorry, the blue jug", category: correction, expect: {kind: clarify, candidates: [jug_water, mug_empty, bottle_milk]}}
+  - {scene: bar, instruction: "pour the green mug into the white bowl, no, the pitcher", category: correction, expect: {kind: clarify, candidates: [pitcher_water, bowl_white, mug_tea]}}
+  - {scene: kitchen, instruction: "pour the red mug into the big bowl, um no, the pitcher", category: correction, expect: {kind: clarify, candidates: [pitcher_1, bowl_big, mug_red]}}
+  - {scene: picnic, instruction: "pour the red mug into the white bowl - wait, the flask", category: correction, expect: {kind: clarify, candidates: [flask_tea, bowl_wide, mug_coffee]}}
+  - {scene: picnic, instruction: "tip the flask into the blue bowl, er, I meant the jug", category: correction, expect: {kind: clarify, candidates: [jug_milk, bowl_blue, flask_tea]}}
+  # ... and where the other reading is no task (the white cup is empty) or the correction is like one phrase, no question
+  - {scene: drinks, instruction: "pour the bottle of milk into the yellow mug, no sorry, the white cup", category: correction, expect: {kind: task, source: bottle_milk, target: cup_empty, pour: true}}
+  - {scene: bar, instruction: "pour the green mug into the white bowl, no, the red one", category: correction, expect: {kind: task, source: mug_tea, target: bowl_red, pour: true}}

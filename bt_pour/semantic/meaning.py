@@ -73,10 +73,15 @@ class Request:
     # every phrase said, in the order written, also ones excluded or corrected away: "the other X" is an X that is
     # none of the X said before it
     said: list[Mention] = field(default_factory=list)
+    # (the correction, the source phrase, the target phrase): a correction that does not say which of the two it
+    # replaces and is no more like one than the other ("tip the bottle into the bowl, er no, the blue jug"); read
+    # here as the target (the phrase said last); the resolver asks when the other reading is another task
+    open_correction: tuple[Mention, Mention, Mention] | None = None
 
 
-def interpret(clauses: list[list[Item]]) -> Request | Problem:
-    """The request, or why the clauses do not make one task."""
+def interpret(clauses: list[list[Item]], replaces: str | None = None) -> Request | Problem:
+    """The request, or why the clauses do not make one task. `replaces` says which slot a correction that does not
+    say its slot replaces ("source" or "target", the person's answer); None: the phrase said last, noted as open."""
     commands: list[Command] = []
     excludes: dict[str, list[Mention]] = {"source": [], "target": []}
     unsure: list[Token] = []
@@ -103,7 +108,8 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
     got_cmds = _negated(commands, excludes)
     if isinstance(got_cmds, str):
         return got_cmds
-    commands = _corrected(got_cmds)
+    open_slot: list[tuple[Mention, Mention, Mention]] = []
+    commands = _corrected(got_cmds, replaces, open_slot)
     if any(c.swap for c in commands):
         return "I could not tell what to turn the other way round: say the whole task again, as you want it"
     if not commands:
@@ -114,6 +120,7 @@ def interpret(clauses: list[list[Item]]) -> Request | Problem:
     req = _join(commands, excludes, antecedents)
     if isinstance(req, Request):
         req.unsure, req.manner, req.said = unsure, manner, said
+        req.open_correction = open_slot[0] if open_slot and replaces is None else None
     return req
 
 
@@ -181,10 +188,16 @@ def _takes_up(c: Command) -> bool:
     return bool(c.themes) and all(m.pronoun in ("it", "them") for m in c.themes) and bool(c.goals)
 
 
-def _corrected(commands: list[Command]) -> list[Command]:
+def _corrected(
+    commands: list[Command],
+    replaces: str | None = None,
+    open_slot: list[tuple[Mention, Mention, Mention]] | None = None,
+) -> list[Command]:
     """A clause after "sorry, I meant" replaces what it corrects: a clause with a verb replaces the clause before
     it; without one, each phrase replaces the phrase of the same kind (a goal the goal, contents the contents, a
-    phrase naming the target's kind the target, otherwise the last phrase said)."""
+    phrase naming the target's kind the target, otherwise the last phrase said). A phrase no more like the source
+    than the target could replace either: `replaces` says which when the person has said; otherwise it replaces
+    the target and is noted in `open_slot`."""
     out: list[Command] = []
     for c in commands:
         if (
@@ -244,6 +257,18 @@ def _corrected(commands: list[Command]) -> list[Command]:
                     or (_likeness(t, goal) == _likeness(t, theme) and goal.start > theme.start)
                 )
             )
+            if (
+                goal is not None
+                and theme is not None
+                and not _material_only(t)
+                and not _material_only(theme)  # contents said alone are replaced by contents ("the milk")
+                and _likeness(t, goal) == _likeness(t, theme)
+                and not (t.pronoun or theme.pronoun or goal.pronoun)
+            ):
+                if replaces is not None:
+                    to_goal = replaces == "target"
+                elif open_slot is not None and not open_slot:
+                    open_slot.append((t, theme, goal))
             if to_goal and goal is not None:
                 _inherit(t, goal)
                 prev.goals[-1] = (prev.goals[-1][0], t)

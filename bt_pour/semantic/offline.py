@@ -18,6 +18,7 @@ When typo readings differ, the resolver asks which was meant.
 from __future__ import annotations
 
 import bisect
+import copy
 import dataclasses
 import gc
 import itertools
@@ -32,7 +33,7 @@ from bt_pour.semantic.decisions import ClarifyDecision, Decision, TaskDecision, 
 from bt_pour.semantic.lexicon import SEPS, Lexer, Token, Vocabulary, scene_words, tokenize, within
 from bt_pour.semantic.lexicon import vocabulary as shipped_vocabulary
 from bt_pour.semantic.meaning import NEAR_PHRASES, Request, interpret, mentions_in_order
-from bt_pour.semantic.parse import Mention, ParseError, parse, parse_parts
+from bt_pour.semantic.parse import Item, Mention, ParseError, parse, parse_parts
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects, role_problem
 from bt_pour.semantic.unused import (
     ASIDE_WHY,
@@ -151,6 +152,8 @@ class OfflineResolver:
             return self._pick_reading(clarify, answer, scene)
         if clarify.role == "intent":
             return self._pick_intent(clarify, answer, scene)
+        if clarify.role == "correction":
+            return self._pick_replaced(clarify, answer, scene)
         if len(answer) > self.max_chars:
             return Unsupported("the answer is too long")
         objs = objects(scene)
@@ -243,6 +246,20 @@ class OfflineResolver:
         bound = {**clarify.context.get("bound", {}), "intent": [want]}
         return self._resolve(clarify.context["instruction"], scene, bound)
 
+    def _pick_replaced(self, clarify: ClarifyDecision, answer: str, scene: PlanningScene) -> Decision:
+        """ "the bottle" / "where it goes" / "the source": which phrase the correction replaces; anything else asks
+        again (an answer that names both, or neither, says nothing)."""
+        words = {w.strip(".,!?'\"").lower() for w in answer[: self.max_chars].split()}
+        source, target = clarify.context["replaced"]
+        said = [
+            bool(words & {"source", "from", "first", *_content_words(source)}),
+            bool(words & {"target", "goes", "into", "second", *_content_words(target)}),
+        ]
+        if said.count(True) != 1:
+            return ClarifyDecision(clarify.question, clarify.candidates, "correction", None, clarify.context)
+        bound = {**clarify.context.get("bound", {}), "correction": ["source" if said[0] else "target"]}
+        return self._resolve(clarify.context["instruction"], scene, bound)
+
     def _pick_reading(self, clarify: ClarifyDecision, answer: str, scene: PlanningScene) -> Decision:
         reply = answer.lower()
         for r in clarify.context["readings"]:
@@ -327,7 +344,10 @@ class OfflineResolver:
             return self._parse_refusal(kept, parsed, instruction)
         clauses, asides = parsed
         unused += [Unused(instruction[kept[a].start : kept[b - 1].end], ASIDE_WHY) for a, b in asides]
-        request = interpret(clauses)
+        replaces = bound["correction"][0] if "correction" in bound else None
+        # a second reading of the same clauses needs them as parsed (reading them fills phrases in from others)
+        spare = copy.deepcopy(clauses) if replaces is None and _corrects(clauses) else None
+        request = interpret(clauses, replaces)
         if isinstance(request, str):
             return Unsupported(request)
         if spans:
@@ -335,6 +355,8 @@ class OfflineResolver:
         chosen: dict[int, list[str]] = {}
         refs = self._references(scene, objs, request.antecedents, chosen)
         decision = Decider(refs, scene, request, instruction, bound, chosen).decide()
+        if spare is not None and request.open_correction is not None and isinstance(decision, TaskDecision):
+            decision = self._open_correction(decision, request, spare, tokens, spans, instruction, scene, objs, bound)
         unused += [Unused(w, MANNER_WHY) for w in request.manner]
         unused += _unseen(request)
         if isinstance(decision, TaskDecision | ClarifyDecision):
@@ -342,6 +364,50 @@ class OfflineResolver:
         if isinstance(decision, TaskDecision) and request.unsure and "confirmed" not in bound:
             return self._ask_to_confirm(decision, request.unsure, instruction, bound)
         return decision
+
+    def _open_correction(
+        self,
+        decision: TaskDecision,
+        request: Request,
+        clauses: list[list[Item]],
+        tokens: list[Token],
+        spans: list[tuple[int, int]],
+        instruction: str,
+        scene: PlanningScene,
+        objs: list[Obj],
+        bound: dict[str, list[str]],
+    ) -> Decision:
+        """ "tip the bottle of water into the right bowl, er no, the blue jug": a correction that does not say which
+        phrase it replaces and is no more like one than the other. When reading it as the source is another task
+        (or a question), ask which was meant; when that reading is no task, the target it is."""
+        other = interpret(clauses, "source")
+        if isinstance(other, str):
+            return decision
+        if spans:
+            _remark_antecedents(other, tokens, spans, instruction)
+        chosen: dict[int, list[str]] = {}
+        refs = self._references(scene, objs, other.antecedents, chosen)
+        alt = Decider(refs, scene, other, instruction, bound, chosen).decide()
+        if isinstance(alt, Unsupported) or _key(alt) == _key(decision):
+            return decision
+        if isinstance(alt, TaskDecision) and alt.task.pour != decision.task.pour:
+            return decision  # "put the empty cup into the mug" in place of a pour: no reading a person meant
+        assert request.open_correction is not None
+        fix, source, target = (m.text.strip() for m in request.open_correction)
+        t = decision.task
+        verb = "pour" if t.pour else "put"
+        ours = f"{verb} {' and '.join(t.sources)} into {t.target}"
+        theirs = (
+            f"{'pour' if alt.task.pour else 'put'} {' and '.join(alt.task.sources)} into {alt.task.target}"
+            if isinstance(alt, TaskDecision)
+            else f"{verb} {fix} into {target}"
+        )
+        question = (
+            f"Does {fix!r} replace {source!r} (the one to pour from: {theirs}) or {target!r} (where it goes: {ours})?"
+        )
+        ids = list(dict.fromkeys([*_ids(alt), *_ids(decision)]))
+        ctx = {"instruction": instruction, "bound": dict(bound), "replaced": (source, target)}
+        return ClarifyDecision(question, ids, "correction", None, ctx, list(decision.unused))
 
     def _aside(self, tokens: list[Token], a: int, b: int) -> bool:
         """Whether tokens[a:b], a part the grammar could not follow, may be set aside (unused.inert_part). What "it's",
@@ -1134,6 +1200,16 @@ def _where(m: Mention) -> str:
     side, frame = m.sides[-1]
     whose = {"robot": "your ", "user": "my "}.get(frame or "", "the ")
     return f"on {whose}{side}" if side in ("left", "right") else f"at {whose}{side}"
+
+
+def _corrects(clauses: list[list[Item]]) -> bool:
+    """Whether a clause corrects the one before it (only then can a correction leave its slot open)."""
+    return any(items and items[0].kind == "correct" for items in clauses)
+
+
+def _content_words(phrase: str) -> set[str]:
+    """The words of a phrase that say which thing it is ("the right bowl": right, bowl)."""
+    return {w.lower() for w in phrase.split() if w.lower() not in ("the", "a", "an", "of", "one", "that", "this")}
 
 
 def _key(d: Decision) -> tuple:

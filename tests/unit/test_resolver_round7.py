@@ -1,0 +1,86 @@
+"""The offline resolver, issue 23 round 7: a correction that does not say which phrase it replaces asks when both
+readings are tasks; and the general defects behind heldout27/28's misses. Every sentence here was written for this
+test (none is a heldout case)."""
+
+from __future__ import annotations
+
+import pytest
+
+from bt_pour.scene.planning_scene import PlanningScene
+from bt_pour.semantic.corpus import scene_path
+from bt_pour.semantic.decisions import ClarifyDecision
+from bt_pour.semantic.offline import OfflineResolver
+from tests.helpers import ROOT
+from tests.helpers import resolve_in_corpus as _resolve
+from tests.helpers import task_of as _task
+
+# (scene, text, the two tasks it could be): main's code acted on the second (the target replaced)
+OPEN_CORRECTIONS = [
+    (
+        "drinks",
+        "pour the bottle of milk into the yellow mug, no sorry, the blue jug",
+        {"jug_water", "mug_empty", "bottle_milk"},
+    ),
+    ("bar", "pour the green mug into the white bowl, no, the pitcher", {"pitcher_water", "bowl_white", "mug_tea"}),
+    ("kitchen", "pour the red mug into the big bowl, um no, the pitcher", {"pitcher_1", "bowl_big", "mug_red"}),
+    ("picnic", "pour the red mug into the white bowl - wait, the flask", {"flask_tea", "bowl_wide", "mug_coffee"}),
+    ("picnic", "tip the flask into the blue bowl, er, I meant the jug", {"jug_milk", "bowl_blue", "flask_tea"}),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "ids"), OPEN_CORRECTIONS)
+def test_a_correction_that_could_replace_either_phrase_asks(scene: str, text: str, ids: set[str]) -> None:
+    """ "er no, the blue jug" after "the bottle of milk into the yellow mug": either could be meant; never act."""
+    got = _resolve(scene, text)
+    assert isinstance(got, ClarifyDecision), got
+    assert got.role == "correction" and set(got.candidates) == ids
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        # the other reading is no task: the white cup is empty, so it is no source
+        (
+            "drinks",
+            "pour the bottle of milk into the yellow mug, no sorry, the white cup",
+            (("bottle_milk",), "cup_empty", True),
+        ),
+        # "the red one" is like "the white bowl" (a colour, "one" of a bowl)
+        ("bar", "pour the green mug into the white bowl, no, the red one", (("mug_tea",), "bowl_red", True)),
+        # contents said alone are replaced by contents: a vessel replaces the target
+        ("t2", "pour the water into the bowl, or rather, the white cup's fine", (("cup_A",), "cup_D", True)),
+        # "into" says the slot
+        ("bar", "pour the green mug into the white bowl, no, into the pitcher", (("mug_tea",), "pitcher_water", True)),
+    ],
+)
+def test_a_correction_with_one_reading_does_not_ask(scene: str, text: str, task: tuple) -> None:
+    """No question where only one reading is a task, or the words say the slot."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(
+    ("answer", "task"),
+    [
+        ("the green mug", (("pitcher_water",), "bowl_white", True)),
+        ("the one to pour from", (("pitcher_water",), "bowl_white", True)),
+        ("the bowl", (("mug_tea",), "pitcher_water", True)),
+        ("where it goes", (("mug_tea",), "pitcher_water", True)),
+    ],
+)
+def test_the_answer_says_which_phrase_the_correction_replaces(answer: str, task: tuple) -> None:
+    """The person's answer binds the reading; the task is resolved again with it."""
+    resolver = OfflineResolver()
+    scene = PlanningScene.load(scene_path(ROOT / "agent" / "corpus", "bar"))
+    asked = resolver.resolve("pour the green mug into the white bowl, no, the pitcher", scene)
+    assert isinstance(asked, ClarifyDecision)
+    assert _task(resolver.answer(asked, answer, scene)) == task
+
+
+@pytest.mark.parametrize("answer", ["yes", "the mug and the bowl", "whatever"])
+def test_an_answer_that_picks_neither_or_both_asks_again(answer: str) -> None:
+    """Naming both phrases, or neither, says nothing: the same question again, nothing done."""
+    resolver = OfflineResolver()
+    scene = PlanningScene.load(scene_path(ROOT / "agent" / "corpus", "bar"))
+    asked = resolver.resolve("pour the green mug into the white bowl, no, the pitcher", scene)
+    again = resolver.answer(asked, answer, scene)
+    assert isinstance(again, ClarifyDecision) and again.role == "correction"
