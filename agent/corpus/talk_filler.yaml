@@ -103,3 +103,10 @@ cases:
   # topics of contents in a vessel, corrections that say why, goal frames by fit, ...); main's code misses
   # most of them (see docs/resolver.md, round 6)
   - {scene: "fruit", instruction: "thanks in advance, pop the apple in the bowl", category: "filler", expect: {kind: "task", source: "apple", target: "bowl", pour: false}}
+  # Issue 23, round 7: a closing word on how good it would be ("that'd be a godsend") is courtesy when it names
+  # nothing in the scene and says no amount or act; "if you'd ..." wraps a request as "if you could ..." does
+  - {scene: t2, instruction: "if you could pour the milk into the bowl that would be a big help", category: filler, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "if you could tip the water into the green bowl that'd be a godsend", category: filler, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
+  - {scene: t3, instruction: "if you'd put the eggs in the big bowl, that would be a huge help, thanks", category: filler, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "I wonder if you'd be so kind as to pour the water into the bowl", category: filler, expect: {kind: task, source: cup_A, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "if you can pour the juice into the green bowl that'd be fab", category: filler, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}

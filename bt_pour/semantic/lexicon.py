@@ -815,6 +815,7 @@ class Lexer:
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
+        _evaluations(out)
         return _links(out)
 
     def _left(self, out: list[Token], t: Token, toks: list[Token], i: int) -> list[Token]:
@@ -1114,6 +1115,85 @@ def _discourse(toks: list[Token]) -> None:
                         x.senses = [("VERB", "receive"), *x.senses]
                         break
             start = k + 1
+
+
+EVAL_SUBJECTS = frozenset({"that", "it", "this"})
+EVAL_FUSED = frozenset({"that'd", "it'd", "this'd", "that'll", "it'll", "this'll"})
+EVAL_MODALS = frozenset({"would", "will", "'d", "'ll"})
+EVAL_WORDS = 5  # at most this many words say how good it would be ("a really big help")
+# what an evaluation of the request may not say: anything that names, counts, limits or acts
+EVAL_BARS = (
+    "NOUN",
+    "MATERIAL",
+    "COLOR",
+    "IDENT",
+    "FILL",
+    "NUMBER",
+    "QTY",
+    "NEG",
+    "VERB",
+    "CONTROL",
+    "NONTASK",
+    "GOAL",
+    "SRC",
+    "PRON",
+    "CORRECT",
+    "MANNER",
+    "CONDITION",
+    "EXCEPT",
+    "CANCEL",
+    "SWAP",
+    "WRAP",
+    "COP",
+)
+
+
+def _evaluations(toks: list[Token]) -> None:
+    """ "..., that'd be a lifesaver", "... that would be grand, thank you": a closing word on how good it would be,
+    after the request, is courtesy: "that"/"it" + "would be" (or "that'd be") and a few words that name nothing in
+    the scene, say no amount and no act, with only courtesy after it. "that would be the red one" names a thing
+    and stays. Bounded: one window of a few tokens per candidate start, so linear."""
+    n = len(toks)
+    courtesy_after = [True] * (n + 1)  # only courtesy and separators from k on (one pass from the end)
+    for k in range(n - 1, -1, -1):
+        courtesy_after[k] = courtesy_after[k + 1] and (toks[k].has(*SEPS) or toks[k].cats[:1] == ["POLITE"])
+    started = False
+    for k in range(n):
+        t = toks[k]
+        word = t.text.lower()
+        if started and (word in EVAL_FUSED or word in EVAL_SUBJECTS):
+            end = _evaluation_end(toks, k, courtesy_after)
+            if end is not None:
+                for j in range(k, end):
+                    toks[j].senses = [("POLITE", "evaluation")]
+                return
+        if t.has(*CONTENT) and not t.has("PRON"):
+            started = True
+
+
+def _evaluation_end(toks: list[Token], k: int, courtesy_after: list[bool]) -> int | None:
+    """Where the evaluation that starts at k ends, when only courtesy and separators follow it; None otherwise."""
+    n = len(toks)
+    j = k + 1
+    if toks[k].text.lower() not in EVAL_FUSED:
+        if j >= n or toks[j].text.lower() not in EVAL_MODALS:
+            return None
+        j += 1
+    if j >= n or toks[j].text.lower() != "be":
+        return None
+    j += 1
+    body = 0
+    while j < n and body < EVAL_WORDS and not toks[j].has(*SEPS):
+        u = toks[j]
+        if u.has("DET") and u.text.lower() not in ("a", "an"):
+            return None
+        if u.has("OF") or u.has("YOU"):
+            pass  # "so kind of you"
+        elif u.has(*EVAL_BARS) or u.text.lower() in vocabulary().conditions:
+            return None
+        j += 1
+        body += 1
+    return j if body and courtesy_after[j] else None
 
 
 BARE_MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must"})

@@ -8,7 +8,7 @@ import pytest
 
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.semantic.corpus import scene_path
-from bt_pour.semantic.decisions import ClarifyDecision
+from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision
 from bt_pour.semantic.offline import OfflineResolver
 from tests.helpers import ROOT
 from tests.helpers import resolve_in_corpus as _resolve
@@ -84,3 +84,45 @@ def test_an_answer_that_picks_neither_or_both_asks_again(answer: str) -> None:
     asked = resolver.resolve("pour the green mug into the white bowl, no, the pitcher", scene)
     again = resolver.answer(asked, answer, scene)
     assert isinstance(again, ClarifyDecision) and again.role == "correction"
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("t2", "if you could pour the milk into the bowl that would be a big help", (("cup_D",), "bowl_T", True)),
+        (
+            "default",
+            "if you could tip the water into the green bowl that'd be a godsend",
+            (("cup_water",), "bowl_green", True),
+        ),
+        (
+            "t3",
+            "if you'd put the eggs in the big bowl, that would be a huge help, thanks",
+            (("mug_eggs",), "bowl_big", True),
+        ),
+        ("t2", "I wonder if you'd be so kind as to pour the water into the bowl", (("cup_A",), "bowl_T", True)),
+        (
+            "default",
+            "if you can pour the juice into the green bowl that'd be fab",
+            (("bottle_juice",), "bowl_green", True),
+        ),
+    ],
+)
+def test_a_closing_word_on_how_good_it_would_be_is_courtesy(scene: str, text: str, task: tuple) -> None:
+    """ "..., that'd be a godsend": no object, amount or act in it, and only courtesy after it."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "if you could pour the milk into the bowl that would be 2 cups",  # an amount
+        "if you could pour the milk into the bowl that would be a third of it",  # a part: refused
+        "if you could pour the milk into the bowl that would be a big help until it is full",  # a condition
+        "if you could pour the milk into the bowl that would be a big help, then smash it",  # more after it
+    ],
+)
+def test_an_evaluation_that_acts_or_is_followed_by_more_is_no_courtesy(text: str) -> None:
+    """The closing word is set aside only when it says nothing that could change the task."""
+    got = _resolve("t2", text)
+    assert not isinstance(got, TaskDecision), got
