@@ -89,3 +89,12 @@ cases:
   - {scene: t2, instruction: "the milk in the bowl is what I want", category: goals, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
   - {scene: default, instruction: "the juice in the red cup is what I'd like", category: goals, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
   - {scene: kitchen, instruction: "coffee in the measuring cup, that's what I need", category: goals, expect: {kind: clarify, candidates: [mug_red, mug_white]}}
+  # Issue 23, round 7: a clause that opens by saying what is wanted ("my plan is", "step one is", "what I need right
+  # now is") and then "is" says the request
+  - {scene: t2, instruction: "what I need right now is the water in the bowl", category: goals, expect: {kind: task, source: cup_A, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "my plan is the milk into the bowl", category: goals, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "step one is the water into the bowl", category: goals, expect: {kind: task, source: cup_A, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "first thing is the juice into the green bowl, can you do that", category: goals, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: t3, instruction: "my main goal here is the eggs in the big bowl", category: goals, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "what I honestly want today is the juice in the bowl", category: goals, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "my plan is 2 cups into the bowl", category: goals, expect: {kind: unsupported}}

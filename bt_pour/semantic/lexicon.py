@@ -811,7 +811,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _hesitations(_cautions(_endearments(out)))
+        out = _specified(_hesitations(_cautions(_endearments(out))))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -1299,6 +1299,61 @@ def _endearments(toks: list[Token]) -> list[Token]:
         return j + 1, ("POLITE", "courtesy")
 
     return _merge_runs(toks, rule)
+
+
+# "my plan is ...", "step one is ...": nouns whose "is" says what the request is (a specificational copula)
+PLAN_NOUNS = frozenset({"plan", "goal", "aim", "idea", "job", "task", "request", "priority", "mission", "wish"})
+STEP_WORDS = frozenset({"step one", "step 1", "first step", "first thing", "first job", "job one", "step"})
+FRAME_FILL = 3  # words of time or emphasis between the frame's noun (or its "need") and its "is": "here", "right now"
+
+
+def _specified(toks: list[Token]) -> list[Token]:
+    """ "what I actually need right now is X in Y", "my plan here is X into Y", "step one is X into Y": a clause that
+    opens by saying what is wanted and then "is" says the request; the whole opening is the wish verb ("have"), as
+    "what I need is" already is. Only words of time, emphasis or courtesy may stand between the frame's noun and its
+    "is", and a noun phrase must follow it (so "my plan is to ..." and "the plan is silly" stay as they were)."""
+
+    def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
+        if i > 0 and not toks[i - 1].has(*SEPS, "CSEP", "POLITE"):
+            return None
+        t = toks[i]
+        word = t.text.lower()
+        j = i + 1
+        if (
+            word in ("what", "all")
+            and j < len(toks)
+            and toks[j].cats[:1] == ["VERB"]
+            and toks[j].senses[0][1] == "have"
+        ):
+            j += 1  # "what" + "I actually need"
+        elif t.has("DET", "POSSP") or word in STEP_WORDS:
+            if word not in STEP_WORDS:
+                while j < len(toks) and j - i <= 3 and toks[j].text.lower() not in PLAN_NOUNS:
+                    loose = toks[j].unknown or toks[j].typo is not None  # "main" is no typo of "min" here
+                    if not (loose or toks[j].has("POLITE", "ORD")):  # "my main goal", "the first job"
+                        return None
+                    j += 1
+                if j >= len(toks) or toks[j].text.lower() not in PLAN_NOUNS:
+                    return None
+                j += 1
+        else:
+            return None
+        k = j
+        while k < len(toks) and k - j < FRAME_FILL and not toks[k].has("COP"):
+            u = toks[k]
+            if not (u.cats[:1] == ["POLITE"] or ((u.unknown or u.has("ADV")) and u.text.lower() in FRAME_TIME)):
+                return None
+            k += 1
+        if k + 1 >= len(toks) or not toks[k].has("COP") or toks[k].text.lower() not in ("is", "'s"):
+            return None
+        if not toks[k + 1].has("DET", "MATERIAL", "NOUN", "IDENT", "POSSP", "COLOR", "SIZE"):
+            return None
+        return k + 1, ("VERB", "have")
+
+    return _merge_runs(toks, rule)
+
+
+FRAME_TIME = frozenset({"here", "now", "today", "first", "really", "actually", "honestly", "basically"})
 
 
 HESITATION = ("um", "uh", "er", "erm", "hmm", "hm", "ah", "uhh", "umm", "let me think", "let me see", "you know")

@@ -126,3 +126,32 @@ def test_an_evaluation_that_acts_or_is_followed_by_more_is_no_courtesy(text: str
     """The closing word is set aside only when it says nothing that could change the task."""
     got = _resolve("t2", text)
     assert not isinstance(got, TaskDecision), got
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("t2", "what I need right now is the water in the bowl", (("cup_A",), "bowl_T", True)),
+        ("t2", "my plan is the milk into the bowl", (("cup_D",), "bowl_T", True)),
+        ("t2", "step one is the water into the bowl", (("cup_A",), "bowl_T", True)),
+        (
+            "default",
+            "first thing is the juice into the green bowl, can you do that",
+            (("bottle_juice",), "bowl_green", True),
+        ),
+        ("t3", "my main goal here is the eggs in the big bowl", (("mug_eggs",), "bowl_big", True)),
+        ("t2", "what I honestly want today is the juice in the bowl", (("cup_C",), "bowl_T", True)),
+    ],
+)
+def test_what_is_wanted_then_is_says_the_request(scene: str, text: str, task: tuple) -> None:
+    """ "my plan is X into Y": the opening that says what is wanted is the wish verb."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["my plan is 2 cups into the bowl", "my plan is not the milk into the bowl", "my plan is the milk"],
+)
+def test_a_plan_with_a_number_a_not_or_no_place_is_no_task(text: str) -> None:
+    """No noun phrase after "is" (a number, a "not"): the frame is not read; with no place, it asks or refuses."""
+    assert not isinstance(_resolve("t2", text), TaskDecision)
