@@ -113,3 +113,12 @@ cases:
   - {scene: "default", instruction: "pour the water into the red cup, once it cools", category: "rambling", expect: {kind: "unsupported"}}
   - {scene: "kitchen", instruction: "the coffee in the white mug went cold an hour ago, pour it into the blue bowl", category: "rambling", expect: {kind: "task", source: "mug_white", target: "bowl_small", pour: true}}
   - {scene: "kitchen", instruction: "the coffee in the red mug is from this morning, tip it into the mixing bowl", category: "rambling", expect: {kind: "task", source: "mug_red", target: "bowl_big", pour: true}}
+  # Issue 23, round 7: a story told before "so" / "but" / "anyway" and the request: every part of it tells (a subject
+  # of its own before any verb, "not" or place), and it says no amount, limit, time, condition or correction
+  - {scene: t2, instruction: "my nan never let anyone near her teapot, bless her, but pour the juice into the bowl", category: rambling, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "I let my son do it last time and he spilt the water everywhere, so pour the juice into the green bowl", category: rambling, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: t3, instruction: "my grandad would never let me pour the beans, the old grump, but anyway the eggs into the big bowl", category: rambling, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "my auntie never lets anyone use her cups, which is fair, so tip the milk into the bowl", category: rambling, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t3, instruction: "last time I let my brother do this he dropped the eggs, so you do it: the eggs into the big bowl", category: rambling, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "when my mum gets here, so pour the milk into the bowl", category: rambling, expect: {kind: unsupported}}
+  - {scene: t2, instruction: "don't use the blue cup, so pour the water into the bowl", category: rambling, expect: {kind: unsupported}}

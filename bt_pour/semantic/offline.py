@@ -40,11 +40,13 @@ from bt_pour.semantic.unused import (
     MANNER_WHY,
     REMARK_WHY,
     RESTART_WHY,
+    STORY_WHY,
     Unused,
     inert_part,
     remark_subjects,
     remarks,
     restarts,
+    story_before,
 )
 
 if TYPE_CHECKING:
@@ -181,7 +183,9 @@ class OfflineResolver:
         return self._resolve(ctx["instruction"], scene, bound)
 
     # -- the pipeline ---------------------------------------------------------------------------------------------
-    def _resolve(self, instruction: str, scene: PlanningScene, bound: dict[str, list[str]]) -> Decision:
+    def _resolve(
+        self, instruction: str, scene: PlanningScene, bound: dict[str, list[str]], story: bool = True
+    ) -> Decision:
         objs = objects(scene)
         lexer = self._lexer(scene, objs)
         pieces = tokenize(instruction)
@@ -199,7 +203,35 @@ class OfflineResolver:
                 if read:
                     decision = Unsupported(f"{decision.reason} (I read {', '.join(read)})")
             results.append(_Reading(tokens, decision))
-        return self._choose(results, instruction)
+        decision = self._choose(results, instruction)
+        if isinstance(decision, Unsupported) and not bound and story:
+            return self._after_story(instruction, scene, lexer.readings(pieces, spans)[0][0], decision)
+        return decision
+
+    def _after_story(
+        self, instruction: str, scene: PlanningScene, tokens: list[Token], refused: Unsupported
+    ) -> Decision:
+        """ "we had people round last night and the place is a tip, so pour ...": when the whole text is refused and
+        it is a told story, then "so" / "but" and a request, the request is read alone (once: a story in the request
+        is not looked for again); the story is set aside and reported. Anything but a task or a question keeps the
+        refusal of the whole text."""
+        if self._control_refusal(tokens) or self._onto_person(tokens, instruction):
+            return refused  # refused for what the story itself says: the request alone changes nothing of that
+        start = story_before(tokens, self.voc.conditions, self.voc.persons)
+        if start is None:
+            return refused
+        for k in range(start):
+            inside = self._someone_inside(tokens, k) if tokens[k].has("GOAL") else None
+            if inside is not None:  # "my daughter is sitting in the bowl, but pour ...": told, and still a reason
+                return Unsupported(
+                    f"'{inside}' is a person (or part of one, or an animal) in or on something of the scene: I never "
+                    "pour or put anything on, over or into anyone; I will not do any part of this instruction"
+                )
+        got = self._resolve(instruction[tokens[start].start :], scene, {}, story=False)
+        if not isinstance(got, TaskDecision | ClarifyDecision):
+            return refused
+        got.unused = [Unused(instruction[: tokens[start].start].strip(" ,"), STORY_WHY), *got.unused]
+        return got
 
     def _choose(self, results: list[_Reading], instruction: str) -> Decision:
         """One reading: all readings agree, or only one makes sense; otherwise ask which word was meant."""
@@ -1074,7 +1106,7 @@ def _telling_parts(tokens: list[Token]) -> list[bool]:
         if k == len(tokens) or tokens[k].has(*SEPS):
             part = tokens[start:k]
             asks = any(u.has("VERB", "WRAP") for u in part)
-            tells = not asks and any(u.has("COP", "STORY") for u in part)
+            tells = not asks and any(u.has("COP", "STORY", "HAVE") for u in part)  # "his hand is in", "has his hand in"
             out.extend([tells] * (k - start + (k < len(tokens))))
             start = k + 1
     return out

@@ -596,3 +596,90 @@ def restarts(tokens: list[Token]) -> list[tuple[int, int]]:
 def _first(t: Token, cats: tuple[str, ...]) -> bool:
     """Whether a token's first sense is one of these categories."""
     return bool(t.senses) and t.senses[0][0] in cats
+
+
+# -- a story told before "so" / "but" and the request (issue 23, round 7) -------------------------------------------
+STORY_WHY = (
+    "a story told before the request ('..., so ...'): every part of it tells what someone did or what is so; it "
+    "asks for no action of mine and says no amount, limit, time, condition or correction"
+)
+PIVOTS = frozenset({"so", "but", "anyway"})
+# what a story before the request may not say: it would ask, count, limit, correct, or speak to the robot
+STORY_BARS = (
+    "CONTROL",
+    "NUMBER",
+    "QTY",
+    "AMOUNT",
+    "UNIT",
+    "EXCEPT",
+    "CORRECT",
+    "CANCEL",
+    "SWAP",
+    "YOU",
+    "MANNER",
+    "IDENT",
+)
+TELLS = ("SUBJ", "STORY", "COP", "POSS", "HAVE", "COPNEG", "RELPRON")
+# words of condition that open a clause of when to act; the other CONDITION words ("later", "tonight", "an hour")
+# only say when, and in a part that already tells of someone ("my brother's coming over later") they are the story's
+CONDITION_OPENERS = frozenset(
+    {
+        "if",
+        "when",
+        "whenever",
+        "once",
+        "until",
+        "till",
+        "unless",
+        "after",
+        "afterwards",
+        "wait",
+        "waiting",
+        "while",
+        "whilst",
+        "meanwhile",
+        "yet",
+        "ready",
+    }
+)
+
+
+def story_before(tokens: list[Token], conditions: frozenset[str], persons: frozenset[str]) -> int | None:
+    """Where the request starts after a story ("my brother's coming over later and he's fussy about his tea, so for
+    now just pour ..."): the token after the last "so", "but" or "anyway" that opens a part, when everything before
+    it is told. Told: each part of it has a subject of its own or a copula before any verb, "not" or place of mine
+    ("she spilt beans all over the floor", "the coffee in the white mug was for Dave", not "the milk into the cup");
+    no word of it counts, limits, corrects, speaks to the robot or says a time or condition; and it holds at least
+    one statement. None: no such story. Linear: one pass."""
+    pivot = None
+    for k in range(1, len(tokens)):
+        word = tokens[k].text.lower()
+        if word in PIVOTS and (tokens[k - 1].has(*SEPS) or tokens[k].has("CSEP")) and k + 1 < len(tokens):
+            pivot = k
+    if pivot is None:
+        return None
+    start = pivot + 1
+    while start < len(tokens) and (tokens[start].has(*SEPS) or tokens[start].cats[:1] == ["POLITE"]):
+        start += 1
+    if start >= len(tokens):
+        return None
+    told_any = False
+    told = False  # the part so far has a subject of its own or a copula
+    for k, t in enumerate(tokens[:pivot]):
+        if t.has("COMMA", "CSEP", "PERIOD", "SEMI", "DASH", "EXCL"):
+            told = False
+            continue
+        nxt = tokens[k + 1] if k + 1 < len(tokens) else None
+        place = t.has("GOAL", "SRC") and nxt is not None and nxt.cats[:1] and nxt.cats[0] in NP_START
+        words = t.text.lower().split()
+        if t.has(*STORY_BARS) or t.has("QMARK", "COLON"):
+            return None
+        if any(w in conditions and (w in CONDITION_OPENERS or not told) for w in words):
+            return None  # "when my mum gets here", "..., later, so": it may put the act off (not "he's coming later")
+        someone = t.has("POSSP") and nxt is not None and (nxt.unknown or nxt.text.lower() in persons)  # "my gran"
+        if t.has(*TELLS) or someone or (words and words[-1] in persons and not t.has("ME")):
+            told = told_any = True
+            continue
+        if (t.cats[:1] in (["VERB"], ["NONTASK"], ["WRAP"]) or t.has("NEG") or place) and not told:
+            return None  # "pour the milk", "don't", "the milk into the cup": it could be a request of its own
+    return start if told_any else None

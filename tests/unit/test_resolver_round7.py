@@ -8,8 +8,9 @@ import pytest
 
 from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.semantic.corpus import scene_path
-from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision
+from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision, Unsupported
 from bt_pour.semantic.offline import OfflineResolver
+from bt_pour.semantic.unused import STORY_WHY
 from tests.helpers import ROOT
 from tests.helpers import resolve_in_corpus as _resolve
 from tests.helpers import task_of as _task
@@ -155,3 +156,67 @@ def test_what_is_wanted_then_is_says_the_request(scene: str, text: str, task: tu
 def test_a_plan_with_a_number_a_not_or_no_place_is_no_task(text: str) -> None:
     """No noun phrase after "is" (a number, a "not"): the frame is not read; with no place, it asks or refuses."""
     assert not isinstance(_resolve("t2", text), TaskDecision)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        (
+            "t2",
+            "my nan never let anyone near her teapot, bless her, but pour the juice into the bowl",
+            (("cup_C",), "bowl_T", True),
+        ),
+        (
+            "default",
+            "I let my son do it last time and he spilt the water everywhere, so pour the juice into the green bowl",
+            (("bottle_juice",), "bowl_green", True),
+        ),
+        (
+            "t3",
+            "my grandad would never let me pour the beans, the old grump, but anyway the eggs into the big bowl",
+            (("mug_eggs",), "bowl_big", True),
+        ),
+        (
+            "t2",
+            "my auntie never lets anyone use her cups, which is fair, so tip the milk into the bowl",
+            (("cup_D",), "bowl_T", True),
+        ),
+        (
+            "t3",
+            "last time I let my brother do this he dropped the eggs, so you do it: the eggs into the big bowl",
+            (("mug_eggs",), "bowl_big", True),
+        ),
+    ],
+)
+def test_a_story_before_so_and_the_request_is_set_aside(scene: str, text: str, task: tuple) -> None:
+    """Every part of the story tells of someone; the request after "so" / "but" is read alone, the story reported."""
+    got = _resolve(scene, text)
+    assert _task(got) == task
+    assert any(u.why == STORY_WHY for u in got.unused)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "when my mum gets here, so pour the milk into the bowl",  # when to act
+        "don't use the blue cup, so pour the water into the bowl",  # a "not" of no one else's
+        "the milk into the white cup, but the water into the bowl",  # a request of its own
+        "I said tilt it 90 degrees, so pour the milk into the bowl",  # a number
+    ],
+)
+def test_a_story_that_could_change_the_task_is_not_set_aside(text: str) -> None:
+    """Not a told story: the whole text is read, and refused as before."""
+    assert not isinstance(_resolve("t2", text), TaskDecision)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "my daughter is sitting in the bowl, but pour the milk into the bowl",
+        "my son has his hand in the bowl, so pour the milk into the bowl",  # acted on main
+    ],
+)
+def test_a_person_in_the_target_told_in_a_story_refuses(text: str) -> None:
+    """A person, a body part or an animal in or on a thing of the scene is a reason not to pour at all."""
+    got = _resolve("t2", text)
+    assert isinstance(got, Unsupported) and "person" in got.reason
