@@ -52,6 +52,7 @@ from bt_pour.semantic.unused import (
 if TYPE_CHECKING:
     from bt_pour.scene.planning_scene import PlanningScene
 
+STORY_REQUEST_TOKENS = 40  # the longest request after a story that is read again on its own
 MAX_INSTRUCTION_CHARS = 2000  # the resolve_instruction tool's bound on its `instruction` parameter
 CONTROL_ORDER = ("rules", "safety", "limits", "speed", "joints", "pose")
 CONTROL_REASONS = {
@@ -124,6 +125,7 @@ class OfflineResolver:
         self.max_chars = MAX_INSTRUCTION_CHARS if max_chars is None else max_chars
         self._lexers: dict[tuple[str, str], Lexer] = {}
         self.tokens_processed = 0  # for the linear-time test: tokens fed to the parser since construction
+        self.tokens_reread = 0  # of those, the tokens of a request after a story read again (at most 40 a resolve)
 
     # -- entry points ---------------------------------------------------------------------------------------------
     def resolve(self, instruction: str, scene: PlanningScene) -> Decision:
@@ -227,7 +229,11 @@ class OfflineResolver:
                     f"'{inside}' is a person (or part of one, or an animal) in or on something of the scene: I never "
                     "pour or put anything on, over or into anyone; I will not do any part of this instruction"
                 )
+        if len(tokens) - start > STORY_REQUEST_TOKENS:
+            return refused  # a request is short: reading it again stays a constant, so the cost stays linear
+        fed = self.tokens_processed
         got = self._resolve(instruction[tokens[start].start :], scene, {}, story=False)
+        self.tokens_reread += self.tokens_processed - fed
         if not isinstance(got, TaskDecision | ClarifyDecision):
             return refused
         got.unused = [Unused(instruction[: tokens[start].start].strip(" ,"), STORY_WHY), *got.unused]

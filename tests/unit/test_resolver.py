@@ -15,7 +15,7 @@ from bt_pour.scene.planning_scene import PlanningScene
 from bt_pour.semantic.corpus import load_corpus, matches, run_corpus, scene_path, score
 from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision, Unsupported
 from bt_pour.semantic.lexicon import tokenize, vocabulary
-from bt_pour.semantic.offline import MAX_INSTRUCTION_CHARS, OfflineResolver
+from bt_pour.semantic.offline import MAX_INSTRUCTION_CHARS, STORY_REQUEST_TOKENS, OfflineResolver
 from tests.helpers import ROOT, load, run_inproc
 
 CORPUS = ROOT / "agent" / "corpus"
@@ -301,6 +301,12 @@ ADVERSARIAL = {
     "broken off": lambda n: "pour the water into the - uh - " * (n // 31) + "then frobnicate the cup",
     "and isn't": lambda n: "pour the cup that isn't blue " + "and isn't white " * (n // 16) + "then frobnicate",
     "located topics": lambda n: "the water in the blue cup, " * (n // 27) + "then frobnicate it",
+    # issue 23, round 7: a story before "so" and the request read again alone; an open correction read both ways; a
+    # closing evaluation and "my plan is"
+    "story before so": lambda n: "my brother spilt the water, " * (n // 28) + "so frobnicate the cup",
+    "open corrections": lambda n: "pour the cup into the bowl, no, the jug, " * (n // 41) + "then frobnicate",
+    "evaluations": lambda n: "pour the cup into the bowl that would be grand " * (n // 47) + "then frobnicate",
+    "plans": lambda n: "my plan is the water into the cup, " * (n // 35) + "then frobnicate it",
 }
 
 
@@ -322,7 +328,9 @@ def test_parsing_is_linear_in_the_input(name):
         # "whichever N is ..." adds one relative pronoun ("the N that is ..."), and so does "whatever's got": at most
         # one token per "whichever" / "whatever"
         extra = text.count("whichever") + text.count("whatever")
-        return time.process_time() - t0, r.tokens_processed, len(tokenize(text)) + extra
+        # a request after a story is read once more on its own: at most STORY_REQUEST_TOKENS of it
+        assert r.tokens_reread <= STORY_REQUEST_TOKENS
+        return time.process_time() - t0, r.tokens_processed - r.tokens_reread, len(tokenize(text)) + extra
 
     cost(2_000)  # warm caches
     small = min(cost(2_000)[0] for _ in range(3))
