@@ -77,3 +77,8 @@ cases:
   - {scene: "default", instruction: "the juice in the bottle, pour it into the red cup please", category: "topic_first", expect: {kind: "task", source: "bottle_juice", target: "cup_red", pour: true}}
   - {scene: "t3", instruction: "the beans in the brown cup, could you tip them into the big bowl", category: "topic_first", expect: {kind: "task", source: "cup_beans", target: "bowl_big", pour: true}}
   - {scene: "default", instruction: "the water inside the blue cup, I'd like it in the green bowl", category: "topic_first", expect: {kind: "task", source: "cup_water", target: "bowl_green", pour: true}}
+  # Issue 23, round 7: "into Y with it / them" in a clause with nothing of its own to move: "it" is what goes there
+  - {scene: t2, instruction: "the milk: into the bowl with it", category: topic_first, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t3, instruction: "right, the beans - into the big bowl with them", category: topic_first, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: default, instruction: "the juice - gently - into the green bowl with it", category: topic_first, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: t3, instruction: "the eggs; into the big bowl with them, thanks", category: topic_first, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}

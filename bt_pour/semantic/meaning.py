@@ -93,6 +93,7 @@ def interpret(clauses: list[list[Item]], replaces: str | None = None) -> Request
         if isinstance(got, str):
             return got
         if got is not None:
+            _with_it(got)
             _one_is_theme_kind(got)
             commands.append(got)
             last_role = got.last_role
@@ -413,6 +414,20 @@ def _able_relative(items: list[Item], verb: Item) -> list[Item]:
     phrase.able_only = True
     end = k + 1 + (k + 1 < len(items) and items[k + 1].kind == "particle")
     return items[: k - 1] + items[end:]
+
+
+def _with_it(cmd: Command) -> None:
+    """ "the juice: into the white bowl with it", "the eggs - into the big bowl with them": in a clause with no thing
+    of its own to move, "with it" / "with them" after where it goes is what goes there (the idiom "away with it"),
+    not what the place holds."""
+    if cmd.themes or cmd.sources or len(cmd.goals) != 1 or cmd.intent not in (None, "pour", "place", "move"):
+        return
+    goal = cmd.goals[0][1]
+    if len(goal.content) != 1 or goal.content[0].pronoun not in ("it", "them") or goal.relations or goal.without:
+        return
+    pron = goal.content.pop()
+    cmd.themes.append(pron)
+    cmd.top = [pron, *cmd.top]
 
 
 def _one_is_theme_kind(cmd: Command) -> None:

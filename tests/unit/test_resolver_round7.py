@@ -220,3 +220,22 @@ def test_a_person_in_the_target_told_in_a_story_refuses(text: str) -> None:
     """A person, a body part or an animal in or on a thing of the scene is a reason not to pour at all."""
     got = _resolve("t2", text)
     assert isinstance(got, Unsupported) and "person" in got.reason
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("t2", "the milk: into the bowl with it", (("cup_D",), "bowl_T", True)),
+        ("t3", "right, the beans - into the big bowl with them", (("cup_beans",), "bowl_big", True)),
+        ("default", "the juice - gently - into the green bowl with it", (("bottle_juice",), "bowl_green", True)),
+        ("t3", "the eggs; into the big bowl with them, thanks", (("mug_eggs",), "bowl_big", True)),
+    ],
+)
+def test_into_the_place_with_it_moves_it(scene: str, text: str, task: tuple) -> None:
+    """ "into the bowl with it": what goes there, not what the bowl holds."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_into_the_place_with_it_and_nothing_before_asks() -> None:
+    """No antecedent for "it": a question about what to move, never a guess."""
+    assert isinstance(_resolve("t2", "into the bowl with it"), ClarifyDecision)
