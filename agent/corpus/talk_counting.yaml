@@ -48,3 +48,8 @@ cases:
   # most of them (see docs/resolver.md, round 6)
   - {scene: "bar", instruction: "the two glasses with something in them, tip them both into the red bowl", category: "counting", expect: {kind: "task", sources: ["glass_wide", "glass_low"], target: "bowl_red", pour: true}}
   - {scene: "orchard", instruction: "put both yellow fruits in the white bowl", category: "counting", expect: {kind: "task", sources: ["banana_1", "lemon_1"], target: "bowl_small", pour: false}}
+  # Issue 23, round 7: "both of them" / "them both" right after a list, in its clause, is the list again
+  - {scene: t2, instruction: "the milk and the juice, both of them into the bowl", category: counting, expect: {kind: task, sources: [cup_D, cup_C], target: bowl_T, pour: true, unordered: true}}
+  - {scene: t3, instruction: "the beans and the eggs, both of them in the big bowl please", category: counting, expect: {kind: task, sources: [cup_beans, mug_eggs], target: bowl_big, pour: true, unordered: true}}
+  - {scene: default, instruction: "the water and the juice, the two of them into the green bowl", category: counting, expect: {kind: task, sources: [cup_water, bottle_juice], target: bowl_green, pour: true, unordered: true}}
+  - {scene: t2, instruction: "the water and the juice, them both into the bowl", category: counting, expect: {kind: task, sources: [cup_A, cup_C], target: bowl_T, pour: true, unordered: true}}

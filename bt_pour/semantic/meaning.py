@@ -716,7 +716,7 @@ def _command(
             cmd.goals.append(("into", m))
             linked, seq, last_kind, contrast = False, False, "goal", None
             continue
-        if k == "bare" and _summary(m) and sum(len(g) for g in groups) >= 2:
+        if k == "bare" and (_summary(m) or _sums_up(m)) and sum(len(g) for g in groups) >= 2:
             continue  # "the coffee, then the milk, all into the mug": "all" sums up the list
         if (
             k == "bare"
@@ -871,6 +871,15 @@ def _goal_follows(items: list[Item], it: Item) -> bool:
 def _summary(m: Mention) -> bool:
     """A bare "all" / "both" that only sums up the phrases before it."""
     return m.quant in ("all", "both") and not (m.heads or m.ids or m.materials or m.colors or m.relations or m.sides)
+
+
+SUMMING_PRONOUNS = frozenset({"both of them", "all of them", "them both", "them all", "the two of them", "they both"})
+
+
+def _sums_up(m: Mention) -> bool:
+    """ "the tea and the juice, both of them into the bowl": a plural pronoun of "both" / "all" said right after a
+    list, in its clause, is the list again (as a bare "all" is), not more things to pour."""
+    return m.text.strip().lower() in SUMMING_PRONOUNS
 
 
 def _stray(items: list[Item]) -> Problem:

@@ -239,3 +239,28 @@ def test_into_the_place_with_it_moves_it(scene: str, text: str, task: tuple) -> 
 def test_into_the_place_with_it_and_nothing_before_asks() -> None:
     """No antecedent for "it": a question about what to move, never a guess."""
     assert isinstance(_resolve("t2", "into the bowl with it"), ClarifyDecision)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "sources", "target"),
+    [
+        ("t2", "the milk and the juice, both of them into the bowl", {"cup_D", "cup_C"}, "bowl_T"),
+        ("t3", "the beans and the eggs, both of them in the big bowl please", {"cup_beans", "mug_eggs"}, "bowl_big"),
+        (
+            "default",
+            "the water and the juice, the two of them into the green bowl",
+            {"cup_water", "bottle_juice"},
+            "bowl_green",
+        ),
+        ("t2", "the water and the juice, them both into the bowl", {"cup_A", "cup_C"}, "bowl_T"),
+    ],
+)
+def test_both_of_them_after_a_list_is_the_list(scene: str, text: str, sources: set[str], target: str) -> None:
+    """ "..., both of them into the bowl": the two things of the list, not a third."""
+    got = _task(_resolve(scene, text))
+    assert set(got[0]) == sources and len(got[0]) == 2 and got[1] == target
+
+
+def test_both_of_them_after_one_thing_is_no_list() -> None:
+    """After one phrase, "both of them" sums up nothing: no task is guessed."""
+    assert not isinstance(_resolve("t2", "the milk, both of them into the bowl"), TaskDecision)
