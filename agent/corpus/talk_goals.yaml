@@ -98,3 +98,11 @@ cases:
   - {scene: t3, instruction: "my main goal here is the eggs in the big bowl", category: goals, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
   - {scene: t2, instruction: "what I honestly want today is the juice in the bowl", category: goals, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
   - {scene: t2, instruction: "my plan is 2 cups into the bowl", category: goals, expect: {kind: unsupported}}
+  # Issue 23, round 7: how good it would be, "if", a thing and where it would be: a wish that it be there
+  - {scene: t2, instruction: "it'd be great if the milk ended up in the bowl", category: goals, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "it would be nice if the juice went into the bowl", category: goals, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "it would really help if the water was in the bowl", category: goals, expect: {kind: task, source: cup_A, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "I'd love it if the milk ended up in the bowl", category: goals, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t3, instruction: "it'd be brilliant if the eggs were in the big bowl, thanks", category: goals, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "it'd be awful if the milk ended up in the bowl", category: goals, expect: {kind: unsupported}}
+  - {scene: t2, instruction: "if you could pour the milk into the bowl that would be a disaster", category: filler, expect: {kind: unsupported}}

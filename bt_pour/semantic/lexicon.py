@@ -811,7 +811,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _specified(_hesitations(_cautions(_endearments(out))))
+        out = _wished(_specified(_hesitations(_cautions(_endearments(out)))))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -1120,6 +1120,69 @@ def _discourse(toks: list[Token]) -> None:
 EVAL_SUBJECTS = frozenset({"that", "it", "this"})
 EVAL_FUSED = frozenset({"that'd", "it'd", "this'd", "that'll", "it'll", "this'll"})
 EVAL_MODALS = frozenset({"would", "will", "'d", "'ll"})
+# how good it would be: a closing evaluation or a wish must say one of these (or a word of courtesy: "great",
+# "lovely"), so "that would be awful" or "a disaster" is never courtesy
+POSITIVE = frozenset(
+    {
+        "help",
+        "helpful",
+        "handy",
+        "ideal",
+        "godsend",
+        "lifesaver",
+        "grand",
+        "fab",
+        "fabulous",
+        "brilliant",
+        "great",
+        "lovely",
+        "nice",
+        "super",
+        "perfect",
+        "wonderful",
+        "fantastic",
+        "marvellous",
+        "champion",
+        "good",
+        "kind",
+        "splendid",
+        "excellent",
+        "terrific",
+        "amazing",
+        "awesome",
+        "star",
+        "gem",
+        "treat",
+        "relief",
+        "blessing",
+    }
+)
+# words that may say how much ("a really big help"): nothing else unknown may stand in an evaluation
+INTENSIFIERS = frozenset(
+    {
+        "a",
+        "an",
+        "really",
+        "so",
+        "very",
+        "such",
+        "massive",
+        "huge",
+        "big",
+        "great",
+        "real",
+        "absolute",
+        "total",
+        "proper",
+        "most",
+        "ever",
+        "be",
+        "just",
+        "super",
+        "of",
+        "you",
+    }
+)
 EVAL_WORDS = 5  # at most this many words say how good it would be ("a really big help")
 # what an evaluation of the request may not say: anything that names, counts, limits or acts
 EVAL_BARS = (
@@ -1183,17 +1246,20 @@ def _evaluation_end(toks: list[Token], k: int, courtesy_after: list[bool]) -> in
         return None
     j += 1
     body = 0
+    good = False
     while j < n and body < EVAL_WORDS and not toks[j].has(*SEPS):
         u = toks[j]
-        if u.has("DET") and u.text.lower() not in ("a", "an"):
+        word = u.text.lower()
+        if u.has("DET") and word not in ("a", "an"):
             return None
-        if u.has("OF") or u.has("YOU"):
-            pass  # "so kind of you"
-        elif u.has(*EVAL_BARS) or u.text.lower() in vocabulary().conditions:
+        if u.has(*EVAL_BARS) and not u.has("OF", "YOU") or word in vocabulary().conditions:
             return None
+        if word not in POSITIVE and word not in INTENSIFIERS and u.cats[:1] != ["POLITE"] and not u.has("SIZE"):
+            return None  # "that would be awful", "a disaster": not how good it would be
+        good = good or word in POSITIVE or u.cats[:1] == ["POLITE"]
         j += 1
         body += 1
-    return j if body and courtesy_after[j] else None
+    return j if body and good and courtesy_after[j] else None
 
 
 BARE_MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must"})
@@ -1351,6 +1417,67 @@ def _specified(toks: list[Token]) -> list[Token]:
         return k + 1, ("VERB", "have")
 
     return _merge_runs(toks, rule)
+
+
+WISH_PAST = frozenset({"ended up", "went", "was", "were", "got", "ended", "wound up"})  # "if the tea ended up in ..."
+
+
+def _wished(toks: list[Token]) -> list[Token]:
+    """ "it'd be great if the tea ended up in the tall glass", "it would help if the juice was in the bowl", "I'd love
+    it if the milk went into the bowl": how good it would be, "if", then a thing and where it would be, is a wish
+    that the thing be there. The opening is the wish verb ("have", as in "I'd like the tea in the glass") and the
+    past verb goes; a thing must follow "if" at once and a place the past verb ("if the tea went cold" stays)."""
+    n = len(toks)
+    out: list[Token] = []
+    i = 0
+    while i < n:
+        got = _wish_opening(toks, i)
+        if got is None:
+            out.append(toks[i])
+            i += 1
+            continue
+        end, verb = got  # toks[i:end] is the opening through "if"; toks[verb] the past verb
+        out.append(_joined(toks[i:end], ("VERB", "have")))
+        out.extend(toks[end:verb])
+        i = verb + 1
+    return out
+
+
+def _wish_opening(toks: list[Token], i: int) -> tuple[int, int] | None:
+    """(the end of "it'd be great if", the index of the past verb after its thing), or None."""
+    n = len(toks)
+    if i > 0 and not toks[i - 1].has(*SEPS, "CSEP", "POLITE"):
+        return None
+    word = toks[i].text.lower()
+    j = i + 1
+    if word in ("it'd", "it'll") or (word == "it" and j < n and toks[j].text.lower().startswith("would")):
+        pass
+    elif toks[i].cats[:1] == ["VERB"] and toks[i].senses[0][1] == "have" and j < n and toks[j].text.lower() == "it":
+        j += 1  # "I'd love it if"
+    else:
+        return None
+    good = toks[i].cats[:1] == ["VERB"]  # "I'd love it if"
+    while j < n and j - i <= 6 and toks[j].text.lower() != "if":
+        u = toks[j]
+        words = u.text.lower().split()
+        if u.cats[:1] != ["POLITE"] and not (
+            u.cats[:1] == ["WRAP"] or all(w in POSITIVE | INTENSIFIERS for w in words)
+        ):
+            return None  # "it'd be great", "it would really help"; not "it'd be awful"
+        good = good or u.cats[:1] == ["POLITE"] or any(w in POSITIVE for w in words)
+        j += 1
+    if not good:
+        return None
+    if j >= n or toks[j].text.lower() != "if" or j + 1 >= n or not toks[j + 1].has("DET", "MATERIAL", "NOUN", "IDENT"):
+        return None
+    end = j + 1
+    for k in range(end + 1, min(n - 1, end + 7)):
+        u = toks[k]
+        if u.has(*SEPS) or u.has("VERB", "NEG"):
+            return None
+        if u.text.lower() in WISH_PAST and toks[k + 1].has("GOAL"):
+            return end, k
+    return None
 
 
 FRAME_TIME = frozenset({"here", "now", "today", "first", "really", "actually", "honestly", "basically"})

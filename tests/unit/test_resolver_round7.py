@@ -264,3 +264,32 @@ def test_both_of_them_after_a_list_is_the_list(scene: str, text: str, sources: s
 def test_both_of_them_after_one_thing_is_no_list() -> None:
     """After one phrase, "both of them" sums up nothing: no task is guessed."""
     assert not isinstance(_resolve("t2", "the milk, both of them into the bowl"), TaskDecision)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("t2", "it'd be great if the milk ended up in the bowl", (("cup_D",), "bowl_T", True)),
+        ("t2", "it would be nice if the juice went into the bowl", (("cup_C",), "bowl_T", True)),
+        ("t2", "it would really help if the water was in the bowl", (("cup_A",), "bowl_T", True)),
+        ("t2", "I'd love it if the milk ended up in the bowl", (("cup_D",), "bowl_T", True)),
+        ("t3", "it'd be brilliant if the eggs were in the big bowl, thanks", (("mug_eggs",), "bowl_big", True)),
+    ],
+)
+def test_it_would_be_good_if_the_thing_were_there_is_a_wish(scene: str, text: str, task: tuple) -> None:
+    """ "it'd be great if X ended up in Y": the wish that X be in Y."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "it'd be awful if the milk ended up in the bowl",  # not good: no wish
+        "it'd be great if the milk went cold",  # no place
+        "it'd be great if the milk ended up in the bowl when I say so",  # a condition
+        "if you could pour the milk into the bowl that would be a disaster",  # not how good it would be
+    ],
+)
+def test_no_wish_or_courtesy_without_something_good_and_a_place(text: str) -> None:
+    """Only how good it would be, and a thing with a place, make the wish (or the courtesy)."""
+    assert not isinstance(_resolve("t2", text), TaskDecision)
