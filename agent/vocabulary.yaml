@@ -455,7 +455,8 @@ FILL:
     "barely anything left in it", "with not much left in it", "not much left in it", "with very little left in it",
     almost-empty, nearly-empty, "with not much in it",
     "not much in it", "with only a little in it", "practically empty", "pretty much empty", "nearly finished",
-    "almost finished", "running low", "almost out", "nearly out"]
+    "almost finished", "running low", "almost out", "nearly out", "almost gone", "nearly gone", "nearly all gone",
+    "almost all gone", "just about gone", "mostly gone", "nearly done", "almost done"]
   "full comp": [fuller, "more in it", "more in", "the most in it", "more"]
   "full sup": [fullest, "most full", "the most", "most"]
   "empty comp": [emptier, "less in it", "less in", "less", "fewer"]

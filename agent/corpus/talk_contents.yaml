@@ -75,3 +75,7 @@ cases:
   # most of them (see docs/resolver.md, round 6)
   - {scene: "picnic", instruction: "pour the fuller glass into the empty one", category: "contents", expect: {kind: "task", source: "glass_short", target: "glass_tall", pour: true}}
   - {scene: "bar", instruction: "pour the fullest glass into the empty one", category: "contents", expect: {kind: "task", source: "glass_wide", target: "glass_high", pour: true}}
+  # Issue 23, round 7: "almost gone", "nearly all gone": nearly empty (a vocabulary gap, not a mechanism)
+  - {scene: bar, instruction: "pour the glass that's almost gone into the red bowl", category: contents, expect: {kind: task, source: glass_low, target: bowl_red, pour: true}}
+  - {scene: bar, instruction: "the juice that's nearly all gone, tip it into the white bowl", category: contents, expect: {kind: task, source: glass_low, target: bowl_white, pour: true}}
+  - {scene: kitchen, instruction: "pour the coffee that's nearly gone into the small bowl", category: contents, expect: {kind: unsupported}}

@@ -293,3 +293,13 @@ def test_it_would_be_good_if_the_thing_were_there_is_a_wish(scene: str, text: st
 def test_no_wish_or_courtesy_without_something_good_and_a_place(text: str) -> None:
     """Only how good it would be, and a thing with a place, make the wish (or the courtesy)."""
     assert not isinstance(_resolve("t2", text), TaskDecision)
+
+
+def test_almost_gone_is_nearly_empty() -> None:
+    """ "the glass that's almost gone": the one with little left; where none is, an honest refusal."""
+    assert _task(_resolve("bar", "pour the glass that's almost gone into the red bowl")) == (
+        ("glass_low",),
+        "bowl_red",
+        True,
+    )
+    assert isinstance(_resolve("kitchen", "pour the coffee that's nearly gone into the small bowl"), Unsupported)
