@@ -110,3 +110,9 @@ cases:
   - {scene: t3, instruction: "if you'd put the eggs in the big bowl, that would be a huge help, thanks", category: filler, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
   - {scene: t2, instruction: "I wonder if you'd be so kind as to pour the water into the bowl", category: filler, expect: {kind: task, source: cup_A, target: bowl_T, pour: true}}
   - {scene: default, instruction: "if you can pour the juice into the green bowl that'd be fab", category: filler, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  # Issue 23, round 7: "like" after a filler or at the start, before the request, is a filler too
+  - {scene: t2, instruction: "erm so like could you maybe pour the milk into the bowl? thanks", category: filler, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "so like the juice into the bowl please", category: filler, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "um like can you tip the water into the green bowl", category: filler, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
+  - {scene: t3, instruction: "yeah just like put the eggs in the big bowl", category: filler, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "like, pour the milk into the bowl", category: filler, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}

@@ -1035,6 +1035,13 @@ def _discourse(toks: list[Token]) -> None:
             and nxt is not None
         ):
             t.senses = [("CSEP", "so")]  # "I'm baking later so I'll need ...", "I'm making porridge so pour ..."
+        elif (
+            word == "like"
+            and (k == 0 or toks[k - 1].has(*SEPS) or toks[k - 1].cats[:1] == ["POLITE"])
+            and nxt is not None
+            and (nxt.has("WRAP", "VERB") or nxt.cats[:1] and nxt.cats[0] in NP_START)
+        ):
+            t.senses = [("POLITE", word)]  # "erm so like could you ...", "just like the teapot into ...": a filler
         elif word == "no" and nxt is not None and nxt.has("MATERIAL", "NOUN") and not nxt.has("DET", "PRON"):
             t.senses = [("NEG", word)]  # "..., no milk": without it (a correction has its determiner: "no, the milk")
         elif (

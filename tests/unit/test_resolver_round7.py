@@ -303,3 +303,22 @@ def test_almost_gone_is_nearly_empty() -> None:
         True,
     )
     assert isinstance(_resolve("kitchen", "pour the coffee that's nearly gone into the small bowl"), Unsupported)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("t2", "erm so like could you maybe pour the milk into the bowl? thanks", (("cup_D",), "bowl_T", True)),
+        ("t2", "so like the juice into the bowl please", (("cup_C",), "bowl_T", True)),
+        ("default", "um like can you tip the water into the green bowl", (("cup_water",), "bowl_green", True)),
+        ("t3", "yeah just like put the eggs in the big bowl", (("mug_eggs",), "bowl_big", True)),
+    ],
+)
+def test_like_after_a_filler_is_a_filler(scene: str, text: str, task: tuple) -> None:
+    """ "so like could you ...": a filler before the request, not a comparison."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_like_after_the_request_is_no_filler() -> None:
+    """ "... like the juice": a comparison said after the request is not dropped."""
+    assert not isinstance(_resolve("t2", "pour the milk into the bowl like the juice"), TaskDecision)
