@@ -148,7 +148,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "when you're ready", "when you are ready", "for me", "ok", okay, alright, "all right", "right now", "right away",
   now, just, hey, hi, hello, "hello there", "hey there", "hey robot", "hi robot", "ok robot", "okay robot",
   "robot ,", "much appreciated", "as soon as possible", "yes", yeah, sure, "thanks in advance", "thanks a lot", "many thanks", "good", "great", "so", "well",
-  "um", "uh", "oh", "dear", "buddy", "mate", "folks", "right then", "ta very much",
+  "um", "uh", "oh", "dear", "buddy", "mate", "pal", "listen up", "listen here", "right, listen", "folks", "right then", "ta very much",
   # filler, hedges and discourse (issue 23): they change nothing about the task
   hiya, yo, morning, "good morning", evening, "good evening", "good afternoon", erm, er, hmm, hm, ah, ahh, ooh, ugh,
   okey, "okay so", "ok so", basically, honestly, seriously, really, maybe, perhaps, anyway, anyways, "oh and",

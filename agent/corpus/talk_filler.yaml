@@ -116,3 +116,7 @@ cases:
   - {scene: default, instruction: "um like can you tip the water into the green bowl", category: filler, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
   - {scene: t3, instruction: "yeah just like put the eggs in the big bowl", category: filler, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
   - {scene: t2, instruction: "like, pour the milk into the bowl", category: filler, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  # Issue 23, round 7: "listen up" calls for attention (a vocabulary gap: "up" was read as a particle)
+  - {scene: t2, instruction: "okay robot, listen up, pour the milk into the bowl", category: filler, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t3, instruction: "ok listen up buddy, put the eggs in the big bowl", category: filler, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: default, instruction: "listen up pal, tip the water into the green bowl please", category: filler, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
