@@ -82,3 +82,8 @@ cases:
   - {scene: t3, instruction: "right, the beans - into the big bowl with them", category: topic_first, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
   - {scene: default, instruction: "the juice - gently - into the green bowl with it", category: topic_first, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
   - {scene: t3, instruction: "the eggs; into the big bowl with them, thanks", category: topic_first, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  # Issue 23, round 7: a phrase said alone, then said again in full in the request right after it, is announced
+  - {scene: t2, instruction: "ah, right, milk. the milk into the bowl please", category: topic_first, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "juice. the juice into the bowl", category: topic_first, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: t3, instruction: "right, eggs. the eggs in the big bowl, thanks", category: topic_first, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "oh yes, the milk. pour the milk into the bowl", category: topic_first, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}

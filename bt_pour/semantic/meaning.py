@@ -129,13 +129,23 @@ def _unrepeated(commands: list[Command]) -> list[Command]:
     """ "... Actually, red bowl. Red.": a clause of one phrase whose words were all just said, in a phrase of the clause
     before, says it again for emphasis; it is no second thing."""
     out: list[Command] = []
-    for c in commands:
+    for k, c in enumerate(commands):
         prev = out[-1] if out else None
-        if prev is not None and prev.top and c.intent is None and len(c.themes) == 1 and not (c.goals or c.sources):
+        alone = c.intent is None and len(c.themes) == 1 and not (c.goals or c.sources or c.negated or c.corrects)
+        if prev is not None and prev.top and alone:
             m = c.themes[0]
             words = set(m.text.lower().replace(".", " ").split())
             said = [set(x.text.lower().split()) for x in prev.top[-NEAR_PHRASES:]]
-            if words and not m.pronoun and not c.negated and any(words <= w for w in said):
+            if words and not m.pronoun and any(words <= w for w in said):
+                continue
+        nxt = commands[k + 1] if k + 1 < len(commands) else None
+        if alone and nxt is not None and nxt.top and not (nxt.corrects or nxt.negated or nxt.narrows):
+            # "ah, right, sugar. the sugar into the blue bowl": a phrase said alone, then said again in full in the
+            # request right after it, is the thing the request names (it was announced), not a second thing
+            m = c.themes[0]
+            words = {w for w in m.text.lower().replace(".", " ").split() if w not in ("the", "a", "an", "some")}
+            ahead = [set(x.text.lower().split()) for x in nxt.top[:NEAR_PHRASES]]
+            if words and not m.pronoun and not m.quant and any(words <= w for w in ahead):
                 continue
         out.append(c)
     return out

@@ -322,3 +322,22 @@ def test_like_after_a_filler_is_a_filler(scene: str, text: str, task: tuple) -> 
 def test_like_after_the_request_is_no_filler() -> None:
     """ "... like the juice": a comparison said after the request is not dropped."""
     assert not isinstance(_resolve("t2", "pour the milk into the bowl like the juice"), TaskDecision)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("t2", "ah, right, milk. the milk into the bowl please", (("cup_D",), "bowl_T", True)),
+        ("t2", "juice. the juice into the bowl", (("cup_C",), "bowl_T", True)),
+        ("t3", "right, eggs. the eggs in the big bowl, thanks", (("mug_eggs",), "bowl_big", True)),
+        ("t2", "oh yes, the milk. pour the milk into the bowl", (("cup_D",), "bowl_T", True)),
+    ],
+)
+def test_a_phrase_announced_then_said_in_full_is_one_thing(scene: str, text: str, task: tuple) -> None:
+    """ "sugar. the sugar into the bowl": announced, then said in the request; no second source."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_a_phrase_alone_then_another_in_the_request_is_not_dropped() -> None:
+    """ "the milk. the juice into the bowl": two things; not one guessed."""
+    assert not isinstance(_resolve("t2", "the milk. the juice into the bowl"), TaskDecision)
