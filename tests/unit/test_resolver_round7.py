@@ -339,5 +339,5 @@ def test_a_phrase_announced_then_said_in_full_is_one_thing(scene: str, text: str
 
 
 def test_a_phrase_alone_then_another_in_the_request_is_not_dropped() -> None:
-    """ "the milk. the juice into the bowl": two things; not one guessed."""
-    assert not isinstance(_resolve("t2", "the milk. the juice into the bowl"), TaskDecision)
+    """ "the milk. the juice into the bowl": other words, so both are poured (as before), neither dropped."""
+    assert set(_task(_resolve("t2", "the milk. the juice into the bowl"))[0]) == {"cup_D", "cup_C"}
