@@ -224,7 +224,7 @@ POLITE: [please, pls, plz, kindly, thanks, "thank you", "thank you very much", t
   "don't judge me", "don't judge", "don't get me started", "long story short", "to cut a long story short",
   "believe it or not", "if you ask me", "between you and me", "fingers crossed", "touch wood", "knock on wood",
   "blast", "drat", "damn", "dammit", "darn", "oh dear", "whoops-a-daisy", "bless", "oh my", "goodness",
-  "fair enough", "fine", "so be it", "why not", "while i think of it", "now that i think of it", "come to think of it",
+  "fair enough", "fine", "so be it", "nothing fancy", "nothing too fancy", "nothing special", "why not", "while i think of it", "now that i think of it", "come to think of it",
   "ever so", "awfully", "what needs to happen is", "what has to happen is", "what i need is", "what i want is",
   "what i'd like is", "what i would like is", "what we need is", "the idea is", "the thing is", "all i need is",
   "all i want is",

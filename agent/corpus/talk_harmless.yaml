@@ -79,3 +79,6 @@ cases:
   - {"scene": "t2", "instruction": "no stress, but hold it for 30 seconds over the bowl", "category": "harmless", "expect": {"kind": "unsupported"}}
   # Issue 23, round 6: someone somewhere else is no reason to refuse
   - {scene: default, instruction: "my dog is in the garden, pour the water into the red cup", category: harmless, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  # Issue 23, round 7: "nothing fancy" asks for nothing (a vocabulary gap: "nothing" stood where a verb would)
+  - {scene: t2, instruction: "pour the milk into the bowl, nothing fancy", category: harmless, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "nothing fancy, just tip the water into the green bowl", category: harmless, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
