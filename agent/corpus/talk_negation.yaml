@@ -130,3 +130,10 @@ cases:
   # Issue 23, round 6: "or don't" after the request may call it off (main's code acted on both: a remark)
   - {scene: default, instruction: "pour the water into the red cup, or don't", category: negation, expect: {kind: unsupported}}
   - {scene: default, instruction: "pour the water into the red cup, or maybe don't", category: negation, expect: {kind: unsupported}}
+  # Issue 23, round 7: "into the red bowl, not the nearly empty one": where the target is already said, a state set
+  # against it may be of what is poured; it is excluded from the sources where it narrows them, else from the targets
+  - {scene: bar, instruction: "pour the glass into the red bowl, not the nearly empty one", category: negation, expect: {kind: task, source: glass_wide, target: bowl_red, pour: true}}
+  - {scene: bar, instruction: "pour the glass into the white bowl, not the fuller one", category: negation, expect: {kind: task, source: glass_low, target: bowl_white, pour: true}}
+  - {scene: bar, instruction: "tip a glass into the red bowl, but not the one with juice", category: negation, expect: {kind: task, source: glass_wide, target: bowl_red, pour: true}}
+  - {scene: picnic, instruction: "pour a glass into the white bowl, not the one with water", category: negation, expect: {kind: task, source: glass_mid, target: bowl_wide, pour: true}}
+  - {scene: t4, instruction: "pour the water into the white cup, not the empty one", category: negation, expect: {kind: unsupported}}

@@ -451,6 +451,16 @@ def _one_is_theme_kind(cmd: Command) -> None:
         _inherit_kind(goal, cmd.themes[0])
 
 
+def _said_which(m: Mention) -> bool:
+    """Whether a phrase says which one by more than its kind (a colour, a side, an id, a relation)."""
+    return bool(m.colors or m.sides or m.ids or m.relations or m.ordinal or m.superlatives)
+
+
+def _by_state(m: Mention) -> bool:
+    """Whether a phrase picks by how full it is or what it holds ("the nearly empty one", "the one with juice")."""
+    return bool(m.fills or m.content or m.materials) and not (m.colors or m.sides or m.ids or m.sizes)
+
+
 def _bare_one(m: Mention) -> bool:
     """No noun of its own: none, or only "one" ("the right one"; not "the glass one")."""
     one = bool(m.heads) and m.heads[-1][0] == "generic" and m.heads[-1][2].lower() in ("one", "ones")
@@ -810,6 +820,14 @@ def _command(
             goal = (cmd.goals[-1][1] if cmd.goals[-1][0] != "and" else None) if cmd.goals else goal_before
             if role == "target" and goal is not None and _other_kind(m, goal):
                 role, m.soft = "source", True  # "into the red bowl - not the black mug": no bowl, so a source
+            if role == "target" and goal is not None and _bare_one(m) and _said_which(goal) and _by_state(m):
+                # "into the red bowl, not the nearly empty one": the red bowl is already said; a state set against it
+                # may be of the bowls or of what is poured: each is excluded only where it narrows (never empties)
+                from dataclasses import replace
+
+                twin = replace(m, soft=True)
+                excludes["source"].append(twin)
+                m.unless_source = twin
             if role == "target" and goal is not None and _bare_one(m):
                 _inherit(m, goal)  # "into a mug, not the yellow one": a mug (and so is the one set against it)
             excludes[role].append(m)

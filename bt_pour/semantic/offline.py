@@ -1021,9 +1021,12 @@ class Decider:
         if m.other:  # "the other empty glass": not the one said before (excluded, corrected away, or in the task)
             drop |= self.said_before(m)
         for ex in excludes:
+            if ex.unless_source is not None and ex.unless_source.narrowed:
+                continue  # "into the red bowl, not the nearly empty one": it said which source, not which bowl
             named = self.excluded(ex, m)
             if ex.soft and not (named & fit and fit - named):
                 continue  # an exclusion of another kind than the target narrows the sources, never empties them
+            ex.narrowed = ex.narrowed or ex.soft
             drop |= named
         sized: set[str] | None = None
         if m.sizes:  # "the tall glass" is the tallest glass, empty or not (issue 23)

@@ -104,6 +104,10 @@ class Mention:
     # "coffee into the measuring cup, the red one": said after the target, it may instead say which holder of the
     # contents said alone is meant (that phrase); tried only when the target it narrows is none
     or_source: Mention | None = None
+    # "into the red bowl, not the nearly empty one": the same exclusion set against the sources (soft); when that one
+    # narrows them, this one (of the targets) is not applied
+    unless_source: Mention | None = None
+    narrowed: bool = False  # a soft exclusion that did narrow its role's candidates
 
     @property
     def described_beyond_quantity(self) -> bool:

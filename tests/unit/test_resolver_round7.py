@@ -341,3 +341,22 @@ def test_a_phrase_announced_then_said_in_full_is_one_thing(scene: str, text: str
 def test_a_phrase_alone_then_another_in_the_request_is_not_dropped() -> None:
     """ "the milk. the juice into the bowl": other words, so both are poured (as before), neither dropped."""
     assert set(_task(_resolve("t2", "the milk. the juice into the bowl"))[0]) == {"cup_D", "cup_C"}
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("bar", "pour the glass into the red bowl, not the nearly empty one", (("glass_wide",), "bowl_red", True)),
+        ("bar", "pour the glass into the white bowl, not the fuller one", (("glass_low",), "bowl_white", True)),
+        ("bar", "tip a glass into the red bowl, but not the one with juice", (("glass_wide",), "bowl_red", True)),
+        ("picnic", "pour a glass into the white bowl, not the one with water", (("glass_mid",), "bowl_wide", True)),
+    ],
+)
+def test_a_state_set_against_a_named_target_narrows_the_sources(scene: str, text: str, task: tuple) -> None:
+    """The red bowl is already said: "not the nearly empty one" says which glass."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_a_state_that_narrows_no_source_still_excludes_targets() -> None:
+    """ "into the white cup, not the empty one" (both white cups empty, no water holder empty): refused as before."""
+    assert isinstance(_resolve("t4", "pour the water into the white cup, not the empty one"), Unsupported)
