@@ -18,7 +18,7 @@ verb's arguments is kept for the resolver to ask about.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from bt_pour.semantic.lexicon import Token, vocabulary
 from bt_pour.semantic.parse import Item, Mention
@@ -823,8 +823,6 @@ def _command(
             if role == "target" and goal is not None and _bare_one(m) and _said_which(goal) and _by_state(m):
                 # "into the red bowl, not the nearly empty one": the red bowl is already said; a state set against it
                 # may be of the bowls or of what is poured: each is excluded only where it narrows (never empties)
-                from dataclasses import replace
-
                 twin = replace(m, soft=True)
                 excludes["source"].append(twin)
                 m.unless_source = twin
