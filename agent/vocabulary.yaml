@@ -550,7 +550,7 @@ NOUN:
   "class pitcher": [pitcher, pitchers]
   "class jug": [jug, jugs]
   "class bottle": [bottle, bottles]
-  "class fruit": [fruit, fruits, "piece of fruit", "pieces of fruit"]
+  "class fruit": [fruit, fruits, "piece of fruit", "pieces of fruit", "bit of fruit", "bits of fruit", "items of fruit"]
   "class box": [box, boxes]
   "class obstacle": [obstacle, obstacles]
   "generic container": [container, containers, vessel, vessels, receptacle, receptacles]

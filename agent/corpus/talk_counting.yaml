@@ -53,3 +53,6 @@ cases:
   - {scene: t3, instruction: "the beans and the eggs, both of them in the big bowl please", category: counting, expect: {kind: task, sources: [cup_beans, mug_eggs], target: bowl_big, pour: true, unordered: true}}
   - {scene: default, instruction: "the water and the juice, the two of them into the green bowl", category: counting, expect: {kind: task, sources: [cup_water, bottle_juice], target: bowl_green, pour: true, unordered: true}}
   - {scene: t2, instruction: "the water and the juice, them both into the bowl", category: counting, expect: {kind: task, sources: [cup_A, cup_C], target: bowl_T, pour: true, unordered: true}}
+  # Issue 23, round 7: "bits of fruit" are pieces of fruit (a vocabulary gap)
+  - {scene: fruit, instruction: "put the two bits of fruit in the bowl", category: counting, expect: {kind: task, sources: [apple, orange], target: bowl, pour: false, unordered: true}}
+  - {scene: fruit, instruction: "put the red bit of fruit in the bowl", category: counting, expect: {kind: task, source: apple, target: bowl, pour: false}}
