@@ -137,3 +137,9 @@ cases:
   - {scene: bar, instruction: "tip a glass into the red bowl, but not the one with juice", category: negation, expect: {kind: task, source: glass_wide, target: bowl_red, pour: true}}
   - {scene: picnic, instruction: "pour a glass into the white bowl, not the one with water", category: negation, expect: {kind: task, source: glass_mid, target: bowl_wide, pour: true}}
   - {scene: t4, instruction: "pour the water into the white cup, not the empty one", category: negation, expect: {kind: unsupported}}
+  # Issue 23, round 7: "not into X, into Y": the place said instead right after the negated one is the target
+  - {scene: default, instruction: "pour the water not into the bowl, into the red cup", category: negation, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  - {scene: t2, instruction: "pour the water not into the bowl, into the white cup", category: negation, expect: {kind: task, source: cup_A, target: cup_D, pour: true}}
+  - {scene: t3, instruction: "the eggs, not into the red cup, into the big bowl", category: negation, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "not into the white cup, into the bowl, the juice please", category: negation, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "not into the bowl", category: negation, expect: {kind: unsupported}}

@@ -686,13 +686,23 @@ def _command(
         if k == "neg":
             negated = True
             continue
-        if k == "goal" and n and items[n - 1].kind == "neg":
+        # "not into the bowl, into the red cup": a place set against the negated one right after it is the target
+        instead = n + 2 < len(items) and items[n + 1].kind == "link" and items[n + 2].kind == "goal"
+        if k == "goal" and n and items[n - 1].kind == "neg" and not instead:
             seen_verb = seen_verb or not (cmd.goals or goal_before)  # "not into the white cup" alone: negated
-        if k == "goal" and n and items[n - 1].kind == "neg" and it.mention is not None and (cmd.goals or goal_before):
+        if (
+            k == "goal"
+            and n
+            and items[n - 1].kind == "neg"
+            and it.mention is not None
+            and (cmd.goals or goal_before or instead)
+        ):
             # "pour the beans into the bowl, not into the red cup": a negated place is excluded as the target, once
-            # a target has been said; it does not negate the request
+            # a target has been said (or right before the one said instead); it does not negate the request
             m = it.mention
-            _inherit_kind(m, cmd.goals[-1][1] if cmd.goals else goal_before)
+            said = items[n + 2].mention if instead else (cmd.goals[-1][1] if cmd.goals else goal_before)
+            if said is not None:
+                _inherit_kind(m, said)
             excludes["target"].append(m)
             negated = False
             excluded_role, excluded_here = "target", m

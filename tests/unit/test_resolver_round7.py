@@ -360,3 +360,23 @@ def test_a_state_set_against_a_named_target_narrows_the_sources(scene: str, text
 def test_a_state_that_narrows_no_source_still_excludes_targets() -> None:
     """ "into the white cup, not the empty one" (both white cups empty, no water holder empty): refused as before."""
     assert isinstance(_resolve("t4", "pour the water into the white cup, not the empty one"), Unsupported)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("default", "pour the water not into the bowl, into the red cup", (("cup_water",), "cup_red", True)),
+        ("t2", "pour the water not into the bowl, into the white cup", (("cup_A",), "cup_D", True)),
+        ("t3", "the eggs, not into the red cup, into the big bowl", (("mug_eggs",), "bowl_big", True)),
+        ("t2", "not into the white cup, into the bowl, the juice please", (("cup_C",), "bowl_T", True)),
+    ],
+)
+def test_not_into_x_into_y_pours_into_y(scene: str, text: str, task: tuple) -> None:
+    """The "not" is of the first place only; the place said instead is the target (main: "nothing to do")."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize("text", ["not into the bowl", "don't pour the milk into the bowl"])
+def test_a_negated_place_with_nothing_instead_asks_for_nothing(text: str) -> None:
+    """Only negated: nothing to do."""
+    assert isinstance(_resolve("t2", text), Unsupported)
