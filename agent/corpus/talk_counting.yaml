@@ -56,3 +56,8 @@ cases:
   # Issue 23, round 7: "bits of fruit" are pieces of fruit (a vocabulary gap)
   - {scene: fruit, instruction: "put the two bits of fruit in the bowl", category: counting, expect: {kind: task, sources: [apple, orange], target: bowl, pour: false, unordered: true}}
   - {scene: fruit, instruction: "put the red bit of fruit in the bowl", category: counting, expect: {kind: task, source: apple, target: bowl, pour: false}}
+  # Issue 23, round 7: "all of them" / "both of them" said after one place is the plural source again (not a place)
+  - {scene: t2, instruction: "pour the cups into the bowl, all of them", category: counting, expect: {kind: task, sources: [cup_A, cup_C, cup_D], target: bowl_T, pour: true, unordered: true}}
+  - {scene: kitchen, instruction: "pour the mugs into the small bowl, all of them please", category: counting, expect: {kind: task, sources: [mug_red, mug_white], target: bowl_small, pour: true, unordered: true}}
+  - {scene: t2, instruction: "pour the cups into the bowl, all of them except the white one", category: counting, expect: {kind: task, sources: [cup_A, cup_C], target: bowl_T, pour: true, unordered: true}}
+  - {scene: t2, instruction: "pour the cup into the bowl, all of them", category: counting, expect: {kind: clarify}}

@@ -380,3 +380,19 @@ def test_not_into_x_into_y_pours_into_y(scene: str, text: str, task: tuple) -> N
 def test_a_negated_place_with_nothing_instead_asks_for_nothing(text: str) -> None:
     """Only negated: nothing to do."""
     assert isinstance(_resolve("t2", text), Unsupported)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "sources", "target"),
+    [
+        ("t2", "pour the cups into the bowl, all of them", {"cup_A", "cup_C", "cup_D"}, "bowl_T"),
+        ("kitchen", "pour the mugs into the small bowl, all of them please", {"mug_red", "mug_white"}, "bowl_small"),
+        ("t2", "pour the cups into the bowl, all of them except the white one", {"cup_A", "cup_C"}, "bowl_T"),
+    ],
+)
+def test_all_of_them_after_one_place_is_the_plural_source(
+    scene: str, text: str, sources: set[str], target: str
+) -> None:
+    """ "..., all of them": the cups again, not more places (main: asks where, or "one target per task")."""
+    got = _task(_resolve(scene, text))
+    assert set(got[0]) == sources and len(got[0]) == len(sources) and got[1] == target
