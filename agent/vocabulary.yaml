@@ -37,7 +37,7 @@ VERB:
   chuck: {intent: move, forms: [chuck, chucks, bung, bungs]}
   fill: {intent: fill, forms: [fill, fills, filling, filled up, refill, refills, refilling, "needs filling",
     "need filling", "needs filling up", "needs to be filled", "need to be filled", "to be filled", "be filled",
-    "should be filled", "has to be filled", "must be filled", "needs topping up", "to be topped up"]}
+    "should be filled", "has to be filled", "must be filled", "is to be filled", "are to be filled", "needs topping up", "to be topped up"]}
   top: {intent: fill, forms: [top, tops, topping]}
   give: {intent: give, forms: [give, gives, giving, serve, serves]}
   take: {intent: take, forms: [take, takes, taking, grab, grabs, grabbing, pick, picks, picking, lift, lifts, lifting, grasp, grasps, grip, hold, holds, raise, get, gets, fetch,
@@ -52,7 +52,7 @@ VERB:
     "i really want", "i'd prefer", "i would prefer", "i'd rather have", "i'd like to have", "i'd love to have", "we need", "we'll need", "we want", "we'd like", "could i have", "can i have", "may i have", "could i get", "can i get", "could i please have", "could i please get", "can i please have", "i'd like", "i would like", "i'd love", "i would love", "i want", "i need", "i'll have", "i'd have"]}
   go: {intent: go, forms: [go, goes, should go, needs to go, belongs, "has to go", "have to go",
     "must go", "to go", "end up", "ends up", "to end up", "should end up", "needs to end up", "has to end up",
-    "should be", "to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go",
+    "should be", "to be", "is to be", "are to be", "needs to be", "has to be", "must be", "can go", "could go", "will go", "would go",
     "need to go", "need to end up", "need to be", "should all go", "all go", "want to go", "wants to go",
     "is going", "are going", "is to go", "are to go", "ought to go", "has got to go", "have got to go",
     sitting, "sat", resting]}

@@ -106,3 +106,7 @@ cases:
   - {scene: t3, instruction: "it'd be brilliant if the eggs were in the big bowl, thanks", category: goals, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
   - {scene: t2, instruction: "it'd be awful if the milk ended up in the bowl", category: goals, expect: {kind: unsupported}}
   - {scene: t2, instruction: "if you could pour the milk into the bowl that would be a disaster", category: filler, expect: {kind: unsupported}}
+  # Issue 23, round 7: "is to be filled", "is to be in": as "should be" (a vocabulary gap)
+  - {scene: t1, instruction: "the white cup is to be filled with water", category: goals, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: t3, instruction: "the big bowl is to be filled with the eggs", category: goals, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "the milk is to be in the bowl", category: goals, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
