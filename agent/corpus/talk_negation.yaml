@@ -143,3 +143,9 @@ cases:
   - {scene: t3, instruction: "the eggs, not into the red cup, into the big bowl", category: negation, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
   - {scene: t2, instruction: "not into the white cup, into the bowl, the juice please", category: negation, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
   - {scene: default, instruction: "not into the bowl", category: negation, expect: {kind: unsupported}}
+  # Issue 23, round 7: "it isn't X (I want), it's Y": a cleft that denies one thing and says another is "not X, Y"
+  - {scene: t2, instruction: "it's not the milk I want, it's the juice - into the bowl", category: negation, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "it isn't the water, it's the milk, into the bowl please", category: negation, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t3, instruction: "it's not the beans I mean, it's the eggs, into the big bowl", category: negation, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: default, instruction: "it isn't the bowl, it's the red cup, pour the water into it", category: negation, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
+  - {scene: t2, instruction: "it's not the milk I want", category: negation, expect: {kind: unsupported}}

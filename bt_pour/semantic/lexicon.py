@@ -811,7 +811,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _wished(_specified(_hesitations(_cautions(_endearments(out)))))
+        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(out))))))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -1424,6 +1424,70 @@ def _specified(toks: list[Token]) -> list[Token]:
         return k + 1, ("VERB", "have")
 
     return _merge_runs(toks, rule)
+
+
+CLEFT_ITS = frozenset({"it's", "it 's", "its", "it is"})  # how "it is" is written (one token or two)
+CLEFT_WANTS = frozenset({"i want", "i mean", "i need", "i meant", "i wanted", "i'm after", "i am after"})
+
+
+def _clefts(toks: list[Token]) -> list[Token]:
+    """ "it isn't the milk I want, it's the juice - into the bowl", "it's not the water, it's the milk": a cleft
+    that denies one thing and then says another is "not the milk, the juice" (the contrast the grammar reads), the
+    "I want" after the denied thing and the second "it's" going. Only at the start of a clause, with a noun phrase
+    right after the "not" and the second "it's" right after the separator."""
+    n = len(toks)
+    out: list[Token] = []
+    i = 0
+    while i < n:
+        j = _cleft_not(toks, i)
+        if j is None:
+            out.append(toks[i])
+            i += 1
+            continue
+        k = j
+        while k < n and k - j < 6 and not toks[k].has(*SEPS):
+            k += 1  # the denied phrase
+        if k >= n or k == j or not toks[j].has(*NP_START):
+            out.append(toks[i])
+            i += 1
+            continue
+        end = k
+        if toks[k - 1].text.lower() in CLEFT_WANTS:
+            end = k - 1  # "the milk I want"
+        after = _cleft_its(toks, k + 1)
+        if after is None or end == j:
+            out.append(toks[i])
+            i += 1
+            continue
+        out.append(_joined(toks[i:j], ("NEG", "not")))
+        out.extend(toks[j:end])
+        out.append(toks[k])  # the separator: "not the milk, the juice"
+        i = after
+    return out
+
+
+def _cleft_not(toks: list[Token], i: int) -> int | None:
+    """Where the denied phrase starts after "it isn't" / "it's not" at i, or None."""
+    if i > 0 and not toks[i - 1].has(*SEPS, "CSEP", "POLITE"):
+        return None
+    word = toks[i].text.lower()
+    if word == "it" and i + 1 < len(toks) and toks[i + 1].has("COPNEG"):
+        return i + 2
+    if word in CLEFT_ITS and i + 1 < len(toks) and toks[i + 1].has("NEG") and toks[i + 1].text.lower() == "not":
+        return i + 2
+    return None
+
+
+def _cleft_its(toks: list[Token], k: int) -> int | None:
+    """The index after the second "it's" at k (one token or "it" + "is"), when a noun phrase follows; else None."""
+    n = len(toks)
+    if k < n and toks[k].text.lower() in CLEFT_ITS:
+        j = k + 1
+    elif k + 1 < n and toks[k].text.lower() == "it" and toks[k + 1].text.lower() in ("is", "'s"):
+        j = k + 2
+    else:
+        return None
+    return j if j < n and toks[j].has(*NP_START) else None
 
 
 WISH_PAST = frozenset({"ended up", "went", "was", "were", "got", "ended", "wound up"})  # "if the tea ended up in ..."

@@ -396,3 +396,23 @@ def test_all_of_them_after_one_place_is_the_plural_source(
     """ "..., all of them": the cups again, not more places (main: asks where, or "one target per task")."""
     got = _task(_resolve(scene, text))
     assert set(got[0]) == sources and len(got[0]) == len(sources) and got[1] == target
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        ("t2", "it's not the milk I want, it's the juice - into the bowl", (("cup_C",), "bowl_T", True)),
+        ("t2", "it isn't the water, it's the milk, into the bowl please", (("cup_D",), "bowl_T", True)),
+        ("t3", "it's not the beans I mean, it's the eggs, into the big bowl", (("mug_eggs",), "bowl_big", True)),
+        ("default", "it isn't the bowl, it's the red cup, pour the water into it", (("cup_water",), "cup_red", True)),
+    ],
+)
+def test_it_isnt_x_its_y_is_not_x_but_y(scene: str, text: str, task: tuple) -> None:
+    """A cleft that denies one thing and says another: the other one."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize("text", ["it's not the milk I want", "it's not the milk, is it"])
+def test_a_denial_with_nothing_said_instead_is_no_task(text: str) -> None:
+    """Only denied: nothing to do."""
+    assert not isinstance(_resolve("t2", text), TaskDecision)
