@@ -748,9 +748,14 @@ def _command(
             continue
         if k == "bare" and (_summary(m) or _sums_up(m)) and sum(len(g) for g in groups) >= 2:
             continue  # "the coffee, then the milk, all into the mug": "all" sums up the list
-        plural_theme = any(x.plural or x.quant in ("all", "each", "both") for g in groups for x in g)
-        goal_one = bool(cmd.goals) and not (cmd.goals[-1][1].plural or cmd.goals[-1][1].quant)
-        if k == "bare" and (_summary(m) or _sums_up(m)) and last_kind == "goal" and plural_theme and goal_one:
+        if (
+            k == "bare"
+            and (_summary(m) or _sums_up(m))
+            and last_kind == "goal"
+            and bool(cmd.goals)
+            and not (cmd.goals[-1][1].plural or cmd.goals[-1][1].quant)
+            and any(x.plural or x.quant in ("all", "each", "both") for g in groups for x in g)  # only here: linear
+        ):
             # "pour the cups into the bowl, all of them": said after one place, "all of them" is the cups again;
             # an exception after it is of the cups
             cmd.top.remove(m)

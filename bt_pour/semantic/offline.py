@@ -198,7 +198,8 @@ class OfflineResolver:
             raw, read = typos[0]
             return Unsupported(f"{self._control_reason(read)} (I read '{raw}' as '{read}')")
         results = []
-        for tokens in lexer.readings(pieces, spans)[0]:
+        readings = lexer.readings(pieces, spans)[0]
+        for tokens in readings:
             decision = self._decide(tokens, instruction, scene, objs, bound, spans)
             if isinstance(decision, Unsupported):  # a reason that quotes a repaired word says what was written
                 read = [f"'{t.typo}' as '{t.form}'" for t in tokens if t.typo and t.form in decision.reason]
@@ -207,7 +208,7 @@ class OfflineResolver:
             results.append(_Reading(tokens, decision))
         decision = self._choose(results, instruction)
         if isinstance(decision, Unsupported) and not bound and story:
-            return self._after_story(instruction, scene, lexer.readings(pieces, spans)[0][0], decision)
+            return self._after_story(instruction, scene, readings[0], decision)
         return decision
 
     def _after_story(
