@@ -48,3 +48,9 @@ cases:
   - {scene: "counter", instruction: "pour the pot into the big bowl", category: "landmarks", expect: {kind: "task", source: "teapot_1", target: "bowl_big", pour: true}}
   - {scene: "counter", instruction: "tip the pot of tea into the small cup", category: "landmarks", expect: {kind: "task", source: "teapot_1", target: "cup_small", pour: true}}
   - {scene: "counter", instruction: "pour the tea pot into the white bowl", category: "landmarks", expect: {kind: "task", source: "teapot_1", target: "bowl_big", pour: true}}
+  # Issue 23, round 7: "the bowl beside the jug that's got milk in it": contents said after the landmark that fit no
+  # bowl say what the landmark (the nearest noun) holds; a landmark that holds none of it is no reading either
+  - {scene: picnic, instruction: "pour the juice into the bowl beside the jug that's got milk in it", category: landmarks, expect: {kind: task, source: glass_mid, target: bowl_wide, pour: true}}
+  - {scene: picnic, instruction: "put the apple in the bowl next to the mug that has coffee in it", category: landmarks, expect: {kind: task, source: apple_1, target: bowl_blue, pour: false}}
+  - {scene: t2, instruction: "pour the water into the bowl beside the cup that's got milk in it", category: landmarks, expect: {kind: task, source: cup_A, target: bowl_T, pour: true}}
+  - {scene: picnic, instruction: "pour the juice into the bowl beside the jug that has water in it", category: landmarks, expect: {kind: unsupported}}

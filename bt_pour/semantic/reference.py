@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 from bt_pour.materials import MATERIAL_KINDS
@@ -123,6 +123,20 @@ def objects(scene: PlanningScene) -> list[Obj]:
     return out
 
 
+def _relative_to_landmark(m: Mention) -> Mention | None:
+    """ "the bowl beside the jug that's got milk in it": contents said after a relation's landmark may say what the
+    landmark holds (the nearest noun) rather than the head; the phrase with them moved to the landmark, or None when
+    they were said before it or the landmark says contents of its own."""
+    if not m.content or len(m.relations) != 1 or len(m.relations[0].landmarks) != 1:
+        return None
+    rel = m.relations[0]
+    lm = rel.landmarks[0]
+    if lm.content or lm.pronoun or any(c.start < lm.end for c in m.content):
+        return None
+    moved = replace(lm, content=list(m.content))
+    return replace(m, content=[], relations=[replace(rel, landmarks=[moved])])
+
+
 @dataclass
 class Found:
     """What a mention picked out: the objects (one, or several when it cannot tell or means a set), or why none."""
@@ -200,6 +214,20 @@ class References:
                 return inner
             pool = inner.objs
         found = self.exact(m, list(self.objs if pool is None else pool))
+        if not found.objs and not found.near:
+            nearer = _relative_to_landmark(m)
+            # "the bowl beside the jug that's got milk in it": no bowl has milk; the jug does. The landmark is then
+            # exactly the jugs that hold it (by id), and a landmark that holds none of it is no reading either.
+            marks = self.exact(nearer.relations[0].landmarks[0], list(self.objs)).objs if nearer is not None else []
+            if nearer is not None and marks:
+                rel = nearer.relations[0]
+                lm = replace(rel.landmarks[0], ids=[(o.id, o.id) for o in marks])
+                again = self.resolve(replace(nearer, relations=[replace(rel, landmarks=[lm])]), pool)
+                if again.objs:
+                    # the phrase is read so from here on (the role checks and the relation's grading read it too)
+                    m.content, m.relations = [], [replace(rel, landmarks=[lm])]
+                    return again
+                return found
         if not found.objs or found.near:
             return found
         found = self.placed(m, found.objs)

@@ -416,3 +416,30 @@ def test_it_isnt_x_its_y_is_not_x_but_y(scene: str, text: str, task: tuple) -> N
 def test_a_denial_with_nothing_said_instead_is_no_task(text: str) -> None:
     """Only denied: nothing to do."""
     assert not isinstance(_resolve("t2", text), TaskDecision)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "task"),
+    [
+        (
+            "picnic",
+            "pour the juice into the bowl beside the jug that's got milk in it",
+            (("glass_mid",), "bowl_wide", True),
+        ),
+        (
+            "picnic",
+            "put the apple in the bowl next to the mug that has coffee in it",
+            (("apple_1",), "bowl_blue", False),
+        ),
+        ("t2", "pour the water into the bowl beside the cup that's got milk in it", (("cup_A",), "bowl_T", True)),
+    ],
+)
+def test_contents_after_a_landmark_may_be_the_landmarks(scene: str, text: str, task: tuple) -> None:
+    """No bowl holds milk; the jug does: the relative clause is of the nearest noun (main refused)."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_contents_that_no_landmark_holds_are_still_refused() -> None:
+    """The jug holds milk, not water: no reading, the refusal as before."""
+    got = _resolve("picnic", "pour the juice into the bowl beside the jug that has water in it")
+    assert isinstance(got, Unsupported)
