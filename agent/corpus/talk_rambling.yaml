@@ -122,3 +122,11 @@ cases:
   - {scene: t3, instruction: "last time I let my brother do this he dropped the eggs, so you do it: the eggs into the big bowl", category: rambling, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
   - {scene: t2, instruction: "when my mum gets here, so pour the milk into the bowl", category: rambling, expect: {kind: unsupported}}
   - {scene: t2, instruction: "don't use the blue cup, so pour the water into the bowl", category: rambling, expect: {kind: unsupported}}
+  # The lead, after round 7: what someone said to do is the request relayed (an amount or a wait in it is refused as
+  # it would be if said directly); a list told in a remark goes on after its commas
+  - {scene: kitchen, instruction: "my daughter said to use only half of it, so pour the milk into the blue bowl", category: rambling, expect: {kind: unsupported}}
+  - {scene: kitchen, instruction: "my dad says wait until it's cooled down, so pour the coffee in the red mug into the mixing bowl", category: rambling, expect: {kind: unsupported}}
+  - {scene: kitchen, instruction: "tip the milk into the blue bowl, that'd be about a third of it", category: rambling, expect: {kind: unsupported}}
+  - {scene: orchard, instruction: "the kids came home with a banana, a lemon and a pear, no idea why, anyway put the lemon in the small bowl", category: rambling, expect: {kind: task, sources: [lemon_1], target: bowl_small, pour: false}}
+  - {scene: orchard, instruction: "my neighbour dropped off a pear, a lemon, a banana, so put the banana in the fruit bowl", category: rambling, expect: {kind: task, sources: [banana_1], target: bowl_fruit, pour: false}}
+  - {scene: kitchen, instruction: "we ran out of sugar and coffee last week, so pour the milk into the blue bowl", category: rambling, expect: {kind: task, source: pitcher_1, target: bowl_small, pour: true}}

@@ -60,12 +60,18 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
     opener = ""  # the word that opened a subordinate part ("when", "because")
     correcting = False  # the part before this one was a correction marker and nothing else ("actually no")
     told_before = False  # the part before this one was a remark (a condition after it is the remark's)
+    ends_in_phrase = False  # ... and it ended in a thing named ("... came back with a pear")
     for t in [*tokens, None]:
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
             why = _preferred(part) if correcting else None
             told = False
             if why is not None:
                 out.append((part[why].start, part[-1].end))  # "..., actually no, the bowl's better": the bowl
+            elif part and told_before and ends_in_phrase and _continues_a_list(part):
+                # "we came back with a pear, a banana and a lemon, ...": the phrases after a remark's last phrase
+                # are more of its list, not things to move
+                out.append((part[0].start, part[-1].end))
+                told = True
             elif (
                 part
                 and _is_remark(part, intents, subordinate)
@@ -85,12 +91,26 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
                 x.has(*NAMING, "NOUN", "MATERIAL") for x in part
             )
             told_before = told if part else told_before
+            ends_in_phrase = (
+                bool(part) and told and part[-1].has("NOUN", "MATERIAL", "IDENT") and not part[-1].has("PRON")
+            )
             part = []
             subordinate = t is not None and t.senses[:1] == [("CSEP", "sub")]
             opener = t.text.lower() if t is not None and subordinate else ""
         else:
             part.append(t)
     return out
+
+
+def _continues_a_list(part: list[Token]) -> bool:
+    """Whether a part is only named things joined by "and" / "or" (a list's next items): no verb, no place, no pronoun,
+    nothing that asks."""
+    body = [t for t in part if not t.has("CONJ")]
+    return (
+        bool(body)
+        and all(t.has("DET", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "IDENT") for t in body)
+        and not any(t.has("PRON", *ROLES, *ASKS) for t in body)
+    )
 
 
 def _preferred(part: list[Token]) -> int | None:
@@ -229,6 +249,17 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
         return True  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark before it
     lead = next((k for k, t in enumerate(part) if not (t.senses and t.senses[0][0] in LEAD)), len(part))
     body = part[lead:]
+    # What someone said to do is the request relayed ("my son said to use only half of it", "mum says wait until it
+    # cools"): an amount or a wait in it changes the task as it would if said directly.
+    relayed = any(t.text.lower() in RELAYING for t in body)
+    if relayed and any(t.has("AMOUNT") or t.text.lower() in DELAYS or t.text.lower() == "wait" for t in body):
+        return True
+    # "..., that would be half of it", "only a drop of it": an amount of what is poured is a limit of the pour, who
+    # ever says it ("we had half a loaf left" counts something else)
+    if any(
+        t.has("AMOUNT") and any(x.text.lower() in OF_THE_POUR for x in body[k + 1 : k + 3]) for k, t in enumerate(body)
+    ):
+        return True
     if not body or _tells_of_someone(body):
         return False
     for k, t in enumerate(body):
@@ -263,6 +294,9 @@ def _tells_of_someone(body: list[Token]) -> bool:
 
 MODALS = frozenset({"can", "could", "would", "will", "should", "might", "must", "'ll", "'d", "do", "did", "does"})
 REPORTING = frozenset({"said", "says", "told", "tells", "reckons", "thinks", "thought", "reckoned", "swears"})
+OF_THE_POUR = frozenset({"it", "them", "that", "this"})  # after an amount: what is being poured
+# The words that pass on what someone wants done: what follows may be the request itself, relayed.
+RELAYING = REPORTING | frozenset({"wants", "wanted", "asked", "asks", "insists", "insisted"})
 
 
 def _when(body: list[Token], k: int) -> bool:
