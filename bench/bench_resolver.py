@@ -127,8 +127,12 @@ def main() -> None:
         ),
         (
             "fifth independent held-out corpus (scored before and once after round 6; the remark guard built on its "
-            "wrong acts)",
+            "wrong acts; tuning data in round 7)",
             ROOT / "agent" / "corpus_heldout28",
+        ),
+        (
+            "sixth independent held-out corpus (scored before and once after round 7; tuning data after)",
+            ROOT / "agent" / "corpus_heldout29",
         ),
     ):
         warm, cold = per_instruction(folder)
