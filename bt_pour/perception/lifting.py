@@ -52,6 +52,15 @@ ROBOT_MOSTLY, ROBOT_REMNANT = 0.5, 500
 ABOVE_TABLE_M = 0.006  # points closer to the table top than this belong to the table
 MAX_HEIGHT_M = 1.0  # tallest proxy a scene holds
 STANDING_M = 0.05  # an object has points this close to the table (it stands on it)
+# A segment whose foot does not show stands behind something nearer when, under most of its lowest pixels, the image
+# holds a surface at least this much nearer to the camera (a bottle in front of a tall box): it is kept, down to the
+# table, rather than taken for a surface floating inside or on top of something.
+OCCLUDER_NEARER_M = 0.03
+OCCLUDED_COLUMNS = 0.5  # share of the segment's columns whose foot is hidden so
+BELOW_PX = (2, 8)  # rows under a column's lowest pixel where the occluder is looked for
+# ... and only a segment one thing could make: a footprint reaching further from its centre than this (the largest
+# object a kitchen table holds, a 30 x 20 cm tray) is several things fused, which no proxy of one would be.
+HIDDEN_FOOT_REACH_M = 0.18
 GAUSS_TAIL_RATIO = 0.3173  # P(x > mu + sigma) / P(x > mu) for a Gaussian
 # The bound this pipeline states for a perceived radius (a box's half-width), m: the size errors measured on the
 # harness's trial worlds (bench/results_perception_trials_after.md, 50 worlds, 232 objects, colour detector) lie
@@ -117,6 +126,8 @@ class PerceivedObject:
             out["size"] = [round(v, 4) for v in self.size]
         else:
             out["radius"] = round(float(self.radius), 4)
+        if self.evidence.get("foot_hidden"):
+            out["foot_hidden"] = True
         if self.evidence.get("cut_by_border"):
             out["cut_by_border"] = self.evidence["cut_by_border"]
             out["visible_fraction"] = self.evidence.get("visible_fraction")
@@ -241,12 +252,25 @@ class Lifter:
                 pts = pts[~on]
             else:
                 robot_share = 0.0
+            hidden_foot = False
             if not (pts[:, 2] < self.table.height + STANDING_M).any():
-                # nothing stands on the table: a surface seen inside or on top of another object (a bottle's
-                # content), or a part of the robot the self filter did not reach
-                skipped.append({**where, "reason": f"floating: no point within {STANDING_M * 100:.0f} cm of the table"})
-                continue
+                # Nothing shows near the table: a surface seen inside or on top of another object (a bottle's
+                # content), a part of the robot the self filter did not reach, or a thing whose foot is hidden
+                # behind something nearer. Only the last may stand there, and the planner must keep clear of it.
+                hidden_foot = self._foot_hidden(det, depth)
+                if not hidden_foot:
+                    skipped.append(
+                        {**where, "reason": f"floating: no point within {STANDING_M * 100:.0f} cm of the table"}
+                    )
+                    continue
             obj = self._fit(det, pts, n_valid, depth, k)
+            if hidden_foot:
+                if _reach(obj) > HIDDEN_FOOT_REACH_M:
+                    skipped.append(
+                        {**where, "reason": f"floating, and {_reach(obj):.2f} m across its centre: not one thing"}
+                    )
+                    continue
+                obj.evidence["foot_hidden"] = True  # seen above an occluder: its proxy reaches down to the table
             if robot_share > 0:
                 obj.evidence["robot_share"] = round(robot_share, 3)  # its segment ran into the arm's image
             if self.self_filter is not None and self._inside_robot(obj):
@@ -263,6 +287,39 @@ class Lifter:
         for obj in objects:
             self._check_on_table(obj)
         return objects, skipped
+
+    def _foot_hidden(self, det: Detection, depth: np.ndarray) -> bool:
+        """Whether a segment's lowest pixels sit above a nearer surface in most of its columns (its foot is occluded
+        by something on the table; the arm in front of an object says nothing of where it stands).
+
+        Per column of the mask (a box-only detection: of the box), the depth at the lowest pixel against the nearest
+        valid depth a few rows under it: an occluder in front hides the foot, the table behind shows it.
+        """
+        h, w = depth.shape
+        x0, y0, x1, y1 = (int(v) for v in det.box)
+        x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, w), min(y1, h)
+        region = det.mask[y0:y1, x0:x1] if det.mask is not None else np.ones((y1 - y0, x1 - x0), dtype=bool)
+        region = region & (depth[y0:y1, x0:x1] > 0)
+        cols = np.flatnonzero(region.any(axis=0))
+        if len(cols) == 0:
+            return False
+        lowest = y0 + (region.shape[0] - 1 - np.argmax(region[::-1, cols], axis=0))
+        occluders: list[tuple[int, int]] = []
+        for c, r in zip((x0 + cols).tolist(), lowest.tolist(), strict=True):
+            rows = np.arange(min(r + BELOW_PX[0], h), min(r + BELOW_PX[1], h))
+            below = depth[rows, c]
+            near = np.flatnonzero((below > 0) & (below < float(depth[r, c]) - OCCLUDER_NEARER_M))
+            if len(near):
+                occluders.append((int(rows[near[0]]), c))
+        if len(occluders) < OCCLUDED_COLUMNS * len(cols):
+            return False
+        if self.self_filter is not None:
+            rr, cc = np.array(occluders).T
+            zz = depth[rr, cc].astype(np.float64)
+            cam = np.stack([self._rx[rr, cc] * zz, self._ry[rr, cc] * zz, zz], axis=1)
+            on_table = ~self.self_filter.on_robot(self.camera.to_base(cam))
+            return int(on_table.sum()) >= OCCLUDED_COLUMNS * len(cols)
+        return True
 
     def _untangle(self, objects: list[PerceivedObject], skipped: list[dict[str, Any]]) -> list[PerceivedObject]:
         """Objects the lifting made that cannot be separate things as they are: a surface inside a vessel below its

@@ -237,6 +237,53 @@ def test_an_object_whose_top_is_out_of_view_reaches_the_tallest_proxy(calibrated
     assert o.as_dict()["cut_by_border"] == ["top"]
 
 
+def _column_behind_a_jar(cam):
+    """Depth of a 0.40 m column at (0.45, 0) with a wider 0.25 m jar between it and the camera, and the column's
+    visible mask: the jar hides the column's lowest ~8 cm from this mount, so no point of it is near the table."""
+    column, c_mask = synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.45, 0.0), 0.04, 0.40)
+    jar, j_mask = synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.56, 0.0), 0.05, 0.25)
+    depth = np.minimum(column, jar)
+    visible = c_mask & (column < jar)
+    return depth, visible, j_mask & (jar <= column)
+
+
+def test_a_tall_thing_whose_foot_is_hidden_behind_a_nearer_one_is_kept_down_to_the_table(calibrated_camera):
+    # A tall box behind a bottle (t4 seed 19, realistic) was set aside as "floating" and the arm drove into it at
+    # 131 N: a segment with no point near the table stands behind whatever hides its foot, and the planner must
+    # keep clear of all of it.
+    cam = replace(calibrated_camera, depth=replace(calibrated_camera.depth, subpixel=0.0))
+    depth, visible, jar = _column_behind_a_jar(cam)
+    ys, xs = np.nonzero(visible)
+    det = Detection("obstacle", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), visible, "gray", "test")
+    lifter = Lifter(cam, Table())
+    pts, _ = lifter._points(det, depth, 0)
+    assert pts[:, 2].min() > Table().height + 0.05  # no point near the table: the old rule's "floating"
+    (o,), skipped = lifter.lift([det], depth)
+    assert not skipped and o.evidence["foot_hidden"] and o.as_dict()["foot_hidden"]
+    assert o.height == pytest.approx(0.40, abs=0.01)  # a proxy from the table up to the top it shows
+    assert math.dist(o.position, (0.45, 0.0)) < 0.02
+    # with the jar detected too, both are obstacles of the planning scene
+    ys, xs = np.nonzero(jar)
+    det_jar = Detection("bottle", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), jar, "green", "test")
+    objs, _ = Lifter(cam, Table()).lift([det, det_jar], depth)
+    assert sorted(o.object_class for o in objs) == ["bottle", "obstacle"]
+
+
+def test_a_surface_whose_foot_shows_no_occluder_is_still_floating(calibrated_camera):
+    # The top of a cup on its own (a lid, a liquid's surface seen inside a vessel): under its lowest pixels is its
+    # own wall, not something nearer, so it is set aside as before
+    cam = replace(calibrated_camera, depth=replace(calibrated_camera.depth, subpixel=0.0))
+    depth, mask = synthetic_cylinder(cam.T_base_camera, cam.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    T, intr = cam.T_base_camera, cam.intrinsics
+    rx, ry = intr.ray_grid()
+    pts = (np.stack([rx, ry, np.ones_like(rx)], axis=-1) * depth[..., None]) @ T.rotation.T + T.translation
+    top = mask & (pts[..., 2] > 0.095)
+    ys, xs = np.nonzero(top)
+    det = Detection("cup", 0.9, (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1), top, "red", "test")
+    objs, skipped = Lifter(cam, Table()).lift([det], depth)
+    assert not objs and skipped[0]["reason"].startswith("floating")
+
+
 def test_empty_depth_box_fails_naming_the_detection(calibrated_camera):
     depth = np.zeros((480, 640), np.float32)
     dets = [Detection("cup", 0.9, (100, 100, 140, 160), None, "red", "test")]
