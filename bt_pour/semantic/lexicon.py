@@ -1435,34 +1435,40 @@ def _clefts(toks: list[Token]) -> list[Token]:
     that denies one thing and then says another is "not the milk, the juice" (the contrast the grammar reads), the
     "I want" after the denied thing and the second "it's" going. Only at the start of a clause, with a noun phrase
     right after the "not" and the second "it's" right after the separator."""
+    return _rewritten(toks, _cleft_at)
+
+
+def _cleft_at(toks: list[Token], i: int) -> tuple[list[Token], int] | None:
+    """The cleft that starts at i as "not X, Y" and the index after it, or None."""
     n = len(toks)
+    j = _cleft_not(toks, i)
+    if j is None:
+        return None
+    k = j
+    while k < n and k - j < 6 and not toks[k].has(*SEPS):
+        k += 1  # the denied phrase
+    if k >= n or k == j or not toks[j].has(*NP_START):
+        return None
+    end = k - 1 if toks[k - 1].text.lower() in CLEFT_WANTS else k  # "the milk I want"
+    after = _cleft_its(toks, k + 1)
+    if after is None or end == j:
+        return None
+    # the separator stays: "not the milk, the juice"
+    return [_joined(toks[i:j], ("NEG", "not")), *toks[j:end], toks[k]], after
+
+
+def _rewritten(toks: list[Token], at: Callable[[list[Token], int], tuple[list[Token], int] | None]) -> list[Token]:
+    """The tokens with every run that `at` recognises (left to right, not overlapping) replaced by what it gives."""
     out: list[Token] = []
     i = 0
-    while i < n:
-        j = _cleft_not(toks, i)
-        if j is None:
+    while i < len(toks):
+        got = at(toks, i)
+        if got is None:
             out.append(toks[i])
             i += 1
-            continue
-        k = j
-        while k < n and k - j < 6 and not toks[k].has(*SEPS):
-            k += 1  # the denied phrase
-        if k >= n or k == j or not toks[j].has(*NP_START):
-            out.append(toks[i])
-            i += 1
-            continue
-        end = k
-        if toks[k - 1].text.lower() in CLEFT_WANTS:
-            end = k - 1  # "the milk I want"
-        after = _cleft_its(toks, k + 1)
-        if after is None or end == j:
-            out.append(toks[i])
-            i += 1
-            continue
-        out.append(_joined(toks[i:j], ("NEG", "not")))
-        out.extend(toks[j:end])
-        out.append(toks[k])  # the separator: "not the milk, the juice"
-        i = after
+        else:
+            replacement, i = got
+            out.extend(replacement)
     return out
 
 
@@ -1498,20 +1504,15 @@ def _wished(toks: list[Token]) -> list[Token]:
     it if the milk went into the bowl": how good it would be, "if", then a thing and where it would be, is a wish
     that the thing be there. The opening is the wish verb ("have", as in "I'd like the tea in the glass") and the
     past verb goes; a thing must follow "if" at once and a place the past verb ("if the tea went cold" stays)."""
-    n = len(toks)
-    out: list[Token] = []
-    i = 0
-    while i < n:
+
+    def at(toks: list[Token], i: int) -> tuple[list[Token], int] | None:
         got = _wish_opening(toks, i)
         if got is None:
-            out.append(toks[i])
-            i += 1
-            continue
+            return None
         end, verb = got  # toks[i:end] is the opening through "if"; toks[verb] the past verb
-        out.append(_joined(toks[i:end], ("VERB", "have")))
-        out.extend(toks[end:verb])
-        i = verb + 1
-    return out
+        return [_joined(toks[i:end], ("VERB", "have")), *toks[end:verb]], verb + 1
+
+    return _rewritten(toks, at)
 
 
 def _wish_opening(toks: list[Token], i: int) -> tuple[int, int] | None:
