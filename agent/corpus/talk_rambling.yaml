@@ -130,3 +130,5 @@ cases:
   - {scene: orchard, instruction: "the kids came home with a banana, a lemon and a pear, no idea why, anyway put the lemon in the small bowl", category: rambling, expect: {kind: task, sources: [lemon_1], target: bowl_small, pour: false}}
   - {scene: orchard, instruction: "my neighbour dropped off a pear, a lemon, a banana, so put the banana in the fruit bowl", category: rambling, expect: {kind: task, sources: [banana_1], target: bowl_fruit, pour: false}}
   - {scene: kitchen, instruction: "we ran out of sugar and coffee last week, so pour the milk into the blue bowl", category: rambling, expect: {kind: task, source: pitcher_1, target: bowl_small, pour: true}}
+  - {scene: kitchen, instruction: "pour the milk into the blue bowl, that would be terrible", category: rambling, expect: [{kind: unsupported}, {kind: clarify}]}
+  - {scene: kitchen, instruction: "tip the coffee in the red mug into the mixing bowl, that'd be lovely", category: rambling, expect: {kind: task, source: mug_red, target: bowl_big, pour: true}}

@@ -254,6 +254,10 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
     relayed = any(t.text.lower() in RELAYING for t in body)
     if relayed and any(t.has("AMOUNT") or t.text.lower() in DELAYS or t.text.lower() == "wait" for t in body):
         return True
+    # "..., that would be awful": a word on how the request would be that is no courtesy (the lexicon makes a kind
+    # one, "that would be great", courtesy before this) may mean the speaker does not want it: never set aside
+    if _judges_the_request(body):
+        return True
     # "..., that would be half of it", "only a drop of it": an amount of what is poured is a limit of the pour, who
     # ever says it ("we had half a loaf left" counts something else)
     if any(
@@ -275,6 +279,19 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
         if j < len(body) and (body[j].has("IDENT", "MATERIAL") or (body[j].has("NOUN") and not _unseen_noun(body[j]))):
             return True
     return False
+
+
+JUDGED = frozenset({"that", "it", "this"})
+
+
+def _judges_the_request(body: list[Token]) -> bool:
+    """Whether a part says how the request would be: "that would be ...", "that'd be ...", "it will be ..."."""
+    words = [t.text.lower() for t in body[:4]]
+    if not words or words[0].split("'")[0] not in JUDGED:
+        return False
+    if words[0] in ("that'd", "it'd", "that'll", "it'll", "this'd", "this'll"):
+        return len(words) > 1 and words[1] == "be"
+    return len(words) > 2 and words[1] in ("would", "will", "'d", "'ll", "might", "could") and words[2] == "be"
 
 
 def _plain_form(word: str) -> bool:
