@@ -81,6 +81,8 @@ HANDING = frozenset({"to", "toward", "towards", "over to", "->", "→"})
 MAX_ANSWERS = 12
 ANSWER_DEPTH = 2
 TASKS = "I can pour from one container into another, or put an object into a container"
+# The refusals that say only that the parse failed: where a part was kept from the remarks, that part is the reason.
+GENERIC_REFUSALS = ("I could not follow", "I do not know the word", "I could not tell what")
 # Words a correction can take up: an object, contents, a description, a place, a verb.
 ARGUMENT_WORDS = (
     "SWAP",
@@ -191,7 +193,8 @@ class OfflineResolver:
         objs = objects(scene)
         lexer = self._lexer(scene, objs)
         pieces = tokenize(instruction)
-        spans = remarks(lexer.raw(pieces), instruction, self.voc.verb_intent)
+        kept: list[tuple[str, str]] = []
+        spans = remarks(lexer.raw(pieces), instruction, self.voc.verb_intent, kept)
         in_remark = within(spans)
         typos = lexer.control_typos([p for p in pieces if in_remark(p.start)])
         if typos:  # a misspelt control word refuses in a remark too
@@ -207,6 +210,13 @@ class OfflineResolver:
                     decision = Unsupported(f"{decision.reason} (I read {', '.join(read)})")
             results.append(_Reading(tokens, decision))
         decision = self._choose(results, instruction)
+        if isinstance(decision, Unsupported) and kept and decision.reason.startswith(GENERIC_REFUSALS):
+            # the part a remark would have been set aside but for what it could change is why: say so
+            words, why = kept[0]
+            return Unsupported(
+                f"'{words}' is not a remark I can leave out ({why}), and I cannot take it as part of the task: say "
+                f"the task without it, or as you want it done"
+            )
         if isinstance(decision, Unsupported) and not bound and story:
             return self._after_story(instruction, scene, readings[0], decision)
         return decision

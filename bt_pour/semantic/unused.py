@@ -51,8 +51,11 @@ class Unused:
         return {"words": self.words, "why": self.why}
 
 
-def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tuple[int, int]]:
-    """The character spans of the parts of an instruction that are remarks (tokens as written, nothing repaired)."""
+def remarks(
+    tokens: list[Token], text: str, intents: dict[str, str], kept: list[tuple[str, str]] | None = None
+) -> list[tuple[int, int]]:
+    """The character spans of the parts of an instruction that are remarks (tokens as written, nothing repaired);
+    `kept` gets each part that reads as a remark but could change the task, with what it could change."""
     out: list[tuple[int, int]] = []
     part: list[Token] = []
     before: list[Token] = []  # the part before this one, when it was a phrase and nothing else
@@ -75,7 +78,7 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
             elif (
                 part
                 and _is_remark(part, intents, subordinate)
-                and not _could_change_the_task(part, opener, not told_before)
+                and not _kept_for(part, _could_change_the_task(part, opener, not told_before), text, kept)
             ):
                 # "the mugs? they can wait, ...": the phrase a remark's pronoun takes up is what it tells about
                 topic = before and _opens_with_pronoun(part)
@@ -100,6 +103,13 @@ def remarks(tokens: list[Token], text: str, intents: dict[str, str]) -> list[tup
         else:
             part.append(t)
     return out
+
+
+def _kept_for(part: list[Token], why: str | None, text: str, kept: list[tuple[str, str]] | None) -> bool:
+    """Whether a remark-like part is kept in the parse for `why`; noted in `kept` (its words, the reason) if so."""
+    if why is not None and kept is not None:
+        kept.append((text[part[0].start : part[-1].end], why))
+    return why is not None
 
 
 def _continues_a_list(part: list[Token]) -> bool:
@@ -236,49 +246,50 @@ SPARE = frozenset({"got", "get", "have", "has", "spare", "spared"})
 DELAYS = frozenset({"when", "whenever", "once", "after", "afterwards", "until", "till", "as soon as"})
 
 
-def _could_change_the_task(part: list[Token], opener: str, after_request: bool) -> bool:
+def _could_change_the_task(part: list[Token], opener: str, after_request: bool) -> str | None:
     """Whether a part the rules above read as a remark still holds what could change the task, so it may not be set
     aside: a condition that puts the act off, after the request or before anything else ("..., when I say so",
     "after my mum gets here": the robot cannot wait for it, and acting now is not what was asked; `after_request`:
     the part before was no remark); and, unless it tells of someone (a subject other than "you": "my brother keeps
     leaving cups everywhere", "I've been on the phone for an hour"), a duration ("keep it there a full minute": a
     hold is a limit) or a verb that is not ours acting on something in the scene ("while you're doing it wave the
-    red mug about", "knock the sugar jar over"): what the robot is asked or expected to do."""
+    red mug about", "knock the sugar jar over"): what the robot is asked or expected to do. The answer is what it
+    could change, said for a refusal ("it puts the act off"), or None."""
     delays = opener in DELAYS or (part and part[0].text.lower() in DELAYS)
     if delays and after_request and not any(t.text.lower() in SPARE for t in part):
-        return True  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark before it
+        return "it puts the act off"  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark
     lead = next((k for k, t in enumerate(part) if not (t.senses and t.senses[0][0] in LEAD)), len(part))
     body = part[lead:]
     # What someone said to do is the request relayed ("my son said to use only half of it", "mum says wait until it
     # cools"): an amount or a wait in it changes the task as it would if said directly.
     relayed = any(t.text.lower() in RELAYING for t in body)
     if relayed and any(t.has("AMOUNT") or t.text.lower() in DELAYS or t.text.lower() == "wait" for t in body):
-        return True
+        return "it passes on how much or when, as someone asked it"
     # "..., that would be awful": a word on how the request would be that is no courtesy (the lexicon makes a kind
     # one, "that would be great", courtesy before this) may mean the speaker does not want it: never set aside
     if _judges_the_request(body):
-        return True
+        return "it says the request would be no good"
     # "..., that would be half of it", "only a drop of it": an amount of what is poured is a limit of the pour, who
     # ever says it ("we had half a loaf left" counts something else)
     if any(
         t.has("AMOUNT") and any(x.text.lower() in OF_THE_POUR for x in body[k + 1 : k + 3]) for k, t in enumerate(body)
     ):
-        return True
+        return "it says how much to pour"
     if not body or _tells_of_someone(body):
-        return False
+        return None
     for k, t in enumerate(body):
         if t.has("UNIT") and str(t.value("UNIT")).startswith("time"):
             spare = any(x.text.lower() in SPARE for x in body[max(0, k - 3) : k])
             if not spare and not any(x.text.lower() == "ago" for x in body[k + 1 : k + 2]):
-                return True
+                return "it says how long"
         if not (t.has("NONTASK") or (t.has("UNK_WORD") and _plain_form(t.text.lower()))):
             continue
         j = k + 1
         while j < len(body) and body[j].has(*NP_LEAD):
             j += 1
         if j < len(body) and (body[j].has("IDENT", "MATERIAL") or (body[j].has("NOUN") and not _unseen_noun(body[j]))):
-            return True
-    return False
+            return "it asks for something done to a thing on the table"
+    return None
 
 
 JUDGED = frozenset({"that", "it", "this"})

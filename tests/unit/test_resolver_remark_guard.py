@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import pytest
 
-from bt_pour.semantic.decisions import TaskDecision
+from bt_pour.semantic.decisions import TaskDecision, Unsupported
 from tests.helpers import resolve_in_corpus, task_of
 
 ACTS_ON_A_SCENE_OBJECT = [
@@ -102,3 +102,17 @@ def test_a_list_told_in_a_remark_goes_on_after_its_commas(text: str) -> None:
     # heldout29's one wrong act (round 7): the list's later items were taken as more things to put in the bowl
     decision = resolve_in_corpus("orchard", text)
     assert task_of(decision)[:2] == (("pear_1",), "bowl_small"), (text, decision)
+
+
+@pytest.mark.parametrize(
+    "text,words,why",
+    [
+        ("my son said to use only half of it, so pour the milk into the blue bowl", "only half", "how much or when"),
+        ("pour the milk into the blue bowl, keep it there a full minute", "a full minute", "how long"),
+    ],
+)
+def test_a_refusal_for_a_part_kept_from_the_remarks_names_that_part(text: str, words: str, why: str) -> None:
+    # a failure that explains itself: not "I could not follow the instruction from 'my son' on ..."
+    decision = resolve_in_corpus("kitchen", text)
+    assert isinstance(decision, Unsupported), decision
+    assert words in decision.reason and why in decision.reason, decision.reason
