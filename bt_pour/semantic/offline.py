@@ -399,11 +399,7 @@ class OfflineResolver:
         request = interpret(clauses, replaces)
         if isinstance(request, str):
             return Unsupported(request)
-        if spans:
-            _remark_antecedents(request, tokens, spans, instruction)
-        chosen: dict[int, list[str]] = {}
-        refs = self._references(scene, objs, request.antecedents, chosen)
-        decision = Decider(refs, scene, request, instruction, bound, chosen).decide()
+        decision = self._decided(request, tokens, spans, instruction, scene, objs, bound)
         if spare is not None and request.open_correction is not None and isinstance(decision, TaskDecision):
             decision = self._open_correction(decision, request, spare, tokens, spans, instruction, scene, objs, bound)
         unused += [Unused(w, MANNER_WHY) for w in request.manner]
@@ -413,6 +409,23 @@ class OfflineResolver:
         if isinstance(decision, TaskDecision) and request.unsure and "confirmed" not in bound:
             return self._ask_to_confirm(decision, request.unsure, instruction, bound)
         return decision
+
+    def _decided(
+        self,
+        request: Request,
+        tokens: list[Token],
+        spans: list[tuple[int, int]],
+        instruction: str,
+        scene: PlanningScene,
+        objs: list[Obj],
+        bound: dict[str, list[str]],
+    ) -> Decision:
+        """What one reading of the request decides: its phrases bound to the scene's objects, then the Decider."""
+        if spans:
+            _remark_antecedents(request, tokens, spans, instruction)
+        chosen: dict[int, list[str]] = {}
+        refs = self._references(scene, objs, request.antecedents, chosen)
+        return Decider(refs, scene, request, instruction, bound, chosen).decide()
 
     def _open_correction(
         self,
@@ -432,11 +445,7 @@ class OfflineResolver:
         other = interpret(clauses, "source")
         if isinstance(other, str):
             return decision
-        if spans:
-            _remark_antecedents(other, tokens, spans, instruction)
-        chosen: dict[int, list[str]] = {}
-        refs = self._references(scene, objs, other.antecedents, chosen)
-        alt = Decider(refs, scene, other, instruction, bound, chosen).decide()
+        alt = self._decided(other, tokens, spans, instruction, scene, objs, bound)
         if isinstance(alt, Unsupported) or _key(alt) == _key(decision):
             return decision
         if isinstance(alt, TaskDecision) and alt.task.pour != decision.task.pour:
