@@ -13,6 +13,7 @@ from any simulator.
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
@@ -53,6 +54,10 @@ LIP_DILATION_DEG = 10  # the nominal lip table: the required height held this ma
 LIP_SMOOTHING_DEG = 6  # smoothed by a Gaussian of this width (deg)
 SCHEDULE_STEP = math.radians(0.5)  # grid of the flow model's tilt schedule
 ONSET_STEP = math.radians(5.0)  # the onset lags the schedule is planned for, 0 to the profile's spread
+# Where clutter beside the target blocks every pour pose at the profile's lip height, the whole pour is lifted by
+# these steps (m): the hand and the held source pass over what stands there. A higher lip is a longer fall, so
+# it is offered only then, and the flow schedule (the stream's landing from the higher lip) slows the tilt.
+RAISED_LIPS = (0.03, 0.06)
 
 
 @dataclass(frozen=True)
@@ -82,6 +87,7 @@ class PourPlan:
     # opening then only stay BODY_MARGIN above its floor. None: the whole footprint counts as the rim.
     opening: tuple[float, float] | None = None
     inset_table: tuple[float, ...] = ()  # a lowered pour's lip inset at every whole degree (it slides along b)
+    raised: float = 0.0  # m the whole pour is lifted above the profile's lip height (RAISED_LIPS), 0: not
 
     def lip_height(self, tilt: float) -> float:
         """Lip height above the target's rim at a tilt (interpolated from the smooth table)."""
@@ -132,6 +138,7 @@ class PourPlan:
             "lowest_lip_above_rim_m": round(min(self.lip_table[: round(math.degrees(self.max_tilt)) + 1]), 4)
             if self.lip_table
             else round(self.lip_low, 4),
+            **({"lip_raised_m": self.raised} if self.raised else {}),
         }
 
 
@@ -227,15 +234,22 @@ def pour_plan(
     grasp_z: float | None = None,
     hand: pin.SE3 | None = None,
     lowered: float | None = None,
+    raised: float = 0.0,
 ) -> PourPlan:
     """Derive a pour's geometry from the source, the target's opening, the material class and the grasp.
 
     With `hand` (the TCP pose in the source's frame) the lip profile also keeps the palm above the rim.
     `lowered` (with `hand`: the tool's heading from the pour direction, one of LOWERED_HEADINGS): the source
     goes into an open target's opening, down to the material's `lowered_lip` above its floor (`can_lower`).
+    `raised` (m, not with `lowered`) lifts the whole pour: the lip flows that much higher above the rim, the
+    upright pose stands that much higher, the stream's range and the flow schedule follow from the longer fall.
     """
     kind = MATERIAL_KINDS.get(source.material or "none", "none")
     prof = PROFILES.get(kind, PROFILES["liquid"])
+    if raised:
+        if lowered is not None:
+            raise ValueError("a lowered pour is not raised")
+        prof = replace(prof, lip_height=prof.lip_height + raised)
     r_s = max(1e-3, source.footprint_radius - WALL)
     h_s = max(1e-3, source.proxy_height - BOTTOM)
     r_t = target.footprint_radius
@@ -267,7 +281,7 @@ def pour_plan(
         hold_s if hold_s is not None else prof.hold_s,
         inset,
         prof.lip_height,
-        source.proxy_height + 0.03,
+        source.proxy_height + 0.03 + raised,
         speed,
         reach,
         r_s,
@@ -276,6 +290,7 @@ def pour_plan(
         volume,
         body_points(source, grasp_z, hand),
         hand is not None,
+        raised=raised,
     )
     if lowered is not None:
         if hand is None or not can_lower(source, target):
@@ -507,7 +522,8 @@ class PourPoseGenerator(Generator):
 
         Every pose is first tried with the nominal (lowest) lip profile; the poses where that tilt ran
         into something are tried again, after all of them, with the profile that keeps the palm above
-        the target's rim (a higher lip at the tilts where the hand comes over it).
+        the target's rim (a higher lip at the tilts where the hand comes over it). Only when no pose can tilt
+        at that height are the over-the-rim poses tried again with the whole pour lifted (RAISED_LIPS).
         """
         scene = start.scene
         if scene.held is None:
@@ -515,7 +531,6 @@ class PourPoseGenerator(Generator):
         src = scene.objects[scene.held.object_id]
         tgt = scene.objects[self.target_id]
         plan = held_pour_plan(scene, self.target_id, self.lookahead_tilt)
-        palm_plan: PourPlan | None = None  # computed only if a tilt collides
         rs = src.spec.footprint_radius
         t_xy = tgt.pose.translation[:2]
         tcp = ctx.robot.tcp_pose(start.q, ctx.ik.data)
@@ -530,11 +545,10 @@ class PourPoseGenerator(Generator):
         yielded = 0
         lookahead_failures: dict[str, int] = {}
         blockers: dict[str, int] = {}  # what the tilts ran into, body pair -> tilts
-        retry: list[tuple[np.ndarray, str, float]] = []
         headings = LOWERED_HEADINGS if can_lower(src.spec, tgt.spec) else ()
         offsets = sorted(self.azimuths, key=lambda a: abs(a) + ctx.jitter())
 
-        def poses() -> Iterator[tuple[float, np.ndarray, np.ndarray, PourPlan, str]]:
+        def lowered_poses() -> Iterator[tuple[float, np.ndarray, np.ndarray, PourPlan, str]]:
             # Lowered (hand behind the source) first where the material asks for it: the shortest fall.
             for h in headings:
                 low = held_pour_plan(scene, self.target_id, self.lookahead_tilt, lowered=h)  # built when reached
@@ -542,48 +556,66 @@ class PourPoseGenerator(Generator):
                     b = -np.array([math.cos(phi0 + off), math.sin(phi0 + off), 0.0])
                     want = pin.rpy.rpyToMatrix(0.0, 0.0, h) @ b
                     yield off, b, want, low, f"lowered into the target, tool {math.degrees(h):+.0f} deg from the pour"
+
+        def over_rim_poses(over: PourPlan) -> Iterator[tuple[float, np.ndarray, np.ndarray, PourPlan, str]]:
             for off in offsets:
                 b = -np.array([math.cos(phi0 + off), math.sin(phi0 + off), 0.0])
                 a = up_cross(b)
                 # The tool along +a or -a: the side the hand already faces first, so the carry does not
                 # swing the held container half a turn about the vertical (slip grows with that swing).
                 for sigma in sorted((1.0, -1.0), key=lambda s: -s * float(a @ tool_z)):
-                    yield off, b, sigma * a, plan, f"tool z {'+' if sigma > 0 else '-'}a"
+                    yield off, b, sigma * a, over, f"tool z {'+' if sigma > 0 else '-'}a"
 
-        for off, b, want, pose_plan, what in poses():
-            centre = np.array([*t_xy, 0.0]) - (pose_plan.inset + rs) * b
-            centre[2] = tgt.top_z + self.clearance
-            tried += 1
-            yaw = math.atan2(want[1], want[0]) - math.atan2(d_obj[1], d_obj[0])
-            obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), centre)
-            same_branch = ctx.solve_ik(obj_pose * t_obj.inverse(), start, stats=stats)
-            if not same_branch:
-                continue
-            any_ik = True
-            label = f"azimuth {math.degrees(off):+.0f} deg, {what}"
-            for q in same_branch[:2]:
-                cost = abs(off) + 0.1 * float(np.linalg.norm(q - start.q))
-                why = self._tilt_fails(ctx, PlanState(q, scene), pose_plan, blockers)
+        def tier(
+            pose_iter: Iterator[tuple[float, np.ndarray, np.ndarray, PourPlan, str]], over: PourPlan, note: str
+        ) -> Iterator[Candidate]:
+            """The candidates of one lip height: each pose with the plan `over` (or its lowered one), then the
+            poses whose tilt ran into something with the palm-clearing lip at that height."""
+            nonlocal tried, any_ik, yielded
+            lift = 2 * math.pi * over.raised / RAISED_LIPS[0]  # a raised pose after every pose at the profile's height
+            retry: list[tuple[np.ndarray, str, float]] = []
+            for off, b, want, pose_plan, what in pose_iter:
+                centre = np.array([*t_xy, 0.0]) - (pose_plan.inset + rs) * b
+                centre[2] = tgt.top_z + self.clearance + pose_plan.raised
+                tried += 1
+                yaw = math.atan2(want[1], want[0]) - math.atan2(d_obj[1], d_obj[0])
+                obj_pose = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), centre)
+                same_branch = ctx.solve_ik(obj_pose * t_obj.inverse(), start, stats=stats)
+                if not same_branch:
+                    continue
+                any_ik = True
+                label = f"azimuth {math.degrees(off):+.0f} deg, {what}{note}"
+                for q in same_branch[:2]:
+                    cost = abs(off) + 0.1 * float(np.linalg.norm(q - start.q)) + lift
+                    why = self._tilt_fails(ctx, PlanState(q, scene), pose_plan, blockers)
+                    if why is None:
+                        yielded += 1
+                        yield Candidate(PlanState(q, scene), cost, label)
+                        continue
+                    key = (why if pose_plan is over else f"{why} (lowered)") + note
+                    lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
+                    if why == PATH_COLLIDES and pose_plan is over:
+                        retry.append((q, label, cost))
+            if retry:
+                palm = held_pour_plan(scene, self.target_id, self.lookahead_tilt, clear_palm=True, raised=over.raised)
+                if palm.lip_table == over.lip_table:
+                    retry = []  # the palm asks nothing more: the same tilt would collide again
+            for q, label, cost in retry:
+                why = self._tilt_fails(ctx, PlanState(q, scene), palm, blockers)
                 if why is None:
                     yielded += 1
-                    yield Candidate(PlanState(q, scene), cost, label)
-                    continue
-                key = why if pose_plan is plan else f"{why} (lowered)"
-                lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
-                if why == PATH_COLLIDES and pose_plan is plan:
-                    retry.append((q, label, cost))
-        if retry:
-            palm_plan = held_pour_plan(scene, self.target_id, self.lookahead_tilt, clear_palm=True)
-            if palm_plan.lip_table == plan.lip_table:
-                retry = []  # the palm asks nothing more: the same tilt would collide again
-        for q, label, cost in retry:
-            why = self._tilt_fails(ctx, PlanState(q, scene), palm_plan, blockers)
-            if why is None:
-                yielded += 1
-                yield Candidate(PlanState(q, scene), cost + math.pi, f"{label}, lip clears the palm")
-            else:
-                key = f"{why} (lip clearing the palm)"
-                lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
+                    yield Candidate(PlanState(q, scene), cost + math.pi, f"{label}, lip clears the palm")
+                else:
+                    key = f"{why} (lip clearing the palm){note}"
+                    lookahead_failures[key] = lookahead_failures.get(key, 0) + 1
+
+        yield from tier(itertools.chain(lowered_poses(), over_rim_poses(plan)), plan, "")
+        # Only where no pose at the profile's height can tilt (clutter beside the target): the pour lifted over it.
+        for raised in RAISED_LIPS:
+            if yielded or not any_ik:
+                break
+            up = held_pour_plan(scene, self.target_id, self.lookahead_tilt, raised=raised)
+            yield from tier(over_rim_poses(up), up, f", lip raised {100 * raised:.0f} cm")
         if any_ik and not yielded:
             reason = max(lookahead_failures, key=lookahead_failures.get)
             named = dict(sorted(blockers.items(), key=lambda kv: -kv[1]))
@@ -594,6 +626,7 @@ class PourPoseGenerator(Generator):
                 f"no pour pose over {self.target_id} can tilt to {math.degrees(plan.max_tilt):.0f} deg ({reason})",
                 stage=self.name,
                 candidates_tried=tried,
+                lips_raised_m=list(RAISED_LIPS),
                 lookahead_failures=lookahead_failures,
                 blocked_by=dict(named),
             )
@@ -621,16 +654,29 @@ def held_pour_plan(
     hold_s: float | None = None,
     clear_palm: bool = False,
     lowered: float | None = None,
+    raised: float = 0.0,
 ) -> PourPlan:
     """The held source's pour over a target: the nominal lip profile, the palm-clearing one, or the lowered one.
 
     The nominal profile keeps the source and fingers above the rim (the lowest lip, the shortest fall);
     the palm-clearing one is the fallback where the nominal tilt runs the palm into the rim; the lowered
-    one (hand behind the source) takes the source into an open target.
+    one (hand behind the source) takes the source into an open target. `raised` lifts either over-the-rim
+    profile by one of RAISED_LIPS (clutter beside the target).
     """
     src, tgt = scene.objects[scene.held.object_id].spec, scene.objects[target_id].spec
     hand = scene.held.tcp_to_object.inverse() if clear_palm or lowered is not None else None  # TCP in source frame
-    return pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand, lowered=lowered)
+    return pour_plan(src, tgt, tilt, hold_s, grasp_height(scene), hand, lowered=lowered, raised=raised)
+
+
+def raised_lip(plan: PourPlan, lip_over_rim: float) -> float:
+    """Which of RAISED_LIPS (0.0: none) an upright pour pose was made for, from its lip's height over the rim.
+
+    `plan` is the nominal plan of that pour: its upright lip stands `lip_high` over the rim; a pose made for a
+    raised pour stands one of RAISED_LIPS higher (half a step decides, so a few mm of IK residual do not).
+    """
+    excess = lip_over_rim - plan.lip_high
+    best = min((0.0, *RAISED_LIPS), key=lambda r: abs(excess - r))
+    return best if abs(excess - best) < RAISED_LIPS[0] / 2 else 0.0
 
 
 def lowered_heading(tool_z: np.ndarray, source_xy: np.ndarray, target_xy: np.ndarray) -> float | None:
@@ -732,13 +778,17 @@ class StagedPour(Propagator):
                 except FailureError:
                     pass  # as from any pose: the plan over the rim, then the palm-clearing one
         plan = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s)
+        _, _, lip, rim_z = pour_frame(ctx, state, self.target_id)
+        raised = raised_lip(plan, float(lip[2]) - rim_z)
+        if raised:  # the pour pose generator lifted this pose over clutter: the pour is lifted with it
+            plan = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s, raised=raised)
         try:
             return self._pour(state, ctx, plan)
         except FailureError as exc:
             # As the pour pose generator does: a tilt that runs into something gets the palm-clearing lip.
             if exc.failure.message != PATH_COLLIDES:
                 raise
-            palm = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s, clear_palm=True)
+            palm = held_pour_plan(scene, self.target_id, self.tilt, self.hold_s, clear_palm=True, raised=raised)
             if palm.lip_table == plan.lip_table:
                 raise
             return self._pour(state, ctx, palm)
