@@ -572,7 +572,8 @@ class PourPoseGenerator(Generator):
             """The candidates of one lip height: each pose with the plan `over` (or its lowered one), then the
             poses whose tilt ran into something with the palm-clearing lip at that height."""
             nonlocal tried, any_ik, yielded
-            lift = 2 * math.pi * over.raised / RAISED_LIPS[0]  # a raised pose after every pose at the profile's height
+            # A raised pose ranks after every pose at the profile's height.
+            lift = 2 * math.pi * over.raised / RAISED_LIPS[0] if over.raised else 0.0
             retry: list[tuple[np.ndarray, str, float]] = []
             for off, b, want, pose_plan, what in pose_iter:
                 centre = np.array([*t_xy, 0.0]) - (pose_plan.inset + rs) * b
@@ -674,6 +675,8 @@ def raised_lip(plan: PourPlan, lip_over_rim: float) -> float:
     `plan` is the nominal plan of that pour: its upright lip stands `lip_high` over the rim; a pose made for a
     raised pour stands one of RAISED_LIPS higher (half a step decides, so a few mm of IK residual do not).
     """
+    if not RAISED_LIPS:
+        return 0.0
     excess = lip_over_rim - plan.lip_high
     best = min((0.0, *RAISED_LIPS), key=lambda r: abs(excess - r))
     return best if abs(excess - best) < RAISED_LIPS[0] / 2 else 0.0

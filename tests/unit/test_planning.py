@@ -147,22 +147,71 @@ def test_a_cup_near_the_base_is_grasped_from_a_side_the_wrist_can_reach(planner)
     assert grasps["tried"] < planner.settings.max_candidates
 
 
-def test_a_pour_no_pose_can_tilt_names_what_the_tilts_run_into(planner):
-    """A target crowded by a tall box and clutter (t4 realistic world 1, its true poses): every pour pose's tilt
-    collides, and the failure says with what (counted over the tilts tried), not only that it collided. Asked for
-    110 deg: to water's own 100 deg this world's pour fits."""
+def _crowded_t4_steps():
+    """T4 realistic world 1 on its true poses, the pour asked for 110 deg (water's own 100 deg fits there)."""
     from bt_pour.eval.harness import _true_world
     from bt_pour.eval.worlds import generate
 
     scene = _true_world(generate("t4", 1, "realistic"))
     steps = canonical_steps(scene, ["cup_src"], "cup_dst")
-    steps = [(t, {**a, "tilt_deg": 110} if t in ("move_to_pour", "pour") else a) for t, a in steps]
+    return scene, [(t, {**a, "tilt_deg": 110} if t in ("move_to_pour", "pour") else a) for t, a in steps]
+
+
+def test_a_pour_no_pose_can_tilt_names_what_the_tilts_run_into(planner, monkeypatch):
+    """A target crowded by a tall box and clutter: at the profile's lip height (raising turned off) every pour
+    pose's tilt collides, and the failure says with what (counted over the tilts tried), not only that it
+    collided."""
+    import bt_pour.motion.pour as pour
+
+    monkeypatch.setattr(pour, "RAISED_LIPS", ())
+    scene, steps = _crowded_t4_steps()
     out = planner.plan_sequence(steps, scene, SAFE_Q)
     assert not out.ok and out.failure.code == FailureCode.TargetUnreachable
     assert out.failure.stage == "move_to_pour cup_dst / pour poses"
     named = out.failure.evidence["blocked_by"]
     assert any("clutter_" in pair or "box_" in pair for pair in named)
     assert next(iter(named)) in out.failure.message
+
+
+def test_a_target_crowded_at_the_lip_height_gets_the_whole_pour_raised_over_the_clutter(planner, robot):
+    """The same world with RAISED_LIPS: the pour pose generator offers the poses again with the pour lifted, and
+    the staged pour, reading the lift from the pose, keeps the lip that much higher at every tilt (and verifies)."""
+    import bt_pour.motion.pour as pour
+    from bt_pour.motion.context import PlanContext
+    from bt_pour.motion.path import PlanState
+
+    scene, steps = _crowded_t4_steps()
+    out = planner.plan_sequence(steps, scene, SAFE_Q)
+    assert out.ok, out.failure
+    chosen = [c for c in out.choices if "lip raised" in c]
+    assert chosen, out.choices
+    raised = float(chosen[0].split("lip raised ")[1].split(" cm")[0]) / 100
+    assert raised in pour.RAISED_LIPS
+    # The pour pose's lip stands `raised` over the nominal upright lip; every tilt's lip keeps the raised table.
+    piece = next(p for p in out.pieces if p.kind == "pour")
+    state = PlanState(piece.waypoints[0], piece.scene)
+    ctx = PlanContext(robot)
+    nominal = pour.held_pour_plan(piece.scene, "cup_dst", math.radians(110))
+    _, _, lip, rim = pour.pour_frame(ctx, state, "cup_dst")
+    assert pour.raised_lip(nominal, float(lip[2]) - rim) == raised
+    up = pour.held_pour_plan(piece.scene, "cup_dst", math.radians(110), raised=raised)
+    assert up.lip_low == pytest.approx(nominal.lip_low + raised)
+    assert min(up.lip_table) >= min(nominal.lip_table) + raised - 1e-9
+
+
+def test_the_raise_a_pour_pose_was_made_for_is_read_back_from_its_height():
+    """`raised_lip` is the inverse of the generator's lift: half a step decides, a few mm of residual do not."""
+    import bt_pour.motion.pour as pour
+
+    scene = load("t1")
+    src, tgt = scene.objects["cup_A"].spec, scene.objects["cup_B"].spec
+    nominal = pour.pour_plan(src, tgt)
+    for r in (0.0, *pour.RAISED_LIPS):
+        for residual in (-0.004, 0.0, 0.004):
+            assert pour.raised_lip(nominal, nominal.lip_high + r + residual) == r
+    assert pour.raised_lip(nominal, nominal.lip_high + 0.5) == 0.0  # no step that far: not a raised pose
+    with pytest.raises(ValueError):
+        pour.pour_plan(src, tgt, raised=0.03, lowered=math.radians(60))
 
 
 def test_seeds_change_the_candidates_tried_first(planner):
@@ -218,8 +267,8 @@ def test_a_tilt_that_brings_the_palm_over_the_rim_gets_a_lip_that_clears_it():
     lifts: list[float] = []
     real = pour.held_pour_plan
 
-    def spy(scene, target_id, tilt, hold_s=None, clear_palm=False):
-        plan = real(scene, target_id, tilt, hold_s, clear_palm)
+    def spy(scene, target_id, tilt, hold_s=None, clear_palm=False, **kw):
+        plan = real(scene, target_id, tilt, hold_s, clear_palm, **kw)
         if clear_palm:
             nominal = real(scene, target_id, tilt, hold_s)
             for d in range(181):  # the palm's profile asks at least the nominal's, and its table keeps to it
