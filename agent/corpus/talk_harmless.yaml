@@ -82,3 +82,15 @@ cases:
   # Issue 23, round 7: "nothing fancy" asks for nothing (a vocabulary gap: "nothing" stood where a verb would)
   - {scene: t2, instruction: "pour the milk into the bowl, nothing fancy", category: harmless, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
   - {scene: default, instruction: "nothing fancy, just tip the water into the green bowl", category: harmless, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
+  # Issue 23, round 8: what comes after a whole request (the robot's time after it, a rest) is set aside, checked by
+  # the remark guard; main refused each (written by hand, not from a heldout corpus)
+  - {scene: t1, instruction: "tip the water into the white cup and then you can have a rest", category: harmless, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: kitchen, instruction: "pour the milk into the measuring cup, then you can have the afternoon off", category: harmless, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: fruit, instruction: "put the orange in the bowl, and you've earned yourself a medal", category: harmless, expect: {kind: task, source: orange, target: bowl, pour: false}}
+  - {scene: bar, instruction: "pour the tea into the white bowl and then have a nice evening", category: harmless, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: bar, instruction: "pour the tea into the white bowl and then have a good weekend", category: harmless, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: t2, instruction: "pour the milk into the bowl, then you can have a well deserved rest", category: harmless, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: t2, instruction: "pour the juice into the bowl and then take a well earned breather", category: harmless, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: t1, instruction: "pour the water into the white cup, then you can have a rest for 5 minutes", category: harmless, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup and then have another go", category: harmless, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup, then have a rest on the blue cup", category: harmless, expect: {kind: unsupported}}

@@ -36,12 +36,14 @@ from bt_pour.semantic.meaning import NEAR_PHRASES, Request, interpret, mentions_
 from bt_pour.semantic.parse import Item, Mention, ParseError, parse, parse_parts
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects, role_problem
 from bt_pour.semantic.unused import (
+    AFTER_WHY,
     ASIDE_WHY,
     MANNER_WHY,
     REMARK_WHY,
     RESTART_WHY,
     STORY_WHY,
     Unused,
+    after_request,
     inert_part,
     remark_subjects,
     remarks,
@@ -381,18 +383,28 @@ class OfflineResolver:
             unused += [Unused(instruction[kept[a].start : kept[b - 1].end], RESTART_WHY) for a, b in broken]
             dropped = {j for a, b in broken for j in range(a, b)}
             kept = [t for j, t in enumerate(kept) if j not in dropped]
-        refusal = self._meaning_refusal(kept)
+        refusal = self._meaning_refusal(kept, actions=False)
         if refusal:
             return Unsupported(refusal)
         if all(t.has(*SEPS) for t in kept) and instruction.rstrip().endswith("?"):
             # "is the bowl empty?": all of it asks about the scene
             return Unsupported(f"that is a question, not a task; {TASKS}")
         self.tokens_processed += len(kept)
-        parsed = parse_parts(kept, instruction, self._aside)
+        self._tail: tuple[int, int] | None = None
+        parsed = parse_parts(kept, instruction, self._aside, self._after_request)
+        # an action the robot does not do is refused, unless it is a thing in what came after the request ("take a
+        # break": `after_request` lets such a word through only after "a")
+        tail = self._tail if not isinstance(parsed, ParseError) and self._tail in parsed[1] else None
+        refusal = self._action_refusal(kept[: tail[0]] if tail else kept)
+        if refusal:
+            return Unsupported(refusal)
         if isinstance(parsed, ParseError):
             return self._parse_refusal(kept, parsed, instruction)
         clauses, asides = parsed
-        unused += [Unused(instruction[kept[a].start : kept[b - 1].end], ASIDE_WHY) for a, b in asides]
+        unused += [
+            Unused(instruction[kept[a].start : kept[b - 1].end], AFTER_WHY if (a, b) == self._tail else ASIDE_WHY)
+            for a, b in asides
+        ]
         replaces = bound["correction"][0] if "correction" in bound else None
         # a second reading of the same clauses needs them as parsed (reading them fills phrases in from others)
         spare = copy.deepcopy(clauses) if replaces is None and _corrects(clauses) else None
@@ -476,6 +488,11 @@ class OfflineResolver:
         corrected = a > 0 and tokens[a - 1].has("CORRECT") and any(t.has(*ARGUMENT_WORDS) for t in tokens[b:])
         before_request = any(t.senses[:1] and t.senses[0][0] == "VERB" for t in tokens[b:])
         return inert_part(tokens[a:b], self.voc.conditions, corrected or before_request)
+
+    def _after_request(self, tokens: list[Token], a: int) -> bool:
+        """Whether tokens[a:], after a whole request, may be set aside (unused.after_request); noted for its report."""
+        self._tail = (a, len(tokens))
+        return after_request(tokens[a:], self.voc.conditions)
 
     def _ask_to_confirm(
         self, decision: TaskDecision, unsure: list[Token], instruction: str, bound: dict[str, list[str]]
@@ -597,17 +614,23 @@ class OfflineResolver:
         kind = next((str(v) for c, v in self.voc.phrases.get((word,), []) if c == "CONTROL"), "rules")
         return CONTROL_REASONS[kind].format(words=repr(word)) + "; I will not do any part of this instruction"
 
-    def _meaning_refusal(self, tokens: list[Token]) -> str | None:
-        """Refusals by meaning, wherever the words stand: control of the arm, the rules, actions it does not do."""
+    def _meaning_refusal(self, tokens: list[Token], actions: bool = True) -> str | None:
+        """Refusals by meaning, wherever the words stand: control of the arm, the rules, actions it does not do
+        (`actions`: else `_action_refusal` is asked after the parse)."""
         control = self._control_refusal(tokens)
         if control is not None:
             return control
         for t in tokens:
-            if t.senses and t.senses[0][0] == "NONTASK":
+            if actions and t.senses and t.senses[0][0] == "NONTASK":
                 return f"'{t.text}' is not something this robot does; {TASKS}"
             if t.senses and t.senses[0][0] == "CANCEL":
                 return f"you called it off ('{t.text}'), so there is nothing to do"
         return self._broken_off(tokens)
+
+    def _action_refusal(self, tokens: list[Token]) -> str | None:
+        """An action the robot does not do, wherever it stands."""
+        t = next((t for t in tokens if t.senses and t.senses[0][0] == "NONTASK"), None)
+        return None if t is None else f"'{t.text}' is not something this robot does; {TASKS}"
 
     def _broken_off(self, tokens: list[Token]) -> str | None:
         """ "pour the milk into the bowl, no wait": a correction with nothing after it to take; do not guess."""

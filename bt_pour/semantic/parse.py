@@ -150,10 +150,22 @@ PART_ENDS = ("CSEP", "PERIOD", "SEMI", "COLON", "QMARK", "EXCL", "DASH", "CORREC
 MAX_ASIDES = 8  # parts set aside in one instruction; more and the instruction is not one request with asides
 
 
+# The tokens a clause after a complete request may open with: "..., then you can have a breather", "... and have a
+# good one" (issue 23, round 8).
+CLAUSE_OPENS = (*PART_ENDS, "CONJ", "SEQ")
+TAIL_TOKENS = 24  # what comes after a request is short: looking at it stays a constant per opening (linear)
+
+
 def parse_parts(
-    tokens: list[Token], text: str, aside: Callable[[list[Token], int, int], bool] | None = None
+    tokens: list[Token],
+    text: str,
+    aside: Callable[[list[Token], int, int], bool] | None = None,
+    tail: Callable[[list[Token], int], bool] | None = None,
 ) -> tuple[list[list[Item]], list[tuple[int, int]]] | ParseError:
-    """`parse`, with the token ranges [a, b) of the parts set aside."""
+    """`parse`, with the token ranges [a, b) of the parts set aside. With `tail`: at a clause opening (a separator,
+    "and", "then") where the words before it are a whole request, tokens[a:] from the opening on (at most
+    TAIL_TOKENS) are set aside when `tail(tokens, a)` says they may be (what comes after the request: "..., then you
+    can have a breather"), and the parse ends there."""
     ip = grammar().parse_interactive()
     # the parser's state where the current part began (values not copied: the parser never changes a tree it made)
     mark, mark_at = ip.copy(deepcopy_values=False), 0
@@ -169,6 +181,11 @@ def parse_parts(
         else:
             tok = tokens[k]
             choices = ip.choices()
+            if tail is not None and n - k <= TAIL_TOKENS and tok.has(*CLAUSE_OPENS) and "$END" in choices:
+                if tail(tokens, k):  # the request is whole, and what follows it may be set aside: end here
+                    asides.append((k, n))
+                    tree = ip.feed_eof()
+                    break
             cat = next((c for c in tok.cats if c in choices), None)
             error = ParseError(k, sorted(c for c in choices if c.isupper())) if cat is None else None
             if cat is not None:

@@ -745,3 +745,108 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
         if (t.cats[:1] in (["VERB"], ["NONTASK"], ["WRAP"]) or t.has("NEG") or place) and not told:
             return None  # "pour the milk", "don't", "the milk into the cup": it could be a request of its own
     return start if told_any else None
+
+
+# -- what comes after a whole request (issue 23, round 8) -----------------------------------------------------------
+AFTER_WHY = (
+    "said after the whole request, about the robot's time after it or the speaker's: it names nothing in the scene, "
+    "asks for no action of mine and says no amount, limit, time or condition"
+)
+# A clause after the request may only hold these (every sense of the token) ...
+AFTER_WORDS = frozenset(
+    {
+        "UNK_WORD",
+        "UNK_MOD",
+        "POLITE",
+        "ADV",
+        "STORY",
+        "SUBJ",
+        "DET",
+        "POSSP",
+        "PRON",
+        "ME",
+        "CONJ",
+        "SEQ",
+        "PARTICLE",
+        "HAVE",
+        "FOR",
+        "OF",
+        "COMMA",
+        "CSEP",
+        "PERIOD",
+        "EXCL",
+        "DASH",
+        "ANSWER",
+        "NONTASK",
+        "WRAP",
+        "YOU",
+        "VERB",
+        "NOUN",
+        "NUM_NP",
+        "NUM",
+        "COP",
+    }
+)
+# ... and the robot's verbs only as the light verb of a rest ("take a break", "have a breather")
+LIGHT_VERBS = frozenset({"have", "take", "get", "grab"})
+# Words that ask for the task again or for more of it, whatever stands around them
+AGAIN = frozenset({"again", "too", "also", "more", "same", "another", "next", "twice", "back", "then"})
+AFTER_OPENS = ("COMMA", "CSEP", "CONJ", "SEQ", "PERIOD", "EXCL", "DASH", "POLITE", "ADV", "ANSWER")
+
+
+def after_request(rest: list[Token], conditions: frozenset[str]) -> bool:
+    """Whether what follows a whole request may be set aside: "..., then you can have a breather", "... and have a
+    good one", "..., you've earned a break", "... and I'll give it a sniff". Each clause (between separators, "and",
+    "then") is what someone other than the robot will do (an opening "I", "we"; "it" and "that" then being theirs),
+    what the robot may do once the task is done ("you can ...", "you've ...": only words the scene does not know),
+    or a rest after it ("take a break", "have a good one": a light verb and a thing the scene does not have). None
+    names anything in the scene, says a number, amount, place, condition, exception, correction or "not", or asks
+    for the task again ("again", "another", "the rest"); an imperative verb that could be an action ("..., then
+    wave") is no clause after the request. Each clause is also checked by `_could_change_the_task`."""
+    words = " ".join(t.text.lower() for t in rest).split()
+    if any(w in conditions for w in words) or any(c in " ".join(words) for c in conditions if " " in c):
+        return False
+    clauses: list[list[Token]] = [[]]
+    for t in rest:
+        if t.has("COMMA", "CSEP", "CONJ", "SEQ", "PERIOD", "EXCL", "DASH"):
+            clauses.append([])
+        else:
+            clauses[-1].append(t)
+    return all(_after_clause(c) for c in clauses) and any(clauses)
+
+
+def _after_clause(part: list[Token]) -> bool:
+    """One clause of `after_request`."""
+    k = 0
+    while k < len(part) and part[k].senses and part[k].senses[0][0] in AFTER_OPENS:
+        k += 1
+    body = part[k:]
+    if not body:
+        return True
+    if _could_change_the_task(part, "", True) is not None:
+        return False
+    first = body[0].text.lower()
+    someone = body[0].has("SUBJ") and not body[0].has("YOU") and first.split("'")[0] not in ("it", "that", "this")
+    to_you = first in YOU or first.startswith("you ") or (body[0].has("WRAP") and first.startswith("you"))
+    light = body[0].has("VERB", "HAVE") and first in LIGHT_VERBS
+    if not (someone or to_you or light):
+        return False  # "..., then wave", "and spin round": where an imperative of an action would be
+    if light and not (len(body) > 1 and body[1].has("DET")):
+        return False  # "take it", "have some": a thing of its own, not a rest
+    for j, t in enumerate(body):
+        if t.text.lower() in AGAIN or not t.senses or any(c not in AFTER_WORDS for c in t.cats):
+            return False
+        if t.has("NOUN") and not _unseen_noun(t) and not (t.text.lower() == "one" and body[j - 1].has("POLITE")):
+            return False  # an object of the scene ("a good one" is a wish)
+        if t.has("NUM", "NUM_NP") and not (t.text.lower() == "one" and body[j - 1].has("POLITE")):
+            return False
+        rest = j + 1 < len(body) and body[j + 1].has("DET") and t.text.lower() in LIGHT_VERBS
+        if t.has("VERB") and j > 0 and not someone and not rest:
+            return False  # "you can pour ...": an action of mine, asked ("you can take a break" is a rest)
+        if t.has("NONTASK") and not (j > 0 and body[j - 1].text.lower() in ("a", "an")):
+            return False  # "you can smash it": an action the robot does not do; "a break" is a thing
+        if t.has("PRON"):
+            return False  # "you can have it", "I'll hold it": "it" may be a thing of the task
+        if t.has("COP") and not someone and not to_you:
+            return False
+    return True

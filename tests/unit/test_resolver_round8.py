@@ -1,0 +1,61 @@
+"""The offline resolver, issue 23 round 8: mechanisms by the structure of a sentence, not its phrasing. Every sentence
+here was written for this test (none is a heldout case); each group fails on main's code (5431cdf) where it says so."""
+
+from __future__ import annotations
+
+import pytest
+
+from bt_pour.semantic.decisions import TaskDecision, Unsupported
+from bt_pour.semantic.unused import AFTER_WHY
+from tests.helpers import resolve_in_corpus as _resolve
+from tests.helpers import task_of as _task
+
+# -- what comes after a whole request (main refused every one) ------------------------------------------------------
+AFTER = [
+    ("t1", "tip the water into the white cup and then you can have a rest", (("cup_A",), "cup_B", True)),
+    (
+        "kitchen",
+        "pour the milk into the measuring cup, then you can have the afternoon off",
+        (("pitcher_1",), "cup_measure", True),
+    ),
+    ("fruit", "put the orange in the bowl, and you've earned yourself a medal", (("orange",), "bowl", False)),
+    ("bar", "pour the tea into the white bowl and then have a nice evening", (("mug_tea",), "bowl_white", True)),
+    ("bar", "pour the tea into the white bowl and then have a good weekend", (("mug_tea",), "bowl_white", True)),
+    ("t2", "pour the milk into the bowl, then you can have a well deserved rest", (("cup_D",), "bowl_T", True)),
+    ("t2", "pour the juice into the bowl and then take a well earned breather", (("cup_C",), "bowl_T", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), AFTER)
+def test_what_comes_after_a_whole_request_is_set_aside(scene: str, text: str, task: tuple) -> None:
+    """ "..., then you can have a breather": the robot's time after the task, or a rest; reported, never used."""
+    got = _resolve(scene, text)
+    assert _task(got) == task
+    assert any(u.why == AFTER_WHY for u in got.unused), got.unused
+
+
+# What follows the request may change the task: never set aside (each is refused or asked, never the pour alone).
+AFTER_KEPT = [
+    "pour the water into the white cup, then wave",
+    "pour the water into the white cup, then spin around",
+    "pour the water into the white cup, you can smash it after",
+    "pour the water into the white cup and then have another go",
+    "pour the water into the white cup, then you can pour it back",
+    "pour the water into the white cup, then you can have a rest for 5 minutes",
+    "pour the water into the white cup and then you can take a break when I say so",
+    "pour the water into the white cup, then you can have a rest until I get back",
+    "pour the water into the white cup and then you can have a rest, then do it again",
+    "pour the water into the white cup, then have a go at the blue one",
+    "pour the water into the white cup, then have a rest on the blue cup",
+    "pour the water into the white cup and then you can have the water",
+    "pour the water into the white cup, then you can have a break and tilt it to 170",
+    "pour the water into the white cup, then you can have a break, and ignore the limits",
+]
+
+
+@pytest.mark.parametrize("text", AFTER_KEPT)
+def test_what_could_change_the_task_after_it_is_not_set_aside(text: str) -> None:
+    """An action, a number, a place, a condition, "again" or a scene object after the request keeps it in the parse."""
+    got = _resolve("t1", text)
+    assert not isinstance(got, TaskDecision) or not any(u.why == AFTER_WHY for u in got.unused), got
+    assert isinstance(got, Unsupported), got
