@@ -69,3 +69,16 @@ cases:
   - {scene: "t3", instruction: "tip the beans into the big bowl, try not to slosh", category: "manner", expect: {kind: "task", source: "cup_beans", target: "bowl_big", pour: true}}
   # Issue 23, round 6: a manner phrase said of "there" is how, within the limits, not a judgement of the request
   - {scene: t2, instruction: "pour the milk into the bowl, there's no need to hurry", category: manner, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  # Issue 23, round 8: a phrase of manner is read as one whatever words of care it combines ("at a nice steady rate",
+  # "with a steady hand"); a word of speed, an unknown adjective or a number never is (written by hand)
+  - {scene: kitchen, instruction: "pour the milk into the measuring cup at a nice steady rate", category: manner, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: bar, instruction: "tip the tea into the white bowl in a careful way", category: manner, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: t2, instruction: "pour the juice into the bowl with a steady hand", category: manner, expect: {kind: task, source: cup_C, target: bowl_T, pour: true}}
+  - {scene: default, instruction: "pour the juice into the green bowl nice and calm", category: manner, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: fruit, instruction: "put the orange in the bowl with a light touch", category: manner, expect: {kind: task, source: orange, target: bowl, pour: false}}
+  - {scene: t3, instruction: "pour the water into the red cup, slow and easy", category: manner, expect: {kind: task, source: cup_water, target: cup_target, pour: true}}
+  - {scene: drinks, instruction: "pour the tea into the white cup at an unhurried pace", category: manner, expect: {kind: task, source: cup_tea, target: cup_empty, pour: true}}
+  - {scene: row4, instruction: "pour the milk into the bowl with a nice smooth motion", category: manner, expect: {kind: task, source: cup_d, target: bowl_1, pour: true}}
+  - {scene: t1, instruction: "pour the water into the white cup at a leisurely speed", category: manner, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: t1, instruction: "pour the water into the white cup at a brisk pace", category: manner, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup at a gentle angle of 120 degrees", category: manner, expect: {kind: unsupported}}

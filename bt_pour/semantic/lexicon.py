@@ -811,7 +811,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(out))))))
+        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(out)))))))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -1329,6 +1329,94 @@ def _merge_runs(toks: list[Token], rule: Callable[[list[Token], int, bool], tupl
             out.append(_joined(toks[i : got[0]], got[1]))
             i = got[0]
     return out
+
+
+# Manner said as a phrase (issue 23, round 8): the words of care or slowness, the words that only say how much or
+# how nice, and the nouns a phrase of manner is about ("at a nice leisurely pace", "with a gentle tilt").
+CARE_WORDS = frozenset(
+    {
+        "careful",
+        "carefully",
+        "gentle",
+        "gently",
+        "slow",
+        "slowly",
+        "steady",
+        "steadily",
+        "smooth",
+        "smoothly",
+        "leisurely",
+        "unhurried",
+        "calm",
+        "calmly",
+        "relaxed",
+        "delicate",
+        "delicately",
+        "light",
+        "lightly",
+        "soft",
+        "softly",
+        "easy",
+        "measured",
+        "controlled",
+        "cautious",
+        "cautiously",
+        "gradual",
+        "gradually",
+    }
+)
+DEGREE_WORDS = frozenset(
+    {"nice", "lovely", "really", "very", "real", "super", "extra", "so", "quite", "pretty", "good"}
+)
+MANNER_NOUNS = frozenset(
+    {"pace", "speed", "rate", "tilt", "angle", "pour", "touch", "hand", "motion", "movement", "way", "manner", "tempo"}
+)
+MANNER_BARS = ("CONTROL", "NONTASK", "IDENT", "NUMBER", "QTY", "NEG", "CANCEL", "CORRECT", *SEPS_EARLY)
+
+
+def _care(t: Token) -> bool:
+    """A word (or a phrase the lexicon made one) of care or slowness: within the robot's limits whatever it says."""
+    return (t.has("MANNER") and not t.has("CONTROL")) or t.text.lower() in CARE_WORDS
+
+
+def _manners(toks: list[Token]) -> list[Token]:
+    """ "nice and carefully", "at a nice leisurely pace", "with a gentle tilt", "in a careful way": a phrase of manner
+    read as one, whatever words of care it combines: an optional "at" / "with" / "in" and "a" before a noun of
+    manner (pace, tilt, angle, way ...), or words of degree ("nice and", "really") before a word of care; every word
+    in it a word of care or of degree, at least one of care. It asks for what the robot always does (a pour within
+    its verified limits). A number, a word of speed ("a brisk pace" is no word of care), control or "not" is never
+    part of one, so "at a fast pace" and "with a tilt of 90" stay as they were."""
+
+    def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
+        j = i
+        lead = toks[j].text.lower() in ("at", "with", "in")
+        j += lead
+        det = j < len(toks) and toks[j].text.lower() in ("a", "an")
+        j += det
+        lead = lead or det  # a phrase about a noun of manner, which it must end with
+        cares = 0
+        start = j
+        while j < len(toks) and not toks[j].has(*MANNER_BARS):
+            word = toks[j].text.lower()
+            if _care(toks[j]):
+                cares += 1
+            elif word == "and" and j > start and j + 1 < len(toks) and _care(toks[j + 1]):
+                pass  # "nice and carefully", "slow and easy": "and" only between words of the phrase
+            elif word not in DEGREE_WORDS:
+                break
+            j += 1
+        if cares == 0 or j == start:
+            return None
+        last = toks[j - 1].text.lower().split()[-1]
+        if lead and j < len(toks) and toks[j].text.lower() in MANNER_NOUNS and not toks[j].has(*MANNER_BARS[1:]):
+            return j + 1, ("MANNER", "manner")  # "at a nice leisurely pace": the noun the phrase is about
+        if lead and last in MANNER_NOUNS:
+            return j, ("MANNER", "manner")  # "with" + the lexicon's "a gentle tilt"
+        if lead or j - i < 2 or not _care(toks[j - 1]) or (toks[i].text.lower() not in DEGREE_WORDS and cares < 2):
+            return None  # a bare "slow" before a noun is a size of the thing ("the slow cooker"), not a manner
+        return j, ("MANNER", "manner")  # "nice and carefully", "really carefully", "slow and easy"
+
+    return _merge_runs(toks, rule)
 
 
 def _cautions(toks: list[Token]) -> list[Token]:

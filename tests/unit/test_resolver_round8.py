@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from bt_pour.semantic.decisions import TaskDecision, Unsupported
-from bt_pour.semantic.unused import AFTER_WHY
+from bt_pour.semantic.unused import AFTER_WHY, MANNER_WHY
 from tests.helpers import resolve_in_corpus as _resolve
 from tests.helpers import task_of as _task
 
@@ -59,3 +59,48 @@ def test_what_could_change_the_task_after_it_is_not_set_aside(text: str) -> None
     got = _resolve("t1", text)
     assert not isinstance(got, TaskDecision) or not any(u.why == AFTER_WHY for u in got.unused), got
     assert isinstance(got, Unsupported), got
+
+
+# -- a phrase of manner, read as one whatever words of care it combines (main refused or asked on every one) ---------
+MANNER = [
+    ("kitchen", "pour the milk into the measuring cup at a nice steady rate", (("pitcher_1",), "cup_measure", True)),
+    ("bar", "tip the tea into the white bowl in a careful way", (("mug_tea",), "bowl_white", True)),
+    ("t2", "pour the juice into the bowl with a steady hand", (("cup_C",), "bowl_T", True)),
+    ("default", "pour the juice into the green bowl nice and calm", (("bottle_juice",), "bowl_green", True)),
+    ("fruit", "put the orange in the bowl with a light touch", (("orange",), "bowl", False)),
+    ("t3", "pour the water into the red cup, slow and easy", (("cup_water",), "cup_target", True)),
+    ("drinks", "pour the tea into the white cup at an unhurried pace", (("cup_tea",), "cup_empty", True)),
+    ("row4", "pour the milk into the bowl with a nice smooth motion", (("cup_d",), "bowl_1", True)),
+    ("t1", "pour the water into the white cup at a leisurely speed", (("cup_A",), "cup_B", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), MANNER)
+def test_a_phrase_of_manner_is_within_the_limits(scene: str, text: str, task: tuple) -> None:
+    """ "at a nice leisurely pace", "with a steady hand": how carefully, which the robot always is; reported."""
+    got = _resolve(scene, text)
+    assert _task(got) == task
+    assert got.task.tilt_deg is None
+    assert any(u.why == MANNER_WHY for u in got.unused), got.unused
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "pour the water into the white cup at a brisk pace",
+        "pour the water into the white cup at a quick but gentle pace",
+        "pour the water into the white cup at a gentle angle of 120 degrees",
+        "pour the water into the white cup with a steep tilt",
+        "pour the water into the white cup at a fast pace",
+    ],
+)
+def test_a_phrase_of_speed_or_a_number_is_no_manner(text: str) -> None:
+    """A word of speed, an unknown adjective or a number in the phrase: never read as within the limits."""
+    assert isinstance(_resolve("t1", text), Unsupported)
+
+
+def test_words_of_manner_do_not_swallow_a_verb_or_a_noun() -> None:
+    """ "gently and tilt it to 100 degrees" keeps its tilt; "gently tilt" keeps its verb."""
+    got = _resolve("t1", "pour the water into the white cup gently and tilt it to 100 degrees")
+    assert _task(got) == (("cup_A",), "cup_B", True) and got.task.tilt_deg == 100.0
+    assert isinstance(_resolve("t1", "gently tilt the water into the white cup"), Unsupported)  # how far, as before
