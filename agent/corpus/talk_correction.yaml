@@ -106,3 +106,15 @@ cases:
   # ... and where the other reading is no task (the white cup is empty) or the correction is like one phrase, no question
   - {scene: drinks, instruction: "pour the bottle of milk into the yellow mug, no sorry, the white cup", category: correction, expect: {kind: task, source: bottle_milk, target: cup_empty, pour: true}}
   - {scene: bar, instruction: "pour the green mug into the white bowl, no, the red one", category: correction, expect: {kind: task, source: mug_tea, target: bowl_red, pour: true}}
+  # Issue 23, round 8: two phrases of one source one after the other ("the short glass, the juice I mean"): one object
+  # said twice, or the later one (with "I mean" / "sorry" after it) correcting; two things named so: ask (written by
+  # hand; main refused the first five, acted on both phrases of the next three and poured both of the last)
+  - {scene: drinks, instruction: "pour the short glass, the juice I mean, into the yellow mug", category: correction, expect: {kind: task, source: glass_short, target: mug_empty, pour: true}}
+  - {scene: drinks, instruction: "the blue jug, the water, could you tip it into the yellow mug", category: correction, expect: {kind: task, source: jug_water, target: mug_empty, pour: true}}
+  - {scene: kitchen, instruction: "pour the pitcher, the milk, into the big bowl", category: correction, expect: {kind: task, source: pitcher_1, target: bowl_big, pour: true}}
+  - {scene: bar, instruction: "pour the green mug - the tea I mean - into the red bowl", category: correction, expect: {kind: task, source: mug_tea, target: bowl_red, pour: true}}
+  - {scene: default, instruction: "my juice, the bottle, could you pour it into the green bowl", category: correction, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: drinks, instruction: "pour the tall glass, the juice I mean, into the yellow mug", category: correction, expect: {kind: task, source: glass_short, target: mug_empty, pour: true}}
+  - {scene: kitchen, instruction: "tip the red mug, the milk sorry, into the measuring cup", category: correction, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: fruit, instruction: "put the orange, the apple I mean, in the bowl", category: correction, expect: {kind: task, source: apple, target: bowl, pour: false}}
+  - {scene: drinks, instruction: "pour the tall glass, the green teacup, into the yellow mug", category: correction, expect: {kind: clarify, candidates: [glass_tall, cup_tea]}}

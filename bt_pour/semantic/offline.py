@@ -880,14 +880,53 @@ class Decider:
         if not self.req.sources:
             return self.implicit_source(role)
         out: list[str] = []
+        merged: dict[int, list[str]] = {}  # id(mention) -> the one object of the apposition it is part of
+        groups = _appositions(self.req.sources, self.instruction)
         for k, m in enumerate(self.req.sources):
-            got = self.one_source(m, role, k, out)
+            if m.pronoun and id(self.actual(m)) in merged:
+                continue  # "my coffee, the red mug, could you empty it": "it" is the phrases said before it
+            group = next((g for g in groups if g[0] == k), None)
+            got: list[str] | Decision | None = None
+            if group is not None:
+                got = self.apposed([self.req.sources[j] for j in group], role, k, out)
+                if isinstance(got, list):
+                    merged |= {id(self.req.sources[j]): got for j in group}
+            elif any(k in g for g in groups) and id(m) in merged:
+                continue  # a later phrase of an apposition already read
+            if got is None:
+                got = self.one_source(m, role, k, out)
             if not isinstance(got, list):
                 return got
             self.chosen[id(m)] = got
             self.chosen[id(self.actual(m))] = got
             out.extend(got)
         return out
+
+    def apposed(self, members: list[Mention], role: str, k: int, so_far: list[str]) -> list[str] | Decision | None:
+        """Phrases of one source said one after the other with only a comma or a dash between ("the small cup, the
+        juice I mean", "my coffee, the red mug"): a later one followed by "I mean" / "sorry" corrects the ones before
+        it (only it is read); otherwise, when every phrase can mean one and the same object, that object. None: they
+        are read one by one, as a list."""
+        fixed = next((j for j in range(len(members) - 1, 0, -1) if _corrects_after(members[j], self.instruction)), None)
+        if fixed is not None:
+            return self.one_source(members[fixed], role, k, so_far)
+        common: set[str] | None = None
+        each: list[Obj] = []
+        for m in members:
+            found = self.pick(m, role, exclude=set(so_far), excludes=self.req.excludes.get("source", []))
+            if isinstance(found, Unsupported) or found.near:
+                return None
+            ids = {o.id for o in found.objs}
+            common = ids if common is None else common & ids
+            each += found.objs[:1] if len(found.objs) == 1 else []
+        if common is not None and len(common) == 1:
+            return sorted(common)
+        if len(each) == len(members) and len({o.id for o in each}) > 1:
+            # "the small cup, the teapot, into ...": two things, each said as the one: which is meant?
+            return self.ask(
+                "source", list({o.id: o for o in each}.values()), "pour from" if role == "pour_source" else "pick up"
+            )
+        return None
 
     def implicit_source(self, role: str) -> list[str] | Decision:
         """ "fill the empty cup": whatever can be poured into it, if that is one container."""
@@ -1147,6 +1186,49 @@ class Decider:
     def noun(self, m: Mention) -> str:
         """The plural head noun of a phrase, for a reason."""
         return m.heads[-1][2] if m.heads else "containers"
+
+
+# What may stand between two phrases of one thing, and what says the later one corrects the one before it
+APPOSITION_GAP = frozenset({",", "-", "—", "–", "er", "erm", "um", "uh"})
+CORRECTS_AFTER = (("i", "mean"), ("i", "meant"), ("sorry",), ("rather",))
+
+
+def _appositions(sources: list[Mention], text: str) -> list[list[int]]:
+    """Runs of source phrases (indices) said one after the other with only a comma, a dash or a hesitation between
+    them, none of them a pronoun, a plural or counted ("the small cup, the juice I mean"); a run the next phrase
+    continues with "and" / "or" is a list ("the red cup, the blue cup and the jug")."""
+    runs: list[list[int]] = []
+    for k in range(1, len(sources)):
+        a, b = sources[k - 1], sources[k]
+        if any(m.pronoun or m.plural or m.quant or m.number for m in (a, b)):
+            continue
+        gap = text[a.end : b.start].lower().replace(",", " , ").split()
+        gap = [w for w in gap if not _is_marker_word(w)] if _corrects_after(a, text) else gap
+        if not gap or not set(gap) <= APPOSITION_GAP:
+            continue
+        if runs and runs[-1][-1] == k - 1:
+            runs[-1].append(k)
+        else:
+            runs.append([k - 1, k])
+    out = []
+    for run in runs:
+        after = sources[run[-1] + 1] if run[-1] + 1 < len(sources) else None
+        nxt = text[sources[run[-1]].end : after.start].lower().split() if after is not None else []
+        if after is not None and ("and" in nxt or "or" in nxt) and not after.pronoun:
+            continue  # "the red cup, the blue cup and the jug": a list
+        out.append(run)
+    return out
+
+
+def _is_marker_word(w: str) -> bool:
+    """A word of a correction marker said after the phrase it gives ("I mean")."""
+    return any(w in marker for marker in CORRECTS_AFTER)
+
+
+def _corrects_after(m: Mention, text: str) -> bool:
+    """Whether a phrase is followed at once by "I mean" / "sorry" / "rather": it corrects what was said before it."""
+    words = text[m.end :].lower().replace(",", " , ").split()
+    return any(tuple(words[: len(marker)]) == marker for marker in CORRECTS_AFTER)
 
 
 def _telling_parts(tokens: list[Token]) -> list[bool]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from bt_pour.semantic.decisions import TaskDecision, Unsupported
+from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision, Unsupported
 from bt_pour.semantic.unused import AFTER_WHY, MANNER_WHY
 from tests.helpers import resolve_in_corpus as _resolve
 from tests.helpers import task_of as _task
@@ -104,3 +104,51 @@ def test_words_of_manner_do_not_swallow_a_verb_or_a_noun() -> None:
     got = _resolve("t1", "pour the water into the white cup gently and tilt it to 100 degrees")
     assert _task(got) == (("cup_A",), "cup_B", True) and got.task.tilt_deg == 100.0
     assert isinstance(_resolve("t1", "gently tilt the water into the white cup"), Unsupported)  # how far, as before
+
+
+# -- two phrases of one source, one after the other (apposition) -----------------------------------------------------
+# main refused each ("... is named twice as a source")
+APPOSED = [
+    ("drinks", "pour the short glass, the juice I mean, into the yellow mug", (("glass_short",), "mug_empty", True)),
+    ("drinks", "the blue jug, the water, could you tip it into the yellow mug", (("jug_water",), "mug_empty", True)),
+    ("kitchen", "pour the pitcher, the milk, into the big bowl", (("pitcher_1",), "bowl_big", True)),
+    ("bar", "pour the green mug - the tea I mean - into the red bowl", (("mug_tea",), "bowl_red", True)),
+    ("default", "my juice, the bottle, could you pour it into the green bowl", (("bottle_juice",), "bowl_green", True)),
+]
+# main acted on both phrases (a wrong act): the later one, said with "I mean" / "sorry" after it, corrects
+CORRECTED_AFTER = [
+    ("drinks", "pour the tall glass, the juice I mean, into the yellow mug", (("glass_short",), "mug_empty", True)),
+    ("kitchen", "tip the red mug, the milk sorry, into the measuring cup", (("pitcher_1",), "cup_measure", True)),
+    ("fruit", "put the orange, the apple I mean, in the bowl", (("apple",), "bowl", False)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), APPOSED + CORRECTED_AFTER)
+def test_two_phrases_of_one_source_are_one_object(scene: str, text: str, task: tuple) -> None:
+    """ "the small cup, the juice I mean": one object said twice, or the second correcting the first."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_two_phrases_that_name_two_things_ask_which() -> None:
+    """ "the tall glass, the green teacup, into ...": each names one thing, and no "and": which is meant (main poured
+    both)."""
+    got = _resolve("drinks", "pour the tall glass, the green teacup, into the yellow mug")
+    assert isinstance(got, ClarifyDecision) and set(got.candidates) == {"glass_tall", "cup_tea"}, got
+
+
+@pytest.mark.parametrize(
+    ("text", "sources"),
+    [
+        (
+            "pour the tall glass, the short glass and the green teacup into the yellow mug",
+            ("glass_tall", "glass_short", "cup_tea"),
+        ),
+        (
+            "pour the tall glass, the water and the green teacup into the yellow mug",
+            ("glass_tall", "jug_water", "cup_tea"),
+        ),
+    ],
+)
+def test_a_list_with_and_is_no_apposition(text: str, sources: tuple) -> None:
+    """ "A, B and C": a list, as before."""
+    assert _task(_resolve("drinks", text)) == (sources, "mug_empty", True)
