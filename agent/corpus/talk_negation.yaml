@@ -149,3 +149,13 @@ cases:
   - {scene: t3, instruction: "it's not the beans I mean, it's the eggs, into the big bowl", category: negation, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
   - {scene: default, instruction: "it isn't the bowl, it's the red cup, pour the water into it", category: negation, expect: {kind: task, source: cup_water, target: cup_red, pour: true}}
   - {scene: t2, instruction: "it's not the milk I want", category: negation, expect: {kind: unsupported}}
+  # Issue 23, round 8: a clause set against a negated one ("X doesn't go in A, it goes in B": a pronoun and its verb
+  # open a clause of their own) and "not A or B" (both excluded); written by hand, main refused or asked about "or"
+  - {scene: kitchen, instruction: "the milk doesn't go in the red mug, it goes in the measuring cup", category: negation, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: drinks, instruction: "the juice shouldn't go in the white cup, it should go in the yellow mug", category: negation, expect: {kind: task, source: glass_short, target: mug_empty, pour: true}}
+  - {scene: counter, instruction: "the rice doesn't go in the yellow bowl, it goes in the big one", category: negation, expect: {kind: task, source: jar_rice, target: bowl_big, pour: true}}
+  - {scene: bar, instruction: "the tea doesn't go in the red bowl, it goes in the white bowl", category: negation, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: row5, instruction: "pour the juice into an empty cup, not the green one or the red one", category: negation, expect: {kind: task, source: cup_3, target: cup_5, pour: true}}
+  - {scene: picnic, instruction: "tip the tea into a bowl, not the white one or the red cup", category: negation, expect: {kind: task, source: flask_tea, target: bowl_blue, pour: true}}
+  - {scene: cafe, instruction: "pour the tea into a bowl, not the cream one or the mint cup", category: negation, expect: {kind: task, source: mug_choc, target: bowl_blue, pour: true}}
+  - {scene: row5, instruction: "pour the water into any empty cup except the green one or the white one", category: negation, expect: {kind: task, source: cup_1, target: cup_4, pour: true}}

@@ -811,7 +811,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(out)))))))
+        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(out))))))))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -1419,6 +1419,26 @@ def _manners(toks: list[Token]) -> list[Token]:
     return _merge_runs(toks, rule)
 
 
+def _negated_or(toks: list[Token]) -> list[Token]:
+    """ "not the blue one or the green one", "except the red one or the white one": an "or" before a phrase, after a
+    "not" or an exception in the same part, is "and" (neither one nor the other is meant). Elsewhere "or" stays a word
+    the lexicon does not know ("the red or the blue cup" asks)."""
+    out: list[Token] = []
+    negated = False
+    for k, t in enumerate(toks):
+        if t.has(*SEPS_EARLY, "CSEP", "VERB") and not t.has("NEG"):
+            negated = t.has("VERB") and negated  # "don't pour the milk or the juice": still the "not"'s
+        if t.has("NEG", "COPNEG", "HAVENOT", "EXCEPT", "ANDNOT"):
+            negated = True
+        # a phrase after it, not a word of one ("the bowl that isn't blue or yellow" is read as it was)
+        phrase = k + 1 < len(toks) and toks[k + 1].has("DET", "POSSP")
+        if negated and phrase and t.text.lower() in ("or", "nor") and not t.senses:
+            out.append(Token([("CONJ", "and")], t.text, t.start, t.end))
+            continue
+        out.append(t)
+    return out
+
+
 def _cautions(toks: list[Token]) -> list[Token]:
     """ "don't spill (it)": a caution the robot always keeps; accounted for, and it asks for no action."""
 
@@ -1741,7 +1761,15 @@ def _links(toks: list[Token]) -> list[Token]:
         verb_next = k < n and toks[k].has("VERB") and not toks[k].has("NOUN")
         neg_verb = k + 1 < n and toks[k].has("NEG") and toks[k + 1].has("VERB", "WRAP")
         subject_next = k < n and toks[k].has("SUBJ")  # "..., and we'll call it done": a clause with a subject
-        return (j, ("CSEP", "then")) if verb_next or neg_verb or subject_next else None
+        # "the milk doesn't go in a cup, it goes in the tall glass": a pronoun and its verb open a clause of their own
+        pronoun_next = (
+            k + 1 < n
+            and toks[k].has("PRON")
+            and toks[k].text.lower() in ("it", "they")
+            and toks[k + 1].has("VERB")
+            and not toks[k + 1].has("NOUN")
+        )
+        return (j, ("CSEP", "then")) if verb_next or neg_verb or subject_next or pronoun_next else None
 
     return _merge_runs(toks, rule)
 

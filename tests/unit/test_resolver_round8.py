@@ -152,3 +152,39 @@ def test_two_phrases_that_name_two_things_ask_which() -> None:
 def test_a_list_with_and_is_no_apposition(text: str, sources: tuple) -> None:
     """ "A, B and C": a list, as before."""
     assert _task(_resolve("drinks", text)) == (sources, "mug_empty", True)
+
+
+# -- a clause set against a negated one ("X doesn't go in A, it goes in B"; "not A or B") ----------------------------
+# main refused each ("two verbs in one clause"), or asked about "or" (offering the excluded cup)
+CONTRASTED = [
+    (
+        "kitchen",
+        "the milk doesn't go in the red mug, it goes in the measuring cup",
+        (("pitcher_1",), "cup_measure", True),
+    ),
+    (
+        "drinks",
+        "the juice shouldn't go in the white cup, it should go in the yellow mug",
+        (("glass_short",), "mug_empty", True),
+    ),
+    ("counter", "the rice doesn't go in the yellow bowl, it goes in the big one", (("jar_rice",), "bowl_big", True)),
+    ("bar", "the tea doesn't go in the red bowl, it goes in the white bowl", (("mug_tea",), "bowl_white", True)),
+    ("row5", "pour the juice into an empty cup, not the green one or the red one", (("cup_3",), "cup_5", True)),
+    ("picnic", "tip the tea into a bowl, not the white one or the red cup", (("flask_tea",), "bowl_blue", True)),
+    ("cafe", "pour the tea into a bowl, not the cream one or the mint cup", (("mug_choc",), "bowl_blue", True)),
+    ("row5", "pour the water into any empty cup except the green one or the white one", (("cup_1",), "cup_4", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), CONTRASTED)
+def test_a_clause_or_a_phrase_set_against_a_negation(scene: str, text: str, task: tuple) -> None:
+    """ "..., it goes in B" after "X doesn't go in A" is the request; "not A or B" excludes both."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_or_elsewhere_is_as_before() -> None:
+    """ "the bowl that isn't blue or yellow" (a word, not a phrase, after "or") and "the red or the blue mug" (no
+    "not") read as before."""
+    assert isinstance(_resolve("kitchen", "pour the red or the white mug into the big bowl"), Unsupported)
+    got = _resolve("kitchen", "the milk doesn't go in the red mug")
+    assert isinstance(got, Unsupported) and "not to do it" in got.reason
