@@ -132,23 +132,33 @@ def _unrepeated(commands: list[Command]) -> list[Command]:
     for k, c in enumerate(commands):
         prev = out[-1] if out else None
         alone = c.intent is None and len(c.themes) == 1 and not (c.goals or c.sources or c.negated or c.corrects)
-        if prev is not None and prev.top and alone:
-            m = c.themes[0]
-            words = set(m.text.lower().replace(".", " ").split())
-            said = [set(x.text.lower().split()) for x in prev.top[-NEAR_PHRASES:]]
-            if words and not m.pronoun and any(words <= w for w in said):
-                continue
+        if alone and prev is not None and _said_in(c.themes[0], prev.top[-NEAR_PHRASES:]):
+            continue
         nxt = commands[k + 1] if k + 1 < len(commands) else None
-        if alone and nxt is not None and nxt.top and not (nxt.corrects or nxt.negated or nxt.narrows):
+        if alone and nxt is not None and not (nxt.corrects or nxt.negated or nxt.narrows):
             # "ah, right, sugar. the sugar into the blue bowl": a phrase said alone, then said again in full in the
             # request right after it, is the thing the request names (it was announced), not a second thing
-            m = c.themes[0]
-            words = {w for w in m.text.lower().replace(".", " ").split() if w not in ("the", "a", "an", "some")}
-            ahead = [set(x.text.lower().split()) for x in nxt.top[:NEAR_PHRASES]]
-            if words and not m.pronoun and not m.quant and any(words <= w for w in ahead):
+            if _said_in(c.themes[0], nxt.top[:NEAR_PHRASES]):
                 continue
         out.append(c)
     return out
+
+
+SAID_AGAIN_IGNORED = frozenset({"the", "a", "an", "some"})
+
+
+def _said_in(m: Mention, phrases: list[Mention]) -> bool:
+    """Whether a phrase's words (articles aside) are all words of one of these phrases: it says that one again. A
+    pronoun or a quantity ("all of them") says more than a phrase's words."""
+    if m.pronoun or m.quant:
+        return False
+    words = _said_words(m)
+    return bool(words) and any(words <= _said_words(x) for x in phrases)
+
+
+def _said_words(m: Mention) -> set[str]:
+    """A phrase's words, as `_said_in` compares them."""
+    return {w for w in m.text.lower().replace(".", " ").split() if w not in SAID_AGAIN_IGNORED}
 
 
 def _at(m: Mention) -> int:

@@ -851,7 +851,7 @@ class Decider:
             if found.objs and not found.tied:  # "the fullest glass": the one it names, not every glass
                 found = self.refs.graded(self.actual(m), found.objs)
             if found.objs and all(o.container and not o.empty for o in found.objs):
-                if intent == "elliptic" or _by_contents(self.actual(m)):
+                if intent == "elliptic" or _by_contents(self.refs.read(self.actual(m))):
                     return True  # "the jar with more in it goes into the bowl": named by what it holds, poured
                 what = self.actual(m).text
                 return ClarifyDecision(
@@ -1087,6 +1087,22 @@ class Decider:
                 out.add(found.objs[0].id)
         return out
 
+    def narrows_sources(self, ex: Mention, target_role: str) -> bool:
+        """Whether a soft exclusion set against the sources narrows a source phrase's candidates (it names some of them
+        and leaves some): derived from the phrases themselves, whatever was resolved before (issue 23, round 8: it was
+        a flag the sources' resolution set and the target's read)."""
+        role = "pour_source" if target_role == "pour_target" else "pick"
+        for m in self.req.sources:
+            m = self.actual(m)
+            if m.pronoun or _everything(m):
+                continue
+            found = self.refs.resolve(m)
+            fit = {o.id for o in found.objs if role_problem(o, role) is None}
+            named = self.excluded(ex, m)
+            if named & fit and fit - named:
+                return True
+        return False
+
     def pick(self, m: Mention, role: str, exclude: set[str], excludes: list[Mention]) -> Found | Unsupported:
         """Objects a phrase means that can fill the role: exact constraints, rows, sizes among all of the kind,
         the role, then the other graded constraints."""
@@ -1103,12 +1119,11 @@ class Decider:
         if m.other:  # "the other empty glass": not the one said before (excluded, corrected away, or in the task)
             drop |= self.said_before(m)
         for ex in excludes:
-            if ex.unless_source is not None and ex.unless_source.narrowed:
+            if ex.unless_source is not None and self.narrows_sources(ex.unless_source, role):
                 continue  # "into the red bowl, not the nearly empty one": it said which source, not which bowl
             named = self.excluded(ex, m)
             if ex.soft and not (named & fit and fit - named):
                 continue  # an exclusion of another kind than the target narrows the sources, never empties them
-            ex.narrowed = ex.narrowed or ex.soft
             drop |= named
         sized: set[str] | None = None
         if m.sizes:  # "the tall glass" is the tallest glass, empty or not (issue 23)

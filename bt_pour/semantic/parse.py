@@ -107,7 +107,6 @@ class Mention:
     # "into the red bowl, not the nearly empty one": the same exclusion set against the sources (soft); when that one
     # narrows them, this one (of the targets) is not applied
     unless_source: Mention | None = None
-    narrowed: bool = False  # a soft exclusion that did narrow its role's candidates
 
     @property
     def described_beyond_quantity(self) -> bool:

@@ -176,6 +176,8 @@ class References:
         self.viewpoint = viewpoint
         self.user = (user_x, 0.0)
         self.antecedent = antecedent
+        # id(phrase) -> (the phrase, the phrase as read): the phrase is kept so its id stays its own
+        self._readings: dict[int, tuple[Mention, Mention]] = {}
 
     # -- frames ---------------------------------------------------------------------------------------------------
     def frame(self, frame: str | None) -> str:
@@ -213,25 +215,36 @@ class References:
             if not inner.objs:
                 return inner
             pool = inner.objs
+        m = self.read(m)
         found = self.exact(m, list(self.objs if pool is None else pool))
-        if not found.objs and not found.near:
-            nearer = _relative_to_landmark(m)
-            # "the bowl beside the jug that's got milk in it": no bowl has milk; the jug does. The landmark is then
-            # exactly the jugs that hold it (by id), and a landmark that holds none of it is no reading either.
-            marks = self.exact(nearer.relations[0].landmarks[0], list(self.objs)).objs if nearer is not None else []
-            if nearer is not None and marks:
-                rel = nearer.relations[0]
-                lm = replace(rel.landmarks[0], ids=[(o.id, o.id) for o in marks])
-                again = self.resolve(replace(nearer, relations=[replace(rel, landmarks=[lm])]), pool)
-                if again.objs:
-                    # the phrase is read so from here on (the role checks and the relation's grading read it too)
-                    m.content, m.relations = [], [replace(rel, landmarks=[lm])]
-                    return again
-                return found
         if not found.objs or found.near:
             return found
         found = self.placed(m, found.objs)
         return found
+
+    def read(self, m: Mention) -> Mention:
+        """The phrase as it is read: itself, or, when contents said after a relation's landmark fit no object of the
+        phrase's kind but fit the landmark ("the bowl beside the jug that's got milk in it": no bowl has milk; the jug
+        does), the phrase with them moved to the landmark, which is then exactly the objects that hold them (by id).
+        Worked out from the phrase alone, once, and never written into it: whatever reads the phrase first, the
+        relation's grading and the role checks read the same (issue 23, round 8: the phrase was rewritten)."""
+        if m.pronoun or m.partitive is not None:
+            return m
+        got = self._readings.get(id(m))
+        if got is not None and got[0] is m:
+            return got[1]
+        reading = m
+        nearer = _relative_to_landmark(m)
+        if nearer is not None and not self.exact(m, list(self.objs)).objs:
+            marks = self.exact(nearer.relations[0].landmarks[0], list(self.objs)).objs
+            if marks:
+                rel = nearer.relations[0]
+                lm = replace(rel.landmarks[0], ids=[(o.id, o.id) for o in marks])
+                moved = replace(nearer, relations=[replace(rel, landmarks=[lm])])
+                if self.resolve(moved).objs:
+                    reading = moved
+        self._readings[id(m)] = (m, reading)
+        return reading
 
     def pronoun(self, m: Mention) -> Found:
         """ "it", "them", "you", "me": the antecedent, or the robot / the user as a landmark."""
@@ -518,6 +531,7 @@ class References:
     def graded(self, m: Mention, objs: list[Obj], sizes: bool = True) -> Found:
         """Relations, distance superlatives, sizes (unless already applied) and comparative fill, each keeping the
         clear winner."""
+        m = self.read(m)
         for rel in m.relations:
             found = self.related(m, objs, rel)
             if not found.objs or found.tied:

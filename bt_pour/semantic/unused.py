@@ -68,18 +68,19 @@ def remarks(
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
             why = _preferred(part) if correcting else None
             told = False
+            listed = bool(part) and told_before and ends_in_phrase and _continues_a_list(part)
+            remark_like = why is None and not listed and bool(part) and _is_remark(part, intents, subordinate)
+            guard = _could_change_the_task(part, opener, not told_before) if remark_like else None
+            if guard is not None and kept is not None:
+                kept.append((text[part[0].start : part[-1].end], guard))  # read as a remark, kept for what it says
             if why is not None:
                 out.append((part[why].start, part[-1].end))  # "..., actually no, the bowl's better": the bowl
-            elif part and told_before and ends_in_phrase and _continues_a_list(part):
+            elif listed:
                 # "we came back with a pear, a banana and a lemon, ...": the phrases after a remark's last phrase
                 # are more of its list, not things to move
                 out.append((part[0].start, part[-1].end))
                 told = True
-            elif (
-                part
-                and _is_remark(part, intents, subordinate)
-                and not _kept_for(part, _could_change_the_task(part, opener, not told_before), text, kept)
-            ):
+            elif remark_like and guard is None:
                 # "the mugs? they can wait, ...": the phrase a remark's pronoun takes up is what it tells about
                 topic = before and _opens_with_pronoun(part)
                 out.append((before[0].start if topic else part[0].start, part[-1].end))
@@ -103,13 +104,6 @@ def remarks(
         else:
             part.append(t)
     return out
-
-
-def _kept_for(part: list[Token], why: str | None, text: str, kept: list[tuple[str, str]] | None) -> bool:
-    """Whether a remark-like part is kept in the parse for `why`; noted in `kept` (its words, the reason) if so."""
-    if why is not None and kept is not None:
-        kept.append((text[part[0].start : part[-1].end], why))
-    return why is not None
 
 
 def _continues_a_list(part: list[Token]) -> bool:

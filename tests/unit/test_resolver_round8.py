@@ -188,3 +188,93 @@ def test_or_elsewhere_is_as_before() -> None:
     assert isinstance(_resolve("kitchen", "pour the red or the white mug into the big bowl"), Unsupported)
     got = _resolve("kitchen", "the milk doesn't go in the red mug")
     assert isinstance(got, Unsupported) and "not to do it" in got.reason
+
+
+# -- the last review's leftovers: no state that depends on the order things are resolved in ----------------------------
+def _target_phrase(scene_name: str, text: str) -> tuple:
+    """The References of a scene and the target phrase of a text, as the resolver reads them."""
+    from bt_pour.scene.planning_scene import PlanningScene
+    from bt_pour.semantic.corpus import scene_path
+    from bt_pour.semantic.lexicon import tokenize
+    from bt_pour.semantic.meaning import interpret
+    from bt_pour.semantic.offline import OfflineResolver
+    from bt_pour.semantic.parse import parse
+    from bt_pour.semantic.reference import objects
+    from tests.helpers import ROOT
+
+    scene = PlanningScene.load(scene_path(ROOT / "agent" / "corpus", scene_name))
+    r = OfflineResolver()
+    objs = objects(scene)
+    tokens = r._lexer(scene, objs).readings(tokenize(text))[0][0]
+    req = interpret(parse(tokens, text), None)
+    return r._references(scene, objs, req.antecedents), req.targets[0], objs
+
+
+def test_a_landmark_that_holds_the_contents_leaves_the_phrase_as_written() -> None:
+    """ "the bowl beside the jug that's got milk in it": the reading with the contents moved to the jug is worked out
+    from the phrase, not written into it (main rewrote the phrase's contents and relations when it was resolved)."""
+    import copy
+
+    refs, m, objs = _target_phrase("picnic", "pour the juice into the bowl beside the jug that's got milk in it")
+    before = copy.deepcopy(m)
+    bowls = [o for o in objs if o.cls == "bowl"]
+    graded_first = refs.graded(m, bowls).ids  # before the phrase was ever resolved
+    found = refs.resolve(m)
+    assert m == before
+    assert refs.graded(m, found.objs).ids == refs.graded(m, bowls).ids == graded_first == ["bowl_wide"]
+
+
+def test_a_soft_exclusion_narrows_the_sources_whether_or_not_they_were_resolved() -> None:
+    """ "into the white bowl, not the fuller one" says which glass; with the glass already bound (as an answer binds
+    it) the sources are never picked, and main then applied the exclusion to the bowls ("no white bowl is left")."""
+    from bt_pour.scene.planning_scene import PlanningScene
+    from bt_pour.semantic.corpus import scene_path
+    from bt_pour.semantic.offline import OfflineResolver
+    from tests.helpers import ROOT
+
+    scene = PlanningScene.load(scene_path(ROOT / "agent" / "corpus", "bar"))
+    text = "pour the glass into the white bowl, not the fuller one"
+    got = OfflineResolver()._resolve(text, scene, {"source": ["glass_low"]})
+    assert _task(got) == (("glass_low",), "bowl_white", True)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "pour the tea into red bowl. The red bowl.",  # main: said again with an article was a second thing (refused)
+        "pour the tea into the red bowl. a red bowl.",  # likewise
+        "pour the tea into the red bowl. Red.",
+        "Actually, red bowl. Red. pour the tea into it",
+    ],
+)
+def test_a_phrase_said_again_is_compared_one_way_before_and_after(text: str) -> None:
+    """One test of "said again" (articles aside) for the clause before and the request after (main had two that
+    differed on articles and quantities)."""
+    assert _task(_resolve("bar", text)) == (("mug_tea",), "bowl_red", True)
+
+
+def test_a_part_kept_from_the_remarks_is_noted_once_and_only_when_it_reads_as_one() -> None:
+    """`remarks` notes a part it would have set aside but for what it could change, outside its conditions (a pure
+    restructuring of main's side effect inside the condition: this passes on main too)."""
+    from bt_pour.scene.planning_scene import PlanningScene
+    from bt_pour.semantic.corpus import scene_path
+    from bt_pour.semantic.lexicon import tokenize
+    from bt_pour.semantic.offline import OfflineResolver
+    from bt_pour.semantic.reference import objects
+    from bt_pour.semantic.unused import remarks
+    from tests.helpers import ROOT
+
+    scene = PlanningScene.load(scene_path(ROOT / "agent" / "corpus", "t1"))
+    r = OfflineResolver()
+    lexer = r._lexer(scene, objects(scene))
+    for text, want in [
+        (
+            "my son said to use only half of it, so pour the water into the white cup",
+            ["my son said to use only half of it"],
+        ),
+        ("long day today, pour the water into the white cup", []),
+        ("pour the water into the white cup, keep it there a full minute", ["keep it there a full minute"]),
+    ]:
+        kept: list[tuple[str, str]] = []
+        remarks(lexer.raw(tokenize(text)), text, r.voc.verb_intent, kept)
+        assert [w for w, _ in kept] == want, (text, kept)
