@@ -132,3 +132,14 @@ cases:
   - {scene: kitchen, instruction: "we ran out of sugar and coffee last week, so pour the milk into the blue bowl", category: rambling, expect: {kind: task, source: pitcher_1, target: bowl_small, pour: true}}
   - {scene: kitchen, instruction: "pour the milk into the blue bowl, that would be terrible", category: rambling, expect: [{kind: unsupported}, {kind: clarify}]}
   - {scene: kitchen, instruction: "tip the coffee in the red mug into the mixing bowl, that'd be lovely", category: rambling, expect: {kind: task, source: mug_red, target: bowl_big, pour: true}}
+  # Issue 23, round 8: a story before the request with a count of its own ("we drove for five hours"), read up to the
+  # last pivot it reaches (not a "so" after the request) or to a request that opens with its verb (written by hand;
+  # main refused each); a count that could be a limit stays refused
+  - {scene: counter, instruction: "my neighbour's dog barked for three hours straight last night, anyway pour the teapot into the black cup", category: rambling, expect: {kind: task, source: teapot_1, target: cup_small, pour: true}}
+  - {scene: row4, instruction: "I've been on my feet for nine hours today, so pour the milk into the bowl so I can sit down", category: rambling, expect: {kind: task, source: cup_d, target: bowl_1, pour: true}}
+  - {scene: drinks, instruction: "we drove for five hours to get here and the kids are starving, pour the juice into the yellow mug", category: rambling, expect: {kind: task, source: glass_short, target: mug_empty, pour: true}}
+  - {scene: picnic, instruction: "my sister's flight got delayed by two hours, so pour the flask into the blue bowl so it's ready for her", category: rambling, expect: {kind: task, source: flask_tea, target: bowl_blue, pour: true}}
+  - {scene: default, instruction: "I've been up since half five with the dog, pour the juice into the green bowl so I can have a sit", category: rambling, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: t1, instruction: "we've had the heating on for six hours and it's still cold, so pour the water into the white cup", category: rambling, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: kitchen, instruction: "I need it in ten minutes, so pour the pitcher into the measuring cup", category: rambling, expect: [{kind: unsupported}, {kind: clarify}]}
+  - {scene: kitchen, instruction: "last time you poured for 5 seconds it spilled, so pour the pitcher into the measuring cup", category: rambling, expect: [{kind: unsupported}, {kind: clarify}]}

@@ -676,6 +676,32 @@ STORY_BARS = (
     "IDENT",
 )
 TELLS = ("SUBJ", "STORY", "COP", "POSS", "HAVE", "COPNEG", "RELPRON")
+# ... of those, what counts may stand in a part that tells (a time or an amount of its own: round 8); the rest never
+STORY_COUNTS = ("NUMBER", "QTY", "AMOUNT", "UNIT")
+STORY_BARS_ALWAYS = tuple(c for c in STORY_BARS if c not in STORY_COUNTS)
+
+
+def _request_opens(tokens: list[Token], k: int) -> bool:
+    """Whether a request opens at tokens[k]: a verb of mine or a polite frame, after at most two words of courtesy
+    ("just pour ...", "could you tip ...", "please pop ...")."""
+    j = k
+    while j < len(tokens) and j - k < 2 and tokens[j].cats[:1] == ["POLITE"]:
+        j += 1
+    return j < len(tokens) and tokens[j].cats[:1] in (["VERB"], ["WRAP"])
+
+
+def _asking_parts(tokens: list[Token]) -> list[bool]:
+    """Per part (between separators): whether it relays what someone asked ("my son said ..."), holds a verb of mine
+    or a wish ("I need it in ten minutes"), or a word of control; a count in such a part may be a limit."""
+    out = [False]
+    for t in tokens:
+        if t.has("COMMA", "CSEP", "PERIOD", "SEMI", "DASH", "EXCL"):
+            out.append(False)
+        elif t.text.lower() in RELAYING or t.cats[:1] in (["VERB"], ["WRAP"]) or t.has("CONTROL", "YOU"):
+            out[-1] = True
+    return out
+
+
 # words of condition that open a clause of when to act; the other CONDITION words ("later", "tonight", "an hour")
 # only say when, and in a part that already tells of someone ("my brother's coming over later") they are the story's
 CONDITION_OPENERS = frozenset(
@@ -705,40 +731,54 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
     now just pour ..."): the token after the last "so", "but" or "anyway" that opens a part, when everything before
     it is told. Told: each part of it has a subject of its own or a copula before any verb, "not" or place of mine
     ("she spilt beans all over the floor", "the coffee in the white mug was for Dave", not "the milk into the cup");
-    no word of it counts, limits, corrects, speaks to the robot or says a time or condition; and it holds at least
-    one statement. None: no such story. Linear: one pass."""
-    pivot = None
-    for k in range(1, len(tokens)):
-        word = tokens[k].text.lower()
-        if word in PIVOTS and (tokens[k - 1].has(*SEPS) or tokens[k].has("CSEP")) and k + 1 < len(tokens):
-            pivot = k
-    if pivot is None:
-        return None
-    start = pivot + 1
-    while start < len(tokens) and (tokens[start].has(*SEPS) or tokens[start].cats[:1] == ["POLITE"]):
-        start += 1
-    if start >= len(tokens):
-        return None
+    no word of it limits, corrects, speaks to the robot or says a condition; a time or an amount only in a part that
+    tells and asks for nothing ("I've got a meeting in ten minutes"); and it holds at least one statement. The pivot
+    is the last one the story reaches ("..., anyway pour my coffee into the cup so I can take it": "anyway", not the
+    "so" of the purpose after the request). None: no such story. Linear: one pass."""
+    asks = _asking_parts(tokens)
+    best = None
     told_any = False
+    predicated = False  # ... and says something of it (a verb that tells, a copula)
     told = False  # the part so far has a subject of its own or a copula
-    for k, t in enumerate(tokens[:pivot]):
+    part = 0
+    for k, t in enumerate(tokens):
+        word = t.text.lower()
+        if k and word in PIVOTS and (tokens[k - 1].has(*SEPS) or t.has("CSEP")) and k + 1 < len(tokens) and told_any:
+            best = k  # everything before it is told
+        elif k + 1 < len(tokens) and word == "anyway" and tokens[k + 1].has(*SEPS) and told and told_any:
+            best = k  # "..., it's always late anyway, pour the tea ...": said at the end of the story's last part
+        elif k and tokens[k - 1].has(*SEPS) and predicated and _request_opens(tokens, k):
+            best = k - 1  # "the kids left half the bottle, pour what's left into ...": the request says itself
         if t.has("COMMA", "CSEP", "PERIOD", "SEMI", "DASH", "EXCL"):
             told = False
+            part += 1
             continue
         nxt = tokens[k + 1] if k + 1 < len(tokens) else None
         place = t.has("GOAL", "SRC") and nxt is not None and nxt.cats[:1] and nxt.cats[0] in NP_START
-        words = t.text.lower().split()
-        if t.has(*STORY_BARS) or t.has("QMARK", "COLON"):
-            return None
+        words = word.split()
+        # "I've got a meeting in ten minutes", "the kids left half the bottle": a time or an amount in what someone
+        # tells is the story's, unless the part relays a request, asks for something or it counts what is poured
+        counted = t.has(*STORY_COUNTS) and told and not asks[part] and not t.has(*STORY_BARS_ALWAYS)
+        if counted and t.has("AMOUNT") and nxt is not None and nxt.text.lower() in ("of", *OF_THE_POUR):
+            counted = False  # "half of it", "a drop of them"
+        if (t.has(*STORY_BARS) and not counted) or t.has("QMARK", "COLON"):
+            break
         if any(w in conditions and (w in CONDITION_OPENERS or not told) for w in words):
-            return None  # "when my mum gets here", "..., later, so": it may put the act off (not "he's coming later")
+            break  # "when my mum gets here", "..., later, so": it may put the act off (not "he's coming later")
         someone = t.has("POSSP") and nxt is not None and (nxt.unknown or nxt.text.lower() in persons)  # "my gran"
         if t.has(*TELLS) or someone or (words and words[-1] in persons and not t.has("ME")):
             told = told_any = True
+            predicated = predicated or t.has("STORY", "COP", "HAVE", "POSS", "COPNEG")  # not a topic ("that jar, ...")
             continue
         if (t.cats[:1] in (["VERB"], ["NONTASK"], ["WRAP"]) or t.has("NEG") or place) and not told:
-            return None  # "pour the milk", "don't", "the milk into the cup": it could be a request of its own
-    return start if told_any else None
+            break  # "pour the milk", "don't", "the milk into the cup": it could be a request of its own
+        predicated = predicated or (told and (t.unknown or t.cats[:1] in (["VERB"], ["NONTASK"])))  # "my uncle swears"
+    if best is None:
+        return None
+    start = best + 1
+    while start < len(tokens) and (tokens[start].has(*SEPS) or tokens[start].cats[:1] == ["POLITE"]):
+        start += 1
+    return start if start < len(tokens) else None
 
 
 # -- what comes after a whole request (issue 23, round 8) -----------------------------------------------------------

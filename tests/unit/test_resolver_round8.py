@@ -278,3 +278,60 @@ def test_a_part_kept_from_the_remarks_is_noted_once_and_only_when_it_reads_as_on
         kept: list[tuple[str, str]] = []
         remarks(lexer.raw(tokenize(text)), text, r.voc.verb_intent, kept)
         assert [w for w, _ in kept] == want, (text, kept)
+
+
+# -- a story before the request: a count of its own, the last pivot it reaches, a request that opens with its verb -----
+# main refused each
+STORIES = [
+    (
+        "counter",
+        "my neighbour's dog barked for three hours straight last night, anyway pour the teapot into the black cup",
+        (("teapot_1",), "cup_small", True),
+    ),
+    (
+        "row4",
+        "I've been on my feet for nine hours today, so pour the milk into the bowl so I can sit down",
+        (("cup_d",), "bowl_1", True),
+    ),
+    (
+        "drinks",
+        "we drove for five hours to get here and the kids are starving, pour the juice into the yellow mug",
+        (("glass_short",), "mug_empty", True),
+    ),
+    (
+        "picnic",
+        "my sister's flight got delayed by two hours, so pour the flask into the blue bowl so it's ready for her",
+        (("flask_tea",), "bowl_blue", True),
+    ),
+    (
+        "default",
+        "I've been up since half five with the dog, pour the juice into the green bowl so I can have a sit",
+        (("bottle_juice",), "bowl_green", True),
+    ),
+    (
+        "t1",
+        "we've had the heating on for six hours and it's still cold, so pour the water into the white cup",
+        (("cup_A",), "cup_B", True),
+    ),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), STORIES)
+def test_a_story_with_a_count_of_its_own_before_the_request(scene: str, text: str, task: tuple) -> None:
+    """ "we drove for five hours ...": a time or an amount in what someone tells is the story's."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "my mum said to use only half of it, so pour the pitcher into the measuring cup",  # relayed: a limit
+        "I need it in ten minutes, so pour the pitcher into the measuring cup",  # a wish with a time
+        "last time you poured for 5 seconds it spilled, so pour the pitcher into the measuring cup",  # to the robot
+        "my sister kept it tilted for 20 seconds, so pour the pitcher into the measuring cup",
+        "that pitcher, pour it into the measuring cup for 20 seconds",
+    ],
+)
+def test_a_count_that_could_be_a_limit_is_no_story(text: str) -> None:
+    """What someone relays, a wish, words to the robot: a count there is no story's, never set aside."""
+    assert not isinstance(_resolve("kitchen", text), TaskDecision)
