@@ -118,3 +118,14 @@ cases:
   - {scene: kitchen, instruction: "tip the red mug, the milk sorry, into the measuring cup", category: correction, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
   - {scene: fruit, instruction: "put the orange, the apple I mean, in the bowl", category: correction, expect: {kind: task, source: apple, target: bowl, pour: false}}
   - {scene: drinks, instruction: "pour the tall glass, the green teacup, into the yellow mug", category: correction, expect: {kind: clarify, candidates: [glass_tall, cup_tea]}}
+  # Issue 23, round 8: "X, Y I mean" where the pour goes (the later one, when the two cannot be one object) and a topic
+  # said twice before its pronoun (written by hand; main refused "one target per task" or asked about the source)
+  - {scene: kitchen, instruction: "pour the pitcher into the big bowl, the measuring cup I mean", category: correction, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: kitchen, instruction: "pour the pitcher into the big bowl, the small one I mean", category: correction, expect: {kind: task, source: pitcher_1, target: bowl_small, pour: true}}
+  - {scene: bar, instruction: "put the lemon in the white bowl, the red one I mean", category: correction, expect: {kind: task, source: lemon_1, target: bowl_red, pour: false}}
+  - {scene: drinks, instruction: "tip the tall glass into the white cup, the yellow mug I mean", category: correction, expect: {kind: task, source: glass_tall, target: mug_empty, pour: true}}
+  - {scene: picnic, instruction: "pour the jug into the white bowl, the blue one I mean", category: correction, expect: {kind: task, source: jug_milk, target: bowl_blue, pour: true}}
+  - {scene: default, instruction: "the bottle, the juice I mean, pour it into the green bowl", category: topic_first, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: picnic, instruction: "the jug, the milk I mean, tip it into the blue bowl", category: topic_first, expect: {kind: task, source: jug_milk, target: bowl_blue, pour: true}}
+  - {scene: kitchen, instruction: "the white mug, the pitcher I mean, pour it into the measuring cup", category: topic_first, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: bar, instruction: "the pitcher, the water I mean, tip it into the red bowl", category: topic_first, expect: {kind: task, source: pitcher_water, target: bowl_red, pour: true}}

@@ -812,6 +812,7 @@ class Lexer:
             out.append(t)
             i += 1
         out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(out))))))))
+        out = _said_after(out)
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -1417,6 +1418,31 @@ def _manners(toks: list[Token]) -> list[Token]:
         return j, ("MANNER", "manner")  # "nice and carefully", "really carefully", "slow and easy"
 
     return _merge_runs(toks, rule)
+
+
+PHRASE_ENDS = ("NOUN", "MATERIAL", "IDENT", "COLOR", "SIZE")
+
+
+def _said_after(toks: list[Token]) -> list[Token]:
+    """ "the water, the medium cup I mean, tip it ...": "I mean" said right after a phrase, between commas, marks
+    that phrase as the correction of the one before it (the resolver reads the two as one: see
+    offline._appositions); it does not end a clause, so the clause and the phrase before it stay the request's."""
+    out = list(toks)
+    for k in range(1, len(out) - 1):
+        t = out[k]
+        if not (t.cats[:1] == ["CORRECT"] and t.text.lower() in ("i mean", "i meant")):
+            continue
+        if out[k - 1].has(*PHRASE_ENDS) and out[k + 1].has("COMMA") and _phrase_before(out, k - 1):
+            out[k] = Token([("POLITE", "i mean")], t.text, t.start, t.end)
+    return out
+
+
+def _phrase_before(toks: list[Token], k: int) -> bool:
+    """Whether the phrase ending at toks[k] follows a comma after another phrase ("the small cup, the juice")."""
+    j = k
+    while j >= 0 and not toks[j].has("COMMA", *SEPS_EARLY):
+        j -= 1
+    return j > 0 and toks[j - 1].has(*PHRASE_ENDS)
 
 
 def _negated_or(toks: list[Token]) -> list[Token]:

@@ -83,6 +83,7 @@ HANDING = frozenset({"to", "toward", "towards", "over to", "->", "→"})
 MAX_ANSWERS = 12
 ANSWER_DEPTH = 2
 TASKS = "I can pour from one container into another, or put an object into a container"
+TWO_TARGETS = "one target per task"
 # The refusals that say only that the parse failed: where a part was kept from the remarks, that part is the reason.
 GENERIC_REFUSALS = ("I could not follow", "I do not know the word", "I could not tell what")
 # Words a correction can take up: an object, contents, a description, a place, a verb.
@@ -908,19 +909,22 @@ class Decider:
         it (only it is read); otherwise, when every phrase can mean one and the same object, that object. None: they
         are read one by one, as a list."""
         fixed = next((j for j in range(len(members) - 1, 0, -1) if _corrects_after(members[j], self.instruction)), None)
-        if fixed is not None:
-            return self.one_source(members[fixed], role, k, so_far)
         common: set[str] | None = None
         each: list[Obj] = []
         for m in members:
             found = self.pick(m, role, exclude=set(so_far), excludes=self.req.excludes.get("source", []))
             if isinstance(found, Unsupported) or found.near:
-                return None
+                common = set()
+                break
             ids = {o.id for o in found.objs}
             common = ids if common is None else common & ids
             each += found.objs[:1] if len(found.objs) == 1 else []
         if common is not None and len(common) == 1:
-            return sorted(common)
+            return sorted(common)  # "the pitcher - the water I mean": the pitcher of water, said more exactly
+        if fixed is not None:
+            return self.one_source(members[fixed], role, k, so_far)  # "the small cup, the water I mean": the water
+        if len(each) < len(members):
+            return None
         if len(each) == len(members) and len({o.id for o in each}) > 1:
             # "the small cup, the teapot, into ...": two things, each said as the one: which is meant?
             return self.ask(
@@ -994,10 +998,20 @@ class Decider:
             if not ok:
                 return Unsupported(f"say where to {'pour' if pour else 'put'} {what}; there is no container for it")
             return self.ask("target", ok, "pour into" if pour else "put it in", sources=sources, pour=pour)
+        got = self.one_target(self.req.targets, pour, sources, banned)
+        fixed = _corrected_after(self.req.targets, self.instruction)
+        if isinstance(got, Unsupported) and got.reason.startswith(TWO_TARGETS) and len(fixed) < len(self.req.targets):
+            # "into the big bowl, the measuring cup I mean": two that cannot be one, the later said as the correction
+            return self.one_target(fixed, pour, sources, banned)
+        return got
+
+    def one_target(self, targets: list[Mention], pour: bool, sources: list[str], banned: set[str]) -> str | Decision:
+        """The one object every target phrase can mean, or a question / refusal."""
+        role = "pour_target" if pour else "place_target"
         verb = "pour into" if pour else "put it in"
         common: list[Obj] | None = None
         named: list[str] = []
-        for m in self.req.targets:
+        for m in targets:
             m = self.actual(m)
             if m.pronoun and id(m) not in self.req.antecedents and m.pronoun not in ("you", "me"):
                 ok = [o for o in check_role(self.refs.objs, role).ok if o.id not in sources and o.id not in banned]
@@ -1014,8 +1028,7 @@ class Decider:
             common = found.objs if common is None else [o for o in common if o.id in ids]
             if not common:  # two targets that cannot be one object ("into the cup and the bottle into the bowl")
                 return Unsupported(
-                    f"one target per task, and the instruction names {len(named)} ({'; '.join(named)}); "
-                    "ask for one at a time"
+                    f"{TWO_TARGETS}, and the instruction names {len(named)} ({'; '.join(named)}); ask for one at a time"
                 )
         assert common is not None
         if len(common) > 1:
@@ -1208,7 +1221,7 @@ APPOSITION_GAP = frozenset({",", "-", "—", "–", "er", "erm", "um", "uh"})
 CORRECTS_AFTER = (("i", "mean"), ("i", "meant"), ("sorry",), ("rather",))
 
 
-def _appositions(sources: list[Mention], text: str) -> list[list[int]]:
+def _appositions(sources: list[Mention], text: str, lists: bool = True) -> list[list[int]]:
     """Runs of source phrases (indices) said one after the other with only a comma, a dash or a hesitation between
     them, none of them a pronoun, a plural or counted ("the small cup, the juice I mean"); a run the next phrase
     continues with "and" / "or" is a list ("the red cup, the blue cup and the jug")."""
@@ -1229,10 +1242,21 @@ def _appositions(sources: list[Mention], text: str) -> list[list[int]]:
     for run in runs:
         after = sources[run[-1] + 1] if run[-1] + 1 < len(sources) else None
         nxt = text[sources[run[-1]].end : after.start].lower().split() if after is not None else []
-        if after is not None and ("and" in nxt or "or" in nxt) and not after.pronoun:
+        if lists and after is not None and ("and" in nxt or "or" in nxt) and not after.pronoun:
             continue  # "the red cup, the blue cup and the jug": a list
         out.append(run)
     return out
+
+
+def _corrected_after(mentions: list[Mention], text: str) -> list[Mention]:
+    """The phrases of one role without those a later phrase of theirs corrects ("into the big bowl, the little one I
+    mean": the little one; main poured into the big bowl)."""
+    dropped: set[int] = set()
+    for run in _appositions(mentions, text, lists=False):
+        fixed = next((j for j in reversed(run[1:]) if _corrects_after(mentions[j], text)), None)
+        if fixed is not None:
+            dropped |= {j for j in run if j < fixed}
+    return [m for j, m in enumerate(mentions) if j not in dropped]
 
 
 def _is_marker_word(w: str) -> bool:

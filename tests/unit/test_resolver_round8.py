@@ -335,3 +335,30 @@ def test_a_story_with_a_count_of_its_own_before_the_request(scene: str, text: st
 def test_a_count_that_could_be_a_limit_is_no_story(text: str) -> None:
     """What someone relays, a wish, words to the robot: a count there is no story's, never set aside."""
     assert not isinstance(_resolve("kitchen", text), TaskDecision)
+
+
+# -- "X, Y I mean" where the pour goes, and a topic said twice before its pronoun --------------------------------------
+# main refused the first five ("one target per task") and asked about the source of the last five
+CORRECTED_PLACES_AND_TOPICS = [
+    ("kitchen", "pour the pitcher into the big bowl, the measuring cup I mean", (("pitcher_1",), "cup_measure", True)),
+    ("kitchen", "pour the pitcher into the big bowl, the small one I mean", (("pitcher_1",), "bowl_small", True)),
+    ("bar", "put the lemon in the white bowl, the red one I mean", (("lemon_1",), "bowl_red", False)),
+    ("drinks", "tip the tall glass into the white cup, the yellow mug I mean", (("glass_tall",), "mug_empty", True)),
+    ("picnic", "pour the jug into the white bowl, the blue one I mean", (("jug_milk",), "bowl_blue", True)),
+    ("default", "the bottle, the juice I mean, pour it into the green bowl", (("bottle_juice",), "bowl_green", True)),
+    ("picnic", "the jug, the milk I mean, tip it into the blue bowl", (("jug_milk",), "bowl_blue", True)),
+    (
+        "kitchen",
+        "the white mug, the pitcher I mean, pour it into the measuring cup",
+        (("pitcher_1",), "cup_measure", True),
+    ),
+    ("bar", "the pitcher, the water I mean, tip it into the red bowl", (("pitcher_water",), "bowl_red", True)),
+    ("bar", "the pitcher - the water I mean - tip it into the red bowl", (("pitcher_water",), "bowl_red", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), CORRECTED_PLACES_AND_TOPICS)
+def test_a_phrase_with_i_mean_after_it_corrects_or_narrows_the_one_before(scene: str, text: str, task: tuple) -> None:
+    """ "into the big bowl, the measuring cup I mean": the later one; "the pitcher, the water I mean": the pitcher of
+    water (the two can be one object, so that one)."""
+    assert _task(_resolve(scene, text)) == task
