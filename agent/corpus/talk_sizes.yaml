@@ -55,3 +55,12 @@ cases:
   - {"scene": "picnic", "instruction": "pour the shortest glass into the big bowl", "category": "sizes", "expect": {"kind": "task", "source": "glass_short", "target": "bowl_wide", "pour": true}}
   - {"scene": "picnic", "instruction": "tip the milk into the tallest glass, thanks", "category": "sizes", "expect": {"kind": "task", "source": "jug_milk", "target": "glass_tall", "pour": true}}
   - {"scene": "picnic", "instruction": "could you pour the jug into the tall glass", "category": "sizes", "expect": {"kind": "task", "source": "jug_milk", "target": "glass_tall", "pour": true}}
+  # Issue 23, round 8: a size too close to tell apart, and the word that is the id's own (bowl_little, cup_tall,
+  # jug_wide): that one; a size word no id has still asks (written by hand; main asked each)
+  - {scene: sideboard, instruction: "pour the milk into the little bowl", category: sizes, expect: {kind: task, source: jug_wide, target: bowl_little, pour: true}}
+  - {scene: sideboard, instruction: "put the lemon in the little bowl", category: sizes, expect: {kind: task, source: lemon_1, target: bowl_little, pour: false}}
+  - {scene: sideboard, instruction: "pour the tall cup into the big bowl", category: sizes, expect: {kind: task, source: cup_tall, target: bowl_big, pour: true}}
+  - {scene: sideboard, instruction: "pour the wide jug into the little bowl", category: sizes, expect: {kind: task, source: jug_wide, target: bowl_little, pour: true}}
+  - {scene: sideboard, instruction: "could you tip the tall cup into the little bowl", category: sizes, expect: {kind: task, source: cup_tall, target: bowl_little, pour: true}}
+  - {scene: bar, instruction: "pour the wide glass into the red bowl", category: sizes, expect: {kind: task, source: glass_wide, target: bowl_red, pour: true}}
+  - {scene: sideboard, instruction: "pour the taller cup into the big bowl", category: sizes, expect: {kind: clarify, candidates: [cup_tall, cup_plain]}}

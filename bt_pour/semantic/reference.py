@@ -137,6 +137,16 @@ def _relative_to_landmark(m: Mention) -> Mention | None:
     return replace(m, content=[], relations=[replace(rel, landmarks=[moved])])
 
 
+def _named_in_tie(m: Mention, tied: Found) -> Found:
+    """ "the little bowl" when two bowls are too close in size to tell apart and one of them is bowl_little: the
+    phrase's word that is the id's own word (a stem of one of the tied ids, and of no other) names it (issue 23, round
+    8). Otherwise the tie stands (and is asked about)."""
+    words = set(m.text.lower().split())
+    stems = {o.id: set(o.id.lower().split("_")[1:]) for o in tied.objs}
+    named = [o for o in tied.objs if stems[o.id] & words]
+    return Found(named) if len(named) == 1 else tied
+
+
 @dataclass
 class Found:
     """What a mention picked out: the objects (one, or several when it cannot tell or means a set), or why none."""
@@ -523,6 +533,8 @@ class References:
         """Size words, among every object the phrase names (empty ones included): the clear winner, or the tie."""
         for dim, sign, _degree in m.sizes:
             found = self.by_size(objs, dim, sign)
+            if found.tied:
+                found = _named_in_tie(m, found)
             if found.tied or not found.objs:
                 return found
             objs = found.objs

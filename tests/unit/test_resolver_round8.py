@@ -362,3 +362,26 @@ def test_a_phrase_with_i_mean_after_it_corrects_or_narrows_the_one_before(scene:
     """ "into the big bowl, the measuring cup I mean": the later one; "the pitcher, the water I mean": the pitcher of
     water (the two can be one object, so that one)."""
     assert _task(_resolve(scene, text)) == task
+
+
+# -- a size too close to tell, and the id's own word (main asked each) ---------------------------------------------
+NAMED_IN_TIE = [
+    ("sideboard", "pour the milk into the little bowl", (("jug_wide",), "bowl_little", True)),
+    ("sideboard", "put the lemon in the little bowl", (("lemon_1",), "bowl_little", False)),
+    ("sideboard", "pour the tall cup into the big bowl", (("cup_tall",), "bowl_big", True)),
+    ("sideboard", "pour the wide jug into the little bowl", (("jug_wide",), "bowl_little", True)),
+    ("sideboard", "could you tip the tall cup into the little bowl", (("cup_tall",), "bowl_little", True)),
+    ("bar", "pour the wide glass into the red bowl", (("glass_wide",), "bowl_red", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), NAMED_IN_TIE)
+def test_a_size_word_that_is_an_ids_word_breaks_a_tie(scene: str, text: str, task: tuple) -> None:
+    """ "the little bowl" when two bowls are about as small and one is bowl_little: that one."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_a_size_word_no_id_has_still_asks_in_a_tie() -> None:
+    """ "the taller cup": no id says "taller"; the two cups are too close to tell apart."""
+    got = _resolve("sideboard", "pour the taller cup into the big bowl")
+    assert isinstance(got, ClarifyDecision) and set(got.candidates) == {"cup_tall", "cup_plain"}
