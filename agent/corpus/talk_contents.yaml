@@ -79,3 +79,14 @@ cases:
   - {scene: bar, instruction: "pour the glass that's almost gone into the red bowl", category: contents, expect: {kind: task, source: glass_low, target: bowl_red, pour: true}}
   - {scene: bar, instruction: "the juice that's nearly all gone, tip it into the white bowl", category: contents, expect: {kind: task, source: glass_low, target: bowl_white, pour: true}}
   - {scene: kitchen, instruction: "pour the coffee that's nearly gone into the small bowl", category: contents, expect: {kind: unsupported}}
+  # Issue 23, round 8: "the full glass" of one nearly full and one at most half full is the nearly full one; two about
+  # as full still ask; "the glasses" is a plural (main read one glass and asked); written by hand, main asked each
+  - {scene: bar, instruction: "pour the full glass into the red bowl", category: contents, expect: {kind: task, source: glass_wide, target: bowl_red, pour: true}}
+  - {scene: kitchen, instruction: "pour the full mug into the small bowl", category: contents, expect: {kind: task, source: mug_red, target: bowl_small, pour: true}}
+  - {scene: sideboard, instruction: "pour the full glass into the big bowl", category: contents, expect: {kind: task, source: glass_a, target: bowl_big, pour: true}}
+  - {scene: sideboard, instruction: "the full glass of water, tip it into the big bowl", category: contents, expect: {kind: task, source: glass_a, target: bowl_big, pour: true}}
+  - {scene: sideboard, instruction: "could you empty the full glass into the little bowl please", category: contents, expect: {kind: task, source: glass_a, target: bowl_little, pour: true}}
+  - {scene: drinks, instruction: "pour the full glass into the yellow mug", category: contents, expect: {kind: clarify, candidates: [glass_tall, glass_short]}}
+  - {scene: sideboard, instruction: "pour the glasses into the big bowl", category: counting, expect: {kind: task, sources: [glass_a, glass_b], target: bowl_big, pour: true}}
+  - {scene: bar, instruction: "pour the glasses into the white bowl", category: counting, expect: {kind: task, sources: [glass_wide, glass_low], target: bowl_white, pour: true}}
+  - {scene: picnic, instruction: "pour the glasses into the blue bowl", category: counting, expect: {kind: task, sources: [glass_mid, glass_short], target: bowl_blue, pour: true}}

@@ -525,5 +525,9 @@ def _pronoun(t: Token) -> str:
 
 
 def _plural(word: str, name: str) -> bool:
+    """Whether a head word is its noun's plural: "cups", and "glasses" of "glass" (round 8: main read "the glasses" as
+    one glass); not "glass" itself."""
     w = word.lower()
-    return w.endswith("s") and not name.endswith("s") and not w.endswith("ss")
+    if name.endswith("s"):
+        return w != name and w.endswith("ses") and w.startswith(name[:-1])
+    return w.endswith("s") and not w.endswith("ss")

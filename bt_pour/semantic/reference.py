@@ -340,6 +340,12 @@ class References:
                 keep = _closest(keep, lambda o: -o.fill, FILL_MARGIN) if keep else keep
             elif state == "nearly_empty":
                 keep = _closest(keep, lambda o: o.fill, FILL_MARGIN) if keep else keep
+            elif state == "full" and len(keep) > 1 and not (m.plural or m.quant or m.number):
+                # "the full glass" of one glass nearly full and one nearly empty: the nearly full one (issue 23,
+                # round 8); with none or every one nearly full, "full" only says it holds something, as before
+                nearly = [o for o in keep if o.fill >= NEARLY_FULL]
+                if nearly and all(o.fill <= 0.5 for o in keep if o not in nearly):  # the others half full at most
+                    keep = _closest(nearly, lambda o: -o.fill, FILL_MARGIN)
             if not keep:
                 return Found(
                     [], f"there is no {self.noun_words(m, '')} that is {_fill_word(state)}{self.listing(objs)}"

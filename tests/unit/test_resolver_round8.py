@@ -385,3 +385,28 @@ def test_a_size_word_no_id_has_still_asks_in_a_tie() -> None:
     """ "the taller cup": no id says "taller"; the two cups are too close to tell apart."""
     got = _resolve("sideboard", "pour the taller cup into the big bowl")
     assert isinstance(got, ClarifyDecision) and set(got.candidates) == {"cup_tall", "cup_plain"}
+
+
+# -- "the full glass" of one nearly full and one nearly empty; "the glasses" are plural (main asked each) ------------
+FULL_AND_PLURAL = [
+    ("bar", "pour the full glass into the red bowl", (("glass_wide",), "bowl_red", True)),
+    ("kitchen", "pour the full mug into the small bowl", (("mug_red",), "bowl_small", True)),
+    ("sideboard", "pour the full glass into the big bowl", (("glass_a",), "bowl_big", True)),
+    ("sideboard", "the full glass of water, tip it into the big bowl", (("glass_a",), "bowl_big", True)),
+    ("sideboard", "could you empty the full glass into the little bowl please", (("glass_a",), "bowl_little", True)),
+    ("sideboard", "pour the glasses into the big bowl", (("glass_a", "glass_b"), "bowl_big", True)),
+    ("bar", "pour the glasses into the white bowl", (("glass_wide", "glass_low"), "bowl_white", True)),
+    ("picnic", "pour the glasses into the blue bowl", (("glass_mid", "glass_short"), "bowl_blue", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), FULL_AND_PLURAL)
+def test_the_full_one_and_the_glasses(scene: str, text: str, task: tuple) -> None:
+    """ "the full glass" is the nearly full one when the other is half full at most; "glasses" is "glass" plural."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_full_of_two_about_as_full_still_asks() -> None:
+    """0.7 and 0.6: "the full glass" could be either."""
+    got = _resolve("drinks", "pour the full glass into the yellow mug")
+    assert isinstance(got, ClarifyDecision) and set(got.candidates) == {"glass_tall", "glass_short"}

@@ -1,5 +1,6 @@
 # Tuned-corpus scene (issue 23, round 8): objects close in size whose ids say which is which: two bowls about as
-# small (the one called bowl_little is not the smaller), two cups about as tall, two jugs about as wide, a lemon.
+# small (the one called bowl_little is not the smaller), two cups about as tall, two jugs about as wide, a lemon;
+# two glasses of water, one nearly full and one nearly empty.
 name: sideboard
 description: Sideboard with two small bowls, a big bowl, two cups, two jugs and a lemon.
 objects:
@@ -11,3 +12,5 @@ objects:
   - {id: jug_wide, class: jug, label: jug, position: [0.30, 0.06], radius: 0.036, height: 0.15, material: milk, fill: 0.6, color: white}
   - {id: jug_plain, class: jug, label: jug, position: [0.46, 0.08], radius: 0.037, height: 0.15, material: water, fill: 0.6, color: blue}
   - {id: lemon_1, class: fruit, label: lemon, position: [0.72, 0.12], radius: 0.03, height: 0.06, color: yellow}
+  - {id: glass_a, class: glass, label: glass, position: [0.30, 0.34], radius: 0.032, height: 0.13, material: water, fill: 0.9, color: clear}
+  - {id: glass_b, class: glass, label: glass, position: [0.62, 0.32], radius: 0.032, height: 0.13, material: water, fill: 0.2, color: clear}
