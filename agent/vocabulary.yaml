@@ -61,6 +61,9 @@ VERB:
     "needs to have", "to have", "should end up with", "to end up with", "needs to end up with", "must have",
     "could have", "can have", "gets", "could do with", "could use", "would do with"]}
   tilt: {intent: tilt, forms: [tilt, tilts, tilting, tilted]}
+# Words of where a thing stays or goes, said after every "be" form of "go" above as that form ("should be sitting in",
+# "is meant to be going in", "'s supposed to be sitting in": issue 23, round 8).
+POSTURE: [sitting, sat, resting, standing, lying, staying, going, kept]
 # Said in place of "should" before every verb form above that starts with it ("the sugar's supposed to end up in",
 # "the bowl is meant to have the milk in it", "the milk ought to be poured into").
 SHOULD: ["supposed to", "meant to", "ought to", "is supposed to", "'s supposed to", "are supposed to",

@@ -110,3 +110,14 @@ cases:
   - {scene: t1, instruction: "the white cup is to be filled with water", category: goals, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
   - {scene: t3, instruction: "the big bowl is to be filled with the eggs", category: goals, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
   - {scene: t2, instruction: "the milk is to be in the bowl", category: goals, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  # Issue 23, round 8: every "be" form of "go" with a word of where a thing stays ("should be sitting in", "is meant to
+  # be going in"); a vessel "is for" contents is the vessel receiving them (written by hand; main refused or asked)
+  - {scene: fruit, instruction: "the orange should be sitting in the bowl", category: goals, expect: {kind: task, source: orange, target: bowl, pour: false}}
+  - {scene: kitchen, instruction: "the milk needs to be sitting in the measuring cup", category: goals, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: bar, instruction: "the lemon's supposed to be resting in the red bowl", category: goals, expect: {kind: task, source: lemon_1, target: bowl_red, pour: false}}
+  - {scene: drinks, instruction: "the juice is meant to be going in the yellow mug", category: goals, expect: {kind: task, source: glass_short, target: mug_empty, pour: true}}
+  - {scene: kitchen, instruction: "the measuring cup is for the milk", category: goals, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: default, instruction: "the green bowl is for the juice", category: goals, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: bar, instruction: "the white bowl's for the tea", category: goals, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: picnic, instruction: "the blue bowl is for the milk, ta", category: goals, expect: {kind: task, source: jug_milk, target: bowl_blue, pour: true}}
+  - {scene: picnic, instruction: "the milk is for the blue bowl", category: goals, expect: [{kind: unsupported}, {kind: clarify}, {kind: task, source: jug_milk, target: bowl_blue, pour: true}]}

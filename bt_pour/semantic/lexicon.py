@@ -238,6 +238,12 @@ class Vocabulary:
                 if str(form).startswith("should "):  # "is supposed to end up", "'s meant to have": as "should"
                     for like in doc["SHOULD"]:
                         self._add(f"{like} {str(form)[7:]}", "VERB", lemma)
+                        if lemma == "go" and str(form).endswith(" be"):
+                            for posture in doc.get("POSTURE", []):  # "'s supposed to be sitting in"
+                                self._add(f"{like} {str(form)[7:]} {posture}", "VERB", lemma)
+                if lemma == "go" and str(form).endswith(" be"):
+                    for posture in doc.get("POSTURE", []):  # "should be sitting in", "needs to be going in" (round 8)
+                        self._add(f"{form} {posture}", "VERB", lemma)
         for kind, words in doc["CONTROL"].items():
             for w in words:
                 self._add(w, "CONTROL", kind)
@@ -812,7 +818,7 @@ class Lexer:
             out.append(t)
             i += 1
         out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(out))))))))
-        out = _said_after(out)
+        out = _said_after(_meant_for(out, self.voc))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -1418,6 +1424,32 @@ def _manners(toks: list[Token]) -> list[Token]:
         return j, ("MANNER", "manner")  # "nice and carefully", "really carefully", "slow and easy"
 
     return _merge_runs(toks, rule)
+
+
+def _meant_for(toks: list[Token], voc: Vocabulary) -> list[Token]:
+    """ "the tall glass is for the milk": a vessel said first, "is for" and contents is the vessel receiving them ("the
+    tall glass should have the milk"). Only a vessel (a noun, not contents) before and contents (a material) after:
+    "the milk is for the tall glass" or "the juice is for the kids" stay as they were (issue 23, round 8)."""
+    out: list[Token] = []
+    for k, t in enumerate(toks):
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        if t.has("COP") and nxt is not None and nxt.text.lower() == "for" and _vessel_then_contents(toks, k):
+            out.append(Token(list(voc.phrases.get(("should", "have"), [])), f"{t.text} {nxt.text}", t.start, nxt.end))
+            continue
+        if out and out[-1].end == t.end and t.text.lower() == "for" and out[-1].text.endswith(" for"):
+            continue  # read with the "is" before it
+        out.append(t)
+    return out
+
+
+def _vessel_then_contents(toks: list[Token], k: int) -> bool:
+    """Whether toks[k] ("is") follows a vessel's noun and "for" is followed by contents (after a determiner)."""
+    if k == 0 or not toks[k - 1].has("NOUN") or toks[k - 1].has("MATERIAL"):
+        return False
+    j = k + 2
+    while j < len(toks) and toks[j].has("DET", "POSSP") and not toks[j].has("MATERIAL"):
+        j += 1
+    return j < len(toks) and toks[j].cats[:1] == ["MATERIAL"]
 
 
 PHRASE_ENDS = ("NOUN", "MATERIAL", "IDENT", "COLOR", "SIZE")

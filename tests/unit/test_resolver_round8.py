@@ -410,3 +410,28 @@ def test_full_of_two_about_as_full_still_asks() -> None:
     """0.7 and 0.6: "the full glass" could be either."""
     got = _resolve("drinks", "pour the full glass into the yellow mug")
     assert isinstance(got, ClarifyDecision) and set(got.candidates) == {"glass_tall", "glass_short"}
+
+
+# -- goals: "be" and where it stays ("should be sitting in"), a vessel "is for" contents (main refused or asked) ----
+GOALS = [
+    ("fruit", "the orange should be sitting in the bowl", (("orange",), "bowl", False)),
+    ("kitchen", "the milk needs to be sitting in the measuring cup", (("pitcher_1",), "cup_measure", True)),
+    ("bar", "the lemon's supposed to be resting in the red bowl", (("lemon_1",), "bowl_red", False)),
+    ("drinks", "the juice is meant to be going in the yellow mug", (("glass_short",), "mug_empty", True)),
+    ("kitchen", "the measuring cup is for the milk", (("pitcher_1",), "cup_measure", True)),
+    ("default", "the green bowl is for the juice", (("bottle_juice",), "bowl_green", True)),
+    ("bar", "the white bowl's for the tea", (("mug_tea",), "bowl_white", True)),
+    ("picnic", "the blue bowl is for the milk, ta", (("jug_milk",), "bowl_blue", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), GOALS)
+def test_where_a_thing_should_stay_and_what_a_vessel_is_for(scene: str, text: str, task: tuple) -> None:
+    """ "should be sitting in Y" is "should be in Y"; "Y is for X" of a vessel and contents is "Y should have X"."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize("text", ["the milk is for the blue bowl", "the juice is for the kids", "the jug is for later"])
+def test_is_for_the_other_way_round_is_no_task(text: str) -> None:
+    """Contents "for" a vessel, or a thing for someone: no vessel receiving contents (never the vessel moved)."""
+    assert not isinstance(_resolve("picnic", text), TaskDecision)
