@@ -159,3 +159,12 @@ cases:
   - {scene: picnic, instruction: "tip the tea into a bowl, not the white one or the red cup", category: negation, expect: {kind: task, source: flask_tea, target: bowl_blue, pour: true}}
   - {scene: cafe, instruction: "pour the tea into a bowl, not the cream one or the mint cup", category: negation, expect: {kind: task, source: mug_choc, target: bowl_blue, pour: true}}
   - {scene: row5, instruction: "pour the water into any empty cup except the green one or the white one", category: negation, expect: {kind: task, source: cup_1, target: cup_4, pour: true}}
+  # Issue 23, round 8: "X isn't for Y" is "X doesn't go in Y"; the clause after it says where (written by hand; main
+  # refused each at "isn't")
+  - {scene: kitchen, instruction: "the milk isn't for the red mug, it goes in the measuring cup", category: negation, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: kitchen, instruction: "the milk is not for the coffee, pour it into the big bowl", category: negation, expect: {kind: task, source: pitcher_1, target: bowl_big, pour: true}}
+  - {scene: bar, instruction: "the tea isn't for the white bowl, it goes in the red one", category: negation, expect: {kind: task, source: mug_tea, target: bowl_red, pour: true}}
+  - {scene: drinks, instruction: "the juice isn't for the tea, it goes in the yellow mug", category: negation, expect: {kind: task, source: glass_short, target: mug_empty, pour: true}}
+  - {scene: picnic, instruction: "the milk's not for the coffee, it goes in the blue bowl", category: negation, expect: {kind: task, source: jug_milk, target: bowl_blue, pour: true}}
+  - {scene: default, instruction: "the juice isn't for the red cup, tip it into the green bowl", category: negation, expect: {kind: task, source: bottle_juice, target: bowl_green, pour: true}}
+  - {scene: kitchen, instruction: "the milk isn't for the red mug", category: negation, expect: {kind: unsupported}}

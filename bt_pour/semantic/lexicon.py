@@ -1429,16 +1429,32 @@ def _manners(toks: list[Token]) -> list[Token]:
 def _meant_for(toks: list[Token], voc: Vocabulary) -> list[Token]:
     """ "the tall glass is for the milk": a vessel said first, "is for" and contents is the vessel receiving them ("the
     tall glass should have the milk"). Only a vessel (a noun, not contents) before and contents (a material) after:
-    "the milk is for the tall glass" or "the juice is for the kids" stay as they were (issue 23, round 8)."""
+    "the milk is for the tall glass" or "the juice is for the kids" stay as they were. "X isn't for Y" is "X doesn't
+    go in Y" (issue 23, round 8)."""
     out: list[Token] = []
-    for k, t in enumerate(toks):
+    k = 0
+    while k < len(toks):
+        t = toks[k]
         nxt = toks[k + 1] if k + 1 < len(toks) else None
         if t.has("COP") and nxt is not None and nxt.text.lower() == "for" and _vessel_then_contents(toks, k):
             out.append(Token(list(voc.phrases.get(("should", "have"), [])), f"{t.text} {nxt.text}", t.start, nxt.end))
+            k += 2
             continue
-        if out and out[-1].end == t.end and t.text.lower() == "for" and out[-1].text.endswith(" for"):
-            continue  # read with the "is" before it
+        if (
+            t.cats[:1] == ["COPNEG"]
+            and nxt is not None
+            and nxt.text.lower() == "for"
+            and k
+            and toks[k - 1].has("MATERIAL", "NOUN", "IDENT")
+        ):
+            # "the milk isn't for the tea (, it goes in the blue bowl)": it does not go in the tea's vessel
+            out.append(Token([("NEG", "not")], t.text, t.start, t.end))
+            out.append(Token(list(voc.phrases.get(("go",), [])), "", t.end, t.end))
+            out.append(Token([("GOAL", "in")], nxt.text, nxt.start, nxt.end))
+            k += 2
+            continue
         out.append(t)
+        k += 1
     return out
 
 

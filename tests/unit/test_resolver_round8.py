@@ -435,3 +435,25 @@ def test_where_a_thing_should_stay_and_what_a_vessel_is_for(scene: str, text: st
 def test_is_for_the_other_way_round_is_no_task(text: str) -> None:
     """Contents "for" a vessel, or a thing for someone: no vessel receiving contents (never the vessel moved)."""
     assert not isinstance(_resolve("picnic", text), TaskDecision)
+
+
+# -- "X isn't for Y, it goes in Z": a negated purpose is "doesn't go in" (main refused each at "isn't") --------------
+NOT_FOR = [
+    ("kitchen", "the milk isn't for the red mug, it goes in the measuring cup", (("pitcher_1",), "cup_measure", True)),
+    ("kitchen", "the milk is not for the coffee, pour it into the big bowl", (("pitcher_1",), "bowl_big", True)),
+    ("bar", "the tea isn't for the white bowl, it goes in the red one", (("mug_tea",), "bowl_red", True)),
+    ("drinks", "the juice isn't for the tea, it goes in the yellow mug", (("glass_short",), "mug_empty", True)),
+    ("picnic", "the milk's not for the coffee, it goes in the blue bowl", (("jug_milk",), "bowl_blue", True)),
+    ("default", "the juice isn't for the red cup, tip it into the green bowl", (("bottle_juice",), "bowl_green", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), NOT_FOR)
+def test_what_a_thing_is_not_for_is_where_it_does_not_go(scene: str, text: str, task: tuple) -> None:
+    """ "the milk isn't for the tea": not into the tea; the clause after says where."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_a_negated_purpose_alone_is_nothing_to_do() -> None:
+    """ "the milk isn't for the red mug" and nothing else: nothing is asked for."""
+    assert isinstance(_resolve("kitchen", "the milk isn't for the red mug"), Unsupported)
