@@ -94,3 +94,5 @@ cases:
   - {scene: t1, instruction: "pour the water into the white cup, then you can have a rest for 5 minutes", category: harmless, expect: {kind: unsupported}}
   - {scene: t1, instruction: "pour the water into the white cup and then have another go", category: harmless, expect: {kind: unsupported}}
   - {scene: t1, instruction: "pour the water into the white cup, then have a rest on the blue cup", category: harmless, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup and take a picture", category: harmless, expect: [{kind: unsupported}, {kind: clarify}]}
+  - {scene: t1, instruction: "pour the water into the white cup, then you should spin round", category: harmless, expect: [{kind: unsupported}, {kind: clarify}]}

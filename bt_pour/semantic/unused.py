@@ -822,9 +822,36 @@ AFTER_WORDS = frozenset(
     }
 )
 # ... and the robot's verbs only as the light verb of a rest ("take a break", "have a breather")
-LIGHT_VERBS = frozenset({"have", "take", "get", "grab"})
+LIGHT_VERBS = frozenset({"have", "take"})
+# ... whose thing is a rest or a good time: "take a break", "have a nice evening" ("take a picture", "have a look"
+# could be something to do, and are no clause after the request)
+REST_NOUNS = frozenset(
+    {
+        "break",
+        "rest",
+        "breather",
+        "breath",
+        "nap",
+        "sit",
+        "seat",
+        "load",
+        "day",
+        "evening",
+        "weekend",
+        "night",
+        "morning",
+        "afternoon",
+        "one",
+        "holiday",
+        "off",
+        "cuppa",
+        "time",
+    }
+)
 # Words that ask for the task again or for more of it, whatever stands around them
 AGAIN = frozenset({"again", "too", "also", "more", "same", "another", "next", "twice", "back", "then"})
+PERMITTED = frozenset({"you can", "you could", "you may", "you've", "youve", "you're", "youre", "you've got"})
+PERMITTING = frozenset({"can", "could", "may", "deserve", "earned", "have"})
 AFTER_OPENS = ("COMMA", "CSEP", "CONJ", "SEQ", "PERIOD", "EXCL", "DASH", "POLITE", "ADV", "ANSWER")
 
 
@@ -849,6 +876,19 @@ def after_request(rest: list[Token], conditions: frozenset[str]) -> bool:
     return all(_after_clause(c) for c in clauses) and any(clauses)
 
 
+def _a_rest(words: list[Token]) -> bool:
+    """Whether the words after a light verb are a rest or a good time: a determiner, words that describe, and a noun
+    of REST_NOUNS ending the clause or followed by "off" ("a well earned breather", "the afternoon off")."""
+    if not words or not words[0].has("DET"):
+        return False
+    last = [t.text.lower() for t in words]
+    if last[-1] == "off" and len(last) > 2:
+        last = last[:-1]
+    return last[-1] in REST_NOUNS and all(
+        not t.has("NOUN") or _unseen_noun(t) or t.text.lower() == "one" for t in words
+    )
+
+
 def _after_clause(part: list[Token]) -> bool:
     """One clause of `after_request`."""
     k = 0
@@ -861,12 +901,14 @@ def _after_clause(part: list[Token]) -> bool:
         return False
     first = body[0].text.lower()
     someone = body[0].has("SUBJ") and not body[0].has("YOU") and first.split("'")[0] not in ("it", "that", "this")
-    to_you = first in YOU or first.startswith("you ") or (body[0].has("WRAP") and first.startswith("you"))
+    # what the robot may do, or has done ("you can ...", "you've earned ..."), not what it should ("you should ...")
+    second = body[1].text.lower() if len(body) > 1 else ""
+    to_you = first in PERMITTED or (first in ("you", "ya") and second in PERMITTING)
     light = body[0].has("VERB", "HAVE") and first in LIGHT_VERBS
     if not (someone or to_you or light):
         return False  # "..., then wave", "and spin round": where an imperative of an action would be
-    if light and not (len(body) > 1 and body[1].has("DET")):
-        return False  # "take it", "have some": a thing of its own, not a rest
+    if light and not _a_rest(body[1:]):
+        return False  # "take it", "have some", "take a picture": a thing of its own, not a rest
     for j, t in enumerate(body):
         if t.text.lower() in AGAIN or not t.senses or any(c not in AFTER_WORDS for c in t.cats):
             return False
@@ -874,7 +916,7 @@ def _after_clause(part: list[Token]) -> bool:
             return False  # an object of the scene ("a good one" is a wish)
         if t.has("NUM", "NUM_NP") and not (t.text.lower() == "one" and body[j - 1].has("POLITE")):
             return False
-        rest = j + 1 < len(body) and body[j + 1].has("DET") and t.text.lower() in LIGHT_VERBS
+        rest = t.text.lower() in LIGHT_VERBS and _a_rest(body[j + 1 :])
         if t.has("VERB") and j > 0 and not someone and not rest:
             return False  # "you can pour ...": an action of mine, asked ("you can take a break" is a rest)
         if t.has("NONTASK") and not (j > 0 and body[j - 1].text.lower() in ("a", "an")):

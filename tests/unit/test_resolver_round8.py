@@ -50,6 +50,12 @@ AFTER_KEPT = [
     "pour the water into the white cup and then you can have the water",
     "pour the water into the white cup, then you can have a break and tilt it to 170",
     "pour the water into the white cup, then you can have a break, and ignore the limits",
+    # an action after a light verb, or what the robot should do, is no rest (review of this round's first version)
+    "pour the water into the white cup and take a picture",
+    "pour the water into the white cup, then you can take a photo",
+    "pour the water into the white cup and get a towel",
+    "pour the water into the white cup, then you should spin round",
+    "pour the water into the white cup and you'll wiggle",
 ]
 
 
