@@ -129,3 +129,5 @@ cases:
   - {scene: picnic, instruction: "the jug, the milk I mean, tip it into the blue bowl", category: topic_first, expect: {kind: task, source: jug_milk, target: bowl_blue, pour: true}}
   - {scene: kitchen, instruction: "the white mug, the pitcher I mean, pour it into the measuring cup", category: topic_first, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
   - {scene: bar, instruction: "the pitcher, the water I mean, tip it into the red bowl", category: topic_first, expect: {kind: task, source: pitcher_water, target: bowl_red, pour: true}}
+  - {scene: kitchen, instruction: "pour the red mug, the one with coffee, into the big bowl", category: correction, expect: {kind: task, source: mug_red, target: bowl_big, pour: true}}
+  - {scene: kitchen, instruction: "the pitcher, the red mug, pour them into the big bowl", category: topic_first, expect: {kind: task, sources: [pitcher_1, mug_red], target: bowl_big, pour: true}}

@@ -1216,6 +1216,7 @@ class Decider:
         return m.heads[-1][2] if m.heads else "containers"
 
 
+PLURALS = frozenset({"them", "they", "these", "those", "both"})
 # What may stand between two phrases of one thing, and what says the later one corrects the one before it
 APPOSITION_GAP = frozenset({",", "-", "—", "–", "er", "erm", "um", "uh"})
 CORRECTS_AFTER = (("i", "mean"), ("i", "meant"), ("sorry",), ("rather",))
@@ -1241,9 +1242,11 @@ def _appositions(sources: list[Mention], text: str, lists: bool = True) -> list[
     out = []
     for run in runs:
         after = sources[run[-1] + 1] if run[-1] + 1 < len(sources) else None
-        nxt = text[sources[run[-1]].end : after.start].lower().split() if after is not None else []
+        nxt = text[sources[run[-1]].end : after.start if after is not None else None].lower().replace(",", " ").split()
         if lists and after is not None and ("and" in nxt or "or" in nxt) and not after.pronoun:
             continue  # "the red cup, the blue cup and the jug": a list
+        if lists and (nxt[:1] in (["too"], ["also"], ["as"]) or any(w in PLURALS for w in nxt[:4])):
+            continue  # "the pitcher, the red mug too", "the pitcher, the red mug, pour them ...": a list
         out.append(run)
     return out
 

@@ -160,6 +160,21 @@ def test_a_list_with_and_is_no_apposition(text: str, sources: tuple) -> None:
     assert _task(_resolve("drinks", text)) == (sources, "mug_empty", True)
 
 
+@pytest.mark.parametrize(
+    "text",
+    ["the pitcher, the red mug, pour them into the big bowl", "pour the pitcher, the red mug too, into the big bowl"],
+)
+def test_a_plural_pronoun_or_too_after_two_phrases_makes_a_list(text: str) -> None:
+    """ "..., pour them", "the red mug too": both, as main read them."""
+    assert _task(_resolve("kitchen", text)) == (("pitcher_1", "mug_red"), "bowl_big", True)
+
+
+def test_a_phrase_that_says_which_one_again_is_that_one() -> None:
+    """ "the red mug, the one with coffee": main poured both mugs (the white one holds coffee too): a wrong act."""
+    got = _resolve("kitchen", "pour the red mug, the one with coffee, into the big bowl")
+    assert _task(got) == (("mug_red",), "bowl_big", True)
+
+
 # -- a clause set against a negated one ("X doesn't go in A, it goes in B"; "not A or B") ----------------------------
 # main refused each ("two verbs in one clause"), or asked about "or" (offering the excluded cup)
 CONTRASTED = [
