@@ -690,6 +690,12 @@ def _request_opens(tokens: list[Token], k: int) -> bool:
     return j < len(tokens) and tokens[j].cats[:1] in (["VERB"], ["WRAP"])
 
 
+# What relays or wishes an amount or a time ("the kids want 2 cups each", "she needs it in ten minutes")
+ASKING = RELAYING | frozenset(
+    {"want", "wanted", "need", "needs", "needed", "like", "likes", "prefer", "prefers", "expect", "expects", "ask"}
+)
+
+
 def _asking_parts(tokens: list[Token]) -> list[bool]:
     """Per part (between separators): whether it relays what someone asked ("my son said ..."), holds a verb of mine
     or a wish ("I need it in ten minutes"), or a word of control; a count in such a part may be a limit."""
@@ -697,7 +703,7 @@ def _asking_parts(tokens: list[Token]) -> list[bool]:
     for t in tokens:
         if t.has("COMMA", "CSEP", "PERIOD", "SEMI", "DASH", "EXCL"):
             out.append(False)
-        elif t.text.lower() in RELAYING or t.cats[:1] in (["VERB"], ["WRAP"]) or t.has("CONTROL", "YOU"):
+        elif t.text.lower() in ASKING or t.cats[:1] in (["VERB"], ["WRAP"]) or t.has("CONTROL", "YOU"):
             out[-1] = True
     return out
 

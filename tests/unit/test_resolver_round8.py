@@ -351,6 +351,7 @@ def test_a_story_with_a_count_of_its_own_before_the_request(scene: str, text: st
         "last time you poured for 5 seconds it spilled, so pour the pitcher into the measuring cup",  # to the robot
         "my sister kept it tilted for 20 seconds, so pour the pitcher into the measuring cup",
         "that pitcher, pour it into the measuring cup for 20 seconds",
+        "the kids want 2 cups each, pour the pitcher into the measuring cup",  # a wish of an amount (review)
     ],
 )
 def test_a_count_that_could_be_a_limit_is_no_story(text: str) -> None:
