@@ -1006,14 +1006,21 @@ def _discourse(toks: list[Token]) -> None:
     started = False  # a verb or an object has been said
     told = False  # the clause began with a subject
     asks_after = [False] * (n + 1)  # something to act on comes after position k (one pass from the end)
+    # the next known word after each position (a known word stays known below), and the last known word or unknown
+    # modifier before it, kept as the loop goes: one pass each way, so a run of unknown words costs its length
+    # (round 8: each looked through the whole run, quadratic in "very very ... slowly")
+    known_after: list[Token | None] = [None] * (n + 1)
     for k in range(n - 1, -1, -1):
         asks_after[k] = asks_after[k + 1] or toks[k].has(*CONTENT, "GOAL", "SRC")
+        known_after[k] = toks[k + 1] if k + 1 < n and not toks[k + 1].unknown else known_after[k + 1]
+    known_before: Token | None = None
     for k, t in enumerate(toks):
+        if k and (not toks[k - 1].unknown or toks[k - 1].has("UNK_MOD")):
+            known_before = toks[k - 1]  # as the word before it was read
         if k == 0 and t.has("NUMBER") and n > 1 and toks[1].text in (".", ")", ":"):
             t.senses = [("POLITE", "list number")]  # "1. pour the milk ...": a numbered list, not a quantity
         if t.unknown:
-            prev = next((toks[j] for j in range(k - 1, -1, -1) if not toks[j].unknown or toks[j].has("UNK_MOD")), None)
-            nxt = next((toks[j] for j in range(k + 1, n) if not toks[j].unknown), None)
+            prev, nxt = known_before, known_after[k]
             mod = prev is not None and prev.has(*DESCRIBES) and nxt is not None and nxt.has(*NOMINAL)
             t.senses = [("UNK_MOD" if mod else "UNK_WORD", t.text)]
         nxt = toks[k + 1] if k + 1 < n else None
@@ -1378,6 +1385,7 @@ DEGREE_WORDS = frozenset(
 MANNER_NOUNS = frozenset(
     {"pace", "speed", "rate", "tilt", "angle", "pour", "touch", "hand", "motion", "movement", "way", "manner", "tempo"}
 )
+MANNER_RUN = 8  # words of one phrase of manner at most: each start looks a bounded way on (linear)
 MANNER_BARS = ("CONTROL", "NONTASK", "IDENT", "NUMBER", "QTY", "NEG", "CANCEL", "CORRECT", *SEPS_EARLY)
 
 
@@ -1403,7 +1411,7 @@ def _manners(toks: list[Token]) -> list[Token]:
         lead = lead or det  # a phrase about a noun of manner, which it must end with
         cares = 0
         start = j
-        while j < len(toks) and not toks[j].has(*MANNER_BARS):
+        while j < len(toks) and j - start < MANNER_RUN and not toks[j].has(*MANNER_BARS):
             word = toks[j].text.lower()
             if _care(toks[j]):
                 cares += 1

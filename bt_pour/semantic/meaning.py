@@ -661,6 +661,12 @@ def _command(
     excluded_role = last_role
     tilting = intent == "tilt"
     excluded_here: Mention | None = None
+    # the kind of the last item before each position that is not courtesy or manner (one pass: round 8 found "very
+    # very ... slowly" quadratic when each unknown word looked back through all of them)
+    said_before: list[str | None] = [None] * (len(items) + 1)
+    for n, it in enumerate(items):
+        quiet = it.kind in ("polite", "adverb", "answer", "manner")
+        said_before[n + 1] = said_before[n] if quiet else it.kind
     for n, it in enumerate(items):
         k = it.kind
         if k == "manner":
@@ -669,8 +675,7 @@ def _command(
             continue
         if k == "unknown":
             assert it.token is not None
-            before = [x for x in items[:n] if x.kind not in ("polite", "adverb", "answer", "manner")]
-            where_verb = not before or before[-1].kind == "link"
+            where_verb = said_before[n] is None or said_before[n] == "link"
             if where_verb or tilting or cmd.quantities:
                 why = "it stands where a verb would" if where_verb else "it could change a limit I was given"
                 return f"I do not know the word '{it.token.text}', and {why}; I will not guess at it"

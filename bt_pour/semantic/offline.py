@@ -706,6 +706,7 @@ class Decider:
         chosen: dict[int, list[str]] | None = None,
     ) -> None:
         self.refs, self.scene, self.req, self.instruction, self.bound = refs, scene, req, instruction, bound
+        self._narrows: dict[tuple[int, str], bool] = {}  # (id(exclusion), target role) -> whether it narrows sources
         self.held = scene.held.object_id if scene.held else None
         self.chosen = chosen if chosen is not None else {}  # id(source mention) -> the ids bound to it
         self._said_starts = [x.start for x in req.said]
@@ -882,17 +883,17 @@ class Decider:
             return self.implicit_source(role)
         out: list[str] = []
         merged: dict[int, list[str]] = {}  # id(mention) -> the one object of the apposition it is part of
-        groups = _appositions(self.req.sources, self.instruction)
+        groups = {g[0]: g for g in _appositions(self.req.sources, self.instruction)}  # by where each starts
         for k, m in enumerate(self.req.sources):
             if m.pronoun and id(self.actual(m)) in merged:
                 continue  # "my coffee, the red mug, could you empty it": "it" is the phrases said before it
-            group = next((g for g in groups if g[0] == k), None)
+            group = groups.get(k)
             got: list[str] | Decision | None = None
             if group is not None:
                 got = self.apposed([self.req.sources[j] for j in group], role, k, out)
                 if isinstance(got, list):
                     merged |= {id(self.req.sources[j]): got for j in group}
-            elif any(k in g for g in groups) and id(m) in merged:
+            elif id(m) in merged:
                 continue  # a later phrase of an apposition already read
             if got is None:
                 got = self.one_source(m, role, k, out)
@@ -1104,17 +1105,21 @@ class Decider:
         """Whether a soft exclusion set against the sources narrows a source phrase's candidates (it names some of them
         and leaves some): derived from the phrases themselves, whatever was resolved before (issue 23, round 8: it was
         a flag the sources' resolution set and the target's read)."""
-        role = "pour_source" if target_role == "pour_target" else "pick"
-        for m in self.req.sources:
-            m = self.actual(m)
-            if m.pronoun or _everything(m):
-                continue
-            found = self.refs.resolve(m)
-            fit = {o.id for o in found.objs if role_problem(o, role) is None}
-            named = self.excluded(ex, m)
-            if named & fit and fit - named:
-                return True
-        return False
+        key = (id(ex), target_role)
+        if key not in self._narrows:
+            role = "pour_source" if target_role == "pour_target" else "pick"
+            self._narrows[key] = False
+            for m in self.req.sources[:NEAR_PHRASES]:  # a bounded look, as a pronoun's: the cost stays linear
+                m = self.actual(m)
+                if m.pronoun or _everything(m):
+                    continue
+                found = self.refs.resolve(m)
+                fit = {o.id for o in found.objs if role_problem(o, role) is None}
+                named = self.excluded(ex, m)
+                if named & fit and fit - named:
+                    self._narrows[key] = True
+                    break
+        return self._narrows[key]
 
     def pick(self, m: Mention, role: str, exclude: set[str], excludes: list[Mention]) -> Found | Unsupported:
         """Objects a phrase means that can fill the role: exact constraints, rows, sizes among all of the kind,
@@ -1242,7 +1247,10 @@ def _appositions(sources: list[Mention], text: str, lists: bool = True) -> list[
     out = []
     for run in runs:
         after = sources[run[-1] + 1] if run[-1] + 1 < len(sources) else None
-        nxt = text[sources[run[-1]].end : after.start if after is not None else None].lower().replace(",", " ").split()
+        end = sources[run[-1]].end
+        nxt = (
+            text[end : min(after.start if after is not None else len(text), end + 60)].lower().replace(",", " ").split()
+        )
         if lists and after is not None and ("and" in nxt or "or" in nxt) and not after.pronoun:
             continue  # "the red cup, the blue cup and the jug": a list
         if lists and (nxt[:1] in (["too"], ["also"], ["as"]) or any(w in PLURALS for w in nxt[:4])):
@@ -1269,7 +1277,7 @@ def _is_marker_word(w: str) -> bool:
 
 def _corrects_after(m: Mention, text: str) -> bool:
     """Whether a phrase is followed at once by "I mean" / "sorry" / "rather": it corrects what was said before it."""
-    words = text[m.end :].lower().replace(",", " , ").split()
+    words = text[m.end : m.end + 24].lower().replace(",", " , ").split()  # a few words on: linear in the text
     return any(tuple(words[: len(marker)]) == marker for marker in CORRECTS_AFTER)
 
 

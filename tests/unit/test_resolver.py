@@ -307,6 +307,14 @@ ADVERSARIAL = {
     "open corrections": lambda n: "pour the cup into the bowl, no, the jug, " * (n // 41) + "then frobnicate",
     "evaluations": lambda n: "pour the cup into the bowl that would be grand " * (n // 47) + "then frobnicate",
     "plans": lambda n: "my plan is the water into the cup, " * (n // 35) + "then frobnicate it",
+    # issue 23, round 8: what comes after a request, phrases of manner, appositions and "I mean", "or" in a negation,
+    # a story's counts, runs of unknown words (quadratic on main: each looked through the whole run)
+    "after the request": lambda n: "pour the water into the cup" + ", then you can have a rest" * (n // 27),
+    "manner phrases": lambda n: "pour the water into the cup " + "at a nice slow pace and " * (n // 24) + "frobnicate",
+    "appositions": lambda n: "pour the water" + ", the blue cup I mean" * (n // 21) + " onto the table",
+    "or in a negation": lambda n: "pour the water into a cup, not the white one" + " or the red one" * (n // 15),
+    "story counts": lambda n: "the kids played for ten minutes, " * (n // 34) + "so frobnicate the cup",
+    "unknown runs": lambda n: "pour the water into the cup " + "very " * (n // 5) + "frobnicately",
 }
 
 
