@@ -4,7 +4,7 @@
 name: farmhouse
 description: Farmhouse table with milk, coffee, water, lentils, a wide sugar tin, two bowls and a pear.
 objects:
-  - {id: jug_milk, class: jug, label: jug, position: [0.34, 0.26], radius: 0.036, height: 0.16, material: milk, fill: 0.7, color: white}
+  - {id: jug_milk, class: jug, label: jug, position: [0.34, 0.26], radius: 0.036, height: 0.16, material: milk, fill: 0.5, color: white}
   - {id: mug_blue, class: mug, label: mug, position: [0.48, 0.28], radius: 0.036, height: 0.095, material: coffee, fill: 0.6, color: blue}
   - {id: mug_green, class: mug, label: mug, position: [0.62, 0.24], radius: 0.036, height: 0.095, color: green}
   - {id: glass_tall, class: glass, label: glass, position: [0.72, 0.10], radius: 0.032, height: 0.16, color: clear}

@@ -1,0 +1,27 @@
+# Held-out-30: landmarks, with contents ("the bowl beside the jug of milk"). Distances checked in check_facts.py
+# (centre to centre; the nearest by rim is the same in every case). Scene named per case.
+scene: farmhouse
+cases:
+  - {instruction: "pour the milk into the bowl nearest the pear", category: landmarks, expect: {kind: task, source: jug_milk, target: bowl_blue, pour: true}, fact: {nearest: [bowl, pear_1, bowl_blue]}}
+  - {instruction: "pour the coffee into the bowl beside the sugar tin", category: landmarks, expect: {kind: task, source: mug_blue, target: bowl_white, pour: true}, fact: {nearest: [bowl, tin_sugar, bowl_white]}}
+  - {instruction: "pour the jug of milk into the mug next to the tall glass", category: landmarks, expect: {kind: task, source: jug_milk, target: mug_green, pour: true}, fact: {nearest: [mug, glass_tall, mug_green]}}
+  - {instruction: "tip the jar next to the pear into the white bowl", category: landmarks, expect: {kind: task, source: jar_lentils, target: bowl_white, pour: true}}
+  - {instruction: "pour the glass beside the mug of coffee into the big bowl", category: landmarks, expect: {kind: task, source: glass_short, target: bowl_blue, pour: true}, fact: {nearest: [glass, mug_blue, glass_short]}}
+  - {scene: juicebar, instruction: "pour the cup next to the white cup into the small glass", category: landmarks, expect: {kind: task, source: cup_yellow, target: glass_small, pour: true}, fact: {nearest: [cup, cup_white, cup_yellow]}}
+  - {scene: juicebar, instruction: "pour the bottle of water into the empty cup next to the yellow cup", category: landmarks, expect: {kind: task, source: bottle_water, target: cup_white, pour: true}}
+  - {scene: juicebar, instruction: "pour the tea into the bowl next to the apple", category: landmarks, expect: {kind: task, source: pitcher_tea, target: bowl_big, pour: true}, fact: {nearest: [bowl, apple_1, bowl_big]}}
+  - {scene: juicebar, instruction: "pour the pitcher of tea into the bowl beside the small glass", category: landmarks, expect: {kind: task, source: pitcher_tea, target: bowl_small, pour: true}, fact: {nearest: [bowl, glass_small, bowl_small]}}
+  - {scene: juicebar, instruction: "put the lime in the bowl closest to the white cup", category: landmarks, expect: {kind: task, source: lime_1, target: bowl_small, pour: false}, fact: {nearest: [bowl, cup_white, bowl_small]}}
+  - {scene: bistro, instruction: "pour the glass next to the tall glass into the bowl", category: landmarks, expect: {kind: task, source: glass_2, target: bowl_grey, pour: true}, fact: {nearest: [glass, glass_1, glass_2]}}
+  - {scene: bistro, instruction: "pour the mug of coffee next to the tall glass into the empty mug", category: landmarks, expect: {kind: task, source: mug_1, target: mug_3, pour: true}, fact: {nearest: [mug, glass_1, mug_1, coffee]}, note: "mug_3 is nearer the tall glass but empty; of the coffee mugs mug_1 is nearer"}
+  - {scene: bistro, instruction: "pour the coffee mug beside the jar of sweets into the bowl", category: landmarks, expect: {kind: task, source: mug_2, target: bowl_grey, pour: true}, fact: {nearest: [mug, jar_sweets, mug_2]}}
+  - {scene: bistro, instruction: "pour the glass nearest the plum into the bowl", category: landmarks, expect: {kind: task, source: glass_3, target: bowl_grey, pour: true}, fact: {nearest: [glass, plum_1, glass_3]}}
+  - {scene: kitchen, instruction: "pour the milk into the bowl next to the sugar jar", category: landmarks, expect: {kind: task, source: pitcher_1, target: bowl_small, pour: true}, fact: {nearest: [bowl, jar_sugar, bowl_small]}}
+  - {scene: drinks, instruction: "pour the water jug into the cup next to the teacup", category: landmarks, expect: {kind: task, source: jug_water, target: cup_empty, pour: true}}
+  - {scene: drinks, instruction: "pour the glass next to the teacup into the yellow mug", category: landmarks, expect: {kind: task, source: glass_short, target: mug_empty, pour: true}, fact: {nearest: [glass, cup_tea, glass_short]}}
+  - {scene: counter, instruction: "pour the tea into the bowl beside the jar of rice", category: landmarks, expect: {kind: task, source: teapot_1, target: bowl_big, pour: true}, fact: {nearest: [bowl, jar_rice, bowl_big]}}
+  - {scene: picnic, instruction: "pour the mug of coffee into the bowl nearest the paper cup", category: landmarks, expect: {kind: task, source: mug_coffee, target: bowl_wide, pour: true}, fact: {nearest: [bowl, cup_paper, bowl_wide]}}
+  - {scene: picnic, instruction: "pour the glass next to the flask of tea into the wide bowl", category: landmarks, expect: [{kind: unsupported}, {kind: clarify}], fact: {nearest: [glass, flask_tea, glass_tall], empty: glass_tall}, note: "the glass next to the flask is the empty tall one"}
+  - {scene: bar, instruction: "pour the tea into the bowl beside the pitcher of water", category: landmarks, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}, fact: {nearest: [bowl, pitcher_water, bowl_white]}}
+  - {scene: t4, instruction: "pour the blue cup into the cup beside the yellow box", category: landmarks, expect: {kind: task, source: cup_A, target: cup_B, pour: true}, fact: {nearest: [cup, box_1, cup_B]}}
+  - {scene: kitchen, instruction: "pour the coffee that's next to the measuring cup into the mixing bowl", category: landmarks, expect: {kind: task, source: mug_white, target: bowl_big, pour: true}, fact: {nearest: [mug, cup_measure, mug_white]}}
