@@ -95,11 +95,7 @@ def check_fact(name: str, arg: Any, objs: dict[str, SceneObject], case: dict[str
         if arg in used:
             errs.append(f"'{arg}' is in the scene")
     elif name == "everything":
-        want = {
-            o.id
-            for o in objs.values()
-            if o.is_container and not o.is_empty and o.is_graspable and o.id != arg
-        }
+        want = {o.id for o in objs.values() if o.is_container and not o.is_empty and o.is_graspable and o.id != arg}
         tasks = [e for e in case["expect"] if e["kind"] == "task"]
         got = set(tasks[0].get("sources") or [tasks[0].get("source")]) if tasks else set()
         if got != want:
