@@ -131,8 +131,12 @@ def main() -> None:
             ROOT / "agent" / "corpus_heldout28",
         ),
         (
-            "sixth independent held-out corpus (scored before and once after round 7; tuning data after)",
+            "sixth independent held-out corpus (scored before and once after round 7; tuning data in round 8)",
             ROOT / "agent" / "corpus_heldout29",
+        ),
+        (
+            "seventh independent held-out corpus (scored before and once after round 8; tuning data after)",
+            ROOT / "agent" / "corpus_heldout30",
         ),
     ):
         warm, cold = per_instruction(folder)
