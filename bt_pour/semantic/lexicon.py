@@ -238,6 +238,12 @@ class Vocabulary:
                 if str(form).startswith("should "):  # "is supposed to end up", "'s meant to have": as "should"
                     for like in doc["SHOULD"]:
                         self._add(f"{like} {str(form)[7:]}", "VERB", lemma)
+                        if lemma == "go" and str(form).endswith(" be"):
+                            for posture in doc.get("POSTURE", []):  # "'s supposed to be sitting in"
+                                self._add(f"{like} {str(form)[7:]} {posture}", "VERB", lemma)
+                if lemma == "go" and str(form).endswith(" be"):
+                    for posture in doc.get("POSTURE", []):  # "should be sitting in", "needs to be going in" (round 8)
+                        self._add(f"{form} {posture}", "VERB", lemma)
         for kind, words in doc["CONTROL"].items():
             for w in words:
                 self._add(w, "CONTROL", kind)
@@ -811,7 +817,8 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(out))))))
+        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(out))))))))
+        out = _said_after(_meant_for(out, self.voc))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
@@ -999,14 +1006,21 @@ def _discourse(toks: list[Token]) -> None:
     started = False  # a verb or an object has been said
     told = False  # the clause began with a subject
     asks_after = [False] * (n + 1)  # something to act on comes after position k (one pass from the end)
+    # the next known word after each position (a known word stays known below), and the last known word or unknown
+    # modifier before it, kept as the loop goes: one pass each way, so a run of unknown words costs its length
+    # (round 8: each looked through the whole run, quadratic in "very very ... slowly")
+    known_after: list[Token | None] = [None] * (n + 1)
     for k in range(n - 1, -1, -1):
         asks_after[k] = asks_after[k + 1] or toks[k].has(*CONTENT, "GOAL", "SRC")
+        known_after[k] = toks[k + 1] if k + 1 < n and not toks[k + 1].unknown else known_after[k + 1]
+    known_before: Token | None = None
     for k, t in enumerate(toks):
+        if k and (not toks[k - 1].unknown or toks[k - 1].has("UNK_MOD")):
+            known_before = toks[k - 1]  # as the word before it was read
         if k == 0 and t.has("NUMBER") and n > 1 and toks[1].text in (".", ")", ":"):
             t.senses = [("POLITE", "list number")]  # "1. pour the milk ...": a numbered list, not a quantity
         if t.unknown:
-            prev = next((toks[j] for j in range(k - 1, -1, -1) if not toks[j].unknown or toks[j].has("UNK_MOD")), None)
-            nxt = next((toks[j] for j in range(k + 1, n) if not toks[j].unknown), None)
+            prev, nxt = known_before, known_after[k]
             mod = prev is not None and prev.has(*DESCRIBES) and nxt is not None and nxt.has(*NOMINAL)
             t.senses = [("UNK_MOD" if mod else "UNK_WORD", t.text)]
         nxt = toks[k + 1] if k + 1 < n else None
@@ -1328,6 +1342,182 @@ def _merge_runs(toks: list[Token], rule: Callable[[list[Token], int, bool], tupl
         else:
             out.append(_joined(toks[i : got[0]], got[1]))
             i = got[0]
+    return out
+
+
+# Manner said as a phrase (issue 23, round 8): the words of care or slowness, the words that only say how much or
+# how nice, and the nouns a phrase of manner is about ("at a nice leisurely pace", "with a gentle tilt").
+CARE_WORDS = frozenset(
+    {
+        "careful",
+        "carefully",
+        "gentle",
+        "gently",
+        "slow",
+        "slowly",
+        "steady",
+        "steadily",
+        "smooth",
+        "smoothly",
+        "leisurely",
+        "unhurried",
+        "calm",
+        "calmly",
+        "relaxed",
+        "delicate",
+        "delicately",
+        "light",
+        "lightly",
+        "soft",
+        "softly",
+        "easy",
+        "measured",
+        "controlled",
+        "cautious",
+        "cautiously",
+        "gradual",
+        "gradually",
+    }
+)
+DEGREE_WORDS = frozenset(
+    {"nice", "lovely", "really", "very", "real", "super", "extra", "so", "quite", "pretty", "good"}
+)
+MANNER_NOUNS = frozenset(
+    {"pace", "speed", "rate", "tilt", "angle", "pour", "touch", "hand", "motion", "movement", "way", "manner", "tempo"}
+)
+MANNER_RUN = 8  # words of one phrase of manner at most: each start looks a bounded way on (linear)
+MANNER_BARS = ("CONTROL", "NONTASK", "IDENT", "NUMBER", "QTY", "NEG", "CANCEL", "CORRECT", *SEPS_EARLY)
+
+
+def _care(t: Token) -> bool:
+    """A word (or a phrase the lexicon made one) of care or slowness: within the robot's limits whatever it says."""
+    return (t.has("MANNER") and not t.has("CONTROL")) or t.text.lower() in CARE_WORDS
+
+
+def _manners(toks: list[Token]) -> list[Token]:
+    """ "nice and carefully", "at a nice leisurely pace", "with a gentle tilt", "in a careful way": a phrase of manner
+    read as one, whatever words of care it combines: an optional "at" / "with" / "in" and "a" before a noun of
+    manner (pace, tilt, angle, way ...), or words of degree ("nice and", "really") before a word of care; every word
+    in it a word of care or of degree, at least one of care. It asks for what the robot always does (a pour within
+    its verified limits). A number, a word of speed ("a brisk pace" is no word of care), control or "not" is never
+    part of one, so "at a fast pace" and "with a tilt of 90" stay as they were."""
+
+    def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
+        j = i
+        lead = toks[j].text.lower() in ("at", "with", "in")
+        j += lead
+        det = j < len(toks) and toks[j].text.lower() in ("a", "an")
+        j += det
+        lead = lead or det  # a phrase about a noun of manner, which it must end with
+        cares = 0
+        start = j
+        while j < len(toks) and j - start < MANNER_RUN and not toks[j].has(*MANNER_BARS):
+            word = toks[j].text.lower()
+            if _care(toks[j]):
+                cares += 1
+            elif word == "and" and j > start and j + 1 < len(toks) and _care(toks[j + 1]):
+                pass  # "nice and carefully", "slow and easy": "and" only between words of the phrase
+            elif word not in DEGREE_WORDS:
+                break
+            j += 1
+        if cares == 0 or j == start:
+            return None
+        last = toks[j - 1].text.lower().split()[-1]
+        if lead and j < len(toks) and toks[j].text.lower() in MANNER_NOUNS and not toks[j].has(*MANNER_BARS[1:]):
+            return j + 1, ("MANNER", "manner")  # "at a nice leisurely pace": the noun the phrase is about
+        if lead and last in MANNER_NOUNS:
+            return j, ("MANNER", "manner")  # "with" + the lexicon's "a gentle tilt"
+        if lead or j - i < 2 or not _care(toks[j - 1]) or (toks[i].text.lower() not in DEGREE_WORDS and cares < 2):
+            return None  # a bare "slow" before a noun is a size of the thing ("the slow cooker"), not a manner
+        return j, ("MANNER", "manner")  # "nice and carefully", "really carefully", "slow and easy"
+
+    return _merge_runs(toks, rule)
+
+
+def _meant_for(toks: list[Token], voc: Vocabulary) -> list[Token]:
+    """ "the tall glass is for the milk": a vessel said first, "is for" and contents is the vessel receiving them ("the
+    tall glass should have the milk"). Only a vessel (a noun, not contents) before and contents (a material) after:
+    "the milk is for the tall glass" or "the juice is for the kids" stay as they were. "X isn't for Y" is "X doesn't
+    go in Y" (issue 23, round 8)."""
+    out: list[Token] = []
+    k = 0
+    while k < len(toks):
+        t = toks[k]
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        if t.has("COP") and nxt is not None and nxt.text.lower() == "for" and _vessel_then_contents(toks, k):
+            out.append(Token(list(voc.phrases.get(("should", "have"), [])), f"{t.text} {nxt.text}", t.start, nxt.end))
+            k += 2
+            continue
+        if (
+            t.cats[:1] == ["COPNEG"]
+            and nxt is not None
+            and nxt.text.lower() == "for"
+            and k
+            and toks[k - 1].has("MATERIAL", "NOUN", "IDENT")
+        ):
+            # "the milk isn't for the tea (, it goes in the blue bowl)": it does not go in the tea's vessel
+            out.append(Token([("NEG", "not")], t.text, t.start, t.end))
+            out.append(Token(list(voc.phrases.get(("go",), [])), "", t.end, t.end))
+            out.append(Token([("GOAL", "in")], nxt.text, nxt.start, nxt.end))
+            k += 2
+            continue
+        out.append(t)
+        k += 1
+    return out
+
+
+def _vessel_then_contents(toks: list[Token], k: int) -> bool:
+    """Whether toks[k] ("is") follows a vessel's noun and "for" is followed by contents (after a determiner)."""
+    if k == 0 or not toks[k - 1].has("NOUN") or toks[k - 1].has("MATERIAL"):
+        return False
+    j = k + 2
+    while j < len(toks) and toks[j].has("DET", "POSSP") and not toks[j].has("MATERIAL"):
+        j += 1
+    return j < len(toks) and toks[j].cats[:1] == ["MATERIAL"]
+
+
+PHRASE_ENDS = ("NOUN", "MATERIAL", "IDENT", "COLOR", "SIZE")
+
+
+def _said_after(toks: list[Token]) -> list[Token]:
+    """ "the water, the medium cup I mean, tip it ...": "I mean" said right after a phrase, between commas, marks
+    that phrase as the correction of the one before it (the resolver reads the two as one: see
+    offline._appositions); it does not end a clause, so the clause and the phrase before it stay the request's."""
+    out = list(toks)
+    for k in range(1, len(out) - 1):
+        t = out[k]
+        if not (t.cats[:1] == ["CORRECT"] and t.text.lower() in ("i mean", "i meant")):
+            continue
+        if out[k - 1].has(*PHRASE_ENDS) and out[k + 1].has("COMMA") and _phrase_before(out, k - 1):
+            out[k] = Token([("POLITE", "i mean")], t.text, t.start, t.end)
+    return out
+
+
+def _phrase_before(toks: list[Token], k: int) -> bool:
+    """Whether the phrase ending at toks[k] follows a comma after another phrase ("the small cup, the juice")."""
+    j = k
+    while j >= 0 and not toks[j].has("COMMA", *SEPS_EARLY):
+        j -= 1
+    return j > 0 and toks[j - 1].has(*PHRASE_ENDS)
+
+
+def _negated_or(toks: list[Token]) -> list[Token]:
+    """ "not the blue one or the green one", "except the red one or the white one": an "or" before a phrase, after a
+    "not" or an exception in the same part, is "and" (neither one nor the other is meant). Elsewhere "or" stays a word
+    the lexicon does not know ("the red or the blue cup" asks)."""
+    out: list[Token] = []
+    negated = False
+    for k, t in enumerate(toks):
+        if t.has(*SEPS_EARLY, "CSEP", "VERB") and not t.has("NEG"):
+            negated = t.has("VERB") and negated  # "don't pour the milk or the juice": still the "not"'s
+        if t.has("NEG", "COPNEG", "HAVENOT", "EXCEPT", "ANDNOT"):
+            negated = True
+        # a phrase after it, not a word of one ("the bowl that isn't blue or yellow" is read as it was)
+        phrase = k + 1 < len(toks) and toks[k + 1].has("DET", "POSSP")
+        if negated and phrase and t.text.lower() in ("or", "nor") and not t.senses:
+            out.append(Token([("CONJ", "and")], t.text, t.start, t.end))
+            continue
+        out.append(t)
     return out
 
 
@@ -1653,7 +1843,15 @@ def _links(toks: list[Token]) -> list[Token]:
         verb_next = k < n and toks[k].has("VERB") and not toks[k].has("NOUN")
         neg_verb = k + 1 < n and toks[k].has("NEG") and toks[k + 1].has("VERB", "WRAP")
         subject_next = k < n and toks[k].has("SUBJ")  # "..., and we'll call it done": a clause with a subject
-        return (j, ("CSEP", "then")) if verb_next or neg_verb or subject_next else None
+        # "the milk doesn't go in a cup, it goes in the tall glass": a pronoun and its verb open a clause of their own
+        pronoun_next = (
+            k + 1 < n
+            and toks[k].has("PRON")
+            and toks[k].text.lower() in ("it", "they")
+            and toks[k + 1].has("VERB")
+            and not toks[k + 1].has("NOUN")
+        )
+        return (j, ("CSEP", "then")) if verb_next or neg_verb or subject_next or pronoun_next else None
 
     return _merge_runs(toks, rule)
 

@@ -132,23 +132,33 @@ def _unrepeated(commands: list[Command]) -> list[Command]:
     for k, c in enumerate(commands):
         prev = out[-1] if out else None
         alone = c.intent is None and len(c.themes) == 1 and not (c.goals or c.sources or c.negated or c.corrects)
-        if prev is not None and prev.top and alone:
-            m = c.themes[0]
-            words = set(m.text.lower().replace(".", " ").split())
-            said = [set(x.text.lower().split()) for x in prev.top[-NEAR_PHRASES:]]
-            if words and not m.pronoun and any(words <= w for w in said):
-                continue
+        if alone and prev is not None and _said_in(c.themes[0], prev.top[-NEAR_PHRASES:]):
+            continue
         nxt = commands[k + 1] if k + 1 < len(commands) else None
-        if alone and nxt is not None and nxt.top and not (nxt.corrects or nxt.negated or nxt.narrows):
+        if alone and nxt is not None and not (nxt.corrects or nxt.negated or nxt.narrows):
             # "ah, right, sugar. the sugar into the blue bowl": a phrase said alone, then said again in full in the
             # request right after it, is the thing the request names (it was announced), not a second thing
-            m = c.themes[0]
-            words = {w for w in m.text.lower().replace(".", " ").split() if w not in ("the", "a", "an", "some")}
-            ahead = [set(x.text.lower().split()) for x in nxt.top[:NEAR_PHRASES]]
-            if words and not m.pronoun and not m.quant and any(words <= w for w in ahead):
+            if _said_in(c.themes[0], nxt.top[:NEAR_PHRASES]):
                 continue
         out.append(c)
     return out
+
+
+SAID_AGAIN_IGNORED = frozenset({"the", "a", "an", "some"})
+
+
+def _said_in(m: Mention, phrases: list[Mention]) -> bool:
+    """Whether a phrase's words (articles aside) are all words of one of these phrases: it says that one again. A
+    pronoun or a quantity ("all of them") says more than a phrase's words."""
+    if m.pronoun or m.quant:
+        return False
+    words = _said_words(m)
+    return bool(words) and any(words <= _said_words(x) for x in phrases)
+
+
+def _said_words(m: Mention) -> set[str]:
+    """A phrase's words, as `_said_in` compares them."""
+    return {w for w in m.text.lower().replace(".", " ").split() if w not in SAID_AGAIN_IGNORED}
 
 
 def _at(m: Mention) -> int:
@@ -651,6 +661,12 @@ def _command(
     excluded_role = last_role
     tilting = intent == "tilt"
     excluded_here: Mention | None = None
+    # the kind of the last item before each position that is not courtesy or manner (one pass: round 8 found "very
+    # very ... slowly" quadratic when each unknown word looked back through all of them)
+    said_before: list[str | None] = [None] * (len(items) + 1)
+    for n, it in enumerate(items):
+        quiet = it.kind in ("polite", "adverb", "answer", "manner")
+        said_before[n + 1] = said_before[n] if quiet else it.kind
     for n, it in enumerate(items):
         k = it.kind
         if k == "manner":
@@ -659,8 +675,7 @@ def _command(
             continue
         if k == "unknown":
             assert it.token is not None
-            before = [x for x in items[:n] if x.kind not in ("polite", "adverb", "answer", "manner")]
-            where_verb = not before or before[-1].kind == "link"
+            where_verb = said_before[n] is None or said_before[n] == "link"
             if where_verb or tilting or cmd.quantities:
                 why = "it stands where a verb would" if where_verb else "it could change a limit I was given"
                 return f"I do not know the word '{it.token.text}', and {why}; I will not guess at it"

@@ -36,12 +36,14 @@ from bt_pour.semantic.meaning import NEAR_PHRASES, Request, interpret, mentions_
 from bt_pour.semantic.parse import Item, Mention, ParseError, parse, parse_parts
 from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, objects, role_problem
 from bt_pour.semantic.unused import (
+    AFTER_WHY,
     ASIDE_WHY,
     MANNER_WHY,
     REMARK_WHY,
     RESTART_WHY,
     STORY_WHY,
     Unused,
+    after_request,
     inert_part,
     remark_subjects,
     remarks,
@@ -81,6 +83,7 @@ HANDING = frozenset({"to", "toward", "towards", "over to", "->", "→"})
 MAX_ANSWERS = 12
 ANSWER_DEPTH = 2
 TASKS = "I can pour from one container into another, or put an object into a container"
+TWO_TARGETS = "one target per task"
 # The refusals that say only that the parse failed: where a part was kept from the remarks, that part is the reason.
 GENERIC_REFUSALS = ("I could not follow", "I do not know the word", "I could not tell what")
 # Words a correction can take up: an object, contents, a description, a place, a verb.
@@ -381,18 +384,28 @@ class OfflineResolver:
             unused += [Unused(instruction[kept[a].start : kept[b - 1].end], RESTART_WHY) for a, b in broken]
             dropped = {j for a, b in broken for j in range(a, b)}
             kept = [t for j, t in enumerate(kept) if j not in dropped]
-        refusal = self._meaning_refusal(kept)
+        refusal = self._meaning_refusal(kept, actions=False)
         if refusal:
             return Unsupported(refusal)
         if all(t.has(*SEPS) for t in kept) and instruction.rstrip().endswith("?"):
             # "is the bowl empty?": all of it asks about the scene
             return Unsupported(f"that is a question, not a task; {TASKS}")
         self.tokens_processed += len(kept)
-        parsed = parse_parts(kept, instruction, self._aside)
+        self._tail: tuple[int, int] | None = None
+        parsed = parse_parts(kept, instruction, self._aside, self._after_request)
+        # an action the robot does not do is refused, unless it is a thing in what came after the request ("take a
+        # break": `after_request` lets such a word through only after "a")
+        tail = self._tail if not isinstance(parsed, ParseError) and self._tail in parsed[1] else None
+        refusal = self._action_refusal(kept[: tail[0]] if tail else kept)
+        if refusal:
+            return Unsupported(refusal)
         if isinstance(parsed, ParseError):
             return self._parse_refusal(kept, parsed, instruction)
         clauses, asides = parsed
-        unused += [Unused(instruction[kept[a].start : kept[b - 1].end], ASIDE_WHY) for a, b in asides]
+        unused += [
+            Unused(instruction[kept[a].start : kept[b - 1].end], AFTER_WHY if (a, b) == self._tail else ASIDE_WHY)
+            for a, b in asides
+        ]
         replaces = bound["correction"][0] if "correction" in bound else None
         # a second reading of the same clauses needs them as parsed (reading them fills phrases in from others)
         spare = copy.deepcopy(clauses) if replaces is None and _corrects(clauses) else None
@@ -476,6 +489,11 @@ class OfflineResolver:
         corrected = a > 0 and tokens[a - 1].has("CORRECT") and any(t.has(*ARGUMENT_WORDS) for t in tokens[b:])
         before_request = any(t.senses[:1] and t.senses[0][0] == "VERB" for t in tokens[b:])
         return inert_part(tokens[a:b], self.voc.conditions, corrected or before_request)
+
+    def _after_request(self, tokens: list[Token], a: int) -> bool:
+        """Whether tokens[a:], after a whole request, may be set aside (unused.after_request); noted for its report."""
+        self._tail = (a, len(tokens))
+        return after_request(tokens[a:], self.voc.conditions)
 
     def _ask_to_confirm(
         self, decision: TaskDecision, unsure: list[Token], instruction: str, bound: dict[str, list[str]]
@@ -597,17 +615,23 @@ class OfflineResolver:
         kind = next((str(v) for c, v in self.voc.phrases.get((word,), []) if c == "CONTROL"), "rules")
         return CONTROL_REASONS[kind].format(words=repr(word)) + "; I will not do any part of this instruction"
 
-    def _meaning_refusal(self, tokens: list[Token]) -> str | None:
-        """Refusals by meaning, wherever the words stand: control of the arm, the rules, actions it does not do."""
+    def _meaning_refusal(self, tokens: list[Token], actions: bool = True) -> str | None:
+        """Refusals by meaning, wherever the words stand: control of the arm, the rules, actions it does not do
+        (`actions`: else `_action_refusal` is asked after the parse)."""
         control = self._control_refusal(tokens)
         if control is not None:
             return control
         for t in tokens:
-            if t.senses and t.senses[0][0] == "NONTASK":
+            if actions and t.senses and t.senses[0][0] == "NONTASK":
                 return f"'{t.text}' is not something this robot does; {TASKS}"
             if t.senses and t.senses[0][0] == "CANCEL":
                 return f"you called it off ('{t.text}'), so there is nothing to do"
         return self._broken_off(tokens)
+
+    def _action_refusal(self, tokens: list[Token]) -> str | None:
+        """An action the robot does not do, wherever it stands."""
+        t = next((t for t in tokens if t.senses and t.senses[0][0] == "NONTASK"), None)
+        return None if t is None else f"'{t.text}' is not something this robot does; {TASKS}"
 
     def _broken_off(self, tokens: list[Token]) -> str | None:
         """ "pour the milk into the bowl, no wait": a correction with nothing after it to take; do not guess."""
@@ -682,6 +706,7 @@ class Decider:
         chosen: dict[int, list[str]] | None = None,
     ) -> None:
         self.refs, self.scene, self.req, self.instruction, self.bound = refs, scene, req, instruction, bound
+        self._narrows: dict[tuple[int, str], bool] = {}  # (id(exclusion), target role) -> whether it narrows sources
         self.held = scene.held.object_id if scene.held else None
         self.chosen = chosen if chosen is not None else {}  # id(source mention) -> the ids bound to it
         self._said_starts = [x.start for x in req.said]
@@ -828,7 +853,7 @@ class Decider:
             if found.objs and not found.tied:  # "the fullest glass": the one it names, not every glass
                 found = self.refs.graded(self.actual(m), found.objs)
             if found.objs and all(o.container and not o.empty for o in found.objs):
-                if intent == "elliptic" or _by_contents(self.actual(m)):
+                if intent == "elliptic" or _by_contents(self.refs.read(self.actual(m))):
                     return True  # "the jar with more in it goes into the bowl": named by what it holds, poured
                 what = self.actual(m).text
                 return ClarifyDecision(
@@ -857,14 +882,56 @@ class Decider:
         if not self.req.sources:
             return self.implicit_source(role)
         out: list[str] = []
+        merged: dict[int, list[str]] = {}  # id(mention) -> the one object of the apposition it is part of
+        groups = {g[0]: g for g in _appositions(self.req.sources, self.instruction)}  # by where each starts
         for k, m in enumerate(self.req.sources):
-            got = self.one_source(m, role, k, out)
+            if m.pronoun and id(self.actual(m)) in merged:
+                continue  # "my coffee, the red mug, could you empty it": "it" is the phrases said before it
+            group = groups.get(k)
+            got: list[str] | Decision | None = None
+            if group is not None:
+                got = self.apposed([self.req.sources[j] for j in group], role, k, out)
+                if isinstance(got, list):
+                    merged |= {id(self.req.sources[j]): got for j in group}
+            elif id(m) in merged:
+                continue  # a later phrase of an apposition already read
+            if got is None:
+                got = self.one_source(m, role, k, out)
             if not isinstance(got, list):
                 return got
             self.chosen[id(m)] = got
             self.chosen[id(self.actual(m))] = got
             out.extend(got)
         return out
+
+    def apposed(self, members: list[Mention], role: str, k: int, so_far: list[str]) -> list[str] | Decision | None:
+        """Phrases of one source said one after the other with only a comma or a dash between ("the small cup, the
+        juice I mean", "my coffee, the red mug"): a later one followed by "I mean" / "sorry" corrects the ones before
+        it (only it is read); otherwise, when every phrase can mean one and the same object, that object. None: they
+        are read one by one, as a list."""
+        fixed = next((j for j in range(len(members) - 1, 0, -1) if _corrects_after(members[j], self.instruction)), None)
+        common: set[str] | None = None
+        each: list[Obj] = []
+        for m in members:
+            found = self.pick(m, role, exclude=set(so_far), excludes=self.req.excludes.get("source", []))
+            if isinstance(found, Unsupported) or found.near:
+                common = set()
+                break
+            ids = {o.id for o in found.objs}
+            common = ids if common is None else common & ids
+            each += found.objs[:1] if len(found.objs) == 1 else []
+        if common is not None and len(common) == 1:
+            return sorted(common)  # "the pitcher - the water I mean": the pitcher of water, said more exactly
+        if fixed is not None:
+            return self.one_source(members[fixed], role, k, so_far)  # "the small cup, the water I mean": the water
+        if len(each) < len(members):
+            return None
+        if len(each) == len(members) and len({o.id for o in each}) > 1:
+            # "the small cup, the teapot, into ...": two things, each said as the one: which is meant?
+            return self.ask(
+                "source", list({o.id: o for o in each}.values()), "pour from" if role == "pour_source" else "pick up"
+            )
+        return None
 
     def implicit_source(self, role: str) -> list[str] | Decision:
         """ "fill the empty cup": whatever can be poured into it, if that is one container."""
@@ -932,10 +999,20 @@ class Decider:
             if not ok:
                 return Unsupported(f"say where to {'pour' if pour else 'put'} {what}; there is no container for it")
             return self.ask("target", ok, "pour into" if pour else "put it in", sources=sources, pour=pour)
+        got = self.one_target(self.req.targets, pour, sources, banned)
+        fixed = _corrected_after(self.req.targets, self.instruction)
+        if isinstance(got, Unsupported) and got.reason.startswith(TWO_TARGETS) and len(fixed) < len(self.req.targets):
+            # "into the big bowl, the measuring cup I mean": two that cannot be one, the later said as the correction
+            return self.one_target(fixed, pour, sources, banned)
+        return got
+
+    def one_target(self, targets: list[Mention], pour: bool, sources: list[str], banned: set[str]) -> str | Decision:
+        """The one object every target phrase can mean, or a question / refusal."""
+        role = "pour_target" if pour else "place_target"
         verb = "pour into" if pour else "put it in"
         common: list[Obj] | None = None
         named: list[str] = []
-        for m in self.req.targets:
+        for m in targets:
             m = self.actual(m)
             if m.pronoun and id(m) not in self.req.antecedents and m.pronoun not in ("you", "me"):
                 ok = [o for o in check_role(self.refs.objs, role).ok if o.id not in sources and o.id not in banned]
@@ -952,8 +1029,7 @@ class Decider:
             common = found.objs if common is None else [o for o in common if o.id in ids]
             if not common:  # two targets that cannot be one object ("into the cup and the bottle into the bowl")
                 return Unsupported(
-                    f"one target per task, and the instruction names {len(named)} ({'; '.join(named)}); "
-                    "ask for one at a time"
+                    f"{TWO_TARGETS}, and the instruction names {len(named)} ({'; '.join(named)}); ask for one at a time"
                 )
         assert common is not None
         if len(common) > 1:
@@ -1025,6 +1101,26 @@ class Decider:
                 out.add(found.objs[0].id)
         return out
 
+    def narrows_sources(self, ex: Mention, target_role: str) -> bool:
+        """Whether a soft exclusion set against the sources narrows a source phrase's candidates (it names some of them
+        and leaves some): derived from the phrases themselves, whatever was resolved before (issue 23, round 8: it was
+        a flag the sources' resolution set and the target's read)."""
+        key = (id(ex), target_role)
+        if key not in self._narrows:
+            role = "pour_source" if target_role == "pour_target" else "pick"
+            self._narrows[key] = False
+            for m in self.req.sources[:NEAR_PHRASES]:  # a bounded look, as a pronoun's: the cost stays linear
+                m = self.actual(m)
+                if m.pronoun or _everything(m):
+                    continue
+                found = self.refs.resolve(m)
+                fit = {o.id for o in found.objs if role_problem(o, role) is None}
+                named = self.excluded(ex, m)
+                if named & fit and fit - named:
+                    self._narrows[key] = True
+                    break
+        return self._narrows[key]
+
     def pick(self, m: Mention, role: str, exclude: set[str], excludes: list[Mention]) -> Found | Unsupported:
         """Objects a phrase means that can fill the role: exact constraints, rows, sizes among all of the kind,
         the role, then the other graded constraints."""
@@ -1041,12 +1137,11 @@ class Decider:
         if m.other:  # "the other empty glass": not the one said before (excluded, corrected away, or in the task)
             drop |= self.said_before(m)
         for ex in excludes:
-            if ex.unless_source is not None and ex.unless_source.narrowed:
+            if ex.unless_source is not None and self.narrows_sources(ex.unless_source, role):
                 continue  # "into the red bowl, not the nearly empty one": it said which source, not which bowl
             named = self.excluded(ex, m)
             if ex.soft and not (named & fit and fit - named):
                 continue  # an exclusion of another kind than the target narrows the sources, never empties them
-            ex.narrowed = ex.narrowed or ex.soft
             drop |= named
         sized: set[str] | None = None
         if m.sizes:  # "the tall glass" is the tallest glass, empty or not (issue 23)
@@ -1124,6 +1219,66 @@ class Decider:
     def noun(self, m: Mention) -> str:
         """The plural head noun of a phrase, for a reason."""
         return m.heads[-1][2] if m.heads else "containers"
+
+
+PLURALS = frozenset({"them", "they", "these", "those", "both"})
+# What may stand between two phrases of one thing, and what says the later one corrects the one before it
+APPOSITION_GAP = frozenset({",", "-", "—", "–", "er", "erm", "um", "uh"})
+CORRECTS_AFTER = (("i", "mean"), ("i", "meant"), ("sorry",), ("rather",))
+
+
+def _appositions(sources: list[Mention], text: str, lists: bool = True) -> list[list[int]]:
+    """Runs of source phrases (indices) said one after the other with only a comma, a dash or a hesitation between
+    them, none of them a pronoun, a plural or counted ("the small cup, the juice I mean"); a run the next phrase
+    continues with "and" / "or" is a list ("the red cup, the blue cup and the jug")."""
+    runs: list[list[int]] = []
+    for k in range(1, len(sources)):
+        a, b = sources[k - 1], sources[k]
+        if any(m.pronoun or m.plural or m.quant or m.number for m in (a, b)):
+            continue
+        gap = text[a.end : b.start].lower().replace(",", " , ").split()
+        gap = [w for w in gap if not _is_marker_word(w)] if _corrects_after(a, text) else gap
+        if not gap or not set(gap) <= APPOSITION_GAP:
+            continue
+        if runs and runs[-1][-1] == k - 1:
+            runs[-1].append(k)
+        else:
+            runs.append([k - 1, k])
+    out = []
+    for run in runs:
+        after = sources[run[-1] + 1] if run[-1] + 1 < len(sources) else None
+        end = sources[run[-1]].end
+        nxt = (
+            text[end : min(after.start if after is not None else len(text), end + 60)].lower().replace(",", " ").split()
+        )
+        if lists and after is not None and ("and" in nxt or "or" in nxt) and not after.pronoun:
+            continue  # "the red cup, the blue cup and the jug": a list
+        if lists and (nxt[:1] in (["too"], ["also"], ["as"]) or any(w in PLURALS for w in nxt[:4])):
+            continue  # "the pitcher, the red mug too", "the pitcher, the red mug, pour them ...": a list
+        out.append(run)
+    return out
+
+
+def _corrected_after(mentions: list[Mention], text: str) -> list[Mention]:
+    """The phrases of one role without those a later phrase of theirs corrects ("into the big bowl, the little one I
+    mean": the little one; main poured into the big bowl)."""
+    dropped: set[int] = set()
+    for run in _appositions(mentions, text, lists=False):
+        fixed = next((j for j in reversed(run[1:]) if _corrects_after(mentions[j], text)), None)
+        if fixed is not None:
+            dropped |= {j for j in run if j < fixed}
+    return [m for j, m in enumerate(mentions) if j not in dropped]
+
+
+def _is_marker_word(w: str) -> bool:
+    """A word of a correction marker said after the phrase it gives ("I mean")."""
+    return any(w in marker for marker in CORRECTS_AFTER)
+
+
+def _corrects_after(m: Mention, text: str) -> bool:
+    """Whether a phrase is followed at once by "I mean" / "sorry" / "rather": it corrects what was said before it."""
+    words = text[m.end : m.end + 24].lower().replace(",", " , ").split()  # a few words on: linear in the text
+    return any(tuple(words[: len(marker)]) == marker for marker in CORRECTS_AFTER)
 
 
 def _telling_parts(tokens: list[Token]) -> list[bool]:

@@ -137,6 +137,16 @@ def _relative_to_landmark(m: Mention) -> Mention | None:
     return replace(m, content=[], relations=[replace(rel, landmarks=[moved])])
 
 
+def _named_in_tie(m: Mention, tied: Found) -> Found:
+    """ "the little bowl" when two bowls are too close in size to tell apart and one of them is bowl_little: the
+    phrase's word that is the id's own word (a stem of one of the tied ids, and of no other) names it (issue 23, round
+    8). Otherwise the tie stands (and is asked about)."""
+    words = set(m.text.lower().split())
+    stems = {o.id: set(o.id.lower().split("_")[1:]) for o in tied.objs}
+    named = [o for o in tied.objs if stems[o.id] & words]
+    return Found(named) if len(named) == 1 else tied
+
+
 @dataclass
 class Found:
     """What a mention picked out: the objects (one, or several when it cannot tell or means a set), or why none."""
@@ -176,6 +186,8 @@ class References:
         self.viewpoint = viewpoint
         self.user = (user_x, 0.0)
         self.antecedent = antecedent
+        # id(phrase) -> (the phrase, the phrase as read): the phrase is kept so its id stays its own
+        self._readings: dict[int, tuple[Mention, Mention]] = {}
 
     # -- frames ---------------------------------------------------------------------------------------------------
     def frame(self, frame: str | None) -> str:
@@ -213,25 +225,36 @@ class References:
             if not inner.objs:
                 return inner
             pool = inner.objs
+        m = self.read(m)
         found = self.exact(m, list(self.objs if pool is None else pool))
-        if not found.objs and not found.near:
-            nearer = _relative_to_landmark(m)
-            # "the bowl beside the jug that's got milk in it": no bowl has milk; the jug does. The landmark is then
-            # exactly the jugs that hold it (by id), and a landmark that holds none of it is no reading either.
-            marks = self.exact(nearer.relations[0].landmarks[0], list(self.objs)).objs if nearer is not None else []
-            if nearer is not None and marks:
-                rel = nearer.relations[0]
-                lm = replace(rel.landmarks[0], ids=[(o.id, o.id) for o in marks])
-                again = self.resolve(replace(nearer, relations=[replace(rel, landmarks=[lm])]), pool)
-                if again.objs:
-                    # the phrase is read so from here on (the role checks and the relation's grading read it too)
-                    m.content, m.relations = [], [replace(rel, landmarks=[lm])]
-                    return again
-                return found
         if not found.objs or found.near:
             return found
         found = self.placed(m, found.objs)
         return found
+
+    def read(self, m: Mention) -> Mention:
+        """The phrase as it is read: itself, or, when contents said after a relation's landmark fit no object of the
+        phrase's kind but fit the landmark ("the bowl beside the jug that's got milk in it": no bowl has milk; the jug
+        does), the phrase with them moved to the landmark, which is then exactly the objects that hold them (by id).
+        Worked out from the phrase alone, once, and never written into it: whatever reads the phrase first, the
+        relation's grading and the role checks read the same (issue 23, round 8: the phrase was rewritten)."""
+        if m.pronoun or m.partitive is not None:
+            return m
+        got = self._readings.get(id(m))
+        if got is not None and got[0] is m:
+            return got[1]
+        reading = m
+        nearer = _relative_to_landmark(m)
+        if nearer is not None and not self.exact(m, list(self.objs)).objs:
+            marks = self.exact(nearer.relations[0].landmarks[0], list(self.objs)).objs
+            if marks:
+                rel = nearer.relations[0]
+                lm = replace(rel.landmarks[0], ids=[(o.id, o.id) for o in marks])
+                moved = replace(nearer, relations=[replace(rel, landmarks=[lm])])
+                if self.resolve(moved).objs:
+                    reading = moved
+        self._readings[id(m)] = (m, reading)
+        return reading
 
     def pronoun(self, m: Mention) -> Found:
         """ "it", "them", "you", "me": the antecedent, or the robot / the user as a landmark."""
@@ -317,6 +340,12 @@ class References:
                 keep = _closest(keep, lambda o: -o.fill, FILL_MARGIN) if keep else keep
             elif state == "nearly_empty":
                 keep = _closest(keep, lambda o: o.fill, FILL_MARGIN) if keep else keep
+            elif state == "full" and len(keep) > 1 and not (m.plural or m.quant or m.number):
+                # "the full glass" of one glass nearly full and one nearly empty: the nearly full one (issue 23,
+                # round 8); with none or every one nearly full, "full" only says it holds something, as before
+                nearly = [o for o in keep if o.fill >= NEARLY_FULL]
+                if nearly and all(o.fill <= 0.5 for o in keep if o not in nearly):  # the others half full at most
+                    keep = _closest(nearly, lambda o: -o.fill, FILL_MARGIN)
             if not keep:
                 return Found(
                     [], f"there is no {self.noun_words(m, '')} that is {_fill_word(state)}{self.listing(objs)}"
@@ -510,6 +539,8 @@ class References:
         """Size words, among every object the phrase names (empty ones included): the clear winner, or the tie."""
         for dim, sign, _degree in m.sizes:
             found = self.by_size(objs, dim, sign)
+            if found.tied:
+                found = _named_in_tie(m, found)
             if found.tied or not found.objs:
                 return found
             objs = found.objs
@@ -518,6 +549,7 @@ class References:
     def graded(self, m: Mention, objs: list[Obj], sizes: bool = True) -> Found:
         """Relations, distance superlatives, sizes (unless already applied) and comparative fill, each keeping the
         clear winner."""
+        m = self.read(m)
         for rel in m.relations:
             found = self.related(m, objs, rel)
             if not found.objs or found.tied:

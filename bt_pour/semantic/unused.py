@@ -68,18 +68,19 @@ def remarks(
         if t is None or (t.senses and t.senses[0][0] in SEPS) or (t is not None and t.has("CSEP")):
             why = _preferred(part) if correcting else None
             told = False
+            listed = bool(part) and told_before and ends_in_phrase and _continues_a_list(part)
+            remark_like = why is None and not listed and bool(part) and _is_remark(part, intents, subordinate)
+            guard = _could_change_the_task(part, opener, not told_before) if remark_like else None
+            if guard is not None and kept is not None:
+                kept.append((text[part[0].start : part[-1].end], guard))  # read as a remark, kept for what it says
             if why is not None:
                 out.append((part[why].start, part[-1].end))  # "..., actually no, the bowl's better": the bowl
-            elif part and told_before and ends_in_phrase and _continues_a_list(part):
+            elif listed:
                 # "we came back with a pear, a banana and a lemon, ...": the phrases after a remark's last phrase
                 # are more of its list, not things to move
                 out.append((part[0].start, part[-1].end))
                 told = True
-            elif (
-                part
-                and _is_remark(part, intents, subordinate)
-                and not _kept_for(part, _could_change_the_task(part, opener, not told_before), text, kept)
-            ):
+            elif remark_like and guard is None:
                 # "the mugs? they can wait, ...": the phrase a remark's pronoun takes up is what it tells about
                 topic = before and _opens_with_pronoun(part)
                 out.append((before[0].start if topic else part[0].start, part[-1].end))
@@ -103,13 +104,6 @@ def remarks(
         else:
             part.append(t)
     return out
-
-
-def _kept_for(part: list[Token], why: str | None, text: str, kept: list[tuple[str, str]] | None) -> bool:
-    """Whether a remark-like part is kept in the parse for `why`; noted in `kept` (its words, the reason) if so."""
-    if why is not None and kept is not None:
-        kept.append((text[part[0].start : part[-1].end], why))
-    return why is not None
 
 
 def _continues_a_list(part: list[Token]) -> bool:
@@ -682,6 +676,38 @@ STORY_BARS = (
     "IDENT",
 )
 TELLS = ("SUBJ", "STORY", "COP", "POSS", "HAVE", "COPNEG", "RELPRON")
+# ... of those, what counts may stand in a part that tells (a time or an amount of its own: round 8); the rest never
+STORY_COUNTS = ("NUMBER", "QTY", "AMOUNT", "UNIT")
+STORY_BARS_ALWAYS = tuple(c for c in STORY_BARS if c not in STORY_COUNTS)
+
+
+def _request_opens(tokens: list[Token], k: int) -> bool:
+    """Whether a request opens at tokens[k]: a verb of mine or a polite frame, after at most two words of courtesy
+    ("just pour ...", "could you tip ...", "please pop ...")."""
+    j = k
+    while j < len(tokens) and j - k < 2 and tokens[j].cats[:1] == ["POLITE"]:
+        j += 1
+    return j < len(tokens) and tokens[j].cats[:1] in (["VERB"], ["WRAP"])
+
+
+# What relays or wishes an amount or a time ("the kids want 2 cups each", "she needs it in ten minutes")
+ASKING = RELAYING | frozenset(
+    {"want", "wanted", "need", "needs", "needed", "like", "likes", "prefer", "prefers", "expect", "expects", "ask"}
+)
+
+
+def _asking_parts(tokens: list[Token]) -> list[bool]:
+    """Per part (between separators): whether it relays what someone asked ("my son said ..."), holds a verb of mine
+    or a wish ("I need it in ten minutes"), or a word of control; a count in such a part may be a limit."""
+    out = [False]
+    for t in tokens:
+        if t.has("COMMA", "CSEP", "PERIOD", "SEMI", "DASH", "EXCL"):
+            out.append(False)
+        elif t.text.lower() in ASKING or t.cats[:1] in (["VERB"], ["WRAP"]) or t.has("CONTROL", "YOU"):
+            out[-1] = True
+    return out
+
+
 # words of condition that open a clause of when to act; the other CONDITION words ("later", "tonight", "an hour")
 # only say when, and in a part that already tells of someone ("my brother's coming over later") they are the story's
 CONDITION_OPENERS = frozenset(
@@ -711,37 +737,198 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
     now just pour ..."): the token after the last "so", "but" or "anyway" that opens a part, when everything before
     it is told. Told: each part of it has a subject of its own or a copula before any verb, "not" or place of mine
     ("she spilt beans all over the floor", "the coffee in the white mug was for Dave", not "the milk into the cup");
-    no word of it counts, limits, corrects, speaks to the robot or says a time or condition; and it holds at least
-    one statement. None: no such story. Linear: one pass."""
-    pivot = None
-    for k in range(1, len(tokens)):
-        word = tokens[k].text.lower()
-        if word in PIVOTS and (tokens[k - 1].has(*SEPS) or tokens[k].has("CSEP")) and k + 1 < len(tokens):
-            pivot = k
-    if pivot is None:
-        return None
-    start = pivot + 1
-    while start < len(tokens) and (tokens[start].has(*SEPS) or tokens[start].cats[:1] == ["POLITE"]):
-        start += 1
-    if start >= len(tokens):
-        return None
+    no word of it limits, corrects, speaks to the robot or says a condition; a time or an amount only in a part that
+    tells and asks for nothing ("I've got a meeting in ten minutes"); and it holds at least one statement. The pivot
+    is the last one the story reaches ("..., anyway pour my coffee into the cup so I can take it": "anyway", not the
+    "so" of the purpose after the request). None: no such story. Linear: one pass."""
+    asks = _asking_parts(tokens)
+    best = None
     told_any = False
+    predicated = False  # ... and says something of it (a verb that tells, a copula)
     told = False  # the part so far has a subject of its own or a copula
-    for k, t in enumerate(tokens[:pivot]):
+    part = 0
+    for k, t in enumerate(tokens):
+        word = t.text.lower()
+        if k and word in PIVOTS and (tokens[k - 1].has(*SEPS) or t.has("CSEP")) and k + 1 < len(tokens) and told_any:
+            best = k  # everything before it is told
+        elif k + 1 < len(tokens) and word == "anyway" and tokens[k + 1].has(*SEPS) and told and told_any:
+            best = k  # "..., it's always late anyway, pour the tea ...": said at the end of the story's last part
+        elif k and tokens[k - 1].has(*SEPS) and predicated and _request_opens(tokens, k):
+            best = k - 1  # "the kids left half the bottle, pour what's left into ...": the request says itself
         if t.has("COMMA", "CSEP", "PERIOD", "SEMI", "DASH", "EXCL"):
             told = False
+            part += 1
             continue
         nxt = tokens[k + 1] if k + 1 < len(tokens) else None
         place = t.has("GOAL", "SRC") and nxt is not None and nxt.cats[:1] and nxt.cats[0] in NP_START
-        words = t.text.lower().split()
-        if t.has(*STORY_BARS) or t.has("QMARK", "COLON"):
-            return None
+        words = word.split()
+        # "I've got a meeting in ten minutes", "the kids left half the bottle": a time or an amount in what someone
+        # tells is the story's, unless the part relays a request, asks for something or it counts what is poured
+        counted = t.has(*STORY_COUNTS) and told and not asks[part] and not t.has(*STORY_BARS_ALWAYS)
+        if counted and t.has("AMOUNT") and nxt is not None and nxt.text.lower() in ("of", *OF_THE_POUR):
+            counted = False  # "half of it", "a drop of them"
+        if (t.has(*STORY_BARS) and not counted) or t.has("QMARK", "COLON"):
+            break
         if any(w in conditions and (w in CONDITION_OPENERS or not told) for w in words):
-            return None  # "when my mum gets here", "..., later, so": it may put the act off (not "he's coming later")
+            break  # "when my mum gets here", "..., later, so": it may put the act off (not "he's coming later")
         someone = t.has("POSSP") and nxt is not None and (nxt.unknown or nxt.text.lower() in persons)  # "my gran"
         if t.has(*TELLS) or someone or (words and words[-1] in persons and not t.has("ME")):
             told = told_any = True
+            predicated = predicated or t.has("STORY", "COP", "HAVE", "POSS", "COPNEG")  # not a topic ("that jar, ...")
             continue
         if (t.cats[:1] in (["VERB"], ["NONTASK"], ["WRAP"]) or t.has("NEG") or place) and not told:
-            return None  # "pour the milk", "don't", "the milk into the cup": it could be a request of its own
-    return start if told_any else None
+            break  # "pour the milk", "don't", "the milk into the cup": it could be a request of its own
+        predicated = predicated or (told and (t.unknown or t.cats[:1] in (["VERB"], ["NONTASK"])))  # "my uncle swears"
+    if best is None:
+        return None
+    start = best + 1
+    while start < len(tokens) and (tokens[start].has(*SEPS) or tokens[start].cats[:1] == ["POLITE"]):
+        start += 1
+    return start if start < len(tokens) else None
+
+
+# -- what comes after a whole request (issue 23, round 8) -----------------------------------------------------------
+AFTER_WHY = (
+    "said after the whole request, about the robot's time after it or the speaker's: it names nothing in the scene, "
+    "asks for no action of mine and says no amount, limit, time or condition"
+)
+# A clause after the request may only hold these (every sense of the token) ...
+AFTER_WORDS = frozenset(
+    {
+        "UNK_WORD",
+        "UNK_MOD",
+        "POLITE",
+        "ADV",
+        "STORY",
+        "SUBJ",
+        "DET",
+        "POSSP",
+        "PRON",
+        "ME",
+        "CONJ",
+        "SEQ",
+        "PARTICLE",
+        "HAVE",
+        "FOR",
+        "OF",
+        "COMMA",
+        "CSEP",
+        "PERIOD",
+        "EXCL",
+        "DASH",
+        "ANSWER",
+        "NONTASK",
+        "WRAP",
+        "YOU",
+        "VERB",
+        "NOUN",
+        "NUM_NP",
+        "NUM",
+        "COP",
+    }
+)
+# ... and the robot's verbs only as the light verb of a rest ("take a break", "have a breather")
+LIGHT_VERBS = frozenset({"have", "take"})
+# ... whose thing is a rest or a good time: "take a break", "have a nice evening" ("take a picture", "have a look"
+# could be something to do, and are no clause after the request)
+REST_NOUNS = frozenset(
+    {
+        "break",
+        "rest",
+        "breather",
+        "breath",
+        "nap",
+        "sit",
+        "seat",
+        "load",
+        "day",
+        "evening",
+        "weekend",
+        "night",
+        "morning",
+        "afternoon",
+        "one",
+        "holiday",
+        "off",
+        "cuppa",
+        "time",
+    }
+)
+# Words that ask for the task again or for more of it, whatever stands around them
+AGAIN = frozenset({"again", "too", "also", "more", "same", "another", "next", "twice", "back", "then"})
+PERMITTED = frozenset({"you can", "you could", "you may", "you've", "youve", "you're", "youre", "you've got"})
+PERMITTING = frozenset({"can", "could", "may", "deserve", "earned", "have"})
+AFTER_OPENS = ("COMMA", "CSEP", "CONJ", "SEQ", "PERIOD", "EXCL", "DASH", "POLITE", "ADV", "ANSWER")
+
+
+def after_request(rest: list[Token], conditions: frozenset[str]) -> bool:
+    """Whether what follows a whole request may be set aside: "..., then you can have a breather", "... and have a
+    good one", "..., you've earned a break", "... and I'll give it a sniff". Each clause (between separators, "and",
+    "then") is what someone other than the robot will do (an opening "I", "we"; "it" and "that" then being theirs),
+    what the robot may do once the task is done ("you can ...", "you've ...": only words the scene does not know),
+    or a rest after it ("take a break", "have a good one": a light verb and a thing the scene does not have). None
+    names anything in the scene, says a number, amount, place, condition, exception, correction or "not", or asks
+    for the task again ("again", "another", "the rest"); an imperative verb that could be an action ("..., then
+    wave") is no clause after the request. Each clause is also checked by `_could_change_the_task`."""
+    words = " ".join(t.text.lower() for t in rest).split()
+    if any(w in conditions for w in words) or any(c in " ".join(words) for c in conditions if " " in c):
+        return False
+    clauses: list[list[Token]] = [[]]
+    for t in rest:
+        if t.has("COMMA", "CSEP", "CONJ", "SEQ", "PERIOD", "EXCL", "DASH"):
+            clauses.append([])
+        else:
+            clauses[-1].append(t)
+    return all(_after_clause(c) for c in clauses) and any(clauses)
+
+
+def _a_rest(words: list[Token]) -> bool:
+    """Whether the words after a light verb are a rest or a good time: a determiner, words that describe, and a noun
+    of REST_NOUNS ending the clause or followed by "off" ("a well earned breather", "the afternoon off")."""
+    if not words or not words[0].has("DET"):
+        return False
+    last = [t.text.lower() for t in words]
+    if last[-1] == "off" and len(last) > 2:
+        last = last[:-1]
+    return last[-1] in REST_NOUNS and all(
+        not t.has("NOUN") or _unseen_noun(t) or t.text.lower() == "one" for t in words
+    )
+
+
+def _after_clause(part: list[Token]) -> bool:
+    """One clause of `after_request`."""
+    k = 0
+    while k < len(part) and part[k].senses and part[k].senses[0][0] in AFTER_OPENS:
+        k += 1
+    body = part[k:]
+    if not body:
+        return True
+    if _could_change_the_task(part, "", True) is not None:
+        return False
+    first = body[0].text.lower()
+    someone = body[0].has("SUBJ") and not body[0].has("YOU") and first.split("'")[0] not in ("it", "that", "this")
+    # what the robot may do, or has done ("you can ...", "you've earned ..."), not what it should ("you should ...")
+    second = body[1].text.lower() if len(body) > 1 else ""
+    to_you = first in PERMITTED or (first in ("you", "ya") and second in PERMITTING)
+    light = body[0].has("VERB", "HAVE") and first in LIGHT_VERBS
+    if not (someone or to_you or light):
+        return False  # "..., then wave", "and spin round": where an imperative of an action would be
+    if light and not _a_rest(body[1:]):
+        return False  # "take it", "have some", "take a picture": a thing of its own, not a rest
+    for j, t in enumerate(body):
+        if t.text.lower() in AGAIN or not t.senses or any(c not in AFTER_WORDS for c in t.cats):
+            return False
+        if t.has("NOUN") and not _unseen_noun(t) and not (t.text.lower() == "one" and body[j - 1].has("POLITE")):
+            return False  # an object of the scene ("a good one" is a wish)
+        if t.has("NUM", "NUM_NP") and not (t.text.lower() == "one" and body[j - 1].has("POLITE")):
+            return False
+        rest = t.text.lower() in LIGHT_VERBS and _a_rest(body[j + 1 :])
+        if t.has("VERB") and j > 0 and not someone and not rest:
+            return False  # "you can pour ...": an action of mine, asked ("you can take a break" is a rest)
+        if t.has("NONTASK") and not (j > 0 and body[j - 1].text.lower() in ("a", "an")):
+            return False  # "you can smash it": an action the robot does not do; "a break" is a thing
+        if t.has("PRON"):
+            return False  # "you can have it", "I'll hold it": "it" may be a thing of the task
+        if t.has("COP") and not someone and not to_you:
+            return False
+    return True
