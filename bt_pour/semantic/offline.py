@@ -20,8 +20,10 @@ from __future__ import annotations
 import bisect
 import copy
 import dataclasses
+import functools
 import gc
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -391,11 +393,17 @@ class OfflineResolver:
             # "is the bowl empty?": all of it asks about the scene
             return Unsupported(f"that is a question, not a task; {TASKS}")
         self.tokens_processed += len(kept)
-        self._tail: tuple[int, int] | None = None
-        parsed = parse_parts(kept, instruction, self._aside, self._after_request)
+        offered: list[tuple[int, int]] = []  # the last range offered as what comes after the request (this call's own)
+
+        def after(toks: list[Token], a: int) -> bool:
+            offered[:] = [(a, len(toks))]
+            return after_request(toks[a:], self.voc.conditions)
+
+        parsed = parse_parts(kept, instruction, self._aside, after)
+        last = offered[0] if offered else None
         # an action the robot does not do is refused, unless it is a thing in what came after the request ("take a
         # break": `after_request` lets such a word through only after "a")
-        tail = self._tail if not isinstance(parsed, ParseError) and self._tail in parsed[1] else None
+        tail = last if not isinstance(parsed, ParseError) and last in parsed[1] else None
         refusal = self._action_refusal(kept[: tail[0]] if tail else kept)
         if refusal:
             return Unsupported(refusal)
@@ -403,7 +411,7 @@ class OfflineResolver:
             return self._parse_refusal(kept, parsed, instruction)
         clauses, asides = parsed
         unused += [
-            Unused(instruction[kept[a].start : kept[b - 1].end], AFTER_WHY if (a, b) == self._tail else ASIDE_WHY)
+            Unused(instruction[kept[a].start : kept[b - 1].end], AFTER_WHY if (a, b) == last else ASIDE_WHY)
             for a, b in asides
         ]
         replaces = bound["correction"][0] if "correction" in bound else None
@@ -412,9 +420,11 @@ class OfflineResolver:
         request = interpret(clauses, replaces)
         if isinstance(request, str):
             return Unsupported(request)
-        decision = self._decided(request, tokens, spans, instruction, scene, objs, bound)
+        decide = functools.partial(self._decided, tokens=tokens, spans=spans, instruction=instruction, scene=scene,
+                                   objs=objs, bound=bound)  # fmt: skip
+        decision = decide(request)
         if spare is not None and request.open_correction is not None and isinstance(decision, TaskDecision):
-            decision = self._open_correction(decision, request, spare, tokens, spans, instruction, scene, objs, bound)
+            decision = self._open_correction(decision, request, spare, decide, instruction, bound)
         unused += [Unused(w, MANNER_WHY) for w in request.manner]
         unused += _unseen(request)
         if isinstance(decision, TaskDecision | ClarifyDecision):
@@ -445,11 +455,8 @@ class OfflineResolver:
         decision: TaskDecision,
         request: Request,
         clauses: list[list[Item]],
-        tokens: list[Token],
-        spans: list[tuple[int, int]],
+        decide: Callable[[Request], Decision],
         instruction: str,
-        scene: PlanningScene,
-        objs: list[Obj],
         bound: dict[str, list[str]],
     ) -> Decision:
         """ "tip the bottle of water into the right bowl, er no, the blue jug": a correction that does not say which
@@ -458,7 +465,7 @@ class OfflineResolver:
         other = interpret(clauses, "source")
         if isinstance(other, str):
             return decision
-        alt = self._decided(other, tokens, spans, instruction, scene, objs, bound)
+        alt = decide(other)
         if isinstance(alt, Unsupported) or _key(alt) == _key(decision):
             return decision
         if isinstance(alt, TaskDecision) and alt.task.pour != decision.task.pour:
@@ -489,11 +496,6 @@ class OfflineResolver:
         corrected = a > 0 and tokens[a - 1].has("CORRECT") and any(t.has(*ARGUMENT_WORDS) for t in tokens[b:])
         before_request = any(t.senses[:1] and t.senses[0][0] == "VERB" for t in tokens[b:])
         return inert_part(tokens[a:b], self.voc.conditions, corrected or before_request)
-
-    def _after_request(self, tokens: list[Token], a: int) -> bool:
-        """Whether tokens[a:], after a whole request, may be set aside (unused.after_request); noted for its report."""
-        self._tail = (a, len(tokens))
-        return after_request(tokens[a:], self.voc.conditions)
 
     def _ask_to_confirm(
         self, decision: TaskDecision, unsure: list[Token], instruction: str, bound: dict[str, list[str]]
@@ -622,16 +624,16 @@ class OfflineResolver:
         if control is not None:
             return control
         for t in tokens:
-            if actions and t.senses and t.senses[0][0] == "NONTASK":
-                return f"'{t.text}' is not something this robot does; {TASKS}"
+            if actions and _not_done(t):
+                return _not_done_refusal(t)
             if t.senses and t.senses[0][0] == "CANCEL":
                 return f"you called it off ('{t.text}'), so there is nothing to do"
         return self._broken_off(tokens)
 
     def _action_refusal(self, tokens: list[Token]) -> str | None:
         """An action the robot does not do, wherever it stands."""
-        t = next((t for t in tokens if t.senses and t.senses[0][0] == "NONTASK"), None)
-        return None if t is None else f"'{t.text}' is not something this robot does; {TASKS}"
+        t = next((t for t in tokens if _not_done(t)), None)
+        return None if t is None else _not_done_refusal(t)
 
     def _broken_off(self, tokens: list[Token]) -> str | None:
         """ "pour the milk into the bowl, no wait": a correction with nothing after it to take; do not guess."""
@@ -1279,6 +1281,16 @@ def _corrects_after(m: Mention, text: str) -> bool:
     """Whether a phrase is followed at once by "I mean" / "sorry" / "rather": it corrects what was said before it."""
     words = text[m.end : m.end + 24].lower().replace(",", " , ").split()  # a few words on: linear in the text
     return any(tuple(words[: len(marker)]) == marker for marker in CORRECTS_AFTER)
+
+
+def _not_done(t: Token) -> bool:
+    """Whether a token's first sense is an action this robot does not do ("wash", "cut")."""
+    return bool(t.senses) and t.senses[0][0] == "NONTASK"
+
+
+def _not_done_refusal(t: Token) -> str:
+    """The refusal of an action this robot does not do."""
+    return f"'{t.text}' is not something this robot does; {TASKS}"
 
 
 def _telling_parts(tokens: list[Token]) -> list[bool]:
