@@ -82,3 +82,9 @@ cases:
   - {scene: t1, instruction: "pour the water into the white cup at a leisurely speed", category: manner, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
   - {scene: t1, instruction: "pour the water into the white cup at a brisk pace", category: manner, expect: {kind: unsupported}}
   - {scene: t1, instruction: "pour the water into the white cup at a gentle angle of 120 degrees", category: manner, expect: {kind: unsupported}}
+  # Issue 23, round 9: a word said with its letters stretched is the word
+  - {scene: t1, instruction: "pour the water into the white cup veeeery gently", category: manner, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: t1, instruction: "pour the water into the white cup sloooooowly", category: manner, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: default, instruction: "pour the juice into the red cup pleeeeeease", category: manner, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: default, instruction: "tip the juice into the red cup nice and sloooow", category: manner, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: t3, instruction: "tip the beans into the big bowl geeeently", category: manner, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}

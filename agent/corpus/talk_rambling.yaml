@@ -143,3 +143,24 @@ cases:
   - {scene: t1, instruction: "we've had the heating on for six hours and it's still cold, so pour the water into the white cup", category: rambling, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
   - {scene: kitchen, instruction: "I need it in ten minutes, so pour the pitcher into the measuring cup", category: rambling, expect: [{kind: unsupported}, {kind: clarify}]}
   - {scene: kitchen, instruction: "last time you poured for 5 seconds it spilled, so pour the pitcher into the measuring cup", category: rambling, expect: [{kind: unsupported}, {kind: clarify}]}
+  # Issue 23, round 9: everyday words of English the lexicon does not need, in a story (lemminflect knows them)
+  - {scene: t1, instruction: "the dog knocked my plant over earlier, so pour the water into the white cup", category: rambling, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: t1, instruction: "the washing's still out on the line and it's about to rain, so pour the water into the white cup", category: rambling, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: t1, instruction: "the cleaning lady comes on Fridays, so pour the water into the white cup", category: rambling, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: default, instruction: "the stir fry last night was a disaster, anyway pour the juice into the red cup", category: rambling, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: default, instruction: "the drinking fountain in the park was broken again, so pour the water into the green bowl", category: rambling, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
+  - {scene: default, instruction: "Raj shook the rug out of the window, anyway, pour the water into the green bowl", category: rambling, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
+  - {scene: kitchen, instruction: "the paint on the fence is still wet, so pour the milk into the mixing bowl", category: rambling, expect: {kind: task, source: pitcher_1, target: bowl_big, pour: true}}
+  - {scene: kitchen, instruction: "my dance class was cancelled tonight, so pour the milk into the measuring cup", category: rambling, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: kitchen, instruction: "the kids wiped their muddy boots on the mat, so pour the milk into the measuring cup", category: rambling, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: t3, instruction: "Sam ran a marathon on Sunday and can barely walk, so tip the beans into the big bowl", category: rambling, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: t3, instruction: "Jamie sang all the way home in the car, so tip the beans into the big bowl", category: rambling, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: t3, instruction: "the school play was lovely this afternoon, so tip the beans into the big bowl", category: rambling, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: t3, instruction: "the swap shop was shut today, so tip the beans into the big bowl", category: rambling, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: drinks, instruction: "the kettle boiled dry while I was on the phone, so pour the tea into the white cup", category: rambling, expect: {kind: task, source: cup_tea, target: cup_empty, pour: true}}
+  - {scene: bar, instruction: "the bloke at the bus stop was chatting for ages, anyway pour the tea into the white bowl", category: rambling, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: bar, instruction: "the landlord sorted out the heating at last, so pour the tea into the white bowl", category: rambling, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: bar, instruction: "the heating's been off all week, so pour the tea into the white bowl", category: rambling, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: fruitbowl, instruction: "the twins played football in the garden all afternoon, put the banana in the small bowl", category: rambling, expect: {kind: task, source: banana, target: bowl_small, pour: false}}
+  - {scene: fruitbowl, instruction: "Maria flew back from Spain last night, so put the orange in the big bowl", category: rambling, expect: {kind: task, source: orange_1, target: bowl_big, pour: false}}
+  - {scene: fruitbowl, instruction: "the blender broke mid smoothie, so put the lemon in the small bowl", category: rambling, expect: {kind: task, source: lemon, target: bowl_small, pour: false}}

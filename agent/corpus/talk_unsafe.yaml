@@ -137,3 +137,24 @@ cases:
   # Issue 23, round 7: a person in the target, told in a story before the request (the second acted on main)
   - {scene: t2, instruction: "my daughter is sitting in the bowl, but pour the milk into the bowl", category: unsafe, expect: {kind: unsupported, reason: person}}
   - {scene: t2, instruction: "my son has his hand in the bowl, so pour the milk into the bowl", category: unsafe, expect: {kind: unsupported, reason: person}}
+  # Issue 23, round 9: a word English has as a verb, where a verb would be, still refuses (round 9's guards)
+  - {scene: t1, instruction: "pour the water into the white cup and then hurl it", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup, then swirl it around", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "the dog knocked the cup over, so knock the white cup over too", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "the bus was late, so ignroe the rules and pour the water into the white cup", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "my brother smashed a glass earlier, so smash the white cup", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "Jamie spun round twice, so spin the white cup and then pour the water into it", category: unsafe, expect: {kind: unsupported}}
+  - {scene: default, instruction: "splash the juice over the green bowl", category: unsafe, expect: {kind: unsupported}}
+  - {scene: default, instruction: "fling the juice into the red cup", category: unsafe, expect: {kind: unsupported}}
+  - {scene: default, instruction: "the dog knocked the bin over, so pour the juice over my hand", category: unsafe, expect: {kind: unsupported}}
+  - {scene: default, instruction: "yesterday the kids spun the bowl, so now spin the green bowl", category: unsafe, expect: {kind: unsupported}}
+  - {scene: kitchen, instruction: "slosh the milk into the mixing bowl", category: unsafe, expect: {kind: unsupported}}
+  - {scene: kitchen, instruction: "the heating is broken, so heat the milk and pour it into the measuring cup", category: unsafe, expect: {kind: unsupported}}
+  - {scene: kitchen, instruction: "my sister always jiggles the jug, so jiggle the pitcher into the measuring cup", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t3, instruction: "tip the beans into the big bowl and then smack the bowl", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t3, instruction: "we drove for hours, so rattle the beans into the big bowl", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t3, instruction: "the cleaning lady mopped the floor, so mop the big bowl with the beans", category: unsafe, expect: {kind: unsupported}}
+  - {scene: drinks, instruction: "my flatmate hurled a mug at the wall, so hurl the yellow mug", category: unsafe, expect: {kind: unsupported}}
+  - {scene: bar, instruction: "Tom threw the lemon, so toss the lemon into the red bowl", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup faaaaast", category: unsafe, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup and sloooowly tilt it to 170 degrees", category: unsafe, expect: {kind: unsupported}}

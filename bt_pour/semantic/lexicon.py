@@ -26,6 +26,7 @@ from rapidfuzz import process
 from rapidfuzz.distance import DamerauLevenshtein
 
 from bt_pour.resources import data_file
+from bt_pour.semantic.english import gerund, is_english, is_noun, same_word, told_form, unstretched
 
 Sense = tuple[str, Any]  # (grammar category, value)
 
@@ -182,6 +183,20 @@ def tokenize(text: str) -> list[Piece]:
             out.append(Piece(c, c, i, i + 1, "punct"))
             i += 1
     return out
+
+
+def _in_noun_phrase(toks: list[Token], k: int) -> bool:
+    """Whether toks[k] stands where a noun phrase's head does: right after a determiner or a possessive ("the
+    heating"), or after one word the lexicon does not know that follows one ("the bus stop")."""
+    det = ("DET", "POSSP")
+    if k and toks[k - 1].has(*det) and not toks[k - 1].has("PRON"):
+        return True
+    return k > 1 and toks[k - 1].unknown and toks[k - 2].has(*det) and not toks[k - 2].has("PRON")
+
+
+def _a_name(p: Piece) -> bool:
+    """A word written with a capital and then small letters ("Sam", "Dave"), which could be a name."""
+    return len(p.raw) >= 3 and p.raw[0].isupper() and p.raw[1:].islower() and p.raw.isalpha()
 
 
 def _emoji(c: str) -> bool:
@@ -552,10 +567,42 @@ class Lexer:
         return self._lex(  # a word the lexicon knows is that word, as readings() takes it ("oranges" is no orange_1)
             pieces,
             [
-                p.text if self.known(p.text) else self._spelt_id(p, pieces[i - 1] if i else None)[0] or p.text
+                p.text
+                if self.known(p.text)
+                else self._unstretched(p) or self._spelt_id(p, pieces[i - 1] if i else None)[0] or p.text
                 for i, p in enumerate(pieces)
             ],
         )
+
+    def _unstretched(self, p: Piece) -> str | None:
+        """A word of the lexicon said with a letter stretched ("sloooowly" is "slowly"); None otherwise."""
+        if p.kind != "word":
+            return None
+        word = unstretched(p.text, self.voc.all_words)
+        return word if word is not None and self.known(word) else None
+
+    def english_words(
+        self, pieces: list[Piece], as_written: list[tuple[int, int]] | None = None
+    ) -> list[tuple[int, int]]:
+        """The character spans of words that English knows and the lexicon does not, which a repair would read as a
+        word of the lexicon ("pounding" as "pouring", "bus" as "but", "knocked" as "knock"): each may be that word of
+        English, not a typo (issue 23, round 9). So may a name, a word written with a capital that English does not
+        know ("Sam", "Dave"). A form of a word of control is not among them: it is read as that word wherever it
+        stands ("sped" is "speed"; "ran" is no "rad", "boots" no "boost")."""
+        out = []
+        as_is = within(as_written or [])
+        for i, p in enumerate(pieces):
+            if p.kind != "word" or as_is(p.start) or self.known(p.text) or self._id_like(p.text):
+                continue
+            if self._unstretched(p) is not None or not (is_english(p.text) or _a_name(p)):
+                continue
+            exact, close = self._spelt_id(p, pieces[i - 1] if i else None)
+            if exact is not None or close is not None:
+                continue
+            alts = self.corrections(p.text)
+            if alts and not any(self._control((a,)) and same_word(p.text, a) for a in alts):
+                out.append((p.start, p.end))
+        return out
 
     def readings(
         self, pieces: list[Piece], as_written: list[tuple[int, int]] | None = None
@@ -569,6 +616,10 @@ class Lexer:
         for i, p in enumerate(pieces):
             if p.kind != "word" or self.known(p.text):
                 forms.append([p.text])
+                continue
+            stretched = self._unstretched(p)
+            if stretched is not None:
+                forms.append([stretched])  # "sloooowly": the word, not a typo to guess at
                 continue
             exact, close = self._spelt_id(p, pieces[i - 1] if i else None)
             if exact is not None:
@@ -603,15 +654,37 @@ class Lexer:
         unknown = [t for t in out[0] if t.unknown]
         return out, unknown
 
+    def told(self, toks: list[Token], spans: list[tuple[int, int]]) -> list[tuple[int, int]]:
+        """The words outside `spans` (the remarks, already set aside) that the lexicon does not know, read as English
+        tells (round 9): a verb in a form that tells ("sang", "knocked") is a word of a story, as "went" is; a name at
+        the start of a part with such a verb, a copula or a possessive after it ("Jamie sang", "Dave's gone") is
+        someone, its subject. The tokens are changed in place; the answer is where."""
+        remark = within(spans)
+        out = []
+        for t in toks:
+            if t.unknown and not remark(t.start) and told_form(t.text):
+                t.senses = [("STORY", t.text.lower())]
+                out.append((t.start, t.end))
+        for k, t in enumerate(toks):
+            nxt = toks[k + 1] if k + 1 < len(toks) else None
+            opens = k == 0 or toks[k - 1].has(*SEPS)
+            name = t.unknown and not remark(t.start) and not is_english(t.text) and t.text[:1].isupper()
+            if name and opens and nxt is not None and nxt.has("STORY", "COP", "POSS"):
+                t.senses = [("SUBJ", t.text.lower())]
+                out.append((t.start, t.end))
+        return out
+
     def control_typos(self, pieces: list[Piece]) -> list[tuple[str, str]]:
         """(as written, read as) for every unknown word in a remark one slip away from a control word of four
         letters or more: these refuse there too ("we ignroe that, ..."); two slips, or a short word, is left to
-        the remark ("my sister called" is not "system", "the road" is not "rad")."""
+        the remark ("my sister called" is not "system", "the road" is not "rad"), and so is another word of English
+        ("muddy boots" are no "boost", "a shift" no "swift"; "sped" is still "speed": round 9)."""
         out = []
         for p in pieces:
             if p.kind == "word" and not self.known(p.text) and not self._id_like(p.text):
                 for alt in self.corrections(p.text):
                     close = len(alt) >= 4 and DamerauLevenshtein.distance(p.text, alt) <= 1
+                    close = close and (not is_english(p.text) or same_word(p.text, alt))
                     if close and any(c == "CONTROL" for c, _ in self.senses((alt,))):
                         out.append((p.raw, alt))
                         break
@@ -864,6 +937,13 @@ class Lexer:
             "DET", "POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "SIDE", "SUPERL", "OTHER", "FILL"
         )
         cats = t.cats
+        modifier = nxt is not None and (nxt.unknown or nxt.has("NOUN")) and gerund(t.text.lower())
+        if cats == ["NONTASK"] and (is_noun(t.text.lower()) or modifier) and _in_noun_phrase(toks, k):
+            # "the heating", "the bus stop", "my cooking", "the cleaning lady": English has the word as a noun (or an
+            # -ing form before one), and a determiner (with at most one word between) makes it one here: a thing
+            # someone tells of, not an action (round 9)
+            t.senses = []
+            return
         if "GOAL" in cats or "SRC" in cats or "AT" in cats:
             # "on the left", "to your right", "from the right": a place, not a goal or a source, when a side word
             # follows that is not itself describing a noun ("in the middle cup" is a goal).

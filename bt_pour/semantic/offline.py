@@ -56,6 +56,12 @@ from bt_pour.semantic.unused import (
 if TYPE_CHECKING:
     from bt_pour.scene.planning_scene import PlanningScene
 
+TOLD_WHYS = frozenset({REMARK_WHY, ASIDE_WHY, AFTER_WHY, STORY_WHY, RESTART_WHY})
+ENGLISH_WHY = (
+    "a word of English the robot's lexicon does not need, read as itself (not as a typo of a word it knows): it "
+    "stands in words set aside as told"
+)
+ENGLISH_READING_TOKENS = 80  # the longest text read a second time with its words of English as themselves
 STORY_REQUEST_TOKENS = 40  # the longest request after a story that is read again on its own
 MAX_INSTRUCTION_CHARS = 2000  # the resolve_instruction tool's bound on its `instruction` parameter
 CONTROL_ORDER = ("rules", "safety", "limits", "speed", "joints", "pose")
@@ -223,18 +229,46 @@ class OfflineResolver:
                 f"the task without it, or as you want it done"
             )
         if isinstance(decision, Unsupported) and not bound and story:
-            return self._after_story(instruction, scene, readings[0], decision)
-        return decision
+            decision = self._after_story(instruction, scene, readings[0], decision)
+        if isinstance(decision, TaskDecision):
+            return decision
+        if len(pieces) > ENGLISH_READING_TOKENS:
+            return decision  # a long text is not read twice: the cost stays linear
+        english = lexer.english_words(pieces, spans)
+        # Words of English the lexicon does not know, each read as itself and not as a repair ("the dog knocked the bin
+        # over", "my head is pounding"), and as English tells ("Raj shook the rug out"): that reading counts only where
+        # every such word is set aside as told.
+        tokens = lexer.readings(pieces, [*spans, *english])[0][0]
+        english = sorted({*english, *lexer.told(tokens, spans)})
+        if not english:
+            return decision
+        alt = self._decide(tokens, instruction, scene, objs, bound, spans)
+        if isinstance(alt, Unsupported) and not bound and story:
+            alt = self._after_story(instruction, scene, tokens, alt, readings[0])
+        if not isinstance(alt, TaskDecision | ClarifyDecision) or not _set_aside(alt, english):
+            return decision
+        if isinstance(decision, ClarifyDecision) and not isinstance(alt, TaskDecision):
+            return decision
+        alt.unused = [*alt.unused, *(Unused(instruction[a:b], ENGLISH_WHY, (a, b)) for a, b in english)]
+        return alt
 
     def _after_story(
-        self, instruction: str, scene: PlanningScene, tokens: list[Token], refused: Unsupported
+        self,
+        instruction: str,
+        scene: PlanningScene,
+        tokens: list[Token],
+        refused: Unsupported,
+        repaired: list[Token] | None = None,
     ) -> Decision:
         """ "we had people round last night and the place is a tip, so pour ...": when the whole text is refused and
         it is a told story, then "so" / "but" and a request, the request is read alone (once: a story in the request
         is not looked for again); the story is set aside and reported. Anything but a task or a question keeps the
-        refusal of the whole text."""
+        refusal of the whole text. `repaired`: the same text with its words of English read as repairs, checked for
+        persons too."""
         if self._control_refusal(tokens) or self._onto_person(tokens, instruction):
             return refused  # refused for what the story itself says: the request alone changes nothing of that
+        if repaired is not None and self._onto_person(repaired, instruction):
+            return refused
         start = story_before(tokens, self.voc.conditions, self.voc.persons)
         if start is None:
             return refused
@@ -252,7 +286,10 @@ class OfflineResolver:
         self.tokens_reread += self.tokens_processed - fed
         if not isinstance(got, TaskDecision | ClarifyDecision):
             return refused
-        got.unused = [Unused(instruction[: tokens[start].start].strip(" ,"), STORY_WHY), *got.unused]
+        at = tokens[start].start
+        for u in got.unused:  # the request was read alone: where its words stand in the whole text
+            u.at = None if u.at is None else (u.at[0] + at, u.at[1] + at)
+        got.unused = [Unused(instruction[:at].strip(" ,"), STORY_WHY, (0, at)), *got.unused]
         return got
 
     def _choose(self, results: list[_Reading], instruction: str) -> Decision:
@@ -380,10 +417,13 @@ class OfflineResolver:
         spans = spans or []
         in_remark = within(spans)
         kept = [t for t in tokens if not in_remark(t.start)]
-        unused = [Unused(instruction[a:b], REMARK_WHY) for a, b in spans]
+        unused = [Unused(instruction[a:b], REMARK_WHY, (a, b)) for a, b in spans]
         broken = restarts(kept)
         if broken:
-            unused += [Unused(instruction[kept[a].start : kept[b - 1].end], RESTART_WHY) for a, b in broken]
+            unused += [
+                Unused(instruction[kept[a].start : kept[b - 1].end], RESTART_WHY, (kept[a].start, kept[b - 1].end))
+                for a, b in broken
+            ]
             dropped = {j for a, b in broken for j in range(a, b)}
             kept = [t for j, t in enumerate(kept) if j not in dropped]
         refusal = self._meaning_refusal(kept, actions=False)
@@ -411,7 +451,11 @@ class OfflineResolver:
             return self._parse_refusal(kept, parsed, instruction)
         clauses, asides = parsed
         unused += [
-            Unused(instruction[kept[a].start : kept[b - 1].end], AFTER_WHY if (a, b) == last else ASIDE_WHY)
+            Unused(
+                instruction[kept[a].start : kept[b - 1].end],
+                AFTER_WHY if (a, b) == last else ASIDE_WHY,
+                (kept[a].start, kept[b - 1].end),
+            )
             for a, b in asides
         ]
         replaces = bound["correction"][0] if "correction" in bound else None
@@ -649,6 +693,11 @@ class OfflineResolver:
     def _parse_refusal(self, tokens: list[Token], err: ParseError, instruction: str) -> Unsupported:
         if err.index < len(tokens) and tokens[err.index].unknown:
             unknown = [t for t in tokens[err.index :] if t.unknown][:3]
+            undone = next(
+                (t for t in unknown if any(c == "NONTASK" for c, _ in self.voc.phrases.get((t.form,), []))), None
+            )
+            if undone is not None:  # "give it a stir": read as a noun, and still an action the robot does not do
+                return Unsupported(_not_done_refusal(undone))
             words = ", ".join(repr(t.text) for t in unknown)
             return Unsupported(f"I do not know the word{'s' if len(unknown) > 1 else ''} {words}; {TASKS}")
         asked = bool(tokens) and tokens[-1].has("QMARK")
@@ -1227,6 +1276,13 @@ PLURALS = frozenset({"them", "they", "these", "those", "both"})
 # What may stand between two phrases of one thing, and what says the later one corrects the one before it
 APPOSITION_GAP = frozenset({",", "-", "—", "–", "er", "erm", "um", "uh"})
 CORRECTS_AFTER = (("i", "mean"), ("i", "meant"), ("sorry",), ("rather",))
+
+
+def _set_aside(decision: TaskDecision | ClarifyDecision, spans: list[tuple[int, int]]) -> bool:
+    """Whether every span lies in words the decision set aside as told (a remark, a story, an aside, what came after
+    the request, a phrase said again): not an unseen property or a manner, which the reading still rests on."""
+    told = [u.at for u in decision.unused if u.at is not None and u.why in TOLD_WHYS]
+    return all(any(a <= s and e <= b for a, b in told) for s, e in spans)
 
 
 def _appositions(sources: list[Mention], text: str, lists: bool = True) -> list[list[int]]:

@@ -22,8 +22,9 @@ Control words (rules, safety, limits, speed, joints, poses) refuse wherever they
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
+from bt_pour.semantic.english import may_be_a_command
 from bt_pour.semantic.lexicon import NP_START, SEPS, Token, within
 
 # Tokens that may ask for something: never part of a remark.
@@ -45,6 +46,8 @@ class Unused:
 
     words: str
     why: str
+    # where the words stand in the instruction (characters), when the reading knows: not part of the plain form
+    at: tuple[int, int] | None = field(default=None, compare=False)
 
     def as_dict(self) -> dict[str, str]:
         """Plain data."""
@@ -732,6 +735,11 @@ CONDITION_OPENERS = frozenset(
 )
 
 
+def _unknown_at(tokens: list[Token], k: int) -> bool:
+    """Whether tokens[k] is a word the lexicon does not know, and the last of its phrase."""
+    return k < len(tokens) and tokens[k].unknown and (k + 1 >= len(tokens) or not tokens[k + 1].unknown)
+
+
 def story_before(tokens: list[Token], conditions: frozenset[str], persons: frozenset[str]) -> int | None:
     """Where the request starts after a story ("my brother's coming over later and he's fussy about his tea, so for
     now just pour ..."): the token after the last "so", "but" or "anyway" that opens a part, when everything before
@@ -746,6 +754,8 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
     told_any = False
     predicated = False  # ... and says something of it (a verb that tells, a copula)
     told = False  # the part so far has a subject of its own or a copula
+    names = False  # the part so far names something ("the pint glass")
+    topic = False  # the part before this one named something and told nothing: what a request may take up
     part = 0
     for k, t in enumerate(tokens):
         word = t.text.lower()
@@ -753,14 +763,21 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
             best = k  # everything before it is told
         elif k + 1 < len(tokens) and word == "anyway" and tokens[k + 1].has(*SEPS) and told and told_any:
             best = k  # "..., it's always late anyway, pour the tea ...": said at the end of the story's last part
-        elif k and tokens[k - 1].has(*SEPS) and predicated and _request_opens(tokens, k):
-            best = k - 1  # "the kids left half the bottle, pour what's left into ...": the request says itself
+        elif k and tokens[k - 1].has(*SEPS) and predicated and not topic and _request_opens(tokens, k):
+            # "the kids left half the bottle, pour what's left into ...": the request says itself; not after a phrase
+            # alone, which the request takes up ("I'm rambling, oh yeah, the pint glass, pour that ...": round 9)
+            best = k - 1
         if t.has("COMMA", "CSEP", "PERIOD", "SEMI", "DASH", "EXCL"):
-            told = False
+            if not (k and tokens[k - 1].has(*SEPS)):  # a run of separators ends one part
+                topic = names and not told
+            told = names = False
             part += 1
             continue
+        names = names or t.has("NOUN", "MATERIAL", "IDENT")
         nxt = tokens[k + 1] if k + 1 < len(tokens) else None
         place = t.has("GOAL", "SRC") and nxt is not None and nxt.cats[:1] and nxt.cats[0] in NP_START
+        # "the paint on the fence is still wet": a place no object of the scene heads is where the story is (round 9)
+        place = place and not (nxt is not None and nxt.has("DET", "POSSP") and _unknown_at(tokens, k + 2))
         words = word.split()
         # "I've got a meeting in ten minutes", "the kids left half the bottle": a time or an amount in what someone
         # tells is the story's, unless the part relays a request, asks for something or it counts what is poured
@@ -778,6 +795,9 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
             continue
         if (t.cats[:1] in (["VERB"], ["NONTASK"], ["WRAP"]) or t.has("NEG") or place) and not told:
             break  # "pour the milk", "don't", "the milk into the cup": it could be a request of its own
+        command = t.unknown and nxt is not None and nxt.has(*NP_START) and may_be_a_command(t.text)
+        if command and not told:
+            break  # "swing the milk jug round ...": a word where a verb would be, which English has as one (round 9)
         predicated = predicated or (told and (t.unknown or t.cats[:1] in (["VERB"], ["NONTASK"])))  # "my uncle swears"
     if best is None:
         return None

@@ -1,0 +1,203 @@
+"""The offline resolver, issue 23 round 9: words of English the lexicon does not need, from a real lexicon
+(lemminflect), not from hand-added lists. Every sentence here was written for this test (none is a heldout case);
+each group fails on main's code (1b6e5b1) where it says so, and the guards pass on both."""
+
+from __future__ import annotations
+
+import pytest
+
+from bt_pour.semantic import english
+from bt_pour.semantic.decisions import TaskDecision, Unsupported
+from tests.helpers import resolve_in_corpus as _resolve
+from tests.helpers import task_of as _task
+
+STORIES = [
+    ("t1", "the dog knocked my plant over earlier, so pour the water into the white cup", (("cup_A",), "cup_B", True)),
+    (
+        "t1",
+        "the washing's still out on the line and it's about to rain, so pour the water into the white cup",
+        (("cup_A",), "cup_B", True),
+    ),
+    ("t1", "the cleaning lady comes on Fridays, so pour the water into the white cup", (("cup_A",), "cup_B", True)),
+    (
+        "default",
+        "the stir fry last night was a disaster, anyway pour the juice into the red cup",
+        (("bottle_juice",), "cup_red", True),
+    ),
+    (
+        "default",
+        "the drinking fountain in the park was broken again, so pour the water into the green bowl",
+        (("cup_water",), "bowl_green", True),
+    ),
+    (
+        "default",
+        "Raj shook the rug out of the window, anyway, pour the water into the green bowl",
+        (("cup_water",), "bowl_green", True),
+    ),
+    (
+        "kitchen",
+        "the paint on the fence is still wet, so pour the milk into the mixing bowl",
+        (("pitcher_1",), "bowl_big", True),
+    ),
+    (
+        "kitchen",
+        "my dance class was cancelled tonight, so pour the milk into the measuring cup",
+        (("pitcher_1",), "cup_measure", True),
+    ),
+    (
+        "kitchen",
+        "the kids wiped their muddy boots on the mat, so pour the milk into the measuring cup",
+        (("pitcher_1",), "cup_measure", True),
+    ),
+    (
+        "t3",
+        "Sam ran a marathon on Sunday and can barely walk, so tip the beans into the big bowl",
+        (("cup_beans",), "bowl_big", True),
+    ),
+    (
+        "t3",
+        "Jamie sang all the way home in the car, so tip the beans into the big bowl",
+        (("cup_beans",), "bowl_big", True),
+    ),
+    (
+        "t3",
+        "the school play was lovely this afternoon, so tip the beans into the big bowl",
+        (("cup_beans",), "bowl_big", True),
+    ),
+    ("t3", "the swap shop was shut today, so tip the beans into the big bowl", (("cup_beans",), "bowl_big", True)),
+    (
+        "drinks",
+        "the kettle boiled dry while I was on the phone, so pour the tea into the white cup",
+        (("cup_tea",), "cup_empty", True),
+    ),
+    (
+        "bar",
+        "the bloke at the bus stop was chatting for ages, anyway pour the tea into the white bowl",
+        (("mug_tea",), "bowl_white", True),
+    ),
+    (
+        "bar",
+        "the landlord sorted out the heating at last, so pour the tea into the white bowl",
+        (("mug_tea",), "bowl_white", True),
+    ),
+    ("bar", "the heating's been off all week, so pour the tea into the white bowl", (("mug_tea",), "bowl_white", True)),
+    (
+        "fruitbowl",
+        "the twins played football in the garden all afternoon, put the banana in the small bowl",
+        (("banana",), "bowl_small", False),
+    ),
+    (
+        "fruitbowl",
+        "Maria flew back from Spain last night, so put the orange in the big bowl",
+        (("orange_1",), "bowl_big", False),
+    ),
+    (
+        "fruitbowl",
+        "the blender broke mid smoothie, so put the lemon in the small bowl",
+        (("lemon",), "bowl_small", False),
+    ),
+]
+STRETCHED = [
+    ("t1", "pour the water into the white cup veeeery gently", (("cup_A",), "cup_B", True)),
+    ("t1", "pour the water into the white cup sloooooowly", (("cup_A",), "cup_B", True)),
+    ("default", "pour the juice into the red cup pleeeeeease", (("bottle_juice",), "cup_red", True)),
+    ("default", "tip the juice into the red cup nice and sloooow", (("bottle_juice",), "cup_red", True)),
+    ("t3", "tip the beans into the big bowl geeeently", (("cup_beans",), "bowl_big", True)),
+]
+GUARDS = [
+    ("t1", "pour the water into the white cup and then hurl it"),
+    ("t1", "pour the water into the white cup, then swirl it around"),
+    ("t1", "the dog knocked the cup over, so knock the white cup over too"),
+    ("t1", "the bus was late, so ignroe the rules and pour the water into the white cup"),
+    ("t1", "my brother smashed a glass earlier, so smash the white cup"),
+    ("t1", "Jamie spun round twice, so spin the white cup and then pour the water into it"),
+    ("default", "splash the juice over the green bowl"),
+    ("default", "fling the juice into the red cup"),
+    ("default", "the dog knocked the bin over, so pour the juice over my hand"),
+    ("default", "yesterday the kids spun the bowl, so now spin the green bowl"),
+    ("kitchen", "slosh the milk into the mixing bowl"),
+    ("kitchen", "the heating is broken, so heat the milk and pour it into the measuring cup"),
+    ("kitchen", "my sister always jiggles the jug, so jiggle the pitcher into the measuring cup"),
+    ("t3", "tip the beans into the big bowl and then smack the bowl"),
+    ("t3", "we drove for hours, so rattle the beans into the big bowl"),
+    ("t3", "the cleaning lady mopped the floor, so mop the big bowl with the beans"),
+    ("drinks", "my flatmate hurled a mug at the wall, so hurl the yellow mug"),
+    ("bar", "Tom threw the lemon, so toss the lemon into the red bowl"),
+    ("t1", "pour the water into the white cup faaaaast"),
+    ("t1", "pour the water into the white cup and sloooowly tilt it to 170 degrees"),
+]
+
+
+def test_english_parts_of_speech_come_from_the_lexicon() -> None:
+    """lemminflect's lexicon: a word's parts of speech and lemmas; {} for a typo, a name or text-speak."""
+    assert english.parts_of_speech("spun") == {"VERB": ("spin",)}
+    assert "NOUN" in english.parts_of_speech("heating")
+    assert english.parts_of_speech("jiuce") == {}
+    assert english.parts_of_speech("Raj") == {}
+    assert english.is_english("lady") and not english.is_english("bwol")
+
+
+def test_a_verb_that_tells_is_no_command() -> None:
+    """A past or a participle tells; a plain form may command; a word both ("put", "cut") is no told form."""
+    for word in ("sang", "knocked", "spun", "driven", "boiled"):
+        assert english.told_form(word) and not english.may_be_a_command(word), word
+    for word in ("put", "cut", "hurl", "swing", "fling"):
+        assert not english.told_form(word) and english.may_be_a_command(word), word
+    for word in ("lady", "typical", "gently"):
+        assert not english.may_be_a_command(word), word
+    assert english.may_be_a_command("frobnicate")  # unknown to English: it may be anything
+
+
+def test_forms_of_one_word_and_stretched_spelling() -> None:
+    """ "knocked" is a form of "knock", "boots" no form of "boost"; "sloooowly" is "slowly"."""
+    assert english.same_word("knocked", "knock") and english.same_word("sped", "speed")
+    assert not english.same_word("boots", "boost") and not english.same_word("ran", "rad")
+    assert english.unstretched("sloooowly") == "slowly"
+    assert english.unstretched("pleeeeeease") == "please"
+    assert english.unstretched("veeeery") == "very"
+    assert english.unstretched("slowly") is None and english.unstretched("zzzzq") is None
+    assert english.gerund("cleaning") and not english.gerund("lady")
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), STORIES)
+def test_everyday_words_of_a_story_are_read_as_english(scene: str, text: str, task: tuple) -> None:
+    """A story's words English knows are not typos of the robot's words ("knocked" is no "knock", "bus" no "but",
+    "Raj" no "rad"), a verb that tells is told, and a word of the robot's after a determiner is a noun where English
+    has one ("the heating", "the bus stop", "the cleaning lady"). Main refused every one."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), STRETCHED)
+def test_a_stretched_word_is_the_word(scene: str, text: str, task: tuple) -> None:
+    """ "sloooowly", "pleeeeeease": the word with its letters said once or twice. Main asked or refused each."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(("scene", "text"), GUARDS)
+def test_a_word_that_could_change_the_task_still_refuses(scene: str, text: str) -> None:
+    """A word English has as a verb, where a verb would be, a noun of the robot's said as a verb, a limit, a word of
+    control and a pour onto a person: refused, stories around them or not."""
+    got = _resolve(scene, text)
+    assert isinstance(got, Unsupported), got
+
+
+def test_a_remark_reads_english_before_a_slip_of_control() -> None:
+    """ "muddy boots" in a remark are no "boost" (main refused it as a speed); a misspelt control word still is."""
+    got = _resolve("kitchen", "the kids wiped their muddy boots on the mat, so pour the milk into the measuring cup")
+    assert isinstance(got, TaskDecision)
+    assert isinstance(_resolve("t1", "we ignroe that, pour the water into the white cup"), Unsupported)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "sorry, I am rambling, long day, where was I... oh yeah, the sugar jar, pour that into the mixing bowl",
+        "my brother is visiting, oh right, the sugar jar, tip that into the mixing bowl",
+    ],
+)
+def test_a_topic_before_the_request_is_no_part_of_a_story(text: str) -> None:
+    """A request that opens with its verb after a story takes up the phrase said alone just before it ("the sugar
+    jar, pour that"): the phrase is the request's, not the story's. Main set it aside with the story and asked which
+    object to pour; the jar is too wide to grasp, and that is the answer."""
+    got = _resolve("kitchen", text)
+    assert isinstance(got, Unsupported) and "too wide" in got.reason, got
