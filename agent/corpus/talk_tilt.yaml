@@ -36,3 +36,19 @@ cases:
   - {"scene": "t1", "instruction": "pour the water into the white cup for about 3 seconds", "category": "tilt", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true, "duration_s": 3.0}}
   - {"scene": "t1", "instruction": "pour the water into the white cup at about 60 degrees", "category": "tilt", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true, "tilt_deg": 60.0}}
   - {"scene": "t1", "instruction": "pour the water into the white cup, 45 degrees should do", "category": "tilt", "expect": {"kind": "task", "source": "cup_A", "target": "cup_B", "pour": true, "tilt_deg": 45.0}}
+  # Round 9: a hold after the pour, with how the container stays, is how long the pour holds (main refused each)
+  - {scene: kitchen, instruction: "pour the red mug into the small bowl and hold it tipped for 3 seconds", category: tilt, expect: {kind: task, source: mug_red, target: bowl_small, pour: true, duration_s: 3}}
+  - {scene: kitchen, instruction: "pour the milk into the measuring cup, then keep it tilted for 4 seconds", category: tilt, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true, duration_s: 4}}
+  - {scene: t1, instruction: "pour the water into the white cup and keep the blue cup tipped for 2 seconds", category: tilt, expect: {kind: task, source: cup_A, target: cup_B, pour: true, duration_s: 2}}
+  - {scene: t1, instruction: "pour the water into the white cup, tilt 90 and hold 3 seconds", category: tilt, expect: {kind: task, source: cup_A, target: cup_B, pour: true, tilt_deg: 90, duration_s: 3}}
+  - {scene: t3, instruction: "tip the beans into the big bowl and hold it tipped for five seconds", category: tilt, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true, duration_s: 5}}
+  - {scene: drinks, instruction: "pour the tea into the white cup, keep it tipping for 3 seconds", category: tilt, expect: {kind: task, source: cup_tea, target: cup_empty, pour: true, duration_s: 3}}
+  - {scene: bar, instruction: "pour the tea into the white bowl and hold for 4 seconds", category: tilt, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true, duration_s: 4}}
+  # ... a hold of anything else, too long, too steep, or with no pour is no such thing
+  - {scene: t1, instruction: "pour the water into the white cup and hold it tipped for 60 seconds", category: tilt, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup and keep it tilted at 170 degrees for 2 seconds", category: tilt, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup and keep the white cup tipped for 2 seconds", category: tilt, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "keep the blue cup tipped for 3 seconds", category: tilt, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup and keep going for 10 seconds", category: tilt, expect: {kind: unsupported}}
+  - {scene: default, instruction: "pour the water into the green bowl and hold the juice for 3 seconds", category: tilt, expect: {kind: unsupported}}
+  - {scene: default, instruction: "pour the water into the green bowl and then grab the juice", category: tilt, expect: {kind: unsupported}}

@@ -890,7 +890,7 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(out))))))))
+        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(_held(out)))))))))
         out = _said_after(_meant_for(out, self.voc))
         for k in range(len(out)):
             self._prefer(out, k)
@@ -1598,6 +1598,42 @@ def _negated_or(toks: list[Token]) -> list[Token]:
             out.append(Token([("CONJ", "and")], t.text, t.start, t.end))
             continue
         out.append(t)
+    return out
+
+
+HOLDS = frozenset({"hold", "keep"})
+# how a held container stays: said after it, it is the pour's own tilt ("hold it tipped", "keep the jug tilted")
+HELD_AS = frozenset({"tipped", "tilted", "tipping", "tilting", "there", "steady", "still", "like that", "in place"})
+POURING = frozenset({"pour", "poured", "decant", "tip", "dump", "empty", "tilt"})  # verbs (by lemma) of a pour
+
+
+def _held(toks: list[Token]) -> list[Token]:
+    """ "... and hold it tipped for 3 seconds", "keep the jug tilted for 5 seconds" (round 9): a hold of what is poured,
+    with how it stays and how long, is how long the pour holds. "keep" is "hold" there, and the word of how it stays
+    is accounted for; the duration is bounded by the pour skill as any duration is. Only with a time after it: "keep
+    going", "keep it" are what they were, and so is a hold with no pour said before it. Bounded: the held phrase is at
+    most four words."""
+    out = list(toks)
+    poured = False
+    for k, t in enumerate(out):
+        poured = poured or (t.cats[:1] == ["VERB"] and str(t.value("VERB")) in POURING)
+        if not poured or t.text.lower() not in HOLDS:
+            continue
+        j = k + 1
+        if j < len(out) and out[j].has("PRON") and not out[j].has("YOU", "ME"):
+            j += 1
+        elif j < len(out) and out[j].has("DET", "POSSP"):
+            j += 1
+            while j < len(out) and j - k <= 5 and out[j].has("NOUN", "MATERIAL", "COLOR", "SIZE", "IDENT"):
+                j += 1
+        if j == k + 1 or j >= len(out) or out[j].text.lower() not in HELD_AS:
+            continue
+        timed = next((u for u in out[j + 1 : j + 3] if u.has("QTY") or u.has("FOR")), None)
+        if timed is None:
+            continue
+        out[j] = Token([("POLITE", out[j].text.lower())], out[j].text, out[j].start, out[j].end)
+        if t.text.lower() == "keep":
+            out[k] = Token([("VERB", "take")], t.text, t.start, t.end, form="hold")
     return out
 
 

@@ -77,6 +77,8 @@ class Request:
     # replaces and is no more like one than the other ("tip the bottle into the bowl, er no, the blue jug"); read
     # here as the target (the phrase said last); the resolver asks when the other reading is another task
     open_correction: tuple[Mention, Mention, Mention] | None = None
+    # what a hold after the pour names ("... and keep the jug tilted for 5 seconds"): it must be what is poured from
+    held: list[tuple[Mention, str]] = field(default_factory=list)  # (the phrase, the verb)
 
 
 def interpret(clauses: list[list[Item]], replaces: str | None = None) -> Request | Problem:
@@ -1072,6 +1074,7 @@ def _join(
     tilt: float | None = None
     duration: float | None = None
     implicit = False
+    holding = ""  # the verb of the last clause that only takes hold ("hold", "keep", "grab")
     for cmd in commands:
         got = _quantities(cmd)
         if isinstance(got, str):
@@ -1094,9 +1097,12 @@ def _join(
         if away:
             return f"I can only pour into, or put things into, a container the instruction names ('{away[0]}')"
         if cmd.intent == "take" and not cmd.goals:
+            if not cmd.themes and got[1] is not None and cmd.verb.lower() in ("hold", "keep") and not cmd.sources:
+                continue  # "..., tilt 90 and hold 3 seconds": how long the pour holds (round 9)
             if not cmd.themes:
                 return f"say what to {cmd.verb}"
             carried = list(cmd.themes)
+            holding = (cmd.verb or "").lower()
             continue
         themes = cmd.themes
         if not themes and carried:
@@ -1128,10 +1134,12 @@ def _join(
         targets.extend(m for _, m in cmd.goals)
     if carried and not sources:
         return Request("take", carried, [], excludes, antecedents, tilt, duration)
+    # a hold after the pour ("... and keep the jug tilted for 5 seconds"): of what is poured, or no part of this task
+    held = [(m, holding) for m in carried if not m.pronoun]
     if not sources and not implicit and not targets:
         return NO_TASK
     # No verb at all ("juice into the bowl"): what is moved decides, as for "move", but a full container is poured.
-    return Request(intent or "elliptic", sources, targets, excludes, antecedents, tilt, duration, implicit)
+    return Request(intent or "elliptic", sources, targets, excludes, antecedents, tilt, duration, implicit, held=held)
 
 
 def _quantities(cmd: Command) -> tuple[float | None, float | None] | Problem:

@@ -727,6 +727,8 @@ class OfflineResolver:
         mentions = [it.mention for c in clauses for it in c if it.mention is not None]
         if not mentions:
             yes = any(t.has("ANSWER", "POLITE") for t in tokens)
+            if yes and clarify.context.get("only") and not any(t.has("NEG") for t in tokens):
+                return [o.id for o in among]  # "shall I pour only these?": yes is all of them
             return [among[0].id] if yes and len(among) == 1 else []
         ids: list[str] = []
         for m in mentions:
@@ -845,6 +847,18 @@ class Decider:
             return target
         if target in sources:
             return Unsupported(f"{target} cannot be both the source and the target")
+        for (
+            m,
+            verb,
+        ) in req.held:  # "pour the water into the bowl and hold the juice for 3 seconds": the juice is not poured
+            if not (m.heads or m.ids or m.materials or m.colors):
+                continue  # "then take five": a number, no thing
+            named = {o.id for o in self.refs.resolve(m).objs}
+            if not named <= set(sources) or (not named and verb in ("hold", "keep")):  # "then take five": no object
+                return Unsupported(
+                    f"one task at a time: '{m.text.strip()}' is not what I pour from here ({', '.join(sources)}); ask "
+                    "for it after this task is done"
+                )
         if not pour:
             by_id = {o.id: o for o in self.refs.objs}
             into = by_id[target]
@@ -1025,6 +1039,10 @@ class Decider:
             if len(objs) < count:
                 named = self.refs.resolve(m).objs
                 others = [why for o in named if o.id not in {x.id for x in objs} and (why := role_problem(o, role))]
+                into = {o.id for t in self.req.targets if not t.pronoun for o in self.refs.resolve(t).objs}
+                empty = [o for o in named if o.id not in {x.id for x in objs} | into and o.empty]
+                if role == "pour_source" and objs and len(self.req.sources) == 1 and len(objs) + len(empty) == count:
+                    return self.only_these(objs, empty)
                 noun = self.noun(m)
                 noun = noun[:-1] if len(objs) == 1 and noun.endswith("s") else noun
                 return Unsupported(
@@ -1036,6 +1054,18 @@ class Decider:
         if len(objs) > 1:
             return self.ask("source", objs, "pour from" if role == "pour_source" else "pick up")
         return [objs[0].id]
+
+    def only_these(self, objs: list[Obj], empty: list[Obj]) -> ClarifyDecision:
+        """ "pour all three glasses into the bowl" with one of them empty (round 9): pouring an empty glass pours
+        nothing, so the others are what a person may mean; they may also have meant another glass. Ask, with the ones
+        that hold something as the answer "yes" gives."""
+        ids = [o.id for o in objs]
+        gone = " and ".join(o.id for o in empty)
+        q = (
+            f"{gone} {'is' if len(empty) == 1 else 'are'} empty, so there is nothing to pour from "
+            f"{'it' if len(empty) == 1 else 'them'}. Shall I pour only {' and '.join(ids)} (yes, or say which)?"
+        )
+        return ClarifyDecision(q, ids, "sources", None, self.context(count=len(ids), only=True))
 
     # -- the target -----------------------------------------------------------------------------------------------
     def target(self, pour: bool, sources: list[str]) -> str | Decision:

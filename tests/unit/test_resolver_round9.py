@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 
 from bt_pour.semantic import english
-from bt_pour.semantic.decisions import TaskDecision, Unsupported
+from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision, Unsupported
 from tests.helpers import resolve_in_corpus as _resolve
 from tests.helpers import task_of as _task
 
@@ -201,3 +201,83 @@ def test_a_topic_before_the_request_is_no_part_of_a_story(text: str) -> None:
     object to pour; the jar is too wide to grasp, and that is the answer."""
     got = _resolve("kitchen", text)
     assert isinstance(got, Unsupported) and "too wide" in got.reason, got
+
+
+# -- a count some of whose objects are empty (main refused every one) -----------------------------------------------
+ONLY_THESE = [
+    ("drinks", "pour both cups into the yellow mug", ["cup_tea"]),
+    ("drinks", "empty the two cups into the yellow mug", ["cup_tea"]),
+    ("bar", "pour the 3 glasses into the white bowl", ["glass_wide", "glass_low"]),
+    ("bar", "tip the two mugs into the white bowl", ["mug_tea"]),
+    ("bar", "could you empty all three glasses into the white bowl", ["glass_wide", "glass_low"]),
+    ("row4", "pour the four cups into the bowl", ["cup_a", "cup_d"]),
+    ("row4", "could you empty all 4 cups into the bowl", ["cup_a", "cup_d"]),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "rest"), ONLY_THESE)
+def test_a_count_with_empty_ones_asks_whether_to_pour_only_the_others(scene: str, text: str, rest: list[str]) -> None:
+    """ "pour all three glasses" with one empty: pouring it pours nothing, so ask whether to pour only the others
+    (the question says which is empty); "yes" pours them, "no" pours nothing."""
+    from bt_pour.scene.planning_scene import PlanningScene
+    from bt_pour.semantic.corpus import scene_path
+    from bt_pour.semantic.offline import OfflineResolver
+    from tests.helpers import ROOT
+
+    world = PlanningScene.load(scene_path(ROOT / "agent" / "corpus", scene))
+    r = OfflineResolver()
+    got = r.resolve(text, world)
+    assert isinstance(got, ClarifyDecision) and got.candidates == rest and "empty" in got.question, got
+    yes = r.answer(got, "yes please", world)
+    assert isinstance(yes, TaskDecision) and list(yes.task.sources) == rest
+    assert not isinstance(r.answer(got, "no", world), TaskDecision)
+
+
+def test_a_count_beyond_the_empty_ones_is_still_refused() -> None:
+    """Five cups where there are four, two of them empty: no answer makes it what was asked."""
+    got = _resolve("row4", "pour all five cups into the bowl")
+    assert isinstance(got, Unsupported) and "only 2 cups" in got.reason
+
+
+# -- a hold after the pour (main refused every one) -----------------------------------------------------------------
+HOLDS = [
+    ("kitchen", "pour the red mug into the small bowl and hold it tipped for 3 seconds", ("mug_red", "bowl_small", 3)),
+    (
+        "kitchen",
+        "pour the milk into the measuring cup, then keep it tilted for 4 seconds",
+        ("pitcher_1", "cup_measure", 4),
+    ),
+    ("t1", "pour the water into the white cup and keep the blue cup tipped for 2 seconds", ("cup_A", "cup_B", 2)),
+    ("t1", "pour the water into the white cup, tilt 90 and hold 3 seconds", ("cup_A", "cup_B", 3)),
+    ("t3", "tip the beans into the big bowl and hold it tipped for five seconds", ("cup_beans", "bowl_big", 5)),
+    ("drinks", "pour the tea into the white cup, keep it tipping for 3 seconds", ("cup_tea", "cup_empty", 3)),
+    ("bar", "pour the tea into the white bowl and hold for 4 seconds", ("mug_tea", "bowl_white", 4)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "want"), HOLDS)
+def test_a_hold_after_the_pour_is_how_long_it_holds(scene: str, text: str, want: tuple) -> None:
+    """ "... and hold it tipped for 3 seconds", "keep the jug tilted for 5 seconds", "tilt 90 and hold 3 seconds":
+    the pour's own hold, bounded by the pour skill like any duration."""
+    got = _resolve(scene, text)
+    assert isinstance(got, TaskDecision), got
+    assert (got.task.source, got.task.target, got.task.duration_s) == want
+
+
+HOLDS_KEPT = [
+    ("t1", "pour the water into the white cup and hold it tipped for 60 seconds"),  # beyond the skill's hold
+    ("t1", "pour the water into the white cup and keep it tilted at 170 degrees for 2 seconds"),
+    ("t1", "pour the water into the white cup and keep the white cup tipped for 2 seconds"),  # the target
+    ("t1", "keep the blue cup tipped for 3 seconds"),  # no pour
+    ("t1", "pour the water into the white cup and keep going for 10 seconds"),
+    # main poured the water and left the juice: a second task, silently dropped
+    ("default", "pour the water into the green bowl and hold the juice for 3 seconds"),
+    ("default", "pour the water into the green bowl and then grab the juice"),
+]
+
+
+@pytest.mark.parametrize(("scene", "text"), HOLDS_KEPT)
+def test_a_hold_of_anything_else_is_refused(scene: str, text: str) -> None:
+    """A hold of what is not poured, too long a hold, too steep a tilt, or no pour: refused (main acted on the last
+    two, pouring the water and dropping what was said of the juice)."""
+    assert isinstance(_resolve(scene, text), Unsupported)
