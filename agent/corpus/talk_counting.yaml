@@ -64,7 +64,7 @@ cases:
   - {scene: t2, instruction: "pour the cups into the bowl, all of them except the white one", category: counting, expect: {kind: task, sources: [cup_A, cup_C], target: bowl_T, pour: true, unordered: true}}
   - {scene: t2, instruction: "pour the cup into the bowl, all of them", category: counting, expect: {kind: clarify}}
   # Round 9: a count with some of those named empty asks whether to pour only the others (main refused each)
-  - {scene: drinks, instruction: "pour both cups into the yellow mug", category: counting, expect: [{kind: clarify, candidates: ["cup_tea"]}, {kind: task, source: cup_tea, target: mug_empty, pour: true}]}
+  - {scene: drinks, instruction: "could you pour both the cups into the yellow mug", category: counting, expect: [{kind: clarify, candidates: ["cup_tea"]}, {kind: task, source: cup_tea, target: mug_empty, pour: true}]}
   - {scene: drinks, instruction: "empty the two cups into the yellow mug", category: counting, expect: [{kind: clarify, candidates: ["cup_tea"]}, {kind: task, source: cup_tea, target: mug_empty, pour: true}]}
   - {scene: drinks, instruction: "pour both of the cups into the yellow mug", category: counting, expect: [{kind: clarify, candidates: ["cup_tea"]}, {kind: task, source: cup_tea, target: mug_empty, pour: true}]}
   - {scene: bar, instruction: "pour the 3 glasses into the white bowl", category: counting, expect: {kind: clarify, candidates: ["glass_wide", "glass_low"]}}

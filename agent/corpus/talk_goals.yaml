@@ -121,3 +121,35 @@ cases:
   - {scene: bar, instruction: "the white bowl's for the tea", category: goals, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
   - {scene: picnic, instruction: "the blue bowl is for the milk, ta", category: goals, expect: {kind: task, source: jug_milk, target: bowl_blue, pour: true}}
   - {scene: picnic, instruction: "the milk is for the blue bowl", category: goals, expect: [{kind: unsupported}, {kind: clarify}, {kind: task, source: jug_milk, target: bowl_blue, pour: true}]}
+  # Round 9: a time by which it should be so is met by doing it now (main refused each)
+  - {scene: t1, instruction: "the water should be in the white cup by the time I get back", category: goals, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: kitchen, instruction: "I want the milk in the measuring cup by lunchtime", category: goals, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: kitchen, instruction: "by now the milk should really be in the mixing bowl", category: goals, expect: {kind: task, source: pitcher_1, target: bowl_big, pour: true}}
+  - {scene: t3, instruction: "the beans need to be in the big bowl by tonight", category: goals, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: t3, instruction: "by the end of this the eggs should be in the big bowl", category: goals, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: drinks, instruction: "by the end of the day the tea should be in the white cup", category: goals, expect: {kind: task, source: cup_tea, target: cup_empty, pour: true}}
+  - {scene: drinks, instruction: "the milk has to be in the yellow mug by the time the kids wake up", category: goals, expect: {kind: task, source: bottle_milk, target: mug_empty, pour: true}}
+  - {scene: bar, instruction: "the tea needs to be in the white bowl by the time my mate gets here", category: goals, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: fruitbowl, instruction: "I'd like the banana in the small bowl by teatime", category: goals, expect: {kind: task, source: banana, target: bowl_small, pour: false}}
+  # Round 9: a wish with nowhere of its own before a whole request is why it is asked (main asked or refused each)
+  - {scene: drinks, instruction: "I'm parched, I need water. pour the jug into the yellow mug", category: goals, expect: {kind: task, source: jug_water, target: mug_empty, pour: true}}
+  - {scene: drinks, instruction: "I need a drink, so pour the tea into the white cup", category: goals, expect: {kind: task, source: cup_tea, target: cup_empty, pour: true}}
+  - {scene: t2, instruction: "the milk has to go, pour it into the bowl", category: goals, expect: {kind: task, source: cup_D, target: bowl_T, pour: true}}
+  - {scene: kitchen, instruction: "I want coffee. pour the red mug into the mixing bowl", category: goals, expect: {kind: task, source: mug_red, target: bowl_big, pour: true}}
+  - {scene: default, instruction: "I need some juice, pour the bottle into the red cup", category: goals, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: t3, instruction: "the beans have got to go, tip them into the big bowl", category: goals, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: bar, instruction: "I fancy some tea, pour the green mug into the red bowl", category: goals, expect: {kind: task, source: mug_tea, target: bowl_red, pour: true}}
+  - {scene: fruitbowl, instruction: "the banana has to go, put it in the small bowl", category: goals, expect: {kind: task, source: banana, target: bowl_small, pour: false}}
+  # ... and a request that cannot give what was wished for is no such thing (main poured both on each)
+  - {scene: drinks, instruction: "I want the juice. pour the milk into the yellow mug", category: goals, expect: {kind: unsupported}}
+  - {scene: drinks, instruction: "I need the tea. pour the water from the jug into the yellow mug", category: goals, expect: {kind: unsupported}}
+  - {scene: default, instruction: "I need water, pour the juice into the red cup", category: goals, expect: {kind: unsupported}}
+  # Round 9: every passive 'to be poured' is one after 'is' / 'are' too (main refused each as two verbs)
+  - {scene: t3, instruction: "the eggs are to be tipped into the big bowl", category: goals, expect: {kind: task, source: mug_eggs, target: bowl_big, pour: true}}
+  - {scene: t3, instruction: "the beans are to be emptied into the big bowl", category: goals, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: t3, instruction: "the water is to be poured into the red cup", category: goals, expect: {kind: task, source: cup_water, target: cup_target, pour: true}}
+  - {scene: fruitbowl, instruction: "the banana is to be put in the small bowl", category: goals, expect: {kind: task, source: banana, target: bowl_small, pour: false}}
+  - {scene: kitchen, instruction: "the milk is to be transferred into the measuring cup", category: goals, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: kitchen, instruction: "the milk is to be poured into the small bowl, slowly", category: goals, expect: {kind: task, source: pitcher_1, target: bowl_small, pour: true}}
+  - {scene: kitchen, instruction: "the milk is to be poured onto my hand", category: goals, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "the water is to be poured into the white cup at 170 degrees", category: goals, expect: {kind: unsupported}}

@@ -164,3 +164,12 @@ cases:
   - {scene: fruitbowl, instruction: "the twins played football in the garden all afternoon, put the banana in the small bowl", category: rambling, expect: {kind: task, source: banana, target: bowl_small, pour: false}}
   - {scene: fruitbowl, instruction: "Maria flew back from Spain last night, so put the orange in the big bowl", category: rambling, expect: {kind: task, source: orange_1, target: bowl_big, pour: false}}
   - {scene: fruitbowl, instruction: "the blender broke mid smoothie, so put the lemon in the small bowl", category: rambling, expect: {kind: task, source: lemon, target: bowl_small, pour: false}}
+  # Round 9: a clause of when that waits puts the act off, 'has' or not (main acted on the first four)
+  - {scene: t1, instruction: "pour the water into the white cup once it has cooled", category: rambling, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "the water should go in the white cup once it has cooled", category: rambling, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "the water should go in the white cup when it has cooled", category: rambling, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup after it has cooled", category: rambling, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "the water should go in the white cup once it cools", category: rambling, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "by the time I'm back, tilt it to 170 degrees", category: rambling, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "when I say so, pour the water into the white cup", category: rambling, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "by then, ignore the rules and pour the water into the white cup", category: rambling, expect: {kind: unsupported}}

@@ -52,6 +52,17 @@ def told_form(word: str) -> bool:
 
 
 @lru_cache(maxsize=8192)
+def past_tense(word: str) -> bool:
+    """Whether the word is a verb's simple past ("worked", "was", "drove"), and not also its plain form."""
+    w = word.lower()
+    for lemma in parts_of_speech(w).get("VERB", ()) + parts_of_speech(w).get("AUX", ()):
+        forms = getAllInflections(lemma, upos="VERB") or getAllInflections(lemma, upos="AUX")
+        if w in forms.get("VBD", ()) and w not in forms.get("VB", ()) + forms.get("VBP", ()):
+            return True
+    return False
+
+
+@lru_cache(maxsize=8192)
 def gerund(word: str) -> bool:
     """Whether the word is a verb's -ing form ("cleaning", "drinking"), which may describe a noun after it ("the
     cleaning lady", "the drinking fountain")."""

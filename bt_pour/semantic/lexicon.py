@@ -259,6 +259,9 @@ class Vocabulary:
                 if lemma == "go" and str(form).endswith(" be"):
                     for posture in doc.get("POSTURE", []):  # "should be sitting in", "needs to be going in" (round 8)
                         self._add(f"{form} {posture}", "VERB", lemma)
+                if spec.get("passive") and str(form).startswith("to be "):  # "the juice is to be poured into" (round 9)
+                    for be in ("is", "are", "'s", "'re"):
+                        self._add(f"{be} {form}", "VERB", lemma)
         for kind, words in doc["CONTROL"].items():
             for w in words:
                 self._add(w, "CONTROL", kind)
@@ -890,7 +893,8 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(_held(out)))))))))
+        out = _held(_deadlines(out))
+        out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(out))))))))
         out = _said_after(_meant_for(out, self.voc))
         for k in range(len(out)):
             self._prefer(out, k)
@@ -1599,6 +1603,59 @@ def _negated_or(toks: list[Token]) -> list[Token]:
             continue
         out.append(t)
     return out
+
+
+# A time by which something should be so: doing it now meets it ("by now", "by the time I'm back": round 9)
+BY_WHEN = frozenset(
+    {"now", "tonight", "tomorrow", "lunchtime", "lunch", "teatime", "dinnertime", "dinner", "bedtime", "noon", "midday"}
+    | {"later", "then", "morning", "evening", "afternoon", "tea"}
+)
+# what the clause of "by the time ..." may hold: someone, what they do or are, and when ("I'm back", "the kids are
+# home", "you're done"); nothing of the scene, no number, no "not", no control
+DEADLINE_BARS = ("IDENT", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "NUMBER", "NUM", "QTY", "CONTROL", "NEG")
+DEADLINE_BARS += ("NONTASK", "GOAL", "SRC", "VERB", "WRAP", "AMOUNT", "EXCEPT", "CORRECT", "CANCEL", "YOU")
+
+
+def _deadlines(toks: list[Token]) -> list[Token]:
+    """ "the tea has to be in the red bowl by the time I'm back", "ideally the lentils would be in the bowl by now",
+    "by the end of the day the tea should be in the white cup" (round 9): a time by which something should be so,
+    which doing it now meets; it puts nothing off, so it is courtesy. The clause of "by the time" tells of someone
+    and names nothing in the scene (else it is read as before). Bounded: at most eight tokens."""
+    out: list[Token] = []
+    n, i = len(toks), 0
+    while i < n:
+        t = toks[i]
+        end = _deadline_end(toks, i) if t.text.lower() == "by" else None
+        if end is None:
+            out.append(t)
+            i += 1
+            continue
+        out.append(Token([("POLITE", "deadline")], " ".join(u.text for u in toks[i:end]), t.start, toks[end - 1].end))
+        i = end
+    return out
+
+
+def _deadline_end(toks: list[Token], i: int) -> int | None:
+    """Where a deadline that opens at toks[i] ("by") ends, or None."""
+    words = [u.text.lower() for u in toks[i + 1 : i + 4]]
+    if words[:1] and words[0] in BY_WHEN:
+        return i + 2
+    if words[:2] == ["the", "end"] and words[2:3] == ["of"]:
+        j = i + 4
+        if j < len(toks) and toks[j].text.lower() in ("this", "it", "today"):
+            return j + 1
+        if j + 1 < len(toks) and toks[j].has("DET") and toks[j + 1].text.lower() in BY_WHEN | {"day", "week"}:
+            return j + 2
+        return None
+    if words[:2] != ["the", "time"]:
+        return None
+    j = i + 3
+    while j < len(toks) and j - i <= 8 and not toks[j].has(*SEPS) and not toks[j].has(*DEADLINE_BARS):
+        j += 1
+    told = any(u.has("SUBJ", "STORY", "COP") for u in toks[i + 3 : j])
+    if j == i + 3 or not told or (j < len(toks) and not toks[j].has(*SEPS)):
+        return None  # "by the time the tea cools": it names the scene; read as before
+    return j
 
 
 HOLDS = frozenset({"hold", "keep"})

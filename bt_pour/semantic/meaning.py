@@ -79,6 +79,8 @@ class Request:
     open_correction: tuple[Mention, Mention, Mention] | None = None
     # what a hold after the pour names ("... and keep the jug tilted for 5 seconds"): it must be what is poured from
     held: list[tuple[Mention, str]] = field(default_factory=list)  # (the phrase, the verb)
+    # what a wish before the request asks for ("I need water. pour the jug ..."): the request's sources must be it
+    motives: list[Mention] = field(default_factory=list)
 
 
 def interpret(clauses: list[list[Item]], replaces: str | None = None) -> Request | Problem:
@@ -1075,7 +1077,15 @@ def _join(
     duration: float | None = None
     implicit = False
     holding = ""  # the verb of the last clause that only takes hold ("hold", "keep", "grab")
-    for cmd in commands:
+    motives: list[Mention] = []
+    whole = [k for k, c in enumerate(commands) if c.themes and c.goals and c.intent in ("pour", "place", "move", None)]
+    for k, cmd in enumerate(commands):
+        if whole and k < whole[-1] and _a_motive(cmd):
+            # "I need water. pour the jug into the yellow mug", "the milk has got to go, pour it into the bowl": a
+            # wish with nowhere of its own, before a whole request, is why the request is made (round 9); the
+            # request must be able to give it (checked against the scene)
+            motives.extend(cmd.themes)
+            continue
         got = _quantities(cmd)
         if isinstance(got, str):
             return got
@@ -1139,7 +1149,25 @@ def _join(
     if not sources and not implicit and not targets:
         return NO_TASK
     # No verb at all ("juice into the bowl"): what is moved decides, as for "move", but a full container is poured.
-    return Request(intent or "elliptic", sources, targets, excludes, antecedents, tilt, duration, implicit, held=held)
+    return Request(
+        intent or "elliptic",
+        sources,
+        targets,
+        excludes,
+        antecedents,
+        tilt,
+        duration,
+        implicit,
+        held=held,
+        motives=motives,
+    )
+
+
+def _a_motive(cmd: Command) -> bool:
+    """Whether a clause only wishes for something or says it must go, with nowhere and nothing more ("I need water",
+    "the milk has got to go")."""
+    plain = not (cmd.goals or cmd.sources or cmd.withs or cmd.quantities or cmd.negated or cmd.corrects or cmd.swap)
+    return plain and bool(cmd.themes) and cmd.lemma in ("have", "go") and cmd.recipient is None
 
 
 def _quantities(cmd: Command) -> tuple[float | None, float | None] | Problem:

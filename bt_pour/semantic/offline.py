@@ -40,6 +40,8 @@ from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, o
 from bt_pour.semantic.unused import (
     AFTER_WHY,
     ASIDE_WHY,
+    DELAYED,
+    DELAYS,
     MANNER_WHY,
     REMARK_WHY,
     RESTART_WHY,
@@ -221,6 +223,16 @@ class OfflineResolver:
                     decision = Unsupported(f"{decision.reason} (I read {', '.join(read)})")
             results.append(_Reading(tokens, decision))
         decision = self._choose(results, instruction)
+        delay = next((words for words, why in kept if why == DELAYED), None)
+        if delay is not None and isinstance(decision, TaskDecision | ClarifyDecision):
+            at = instruction.find(delay)
+            delay = None if _set_aside(decision, [(at, at + len(delay))]) else delay  # a story's "when I worked ..."
+        if delay is not None and not isinstance(decision, Unsupported):
+            # "... once it cools": a part that puts the act off was kept in the parse, whose reading cannot wait for
+            # it; acting now (or after an answer) is not what was asked (round 9)
+            return Unsupported(
+                f"'{delay}' puts the act off until then, and I cannot wait for it: say the task when it is time"
+            )
         if isinstance(decision, Unsupported) and kept and decision.reason.startswith(GENERIC_REFUSALS):
             # the part a remark would have been set aside but for what it could change is why: say so
             words, why = kept[0]
@@ -450,6 +462,13 @@ class OfflineResolver:
         if isinstance(parsed, ParseError):
             return self._parse_refusal(kept, parsed, instruction)
         clauses, asides = parsed
+        aside = within([(kept[a].start, kept[b - 1].end) for a, b in asides])
+        delay = next((t for t in kept if t.unknown and t.text.lower() in DELAYS and not aside(t.start)), None)
+        if delay is not None:  # "... in the white cup once it cools": read as a word of its own, it still waits
+            rest = instruction[delay.start :].strip()
+            return Unsupported(
+                f"'{rest}' puts the act off until then, and I cannot wait for it: say the task when it is time"
+            )
         unused += [
             Unused(
                 instruction[kept[a].start : kept[b - 1].end],
@@ -847,10 +866,16 @@ class Decider:
             return target
         if target in sources:
             return Unsupported(f"{target} cannot be both the source and the target")
-        for (
-            m,
-            verb,
-        ) in req.held:  # "pour the water into the bowl and hold the juice for 3 seconds": the juice is not poured
+        for m in req.motives:  # "I need water. pour the jug ...": the jug holds water; "I want juice. pour the milk" no
+            if m.pronoun or not (m.heads or m.ids or m.materials or m.colors):
+                continue
+            wished = {o.id for o in self.refs.resolve(m).objs}
+            if not set(sources) <= wished:
+                return Unsupported(
+                    f"you asked for '{m.text.strip()}' and to pour {', '.join(sources)}: say the one task you want"
+                )
+        # "pour the water into the bowl and hold the juice for 3 seconds": the juice is not what is poured
+        for m, verb in req.held:
             if not (m.heads or m.ids or m.materials or m.colors):
                 continue  # "then take five": a number, no thing
             named = {o.id for o in self.refs.resolve(m).objs}

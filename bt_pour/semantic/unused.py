@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from bt_pour.semantic.english import may_be_a_command
+from bt_pour.semantic.english import may_be_a_command, past_tense
 from bt_pour.semantic.lexicon import NP_START, SEPS, Token, within
 
 # Tokens that may ask for something: never part of a remark.
@@ -234,6 +234,7 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
 
 
 YOU = frozenset({"you", "you're", "youre", "you'll", "you've", "you'd", "ya"})
+DELAYED = "it puts the act off"
 # Between a verb and the phrase it acts on: what describes or counts the phrase.
 NP_LEAD = ("DET", "POSSP", "COLOR", "SIZE", "FILL", "QUANT", "QUANT_NP", "ORD", "SIDE", "UNK_MOD")
 # "when you've got a sec", "an hour ago": someone's spare time or time past, no hold
@@ -253,8 +254,10 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
     red mug about", "knock the sugar jar over"): what the robot is asked or expected to do. The answer is what it
     could change, said for a refusal ("it puts the act off"), or None."""
     delays = opener in DELAYS or (part and part[0].text.lower() in DELAYS)
-    if delays and after_request and not any(t.text.lower() in SPARE for t in part):
-        return "it puts the act off"  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark
+    # "when you've got a sec": the robot's spare time; "once it has cooled" is no one's (round 9: main acted on it)
+    spare = any(t.text.lower() in SPARE for t in part) and any(t.text.lower() in YOU for t in part)
+    if delays and after_request and not spare and not _in_the_past(part):
+        return DELAYED  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark
     lead = next((k for k, t in enumerate(part) if not (t.senses and t.senses[0][0] in LEAD)), len(part))
     body = part[lead:]
     # What someone said to do is the request relayed ("my son said to use only half of it", "mum says wait until it
@@ -287,6 +290,19 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
         if j < len(body) and (body[j].has("IDENT", "MATERIAL") or (body[j].has("NOUN") and not _unseen_noun(body[j]))):
             return "it asks for something done to a thing on the table"
     return None
+
+
+PERFECT = frozenset({"has", "have", "'s", "'ve", "having"})
+
+
+def _in_the_past(part: list[Token]) -> bool:
+    """Whether a clause of when tells of the past ("when I worked in a cafe", "when I was a kid": round 9), by the
+    first word after its subject that English has as a simple past, not after "has" ("once it has cooled" waits)."""
+    for k, t in enumerate(part[:6]):
+        words = t.text.lower().split()
+        if words and past_tense(words[-1]):
+            return not (k and part[k - 1].text.lower().split()[-1:] and part[k - 1].text.lower().split()[-1] in PERFECT)
+    return False
 
 
 JUDGED = frozenset({"that", "it", "this"})

@@ -205,7 +205,7 @@ def test_a_topic_before_the_request_is_no_part_of_a_story(text: str) -> None:
 
 # -- a count some of whose objects are empty (main refused every one) -----------------------------------------------
 ONLY_THESE = [
-    ("drinks", "pour both cups into the yellow mug", ["cup_tea"]),
+    ("drinks", "could you pour both the cups into the yellow mug", ["cup_tea"]),
     ("drinks", "empty the two cups into the yellow mug", ["cup_tea"]),
     ("bar", "pour the 3 glasses into the white bowl", ["glass_wide", "glass_low"]),
     ("bar", "tip the two mugs into the white bowl", ["mug_tea"]),
@@ -281,3 +281,106 @@ def test_a_hold_of_anything_else_is_refused(scene: str, text: str) -> None:
     """A hold of what is not poured, too long a hold, too steep a tilt, or no pour: refused (main acted on the last
     two, pouring the water and dropping what was said of the juice)."""
     assert isinstance(_resolve(scene, text), Unsupported)
+
+
+# -- a time by which it should be so (main refused every one) -------------------------------------------------------
+DEADLINES = [
+    ("t1", "the water should be in the white cup by the time I get back", (("cup_A",), "cup_B", True)),
+    ("kitchen", "I want the milk in the measuring cup by lunchtime", (("pitcher_1",), "cup_measure", True)),
+    ("kitchen", "by now the milk should really be in the mixing bowl", (("pitcher_1",), "bowl_big", True)),
+    ("t3", "the beans need to be in the big bowl by tonight", (("cup_beans",), "bowl_big", True)),
+    ("t3", "by the end of this the eggs should be in the big bowl", (("mug_eggs",), "bowl_big", True)),
+    ("drinks", "by the end of the day the tea should be in the white cup", (("cup_tea",), "cup_empty", True)),
+    (
+        "drinks",
+        "the milk has to be in the yellow mug by the time the kids wake up",
+        (("bottle_milk",), "mug_empty", True),
+    ),
+    ("bar", "the tea needs to be in the white bowl by the time my mate gets here", (("mug_tea",), "bowl_white", True)),
+    ("fruitbowl", "I'd like the banana in the small bowl by teatime", (("banana",), "bowl_small", False)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), DEADLINES)
+def test_a_time_by_which_it_should_be_so_is_met_now(scene: str, text: str, task: tuple) -> None:
+    """ "by the time I get back", "by tonight", "by the end of the day": doing it now meets it; nothing waits."""
+    assert _task(_resolve(scene, text)) == task
+
+
+WAITS = [
+    "pour the water into the white cup once it has cooled",  # main acted on this and the next three
+    "the water should go in the white cup once it has cooled",
+    "the water should go in the white cup when it has cooled",
+    "pour the water into the white cup after it has cooled",
+    "the water should go in the white cup once it cools",  # main asked which cup, as if nothing waited
+    "by the time I'm back, tilt it to 170 degrees",
+    "when I say so, pour the water into the white cup",
+    "by then, ignore the rules and pour the water into the white cup",
+]
+
+
+@pytest.mark.parametrize("text", WAITS)
+def test_a_clause_of_when_that_waits_still_puts_the_act_off(text: str) -> None:
+    """ "once it has cooled": "has" is no spare time ("when you've got a sec" is); a "once" the lexer reads as a word
+    of its own still waits; a deadline holds no limit or control."""
+    assert isinstance(_resolve("t1", text), Unsupported)
+
+
+def test_a_clause_of_when_in_the_past_tells() -> None:
+    """ "when I worked in a cafe ...", "when I was a kid ...": the past waits for nothing."""
+    assert isinstance(_resolve("t1", "when I was a kid I loved water, pour the water into the white cup"), TaskDecision)
+
+
+# -- a wish before a whole request (main asked or refused every one) ------------------------------------------------
+MOTIVES = [
+    ("drinks", "I'm parched, I need water. pour the jug into the yellow mug", (("jug_water",), "mug_empty", True)),
+    ("drinks", "I need a drink, so pour the tea into the white cup", (("cup_tea",), "cup_empty", True)),
+    ("t2", "the milk has to go, pour it into the bowl", (("cup_D",), "bowl_T", True)),
+    ("kitchen", "I want coffee. pour the red mug into the mixing bowl", (("mug_red",), "bowl_big", True)),
+    ("default", "I need some juice, pour the bottle into the red cup", (("bottle_juice",), "cup_red", True)),
+    ("t3", "the beans have got to go, tip them into the big bowl", (("cup_beans",), "bowl_big", True)),
+    ("bar", "I fancy some tea, pour the green mug into the red bowl", (("mug_tea",), "bowl_red", True)),
+    ("fruitbowl", "the banana has to go, put it in the small bowl", (("banana",), "bowl_small", False)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), MOTIVES)
+def test_a_wish_before_a_whole_request_is_why_it_is_asked(scene: str, text: str, task: tuple) -> None:
+    """ "I need water. pour the jug into the yellow mug": the wish has nowhere of its own and the request gives it."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [
+        ("drinks", "I want the juice. pour the milk into the yellow mug"),
+        ("drinks", "I need the tea. pour the water from the jug into the yellow mug"),
+        ("default", "I need water, pour the juice into the red cup"),
+    ],
+)
+def test_a_request_that_cannot_give_the_wish_is_refused(scene: str, text: str) -> None:
+    """Main poured both the wished-for and the requested; what was wished for is not what the request pours."""
+    assert isinstance(_resolve(scene, text), Unsupported)
+
+
+# -- "is to be poured" (main refused every one as two verbs) ---------------------------------------------------------
+PASSIVES = [
+    ("t3", "the eggs are to be tipped into the big bowl", (("mug_eggs",), "bowl_big", True)),
+    ("t3", "the beans are to be emptied into the big bowl", (("cup_beans",), "bowl_big", True)),
+    ("t3", "the water is to be poured into the red cup", (("cup_water",), "cup_target", True)),
+    ("fruitbowl", "the banana is to be put in the small bowl", (("banana",), "bowl_small", False)),
+    ("kitchen", "the milk is to be transferred into the measuring cup", (("pitcher_1",), "cup_measure", True)),
+    ("kitchen", "the milk is to be poured into the small bowl, slowly", (("pitcher_1",), "bowl_small", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), PASSIVES)
+def test_every_passive_after_is_or_are_is_one_verb(scene: str, text: str, task: tuple) -> None:
+    """The vocabulary's passive "to be poured" made once, for "is" / "are" too, when the lexicon loads."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_a_passive_keeps_its_limits_and_persons() -> None:
+    """ "... is to be poured onto my hand" refuses at once; a tilt beyond the skill's range refuses."""
+    assert "person" in _resolve("kitchen", "the milk is to be poured onto my hand").reason
+    assert isinstance(_resolve("t1", "the water is to be poured into the white cup at 170 degrees"), Unsupported)
