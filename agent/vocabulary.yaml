@@ -383,7 +383,8 @@ POSSP: {me: [my], you: [your]}
 PRON: [it, them, they, this, that, these, those, "this one", "that one", "these ones", "those ones", "the same",
   "it all", "all of it", "them all", "all of them", "the lot", "the whole lot", "the whole lot of them",
   "the lot of them", "what's left", "whatever's left", "what is left", "them both", "both of them", "they both",
-  "those two", "these two"]
+  "those two", "these two", "the two of them", "the pair of them", "the three of them", "all three of them",
+  "all two of them"]
 YOU: [you, yourself]
 ME: [me, myself, us]
 QUANT:
@@ -460,6 +461,13 @@ FILL:
     "not much in it", "with only a little in it", "practically empty", "pretty much empty", "nearly finished",
     "almost finished", "running low", "almost out", "nearly out", "almost gone", "nearly gone", "nearly all gone",
     "almost all gone", "just about gone", "mostly gone", "nearly done", "almost done"]
+  # a fraction said of how full (round 9): the one whose fill is nearest it ("the glass that's about a quarter full")
+  "quarter pos": ["a quarter full", "quarter full", "about a quarter full", "around a quarter full",
+    "roughly a quarter full", "a quarter of the way full"]
+  "third pos": ["a third full", "third full", "about a third full", "around a third full", "roughly a third full"]
+  "two_thirds pos": ["two thirds full", "two-thirds full", "about two thirds full", "around two thirds full"]
+  "three_quarters pos": ["three quarters full", "three-quarters full", "about three quarters full",
+    "around three quarters full"]
   "full comp": [fuller, "more in it", "more in", "the most in it", "more"]
   "full sup": [fullest, "most full", "the most", "most"]
   "empty comp": [emptier, "less in it", "less in", "less", "fewer"]

@@ -90,3 +90,11 @@ cases:
   - {scene: sideboard, instruction: "pour the glasses into the big bowl", category: counting, expect: {kind: task, sources: [glass_a, glass_b], target: bowl_big, pour: true}}
   - {scene: bar, instruction: "pour the glasses into the white bowl", category: counting, expect: {kind: task, sources: [glass_wide, glass_low], target: bowl_white, pour: true}}
   - {scene: picnic, instruction: "pour the glasses into the blue bowl", category: counting, expect: {kind: task, sources: [glass_mid, glass_short], target: bowl_blue, pour: true}}
+  # Round 9: how full as a fraction is the one nearest it (main could not follow each)
+  - {scene: bar, instruction: "tip the glass that's about a quarter full into the red bowl", category: contents, expect: {kind: task, source: glass_low, target: bowl_red, pour: true}}
+  - {scene: bar, instruction: "the glass that's only a quarter full, pour it into the white bowl", category: contents, expect: {kind: task, source: glass_low, target: bowl_white, pour: true}}
+  - {scene: bar, instruction: "pour the glass that's about three quarters full into the red bowl", category: contents, expect: {kind: task, source: glass_wide, target: bowl_red, pour: true}}
+  - {scene: row4, instruction: "pour the cup that's about two thirds full into the bowl", category: contents, expect: {kind: task, source: cup_a, target: bowl_1, pour: true}}
+  - {scene: kitchen, instruction: "pour the mug that's about three quarters full into the mixing bowl", category: contents, expect: {kind: task, source: mug_red, target: bowl_big, pour: true}}
+  - {scene: drinks, instruction: "pour the glass that is about two thirds full into the yellow mug", category: contents, expect: {kind: clarify, candidates: [glass_short, glass_tall]}}
+  - {scene: row5, instruction: "pour the cup that's about a third full into the bowl", category: contents, expect: {kind: unsupported, reason: "about a third full"}}

@@ -131,3 +131,9 @@ cases:
   - {scene: bar, instruction: "the pitcher, the water I mean, tip it into the red bowl", category: topic_first, expect: {kind: task, source: pitcher_water, target: bowl_red, pour: true}}
   - {scene: kitchen, instruction: "pour the red mug, the one with coffee, into the big bowl", category: correction, expect: {kind: task, source: mug_red, target: bowl_big, pour: true}}
   - {scene: kitchen, instruction: "the pitcher, the red mug, pour them into the big bowl", category: topic_first, expect: {kind: task, sources: [pitcher_1, mug_red], target: bowl_big, pour: true}}
+  # Round 9: a marker at the end, after what a correction before it named, is an apology (main: breaks off)
+  - {scene: default, instruction: "pour the water into the red cup, no, the green bowl, my mistake", category: correction, expect: {kind: task, source: cup_water, target: bowl_green, pour: true}}
+  - {scene: default, instruction: "pour the juice into the green bowl - sorry, the red cup, my bad", category: correction, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: kitchen, instruction: "pour the milk into the small bowl, no wait, the mixing bowl, my mistake", category: correction, expect: {kind: task, source: pitcher_1, target: bowl_big, pour: true}}
+  - {scene: drinks, instruction: "pour the tea into the yellow mug, actually no, the white cup, my mistake", category: correction, expect: {kind: task, source: cup_tea, target: cup_empty, pour: true}}
+  - {scene: kitchen, instruction: "pour the milk into the small bowl, my mistake", category: correction, expect: {kind: unsupported}}

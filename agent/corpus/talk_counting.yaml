@@ -73,3 +73,6 @@ cases:
   - {scene: row4, instruction: "pour the four cups into the bowl", category: counting, expect: {kind: clarify, candidates: ["cup_a", "cup_d"]}}
   - {scene: row4, instruction: "could you empty all 4 cups into the bowl", category: counting, expect: {kind: clarify, candidates: ["cup_a", "cup_d"]}}
   - {scene: row4, instruction: "pour all five cups into the bowl", category: counting, expect: {kind: unsupported, reason: "only 2 cups"}}
+  # Round 9: 'the pair of them' after a list is the list (main: named twice)
+  - {scene: kitchen, instruction: "pour the red mug and the white mug, the pair of them, into the mixing bowl", category: counting, expect: {kind: task, sources: [mug_red, mug_white], target: bowl_big, pour: true}}
+  - {scene: t2, instruction: "pour the juice and the milk, the pair of them, into the bowl", category: counting, expect: {kind: task, sources: [cup_C, cup_D], target: bowl_T, pour: true}}

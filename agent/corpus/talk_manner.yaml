@@ -88,3 +88,13 @@ cases:
   - {scene: default, instruction: "pour the juice into the red cup pleeeeeease", category: manner, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
   - {scene: default, instruction: "tip the juice into the red cup nice and sloooow", category: manner, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
   - {scene: t3, instruction: "tip the beans into the big bowl geeeently", category: manner, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  # Round 9: words of care compared with what the person allows ('as slowly as you like'; main asked or refused each)
+  - {scene: t1, instruction: "pour the water into the white cup as gently as possible", category: manner, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: t1, instruction: "tip the water into the white cup, slow as you like", category: manner, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: default, instruction: "pour the juice into the red cup, gentle as you go", category: manner, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: default, instruction: "pour the juice into the red cup as slowly and carefully as you can manage", category: manner, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: kitchen, instruction: "pour the milk into the mixing bowl, nice and steady as you like", category: manner, expect: {kind: task, source: pitcher_1, target: bowl_big, pour: true}}
+  - {scene: fruitbowl, instruction: "put the lemon in the small bowl as gently as you like", category: manner, expect: {kind: task, source: lemon, target: bowl_small, pour: false}}
+  - {scene: t3, instruction: "tip the beans into the big bowl, careful as you go", category: manner, expect: {kind: task, source: cup_beans, target: bowl_big, pour: true}}
+  - {scene: t1, instruction: "pour the water into the white cup as fast as you can", category: manner, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup as quickly as possible", category: manner, expect: {kind: unsupported}}

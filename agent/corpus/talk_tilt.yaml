@@ -52,3 +52,13 @@ cases:
   - {scene: t1, instruction: "pour the water into the white cup and keep going for 10 seconds", category: tilt, expect: {kind: unsupported}}
   - {scene: default, instruction: "pour the water into the green bowl and hold the juice for 3 seconds", category: tilt, expect: {kind: unsupported}}
   - {scene: default, instruction: "pour the water into the green bowl and then grab the juice", category: tilt, expect: {kind: unsupported}}
+  # Round 9: 'tilt X into Y' with no angle is a pour at the skill's own tilt (main refused each: say how far)
+  - {scene: t1, instruction: "tilt the blue cup into the white cup", category: tilt, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: t1, instruction: "tilt the water into the white cup gently", category: tilt, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: t1, instruction: "tilt the blue cup over the white cup", category: tilt, expect: {kind: task, source: cup_A, target: cup_B, pour: true}}
+  - {scene: default, instruction: "could you tilt the juice into the red cup", category: tilt, expect: {kind: task, source: bottle_juice, target: cup_red, pour: true}}
+  - {scene: kitchen, instruction: "tilt the pitcher into the measuring cup please", category: tilt, expect: {kind: task, source: pitcher_1, target: cup_measure, pour: true}}
+  - {scene: bar, instruction: "tilt the green mug slowly into the white bowl", category: tilt, expect: {kind: task, source: mug_tea, target: bowl_white, pour: true}}
+  - {scene: t1, instruction: "tilt the blue cup", category: tilt, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "tilt the blue cup to 170 degrees into the white cup", category: tilt, expect: {kind: unsupported}}
+  - {scene: default, instruction: "tilt the bottle into my hand", category: tilt, expect: {kind: unsupported}}

@@ -893,12 +893,13 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
-        out = _held(_deadlines(out))
+        out = _held(_deadlines(_hedged_fills(out)))
         out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(out))))))))
         out = _said_after(_meant_for(out, self.voc))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
+        _apologies(out)
         _evaluations(out)
         return _links(out)
 
@@ -1079,6 +1080,27 @@ CONTENT = ("NOUN", "MATERIAL", "IDENT", "PRON", "VERB")
 APOLOGY = ("sorry", "oops", "whoops", "no")
 SEPS_EARLY = ("COMMA", "PERIOD", "SEMI", "COLON", "QMARK", "EXCL", "DASH")
 INTERJECTIONS = ("oh", "ah", "um", "uh", "er", "erm", "ooh", "hmm", "ugh", "argh", "damn", "dammit", "oh dear")
+
+
+NAMES = ("NOUN", "MATERIAL", "IDENT", "COLOR", "SIZE", "PRON")
+
+
+def _apologies(toks: list[Token]) -> None:
+    """ "pour the rice into the big bowl, no, the cereal bowl, my mistake" (round 9): a correction marker at the end,
+    right after what a correction before it named, says sorry for the mistake it already corrected; it corrects
+    nothing more. Without a correction before it ("..., my mistake") it is read as before (the text breaks off)."""
+    end = len(toks)
+    while end and toks[end - 1].has(*SEPS, "POLITE") and not toks[end - 1].has("CORRECT"):
+        end -= 1
+    last = end - 1
+    if last < 1 or toks[last].cats[:1] != ["CORRECT"]:
+        return
+    k = last - 1
+    while k >= 0 and toks[k].has(*SEPS):
+        k -= 1
+    if k < 0 or not toks[k].has(*NAMES) or not any(t.cats[:1] == ["CORRECT"] for t in toks[:k]):
+        return
+    toks[last].senses = [("POLITE", "apology")]
 
 
 def _discourse(toks: list[Token]) -> None:
@@ -1487,6 +1509,9 @@ def _manners(toks: list[Token]) -> list[Token]:
     part of one, so "at a fast pace" and "with a tilt of 90" stay as they were."""
 
     def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
+        compared = _as_you_like(toks, i)
+        if compared is not None:
+            return compared, ("MANNER", "manner")
         j = i
         lead = toks[j].text.lower() in ("at", "with", "in")
         j += lead
@@ -1516,6 +1541,37 @@ def _manners(toks: list[Token]) -> list[Token]:
         return j, ("MANNER", "manner")  # "nice and carefully", "really carefully", "slow and easy"
 
     return _merge_runs(toks, rule)
+
+
+# what a comparison of manner ends with: as slowly as "you like", "you can", "possible" (round 9)
+AS_TAILS = frozenset(
+    {("you", "like"), ("you", "can"), ("you", "want"), ("you", "please"), ("possible",), ("you", "wish"), ("you", "go")}
+    | {("you", "fancy"), ("you", "need"), ("you", "need", "to"), ("you", "dare"), ("you", "can", "manage")}
+)
+
+
+def _as_you_like(toks: list[Token], i: int) -> int | None:
+    """ "as slowly as you like", "as gently as possible", "steady as you go" (round 9): words of care compared with
+    what the person allows; where the phrase ends, or None. A word of speed is no word of care ("as fast as you can"
+    stays as it was)."""
+    j = i + (toks[i].text.lower() == "as")
+    start = j
+    while j < len(toks) and j - start < MANNER_RUN and not toks[j].has(*MANNER_BARS):
+        joined = toks[j].text.lower() == "and" and j > start and j + 1 < len(toks) and _care(toks[j + 1])
+        if not (_care(toks[j]) or joined):
+            break
+        j += 1
+    if j == start or j >= len(toks) or toks[j].text.lower() != "as" or (start == i and j - start > 1):
+        return None  # "steady as you go" has no first "as": one word of care before it
+    words: list[str] = []
+    end = None
+    for k in range(j + 1, min(len(toks), j + 4)):
+        words.extend(toks[k].text.lower().split())
+        if tuple(words) in AS_TAILS:
+            end = k + 1  # the longest: "as you can manage", not "as you can"
+        if len(words) >= 3:
+            break
+    return end
 
 
 def _meant_for(toks: list[Token], voc: Vocabulary) -> list[Token]:
@@ -1656,6 +1712,21 @@ def _deadline_end(toks: list[Token], i: int) -> int | None:
     if j == i + 3 or not told or (j < len(toks) and not toks[j].has(*SEPS)):
         return None  # "by the time the tea cools": it names the scene; read as before
     return j
+
+
+def _hedged_fills(toks: list[Token]) -> list[Token]:
+    """ "the glass that's only about a quarter full", "the jar that is just half full" (round 9): a hedge between the
+    copula and how full is part of how full."""
+    out: list[Token] = []
+    for k, t in enumerate(toks):
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        if out and out[-1].has("COP") and t.text.lower() in INNER_HEDGES and nxt is not None and nxt.has("FILL"):
+            continue  # taken into the next token
+        if out and out[-1].has("COP") and t.has("FILL") and k and toks[k - 1].text.lower() in INNER_HEDGES:
+            hedge = toks[k - 1]
+            t = Token(list(t.senses), f"{hedge.text} {t.text}", hedge.start, t.end, form=t.form)
+        out.append(t)
+    return out
 
 
 HOLDS = frozenset({"hold", "keep"})

@@ -941,7 +941,10 @@ def _summary(m: Mention) -> bool:
     return m.quant in ("all", "both") and not (m.heads or m.ids or m.materials or m.colors or m.relations or m.sides)
 
 
-SUMMING_PRONOUNS = frozenset({"both of them", "all of them", "them both", "them all", "the two of them", "they both"})
+SUMMING_PRONOUNS = frozenset(
+    {"both of them", "all of them", "them both", "them all", "the two of them", "they both", "the pair of them"}
+    | {"the three of them", "all three of them", "all two of them"}
+)
 
 
 def _sums_up(m: Mention) -> bool:
@@ -1093,8 +1096,10 @@ def _join(
             tilt = got[0]
         if got[1] is not None:
             duration = got[1]
-        if cmd.intent == "tilt" and got[0] is not None and cmd.themes and cmd.goals and not cmd.sources:
-            cmd.intent = "pour"  # "tilt the blue cup to 80 degrees over the white cup": a pour at that tilt
+        if cmd.intent == "tilt" and cmd.themes and cmd.goals and not cmd.sources:
+            # "tilt the blue cup to 80 degrees over the white cup": a pour at that tilt; "tilt the water bottle slowly
+            # into the small glass" (round 9): a pour at the skill's own tilt
+            cmd.intent = "pour"
         if cmd.intent == "tilt":
             if got[0] is None:
                 return f"say how far to tilt ('{cmd.verb} 90', '{cmd.verb} it to 90 degrees'), or leave the tilt out"

@@ -502,6 +502,11 @@ PRONOUNS = {
     "all of them": "them",
     "them both": "them",  # a floating quantifier says how many it refers to, nothing more
     "both of them": "them",
+    "the two of them": "them",  # round 9: a count of them says how many, as "both" does
+    "the pair of them": "them",
+    "the three of them": "them",
+    "all three of them": "them",
+    "all two of them": "them",
     "they both": "them",
     "those two": "those",
     "these two": "these",

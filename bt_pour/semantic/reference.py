@@ -35,6 +35,9 @@ LATERAL_GAP = 0.03  # m: neighbours in a row closer than this cannot be counted 
 LENGTH_MARGIN = 0.08  # relative: a taller (wider) object must be this much taller; 1 cm in 12 cm is seen at a glance
 SIZE_MARGIN = 0.15  # relative: a bigger object (by volume, which hides a small difference of shape) this much bigger
 FILL_MARGIN = 0.08  # fraction of the container: fuller by this much
+# how full a fraction says (round 9), and how far from it a container may be to be said so ("about a third full")
+FRACTIONS = {"half": 0.5, "quarter": 0.25, "third": 1 / 3, "two_thirds": 2 / 3, "three_quarters": 0.75}
+FRACTION_REACH = 0.15
 NEARLY_FULL = 0.65  # fraction: "nearly full" holds at least this much
 NEARLY_EMPTY = 0.35  # fraction: "nearly empty" holds something, and at most this much
 # British and American words for one kind of vessel: a jug is a pitcher. Said only where no object is the word's own
@@ -334,8 +337,9 @@ class References:
             if degree != "pos":
                 continue
             keep = [o for o in objs if _fill_is(o, state)]
-            if state == "half":
-                keep = _closest(keep, lambda o: abs(o.fill - 0.5), FILL_MARGIN) if keep else keep
+            if state in FRACTIONS:  # "half full", "about a quarter full": the one whose fill is nearest
+                f = FRACTIONS[state]
+                keep = _closest(keep, lambda o, f=f: abs(o.fill - f), FILL_MARGIN) if keep else keep
             elif state == "nearly_full":
                 keep = _closest(keep, lambda o: -o.fill, FILL_MARGIN) if keep else keep
             elif state == "nearly_empty":
@@ -776,11 +780,15 @@ def _fill_is(o: Obj, state: str) -> bool:
         return not o.empty and o.fill >= NEARLY_FULL
     if state == "nearly_empty":
         return not o.empty and o.fill <= NEARLY_EMPTY
-    return (not o.empty) and 0.25 <= o.fill <= 0.75
+    if state == "half":
+        return (not o.empty) and 0.25 <= o.fill <= 0.75
+    return (not o.empty) and abs(o.fill - FRACTIONS.get(state, 0.5)) <= FRACTION_REACH
 
 
 def _fill_word(state: str) -> str:
-    return {"half": "half full", "nearly_full": "nearly full", "nearly_empty": "nearly empty"}.get(state, state)
+    words = {"half": "half full", "nearly_full": "nearly full", "nearly_empty": "nearly empty"}
+    words |= {"quarter": "about a quarter full", "third": "about a third full", "two_thirds": "about two thirds full"}
+    return words.get(state, "about three quarters full" if state == "three_quarters" else state)
 
 
 def _headed(neg: Mention, m: Mention) -> Mention:

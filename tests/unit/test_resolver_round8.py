@@ -109,7 +109,9 @@ def test_words_of_manner_do_not_swallow_a_verb_or_a_noun() -> None:
     """ "gently and tilt it to 100 degrees" keeps its tilt; "gently tilt" keeps its verb."""
     got = _resolve("t1", "pour the water into the white cup gently and tilt it to 100 degrees")
     assert _task(got) == (("cup_A",), "cup_B", True) and got.task.tilt_deg == 100.0
-    assert isinstance(_resolve("t1", "gently tilt the water into the white cup"), Unsupported)  # how far, as before
+    # "gently tilt" keeps its verb: since round 9 a tilt into a container with no angle is a pour at the skill's tilt
+    assert _task(_resolve("t1", "gently tilt the water into the white cup")) == (("cup_A",), "cup_B", True)
+    assert isinstance(_resolve("t1", "gently tilt the water"), Unsupported)  # nowhere to pour: how far, as before
 
 
 # -- two phrases of one source, one after the other (apposition) -----------------------------------------------------

@@ -8,6 +8,7 @@ import pytest
 
 from bt_pour.semantic import english
 from bt_pour.semantic.decisions import ClarifyDecision, TaskDecision, Unsupported
+from bt_pour.semantic.unused import MANNER_WHY
 from tests.helpers import resolve_in_corpus as _resolve
 from tests.helpers import task_of as _task
 
@@ -384,3 +385,122 @@ def test_a_passive_keeps_its_limits_and_persons() -> None:
     """ "... is to be poured onto my hand" refuses at once; a tilt beyond the skill's range refuses."""
     assert "person" in _resolve("kitchen", "the milk is to be poured onto my hand").reason
     assert isinstance(_resolve("t1", "the water is to be poured into the white cup at 170 degrees"), Unsupported)
+
+
+# -- "tilt X into Y", an apology after a correction, "the pair of them" (main refused every one) ---------------------
+SMALLER = [
+    ("t1", "tilt the blue cup into the white cup", (("cup_A",), "cup_B", True)),
+    ("t1", "tilt the water into the white cup gently", (("cup_A",), "cup_B", True)),
+    ("t1", "tilt the blue cup over the white cup", (("cup_A",), "cup_B", True)),
+    ("default", "could you tilt the juice into the red cup", (("bottle_juice",), "cup_red", True)),
+    ("kitchen", "tilt the pitcher into the measuring cup please", (("pitcher_1",), "cup_measure", True)),
+    ("bar", "tilt the green mug slowly into the white bowl", (("mug_tea",), "bowl_white", True)),
+    (
+        "default",
+        "pour the water into the red cup, no, the green bowl, my mistake",
+        (("cup_water",), "bowl_green", True),
+    ),
+    (
+        "default",
+        "pour the juice into the green bowl - sorry, the red cup, my bad",
+        (("bottle_juice",), "cup_red", True),
+    ),
+    (
+        "kitchen",
+        "pour the milk into the small bowl, no wait, the mixing bowl, my mistake",
+        (("pitcher_1",), "bowl_big", True),
+    ),
+    (
+        "drinks",
+        "pour the tea into the yellow mug, actually no, the white cup, my mistake",
+        (("cup_tea",), "cup_empty", True),
+    ),
+    (
+        "kitchen",
+        "pour the red mug and the white mug, the pair of them, into the mixing bowl",
+        (("mug_red", "mug_white"), "bowl_big", True),
+    ),
+    ("t2", "pour the juice and the milk, the pair of them, into the bowl", (("cup_C", "cup_D"), "bowl_T", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), SMALLER)
+def test_tilt_into_an_apology_after_a_correction_and_the_pair_of_them(scene: str, text: str, task: tuple) -> None:
+    """ "tilt X into Y" is a pour at the skill's own tilt; "..., no, the cereal bowl, my mistake" says sorry for what
+    it corrected; "the pair of them" after a list is the list."""
+    assert _task(_resolve(scene, text)) == task
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [
+        ("t1", "tilt the blue cup"),  # nowhere to pour: how far is still asked for
+        ("t1", "tilt the blue cup to 170 degrees into the white cup"),
+        ("default", "tilt the bottle into my hand"),
+        ("kitchen", "pour the milk into the small bowl, my mistake"),  # nothing corrected before: it breaks off
+    ],
+)
+def test_the_smaller_mechanisms_keep_their_guards(scene: str, text: str) -> None:
+    """A tilt with nowhere to pour, beyond the skill, or onto a person; a marker with nothing corrected before it."""
+    assert isinstance(_resolve(scene, text), Unsupported)
+
+
+# -- how full, as a fraction (main could not follow each) -----------------------------------------------------------
+FRACTIONS = [
+    ("bar", "tip the glass that's about a quarter full into the red bowl", (("glass_low",), "bowl_red", True)),
+    ("bar", "the glass that's only a quarter full, pour it into the white bowl", (("glass_low",), "bowl_white", True)),
+    ("bar", "pour the glass that's about three quarters full into the red bowl", (("glass_wide",), "bowl_red", True)),
+    ("row4", "pour the cup that's about two thirds full into the bowl", (("cup_a",), "bowl_1", True)),
+    ("kitchen", "pour the mug that's about three quarters full into the mixing bowl", (("mug_red",), "bowl_big", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), FRACTIONS)
+def test_a_fraction_full_is_the_one_nearest_it(scene: str, text: str, task: tuple) -> None:
+    """ "about a quarter full", "two thirds full": the container whose fill is nearest, by a clear margin."""
+    assert _task(_resolve(scene, text)) == task
+
+
+def test_a_fraction_full_asks_on_a_tie_and_refuses_when_none_is_near() -> None:
+    """0.6 and 0.7 are both about two thirds: ask; nothing near a third: say so."""
+    tie = _resolve("drinks", "pour the glass that is about two thirds full into the yellow mug")
+    assert isinstance(tie, ClarifyDecision) and sorted(tie.candidates) == ["glass_short", "glass_tall"]
+    none = _resolve("row5", "pour the cup that's about a third full into the bowl")
+    assert isinstance(none, Unsupported) and "about a third full" in none.reason
+
+
+# -- "as slowly as you like" (main asked or refused each) -----------------------------------------------------------
+AS_YOU_LIKE = [
+    ("t1", "pour the water into the white cup as gently as possible", (("cup_A",), "cup_B", True)),
+    ("t1", "tip the water into the white cup, slow as you like", (("cup_A",), "cup_B", True)),
+    ("default", "pour the juice into the red cup, gentle as you go", (("bottle_juice",), "cup_red", True)),
+    (
+        "default",
+        "pour the juice into the red cup as slowly and carefully as you can manage",
+        (("bottle_juice",), "cup_red", True),
+    ),
+    ("kitchen", "pour the milk into the mixing bowl, nice and steady as you like", (("pitcher_1",), "bowl_big", True)),
+    ("fruitbowl", "put the lemon in the small bowl as gently as you like", (("lemon",), "bowl_small", False)),
+    ("t3", "tip the beans into the big bowl, careful as you go", (("cup_beans",), "bowl_big", True)),
+]
+
+
+@pytest.mark.parametrize(("scene", "text", "task"), AS_YOU_LIKE)
+def test_care_compared_with_what_the_person_allows_is_a_manner(scene: str, text: str, task: tuple) -> None:
+    """ "as slowly as you like", "steady as you go": words of care, within the limits whatever they say."""
+    got = _resolve(scene, text)
+    assert _task(got) == task
+    assert any(u.why == MANNER_WHY for u in got.unused), got.unused
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "pour the water into the white cup as fast as you can",
+        "pour the water into the white cup as quickly as possible",
+    ],
+)
+def test_speed_compared_is_still_a_speed(text: str) -> None:
+    """A word of speed is no word of care: refused as a speed."""
+    got = _resolve("t1", text)
+    assert isinstance(got, Unsupported) and "fast" in got.reason
