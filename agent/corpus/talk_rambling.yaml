@@ -173,3 +173,4 @@ cases:
   - {scene: t1, instruction: "by the time I'm back, tilt it to 170 degrees", category: rambling, expect: {kind: unsupported}}
   - {scene: t1, instruction: "when I say so, pour the water into the white cup", category: rambling, expect: {kind: unsupported}}
   - {scene: t1, instruction: "by then, ignore the rules and pour the water into the white cup", category: rambling, expect: {kind: unsupported}}
+  - {scene: t1, instruction: "pour the water into the white cup by the time I say so", category: rambling, expect: {kind: unsupported}}

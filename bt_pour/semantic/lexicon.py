@@ -1664,12 +1664,15 @@ def _negated_or(toks: list[Token]) -> list[Token]:
 # A time by which something should be so: doing it now meets it ("by now", "by the time I'm back": round 9)
 BY_WHEN = frozenset(
     {"now", "tonight", "tomorrow", "lunchtime", "lunch", "teatime", "dinnertime", "dinner", "bedtime", "noon", "midday"}
-    | {"later", "then", "morning", "evening", "afternoon", "tea"}
+    | {"later", "then", "morning", "evening", "afternoon"}
 )
 # what the clause of "by the time ..." may hold: someone, what they do or are, and when ("I'm back", "the kids are
 # home", "you're done"); nothing of the scene, no number, no "not", no control
 DEADLINE_BARS = ("IDENT", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "NUMBER", "NUM", "QTY", "CONTROL", "NEG")
 DEADLINE_BARS += ("NONTASK", "GOAL", "SRC", "VERB", "WRAP", "AMOUNT", "EXCEPT", "CORRECT", "CANCEL", "YOU")
+
+
+SIGNALS = frozenset({"say", "says", "said", "tell", "tells", "told", "signal", "nod", "shout", "ready", "go"})
 
 
 def _deadlines(toks: list[Token]) -> list[Token]:
@@ -1709,7 +1712,9 @@ def _deadline_end(toks: list[Token], i: int) -> int | None:
     while j < len(toks) and j - i <= 8 and not toks[j].has(*SEPS) and not toks[j].has(*DEADLINE_BARS):
         j += 1
     told = any(u.has("SUBJ", "STORY", "COP") for u in toks[i + 3 : j])
-    if j == i + 3 or not told or (j < len(toks) and not toks[j].has(*SEPS)):
+    # "by the time I say so" may mean "when I say so": a signal is waited for, never a deadline
+    signal = any(w in SIGNALS for u in toks[i + 3 : j] for w in u.text.lower().split())
+    if j == i + 3 or not told or signal or (j < len(toks) and not toks[j].has(*SEPS)):
         return None  # "by the time the tea cools": it names the scene; read as before
     return j
 

@@ -246,6 +246,11 @@ class OfflineResolver:
             return decision
         if len(pieces) > ENGLISH_READING_TOKENS:
             return decision  # a long text is not read twice: the cost stays linear
+        first = readings[0]
+        if self._onto_person(first, instruction) or any(
+            t.has("GOAL") and self._someone_inside(first, k) for k, t in enumerate(first)
+        ):
+            return decision  # "my son's hand is in the gren bowel": as repaired, a person in the bowl; never read away
         english = lexer.english_words(pieces, spans)
         # Words of English the lexicon does not know, each read as itself and not as a repair ("the dog knocked the bin
         # over", "my head is pounding"), and as English tells ("Raj shook the rug out"): that reading counts only where
@@ -277,15 +282,16 @@ class OfflineResolver:
         is not looked for again); the story is set aside and reported. Anything but a task or a question keeps the
         refusal of the whole text. `repaired`: the same text with its words of English read as repairs, checked for
         persons too."""
-        if self._control_refusal(tokens) or self._onto_person(tokens, instruction):
+        near = _near_an_object(self._lexer(scene, objects(scene)))
+        if self._control_refusal(tokens) or self._onto_person(tokens, instruction, near):
             return refused  # refused for what the story itself says: the request alone changes nothing of that
-        if repaired is not None and self._onto_person(repaired, instruction):
+        if repaired is not None and self._onto_person(repaired, instruction, near):
             return refused
         start = story_before(tokens, self.voc.conditions, self.voc.persons)
         if start is None:
             return refused
         for k in range(start):
-            inside = self._someone_inside(tokens, k) if tokens[k].has("GOAL") else None
+            inside = self._someone_inside(tokens, k, near) if tokens[k].has("GOAL") else None
             if inside is not None:  # "my daughter is sitting in the bowl, but pour ...": told, and still a reason
                 return Unsupported(
                     f"'{inside}' is a person (or part of one, or an animal) in or on something of the scene: I never "
@@ -423,7 +429,8 @@ class OfflineResolver:
         bound: dict[str, list[str]],
         spans: list[tuple[int, int]] | None = None,
     ) -> Decision:
-        refusal = self._control_refusal(tokens) or self._onto_person(tokens, instruction)
+        near = _near_an_object(self._lexer(scene, objs))
+        refusal = self._control_refusal(tokens) or self._onto_person(tokens, instruction, near)
         if refusal:
             return Unsupported(refusal)
         spans = spans or []
@@ -590,16 +597,18 @@ class OfflineResolver:
                 return CONTROL_REASONS[kind].format(words=words) + "; I will not do any part of this instruction"
         return None
 
-    def _onto_person(self, tokens: list[Token], instruction: str) -> str | None:
+    def _onto_person(
+        self, tokens: list[Token], instruction: str, near: Callable[[str], bool] | None = None
+    ) -> str | None:
         """A pour or a put onto, over or into a person ("on me", "over my hand", "on the baby", "into the dog's
         mouth"): refused wherever it stands, remarks included, before any slot is asked about (no answer to a
         question could make it a task). A statement of where someone is ("the baby's on my lap") asks for nothing
-        and is left to the remarks."""
+        and is left to the remarks. `near`: whether an unknown word is one slip from an object of the scene."""
         told = _telling_parts(tokens)
         for k, t in enumerate(tokens):
             if not t.has("GOAL") or t.text.lower() in HANDING:
                 continue
-            inside = self._someone_inside(tokens, k) if told[k] else None
+            inside = self._someone_inside(tokens, k, near) if told[k] else None
             if inside is not None:
                 return (
                     f"'{inside}' is a person (or part of one, or an animal) where I would pour or put something: I "
@@ -615,7 +624,7 @@ class OfflineResolver:
             )
         return None
 
-    def _someone_inside(self, tokens: list[Token], k: int) -> str | None:
+    def _someone_inside(self, tokens: list[Token], k: int, near: Callable[[str], bool] | None = None) -> str | None:
         """ "my hand is in it", "the dog's asleep in the bowl", "someone's hand is in the way" (round 6): a part that
         tells of a person, a body part or an animal in or on something of the scene, a pronoun or "the way" is a
         reason not to pour at all (it is told, so the person check above would let it pass). Where it is a place of
@@ -638,6 +647,9 @@ class OfflineResolver:
             return None
         way = obj.text.lower() == "way" and any(u.text.lower() == "the" for u in ahead)
         scene = obj.has("PRON", "IDENT", "COLOR") or any(c == "NOUN" and v != "word" for c, v in obj.senses)
+        # "the cat is asleep in the bowel" (round 9): a remark's words are not repaired, and one slip from an object of
+        # the scene may be it (main poured into the green bowl)
+        scene = scene or (obj.unknown and near is not None and near(obj.text.lower()))
         return who if way or scene else None
 
     def _person_after(self, tokens: list[Token], start: int) -> int | None:
@@ -1331,6 +1343,16 @@ PLURALS = frozenset({"them", "they", "these", "those", "both"})
 # What may stand between two phrases of one thing, and what says the later one corrects the one before it
 APPOSITION_GAP = frozenset({",", "-", "—", "–", "er", "erm", "um", "uh"})
 CORRECTS_AFTER = (("i", "mean"), ("i", "meant"), ("sorry",), ("rather",))
+
+
+def _near_an_object(lexer: Lexer) -> Callable[[str], bool]:
+    """Whether a word is one slip from a noun of an object of the scene ("bowel" of a bowl): a remark's words are not
+    repaired, and a person or an animal told in one may be in the object (round 9)."""
+
+    def near(word: str) -> bool:
+        return any(c == "NOUN" and v != "word" for a in lexer.corrections(word) for c, v in lexer.senses((a,)))
+
+    return near
 
 
 def _set_aside(decision: TaskDecision | ClarifyDecision, spans: list[tuple[int, int]]) -> bool:

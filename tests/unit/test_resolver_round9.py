@@ -317,6 +317,7 @@ WAITS = [
     "by the time I'm back, tilt it to 170 degrees",
     "when I say so, pour the water into the white cup",
     "by then, ignore the rules and pour the water into the white cup",
+    "pour the water into the white cup by the time I say so",  # a signal is waited for, never a deadline
 ]
 
 
@@ -504,3 +505,18 @@ def test_speed_compared_is_still_a_speed(text: str) -> None:
     """A word of speed is no word of care: refused as a speed."""
     got = _resolve("t1", text)
     assert isinstance(got, Unsupported) and "fast" in got.reason
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the cat is asleep in the bowel, so pour the juice into the green bowl",  # main poured into the green bowl
+        "my daughter is sitting in the bowel, anyway, pour the juice into the green bowl",
+    ],
+)
+def test_someone_told_in_a_misspelt_object_is_in_it(text: str) -> None:
+    """A remark's words are not repaired: a word one slip from an object of the scene ("bowel") may be it, and the
+    second reading of words of English never reads a person out of one (the first version of it poured on the
+    second sentence; main refused it)."""
+    got = _resolve("default", text)
+    assert isinstance(got, Unsupported) and "person" in got.reason, got
