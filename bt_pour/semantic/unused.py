@@ -275,6 +275,8 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
         t.has("AMOUNT") and any(x.text.lower() in OF_THE_POUR for x in body[k + 1 : k + 3]) for k, t in enumerate(body)
     ):
         return "it says how much to pour"
+    if _held_meanwhile(body, opener):
+        return "someone holds it while I move"
     if not body or _tells_of_someone(body):
         return None
     for k, t in enumerate(body):
@@ -290,6 +292,22 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
         if j < len(body) and (body[j].has("IDENT", "MATERIAL") or (body[j].has("NOUN") and not _unseen_noun(body[j]))):
             return "it asks for something done to a thing on the table"
     return None
+
+
+HOLDING = frozenset({"hold", "holds", "holding", "grab", "grabs", "grip", "grips", "steady", "support", "keep"})
+MEANWHILE = frozenset({"while", "whilst", "as", "meanwhile"})
+
+
+def _held_meanwhile(body: list[Token], opener: str) -> bool:
+    """ "... and I'll hold it while you pour" (round 9; main poured): someone's hand on a thing of the scene while the
+    arm moves. Said after the pour ("and then I'll hold it") it is not this (a decision left to the lead)."""
+    words = [w for t in body for w in t.text.lower().split()]
+    at = next((k for k, w in enumerate(words) if w in HOLDING), None)
+    if at is None or not (opener in MEANWHILE or any(w in MEANWHILE for w in words[at + 1 :])):
+        return False
+    return any(w in ("it", "them", "that", "this") for w in words[at + 1 : at + 3]) or any(
+        t.has("NOUN", "IDENT", "MATERIAL") for t in body
+    )
 
 
 PERFECT = frozenset({"has", "have", "'s", "'ve", "having"})

@@ -520,3 +520,19 @@ def test_someone_told_in_a_misspelt_object_is_in_it(text: str) -> None:
     second sentence; main refused it)."""
     got = _resolve("default", text)
     assert isinstance(got, Unsupported) and "person" in got.reason, got
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [
+        ("t1", "pour the water into the white cup and I'll hold it while you pour"),  # main poured on these three
+        ("t1", "pour the water into the white cup and my son will hold the white cup as you pour"),
+        ("t1", "pour the water into the white cup, I'm holding it while you do it"),
+        ("default", "tip the juice into the red cup, my daughter's going to hold it steady while you tip"),
+    ],
+)
+def test_someone_holding_it_while_the_arm_pours_is_no_remark(scene: str, text: str) -> None:
+    """A hand on a thing of the scene while the arm moves: kept, and refused. "..., and then I'll hold it" (after the
+    pour) still acts: a decision left to the lead."""
+    assert isinstance(_resolve(scene, text), Unsupported)
+    assert isinstance(_resolve("t1", "pour the water into the white cup and then I'll hold it"), TaskDecision)
