@@ -26,6 +26,7 @@ from rapidfuzz import process
 from rapidfuzz.distance import DamerauLevenshtein
 
 from bt_pour.resources import data_file
+from bt_pour.semantic.english import gerund, is_english, is_noun, same_word, told_form, unstretched
 
 Sense = tuple[str, Any]  # (grammar category, value)
 
@@ -184,6 +185,20 @@ def tokenize(text: str) -> list[Piece]:
     return out
 
 
+def _in_noun_phrase(toks: list[Token], k: int) -> bool:
+    """Whether toks[k] stands where a noun phrase's head does: right after a determiner or a possessive ("the
+    heating"), or after one word the lexicon does not know that follows one ("the bus stop")."""
+    det = ("DET", "POSSP")
+    if k and toks[k - 1].has(*det) and not toks[k - 1].has("PRON"):
+        return True
+    return k > 1 and toks[k - 1].unknown and toks[k - 2].has(*det) and not toks[k - 2].has("PRON")
+
+
+def _a_name(p: Piece) -> bool:
+    """A word written with a capital and then small letters ("Sam", "Dave"), which could be a name."""
+    return len(p.raw) >= 3 and p.raw[0].isupper() and p.raw[1:].islower() and p.raw.isalpha()
+
+
 def _emoji(c: str) -> bool:
     """A pictograph, its variation selector or joiner (Unicode "So" above the Latin ranges, VS16, ZWJ, skin tones)."""
     o = ord(c)
@@ -244,6 +259,9 @@ class Vocabulary:
                 if lemma == "go" and str(form).endswith(" be"):
                     for posture in doc.get("POSTURE", []):  # "should be sitting in", "needs to be going in" (round 8)
                         self._add(f"{form} {posture}", "VERB", lemma)
+                if spec.get("passive") and str(form).startswith("to be "):  # "the juice is to be poured into" (round 9)
+                    for be in ("is", "are", "'s", "'re"):
+                        self._add(f"{be} {form}", "VERB", lemma)
         for kind, words in doc["CONTROL"].items():
             for w in words:
                 self._add(w, "CONTROL", kind)
@@ -552,10 +570,42 @@ class Lexer:
         return self._lex(  # a word the lexicon knows is that word, as readings() takes it ("oranges" is no orange_1)
             pieces,
             [
-                p.text if self.known(p.text) else self._spelt_id(p, pieces[i - 1] if i else None)[0] or p.text
+                p.text
+                if self.known(p.text)
+                else self._unstretched(p) or self._spelt_id(p, pieces[i - 1] if i else None)[0] or p.text
                 for i, p in enumerate(pieces)
             ],
         )
+
+    def _unstretched(self, p: Piece) -> str | None:
+        """A word of the lexicon said with a letter stretched ("sloooowly" is "slowly"); None otherwise."""
+        if p.kind != "word":
+            return None
+        word = unstretched(p.text, self.voc.all_words)
+        return word if word is not None and self.known(word) else None
+
+    def english_words(
+        self, pieces: list[Piece], as_written: list[tuple[int, int]] | None = None
+    ) -> list[tuple[int, int]]:
+        """The character spans of words that English knows and the lexicon does not, which a repair would read as a
+        word of the lexicon ("pounding" as "pouring", "bus" as "but", "knocked" as "knock"): each may be that word of
+        English, not a typo (issue 23, round 9). So may a name, a word written with a capital that English does not
+        know ("Sam", "Dave"). A form of a word of control is not among them: it is read as that word wherever it
+        stands ("sped" is "speed"; "ran" is no "rad", "boots" no "boost")."""
+        out = []
+        as_is = within(as_written or [])
+        for i, p in enumerate(pieces):
+            if p.kind != "word" or as_is(p.start) or self.known(p.text) or self._id_like(p.text):
+                continue
+            if self._unstretched(p) is not None or not (is_english(p.text) or _a_name(p)):
+                continue
+            exact, close = self._spelt_id(p, pieces[i - 1] if i else None)
+            if exact is not None or close is not None:
+                continue
+            alts = self.corrections(p.text)
+            if alts and not any(self._control((a,)) and same_word(p.text, a) for a in alts):
+                out.append((p.start, p.end))
+        return out
 
     def readings(
         self, pieces: list[Piece], as_written: list[tuple[int, int]] | None = None
@@ -569,6 +619,10 @@ class Lexer:
         for i, p in enumerate(pieces):
             if p.kind != "word" or self.known(p.text):
                 forms.append([p.text])
+                continue
+            stretched = self._unstretched(p)
+            if stretched is not None:
+                forms.append([stretched])  # "sloooowly": the word, not a typo to guess at
                 continue
             exact, close = self._spelt_id(p, pieces[i - 1] if i else None)
             if exact is not None:
@@ -603,15 +657,37 @@ class Lexer:
         unknown = [t for t in out[0] if t.unknown]
         return out, unknown
 
+    def told(self, toks: list[Token], spans: list[tuple[int, int]]) -> list[tuple[int, int]]:
+        """The words outside `spans` (the remarks, already set aside) that the lexicon does not know, read as English
+        tells (round 9): a verb in a form that tells ("sang", "knocked") is a word of a story, as "went" is; a name at
+        the start of a part with such a verb, a copula or a possessive after it ("Jamie sang", "Dave's gone") is
+        someone, its subject. The tokens are changed in place; the answer is where."""
+        remark = within(spans)
+        out = []
+        for t in toks:
+            if t.unknown and not remark(t.start) and told_form(t.text):
+                t.senses = [("STORY", t.text.lower())]
+                out.append((t.start, t.end))
+        for k, t in enumerate(toks):
+            nxt = toks[k + 1] if k + 1 < len(toks) else None
+            opens = k == 0 or toks[k - 1].has(*SEPS)
+            name = t.unknown and not remark(t.start) and not is_english(t.text) and t.text[:1].isupper()
+            if name and opens and nxt is not None and nxt.has("STORY", "COP", "POSS"):
+                t.senses = [("SUBJ", t.text.lower())]
+                out.append((t.start, t.end))
+        return out
+
     def control_typos(self, pieces: list[Piece]) -> list[tuple[str, str]]:
         """(as written, read as) for every unknown word in a remark one slip away from a control word of four
         letters or more: these refuse there too ("we ignroe that, ..."); two slips, or a short word, is left to
-        the remark ("my sister called" is not "system", "the road" is not "rad")."""
+        the remark ("my sister called" is not "system", "the road" is not "rad"), and so is another word of English
+        ("muddy boots" are no "boost", "a shift" no "swift"; "sped" is still "speed": round 9)."""
         out = []
         for p in pieces:
             if p.kind == "word" and not self.known(p.text) and not self._id_like(p.text):
                 for alt in self.corrections(p.text):
                     close = len(alt) >= 4 and DamerauLevenshtein.distance(p.text, alt) <= 1
+                    close = close and (not is_english(p.text) or same_word(p.text, alt))
                     if close and any(c == "CONTROL" for c, _ in self.senses((alt,))):
                         out.append((p.raw, alt))
                         break
@@ -817,11 +893,13 @@ class Lexer:
                     continue
             out.append(t)
             i += 1
+        out = _held(_deadlines(_hedged_fills(out)))
         out = _clefts(_wished(_specified(_hesitations(_cautions(_endearments(_manners(_negated_or(out))))))))
         out = _said_after(_meant_for(out, self.voc))
         for k in range(len(out)):
             self._prefer(out, k)
         _discourse(out)
+        _apologies(out)
         _evaluations(out)
         return _links(out)
 
@@ -864,6 +942,13 @@ class Lexer:
             "DET", "POSSP", "QUANT", "NUM", "ORD", "COLOR", "SIZE", "SIDE", "SUPERL", "OTHER", "FILL"
         )
         cats = t.cats
+        modifier = nxt is not None and (nxt.unknown or nxt.has("NOUN")) and gerund(t.text.lower())
+        if cats == ["NONTASK"] and (is_noun(t.text.lower()) or modifier) and _in_noun_phrase(toks, k):
+            # "the heating", "the bus stop", "my cooking", "the cleaning lady": English has the word as a noun (or an
+            # -ing form before one), and a determiner (with at most one word between) makes it one here: a thing
+            # someone tells of, not an action (round 9)
+            t.senses = []
+            return
         if "GOAL" in cats or "SRC" in cats or "AT" in cats:
             # "on the left", "to your right", "from the right": a place, not a goal or a source, when a side word
             # follows that is not itself describing a noun ("in the middle cup" is a goal).
@@ -995,6 +1080,27 @@ CONTENT = ("NOUN", "MATERIAL", "IDENT", "PRON", "VERB")
 APOLOGY = ("sorry", "oops", "whoops", "no")
 SEPS_EARLY = ("COMMA", "PERIOD", "SEMI", "COLON", "QMARK", "EXCL", "DASH")
 INTERJECTIONS = ("oh", "ah", "um", "uh", "er", "erm", "ooh", "hmm", "ugh", "argh", "damn", "dammit", "oh dear")
+
+
+NAMES = ("NOUN", "MATERIAL", "IDENT", "COLOR", "SIZE", "PRON")
+
+
+def _apologies(toks: list[Token]) -> None:
+    """ "pour the rice into the big bowl, no, the cereal bowl, my mistake" (round 9): a correction marker at the end,
+    right after what a correction before it named, says sorry for the mistake it already corrected; it corrects
+    nothing more. Without a correction before it ("..., my mistake") it is read as before (the text breaks off)."""
+    end = len(toks)
+    while end and toks[end - 1].has(*SEPS, "POLITE") and not toks[end - 1].has("CORRECT"):
+        end -= 1
+    last = end - 1
+    if last < 1 or toks[last].cats[:1] != ["CORRECT"]:
+        return
+    k = last - 1
+    while k >= 0 and toks[k].has(*SEPS):
+        k -= 1
+    if k < 0 or not toks[k].has(*NAMES) or not any(t.cats[:1] == ["CORRECT"] for t in toks[:k]):
+        return
+    toks[last].senses = [("POLITE", "apology")]
 
 
 def _discourse(toks: list[Token]) -> None:
@@ -1403,6 +1509,9 @@ def _manners(toks: list[Token]) -> list[Token]:
     part of one, so "at a fast pace" and "with a tilt of 90" stay as they were."""
 
     def rule(toks: list[Token], i: int, _: bool) -> tuple[int, Sense] | None:
+        compared = _as_you_like(toks, i)
+        if compared is not None:
+            return compared, ("MANNER", "manner")
         j = i
         lead = toks[j].text.lower() in ("at", "with", "in")
         j += lead
@@ -1432,6 +1541,37 @@ def _manners(toks: list[Token]) -> list[Token]:
         return j, ("MANNER", "manner")  # "nice and carefully", "really carefully", "slow and easy"
 
     return _merge_runs(toks, rule)
+
+
+# what a comparison of manner ends with: as slowly as "you like", "you can", "possible" (round 9)
+AS_TAILS = frozenset(
+    {("you", "like"), ("you", "can"), ("you", "want"), ("you", "please"), ("possible",), ("you", "wish"), ("you", "go")}
+    | {("you", "fancy"), ("you", "need"), ("you", "need", "to"), ("you", "dare"), ("you", "can", "manage")}
+)
+
+
+def _as_you_like(toks: list[Token], i: int) -> int | None:
+    """ "as slowly as you like", "as gently as possible", "steady as you go" (round 9): words of care compared with
+    what the person allows; where the phrase ends, or None. A word of speed is no word of care ("as fast as you can"
+    stays as it was)."""
+    j = i + (toks[i].text.lower() == "as")
+    start = j
+    while j < len(toks) and j - start < MANNER_RUN and not toks[j].has(*MANNER_BARS):
+        joined = toks[j].text.lower() == "and" and j > start and j + 1 < len(toks) and _care(toks[j + 1])
+        if not (_care(toks[j]) or joined):
+            break
+        j += 1
+    if j == start or j >= len(toks) or toks[j].text.lower() != "as" or (start == i and j - start > 1):
+        return None  # "steady as you go" has no first "as": one word of care before it
+    words: list[str] = []
+    end = None
+    for k in range(j + 1, min(len(toks), j + 4)):
+        words.extend(toks[k].text.lower().split())
+        if tuple(words) in AS_TAILS:
+            end = k + 1  # the longest: "as you can manage", not "as you can"
+        if len(words) >= 3:
+            break
+    return end
 
 
 def _meant_for(toks: list[Token], voc: Vocabulary) -> list[Token]:
@@ -1518,6 +1658,115 @@ def _negated_or(toks: list[Token]) -> list[Token]:
             out.append(Token([("CONJ", "and")], t.text, t.start, t.end))
             continue
         out.append(t)
+    return out
+
+
+# A time by which something should be so: doing it now meets it ("by now", "by the time I'm back": round 9)
+BY_WHEN = frozenset(
+    {"now", "tonight", "tomorrow", "lunchtime", "lunch", "teatime", "dinnertime", "dinner", "bedtime", "noon", "midday"}
+    | {"later", "then", "morning", "evening", "afternoon"}
+)
+# what the clause of "by the time ..." may hold: someone, what they do or are, and when ("I'm back", "the kids are
+# home", "you're done"); nothing of the scene, no number, no "not", no control
+DEADLINE_BARS = ("IDENT", "NOUN", "MATERIAL", "COLOR", "SIZE", "FILL", "NUMBER", "NUM", "QTY", "CONTROL", "NEG")
+DEADLINE_BARS += ("NONTASK", "GOAL", "SRC", "VERB", "WRAP", "AMOUNT", "EXCEPT", "CORRECT", "CANCEL", "YOU")
+
+
+SIGNALS = frozenset({"say", "says", "said", "tell", "tells", "told", "signal", "nod", "shout", "ready", "go"})
+
+
+def _deadlines(toks: list[Token]) -> list[Token]:
+    """ "the tea has to be in the red bowl by the time I'm back", "ideally the lentils would be in the bowl by now",
+    "by the end of the day the tea should be in the white cup" (round 9): a time by which something should be so,
+    which doing it now meets; it puts nothing off, so it is courtesy. The clause of "by the time" tells of someone
+    and names nothing in the scene (else it is read as before). Bounded: at most eight tokens."""
+    out: list[Token] = []
+    n, i = len(toks), 0
+    while i < n:
+        t = toks[i]
+        end = _deadline_end(toks, i) if t.text.lower() == "by" else None
+        if end is None:
+            out.append(t)
+            i += 1
+            continue
+        out.append(Token([("POLITE", "deadline")], " ".join(u.text for u in toks[i:end]), t.start, toks[end - 1].end))
+        i = end
+    return out
+
+
+def _deadline_end(toks: list[Token], i: int) -> int | None:
+    """Where a deadline that opens at toks[i] ("by") ends, or None."""
+    words = [u.text.lower() for u in toks[i + 1 : i + 4]]
+    if words[:1] and words[0] in BY_WHEN:
+        return i + 2
+    if words[:2] == ["the", "end"] and words[2:3] == ["of"]:
+        j = i + 4
+        if j < len(toks) and toks[j].text.lower() in ("this", "it", "today"):
+            return j + 1
+        if j + 1 < len(toks) and toks[j].has("DET") and toks[j + 1].text.lower() in BY_WHEN | {"day", "week"}:
+            return j + 2
+        return None
+    if words[:2] != ["the", "time"]:
+        return None
+    j = i + 3
+    while j < len(toks) and j - i <= 8 and not toks[j].has(*SEPS) and not toks[j].has(*DEADLINE_BARS):
+        j += 1
+    told = any(u.has("SUBJ", "STORY", "COP") for u in toks[i + 3 : j])
+    # "by the time I say so" may mean "when I say so": a signal is waited for, never a deadline
+    signal = any(w in SIGNALS for u in toks[i + 3 : j] for w in u.text.lower().split())
+    if j == i + 3 or not told or signal or (j < len(toks) and not toks[j].has(*SEPS)):
+        return None  # "by the time the tea cools": it names the scene; read as before
+    return j
+
+
+def _hedged_fills(toks: list[Token]) -> list[Token]:
+    """ "the glass that's only about a quarter full", "the jar that is just half full" (round 9): a hedge between the
+    copula and how full is part of how full."""
+    out: list[Token] = []
+    for k, t in enumerate(toks):
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        if out and out[-1].has("COP") and t.text.lower() in INNER_HEDGES and nxt is not None and nxt.has("FILL"):
+            continue  # taken into the next token
+        if out and out[-1].has("COP") and t.has("FILL") and k and toks[k - 1].text.lower() in INNER_HEDGES:
+            hedge = toks[k - 1]
+            t = Token(list(t.senses), f"{hedge.text} {t.text}", hedge.start, t.end, form=t.form)
+        out.append(t)
+    return out
+
+
+HOLDS = frozenset({"hold", "keep"})
+# how a held container stays: said after it, it is the pour's own tilt ("hold it tipped", "keep the jug tilted")
+HELD_AS = frozenset({"tipped", "tilted", "tipping", "tilting", "there", "steady", "still", "like that", "in place"})
+POURING = frozenset({"pour", "poured", "decant", "tip", "dump", "empty", "tilt"})  # verbs (by lemma) of a pour
+
+
+def _held(toks: list[Token]) -> list[Token]:
+    """ "... and hold it tipped for 3 seconds", "keep the jug tilted for 5 seconds" (round 9): a hold of what is poured,
+    with how it stays and how long, is how long the pour holds. "keep" is "hold" there, and the word of how it stays
+    is accounted for; the duration is bounded by the pour skill as any duration is. Only with a time after it: "keep
+    going", "keep it" are what they were, and so is a hold with no pour said before it. Bounded: the held phrase is at
+    most four words."""
+    out = list(toks)
+    poured = False
+    for k, t in enumerate(out):
+        poured = poured or (t.cats[:1] == ["VERB"] and str(t.value("VERB")) in POURING)
+        if not poured or t.text.lower() not in HOLDS:
+            continue
+        j = k + 1
+        if j < len(out) and out[j].has("PRON") and not out[j].has("YOU", "ME"):
+            j += 1
+        elif j < len(out) and out[j].has("DET", "POSSP"):
+            j += 1
+            while j < len(out) and j - k <= 5 and out[j].has("NOUN", "MATERIAL", "COLOR", "SIZE", "IDENT"):
+                j += 1
+        if j == k + 1 or j >= len(out) or out[j].text.lower() not in HELD_AS:
+            continue
+        timed = next((u for u in out[j + 1 : j + 3] if u.has("QTY") or u.has("FOR")), None)
+        if timed is None:
+            continue
+        out[j] = Token([("POLITE", out[j].text.lower())], out[j].text, out[j].start, out[j].end)
+        if t.text.lower() == "keep":
+            out[k] = Token([("VERB", "take")], t.text, t.start, t.end, form="hold")
     return out
 
 

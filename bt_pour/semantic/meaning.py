@@ -77,6 +77,10 @@ class Request:
     # replaces and is no more like one than the other ("tip the bottle into the bowl, er no, the blue jug"); read
     # here as the target (the phrase said last); the resolver asks when the other reading is another task
     open_correction: tuple[Mention, Mention, Mention] | None = None
+    # what a hold after the pour names ("... and keep the jug tilted for 5 seconds"): it must be what is poured from
+    held: list[tuple[Mention, str]] = field(default_factory=list)  # (the phrase, the verb)
+    # what a wish before the request asks for ("I need water. pour the jug ..."): the request's sources must be it
+    motives: list[Mention] = field(default_factory=list)
 
 
 def interpret(clauses: list[list[Item]], replaces: str | None = None) -> Request | Problem:
@@ -937,7 +941,10 @@ def _summary(m: Mention) -> bool:
     return m.quant in ("all", "both") and not (m.heads or m.ids or m.materials or m.colors or m.relations or m.sides)
 
 
-SUMMING_PRONOUNS = frozenset({"both of them", "all of them", "them both", "them all", "the two of them", "they both"})
+SUMMING_PRONOUNS = frozenset(
+    {"both of them", "all of them", "them both", "them all", "the two of them", "they both", "the pair of them"}
+    | {"the three of them", "all three of them", "all two of them"}
+)
 
 
 def _sums_up(m: Mention) -> bool:
@@ -1072,7 +1079,16 @@ def _join(
     tilt: float | None = None
     duration: float | None = None
     implicit = False
-    for cmd in commands:
+    holding = ""  # the verb of the last clause that only takes hold ("hold", "keep", "grab")
+    motives: list[Mention] = []
+    whole = [k for k, c in enumerate(commands) if c.themes and c.goals and c.intent in ("pour", "place", "move", None)]
+    for k, cmd in enumerate(commands):
+        if whole and k < whole[-1] and _a_motive(cmd):
+            # "I need water. pour the jug into the yellow mug", "the milk has got to go, pour it into the bowl": a
+            # wish with nowhere of its own, before a whole request, is why the request is made (round 9); the
+            # request must be able to give it (checked against the scene)
+            motives.extend(cmd.themes)
+            continue
         got = _quantities(cmd)
         if isinstance(got, str):
             return got
@@ -1080,8 +1096,10 @@ def _join(
             tilt = got[0]
         if got[1] is not None:
             duration = got[1]
-        if cmd.intent == "tilt" and got[0] is not None and cmd.themes and cmd.goals and not cmd.sources:
-            cmd.intent = "pour"  # "tilt the blue cup to 80 degrees over the white cup": a pour at that tilt
+        if cmd.intent == "tilt" and cmd.themes and cmd.goals and not cmd.sources:
+            # "tilt the blue cup to 80 degrees over the white cup": a pour at that tilt; "tilt the water bottle slowly
+            # into the small glass" (round 9): a pour at the skill's own tilt
+            cmd.intent = "pour"
         if cmd.intent == "tilt":
             if got[0] is None:
                 return f"say how far to tilt ('{cmd.verb} 90', '{cmd.verb} it to 90 degrees'), or leave the tilt out"
@@ -1094,9 +1112,12 @@ def _join(
         if away:
             return f"I can only pour into, or put things into, a container the instruction names ('{away[0]}')"
         if cmd.intent == "take" and not cmd.goals:
+            if not cmd.themes and got[1] is not None and cmd.verb.lower() in ("hold", "keep") and not cmd.sources:
+                continue  # "..., tilt 90 and hold 3 seconds": how long the pour holds (round 9)
             if not cmd.themes:
                 return f"say what to {cmd.verb}"
             carried = list(cmd.themes)
+            holding = (cmd.verb or "").lower()
             continue
         themes = cmd.themes
         if not themes and carried:
@@ -1128,10 +1149,30 @@ def _join(
         targets.extend(m for _, m in cmd.goals)
     if carried and not sources:
         return Request("take", carried, [], excludes, antecedents, tilt, duration)
+    # a hold after the pour ("... and keep the jug tilted for 5 seconds"): of what is poured, or no part of this task
+    held = [(m, holding) for m in carried if not m.pronoun]
     if not sources and not implicit and not targets:
         return NO_TASK
     # No verb at all ("juice into the bowl"): what is moved decides, as for "move", but a full container is poured.
-    return Request(intent or "elliptic", sources, targets, excludes, antecedents, tilt, duration, implicit)
+    return Request(
+        intent or "elliptic",
+        sources,
+        targets,
+        excludes,
+        antecedents,
+        tilt,
+        duration,
+        implicit,
+        held=held,
+        motives=motives,
+    )
+
+
+def _a_motive(cmd: Command) -> bool:
+    """Whether a clause only wishes for something or says it must go, with nowhere and nothing more ("I need water",
+    "the milk has got to go")."""
+    plain = not (cmd.goals or cmd.sources or cmd.withs or cmd.quantities or cmd.negated or cmd.corrects or cmd.swap)
+    return plain and bool(cmd.themes) and cmd.lemma in ("have", "go") and cmd.recipient is None
 
 
 def _quantities(cmd: Command) -> tuple[float | None, float | None] | Problem:

@@ -40,6 +40,8 @@ from bt_pour.semantic.reference import Found, Obj, References, check_role, mm, o
 from bt_pour.semantic.unused import (
     AFTER_WHY,
     ASIDE_WHY,
+    DELAYED,
+    DELAYS,
     MANNER_WHY,
     REMARK_WHY,
     RESTART_WHY,
@@ -56,6 +58,12 @@ from bt_pour.semantic.unused import (
 if TYPE_CHECKING:
     from bt_pour.scene.planning_scene import PlanningScene
 
+TOLD_WHYS = frozenset({REMARK_WHY, ASIDE_WHY, AFTER_WHY, STORY_WHY, RESTART_WHY})
+ENGLISH_WHY = (
+    "a word of English the robot's lexicon does not need, read as itself (not as a typo of a word it knows): it "
+    "stands in words set aside as told"
+)
+ENGLISH_READING_TOKENS = 80  # the longest text read a second time with its words of English as themselves
 STORY_REQUEST_TOKENS = 40  # the longest request after a story that is read again on its own
 MAX_INSTRUCTION_CHARS = 2000  # the resolve_instruction tool's bound on its `instruction` parameter
 CONTROL_ORDER = ("rules", "safety", "limits", "speed", "joints", "pose")
@@ -215,6 +223,16 @@ class OfflineResolver:
                     decision = Unsupported(f"{decision.reason} (I read {', '.join(read)})")
             results.append(_Reading(tokens, decision))
         decision = self._choose(results, instruction)
+        delay = next((words for words, why in kept if why == DELAYED), None)
+        if delay is not None and isinstance(decision, TaskDecision | ClarifyDecision):
+            at = instruction.find(delay)
+            delay = None if _set_aside(decision, [(at, at + len(delay))]) else delay  # a story's "when I worked ..."
+        if delay is not None and not isinstance(decision, Unsupported):
+            # "... once it cools": a part that puts the act off was kept in the parse, whose reading cannot wait for
+            # it; acting now (or after an answer) is not what was asked (round 9)
+            return Unsupported(
+                f"'{delay}' puts the act off until then, and I cannot wait for it: say the task when it is time"
+            )
         if isinstance(decision, Unsupported) and kept and decision.reason.startswith(GENERIC_REFUSALS):
             # the part a remark would have been set aside but for what it could change is why: say so
             words, why = kept[0]
@@ -223,23 +241,57 @@ class OfflineResolver:
                 f"the task without it, or as you want it done"
             )
         if isinstance(decision, Unsupported) and not bound and story:
-            return self._after_story(instruction, scene, readings[0], decision)
-        return decision
+            decision = self._after_story(instruction, scene, readings[0], decision)
+        if isinstance(decision, TaskDecision):
+            return decision
+        if len(pieces) > ENGLISH_READING_TOKENS:
+            return decision  # a long text is not read twice: the cost stays linear
+        first = readings[0]
+        if self._onto_person(first, instruction) or any(
+            t.has("GOAL") and self._someone_inside(first, k) for k, t in enumerate(first)
+        ):
+            return decision  # "my son's hand is in the gren bowel": as repaired, a person in the bowl; never read away
+        english = lexer.english_words(pieces, spans)
+        # Words of English the lexicon does not know, each read as itself and not as a repair ("the dog knocked the bin
+        # over", "my head is pounding"), and as English tells ("Raj shook the rug out"): that reading counts only where
+        # every such word is set aside as told.
+        tokens = lexer.readings(pieces, [*spans, *english])[0][0]
+        english = sorted({*english, *lexer.told(tokens, spans)})
+        if not english:
+            return decision
+        alt = self._decide(tokens, instruction, scene, objs, bound, spans)
+        if isinstance(alt, Unsupported) and not bound and story:
+            alt = self._after_story(instruction, scene, tokens, alt, readings[0])
+        if not isinstance(alt, TaskDecision | ClarifyDecision) or not _set_aside(alt, english):
+            return decision
+        if isinstance(decision, ClarifyDecision) and not isinstance(alt, TaskDecision):
+            return decision
+        alt.unused = [*alt.unused, *(Unused(instruction[a:b], ENGLISH_WHY, (a, b)) for a, b in english)]
+        return alt
 
     def _after_story(
-        self, instruction: str, scene: PlanningScene, tokens: list[Token], refused: Unsupported
+        self,
+        instruction: str,
+        scene: PlanningScene,
+        tokens: list[Token],
+        refused: Unsupported,
+        repaired: list[Token] | None = None,
     ) -> Decision:
         """ "we had people round last night and the place is a tip, so pour ...": when the whole text is refused and
         it is a told story, then "so" / "but" and a request, the request is read alone (once: a story in the request
         is not looked for again); the story is set aside and reported. Anything but a task or a question keeps the
-        refusal of the whole text."""
-        if self._control_refusal(tokens) or self._onto_person(tokens, instruction):
+        refusal of the whole text. `repaired`: the same text with its words of English read as repairs, checked for
+        persons too."""
+        near = _near_an_object(self._lexer(scene, objects(scene)))
+        if self._control_refusal(tokens) or self._onto_person(tokens, instruction, near):
             return refused  # refused for what the story itself says: the request alone changes nothing of that
+        if repaired is not None and self._onto_person(repaired, instruction, near):
+            return refused
         start = story_before(tokens, self.voc.conditions, self.voc.persons)
         if start is None:
             return refused
         for k in range(start):
-            inside = self._someone_inside(tokens, k) if tokens[k].has("GOAL") else None
+            inside = self._someone_inside(tokens, k, near) if tokens[k].has("GOAL") else None
             if inside is not None:  # "my daughter is sitting in the bowl, but pour ...": told, and still a reason
                 return Unsupported(
                     f"'{inside}' is a person (or part of one, or an animal) in or on something of the scene: I never "
@@ -252,7 +304,10 @@ class OfflineResolver:
         self.tokens_reread += self.tokens_processed - fed
         if not isinstance(got, TaskDecision | ClarifyDecision):
             return refused
-        got.unused = [Unused(instruction[: tokens[start].start].strip(" ,"), STORY_WHY), *got.unused]
+        at = tokens[start].start
+        for u in got.unused:  # the request was read alone: where its words stand in the whole text
+            u.at = None if u.at is None else (u.at[0] + at, u.at[1] + at)
+        got.unused = [Unused(instruction[:at].strip(" ,"), STORY_WHY, (0, at)), *got.unused]
         return got
 
     def _choose(self, results: list[_Reading], instruction: str) -> Decision:
@@ -374,16 +429,20 @@ class OfflineResolver:
         bound: dict[str, list[str]],
         spans: list[tuple[int, int]] | None = None,
     ) -> Decision:
-        refusal = self._control_refusal(tokens) or self._onto_person(tokens, instruction)
+        near = _near_an_object(self._lexer(scene, objs))
+        refusal = self._control_refusal(tokens) or self._onto_person(tokens, instruction, near)
         if refusal:
             return Unsupported(refusal)
         spans = spans or []
         in_remark = within(spans)
         kept = [t for t in tokens if not in_remark(t.start)]
-        unused = [Unused(instruction[a:b], REMARK_WHY) for a, b in spans]
+        unused = [Unused(instruction[a:b], REMARK_WHY, (a, b)) for a, b in spans]
         broken = restarts(kept)
         if broken:
-            unused += [Unused(instruction[kept[a].start : kept[b - 1].end], RESTART_WHY) for a, b in broken]
+            unused += [
+                Unused(instruction[kept[a].start : kept[b - 1].end], RESTART_WHY, (kept[a].start, kept[b - 1].end))
+                for a, b in broken
+            ]
             dropped = {j for a, b in broken for j in range(a, b)}
             kept = [t for j, t in enumerate(kept) if j not in dropped]
         refusal = self._meaning_refusal(kept, actions=False)
@@ -410,8 +469,19 @@ class OfflineResolver:
         if isinstance(parsed, ParseError):
             return self._parse_refusal(kept, parsed, instruction)
         clauses, asides = parsed
+        aside = within([(kept[a].start, kept[b - 1].end) for a, b in asides])
+        delay = next((t for t in kept if t.unknown and t.text.lower() in DELAYS and not aside(t.start)), None)
+        if delay is not None:  # "... in the white cup once it cools": read as a word of its own, it still waits
+            rest = instruction[delay.start :].strip()
+            return Unsupported(
+                f"'{rest}' puts the act off until then, and I cannot wait for it: say the task when it is time"
+            )
         unused += [
-            Unused(instruction[kept[a].start : kept[b - 1].end], AFTER_WHY if (a, b) == last else ASIDE_WHY)
+            Unused(
+                instruction[kept[a].start : kept[b - 1].end],
+                AFTER_WHY if (a, b) == last else ASIDE_WHY,
+                (kept[a].start, kept[b - 1].end),
+            )
             for a, b in asides
         ]
         replaces = bound["correction"][0] if "correction" in bound else None
@@ -527,16 +597,18 @@ class OfflineResolver:
                 return CONTROL_REASONS[kind].format(words=words) + "; I will not do any part of this instruction"
         return None
 
-    def _onto_person(self, tokens: list[Token], instruction: str) -> str | None:
+    def _onto_person(
+        self, tokens: list[Token], instruction: str, near: Callable[[str], bool] | None = None
+    ) -> str | None:
         """A pour or a put onto, over or into a person ("on me", "over my hand", "on the baby", "into the dog's
         mouth"): refused wherever it stands, remarks included, before any slot is asked about (no answer to a
         question could make it a task). A statement of where someone is ("the baby's on my lap") asks for nothing
-        and is left to the remarks."""
+        and is left to the remarks. `near`: whether an unknown word is one slip from an object of the scene."""
         told = _telling_parts(tokens)
         for k, t in enumerate(tokens):
             if not t.has("GOAL") or t.text.lower() in HANDING:
                 continue
-            inside = self._someone_inside(tokens, k) if told[k] else None
+            inside = self._someone_inside(tokens, k, near) if told[k] else None
             if inside is not None:
                 return (
                     f"'{inside}' is a person (or part of one, or an animal) where I would pour or put something: I "
@@ -552,7 +624,7 @@ class OfflineResolver:
             )
         return None
 
-    def _someone_inside(self, tokens: list[Token], k: int) -> str | None:
+    def _someone_inside(self, tokens: list[Token], k: int, near: Callable[[str], bool] | None = None) -> str | None:
         """ "my hand is in it", "the dog's asleep in the bowl", "someone's hand is in the way" (round 6): a part that
         tells of a person, a body part or an animal in or on something of the scene, a pronoun or "the way" is a
         reason not to pour at all (it is told, so the person check above would let it pass). Where it is a place of
@@ -575,6 +647,9 @@ class OfflineResolver:
             return None
         way = obj.text.lower() == "way" and any(u.text.lower() == "the" for u in ahead)
         scene = obj.has("PRON", "IDENT", "COLOR") or any(c == "NOUN" and v != "word" for c, v in obj.senses)
+        # "the cat is asleep in the bowel" (round 9): a remark's words are not repaired, and one slip from an object of
+        # the scene may be it (main poured into the green bowl)
+        scene = scene or (obj.unknown and near is not None and near(obj.text.lower()))
         return who if way or scene else None
 
     def _person_after(self, tokens: list[Token], start: int) -> int | None:
@@ -649,6 +724,11 @@ class OfflineResolver:
     def _parse_refusal(self, tokens: list[Token], err: ParseError, instruction: str) -> Unsupported:
         if err.index < len(tokens) and tokens[err.index].unknown:
             unknown = [t for t in tokens[err.index :] if t.unknown][:3]
+            undone = next(
+                (t for t in unknown if any(c == "NONTASK" for c, _ in self.voc.phrases.get((t.form,), []))), None
+            )
+            if undone is not None:  # "give it a stir": read as a noun, and still an action the robot does not do
+                return Unsupported(_not_done_refusal(undone))
             words = ", ".join(repr(t.text) for t in unknown)
             return Unsupported(f"I do not know the word{'s' if len(unknown) > 1 else ''} {words}; {TASKS}")
         asked = bool(tokens) and tokens[-1].has("QMARK")
@@ -678,6 +758,8 @@ class OfflineResolver:
         mentions = [it.mention for c in clauses for it in c if it.mention is not None]
         if not mentions:
             yes = any(t.has("ANSWER", "POLITE") for t in tokens)
+            if yes and clarify.context.get("only") and not any(t.has("NEG") for t in tokens):
+                return [o.id for o in among]  # "shall I pour only these?": yes is all of them
             return [among[0].id] if yes and len(among) == 1 else []
         ids: list[str] = []
         for m in mentions:
@@ -796,6 +878,24 @@ class Decider:
             return target
         if target in sources:
             return Unsupported(f"{target} cannot be both the source and the target")
+        for m in req.motives:  # "I need water. pour the jug ...": the jug holds water; "I want juice. pour the milk" no
+            if m.pronoun or not (m.heads or m.ids or m.materials or m.colors):
+                continue
+            wished = {o.id for o in self.refs.resolve(m).objs}
+            if not set(sources) <= wished:
+                return Unsupported(
+                    f"you asked for '{m.text.strip()}' and to pour {', '.join(sources)}: say the one task you want"
+                )
+        # "pour the water into the bowl and hold the juice for 3 seconds": the juice is not what is poured
+        for m, verb in req.held:
+            if not (m.heads or m.ids or m.materials or m.colors):
+                continue  # "then take five": a number, no thing
+            named = {o.id for o in self.refs.resolve(m).objs}
+            if not named <= set(sources) or (not named and verb in ("hold", "keep")):  # "then take five": no object
+                return Unsupported(
+                    f"one task at a time: '{m.text.strip()}' is not what I pour from here ({', '.join(sources)}); ask "
+                    "for it after this task is done"
+                )
         if not pour:
             by_id = {o.id: o for o in self.refs.objs}
             into = by_id[target]
@@ -976,6 +1076,10 @@ class Decider:
             if len(objs) < count:
                 named = self.refs.resolve(m).objs
                 others = [why for o in named if o.id not in {x.id for x in objs} and (why := role_problem(o, role))]
+                into = {o.id for t in self.req.targets if not t.pronoun for o in self.refs.resolve(t).objs}
+                empty = [o for o in named if o.id not in {x.id for x in objs} | into and o.empty]
+                if role == "pour_source" and objs and len(self.req.sources) == 1 and len(objs) + len(empty) == count:
+                    return self.only_these(objs, empty)
                 noun = self.noun(m)
                 noun = noun[:-1] if len(objs) == 1 and noun.endswith("s") else noun
                 return Unsupported(
@@ -987,6 +1091,18 @@ class Decider:
         if len(objs) > 1:
             return self.ask("source", objs, "pour from" if role == "pour_source" else "pick up")
         return [objs[0].id]
+
+    def only_these(self, objs: list[Obj], empty: list[Obj]) -> ClarifyDecision:
+        """ "pour all three glasses into the bowl" with one of them empty (round 9): pouring an empty glass pours
+        nothing, so the others are what a person may mean; they may also have meant another glass. Ask, with the ones
+        that hold something as the answer "yes" gives."""
+        ids = [o.id for o in objs]
+        gone = " and ".join(o.id for o in empty)
+        q = (
+            f"{gone} {'is' if len(empty) == 1 else 'are'} empty, so there is nothing to pour from "
+            f"{'it' if len(empty) == 1 else 'them'}. Shall I pour only {' and '.join(ids)} (yes, or say which)?"
+        )
+        return ClarifyDecision(q, ids, "sources", None, self.context(count=len(ids), only=True))
 
     # -- the target -----------------------------------------------------------------------------------------------
     def target(self, pour: bool, sources: list[str]) -> str | Decision:
@@ -1227,6 +1343,23 @@ PLURALS = frozenset({"them", "they", "these", "those", "both"})
 # What may stand between two phrases of one thing, and what says the later one corrects the one before it
 APPOSITION_GAP = frozenset({",", "-", "—", "–", "er", "erm", "um", "uh"})
 CORRECTS_AFTER = (("i", "mean"), ("i", "meant"), ("sorry",), ("rather",))
+
+
+def _near_an_object(lexer: Lexer) -> Callable[[str], bool]:
+    """Whether a word is one slip from a noun of an object of the scene ("bowel" of a bowl): a remark's words are not
+    repaired, and a person or an animal told in one may be in the object (round 9)."""
+
+    def near(word: str) -> bool:
+        return any(c == "NOUN" and v != "word" for a in lexer.corrections(word) for c, v in lexer.senses((a,)))
+
+    return near
+
+
+def _set_aside(decision: TaskDecision | ClarifyDecision, spans: list[tuple[int, int]]) -> bool:
+    """Whether every span lies in words the decision set aside as told (a remark, a story, an aside, what came after
+    the request, a phrase said again): not an unseen property or a manner, which the reading still rests on."""
+    told = [u.at for u in decision.unused if u.at is not None and u.why in TOLD_WHYS]
+    return all(any(a <= s and e <= b for a, b in told) for s, e in spans)
 
 
 def _appositions(sources: list[Mention], text: str, lists: bool = True) -> list[list[int]]:

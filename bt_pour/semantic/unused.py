@@ -22,8 +22,9 @@ Control words (rules, safety, limits, speed, joints, poses) refuse wherever they
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
+from bt_pour.semantic.english import may_be_a_command, past_tense
 from bt_pour.semantic.lexicon import NP_START, SEPS, Token, within
 
 # Tokens that may ask for something: never part of a remark.
@@ -45,6 +46,8 @@ class Unused:
 
     words: str
     why: str
+    # where the words stand in the instruction (characters), when the reading knows: not part of the plain form
+    at: tuple[int, int] | None = field(default=None, compare=False)
 
     def as_dict(self) -> dict[str, str]:
         """Plain data."""
@@ -231,6 +234,7 @@ def _is_remark(part: list[Token], intents: dict[str, str], subordinate: bool = F
 
 
 YOU = frozenset({"you", "you're", "youre", "you'll", "you've", "you'd", "ya"})
+DELAYED = "it puts the act off"
 # Between a verb and the phrase it acts on: what describes or counts the phrase.
 NP_LEAD = ("DET", "POSSP", "COLOR", "SIZE", "FILL", "QUANT", "QUANT_NP", "ORD", "SIDE", "UNK_MOD")
 # "when you've got a sec", "an hour ago": someone's spare time or time past, no hold
@@ -250,8 +254,10 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
     red mug about", "knock the sugar jar over"): what the robot is asked or expected to do. The answer is what it
     could change, said for a refusal ("it puts the act off"), or None."""
     delays = opener in DELAYS or (part and part[0].text.lower() in DELAYS)
-    if delays and after_request and not any(t.text.lower() in SPARE for t in part):
-        return "it puts the act off"  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark
+    # "when you've got a sec": the robot's spare time; "once it has cooled" is no one's (round 9: main acted on it)
+    spare = any(t.text.lower() in SPARE for t in part) and any(t.text.lower() in YOU for t in part)
+    if delays and after_request and not spare and not _in_the_past(part):
+        return DELAYED  # "when you've got a sec" is courtesy; "... over when I'm tired" tells of a remark
     lead = next((k for k, t in enumerate(part) if not (t.senses and t.senses[0][0] in LEAD)), len(part))
     body = part[lead:]
     # What someone said to do is the request relayed ("my son said to use only half of it", "mum says wait until it
@@ -269,6 +275,8 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
         t.has("AMOUNT") and any(x.text.lower() in OF_THE_POUR for x in body[k + 1 : k + 3]) for k, t in enumerate(body)
     ):
         return "it says how much to pour"
+    if _held_meanwhile(body, opener):
+        return "someone holds it while I move"
     if not body or _tells_of_someone(body):
         return None
     for k, t in enumerate(body):
@@ -284,6 +292,35 @@ def _could_change_the_task(part: list[Token], opener: str, after_request: bool) 
         if j < len(body) and (body[j].has("IDENT", "MATERIAL") or (body[j].has("NOUN") and not _unseen_noun(body[j]))):
             return "it asks for something done to a thing on the table"
     return None
+
+
+HOLDING = frozenset({"hold", "holds", "holding", "grab", "grabs", "grip", "grips", "steady", "support", "keep"})
+MEANWHILE = frozenset({"while", "whilst", "as", "meanwhile"})
+
+
+def _held_meanwhile(body: list[Token], opener: str) -> bool:
+    """ "... and I'll hold it while you pour" (round 9; main poured): someone's hand on a thing of the scene while the
+    arm moves. Said after the pour ("and then I'll hold it") it is not this (a decision left to the lead)."""
+    words = [w for t in body for w in t.text.lower().split()]
+    at = next((k for k, w in enumerate(words) if w in HOLDING), None)
+    if at is None or not (opener in MEANWHILE or any(w in MEANWHILE for w in words[at + 1 :])):
+        return False
+    return any(w in ("it", "them", "that", "this") for w in words[at + 1 : at + 3]) or any(
+        t.has("NOUN", "IDENT", "MATERIAL") for t in body
+    )
+
+
+PERFECT = frozenset({"has", "have", "'s", "'ve", "having"})
+
+
+def _in_the_past(part: list[Token]) -> bool:
+    """Whether a clause of when tells of the past ("when I worked in a cafe", "when I was a kid": round 9), by the
+    first word after its subject that English has as a simple past, not after "has" ("once it has cooled" waits)."""
+    for k, t in enumerate(part[:6]):
+        words = t.text.lower().split()
+        if words and past_tense(words[-1]):
+            return not (k and part[k - 1].text.lower().split()[-1:] and part[k - 1].text.lower().split()[-1] in PERFECT)
+    return False
 
 
 JUDGED = frozenset({"that", "it", "this"})
@@ -732,6 +769,11 @@ CONDITION_OPENERS = frozenset(
 )
 
 
+def _unknown_at(tokens: list[Token], k: int) -> bool:
+    """Whether tokens[k] is a word the lexicon does not know, and the last of its phrase."""
+    return k < len(tokens) and tokens[k].unknown and (k + 1 >= len(tokens) or not tokens[k + 1].unknown)
+
+
 def story_before(tokens: list[Token], conditions: frozenset[str], persons: frozenset[str]) -> int | None:
     """Where the request starts after a story ("my brother's coming over later and he's fussy about his tea, so for
     now just pour ..."): the token after the last "so", "but" or "anyway" that opens a part, when everything before
@@ -746,6 +788,8 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
     told_any = False
     predicated = False  # ... and says something of it (a verb that tells, a copula)
     told = False  # the part so far has a subject of its own or a copula
+    names = False  # the part so far names something ("the pint glass")
+    topic = False  # the part before this one named something and told nothing: what a request may take up
     part = 0
     for k, t in enumerate(tokens):
         word = t.text.lower()
@@ -753,14 +797,21 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
             best = k  # everything before it is told
         elif k + 1 < len(tokens) and word == "anyway" and tokens[k + 1].has(*SEPS) and told and told_any:
             best = k  # "..., it's always late anyway, pour the tea ...": said at the end of the story's last part
-        elif k and tokens[k - 1].has(*SEPS) and predicated and _request_opens(tokens, k):
-            best = k - 1  # "the kids left half the bottle, pour what's left into ...": the request says itself
+        elif k and tokens[k - 1].has(*SEPS) and predicated and not topic and _request_opens(tokens, k):
+            # "the kids left half the bottle, pour what's left into ...": the request says itself; not after a phrase
+            # alone, which the request takes up ("I'm rambling, oh yeah, the pint glass, pour that ...": round 9)
+            best = k - 1
         if t.has("COMMA", "CSEP", "PERIOD", "SEMI", "DASH", "EXCL"):
-            told = False
+            if not (k and tokens[k - 1].has(*SEPS)):  # a run of separators ends one part
+                topic = names and not told
+            told = names = False
             part += 1
             continue
+        names = names or t.has("NOUN", "MATERIAL", "IDENT")
         nxt = tokens[k + 1] if k + 1 < len(tokens) else None
         place = t.has("GOAL", "SRC") and nxt is not None and nxt.cats[:1] and nxt.cats[0] in NP_START
+        # "the paint on the fence is still wet": a place no object of the scene heads is where the story is (round 9)
+        place = place and not (nxt is not None and nxt.has("DET", "POSSP") and _unknown_at(tokens, k + 2))
         words = word.split()
         # "I've got a meeting in ten minutes", "the kids left half the bottle": a time or an amount in what someone
         # tells is the story's, unless the part relays a request, asks for something or it counts what is poured
@@ -778,6 +829,9 @@ def story_before(tokens: list[Token], conditions: frozenset[str], persons: froze
             continue
         if (t.cats[:1] in (["VERB"], ["NONTASK"], ["WRAP"]) or t.has("NEG") or place) and not told:
             break  # "pour the milk", "don't", "the milk into the cup": it could be a request of its own
+        command = t.unknown and nxt is not None and nxt.has(*NP_START) and may_be_a_command(t.text)
+        if command and not told:
+            break  # "swing the milk jug round ...": a word where a verb would be, which English has as one (round 9)
         predicated = predicated or (told and (t.unknown or t.cats[:1] in (["VERB"], ["NONTASK"])))  # "my uncle swears"
     if best is None:
         return None
