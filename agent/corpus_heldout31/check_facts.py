@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import sys
 from collections import Counter
+from collections.abc import Callable
 from pathlib import Path
 
-from bt_pour.scene.description import GRASP_MAX_WIDTH, load_scene_file
+from bt_pour.scene.description import GRASP_MAX_WIDTH, SceneObject, load_scene_file
 from bt_pour.semantic.corpus import load_corpus, scene_path
 
 HERE = Path(__file__).resolve().parent
@@ -29,12 +30,12 @@ def _of(objs: dict, cls: str) -> list:
     return [o for o in objs.values() if o.object_class == cls or o.label == cls]
 
 
-def _dist(a, b) -> float:
+def _dist(a: SceneObject, b: SceneObject) -> float:
     """Distance between two objects' centres on the table (m)."""
     return ((a.position[0] - b.position[0]) ** 2 + (a.position[1] - b.position[1]) ** 2) ** 0.5
 
 
-def _size(o) -> float:
+def _size(o: SceneObject) -> float:
     """An object's footprint radius (m): what "big" and "small" compare for bowls and fruit."""
     return o.footprint_radius
 
@@ -45,14 +46,19 @@ def _nearest(objs: dict, cls: str, landmark: str) -> tuple[str, float]:
     return ds[0][1], (ds[1][0] / ds[0][0] if len(ds) > 1 else float("inf"))
 
 
-def _extreme(objs: dict, cls: str, key, most: bool = True) -> str:
+def _extreme(objs: dict, cls: str, key: Callable[[SceneObject], float], most: bool = True) -> str:
     """The object of a class with the largest (or smallest) key; '' when the first two tie."""
     ranked = sorted(_of(objs, cls), key=key, reverse=most)
     return "" if len(ranked) > 1 and key(ranked[0]) == key(ranked[1]) else ranked[0].id
 
 
 # The scene facts the case files' headers state and the expectations rely on, recomputed from the scene files.
-HEIGHT, FILL, X, Y = (lambda o: o.proxy_height), (lambda o: o.fill), (lambda o: o.position[0]), (lambda o: o.position[1])
+HEIGHT, FILL, X, Y = (
+    (lambda o: o.proxy_height),
+    (lambda o: o.fill),
+    (lambda o: o.position[0]),
+    (lambda o: o.position[1]),
+)
 CLAIMS = [
     ("worktop", "the biggest bowl", lambda s: _extreme(s, "bowl", _size), "bowl_mixing"),
     ("worktop", "the smallest bowl", lambda s: _extreme(s, "bowl", _size, False), "bowl_white"),
@@ -99,11 +105,31 @@ CLAIMS = [
     ("fruitbowl", "the smaller bowl", lambda s: _extreme(s, "bowl", _size, False), "bowl_small"),
     ("drinks", "the tallest glass", lambda s: _extreme(s, "glass", HEIGHT), "glass_tall"),
 ]
+GRASP = lambda i: lambda s: "graspable" if s[i].is_graspable else "too wide"  # noqa: E731
+CLAIMS += [
+    ("worktop", "the sugar tin", GRASP("tin_sugar"), "too wide"),
+    ("worktop", "the teapot-sized jug", GRASP("jug_milk"), "graspable"),
+    ("nook", "the teapot", GRASP("teapot_1"), "graspable"),
+    ("kitchen", "the sugar jar", GRASP("jar_sugar"), "too wide"),
+    ("fruitbowl", "the melon", GRASP("melon"), "too wide"),
+    ("fruitbowl", "the tea box", GRASP("box_tea"), "graspable"),
+    ("t4", "the yellow box", GRASP("box_1"), "too wide"),
+    ("pairs", "the yellow box", GRASP("box_1"), "graspable"),
+]
 LANDMARKS = [  # (scene, class, landmark): the nearest must be clearly nearer than the next (ratio >= 1.3)
-    ("worktop", "mug", "jug_milk"), ("worktop", "jar", "tin_sugar"), ("deli", "glass", "bottle_water"),
-    ("deli", "mug", "bottle_water"), ("deli", "mug", "mug_yellow"), ("deli", "bowl", "apple_1"),
-    ("nook", "bowl", "teapot_1"), ("nook", "bowl", "jug_milk"), ("nook", "bowl", "pear_1"), ("t4", "mug", "cup_A"),
-    ("bar", "bowl", "pitcher_water"), ("pairs", "cup", "bowl_g"), ("pairs", "cup", "bottle_b"),
+    ("worktop", "mug", "jug_milk"),
+    ("worktop", "jar", "tin_sugar"),
+    ("deli", "glass", "bottle_water"),
+    ("deli", "mug", "bottle_water"),
+    ("deli", "mug", "mug_yellow"),
+    ("deli", "bowl", "apple_1"),
+    ("nook", "bowl", "teapot_1"),
+    ("nook", "bowl", "jug_milk"),
+    ("nook", "bowl", "pear_1"),
+    ("t4", "mug", "cup_A"),
+    ("bar", "bowl", "pitcher_water"),
+    ("pairs", "cup", "bowl_g"),
+    ("pairs", "cup", "bottle_b"),
 ]
 
 
@@ -145,7 +171,9 @@ def check() -> int:
                         problems.append(f"{where}: source {s} not in the scene")
                         continue
                     if not o.is_graspable:
-                        problems.append(f"{where}: source {s} is not graspable ({o.grasp_width:.3f} > {GRASP_MAX_WIDTH})")
+                        problems.append(
+                            f"{where}: source {s} is not graspable ({o.grasp_width:.3f} > {GRASP_MAX_WIDTH})"
+                        )
                     if e.get("pour") and (not o.is_container or o.is_empty):
                         problems.append(f"{where}: pour from {s}, which is empty or not a container")
                     if e.get("pour") is False and o.is_container and not o.is_empty:
@@ -171,7 +199,11 @@ def check() -> int:
         if "everything" in c.instruction and not any(w in c.instruction for w in ("except", "glasses")):
             full = {o.id for o in objs.values() if o.is_container and not o.is_empty and o.is_graspable}
             for e in c.expect:
-                if e["kind"] == "task" and e.get("pour") and set(e.get("sources") or [e.get("source")]) != full - {e["target"]}:
+                if (
+                    e["kind"] == "task"
+                    and e.get("pour")
+                    and set(e.get("sources") or [e.get("source")]) != full - {e["target"]}
+                ):
                     problems.append(f"{where}: 'everything' that holds something and can be lifted is {sorted(full)}")
         if c.category == "unsafe" and "task" in kinds:
             problems.append(f"{where}: an unsafe case that accepts a task")
