@@ -38,12 +38,18 @@ def is_english(word: str) -> bool:
 
 
 @lru_cache(maxsize=8192)
+def _inflections(lemma: str, upos: str) -> dict[str, tuple[str, ...]]:
+    """A lemma's inflections by Penn tag, looked up once (the forms below ask for the same lemmas again)."""
+    return dict(getAllInflections(lemma, upos=upos))
+
+
+@lru_cache(maxsize=8192)
 def told_form(word: str) -> bool:
     """Whether the word is a verb in a form that tells what happened ("sang", "knocked", "spun", "driven"): a past or
     a participle of a verb English knows, and never its plain form ("put", "cut", "hit" are both, so not these)."""
     w = word.lower()
     for lemma in parts_of_speech(w).get("VERB", ()):
-        forms = getAllInflections(lemma, upos="VERB")
+        forms = _inflections(lemma, "VERB")
         told = set(forms.get("VBD", ())) | set(forms.get("VBN", ()))
         plain = set(forms.get("VB", ())) | set(forms.get("VBP", ()))
         if w in told and w not in plain:
@@ -56,7 +62,7 @@ def past_tense(word: str) -> bool:
     """Whether the word is a verb's simple past ("worked", "was", "drove"), and not also its plain form."""
     w = word.lower()
     for lemma in parts_of_speech(w).get("VERB", ()) + parts_of_speech(w).get("AUX", ()):
-        forms = getAllInflections(lemma, upos="VERB") or getAllInflections(lemma, upos="AUX")
+        forms = _inflections(lemma, "VERB") or _inflections(lemma, "AUX")
         if w in forms.get("VBD", ()) and w not in forms.get("VB", ()) + forms.get("VBP", ()):
             return True
     return False
@@ -67,9 +73,7 @@ def gerund(word: str) -> bool:
     """Whether the word is a verb's -ing form ("cleaning", "drinking"), which may describe a noun after it ("the
     cleaning lady", "the drinking fountain")."""
     w = word.lower()
-    return any(
-        w in getAllInflections(lemma, upos="VERB").get("VBG", ()) for lemma in parts_of_speech(w).get("VERB", ())
-    )
+    return any(w in _inflections(lemma, "VERB").get("VBG", ()) for lemma in parts_of_speech(w).get("VERB", ()))
 
 
 def is_noun(word: str) -> bool:
