@@ -208,8 +208,12 @@ class Engine:
         run_timeout_s: float = 600.0,
         feasibility_check: bool = True,
         planner_profile: str = "exhaustive",
+        perception_corrections: bool = False,
     ) -> None:
         self.scene_file, scene_obj = self._load_scene(scene)
+        # Every look takes out the biases perception measures of itself (the depth tared against the table, a
+        # detector's edge loss, reshaped proxies cleared of their neighbours): `bt_pour.perception.pipeline`.
+        self.perception_corrections = perception_corrections
         self._listeners: list[Listener] = []
         self._lock = threading.Lock()
         self._active: TreeRun | InProcessExecutor | None = None
@@ -872,11 +876,14 @@ class Engine:
             seed=seed,
             conditions=conditions,
             known_radius=self._stated_radius(self._inventory),
+            corrections=self.perception_corrections,
         )
         if isinstance(result, Failure):
             return result.written_whole()
         try:
-            desc, assoc = associate(result.description, self._inventory.description)
+            desc, assoc = associate(
+                result.description, self._inventory.description, clear_reshaped=self.perception_corrections
+            )
         except ValidationError as exc:  # names and kinds from the inventory made two proxies meet
             return Failure(
                 code=FailureCode.PerceptionFailed, stage="inventory", message=_first_error(exc)
@@ -914,6 +921,7 @@ class Engine:
             seed=seed,
             conditions=conditions,
             known_radius=self._stated_radius(belief),
+            corrections=self.perception_corrections,
         )
         if isinstance(result, Failure):
             return result  # the Failure of this look: the runtime keeps its belief
@@ -925,7 +933,7 @@ class Engine:
                 update={"objects": [o for o in result.description.objects if o.id not in fused]}
             )
         try:
-            desc, assoc = associate(result.description, belief)
+            desc, assoc = associate(result.description, belief, clear_reshaped=self.perception_corrections)
         except ValidationError as exc:  # names and kinds made two proxies meet: this look is not used
             return Failure(code=FailureCode.PerceptionFailed, stage="inventory", message=_first_error(exc))
         if fused:

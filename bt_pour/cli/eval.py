@@ -60,6 +60,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     world.add_argument("--backend", choices=["mujoco", "kinematic"], default="mujoco", help="what simulates the world")
     world.add_argument("--material-model", choices=["reduced", "particles"], default="reduced", help="with mujoco")
     world.add_argument("--perception", choices=["color", "oracle", "yolo", "none"], default="color", help="detector")
+    world.add_argument(
+        "--perception-corrections",
+        action="store_true",
+        help="every look takes out the biases perception measures of itself: the depth tared against the table, the "
+        "detector's edge loss, reshaped proxies cleared of their neighbours (off by default until every shipped "
+        "study is regenerated with it)",
+    )
     models.add_model_arguments(world)
     world.add_argument(
         "--sequencer",
@@ -197,6 +204,7 @@ def _run_trials(
         sequencer=args.sequencer,
         sequencer_model=args.sequencer_model,
         replay_llm=None if args.replay_llm is None else str(Path(args.replay_llm).resolve()),
+        perception_corrections=args.perception_corrections,
     )
     runs = [TrialOptions(**{**base.__dict__, "planner_profile": p, "disturbance": d}) for d in disturbances
             for p in profiles]  # fmt: skip

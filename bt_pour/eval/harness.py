@@ -52,6 +52,7 @@ class TrialOptions:
     sequencer_model: str | None = None
     disturbance: str = "none"  # the world's disturbance profile or factor
     replay_llm: str | None = None  # an earlier run's --out: its trials' models answer from their recorded exchanges
+    perception_corrections: bool = False  # every look tares its depth against the table (bt_pour.perception.tare)
 
     def variant(self) -> tuple[str, str]:
         """The part of a trial's identity the options give: planner profile and disturbance."""
@@ -126,6 +127,7 @@ def _run(trial: Any, cond: Any, seed: int, options: TrialOptions) -> dict[str, A
         faults=dict(options.faults) if options.faults else None,
         run_timeout_s=options.run_timeout_s,
         planner_profile=options.planner_profile,
+        perception_corrections=options.perception_corrections,
     )
     perceived = None
     happened: dict[str, Any] = {}

@@ -147,6 +147,11 @@ class ColorDetector:
 
     name = "color"
     is_oracle = False
+    uses_depth = True  # its segments come from the depth too: a tared depth is worth asking again
+    # What a lifted width lacks (px): the outermost columns of a silhouette, shaded at grazing angles, fall out of the
+    # colour threshold. Median 2.12 px over 108 cylinders of 40 undisturbed worlds no study uses
+    # (bench/bench_silhouette.py, bench/results_silhouette.md).
+    edge_loss_px = 2.1
 
     def __init__(
         self,
@@ -268,7 +273,8 @@ class ColorDetector:
             label, score = _classify(feats)
             px = hsv[y0:y1, x0:x1][box_mask]
             color = name_color(px[:: max(1, len(px) // 2000)])
-            out.append(Detection(label, score, (x0, y0, x1, y1), mask, color, self.name, {"features": feats}))
+            feats_ = {"features": feats}
+            out.append(Detection(label, score, (x0, y0, x1, y1), mask, color, self.name, feats_, self.edge_loss_px))
         return out
 
     def _join_transparent(
@@ -338,7 +344,8 @@ class ColorDetector:
             aspect = h / max(w, 1)
             label = "bottle" if aspect > 2.2 else ("bowl" if aspect < 0.7 else "cup")
             score = 0.5 * min(1.0, area / (w * h) / 0.7)  # no depth: never a confident detection
-            out.append(Detection(label, score, (x0, y0, x0 + w, y0 + h), mask, name_color(hsv[mask]), self.name))
+            box = (x0, y0, x0 + w, y0 + h)
+            out.append(Detection(label, score, box, mask, name_color(hsv[mask]), self.name, {}, self.edge_loss_px))
         return out
 
 

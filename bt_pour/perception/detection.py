@@ -38,6 +38,7 @@ class Detection:
     color: str | None = None
     detector: str = ""
     extra: dict[str, object] = field(default_factory=dict)
+    edge_loss_px: float = 0.0  # what the detector's masks lack of a silhouette's width (px; its stated bias)
 
     @property
     def width(self) -> int:

@@ -13,18 +13,30 @@ an inventory object nobody matched was not seen, and is not in the planning scen
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any
 
-from bt_pour.scene.description import SceneDescription
+from bt_pour.scene.description import SceneDescription, SceneObject
+from bt_pour.scene.footprint import Footprint, overlap
 
 CARRIED = ("id", "color", "material", "fill", "label", "description")  # and the class (see _as_class)
 
 
+MIN_RESHAPED_SCALE = 0.75  # a reshaped proxy shrinks at most to this to clear its neighbours (its size error)
+
+
 def associate(
-    perceived: SceneDescription, inventory: SceneDescription, max_distance_m: float = 0.06
+    perceived: SceneDescription,
+    inventory: SceneDescription,
+    max_distance_m: float = 0.06,
+    clear_reshaped: bool = False,
 ) -> tuple[SceneDescription, dict[str, Any]]:
-    """The perceived scene with the inventory's names and contents carried over, and the association made."""
+    """The perceived scene with the inventory's names and contents carried over, and the association made.
+
+    `clear_reshaped`: a proxy turned into the inventory's kind (the enclosing one is larger) that reaches into a
+    neighbour is shrunk just enough to clear it (at most to `MIN_RESHAPED_SCALE`); else the look is refused.
+    """
     pairs = sorted(
         (math.dist(p.position[:2], q.position[:2]), i, j)
         for i, p in enumerate(perceived.objects)
@@ -40,13 +52,14 @@ def associate(
     # An unmatched object never takes a name the inventory uses (that name is another object, seen or not).
     taken = {o.id for o in inventory.objects} | {p.id for i, p in enumerate(perceived.objects) if i in match}
     objects = []
+    reshaped: list[int] = []
     for i, p in enumerate(perceived.objects):
         data = p.model_dump(by_alias=True, exclude_none=True)
         if i in match:
             inv = inventory.objects[match[i]].model_dump(by_alias=True, exclude_none=True)
             data.update({k: inv[k] for k in CARRIED if k in inv})
             if inv["class"] != data["class"]:
-                _as_class(data, inv)
+                reshaped += [len(objects)] if _as_class(data, inv) else []
             if not p.is_container:  # contents only go into something that can hold them
                 data.pop("material", None)
                 data["fill"] = 0.0
@@ -57,6 +70,12 @@ def associate(
             data["id"] = name
         taken.add(data["id"])
         objects.append(data)
+    shrunk = {}
+    if clear_reshaped:
+        for k in reshaped:
+            scale = _clear_of_neighbours(objects, k, perceived.table.height)
+            if scale is not None and scale < 1.0:
+                shrunk[objects[k]["id"]] = round(1.0 - scale, 3)
     out = SceneDescription.model_validate(
         {**perceived.model_dump(by_alias=True, exclude_none=True), "objects": objects}
     )
@@ -72,19 +91,55 @@ def associate(
             for i, j in match.items()
             for q in [inventory.objects[j]]
         },
+        **({"reshaped_shrunk_by": shrunk} if shrunk else {}),
     }
     return out, report
 
 
-def _as_class(data: dict[str, Any], inv: dict[str, Any]) -> None:
+def _as_class(data: dict[str, Any], inv: dict[str, Any]) -> bool:
     """A perceived object the detector named with another class than the inventory's: the inventory's class, with
     the camera's proxy turned into that class's kind (a box into the cylinder across its longer side, a cylinder
-    into the box round it)."""
+    into the box round it). Whether the proxy changed kind (and so grew)."""
     data["class"] = inv["class"]
     want_cylinder = "radius" in inv
     if want_cylinder and "size" in data:
         sx, sy, sz = data.pop("size")
         data["radius"], data["height"] = round(max(sx, sy) / 2, 5), sz  # across its longer side
-    elif not want_cylinder and "radius" in data:
+        return True
+    if not want_cylinder and "radius" in data:
         r, h = data.pop("radius"), data.pop("height")
         data["size"] = [2 * r, 2 * r, h]
+        return True
+    return False
+
+
+def _footprint(data: dict[str, Any], table_z: float, scale: float = 1.0) -> Footprint:
+    """The footprint of an object's scene data, its width scaled."""
+    f = SceneObject.model_validate(data).footprint(table_z)
+    if f.radius is not None:
+        return dataclasses.replace(f, radius=f.radius * scale)
+    return dataclasses.replace(f, half=(f.half[0] * scale, f.half[1] * scale))  # type: ignore[index]
+
+
+def _clear_of_neighbours(objects: list[dict[str, Any]], k: int, table_z: float) -> float | None:
+    """Shrink object k's width (in place) just enough to clear the others (bisection); the scale, None if even
+    `MIN_RESHAPED_SCALE` does not clear them (it is left as it was, and the scene refuses it)."""
+    others = [_footprint(o, table_z) for j, o in enumerate(objects) if j != k]
+
+    def clear(f: float) -> bool:  # by a millimetre: rounding the proxy must not make it touch again
+        return not any(overlap(_footprint(objects[k], table_z, f), b, tol=-0.001) for b in others)
+
+    if clear(1.0):
+        return 1.0
+    if not clear(MIN_RESHAPED_SCALE):
+        return None
+    lo, hi = MIN_RESHAPED_SCALE, 1.0
+    for _ in range(20):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if clear(mid) else (lo, mid)
+    o = objects[k]
+    if "radius" in o:
+        o["radius"] = round(o["radius"] * lo, 5)
+    else:
+        o["size"] = [round(o["size"][0] * lo, 5), round(o["size"][1] * lo, 5), o["size"][2]]
+    return lo

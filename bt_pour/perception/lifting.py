@@ -216,8 +216,11 @@ class Lifter:
         table: Table,
         self_filter: RobotSelfFilter | None = None,
         known_radius: Callable[[tuple[float, float]], float | None] | None = None,
+        edge_loss: bool = False,
     ) -> None:
         camera.require_extrinsic(stage="lifting")
+        # Whether a detection's stated edge loss is added back to a cylinder's silhouette width.
+        self.edge_loss = edge_loss
         self.camera = camera
         self.table = table
         self.self_filter = self_filter
@@ -444,6 +447,11 @@ class Lifter:
         if len(side) < 10:
             side = pts[:, :2]
         radius = self._lateral_radius(side)
+        if self.edge_loss and det.edge_loss_px > 0:
+            # the pixels the mask lacks (both edges together), at the object's own depth
+            T = self.camera.T_base_camera
+            z_cam = float(np.median((pts - T.translation) @ T.rotation[:, 2]))
+            radius += 0.5 * det.edge_loss_px * z_cam / self.camera.intrinsics.fx
         centre = self._circle_centre(side, radius)
         return PerceivedObject(
             position=(float(centre[0]), float(centre[1])),

@@ -60,6 +60,7 @@ class PerceptionResult:
     timing: dict[str, float] = field(default_factory=dict)
     calibration: dict[str, Any] | None = None
     extrinsic: pin.SE3 | None = None  # the T_base_camera perception used (estimated, never the true mount)
+    tare: dict[str, Any] | None = None  # the depth's measured error, when perception corrected it (`tare.report`)
 
     def scene(self, source: str | None = None) -> PlanningScene:
         """A new planning scene (new identity and revision) of what was perceived."""
@@ -81,6 +82,7 @@ class PerceptionResult:
             "skipped": self.skipped,
             "timing_cpu_s": {k: round(v, 4) for k, v in self.timing.items()},
             "calibration": self.calibration,
+            **({"tare": self.tare} if self.tare is not None else {}),
         }
 
 
@@ -137,6 +139,45 @@ def jitter(detections: list[Detection], px: float, rng: np.random.Generator, sha
             d.mask = m
 
 
+TARE_ROUNDS = 3  # at most this many tares a look (each after asking a depth-using detector again)
+TARE_NEGLIGIBLE_PCT = 0.2  # a tare moving the depth less than this (p95, %) changes no detection: asked once
+
+
+def tared_detections(
+    frame: RGBDFrame, camera: CameraModel, detector: Detector, table: Any
+) -> tuple[np.ndarray, list[Detection], dict[str, Any]]:
+    """The look's depth tared against the table, and the detections on it (`bt_pour.perception.tare`).
+
+    A detector that segments on depth is asked again on the tared depth (a patch of table the smooth error raised
+    off its plane is flat again), and the table tared again without the patches that turned out to be table,
+    until the boxes settle (at most `TARE_ROUNDS` tares, always measured on the raw depth).
+    """
+    from bt_pour.perception.tare import measure, report
+
+    raw = frame.depth
+    detections = detector.detect(frame.rgb, raw)
+    depth, rounds, tare = raw, 0, None
+    while rounds < TARE_ROUNDS:
+        occupied = np.zeros(raw.shape, dtype=bool)
+        for d in detections:
+            occupied |= d.region(raw.shape)
+        tare = measure(raw, camera, table, occupied)
+        rounds += 1
+        if tare is None:
+            break
+        depth = tare.apply(raw)
+        if not getattr(detector, "uses_depth", False) or tare.correction_pct_p95(raw) < TARE_NEGLIGIBLE_PCT:
+            break
+        if rounds == TARE_ROUNDS:
+            break
+        again = detector.detect(frame.rgb, depth)
+        settled = [d.box for d in again] == [d.box for d in detections]
+        detections = again
+        if settled:
+            break
+    return depth, detections, report(tare, raw, rounds)
+
+
 def perceive_frame(
     frame: RGBDFrame,
     camera: CameraModel,
@@ -147,26 +188,33 @@ def perceive_frame(
     previous: dict[str, tuple[str, tuple[float, float]]] | None = None,
     box_jitter: tuple[float, np.random.Generator] | None = None,
     known_radius: Callable[[tuple[float, float]], float | None] | None = None,
+    corrections: bool = False,
 ) -> PerceptionResult:
     """Detect, lift and build the perceived scene description of one frame (FailureError on bad input).
 
     `box_jitter` (pixels, generator) moves each detection as a detector's localisation error would;
-    `known_radius` gives an object's stated radius by where it stands (a cut object's footprint is fitted with it).
+    `known_radius` gives an object's stated radius by where it stands (a cut object's footprint is fitted with it);
+    `corrections` takes out the biases perception measures of itself: the depth's error, tared against the table
+    each look (`tared_detections`), and the width a detector's masks lack (`Detection.edge_loss_px`).
     """
     t0 = time.process_time()
-    detections = detector.detect(frame.rgb, frame.depth)
+    depth, tare = frame.depth, None
+    if corrections:
+        depth, detections, tare = tared_detections(frame, camera, detector, world_table)
+    else:
+        detections = detector.detect(frame.rgb, frame.depth)
     if box_jitter is not None and box_jitter[0] > 0:
         jitter(detections, box_jitter[0], box_jitter[1], frame.depth.shape)
     t1 = time.process_time()
     for d in detections:
         if d.color is None:
             d.color = _box_color(frame.rgb, d)
-    lifter = Lifter(camera, world_table, self_filter, known_radius)
-    objects, skipped = lifter.lift(detections, frame.depth, previous)
+    lifter = Lifter(camera, world_table, self_filter, known_radius, edge_loss=corrections)
+    objects, skipped = lifter.lift(detections, depth, previous)
     t2 = time.process_time()
     desc = perceived_description(name, world_table, objects, detector)
     t3 = time.process_time()
-    return PerceptionResult(
+    out = PerceptionResult(
         desc,
         objects,
         detections,
@@ -176,6 +224,8 @@ def perceive_frame(
         bool(getattr(detector, "is_oracle", False)),
         {"detect": t1 - t0, "lift": t2 - t1, "scene": t3 - t2},
     )
+    out.tare = tare
+    return out
 
 
 def perceived_description(
@@ -290,13 +340,14 @@ def perceive_scene(
     scene_file: str | Path | None = None,
     conditions: Conditions = LAB,
     known_radius: Callable[[tuple[float, float]], float | None] | None = None,
+    corrections: bool = False,
 ) -> PerceptionResult | Failure:
     """Look at the simulated world with its camera and return what the robot perceives, or a structured Failure.
 
     The world's YAML poses build only the simulated world. The camera's extrinsic comes from its
     camera file; an uncalibrated camera is calibrated first, in simulation, with the ChArUco board
     (the true mount, from the scene's `camera:` section, is used only to render). `conditions` are the look's
-    light, highlights, depth error and detector jitter (the lab's by default).
+    light, highlights, depth error and detector jitter (the lab's by default); `corrections` see `perceive_frame`.
     """
     try:
         live = world if isinstance(world, PlanningScene) else PlanningScene.from_description(world)
@@ -321,6 +372,7 @@ def perceive_scene(
                 self_filter,
                 box_jitter=(conditions.box_jitter_px, sensor.rng),
                 known_radius=known_radius,
+                corrections=corrections,
             )
         out.calibration = calibration or (
             {"from_camera_file": cam.source, **cam.calibration} if cam.calibration else None

@@ -1,0 +1,130 @@
+"""The table tare: each look measures its depth's own error against the table top and takes it out.
+
+A stereo camera's depth error is smooth (waves tens of pixels across, from the matcher's subpixel bias): a flat
+target at a known distance measures it, which is Intel's own "tare" for the D400 series (Intel RealSense
+self-calibration white paper, rev. 2.5). Here the target is the table: the extrinsic (from the ChArUco pipeline,
+colour only) gives the range at which every pixel's ray meets the table top, and every pixel that shows the table
+(not in a detection grown by `DETECTION_MARGIN_PX`, inside the table by `EDGE_MARGIN_M`, within `TABLE_BAND` of
+that range: 3x the datasheet's 2 % RMS) measures the depth's relative error there. A normalised convolution spreads
+those measurements into the pixels of objects (and the arm), with the narrowest Gaussian of a ladder that finds
+enough table round each pixel; one robust re-pass drops table pixels more than `OUTLIER_SIGMA` off the first
+field (a flat thing the detector missed). The tared depth is depth / (1 + error).
+
+Limits: a field that bends within an object (waves narrower than the object) is not followed; where no table
+surrounds a pixel (the arm's image at the top of the frame) the widest rung's estimate is all there is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import cv2
+import numpy as np
+
+from bt_pour.perception.camera import CameraModel
+from bt_pour.scene.description import Table
+
+TABLE_BAND = 0.06  # |depth / table range - 1| within this: the pixel may show the table (3x the D400's 2 % RMS)
+DETECTION_MARGIN_PX = 4  # a detection's mask grown by this is not table (its silhouette's shaded rim)
+EDGE_MARGIN_M = 0.03  # table pixels this far inside the table's edge (its rim and what hangs over it are not)
+COARSE = 4  # the field is estimated on a grid this much coarser than the image (it is smooth)
+SIGMAS_PX = (4.0, 8.0, 16.0, 32.0, 64.0)  # the spreading ladder, in image pixels
+SUPPORT = 0.3  # a rung is used where table pixels carry at least this share of its Gaussian's weight
+OUTLIER_SIGMA = 4.0  # the re-pass drops table pixels this many robust sigmas off the first field
+MIN_TABLE_PIXELS = 2000  # fewer table pixels than this: the look is left untared (nothing to measure against)
+
+
+@dataclass
+class Tare:
+    """One look's measured depth error: the field (relative, H x W) and what it rests on."""
+
+    field: np.ndarray
+    table_pixels: int
+    error_pct_p50: float
+    error_pct_p95: float
+
+    def apply(self, depth: np.ndarray) -> np.ndarray:
+        """The tared depth (invalid pixels stay 0)."""
+        return np.where(depth > 0, depth / (1.0 + self.field), 0.0).astype(np.float32)
+
+    def correction_pct_p95(self, depth: np.ndarray) -> float:
+        """How much the tare moves the valid depth (p95 of |error|, %)."""
+        valid = depth > 0
+        return float(np.percentile(np.abs(self.field[valid]), 95) * 100) if valid.any() else 0.0
+
+
+def table_range(camera: CameraModel, table: Table) -> tuple[np.ndarray, np.ndarray]:
+    """Per pixel: the depth (camera z) at which its ray meets the table top, and whether it meets it well inside."""
+    T = camera.T_base_camera
+    rx, ry = camera.intrinsics.ray_grid()
+    rays = np.stack([rx, ry, np.ones_like(rx)], axis=-1).astype(np.float64)  # camera frame, z = 1
+    R, t = np.asarray(T.rotation), np.asarray(T.translation)
+    down = rays @ R[2]  # base-frame z of each ray per unit camera depth
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = (table.height - t[2]) / down
+    hits = np.isfinite(z) & (z > 0)
+    z = np.where(hits, z, 0.0)
+    x = t[0] + (rays @ R[0]) * z
+    y = t[1] + (rays @ R[1]) * z
+    cx, cy = table.center
+    half_x, half_y = table.size[0] / 2 - EDGE_MARGIN_M, table.size[1] / 2 - EDGE_MARGIN_M
+    inside = (np.abs(x - cx) <= half_x) & (np.abs(y - cy) <= half_y)
+    return z.astype(np.float32), hits & inside
+
+
+def measure(depth: np.ndarray, camera: CameraModel, table: Table, occupied: np.ndarray | None) -> Tare | None:
+    """The depth error of one look, measured on the table (None if too little table shows)."""
+    z_table, on_table = table_range(camera, table)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where(on_table & (depth > 0), depth / np.maximum(z_table, 1e-6) - 1.0, np.nan)
+    usable = np.isfinite(rel) & (np.abs(rel) < TABLE_BAND)
+    if occupied is not None and occupied.any():
+        grown = cv2.dilate(occupied.astype(np.uint8), np.ones((2 * DETECTION_MARGIN_PX + 1,) * 2, np.uint8))
+        usable &= grown == 0
+    if int(usable.sum()) < MIN_TABLE_PIXELS:
+        return None
+    field = _spread(np.where(usable, rel, 0.0), usable)
+    resid = rel - field
+    sigma = 1.4826 * float(np.median(np.abs(resid[usable] - np.median(resid[usable]))))
+    keep = usable & (np.abs(resid) <= OUTLIER_SIGMA * max(sigma, 1e-5))
+    if int(keep.sum()) >= MIN_TABLE_PIXELS and int(keep.sum()) < int(usable.sum()):
+        field = _spread(np.where(keep, rel, 0.0), keep)
+        usable = keep
+    at = np.abs(field[usable]) * 100
+    return Tare(field.astype(np.float32), int(usable.sum()), float(np.median(at)), float(np.percentile(at, 95)))
+
+
+def _spread(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Normalised convolution of sparse measurements into a full field, narrowest rung with enough support first."""
+    h, w = values.shape
+    hc, wc = -(-h // COARSE), -(-w // COARSE)
+    pad = ((0, hc * COARSE - h), (0, wc * COARSE - w))
+    wt = np.pad(weights.astype(np.float64), pad).reshape(hc, COARSE, wc, COARSE).sum(axis=(1, 3))
+    num = np.pad(values * weights, pad).reshape(hc, COARSE, wc, COARSE).sum(axis=(1, 3))
+    ones = np.pad(np.ones((h, w)), pad).reshape(hc, COARSE, wc, COARSE).sum(axis=(1, 3))
+    out = np.full((hc, wc), np.nan)
+    for s in SIGMAS_PX:
+        bw, bn, bo = (cv2.GaussianBlur(a, (0, 0), s / COARSE, borderType=cv2.BORDER_CONSTANT) for a in (wt, num, ones))
+        est = np.divide(bn, bw, out=np.zeros_like(bn), where=bw > 1e-9)
+        good = np.isnan(out) & (bw >= SUPPORT * np.maximum(bo, 1e-9))
+        out[good] = est[good]
+    rest = np.isnan(out)
+    out[rest] = est[rest]  # beyond every rung's support (no table near): the widest rung's estimate, 0 without any
+    full = cv2.resize(out, (wc * COARSE, hc * COARSE), interpolation=cv2.INTER_LINEAR)
+    return full[:h, :w]
+
+
+def report(tare: Tare | None, depth: np.ndarray, rounds: int) -> dict[str, Any]:
+    """The perception report's `tare` field."""
+    if tare is None:
+        return {"table_pixels": 0, "applied": False, "rounds": rounds, "why": "too little table in view"}
+    return {
+        "applied": True,
+        "table_pixels": tare.table_pixels,
+        "error_pct_p50": round(tare.error_pct_p50, 3),
+        "error_pct_p95": round(tare.error_pct_p95, 3),
+        "corrected_pixels": int((depth > 0).sum()),
+        "correction_pct_p95": round(tare.correction_pct_p95(depth), 3),
+        "rounds": rounds,
+    }

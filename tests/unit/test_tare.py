@@ -1,0 +1,124 @@
+"""The table tare (bt_pour.perception.tare) and what perception does with it: the depth's smooth error measured on
+the table and taken out, a depth-using detector asked again, a detector's edge loss added back to a width."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import cv2
+import numpy as np
+import pytest
+
+from bt_pour.perception.camera import load_camera_file, mount_pose
+from bt_pour.perception.depth import apply_sensor_model
+from bt_pour.perception.detection import Detection
+from bt_pour.perception.frames import RGBDFrame
+from bt_pour.perception.lifting import Lifter
+from bt_pour.perception.pipeline import TARE_ROUNDS, tared_detections
+from bt_pour.perception.tare import measure, table_range
+from bt_pour.scene.description import Table
+from tests.helpers import synthetic_cylinder
+
+
+@pytest.fixture(scope="module")
+def camera():
+    return load_camera_file().with_extrinsic(mount_pose(None))
+
+
+def _field(shape: tuple[int, int], correlation_px: float, pct: float, seed: int) -> np.ndarray:
+    """A smooth relative depth error like the simulated sensor's (coarse normal draws, cubic interpolation)."""
+    h, w = shape
+    rng = np.random.default_rng(seed)
+    gh, gw = max(2, round(h / correlation_px) + 1), max(2, round(w / correlation_px) + 1)
+    f = cv2.resize(rng.standard_normal((gh, gw)).astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC)
+    return f / max(float(f.std()), 1e-6) * pct / 100.0
+
+
+def test_table_range_puts_every_table_pixel_on_the_table_top(camera):
+    z, inside = table_range(camera, Table())
+    rx, ry = camera.intrinsics.ray_grid()
+    ys, xs = np.nonzero(inside)
+    pick = np.linspace(0, len(ys) - 1, 200).astype(int)
+    pts = np.stack([rx[ys[pick], xs[pick]], ry[ys[pick], xs[pick]], np.ones(200)], axis=1) * z[ys[pick], xs[pick], None]
+    base = camera.to_base(pts)
+    assert np.abs(base[:, 2]).max() < 1e-5
+    assert inside.mean() > 0.5  # most of the image shows the table
+
+
+@pytest.mark.parametrize(("correlation_px", "seed"), [(80, 0), (80, 1), (120, 2), (120, 3)])
+def test_the_field_is_taken_out_of_an_object_the_table_surrounds(camera, correlation_px, seed):
+    depth, mask = synthetic_cylinder(camera.T_base_camera, camera.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    field = _field(depth.shape, correlation_px, 1.0, seed)
+    seen = np.where(depth > 0, depth * (1 + field), 0).astype(np.float32)
+    tare = measure(seen, camera, Table(), mask)
+    assert tare is not None
+    before = np.abs(field[mask]).mean()
+    after = np.abs(field[mask] - tare.field[mask]).mean()
+    assert after < 0.5 * before, (before, after)
+    tared = tare.apply(seen)
+    assert np.abs(tared[mask] / depth[mask] - 1).mean() < 0.5 * before
+
+
+def test_without_a_field_the_tare_changes_the_depth_by_less_than_a_tenth_of_a_percent(camera):
+    depth, mask = synthetic_cylinder(camera.T_base_camera, camera.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    noisy = apply_sensor_model(depth, camera.depth, np.random.default_rng(0), camera.intrinsics.fx)
+    tare = measure(noisy, camera, Table(), mask)
+    assert tare is not None
+    assert tare.correction_pct_p95(noisy) < 0.1
+    assert np.abs(noisy - depth)[mask & (noisy > 0)].max() > 0.003  # the sensor's own noise is there
+
+
+def test_with_no_table_in_view_the_look_is_left_untared(camera):
+    depth = np.full((camera.intrinsics.height, camera.intrinsics.width), 0.3, np.float32)  # a wall in front
+    assert measure(depth, camera, Table(), None) is None
+
+
+class _CountingDetector:
+    """A detector that finds the cylinder by depth (or by nothing), counting how often it is asked."""
+
+    name = "counting"
+    is_oracle = False
+
+    def __init__(self, mask: np.ndarray, uses_depth: bool) -> None:
+        self.mask, self.uses_depth, self.calls = mask, uses_depth, 0
+
+    def detect(self, rgb: np.ndarray, depth: np.ndarray | None = None) -> list[Detection]:
+        self.calls += 1
+        ys, xs = np.nonzero(self.mask)
+        # a box that depends on the depth it is given: asked on a tared depth, the detections change once
+        grow = 0 if self.calls > 1 else 2
+        box = (int(xs.min()) - grow, int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1)
+        return [Detection("cup", 0.9, box, self.mask, "red", self.name)]
+
+
+@pytest.mark.parametrize("uses_depth", [True, False])
+def test_a_depth_using_detector_is_asked_again_on_the_tared_depth(camera, uses_depth):
+    depth, mask = synthetic_cylinder(camera.T_base_camera, camera.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    seen = np.where(depth > 0, depth * (1 + _field(depth.shape, 80, 1.5, 7)), 0).astype(np.float32)
+    frame = RGBDFrame(np.zeros((*depth.shape, 3), np.uint8), seen, camera.intrinsics, 0.0, 0, "test")
+    det = _CountingDetector(mask, uses_depth)
+    tared, detections, report = tared_detections(frame, camera, det, Table())
+    assert report["applied"] and report["correction_pct_p95"] > 0.2
+    assert det.calls == (3 if uses_depth else 1)  # once, again on the tared depth, a third time to see it settle
+    assert report["rounds"] <= TARE_ROUNDS
+    assert not np.array_equal(tared, seen)
+
+
+def test_a_masks_stated_edge_loss_lifts_to_the_true_radius(camera):
+    exact = replace(camera, depth=replace(camera.depth, subpixel=0.0))
+    depth, mask = synthetic_cylinder(exact.T_base_camera, exact.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    eroded = cv2.erode(mask.astype(np.uint8), np.ones((1, 3), np.uint8)).astype(bool)  # a column off each side
+    ys, xs = np.nonzero(eroded)
+    box = (int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1)
+    plain = Detection("cup", 0.9, box, eroded, "red", "test")
+    stated = replace(plain, edge_loss_px=2.0)
+    (whole,), _ = Lifter(exact, Table()).lift([replace(plain, mask=mask)], depth)  # the mask that lacks nothing
+    (short,), _ = Lifter(exact, Table()).lift([plain], depth)
+    (ignored,), _ = Lifter(exact, Table()).lift([stated], depth)  # without corrections the stated loss is data only
+    (fixed,), _ = Lifter(exact, Table(), edge_loss=True).lift([stated], depth)
+    assert ignored.radius == short.radius
+    assert short.radius < whole.radius - 0.0015  # two pixels at ~1.1 m: ~3.6 mm of width, ~1.8 mm of radius
+    assert fixed.radius == pytest.approx(whole.radius, abs=0.0006)
+    # with the width right, the fixed-radius circle fit puts the axis back where the whole mask puts it
+    assert math.dist(fixed.position, whole.position) < 0.35 * math.dist(short.position, whole.position)
