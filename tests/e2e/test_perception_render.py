@@ -304,3 +304,36 @@ def test_calibrate_writes_to_the_state_folder_not_where_it_runs(tmp_path):
     written = state / "bt_pour" / "camera.yaml"
     assert json.loads(r.stdout)["camera_file"] == str(written) and written.exists()
     assert not list(work.iterdir())
+
+
+def test_corrections_leave_an_undisturbed_look_alone_but_for_the_stated_edge_loss(calibrated):
+    # no depth field: the tare moves the depth by < 0.2 % and the detector is asked once; the widths, short by
+    # the masks' shaded rims, come out closer to the truth with the detector's stated edge loss added back
+    cam, world = calibrated[0], load("t4")
+    plain = perceive_scene(world, cam, "color", seed=3)
+    fixed = perceive_scene(world, cam, "color", seed=3, corrections=True)
+    assert plain.tare is None and fixed.tare["applied"] and fixed.tare["rounds"] == 1
+    assert fixed.tare["correction_pct_p95"] < 0.2
+    err = {}
+    for name, result in (("plain", plain), ("fixed", fixed)):
+        ev = evaluate(result, world)
+        assert ev["missed"] == [] and ev["spurious"] == [], ev
+        err[name] = [r["radius_error_mm"] for r in ev["matched"] if "radius_error_mm" in r]
+    assert np.median(err["plain"]) < -1.0  # the bias the edge loss states
+    assert abs(np.median(err["fixed"])) < 0.6 * abs(np.median(err["plain"])), err
+
+
+def test_corrections_take_a_smooth_depth_error_out_of_the_lifted_objects(calibrated):
+    from bt_pour.perception.sensor import Conditions
+
+    cam, world = calibrated[0], load("t4")
+    field = Conditions(depth_error_pct=1.5, depth_correlation_px=120.0)
+    errors = {}
+    for corrections in (False, True):
+        per_seed = []
+        for seed in (1, 2, 3):
+            result = perceive_scene(world, cam, "color", seed=seed, conditions=field, corrections=corrections)
+            ev = evaluate(result, world)
+            per_seed += [r["position_error_mm"] for r in ev["matched"]]
+        errors[corrections] = float(np.median(per_seed))
+    assert errors[True] < 0.75 * errors[False], errors
