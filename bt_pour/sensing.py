@@ -26,6 +26,7 @@ def perceive_scene_file(
     camera_file: str | None = None,
     seed: int = 0,
     image_out: str | None = None,
+    corrections: bool = False,
 ) -> dict[str, Any]:
     """What the camera sees of a scene's simulated world and how far that is from the truth, as one document:
     {"ok": True, detections, "errors_vs_ground_truth", "image"?} or {"ok": False, "failure": ...}."""
@@ -42,7 +43,9 @@ def perceive_scene_file(
         camera = load_camera_file(camera_file) if camera_file else None
     except CameraFileError as exc:
         return _failed(exc.as_failure().failure)
-    result = perceive_scene(world, camera, detector, weights, seed=seed, scene_file=world.source)
+    result = perceive_scene(
+        world, camera, detector, weights, seed=seed, scene_file=world.source, corrections=corrections
+    )
     if isinstance(result, Failure):
         return _failed(result)
     errors = evaluate(result, world)

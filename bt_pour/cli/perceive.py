@@ -36,6 +36,12 @@ def add_perception_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--weights", help="YOLO weights (with --detector yolo)")
     p.add_argument("--camera-file", help="camera file (default: the scene's, else the packaged D435i)")
+    p.add_argument(
+        "--corrections",
+        action="store_true",
+        help="take out the biases perception measures of itself: the depth's error tared against the table each "
+        "look, the detector's edge loss (docs/perception.md)",
+    )
 
 
 def run_perceive(args: argparse.Namespace) -> int:
@@ -43,7 +49,13 @@ def run_perceive(args: argparse.Namespace) -> int:
     from bt_pour.sensing import perceive_scene_file
 
     doc = perceive_scene_file(
-        args.scene, args.detector, args.weights, args.camera_file, seed=args.seed, image_out=args.image_out
+        args.scene,
+        args.detector,
+        args.weights,
+        args.camera_file,
+        seed=args.seed,
+        image_out=args.image_out,
+        corrections=args.corrections,
     )
     if args.json:
         print_json(doc)
@@ -86,6 +98,14 @@ def _print(doc: dict[str, Any]) -> None:
         print(f"missed: {', '.join(ev['missed'])}")
     for s in doc.get("skipped", []):
         print(f"set aside: {s['label']} at {s['box']} ({s['reason']})")
+    if tare := doc.get("tare"):
+        if tare.get("applied"):
+            print(
+                f"tare: the depth erred {tare['error_pct_p50']:.2f} % (median; p95 {tare['error_pct_p95']:.2f} %) over "
+                f"{tare['table_pixels']} table pixels; taken out, {tare['rounds']} round(s)"
+            )
+        else:
+            print(f"tare: not applied ({tare.get('why')})")
     t = doc["timing_cpu_s"]
     print(f"cpu: detect {t['detect'] * 1000:.1f} ms, lift {t['lift'] * 1000:.1f} ms, scene {t['scene'] * 1000:.2f} ms")
     if doc.get("image"):

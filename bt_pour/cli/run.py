@@ -149,6 +149,7 @@ def run(args: argparse.Namespace) -> int:
             faults=faults or None,
             max_questions=args.max_questions,
             velocity_scaling=vs,
+            perception_corrections=args.corrections,
         )
     except SceneError as exc:
         return _report(args, failed_doc("InvalidScene", exc.expected, field=f"{exc.file}: {exc.field}"))

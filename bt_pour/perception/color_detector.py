@@ -149,8 +149,9 @@ class ColorDetector:
     is_oracle = False
     uses_depth = True  # its segments come from the depth too: a tared depth is worth asking again
     # What a lifted width lacks (px): the outermost columns of a silhouette, shaded at grazing angles, fall out of the
-    # colour threshold. Median 2.12 px over 108 cylinders of 40 undisturbed worlds no study uses
-    # (bench/bench_silhouette.py, bench/results_silhouette.md).
+    # colour threshold. On 40 undisturbed worlds no study uses (bench/bench_silhouette.py, results_silhouette.md):
+    # median 2.03 px for the 91 cups (the task vessels), 2.32 px over all 154 cylinders (bowls and glasses 3.5 px).
+    # Under-correcting is the safer side at the gripper's width limit (a cup read wider than 75 mm is refused).
     edge_loss_px = 2.1
 
     def __init__(
