@@ -25,7 +25,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import numpy as np  # noqa: E402
 
 from bt_pour.eval.worlds import generate  # noqa: E402
-from bt_pour.perception.color_detector import ColorDetector  # noqa: E402
+from bt_pour.perception.color_detector import EDGE_LOSS_PX  # noqa: E402
 from bt_pour.perception.pipeline import PerceptionResult, calibrated_camera_for, perceive_scene  # noqa: E402
 from bt_pour.scene.description import parse_scene  # noqa: E402
 
@@ -52,7 +52,8 @@ def shortfalls(families: list[str], seeds: range) -> list[dict[str, float | str]
                 near = min(truth, key=lambda t: math.dist(t.position[:2], obj.position), default=None)
                 if near is None or math.dist(near.position[:2], obj.position) > 0.03:
                     continue
-                z_cam = float((np.array([*near.position[:2], near.height / 2]) - T.translation) @ T.rotation[:, 2])
+                centre = np.array([*near.position[:2], world.table.height + near.height / 2])
+                z_cam = float((centre - T.translation) @ T.rotation[:, 2])
                 seen = float(obj.evidence["silhouette_radius"])
                 out.append(
                     {
@@ -88,7 +89,7 @@ def main() -> int:
         f"- width shortfall: median {np.median(px):.2f} px, p25 {np.percentile(px, 25):.2f}, "
         f"p75 {np.percentile(px, 75):.2f} (radius short by median "
         f"{np.median([r['true_mm'] - r['seen_mm'] for r in rows]):.2f} mm)",
-        f"- `ColorDetector.edge_loss_px` states {ColorDetector.edge_loss_px} px",
+        f"- `color_detector.EDGE_LOSS_PX` states {EDGE_LOSS_PX} px (at fx 615 px, the packaged D435i's 640 x 480)",
         "",
         "| class | n | shortfall median (px) | radius short median (mm) |",
         "|---|---|---|---|",

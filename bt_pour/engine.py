@@ -828,7 +828,7 @@ class Engine:
         scene's camera calibrated once (what `bt-pour serve --perception` offers its clients)."""
         from bt_pour.perception.pipeline import simulated_camera
 
-        self.runtime.bind(perception=simulated_camera(weights=weights))
+        self.runtime.bind(perception=simulated_camera(weights=weights, corrections=self.perception_corrections))
 
     def perceive(
         self,

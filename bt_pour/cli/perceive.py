@@ -27,7 +27,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def add_perception_arguments(p: argparse.ArgumentParser) -> None:
-    """--detector, --weights, --camera-file (shared with `run --perception`)."""
+    """--detector, --weights, --camera-file, --perception-corrections (shared with `run --perception`)."""
     p.add_argument(
         "--detector",
         choices=["color", "yolo", "oracle"],
@@ -37,10 +37,11 @@ def add_perception_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--weights", help="YOLO weights (with --detector yolo)")
     p.add_argument("--camera-file", help="camera file (default: the scene's, else the packaged D435i)")
     p.add_argument(
-        "--corrections",
+        "--perception-corrections",
         action="store_true",
         help="take out the biases perception measures of itself: the depth's error tared against the table each "
-        "look, the detector's edge loss (docs/perception.md)",
+        "look (trusting the scene's table height and the extrinsic), the detector's stated edge loss of a "
+        "width, and in a run a reshaped proxy cleared of its neighbours (docs/perception.md)",
     )
 
 
@@ -55,7 +56,7 @@ def run_perceive(args: argparse.Namespace) -> int:
         args.camera_file,
         seed=args.seed,
         image_out=args.image_out,
-        corrections=args.corrections,
+        corrections=args.perception_corrections,
     )
     if args.json:
         print_json(doc)
@@ -99,15 +100,30 @@ def _print(doc: dict[str, Any]) -> None:
     for s in doc.get("skipped", []):
         print(f"set aside: {s['label']} at {s['box']} ({s['reason']})")
     if tare := doc.get("tare"):
-        if tare.get("applied"):
-            print(
-                f"tare: the depth erred {tare['error_pct_p50']:.2f} % (median; p95 {tare['error_pct_p95']:.2f} %) over "
-                f"{tare['table_pixels']} table pixels; taken out, {tare['rounds']} round(s)"
-            )
-        else:
-            print(f"tare: not applied ({tare.get('why')})")
+        _print_tare(tare)
+        lost = [o["edge_loss_mm"] for o in doc["objects"] if o.get("edge_loss_mm")]
+        if lost:
+            span = f"{min(lost)}-{max(lost)} mm"
+            print(f"edge loss: {len(lost)} cylinder(s) widened by the detector's stated loss ({span})")
     t = doc["timing_cpu_s"]
     print(f"cpu: detect {t['detect'] * 1000:.1f} ms, lift {t['lift'] * 1000:.1f} ms, scene {t['scene'] * 1000:.2f} ms")
     if doc.get("image"):
         print(f"image: {doc['image']}")
     sys.stdout.flush()
+
+
+def _print_tare(tare: dict[str, Any]) -> None:
+    """The tare's line: what the table said of the depth, and what was done with it."""
+    if not tare.get("applied"):
+        print(f"tare: not applied ({tare.get('why')})")
+        return
+    said = (
+        f"tare: over {tare['table_pixels']} table pixels the depth erred {tare['error_pct_p50']:.2f} % (median; p95 "
+        f"{tare['error_pct_p95']:.2f} %, uniform part {tare['offset_pct']:+.2f} %)"
+    )
+    if tare["rounds"] == 1 and tare["correction_pct_p95"] < 0.2:
+        print(f"{said}; divided out, negligible: the detector was not asked again")
+    else:
+        print(f"{said}; divided out, the detector asked again on the tared depth ({tare['rounds']} tares in all)")
+    if tare.get("warning"):
+        print(f"  warning: {tare['warning']}")

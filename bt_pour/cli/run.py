@@ -131,6 +131,15 @@ def run(args: argparse.Namespace) -> int:
         return _report(
             args, failed_doc("OutOfRange", f"--velocity-scaling {vs:g} must be in (0, 1]", field="--velocity-scaling")
         )
+    if args.perception_corrections and not args.perception:
+        return _report(
+            args,
+            failed_doc(
+                "SchemaInvalid",
+                "--perception-corrections corrects what the camera sees: it needs --perception",
+                field="--perception-corrections",
+            ),
+        )
     sources = args.source or []
     fsm = args.baseline or args.engine == "fsm"
     if not args.instruction and not (sources and args.target) and not fsm:
@@ -149,7 +158,7 @@ def run(args: argparse.Namespace) -> int:
             faults=faults or None,
             max_questions=args.max_questions,
             velocity_scaling=vs,
-            perception_corrections=args.corrections,
+            perception_corrections=args.perception_corrections,
         )
     except SceneError as exc:
         return _report(args, failed_doc("InvalidScene", exc.expected, field=f"{exc.file}: {exc.field}"))

@@ -31,6 +31,9 @@ from bt_pour.failures import Failure, FailureCode, document_of
 logger = logging.getLogger(__name__)
 
 
+ADDED_OFF = ("perception_corrections",)  # TrialOptions fields added after records were shipped, off by default
+
+
 @dataclass(frozen=True)
 class TrialOptions:
     """What every trial of a run shares: backend, material model, perception, resolver, success thresholds."""
@@ -266,7 +269,11 @@ def stamp(options: TrialOptions) -> dict[str, Any]:
 
     if "code" not in _STAMPS:
         _STAMPS["code"] = code_stamp()
-    config = json.dumps(asdict(options), sort_keys=True, default=str)
+    fields = asdict(options)
+    for name in ADDED_OFF:  # options added later hash as before while off, so earlier runs resume as they were
+        if fields.get(name) is False:
+            del fields[name]
+    config = json.dumps(fields, sort_keys=True, default=str)
     return {**_STAMPS["code"], "config_sha256": hashlib.sha256(config.encode()).hexdigest()[:16]}
 
 

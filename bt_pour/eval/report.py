@@ -113,7 +113,7 @@ def summarise(records: list[dict[str, Any]]) -> dict[tuple[str, str], dict[str, 
                     c["not_run"] = label
         det = (r.get("options") or {}).get("perception")
         if det and (r.get("options") or {}).get("perception_corrections"):
-            det += " with corrections (depth tared against the table, edge loss)"
+            det += " with corrections (depth tared against the table, edge loss, reshaped proxies cleared)"
         c["labels"][f"perception: {det or 'none (scene file poses)'}"] += 1
     for cells in groups.values():
         for c in cells.values():

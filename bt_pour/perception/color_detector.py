@@ -26,6 +26,12 @@ from bt_pour.resources import package_file
 ARC_GAP_PX = 14  # image gap (px) across which two arcs of one rim may still be joined (a bowl's floor between)
 FACE_SHARE = 0.6  # a piece with this much of its footprint inside a touching piece's is one of its faces
 TRANSPARENT_HOLES = 0.35  # a silhouette with more of its pixels depthless than this is a transparent object
+# What a lifted width lacks (px at EDGE_LOSS_FX): the outermost columns of a silhouette, shaded at grazing angles,
+# fall out of the colour threshold. Measured on the simulator's renders at the packaged D435i's 640 x 480 (fx 615 px)
+# on 40 undisturbed worlds no study uses (bench/bench_silhouette.py, bench/results_silhouette.md): median 2.03 px for
+# the 91 cups (the task vessels), 2.32 px over all 154 cylinders (bowls and glasses 3.5 px). A real camera's rim is
+# another number: measure it with that bench's method on its own images.
+EDGE_LOSS_PX, EDGE_LOSS_FX = 2.1, 615.0
 TABLE_BUMP_M = 0.04  # a table-coloured part lower than this is the table, raised by the depth's smooth error
 TABLE_COLOUR_LAB = 30  # L1 distance in 8-bit CIELAB under which a part has the table's colour
 
@@ -148,11 +154,6 @@ class ColorDetector:
     name = "color"
     is_oracle = False
     uses_depth = True  # its segments come from the depth too: a tared depth is worth asking again
-    # What a lifted width lacks (px): the outermost columns of a silhouette, shaded at grazing angles, fall out of the
-    # colour threshold. On 40 undisturbed worlds no study uses (bench/bench_silhouette.py, results_silhouette.md):
-    # median 2.03 px for the 91 cups (the task vessels), 2.32 px over all 154 cylinders (bowls and glasses 3.5 px).
-    # Under-correcting is the safer side at the gripper's width limit (a cup read wider than 75 mm is refused).
-    edge_loss_px = 2.1
 
     def __init__(
         self,
@@ -167,6 +168,8 @@ class ColorDetector:
         self.min_area_px = min_area_px
         self.min_height_m = min_height_m
         self.seed = seed
+        # the shaded rim is an angle of the surface: its width in pixels grows with the focal length
+        self.edge_loss_px = EDGE_LOSS_PX * intrinsics.fx / EDGE_LOSS_FX
         rx, ry = intrinsics.ray_grid()
         self._rx, self._ry = np.ascontiguousarray(rx), np.ascontiguousarray(ry)
         self.last_plane: Plane | None = None  # the table plane of the last frame (diagnostics)
@@ -274,8 +277,18 @@ class ColorDetector:
             label, score = _classify(feats)
             px = hsv[y0:y1, x0:x1][box_mask]
             color = name_color(px[:: max(1, len(px) // 2000)])
-            feats_ = {"features": feats}
-            out.append(Detection(label, score, (x0, y0, x1, y1), mask, color, self.name, feats_, self.edge_loss_px))
+            out.append(
+                Detection(
+                    label,
+                    score,
+                    (x0, y0, x1, y1),
+                    mask,
+                    color,
+                    self.name,
+                    {"features": feats},
+                    edge_loss_px=self.edge_loss_px,
+                )
+            )
         return out
 
     def _join_transparent(
@@ -346,7 +359,8 @@ class ColorDetector:
             label = "bottle" if aspect > 2.2 else ("bowl" if aspect < 0.7 else "cup")
             score = 0.5 * min(1.0, area / (w * h) / 0.7)  # no depth: never a confident detection
             box = (x0, y0, x0 + w, y0 + h)
-            out.append(Detection(label, score, box, mask, name_color(hsv[mask]), self.name, {}, self.edge_loss_px))
+            colour = name_color(hsv[mask])
+            out.append(Detection(label, score, box, mask, colour, self.name, edge_loss_px=self.edge_loss_px))
         return out
 
 

@@ -1,14 +1,14 @@
 """What the camera cannot tell: names, kinds and contents, from the scene file's inventory, by position.
 
-A camera sees where objects are and how big; it does not see that a cup holds water, nor the name a
-person (or a scripted rule) uses for it, its colour name shifts with the light (a white cup in the
-evening is "gray") and its detector may call a bowl an obstacle. Those come from the scene file,
-read as an inventory ("a white cup of water stands on the left"): each perceived object takes the
-id, class, colour, material, fill, label and description of the inventory object nearest to it
-(one to one, closest pairs first, within `max_distance_m`). Pose and size stay what the camera
-measured, with its error (a proxy of another kind than its class's is enclosed by one of the right
-kind). Unmatched perceived objects keep their own ids, the colour the camera named and no contents;
-an inventory object nobody matched was not seen, and is not in the planning scene.
+A camera sees where objects are and how big; it does not see that a cup holds water, nor the name a person (or a
+scripted rule) uses for it, its colour name shifts with the light (a white cup in the evening is "gray") and its
+detector may call a bowl an obstacle. Those come from the scene file, read as an inventory ("a white cup of water
+stands on the left"): each perceived object takes the id, class, colour, material, fill, label and description of
+the inventory object nearest to it (one to one, closest pairs first, within `max_distance_m`). Pose and size stay
+what the camera measured, with its error (a proxy of another kind than its class's is enclosed by one of the right
+kind; with `clear_reshaped`, a box turned cylinder that reaches into a neighbour is shrunk to clear it, never below
+the box's shorter side, which the camera measured). Unmatched perceived objects keep their own ids, the colour the
+camera named and no contents; an inventory object nobody matched was not seen, and is not in the planning scene.
 """
 
 from __future__ import annotations
@@ -34,8 +34,11 @@ def associate(
 ) -> tuple[SceneDescription, dict[str, Any]]:
     """The perceived scene with the inventory's names and contents carried over, and the association made.
 
-    `clear_reshaped`: a proxy turned into the inventory's kind (the enclosing one is larger) that reaches into a
-    neighbour is shrunk just enough to clear it (at most to `MIN_RESHAPED_SCALE`); else the look is refused.
+    `clear_reshaped`: a box turned into the inventory's cylinder (across its longer side, so larger than measured
+    the other way) that reaches into a neighbour is shrunk just enough to clear it, at most to
+    `MIN_RESHAPED_SCALE` and never below the box's shorter side; else the look is refused. A cylinder turned box is
+    not shrunk (the square round it is the tightest box that holds what was measured). Reshaped proxies are
+    cleared in the perceived order: where two meet, the first takes the shrink.
     """
     pairs = sorted(
         (math.dist(p.position[:2], q.position[:2]), i, j)
@@ -52,14 +55,16 @@ def associate(
     # An unmatched object never takes a name the inventory uses (that name is another object, seen or not).
     taken = {o.id for o in inventory.objects} | {p.id for i, p in enumerate(perceived.objects) if i in match}
     objects = []
-    reshaped: list[int] = []
+    reshaped: list[tuple[int, float]] = []  # (index, the smallest scale its measured size allows)
     for i, p in enumerate(perceived.objects):
         data = p.model_dump(by_alias=True, exclude_none=True)
         if i in match:
             inv = inventory.objects[match[i]].model_dump(by_alias=True, exclude_none=True)
             data.update({k: inv[k] for k in CARRIED if k in inv})
             if inv["class"] != data["class"]:
-                reshaped += [len(objects)] if _as_class(data, inv) else []
+                floor = _as_class(data, inv)
+                if floor is not None and floor < 1.0:
+                    reshaped.append((len(objects), floor))
             if not p.is_container:  # contents only go into something that can hold them
                 data.pop("material", None)
                 data["fill"] = 0.0
@@ -72,8 +77,8 @@ def associate(
         objects.append(data)
     shrunk = {}
     if clear_reshaped:
-        for k in reshaped:
-            scale = _clear_of_neighbours(objects, k, perceived.table.height)
+        for k, floor in reshaped:
+            scale = _clear_of_neighbours(objects, k, perceived.table.height, floor)
             if scale is not None and scale < 1.0:
                 shrunk[objects[k]["id"]] = round(1.0 - scale, 3)
     out = SceneDescription.model_validate(
@@ -96,21 +101,22 @@ def associate(
     return out, report
 
 
-def _as_class(data: dict[str, Any], inv: dict[str, Any]) -> bool:
+def _as_class(data: dict[str, Any], inv: dict[str, Any]) -> float | None:
     """A perceived object the detector named with another class than the inventory's: the inventory's class, with
     the camera's proxy turned into that class's kind (a box into the cylinder across its longer side, a cylinder
-    into the box round it). Whether the proxy changed kind (and so grew)."""
+    into the box round it). The smallest scale of the new proxy that still holds what the camera measured (1.0:
+    none smaller does), or None if the kind did not change."""
     data["class"] = inv["class"]
     want_cylinder = "radius" in inv
     if want_cylinder and "size" in data:
         sx, sy, sz = data.pop("size")
         data["radius"], data["height"] = round(max(sx, sy) / 2, 5), sz  # across its longer side
-        return True
+        return max(MIN_RESHAPED_SCALE, min(sx, sy) / max(sx, sy, 1e-9))
     if not want_cylinder and "radius" in data:
         r, h = data.pop("radius"), data.pop("height")
         data["size"] = [2 * r, 2 * r, h]
-        return True
-    return False
+        return 1.0
+    return None
 
 
 def _footprint(data: dict[str, Any], table_z: float, scale: float = 1.0) -> Footprint:
@@ -121,19 +127,19 @@ def _footprint(data: dict[str, Any], table_z: float, scale: float = 1.0) -> Foot
     return dataclasses.replace(f, half=(f.half[0] * scale, f.half[1] * scale))  # type: ignore[index]
 
 
-def _clear_of_neighbours(objects: list[dict[str, Any]], k: int, table_z: float) -> float | None:
-    """Shrink object k's width (in place) just enough to clear the others (bisection); the scale, None if even
-    `MIN_RESHAPED_SCALE` does not clear them (it is left as it was, and the scene refuses it)."""
+def _clear_of_neighbours(objects: list[dict[str, Any]], k: int, table_z: float, floor: float) -> float | None:
+    """Shrink object k's width (in place) just enough to clear the others (bisection), not below `floor`; the
+    scale, or None if `floor` does not clear them (it is left as it was, and the scene refuses it)."""
     others = [_footprint(o, table_z) for j, o in enumerate(objects) if j != k]
 
-    def clear(f: float) -> bool:  # by a millimetre: rounding the proxy must not make it touch again
-        return not any(overlap(_footprint(objects[k], table_z, f), b, tol=-0.001) for b in others)
+    def clear(f: float) -> bool:  # not touching at all: rounding the proxy (10 um) stays inside the scene's 1 mm
+        return not any(overlap(_footprint(objects[k], table_z, f), b, tol=0.0) for b in others)
 
     if clear(1.0):
         return 1.0
-    if not clear(MIN_RESHAPED_SCALE):
+    if not clear(floor):
         return None
-    lo, hi = MIN_RESHAPED_SCALE, 1.0
+    lo, hi = floor, 1.0
     for _ in range(20):
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if clear(mid) else (lo, mid)

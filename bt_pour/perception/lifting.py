@@ -128,6 +128,8 @@ class PerceivedObject:
             out["radius"] = round(float(self.radius), 4)
         if self.evidence.get("foot_hidden"):
             out["foot_hidden"] = True
+        if self.evidence.get("edge_loss_mm"):
+            out["edge_loss_mm"] = self.evidence["edge_loss_mm"]  # the detector's stated loss, added to the width
         if self.evidence.get("cut_by_border"):
             out["cut_by_border"] = self.evidence["cut_by_border"]
             out["visible_fraction"] = self.evidence.get("visible_fraction")
@@ -446,19 +448,24 @@ class Lifter:
         side = pts[(pts[:, 2] > table_z + 0.1 * height) & (pts[:, 2] < table_z + 0.9 * height), :2]
         if len(side) < 10:
             side = pts[:, :2]
-        radius = self._lateral_radius(side)
+        seen = radius = self._lateral_radius(side)
+        evidence: dict[str, Any] = {"silhouette_radius": round(float(seen), 4)}
         if self.edge_loss and det.edge_loss_px > 0:
-            # the pixels the mask lacks (both edges together), at the object's own depth
+            # the pixels the mask lacks at each shaded edge, at the object's own depth (an edge the image border
+            # cuts lacks none: the border, not the shading, ends the mask there)
+            x0, _, x1, _ = det.box
+            edges = int(x0 > 0) + int(x1 < self.camera.intrinsics.width)
             T = self.camera.T_base_camera
             z_cam = float(np.median((pts - T.translation) @ T.rotation[:, 2]))
-            radius += 0.5 * det.edge_loss_px * z_cam / self.camera.intrinsics.fx
+            radius += 0.25 * edges * det.edge_loss_px * z_cam / self.camera.intrinsics.fx
+            evidence["edge_loss_mm"] = round(1000 * float(radius - seen), 2)
         centre = self._circle_centre(side, radius)
         return PerceivedObject(
             position=(float(centre[0]), float(centre[1])),
             yaw=0.0,
             height=max(height, 0.01),
             radius=float(np.clip(radius, 0.01, 0.5)),
-            evidence={"silhouette_radius": round(float(radius), 4)},
+            evidence=evidence,
             **common,
         )
 

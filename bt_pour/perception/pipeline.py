@@ -42,7 +42,7 @@ from bt_pour.perception.lifting import Lifter, PerceivedObject, RobotSelfFilter
 from bt_pour.perception.sensor import LAB, Conditions, Placement, SimulatedRGBD
 from bt_pour.robot.model import RobotModel, default_robot
 from bt_pour.robot.spec import SAFE_Q
-from bt_pour.scene.description import SceneDescription, SceneObject
+from bt_pour.scene.description import SceneDescription, SceneObject, Table
 from bt_pour.scene.planning_scene import PlanningScene
 
 
@@ -144,38 +144,51 @@ TARE_NEGLIGIBLE_PCT = 0.2  # a tare moving the depth less than this (p95, %) cha
 
 
 def tared_detections(
-    frame: RGBDFrame, camera: CameraModel, detector: Detector, table: Any
+    frame: RGBDFrame, camera: CameraModel, detector: Detector, table: Table
 ) -> tuple[np.ndarray, list[Detection], dict[str, Any]]:
     """The look's depth tared against the table, and the detections on it (`bt_pour.perception.tare`).
 
     A detector that segments on depth is asked again on the tared depth (a patch of table the smooth error raised
     off its plane is flat again), and the table tared again without the patches that turned out to be table,
-    until the boxes settle (at most `TARE_ROUNDS` tares, always measured on the raw depth).
+    until the boxes settle (at most `TARE_ROUNDS` tares, always measured on the raw depth). A round that finds too
+    little table keeps the previous round's tare and detections.
     """
-    from bt_pour.perception.tare import measure, report
+    from bt_pour.perception.tare import measure, report, table_range
 
     raw = frame.depth
+    if raw.shape != (camera.intrinsics.height, camera.intrinsics.width):
+        raise fail(
+            FailureCode.SchemaInvalid,
+            f"depth {raw.shape} does not match the camera's {camera.intrinsics.height} x {camera.intrinsics.width}",
+            stage="tare",
+            field="depth",
+        )
+    ranges = table_range(camera, table)
     detections = detector.detect(frame.rgb, raw)
     depth, rounds, tare = raw, 0, None
-    while rounds < TARE_ROUNDS:
-        occupied = np.zeros(raw.shape, dtype=bool)
-        for d in detections:
-            occupied |= d.region(raw.shape)
-        tare = measure(raw, camera, table, occupied)
-        rounds += 1
-        if tare is None:
+    while True:
+        new = measure(raw, camera, table, _union(detections, raw.shape), ranges)
+        if new is None:  # too little table: the last tare stands, with the detections its depth gave
             break
+        tare, rounds = new, rounds + 1
         depth = tare.apply(raw)
-        if not getattr(detector, "uses_depth", False) or tare.correction_pct_p95(raw) < TARE_NEGLIGIBLE_PCT:
+        if rounds == TARE_ROUNDS or not getattr(detector, "uses_depth", False):
             break
-        if rounds == TARE_ROUNDS:
+        if tare.correction_pct_p95(raw) < TARE_NEGLIGIBLE_PCT:
             break
         again = detector.detect(frame.rgb, depth)
-        settled = [d.box for d in again] == [d.box for d in detections]
-        detections = again
-        if settled:
+        if [d.box for d in again] == [d.box for d in detections]:
             break
+        detections = again
     return depth, detections, report(tare, raw, rounds)
+
+
+def _union(detections: list[Detection], shape: tuple[int, int]) -> np.ndarray:
+    """The pixels any detection covers."""
+    out = np.zeros(shape, dtype=bool)
+    for d in detections:
+        out |= d.region(shape)
+    return out
 
 
 def perceive_frame(
@@ -386,11 +399,12 @@ def perceive_scene(
 
 
 def simulated_camera(
-    camera: CameraModel | None = None, weights: str | None = None, seed: int = 0
+    camera: CameraModel | None = None, weights: str | None = None, seed: int = 0, corrections: bool = False
 ) -> Callable[[str, str], PerceptionResult | Failure]:
     """A camera for `ToolRuntime.perception`: perceive the shipped scene `name` (its simulated world) with a detector.
 
-    An uncalibrated camera is calibrated once per scene (each scene has its own mount), and the estimate is kept.
+    An uncalibrated camera is calibrated once per scene (each scene has its own mount), and the estimate is kept;
+    `corrections` see `perceive_frame`.
     """
     from bt_pour.resources import builtin_scene
 
@@ -398,7 +412,7 @@ def simulated_camera(
 
     def provide(name: str, detector: str) -> PerceptionResult | Failure:
         world = PlanningScene.load(builtin_scene(name))
-        out = perceive_scene(world, calibrated.get(name, camera), detector, weights, seed=seed)
+        out = perceive_scene(world, calibrated.get(name, camera), detector, weights, seed=seed, corrections=corrections)
         if (
             isinstance(out, PerceptionResult)
             and name not in calibrated

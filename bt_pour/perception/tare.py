@@ -10,6 +10,8 @@ those measurements into the pixels of objects (and the arm), with the narrowest 
 enough table round each pixel; one robust re-pass drops table pixels more than `OUTLIER_SIGMA` off the first
 field (a flat thing the detector missed). The tared depth is depth / (1 + error).
 
+It trusts the scene's table height and the extrinsic over the depth: an error of either reads as a uniform depth
+error and is "taken out" with it (the report's `offset_pct`, and a warning above `OFFSET_WARN_PCT`).
 Limits: a field that bends within an object (waves narrower than the object) is not followed; where no table
 surrounds a pixel (the arm's image at the top of the frame) the widest rung's estimate is all there is.
 """
@@ -33,6 +35,14 @@ SIGMAS_PX = (4.0, 8.0, 16.0, 32.0, 64.0)  # the spreading ladder, in image pixel
 SUPPORT = 0.3  # a rung is used where table pixels carry at least this share of its Gaussian's weight
 OUTLIER_SIGMA = 4.0  # the re-pass drops table pixels this many robust sigmas off the first field
 MIN_TABLE_PIXELS = 2000  # fewer table pixels than this: the look is left untared (nothing to measure against)
+# The tare trusts the table's stated height and the extrinsic over the depth: a uniform error this large over the
+# whole table is more likely theirs (1 cm of table height reads as ~1 % at this mount's range) than a depth error
+# with zero mean, and the report says so.
+OFFSET_WARN_PCT = 0.5
+OFFSET_WARNING = (
+    "the depth errs uniformly over the whole table: check the scene's table height and the camera's extrinsic "
+    "(the tare trusts both over the depth)"
+)
 
 
 @dataclass
@@ -43,10 +53,12 @@ class Tare:
     table_pixels: int
     error_pct_p50: float
     error_pct_p95: float
+    offset_pct: float  # the signed median error over the table: its uniform part
 
     def apply(self, depth: np.ndarray) -> np.ndarray:
-        """The tared depth (invalid pixels stay 0)."""
-        return np.where(depth > 0, depth / (1.0 + self.field), 0.0).astype(np.float32)
+        """The tared depth (invalid pixels, 0 or not finite, become 0)."""
+        valid = np.isfinite(depth) & (depth > 0)
+        return np.where(valid, depth / (1.0 + self.field), 0.0).astype(np.float32)
 
     def correction_pct_p95(self, depth: np.ndarray) -> float:
         """How much the tare moves the valid depth (p95 of |error|, %)."""
@@ -73,9 +85,16 @@ def table_range(camera: CameraModel, table: Table) -> tuple[np.ndarray, np.ndarr
     return z.astype(np.float32), hits & inside
 
 
-def measure(depth: np.ndarray, camera: CameraModel, table: Table, occupied: np.ndarray | None) -> Tare | None:
-    """The depth error of one look, measured on the table (None if too little table shows)."""
-    z_table, on_table = table_range(camera, table)
+def measure(
+    depth: np.ndarray,
+    camera: CameraModel,
+    table: Table,
+    occupied: np.ndarray | None,
+    ranges: tuple[np.ndarray, np.ndarray] | None = None,
+) -> Tare | None:
+    """The depth error of one look, measured on the table (None if too little table shows); `ranges` is
+    `table_range(camera, table)` when the caller has it."""
+    z_table, on_table = ranges if ranges is not None else table_range(camera, table)
     with np.errstate(divide="ignore", invalid="ignore"):
         rel = np.where(on_table & (depth > 0), depth / np.maximum(z_table, 1e-6) - 1.0, np.nan)
     usable = np.isfinite(rel) & (np.abs(rel) < TABLE_BAND)
@@ -92,7 +111,8 @@ def measure(depth: np.ndarray, camera: CameraModel, table: Table, occupied: np.n
         field = _spread(np.where(keep, rel, 0.0), keep)
         usable = keep
     at = np.abs(field[usable]) * 100
-    return Tare(field.astype(np.float32), int(usable.sum()), float(np.median(at)), float(np.percentile(at, 95)))
+    offset = float(np.median(rel[usable])) * 100
+    return Tare(field.astype(np.float32), int(usable.sum()), float(np.median(at)), float(np.percentile(at, 95)), offset)
 
 
 def _spread(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -126,5 +146,7 @@ def report(tare: Tare | None, depth: np.ndarray, rounds: int) -> dict[str, Any]:
         "error_pct_p95": round(tare.error_pct_p95, 3),
         "corrected_pixels": int((depth > 0).sum()),
         "correction_pct_p95": round(tare.correction_pct_p95(depth), 3),
+        "offset_pct": round(tare.offset_pct, 3),
         "rounds": rounds,
+        **({"warning": OFFSET_WARNING} if abs(tare.offset_pct) > OFFSET_WARN_PCT else {}),
     }

@@ -324,16 +324,20 @@ def test_corrections_leave_an_undisturbed_look_alone_but_for_the_stated_edge_los
 
 
 def test_corrections_take_a_smooth_depth_error_out_of_the_lifted_objects(calibrated):
+    # a 1 % field (the realistic profile's top) waving 80 px across: the objects' heights above the table (what the
+    # depth's error moves most, the edge loss not at all) come out closer with the tare (median ~6 -> ~2 mm), and
+    # every object is still found, nothing invented
+    from bt_pour.perception.pipeline import PerceptionResult
     from bt_pour.perception.sensor import Conditions
 
     cam, world = calibrated[0], load("t4")
-    field = Conditions(depth_error_pct=1.5, depth_correlation_px=120.0)
-    errors = {}
+    field = Conditions(depth_error_pct=1.0, depth_correlation_px=80.0)
+    errors: dict[bool, list[float]] = {False: [], True: []}
     for corrections in (False, True):
-        per_seed = []
         for seed in (1, 2, 3):
             result = perceive_scene(world, cam, "color", seed=seed, conditions=field, corrections=corrections)
+            assert isinstance(result, PerceptionResult), result
             ev = evaluate(result, world)
-            per_seed += [r["position_error_mm"] for r in ev["matched"]]
-        errors[corrections] = float(np.median(per_seed))
-    assert errors[True] < 0.75 * errors[False], errors
+            assert ev["missed"] == [] and ev["spurious"] == [], (corrections, seed, ev)
+            errors[corrections] += [abs(r["height_error_mm"]) for r in ev["matched"]]
+    assert np.median(errors[True]) < 0.5 * np.median(errors[False]), errors

@@ -23,12 +23,12 @@ INVENTORY = _scene(
 )  # fmt: skip
 
 
-def _perceived(box_y: float) -> SceneDescription:
-    """The cup seen as a box obstacle (its long side across), and the gray box beside it."""
+def _perceived(box_y: float, short_side: float = 0.066) -> SceneDescription:
+    """The cup seen as a box obstacle (90 mm along x, `short_side` along y), and the gray box beside it."""
     return _scene(
         [
             {"id": "obstacle_white", "class": "obstacle", "position": [0.45, 0.002],
-             "size": [0.09, 0.066, 0.1], "color": "white"},
+             "size": [0.09, short_side, 0.1], "color": "white"},
             {"id": "box_gray", "class": "box", "position": [0.45, box_y], "size": [0.06, 0.03, 0.1], "color": "gray"},
         ]
     )  # fmt: skip
@@ -51,13 +51,49 @@ def test_a_reshaped_proxy_is_shrunk_just_enough_to_clear_its_neighbour():
     out, report = associate(seen, INVENTORY, clear_reshaped=True)
     cup = next(o for o in out.objects if o.id == "cup_water")
     assert cup.object_class == "cup"
-    # clear of the face by the millimetre the check keeps (rounding must not make them touch), no smaller than that
-    assert cup.radius == pytest.approx(0.045 - 0.002 - 0.001, abs=0.0002)
-    assert cup.radius > 0.045 * MIN_RESHAPED_SCALE
-    assert report["reshaped_shrunk_by"]["cup_water"] > 0
+    # just touching the face (the scene allows a millimetre more), no smaller
+    assert cup.radius == pytest.approx(0.045 - 0.002, abs=0.0002)
+    assert report["reshaped_shrunk_by"]["cup_water"] == pytest.approx(0.002 / 0.045, abs=0.005)
+    assert next(o for o in out.objects if o.id == "box_gray").size == (0.06, 0.03, 0.1)  # the neighbour as seen
+
+
+def test_a_reshaped_proxy_never_shrinks_below_what_the_camera_measured():
+    # a 90 x 80 mm box: the cylinder across it (r 45 mm) may not shrink below 40 mm, though 3/4 (33.75 mm) would
+    # clear the face at y = 41.5 mm (it needs 39.5 mm); the look is refused instead
+    seen = _perceived(0.0565, short_side=0.08)
+    with pytest.raises(ValidationError, match="interpenetrate"):
+        associate(seen, INVENTORY, clear_reshaped=True)
+    assert 0.0395 / 0.045 >= MIN_RESHAPED_SCALE  # 3/4 alone would have allowed it
+
+
+def test_a_reshaped_proxy_already_clear_keeps_its_size():
+    out, report = associate(_perceived(0.1), INVENTORY, clear_reshaped=True)
+    assert next(o for o in out.objects if o.id == "cup_water").radius == 0.045
+    assert "reshaped_shrunk_by" not in report
+
+
+def test_a_cylinder_turned_box_is_not_shrunk():
+    # the inventory's box seen as a cylinder: the square round it is the tightest box that holds what was seen; a
+    # neighbour 72 mm away on the diagonal clears the 35 mm cylinder by 4 mm, the 70 mm square's corner reaches
+    # 10 mm into it, and the look is refused rather than the square cut
+    red = [0.45 + 0.0509, 0.0509]
+    inventory = _scene(
+        [
+            {"id": "box_tea", "class": "box", "position": [0.45, 0.0], "size": [0.04, 0.04, 0.1]},
+            {"id": "cup_red", "class": "cup", "position": red, "radius": 0.033, "height": 0.1},
+        ]
+    )
+    seen = _scene(
+        [
+            {"id": "cup_gray", "class": "cup", "position": [0.45, 0.0], "radius": 0.035, "height": 0.1},
+            {"id": "cup_red", "class": "cup", "position": red, "radius": 0.033, "height": 0.1},
+        ]
+    )
+    with pytest.raises(ValidationError, match="interpenetrate"):
+        associate(seen, inventory, clear_reshaped=True)
 
 
 def test_a_reshaped_proxy_that_needs_more_than_a_quarter_is_still_refused():
-    seen = _perceived(0.051)  # the box's face at y = 36 mm: the cup's 45 mm would have to shrink to 33 mm
+    seen = _perceived(0.050)  # the box's face at y = 35 mm: the cup's 45 mm would have to shrink to 33 mm
     with pytest.raises(ValidationError, match="interpenetrate"):
         associate(seen, INVENTORY, clear_reshaped=True)

@@ -101,8 +101,11 @@ def test_a_depth_using_detector_is_asked_again_on_the_tared_depth(camera, uses_d
     tared, detections, report = tared_detections(frame, camera, det, Table())
     assert report["applied"] and report["correction_pct_p95"] > 0.2
     assert det.calls == (3 if uses_depth else 1)  # once, again on the tared depth, a third time to see it settle
-    assert report["rounds"] <= TARE_ROUNDS
-    assert not np.array_equal(tared, seen)
+    assert report["rounds"] == (2 if uses_depth else 1) <= TARE_ROUNDS  # the third ask found the boxes settled
+    ys, xs = np.nonzero(mask)
+    grown = 0 if uses_depth else 2  # the boxes are the last ask's: on the tared depth, when asked again
+    assert detections[0].box == (int(xs.min()) - grown, int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1)
+    np.testing.assert_allclose(tared, measure(seen, camera, Table(), mask).apply(seen), atol=2e-3)
 
 
 def test_a_masks_stated_edge_loss_lifts_to_the_true_radius(camera):
@@ -122,3 +125,40 @@ def test_a_masks_stated_edge_loss_lifts_to_the_true_radius(camera):
     assert fixed.radius == pytest.approx(whole.radius, abs=0.0006)
     # with the width right, the fixed-radius circle fit puts the axis back where the whole mask puts it
     assert math.dist(fixed.position, whole.position) < 0.35 * math.dist(short.position, whole.position)
+
+
+class _CoveringDetector(_CountingDetector):
+    """Asked again, it finds one thing covering the whole frame (so too little table is left to tare on)."""
+
+    def detect(self, rgb: np.ndarray, depth: np.ndarray | None = None) -> list[Detection]:
+        if self.calls >= 1:
+            self.calls += 1
+            h, w = self.mask.shape
+            return [Detection("box", 0.9, (0, 0, w, h), np.ones_like(self.mask), "gray", self.name)]
+        return super().detect(rgb, depth)
+
+
+def test_a_round_that_finds_too_little_table_keeps_the_last_tare(camera):
+    depth, mask = synthetic_cylinder(camera.T_base_camera, camera.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    seen = np.where(depth > 0, depth * (1 + _field(depth.shape, 80, 1.5, 7)), 0).astype(np.float32)
+    frame = RGBDFrame(np.zeros((*depth.shape, 3), np.uint8), seen, camera.intrinsics, 0.0, 0, "test")
+    first = measure(seen, camera, Table(), mask)
+    tared, detections, report = tared_detections(frame, camera, _CoveringDetector(mask, True), Table())
+    assert report["applied"] and report["rounds"] == 1
+    np.testing.assert_array_equal(tared, first.apply(seen))  # the first round's tare, and the boxes its depth gave
+    assert detections[0].box == (0, 0, depth.shape[1], depth.shape[0])
+
+
+def test_holes_and_non_finite_depth_are_neither_measured_nor_made_up(camera):
+    depth, mask = synthetic_cylinder(camera.T_base_camera, camera.intrinsics, (0.45, -0.1), 0.035, 0.10)
+    field = _field(depth.shape, 120, 1.0, 4)
+    seen = np.where(depth > 0, depth * (1 + field), 0).astype(np.float32)
+    seen[100:140, 200:300] = 0.0
+    seen[300:310, 50:600] = np.nan
+    seen[20:25, :] = np.inf
+    tare = measure(seen, camera, Table(), mask)
+    assert tare is not None and np.isfinite(tare.field).all()
+    tared = tare.apply(seen)
+    assert (tared[100:140, 200:300] == 0).all() and (tared[300:310, 50:600] == 0).all() and (tared[20:25] == 0).all()
+    ok = np.isfinite(seen) & (seen > 0) & ~mask
+    assert np.abs(tared[ok] / depth[ok] - 1).mean() < 0.5 * np.abs(field[ok]).mean()
