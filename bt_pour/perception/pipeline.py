@@ -227,7 +227,7 @@ def perceive_frame(
     t2 = time.process_time()
     desc = perceived_description(name, world_table, objects, detector)
     t3 = time.process_time()
-    out = PerceptionResult(
+    return PerceptionResult(
         desc,
         objects,
         detections,
@@ -236,9 +236,8 @@ def perceive_frame(
         detector.name,
         bool(getattr(detector, "is_oracle", False)),
         {"detect": t1 - t0, "lift": t2 - t1, "scene": t3 - t2},
+        tare=tare,
     )
-    out.tare = tare
-    return out
 
 
 def perceived_description(

@@ -341,3 +341,20 @@ def test_corrections_take_a_smooth_depth_error_out_of_the_lifted_objects(calibra
             assert ev["missed"] == [] and ev["spurious"] == [], (corrections, seed, ev)
             errors[corrections] += [abs(r["height_error_mm"]) for r in ev["matched"]]
     assert np.median(errors[True]) < 0.5 * np.median(errors[False]), errors
+
+
+def test_perceive_with_corrections_says_what_it_took_out():
+    r = run_inproc("perceive", "--scene", "scenes/t4.yaml", "--perception-corrections")
+    assert r.returncode == 0, r.stderr
+    assert "tare: over " in r.stdout and "negligible: the detector was not asked again" in r.stdout
+    assert "edge loss: " in r.stdout and "cylinder(s) widened" in r.stdout
+    doc = json.loads(run_inproc("perceive", "--scene", "scenes/t4.yaml", "--perception-corrections", "--json").stdout)
+    assert doc["tare"]["applied"] and doc["tare"]["rounds"] == 1 and "warning" not in doc["tare"]
+    assert all(o.get("edge_loss_mm", 0) > 0 for o in doc["objects"] if "radius" in o)
+
+
+def test_run_refuses_perception_corrections_without_the_camera():
+    r = run_inproc("run", "pour the water into the cup on the right", "--perception-corrections", "--json")
+    assert r.returncode == 1
+    failure = json.loads(r.stdout)["failure"]
+    assert failure["code"] == "SchemaInvalid" and failure["field"] == "--perception-corrections"
