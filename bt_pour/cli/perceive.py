@@ -121,7 +121,7 @@ def _print_tare(tare: dict[str, Any]) -> None:
         f"tare: over {tare['table_pixels']} table pixels the depth erred {tare['error_pct_p50']:.2f} % (median; p95 "
         f"{tare['error_pct_p95']:.2f} %, uniform part {tare['offset_pct']:+.2f} %)"
     )
-    if tare["rounds"] == 1 and tare["correction_pct_p95"] < 0.2:
+    if tare["rounds"] == 1 and tare.get("negligible"):
         print(f"{said}; divided out, negligible: the detector was not asked again")
     else:
         print(f"{said}; divided out, the detector asked again on the tared depth ({tare['rounds']} tares in all)")

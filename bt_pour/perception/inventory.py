@@ -18,7 +18,7 @@ import math
 from typing import Any
 
 from bt_pour.scene.description import SceneDescription, SceneObject
-from bt_pour.scene.footprint import Footprint, overlap
+from bt_pour.scene.footprint import Footprint, largest_clear_scale
 
 CARRIED = ("id", "color", "material", "fill", "label", "description")  # and the class (see _as_class)
 
@@ -128,21 +128,13 @@ def _footprint(data: dict[str, Any], table_z: float, scale: float = 1.0) -> Foot
 
 
 def _clear_of_neighbours(objects: list[dict[str, Any]], k: int, table_z: float, floor: float) -> float | None:
-    """Shrink object k's width (in place) just enough to clear the others (bisection), not below `floor`; the
-    scale, or None if `floor` does not clear them (it is left as it was, and the scene refuses it)."""
+    """Shrink object k's width (in place) just enough to clear the others, not below `floor`; the scale, or None if
+    `floor` does not clear them (it is left as it was, and the scene refuses it). Not touching at all: rounding the
+    proxy (10 um) stays inside the scene's 1 mm."""
     others = [_footprint(o, table_z) for j, o in enumerate(objects) if j != k]
-
-    def clear(f: float) -> bool:  # not touching at all: rounding the proxy (10 um) stays inside the scene's 1 mm
-        return not any(overlap(_footprint(objects[k], table_z, f), b, tol=0.0) for b in others)
-
-    if clear(1.0):
-        return 1.0
-    if not clear(floor):
-        return None
-    lo, hi = floor, 1.0
-    for _ in range(20):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if clear(mid) else (lo, mid)
+    lo = largest_clear_scale(lambda f: _footprint(objects[k], table_z, f), others, floor, tol=0.0)
+    if lo is None or lo == 1.0:
+        return lo
     o = objects[k]
     if "radius" in o:
         o["radius"] = round(o["radius"] * lo, 5)

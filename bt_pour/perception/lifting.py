@@ -650,7 +650,7 @@ def _shrunk_clear_of(obj: PerceivedObject, others: list[PerceivedObject], z: flo
     """The object with its footprint shrunk just enough (bisection, at most to 3/4) to clear the others, or None."""
     import dataclasses
 
-    from bt_pour.scene.footprint import overlap
+    from bt_pour.scene.footprint import largest_clear_scale
 
     def scaled(f: float) -> PerceivedObject:
         if obj.radius is not None:
@@ -658,15 +658,10 @@ def _shrunk_clear_of(obj: PerceivedObject, others: list[PerceivedObject], z: flo
         sx, sy, sz = obj.size  # type: ignore[misc]
         return dataclasses.replace(obj, size=(sx * f, sy * f, sz))
 
-    def clear(f: float) -> bool:  # clear by a millimetre: rounding the proxy must not make it touch again
-        return not any(overlap(_prints(scaled(f), z), _prints(k, z), tol=-0.001) for k in others)
-
-    if not clear(0.75):
+    # clear by a millimetre: rounding the proxy must not make it touch again
+    lo = largest_clear_scale(lambda f: _prints(scaled(f), z), [_prints(k, z) for k in others], 0.75, tol=-0.001)
+    if lo is None:
         return None
-    lo, hi = 0.75, 1.0
-    for _ in range(20):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if clear(mid) else (lo, mid)
     out = scaled(lo)
     out.evidence = {**obj.evidence, "shrunk_by": round(1.0 - lo, 3)}
     return out

@@ -140,7 +140,6 @@ def jitter(detections: list[Detection], px: float, rng: np.random.Generator, sha
 
 
 TARE_ROUNDS = 3  # at most this many tares a look (each after asking a depth-using detector again)
-TARE_NEGLIGIBLE_PCT = 0.2  # a tare moving the depth less than this (p95, %) changes no detection: asked once
 
 
 def tared_detections(
@@ -174,7 +173,7 @@ def tared_detections(
         depth = tare.apply(raw)
         if rounds == TARE_ROUNDS or not getattr(detector, "uses_depth", False):
             break
-        if tare.correction_pct_p95(raw) < TARE_NEGLIGIBLE_PCT:
+        if tare.negligible:
             break
         again = detector.detect(frame.rgb, depth)
         if [d.box for d in again] == [d.box for d in detections]:

@@ -18,6 +18,7 @@ surrounds a pixel (the arm's image at the top of the frame) the widest rung's es
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Any
 
@@ -35,6 +36,7 @@ SIGMAS_PX = (4.0, 8.0, 16.0, 32.0, 64.0)  # the spreading ladder, in image pixel
 SUPPORT = 0.3  # a rung is used where table pixels carry at least this share of its Gaussian's weight
 OUTLIER_SIGMA = 4.0  # the re-pass drops table pixels this many robust sigmas off the first field
 MIN_TABLE_PIXELS = 2000  # fewer table pixels than this: the look is left untared (nothing to measure against)
+NEGLIGIBLE_PCT = 0.2  # a tare moving the depth less than this (p95, %) changes no detection: the detector is asked once
 # The tare trusts the table's stated height and the extrinsic over the depth: a uniform error this large over the
 # whole table is more likely theirs (1 cm of table height reads as ~1 % at this mount's range) than a depth error
 # with zero mean, and the report says so.
@@ -54,16 +56,17 @@ class Tare:
     error_pct_p50: float
     error_pct_p95: float
     offset_pct: float  # the signed median error over the table: its uniform part
+    correction_pct_p95: float  # how much the tare moves the look's valid depth (p95 of |error|, %)
+
+    @property
+    def negligible(self) -> bool:
+        """Whether the tare moves the depth too little to change a detection (`NEGLIGIBLE_PCT`)."""
+        return self.correction_pct_p95 < NEGLIGIBLE_PCT
 
     def apply(self, depth: np.ndarray) -> np.ndarray:
         """The tared depth (invalid pixels, 0 or not finite, become 0)."""
         valid = np.isfinite(depth) & (depth > 0)
         return np.where(valid, depth / (1.0 + self.field), 0.0).astype(np.float32)
-
-    def correction_pct_p95(self, depth: np.ndarray) -> float:
-        """How much the tare moves the valid depth (p95 of |error|, %)."""
-        valid = depth > 0
-        return float(np.percentile(np.abs(self.field[valid]), 95) * 100) if valid.any() else 0.0
 
 
 def table_range(camera: CameraModel, table: Table) -> tuple[np.ndarray, np.ndarray]:
@@ -112,7 +115,10 @@ def measure(
         usable = keep
     at = np.abs(field[usable]) * 100
     offset = float(np.median(rel[usable])) * 100
-    return Tare(field.astype(np.float32), int(usable.sum()), float(np.median(at)), float(np.percentile(at, 95)), offset)
+    field = field.astype(np.float32)
+    valid = depth > 0
+    moved = float(np.percentile(np.abs(field[valid]), 95) * 100) if valid.any() else 0.0
+    return Tare(field, int(usable.sum()), float(np.median(at)), float(np.percentile(at, 95)), offset, moved)
 
 
 def _spread(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -122,7 +128,7 @@ def _spread(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
     pad = ((0, hc * COARSE - h), (0, wc * COARSE - w))
     wt = np.pad(weights.astype(np.float64), pad).reshape(hc, COARSE, wc, COARSE).sum(axis=(1, 3))
     num = np.pad(values * weights, pad).reshape(hc, COARSE, wc, COARSE).sum(axis=(1, 3))
-    ones = np.pad(np.ones((h, w)), pad).reshape(hc, COARSE, wc, COARSE).sum(axis=(1, 3))
+    ones = _coverage(h, w)
     out = np.full((hc, wc), np.nan)
     for s in SIGMAS_PX:
         bw, bn, bo = (cv2.GaussianBlur(a, (0, 0), s / COARSE, borderType=cv2.BORDER_CONSTANT) for a in (wt, num, ones))
@@ -135,6 +141,16 @@ def _spread(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
     return full[:h, :w]
 
 
+@functools.lru_cache(maxsize=4)
+def _coverage(h: int, w: int) -> np.ndarray:
+    """Image pixels per coarse cell (COARSE^2 inside, fewer at the padded edges); read only."""
+    hc, wc = -(-h // COARSE), -(-w // COARSE)
+    pad = ((0, hc * COARSE - h), (0, wc * COARSE - w))
+    out = np.pad(np.ones((h, w)), pad).reshape(hc, COARSE, wc, COARSE).sum(axis=(1, 3))
+    out.setflags(write=False)
+    return out
+
+
 def report(tare: Tare | None, depth: np.ndarray, rounds: int) -> dict[str, Any]:
     """The perception report's `tare` field."""
     if tare is None:
@@ -145,7 +161,8 @@ def report(tare: Tare | None, depth: np.ndarray, rounds: int) -> dict[str, Any]:
         "error_pct_p50": round(tare.error_pct_p50, 3),
         "error_pct_p95": round(tare.error_pct_p95, 3),
         "corrected_pixels": int((depth > 0).sum()),
-        "correction_pct_p95": round(tare.correction_pct_p95(depth), 3),
+        "correction_pct_p95": round(tare.correction_pct_p95, 3),
+        "negligible": tare.negligible,
         "offset_pct": round(tare.offset_pct, 3),
         "rounds": rounds,
         **({"warning": OFFSET_WARNING} if abs(tare.offset_pct) > OFFSET_WARN_PCT else {}),

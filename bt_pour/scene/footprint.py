@@ -9,6 +9,7 @@ separating axes of both rectangles.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 # Proxies may touch (a lid resting on walls, cups side by side); they overlap when they interpenetrate by more.
@@ -45,6 +46,26 @@ def overlap(a: Footprint, b: Footprint, tol: float = TOUCH_TOLERANCE) -> bool:
         circle, box = (a, b) if a.radius is not None else (b, a)
         return _circle_box(circle, box, tol)
     return _boxes(a, b, tol)
+
+
+def largest_clear_scale(
+    scaled: Callable[[float], Footprint], others: list[Footprint], floor: float, tol: float
+) -> float | None:
+    """The largest width scale in [floor, 1] at which the footprint `scaled(f)` overlaps none of `others` by more
+    than `tol` (bisection, 20 steps, the clear end kept), or None if even `floor` does not clear them."""
+
+    def clear(f: float) -> bool:
+        return not any(overlap(scaled(f), b, tol=tol) for b in others)
+
+    if clear(1.0):
+        return 1.0
+    if not clear(floor):
+        return None
+    lo, hi = floor, 1.0
+    for _ in range(20):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if clear(mid) else (lo, mid)
+    return lo
 
 
 def _circle_box(circle: Footprint, box: Footprint, tol: float) -> bool:

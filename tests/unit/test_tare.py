@@ -65,7 +65,7 @@ def test_without_a_field_the_tare_changes_the_depth_by_less_than_a_tenth_of_a_pe
     noisy = apply_sensor_model(depth, camera.depth, np.random.default_rng(0), camera.intrinsics.fx)
     tare = measure(noisy, camera, Table(), mask)
     assert tare is not None
-    assert tare.correction_pct_p95(noisy) < 0.1
+    assert tare.correction_pct_p95 < 0.1 and tare.negligible
     assert np.abs(noisy - depth)[mask & (noisy > 0)].max() > 0.003  # the sensor's own noise is there
 
 
