@@ -105,6 +105,14 @@ class DepthSensor:
     discontinuity_m: float = 0.02
     transparent_dropout: float = 0.7
     glossy_dropout: float = 0.25
+    # Intel's D400 datasheet: depth RMS error <= 2 % of the range (at 2 m, over 80 % of the field of view); a smooth
+    # error, so one look's pixels are off together. Three of it bounds where nearly every pixel's depth lies.
+    range_error_rms: float = 0.02
+
+    @property
+    def range_bound(self) -> float:
+        """The relative range error nearly every pixel's depth stays within (3 x the datasheet's RMS)."""
+        return 3.0 * self.range_error_rms
 
     def sigma(self, z: np.ndarray | float) -> np.ndarray:
         """Axial RMS depth error (m) at depth z (m)."""

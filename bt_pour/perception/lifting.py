@@ -66,6 +66,9 @@ GAUSS_TAIL_RATIO = 0.3173  # P(x > mu + sigma) / P(x > mu) for a Gaussian
 # harness's trial worlds (bench/results_perception_trials_after.md, 50 worlds, 232 objects, colour detector) lie
 # in -6.3 .. +3.1 mm (p5 / p95 of the worst class); a t4 cup was seen 5.2 mm narrow. Rounded up to 7 mm.
 SIZE_UNCERTAINTY_M = 0.007
+# A proxy the robot's body runs into at the look's joint state is shrunk about its centre until it clears the body
+# (the robot's volume is known to be free), down to this share of its width; below it, it is dropped.
+BODY_CLEAR_FLOOR = 0.5
 
 
 @dataclass
@@ -139,11 +142,23 @@ class PerceivedObject:
 class RobotSelfFilter:
     """Tells whether points lie on the robot (within a margin of its collision proxies at its joint state)."""
 
-    def __init__(self, robot: Any, q: np.ndarray, margin: float = 0.02) -> None:
+    def __init__(
+        self,
+        robot: Any,
+        q: np.ndarray,
+        margin: float = 0.02,
+        viewpoint: np.ndarray | None = None,
+        range_bound: float = 0.0,
+    ) -> None:
+        """`viewpoint` (the camera's position, base frame) and `range_bound` (a relative range error) make the test
+        ray-aware: a point is on the robot if its ray from the viewpoint meets the robot within that share of its
+        range either way (a depth error moves a pixel's point along its ray, not across it)."""
         import coal
         import pinocchio as pin
 
         self.margin = margin
+        self.viewpoint = None if viewpoint is None else np.asarray(viewpoint, float).reshape(3)
+        self.range_bound = float(range_bound)
         data = robot.model.createData()
         gdata = robot.collision_model.createData()
         pin.updateGeometryPlacements(robot.model, data, robot.collision_model, gdata, np.asarray(q, float))
@@ -157,8 +172,26 @@ class RobotSelfFilter:
         self._hi = np.max([b[1] for b in self._boxes], axis=0)
 
     def on_robot(self, points: np.ndarray) -> np.ndarray:
-        """Per point: whether it lies within the margin of a robot proxy (exact distances to the primitive shapes)."""
+        """Per point: whether it lies within the margin of a robot proxy (exact distances to the primitive shapes);
+        with a viewpoint and a range bound, whether any point of its ray within that bound does."""
         pts = np.asarray(points, float).reshape(-1, 3)
+        if self.viewpoint is None or self.range_bound <= 0.0:
+            return self.near(pts)
+        hit = np.zeros(len(pts), dtype=bool)
+        rays = pts - self.viewpoint
+        far = float(np.linalg.norm(rays, axis=1).max()) if len(pts) else 0.0
+        # samples along each ray no further apart than the margin at the farthest point, so none slips between
+        n = max(1, int(math.ceil(self.range_bound * far / self.margin)))
+        for s in np.linspace(-self.range_bound, self.range_bound, 2 * n + 1):
+            todo = np.flatnonzero(~hit)
+            if len(todo) == 0:
+                break
+            hit[todo] = self.near(self.viewpoint + rays[todo] * (1.0 + s))
+        return hit
+
+    def near(self, pts: np.ndarray) -> np.ndarray:
+        """Per point: whether it lies within the margin of a robot proxy where it is (not along its ray)."""
+        pts = np.asarray(pts, float).reshape(-1, 3)
         near = np.zeros(len(pts), dtype=bool)
         candidates = np.nonzero(np.all((pts >= self._lo) & (pts <= self._hi), axis=1))[0]
         if len(candidates) == 0:
@@ -173,6 +206,22 @@ class RobotSelfFilter:
             hit[idx] = _distance_to_shape(shape, local) < self.margin
         near[candidates] = hit
         return near
+
+    def touches(self, shape: Any, pose: Any) -> bool:
+        """Whether a coal shape at a pose (base frame) comes within the margin of a robot proxy at the filter's joint
+        state (what lies that near the robot is the robot, as for points)."""
+        import coal
+
+        lo, hi = _world_box(shape, pose, self.margin)
+        if np.any(hi < self._lo) or np.any(lo > self._hi):
+            return False
+        request, result = coal.CollisionRequest(), coal.CollisionResult()
+        request.security_margin = self.margin
+        for geom, at in self._geoms:
+            result.clear()
+            if coal.collide(shape, pose, geom, at, request, result):
+                return True
+        return False
 
 
 def _world_box(shape: Any, pose: Any, margin: float) -> tuple[np.ndarray, np.ndarray]:
@@ -219,10 +268,13 @@ class Lifter:
         self_filter: RobotSelfFilter | None = None,
         known_radius: Callable[[tuple[float, float]], float | None] | None = None,
         edge_loss: bool = False,
+        body_clear: bool = False,
     ) -> None:
         camera.require_extrinsic(stage="lifting")
         # Whether a detection's stated edge loss is added back to a cylinder's silhouette width.
         self.edge_loss = edge_loss
+        # Whether proxies are cleared of the robot's body at the look's joint state (`_clear_of_body`).
+        self.body_clear = body_clear
         self.camera = camera
         self.table = table
         self.self_filter = self_filter
@@ -288,6 +340,8 @@ class Lifter:
                 self._refit_cut(obj, pts)
             objects.append(obj)
         objects = self._untangle(objects, skipped)
+        if self.body_clear and self.self_filter is not None:
+            objects = self._clear_of_body(objects, skipped)
         assign_ids(objects, previous)
         for obj in objects:
             self._check_on_table(obj)
@@ -469,12 +523,57 @@ class Lifter:
             **common,
         )
 
+    def _clear_of_body(self, objects: list[PerceivedObject], skipped: list[dict[str, Any]]) -> list[PerceivedObject]:
+        """Proxies cleared of the robot's body at the look's joint state: nothing stands where the robot is, so a
+        proxy reaching into it holds something that is not there (the arm's image or a raised patch of table joined
+        to its segment). It is shrunk about its centre until it clears the body, at most to `BODY_CLEAR_FLOOR` of
+        its width; one the body runs through deeper than that is dropped."""
+        from bt_pour.scene.footprint import largest_scale
+
+        assert self.self_filter is not None
+        body = self.self_filter
+        kept = []
+        for obj in objects:
+            scale = largest_scale(lambda f, o=obj: not body.touches(*self._proxy(o, f)), BODY_CLEAR_FLOOR)
+            if scale is None:
+                skipped.append(
+                    {
+                        "label": obj.label,
+                        "box": list(obj.box),
+                        "reason": "the robot's body runs through its proxy (the arm's or the table's image)",
+                    }
+                )
+                continue
+            if scale < 1.0:
+                if obj.size is not None:
+                    obj.size = (obj.size[0] * scale, obj.size[1] * scale, obj.size[2])
+                else:
+                    obj.radius = float(obj.radius) * scale
+                obj.evidence["body_cleared_by"] = round(1.0 - scale, 3)
+            kept.append(obj)
+        return kept
+
+    def _proxy(self, obj: PerceivedObject, scale: float) -> tuple[Any, Any]:
+        """The object's proxy (its width scaled) as a coal shape and its pose in the base frame."""
+        import coal
+
+        height = max(obj.height, 1e-3)
+        if obj.size is not None:
+            shape = coal.Box(obj.size[0] * scale, obj.size[1] * scale, height)
+        else:
+            shape = coal.Cylinder(float(obj.radius) * scale, height)
+        c, s = math.cos(obj.yaw), math.sin(obj.yaw)
+        rotation = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        centre = np.array([obj.position[0], obj.position[1], self.table.height + height / 2])
+        return shape, coal.Transform3s(rotation, centre)
+
     def _inside_robot(self, obj: PerceivedObject) -> bool:
         """Whether the robot's proxies (with the self filter's margin) reach the proxy's axis anywhere along it."""
         z0 = self.table.height
         heights = z0 + np.linspace(0.15, 0.85, 5) * max(obj.height, 0.01)
         axis = np.column_stack([np.full(5, obj.position[0]), np.full(5, obj.position[1]), heights])
-        return bool(self.self_filter.on_robot(axis).any())
+        # where a proxy stands, not where a pixel may be: exact, an object near the base is not the base
+        return bool(self.self_filter.near(axis).any())
 
     def _refit_cut(self, obj: PerceivedObject, pts: np.ndarray) -> None:
         """A cylinder the border cuts: with a stated radius, its centre fitted to the arc that shows and the share of

@@ -221,7 +221,7 @@ def perceive_frame(
     for d in detections:
         if d.color is None:
             d.color = _box_color(frame.rgb, d)
-    lifter = Lifter(camera, world_table, self_filter, known_radius, edge_loss=corrections)
+    lifter = Lifter(camera, world_table, self_filter, known_radius, edge_loss=corrections, body_clear=corrections)
     objects, skipped = lifter.lift(detections, depth, previous)
     t2 = time.process_time()
     desc = perceived_description(name, world_table, objects, detector)
@@ -373,7 +373,9 @@ def perceive_scene(
         with SimulatedRGBD(live, cam, mount, q=q, seed=seed, conditions=conditions) as sensor:
             frame = sensor.read()
             det = make_detector(detector, cam, weights, sensor)
-            self_filter = RobotSelfFilter(robot or default_robot(), q)
+            # with the corrections, a pixel is the robot if its ray meets the robot within the depth's error bound
+            along = {"viewpoint": cam.T_base_camera.translation, "range_bound": cam.depth.range_bound}
+            self_filter = RobotSelfFilter(robot or default_robot(), q, **(along if corrections else {}))
             out = perceive_frame(
                 frame,
                 cam,

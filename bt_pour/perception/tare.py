@@ -4,11 +4,11 @@ A stereo camera's depth error is smooth (waves tens of pixels across, from the m
 target at a known distance measures it, which is Intel's own "tare" for the D400 series (Intel RealSense
 self-calibration white paper, rev. 2.5). Here the target is the table: the extrinsic (from the ChArUco pipeline,
 colour only) gives the range at which every pixel's ray meets the table top, and every pixel that shows the table
-(not in a detection grown by `DETECTION_MARGIN_PX`, inside the table by `EDGE_MARGIN_M`, within `TABLE_BAND` of
-that range: 3x the datasheet's 2 % RMS) measures the depth's relative error there. A normalised convolution spreads
-those measurements into the pixels of objects (and the arm), with the narrowest Gaussian of a ladder that finds
-enough table round each pixel; one robust re-pass drops table pixels more than `OUTLIER_SIGMA` off the first
-field (a flat thing the detector missed). The tared depth is depth / (1 + error).
+(not in a detection grown by `DETECTION_MARGIN_PX`, inside the table by `EDGE_MARGIN_M`, within the depth
+sensor's `range_bound` of that range: 3x the datasheet's 2 % RMS) measures the depth's relative error there. A
+normalised convolution spreads those measurements into the pixels of objects (and the arm), with the narrowest
+Gaussian of a ladder that finds enough table round each pixel; one robust re-pass drops table pixels more than
+`OUTLIER_SIGMA` off the first field (a flat thing the detector missed). The tared depth is depth / (1 + error).
 
 It trusts the scene's table height and the extrinsic over the depth: an error of either reads as a uniform depth
 error and is "taken out" with it (the report's `offset_pct`, and a warning above `OFFSET_WARN_PCT`).
@@ -28,7 +28,6 @@ import numpy as np
 from bt_pour.perception.camera import CameraModel
 from bt_pour.scene.description import Table
 
-TABLE_BAND = 0.06  # |depth / table range - 1| within this: the pixel may show the table (3x the D400's 2 % RMS)
 DETECTION_MARGIN_PX = 4  # a detection's mask grown by this is not table (its silhouette's shaded rim)
 EDGE_MARGIN_M = 0.03  # table pixels this far inside the table's edge (its rim and what hangs over it are not)
 COARSE = 4  # the field is estimated on a grid this much coarser than the image (it is smooth)
@@ -100,7 +99,7 @@ def measure(
     z_table, on_table = ranges if ranges is not None else table_range(camera, table)
     with np.errstate(divide="ignore", invalid="ignore"):
         rel = np.where(on_table & (depth > 0), depth / np.maximum(z_table, 1e-6) - 1.0, np.nan)
-    usable = np.isfinite(rel) & (np.abs(rel) < TABLE_BAND)
+    usable = np.isfinite(rel) & (np.abs(rel) < camera.depth.range_bound)
     if occupied is not None and occupied.any():
         grown = cv2.dilate(occupied.astype(np.uint8), np.ones((2 * DETECTION_MARGIN_PX + 1,) * 2, np.uint8))
         usable &= grown == 0

@@ -54,9 +54,12 @@ def largest_clear_scale(
     """The largest width scale in [floor, 1] at which the footprint `scaled(f)` overlaps none of `others` by more
     than `tol` (bisection, 20 steps, the clear end kept), or None if even `floor` does not clear them."""
 
-    def clear(f: float) -> bool:
-        return not any(overlap(scaled(f), b, tol=tol) for b in others)
+    return largest_scale(lambda f: not any(overlap(scaled(f), b, tol=tol) for b in others), floor)
 
+
+def largest_scale(clear: Callable[[float], bool], floor: float) -> float | None:
+    """The largest scale in [floor, 1] at which `clear(f)` holds (bisection, 20 steps, the clear end kept), or None
+    if even `floor` is not clear; `clear` must hold for every scale below one where it holds."""
     if clear(1.0):
         return 1.0
     if not clear(floor):
