@@ -166,7 +166,7 @@ def tared_detections(
     detections = detector.detect(frame.rgb, raw)
     depth, rounds, tare = raw, 0, None
     while True:
-        new = measure(raw, camera, table, _union(detections, raw.shape), ranges)
+        new = measure(raw, camera, table, _union(detections, raw.shape), ranges, frame.rgb)
         if new is None:  # too little table: the last tare stands, with the detections its depth gave
             break
         tare, rounds = new, rounds + 1

@@ -56,6 +56,7 @@ class Tare:
     error_pct_p95: float
     offset_pct: float  # the signed median error over the table: its uniform part
     correction_pct_p95: float  # how much the tare moves the look's valid depth (p95 of |error|, %)
+    table_coloured_pixels: int = 0  # of the table pixels, those inside detections (the table's colour)
 
     @property
     def negligible(self) -> bool:
@@ -93,16 +94,24 @@ def measure(
     table: Table,
     occupied: np.ndarray | None,
     ranges: tuple[np.ndarray, np.ndarray] | None = None,
+    rgb: np.ndarray | None = None,
 ) -> Tare | None:
     """The depth error of one look, measured on the table (None if too little table shows); `ranges` is
-    `table_range(camera, table)` when the caller has it."""
+    `table_range(camera, table)` when the caller has it. With the colour image, pixels of the table's own colour
+    inside the detections are measured too (`_table_coloured`)."""
     z_table, on_table = ranges if ranges is not None else table_range(camera, table)
     with np.errstate(divide="ignore", invalid="ignore"):
         rel = np.where(on_table & (depth > 0), depth / np.maximum(z_table, 1e-6) - 1.0, np.nan)
     usable = np.isfinite(rel) & (np.abs(rel) < camera.depth.range_bound)
+    coloured = 0
     if occupied is not None and occupied.any():
-        grown = cv2.dilate(occupied.astype(np.uint8), np.ones((2 * DETECTION_MARGIN_PX + 1,) * 2, np.uint8))
-        usable &= grown == 0
+        grown = cv2.dilate(occupied.astype(np.uint8), np.ones((2 * DETECTION_MARGIN_PX + 1,) * 2, np.uint8)) > 0
+        free = usable & ~grown
+        if rgb is not None and int(free.sum()) >= MIN_TABLE_PIXELS:
+            extra = usable & grown & _table_coloured(rgb, free)
+            coloured = int(extra.sum())
+            free |= extra
+        usable = free
     if int(usable.sum()) < MIN_TABLE_PIXELS:
         return None
     field = _spread(np.where(usable, rel, 0.0), usable)
@@ -117,7 +126,21 @@ def measure(
     field = field.astype(np.float32)
     valid = depth > 0
     moved = float(np.percentile(np.abs(field[valid]), 95) * 100) if valid.any() else 0.0
-    return Tare(field, int(usable.sum()), float(np.median(at)), float(np.percentile(at, 95)), offset, moved)
+    return Tare(field, int(usable.sum()), float(np.median(at)), float(np.percentile(at, 95)), offset, moved, coloured)
+
+
+def _table_coloured(rgb: np.ndarray, table: np.ndarray) -> np.ndarray:
+    """Per pixel: whether it has the colour of the pixels `table` marks (their median in CIELAB, within the colour
+    detector's `TABLE_COLOUR_LAB`). A detection the depth's error raised off a table-coloured table (a patch at a
+    crest of the field) is the table itself, and excluding it would leave the crest unmeasured; a table-coloured
+    thing's pixels within the band are its foot, and those higher up fall to the robust re-pass."""
+    from bt_pour.perception.color_detector import TABLE_COLOUR_LAB
+
+    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.int16)
+    ys, xs = np.nonzero(table)
+    step = max(1, len(ys) // 20000)
+    median = np.median(lab[ys[::step], xs[::step]], axis=0)
+    return np.abs(lab - median.astype(np.int16)).sum(axis=2) < TABLE_COLOUR_LAB
 
 
 def _spread(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -163,6 +186,7 @@ def report(tare: Tare | None, depth: np.ndarray, rounds: int) -> dict[str, Any]:
         "correction_pct_p95": round(tare.correction_pct_p95, 3),
         "negligible": tare.negligible,
         "offset_pct": round(tare.offset_pct, 3),
+        **({"table_coloured_pixels": tare.table_coloured_pixels} if tare.table_coloured_pixels else {}),
         "rounds": rounds,
         **({"warning": OFFSET_WARNING} if abs(tare.offset_pct) > OFFSET_WARN_PCT else {}),
     }
