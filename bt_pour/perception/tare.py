@@ -108,7 +108,7 @@ def measure(
         grown = cv2.dilate(occupied.astype(np.uint8), np.ones((2 * DETECTION_MARGIN_PX + 1,) * 2, np.uint8)) > 0
         free = usable & ~grown
         if rgb is not None and int(free.sum()) >= MIN_TABLE_PIXELS:
-            extra = usable & grown & _table_coloured(rgb, free)
+            extra = usable & occupied & _table_coloured(rgb, free)  # the masks' own pixels, not their rims
             coloured = int(extra.sum())
             free |= extra
         usable = free

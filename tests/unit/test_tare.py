@@ -92,11 +92,18 @@ class _CountingDetector:
         return [Detection("cup", 0.9, box, self.mask, "red", self.name)]
 
 
+def _red_cup_on_wood(mask: np.ndarray) -> np.ndarray:
+    """The colour image: a wooden table, the mask's pixels red."""
+    rgb = np.zeros((*mask.shape, 3), np.uint8)
+    rgb[...], rgb[mask] = (170, 95, 40), (200, 20, 20)
+    return rgb
+
+
 @pytest.mark.parametrize("uses_depth", [True, False])
 def test_a_depth_using_detector_is_asked_again_on_the_tared_depth(camera, uses_depth):
     depth, mask = synthetic_cylinder(camera.T_base_camera, camera.intrinsics, (0.45, -0.1), 0.035, 0.10)
     seen = np.where(depth > 0, depth * (1 + _field(depth.shape, 80, 1.5, 7)), 0).astype(np.float32)
-    frame = RGBDFrame(np.zeros((*depth.shape, 3), np.uint8), seen, camera.intrinsics, 0.0, 0, "test")
+    frame = RGBDFrame(_red_cup_on_wood(mask), seen, camera.intrinsics, 0.0, 0, "test")
     det = _CountingDetector(mask, uses_depth)
     tared, detections, report = tared_detections(frame, camera, det, Table())
     assert report["applied"] and report["correction_pct_p95"] > 0.2
@@ -141,7 +148,7 @@ class _CoveringDetector(_CountingDetector):
 def test_a_round_that_finds_too_little_table_keeps_the_last_tare(camera):
     depth, mask = synthetic_cylinder(camera.T_base_camera, camera.intrinsics, (0.45, -0.1), 0.035, 0.10)
     seen = np.where(depth > 0, depth * (1 + _field(depth.shape, 80, 1.5, 7)), 0).astype(np.float32)
-    frame = RGBDFrame(np.zeros((*depth.shape, 3), np.uint8), seen, camera.intrinsics, 0.0, 0, "test")
+    frame = RGBDFrame(_red_cup_on_wood(mask), seen, camera.intrinsics, 0.0, 0, "test")
     first = measure(seen, camera, Table(), mask)
     tared, detections, report = tared_detections(frame, camera, _CoveringDetector(mask, True), Table())
     assert report["applied"] and report["rounds"] == 1
@@ -162,3 +169,39 @@ def test_holes_and_non_finite_depth_are_neither_measured_nor_made_up(camera):
     assert (tared[100:140, 200:300] == 0).all() and (tared[300:310, 50:600] == 0).all() and (tared[20:25] == 0).all()
     ok = np.isfinite(seen) & (seen > 0) & ~mask
     assert np.abs(tared[ok] / depth[ok] - 1).mean() < 0.5 * np.abs(field[ok]).mean()
+
+
+def _crest(camera, colour_inside: tuple[int, int, int]):
+    """A table-only look whose depth error has one crest (3 %, 30 px) under a detection's mask, and its RGB."""
+    z, inside = table_range(camera, Table())
+    h, w = z.shape
+    yy, xx = np.mgrid[0:h, 0:w]
+    cy, cx = 300, 330
+    bump = 0.03 * np.exp(-((yy - cy) ** 2 + (xx - cx) ** 2) / (2 * 30.0**2))
+    noise = np.random.default_rng(5).normal(0.0, 0.003, z.shape)  # the stereo noise at this range (~0.3 %)
+    depth = np.where(inside, z * (1 + bump + noise), 0).astype(np.float32)
+    mask = (yy - cy) ** 2 + (xx - cx) ** 2 < 45**2
+    rgb = np.zeros((h, w, 3), np.uint8)
+    rgb[...] = (170, 95, 40)  # the table's wood
+    rgb[mask] = colour_inside
+    return depth, mask, rgb, bump
+
+
+def test_a_table_coloured_patch_at_a_crest_of_the_error_is_measured_as_table(camera):
+    depth, mask, rgb, bump = _crest(camera, (170, 95, 40))
+    blind = measure(depth, camera, Table(), mask)
+    seeing = measure(depth, camera, Table(), mask, rgb=rgb)
+    assert blind is not None and seeing is not None
+    err_blind = np.abs(blind.field[mask] - bump[mask]).mean()
+    err_seeing = np.abs(seeing.field[mask] - bump[mask]).mean()
+    assert err_seeing < 0.3 * err_blind, (err_blind, err_seeing)
+    assert seeing.table_coloured_pixels > 0.8 * mask.sum()
+    assert blind.table_coloured_pixels == 0
+
+
+def test_a_patch_of_another_colour_stays_out_of_the_tare(camera):
+    depth, mask, rgb, _ = _crest(camera, (30, 60, 200))
+    blind = measure(depth, camera, Table(), mask)
+    seeing = measure(depth, camera, Table(), mask, rgb=rgb)
+    assert seeing.table_coloured_pixels == 0
+    assert np.array_equal(seeing.field, blind.field)
