@@ -36,9 +36,9 @@ def associate(
 
     `clear_reshaped`: a box turned into the inventory's cylinder (across its longer side, so larger than measured
     the other way) that reaches into a neighbour is shrunk just enough to clear it, at most to
-    `MIN_RESHAPED_SCALE` and never below the box's shorter side; else the look is refused. A cylinder turned box is
-    not shrunk (the square round it is the tightest box that holds what was measured). Reshaped proxies are
-    cleared in the perceived order: where two meet, the first takes the shrink.
+    `MIN_RESHAPED_SCALE` and never below the box's shorter side; a cylinder turned into the box round it is shrunk
+    the same way, at most to `MIN_RESHAPED_SCALE`; else the look is refused. Reshaped proxies are cleared in the
+    perceived order: where two meet, the first takes the shrink.
     """
     pairs = sorted(
         (math.dist(p.position[:2], q.position[:2]), i, j)
@@ -115,7 +115,9 @@ def _as_class(data: dict[str, Any], inv: dict[str, Any]) -> float | None:
     if not want_cylinder and "radius" in data:
         r, h = data.pop("radius"), data.pop("height")
         data["size"] = [2 * r, 2 * r, h]
-        return 1.0
+        # the square round the circle holds the box the circle was fitted to with room at its corners: where it
+        # reaches into a neighbour, that corner is not the box (things do not interpenetrate)
+        return MIN_RESHAPED_SCALE
     return None
 
 

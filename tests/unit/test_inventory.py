@@ -72,10 +72,9 @@ def test_a_reshaped_proxy_already_clear_keeps_its_size():
     assert "reshaped_shrunk_by" not in report
 
 
-def test_a_cylinder_turned_box_is_not_shrunk():
-    # the inventory's box seen as a cylinder: the square round it is the tightest box that holds what was seen; a
-    # neighbour 72 mm away on the diagonal clears the 35 mm cylinder by 4 mm, the 70 mm square's corner reaches
-    # 10 mm into it, and the look is refused rather than the square cut
+def test_a_cylinder_turned_box_is_shrunk_clear_of_its_neighbour_within_a_quarter():
+    # the inventory's box seen as a cylinder: the 70 mm square round the 35 mm circle reaches 10 mm into a neighbour
+    # 72 mm away on the diagonal; the square's corner is not the box there, and the square is cut to touch it
     red = [0.45 + 0.0509, 0.0509]
     inventory = _scene(
         [
@@ -89,8 +88,12 @@ def test_a_cylinder_turned_box_is_not_shrunk():
             {"id": "cup_red", "class": "cup", "position": red, "radius": 0.033, "height": 0.1},
         ]
     )
+    desc, report = associate(seen, inventory, clear_reshaped=True)
+    box = next(o for o in desc.objects if o.id == "box_tea")
+    assert 0.75 * 0.07 <= box.size[0] < 0.07 and box.size[0] == box.size[1]
+    assert 0.0 < report["reshaped_shrunk_by"]["box_tea"] <= 0.25
     with pytest.raises(ValidationError, match="interpenetrate"):
-        associate(seen, inventory, clear_reshaped=True)
+        associate(seen, inventory)  # without the corrections, refused as before
 
 
 def test_a_reshaped_proxy_that_needs_more_than_a_quarter_is_still_refused():
