@@ -129,6 +129,26 @@ def test_eggs_dropped_from_20_cm_count_as_broken_and_from_1_cm_do_not():
         assert (m.broken == m.pieces) is broken, (height, mat.peak_forces("mug_eggs"))
 
 
+def test_a_nudged_mug_takes_its_eggs_along_and_stays_upright():
+    # someone bumps the table: the mug slides 4 cm with its eggs, it is not pulled out from under them
+    scene = load("t3")
+    be = MujocoBackend()
+    be.bind_scene(scene)
+    sim, mat = be.sim, be.material
+    before = sim.object_pose("mug_eggs").translation.copy()
+    eggs = [sim.data.xpos[b].copy() for b in mat.pieces["mug_eggs"]]
+    be.displace("mug_eggs", 0.03, 0.025)
+    for _ in range(int(0.3 / sim.model.opt.timestep)):
+        sim.step()
+        mat.substep(sim)
+    pose = sim.object_pose("mug_eggs")
+    moved = pose.translation - before
+    assert np.allclose(moved[:2], (0.03, 0.025), atol=0.004) and abs(moved[2]) < 0.003
+    assert pose.rotation[2, 2] > math.cos(math.radians(3))  # upright: its axis within 3 deg of vertical
+    for b, at in zip(mat.pieces["mug_eggs"], eggs, strict=True):
+        assert np.allclose(sim.data.xpos[b][:2] - at[:2], (0.03, 0.025), atol=0.01)  # each egg went along
+
+
 def test_kinematic_backend_reports_the_trivial_truth():
     scene = load("t1")
     rt = ToolRuntime(scene)

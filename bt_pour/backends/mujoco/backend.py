@@ -118,13 +118,21 @@ class MujocoBackend(Backend):
         return scene
 
     def displace(self, object_id: str, dx: float, dy: float) -> None:
-        """Move an object in the simulated world only (tests: the world differs from the planning scene)."""
-        sim = self.sim
-        b = sim.body[object_id]
-        adr = sim.model.jnt_qposadr[sim.model.body_jntadr[b]]
-        sim.data.qpos[adr : adr + 2] += (dx, dy)
+        """Move an object in the simulated world only (tests: the world differs from the planning scene), with what
+        it holds: a nudged mug takes its eggs along (left behind, they would be inside its wall and tip it over)."""
         import mujoco
 
+        sim = self.sim
+        m = sim.model
+        inside = (f"material/{object_id}/", f"particle/{object_id}/")
+        bodies = [sim.body[object_id]] + [
+            b
+            for b in range(m.nbody)
+            if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or "").startswith(inside) and m.body_jntnum[b] > 0
+        ]
+        for b in bodies:
+            adr = m.jnt_qposadr[m.body_jntadr[b]]
+            sim.data.qpos[adr : adr + 2] += (dx, dy)
         mujoco.mj_forward(sim.model, sim.data)
         sim.hold(sim.arm_state(), 0.1)
 
