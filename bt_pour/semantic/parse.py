@@ -182,9 +182,15 @@ def parse_parts(
             choices = ip.choices()
             if tail is not None and n - k <= TAIL_TOKENS and tok.has(*CLAUSE_OPENS) and "$END" in choices:
                 if tail(tokens, k):  # the request is whole, and what follows it may be set aside: end here
-                    asides.append((k, n))
-                    tree = ip.feed_eof()
-                    break
+                    try:
+                        # on a copy: an end the parser offers may still not reduce ("but & c'mon"), and then
+                        # the words are parsed on as if no tail were there
+                        tree = ip.copy(deepcopy_values=False).feed_eof()
+                    except UnexpectedInput:
+                        pass
+                    else:
+                        asides.append((k, n))
+                        break
             cat = next((c for c in tok.cats if c in choices), None)
             error = ParseError(k, sorted(c for c in choices if c.isupper())) if cat is None else None
             if cat is not None:

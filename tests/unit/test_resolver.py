@@ -7,7 +7,7 @@ import time
 
 import pytest
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from bt_pour.protocol.audit import read_log
@@ -487,6 +487,7 @@ WORDS = sorted({" ".join(k) for k in vocabulary().phrases})
     st.lists(st.sampled_from(WORDS + ["cup_A", "cup_Z", ",", "(", "]", "3", "-1.5", "'s", "zzq"]), max_size=14),
     st.text(max_size=40),
 )
+@example(words=["but", "&", "c'mon"], noise="")  # a tail the parser offered an end before, which did not reduce
 def test_any_text_gets_a_well_formed_decision_and_never_raises(words, noise):
     scene = load("t4")
     for text in (" ".join(words), noise, " ".join(words) + noise):
