@@ -170,6 +170,7 @@ class _DepthFile(BaseModel):
     discontinuity_m: Annotated[float, Field(gt=0)] = 0.02
     transparent_dropout: Annotated[float, Field(ge=0, le=1)] = 0.7
     glossy_dropout: Annotated[float, Field(ge=0, le=1)] = 0.25
+    range_error_rms: Annotated[float, Field(gt=0, le=0.2)] = 0.02
 
 
 class _CameraFile(BaseModel):

@@ -210,7 +210,7 @@ class ColorDetector:
         fg = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
         # cuts: depth steps (relative to depth, above the noise) and boundaries between colour groups
         zz = np.where(valid, z, 0.0)
-        step = 0.012 + 0.02 * zz
+        step = depth_step(zz)
         cut = np.zeros_like(fg)
         dx = np.abs(np.diff(zz, axis=1)) > step[:, 1:]
         dy = np.abs(np.diff(zz, axis=0)) > step[1:, :]
@@ -362,6 +362,12 @@ class ColorDetector:
             colour = name_color(hsv[mask])
             out.append(Detection(label, score, box, mask, colour, self.name, edge_loss_px=self.edge_loss_px))
         return out
+
+
+def depth_step(z: np.ndarray) -> np.ndarray:
+    """The depth difference (m) above which neighbouring pixels are not one surface: 1.2 cm + 2 % of the range,
+    above the D435i's noise and smooth error at these ranges."""
+    return 0.012 + 0.02 * z
 
 
 def _footprint(piece: dict[str, Any]) -> tuple[np.ndarray, float]:

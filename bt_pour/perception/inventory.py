@@ -7,8 +7,10 @@ stands on the left"): each perceived object takes the id, class, colour, materia
 the inventory object nearest to it (one to one, closest pairs first, within `max_distance_m`). Pose and size stay
 what the camera measured, with its error (a proxy of another kind than its class's is enclosed by one of the right
 kind; with `clear_reshaped`, a box turned cylinder that reaches into a neighbour is shrunk to clear it, never below
-the box's shorter side, which the camera measured). Unmatched perceived objects keep their own ids, the colour the
-camera named and no contents; an inventory object nobody matched was not seen, and is not in the planning scene.
+the box's shorter side, which the camera measured, and a cylinder turned into the square round it is turned about
+its axis to clear one: every such square holds the circle the camera measured). Unmatched perceived objects keep
+their own ids, the colour the camera named and no contents; an inventory object nobody matched was not seen, and is
+not in the planning scene.
 """
 
 from __future__ import annotations
@@ -18,12 +20,13 @@ import math
 from typing import Any
 
 from bt_pour.scene.description import SceneDescription, SceneObject
-from bt_pour.scene.footprint import Footprint, largest_clear_scale
+from bt_pour.scene.footprint import Footprint, largest_clear_scale, overlap
 
 CARRIED = ("id", "color", "material", "fill", "label", "description")  # and the class (see _as_class)
 
 
 MIN_RESHAPED_SCALE = 0.75  # a reshaped proxy shrinks at most to this to clear its neighbours (its size error)
+SQUARE_YAWS_DEG = tuple(range(0, 90, 5))  # the turns tried for a square round a circle (it repeats every 90 deg)
 
 
 def associate(
@@ -36,9 +39,10 @@ def associate(
 
     `clear_reshaped`: a box turned into the inventory's cylinder (across its longer side, so larger than measured
     the other way) that reaches into a neighbour is shrunk just enough to clear it, at most to
-    `MIN_RESHAPED_SCALE` and never below the box's shorter side; a cylinder turned into the box round it is shrunk
-    the same way, at most to `MIN_RESHAPED_SCALE`; else the look is refused. Reshaped proxies are cleared in the
-    perceived order: where two meet, the first takes the shrink.
+    `MIN_RESHAPED_SCALE` and never below the box's shorter side; a cylinder turned into the square round it is
+    turned about its axis until it clears (`SQUARE_YAWS_DEG`), never made smaller (the square holds the circle at
+    any turn, and the box the circle was fitted to lies inside the circle); else the look is refused. Reshaped
+    proxies are cleared in the perceived order: where two meet, the first takes the change.
     """
     pairs = sorted(
         (math.dist(p.position[:2], q.position[:2]), i, j)
@@ -56,6 +60,7 @@ def associate(
     taken = {o.id for o in inventory.objects} | {p.id for i, p in enumerate(perceived.objects) if i in match}
     objects = []
     reshaped: list[tuple[int, float]] = []  # (index, the smallest scale its measured size allows)
+    squared: list[int] = []  # cylinders turned into the square round them
     for i, p in enumerate(perceived.objects):
         data = p.model_dump(by_alias=True, exclude_none=True)
         if i in match:
@@ -65,6 +70,8 @@ def associate(
                 floor = _as_class(data, inv)
                 if floor is not None and floor < 1.0:
                     reshaped.append((len(objects), floor))
+                elif floor is not None:
+                    squared.append(len(objects))
             if not p.is_container:  # contents only go into something that can hold them
                 data.pop("material", None)
                 data["fill"] = 0.0
@@ -75,12 +82,16 @@ def associate(
             data["id"] = name
         taken.add(data["id"])
         objects.append(data)
-    shrunk = {}
+    shrunk, turned = {}, {}
     if clear_reshaped:
         for k, floor in reshaped:
             scale = _clear_of_neighbours(objects, k, perceived.table.height, floor)
             if scale is not None and scale < 1.0:
                 shrunk[objects[k]["id"]] = round(1.0 - scale, 3)
+        for k in squared:
+            yaw = _turned_clear(objects, k, perceived.table.height)
+            if yaw:
+                turned[objects[k]["id"]] = yaw
     out = SceneDescription.model_validate(
         {**perceived.model_dump(by_alias=True, exclude_none=True), "objects": objects}
     )
@@ -97,6 +108,7 @@ def associate(
             for q in [inventory.objects[j]]
         },
         **({"reshaped_shrunk_by": shrunk} if shrunk else {}),
+        **({"reshaped_turned_deg": turned} if turned else {}),
     }
     return out, report
 
@@ -105,7 +117,8 @@ def _as_class(data: dict[str, Any], inv: dict[str, Any]) -> float | None:
     """A perceived object the detector named with another class than the inventory's: the inventory's class, with
     the camera's proxy turned into that class's kind (a box into the cylinder across its longer side, a cylinder
     into the box round it). The smallest scale of the new proxy that still holds what the camera measured (1.0:
-    none smaller does), or None if the kind did not change."""
+    none smaller does: the square round a circle, which `_turned_clear` may turn instead), or None if the kind did
+    not change."""
     data["class"] = inv["class"]
     want_cylinder = "radius" in inv
     if want_cylinder and "size" in data:
@@ -115,9 +128,22 @@ def _as_class(data: dict[str, Any], inv: dict[str, Any]) -> float | None:
     if not want_cylinder and "radius" in data:
         r, h = data.pop("radius"), data.pop("height")
         data["size"] = [2 * r, 2 * r, h]
-        # the square round the circle holds the box the circle was fitted to with room at its corners: where it
-        # reaches into a neighbour, that corner is not the box (things do not interpenetrate)
-        return MIN_RESHAPED_SCALE
+        return 1.0
+    return None
+
+
+def _turned_clear(objects: list[dict[str, Any]], k: int, table_z: float) -> float | None:
+    """Turn object k (a square round a measured circle) about its axis to the first of `SQUARE_YAWS_DEG` at which it
+    clears the others, in place; the turn (deg) made, 0.0 if it was clear, None if no turn clears (left as it was,
+    and the scene refuses it)."""
+    others = [_footprint(o, table_z) for j, o in enumerate(objects) if j != k]
+    o = objects[k]
+    base = float(o.get("yaw", 0.0))
+    for deg in SQUARE_YAWS_DEG:
+        turned = {**o, "yaw": base + math.radians(deg)}
+        if not any(overlap(_footprint(turned, table_z), b, tol=0.0) for b in others):
+            o["yaw"] = turned["yaw"]
+            return float(deg)
     return None
 
 

@@ -11,6 +11,7 @@ raises a structured failure naming the detection; callers inject all objects or 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -66,8 +67,10 @@ GAUSS_TAIL_RATIO = 0.3173  # P(x > mu + sigma) / P(x > mu) for a Gaussian
 # harness's trial worlds (bench/results_perception_trials_after.md, 50 worlds, 232 objects, colour detector) lie
 # in -6.3 .. +3.1 mm (p5 / p95 of the worst class); a t4 cup was seen 5.2 mm narrow. Rounded up to 7 mm.
 SIZE_UNCERTAINTY_M = 0.007
-# A proxy the robot's body runs into at the look's joint state is shrunk about its centre until it clears the body
-# (the robot's volume is known to be free), down to this share of its width; below it, it is dropped.
+# A proxy the robot's body runs into at the look's joint state is cut from the robot's side until it stands this clear
+# of the robot's proxies (just over the planner's 4 mm padding, so the pose the robot was seen in stays one it can
+# plan from), its far side kept, down to BODY_CLEAR_FLOOR of its width; deeper than that, it is dropped.
+BODY_CLEARANCE_M = 0.005
 BODY_CLEAR_FLOOR = 0.5
 
 
@@ -131,6 +134,8 @@ class PerceivedObject:
             out["radius"] = round(float(self.radius), 4)
         if self.evidence.get("foot_hidden"):
             out["foot_hidden"] = True
+        if self.evidence.get("body_cleared_by"):
+            out["body_cleared_by"] = self.evidence["body_cleared_by"]  # cut clear of the robot's body (share)
         if self.evidence.get("edge_loss_mm"):
             out["edge_loss_mm"] = self.evidence["edge_loss_mm"]  # the detector's stated loss, added to the width
         if self.evidence.get("cut_by_border"):
@@ -172,15 +177,20 @@ class RobotSelfFilter:
         self._hi = np.max([b[1] for b in self._boxes], axis=0)
 
     def on_robot(self, points: np.ndarray) -> np.ndarray:
-        """Per point: whether it lies within the margin of a robot proxy (exact distances to the primitive shapes);
-        with a viewpoint and a range bound, whether any point of its ray within that bound does."""
+        """Per point of one segment: whether it lies within the margin of a robot proxy (exact distances to the
+        primitive shapes); with a viewpoint and a range bound, and if some of the segment's points are on the robot
+        where they are (it is, at least in part, the robot's image), whether any point of its ray within that bound
+        is. A segment none of whose points touch the robot keeps them all: a cup beside the base is not widened
+        into it along the rays."""
         pts = np.asarray(points, float).reshape(-1, 3)
-        if self.viewpoint is None or self.range_bound <= 0.0:
-            return self.near(pts)
-        hit = np.zeros(len(pts), dtype=bool)
+        exact = self.near(pts)
+        if self.viewpoint is None or self.range_bound <= 0.0 or not exact.any():
+            return exact
+        hit = exact.copy()
         rays = pts - self.viewpoint
         far = float(np.linalg.norm(rays, axis=1).max()) if len(pts) else 0.0
-        # samples along each ray no further apart than the margin at the farthest point, so none slips between
+        # samples along each ray a margin apart at the farthest point: a ray that crosses a proxy's margin shell
+        # is caught unless it only grazes it (the worst case keeps ~0.87 of the margin)
         n = max(1, int(math.ceil(self.range_bound * far / self.margin)))
         for s in np.linspace(-self.range_bound, self.range_bound, 2 * n + 1):
             todo = np.flatnonzero(~hit)
@@ -207,21 +217,42 @@ class RobotSelfFilter:
         near[candidates] = hit
         return near
 
-    def touches(self, shape: Any, pose: Any) -> bool:
-        """Whether a coal shape at a pose (base frame) comes within the margin of a robot proxy at the filter's joint
-        state (what lies that near the robot is the robot, as for points)."""
+    def touching(self, shape: Any, pose: Any, clearance: float) -> np.ndarray | None:
+        """Where (the base-frame origin of the robot proxy) a coal shape at a pose (base frame) comes within
+        `clearance` of the robot at the filter's joint state, or None if it stays clear of every proxy."""
         import coal
 
-        lo, hi = _world_box(shape, pose, self.margin)
-        if np.any(hi < self._lo) or np.any(lo > self._hi):
-            return False
+        lo, hi = _world_box(shape, pose, clearance)
+        if np.any(hi < self._lo - self.margin) or np.any(lo > self._hi + self.margin):
+            return None
         request, result = coal.CollisionRequest(), coal.CollisionResult()
-        request.security_margin = self.margin
+        request.security_margin = clearance
         for geom, at in self._geoms:
             result.clear()
             if coal.collide(shape, pose, geom, at, request, result):
-                return True
-        return False
+                return np.asarray(at.getTranslation(), float)
+        return None
+
+
+def _cut(obj: PerceivedObject, away: np.ndarray, scale: float) -> PerceivedObject:
+    """The object with its width along `away` (a unit xy direction from what it must clear) scaled, its far side
+    kept: a cylinder's radius shrinks and its axis moves away by as much; a box loses depth on the side facing
+    the direction's opposite (its local axis most along `away`)."""
+    x, y = obj.position
+    if obj.size is None:
+        r = float(obj.radius)
+        return dataclasses.replace(
+            obj, radius=r * scale, position=(x + away[0] * r * (1 - scale), y + away[1] * r * (1 - scale))
+        )
+    axes = np.array([[math.cos(obj.yaw), math.sin(obj.yaw)], [-math.sin(obj.yaw), math.cos(obj.yaw)]])
+    k = int(np.argmax(np.abs(axes @ away)))
+    sign = 1.0 if float(axes[k] @ away) >= 0 else -1.0
+    size = list(obj.size)
+    shift = size[k] * (1 - scale) / 2
+    size[k] *= scale
+    return dataclasses.replace(
+        obj, size=(size[0], size[1], size[2]), position=(x + sign * axes[k][0] * shift, y + sign * axes[k][1] * shift)
+    )
 
 
 def _world_box(shape: Any, pose: Any, margin: float) -> tuple[np.ndarray, np.ndarray]:
@@ -526,15 +557,29 @@ class Lifter:
     def _clear_of_body(self, objects: list[PerceivedObject], skipped: list[dict[str, Any]]) -> list[PerceivedObject]:
         """Proxies cleared of the robot's body at the look's joint state: nothing stands where the robot is, so a
         proxy reaching into it holds something that is not there (the arm's image or a raised patch of table joined
-        to its segment). It is shrunk about its centre until it clears the body, at most to `BODY_CLEAR_FLOOR` of
-        its width; one the body runs through deeper than that is dropped."""
+        to its segment). It is cut from the robot's side until it stands `BODY_CLEARANCE_M` clear of the robot's
+        proxies, its far side where the camera put it, at most to `BODY_CLEAR_FLOOR` of its width; one the body
+        runs through deeper than that is dropped. A top the image cut off is checked at its visible height (the
+        tallest-a-scene-holds guess above it says nothing of where the robot is)."""
         from bt_pour.scene.footprint import largest_scale
 
         assert self.self_filter is not None
         body = self.self_filter
         kept = []
         for obj in objects:
-            scale = largest_scale(lambda f, o=obj: not body.touches(*self._proxy(o, f)), BODY_CLEAR_FLOOR)
+            height = float(obj.evidence.get("visible_height", obj.height))
+            robot_at = body.touching(*self._proxy(obj, 1.0, height), BODY_CLEARANCE_M)
+            if robot_at is None:
+                kept.append(obj)
+                continue
+            away = np.asarray(obj.position, float) - robot_at[:2]
+            away = away / n if (n := float(np.linalg.norm(away))) > 1e-9 else np.array([1.0, 0.0])
+            scale = largest_scale(
+                lambda f, o=obj, a=away, h=height: (
+                    body.touching(*self._proxy(_cut(o, a, f), 1.0, h), BODY_CLEARANCE_M) is None
+                ),
+                BODY_CLEAR_FLOOR,
+            )
             if scale is None:
                 skipped.append(
                     {
@@ -544,20 +589,18 @@ class Lifter:
                     }
                 )
                 continue
-            if scale < 1.0:
-                if obj.size is not None:
-                    obj.size = (obj.size[0] * scale, obj.size[1] * scale, obj.size[2])
-                else:
-                    obj.radius = float(obj.radius) * scale
+            cut = _cut(obj, away, scale)
+            obj.position, obj.size, obj.radius = cut.position, cut.size, cut.radius
+            if round(1.0 - scale, 3) > 0:
                 obj.evidence["body_cleared_by"] = round(1.0 - scale, 3)
             kept.append(obj)
         return kept
 
-    def _proxy(self, obj: PerceivedObject, scale: float) -> tuple[Any, Any]:
-        """The object's proxy (its width scaled) as a coal shape and its pose in the base frame."""
+    def _proxy(self, obj: PerceivedObject, scale: float, height: float | None = None) -> tuple[Any, Any]:
+        """The object's proxy (its width scaled; its height, or `height`) as a coal shape and its base-frame pose."""
         import coal
 
-        height = max(obj.height, 1e-3)
+        height = max(obj.height if height is None else height, 1e-3)
         if obj.size is not None:
             shape = coal.Box(obj.size[0] * scale, obj.size[1] * scale, height)
         else:

@@ -147,12 +147,14 @@ def tared_detections(
 ) -> tuple[np.ndarray, list[Detection], dict[str, Any]]:
     """The look's depth tared against the table, and the detections on it (`bt_pour.perception.tare`).
 
-    A detector that segments on depth is asked again on the tared depth (a patch of table the smooth error raised
-    off its plane is flat again), and the table tared again without the patches that turned out to be table,
+    A detection that may be the table raised by the error (`tare.raised_table`) has its table-coloured pixels
+    measured as table. A detector that segments on depth is asked again on the tared depth (a patch of table the
+    smooth error raised off its plane is flat again), and the table tared again without the patches that turned out
+    to be table,
     until the boxes settle (at most `TARE_ROUNDS` tares, always measured on the raw depth). A round that finds too
     little table keeps the previous round's tare and detections.
     """
-    from bt_pour.perception.tare import measure, report, table_range
+    from bt_pour.perception.tare import measure, raised_table, report, table_range
 
     raw = frame.depth
     if raw.shape != (camera.intrinsics.height, camera.intrinsics.width):
@@ -166,7 +168,10 @@ def tared_detections(
     detections = detector.detect(frame.rgb, raw)
     depth, rounds, tare = raw, 0, None
     while True:
-        new = measure(raw, camera, table, _union(detections, raw.shape), ranges, frame.rgb)
+        raised = _union(
+            [d for d in detections if d.mask is not None and raised_table(d.mask, raw, ranges, camera)], raw.shape
+        )
+        new = measure(raw, camera, table, _union(detections, raw.shape), ranges, frame.rgb, raised)
         if new is None:  # too little table: the last tare stands, with the detections its depth gave
             break
         tare, rounds = new, rounds + 1

@@ -19,6 +19,7 @@ surrounds a pixel (the arm's image at the top of the frame) the widest rung's es
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -35,6 +36,12 @@ SIGMAS_PX = (4.0, 8.0, 16.0, 32.0, 64.0)  # the spreading ladder, in image pixel
 SUPPORT = 0.3  # a rung is used where table pixels carry at least this share of its Gaussian's weight
 OUTLIER_SIGMA = 4.0  # the re-pass drops table pixels this many robust sigmas off the first field
 MIN_TABLE_PIXELS = 2000  # fewer table pixels than this: the look is left untared (nothing to measure against)
+# A mask whose top edge hides the table in fewer than this share of its columns hides nothing behind it: measured on
+# colour-detector segments of harsh looks (seeds no study result depends on: t1/3, t3/0, t3/13, t2/24): patches of
+# raised table 0.00-0.08, things of the table's colour 0.10-0.85, most above 0.27.
+RAISED_MAX_OCCLUDING = 0.1
+OCCLUDING_ROWS = 4  # how far above a column's top (px) a hidden table shows
+RAISED_MAX_ABOVE = 0.02  # share of a mask's pixels above the table's band beyond which it is a thing, not table
 NEGLIGIBLE_PCT = 0.2  # a tare moving the depth less than this (p95, %) changes no detection: the detector is asked once
 # The tare trusts the table's stated height and the extrinsic over the depth: a uniform error this large over the
 # whole table is more likely theirs (1 cm of table height reads as ~1 % at this mount's range) than a depth error
@@ -95,10 +102,12 @@ def measure(
     occupied: np.ndarray | None,
     ranges: tuple[np.ndarray, np.ndarray] | None = None,
     rgb: np.ndarray | None = None,
+    raised: np.ndarray | None = None,
 ) -> Tare | None:
     """The depth error of one look, measured on the table (None if too little table shows); `ranges` is
-    `table_range(camera, table)` when the caller has it. With the colour image, pixels of the table's own colour
-    inside the detections are measured too (`_table_coloured`)."""
+    `table_range(camera, table)` when the caller has it. With the colour image and `raised` (the masks of the
+    detections that may be table raised by the error, `raised_table`), their pixels of the table's own colour are
+    measured too (`_table_coloured`)."""
     z_table, on_table = ranges if ranges is not None else table_range(camera, table)
     with np.errstate(divide="ignore", invalid="ignore"):
         rel = np.where(on_table & (depth > 0), depth / np.maximum(z_table, 1e-6) - 1.0, np.nan)
@@ -107,8 +116,8 @@ def measure(
     if occupied is not None and occupied.any():
         grown = cv2.dilate(occupied.astype(np.uint8), np.ones((2 * DETECTION_MARGIN_PX + 1,) * 2, np.uint8)) > 0
         free = usable & ~grown
-        if rgb is not None and int(free.sum()) >= MIN_TABLE_PIXELS:
-            extra = usable & occupied & _table_coloured(rgb, free)  # the masks' own pixels, not their rims
+        if rgb is not None and raised is not None and raised.any() and int(free.sum()) >= MIN_TABLE_PIXELS:
+            extra = usable & raised & _table_coloured(rgb, free)  # the masks' own pixels, not their rims
             coloured = int(extra.sum())
             free |= extra
         usable = free
@@ -129,11 +138,56 @@ def measure(
     return Tare(field, int(usable.sum()), float(np.median(at)), float(np.percentile(at, 95)), offset, moved, coloured)
 
 
+def raised_table(
+    mask: np.ndarray, depth: np.ndarray, ranges: tuple[np.ndarray, np.ndarray], camera: CameraModel
+) -> bool:
+    """Whether a detection's mask may be the table itself, raised off its plane by the depth's smooth error (a patch
+    at a crest of the field, which the colour detector segments where the table has a thing's colour): almost
+    nothing of it lies nearer than the table's range by more than the sensor's bound (`RAISED_MAX_ABOVE`), and its
+    top edge hides no table behind it (`occluding_share` under `RAISED_MAX_OCCLUDING`). A thing standing on the
+    table does one or the other: a tall one rises out of the band, a low one hides the table beyond its far side."""
+    from bt_pour.perception.color_detector import depth_step
+
+    z_table, on_table = ranges
+    inside = mask & (depth > 0) & on_table
+    if not inside.any():
+        return False
+    rel = depth[inside] / np.maximum(z_table[inside], 1e-6) - 1.0
+    if float((rel < -camera.depth.range_bound).mean()) > RAISED_MAX_ABOVE:
+        return False
+    return occluding_share(mask, depth, on_table, depth_step) < RAISED_MAX_OCCLUDING
+
+
+def occluding_share(
+    mask: np.ndarray,
+    depth: np.ndarray,
+    on_table: np.ndarray,
+    step: Callable[[np.ndarray], np.ndarray],
+    rows: int = OCCLUDING_ROWS,
+) -> float:
+    """The share of a mask's columns whose top edge hides the table: within `rows` above the column's topmost mask
+    pixel (the far side of a thing seen from above), a table pixel farther than it by more than `step(depth)`.
+    Pixels off the table (the floor beyond its edge) do not count."""
+    cols = np.flatnonzero(mask.any(axis=0))
+    if len(cols) == 0:
+        return 0.0
+    top = np.argmax(mask[:, cols], axis=0)
+    z_top = depth[top, cols].astype(np.float64)
+    seen = z_top > 0
+    hides = np.zeros(len(cols), dtype=bool)
+    for off in range(1, rows + 1):
+        r = top - off
+        ok = seen & (r >= 0)
+        rr, cc = np.maximum(r, 0), cols
+        z_up = depth[rr, cc].astype(np.float64)
+        hides |= ok & (z_up > 0) & on_table[rr, cc] & (z_up - z_top > step(z_top))
+    return float(hides[seen].mean()) if seen.any() else 0.0
+
+
 def _table_coloured(rgb: np.ndarray, table: np.ndarray) -> np.ndarray:
     """Per pixel: whether it has the colour of the pixels `table` marks (their median in CIELAB, within the colour
     detector's `TABLE_COLOUR_LAB`). A detection the depth's error raised off a table-coloured table (a patch at a
-    crest of the field) is the table itself, and excluding it would leave the crest unmeasured; a table-coloured
-    thing's pixels within the band are its foot, and those higher up fall to the robust re-pass."""
+    crest of the field) is the table itself, and excluding it would leave the crest unmeasured."""
     from bt_pour.perception.color_detector import TABLE_COLOUR_LAB
 
     lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.int16)

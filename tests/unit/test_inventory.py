@@ -3,6 +3,8 @@ from the camera, and a proxy the inventory's kind reshaped kept clear of its nei
 
 from __future__ import annotations
 
+import math
+
 import pytest
 from pydantic import ValidationError
 
@@ -72,9 +74,9 @@ def test_a_reshaped_proxy_already_clear_keeps_its_size():
     assert "reshaped_shrunk_by" not in report
 
 
-def test_a_cylinder_turned_box_is_shrunk_clear_of_its_neighbour_within_a_quarter():
+def test_a_cylinder_turned_box_is_turned_clear_of_its_neighbour_never_shrunk():
     # the inventory's box seen as a cylinder: the 70 mm square round the 35 mm circle reaches 10 mm into a neighbour
-    # 72 mm away on the diagonal; the square's corner is not the box there, and the square is cut to touch it
+    # 72 mm away on the diagonal; turned 45 deg about its axis it clears it, and it still holds the whole circle
     red = [0.45 + 0.0509, 0.0509]
     inventory = _scene(
         [
@@ -90,10 +92,24 @@ def test_a_cylinder_turned_box_is_shrunk_clear_of_its_neighbour_within_a_quarter
     )
     desc, report = associate(seen, inventory, clear_reshaped=True)
     box = next(o for o in desc.objects if o.id == "box_tea")
-    assert 0.75 * 0.07 <= box.size[0] < 0.07 and box.size[0] == box.size[1]
-    assert 0.0 < report["reshaped_shrunk_by"]["box_tea"] <= 0.25
+    assert box.size[0] == box.size[1] == 0.07  # the measured circle's square, not cut
+    assert 0 < report["reshaped_turned_deg"]["box_tea"] < 90 and abs(box.yaw) > 0
     with pytest.raises(ValidationError, match="interpenetrate"):
         associate(seen, inventory)  # without the corrections, refused as before
+
+
+def test_a_square_no_turn_clears_is_refused():
+    # two neighbours 69 mm away, 135 deg apart round it (45 deg apart as the square sees them): each clears the
+    # 35 mm circle, but whichever way the square turns, a corner side reaches into one of them
+    far = [0.45 + 0.069 * math.cos(math.radians(135)), 0.069 * math.sin(math.radians(135))]
+    near = {"class": "cup", "radius": 0.033, "height": 0.1}
+    others = [{"id": "cup_red", "position": [0.45 + 0.069, 0.0], **near}, {"id": "cup_blue", "position": far, **near}]
+    inventory = _scene([{"id": "box_tea", "class": "box", "position": [0.45, 0.0], "size": [0.04, 0.04, 0.1]}, *others])
+    seen = _scene(
+        [{"id": "cup_gray", "class": "cup", "position": [0.45, 0.0], "radius": 0.035, "height": 0.1}, *others]
+    )
+    with pytest.raises(ValidationError, match="interpenetrate"):
+        associate(seen, inventory, clear_reshaped=True)
 
 
 def test_a_reshaped_proxy_that_needs_more_than_a_quarter_is_still_refused():

@@ -16,7 +16,7 @@ from bt_pour.perception.detection import Detection
 from bt_pour.perception.frames import RGBDFrame
 from bt_pour.perception.lifting import Lifter
 from bt_pour.perception.pipeline import TARE_ROUNDS, tared_detections
-from bt_pour.perception.tare import measure, table_range
+from bt_pour.perception.tare import measure, raised_table, table_range
 from bt_pour.scene.description import Table
 from tests.helpers import synthetic_cylinder
 
@@ -190,7 +190,8 @@ def _crest(camera, colour_inside: tuple[int, int, int]):
 def test_a_table_coloured_patch_at_a_crest_of_the_error_is_measured_as_table(camera):
     depth, mask, rgb, bump = _crest(camera, (170, 95, 40))
     blind = measure(depth, camera, Table(), mask)
-    seeing = measure(depth, camera, Table(), mask, rgb=rgb)
+    assert raised_table(mask, depth, table_range(camera, Table()), camera)  # nothing of it rises, nothing hidden
+    seeing = measure(depth, camera, Table(), mask, rgb=rgb, raised=mask)
     assert blind is not None and seeing is not None
     err_blind = np.abs(blind.field[mask] - bump[mask]).mean()
     err_seeing = np.abs(seeing.field[mask] - bump[mask]).mean()
@@ -202,6 +203,23 @@ def test_a_table_coloured_patch_at_a_crest_of_the_error_is_measured_as_table(cam
 def test_a_patch_of_another_colour_stays_out_of_the_tare(camera):
     depth, mask, rgb, _ = _crest(camera, (30, 60, 200))
     blind = measure(depth, camera, Table(), mask)
-    seeing = measure(depth, camera, Table(), mask, rgb=rgb)
+    seeing = measure(depth, camera, Table(), mask, rgb=rgb, raised=mask)
     assert seeing.table_coloured_pixels == 0
     assert np.array_equal(seeing.field, blind.field)
+
+
+@pytest.mark.parametrize(("radius", "height"), [(0.035, 0.10), (0.05, 0.05), (0.037, 0.04)])
+def test_a_thing_of_the_tables_own_colour_is_not_taken_for_raised_table(camera, radius, height):
+    # a wooden cup, bowl or fruit-sized thing on the wooden table: it rises out of the band or hides the table
+    # behind it, so its pixels stay out of the tare and the tared depth leaves it as it is
+    depth, mask = synthetic_cylinder(camera.T_base_camera, camera.intrinsics, (0.45, -0.1), radius, height)
+    noise = np.random.default_rng(3).normal(0.0, 0.003, depth.shape)
+    seen = np.where(depth > 0, depth * (1 + noise), 0).astype(np.float32)
+    ranges = table_range(camera, Table())
+    assert not raised_table(mask, seen, ranges, camera)
+    wood = np.zeros((*mask.shape, 3), np.uint8)
+    wood[...] = (170, 95, 40)
+    frame = RGBDFrame(wood, seen, camera.intrinsics, 0.0, 0, "test")
+    tared, _, report = tared_detections(frame, camera, _CountingDetector(mask, True), Table())
+    assert "table_coloured_pixels" not in report
+    assert np.abs(tared[mask] / seen[mask] - 1).max() < 0.01  # no more than the table round it says

@@ -124,17 +124,33 @@ class MujocoBackend(Backend):
 
         sim = self.sim
         m = sim.model
-        inside = (f"material/{object_id}/", f"particle/{object_id}/")
-        bodies = [sim.body[object_id]] + [
-            b
-            for b in range(m.nbody)
-            if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or "").startswith(inside) and m.body_jntnum[b] > 0
-        ]
+        bodies = [sim.body[object_id], *self._held_by(object_id)]
         for b in bodies:
             adr = m.jnt_qposadr[m.body_jntadr[b]]
             sim.data.qpos[adr : adr + 2] += (dx, dy)
         mujoco.mj_forward(sim.model, sim.data)
         sim.hold(sim.arm_state(), 0.1)
+
+    def _held_by(self, object_id: str) -> list[int]:
+        """The free material bodies (rigid pieces, particles; whichever source they came from) inside an object's
+        proxy now: within its radius of its axis and its height (and 2 cm) of its pose, so what a pour moved into
+        another vessel goes with that one."""
+        import mujoco
+
+        sim, m = self.sim, self.sim.model
+        spec = self.world_source.objects[object_id].spec if self.world_source is not None else None
+        if spec is None or spec.radius is None:
+            return []
+        base = sim.object_pose(object_id).translation
+        out = []
+        for b in range(m.nbody):
+            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or ""
+            if not name.startswith(("material/", "particle/")) or m.body_jntnum[b] == 0:
+                continue
+            p = sim.data.xpos[b]
+            if math.dist(p[:2], base[:2]) < float(spec.radius) and abs(p[2] - base[2]) <= spec.height + 0.02:
+                out.append(b)
+        return out
 
     def place_object(self, object_id: str, x: float, y: float) -> None:
         """Set an object down at (x, y) on the table in the simulated world only (an evaluation's event: someone

@@ -27,3 +27,4 @@ depth:
   discontinuity_m: 0.02    # a step larger than this between neighbouring pixels is a discontinuity
   transparent_dropout: 0.7 # glass: the projector pattern passes through; most pixels come back empty
   glossy_dropout: 0.25     # specular metal/glazed surfaces: patchy holes
+  range_error_rms: 0.02    # depth RMS error <= 2 % of the range (D400 datasheet; at 2 m, 80 % of the FOV)
