@@ -379,8 +379,8 @@ def perceive_scene(
             frame = sensor.read()
             det = make_detector(detector, cam, weights, sensor)
             # with the corrections, a pixel is the robot if its ray meets the robot within the depth's error bound
-            along = {"viewpoint": cam.T_base_camera.translation, "range_bound": cam.depth.range_bound}
-            self_filter = RobotSelfFilter(robot or default_robot(), q, **(along if corrections else {}))
+            ray_aware = {"viewpoint": cam.T_base_camera.translation, "range_bound": cam.depth.range_bound}
+            self_filter = RobotSelfFilter(robot or default_robot(), q, **(ray_aware if corrections else {}))
             out = perceive_frame(
                 frame,
                 cam,

@@ -9,6 +9,8 @@ sensor's `range_bound` of that range: 3x the datasheet's 2 % RMS) measures the d
 normalised convolution spreads those measurements into the pixels of objects (and the arm), with the narrowest
 Gaussian of a ladder that finds enough table round each pixel; one robust re-pass drops table pixels more than
 `OUTLIER_SIGMA` off the first field (a flat thing the detector missed). The tared depth is depth / (1 + error).
+A detection that may be the table itself, raised by the error where the field crests (`raised_table`), has its
+pixels of the table's colour measured too, so the crest under it is not left out.
 
 It trusts the scene's table height and the extrinsic over the depth: an error of either reads as a uniform depth
 error and is "taken out" with it (the report's `offset_pct`, and a warning above `OFFSET_WARN_PCT`).

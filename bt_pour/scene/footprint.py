@@ -53,7 +53,6 @@ def largest_clear_scale(
 ) -> float | None:
     """The largest width scale in [floor, 1] at which the footprint `scaled(f)` overlaps none of `others` by more
     than `tol` (bisection, 20 steps, the clear end kept), or None if even `floor` does not clear them."""
-
     return largest_scale(lambda f: not any(overlap(scaled(f), b, tol=tol) for b in others), floor)
 
 

@@ -77,7 +77,8 @@ def test_points_further_along_the_ray_than_the_bound_or_on_the_table_are_not_the
     beyond = []
     for c in _centres(robot):
         p = eye + (c - eye) * (1.0 + 3.0 * camera.depth.range_bound)
-        ray_samples = eye + (p - eye)[None] * np.linspace(0.94, 1.06, 25)[:, None]
+        b = camera.depth.range_bound
+        ray_samples = eye + (p - eye)[None] * np.linspace(1.0 - b, 1.0 + b, 25)[:, None]
         if not RobotSelfFilter(robot, SAFE_Q).near(ray_samples).any():
             beyond.append(p)
     table = np.array([[0.5, 0.3, 0.0], [0.45, -0.2, 0.05], [0.6, 0.0, 0.1]])
@@ -87,6 +88,7 @@ def test_points_further_along_the_ray_than_the_bound_or_on_the_table_are_not_the
 
 
 def _box(oid: str, xy: tuple[float, float], size: tuple[float, float, float]) -> PerceivedObject:
+    """A perceived obstacle box at xy, yaw 0."""
     return PerceivedObject(oid, "obstacle", "obstacle", "orange", xy, 0.0, size[2], size=size)
 
 
