@@ -212,7 +212,8 @@ class Engine:
     ) -> None:
         self.scene_file, scene_obj = self._load_scene(scene)
         # Every look takes out the biases perception measures of itself (the depth tared against the table, a
-        # detector's edge loss, reshaped proxies cleared of their neighbours): `bt_pour.perception.pipeline`.
+        # detector's edge loss, reshaped proxies cleared of their neighbours, the robot's own image and body told
+        # from things): `bt_pour.perception.pipeline`.
         self.perception_corrections = perception_corrections
         self._listeners: list[Listener] = []
         self._lock = threading.Lock()

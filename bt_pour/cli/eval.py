@@ -64,7 +64,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--perception-corrections",
         action="store_true",
         help="every look takes out the biases perception measures of itself: the depth tared against the table, the "
-        "detector's edge loss, reshaped proxies cleared of their neighbours (off by default until every shipped "
+        "detector's edge loss, reshaped proxies cleared of their neighbours, the robot's own image and body told "
+        "from things (off by default until every shipped "
         "study is regenerated with it)",
     )
     models.add_model_arguments(world)

@@ -113,7 +113,10 @@ def summarise(records: list[dict[str, Any]]) -> dict[tuple[str, str], dict[str, 
                     c["not_run"] = label
         det = (r.get("options") or {}).get("perception")
         if det and (r.get("options") or {}).get("perception_corrections"):
-            det += " with corrections (depth tared against the table, edge loss, reshaped proxies cleared)"
+            det += (
+                " with corrections (depth tared against the table, edge loss, reshaped proxies cleared, the robot's"
+                " own image and body told from things)"
+            )
         c["labels"][f"perception: {det or 'none (scene file poses)'}"] += 1
     for cells in groups.values():
         for c in cells.values():
