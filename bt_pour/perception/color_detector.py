@@ -60,7 +60,7 @@ def _hue_lut() -> tuple[np.ndarray, list[str]]:
     return lut, names
 
 
-def _lab(rgb_pixels: np.ndarray) -> np.ndarray:
+def cielab(rgb_pixels: np.ndarray) -> np.ndarray:
     """CIELAB (OpenCV's 8-bit scaling) of N x 3 RGB pixels, as int16."""
     return cv2.cvtColor(rgb_pixels.reshape(-1, 1, 3), cv2.COLOR_RGB2LAB).reshape(-1, 3).astype(np.int16)
 
@@ -198,7 +198,7 @@ class ColorDetector:
         hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV)
         table_px = valid[::4, ::4] & (np.abs(h[::4, ::4]) < 0.006)
         sample = rgb[::4, ::4][table_px] if table_px.any() else rgb[::4, ::4].reshape(-1, 3)
-        table_lab = np.median(_lab(sample), axis=0)
+        table_lab = np.median(cielab(sample), axis=0)
         raised = valid & (h > self.min_height_m)
         # a hole is foreground only beside something raised and if it is not table-coloured (glass, dropouts
         # on an object); the empty background beyond the sensor's range is neither
@@ -206,7 +206,7 @@ class ColorDetector:
         fg = raised.copy()
         hole = ~valid & near_raised
         if hole.any():
-            fg[hole] = np.abs(_lab(rgb[hole]) - table_lab).sum(axis=1) > 45
+            fg[hole] = np.abs(cielab(rgb[hole]) - table_lab).sum(axis=1) > 45
         fg = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
         # cuts: depth steps (relative to depth, above the noise) and boundaries between colour groups
         zz = np.where(valid, z, 0.0)
@@ -271,7 +271,7 @@ class ColorDetector:
             if feats["top"] < TABLE_BUMP_M:
                 # Low and the table's own colour: the table itself, lifted off its fitted plane by the depth's
                 # smooth error (a D435i's is ~1 % of the range: 1 cm at 1 m), not a thing standing on it.
-                own = np.median(_lab(rgb[y0:y1, x0:x1][box_mask][:: max(1, int(box_mask.sum()) // 2000)]), axis=0)
+                own = np.median(cielab(rgb[y0:y1, x0:x1][box_mask][:: max(1, int(box_mask.sum()) // 2000)]), axis=0)
                 if float(np.abs(own - table_lab).sum()) < TABLE_COLOUR_LAB:
                     continue
             label, score = _classify(feats)

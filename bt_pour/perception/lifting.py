@@ -568,7 +568,7 @@ class Lifter:
         kept = []
         for obj in objects:
             height = float(obj.evidence.get("visible_height", obj.height))
-            robot_at = body.touching(*self._proxy(obj, 1.0, height), BODY_CLEARANCE_M)
+            robot_at = body.touching(*self._proxy(obj, height), BODY_CLEARANCE_M)
             if robot_at is None:
                 kept.append(obj)
                 continue
@@ -576,7 +576,7 @@ class Lifter:
             away = away / n if (n := float(np.linalg.norm(away))) > 1e-9 else np.array([1.0, 0.0])
             scale = largest_scale(
                 lambda f, o=obj, a=away, h=height: (
-                    body.touching(*self._proxy(_cut(o, a, f), 1.0, h), BODY_CLEARANCE_M) is None
+                    body.touching(*self._proxy(_cut(o, a, f), h), BODY_CLEARANCE_M) is None
                 ),
                 BODY_CLEAR_FLOOR,
             )
@@ -596,15 +596,15 @@ class Lifter:
             kept.append(obj)
         return kept
 
-    def _proxy(self, obj: PerceivedObject, scale: float, height: float | None = None) -> tuple[Any, Any]:
-        """The object's proxy (its width scaled; its height, or `height`) as a coal shape and its base-frame pose."""
+    def _proxy(self, obj: PerceivedObject, height: float | None = None) -> tuple[Any, Any]:
+        """The object's proxy (its height, or `height`) as a coal shape and its base-frame pose."""
         import coal
 
         height = max(obj.height if height is None else height, 1e-3)
         if obj.size is not None:
-            shape = coal.Box(obj.size[0] * scale, obj.size[1] * scale, height)
+            shape = coal.Box(obj.size[0], obj.size[1], height)
         else:
-            shape = coal.Cylinder(float(obj.radius) * scale, height)
+            shape = coal.Cylinder(float(obj.radius), height)
         c, s = math.cos(obj.yaw), math.sin(obj.yaw)
         rotation = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         centre = np.array([obj.position[0], obj.position[1], self.table.height + height / 2])

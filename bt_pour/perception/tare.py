@@ -21,7 +21,6 @@ surrounds a pixel (the arm's image at the top of the frame) the widest rung's es
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -65,7 +64,7 @@ class Tare:
     error_pct_p95: float
     offset_pct: float  # the signed median error over the table: its uniform part
     correction_pct_p95: float  # how much the tare moves the look's valid depth (p95 of |error|, %)
-    table_coloured_pixels: int = 0  # of the table pixels, those inside detections (the table's colour)
+    table_coloured_pixels: int = 0  # table-coloured pixels of raised-table detections offered (before the re-pass)
 
     @property
     def negligible(self) -> bool:
@@ -148,8 +147,6 @@ def raised_table(
     nothing of it lies nearer than the table's range by more than the sensor's bound (`RAISED_MAX_ABOVE`), and its
     top edge hides no table behind it (`occluding_share` under `RAISED_MAX_OCCLUDING`). A thing standing on the
     table does one or the other: a tall one rises out of the band, a low one hides the table beyond its far side."""
-    from bt_pour.perception.color_detector import depth_step
-
     z_table, on_table = ranges
     inside = mask & (depth > 0) & on_table
     if not inside.any():
@@ -157,19 +154,20 @@ def raised_table(
     rel = depth[inside] / np.maximum(z_table[inside], 1e-6) - 1.0
     if float((rel < -camera.depth.range_bound).mean()) > RAISED_MAX_ABOVE:
         return False
-    return occluding_share(mask, depth, on_table, depth_step) < RAISED_MAX_OCCLUDING
+    return occluding_share(mask, depth, on_table) < RAISED_MAX_OCCLUDING
 
 
 def occluding_share(
     mask: np.ndarray,
     depth: np.ndarray,
     on_table: np.ndarray,
-    step: Callable[[np.ndarray], np.ndarray],
     rows: int = OCCLUDING_ROWS,
 ) -> float:
     """The share of a mask's columns whose top edge hides the table: within `rows` above the column's topmost mask
-    pixel (the far side of a thing seen from above), a table pixel farther than it by more than `step(depth)`.
-    Pixels off the table (the floor beyond its edge) do not count."""
+    pixel (the far side of a thing seen from above), a table pixel farther than it by more than the colour
+    detector's `depth_step`. Pixels off the table (the floor beyond its edge) do not count."""
+    from bt_pour.perception.color_detector import depth_step
+
     cols = np.flatnonzero(mask.any(axis=0))
     if len(cols) == 0:
         return 0.0
@@ -182,7 +180,7 @@ def occluding_share(
         ok = seen & (r >= 0)
         rr, cc = np.maximum(r, 0), cols
         z_up = depth[rr, cc].astype(np.float64)
-        hides |= ok & (z_up > 0) & on_table[rr, cc] & (z_up - z_top > step(z_top))
+        hides |= ok & (z_up > 0) & on_table[rr, cc] & (z_up - z_top > depth_step(z_top))
     return float(hides[seen].mean()) if seen.any() else 0.0
 
 
@@ -190,9 +188,9 @@ def _table_coloured(rgb: np.ndarray, table: np.ndarray) -> np.ndarray:
     """Per pixel: whether it has the colour of the pixels `table` marks (their median in CIELAB, within the colour
     detector's `TABLE_COLOUR_LAB`). A detection the depth's error raised off a table-coloured table (a patch at a
     crest of the field) is the table itself, and excluding it would leave the crest unmeasured."""
-    from bt_pour.perception.color_detector import TABLE_COLOUR_LAB
+    from bt_pour.perception.color_detector import TABLE_COLOUR_LAB, cielab
 
-    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.int16)
+    lab = cielab(rgb.reshape(-1, 3)).reshape(rgb.shape)
     ys, xs = np.nonzero(table)
     step = max(1, len(ys) // 20000)
     median = np.median(lab[ys[::step], xs[::step]], axis=0)

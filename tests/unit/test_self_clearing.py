@@ -96,7 +96,7 @@ def test_a_proxy_reaching_into_the_robots_base_is_cut_clear_from_the_robots_side
     lifter = Lifter(camera, Table(), along, body_clear=True)
     reaching = _box("obstacle_orange", (0.22, 0.0), (0.34, 0.30, 0.12))
     far_side = 0.22 + 0.34 / 2
-    assert along.touching(*lifter._proxy(reaching, 1.0), 0.0) is not None
+    assert along.touching(*lifter._proxy(reaching), 0.0) is not None
     skipped: list = []
     kept = lifter._clear_of_body([reaching], skipped)
     assert kept == [reaching] and not skipped
@@ -104,16 +104,16 @@ def test_a_proxy_reaching_into_the_robots_base_is_cut_clear_from_the_robots_side
     assert reaching.as_dict()["body_cleared_by"] == reaching.evidence["body_cleared_by"]  # reported with the object
     assert reaching.position[0] + reaching.size[0] / 2 == pytest.approx(far_side)  # the far side where it was seen
     assert reaching.size[1:] == (0.30, 0.12)  # only its depth toward the robot changed
-    assert along.touching(*lifter._proxy(reaching, 1.0), BODY_CLEARANCE_M) is None  # clear at its new size
+    assert along.touching(*lifter._proxy(reaching), BODY_CLEARANCE_M) is None  # clear at its new size
     # and cut no more than it must: 2 mm deeper toward the robot and it is within the clearance again
     deeper = _box("probe", (reaching.position[0] - 0.001, 0.0), (reaching.size[0] + 0.002, 0.30, 0.12))
-    assert along.touching(*lifter._proxy(deeper, 1.0), BODY_CLEARANCE_M) is not None
+    assert along.touching(*lifter._proxy(deeper), BODY_CLEARANCE_M) is not None
 
 
 def test_a_cup_just_clear_of_the_base_keeps_its_size_and_place(camera, along):
     lifter = Lifter(camera, Table(), along, body_clear=True)
     probe = PerceivedObject("probe", "cup", "cup", "blue", (0.30, 0.0), 0.0, 0.1, radius=0.035)
-    while along.touching(*lifter._proxy(probe, 1.0), BODY_CLEARANCE_M + 0.003) is None:  # walk it in to 8 mm clear
+    while along.touching(*lifter._proxy(probe), BODY_CLEARANCE_M + 0.003) is None:  # walk it in to 8 mm clear
         probe.position = (probe.position[0] - 0.001, 0.0)
     cup = PerceivedObject("cup_blue", "cup", "cup", "blue", (probe.position[0] + 0.001, 0.0), 0.0, 0.1, radius=0.035)
     skipped: list = []
@@ -127,7 +127,7 @@ def test_a_top_the_image_cut_off_is_checked_at_its_visible_height(camera, along)
     lifter = Lifter(camera, Table(), along, body_clear=True)
     box = _box("box_tall", (0.25, 0.0), (0.10, 0.08, 1.0))
     box.evidence["visible_height"] = 0.35
-    assert along.touching(*lifter._proxy(box, 1.0), BODY_CLEARANCE_M) is not None  # the 1 m column meets the arm
+    assert along.touching(*lifter._proxy(box), BODY_CLEARANCE_M) is not None  # the 1 m column meets the arm
     skipped: list = []
     assert lifter._clear_of_body([box], skipped) == [box] and not skipped
     assert box.size == (0.10, 0.08, 1.0) and "body_cleared_by" not in box.evidence
